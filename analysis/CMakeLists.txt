@@ -1,0 +1,12 @@
+# signal analysis, tables and files: PSD, vibration indicators, CSV/JSON output,
+# plots. MuJoCo-free.
+add_library(elevsim_analysis STATIC
+  atomic_output.cc
+  csv_table.cc
+  welch_psd.cc
+  indicators.cc
+  gnuplot.cc
+  vibration_metrics.cc
+)
+target_include_directories(elevsim_analysis PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(elevsim_analysis PUBLIC Eigen3::Eigen PkgConfig::FFTW3 nlohmann_json::nlohmann_json)

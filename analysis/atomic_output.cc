@@ -1,0 +1,54 @@
+#include "analysis/atomic_output.h"
+
+#include <unistd.h>
+
+#include <fstream>
+#include <system_error>
+
+#include "analysis/input_error.h"
+
+namespace elevsim {
+
+namespace fs = std::filesystem;
+
+OutputFolder::OutputFolder(fs::path dir) : dir_(std::move(dir)) {
+  if (dir_.empty()) throw InputError("--out: the output folder name is empty");
+  if (fs::exists(dir_) && !fs::is_directory(dir_))
+    throw InputError("--out " + dir_.string() + ": exists and is not a folder");
+  fs::path parent = fs::absolute(dir_).parent_path();
+  if (!fs::exists(parent)) throw InputError("--out " + dir_.string() + ": parent folder " + parent.string() + " does not exist");
+  staging_ = parent / ("." + fs::absolute(dir_).filename().string() + ".partial-" + std::to_string(::getpid()));
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
+  fs::create_directory(staging_);
+}
+
+OutputFolder::~OutputFolder() {
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
+}
+
+fs::path OutputFolder::staged(const std::string& name) {
+  files_.push_back(name);
+  return staging_ / name;
+}
+
+void OutputFolder::commit() {
+  fs::create_directories(dir_);
+  for (const auto& f : files_)
+    if (fs::exists(staging_ / f)) fs::rename(staging_ / f, dir_ / f);
+  committed_ = true;
+}
+
+void write_file_atomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw InputError(path.string() + ": cannot write");
+    out << text;
+    if (!out.flush()) throw InputError(path.string() + ": write failed");
+  }
+  fs::rename(tmp, path);
+}
+
+}  // namespace elevsim

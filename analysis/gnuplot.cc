@@ -1,0 +1,80 @@
+#include "analysis/gnuplot.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <stdexcept>
+
+namespace elevsim {
+
+namespace fs = std::filesystem;
+
+bool gnuplot_available() {
+  static const bool found = std::system("command -v gnuplot >/dev/null 2>&1") == 0;
+  return found;
+}
+
+namespace {
+std::string quoted(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') q += '\\';
+    q += c;
+  }
+  return q + "\"";
+}
+}  // namespace
+
+bool plot_png(const std::vector<Panel>& panels, const fs::path& png, int width, int height_per_panel) {
+  if (!gnuplot_available()) return false;
+  const fs::path dir = fs::temp_directory_path() / ("elevsim-plot-" + std::to_string(::getpid()) + "-" +
+                                                    std::to_string(reinterpret_cast<uintptr_t>(&panels)));
+  fs::create_directories(dir);
+  const fs::path script = dir / "plot.gp";
+  std::ofstream gp(script);
+  gp << "set terminal pngcairo size " << width << "," << height_per_panel * panels.size()
+     << " font 'DejaVu Sans,10' noenhanced\n";
+  gp << "set output " << quoted(png.string()) << "\n";
+  gp << "set datafile separator ' '\nset grid\nset key top right\n";
+  if (panels.size() > 1) gp << "set multiplot layout " << panels.size() << ",1\n";
+  int file_no = 0;
+  for (const auto& p : panels) {
+    gp << "set title " << quoted(p.title) << "\nset xlabel " << quoted(p.xlabel) << "\nset ylabel "
+       << quoted(p.ylabel) << "\n";
+    gp << (p.logx ? "set logscale x\n" : "unset logscale x\n");
+    gp << (p.logy ? "set logscale y\n" : "unset logscale y\n");
+    if (p.xrange) gp << "set xrange [" << p.xrange->first << ":" << p.xrange->second << "]\n";
+    else gp << "set autoscale x\n";
+    gp << "plot ";
+    for (size_t s = 0; s < p.series.size(); ++s) {
+      const fs::path data = dir / ("d" + std::to_string(file_no++) + ".dat");
+      std::ofstream d(data);
+      d.precision(10);
+      const auto& se = p.series[s];
+      for (size_t i = 0; i < se.x.size() && i < se.y.size(); ++i) {
+        if (p.logy && !(se.y[i] > 0)) continue;
+        d << se.x[i] << ' ' << se.y[i] << '\n';
+      }
+      gp << (s ? ", " : "") << quoted(data.string()) << " using 1:2 with " << se.style << " lw 1.5 title "
+         << quoted(se.title);
+    }
+    gp << "\n";
+  }
+  if (panels.size() > 1) gp << "unset multiplot\n";
+  gp.close();
+  const std::string cmd = "gnuplot " + quoted(script.string()) + " 2>" + quoted((dir / "err.txt").string());
+  const int rc = std::system(cmd.c_str());
+  std::string err;
+  if (rc != 0) {
+    std::ifstream e(dir / "err.txt");
+    err.assign(std::istreambuf_iterator<char>(e), {});
+  }
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  if (rc != 0) throw std::runtime_error("gnuplot failed drawing " + png.string() + ": " + err);
+  return true;
+}
+
+}  // namespace elevsim

@@ -1,0 +1,32 @@
+#pragma once
+// PNG figures drawn by gnuplot (Debian package gnuplot-nox, pngcairo terminal).
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace elevsim {
+
+struct Series {
+  std::string title;
+  std::vector<double> x, y;
+  std::string style = "lines";  // gnuplot style: lines, points, linespoints
+};
+
+struct Panel {
+  std::string title, xlabel, ylabel;
+  bool logx = false, logy = false;
+  std::optional<std::pair<double, double>> xrange;
+  std::vector<Series> series;
+};
+
+bool gnuplot_available();
+
+// Draws the panels stacked vertically into one PNG. Returns false (and draws
+// nothing) when gnuplot is not installed; throws on a gnuplot failure.
+bool plot_png(const std::vector<Panel>& panels, const std::filesystem::path& png, int width = 1100,
+              int height_per_panel = 380);
+
+}  // namespace elevsim

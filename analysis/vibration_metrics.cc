@@ -1,0 +1,47 @@
+#include "analysis/vibration_metrics.h"
+
+#include <cmath>
+
+#include "analysis/input_error.h"
+
+namespace elevsim {
+
+const std::vector<MetricSource>& metric_sources() {
+  static const std::vector<MetricSource> s = {
+      {"acceleration", "a_com", "m/s^2"},
+      {"displacement", "x_c", "m"},
+      {"angle", "theta", "rad"},
+      {"angular_acceleration", "theta_ddot", "rad/s^2"},
+      {"floor_acceleration", "a_floor", "m/s^2"},
+  };
+  return s;
+}
+
+nlohmann::json vibration_metrics(const Table& ts, const MetricsOptions& opt) {
+  const auto& t = ts.column("t");
+  if (t.size() < 2) throw InputError("a time series needs at least 2 samples");
+  const double dt = t[1] - t[0];
+  const double fs = 1.0 / dt;
+  size_t first = 0;
+  while (first < t.size() && t[first] < t.front() + opt.warmup_s - 1e-9) ++first;
+  if (t.size() - first < 16)
+    throw InputError("the run is too short: " + std::to_string(opt.warmup_s) +
+                     " s of warm-up leave fewer than 16 samples (lengthen --duration)");
+  nlohmann::json j;
+  j["window_s"] = {t[first], t.back()};
+  j["sample_rate_hz"] = fs;
+  j["warmup_s"] = opt.warmup_s;
+  j["welch"] = {{"segment_samples", opt.welch.segment}, {"overlap", opt.welch.overlap}, {"window", "hann"}};
+  nlohmann::json units;
+  for (const auto& src : metric_sources()) {
+    const auto& c = ts.column(src.column);
+    std::vector<double> w(c.begin() + first, c.end());
+    j[src.key] = to_json(compute_indicator(w, fs, opt.welch));
+    units[src.key] = {{"max", src.unit}, {"rms", src.unit}, {"fp", std::string("(") + src.unit + ")^2/Hz"},
+                      {"fp_hz", "Hz"}, {"band_hz", "Hz"}};
+  }
+  j["units"] = units;
+  return j;
+}
+
+}  // namespace elevsim

@@ -1,0 +1,28 @@
+#pragma once
+// metrics.json of a run: the paper's indicators of the car at its centre of
+// mass over the steady window (a documented warm-up discarded).
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/csv_table.h"
+#include "analysis/indicators.h"
+
+namespace elevsim {
+
+struct MetricsOptions {
+  double warmup_s = 10;  // discarded start: the car modes (zeta ~ 1%) take ~10 s to reach steady state
+  WelchOptions welch;
+};
+
+// which time-series column each indicator of metrics.json is computed from
+struct MetricSource {
+  const char* key;     // JSON key
+  const char* column;  // time-series column
+  const char* unit;    // unit of max and rms (fp is unit^2/Hz)
+};
+const std::vector<MetricSource>& metric_sources();
+
+// window [t0, t1] and the indicators; the table needs columns t and those of metric_sources()
+nlohmann::json vibration_metrics(const Table& ts, const MetricsOptions& opt = {});
+
+}  // namespace elevsim

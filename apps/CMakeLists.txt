@@ -1,0 +1,9 @@
+# the elevsim command: one small file per subcommand
+add_executable(elevsim
+  main.cc
+  common_options.cc
+  progress_bar.cc
+  cmd_run.cc
+  cmd_crosscheck.cc
+)
+target_link_libraries(elevsim PRIVATE elevsim_plugin CLI11::CLI11)

@@ -1,0 +1,134 @@
+// elevsim run: headless simulation of the car under rail excitation.
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "analysis/atomic_output.h"
+#include "analysis/gnuplot.h"
+#include "analysis/input_error.h"
+#include "analysis/vibration_metrics.h"
+#include "apps/commands.h"
+#include "apps/common_options.h"
+#include "apps/progress_bar.h"
+#include "controllers/controller_registry.h"
+#include "plugin/engine_simulation.h"
+
+namespace elevsim {
+
+namespace {
+
+struct RunArgs {
+  CarOptions car;
+  RailOptions rail;
+  std::string controller = "passive";
+  double duration_s = 30;
+  double warmup_s = 10;
+  double sample_rate_hz = 1000;
+  double control_rate_hz = 1000;
+  std::string out = "elevsim-run";
+};
+
+void print_metrics(const nlohmann::json& m) {
+  std::printf("indicators at the car's centre of mass, window %.1f-%.1f s:\n", m["window_s"][0].get<double>(),
+              m["window_s"][1].get<double>());
+  std::printf("  %-30s %12s %12s %12s %8s  %s\n", "indicator", "max", "rms", "fp (PSD peak)", "fp_hz",
+              "band_hz (90% energy)");
+  for (const auto& src : metric_sources()) {
+    const auto& j = m[src.key];
+    const std::string label = std::string(src.key) + " (" + src.unit + ")";
+    std::printf("  %-30s %12.4g %12.4g %12.4g %8.2f  %.2f-%.2f\n", label.c_str(), j["max"].get<double>(),
+                j["rms"].get<double>(), j["fp"].get<double>(), j["fp_hz"].get<double>(),
+                j["band_hz"][0].get<double>(), j["band_hz"][1].get<double>());
+  }
+}
+
+void plot_run(const Table& ts, const MetricsOptions& mo, OutputFolder& out, const std::string& title) {
+  const auto& t = ts.column("t");
+  std::vector<Panel> time_panels, freq_panels;
+  for (const auto& src : metric_sources()) {
+    time_panels.push_back({std::string(src.key) + " - " + title, "t (s)", std::string(src.column) + " (" + src.unit + ")",
+                           false, false, std::nullopt, {{src.column, t, ts.column(src.column)}}});
+    const auto& c = ts.column(src.column);
+    size_t first = 0;
+    while (first < t.size() && t[first] < mo.warmup_s) ++first;
+    const Spectrum s = welch_psd(std::vector<double>(c.begin() + first, c.end()), 1.0 / (t[1] - t[0]), mo.welch);
+    freq_panels.push_back({std::string(src.key) + " PSD (Welch, steady window)", "f (Hz)",
+                           "PSD ((" + std::string(src.unit) + ")^2/Hz)", false, true,
+                           std::make_pair(0.0, 40.0), {{src.column, s.f_hz, s.psd}}});
+  }
+  if (!plot_png(time_panels, out.staged("timeseries.png"), 1100, 260))
+    std::cerr << "elevsim: gnuplot not found: PNG figures skipped\n";
+  else
+    plot_png(freq_panels, out.staged("spectrum.png"), 1100, 260);
+}
+
+int run(const RunArgs& a) {
+  OutputFolder out(a.out);
+  const EngineModel engine = load_engine(a.car);
+  if (!(a.warmup_s >= 0 && a.warmup_s < a.duration_s)) throw InputError("--warmup must be in [0, --duration)");
+  const auto rail = build_rail(a.rail, engine, a.duration_s);
+  std::unique_ptr<Controller> controller;
+  try {
+    controller = make_controller(a.controller, engine.parameters());
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("--controller: ") + e.what());
+  }
+
+  std::printf("elevsim run: %s car (m_c %.0f kg, I_c %.0f kg m^2), controller %s\n  rail: %s\n", a.car.load.load.c_str(),
+              engine.parameters().m_c, engine.parameters().I_c, controller->name().c_str(), rail->describe().c_str());
+  SimulationOptions so;
+  so.duration_s = a.duration_s;
+  so.sample_rate_hz = a.sample_rate_hz;
+  so.host.control_rate_hz = a.control_rate_hz;
+  ProgressBar bar("simulating " + std::to_string(static_cast<int>(a.duration_s)) + " s");
+  so.progress = [&](double f) { bar.update(f); };
+  const Table ts = simulate_engine(engine, controller.get(), *rail, so);
+
+  MetricsOptions mo;
+  mo.warmup_s = a.warmup_s;
+  nlohmann::json metrics = vibration_metrics(ts, mo);
+  metrics["controller"] = controller->name();
+  metrics["load"] = a.car.load.load;
+  metrics["car_mass_kg"] = engine.parameters().m_c;
+  metrics["car_inertia_kgm2"] = engine.parameters().I_c;
+  metrics["rail"] = rail->describe();
+  metrics["seed"] = a.rail.seed;
+  metrics["speed_mps"] = a.rail.speed_mps;
+  metrics["model"] = engine.source();
+  nlohmann::json cols;
+  for (const auto& c : ts.names) cols[c] = timeseries_unit(c);
+  metrics["timeseries_units"] = cols;
+
+  write_file_atomically(out.staged("timeseries.csv"), to_csv(ts));
+  write_file_atomically(out.staged("metrics.json"), metrics.dump(2) + "\n");
+  plot_run(ts, mo, out, a.car.load.load + " load, " + controller->name());
+  out.commit();
+  print_metrics(metrics);
+  std::printf("wrote %s/{timeseries.csv, metrics.json, timeseries.png, spectrum.png}\n", a.out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+Command add_run_command(CLI::App& app) {
+  auto a = std::make_shared<RunArgs>();
+  CLI::App* sub = app.add_subcommand("run", "headless simulation of the engine model under rail excitation; writes "
+                                            "DIR/timeseries.csv (SI units), DIR/metrics.json and PNG figures");
+  add_car_options(*sub, a->car);
+  add_rail_options(*sub, a->rail);
+  sub->add_option("--controller", a->controller, "guide-shoe controller: passive")
+      ->check(CLI::IsMember(controller_names()))
+      ->capture_default_str();
+  sub->add_option("--duration", a->duration_s, "simulated time (s)")->check(CLI::PositiveNumber)->capture_default_str();
+  sub->add_option("--warmup", a->warmup_s, "start of the record left out of the indicators (s)")->capture_default_str();
+  sub->add_option("--sample-rate", a->sample_rate_hz, "recording rate of timeseries.csv (Hz)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_option("--control-rate", a->control_rate_hz, "controller tick rate (Hz), zero-order hold")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_option("--out", a->out, "output folder")->capture_default_str();
+  return {sub, [a] { return run(*a); }};
+}
+
+}  // namespace elevsim

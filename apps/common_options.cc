@@ -1,0 +1,49 @@
+#include "apps/common_options.h"
+
+namespace elevsim {
+
+const char* const kRailHelp =
+    "rail excitation, terms summed with '+':\n"
+    "  white[:rms=M,fmin=HZ,fmax=HZ]   band-limited Gaussian white noise at each roller (default\n"
+    "                                  rms 6e-5 m, 0.5-30 Hz; calibrated to the paper's Table 3)\n"
+    "  psd[:rms=M,lmin=M,lmax=M,slope=W]  spatial random profile per rail, PSD ~ n^-W between\n"
+    "                                  wavelengths lmin..lmax (default 1e-4 m, 0.2-20 m, 2),\n"
+    "                                  swept at --speed: bottom rollers follow the top ones\n"
+    "  joints[:length=M,step=M,kink=RAD,blend=M]  rail joints (default 5 m, 2e-4 m, 2e-4 rad, 0.02 m)\n"
+    "  csv:FILE                        measured profile, columns height, left, right (m)\n"
+    "  none                            straight rails";
+
+void add_car_options(CLI::App& app, CarOptions& o) {
+  app.add_option("--load", o.load.load, "load case: light (Table 2: m_c 2000 kg, I_c 4048 kg m^2) or heavy "
+                                        "(+1000 kg rated load: 3000 kg, 6072 kg m^2)")
+      ->check(CLI::IsMember({"light", "heavy"}))
+      ->capture_default_str();
+  app.add_option("--mass", o.load.mass_kg, "override the car mass m_c (kg); the inertia scales with it unless "
+                                           "--inertia is given")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--inertia", o.load.inertia_kgm2, "override the car tilt inertia I_c (kg m^2)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--mjcf", o.mjcf, "MJCF file of a car with the structure of models/car.xml (default: the "
+                                   "built-in car)");
+}
+
+void add_rail_options(CLI::App& app, RailOptions& o) {
+  app.add_option("--rail", o.spec, kRailHelp)->capture_default_str();
+  app.add_option("--seed", o.seed, "random seed of the rail profile (same seed, same result)")->capture_default_str();
+  app.add_option("--speed", o.speed_mps, "car speed along the rails (m/s)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+}
+
+EngineModel load_engine(const CarOptions& o) { return EngineModel::load(o.mjcf, o.load); }
+
+std::unique_ptr<RailExcitation> build_rail(const RailOptions& o, const EngineModel& engine, double duration_s) {
+  RailContext ctx;
+  ctx.duration_s = duration_s;
+  ctx.speed_mps = o.speed_mps;
+  ctx.h = engine.parameters().h;
+  ctx.seed = o.seed;
+  return make_rail(o.spec, ctx);
+}
+
+}  // namespace elevsim

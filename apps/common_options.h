@@ -1,0 +1,32 @@
+#pragma once
+// Flags shared by the subcommands: the car (model and load case) and the rail.
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
+#include <string>
+
+#include "plugin/engine_model.h"
+#include "plugin/rail_profile.h"
+
+namespace elevsim {
+
+struct CarOptions {
+  std::string mjcf;            // empty: built-in models/car.xml
+  LoadCase load;
+};
+
+struct RailOptions {
+  std::string spec = "white";
+  uint64_t seed = 1;
+  double speed_mps = 4.0;
+};
+
+void add_car_options(CLI::App& app, CarOptions& o);
+void add_rail_options(CLI::App& app, RailOptions& o);
+extern const char* const kRailHelp;
+
+EngineModel load_engine(const CarOptions& o);
+std::unique_ptr<RailExcitation> build_rail(const RailOptions& o, const EngineModel& engine, double duration_s);
+
+}  // namespace elevsim

@@ -1,0 +1,28 @@
+#include "apps/progress_bar.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+
+namespace elevsim {
+
+ProgressBar::ProgressBar(std::string label)
+    : label_(std::move(label)), start_(std::chrono::steady_clock::now()), tty_(::isatty(2)) {}
+
+ProgressBar::~ProgressBar() {
+  if (shown_) std::fprintf(stderr, "\n");
+}
+
+void ProgressBar::update(double f) {
+  if (!tty_) return;
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  if (elapsed < 1.0 && !shown_) return;
+  shown_ = true;
+  const int width = 30, fill = static_cast<int>(f * width + 0.5);
+  const double eta = f > 0 ? elapsed * (1 - f) / f : 0;
+  std::fprintf(stderr, "\r%-28s [%.*s%*s] %3.0f%%  %5.1f s left ", label_.c_str(), fill,
+               "##############################", width - fill, "", 100 * f, eta);
+  std::fflush(stderr);
+}
+
+}  // namespace elevsim

@@ -1,0 +1,22 @@
+#pragma once
+// A progress bar on stderr, shown only on a terminal and only once the work has
+// taken more than a second.
+
+#include <chrono>
+#include <string>
+
+namespace elevsim {
+
+class ProgressBar {
+ public:
+  explicit ProgressBar(std::string label);
+  ~ProgressBar();
+  void update(double fraction);
+
+ private:
+  std::string label_;
+  std::chrono::steady_clock::time_point start_;
+  bool tty_, shown_ = false;
+};
+
+}  // namespace elevsim

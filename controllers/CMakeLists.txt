@@ -1,0 +1,14 @@
+# pure C++/Eigen: the analytic car model, its discretisation and the control laws.
+# Never includes a MuJoCo header.
+add_library(elevsim_controllers STATIC
+  car_parameters.cc
+  car_dynamics.cc
+  car_state_space.cc
+  discretization.cc
+  modal_analysis.cc
+  linear_simulator.cc
+  passive_controller.cc
+  controller_registry.cc
+)
+target_include_directories(elevsim_controllers PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(elevsim_controllers PUBLIC Eigen3::Eigen)

@@ -1,0 +1,36 @@
+#pragma once
+// The interface every guide-shoe controller implements. A controller knows
+// nothing of the engine: it sees a Measurement (what the car's sensors give at
+// a control tick) and returns the four actuator forces.
+
+#include <array>
+#include <string>
+
+#include "controllers/car_parameters.h"
+
+namespace elevsim {
+
+struct Measurement {
+  double t = 0;                         // time of the control tick (s)
+  double a_com = 0;                     // lateral accelerometer at the centre of mass (m/s^2)
+  double a_floor = 0;                   // lateral accelerometer at the floor centre (m/s^2)
+  double theta = 0;                     // tilt sensor (rad)
+  double theta_dot = 0;                 // tilt rate gyro (rad/s)
+  std::array<double, kShoes> gap{};     // roller gap sensors: car-to-shoe deflection (m)
+};
+
+using Forces = std::array<double, kShoes>;  // u_1..u_4 (N), +x on the car
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  virtual std::string name() const = 0;
+  // which sensors of Measurement the control law reads (for reports)
+  virtual std::string sensors_used() const = 0;
+  // back to the initial state (called before a run)
+  virtual void reset() = 0;
+  // one control tick; must not allocate
+  virtual void compute(const Measurement& y, Forces& u) = 0;
+};
+
+}  // namespace elevsim

@@ -1,0 +1,117 @@
+#include "plugin/crosscheck.h"
+
+#include <cmath>
+
+#include "controllers/car_state_space.h"
+#include "controllers/linear_simulator.h"
+#include "plugin/engine_linearization.h"
+#include "plugin/engine_simulation.h"
+#include "plugin/rail_sources.h"
+
+namespace elevsim {
+
+std::vector<Mode> engine_modes(const EngineModel& engine) {
+  // s = ln(z) / dt maps the one-step transition back to continuous time
+  const EngineLinearization lin = linearize_engine(engine);
+  return discrete_modes(lin.A, lin.dt);
+}
+
+std::vector<Mode> analytic_modes(const EngineModel& engine) {
+  return continuous_modes(make_state_space(engine.parameters()).A);
+}
+
+namespace {
+
+struct Response {
+  std::vector<double> t, a_engine, a_analytic, theta;
+  double nrmse = 0, theta_max = 0, x_max = 0;
+};
+
+Response respond(const EngineModel& engine, const RailExcitation& rail, double duration) {
+  SimulationOptions so;
+  so.duration_s = duration;
+  so.sample_rate_hz = 1.0 / engine.timestep();  // every physics step
+  const Table ts = simulate_engine(engine, nullptr, rail, so);
+
+  // the same rail samples into the analytic model, inputs linear between samples
+  const StateSpace ss = make_state_space(engine.parameters(), {Output::CarAcceleration});
+  const size_t n = ts.rows();
+  Eigen::MatrixXd w = Eigen::MatrixXd::Zero(n, kRailInputs + kForceInputs);
+  for (int i = 0; i < 4; ++i) {
+    const auto& xr = ts.column("xr" + std::to_string(i + 1));
+    const auto& vr = ts.column("vr" + std::to_string(i + 1));
+    for (size_t k = 0; k < n; ++k) {
+      w(k, i) = xr[k];
+      w(k, 4 + i) = vr[k];
+    }
+  }
+  const Eigen::MatrixXd y = simulate_foh(ss, w, engine.timestep());
+
+  Response r;
+  r.t = ts.column("t");
+  r.a_engine = ts.column("a_com");
+  r.a_analytic.assign(y.data(), y.data() + n);
+  double se = 0, ss2 = 0;
+  for (size_t k = 0; k < n; ++k) {
+    se += std::pow(r.a_engine[k] - r.a_analytic[k], 2);
+    ss2 += r.a_engine[k] * r.a_engine[k];
+    r.theta_max = std::max(r.theta_max, std::abs(ts.column("theta")[k]));
+    r.x_max = std::max(r.x_max, std::abs(ts.column("x_c")[k]));
+  }
+  r.nrmse = ss2 > 0 ? std::sqrt(se / ss2) : 0.0;
+  return r;
+}
+
+Table as_table(const Response& r) {
+  Table t;
+  t.add("t", r.t);
+  t.add("a_engine", r.a_engine);
+  t.add("a_analytic", r.a_analytic);
+  return t;
+}
+
+}  // namespace
+
+CrosscheckResult run_crosscheck(const EngineModel& engine, const RailExcitation& rail, const CrosscheckOptions& opt) {
+  CrosscheckResult res;
+  res.analytic = analytic_modes(engine);
+  res.engine = engine_modes(engine);
+  for (size_t k = 0; k < opt.amplitude_scales.size(); ++k) {
+    const double scale = opt.amplitude_scales[k];
+    const ScaledRail scaled(rail, scale);
+    const Response r = respond(engine, scaled, opt.duration_s);
+    res.sweep.push_back({scale, r.theta_max, r.x_max, r.nrmse});
+    if (k == 0) {
+      res.acceleration_nrmse = r.nrmse;
+      res.response = as_table(r);
+    }
+    if (k + 1 == opt.amplitude_scales.size()) res.large = as_table(r);
+  }
+  return res;
+}
+
+nlohmann::json to_json(const CrosscheckResult& r, const EngineModel& engine) {
+  nlohmann::json j;
+  j["load"] = engine.load_name();
+  j["model"] = engine.source();
+  j["car_mass_kg"] = engine.parameters().m_c;
+  j["car_inertia_kgm2"] = engine.parameters().I_c;
+  j["timestep_s"] = engine.timestep();
+  j["integrator"] = engine.model()->opt.integrator == mjINT_RK4 ? "RK4" : "Euler";
+  j["engine_modes_method"] = linearize_engine(engine).method;
+  nlohmann::json modes = nlohmann::json::array();
+  for (size_t i = 0; i < r.analytic.size() && i < r.engine.size(); ++i) {
+    modes.push_back({{"analytic_hz", r.analytic[i].frequency_hz}, {"analytic_zeta", r.analytic[i].zeta},
+                     {"engine_hz", r.engine[i].frequency_hz}, {"engine_zeta", r.engine[i].zeta}});
+  }
+  j["modes"] = modes;
+  j["acceleration_nrmse"] = r.acceleration_nrmse;
+  nlohmann::json sweep = nlohmann::json::array();
+  for (const auto& p : r.sweep)
+    sweep.push_back({{"rail_scale", p.scale}, {"theta_max_rad", p.theta_max_rad}, {"x_max_m", p.x_max_m},
+                     {"acceleration_nrmse", p.acceleration_nrmse}});
+  j["amplitude_sweep"] = sweep;
+  return j;
+}
+
+}  // namespace elevsim

@@ -1,0 +1,83 @@
+#include "plugin/engine_simulation.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "analysis/input_error.h"
+
+namespace elevsim {
+
+const std::vector<std::string>& timeseries_columns() {
+  static const std::vector<std::string> c = {
+      "t",  "x_c", "theta", "a_com", "a_floor", "theta_ddot", "x1", "x2", "x3", "x4", "xr1", "xr2", "xr3",
+      "xr4", "vr1", "vr2", "vr3", "vr4", "u1", "u2", "u3", "u4", "v_c", "theta_dot", "a_com_sensor",
+      "a_floor_sensor", "gap1", "gap2", "gap3", "gap4"};
+  return c;
+}
+
+std::string timeseries_unit(const std::string& c) {
+  if (c == "t") return "s";
+  if (c == "theta") return "rad";
+  if (c == "theta_dot") return "rad/s";
+  if (c == "theta_ddot") return "rad/s^2";
+  if (c.rfind("a_", 0) == 0) return "m/s^2";
+  if (c[0] == 'u') return "N";
+  if (c.rfind("vr", 0) == 0 || c == "v_c") return "m/s";
+  return "m";
+}
+
+Table simulate_engine(const EngineModel& engine, Controller* controller, const RailExcitation& rail,
+                      const SimulationOptions& opt) {
+  const mjModel* m = engine.model();
+  const double h = engine.timestep();
+  if (!(opt.duration_s > 0)) throw InputError("--duration must be positive (s)");
+  const double ratio = 1.0 / (opt.sample_rate_hz * h);
+  if (!(opt.sample_rate_hz > 0) || ratio < 1 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6)
+    throw InputError("--sample-rate: 1/rate must be a multiple of the timestep " + std::to_string(h) + " s");
+  const long every = std::lround(ratio);
+  const long steps = std::lround(opt.duration_s / h);
+
+  DataPtr data = engine.make_data();
+  mjData* d = data.get();
+  ControllerHost host(engine, d, controller, rail, opt.host);
+
+  const auto& names = timeseries_columns();
+  std::vector<std::vector<double>> col(names.size());
+  for (auto& c : col) c.reserve(steps / every + 1);
+  const EngineIndices& x = engine.idx();
+  RailSample r;
+  for (long s = 0; s < steps; ++s) {
+    mj_step(m, d);  // forward at t = s h (sensors), then integrate to (s + 1) h
+    if (d->warning[mjWARN_BADQACC].number > 0 || !std::isfinite(d->qpos[x.qpos_x]))
+      throw std::runtime_error("the simulation diverged at t = " + std::to_string(s * h) + " s");
+    if (s % every == 0) {
+      const double t = s * h;
+      const mjtNum* sd = d->sensordata;
+      rail.at(t, r);
+      size_t k = 0;
+      auto put = [&](double v) { col[k++].push_back(v); };
+      put(t);
+      put(sd[x.s_car_x]);
+      put(sd[x.s_tilt]);
+      put(sd[x.s_linacc_com]);
+      put(sd[x.s_linacc_floor]);
+      put(sd[x.s_tilt_acc + 1]);
+      for (int i = 0; i < 4; ++i) put(sd[x.s_roller_x[i]]);
+      for (int i = 0; i < 4; ++i) put(r.x[i]);
+      for (int i = 0; i < 4; ++i) put(r.v[i]);
+      for (int i = 0; i < 4; ++i) put(sd[x.s_force[i]]);
+      put(sd[x.s_car_v]);
+      put(sd[x.s_tilt_rate + 1]);
+      put(sd[x.s_acc_com]);
+      put(sd[x.s_acc_floor]);
+      for (int i = 0; i < 4; ++i) put(sd[x.s_gap[i]] - x.gap_rest[i]);
+    }
+    if (opt.progress && s % 2000 == 0) opt.progress(static_cast<double>(s) / steps);
+  }
+  if (opt.progress) opt.progress(1.0);
+  Table t;
+  for (size_t j = 0; j < names.size(); ++j) t.add(names[j], std::move(col[j]));
+  return t;
+}
+
+}  // namespace elevsim

@@ -1,0 +1,36 @@
+#pragma once
+// Headless simulation of the engine model under a rail excitation, with a
+// controller hosted in the control callback. Records one row per sample.
+
+#include <functional>
+
+#include "analysis/csv_table.h"
+#include "controllers/controller.h"
+#include "plugin/controller_host.h"
+#include "plugin/engine_model.h"
+#include "plugin/rail_profile.h"
+
+namespace elevsim {
+
+struct SimulationOptions {
+  double duration_s = 30;
+  double sample_rate_hz = 1000;    // recording rate; 1/rate a multiple of the timestep
+  HostOptions host;
+  std::function<void(double fraction)> progress;  // called now and then with 0..1
+};
+
+// Columns (SI units): t (s); x_c (m); theta (rad); a_com, a_floor (m/s^2, lateral
+// kinematic acceleration in the shaft frame); theta_ddot (rad/s^2); x1..x4 (m,
+// rollers); xr1..xr4 (m), vr1..vr4 (m/s) (rail at the rollers); u1..u4 (N,
+// actuator forces); v_c (m/s); theta_dot (rad/s); a_com_sensor, a_floor_sensor
+// (m/s^2, body-fixed accelerometers, which also read g sin(theta)); gap1..gap4
+// (m, car-to-shoe deflection).
+// Throws std::runtime_error if the simulation diverges.
+Table simulate_engine(const EngineModel& engine, Controller* controller, const RailExcitation& rail,
+                      const SimulationOptions& opt);
+
+// names of the columns above, in order
+const std::vector<std::string>& timeseries_columns();
+std::string timeseries_unit(const std::string& column);
+
+}  // namespace elevsim

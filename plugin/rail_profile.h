@@ -1,0 +1,65 @@
+#pragma once
+// Rail-profile excitation: the rail displacement x_ri and velocity v_ri seen by
+// each guide-shoe roller i at time t. Played back into the engine by the rail
+// actuators (plugin/controller_host.cc) and into the analytic model as inputs.
+// No MuJoCo here: generators and playback are plain functions of time.
+//
+// Grammar of --rail SPEC (terms are summed):
+//   SPEC := TERM ('+' TERM)*
+//   TERM := white[:rms=M,fmin=HZ,fmax=HZ]         band-limited Gaussian white noise,
+//                                                 independent at each roller (paper sec. 5)
+//         | psd[:rms=M,lmin=M,lmax=M,slope=W]    spatial random profile per rail, PSD ~ n^-W
+//                                                 between wavelengths lmin..lmax, swept at --speed
+//         | joints[:length=M,step=M,kink=RAD,blend=M]  rail joints every `length` metres
+//         | csv:FILE                              measured profile: height, left, right (m)
+//         | none                                  straight rails
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace elevsim {
+
+struct RailSample {
+  std::array<double, 4> x{};  // rail displacement at rollers 1..4 (m)
+  std::array<double, 4> v{};  // rail velocity at rollers 1..4 (m/s)
+};
+
+struct RailContext {
+  double duration_s = 30;         // the excitation must cover [0, duration_s]
+  double speed_mps = 4;           // car speed along the rails (m/s)
+  std::array<double, 4> h{2.0, -1.5, 2.0, -1.5};  // roller heights above the car COM (m)
+  uint64_t seed = 1;
+};
+
+class RailExcitation {
+ public:
+  virtual ~RailExcitation() = default;
+  virtual void at(double t, RailSample& out) const = 0;  // thread-safe, no allocation
+  virtual std::string describe() const = 0;
+};
+
+// default rms of `white`, calibrated so that the passive light-load car meets
+// the paper's Table 3 passive row (acceleration RMS 0.027 m/s^2); see README
+inline constexpr double kDefaultWhiteRms = 6.0e-5;
+
+// Throws InputError with the offending term or file on a bad specification.
+std::unique_ptr<RailExcitation> make_rail(const std::string& spec, const RailContext& ctx);
+
+// cubic Hermite interpolation on increasing knots, slopes by three-point
+// finite differences (exact for quadratics); value and derivative
+class HermiteSpline {
+ public:
+  HermiteSpline() = default;
+  HermiteSpline(std::vector<double> knots, std::vector<double> values);
+  void eval(double s, double& value, double& slope) const;
+  double front() const { return s_.front(); }
+  double back() const { return s_.back(); }
+
+ private:
+  std::vector<double> s_, y_, d_;
+};
+
+}  // namespace elevsim

@@ -1,0 +1,88 @@
+// Parser of the --rail grammar (plugin/rail_profile.h).
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "analysis/input_error.h"
+#include "plugin/rail_sources.h"
+
+namespace elevsim {
+
+namespace {
+
+const std::map<std::string, std::set<std::string>>& known_keys() {
+  static const std::map<std::string, std::set<std::string>> k = {
+      {"white", {"rms", "fmin", "fmax"}},
+      {"psd", {"rms", "lmin", "lmax", "slope"}},
+      {"joints", {"length", "step", "kink", "blend"}},
+      {"none", {}},
+  };
+  return k;
+}
+
+TermParams parse_params(const std::string& kind, const std::string& body, const std::string& term) {
+  TermParams p;
+  if (body.empty()) return p;
+  std::stringstream ss(body);
+  std::string kv;
+  while (std::getline(ss, kv, ',')) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos) throw InputError("--rail " + term + ": '" + kv + "' is not KEY=VALUE");
+    const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
+    if (!known_keys().at(kind).count(key)) {
+      std::string keys;
+      for (const auto& k : known_keys().at(kind)) keys += (keys.empty() ? "" : ", ") + k;
+      throw InputError("--rail " + term + ": unknown key '" + key + "' for " + kind + " (keys: " + keys + ")");
+    }
+    size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(value, &used);
+    } catch (...) {
+      used = 0;
+    }
+    if (used != value.size() || value.empty() || !std::isfinite(v))
+      throw InputError("--rail " + term + ": " + key + "=" + value + " is not a number");
+    p[key] = v;
+  }
+  return p;
+}
+
+}  // namespace
+
+std::unique_ptr<RailExcitation> make_rail(const std::string& spec, const RailContext& ctx) {
+  if (!(ctx.duration_s > 0)) throw InputError("--duration must be positive");
+  if (!(ctx.speed_mps > 0)) throw InputError("--speed must be positive (m/s)");
+  std::vector<std::string> terms;
+  if (spec.rfind("csv:", 0) == 0) {
+    terms.push_back(spec);  // a file name may contain '+'
+  } else {
+    std::stringstream ss(spec);
+    std::string t;
+    while (std::getline(ss, t, '+')) terms.push_back(t);
+  }
+  if (terms.empty()) throw InputError("--rail: empty specification");
+  std::vector<std::unique_ptr<RailExcitation>> parts;
+  for (size_t k = 0; k < terms.size(); ++k) {
+    const std::string& term = terms[k];
+    const uint64_t seed = ctx.seed * 1000 + k;  // each term its own stream
+    if (term.rfind("csv:", 0) == 0) {
+      if (term.size() == 4) throw InputError("--rail csv: needs a file name (csv:FILE)");
+      parts.push_back(make_csv_rail(term.substr(4), ctx));
+      continue;
+    }
+    const auto colon = term.find(':');
+    const std::string kind = term.substr(0, colon);
+    if (!known_keys().count(kind))
+      throw InputError("--rail: unknown profile '" + kind + "' (use white, psd, joints, csv:FILE or none)");
+    const TermParams p = parse_params(kind, colon == std::string::npos ? "" : term.substr(colon + 1), term);
+    if (kind == "white") parts.push_back(make_white(p, ctx, seed));
+    else if (kind == "psd") parts.push_back(make_psd(p, ctx, seed));
+    else if (kind == "joints") parts.push_back(make_joints(p, ctx, seed));
+    else parts.push_back(std::make_unique<NoRail>());
+  }
+  if (parts.size() == 1) return std::move(parts[0]);
+  return std::make_unique<SumRail>(std::move(parts));
+}
+
+}  // namespace elevsim
