@@ -43,8 +43,8 @@ bool plot_png(const std::vector<Panel>& panels, const fs::path& png, int width, 
   for (const auto& p : panels) {
     gp << "set title " << quoted(p.title) << "\nset xlabel " << quoted(p.xlabel) << "\nset ylabel "
        << quoted(p.ylabel) << "\n";
-    gp << (p.logx ? "set logscale x\n" : "unset logscale x\n");
-    gp << (p.logy ? "set logscale y\n" : "unset logscale y\n");
+    gp << (p.logx ? "set logscale x\nset format x '%.0e'\n" : "unset logscale x\nset format x '% g'\n");
+    gp << (p.logy ? "set logscale y\nset format y '%.0e'\n" : "unset logscale y\nset format y '% g'\n");
     if (p.xrange) gp << "set xrange [" << p.xrange->first << ":" << p.xrange->second << "]\n";
     else gp << "set autoscale x\n";
     gp << "plot ";

@@ -43,7 +43,8 @@ void plot(const CrosscheckResult& r, OutputFolder& out) {
   const auto& tl = r.large.column("t");
   plot_png({{"where the linear model departs from the engine (small-angle and spring-geometry nonlinearity)",
              "max |theta| (rad)", "acceleration NRMSE", true, true, std::nullopt, {{"NRMSE", th, e, "linespoints"}}},
-            {"largest amplitude: car acceleration", "t (s)", "a_com (m/s^2)", false, false, std::nullopt,
+            {"largest amplitude: car acceleration, first 3 s", "t (s)", "a_com (m/s^2)", false, false,
+             std::make_pair(0.0, 3.0),
              {{"engine", tl, r.large.column("a_engine")}, {"analytic", tl, r.large.column("a_analytic")}}}},
            out.staged("crosscheck_amplitude.png"));
 }

@@ -5,7 +5,7 @@ namespace elevsim {
 const char* const kRailHelp =
     "rail excitation, terms summed with '+':\n"
     "  white[:rms=M,fmin=HZ,fmax=HZ]   band-limited Gaussian white noise at each roller (default\n"
-    "                                  rms 6e-5 m, 0.5-30 Hz; calibrated to the paper's Table 3)\n"
+    "                                  rms 1.9e-4 m, 0.5-30 Hz; calibrated to the paper's Table 3)\n"
     "  psd[:rms=M,lmin=M,lmax=M,slope=W]  spatial random profile per rail, PSD ~ n^-W between\n"
     "                                  wavelengths lmin..lmax (default 1e-4 m, 0.2-20 m, 2),\n"
     "                                  swept at --speed: bottom rollers follow the top ones\n"

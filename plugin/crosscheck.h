@@ -16,7 +16,7 @@ namespace elevsim {
 
 struct CrosscheckOptions {
   double duration_s = 10;                                  // time response length (s)
-  std::vector<double> amplitude_scales{1, 10, 100, 300, 1000, 2000};  // rail scale factors
+  std::vector<double> amplitude_scales{1, 10, 30, 100, 200, 400};  // rail scale factors
 };
 
 struct AmplitudePoint {

@@ -43,7 +43,7 @@ class RailExcitation {
 
 // default rms of `white`, calibrated so that the passive light-load car meets
 // the paper's Table 3 passive row (acceleration RMS 0.027 m/s^2); see README
-inline constexpr double kDefaultWhiteRms = 6.0e-5;
+inline constexpr double kDefaultWhiteRms = 1.9e-4;
 
 // Throws InputError with the offending term or file on a bad specification.
 std::unique_ptr<RailExcitation> make_rail(const std::string& spec, const RailContext& ctx);

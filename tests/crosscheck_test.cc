@@ -1,0 +1,84 @@
+#include "plugin/crosscheck.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "controllers/car_state_space.h"
+#include "controllers/discretization.h"
+#include "plugin/engine_linearization.h"
+
+namespace elevsim {
+namespace {
+
+class Crosscheck : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Crosscheck, EngineModesMatchTheAnalyticModelWithinHalfAPercent) {
+  const EngineModel e = EngineModel::load("", {GetParam()});
+  const auto a = analytic_modes(e), m = engine_modes(e);
+  ASSERT_EQ(a.size(), 6u);
+  ASSERT_EQ(m.size(), 6u);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(m[i].frequency_hz / a[i].frequency_hz, 1.0, 0.005) << "mode " << i;
+    EXPECT_NEAR(m[i].zeta / a[i].zeta, 1.0, 0.005) << "mode " << i;
+  }
+}
+
+TEST_P(Crosscheck, CarAccelerationUnderTheSameRailAgreesWithinOnePercent) {
+  const EngineModel e = EngineModel::load("", {GetParam()});
+  RailContext c;
+  c.duration_s = 6;
+  c.h = e.parameters().h;
+  const auto rail = make_rail("white+joints", c);
+  CrosscheckOptions o;
+  o.duration_s = 6;
+  o.amplitude_scales = {1, 100, 400};
+  const CrosscheckResult r = run_crosscheck(e, *rail, o);
+  EXPECT_LT(r.acceleration_nrmse, 0.01);
+  // the linear model departs as the amplitude grows (small-angle approximation)
+  EXPECT_GT(r.sweep[2].acceleration_nrmse, 10 * r.sweep[0].acceleration_nrmse);
+  EXPECT_GT(r.sweep[2].theta_max_rad, 0.01);
+}
+
+INSTANTIATE_TEST_SUITE_P(Loads, Crosscheck, ::testing::Values("light", "heavy"));
+
+TEST(EngineLinearization, Rk4StepJacobianIsTheExactDiscretisationOfTheAnalyticModel) {
+  // the production integrator's one-step map against expm(A dt) of the analytic
+  // model: RK4's truncation error at dt = 0.5 ms is far below this bound
+  const EngineModel e = EngineModel::load("");
+  const Eigen::MatrixXd J = step_jacobian_fd(e);
+  const auto P = paper_state_order();
+  const Eigen::MatrixXd F = P.transpose() * make_state_space(e.parameters()).A * P;  // [q; q'] ordering
+  const Eigen::MatrixXd Ad = discretize_zoh(F, Eigen::MatrixXd::Zero(12, 1), e.timestep()).Ad;
+  EXPECT_LT((J - Ad).norm() / Ad.norm(), 1e-6);
+}
+
+std::string model_with(const std::string& from, const std::string& to) {
+  std::string xml = embedded_car_xml();
+  xml.replace(xml.find(from), from.size(), to);
+  const auto path = std::filesystem::temp_directory_path() / ("elevsim_lin_" + std::to_string(std::hash<std::string>{}(to)) + ".xml");
+  std::ofstream(path) << xml;
+  return path.string();
+}
+
+TEST(EngineLinearization, MjdTransitionFdIsExactUnderEulerButNotUnderRk4) {
+  // why linearize_engine() switches to Euler: MuJoCo 2.2.2's mjd_transitionFD
+  // equals a central difference of mj_step under Euler, but not under RK4
+  const EngineModel euler = EngineModel::load(model_with("integrator=\"RK4\"", "integrator=\"Euler\""));
+  const EngineLinearization lin = linearize_engine(euler);
+  const Eigen::MatrixXd J = step_jacobian_fd(euler);
+  EXPECT_LT((lin.A - J).norm() / J.norm(), 1e-8);
+
+  const EngineModel rk4 = EngineModel::load("");
+  const Eigen::MatrixXd Jrk4 = step_jacobian_fd(rk4);
+  DataPtr d = rk4.make_data();
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  RowMajor A(12, 12);
+  mjd_transitionFD(rk4.model(), d.get(), 1e-6, 1, A.data(), nullptr, nullptr, nullptr);
+  EXPECT_GT((A - Jrk4).norm() / Jrk4.norm(), 1e-5);  // if this fails, MuJoCo fixed it: drop the switch
+}
+
+}  // namespace
+}  // namespace elevsim
