@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
+
+#include "controllers/modal_analysis.h"
 
 #include "controllers/car_state_space.h"
 #include "controllers/linear_simulator.h"
@@ -52,6 +55,40 @@ TEST(Discretization, FohSimulationReachesTheStaticDeflection) {
   EXPECT_NEAR(y(y.rows() - 1, 0), delta * 1.5 / 3.5, 1e-9);
   EXPECT_NEAR(y(y.rows() - 1, 1), delta / 3.5, 1e-9);
   EXPECT_NEAR(y(y.rows() - 1, 2), 0.0, 1e-9);
+}
+
+TEST(Discretization, FreeDecayOscillatesAtThePredictedFrequencyAndDecay) {
+  // symmetric car (l1 = l2): a translation released from rest decays in the
+  // translation mode alone once the fast roller modes have died out; its zero
+  // crossings give the damped frequency f sqrt(1 - zeta^2), its peaks the decay
+  CarParameters p = test::table2();
+  p.h = {1.75, -1.75, 1.75, -1.75};
+  const StateSpace ss = make_state_space(p, {Output::CarDisplacement});
+  const auto modes = continuous_modes(ss.A);
+  const Mode translation = modes[0];  // 1.6 Hz, below the tilt mode for this car
+  const double dt = 1e-3;
+  const ZohSystem z = discretize_zoh(ss.A, ss.B(), dt);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(12);
+  x(0) = 1e-3;  // x_c
+  for (int i = 0; i < 4; ++i) x(4 + 2 * i) = 1e-3 * 3e5 / (3e5 + 6.71e4);  // rollers at their static share
+  std::vector<double> crossings, peaks;
+  double prev = x(0), prev2 = x(0);
+  for (int k = 1; k < 20000; ++k) {
+    x = z.Ad * x;
+    const double t = k * dt;
+    if (t > 1.0 && prev < 0 && x(0) >= 0) crossings.push_back(t - dt * x(0) / (x(0) - prev));
+    if (t > 1.0 && prev > prev2 && prev > x(0)) peaks.push_back(prev);
+    prev2 = prev;
+    prev = x(0);
+  }
+  ASSERT_GT(crossings.size(), 10u);
+  const double period = (crossings.back() - crossings.front()) / (crossings.size() - 1);
+  const double fd = translation.frequency_hz * std::sqrt(1 - translation.zeta * translation.zeta);
+  EXPECT_NEAR(1 / period, fd, 1e-4 * fd);
+  // logarithmic decrement per cycle: 2 pi zeta / sqrt(1 - zeta^2)
+  const double delta = std::log(peaks.front() / peaks.back()) / (peaks.size() - 1);
+  EXPECT_NEAR(delta, 2 * std::numbers::pi * translation.zeta / std::sqrt(1 - translation.zeta * translation.zeta),
+              0.01 * delta);
 }
 
 TEST(Discretization, RejectsBadShapes) {

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages elevsim needs, when they are missing.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libmujoco-dev          # MuJoCo 2.2.2, the physics engine
+  libeigen3-dev          # linear algebra, matrix exponential
+  libfftw3-dev           # spectra and rail-profile synthesis
+  libcli11-dev           # command line
+  nlohmann-json3-dev     # JSON results
+  libgtest-dev           # tests
+  libbenchmark-dev       # benchmarks
+  gnuplot-nox            # PNG figures
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "installing: ${missing[*]}"
+  sudo=""
+  [[ $(id -u) -ne 0 ]] && sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

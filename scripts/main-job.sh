@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# The main job on its defaults: build, then for both load cases the cross-check of
+# the analytic model against the engine and a passive run under the default rail.
+# Results go to the folder given as the first argument (default: results/).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out="${1:-results}"
+bash scripts/build.sh
+mkdir -p "$out"
+for load in light heavy; do
+  echo "== $load load =="
+  build/bin/elevsim crosscheck --load "$load" --out "$out/crosscheck-$load"
+  build/bin/elevsim run --controller passive --load "$load" --out "$out/passive-$load"
+done
+echo "results in $out/"
