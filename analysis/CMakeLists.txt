@@ -7,6 +7,9 @@ add_library(elevsim_analysis STATIC
   indicators.cc
   gnuplot.cc
   vibration_metrics.cc
+  frequency_weighting.cc
+  ride_quality.cc
+  ride_limits.cc
 )
 target_include_directories(elevsim_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(elevsim_analysis PUBLIC Eigen3::Eigen PkgConfig::FFTW3 nlohmann_json::nlohmann_json)

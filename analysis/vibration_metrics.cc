@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "analysis/input_error.h"
+#include "analysis/ride_limits.h"
+#include "analysis/ride_quality.h"
 
 namespace elevsim {
 
@@ -40,6 +42,20 @@ nlohmann::json vibration_metrics(const Table& ts, const MetricsOptions& opt) {
     units[src.key] = {{"max", src.unit}, {"rms", src.unit}, {"fp", std::string("(") + src.unit + ")^2/Hz"},
                       {"fp_hz", "Hz"}, {"band_hz", "Hz"}};
   }
+  j["units"] = units;
+
+  // ISO 18738-1 / ISO 2631-1 ride quality of the lateral acceleration (Wd),
+  // weighted over the whole record, measured over the window
+  if (fs <= 250) throw InputError("--sample-rate must be above 250 Hz for the ISO 2631-1 weighting");
+  nlohmann::json rq;
+  for (const auto& [key, column] : {std::pair{"floor", "a_floor"}, std::pair{"com", "a_com"}}) {
+    const RideQuality r = ride_quality(ts.column(column), fs, Weighting::Wd, first);
+    rq[key] = to_json(r, Weighting::Wd);
+    rq[key]["assessment"] = assess(r, gb10058_horizontal());
+  }
+  j["ride_quality"] = rq;
+  units["ride_quality"] = {{"max_pk_pk", "m/s^2"}, {"a95_pk_pk", "m/s^2"}, {"wd_rms", "m/s^2"},
+                           {"vdv", "m/s^1.75"}, {"mtvv", "m/s^2"}};
   j["units"] = units;
   return j;
 }

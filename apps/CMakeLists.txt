@@ -5,5 +5,6 @@ add_executable(elevsim
   progress_bar.cc
   cmd_run.cc
   cmd_crosscheck.cc
+  cmd_ride.cc
 )
 target_link_libraries(elevsim PRIVATE elevsim_plugin CLI11::CLI11)

@@ -40,6 +40,13 @@ void print_metrics(const nlohmann::json& m) {
                 j["rms"].get<double>(), j["fp"].get<double>(), j["fp_hz"].get<double>(),
                 j["band_hz"][0].get<double>(), j["band_hz"][1].get<double>());
   }
+  std::printf("ride quality (ISO 18738-1 / ISO 2631-1, Wd-weighted lateral acceleration, m/s^2):\n");
+  std::printf("  %-30s %12s %12s %12s %12s %12s\n", "position", "max_pk_pk", "a95_pk_pk", "wd_rms", "vdv m/s^1.75", "mtvv");
+  for (const char* where : {"floor", "com"}) {
+    const auto& r = m["ride_quality"][where];
+    std::printf("  %-30s %12.4g %12.4g %12.4g %12.4g %12.4g\n", where, r["max_pk_pk"].get<double>(),
+                r["a95_pk_pk"].get<double>(), r["wd_rms"].get<double>(), r["vdv"].get<double>(), r["mtvv"].get<double>());
+  }
 }
 
 void plot_run(const Table& ts, const MetricsOptions& mo, OutputFolder& out, const std::string& title) {

@@ -8,6 +8,7 @@ add_executable(elevsim_unit_tests
   indicators_test.cc
   rail_profile_test.cc
   csv_table_test.cc
+  ride_quality_test.cc
 )
 target_link_libraries(elevsim_unit_tests PRIVATE elevsim_plugin GTest::gtest_main)
 gtest_discover_tests(elevsim_unit_tests DISCOVERY_TIMEOUT 60)

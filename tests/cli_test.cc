@@ -3,6 +3,7 @@
 
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -46,6 +47,11 @@ TEST(Cli, RunWritesTimeseriesAndMetrics) {
   for (const char* k : {"acceleration", "displacement", "angle", "angular_acceleration"})
     for (const char* f : {"max", "rms", "fp", "fp_hz", "band_hz"}) EXPECT_TRUE(m[k].contains(f)) << k << f;
   EXPECT_NEAR(m["window_s"][0].get<double>(), 2.0, 1e-9);
+  for (const char* where : {"floor", "com"})
+    for (const char* f : {"max_pk_pk", "a95_pk_pk", "wd_rms", "vdv", "mtvv"})
+      EXPECT_GT(m["ride_quality"][where][f].get<double>(), 0.0) << where << f;
+  // peak-to-peak of a zero-mean signal exceeds its RMS
+  EXPECT_GT(m["ride_quality"]["floor"]["max_pk_pk"].get<double>(), 2 * m["ride_quality"]["floor"]["wd_rms"].get<double>());
   EXPECT_GT(m["acceleration"]["rms"].get<double>(), 0.0);
   // the same seed gives the same result
   const fs::path again = scratch("run_again");
@@ -106,6 +112,55 @@ TEST(Cli, HelpExplainsEveryFlag) {
   for (const char* f : {"--load", "--mass", "--inertia", "--mjcf", "--rail", "--seed", "--speed", "--duration",
                         "--controller", "--out", "(m/s)", "(kg)"})
     EXPECT_NE(r.output.find(f), std::string::npos) << f;
+}
+
+}  // namespace
+
+namespace {
+
+fs::path write_record(const std::string& name, double fs_hz, double seconds, double amp, double f_hz,
+                      const std::string& corrupt = "") {
+  const fs::path p = scratch(name);
+  std::ofstream o(p);
+  o << "time_s,acc_y\n";
+  const int n = static_cast<int>(fs_hz * seconds);
+  for (int i = 0; i < n; ++i) {
+    const double t = i / fs_hz;
+    if (!corrupt.empty() && i == 100) {
+      o << corrupt << "\n";
+      continue;
+    }
+    o << t << "," << amp * std::sin(2 * M_PI * f_hz * t) << "\n";
+  }
+  return p;
+}
+
+TEST(CliRide, SineRecordGivesClosedFormValues) {
+  // 0.1 m/s^2 at 4 Hz: Wd factor 0.512 (ISO 2631-1 Table 3)
+  const fs::path rec = write_record("ride_sine.csv", 1000, 40, 0.1, 4.0);
+  const fs::path out = scratch("ride_out");
+  const Result r = run("ride --data " + rec.string() + " --column acc_y --settle 10 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto j = nlohmann::json::parse(std::ifstream(out / "ride.json"))["whole_run"];
+  EXPECT_NEAR(j["wd_rms"].get<double>(), 0.1 * 0.512 / std::sqrt(2.0), 0.01 * 0.1 * 0.512);
+  EXPECT_NEAR(j["max_pk_pk"].get<double>(), 2 * 0.1 * 0.512, 0.01 * 0.1 * 0.512);
+  EXPECT_TRUE(j["assessment"]["max_pk_pk_ok"].get<bool>());
+  EXPECT_TRUE(fs::exists(out / "ride.png"));
+}
+
+TEST(CliRide, BadRecordsExitWithStatus2AndWriteNothing) {
+  const fs::path out = scratch("ride_bad");
+  const std::string o = " --out " + out.string();
+  const fs::path ok = write_record("ride_ok.csv", 1000, 5, 0.1, 4.0);
+  expect_usage_error("ride --data " + ok.string() + " --column acc_x" + o, "no column 'acc_x'", out);
+  const fs::path nan = write_record("ride_nan.csv", 1000, 5, 0.1, 4.0, "0.1,nan");
+  expect_usage_error("ride --data " + nan.string() + " --column acc_y" + o, nan.string() + ":102", out);
+  const fs::path jump = write_record("ride_jump.csv", 1000, 5, 0.1, 4.0, "0.2,0.0");
+  expect_usage_error("ride --data " + jump.string() + " --column acc_y" + o, "not uniform", out);
+  const fs::path slow = write_record("ride_slow.csv", 100, 30, 0.1, 4.0);
+  expect_usage_error("ride --data " + slow.string() + " --column acc_y" + o, "250 Hz", out);
+  expect_usage_error("ride --data /nonexistent.csv --column acc_y" + o, "/nonexistent.csv", out);
+  expect_usage_error("ride --data " + ok.string() + " --column acc_y --limits custom" + o, "--limit-a95", out);
 }
 
 }  // namespace
