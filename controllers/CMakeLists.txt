@@ -9,6 +9,8 @@ add_library(elevsim_controllers STATIC
   linear_simulator.cc
   passive_controller.cc
   controller_registry.cc
+  hankel_toeplitz_model.cc
+  lifted_identification.cc
 )
 target_include_directories(elevsim_controllers PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(elevsim_controllers PUBLIC Eigen3::Eigen)
