@@ -20,7 +20,8 @@ OutputFolder::OutputFolder(fs::path dir) : dir_(std::move(dir)) {
   staging_ = parent / ("." + fs::absolute(dir_).filename().string() + ".partial-" + std::to_string(::getpid()));
   std::error_code ec;
   fs::remove_all(staging_, ec);
-  fs::create_directory(staging_);
+  if (!fs::create_directory(staging_, ec) || ec)
+    throw InputError("--out " + dir_.string() + ": cannot write in " + parent.string() + " (" + ec.message() + ")");
 }
 
 OutputFolder::~OutputFolder() {
@@ -34,7 +35,9 @@ fs::path OutputFolder::staged(const std::string& name) {
 }
 
 void OutputFolder::commit() {
-  fs::create_directories(dir_);
+  std::error_code ec;
+  fs::create_directories(dir_, ec);
+  if (ec) throw InputError("--out " + dir_.string() + ": cannot create the folder (" + ec.message() + ")");
   for (const auto& f : files_)
     if (fs::exists(staging_ / f)) fs::rename(staging_ / f, dir_ / f);
   committed_ = true;

@@ -110,6 +110,7 @@ Table read_csv(const std::filesystem::path& file, bool* header_found) {
                          t.names[j] + "'): '" + fields[j] + "' is not a finite number");
       t.columns[j].push_back(v);
     }
+    t.lines.push_back(lineno);
   }
   if (t.rows() == 0) throw InputError(file.string() + ": no data rows");
   return t;

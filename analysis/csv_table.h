@@ -11,6 +11,7 @@ namespace elevsim {
 struct Table {
   std::vector<std::string> names;
   std::vector<std::vector<double>> columns;  // columns[j][i]: column j, row i
+  std::vector<int> lines;                    // file line of each row (read_csv only)
 
   size_t rows() const { return columns.empty() ? 0 : columns[0].size(); }
   void add(std::string name, std::vector<double> values);

@@ -43,8 +43,12 @@ bool plot_png(const std::vector<Panel>& panels, const fs::path& png, int width, 
   for (const auto& p : panels) {
     gp << "set title " << quoted(p.title) << "\nset xlabel " << quoted(p.xlabel) << "\nset ylabel "
        << quoted(p.ylabel) << "\n";
+    bool any_positive = false;
+    for (const auto& se : p.series)
+      for (double v : se.y) any_positive = any_positive || v > 0;
+    const bool logy = p.logy && any_positive;  // an all-zero signal (straight rails) on a linear axis
     gp << (p.logx ? "set logscale x\nset format x '%.0e'\n" : "unset logscale x\nset format x '% g'\n");
-    gp << (p.logy ? "set logscale y\nset format y '%.0e'\n" : "unset logscale y\nset format y '% g'\n");
+    gp << (logy ? "set logscale y\nset format y '%.0e'\n" : "unset logscale y\nset format y '% g'\n");
     if (p.xrange) gp << "set xrange [" << p.xrange->first << ":" << p.xrange->second << "]\n";
     else gp << "set autoscale x\n";
     gp << "plot ";
@@ -54,7 +58,7 @@ bool plot_png(const std::vector<Panel>& panels, const fs::path& png, int width, 
       d.precision(10);
       const auto& se = p.series[s];
       for (size_t i = 0; i < se.x.size() && i < se.y.size(); ++i) {
-        if (p.logy && !(se.y[i] > 0)) continue;
+        if (logy && !(se.y[i] > 0)) continue;
         d << se.x[i] << ' ' << se.y[i] << '\n';
       }
       gp << (s ? ", " : "") << quoted(data.string()) << " using 1:2 with " << se.style << " lw 1.5 title "

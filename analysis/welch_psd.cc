@@ -9,12 +9,10 @@
 
 namespace elevsim {
 
-namespace {
-std::mutex& fftw_planner_mutex() {  // FFTW's planner is not thread-safe
+std::mutex& fftw_planner_mutex() {
   static std::mutex m;
   return m;
 }
-}  // namespace
 
 Spectrum welch_psd(const std::vector<double>& x, double fs_hz, const WelchOptions& opt) {
   if (x.size() < 8) throw std::invalid_argument("welch_psd: fewer than 8 samples");
@@ -32,6 +30,7 @@ Spectrum welch_psd(const std::vector<double>& x, double fs_hz, const WelchOption
 
   double* buf = fftw_alloc_real(n);
   fftw_complex* spec = fftw_alloc_complex(nf);
+  if (!buf || !spec) throw std::bad_alloc();
   fftw_plan plan;
   {
     std::lock_guard lock(fftw_planner_mutex());

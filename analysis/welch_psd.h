@@ -1,6 +1,7 @@
 #pragma once
 // One-sided power spectral density by Welch's method (FFTW).
 
+#include <mutex>
 #include <vector>
 
 namespace elevsim {
@@ -19,6 +20,9 @@ struct Spectrum {
 
 // A record shorter than one segment is analysed as one segment of its own
 // length. Integrating psd over f gives the variance of the signal (Parseval).
+// FFTW's planner is not thread-safe: every plan in elevsim is made under this lock
+std::mutex& fftw_planner_mutex();
+
 Spectrum welch_psd(const std::vector<double>& x, double fs_hz, const WelchOptions& opt = {});
 
 }  // namespace elevsim

@@ -1,9 +1,11 @@
 // elevsim crosscheck: the analytic 6-DOF model against the engine model.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "analysis/atomic_output.h"
 #include "analysis/gnuplot.h"
+#include "analysis/input_error.h"
 #include "apps/commands.h"
 #include "apps/common_options.h"
 #include "apps/progress_bar.h"
@@ -52,6 +54,10 @@ void plot(const CrosscheckResult& r, OutputFolder& out) {
 int run(const CrosscheckArgs& a) {
   std::unique_ptr<OutputFolder> out;
   if (!a.out.empty()) out = std::make_unique<OutputFolder>(a.out);
+  if (!a.json.empty()) {
+    const auto parent = std::filesystem::absolute(a.json).parent_path();
+    if (!std::filesystem::is_directory(parent)) throw InputError("--json " + a.json + ": no folder " + parent.string());
+  }
   const EngineModel engine = load_engine(a.car);
   const auto rail = build_rail(a.rail, engine, a.duration_s);
   CrosscheckOptions opt;
@@ -79,7 +85,6 @@ int run(const CrosscheckArgs& a) {
     std::printf("                                %10g %14.3e %12.3e\n", p.scale, p.theta_max_rad, p.acceleration_nrmse);
 
   const nlohmann::json j = to_json(r, engine);
-  if (!a.json.empty()) write_file_atomically(a.json, j.dump(2) + "\n");
   if (out) {
     write_file_atomically(out->staged("crosscheck.json"), j.dump(2) + "\n");
     write_file_atomically(out->staged("crosscheck_response.csv"), to_csv(r.response));
@@ -88,6 +93,7 @@ int run(const CrosscheckArgs& a) {
     std::printf("wrote %s/{crosscheck.json, crosscheck_response.csv, crosscheck_response.png, "
                 "crosscheck_amplitude.png}\n", a.out.c_str());
   }
+  if (!a.json.empty()) write_file_atomically(a.json, j.dump(2) + "\n");  // last: nothing can fail after it
   return 0;
 }
 

@@ -58,7 +58,7 @@ int run(const RideArgs& a) {
     dt = (time.back() - time.front()) / (time.size() - 1);
     for (size_t i = 1; i < time.size(); ++i)
       if (std::abs(time[i] - time[i - 1] - dt) > 1e-3 * dt)
-        throw InputError(a.data + ": time column '" + tc + "' is not uniform at data row " + std::to_string(i + 1) +
+        throw InputError(a.data + ":" + std::to_string(t.lines[i]) + ": time column '" + tc + "' is not uniform" +
                          " (step " + std::to_string(time[i] - time[i - 1]) + " s, mean " + std::to_string(dt) +
                          " s); resample, or give --dt");
   }

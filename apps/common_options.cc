@@ -29,7 +29,9 @@ void add_car_options(CLI::App& app, CarOptions& o) {
 
 void add_rail_options(CLI::App& app, RailOptions& o) {
   app.add_option("--rail", o.spec, kRailHelp)->capture_default_str();
-  app.add_option("--seed", o.seed, "random seed of the rail profile (same seed, same result)")->capture_default_str();
+  app.add_option("--seed", o.seed, "random seed of the rail profile, a non-negative integer (same seed, same result)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_option("--speed", o.speed_mps, "car speed along the rails (m/s)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -16,7 +16,7 @@ struct Measurement {
   double a_floor = 0;                   // lateral accelerometer at the floor centre (m/s^2)
   double theta = 0;                     // tilt sensor (rad)
   double theta_dot = 0;                 // tilt rate gyro (rad/s)
-  std::array<double, kShoes> gap{};     // roller gap sensors: car-to-shoe deflection (m)
+  std::array<double, kShoes> gap{};     // roller gap sensors: x_i - (x_c + h_i theta), + towards +x (m)
 };
 
 using Forces = std::array<double, kShoes>;  // u_1..u_4 (N), +x on the car

@@ -77,11 +77,11 @@ Measurement ControllerHost::measure(const mjData* d) const {
   const mjtNum* s = d->sensordata;
   Measurement y;
   y.t = d->time;
-  y.a_com = s[x.s_acc_com];        // body-frame x: includes g sin(theta)
+  y.a_com = s[x.s_acc_com];        // body-frame x: also reads -g sin(theta)
   y.a_floor = s[x.s_acc_floor];
   y.theta = s[x.s_tilt];
   y.theta_dot = s[x.s_tilt_rate + 1];
-  for (int i = 0; i < 4; ++i) y.gap[i] = s[x.s_gap[i]] - x.gap_rest[i];
+  for (int i = 0; i < 4; ++i) y.gap[i] = x.gap_sign[i] * (s[x.s_gap[i]] - x.gap_rest[i]);
   return y;
 }
 

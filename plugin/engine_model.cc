@@ -81,6 +81,17 @@ EngineModel EngineModel::load(const std::string& mjcf_file, const LoadCase& load
   mjModel* m = e.m_.get();
   const Loader L{m, e.source_};
   if (m->nv != 6) L.fail("the car has " + std::to_string(m->nv) + " degrees of freedom, not 6");
+  for (int j = 0; j < m->njnt; ++j) {
+    const int dof = m->jnt_dofadr[j];
+    const std::string n = mj_id2name(m, mjOBJ_JOINT, j) ? mj_id2name(m, mjOBJ_JOINT, j) : std::to_string(j);
+    if (m->dof_armature[dof] != 0 || m->dof_damping[dof] != 0 || m->jnt_stiffness[j] != 0 ||
+        m->dof_frictionloss[dof] != 0 || m->jnt_limited[j])
+      L.fail("joint '" + n + "' must have no armature, damping, stiffness, friction loss or limits: the springs "
+             "and dampers of the car are its tendons and rail actuators");
+    const double* jp = m->jnt_pos + 3 * j;
+    if (std::abs(jp[0]) + std::abs(jp[1]) + std::abs(jp[2]) > 1e-12)
+      L.fail("joint '" + n + "' must sit at its body's origin (the car's joints at its centre of mass)");
+  }
   if (m->opt.integrator != mjINT_RK4 && m->opt.integrator != mjINT_EULER)
     L.fail("use integrator RK4 (or Euler); the implicit integrator damps the car modes numerically");
 
@@ -179,6 +190,15 @@ EngineModel EngineModel::load(const std::string& mjcf_file, const LoadCase& load
     if (m->actuator_trntype[rx] != mjTRN_JOINT || m->actuator_trnid[2 * rx] != mj_name2id(m, mjOBJ_JOINT, ("shoe" + n + "_x").c_str()) ||
         gx[0] <= 0 || bx[1] != -gx[0] || m->actuator_ctrllimited[rx])
       L.fail("actuator 'rail_x" + n + "' must be an unlimited <position> servo on joint shoe" + n + "_x (kp = k2)");
+    auto plain = [&](int a) {
+      return m->actuator_dyntype[a] == mjDYN_NONE && m->actuator_gaintype[a] == mjGAIN_FIXED &&
+             m->actuator_gear[6 * a] == 1.0 && !m->actuator_forcelimited[a];
+    };
+    if (!plain(rx) || bx[0] != 0 || bx[2] != 0)
+      L.fail("actuator 'rail_x" + n + "' must be a plain <position> servo (gear 1, no dynamics, no force limit)");
+    if (!plain(rv) || bv[0] != 0 || bv[1] != 0 ||
+        m->actuator_trnid[2 * rv] != mj_name2id(m, mjOBJ_JOINT, ("shoe" + n + "_x").c_str()))
+      L.fail("actuator 'rail_v" + n + "' must be a plain <velocity> servo on joint shoe" + n + "_x");
     if (m->actuator_trntype[rv] != mjTRN_JOINT || gv[0] < 0 || bv[2] != -gv[0] || m->actuator_ctrllimited[rv])
       L.fail("actuator 'rail_v" + n + "' must be an unlimited <velocity> servo on joint shoe" + n + "_x (kv = c2)");
     p.k2[i] = gx[0];
@@ -190,7 +210,12 @@ EngineModel EngineModel::load(const std::string& mjcf_file, const LoadCase& load
         std::abs(m->actuator_gear[6 * g]) != 1.0 || m->actuator_gear[6 * g] * sign_dx != 1.0)
       L.fail("actuator 'guide" + n + "' must be a motor on tendon spring" + n + " with gear " +
              (sign_dx > 0 ? "1" : "-1") + " (so that + pushes the car towards +x)");
-    if (!m->actuator_forcelimited[g] || m->actuator_forcerange[2 * g] != -m->actuator_forcerange[2 * g + 1])
+    if (m->actuator_dyntype[g] != mjDYN_NONE || m->actuator_gaintype[g] != mjGAIN_FIXED ||
+        m->actuator_gainprm[mjNGAIN * g] != 1.0 || m->actuator_biastype[g] != mjBIAS_NONE)
+      L.fail("actuator 'guide" + n + "' must be a plain <motor> (no dynamics, gain 1, no bias)");
+    x.gap_sign[i] = -sign_dx;  // length grows as the roller moves away from the car
+    if (!m->actuator_forcelimited[g] || m->actuator_forcerange[2 * g] != -m->actuator_forcerange[2 * g + 1] ||
+        !(m->actuator_forcerange[2 * g + 1] > 0))
       L.fail("actuator 'guide" + n + "' needs a symmetric forcerange (the force limit)");
     p.u_max[i] = m->actuator_forcerange[2 * g + 1];
   }

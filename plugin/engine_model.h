@@ -33,6 +33,9 @@ struct EngineIndices {
   int s_car_x = -1, s_car_v = -1, s_tilt = -1, s_tilt_rate = -1, s_tilt_acc = -1;
   std::array<int, 4> s_roller_x{}, s_gap{}, s_force{};
   std::array<double, 4> gap_rest{};                  // spring lengths at rest (m)
+  // gap_i = gap_sign_i (length_i - rest_i) = x_i - (x_c + h_i theta): the roller's
+  // displacement relative to the car at its mount, + towards +x, on both rails
+  std::array<double, 4> gap_sign{};
 };
 
 struct MjModelDeleter {

@@ -70,7 +70,7 @@ Table simulate_engine(const EngineModel& engine, Controller* controller, const R
       put(sd[x.s_tilt_rate + 1]);
       put(sd[x.s_acc_com]);
       put(sd[x.s_acc_floor]);
-      for (int i = 0; i < 4; ++i) put(sd[x.s_gap[i]] - x.gap_rest[i]);
+      for (int i = 0; i < 4; ++i) put(x.gap_sign[i] * (sd[x.s_gap[i]] - x.gap_rest[i]));
     }
     if (opt.progress && s % 2000 == 0) opt.progress(static_cast<double>(s) / steps);
   }

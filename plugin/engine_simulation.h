@@ -23,8 +23,8 @@ struct SimulationOptions {
 // kinematic acceleration in the shaft frame); theta_ddot (rad/s^2); x1..x4 (m,
 // rollers); xr1..xr4 (m), vr1..vr4 (m/s) (rail at the rollers); u1..u4 (N,
 // actuator forces); v_c (m/s); theta_dot (rad/s); a_com_sensor, a_floor_sensor
-// (m/s^2, body-fixed accelerometers, which also read g sin(theta)); gap1..gap4
-// (m, car-to-shoe deflection).
+// (m/s^2, body-fixed accelerometers, which also read -g sin(theta)); gap1..gap4
+// (m, roller relative to the car at its mount, x_i - x_c - h_i theta).
 // Throws std::runtime_error if the simulation diverges.
 Table simulate_engine(const EngineModel& engine, Controller* controller, const RailExcitation& rail,
                       const SimulationOptions& opt);

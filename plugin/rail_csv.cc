@@ -15,8 +15,8 @@ std::unique_ptr<RailExcitation> make_csv_rail(const std::string& file, const Rai
   const auto& s = t.columns[0];
   for (size_t i = 1; i < s.size(); ++i)
     if (!(s[i] > s[i - 1]))
-      throw InputError(file + ": height must increase from row to row; data row " + std::to_string(i + 1) + " has " +
-                       std::to_string(s[i]) + " m after " + std::to_string(s[i - 1]) + " m");
+      throw InputError(file + ":" + std::to_string(t.lines[i]) + ": height must increase from row to row (" +
+                       std::to_string(s[i]) + " m after " + std::to_string(s[i - 1]) + " m)");
   if (s.size() < 2) throw InputError(file + ": a rail profile needs at least 2 rows");
   // the car starts with its bottom roller at the first height
   const double hmin = *std::min_element(ctx.h.begin(), ctx.h.end());

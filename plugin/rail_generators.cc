@@ -6,16 +6,13 @@
 #include <numbers>
 
 #include "analysis/input_error.h"
+#include "analysis/welch_psd.h"
 #include "plugin/rail_sources.h"
 
 namespace elevsim {
 
 namespace {
 
-std::mutex& planner_mutex() {
-  static std::mutex m;
-  return m;
-}
 
 double param(const TermParams& p, const std::string& key, double fallback) {
   auto it = p.find(key);
@@ -28,9 +25,10 @@ std::vector<double> shaped_noise(size_t n, double d, double rms, uint64_t seed, 
   const size_t nf = n / 2 + 1;
   fftw_complex* spec = fftw_alloc_complex(nf);
   double* out = fftw_alloc_real(n);
+  if (!spec || !out) throw std::bad_alloc();
   fftw_plan plan;
   {
-    std::lock_guard lock(planner_mutex());
+    std::lock_guard lock(fftw_planner_mutex());
     plan = fftw_plan_dft_c2r_1d(static_cast<int>(n), spec, out, FFTW_ESTIMATE);
   }
   GaussianSource g(seed);
@@ -43,7 +41,7 @@ std::vector<double> shaped_noise(size_t n, double d, double rms, uint64_t seed, 
   spec[0][1] = 0;
   fftw_execute(plan);
   {
-    std::lock_guard lock(planner_mutex());
+    std::lock_guard lock(fftw_planner_mutex());
     fftw_destroy_plan(plan);
   }
   std::vector<double> x(out, out + n);
@@ -71,6 +69,15 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw InputError("--rail: " + what);
 }
 
+// the generators keep their profiles in memory: bound the sample count
+size_t checked_samples(double count, const std::string& term) {
+  constexpr double kMax = 5e7;  // 400 MB per profile
+  if (!(count <= kMax))
+    throw InputError("--rail " + term + ": the profile would need " + std::to_string(count) +
+                     " samples (limit 5e7); shorten --duration or lower --speed");
+  return static_cast<size_t>(count);
+}
+
 }  // namespace
 
 std::unique_ptr<RailExcitation> make_white(const TermParams& p, const RailContext& ctx, uint64_t seed) {
@@ -80,7 +87,9 @@ std::unique_ptr<RailExcitation> make_white(const TermParams& p, const RailContex
   require(fmin >= 0 && fmax > fmin, "white: need 0 <= fmin < fmax (Hz)");
   const double fs = 2000.0;  // generation rate (Hz); the spline interpolates between samples
   require(fmax < fs / 4, "white: fmax must be below 500 Hz");
-  const size_t n = static_cast<size_t>(std::ceil((ctx.duration_s + 1.0) * fs)) + 1;
+  const size_t n = checked_samples(std::ceil((ctx.duration_s + 1.0) * fs) + 1, "white");
+  require(std::floor(fmax * (n / fs)) >= std::ceil(fmin * (n / fs)),
+          "white: the band fmin..fmax holds no frequency bin of the generated record; widen it");
   std::array<HermiteSpline, 4> x;
   for (int i = 0; i < 4; ++i) {
     auto band = [&](double f) { return (f >= fmin && f <= fmax) ? 1.0 : 0.0; };
@@ -99,7 +108,7 @@ std::unique_ptr<RailExcitation> make_psd(const TermParams& p, const RailContext&
   require(lmin > 0 && lmax > lmin, "psd: need 0 < lmin < lmax (m)");
   const double ds = std::min(0.005, lmin / 8);
   const SpatialSpan span = spatial_span(ctx);
-  const size_t n = static_cast<size_t>(std::ceil((span.hi - span.lo) / ds)) + 1;
+  const size_t n = checked_samples(std::ceil((span.hi - span.lo) / ds) + 1, "psd");
   std::array<HermiteSpline, 2> rails;
   for (int r = 0; r < 2; ++r) {
     // one-sided displacement PSD S(n) ~ n^-slope on 1/lmax <= n <= 1/lmin (n in cycles/m)
@@ -120,7 +129,8 @@ std::unique_ptr<RailExcitation> make_joints(const TermParams& p, const RailConte
   require(blend > 0 && blend < length / 4, "joints: need 0 < blend < length/4 (m)");
   const SpatialSpan span = spatial_span(ctx);
   const double ds = std::min(0.002, blend / 5);
-  const size_t n = static_cast<size_t>(std::ceil((span.hi - span.lo) / ds)) + 1;
+  const size_t n = checked_samples(std::ceil((span.hi - span.lo) / ds) + 1, "joints");
+  checked_samples((span.hi - span.lo) / length, "joints");
   std::array<HermiteSpline, 2> rails;
   GaussianSource g(seed * 7 + 2000003);
   for (int r = 0; r < 2; ++r) {

@@ -24,7 +24,7 @@ HermiteSpline::HermiteSpline(std::vector<double> knots, std::vector<double> valu
 }
 
 void HermiteSpline::eval(double s, double& value, double& slope) const {
-  if (s <= s_.front()) {
+  if (s < s_.front()) {
     value = y_.front();
     slope = 0;
     return;

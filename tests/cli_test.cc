@@ -68,6 +68,14 @@ TEST(Cli, DefaultRailIsCalibratedToTable3) {
   EXPECT_NEAR(m["acceleration"]["rms"].get<double>(), 0.027, 0.0027);
 }
 
+TEST(Cli, StraightRailsGiveAQuietCar) {
+  const fs::path out = scratch("none");
+  const Result r = run("run --rail none --duration 12 --warmup 2 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto m = nlohmann::json::parse(std::ifstream(out / "metrics.json"));
+  EXPECT_EQ(m["acceleration"]["max"].get<double>(), 0.0);
+}
+
 TEST(Cli, CrosscheckJson) {
   const fs::path json = scratch("cc.json");
   const Result r = run("crosscheck --load heavy --duration 4 --json " + json.string());
@@ -86,6 +94,9 @@ void expect_usage_error(const std::string& args, const std::string& fragment, co
   EXPECT_EQ(r.status, 2) << args << "\n" << r.output;
   EXPECT_NE(r.output.find(fragment), std::string::npos) << args << "\n" << r.output;
   EXPECT_FALSE(fs::exists(out)) << "partial output for " << args;
+  for (const auto& entry : fs::directory_iterator(out.parent_path()))  // no staging folder left behind
+    EXPECT_EQ(entry.path().filename().string().find("." + out.filename().string() + ".partial-"), std::string::npos)
+        << entry.path();
 }
 
 TEST(Cli, BadInputExitsWithStatus2AndWritesNothing) {
@@ -103,6 +114,13 @@ TEST(Cli, BadInputExitsWithStatus2AndWritesNothing) {
   std::ofstream(csv) << "height,left,right\n0,0,0\n1,NaN,0\n";
   expect_usage_error("run --rail csv:" + csv.string() + o, csv.string() + ":3", out);
   expect_usage_error("run --duration 5 --warmup 6" + o, "--warmup", out);
+  expect_usage_error("run --duration 1e7" + o, "limit 5e7", out);
+  expect_usage_error("run --seed -1" + o, "--seed", out);
+  expect_usage_error("run --rail white:fmin=100.001,fmax=100.002" + o, "no frequency bin", out);
+  expect_usage_error("run --out /proc/elevsim-cannot-write", "cannot write", fs::path("/proc/elevsim-cannot-write"));
+  const fs::path order = scratch("rail_order.csv");
+  std::ofstream(order) << "height,left,right\n0,0,0\n# comment\n1,0,0\n1,0,0\n";
+  expect_usage_error("run --rail csv:" + order.string() + o, order.string() + ":5", out);
   expect_usage_error("", "", out);
 }
 

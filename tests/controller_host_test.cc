@@ -77,7 +77,7 @@ TEST(ControllerHost, TicksAtTheControlRateWithZeroOrderHold) {
   const long before = c.ticks;
   mj_forward(e.model(), d.get());
   mj_forward(e.model(), d.get());
-  EXPECT_LE(c.ticks, before + 1);
+  EXPECT_EQ(c.ticks, before + 1);  // t = 0.2 s is a tick time: the first call ticks, the second holds
   const Forces held = host.held_forces();
   for (int i = 0; i < 4; ++i) EXPECT_EQ(d->ctrl[e.idx().act_guide[i]], held[i]);
 }

@@ -85,6 +85,21 @@ TEST(EngineModel, ShoeSpringAndGuideActuatorActAsDerived) {
   EXPECT_NEAR(d->qfrc_actuator[x.qpos_x], 50 + 100 + 150 + 300, 1e-9);
 }
 
+TEST(EngineModel, GapSensorsReadTheRollerRelativeToTheCarOnBothRails) {
+  // the right-hand springs point the other way; gap_i = x_i - (x_c + h_i theta) on all four
+  const EngineModel e = EngineModel::load("");
+  DataPtr d = e.make_data();
+  const auto& x = e.idx();
+  const double delta = 2e-4, xc = 5e-5, th = 1e-5;
+  for (int i = 0; i < 4; ++i) d->qpos[x.qpos_shoe[i]] = delta;
+  d->qpos[x.qpos_x] = xc;
+  d->qpos[x.qpos_tilt] = th;
+  mj_forward(e.model(), d.get());
+  const double h[4] = {2.0, -1.5, 2.0, -1.5};
+  for (int i = 0; i < 4; ++i)
+    EXPECT_NEAR(x.gap_sign[i] * (d->sensordata[x.s_gap[i]] - x.gap_rest[i]), delta - xc - h[i] * th, 1e-9) << i;
+}
+
 std::string edited_model(const std::string& from, const std::string& to) {
   std::string xml = embedded_car_xml();
   const auto pos = xml.find(from);
@@ -111,6 +126,22 @@ TEST(EngineModel, BadModelsGetAClearMessage) {
   expect_load_error(edited_model("mass=\"2000\"", "mass=\"-2000\""), "MuJoCo cannot load");
   expect_load_error(edited_model("<mujoco model", "<mujoco model><broken"), "MuJoCo cannot load");
   expect_load_error(edited_model("tendon=\"spring3\" gear=\"-1\"", "tendon=\"spring3\" gear=\"1\""), "guide3");
+  // properties that would make the engine depart from the analytic model
+  expect_load_error(edited_model("<joint name=\"shoe2_x\" type=\"slide\" axis=\"1 0 0\"/>",
+                                 "<joint name=\"shoe2_x\" type=\"slide\" axis=\"1 0 0\" armature=\"20\"/>"),
+                    "joint 'shoe2_x' must have no armature");
+  expect_load_error(edited_model("<joint name=\"car_tilt\" type=\"hinge\" axis=\"0 1 0\"/>",
+                                 "<joint name=\"car_tilt\" type=\"hinge\" axis=\"0 1 0\" pos=\"0 0 1\"/>"),
+                    "joint 'car_tilt' must sit at its body's origin");
+  expect_load_error(edited_model("<joint name=\"car_x\" type=\"slide\" axis=\"1 0 0\"/>",
+                                 "<joint name=\"car_x\" type=\"slide\" axis=\"1 0 0\" damping=\"50\"/>"),
+                    "joint 'car_x'");
+  expect_load_error(edited_model("<position name=\"rail_x1\" class=\"rail_stiffness\" joint=\"shoe1_x\"/>",
+                                 "<position name=\"rail_x1\" class=\"rail_stiffness\" joint=\"shoe1_x\" gear=\"2\"/>"),
+                    "rail_x1");
+  expect_load_error(edited_model("<velocity name=\"rail_v1\" class=\"rail_damping\" joint=\"shoe1_x\"/>",
+                                 "<velocity name=\"rail_v1\" class=\"rail_damping\" joint=\"shoe2_x\"/>"),
+                    "rail_v1");
   EXPECT_THROW(EngineModel::load("/nonexistent/car.xml"), InputError);
 }
 

@@ -40,9 +40,15 @@ TEST(RailWhite, HasTheRequestedRmsAndBand) {
   const auto x = sample(*r, 1, 2000, 20);
   EXPECT_NEAR(rms(x), 2e-4, 2e-6);
   const Spectrum s = welch_psd(x, 2000);
-  double in = 0, out = 0;
-  for (size_t k = 0; k < s.f_hz.size(); ++k) (s.f_hz[k] > 3 && s.f_hz[k] < 19 ? in : out) += s.psd[k] * (s.f_hz[k] > 25 ? 1 : 0) + (s.f_hz[k] > 3 && s.f_hz[k] < 19 ? s.psd[k] : 0);
-  EXPECT_LT(out / in, 1e-4);  // nothing above the band beyond the window's leakage
+  double in = 0, below = 0, above = 0;
+  for (size_t k = 0; k < s.f_hz.size(); ++k) {
+    if (s.f_hz[k] > 3 && s.f_hz[k] < 19) in += s.psd[k];
+    if (s.f_hz[k] > 0.2 && s.f_hz[k] < 1.5) below += s.psd[k];
+    if (s.f_hz[k] > 25) above += s.psd[k];
+  }
+  // nothing outside the band beyond the Hann window's leakage
+  EXPECT_LT(below / in, 1e-3);
+  EXPECT_LT(above / in, 1e-4);
 }
 
 TEST(RailWhite, RollersAreIndependentAndVelocityIsTheDerivative) {
