@@ -6,5 +6,6 @@ add_executable(elevsim
   cmd_run.cc
   cmd_crosscheck.cc
   cmd_ride.cc
+  cmd_identify.cc
 )
 target_link_libraries(elevsim PRIVATE elevsim_plugin CLI11::CLI11)

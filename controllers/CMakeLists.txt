@@ -11,6 +11,7 @@ add_library(elevsim_controllers STATIC
   controller_registry.cc
   hankel_toeplitz_model.cc
   lifted_identification.cc
+  excitation_controller.cc
 )
 target_include_directories(elevsim_controllers PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(elevsim_controllers PUBLIC Eigen3::Eigen)

@@ -28,6 +28,23 @@ std::vector<Eigen::MatrixXd> DiscreteStateSpace::markov(int count) const {
   return h;
 }
 
+DiscreteStateSpace DiscreteStateSpace::observable_part(double tol) const {
+  const int n = A.rows(), ny = C.rows();
+  Eigen::MatrixXd O(n * ny, n);
+  Eigen::MatrixXd CAk = C;
+  for (int i = 0; i < n; ++i) {
+    O.middleRows(i * ny, ny) = CAk;
+    CAk = CAk * A;
+  }
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(O, Eigen::ComputeThinV);
+  const Eigen::VectorXd s = svd.singularValues();
+  int r = 0;
+  while (r < s.size() && s(r) > tol * s(0)) ++r;
+  if (r == n) return *this;
+  const Eigen::MatrixXd T = svd.matrixV().leftCols(r);  // the unobservable subspace is A-invariant
+  return {T.transpose() * A * T, T.transpose() * B, C * T, D, dt};
+}
+
 HankelToeplitzModel::HankelToeplitzModel(int p, int nf, int ny, Eigen::MatrixXd Theta, Eigen::MatrixXd Xi,
                                          Eigen::MatrixXd Dp)
     : p_(p), nf_(nf), ny_(ny), Theta_(std::move(Theta)), Xi_(std::move(Xi)), Dp_(std::move(Dp)) {
@@ -43,7 +60,8 @@ HankelToeplitzModel::HankelToeplitzModel(int p, int nf, int ny, Eigen::MatrixXd 
   check(Dp_, p * ny, p * nf, "D_p");
 }
 
-HankelToeplitzModel HankelToeplitzModel::from_state_space(const DiscreteStateSpace& ss, int p) {
+HankelToeplitzModel HankelToeplitzModel::from_state_space(const DiscreteStateSpace& full, int p) {
+  const DiscreteStateSpace ss = full.observable_part();
   const int n = ss.A.rows(), nf = ss.B.cols(), ny = ss.C.rows();
   // C_p = [C; CA; ...; CA^{p-1}],  B_p = [A^{p-1}B, ..., AB, B]  (Eq. 6)
   Eigen::MatrixXd Cp(p * ny, n), Bp(n, p * nf), Dp = Eigen::MatrixXd::Zero(p * ny, p * nf);

@@ -23,6 +23,9 @@ struct DiscreteStateSpace {
   Eigen::MatrixXd simulate(const Eigen::MatrixXd& F) const;  // rows = samples, from x = 0
   // Markov parameters D, CB, CAB, ... (count of them)
   std::vector<Eigen::MatrixXd> markov(int count) const;
+  // the observable part (same input-output map): x_o = T^T x with T an
+  // orthonormal basis of the observability matrix's row space
+  DiscreteStateSpace observable_part(double tol = 1e-10) const;
 };
 
 class HankelToeplitzModel {
@@ -30,7 +33,8 @@ class HankelToeplitzModel {
   HankelToeplitzModel() = default;
   HankelToeplitzModel(int p, int nf, int ny, Eigen::MatrixXd Theta, Eigen::MatrixXd Xi, Eigen::MatrixXd Dp);
 
-  // the exact lifted model of a state-space model; throws if C_p lacks rank n
+  // the exact lifted model of a state-space model (of its observable part);
+  // throws if p is too short for C_p to have full column rank
   static HankelToeplitzModel from_state_space(const DiscreteStateSpace& ss, int p);
 
   int p() const { return p_; }

@@ -127,9 +127,9 @@ int reflect_unstable(Eigen::MatrixXd& A) {
 
 Realisation identify_realisation(const Eigen::MatrixXd& F, const Eigen::MatrixXd& Y, double dt,
                                  const std::vector<std::string>& names, const RealisationOptions& opt) {
-  const int nf = F.cols(), ny = Y.cols(), n = opt.order, a = opt.hankel_blocks;
+  const int nf = F.cols(), ny = Y.cols(), a = opt.hankel_blocks;
   if (F.rows() != Y.rows()) throw IdentificationError("inputs and outputs have different sample counts");
-  if (a * std::min(nf, ny) < n) throw IdentificationError("the ERA Hankel matrix is smaller than the model order");
+  if (a * ny <= std::max(opt.order, 2)) throw IdentificationError("too few block rows for the model order");
   check_excitation(F, names);
   const Eigen::VectorXd sf = rms_scale(F), sy = rms_scale(Y);
   const Eigen::MatrixXd Fs = F * sf.cwiseInverse().asDiagonal(), Ys = Y * sy.cwiseInverse().asDiagonal();
@@ -149,6 +149,15 @@ Realisation identify_realisation(const Eigen::MatrixXd& F, const Eigen::MatrixXd
   const Eigen::MatrixXd L32 = L.block(uf + past, uf, yf, past);
   Eigen::BDCSVD<Eigen::MatrixXd> svd(L32, Eigen::ComputeThinU);
   const Eigen::VectorXd s = svd.singularValues();
+  int n = opt.order;
+  if (n <= 0) {  // the order at the largest drop of the singular values
+    double best = 0;
+    for (int k = 2; k < std::min<int>(s.size(), 40); ++k)
+      if (s(k) > 0 && s(k - 1) / s(k) > best) {
+        best = s(k - 1) / s(k);
+        n = k;
+      }
+  }
   const Eigen::MatrixXd Gamma = svd.matrixU().leftCols(n) * s.head(n).cwiseSqrt().asDiagonal();
   Realisation r;
   r.singular_values = s;

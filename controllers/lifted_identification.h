@@ -39,7 +39,8 @@ HankelToeplitzModel identify_lifted_ls(const Eigen::MatrixXd& F, const Eigen::Ma
 
 struct RealisationOptions {
   int hankel_blocks = 20; // block rows i of the past and future Hankel matrices (i ny > n)
-  int order = 12;         // state dimension n (12: the car's 6 degrees of freedom)
+  int order = 0;          // state dimension n; 0: at the largest drop of the singular values
+                          // (8 for the car seen from its body: two roller modes are unobservable)
 };
 
 struct Realisation {

@@ -18,6 +18,7 @@ add_library(elevsim_plugin STATIC
   engine_simulation.cc
   engine_linearization.cc
   crosscheck.cc
+  identification_experiment.cc
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_car_model.cc
 )
 target_include_directories(elevsim_plugin PUBLIC ${PROJECT_SOURCE_DIR})

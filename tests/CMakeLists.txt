@@ -9,6 +9,7 @@ add_executable(elevsim_unit_tests
   rail_profile_test.cc
   csv_table_test.cc
   ride_quality_test.cc
+  identification_test.cc
 )
 target_link_libraries(elevsim_unit_tests PRIVATE elevsim_plugin GTest::gtest_main)
 gtest_discover_tests(elevsim_unit_tests DISCOVERY_TIMEOUT 60)

@@ -182,3 +182,35 @@ TEST(CliRide, BadRecordsExitWithStatus2AndWriteNothing) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliIdentify, IdentifiedModelRunsFreeAndMatchesTable1) {
+  const fs::path out = scratch("identify");
+  const Result r = run("identify --duration 40 --validation-duration 25 --warmup 5 --p 3 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto j = nlohmann::json::parse(std::ifstream(out / "identification.json"));
+  EXPECT_EQ(j["p"], 3);
+  EXPECT_EQ(j["inputs"].size(), 8u);
+  EXPECT_GE(j["fit_percent"]["a_com"].get<double>(), 90.0);
+  for (const char* k : {"max", "rms", "fp"}) {
+    const double m = j["table1"]["measured"][k], i = j["table1"]["identified"][k];
+    EXPECT_NEAR(i / m, 1.0, 0.05) << k;
+  }
+  const auto model = nlohmann::json::parse(std::ifstream(out / "identified_model.json"));
+  EXPECT_EQ(model["format"], "elevsim-identified-model-1");
+  EXPECT_EQ(model["state_space"]["A"].size(), j["model_order"].get<size_t>());
+  EXPECT_EQ(model["hankel_toeplitz"]["Xi"].size(), 3u * 4u);
+}
+
+TEST(CliIdentify, BadFlagsExitWithStatus2) {
+  const fs::path out = scratch("identify_bad");
+  const std::string o = " --out " + out.string();
+  expect_usage_error("identify --amplitude 500" + o, "force limit", out);
+  expect_usage_error("identify --p 1 --duration 20 --validation-duration 12 --warmup 2" + o, "--p must be at least", out);
+  expect_usage_error("identify --inputs v" + o, "--inputs", out);
+  expect_usage_error("identify --dt 0.0025" + o, "--dt", out);
+  expect_usage_error("identify --validation-seed 1" + o, "--validation-seed", out);
+}
+
+}  // namespace

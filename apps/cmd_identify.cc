@@ -1,0 +1,245 @@
+// elevsim identify: the Hankel-Toeplitz model of the car from an excitation
+// experiment on the engine model, validated on a fresh run.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "analysis/atomic_output.h"
+#include "analysis/gnuplot.h"
+#include "analysis/indicators.h"
+#include "analysis/input_error.h"
+#include "apps/commands.h"
+#include "apps/common_options.h"
+#include "apps/progress_bar.h"
+#include "controllers/lifted_identification.h"
+#include "plugin/identification_experiment.h"
+
+namespace elevsim {
+
+namespace {
+
+struct IdentifyArgs {
+  CarOptions car;
+  RailOptions rail;
+  ExperimentOptions exp;
+  std::string inputs = "u,xr";
+  std::string p = "auto";
+  int order = 0;
+  int block_rows = 20;
+  uint64_t validation_seed = 0;  // 0: seed + 1
+  double validation_duration_s = 30;
+  double warmup_s = 10;
+  std::string out = "elevsim-identify";
+};
+
+nlohmann::json matrix(const Eigen::MatrixXd& M) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (long i = 0; i < M.rows(); ++i) {
+    std::vector<double> r(M.cols());
+    for (long j = 0; j < M.cols(); ++j) r[j] = M(i, j);
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+nlohmann::json fits(const Eigen::VectorXd& f, const std::vector<std::string>& names) {
+  nlohmann::json j;
+  for (size_t i = 0; i < names.size(); ++i) j[names[i]] = f(i);
+  return j;
+}
+
+std::vector<double> col(const Eigen::MatrixXd& M, int c, long from = 0) {
+  std::vector<double> v(M.rows() - from);
+  for (long k = from; k < M.rows(); ++k) v[k - from] = M(k, c);
+  return v;
+}
+
+int run(IdentifyArgs a) {
+  OutputFolder out(a.out);
+  const EngineModel engine = load_engine(a.car);
+  if (a.inputs != "u,xr" && a.inputs != "xr,u" && a.inputs != "u" && a.inputs != "xr")
+    throw InputError("--inputs: use u,xr (forces and rail, default), u or xr");
+  a.exp.forces = a.inputs.find('u') != std::string::npos;
+  a.exp.rail = a.inputs.find("xr") != std::string::npos;
+  const uint64_t vseed = a.validation_seed ? a.validation_seed : a.rail.seed + 1;
+  if (vseed == a.rail.seed) throw InputError("--validation-seed must differ from --seed");
+  if (!(a.warmup_s >= 0 && a.warmup_s + 5 < a.validation_duration_s))
+    throw InputError("--validation-duration must exceed --warmup by at least 5 s");
+
+  std::printf("elevsim identify: %s car, %s excitation %.0f N, %g s at dt %g s, inputs %s, sensor noise x%g\n",
+              a.car.load.load.c_str(), a.exp.excite.c_str(), a.exp.amplitude_n, a.exp.duration_s, a.exp.dt,
+              a.inputs.c_str(), a.exp.noise_scale);
+  ProgressBar bar("experiments");
+  const auto rail_train = build_rail(a.rail, engine, a.exp.duration_s);
+  a.exp.seed = a.rail.seed;
+  const ExperimentData train = run_identification_experiment(engine, *rail_train, a.exp);
+  bar.update(0.4);
+  RailOptions vr = a.rail;
+  vr.seed = vseed;
+  ExperimentOptions ve = a.exp;
+  ve.seed = vseed;
+  ve.duration_s = a.validation_duration_s;
+  const auto rail_valid = build_rail(vr, engine, ve.duration_s);
+  const ExperimentData valid = run_identification_experiment(engine, *rail_valid, ve);
+  bar.update(0.7);
+
+  // anti-bias estimator: PO-MOESP + output-error refit
+  RealisationOptions ro;
+  ro.order = a.order;
+  ro.hankel_blocks = a.block_rows;
+  Realisation real;
+  try {
+    real = identify_realisation(train.F, train.Y, train.dt, train.input_names, ro);
+  } catch (const IdentificationError& e) {
+    throw InputError(e.what());
+  }
+  const int n = real.model.A.rows(), ny = train.Y.cols();
+  const int p_min = (n + ny - 1) / ny;
+
+  // the paper's Eq. (15) at p (auto: best validation fit of the baseline)
+  auto baseline = [&](int p) {
+    try {
+      return identify_lifted_ls(train.F, train.Y, train.input_names, {p, 0.0});
+    } catch (const IdentificationError& e) {
+      throw InputError(e.what());
+    }
+  };
+  int p = 0;
+  if (a.p == "auto") {
+    double best = -1e300;
+    for (int q = p_min; q <= std::max(p_min, 10); ++q) {
+      const Eigen::VectorXd f = fit_percent(valid.Y, baseline(q).simulate(valid.F));
+      const double score = f.allFinite() ? f.mean() : -1e300;
+      if (score > best) {
+        best = score;
+        p = q;
+      }
+    }
+  } else {
+    try {
+      p = std::stoi(a.p);
+    } catch (...) {
+      throw InputError("--p: an integer or auto");
+    }
+    if (p < p_min) throw InputError("--p must be at least " + std::to_string(p_min) + " (p * outputs >= model order " +
+                                    std::to_string(n) + ")");
+  }
+  const HankelToeplitzModel ls = baseline(p);
+  const HankelToeplitzModel lifted = HankelToeplitzModel::from_state_space(real.model, p);
+  bar.update(0.9);
+
+  const Eigen::MatrixXd y_sub = lifted.simulate(valid.F), y_ls = ls.simulate(valid.F);
+  const Eigen::VectorXd fit_sub = fit_percent(valid.Y, y_sub), fit_ls = fit_percent(valid.Y, y_ls);
+
+  // Table 1 of the paper: indicators of the car acceleration, measured and identified
+  const int ia = 2;
+  const long first = std::lround(a.warmup_s / valid.dt);
+  WelchOptions wo;
+  wo.segment = static_cast<int>(std::lround(4.096 / valid.dt));  // the 4.096 s segments of elevsim run
+  const Indicator measured = compute_indicator(col(valid.Y, ia, first), 1 / valid.dt, wo);
+  const Indicator identified = compute_indicator(col(y_sub, ia, first), 1 / valid.dt, wo);
+  bar.update(1.0);
+
+  nlohmann::json j;
+  j["p"] = p;
+  j["inputs"] = train.input_names;
+  j["outputs"] = train.output_names;
+  j["output_units"] = train.output_units;
+  j["samples"] = train.F.rows();
+  j["dt_s"] = train.dt;
+  j["model_order"] = n;
+  j["singular_values"] = std::vector<double>(real.singular_values.data(),
+                                             real.singular_values.data() + std::min<long>(20, real.singular_values.size()));
+  j["reflected_poles"] = real.reflected_poles;
+  j["fit_percent"] = fits(fit_sub, train.output_names);
+  j["fit_percent_eq15_baseline"] = fits(fit_ls, train.output_names);
+  j["eq15_free_run_spectral_radius"] = ls.free_run_radius();
+  j["method"] = "PO-MOESP subspace (A, C) + output-error least squares (B, D, x0), lifted to the Hankel-Toeplitz "
+                "model at p; baseline: Eq. (15) least squares of the lifted model";
+  j["validation"] = {{"seed", vseed}, {"duration_s", a.validation_duration_s}, {"warmup_s", a.warmup_s}};
+  j["sensor_noise_rms"] = {{"x_c_m", kSensorNoiseRms[0] * a.exp.noise_scale},
+                           {"theta_rad", kSensorNoiseRms[1] * a.exp.noise_scale},
+                           {"a_com_m_s2", kSensorNoiseRms[2] * a.exp.noise_scale},
+                           {"theta_ddot_rad_s2", kSensorNoiseRms[3] * a.exp.noise_scale}};
+  j["table1"] = {{"measured", to_json(measured)}, {"identified", to_json(identified)}};
+
+  nlohmann::json model;
+  model["format"] = "elevsim-identified-model-1";
+  model["dt_s"] = train.dt;
+  model["p"] = p;
+  model["inputs"] = train.input_names;
+  model["outputs"] = train.output_names;
+  model["load"] = a.car.load.load;
+  model["state_space"] = {{"A", matrix(real.model.A)}, {"B", matrix(real.model.B)}, {"C", matrix(real.model.C)},
+                          {"D", matrix(real.model.D)}};
+  model["hankel_toeplitz"] = {{"Theta", matrix(lifted.Theta())}, {"Xi", matrix(lifted.Xi())}, {"Dp", matrix(lifted.Dp())}};
+
+  write_file_atomically(out.staged("identification.json"), j.dump(2) + "\n");
+  write_file_atomically(out.staged("identified_model.json"), model.dump() + "\n");
+  std::vector<double> t(valid.F.rows());
+  for (size_t k = 0; k < t.size(); ++k) t[k] = k * valid.dt;
+  const Spectrum sm = welch_psd(col(valid.Y, ia, first), 1 / valid.dt, wo);
+  const Spectrum si = welch_psd(col(y_sub, ia, first), 1 / valid.dt, wo);
+  const bool drawn = plot_png(
+      {{"car acceleration on the validation run: measured (engine + sensor noise) and identified model, free run",
+        "t (s)", "a_com (m/s^2)", false, false, std::make_pair(a.warmup_s, a.warmup_s + 5.0),
+        {{"measured", t, col(valid.Y, ia)}, {"identified", t, col(y_sub, ia), "lines dt 2"}}},
+       {"frequency domain (Welch PSD)", "f (Hz)", "(m/s^2)^2/Hz", false, true, std::make_pair(0.0, 40.0),
+        {{"measured", sm.f_hz, sm.psd}, {"identified", si.f_hz, si.psd, "lines dt 2"}}}},
+      out.staged("fig4_acceleration.png"));
+  if (!drawn) std::cerr << "elevsim: gnuplot not found: PNG figure skipped\n";
+  out.commit();
+
+  std::printf("  model order %d (singular values %.3g %.3g ... %.3g | %.3g), p = %d\n", n, real.singular_values(0),
+              real.singular_values(1), real.singular_values(n - 1), real.singular_values(n), p);
+  std::printf("  free-run fit on the validation run (seed %lu), %%:\n  %-12s %12s %14s\n", (unsigned long)vseed,
+              "output", "identified", "Eq.15 baseline");
+  for (int o = 0; o < ny; ++o)
+    std::printf("  %-12s %12.2f %14.2f\n", train.output_names[o].c_str(), fit_sub(o), fit_ls(o));
+  std::printf("  Table 1, car acceleration (m/s^2; FP in (m/s^2)^2/Hz):\n  %-14s %10s %10s %12s %10s %14s\n", "",
+              "Max", "Rms", "FB (Hz)", "FP", "FP at (Hz)");
+  for (const auto& [name, ind] : {std::pair{"measured", measured}, std::pair{"identified", identified}})
+    std::printf("  %-14s %10.4g %10.4g %5.2f-%5.2f %10.4g %14.2f\n", name, ind.max, ind.rms, ind.band_lo_hz,
+                ind.band_hi_hz, ind.fp, ind.fp_hz);
+  std::printf("wrote %s/{identification.json, identified_model.json, fig4_acceleration.png}\n", a.out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+Command add_identify_command(CLI::App& app) {
+  auto a = std::make_shared<IdentifyArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "identify", "identify the Hankel-Toeplitz model of the car from an excitation experiment on the engine "
+                  "model (guide-shoe actuators + rail), validated by a free run on a fresh experiment");
+  add_car_options(*sub, a->car);
+  add_rail_options(*sub, a->rail);
+  sub->add_option("--excite", a->exp.excite, "actuator excitation: prbs (+-amplitude, 20 ms holds) or multisine "
+                                             "(0.2-40 Hz)")
+      ->check(CLI::IsMember({"prbs", "multisine"}))
+      ->capture_default_str();
+  sub->add_option("--amplitude", a->exp.amplitude_n, "excitation amplitude per actuator (N), inside the force limit")
+      ->capture_default_str();
+  sub->add_option("--duration", a->exp.duration_s, "identification experiment length (s)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_option("--dt", a->exp.dt, "identification sample time (s), a multiple of 0.001")->capture_default_str();
+  sub->add_option("--p", a->p, "horizon p of the Hankel-Toeplitz model (samples), or auto (best validation fit "
+                               "of the Eq. 15 baseline)")
+      ->capture_default_str();
+  sub->add_option("--order", a->order, "model order n (0: from the singular values)")->capture_default_str();
+  sub->add_option("--block-rows", a->block_rows, "block rows of the subspace Hankel matrices")->capture_default_str();
+  sub->add_option("--inputs", a->inputs, "model inputs: u,xr (actuator forces N and rail displacements m), u, or xr")
+      ->capture_default_str();
+  sub->add_option("--noise-scale", a->exp.noise_scale, "sensor noise, times the documented RMS (x_c 1e-6 m, "
+                                                       "theta 1e-6 rad, a_com 3e-3 m/s^2, theta_ddot 3e-3 rad/s^2)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  sub->add_option("--validation-seed", a->validation_seed, "seed of the validation run (default --seed + 1)");
+  sub->add_option("--validation-duration", a->validation_duration_s, "validation run length (s)")->capture_default_str();
+  sub->add_option("--warmup", a->warmup_s, "start of the validation run left out of Table 1 (s)")->capture_default_str();
+  sub->add_option("--out", a->out, "output folder")->capture_default_str();
+  return {sub, [a] { return run(*a); }};
+}
+
+}  // namespace elevsim

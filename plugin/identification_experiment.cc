@@ -1,0 +1,73 @@
+#include "plugin/identification_experiment.h"
+
+#include <cmath>
+#include <random>
+
+#include "analysis/input_error.h"
+#include "controllers/excitation_controller.h"
+#include "plugin/engine_simulation.h"
+
+namespace elevsim {
+
+ExperimentData run_identification_experiment(const EngineModel& engine, const RailExcitation& rail,
+                                             const ExperimentOptions& opt) {
+  if (opt.excite != "prbs" && opt.excite != "multisine") throw InputError("--excite: use prbs or multisine");
+  const double umax = engine.parameters().u_max[0];
+  if (!(opt.amplitude_n > 0 && opt.amplitude_n <= umax))
+    throw InputError("--amplitude must be in (0, " + std::to_string(umax) + "] N (the actuators' force limit)");
+  if (!opt.forces && !opt.rail) throw InputError("--inputs: keep at least one of u, xr");
+  const long r = std::lround(opt.dt * 1000.0);
+  if (r < 1 || std::abs(r * 1e-3 - opt.dt) > 1e-12) throw InputError("--dt must be a multiple of 0.001 s");
+
+  ExcitationController excite(opt.excite == "prbs" ? ExcitationController::Kind::Prbs
+                                                   : ExcitationController::Kind::Multisine,
+                              opt.amplitude_n, opt.seed, std::max(0.02, opt.dt));
+  SimulationOptions so;
+  so.duration_s = opt.duration_s;
+  so.sample_rate_hz = 1000;
+  const Table ts = simulate_engine(engine, &excite, rail, so);
+
+  ExperimentData d;
+  d.dt = opt.dt;
+  std::vector<const std::vector<double>*> in;
+  for (int i = 1; i <= 4 && opt.forces; ++i) {
+    d.input_names.push_back("u" + std::to_string(i));
+    in.push_back(&ts.column("u" + std::to_string(i)));
+  }
+  for (int i = 1; i <= 4 && opt.rail; ++i) {
+    d.input_names.push_back("xr" + std::to_string(i));
+    in.push_back(&ts.column("xr" + std::to_string(i)));
+  }
+  d.output_names = {"x_c", "theta", "a_com", "theta_ddot"};
+  d.output_units = {"m", "rad", "m/s^2", "rad/s^2"};
+  std::vector<const std::vector<double>*> out;
+  for (const auto& n : d.output_names) out.push_back(&ts.column(n));
+
+  // noise on the 1 kHz record, then block means over dt
+  std::mt19937_64 rng(opt.seed * 104729 + 17);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const long N = static_cast<long>(ts.rows()) / r;
+  d.F.resize(N, in.size());
+  d.Y.resize(N, out.size());
+  d.Y_clean.resize(N, out.size());
+  for (long k = 0; k < N; ++k) {
+    for (size_t j = 0; j < in.size(); ++j) {
+      double s = 0;
+      for (long q = 0; q < r; ++q) s += (*in[j])[k * r + q];
+      d.F(k, j) = s / r;
+    }
+    for (size_t j = 0; j < out.size(); ++j) {
+      double s = 0, c = 0;
+      for (long q = 0; q < r; ++q) {
+        const double v = (*out[j])[k * r + q];
+        c += v;
+        s += v + opt.noise_scale * kSensorNoiseRms[j] * normal(rng);
+      }
+      d.Y(k, j) = s / r;
+      d.Y_clean(k, j) = c / r;
+    }
+  }
+  return d;
+}
+
+}  // namespace elevsim
