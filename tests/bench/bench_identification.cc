@@ -1,0 +1,62 @@
+// Batch identification time against the number of samples and the horizon p.
+
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "controllers/car_state_space.h"
+#include "controllers/discretization.h"
+#include "controllers/lifted_identification.h"
+#include "plugin/engine_model.h"
+
+namespace {
+
+// the analytic car at 5 ms under random forces and rail displacements (8
+// inputs), paper outputs, with white output noise
+struct Data {
+  Eigen::MatrixXd F, Y;
+};
+Data record(long samples) {
+  const auto engine = elevsim::EngineModel::load("");
+  const auto ss = elevsim::make_state_space(engine.parameters());
+  Eigen::MatrixXd B(12, 8);
+  B << ss.B_u, ss.B_rail.leftCols(4);
+  const auto z = elevsim::discretize_zoh(ss.A, B, 0.005);
+  Eigen::MatrixXd D(4, 8);
+  D << ss.D_u, ss.D_rail.leftCols(4);
+  std::mt19937_64 g(1);
+  std::normal_distribution<double> n(0, 1);
+  Data d{Eigen::MatrixXd(samples, 8), Eigen::MatrixXd(samples, 4)};
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(12), f(8);
+  for (long k = 0; k < samples; ++k) {
+    for (int i = 0; i < 4; ++i) {
+      f(i) = 100 * n(g);
+      f(4 + i) = 1e-4 * n(g);
+    }
+    d.F.row(k) = f.transpose();
+    d.Y.row(k) = (ss.C * x + D * f).transpose() + 1e-4 * Eigen::RowVector4d::Random();
+    x = z.Ad * x + z.Bd * f;
+  }
+  return d;
+}
+
+const std::vector<std::string> kNames = {"u1", "u2", "u3", "u4", "xr1", "xr2", "xr3", "xr4"};
+
+// the paper's Eq. (15): args = samples, p
+void BM_IdentifyEq15(benchmark::State& state) {
+  const Data d = record(state.range(0));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(elevsim::identify_lifted_ls(d.F, d.Y, kNames, {static_cast<int>(state.range(1)), 0.0}));
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_IdentifyEq15)->Args({6000, 2})->Args({12000, 2})->Args({12000, 6})->Args({24000, 6})->Unit(benchmark::kMillisecond);
+
+// PO-MOESP + output-error refit: args = samples
+void BM_IdentifySubspace(benchmark::State& state) {
+  const Data d = record(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(elevsim::identify_realisation(d.F, d.Y, 0.005, kNames, {}));
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_IdentifySubspace)->Arg(6000)->Arg(12000)->Arg(24000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
