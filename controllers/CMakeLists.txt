@@ -12,6 +12,7 @@ add_library(elevsim_controllers STATIC
   hankel_toeplitz_model.cc
   lifted_identification.cc
   excitation_controller.cc
+  recursive_least_squares.cc
 )
 target_include_directories(elevsim_controllers PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(elevsim_controllers PUBLIC Eigen3::Eigen)

@@ -10,6 +10,7 @@ add_executable(elevsim_unit_tests
   csv_table_test.cc
   ride_quality_test.cc
   identification_test.cc
+  rls_test.cc
 )
 target_link_libraries(elevsim_unit_tests PRIVATE elevsim_plugin GTest::gtest_main)
 gtest_discover_tests(elevsim_unit_tests DISCOVERY_TIMEOUT 60)
