@@ -7,6 +7,7 @@
 #include "controllers/car_state_space.h"
 #include "controllers/discretization.h"
 #include "controllers/lifted_identification.h"
+#include "controllers/recursive_least_squares.h"
 #include "plugin/engine_model.h"
 
 namespace {
@@ -58,5 +59,23 @@ void BM_IdentifySubspace(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 BENCHMARK(BM_IdentifySubspace)->Arg(6000)->Arg(12000)->Arg(24000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+namespace {
+
+// one RLS update for the lifted model's first block row at p = 2 (8 inputs,
+// 4 outputs: 2*8 + 2*4 + 8 = 32 regressors) and p = 6 (80 regressors)
+void BM_RlsUpdate(benchmark::State& state) {
+  const int nr = static_cast<int>(state.range(0));
+  elevsim::RecursiveLeastSquares rls(nr, 4);
+  const Eigen::VectorXd phi = Eigen::VectorXd::Random(nr), y = Eigen::VectorXd::Random(4);
+  for (auto _ : state) {
+    rls.update(phi, y);
+    benchmark::DoNotOptimize(rls.theta().data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_RlsUpdate)->Arg(32)->Arg(80);
 
 }  // namespace
