@@ -10,9 +10,10 @@
 
 namespace elevsim {
 
-std::vector<Mode> engine_modes(const EngineModel& engine) {
+std::vector<Mode> engine_modes(const EngineModel& engine, std::string* method) {
   // s = ln(z) / dt maps the one-step transition back to continuous time
   const EngineLinearization lin = linearize_engine(engine);
+  if (method) *method = lin.method;
   return discrete_modes(lin.A, lin.dt);
 }
 
@@ -75,7 +76,7 @@ Table as_table(const Response& r) {
 CrosscheckResult run_crosscheck(const EngineModel& engine, const RailExcitation& rail, const CrosscheckOptions& opt) {
   CrosscheckResult res;
   res.analytic = analytic_modes(engine);
-  res.engine = engine_modes(engine);
+  res.engine = engine_modes(engine, &res.engine_modes_method);
   for (size_t k = 0; k < opt.amplitude_scales.size(); ++k) {
     const double scale = opt.amplitude_scales[k];
     const ScaledRail scaled(rail, scale);
@@ -98,7 +99,7 @@ nlohmann::json to_json(const CrosscheckResult& r, const EngineModel& engine) {
   j["car_inertia_kgm2"] = engine.parameters().I_c;
   j["timestep_s"] = engine.timestep();
   j["integrator"] = engine.model()->opt.integrator == mjINT_RK4 ? "RK4" : "Euler";
-  j["engine_modes_method"] = linearize_engine(engine).method;
+  j["engine_modes_method"] = r.engine_modes_method;
   nlohmann::json modes = nlohmann::json::array();
   for (size_t i = 0; i < r.analytic.size() && i < r.engine.size(); ++i) {
     modes.push_back({{"analytic_hz", r.analytic[i].frequency_hz}, {"analytic_zeta", r.analytic[i].zeta},

@@ -28,14 +28,16 @@ struct AmplitudePoint {
 
 struct CrosscheckResult {
   std::vector<Mode> analytic, engine;
+  std::string engine_modes_method;  // how the engine was linearised
   double acceleration_nrmse = 0;   // at scale 1
   Table response;                  // t, a_engine, a_analytic at scale 1
   Table large;                     // the same at the largest scale
   std::vector<AmplitudePoint> sweep;
 };
 
-// modes only (fast); the time response needs a rail
-std::vector<Mode> engine_modes(const EngineModel& engine);
+// modes only (fast); the time response needs a rail. method, if given, says
+// how the engine was linearised
+std::vector<Mode> engine_modes(const EngineModel& engine, std::string* method = nullptr);
 std::vector<Mode> analytic_modes(const EngineModel& engine);
 
 CrosscheckResult run_crosscheck(const EngineModel& engine, const RailExcitation& rail, const CrosscheckOptions& opt);

@@ -3,12 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 
 #include "controllers/car_state_space.h"
 #include "controllers/discretization.h"
 #include "plugin/engine_linearization.h"
+#include "tests/test_models.h"
 
 namespace elevsim {
 namespace {
@@ -55,18 +54,10 @@ TEST(EngineLinearization, Rk4StepJacobianIsTheExactDiscretisationOfTheAnalyticMo
   EXPECT_LT((J - Ad).norm() / Ad.norm(), 1e-6);
 }
 
-std::string model_with(const std::string& from, const std::string& to) {
-  std::string xml = embedded_car_xml();
-  xml.replace(xml.find(from), from.size(), to);
-  const auto path = std::filesystem::temp_directory_path() / ("elevsim_lin_" + std::to_string(std::hash<std::string>{}(to)) + ".xml");
-  std::ofstream(path) << xml;
-  return path.string();
-}
-
 TEST(EngineLinearization, MjdTransitionFdIsExactUnderEulerButNotUnderRk4) {
   // why linearize_engine() switches to Euler: MuJoCo 2.2.2's mjd_transitionFD
   // equals a central difference of mj_step under Euler, but not under RK4
-  const EngineModel euler = EngineModel::load(model_with("integrator=\"RK4\"", "integrator=\"Euler\""));
+  const EngineModel euler = EngineModel::load(test::edited_car_model("integrator=\"RK4\"", "integrator=\"Euler\""));
   const EngineLinearization lin = linearize_engine(euler);
   const Eigen::MatrixXd J = step_jacobian_fd(euler);
   EXPECT_LT((lin.A - J).norm() / J.norm(), 1e-8);

@@ -2,10 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
 
 #include "analysis/input_error.h"
+#include "tests/test_models.h"
 #include "tests/test_parameters.h"
 
 namespace elevsim {
@@ -100,15 +99,7 @@ TEST(EngineModel, GapSensorsReadTheRollerRelativeToTheCarOnBothRails) {
     EXPECT_NEAR(x.gap_sign[i] * (d->sensordata[x.s_gap[i]] - x.gap_rest[i]), delta - xc - h[i] * th, 1e-9) << i;
 }
 
-std::string edited_model(const std::string& from, const std::string& to) {
-  std::string xml = embedded_car_xml();
-  const auto pos = xml.find(from);
-  EXPECT_NE(pos, std::string::npos) << from;
-  xml.replace(pos, from.size(), to);
-  const auto path = std::filesystem::temp_directory_path() / ("elevsim_model_" + std::to_string(std::hash<std::string>{}(to)) + ".xml");
-  std::ofstream(path) << xml;
-  return path.string();
-}
+using test::edited_car_model;
 
 void expect_load_error(const std::string& file, const std::string& fragment) {
   try {
@@ -121,32 +112,32 @@ void expect_load_error(const std::string& file, const std::string& fragment) {
 }
 
 TEST(EngineModel, BadModelsGetAClearMessage) {
-  expect_load_error(edited_model("<jointpos name=\"tilt\" joint=\"car_tilt\"/>", ""), "no sensor named 'tilt'");
-  expect_load_error(edited_model("<position kp=\"6.71e4\"/>", "<position kp=\"-6.71e4\"/>"), "rail_x1");
-  expect_load_error(edited_model("mass=\"2000\"", "mass=\"-2000\""), "MuJoCo cannot load");
-  expect_load_error(edited_model("<mujoco model", "<mujoco model><broken"), "MuJoCo cannot load");
-  expect_load_error(edited_model("tendon=\"spring3\" gear=\"-1\"", "tendon=\"spring3\" gear=\"1\""), "guide3");
+  expect_load_error(edited_car_model("<jointpos name=\"tilt\" joint=\"car_tilt\"/>", ""), "no sensor named 'tilt'");
+  expect_load_error(edited_car_model("<position kp=\"6.71e4\"/>", "<position kp=\"-6.71e4\"/>"), "rail_x1");
+  expect_load_error(edited_car_model("mass=\"2000\"", "mass=\"-2000\""), "MuJoCo cannot load");
+  expect_load_error(edited_car_model("<mujoco model", "<mujoco model><broken"), "MuJoCo cannot load");
+  expect_load_error(edited_car_model("tendon=\"spring3\" gear=\"-1\"", "tendon=\"spring3\" gear=\"1\""), "guide3");
   // properties that would make the engine depart from the analytic model
-  expect_load_error(edited_model("<joint name=\"shoe2_x\" type=\"slide\" axis=\"1 0 0\"/>",
+  expect_load_error(edited_car_model("<joint name=\"shoe2_x\" type=\"slide\" axis=\"1 0 0\"/>",
                                  "<joint name=\"shoe2_x\" type=\"slide\" axis=\"1 0 0\" armature=\"20\"/>"),
                     "joint 'shoe2_x' must have no armature");
-  expect_load_error(edited_model("<joint name=\"car_tilt\" type=\"hinge\" axis=\"0 1 0\"/>",
+  expect_load_error(edited_car_model("<joint name=\"car_tilt\" type=\"hinge\" axis=\"0 1 0\"/>",
                                  "<joint name=\"car_tilt\" type=\"hinge\" axis=\"0 1 0\" pos=\"0 0 1\"/>"),
                     "joint 'car_tilt' must sit at its body's origin");
-  expect_load_error(edited_model("<joint name=\"car_x\" type=\"slide\" axis=\"1 0 0\"/>",
+  expect_load_error(edited_car_model("<joint name=\"car_x\" type=\"slide\" axis=\"1 0 0\"/>",
                                  "<joint name=\"car_x\" type=\"slide\" axis=\"1 0 0\" damping=\"50\"/>"),
                     "joint 'car_x'");
-  expect_load_error(edited_model("<position name=\"rail_x1\" class=\"rail_stiffness\" joint=\"shoe1_x\"/>",
+  expect_load_error(edited_car_model("<position name=\"rail_x1\" class=\"rail_stiffness\" joint=\"shoe1_x\"/>",
                                  "<position name=\"rail_x1\" class=\"rail_stiffness\" joint=\"shoe1_x\" gear=\"2\"/>"),
                     "rail_x1");
-  expect_load_error(edited_model("<velocity name=\"rail_v1\" class=\"rail_damping\" joint=\"shoe1_x\"/>",
+  expect_load_error(edited_car_model("<velocity name=\"rail_v1\" class=\"rail_damping\" joint=\"shoe1_x\"/>",
                                  "<velocity name=\"rail_v1\" class=\"rail_damping\" joint=\"shoe2_x\"/>"),
                     "rail_v1");
   EXPECT_THROW(EngineModel::load("/nonexistent/car.xml"), InputError);
 }
 
 TEST(EngineModel, UserModelOfTheSameStructureLoads) {
-  const std::string f = edited_model("mass=\"2000\"", "mass=\"2600\"");
+  const std::string f = edited_car_model("mass=\"2000\"", "mass=\"2600\"");
   const EngineModel e = EngineModel::load(f);
   EXPECT_DOUBLE_EQ(e.parameters().m_c, 2600);
 }

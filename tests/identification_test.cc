@@ -38,10 +38,8 @@ Record analytic_record(double dt, double T, uint64_t seed, double noise) {
     rail->at((k + 1) * dt, r1);
     if (k % std::lround(0.02 / dt) == 0)
       for (int i = 0; i < 4; ++i) u(i) = (g() & 1) ? 100 : -100;
-    for (int i = 0; i < 4; ++i) {
-      w0 << Eigen::Map<Eigen::Vector4d>(r0.x.data()), Eigen::Map<Eigen::Vector4d>(r0.v.data());
-      w1 << Eigen::Map<Eigen::Vector4d>(r1.x.data()), Eigen::Map<Eigen::Vector4d>(r1.v.data());
-    }
+    w0 << Eigen::Map<Eigen::Vector4d>(r0.x.data()), Eigen::Map<Eigen::Vector4d>(r0.v.data());
+    w1 << Eigen::Map<Eigen::Vector4d>(r1.x.data()), Eigen::Map<Eigen::Vector4d>(r1.v.data());
     const Eigen::VectorXd y = ss.C * x + ss.D_rail * w0 + ss.D_u * u;
     r.Y_clean.row(k) = y.transpose();
     for (int o = 0; o < 4; ++o) r.Y(k, o) = y(o) + noise * rms[o] * nd(g);
