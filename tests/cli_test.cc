@@ -116,6 +116,8 @@ TEST(Cli, BadInputExitsWithStatus2AndWritesNothing) {
   expect_usage_error("run --duration 5 --warmup 6" + o, "--warmup", out);
   expect_usage_error("run --duration 1e7" + o, "limit 5e7", out);
   expect_usage_error("run --seed -1" + o, "--seed", out);
+  expect_usage_error("run --duration 12 --warmup 2 --sample-rate 200" + o, "250 Hz", out);
+  expect_usage_error("crosscheck --json /nonexistent/dir/cc.json" + o, "--json", out);
   expect_usage_error("run --rail white:fmin=100.001,fmax=100.002" + o, "no frequency bin", out);
   expect_usage_error("run --out /proc/elevsim-cannot-write", "cannot write", fs::path("/proc/elevsim-cannot-write"));
   const fs::path order = scratch("rail_order.csv");
@@ -179,6 +181,12 @@ TEST(CliRide, BadRecordsExitWithStatus2AndWriteNothing) {
   expect_usage_error("ride --data " + slow.string() + " --column acc_y" + o, "250 Hz", out);
   expect_usage_error("ride --data /nonexistent.csv --column acc_y" + o, "/nonexistent.csv", out);
   expect_usage_error("ride --data " + ok.string() + " --column acc_y --limits custom" + o, "--limit-a95", out);
+  expect_usage_error("ride --data " + ok.string() + " --column acc_y --settle 4.5" + o, "--settle", out);
+  expect_usage_error("ride --data " + ok.string() + " --column acc_y --from 2 --to 2.5" + o, "at least 1 s", out);
+  expect_usage_error("ride --data " + ok.string() + " --column acc_y --lowpass 600" + o, "--lowpass", out);
+  const fs::path headless = scratch("ride_headless.csv");
+  std::ofstream(headless) << "0,0.1\n0.001,0.2\n0.002,0.3\n";
+  expect_usage_error("ride --data " + headless.string() + " --column acc_y" + o, "first row must name", out);
 }
 
 }  // namespace
@@ -211,6 +219,7 @@ TEST(CliIdentify, BadFlagsExitWithStatus2) {
   expect_usage_error("identify --inputs v" + o, "--inputs", out);
   expect_usage_error("identify --dt 0.0025" + o, "--dt", out);
   expect_usage_error("identify --validation-seed 1" + o, "--validation-seed", out);
+  expect_usage_error("identify --validation-duration 12 --warmup 10" + o, "--validation-duration", out);
 }
 
 }  // namespace
