@@ -26,6 +26,10 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+# SLICOT (libslicot-dev): the discrete Riccati equation (SB02OD)
+find_library(SLICOT_LIBRARY slicot REQUIRED)
+# pagmo2 (libpagmo-dev): the genetic algorithm that tunes the LQR weights
+find_package(Pagmo REQUIRED)
 
 add_subdirectory(controllers)
 add_subdirectory(analysis)

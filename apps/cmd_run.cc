@@ -24,7 +24,7 @@ struct RunArgs {
   double duration_s = 30;
   double warmup_s = 10;
   double sample_rate_hz = 1000;
-  double control_rate_hz = 1000;
+  ControlOptions control;
   std::string out = "elevsim-run";
 };
 
@@ -76,7 +76,7 @@ int run(const RunArgs& a) {
   const auto rail = build_rail(a.rail, engine, a.duration_s);
   std::unique_ptr<Controller> controller;
   try {
-    controller = make_controller(a.controller, engine.parameters());
+    controller = make_controller(a.controller, engine.parameters(), controller_setup(a.control));
   } catch (const std::invalid_argument& e) {
     throw InputError(std::string("--controller: ") + e.what());
   }
@@ -86,7 +86,7 @@ int run(const RunArgs& a) {
   SimulationOptions so;
   so.duration_s = a.duration_s;
   so.sample_rate_hz = a.sample_rate_hz;
-  so.host.control_rate_hz = a.control_rate_hz;
+  so.host = host_options(a.control, a.rail.seed);
   ProgressBar bar("simulating " + std::to_string(static_cast<int>(a.duration_s)) + " s");
   so.progress = [&](double f) { bar.update(f); };
   const Table ts = simulate_engine(engine, controller.get(), *rail, so);
@@ -123,7 +123,7 @@ Command add_run_command(CLI::App& app) {
                                             "DIR/timeseries.csv (SI units), DIR/metrics.json and PNG figures");
   add_car_options(*sub, a->car);
   add_rail_options(*sub, a->rail);
-  sub->add_option("--controller", a->controller, "guide-shoe controller: passive")
+  sub->add_option("--controller", a->controller, controller_help())
       ->check(CLI::IsMember(controller_names()))
       ->capture_default_str();
   sub->add_option("--duration", a->duration_s, "simulated time (s)")->check(CLI::PositiveNumber)->capture_default_str();
@@ -131,9 +131,7 @@ Command add_run_command(CLI::App& app) {
   sub->add_option("--sample-rate", a->sample_rate_hz, "recording rate of timeseries.csv (Hz)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  sub->add_option("--control-rate", a->control_rate_hz, "controller tick rate (Hz), zero-order hold")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  add_control_options(*sub, a->control);
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   return {sub, [a] { return run(*a); }};
 }

@@ -23,6 +23,9 @@ void add_car_options(CLI::App& app, CarOptions& o) {
       ->check(CLI::PositiveNumber);
   app.add_option("--inertia", o.load.inertia_kgm2, "override the car tilt inertia I_c (kg m^2)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--force-limit", o.load.force_limit_n, "force limit of each guide-shoe actuator (N; default: the "
+                                                        "model's forcerange, 300 N)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--mjcf", o.mjcf, "MJCF file of a car with the structure of models/car.xml (default: the "
                                    "built-in car)");
 }
@@ -35,6 +38,39 @@ void add_rail_options(CLI::App& app, RailOptions& o) {
   app.add_option("--speed", o.speed_mps, "car speed along the rails (m/s)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+}
+
+void add_control_options(CLI::App& app, ControlOptions& o) {
+  app.add_option("--control-rate", o.control_rate_hz, "controller tick rate (Hz), zero-order hold")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--noise", o.noise, "sensor noise: on (accelerometers 1e-4 m/s^2/sqrt(Hz), tilt 1e-7 rad/sqrt(Hz), "
+                                     "gyro 1e-5 rad/s/sqrt(Hz), gap sensors 1e-7 m/sqrt(Hz)) or off")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  app.add_option("--delay", o.delay_s, "measurement delay (s), rounded to whole control periods")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--actuator-lag", o.actuator_lag_s, "first-order time constant of the guide-shoe actuators (s)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+}
+
+HostOptions host_options(const ControlOptions& o, uint64_t seed) {
+  HostOptions h;
+  h.control_rate_hz = o.control_rate_hz;
+  h.noise.on = o.noise == "on";
+  h.noise.seed = seed * 7919 + 17;  // not the rail's own stream
+  h.delay_s = o.delay_s;
+  h.actuator_lag_s = o.actuator_lag_s;
+  return h;
+}
+
+ControllerSetup controller_setup(const ControlOptions& o) {
+  ControllerSetup s;
+  s.control_period_s = 1.0 / o.control_rate_hz;
+  s.actuator_lag_s = o.actuator_lag_s;
+  return s;
 }
 
 EngineModel load_engine(const CarOptions& o) { return EngineModel::load(o.mjcf, o.load); }

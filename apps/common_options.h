@@ -6,6 +6,8 @@
 #include <memory>
 #include <string>
 
+#include "controllers/controller_registry.h"
+#include "plugin/controller_host.h"
 #include "plugin/engine_model.h"
 #include "plugin/rail_profile.h"
 
@@ -22,7 +24,20 @@ struct RailOptions {
   double speed_mps = 4.0;
 };
 
+// how the controller meets the car: rate, sensor noise, delay, actuator lag
+struct ControlOptions {
+  double control_rate_hz = 1000;
+  std::string noise = "on";
+  double delay_s = 0;
+  double actuator_lag_s = 0.005;
+};
+
 void add_car_options(CLI::App& app, CarOptions& o);
+void add_control_options(CLI::App& app, ControlOptions& o);
+// the host's options (sensor noise seeded from the rail seed) and the matching
+// assumptions of the controller designs
+HostOptions host_options(const ControlOptions& o, uint64_t seed);
+ControllerSetup controller_setup(const ControlOptions& o);
 void add_rail_options(CLI::App& app, RailOptions& o);
 extern const char* const kRailHelp;
 

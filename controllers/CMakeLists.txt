@@ -13,6 +13,9 @@ add_library(elevsim_controllers STATIC
   lifted_identification.cc
   excitation_controller.cc
   recursive_least_squares.cc
+  control_design_model.cc
+  lqg_controller.cc
+  riccati.cc
 )
 target_include_directories(elevsim_controllers PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(elevsim_controllers PUBLIC Eigen3::Eigen)
+target_link_libraries(elevsim_controllers PUBLIC Eigen3::Eigen ${SLICOT_LIBRARY})

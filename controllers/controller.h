@@ -17,6 +17,12 @@ struct Measurement {
   double theta = 0;                     // tilt sensor (rad)
   double theta_dot = 0;                 // tilt rate gyro (rad/s)
   std::array<double, kShoes> gap{};     // roller gap sensors: x_i - (x_c + h_i theta), + towards +x (m)
+  // Not sensors. Filled only for a controller whose uses_truth() is true (a
+  // labelled reference): the engine's true state in the analytic model's order
+  // [x_c, x_c', theta, theta', x_1, x_1', ..., x_4, x_4'] (SI), without noise or
+  // delay; and the rail at the rollers [x_r1..4 (m), v_r1..4 (m/s)].
+  std::array<double, 12> truth_state{};
+  std::array<double, 8> truth_rail{};
 };
 
 using Forces = std::array<double, kShoes>;  // u_1..u_4 (N), +x on the car
@@ -27,6 +33,8 @@ class Controller {
   virtual std::string name() const = 0;
   // which sensors of Measurement the control law reads (for reports)
   virtual std::string sensors_used() const = 0;
+  // true: a reference that reads Measurement::truth_* (the oracle)
+  virtual bool uses_truth() const { return false; }
   // back to the initial state (called before a run)
   virtual void reset() = 0;
   // one control tick; must not allocate

@@ -2,14 +2,28 @@
 
 #include <stdexcept>
 
+#include "controllers/control_design_model.h"
 #include "controllers/passive_controller.h"
 
 namespace elevsim {
 
-std::vector<std::string> controller_names() { return {"passive"}; }
+std::vector<std::string> controller_names() { return {"passive", "lqg", "ga-lqr", "lqr-oracle"}; }
 
-std::unique_ptr<Controller> make_controller(const std::string& name, const CarParameters&) {
+std::string controller_help() {
+  return "guide-shoe controller:\n"
+         "  passive     no active force (the paper's passive car)\n"
+         "  lqg         LQR with a Kalman filter from the car's sensors, hand weights\n"
+         "  ga-lqr      the same with weights tuned by a genetic algorithm (paper section 7)\n"
+         "  lqr-oracle  full-state LQR reading the engine's true state: a reference, not a real controller";
+}
+
+std::unique_ptr<Controller> make_controller(const std::string& name, const CarParameters& p,
+                                            const ControllerSetup& s) {
   if (name == "passive") return std::make_unique<PassiveController>();
+  if (name == "lqg" || name == "ga-lqr" || name == "lqr-oracle") {
+    const DesignModel dm = analytic_design_model(p, s.control_period_s, s.actuator_lag_s);
+    return std::make_unique<LqgController>(dm, p, s.lqr, s.noise, name == "lqr-oracle", name);
+  }
   throw std::invalid_argument("unknown controller '" + name + "'");
 }
 

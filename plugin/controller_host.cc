@@ -1,5 +1,6 @@
 #include "plugin/controller_host.h"
 
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 #include <shared_mutex>
@@ -56,6 +57,28 @@ ControllerHost::ControllerHost(const EngineModel& engine, mjData* d, Controller*
   rk4_ = engine.model()->opt.integrator == mjINT_RK4;
   next_tick_ = d->time;
   last_call_ = d->time;
+  next_step_ = d->time;
+  opt_ = opt;
+  if (opt.noise.on) {
+    if (!(opt.noise.accel >= 0 && opt.noise.tilt >= 0 && opt.noise.rate >= 0 && opt.noise.gap >= 0))
+      throw InputError("sensor noise densities must be non-negative");
+    const double k = std::sqrt(opt.control_rate_hz / 2);  // density -> std of one sample
+    sd_accel_ = opt.noise.accel * k;
+    sd_tilt_ = opt.noise.tilt * k;
+    sd_rate_ = opt.noise.rate * k;
+    sd_gap_ = opt.noise.gap * k;
+  }
+  rng_.seed(opt.noise.seed);
+  const EngineIndices& x = engine.idx();
+  truth_qpos_ = {x.qpos_x, x.qpos_tilt, x.qpos_shoe[0], x.qpos_shoe[1], x.qpos_shoe[2], x.qpos_shoe[3]};
+  const mjModel* m = engine.model();
+  for (int k = 0; k < 6; ++k)  // slide and hinge joints: one dof each
+    for (int j = 0; j < m->njnt; ++j)
+      if (m->jnt_qposadr[j] == truth_qpos_[k]) truth_dof_[k] = m->jnt_dofadr[j];
+  if (!(opt.delay_s >= 0)) throw InputError("--delay must be non-negative (s)");
+  delayed_.resize(static_cast<size_t>(std::lround(opt.delay_s / period_)) + 1);
+  if (!(opt.actuator_lag_s >= 0)) throw InputError("--actuator-lag must be non-negative (s)");
+  lag_a_ = opt.actuator_lag_s > 0 ? std::exp(-h / opt.actuator_lag_s) : 0.0;
   if (controller_) controller_->reset();
   install_callback_once();
   std::unique_lock lock(registry_mutex());
@@ -72,7 +95,7 @@ int ControllerHost::bound_count() {
   return static_cast<int>(registry().size());
 }
 
-Measurement ControllerHost::measure(const mjData* d) const {
+Measurement ControllerHost::measure(const mjData* d) {
   const EngineIndices& x = engine_.idx();
   const mjtNum* s = d->sensordata;
   Measurement y;
@@ -82,7 +105,33 @@ Measurement ControllerHost::measure(const mjData* d) const {
   y.theta = s[x.s_tilt];
   y.theta_dot = s[x.s_tilt_rate + 1];
   for (int i = 0; i < 4; ++i) y.gap[i] = x.gap_sign[i] * (s[x.s_gap[i]] - x.gap_rest[i]);
-  return y;
+  if (opt_.noise.on) {
+    y.a_com += sd_accel_ * normal_(rng_);
+    y.a_floor += sd_accel_ * normal_(rng_);
+    y.theta += sd_tilt_ * normal_(rng_);
+    y.theta_dot += sd_rate_ * normal_(rng_);
+    for (int i = 0; i < 4; ++i) y.gap[i] += sd_gap_ * normal_(rng_);
+  }
+  if (controller_->uses_truth()) {
+    for (int k = 0; k < 6; ++k) {
+      y.truth_state[2 * k] = d->qpos[truth_qpos_[k]];
+      y.truth_state[2 * k + 1] = d->qvel[truth_dof_[k]];
+    }
+    rail_.at(d->time, rail_truth_);
+    for (int i = 0; i < 4; ++i) {
+      y.truth_rail[i] = rail_truth_.x[i];
+      y.truth_rail[4 + i] = rail_truth_.v[i];
+    }
+  }
+  // measurement delay: the controller sees the sample of delay_ticks ticks ago
+  if (delayed_.size() == 1) return y;
+  if (!ring_filled_) {
+    for (auto& e : delayed_) e = y;
+    ring_filled_ = true;
+  }
+  delayed_[ring_] = y;
+  ring_ = (ring_ + 1) % delayed_.size();
+  return delayed_[ring_];  // the oldest entry
 }
 
 void ControllerHost::on_control(const mjModel*, mjData* d) {
@@ -101,6 +150,7 @@ void ControllerHost::on_control(const mjModel*, mjData* d) {
   bool step_start = !rk4_ || std::abs(tau - last_call_) <= tol;
   if (tau < last_call_ - tol) {  // time went back: restart the schedule here
     next_tick_ = tau;
+    next_step_ = tau;
     step_start = true;
   }
   last_call_ = tau;
@@ -109,7 +159,17 @@ void ControllerHost::on_control(const mjModel*, mjData* d) {
     ++ticks_;
     while (next_tick_ <= tau + 1e-6 * period_) next_tick_ += period_;
   }
-  for (int i = 0; i < 4; ++i) d->ctrl[x.act_guide[i]] = held_[i];
+  // force limit and first-order lag, advanced once per physics step
+  const double h = engine_.timestep();
+  if (step_start && tau >= next_step_ - 1e-6 * h) {
+    const CarParameters& p = engine_.parameters();
+    for (int i = 0; i < 4; ++i) {
+      const double cmd = std::clamp(held_[i], -p.u_max[i], p.u_max[i]);
+      applied_[i] = lag_a_ * applied_[i] + (1 - lag_a_) * cmd;
+    }
+    while (next_step_ <= tau + 1e-6 * h) next_step_ += h;
+  }
+  for (int i = 0; i < 4; ++i) d->ctrl[x.act_guide[i]] = applied_[i];
 }
 
 }  // namespace elevsim

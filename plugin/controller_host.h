@@ -15,8 +15,20 @@
 //  - time may jump back (reset, finite differences): the schedule restarts there.
 // Acceleration sensors are computed by MuJoCo after the control callback, so a
 // tick sees accelerometers of the previous physics step (one timestep of delay).
+//
+// What a real car adds, all per mjData (no shared state):
+//  - sensor noise: white Gaussian, given as a one-sided density; the standard
+//    deviation of one sample at control rate fc is density * sqrt(fc / 2);
+//  - a measurement delay of whole control periods (a ring buffer);
+//  - the force limit (the model's forcerange) on the command, then a first-order
+//    actuator lag tau: f_s = a f_{s-1} + (1 - a) u_s, a = exp(-h / tau), updated
+//    once per physics step s (the exact zero-order-hold discretisation).
 
 #include <mujoco/mujoco.h>
+
+#include <cstdint>
+#include <random>
+#include <vector>
 
 #include "controllers/controller.h"
 #include "plugin/engine_model.h"
@@ -24,8 +36,21 @@
 
 namespace elevsim {
 
+// one-sided noise densities of the car's sensors
+struct SensorNoise {
+  bool on = true;
+  double accel = 1e-4;     // accelerometers (m/s^2/sqrt(Hz)): 10 ug/sqrt(Hz), a servo accelerometer
+  double tilt = 1e-7;      // tilt sensor (rad/sqrt(Hz))
+  double rate = 1e-5;      // rate gyro (rad/s/sqrt(Hz))
+  double gap = 1e-7;       // roller gap sensors (m/sqrt(Hz)): an eddy-current probe
+  uint64_t seed = 1;       // same seed, same noise
+};
+
 struct HostOptions {
   double control_rate_hz = 1000;  // controller tick rate (Hz); 1/rate must be a multiple of the timestep
+  SensorNoise noise;
+  double delay_s = 0;             // measurement delay (s), rounded to whole control periods
+  double actuator_lag_s = 0.005;  // first-order actuator time constant (s); 0: none
 };
 
 class ControllerHost {
@@ -38,13 +63,15 @@ class ControllerHost {
   ControllerHost& operator=(const ControllerHost&) = delete;
 
   long ticks() const { return ticks_; }
-  const Forces& held_forces() const { return held_; }
+  const Forces& held_forces() const { return held_; }      // the controller's command (N)
+  const Forces& applied_forces() const { return applied_; }  // after limit and lag (N)
+  int delay_ticks() const { return static_cast<int>(delayed_.size()) - 1; }
   static int bound_count();  // number of mjData currently bound (for tests)
 
   void on_control(const mjModel* m, mjData* d);  // called through the router
 
  private:
-  Measurement measure(const mjData* d) const;
+  Measurement measure(const mjData* d);
 
   const EngineModel& engine_;
   mjData* d_;
@@ -58,6 +85,19 @@ class ControllerHost {
   Forces held_{};
   long ticks_ = 0;
   RailSample rail_now_;
+  // what a real car adds
+  HostOptions opt_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  double sd_accel_ = 0, sd_tilt_ = 0, sd_rate_ = 0, sd_gap_ = 0;  // per-sample noise (SI)
+  std::vector<Measurement> delayed_;  // ring buffer, delay_ticks + 1 entries
+  size_t ring_ = 0;
+  bool ring_filled_ = false;
+  double lag_a_ = 0;                  // exp(-h / tau)
+  double next_step_;                  // time of the next physics-step start
+  Forces applied_{};
+  RailSample rail_truth_;
+  std::array<int, 6> truth_qpos_{}, truth_dof_{};  // x_c, theta, x_1..x_4
 };
 
 }  // namespace elevsim

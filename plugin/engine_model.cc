@@ -217,6 +217,15 @@ EngineModel EngineModel::load(const std::string& mjcf_file, const LoadCase& load
     if (!m->actuator_forcelimited[g] || m->actuator_forcerange[2 * g] != -m->actuator_forcerange[2 * g + 1] ||
         !(m->actuator_forcerange[2 * g + 1] > 0))
       L.fail("actuator 'guide" + n + "' needs a symmetric forcerange (the force limit)");
+    if (load.force_limit_n != 0) {  // --force-limit: the actuators' rating, for this run
+      if (!(load.force_limit_n > 0)) throw InputError("--force-limit must be positive (N)");
+      m->actuator_forcerange[2 * g] = -load.force_limit_n;
+      m->actuator_forcerange[2 * g + 1] = load.force_limit_n;
+      if (m->actuator_ctrllimited[g]) {
+        m->actuator_ctrlrange[2 * g] = -load.force_limit_n;
+        m->actuator_ctrlrange[2 * g + 1] = load.force_limit_n;
+      }
+    }
     p.u_max[i] = m->actuator_forcerange[2 * g + 1];
   }
   try {

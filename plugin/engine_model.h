@@ -20,6 +20,7 @@ struct LoadCase {
   std::string load = "light";  // "light" (Table 2) or "heavy" (+ rated load)
   double mass_kg = 0;          // > 0 overrides the car mass m_c
   double inertia_kgm2 = 0;     // > 0 overrides the tilt inertia I_c
+  double force_limit_n = 0;    // > 0 overrides the guide actuators' force limit (N, each)
 };
 
 // addresses in mjModel/mjData of everything elevsim reads or drives

@@ -11,12 +11,13 @@ const std::vector<std::string>& timeseries_columns() {
   static const std::vector<std::string> c = {
       "t",  "x_c", "theta", "a_com", "a_floor", "theta_ddot", "x1", "x2", "x3", "x4", "xr1", "xr2", "xr3",
       "xr4", "vr1", "vr2", "vr3", "vr4", "u1", "u2", "u3", "u4", "v_c", "theta_dot", "a_com_sensor",
-      "a_floor_sensor", "gap1", "gap2", "gap3", "gap4"};
+      "a_floor_sensor", "gap1", "gap2", "gap3", "gap4", "power"};
   return c;
 }
 
 std::string timeseries_unit(const std::string& c) {
   if (c == "t") return "s";
+  if (c == "power") return "W";
   if (c == "theta") return "rad";
   if (c == "theta_dot") return "rad/s";
   if (c == "theta_ddot") return "rad/s^2";
@@ -71,6 +72,10 @@ Table simulate_engine(const EngineModel& engine, Controller* controller, const R
       put(sd[x.s_acc_com]);
       put(sd[x.s_acc_floor]);
       for (int i = 0; i < 4; ++i) put(x.gap_sign[i] * (sd[x.s_gap[i]] - x.gap_rest[i]));
+      double power = 0;  // sum of |u_i v_i|, v_i the actuator's stroke rate
+      for (int i = 0; i < 4; ++i)
+        power += std::abs(d->actuator_force[x.act_guide[i]] * d->actuator_velocity[x.act_guide[i]]);
+      put(power);
     }
     if (opt.progress && s % 2000 == 0) opt.progress(static_cast<double>(s) / steps);
   }

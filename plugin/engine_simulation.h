@@ -24,7 +24,8 @@ struct SimulationOptions {
 // rollers); xr1..xr4 (m), vr1..vr4 (m/s) (rail at the rollers); u1..u4 (N,
 // actuator forces); v_c (m/s); theta_dot (rad/s); a_com_sensor, a_floor_sensor
 // (m/s^2, body-fixed accelerometers, which also read -g sin(theta)); gap1..gap4
-// (m, roller relative to the car at its mount, x_i - x_c - h_i theta).
+// (m, roller relative to the car at its mount, x_i - x_c - h_i theta); power (W,
+// sum over the actuators of |u_i v_i|, v_i the stroke rate).
 // Throws std::runtime_error if the simulation diverges.
 Table simulate_engine(const EngineModel& engine, Controller* controller, const RailExcitation& rail,
                       const SimulationOptions& opt);

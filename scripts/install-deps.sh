@@ -7,6 +7,8 @@ packages=(
   libmujoco-dev          # MuJoCo 2.2.2, the physics engine
   libeigen3-dev          # linear algebra, matrix exponential
   libfftw3-dev           # spectra and rail-profile synthesis
+  libslicot-dev          # Riccati equations (LQR, Kalman filter)
+  libpagmo-dev           # genetic algorithm (GA-LQR)
   libcli11-dev           # command line
   nlohmann-json3-dev     # JSON results
   libgtest-dev           # tests

@@ -65,7 +65,10 @@ TEST(ControllerHost, TicksAtTheControlRateWithZeroOrderHold) {
   const auto rail = rail_for(e, 2, 1);
   DataPtr d = e.make_data();
   CountingDamper c(1e4);
-  ControllerHost host(e, d.get(), &c, *rail, {500.0});  // 2 ms period = 4 physics steps
+  HostOptions o;
+  o.control_rate_hz = 500;  // 2 ms period = 4 physics steps
+  o.actuator_lag_s = 0;     // the held forces go straight to the engine
+  ControllerHost host(e, d.get(), &c, *rail, o);
   const int steps = 400;                                 // 0.2 s
   for (int s = 0; s < steps; ++s) {
     mj_step(e.model(), d.get());
@@ -80,6 +83,7 @@ TEST(ControllerHost, TicksAtTheControlRateWithZeroOrderHold) {
   EXPECT_EQ(c.ticks, before + 1);  // t = 0.2 s is a tick time: the first call ticks, the second holds
   const Forces held = host.held_forces();
   for (int i = 0; i < 4; ++i) EXPECT_EQ(d->ctrl[e.idx().act_guide[i]], held[i]);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(host.applied_forces()[i], held[i]);
 }
 
 TEST(ControllerHost, TimeGoingBackRestartsTheSchedule) {
@@ -119,6 +123,134 @@ TEST(ControllerHost, ControlPeriodMustBeAMultipleOfTheTimestep) {
   PassiveController p;
   EXPECT_ANY_THROW(ControllerHost(e, d.get(), &p, *rail, {3000.0}));
   EXPECT_ANY_THROW(ControllerHost(e, d.get(), &p, *rail, {700.0}));
+}
+
+// a controller that commands a fixed force and remembers what it saw
+class Recorder final : public Controller {
+ public:
+  explicit Recorder(double force, bool truth = false) : force_(force), truth_(truth) {}
+  std::string name() const override { return "recorder"; }
+  std::string sensors_used() const override { return "all"; }
+  bool uses_truth() const override { return truth_; }
+  void reset() override { seen.clear(); }
+  void compute(const Measurement& y, Forces& u) override {
+    seen.push_back(y);
+    u.fill(force_);
+  }
+  std::vector<Measurement> seen;
+
+ private:
+  double force_;
+  bool truth_;
+};
+
+HostOptions quiet_host() {
+  HostOptions o;
+  o.noise.on = false;
+  o.actuator_lag_s = 0;
+  return o;
+}
+
+TEST(ControllerHost, ActuatorLagIsTheFirstOrderStepResponse) {
+  const EngineModel e = EngineModel::load("");
+  const auto rail = rail_for(e, 1, 1);
+  DataPtr d = e.make_data();
+  Recorder c(100.0);  // a 100 N step at t = 0
+  HostOptions o = quiet_host();
+  o.actuator_lag_s = 0.005;
+  ControllerHost host(e, d.get(), &c, *rail, o);
+  const double h = e.timestep();
+  for (int s = 0; s < 40; ++s) {
+    mj_step(e.model(), d.get());
+    // the force over step s is f_s = 100 (1 - a^(s+1)), a = exp(-h / tau)
+    const double expected = 100.0 * (1 - std::exp(-(s + 1) * h / 0.005));
+    ASSERT_NEAR(host.applied_forces()[0], expected, 1e-9) << "step " << s;
+    ASSERT_NEAR(d->actuator_force[e.idx().act_guide[0]], expected, 1e-9);
+  }
+}
+
+TEST(ControllerHost, CommandsAreLimitedToTheActuatorRating) {
+  const EngineModel e = EngineModel::load("", {"light", 0, 0, 120.0});  // --force-limit 120
+  EXPECT_EQ(e.parameters().u_max[2], 120.0);
+  const auto rail = rail_for(e, 1, 1);
+  DataPtr d = e.make_data();
+  Recorder c(-500.0);
+  ControllerHost host(e, d.get(), &c, *rail, quiet_host());
+  for (int s = 0; s < 4; ++s) mj_step(e.model(), d.get());
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(d->actuator_force[e.idx().act_guide[i]], -120.0);
+  EXPECT_EQ(host.held_forces()[0], -500.0);
+}
+
+TEST(ControllerHost, MeasurementDelayIsWholeControlPeriods) {
+  const EngineModel e = EngineModel::load("");
+  const auto rail = rail_for(e, 1, 1);
+  DataPtr d = e.make_data();
+  Recorder c(0.0, true);
+  HostOptions o = quiet_host();
+  o.delay_s = 0.003;  // three ticks at 1 kHz
+  ControllerHost host(e, d.get(), &c, *rail, o);
+  EXPECT_EQ(host.delay_ticks(), 3);
+  for (int s = 0; s < 200; ++s) mj_step(e.model(), d.get());
+  ASSERT_EQ(c.seen.size(), 100u);
+  for (size_t k = 3; k < c.seen.size(); ++k) {
+    EXPECT_NEAR(c.seen[k].t, 1e-3 * (k - 3), 1e-12);
+    RailSample r;
+    rail->at(c.seen[k].t, r);
+    EXPECT_NEAR(c.seen[k].truth_rail[0], r.x[0], 1e-15);
+  }
+  for (size_t k = 0; k < 3; ++k) EXPECT_EQ(c.seen[k].t, 0.0);  // before the buffer fills: the first sample
+}
+
+TEST(ControllerHost, TruthIsTheEngineStateOnlyForAReference) {
+  const EngineModel e = EngineModel::load("");
+  const auto rail = rail_for(e, 1, 1);
+  DataPtr d = e.make_data();
+  Recorder oracle(0.0, true);
+  ControllerHost host(e, d.get(), &oracle, *rail, quiet_host());
+  for (int s = 0; s < 201; ++s) mj_step(e.model(), d.get());
+  // the last tick (t = 0.1 s) read the state at the start of step 200
+  const Measurement& y = oracle.seen.back();
+  EXPECT_NEAR(y.t, 0.1, 1e-12);
+  EXPECT_NE(y.truth_state[0], 0.0);
+  EXPECT_NE(y.truth_state[9], 0.0);  // x_3'
+  DataPtr d2 = e.make_data();
+  Recorder plain(0.0, false);
+  {
+    ControllerHost h2(e, d2.get(), &plain, *rail, quiet_host());
+    for (int s = 0; s < 201; ++s) mj_step(e.model(), d2.get());
+  }
+  for (double v : plain.seen.back().truth_state) EXPECT_EQ(v, 0.0);
+  // same rail, no forces: both runs are the same trajectory
+  EXPECT_EQ(y.theta, plain.seen.back().theta);
+  EXPECT_NEAR(y.truth_state[2], y.theta, 1e-15);  // quiet tilt sensor reads the joint angle
+}
+
+TEST(ControllerHost, SensorNoiseHasTheDocumentedDensityAndIsSeeded) {
+  const EngineModel e = EngineModel::load("");
+  const auto none = make_rail("none", RailContext{});
+  auto run = [&](uint64_t seed, bool on) {
+    DataPtr d = e.make_data();
+    Recorder c(0.0);
+    HostOptions o;
+    o.noise.on = on;
+    o.noise.seed = seed;
+    ControllerHost host(e, d.get(), &c, *none, o);
+    for (int s = 0; s < 20000; ++s) mj_step(e.model(), d.get());
+    return c.seen;
+  };
+  const auto a = run(5, true), b = run(5, true), c = run(6, true), q = run(5, false);
+  ASSERT_EQ(a.size(), 10000u);
+  double ss_acc = 0, ss_gap = 0;
+  for (size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].a_com, b[k].a_com);  // same seed, same noise
+    ss_acc += std::pow(a[k].a_com - q[k].a_com, 2);
+    ss_gap += std::pow(a[k].gap[1] - q[k].gap[1], 2);
+  }
+  EXPECT_NE(a[10].a_com, c[10].a_com);
+  // std of one sample = density sqrt(fc / 2); 10000 samples: 1.4% standard error
+  const SensorNoise n;
+  EXPECT_NEAR(std::sqrt(ss_acc / a.size()), n.accel * std::sqrt(500.0), 0.05 * n.accel * std::sqrt(500.0));
+  EXPECT_NEAR(std::sqrt(ss_gap / a.size()), n.gap * std::sqrt(500.0), 0.05 * n.gap * std::sqrt(500.0));
 }
 
 }  // namespace

@@ -1,0 +1,49 @@
+#pragma once
+// The discrete models the control laws are designed on (paper section 7: the
+// analytic model discretised at the control rate), with what the controller
+// knows about its hardware:
+//   - a first-order actuator lag per guide shoe: f' = (u - f) / tau, so the
+//     design state is z = [X; f] (X in the paper's order, f the applied forces);
+//   - the car's sensors as the measured output y (sensor_names()).
+// z(k+1) = A z + Bu u + Br r,   y = C z + Du u,   perf = Cp z + Dp u
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "controllers/car_parameters.h"
+
+namespace elevsim {
+
+inline constexpr double kGravity = 9.81;  // m/s^2, as the engine model's <option gravity>
+
+// y = [a_com, a_floor (body-fixed accelerometers, m/s^2; they also read -g theta),
+//      theta (rad), theta' (rad/s), gap_1..gap_4 (m, x_i - x_c - h_i theta)]
+const std::vector<std::string>& sensor_names();
+inline constexpr int kSensors = 8;
+
+// performance outputs weighted by the LQR: [x_c'', x_c', x_c, theta'', theta', theta]
+inline constexpr int kPerformance = 6;
+
+struct DesignModel {
+  Eigen::MatrixXd A, Bu, Br;  // nz x nz, nz x 4, nz x 8
+  Eigen::MatrixXd C, Du;      // measured outputs
+  Eigen::MatrixXd Cp, Dp;     // performance outputs
+  int plant_states = 12;      // X; states beyond are the lag states f
+  double dt = 0;              // control period (s)
+  double lag_s = 0;
+  int states() const { return static_cast<int>(A.rows()); }
+};
+
+// continuous model with the lag appended, discretised by zero-order hold at dt
+// (inputs u and r held over a period)
+DesignModel analytic_design_model(const CarParameters& p, double dt, double lag_s);
+
+// augment a discrete plant x(k+1) = A x + B f (f the applied forces, first four
+// inputs of B... given as Bu) with the lag f(k+1) = a f + (1 - a) u, a = exp(-dt/tau)
+// (the exact discretisation for u held over a period; the plant sees f(k)).
+void append_discrete_lag(Eigen::MatrixXd& A, Eigen::MatrixXd& Bu, Eigen::MatrixXd& Br, Eigen::MatrixXd& C,
+                         Eigen::MatrixXd& Du, double dt, double lag_s);
+
+}  // namespace elevsim

@@ -1,0 +1,68 @@
+#pragma once
+// LQR on the analytic model discretised at the control rate (paper section 7),
+// with the actuator lag in the design model, and the two ways of getting its
+// state:
+//   - LQG (name "lqg"): a steady-state Kalman filter from the car's sensors
+//     (accelerometers, tilt, rate gyro, gap sensors), the rail treated as
+//     process noise, since a real car does not measure it;
+//   - oracle ("lqr-oracle"): the engine's true state, a labelled reference that
+//     shows what the actuators allow at best. Its lag states are its own
+//     commands passed through the known lag.
+// The cost is sum_k perf' W perf + rho |u / u_ref|^2 over the performance
+// outputs [x_c'', x_c', x_c, theta'', theta', theta] in units of kPerfScale.
+
+#include <array>
+#include <string>
+
+#include <Eigen/Dense>
+
+#include "controllers/control_design_model.h"
+#include "controllers/controller.h"
+
+namespace elevsim {
+
+// one unit of each performance output (SI): the weights are per unit
+inline constexpr std::array<double, kPerformance> kPerfScale = {0.03, 1e-3, 1e-4, 0.01, 1e-4, 1e-5};
+inline constexpr double kForceScale = 100.0;  // N
+
+struct LqrWeights {
+  std::array<double, kPerformance> q = {1.0, 0.0, 0.0, 0.1, 0.0, 0.0};  // a, v, x, theta'', theta', theta
+  double r = 0.01;                                                       // on (u / 100 N)^2
+};
+
+// what the Kalman filter assumes of the noise (the defaults of the host)
+struct NoiseModel {
+  double accel = 1e-4, tilt = 1e-7, rate = 1e-5, gap = 1e-7;  // one-sided densities, as SensorNoise
+  double rail_rms_m = 1.9e-4;       // rail displacement at a roller (m)
+  double rail_rate_rms_mps = 2.1e-2;  // its rate (m/s)
+};
+
+// The gains, for tests and for the GA: K (4 x nz), and the Kalman gain L.
+struct LqgGains {
+  Eigen::MatrixXd K, L;
+};
+LqgGains design_lqg(const DesignModel& dm, const LqrWeights& w, const NoiseModel& noise);
+
+class LqgController final : public Controller {
+ public:
+  LqgController(const DesignModel& dm, const CarParameters& p, const LqrWeights& w, const NoiseModel& noise,
+                bool oracle, std::string name);
+  std::string name() const override { return name_; }
+  std::string sensors_used() const override;
+  bool uses_truth() const override { return oracle_; }
+  void reset() override;
+  void compute(const Measurement& y, Forces& u) override;
+  const LqgGains& gains() const { return g_; }
+
+ private:
+  DesignModel dm_;
+  LqgGains g_;
+  bool oracle_;
+  std::string name_;
+  std::array<double, kShoes> u_max_{};
+  double lag_a_ = 0;
+  // preallocated (compute() does not allocate)
+  Eigen::VectorXd z_, zpost_, y_, e_, u_, f_;
+};
+
+}  // namespace elevsim
