@@ -2,10 +2,12 @@
 add_executable(elevsim
   main.cc
   common_options.cc
+  controller_preparation.cc
   progress_bar.cc
   cmd_run.cc
   cmd_crosscheck.cc
   cmd_ride.cc
   cmd_identify.cc
+  cmd_compare.cc
 )
 target_link_libraries(elevsim PRIVATE elevsim_plugin CLI11::CLI11)

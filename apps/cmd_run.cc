@@ -9,6 +9,7 @@
 #include "analysis/vibration_metrics.h"
 #include "apps/commands.h"
 #include "apps/common_options.h"
+#include "apps/controller_preparation.h"
 #include "apps/progress_bar.h"
 #include "controllers/controller_registry.h"
 #include "plugin/engine_simulation.h"
@@ -25,6 +26,7 @@ struct RunArgs {
   double warmup_s = 10;
   double sample_rate_hz = 1000;
   ControlOptions control;
+  PreparationOptions prep;
   std::string out = "elevsim-run";
 };
 
@@ -74,9 +76,11 @@ int run(const RunArgs& a) {
   const EngineModel engine = load_engine(a.car);
   if (!(a.warmup_s >= 0 && a.warmup_s < a.duration_s)) throw InputError("--warmup must be in [0, --duration)");
   const auto rail = build_rail(a.rail, engine, a.duration_s);
+  nlohmann::json prepared;
+  const ControllerSetup setup = prepare_controller(a.controller, engine, a.control, a.rail, a.prep, prepared);
   std::unique_ptr<Controller> controller;
   try {
-    controller = make_controller(a.controller, engine.parameters(), controller_setup(a.control));
+    controller = make_controller(a.controller, engine.parameters(), setup);
   } catch (const std::invalid_argument& e) {
     throw InputError(std::string("--controller: ") + e.what());
   }
@@ -95,6 +99,8 @@ int run(const RunArgs& a) {
   mo.warmup_s = a.warmup_s;
   nlohmann::json metrics = vibration_metrics(ts, mo);
   metrics["controller"] = controller->name();
+  metrics["controller_sensors"] = controller->sensors_used();
+  if (!prepared.empty()) metrics["controller_preparation"] = prepared;
   metrics["load"] = a.car.load.load;
   metrics["car_mass_kg"] = engine.parameters().m_c;
   metrics["car_inertia_kgm2"] = engine.parameters().I_c;
@@ -132,6 +138,12 @@ Command add_run_command(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   add_control_options(*sub, a->control);
+  sub->add_option("--identified", a->prep.identified_file,
+                  "im-smc: identified_model.json written by elevsim identify (default: identify the car first)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--weights", a->prep.weights_file,
+                  "ga-lqr: LQR weights file (ga_lqr_weights.json; default: tune them first)")
+      ->check(CLI::ExistingFile);
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   return {sub, [a] { return run(*a); }};
 }

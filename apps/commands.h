@@ -16,5 +16,6 @@ Command add_run_command(CLI::App& app);
 Command add_crosscheck_command(CLI::App& app);
 Command add_ride_command(CLI::App& app);
 Command add_identify_command(CLI::App& app);
+Command add_compare_command(CLI::App& app);
 
 }  // namespace elevsim

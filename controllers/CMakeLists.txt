@@ -15,7 +15,10 @@ add_library(elevsim_controllers STATIC
   recursive_least_squares.cc
   control_design_model.cc
   lqg_controller.cc
+  model_resampling.cc
+  im_smc_controller.cc
+  ga_lqr_tuning.cc
   riccati.cc
 )
 target_include_directories(elevsim_controllers PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(elevsim_controllers PUBLIC Eigen3::Eigen ${SLICOT_LIBRARY})
+target_link_libraries(elevsim_controllers PUBLIC Eigen3::Eigen ${SLICOT_LIBRARY} Pagmo::pagmo)

@@ -3,17 +3,19 @@
 #include <stdexcept>
 
 #include "controllers/control_design_model.h"
+#include "controllers/im_smc_controller.h"
 #include "controllers/passive_controller.h"
 
 namespace elevsim {
 
-std::vector<std::string> controller_names() { return {"passive", "lqg", "ga-lqr", "lqr-oracle"}; }
+std::vector<std::string> controller_names() { return {"passive", "lqg", "ga-lqr", "im-smc", "lqr-oracle"}; }
 
 std::string controller_help() {
   return "guide-shoe controller:\n"
          "  passive     no active force (the paper's passive car)\n"
          "  lqg         LQR with a Kalman filter from the car's sensors, hand weights\n"
          "  ga-lqr      the same with weights tuned by a genetic algorithm (paper section 7)\n"
+         "  im-smc      sliding-mode control on an identified model (paper section 4)\n"
          "  lqr-oracle  full-state LQR reading the engine's true state: a reference, not a real controller";
 }
 
@@ -23,6 +25,12 @@ std::unique_ptr<Controller> make_controller(const std::string& name, const CarPa
   if (name == "lqg" || name == "ga-lqr" || name == "lqr-oracle") {
     const DesignModel dm = analytic_design_model(p, s.control_period_s, s.actuator_lag_s);
     return std::make_unique<LqgController>(dm, p, s.lqr, s.noise, name == "lqr-oracle", name);
+  }
+  if (name == "im-smc") {
+    if (!s.identified) throw std::invalid_argument("im-smc needs an identified model");
+    ImSmcOptions o;
+    return std::make_unique<ImSmcController>(*s.identified, s.identified_outputs, p, s.control_period_s,
+                                             s.actuator_lag_s, s.noise, o);
   }
   throw std::invalid_argument("unknown controller '" + name + "'");
 }

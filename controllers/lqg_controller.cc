@@ -21,8 +21,8 @@ Eigen::VectorXd state_scale(const DesignModel& dm) {
 
 }  // namespace
 
-LqgGains design_lqg(const DesignModel& dm, const LqrWeights& w, const NoiseModel& noise) {
-  const int nz = dm.states(), m = static_cast<int>(dm.Bu.cols());
+Eigen::MatrixXd design_lqr(const DesignModel& dm, const LqrWeights& w) {
+  const int m = static_cast<int>(dm.Bu.cols());
   const Eigen::VectorXd t = state_scale(dm);
   const Eigen::MatrixXd T = t.asDiagonal(), Ti = t.cwiseInverse().asDiagonal();
   // scaled variables z = T zs, u = kForceScale us
@@ -38,8 +38,14 @@ LqgGains design_lqg(const DesignModel& dm, const LqrWeights& w, const NoiseModel
   const Eigen::MatrixXd S = Cps.transpose() * Wy * Dps;
   Eigen::MatrixXd R = Dps.transpose() * Wy * Dps + w.r * Eigen::MatrixXd::Identity(m, m);
   R = 0.5 * (R + R.transpose()).eval();
-  LqgGains g;
-  g.K = kForceScale * solve_dare(As, Bs, Q, R, S).K * Ti;  // u = -K z
+  return kForceScale * solve_dare(As, Bs, Q, R, S).K * Ti;  // u = -K z
+}
+
+Eigen::MatrixXd design_kalman(const DesignModel& dm, const NoiseModel& noise) {
+  const int nz = dm.states();
+  const Eigen::VectorXd t = state_scale(dm);
+  const Eigen::MatrixXd T = t.asDiagonal(), Ti = t.cwiseInverse().asDiagonal();
+  const Eigen::MatrixXd As = Ti * dm.A * T;
 
   // process noise: the rail at the rollers, white at the control rate
   Eigen::VectorXd sr(8);
@@ -55,11 +61,14 @@ LqgGains design_lqg(const DesignModel& dm, const LqrWeights& w, const NoiseModel
   Eigen::VectorXd v(kSensors);
   v << noise.accel, noise.accel, noise.tilt, noise.rate, noise.gap, noise.gap, noise.gap, noise.gap;
   v *= std::sqrt(half_fc);
-  const Eigen::MatrixXd Sy = v.asDiagonal(), Syi = v.cwiseInverse().asDiagonal();
+  const Eigen::MatrixXd Syi = v.cwiseInverse().asDiagonal();
   const Eigen::MatrixXd Cs = Syi * dm.C * T;
   const Eigen::MatrixXd V = Eigen::MatrixXd::Identity(kSensors, kSensors);
-  g.L = T * steady_state_kalman(As, Cs, W, V).L * Syi;
-  return g;
+  return T * steady_state_kalman(As, Cs, W, V).L * Syi;
+}
+
+LqgGains design_lqg(const DesignModel& dm, const LqrWeights& w, const NoiseModel& noise) {
+  return {design_lqr(dm, w), design_kalman(dm, noise)};
 }
 
 LqgController::LqgController(const DesignModel& dm, const CarParameters& p, const LqrWeights& w,

@@ -42,6 +42,8 @@ struct LqgGains {
   Eigen::MatrixXd K, L;
 };
 LqgGains design_lqg(const DesignModel& dm, const LqrWeights& w, const NoiseModel& noise);
+Eigen::MatrixXd design_lqr(const DesignModel& dm, const LqrWeights& w);        // K
+Eigen::MatrixXd design_kalman(const DesignModel& dm, const NoiseModel& noise);  // L
 
 class LqgController final : public Controller {
  public:

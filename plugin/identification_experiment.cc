@@ -40,6 +40,12 @@ ExperimentData run_identification_experiment(const EngineModel& engine, const Ra
   }
   d.output_names = {"x_c", "theta", "a_com", "theta_ddot"};
   d.output_units = {"m", "rad", "m/s^2", "rad/s^2"};
+  std::vector<double> noise_rms(kSensorNoiseRms, kSensorNoiseRms + 4);
+  for (int i = 1; i <= 4 && opt.gap_outputs; ++i) {
+    d.output_names.push_back("gap" + std::to_string(i));
+    d.output_units.push_back("m");
+    noise_rms.push_back(kSensorNoiseRms[4]);
+  }
   std::vector<const std::vector<double>*> out;
   for (const auto& n : d.output_names) out.push_back(&ts.column(n));
 
@@ -61,7 +67,7 @@ ExperimentData run_identification_experiment(const EngineModel& engine, const Ra
       for (long q = 0; q < r; ++q) {
         const double v = (*out[j])[k * r + q];
         c += v;
-        s += v + opt.noise_scale * kSensorNoiseRms[j] * normal(rng);
+        s += v + opt.noise_scale * noise_rms[j] * normal(rng);
       }
       d.Y(k, j) = s / r;
       d.Y_clean(k, j) = c / r;

@@ -29,6 +29,7 @@ struct ExperimentOptions {
   uint64_t seed = 1;            // excitation and noise seed
   double noise_scale = 1;       // 0: no sensor noise
   bool forces = true, rail = true;
+  bool gap_outputs = false;     // also record the four gap sensors (outputs gap1..gap4)
 };
 
 struct ExperimentData {
@@ -37,7 +38,8 @@ struct ExperimentData {
   double dt = 0;
 };
 
-inline const double kSensorNoiseRms[4] = {1e-6, 1e-6, 3e-3, 3e-3};
+// sensor noise of one 1 kHz sample: x_c (m), theta (rad), a_com (m/s^2), theta'' (rad/s^2), gaps (m)
+inline const double kSensorNoiseRms[5] = {1e-6, 1e-6, 3e-3, 3e-3, 2.2e-6};
 
 ExperimentData run_identification_experiment(const EngineModel& engine, const RailExcitation& rail,
                                              const ExperimentOptions& opt);

@@ -1,0 +1,232 @@
+// elevsim compare: every controller on the same rail excitation, light and
+// heavy car; the paper's Tables 3-5 and Figs. 7-15. The full-state LQR on the
+// true model (lqr-oracle, a reference) is always in the table.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "analysis/atomic_output.h"
+#include "analysis/gnuplot.h"
+#include "analysis/input_error.h"
+#include "analysis/vibration_metrics.h"
+#include "analysis/welch_psd.h"
+#include "apps/commands.h"
+#include "apps/common_options.h"
+#include "apps/controller_preparation.h"
+#include "apps/progress_bar.h"
+#include "plugin/engine_simulation.h"
+
+namespace elevsim {
+
+namespace {
+
+struct CompareArgs {
+  CarOptions car;
+  std::string loads = "both";
+  RailOptions rail;
+  ControlOptions control;
+  PreparationOptions prep;
+  std::string controllers = "passive,ga-lqr,im-smc";
+  double duration_s = 30;
+  double warmup_s = 10;
+  std::string out = "elevsim-compare";
+};
+
+const char* const kIndicators[] = {"acceleration", "displacement", "angle", "angular_acceleration"};
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> v;
+  std::stringstream ss(s);
+  std::string x;
+  while (std::getline(ss, x, ',')) v.push_back(x);
+  return v;
+}
+
+struct CaseResult {
+  std::string controller;
+  Table ts;
+  nlohmann::json row;
+};
+
+nlohmann::json force_and_power(const Table& ts, double warmup_s) {
+  const auto& t = ts.column("t");
+  double fmax = 0, ss = 0, p = 0;
+  long n = 0;
+  for (size_t k = 0; k < t.size(); ++k) {
+    if (t[k] < warmup_s) continue;
+    for (int i = 1; i <= 4; ++i) {
+      const double u = ts.column("u" + std::to_string(i))[k];
+      fmax = std::max(fmax, std::abs(u));
+      ss += u * u;
+    }
+    p += ts.column("power")[k];
+    ++n;
+  }
+  return {{"force", {{"max", fmax}, {"rms", std::sqrt(ss / std::max<long>(1, 4 * n))}}},
+          {"power_w", p / std::max<long>(1, n)}};
+}
+
+void print_table(const std::string& load, const std::vector<CaseResult>& cases, const nlohmann::json& red, int number) {
+  std::printf("\nTable %d: %s car, indicators at the centre of mass (value and reduction against passive)\n", number,
+              load.c_str());
+  std::printf("  %-32s %-5s", "indicator", "");
+  for (const auto& c : cases) std::printf(" %20s", c.controller.c_str());
+  std::printf("\n");
+  const char* units[] = {"m/s^2", "m", "rad", "rad/s^2"};
+  for (int k = 0; k < 4; ++k) {
+    for (const char* stat : {"max", "rms", "fp"}) {
+      std::printf("  %-32s %-5s", (std::string(kIndicators[k]) + " (" + units[k] + ")").c_str(), stat);
+      for (const auto& c : cases) {
+        const double v = c.row[kIndicators[k]][stat].get<double>();
+        if (c.controller == "passive")
+          std::printf(" %20.4g", v);
+        else
+          std::printf(" %11.4g (%5.1f%%)", v, red[c.controller][kIndicators[k]][stat].get<double>());
+      }
+      std::printf("\n");
+    }
+  }
+  std::printf("  %-32s %-5s", "force (N)", "max");
+  for (const auto& c : cases) std::printf(" %20.1f", c.row["force"]["max"].get<double>());
+  std::printf("\n  %-32s %-5s", "power (W)", "mean");
+  for (const auto& c : cases) std::printf(" %20.2f", c.row["power_w"].get<double>());
+  std::printf("\n");
+}
+
+void plot_indicators(const std::string& load, const std::vector<CaseResult>& cases, const MetricsOptions& mo,
+                     OutputFolder& out, bool& warned) {
+  for (const auto& src : metric_sources()) {
+    if (std::string(src.key) == "floor_acceleration") continue;
+    Panel time{std::string(src.key) + ", " + load + " car", "t (s)", std::string(src.column) + " (" + src.unit + ")",
+               false, false, std::make_pair(mo.warmup_s, mo.warmup_s + 5.0), {}};
+    Panel freq{std::string(src.key) + " PSD (Welch, steady window)", "f (Hz)",
+               "PSD ((" + std::string(src.unit) + ")^2/Hz)", false, true, std::make_pair(0.0, 40.0), {}};
+    for (const auto& c : cases) {
+      const auto& t = c.ts.column("t");
+      const auto& y = c.ts.column(src.column);
+      time.series.push_back({c.controller, t, y});
+      size_t first = 0;
+      while (first < t.size() && t[first] < mo.warmup_s) ++first;
+      const Spectrum s = welch_psd(std::vector<double>(y.begin() + first, y.end()), 1.0 / (t[1] - t[0]), mo.welch);
+      freq.series.push_back({c.controller, s.f_hz, s.psd});
+    }
+    if (!plot_png({time, freq}, out.staged(load + "_" + src.key + ".png"), 1100, 380) && !warned) {
+      std::cerr << "elevsim: gnuplot not found: PNG figures skipped\n";
+      warned = true;
+    }
+  }
+}
+
+int run(CompareArgs a) {
+  std::vector<std::string> loads;
+  if (a.loads == "both") loads = {"light", "heavy"};
+  else loads = {a.loads};
+  std::vector<std::string> names = split(a.controllers);
+  if (names.empty()) throw InputError("--controllers: name at least one controller");
+  for (const auto& n : names) {
+    const auto all = controller_names();
+    if (std::find(all.begin(), all.end(), n) == all.end())
+      throw InputError("--controllers: unknown controller '" + n + "' (known: passive, lqg, ga-lqr, im-smc, lqr-oracle)");
+  }
+  if (std::find(names.begin(), names.end(), "passive") == names.end()) names.insert(names.begin(), "passive");
+  if (std::find(names.begin(), names.end(), "lqr-oracle") == names.end()) names.push_back("lqr-oracle");
+  if (!(a.warmup_s >= 0 && a.warmup_s < a.duration_s)) throw InputError("--warmup must be in [0, --duration)");
+  if (loads.size() > 1 && !a.prep.identified_file.empty())
+    throw InputError("--identified holds one car's model: give it with --load light or --load heavy");
+  OutputFolder out(a.out);
+  MetricsOptions mo;
+  mo.warmup_s = a.warmup_s;
+
+  nlohmann::json rows = nlohmann::json::array(), reduction, preparation;
+  bool warned = false;
+  int table = 3;
+  for (const auto& load : loads) {
+    CarOptions car = a.car;
+    car.load.load = load;
+    const EngineModel engine = load_engine(car);
+    const auto rail = build_rail(a.rail, engine, a.duration_s);
+    std::printf("elevsim compare: %s car (m_c %.0f kg), rail %s, seed %lu\n", load.c_str(), engine.parameters().m_c,
+                rail->describe().c_str(), (unsigned long)a.rail.seed);
+    std::vector<CaseResult> cases;
+    for (const auto& name : names) {
+      nlohmann::json prepared;
+      const ControllerSetup setup = prepare_controller(name, engine, a.control, a.rail, a.prep, prepared);
+      std::unique_ptr<Controller> controller = make_controller(name, engine.parameters(), setup);
+      SimulationOptions so;
+      so.duration_s = a.duration_s;
+      so.host = host_options(a.control, a.rail.seed);
+      ProgressBar bar(load + " car, " + name);
+      so.progress = [&](double f) { bar.update(f); };
+      CaseResult c{name, simulate_engine(engine, controller.get(), *rail, so), {}};
+      const nlohmann::json m = vibration_metrics(c.ts, mo);
+      c.row = {{"load", load}, {"controller", name}, {"sensors", controller->sensors_used()},
+               {"reference_only", controller->uses_truth()}};
+      for (const char* k : kIndicators) c.row[k] = m[k];
+      c.row["floor_acceleration"] = m["floor_acceleration"];
+      c.row["ride_quality"] = m["ride_quality"];
+      c.row.update(force_and_power(c.ts, a.warmup_s));
+      if (!prepared.empty()) preparation[load][name] = prepared;
+      rows.push_back(c.row);
+      cases.push_back(std::move(c));
+    }
+    const nlohmann::json& passive = cases.front().row;
+    for (const auto& c : cases) {
+      if (c.controller == "passive") continue;
+      for (const char* k : kIndicators)
+        for (const char* stat : {"max", "rms", "fp"}) {
+          const double p = passive[k][stat].get<double>(), v = c.row[k][stat].get<double>();
+          reduction[load][c.controller][k][stat] = p > 0 ? 100.0 * (1 - v / p) : 0.0;
+        }
+    }
+    print_table(load, cases, reduction[load], table++);
+    plot_indicators(load, cases, mo, out, warned);
+  }
+
+  nlohmann::json j;
+  j["rows"] = rows;
+  j["reduction_percent"] = reduction;
+  j["preparation"] = preparation;
+  j["rail"] = a.rail.spec;
+  j["seed"] = a.rail.seed;
+  j["duration_s"] = a.duration_s;
+  j["window_s"] = {a.warmup_s, a.duration_s};
+  j["control"] = {{"rate_hz", a.control.control_rate_hz}, {"sensor_noise", a.control.noise},
+                  {"delay_s", a.control.delay_s}, {"actuator_lag_s", a.control.actuator_lag_s}};
+  j["units"] = {{"acceleration", "m/s^2"}, {"displacement", "m"}, {"angle", "rad"},
+                {"angular_acceleration", "rad/s^2"}, {"fp", "unit^2/Hz (PSD peak)"}, {"force", "N"},
+                {"power_w", "W, mean of sum |u_i v_i| over the window"}};
+  write_file_atomically(out.staged("comparison.json"), j.dump(2) + "\n");
+  out.commit();
+  std::printf("wrote %s/{comparison.json, <load>_<indicator>.png}\n", a.out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+Command add_compare_command(CLI::App& app) {
+  auto a = std::make_shared<CompareArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "compare", "passive, GA-LQR, IM-SMC (and the lqr-oracle reference) on the same rail, light and heavy car; "
+                 "writes DIR/comparison.json and PNG figures, prints Tables 3-5");
+  sub->add_option("--load", a->loads, "light, heavy or both")
+      ->check(CLI::IsMember({"light", "heavy", "both"}))
+      ->capture_default_str();
+  sub->add_option("--mjcf", a->car.mjcf, "MJCF file of a car with the structure of models/car.xml");
+  sub->add_option("--force-limit", a->car.load.force_limit_n, "force limit of each guide-shoe actuator (N)")
+      ->check(CLI::PositiveNumber);
+  add_rail_options(*sub, a->rail);
+  add_control_options(*sub, a->control);
+  sub->add_option("--controllers", a->controllers, "comma-separated controllers (passive and lqr-oracle are always in)")
+      ->capture_default_str();
+  sub->add_option("--duration", a->duration_s, "simulated time per case (s)")->check(CLI::PositiveNumber)->capture_default_str();
+  sub->add_option("--warmup", a->warmup_s, "start of each record left out of the indicators (s)")->capture_default_str();
+  sub->add_option("--identified", a->prep.identified_file, "im-smc: identified_model.json (one load)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--weights", a->prep.weights_file, "ga-lqr: LQR weights file")->check(CLI::ExistingFile);
+  sub->add_option("--out", a->out, "output folder")->capture_default_str();
+  return {sub, [a] { return run(*a); }};
+}
+
+}  // namespace elevsim

@@ -1,0 +1,177 @@
+#include "apps/controller_preparation.h"
+
+#include <cstdio>
+#include <fstream>
+
+#include "analysis/input_error.h"
+#include "apps/progress_bar.h"
+#include "controllers/control_design_model.h"
+#include "controllers/lifted_identification.h"
+#include "plugin/identification_experiment.h"
+
+namespace elevsim {
+
+namespace {
+
+const char* const kPerfKeys[kPerformance] = {"acceleration", "velocity", "displacement",
+                                             "angular_acceleration", "angular_velocity", "angle"};
+
+nlohmann::json read_json(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file + ": cannot open");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(file + ": not JSON (" + e.what() + ")");
+  }
+}
+
+Eigen::MatrixXd matrix_from(const nlohmann::json& j, const std::string& file, const std::string& key) {
+  if (!j.contains(key) || !j[key].is_array() || j[key].empty() || !j[key][0].is_array())
+    throw InputError(file + ": state_space." + key + " must be a non-empty array of rows");
+  const auto& rows = j[key];
+  Eigen::MatrixXd M(rows.size(), rows[0].size());
+  for (size_t r = 0; r < rows.size(); ++r) {
+    if (!rows[r].is_array() || rows[r].size() != rows[0].size())
+      throw InputError(file + ": state_space." + key + " row " + std::to_string(r) + " has the wrong length");
+    for (size_t c = 0; c < rows[r].size(); ++c) {
+      if (!rows[r][c].is_number()) throw InputError(file + ": state_space." + key + " holds a non-number");
+      M(r, c) = rows[r][c].get<double>();
+    }
+  }
+  return M;
+}
+
+Eigen::MatrixXd training_rail(const RailOptions& rail, const EngineModel& engine, double duration_s, double dt) {
+  const auto r = build_rail(rail, engine, duration_s);
+  const long n = std::lround(duration_s / dt);
+  Eigen::MatrixXd R(n, 8);
+  RailSample s;
+  for (long k = 0; k < n; ++k) {
+    r->at(k * dt, s);
+    for (int i = 0; i < 4; ++i) {
+      R(k, i) = s.x[i];
+      R(k, 4 + i) = s.v[i];
+    }
+  }
+  return R;
+}
+
+}  // namespace
+
+ControllerSetup& load_identified_model(const std::string& file, ControllerSetup& setup) {
+  const nlohmann::json j = read_json(file);
+  if (j.value("format", "") != "elevsim-identified-model-1")
+    throw InputError(file + ": not an identified model (\"format\" must be \"elevsim-identified-model-1\")");
+  if (!j.contains("state_space") || !j.contains("dt_s") || !j["dt_s"].is_number() || !j.contains("outputs") ||
+      !j.contains("inputs"))
+    throw InputError(file + ": needs the keys state_space, dt_s, inputs and outputs");
+  DiscreteStateSpace ss;
+  ss.A = matrix_from(j["state_space"], file, "A");
+  ss.B = matrix_from(j["state_space"], file, "B");
+  ss.C = matrix_from(j["state_space"], file, "C");
+  ss.D = matrix_from(j["state_space"], file, "D");
+  ss.dt = j["dt_s"].get<double>();
+  const auto inputs = j["inputs"].get<std::vector<std::string>>();
+  const std::vector<std::string> want = {"u1", "u2", "u3", "u4", "xr1", "xr2", "xr3", "xr4"};
+  if (inputs != want) throw InputError(file + ": im-smc needs a model with the inputs u1..u4, xr1..xr4 (in that order)");
+  const long n = ss.A.rows();
+  if (ss.A.cols() != n || ss.B.rows() != n || ss.C.cols() != n || ss.D.rows() != ss.C.rows() ||
+      ss.D.cols() != ss.B.cols() || ss.B.cols() != 8 || !(ss.dt > 0))
+    throw InputError(file + ": state_space matrices of inconsistent sizes");
+  setup.identified_outputs = j["outputs"].get<std::vector<std::string>>();
+  if (static_cast<long>(setup.identified_outputs.size()) != ss.C.rows())
+    throw InputError(file + ": outputs do not match the rows of C");
+  setup.identified = ss;
+  return setup;
+}
+
+nlohmann::json lqr_weights_json(const LqrWeights& w) {
+  nlohmann::json q;
+  for (int i = 0; i < kPerformance; ++i) q[kPerfKeys[i]] = w.q[i];
+  return {{"format", "elevsim-lqr-weights-1"},
+          {"q", q},
+          {"r", w.r},
+          {"units", "q: per (0.03 m/s^2, 1e-3 m/s, 1e-4 m, 0.01 rad/s^2, 1e-4 rad/s, 1e-5 rad)^2; r: per (100 N)^2"}};
+}
+
+LqrWeights load_lqr_weights(const std::string& file) {
+  const nlohmann::json j = read_json(file);
+  if (j.value("format", "") != "elevsim-lqr-weights-1" || !j.contains("q") || !j.contains("r") || !j["r"].is_number())
+    throw InputError(file + ": not an LQR weights file (\"format\": \"elevsim-lqr-weights-1\", \"q\", \"r\")");
+  LqrWeights w;
+  for (int i = 0; i < kPerformance; ++i) {
+    if (!j["q"].contains(kPerfKeys[i]) || !j["q"][kPerfKeys[i]].is_number() || j["q"][kPerfKeys[i]].get<double>() < 0)
+      throw InputError(file + ": q." + kPerfKeys[i] + " must be a non-negative number");
+    w.q[i] = j["q"][kPerfKeys[i]].get<double>();
+  }
+  w.r = j["r"].get<double>();
+  if (!(w.r > 0)) throw InputError(file + ": r must be positive");
+  return w;
+}
+
+ControllerSetup prepare_controller(const std::string& name, const EngineModel& engine, const ControlOptions& control,
+                                   const RailOptions& rail, const PreparationOptions& prep, nlohmann::json& report) {
+  ControllerSetup s = controller_setup(control);
+  if (control.noise != "on") {  // the filters still assume a little noise, to stay well posed
+    s.noise.accel = 1e-6;
+    s.noise.tilt = 1e-9;
+    s.noise.rate = 1e-7;
+    s.noise.gap = 1e-9;
+  }
+  if (name == "ga-lqr") {
+    if (!prep.weights_file.empty()) {
+      s.lqr = load_lqr_weights(prep.weights_file);
+      report["weights"] = lqr_weights_json(s.lqr);
+      report["weights_from"] = prep.weights_file;
+    } else {
+      RailOptions train = rail;
+      train.seed = rail.seed + 1000;
+      const DesignModel dm = analytic_design_model(engine.parameters(), s.control_period_s, s.actuator_lag_s);
+      const Eigen::MatrixXd R = training_rail(train, engine, prep.training_duration_s, s.control_period_s);
+      ProgressBar bar("GA-LQR tuning (" + engine.load_name() + ")");
+      GaOptions ga = prep.ga;
+      ga.seed = rail.seed;
+      ga.progress = [&](double f) { bar.update(f); };
+      const GaResult g = tune_lqr_weights(dm, engine.parameters().u_max, s.noise, R, ga);
+      s.lqr = g.weights;
+      report["weights"] = lqr_weights_json(g.weights);
+      report["training"] = {{"rail_seed", train.seed},
+                            {"duration_s", prep.training_duration_s},
+                            {"population", ga.population},
+                            {"generations", ga.generations},
+                            {"evaluations", g.evaluations},
+                            {"cost_m_s2", g.cost},
+                            {"hand_weights_cost_m_s2", g.initial_cost}};
+    }
+  } else if (name == "im-smc") {
+    if (!prep.identified_file.empty()) {
+      load_identified_model(prep.identified_file, s);
+      report["identified_from"] = prep.identified_file;
+    } else {
+      ExperimentOptions e;
+      e.seed = rail.seed + 2000;
+      e.gap_outputs = true;  // the gap sensors a car with active guides carries
+      RailOptions ir = rail;
+      ir.seed = e.seed;
+      const auto r = build_rail(ir, engine, e.duration_s);
+      ProgressBar bar("identifying the " + engine.load_name() + " car for im-smc");
+      const ExperimentData d = run_identification_experiment(engine, *r, e);
+      bar.update(0.6);
+      Realisation real;
+      try {
+        real = identify_realisation(d.F, d.Y, d.dt, d.input_names, RealisationOptions{});
+      } catch (const IdentificationError& err) {
+        throw InputError(std::string("identification for im-smc failed: ") + err.what());
+      }
+      bar.update(1.0);
+      s.identified = real.model;
+      s.identified_outputs = d.output_names;
+      report["identified"] = {{"experiment_seed", e.seed}, {"duration_s", e.duration_s}, {"dt_s", d.dt},
+                              {"order", real.model.A.rows()}};
+    }
+  }
+  return s;
+}
+
+}  // namespace elevsim

@@ -1,0 +1,35 @@
+#pragma once
+// What a controller needs before it can run, done the way the paper does it:
+//   ga-lqr: LQR weights tuned by the GA on a training rail record (seed + 1000),
+//           or loaded from a weights file (--weights);
+//   im-smc: a model identified on the car first (the default identification
+//           experiment, seed + 2000), or loaded from identified_model.json
+//           (--identified).
+// The training and identification seeds are never the evaluation seed.
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+#include "apps/common_options.h"
+#include "controllers/ga_lqr_tuning.h"
+
+namespace elevsim {
+
+struct PreparationOptions {
+  std::string identified_file;  // --identified
+  std::string weights_file;     // --weights
+  GaOptions ga;
+  double training_duration_s = 20;  // GA training record (s)
+};
+
+// report: what was done (tuned weights, identification fit) for the results JSON
+ControllerSetup prepare_controller(const std::string& name, const EngineModel& engine, const ControlOptions& control,
+                                   const RailOptions& rail, const PreparationOptions& prep, nlohmann::json& report);
+
+// files (throw InputError naming the file and key)
+ControllerSetup& load_identified_model(const std::string& file, ControllerSetup& setup);
+LqrWeights load_lqr_weights(const std::string& file);
+nlohmann::json lqr_weights_json(const LqrWeights& w);
+
+}  // namespace elevsim

@@ -1,0 +1,46 @@
+#pragma once
+// GA-LQR (paper section 7): the LQR weights tuned by a genetic algorithm
+// (pagmo2's sga) on the fast analytic model. The decision vector is
+// log10 of the six performance weights and of the force weight (LqrWeights).
+// Fitness: RMS of the car's centre-of-mass acceleration of the LQG closed loop
+// (Kalman filter, sensor noise, actuator lag, force limit) over a training
+// rail record, plus a penalty for commands beyond the force limit:
+//   J = rms(x_c'') (1 + 10 * mean((|u| - u_max)_+^2) / u_max^2 ... )  see .cc
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include <Eigen/Dense>
+
+#include "controllers/control_design_model.h"
+#include "controllers/lqg_controller.h"
+
+namespace elevsim {
+
+struct GaOptions {
+  int population = 24;
+  int generations = 20;
+  uint64_t seed = 1;
+  double log10_q_min = -4, log10_q_max = 2;  // bounds of each performance weight
+  double log10_r_min = -5, log10_r_max = 1;  // bounds of the force weight
+  double warmup_s = 2;                       // start of the record left out of the cost
+  std::function<void(double)> progress;      // 0..1, per generation
+};
+
+struct GaResult {
+  LqrWeights weights;
+  double cost = 0;           // fitness of the best weights (m/s^2)
+  double initial_cost = 0;   // of the hand weights LqrWeights{}
+  int evaluations = 0;
+};
+
+// closed-loop LQG on the design model over the rail record R (samples x 8, at
+// dm.dt); returns J (m/s^2). Non-stabilising weights cost +infinity.
+double lqg_training_cost(const DesignModel& dm, const std::array<double, kShoes>& u_max, const LqrWeights& w,
+                         const NoiseModel& noise, const Eigen::MatrixXd& R, uint64_t noise_seed, double warmup_s);
+
+GaResult tune_lqr_weights(const DesignModel& dm, const std::array<double, kShoes>& u_max, const NoiseModel& noise,
+                          const Eigen::MatrixXd& R, const GaOptions& opt);
+
+}  // namespace elevsim

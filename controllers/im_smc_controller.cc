@@ -1,0 +1,180 @@
+#include "controllers/im_smc_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "controllers/control_design_model.h"
+#include "controllers/model_resampling.h"
+#include "controllers/riccati.h"
+
+namespace elevsim {
+
+namespace {
+int find_output(const std::vector<std::string>& names, const std::string& n) {
+  const auto it = std::find(names.begin(), names.end(), n);
+  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+}
+}  // namespace
+
+ImSmcController::ImSmcController(const DiscreteStateSpace& identified, const std::vector<std::string>& output_names,
+                                 const CarParameters& p, double dt, double lag_s, const NoiseModel& noise,
+                                 const ImSmcOptions& opt)
+    : opt_(opt), dt_(dt), u_max_(p.u_max), floor_height_(p.floor_height) {
+  if (identified.B.cols() != 8)
+    throw std::invalid_argument("im-smc needs a model with the inputs u1..u4, xr1..xr4");
+  const int ix = find_output(output_names, "x_c"), it = find_output(output_names, "theta");
+  if (ix < 0 || it < 0) throw std::invalid_argument("im-smc needs a model with the outputs x_c and theta");
+  if (opt.horizon < 1) throw std::invalid_argument("im-smc: the horizon must be at least one step");
+  const int n = static_cast<int>(identified.A.rows());
+
+  // the identified model at the control period, with the actuator lag appended
+  const DiscreteStateSpace ss = resample(identified, dt);
+  Eigen::MatrixXd A = ss.A, Bu = ss.B.leftCols(4), Br = ss.B.rightCols(4), C = ss.C, Du = ss.D.leftCols(4);
+  append_discrete_lag(A, Bu, Br, C, Du, dt, lag_s);
+  A_ = A;
+  Bu_ = Bu;
+  Br_ = Br;
+  const int nz = static_cast<int>(A.rows());
+
+  // sliding function s = Sigma z (Eqs. 17-18); velocities d/dt (C x) = C Ac x
+  const ContinuousModel cm = to_continuous(identified);
+  Sigma_ = Eigen::MatrixXd::Zero(2, nz);
+  Sigma_.row(0).head(n) = cm.C.row(ix) * cm.Ac + opt.lambda_x * cm.C.row(ix);
+  Sigma_.row(1).head(n) = opt.rho_m * (cm.C.row(it) * cm.Ac + opt.lambda_theta * cm.C.row(it));
+
+  // allocation T = G'(G G')^{-1}
+  Eigen::Matrix<double, 2, 4> G;
+  G << 1, 1, 1, 1, p.h[0], p.h[1], p.h[2], p.h[3];
+  T_ = G.transpose() * (G * G.transpose()).inverse();
+
+  // predictions j = 1..N with v held: s(k+j) = Sigma A^j z + Sigma Gamma_j T v, Gamma_j = sum_{i<j} A^i B_u.
+  // The equivalent control fits the whole predicted path to the reaching law in
+  // least squares, with a small weight on v (a single N-step target leaves the
+  // internal roller dynamics without damping):
+  //   v = (Phi'Phi + mu I)^{-1} Phi' (S_des - Psi z)
+  // The law predicts with the lag-free model (the lag, 5 ms against a reaching
+  // time of 1/q, is left to robustness) unless opt.law_with_lag.
+  const int N = opt.horizon;
+  const int nl = opt.law_with_lag ? nz : n;
+  const Eigen::MatrixXd Al = opt.law_with_lag ? A : ss.A;
+  const Eigen::MatrixXd Bl = opt.law_with_lag ? Bu : Eigen::MatrixXd(ss.B.leftCols(4));
+  const Eigen::MatrixXd Sl = Sigma_.leftCols(nl);
+  Eigen::MatrixXd Psi = Eigen::MatrixXd::Zero(2 * N, nz), Phi(2 * N, 2);
+  Eigen::MatrixXd Aj = Eigen::MatrixXd::Identity(nl, nl), Gamma = Eigen::MatrixXd::Zero(nl, 4);
+  for (int j = 1; j <= N; ++j) {
+    Gamma += Aj * Bl;
+    Aj = Al * Aj;
+    Psi.block(2 * (j - 1), 0, 2, nl) = Sl * Aj;
+    Phi.middleRows(2 * (j - 1), 2) = Sl * Gamma * T_;
+  }
+  const Eigen::Matrix2d PtP = Phi.transpose() * Phi;
+  const Eigen::Matrix2d reg = opt.mu * PtP.trace() / 2 * Eigen::Matrix2d::Identity();
+  if (std::abs(PtP.determinant()) < 1e-12 * PtP.norm() * PtP.norm())
+    throw std::runtime_error("im-smc: the identified model's force and moment do not reach the sliding function");
+  const Eigen::MatrixXd Wls = (PtP + reg).inverse() * Phi.transpose();  // 2 x 2N
+  // the reaching law's path for j = 1..N is a multiple of s: S_des = Rj s - Ej eta s/(|s|+delta)
+  Eigen::MatrixXd Rj(2 * N, 2), Ej(2 * N, 2);
+  for (int j = 1; j <= N; ++j) {
+    Rj.middleRows(2 * (j - 1), 2) = std::max(0.0, 1 - opt.q * j * dt) * Eigen::Matrix2d::Identity();
+    Ej.middleRows(2 * (j - 1), 2) = j * dt * Eigen::Matrix2d::Identity();
+  }
+  Gi_ = Wls * Rj;          // v from s (linear reaching part)
+  Ge_ = Wls * Ej;          // v from the switching term eta s / (|s| + delta)
+  Kz_ = Wls * Psi;         // v from z (the equivalent control)
+
+  // observer from the sensors the car carries
+  const int ia = find_output(output_names, "a_com"), itt = find_output(output_names, "theta_ddot");
+  std::vector<int> rows;
+  std::vector<double> sd;
+  const double k = std::sqrt(0.5 / dt);  // density -> std of one sample
+  rows.push_back(it), measured_.push_back(0), sd.push_back(noise.tilt * k);
+  if (ia >= 0) rows.push_back(ia), measured_.push_back(1), sd.push_back(noise.accel * k * 1.05);
+  if (itt >= 0)
+    rows.push_back(itt), measured_.push_back(2), sd.push_back(noise.accel * k * std::sqrt(2.0) / std::abs(p.floor_height));
+  for (int i = 0; i < 4; ++i) {
+    const int ig = find_output(output_names, "gap" + std::to_string(i + 1));
+    if (ig >= 0) rows.push_back(ig), measured_.push_back(3 + i), sd.push_back(noise.gap * k);
+  }
+  const int nm = static_cast<int>(rows.size());
+  Cm_.resize(nm, nz);
+  Dm_.resize(nm, 4);
+  Eigen::VectorXd v(nm);
+  for (int r = 0; r < nm; ++r) {
+    Cm_.row(r) = C.row(rows[r]);
+    Dm_.row(r) = Du.row(rows[r]);  // zero when the lag is modelled (y sees f, a state)
+    v(r) = sd[r];
+  }
+  // process noise: the rail at the rollers (identified B_r), white at the control rate
+  const double sx = noise.rail_rms_m;
+  Eigen::MatrixXd W = sx * sx * Br * Br.transpose();
+  // scale the filter's states by their open-loop spread under that noise, outputs by their noise
+  Eigen::VectorXd tz = W.diagonal().cwiseSqrt();
+  const double floor_t = 1e-6 * tz.maxCoeff();
+  for (int i = 0; i < nz; ++i) tz(i) = std::max(tz(i), floor_t);
+  if (nz > n) tz.tail(nz - n).setConstant(1.0);
+  const Eigen::MatrixXd Tz = tz.asDiagonal(), Tzi = tz.cwiseInverse().asDiagonal();
+  Eigen::MatrixXd Ws = Tzi * W * Tzi + 1e-6 * Eigen::MatrixXd::Identity(nz, nz);
+  Ws = 0.5 * (Ws + Ws.transpose()).eval();
+  const Eigen::MatrixXd Syi = v.cwiseInverse().asDiagonal();
+  const KalmanFilterGains kf =
+      steady_state_kalman(Tzi * A * Tz, Syi * Cm_ * Tz, Ws, Eigen::MatrixXd::Identity(nm, nm));
+  L_ = Tz * kf.L * Syi;
+
+  z_.setZero(nz);
+  zpost_.setZero(nz);
+  ym_.setZero(nm);
+  e_.setZero(nm);
+  u_.setZero(4);
+}
+
+std::string ImSmcController::sensors_used() const {
+  return "tilt sensor, accelerometers at the centre of mass and the floor, gap sensors (when the model has them); "
+         "the identified model gives x_c";
+}
+
+void ImSmcController::reset() {
+  z_.setZero();
+  zpost_.setZero();
+  u_.setZero();
+}
+
+// Eq. 19 along the horizon: s(k+j) = (1 - q j dt) s - eta j dt s / (|s| + delta)
+Eigen::Vector2d ImSmcController::virtual_input(const Eigen::Vector2d& s, const Eigen::VectorXd& z) const {
+  return Gi_ * s - (opt_.eta / (s.norm() + opt_.delta)) * (Ge_ * s) - Kz_ * z;
+}
+
+Eigen::Vector4d ImSmcController::law(const Eigen::VectorXd& z) const {
+  const Eigen::Vector2d s = Sigma_ * z;
+  return T_ * virtual_input(s, z);
+}
+
+void ImSmcController::compute(const Measurement& y, Forces& u) {
+  // measured outputs of the model: theta; x_c'' = a_com + g theta (the accelerometer
+  // tilts with the car); theta'' from the two accelerometers
+  for (int r = 0; r < static_cast<int>(measured_.size()); ++r) {
+    switch (measured_[r]) {
+      case 0: ym_(r) = y.theta; break;
+      case 1: ym_(r) = y.a_com + kGravity * y.theta; break;
+      case 2: ym_(r) = (y.a_floor - y.a_com) / floor_height_; break;
+      default: ym_(r) = y.gap[measured_[r] - 3]; break;
+    }
+  }
+  e_.noalias() = ym_ - Cm_ * z_;
+  e_.noalias() -= Dm_ * u_;
+  zpost_ = z_;
+  zpost_.noalias() += L_ * e_;
+  s_.noalias() = Sigma_ * zpost_;
+  v_.noalias() = Gi_ * s_;
+  v_.noalias() -= (opt_.eta / (s_.norm() + opt_.delta)) * (Ge_ * s_);
+  v_.noalias() -= Kz_ * zpost_;
+  u_.noalias() = T_ * v_;
+  for (int i = 0; i < kShoes; ++i) {
+    u_(i) = std::clamp(u_(i), -u_max_[i], u_max_[i]);
+    u[i] = u_(i);
+  }
+  z_.noalias() = A_ * zpost_;
+  z_.noalias() += Bu_ * u_;
+}
+
+}  // namespace elevsim

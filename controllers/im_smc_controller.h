@@ -1,0 +1,84 @@
+#pragma once
+// Identified-model sliding-mode control, IM-SMC (paper section 4, Eqs. 16-22),
+// in discrete time at the control rate. See docs/control.md.
+//
+// Model: the identified model (inputs: applied forces u_1..u_4 and the rail at
+// the rollers x_r1..x_r4; outputs including x_c and theta), resampled to the
+// control period, with the known first-order actuator lag appended: z(k+1) =
+// A z + B_u u + B_r r. The rail is not measured: it is the disturbance.
+// State: a steady-state Kalman filter on that model from the sensors the car
+// carries (tilt sensor, accelerometers at the centre of mass and the floor, the
+// gap sensors when the model has them as outputs; the
+// identified x_c is never measured), the rail taken as process noise.
+// Sliding function (Eqs. 17-18): s = [x_c' + lambda_x x_c; rho (theta' + lambda_t theta)],
+// velocities from the identified model's continuous form (d/dt C x = C Ac x),
+// rho a length that puts both rows in m/s.
+// Control (Eq. 19, quasi-sliding): the identified model's prediction over
+// j = 1..N steps gives the equivalent control that brings s(k+j) to the reaching law
+//   s(k+j) = (1 - q j dt) s(k) - eta j dt s(k) / (|s(k)| + delta)
+// in least squares, with the virtual force and moment v = [F; M] held over the
+// horizon and a small weight mu on v.
+// Allocation: u = T v with T = G'(G G')^{-1}, G = [1 1 1 1; h_1 h_2 h_3 h_4] (the
+// least-squares split of a force and a moment over the four shoes), then each
+// u_i limited to its rating.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "controllers/car_parameters.h"
+#include "controllers/controller.h"
+#include "controllers/hankel_toeplitz_model.h"
+#include "controllers/lqg_controller.h"
+
+namespace elevsim {
+
+struct ImSmcOptions {
+  double lambda_x = 2.0;      // sliding-surface slope, translation (1/s)
+  double lambda_theta = 2.0;  // sliding-surface slope, tilt (1/s)
+  double q = 20.0;            // linear reaching rate (1/s)
+  double eta = 2e-3;          // switching gain (m/s^2)
+  double delta = 1e-4;        // boundary layer (m/s)
+  int horizon = 5;            // prediction steps N of the equivalent control
+  bool law_with_lag = false;  // predict with the actuator lag in the law's model
+  double mu = 1e-3;           // weight on the virtual input, relative to the prediction's gain
+  double rho_m = 1.5;         // length that scales the tilt row (m)
+};
+
+class ImSmcController final : public Controller {
+ public:
+  // identified: inputs u1..u4, xr1..xr4 (in that order); outputs named by output_names
+  ImSmcController(const DiscreteStateSpace& identified, const std::vector<std::string>& output_names,
+                  const CarParameters& p, double control_period_s, double actuator_lag_s, const NoiseModel& noise,
+                  const ImSmcOptions& opt = {});
+  std::string name() const override { return "im-smc"; }
+  std::string sensors_used() const override;
+  void reset() override;
+  void compute(const Measurement& y, Forces& u) override;
+
+  // for tests: the closed-loop design model and the law's matrices
+  const Eigen::MatrixXd& A() const { return A_; }
+  const Eigen::MatrixXd& Bu() const { return Bu_; }
+  const Eigen::MatrixXd& Br() const { return Br_; }
+  const Eigen::MatrixXd& sliding() const { return Sigma_; }  // s = Sigma z
+  // the law from a known state z (no observer): u = T (Gi s_des(Sigma z) - Kz z), unlimited
+  Eigen::Vector4d law(const Eigen::VectorXd& z) const;
+  const ImSmcOptions& options() const { return opt_; }
+
+ private:
+  Eigen::Vector2d virtual_input(const Eigen::Vector2d& s, const Eigen::VectorXd& z) const;
+
+  ImSmcOptions opt_;
+  double dt_;
+  std::array<double, kShoes> u_max_{};
+  double floor_height_;
+  Eigen::MatrixXd A_, Bu_, Br_, Cm_, Dm_, Sigma_, L_, Kz_, T_;
+  Eigen::Matrix2d Gi_, Ge_;
+  std::vector<int> measured_;  // which sensor feeds each row of Cm_: 0 theta, 1 a_com, 2 theta'', 3+i gap i
+  // preallocated
+  Eigen::VectorXd z_, zpost_, ym_, e_, u_;
+  Eigen::Vector2d v_, s_;
+};
+
+}  // namespace elevsim

@@ -1,0 +1,43 @@
+#include "controllers/model_resampling.h"
+
+#include <stdexcept>
+
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "controllers/discretization.h"
+
+namespace elevsim {
+
+ContinuousModel to_continuous(const DiscreteStateSpace& ss) {
+  const int n = static_cast<int>(ss.A.rows()), m = static_cast<int>(ss.B.cols());
+  const Eigen::VectorXcd ev = ss.A.eigenvalues();
+  for (int i = 0; i < n; ++i)
+    if (std::abs(ev(i)) < 1e-9 || (std::abs(ev(i).imag()) < 1e-12 && ev(i).real() < 0))
+      throw std::runtime_error("the identified model has a pole at or left of 0 (" + std::to_string(ev(i).real()) +
+                               "): it has no continuous-time equivalent at its sample time");
+  Eigen::MatrixXd M = Eigen::MatrixXd::Identity(n + m, n + m);
+  M.topLeftCorner(n, n) = ss.A;
+  M.topRightCorner(n, m) = ss.B;
+  const Eigen::MatrixXd L = M.log() / ss.dt;
+  ContinuousModel c;
+  c.Ac = L.topLeftCorner(n, n);
+  c.Bc = L.topRightCorner(n, m);
+  c.C = ss.C;
+  c.D = ss.D;
+  return c;
+}
+
+DiscreteStateSpace resample(const DiscreteStateSpace& ss, double dt) {
+  if (std::abs(dt - ss.dt) <= 1e-12 * ss.dt) return ss;
+  const ContinuousModel c = to_continuous(ss);
+  const ZohSystem z = discretize_zoh(c.Ac, c.Bc, dt);
+  DiscreteStateSpace out;
+  out.A = z.Ad;
+  out.B = z.Bd;
+  out.C = ss.C;
+  out.D = ss.D;
+  out.dt = dt;
+  return out;
+}
+
+}  // namespace elevsim
