@@ -12,6 +12,7 @@ add_executable(elevsim_unit_tests
   identification_test.cc
   rls_test.cc
   riccati_test.cc
+  control_test.cc
 )
 target_link_libraries(elevsim_unit_tests PRIVATE elevsim_plugin GTest::gtest_main)
 gtest_discover_tests(elevsim_unit_tests DISCOVERY_TIMEOUT 60)

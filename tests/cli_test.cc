@@ -222,4 +222,41 @@ TEST(CliIdentify, BadFlagsExitWithStatus2) {
   expect_usage_error("identify --validation-duration 12 --warmup 10" + o, "--validation-duration", out);
 }
 
+TEST(CliCompare, EveryControllerOnTheSameRailWithTheOracleAlwaysIn) {
+  const fs::path out = scratch("compare");
+  const Result r = run("compare --load light --duration 14 --warmup 4 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("Table 3"), std::string::npos);
+  const auto j = nlohmann::json::parse(std::ifstream(out / "comparison.json"));
+  std::vector<std::string> names;
+  for (const auto& row : j["rows"]) names.push_back(row["controller"]);
+  EXPECT_EQ(names, (std::vector<std::string>{"passive", "ga-lqr", "im-smc", "lqr-oracle"}));
+  for (const auto& row : j["rows"]) {
+    EXPECT_LE(row["force"]["max"].get<double>(), 300.0 + 1e-9);
+    EXPECT_TRUE(row["ride_quality"].contains("floor"));
+  }
+  EXPECT_TRUE(j["rows"][3]["reference_only"].get<bool>());
+  // every active controller does better than passive on this record
+  for (const char* c : {"ga-lqr", "im-smc", "lqr-oracle"})
+    EXPECT_GT(j["reduction_percent"]["light"][c]["acceleration"]["rms"].get<double>(), 50.0) << c;
+  EXPECT_TRUE(fs::exists(out / "light_acceleration.png") || r.output.find("gnuplot not found") != std::string::npos);
+  // the passive row equals elevsim run's metrics for the same car and rail
+  const fs::path run_out = scratch("compare_run");
+  ASSERT_EQ(run("run --duration 14 --warmup 4 --out " + run_out.string()).status, 0);
+  const auto m = nlohmann::json::parse(std::ifstream(run_out / "metrics.json"));
+  EXPECT_DOUBLE_EQ(j["rows"][0]["acceleration"]["rms"].get<double>(), m["acceleration"]["rms"].get<double>());
+}
+
+TEST(CliCompare, BadFlagsExitWithStatus2) {
+  const fs::path out = scratch("compare_bad");
+  const std::string o = " --out " + out.string();
+  expect_usage_error("compare --controllers passive,nosuch" + o, "unknown controller 'nosuch'", out);
+  expect_usage_error("compare --load medium" + o, "--load", out);
+  const fs::path bad = scratch("bad_model.json");
+  std::ofstream(bad) << "{\"format\": \"elevsim-identified-model-1\", \"dt_s\": 0.005}";
+  expect_usage_error("compare --load light --identified " + bad.string() + o, bad.string(), out);
+  expect_usage_error("compare --identified " + bad.string() + o, "one car's model", out);
+  expect_usage_error("run --controller im-smc --identified " + bad.string() + o, "state_space", out);
+}
+
 }  // namespace

@@ -14,7 +14,7 @@
 #include "tests/test_parameters.h"
 
 // count heap allocations, to show that an RLS update makes none
-static std::atomic<long> g_allocations{0};
+std::atomic<long> g_allocations{0};  // also read by control_test.cc
 void* operator new(std::size_t n) {
   ++g_allocations;
   if (void* p = std::malloc(n ? n : 1)) return p;

@@ -1,0 +1,215 @@
+// The control laws on the analytic model: resampling of identified models,
+// IM-SMC's nominal stability, reaching condition and robustness, LQG, GA-LQR.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <random>
+
+#include "controllers/car_state_space.h"
+#include "controllers/control_design_model.h"
+#include "controllers/discretization.h"
+#include "controllers/ga_lqr_tuning.h"
+#include "controllers/im_smc_controller.h"
+#include "controllers/lqg_controller.h"
+#include "controllers/model_resampling.h"
+#include "tests/test_parameters.h"
+
+extern std::atomic<long> g_allocations;  // tests/rls_test.cc
+
+namespace elevsim {
+namespace {
+
+const std::vector<std::string> kOutputs = {"x_c", "theta", "a_com", "theta_ddot", "gap1", "gap2", "gap3", "gap4"};
+
+// the analytic car as an "identified" model: inputs u1..4, xr1..4 (the rail
+// velocity enters as the derivative of x_r: c2 v_r is folded into a FOH-free
+// ZOH of x_r alone, which is what an identified model sees), outputs kOutputs
+DiscreteStateSpace analytic_as_identified(const CarParameters& p, double dt) {
+  using O = Output;
+  StateSpace c = make_state_space(p, {O::CarDisplacement, O::Tilt, O::CarAcceleration, O::TiltAcceleration, O::Shoe1,
+                                      O::Shoe2, O::Shoe3, O::Shoe4});
+  for (int i = 0; i < 4; ++i) c.C.row(4 + i) -= c.C.row(0) + p.h[i] * c.C.row(1);
+  Eigen::MatrixXd B(kStates, 8);
+  B << c.B_u, c.B_rail.leftCols(4);
+  const ZohSystem z = discretize_zoh(c.A, B, dt);
+  DiscreteStateSpace ss;
+  ss.A = z.Ad;
+  ss.B = z.Bd;
+  ss.C = c.C;
+  ss.D.resize(8, 8);
+  ss.D << c.D_u, c.D_rail.leftCols(4);
+  ss.dt = dt;
+  return ss;
+}
+
+TEST(ModelResampling, FiveMillisecondModelAtOneMillisecondIsTheExactZoh) {
+  const CarParameters p = test::table2();
+  const DiscreteStateSpace slow = analytic_as_identified(p, 0.005), fast = analytic_as_identified(p, 0.001);
+  const DiscreteStateSpace r = resample(slow, 0.001);
+  EXPECT_LT((r.A - fast.A).norm(), 1e-9 * fast.A.norm());
+  EXPECT_LT((r.B - fast.B).norm(), 1e-7 * fast.B.norm());
+  DiscreteStateSpace neg = slow;
+  neg.A(0, 0) = -0.5;
+  neg.A.row(0).tail(kStates - 1).setZero();
+  neg.A.col(0).tail(kStates - 1).setZero();
+  EXPECT_THROW(resample(neg, 0.001), std::runtime_error);
+}
+
+// the closed loop of a controller's law z -> u on its own design model
+Eigen::MatrixXd closed_loop(const ImSmcController& k) {
+  const int nz = static_cast<int>(k.A().rows());
+  Eigen::MatrixXd Kc(4, nz);
+  ImSmcOptions o = k.options();
+  for (int j = 0; j < nz; ++j) {  // linear part: the switching term is odd and bounded by eta
+    Eigen::VectorXd e = Eigen::VectorXd::Zero(nz);
+    e(j) = 1.0;
+    Kc.col(j) = k.law(e * 1e3);  // |s| >> delta: the switching term is ~ eta s/|s|, negligible at this scale
+    Kc.col(j) /= 1e3;
+  }
+  return k.A() + k.Bu() * Kc;
+}
+
+TEST(ImSmc, NominalClosedLoopIsStableAndReachesTheBoundaryLayer) {
+  const CarParameters p = test::table2();
+  const ImSmcController k(analytic_as_identified(p, 0.005), kOutputs, p, 1e-3, 0.005, NoiseModel{});
+  const Eigen::MatrixXd Acl = closed_loop(k);
+  const double radius = Acl.eigenvalues().cwiseAbs().maxCoeff();
+  EXPECT_LT(radius, 1.0);
+  // reaching (docs/control.md): the envelope of V = |s|^2 falls from block to block of
+  // 100 ms (the law does not predict the lag and the rollers ring, so V is
+  // not monotonic step by step) while outside the boundary layer, and s ends in it
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> n(0, 1);
+  const int nz = static_cast<int>(k.A().rows());
+  for (int trial = 0; trial < 5; ++trial) {
+    Eigen::VectorXd z(nz);
+    for (int i = 0; i < nz; ++i) z(i) = 1e-2 * n(rng);  // |s| ~ 100 delta
+    z.tail(4).setZero();
+    double previous = INFINITY;
+    int outside = 0;
+    for (int block = 0; block < 30; ++block) {
+      double vmax = 0;
+      for (int s = 0; s < 100; ++s) {
+        vmax = std::max(vmax, (k.sliding() * z).squaredNorm());
+        z = k.A() * z + k.Bu() * k.law(z);
+      }
+      if (std::sqrt(vmax) > 10 * k.options().delta) {
+        ++outside;
+        EXPECT_LT(vmax, previous) << "trial " << trial << " block " << block;
+      }
+      previous = vmax;
+    }
+    EXPECT_GT(outside, 0);  // the condition was exercised
+    EXPECT_LT((k.sliding() * z).norm(), 10 * k.options().delta);
+  }
+}
+
+// a controller on a plant whose parameters differ from the design, fed by the
+// plant's sensors; returns the RMS of x_c'' over the last 5 s of 10 s of rail
+double closed_loop_rms(Controller& c, const CarParameters& plant, double lag_s, uint64_t seed) {
+  const DesignModel pm = analytic_design_model(plant, 1e-3, lag_s);
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> n(0, 1);
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(pm.states()), u = Eigen::VectorXd::Zero(4), r(8);
+  Measurement y;
+  Forces f{};
+  double ss = 0;
+  long count = 0;
+  Eigen::VectorXd xr_prev = Eigen::VectorXd::Zero(4);
+  for (long s = 0; s < 10000; ++s) {
+    const Eigen::VectorXd ym = pm.C * z + pm.Du * u;
+    y.a_com = ym(0), y.a_floor = ym(1), y.theta = ym(2), y.theta_dot = ym(3);
+    for (int i = 0; i < 4; ++i) y.gap[i] = ym(4 + i);
+    c.compute(y, f);
+    for (int i = 0; i < 4; ++i) u(i) = f[i];
+    // a rough rail: white displacement, its rate by differences
+    for (int i = 0; i < 4; ++i) {
+      r(i) = 1e-4 * n(rng);
+      r(4 + i) = (r(i) - xr_prev(i)) / 1e-3 * 0.05;
+      xr_prev(i) = r(i);
+    }
+    if (s >= 5000) {
+      const double a = pm.Cp.row(0).dot(z) + pm.Dp.row(0).dot(u);
+      ss += a * a;
+      ++count;
+    }
+    z = pm.A * z + pm.Bu * u + pm.Br * r;
+    if (!std::isfinite(z(0)) || std::abs(z(0)) > 1) return INFINITY;
+  }
+  return std::sqrt(ss / count);
+}
+
+class Zero final : public Controller {
+ public:
+  std::string name() const override { return "zero"; }
+  std::string sensors_used() const override { return "none"; }
+  void reset() override {}
+  void compute(const Measurement&, Forces& u) override { u.fill(0); }
+};
+
+TEST(ImSmc, StaysStableWithThirtyPercentErrorInMassAndContactStiffness) {
+  const CarParameters design = test::table2();
+  for (double dm : {0.7, 1.0, 1.3})
+    for (double dk : {0.7, 1.0, 1.3}) {
+      CarParameters plant = design;
+      plant.m_c *= dm;
+      plant.I_c *= dm;
+      for (double& k : plant.k2) k *= dk;
+      ImSmcController c(analytic_as_identified(design, 0.005), kOutputs, design, 1e-3, 0.005, NoiseModel{});
+      Zero passive;
+      const double rms = closed_loop_rms(c, plant, 0.005, 11), rms0 = closed_loop_rms(passive, plant, 0.005, 11);
+      EXPECT_TRUE(std::isfinite(rms)) << "mass x" << dm << ", k2 x" << dk;
+      EXPECT_LT(rms, 0.5 * rms0) << "mass x" << dm << ", k2 x" << dk;  // still controls, not just bounded
+    }
+}
+
+TEST(ControlStep, ImSmcAndLqgAllocateNothing) {
+  const CarParameters p = test::table2();
+  ImSmcController smc(analytic_as_identified(p, 0.005), kOutputs, p, 1e-3, 0.005, NoiseModel{});
+  LqgController lqg(analytic_design_model(p, 1e-3, 0.005), p, LqrWeights{}, NoiseModel{}, false, "lqg");
+  Measurement y;
+  y.a_com = 0.01, y.theta = 1e-6, y.gap[0] = 1e-5;
+  Forces u{};
+  smc.compute(y, u);
+  lqg.compute(y, u);
+  const long before = g_allocations.load();
+  for (int k = 0; k < 100; ++k) {
+    smc.compute(y, u);
+    lqg.compute(y, u);
+  }
+  EXPECT_EQ(g_allocations.load(), before);
+}
+
+TEST(Lqg, DesignIsStableAndBeatsPassiveOnTheModel) {
+  const CarParameters p = test::table2();
+  const DesignModel dm = analytic_design_model(p, 1e-3, 0.005);
+  const LqgGains g = design_lqg(dm, LqrWeights{}, NoiseModel{});
+  EXPECT_LT((dm.A - dm.Bu * g.K).eigenvalues().cwiseAbs().maxCoeff(), 1.0);
+  EXPECT_LT((dm.A - dm.A * g.L * dm.C).eigenvalues().cwiseAbs().maxCoeff(), 1.0);
+  LqgController c(dm, p, LqrWeights{}, NoiseModel{}, false, "lqg");
+  Zero passive;
+  EXPECT_LT(closed_loop_rms(c, p, 0.005, 5), 0.3 * closed_loop_rms(passive, p, 0.005, 5));
+}
+
+TEST(GaLqr, SameSeedSameWeightsAndNoWorseThanTheHandWeights) {
+  const CarParameters p = test::table2();
+  const DesignModel dm = analytic_design_model(p, 1e-3, 0.005);
+  std::mt19937_64 rng(9);
+  std::normal_distribution<double> n(0, 1);
+  Eigen::MatrixXd R(3000, 8);
+  for (int k = 0; k < R.rows(); ++k)
+    for (int i = 0; i < 4; ++i) R(k, i) = 1e-4 * n(rng), R(k, 4 + i) = 0;
+  GaOptions o;
+  o.population = 8;
+  o.generations = 3;
+  o.warmup_s = 1;
+  const GaResult a = tune_lqr_weights(dm, p.u_max, NoiseModel{}, R, o), b = tune_lqr_weights(dm, p.u_max, NoiseModel{}, R, o);
+  EXPECT_EQ(a.weights.q, b.weights.q);
+  EXPECT_EQ(a.weights.r, b.weights.r);
+  EXPECT_LE(a.cost, a.initial_cost);
+  EXPECT_GT(a.evaluations, o.population);
+  EXPECT_DOUBLE_EQ(a.cost, lqg_training_cost(dm, p.u_max, a.weights, NoiseModel{}, R, o.seed + 101, o.warmup_s));
+}
+
+}  // namespace
+}  // namespace elevsim
