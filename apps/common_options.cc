@@ -1,5 +1,10 @@
 #include "apps/common_options.h"
 
+#include <cmath>
+#include <sstream>
+
+#include "analysis/input_error.h"
+
 namespace elevsim {
 
 const char* const kRailHelp =
@@ -51,10 +56,47 @@ void add_control_options(CLI::App& app, ControlOptions& o) {
   app.add_option("--delay", o.delay_s, "measurement delay (s), rounded to whole control periods")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  app.add_option("--smc", o.smc, "IM-SMC law parameters KEY=VALUE,...: lambda_x, lambda_theta (1/s), q (1/s), "
+                                 "eta (m/s^2), delta (m/s), horizon (steps), mu, law_with_lag (0/1); see docs/control.md");
   app.add_option("--actuator-lag", o.actuator_lag_s, "first-order time constant of the guide-shoe actuators (s)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
 }
+
+namespace {
+ImSmcOptions parse_smc(const std::string& spec) {
+  ImSmcOptions o;
+  std::stringstream ss(spec);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (item.empty()) continue;
+    const auto eq = item.find('=');
+    const std::string key = item.substr(0, eq);
+    double v = 0;
+    try {
+      size_t used = 0;
+      if (eq == std::string::npos) throw std::invalid_argument("no value");
+      v = std::stod(item.substr(eq + 1), &used);
+      if (used != item.size() - eq - 1) throw std::invalid_argument("trailing text");
+    } catch (const std::exception&) {
+      throw InputError("--smc: '" + item + "' is not KEY=NUMBER");
+    }
+    if (key == "lambda_x") o.lambda_x = v;
+    else if (key == "lambda_theta") o.lambda_theta = v;
+    else if (key == "q") o.q = v;
+    else if (key == "eta") o.eta = v;
+    else if (key == "delta") o.delta = v;
+    else if (key == "horizon") o.horizon = static_cast<int>(v);
+    else if (key == "mu") o.mu = v;
+    else if (key == "law_with_lag") o.law_with_lag = v != 0;
+    else
+      throw InputError("--smc: unknown key '" + key + "' (lambda_x, lambda_theta, q, eta, delta, horizon, mu, law_with_lag)");
+    if (!(v >= 0) || (key == "horizon" && (v < 1 || v != std::floor(v))) || (key == "delta" && !(v > 0)))
+      throw InputError("--smc: " + key + " out of range");
+  }
+  return o;
+}
+}  // namespace
 
 HostOptions host_options(const ControlOptions& o, uint64_t seed) {
   HostOptions h;
@@ -70,6 +112,7 @@ ControllerSetup controller_setup(const ControlOptions& o) {
   ControllerSetup s;
   s.control_period_s = 1.0 / o.control_rate_hz;
   s.actuator_lag_s = o.actuator_lag_s;
+  s.smc = parse_smc(o.smc);
   return s;
 }
 

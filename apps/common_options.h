@@ -30,6 +30,7 @@ struct ControlOptions {
   std::string noise = "on";
   double delay_s = 0;
   double actuator_lag_s = 0.005;
+  std::string smc;  // --smc KEY=VALUE,...: the IM-SMC law's parameters
 };
 
 void add_car_options(CLI::App& app, CarOptions& o);

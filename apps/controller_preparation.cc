@@ -83,6 +83,8 @@ ControllerSetup& load_identified_model(const std::string& file, ControllerSetup&
   if (static_cast<long>(setup.identified_outputs.size()) != ss.C.rows())
     throw InputError(file + ": outputs do not match the rows of C");
   setup.identified = ss;
+  // elevsim identify block-averages its records; a model of point samples says so
+  setup.smc.block_mean_outputs = j.value("output_sampling", "block_mean") == "block_mean";
   return setup;
 }
 
@@ -152,6 +154,7 @@ ControllerSetup prepare_controller(const std::string& name, const EngineModel& e
       ExperimentOptions e;
       e.seed = rail.seed + 2000;
       e.gap_outputs = true;  // the gap sensors a car with active guides carries
+      e.dt = 0.002;          // 5 ms block means blur the roller band the law acts in (docs/control.md)
       RailOptions ir = rail;
       ir.seed = e.seed;
       const auto r = build_rail(ir, engine, e.duration_s);

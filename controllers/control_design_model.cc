@@ -13,26 +13,32 @@ const std::vector<std::string>& sensor_names() {
   return n;
 }
 
-void append_discrete_lag(Eigen::MatrixXd& A, Eigen::MatrixXd& Bu, Eigen::MatrixXd& Br, Eigen::MatrixXd& C,
-                         Eigen::MatrixXd& Du, double dt, double lag_s) {
-  if (lag_s <= 0) return;
-  const int n = static_cast<int>(A.rows()), m = static_cast<int>(Bu.cols());
-  const double a = std::exp(-dt / lag_s);
-  Eigen::MatrixXd A2 = Eigen::MatrixXd::Zero(n + m, n + m);
-  A2.topLeftCorner(n, n) = A;
-  A2.topRightCorner(n, m) = Bu;  // the plant is driven by the applied force f(k)
-  A2.bottomRightCorner(m, m) = a * Eigen::MatrixXd::Identity(m, m);
-  Eigen::MatrixXd Bu2 = Eigen::MatrixXd::Zero(n + m, m);
-  Bu2.bottomRows(m) = (1 - a) * Eigen::MatrixXd::Identity(m, m);
-  Eigen::MatrixXd Br2 = Eigen::MatrixXd::Zero(n + m, Br.cols());
-  Br2.topRows(n) = Br;
-  Eigen::MatrixXd C2(C.rows(), n + m);
-  C2 << C, Du;  // y sees f, not the command
-  A = A2;
-  Bu = Bu2;
-  Br = Br2;
-  C = C2;
-  Du = Eigen::MatrixXd::Zero(C.rows(), m);
+LagModel discretize_with_lag(const Eigen::MatrixXd& Ac, const Eigen::MatrixXd& Bu, const Eigen::MatrixXd& Br,
+                             const Eigen::MatrixXd& C, const Eigen::MatrixXd& Du, double dt, double lag_s) {
+  const int n = static_cast<int>(Ac.rows()), m = static_cast<int>(Bu.cols()), nr = static_cast<int>(Br.cols());
+  const int nl = lag_s > 0 ? m : 0;
+  // [x; f]' = [Ac Bu; 0 -I/tau] [x; f] + [0; I/tau] u + [Br; 0] r   (lag_s > 0)
+  // x' = Ac x + Bu u + Br r                                           (no lag)
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n + nl, n + nl), B = Eigen::MatrixXd::Zero(n + nl, m + nr);
+  A.topLeftCorner(n, n) = Ac;
+  if (nl) {
+    A.topRightCorner(n, m) = Bu;
+    A.bottomRightCorner(m, m) = -Eigen::MatrixXd::Identity(m, m) / lag_s;
+    B.bottomLeftCorner(m, m) = Eigen::MatrixXd::Identity(m, m) / lag_s;
+  } else {
+    B.topLeftCorner(n, m) = Bu;
+  }
+  B.topRightCorner(n, nr) = Br;
+  const ZohSystem z = discretize_zoh(A, B, dt);
+  LagModel out;
+  out.A = z.Ad;
+  out.Bu = z.Bd.leftCols(m);
+  out.Br = z.Bd.rightCols(nr);
+  out.C.resize(C.rows(), n + nl);
+  out.C.leftCols(n) = C;
+  if (nl) out.C.rightCols(m) = Du;  // the outputs see the applied force f, a state
+  out.Du = nl ? Eigen::MatrixXd::Zero(C.rows(), m) : Du;
+  return out;
 }
 
 DesignModel analytic_design_model(const CarParameters& p, double dt, double lag_s) {
@@ -68,20 +74,16 @@ DesignModel analytic_design_model(const CarParameters& p, double dt, double lag_
   DesignModel dm;
   dm.dt = dt;
   dm.lag_s = lag_s;
-  // discretise [A | B_u B_rail] with inputs held over a period
-  Eigen::MatrixXd B(kStates, kForceInputs + kRailInputs);
-  B << ss.B_u, ss.B_rail;
-  const ZohSystem z = discretize_zoh(ss.A, B, dt);
-  dm.A = z.Ad;
-  dm.Bu = z.Bd.leftCols(kForceInputs);
-  dm.Br = z.Bd.rightCols(kRailInputs);
-  dm.C = Cy;
-  dm.Du = Dy;
-  Eigen::MatrixXd Cp2 = Cp, Dp2 = Dp, A = dm.A, Bu = dm.Bu, Br = dm.Br;
-  append_discrete_lag(dm.A, dm.Bu, dm.Br, dm.C, dm.Du, dt, lag_s);
-  append_discrete_lag(A, Bu, Br, Cp2, Dp2, dt, lag_s);
-  dm.Cp = Cp2;
-  dm.Dp = Dp2;
+  // the lag appended in continuous time, then the whole held over a period
+  const LagModel y = discretize_with_lag(ss.A, ss.B_u, ss.B_rail, Cy, Dy, dt, lag_s);
+  const LagModel perf = discretize_with_lag(ss.A, ss.B_u, ss.B_rail, Cp, Dp, dt, lag_s);
+  dm.A = y.A;
+  dm.Bu = y.Bu;
+  dm.Br = y.Br;
+  dm.C = y.C;
+  dm.Du = y.Du;
+  dm.Cp = perf.C;
+  dm.Dp = perf.Du;
   return dm;
 }
 

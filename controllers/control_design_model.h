@@ -13,6 +13,7 @@
 #include <Eigen/Dense>
 
 #include "controllers/car_parameters.h"
+#include "controllers/discretization.h"
 
 namespace elevsim {
 
@@ -40,10 +41,13 @@ struct DesignModel {
 // (inputs u and r held over a period)
 DesignModel analytic_design_model(const CarParameters& p, double dt, double lag_s);
 
-// augment a discrete plant x(k+1) = A x + B f (f the applied forces, first four
-// inputs of B... given as Bu) with the lag f(k+1) = a f + (1 - a) u, a = exp(-dt/tau)
-// (the exact discretisation for u held over a period; the plant sees f(k)).
-void append_discrete_lag(Eigen::MatrixXd& A, Eigen::MatrixXd& Bu, Eigen::MatrixXd& Br, Eigen::MatrixXd& C,
-                         Eigen::MatrixXd& Du, double dt, double lag_s);
+// x' = Ac x + Bu u + Br r, y = C x + Du u with the lag f' = (u - f) / tau
+// appended in continuous time (state [x; f], the plant driven by f), discretised
+// by zero-order hold of u and r at dt. lag_s = 0: no lag state.
+struct LagModel {
+  Eigen::MatrixXd A, Bu, Br, C, Du;
+};
+LagModel discretize_with_lag(const Eigen::MatrixXd& Ac, const Eigen::MatrixXd& Bu, const Eigen::MatrixXd& Br,
+                             const Eigen::MatrixXd& C, const Eigen::MatrixXd& Du, double dt, double lag_s);
 
 }  // namespace elevsim

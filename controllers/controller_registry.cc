@@ -28,9 +28,8 @@ std::unique_ptr<Controller> make_controller(const std::string& name, const CarPa
   }
   if (name == "im-smc") {
     if (!s.identified) throw std::invalid_argument("im-smc needs an identified model");
-    ImSmcOptions o;
     return std::make_unique<ImSmcController>(*s.identified, s.identified_outputs, p, s.control_period_s,
-                                             s.actuator_lag_s, s.noise, o);
+                                             s.actuator_lag_s, s.noise, s.smc);
   }
   throw std::invalid_argument("unknown controller '" + name + "'");
 }

@@ -11,6 +11,7 @@
 
 #include "controllers/controller.h"
 #include "controllers/hankel_toeplitz_model.h"
+#include "controllers/im_smc_controller.h"
 #include "controllers/lqg_controller.h"
 
 namespace elevsim {
@@ -22,7 +23,7 @@ struct ControllerSetup {
   LqrWeights lqr;                 // lqg, lqr-oracle; ga-lqr: the tuned weights
   std::optional<DiscreteStateSpace> identified;  // im-smc: the identified model (inputs u1..4, xr1..4)
   std::vector<std::string> identified_outputs;
-  bool adapt = true;              // im-smc: online update of the model
+  ImSmcOptions smc;               // im-smc: the law's parameters
 };
 
 std::vector<std::string> controller_names();

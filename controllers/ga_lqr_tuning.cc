@@ -38,10 +38,9 @@ double lqg_training_cost(const DesignModel& dm, const std::array<double, kShoes>
     for (int i = 0; i < kSensors; ++i) y(i) += sd(i) * normal(rng);
     zp = zh + L * (y - dm.C * zh - dm.Du * u);
     u = -K * zp;
-    for (int i = 0; i < kShoes; ++i) {
+    for (int i = 0; i < kShoes; ++i)
       if (std::abs(u(i)) > u_max[i]) excess += std::pow((std::abs(u(i)) - u_max[i]) / u_max[i], 2);
-      u(i) = std::clamp(u(i), -u_max[i], u_max[i]);
-    }
+    limit_forces(u, u_max);
     if (s >= first) {
       const double a = dm.Cp.row(0).dot(z) + dm.Dp.row(0).dot(u);  // x_c''
       sum_a2 += a * a;

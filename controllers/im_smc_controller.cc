@@ -7,6 +7,7 @@
 #include "controllers/control_design_model.h"
 #include "controllers/model_resampling.h"
 #include "controllers/riccati.h"
+#include <unsupported/Eigen/MatrixFunctions>
 
 namespace elevsim {
 
@@ -29,16 +30,29 @@ ImSmcController::ImSmcController(const DiscreteStateSpace& identified, const std
   const int n = static_cast<int>(identified.A.rows());
 
   // the identified model at the control period, with the actuator lag appended
-  const DiscreteStateSpace ss = resample(identified, dt);
-  Eigen::MatrixXd A = ss.A, Bu = ss.B.leftCols(4), Br = ss.B.rightCols(4), C = ss.C, Du = ss.D.leftCols(4);
-  append_discrete_lag(A, Bu, Br, C, Du, dt, lag_s);
+  ContinuousModel cm = to_continuous(identified);
+  if (opt.block_mean_outputs) {
+    // the identification's outputs are means over each sample (block-mean
+    // decimation): y_mean(k) = C M x(k) with M = (1/T) int_0^T exp(Ac t) dt, so
+    // the point-sampled output matrix is C M^{-1} (docs/control.md)
+    const int nn = static_cast<int>(cm.Ac.rows());
+    Eigen::MatrixXd aug = Eigen::MatrixXd::Zero(2 * nn, 2 * nn);
+    aug.topLeftCorner(nn, nn) = cm.Ac * identified.dt;
+    aug.topRightCorner(nn, nn) = Eigen::MatrixXd::Identity(nn, nn) * identified.dt;
+    const Eigen::MatrixXd M = aug.exp().topRightCorner(nn, nn) / identified.dt;
+    cm.C = cm.C * M.inverse();
+  }
+  DiscreteStateSpace ss = resample(identified, dt);
+  ss.C = cm.C;
+  const LagModel lm = discretize_with_lag(cm.Ac, cm.Bc.leftCols(4), cm.Bc.rightCols(4), cm.C, cm.D.leftCols(4), dt,
+                                          lag_s);
+  const Eigen::MatrixXd &A = lm.A, &Bu = lm.Bu, &Br = lm.Br, &C = lm.C, &Du = lm.Du;
   A_ = A;
   Bu_ = Bu;
   Br_ = Br;
   const int nz = static_cast<int>(A.rows());
 
   // sliding function s = Sigma z (Eqs. 17-18); velocities d/dt (C x) = C Ac x
-  const ContinuousModel cm = to_continuous(identified);
   Sigma_ = Eigen::MatrixXd::Zero(2, nz);
   Sigma_.row(0).head(n) = cm.C.row(ix) * cm.Ac + opt.lambda_x * cm.C.row(ix);
   Sigma_.row(1).head(n) = opt.rho_m * (cm.C.row(it) * cm.Ac + opt.lambda_theta * cm.C.row(it));
@@ -169,10 +183,11 @@ void ImSmcController::compute(const Measurement& y, Forces& u) {
   v_.noalias() -= (opt_.eta / (s_.norm() + opt_.delta)) * (Ge_ * s_);
   v_.noalias() -= Kz_ * zpost_;
   u_.noalias() = T_ * v_;
-  for (int i = 0; i < kShoes; ++i) {
-    u_(i) = std::clamp(u_(i), -u_max_[i], u_max_[i]);
-    u[i] = u_(i);
-  }
+  // force limit: scale the four forces together, so that the force and the
+  // moment keep their ratio (clipping one shoe alone would turn a moment
+  // demand into a force error)
+  limit_forces(u_, u_max_);
+  for (int i = 0; i < kShoes; ++i) u[i] = u_(i);
   z_.noalias() = A_ * zpost_;
   z_.noalias() += Bu_ * u_;
 }

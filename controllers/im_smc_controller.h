@@ -40,8 +40,9 @@ struct ImSmcOptions {
   double q = 20.0;            // linear reaching rate (1/s)
   double eta = 2e-3;          // switching gain (m/s^2)
   double delta = 1e-4;        // boundary layer (m/s)
-  int horizon = 5;            // prediction steps N of the equivalent control
-  bool law_with_lag = false;  // predict with the actuator lag in the law's model
+  int horizon = 2;            // prediction steps N of the equivalent control
+  bool law_with_lag = true;   // predict with the actuator lag in the law's model
+  bool block_mean_outputs = true;  // the model's outputs are block means (elevsim identify)
   double mu = 1e-3;           // weight on the virtual input, relative to the prediction's gain
   double rho_m = 1.5;         // length that scales the tilt row (m)
 };

@@ -71,6 +71,12 @@ LqgGains design_lqg(const DesignModel& dm, const LqrWeights& w, const NoiseModel
   return {design_lqr(dm, w), design_kalman(dm, noise)};
 }
 
+void limit_forces(Eigen::Ref<Eigen::VectorXd> u, const std::array<double, kShoes>& u_max) {
+  double over = 1;
+  for (int i = 0; i < kShoes; ++i) over = std::max(over, std::abs(u(i)) / u_max[i]);
+  u /= over;
+}
+
 LqgController::LqgController(const DesignModel& dm, const CarParameters& p, const LqrWeights& w,
                              const NoiseModel& noise, bool oracle, std::string name)
     : dm_(dm), g_(design_lqg(dm, w, noise)), oracle_(oracle), name_(std::move(name)), u_max_(p.u_max) {
@@ -110,10 +116,8 @@ void LqgController::compute(const Measurement& y, Forces& u) {
     zpost_.noalias() += g_.L * e_;
   }
   u_.noalias() = -g_.K * zpost_;
-  for (int i = 0; i < kShoes; ++i) {
-    u_(i) = std::clamp(u_(i), -u_max_[i], u_max_[i]);
-    u[i] = u_(i);
-  }
+  limit_forces(u_, u_max_);
+  for (int i = 0; i < kShoes; ++i) u[i] = u_(i);
   // time update x_{k+1|k} = A x_{k|k} + Bu u_k, and the lag model of the commands
   z_.noalias() = dm_.A * zpost_;
   z_.noalias() += dm_.Bu * u_;

@@ -45,6 +45,10 @@ LqgGains design_lqg(const DesignModel& dm, const LqrWeights& w, const NoiseModel
 Eigen::MatrixXd design_lqr(const DesignModel& dm, const LqrWeights& w);        // K
 Eigen::MatrixXd design_kalman(const DesignModel& dm, const NoiseModel& noise);  // L
 
+// The force limit applied to a command vector: all four scaled by the same
+// factor, so that the direction (the force and moment it asks for) is kept.
+void limit_forces(Eigen::Ref<Eigen::VectorXd> u, const std::array<double, kShoes>& u_max);
+
 class LqgController final : public Controller {
  public:
   LqgController(const DesignModel& dm, const CarParameters& p, const LqrWeights& w, const NoiseModel& noise,

@@ -21,6 +21,12 @@ namespace {
 
 const std::vector<std::string> kOutputs = {"x_c", "theta", "a_com", "theta_ddot", "gap1", "gap2", "gap3", "gap4"};
 
+ImSmcOptions point_sampled() {  // the analytic model's outputs are point samples, not block means
+  ImSmcOptions o;
+  o.block_mean_outputs = false;
+  return o;
+}
+
 // the analytic car as an "identified" model: inputs u1..4, xr1..4 (the rail
 // velocity enters as the derivative of x_r: c2 v_r is folded into a FOH-free
 // ZOH of x_r alone, which is what an identified model sees), outputs kOutputs
@@ -71,7 +77,7 @@ Eigen::MatrixXd closed_loop(const ImSmcController& k) {
 
 TEST(ImSmc, NominalClosedLoopIsStableAndReachesTheBoundaryLayer) {
   const CarParameters p = test::table2();
-  const ImSmcController k(analytic_as_identified(p, 0.005), kOutputs, p, 1e-3, 0.005, NoiseModel{});
+  const ImSmcController k(analytic_as_identified(p, 0.005), kOutputs, p, 1e-3, 0.005, NoiseModel{}, point_sampled());
   const Eigen::MatrixXd Acl = closed_loop(k);
   const double radius = Acl.eigenvalues().cwiseAbs().maxCoeff();
   EXPECT_LT(radius, 1.0);
@@ -155,7 +161,7 @@ TEST(ImSmc, StaysStableWithThirtyPercentErrorInMassAndContactStiffness) {
       plant.m_c *= dm;
       plant.I_c *= dm;
       for (double& k : plant.k2) k *= dk;
-      ImSmcController c(analytic_as_identified(design, 0.005), kOutputs, design, 1e-3, 0.005, NoiseModel{});
+      ImSmcController c(analytic_as_identified(design, 0.005), kOutputs, design, 1e-3, 0.005, NoiseModel{}, point_sampled());
       Zero passive;
       const double rms = closed_loop_rms(c, plant, 0.005, 11), rms0 = closed_loop_rms(passive, plant, 0.005, 11);
       EXPECT_TRUE(std::isfinite(rms)) << "mass x" << dm << ", k2 x" << dk;
@@ -165,7 +171,7 @@ TEST(ImSmc, StaysStableWithThirtyPercentErrorInMassAndContactStiffness) {
 
 TEST(ControlStep, ImSmcAndLqgAllocateNothing) {
   const CarParameters p = test::table2();
-  ImSmcController smc(analytic_as_identified(p, 0.005), kOutputs, p, 1e-3, 0.005, NoiseModel{});
+  ImSmcController smc(analytic_as_identified(p, 0.005), kOutputs, p, 1e-3, 0.005, NoiseModel{}, point_sampled());
   LqgController lqg(analytic_design_model(p, 1e-3, 0.005), p, LqrWeights{}, NoiseModel{}, false, "lqg");
   Measurement y;
   y.a_com = 0.01, y.theta = 1e-6, y.gap[0] = 1e-5;
