@@ -114,6 +114,10 @@ int run(const RunArgs& a) {
 
   write_file_atomically(out.staged("timeseries.csv"), to_csv(ts));
   write_file_atomically(out.staged("metrics.json"), metrics.dump(2) + "\n");
+  if (a.controller == "im-smc" && a.prep.identified_file.empty())  // the model identified first, for reuse
+    write_file_atomically(out.staged("identified_model.json"), identified_model_json(setup, a.car.load.load).dump() + "\n");
+  if (a.controller == "ga-lqr" && a.prep.weights_file.empty())
+    write_file_atomically(out.staged("ga_lqr_weights.json"), prepared["weights"].dump(2) + "\n");
   plot_run(ts, mo, out, a.car.load.load + " load, " + controller->name());
   out.commit();
   print_metrics(metrics);

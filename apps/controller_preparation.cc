@@ -88,6 +88,26 @@ ControllerSetup& load_identified_model(const std::string& file, ControllerSetup&
   return setup;
 }
 
+nlohmann::json identified_model_json(const ControllerSetup& s, const std::string& load) {
+  auto matrix = [](const Eigen::MatrixXd& M) {
+    nlohmann::json j = nlohmann::json::array();
+    for (int r = 0; r < M.rows(); ++r) {
+      std::vector<double> row(M.cols());
+      for (int c = 0; c < M.cols(); ++c) row[c] = M(r, c);
+      j.push_back(row);
+    }
+    return j;
+  };
+  const DiscreteStateSpace& ss = *s.identified;
+  return {{"format", "elevsim-identified-model-1"},
+          {"dt_s", ss.dt},
+          {"inputs", {"u1", "u2", "u3", "u4", "xr1", "xr2", "xr3", "xr4"}},
+          {"outputs", s.identified_outputs},
+          {"output_sampling", s.smc.block_mean_outputs ? "block_mean" : "point"},
+          {"load", load},
+          {"state_space", {{"A", matrix(ss.A)}, {"B", matrix(ss.B)}, {"C", matrix(ss.C)}, {"D", matrix(ss.D)}}}};
+}
+
 nlohmann::json lqr_weights_json(const LqrWeights& w) {
   nlohmann::json q;
   for (int i = 0; i < kPerformance; ++i) q[kPerfKeys[i]] = w.q[i];

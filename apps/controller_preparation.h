@@ -31,5 +31,7 @@ ControllerSetup prepare_controller(const std::string& name, const EngineModel& e
 ControllerSetup& load_identified_model(const std::string& file, ControllerSetup& setup);
 LqrWeights load_lqr_weights(const std::string& file);
 nlohmann::json lqr_weights_json(const LqrWeights& w);
+// setup.identified as an identified_model.json that --identified loads back
+nlohmann::json identified_model_json(const ControllerSetup& setup, const std::string& load);
 
 }  // namespace elevsim

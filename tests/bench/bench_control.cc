@@ -1,0 +1,80 @@
+// One control step of each controller (observer update and law), and the
+// engine stepping with each controller in the callback.
+
+#include <benchmark/benchmark.h>
+
+#include "controllers/control_design_model.h"
+#include "controllers/controller_registry.h"
+#include "controllers/im_smc_controller.h"
+#include "controllers/lqg_controller.h"
+#include "controllers/car_state_space.h"
+#include "controllers/discretization.h"
+#include "plugin/controller_host.h"
+#include "plugin/engine_model.h"
+
+namespace {
+
+using elevsim::EngineModel;
+
+// the analytic car at 5 ms as an identified model with gap outputs
+elevsim::DiscreteStateSpace analytic_model(const elevsim::CarParameters& p) {
+  using O = elevsim::Output;
+  auto c = elevsim::make_state_space(p, {O::CarDisplacement, O::Tilt, O::CarAcceleration, O::TiltAcceleration,
+                                         O::Shoe1, O::Shoe2, O::Shoe3, O::Shoe4});
+  for (int i = 0; i < 4; ++i) c.C.row(4 + i) -= c.C.row(0) + p.h[i] * c.C.row(1);
+  Eigen::MatrixXd B(12, 8), D(8, 8);
+  B << c.B_u, c.B_rail.leftCols(4);
+  D << c.D_u, c.D_rail.leftCols(4);
+  const auto z = elevsim::discretize_zoh(c.A, B, 0.005);
+  return {z.Ad, z.Bd, c.C, D, 0.005};
+}
+
+std::unique_ptr<elevsim::Controller> make(const std::string& name, const EngineModel& e) {
+  elevsim::ControllerSetup s;
+  s.identified = analytic_model(e.parameters());
+  s.identified_outputs = {"x_c", "theta", "a_com", "theta_ddot", "gap1", "gap2", "gap3", "gap4"};
+  s.smc.block_mean_outputs = false;
+  return elevsim::make_controller(name, e.parameters(), s);
+}
+
+void BM_ControlStep(benchmark::State& state, const std::string& name) {
+  const auto engine = EngineModel::load("");
+  auto c = make(name, engine);
+  elevsim::Measurement y;
+  y.a_com = 0.01;
+  y.gap[0] = 1e-5;
+  elevsim::Forces u{};
+  for (auto _ : state) {
+    y.t += 1e-3;
+    c->compute(y, u);
+    benchmark::DoNotOptimize(u[0]);
+  }
+  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK_CAPTURE(BM_ControlStep, lqg, std::string("lqg"));
+BENCHMARK_CAPTURE(BM_ControlStep, im_smc, std::string("im-smc"));
+BENCHMARK_CAPTURE(BM_ControlStep, lqr_oracle, std::string("lqr-oracle"));
+
+// engine steps per second with each controller hosted in the callback
+void BM_EngineWithController(benchmark::State& state, const std::string& name) {
+  const auto engine = EngineModel::load("");
+  auto c = make(name, engine);
+  elevsim::DataPtr d = engine.make_data();
+  elevsim::RailContext ctx;
+  ctx.duration_s = 30;
+  ctx.h = engine.parameters().h;
+  auto rail = elevsim::make_rail("white", ctx);
+  {
+    elevsim::ControllerHost host(engine, d.get(), c.get(), *rail);
+    for (auto _ : state) {
+      mj_step(engine.model(), d.get());
+      if (d->time >= ctx.duration_s) mj_resetData(engine.model(), d.get());
+    }
+  }
+  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK_CAPTURE(BM_EngineWithController, passive, std::string("passive"));
+BENCHMARK_CAPTURE(BM_EngineWithController, lqg, std::string("lqg"));
+BENCHMARK_CAPTURE(BM_EngineWithController, im_smc, std::string("im-smc"));
+
+}  // namespace
