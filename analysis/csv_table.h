@@ -27,4 +27,9 @@ std::string to_csv(const Table& t);
 // field that is not a finite number, or of a row with the wrong field count.
 Table read_csv(const std::filesystem::path& file, bool* header_found = nullptr);
 
+// The sample time of a table's time column (time_column empty: the first
+// column). Throws InputError naming the file and line where the steps are not
+// uniform (within 0.1%), or when there are fewer than 3 samples.
+double uniform_sample_time(const Table& t, const std::string& file, const std::string& time_column);
+
 }  // namespace elevsim

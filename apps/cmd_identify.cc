@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "analysis/atomic_output.h"
+#include "analysis/csv_table.h"
 #include "analysis/gnuplot.h"
 #include "analysis/indicators.h"
 #include "analysis/input_error.h"
@@ -30,6 +31,19 @@ struct IdentifyArgs {
   double validation_duration_s = 30;
   double warmup_s = 10;
   std::string out = "elevsim-identify";
+  // recorded data instead of the engine
+  std::string data, data_outputs, time_column;
+  bool dt_given = false;  // --dt on the command line (with --data: the record's sample time)
+  double holdout = 0.3;
+};
+
+// the training and validation records, and where validation starts in `valid`
+struct Records {
+  ExperimentData train, valid;
+  long eval_from = 0;    // first validation row that counts for the fit
+  long table1_from = 0;  // first validation row of Table 1
+  nlohmann::json validation;
+  std::string describe;
 };
 
 nlohmann::json matrix(const Eigen::MatrixXd& M) {
@@ -54,8 +68,7 @@ std::vector<double> col(const Eigen::MatrixXd& M, int c, long from = 0) {
   return v;
 }
 
-int run(IdentifyArgs a) {
-  OutputFolder out(a.out);
+Records engine_records(IdentifyArgs& a, ProgressBar& bar) {
   const EngineModel engine = load_engine(a.car);
   if (a.inputs != "u,xr" && a.inputs != "xr,u" && a.inputs != "u" && a.inputs != "xr")
     throw InputError("--inputs: use u,xr (forces and rail, default), u or xr");
@@ -69,10 +82,10 @@ int run(IdentifyArgs a) {
   std::printf("elevsim identify: %s car, %s excitation %.0f N, %g s at dt %g s, inputs %s, sensor noise x%g\n",
               a.car.load.load.c_str(), a.exp.excite.c_str(), a.exp.amplitude_n, a.exp.duration_s, a.exp.dt,
               a.inputs.c_str(), a.exp.noise_scale);
-  ProgressBar bar("experiments");
+  Records r;
   const auto rail_train = build_rail(a.rail, engine, a.exp.duration_s);
   a.exp.seed = a.rail.seed;
-  const ExperimentData train = run_identification_experiment(engine, *rail_train, a.exp);
+  r.train = run_identification_experiment(engine, *rail_train, a.exp);
   bar.update(0.4);
   RailOptions vr = a.rail;
   vr.seed = vseed;
@@ -80,7 +93,84 @@ int run(IdentifyArgs a) {
   ve.seed = vseed;
   ve.duration_s = a.validation_duration_s;
   const auto rail_valid = build_rail(vr, engine, ve.duration_s);
-  const ExperimentData valid = run_identification_experiment(engine, *rail_valid, ve);
+  r.valid = run_identification_experiment(engine, *rail_valid, ve);
+  r.table1_from = std::lround(a.warmup_s / r.valid.dt);
+  r.validation = {{"seed", vseed}, {"duration_s", a.validation_duration_s}, {"warmup_s", a.warmup_s}};
+  r.describe = "the validation run (seed " + std::to_string(vseed) + ")";
+  r.validation["sensor_noise_rms"] = {{"x_c_m", kSensorNoiseRms[0] * a.exp.noise_scale},
+                                      {"theta_rad", kSensorNoiseRms[1] * a.exp.noise_scale},
+                                      {"a_com_m_s2", kSensorNoiseRms[2] * a.exp.noise_scale},
+                                      {"theta_ddot_rad_s2", kSensorNoiseRms[3] * a.exp.noise_scale}};
+  return r;
+}
+
+std::vector<std::string> names_list(const std::string& s, const char* flag) {
+  std::vector<std::string> v;
+  size_t b = 0;
+  while (b <= s.size()) {
+    const size_t e = std::min(s.find(',', b), s.size());
+    if (e == b) throw InputError(std::string(flag) + ": an empty column name in '" + s + "'");
+    v.push_back(s.substr(b, e - b));
+    b = e + 1;
+  }
+  return v;
+}
+
+// a recorded CSV: the first part trains, the last `holdout` validates; the
+// identified model runs free over the whole record and is scored on the holdout
+Records data_records(const IdentifyArgs& a) {
+  if (a.inputs.empty() || a.data_outputs.empty())
+    throw InputError("--data needs --inputs COLS and --outputs COLS (comma-separated column names)");
+  if (!(a.holdout > 0 && a.holdout < 1)) throw InputError("--holdout must be in (0, 1)");
+  bool header = false;
+  const Table t = read_csv(a.data, &header);
+  if (!header) throw InputError(a.data + ": the first row must name the columns");
+  const double dt = a.dt_given ? a.exp.dt : uniform_sample_time(t, a.data, a.time_column);
+  if (!(dt > 0)) throw InputError("--dt must be positive (s)");
+  Records r;
+  auto fill = [&](const std::vector<std::string>& cols, const char* flag, Eigen::MatrixXd& M,
+                  std::vector<std::string>& names) {
+    M.resize(t.rows(), cols.size());
+    for (size_t j = 0; j < cols.size(); ++j) {
+      if (!t.has(cols[j])) throw InputError(std::string(flag) + ": " + a.data + " has no column '" + cols[j] + "'");
+      const auto& c = t.column(cols[j]);
+      for (size_t k = 0; k < c.size(); ++k) M(k, j) = c[k];
+      names.push_back(cols[j]);
+    }
+  };
+  ExperimentData all;
+  all.dt = dt;
+  fill(names_list(a.inputs, "--inputs"), "--inputs", all.F, all.input_names);
+  fill(names_list(a.data_outputs, "--outputs"), "--outputs", all.Y, all.output_names);
+  all.output_units.assign(all.output_names.size(), "as recorded");
+  const long n = static_cast<long>(t.rows()), split = std::lround(n * (1 - a.holdout));
+  if (split < 200 || n - split < 100)
+    throw InputError(a.data + ": " + std::to_string(n) + " samples are too few (at least 200 to train and 100 to "
+                     "validate with --holdout " + std::to_string(a.holdout) + ")");
+  r.train.dt = dt;
+  r.train.F = all.F.topRows(split);
+  r.train.Y = all.Y.topRows(split);
+  r.train.input_names = all.input_names;
+  r.train.output_names = all.output_names;
+  r.train.output_units = all.output_units;
+  r.valid = all;
+  r.eval_from = r.table1_from = split;
+  r.validation = {{"data", a.data}, {"holdout", a.holdout}, {"validation_from_s", split * dt},
+                  {"samples_total", n}};
+  r.describe = "the last " + std::to_string(static_cast<int>(std::lround(100 * a.holdout))) + "% of " + a.data;
+  std::printf("elevsim identify: %s, %ld samples at dt %g s, inputs %s, outputs %s, holdout %g\n", a.data.c_str(), n,
+              dt, a.inputs.c_str(), a.data_outputs.c_str(), a.holdout);
+  return r;
+}
+
+Eigen::MatrixXd from_row(const Eigen::MatrixXd& M, long k) { return M.bottomRows(M.rows() - k); }
+
+int run(IdentifyArgs a) {
+  OutputFolder out(a.out);
+  ProgressBar bar("identification");
+  const Records rec = a.data.empty() ? engine_records(a, bar) : data_records(a);
+  const ExperimentData& train = rec.train;
+  const ExperimentData& valid = rec.valid;
   bar.update(0.7);
 
   // anti-bias estimator: PO-MOESP + output-error refit
@@ -108,7 +198,7 @@ int run(IdentifyArgs a) {
   if (a.p == "auto") {
     double best = -1e300;
     for (int q = p_min; q <= std::max(p_min, 10); ++q) {
-      const Eigen::VectorXd f = fit_percent(valid.Y, baseline(q).simulate(valid.F));
+      const Eigen::VectorXd f = fit_percent(from_row(valid.Y, rec.eval_from), from_row(baseline(q).simulate(valid.F), rec.eval_from));
       const double score = f.allFinite() ? f.mean() : -1e300;
       if (score > best) {
         best = score;
@@ -129,11 +219,14 @@ int run(IdentifyArgs a) {
   bar.update(0.9);
 
   const Eigen::MatrixXd y_sub = lifted.simulate(valid.F), y_ls = ls.simulate(valid.F);
-  const Eigen::VectorXd fit_sub = fit_percent(valid.Y, y_sub), fit_ls = fit_percent(valid.Y, y_ls);
+  const Eigen::VectorXd fit_sub = fit_percent(from_row(valid.Y, rec.eval_from), from_row(y_sub, rec.eval_from));
+  const Eigen::VectorXd fit_ls = fit_percent(from_row(valid.Y, rec.eval_from), from_row(y_ls, rec.eval_from));
 
   // Table 1 of the paper: indicators of the car acceleration, measured and identified
-  const int ia = 2;
-  const long first = std::lround(a.warmup_s / valid.dt);
+  int ia = 0;  // the car acceleration: a_com when there is one, else the first output
+  for (size_t o = 0; o < train.output_names.size(); ++o)
+    if (train.output_names[o] == "a_com") ia = static_cast<int>(o);
+  const long first = rec.table1_from;
   WelchOptions wo;
   wo.segment = static_cast<int>(std::lround(4.096 / valid.dt));  // the 4.096 s segments of elevsim run
   const Indicator measured = compute_indicator(col(valid.Y, ia, first), 1 / valid.dt, wo);
@@ -156,11 +249,8 @@ int run(IdentifyArgs a) {
   j["eq15_free_run_spectral_radius"] = ls.free_run_radius();
   j["method"] = "PO-MOESP subspace (A, C) + output-error least squares (B, D, x0), lifted to the Hankel-Toeplitz "
                 "model at p; baseline: Eq. (15) least squares of the lifted model";
-  j["validation"] = {{"seed", vseed}, {"duration_s", a.validation_duration_s}, {"warmup_s", a.warmup_s}};
-  j["sensor_noise_rms"] = {{"x_c_m", kSensorNoiseRms[0] * a.exp.noise_scale},
-                           {"theta_rad", kSensorNoiseRms[1] * a.exp.noise_scale},
-                           {"a_com_m_s2", kSensorNoiseRms[2] * a.exp.noise_scale},
-                           {"theta_ddot_rad_s2", kSensorNoiseRms[3] * a.exp.noise_scale}};
+  j["validation"] = rec.validation;
+  j["table1_column"] = train.output_names[ia];
   j["table1"] = {{"measured", to_json(measured)}, {"identified", to_json(identified)}};
 
   nlohmann::json model;
@@ -169,7 +259,7 @@ int run(IdentifyArgs a) {
   model["p"] = p;
   model["inputs"] = train.input_names;
   model["outputs"] = train.output_names;
-  model["load"] = a.car.load.load;
+  model["load"] = a.data.empty() ? a.car.load.load : "recorded: " + a.data;
   model["state_space"] = {{"A", matrix(real.model.A)}, {"B", matrix(real.model.B)}, {"C", matrix(real.model.C)},
                           {"D", matrix(real.model.D)}};
   model["hankel_toeplitz"] = {{"Theta", matrix(lifted.Theta())}, {"Xi", matrix(lifted.Xi())}, {"Dp", matrix(lifted.Dp())}};
@@ -181,8 +271,8 @@ int run(IdentifyArgs a) {
   const Spectrum sm = welch_psd(col(valid.Y, ia, first), 1 / valid.dt, wo);
   const Spectrum si = welch_psd(col(y_sub, ia, first), 1 / valid.dt, wo);
   const bool drawn = plot_png(
-      {{"car acceleration on the validation run: measured (engine + sensor noise) and identified model, free run",
-        "t (s)", "a_com (m/s^2)", false, false, std::make_pair(a.warmup_s, a.warmup_s + 5.0),
+      {{train.output_names[ia] + " on " + rec.describe + ": measured and identified model, free run", "t (s)",
+        train.output_names[ia], false, false, std::make_pair(first * valid.dt, first * valid.dt + 5.0),
         {{"measured", t, col(valid.Y, ia)}, {"identified", t, col(y_sub, ia), "lines dt 2"}}},
        {"frequency domain (Welch PSD)", "f (Hz)", "(m/s^2)^2/Hz", false, true, std::make_pair(0.0, 40.0),
         {{"measured", sm.f_hz, sm.psd}, {"identified", si.f_hz, si.psd, "lines dt 2"}}}},
@@ -192,11 +282,11 @@ int run(IdentifyArgs a) {
 
   std::printf("  model order %d (singular values %.3g %.3g ... %.3g | %.3g), p = %d\n", n, real.singular_values(0),
               real.singular_values(1), real.singular_values(n - 1), real.singular_values(n), p);
-  std::printf("  free-run fit on the validation run (seed %lu), %%:\n  %-12s %12s %14s\n", (unsigned long)vseed,
-              "output", "identified", "Eq.15 baseline");
+  std::printf("  free-run fit on %s, %%:\n  %-12s %12s %14s\n", rec.describe.c_str(), "output", "identified",
+              "Eq.15 baseline");
   for (int o = 0; o < ny; ++o)
     std::printf("  %-12s %12.2f %14.2f\n", train.output_names[o].c_str(), fit_sub(o), fit_ls(o));
-  std::printf("  Table 1, car acceleration (m/s^2; FP in (m/s^2)^2/Hz):\n  %-14s %10s %10s %12s %10s %14s\n", "",
+  std::printf("  Table 1, %s (FP per Hz):\n  %-14s %10s %10s %12s %10s %14s\n", train.output_names[ia].c_str(), "",
               "Max", "Rms", "FB (Hz)", "FP", "FP at (Hz)");
   for (const auto& [name, ind] : {std::pair{"measured", measured}, std::pair{"identified", identified}})
     std::printf("  %-14s %10.4g %10.4g %5.2f-%5.2f %10.4g %14.2f\n", name, ind.max, ind.rms, ind.band_lo_hz,
@@ -223,13 +313,23 @@ Command add_identify_command(CLI::App& app) {
   sub->add_option("--duration", a->exp.duration_s, "identification experiment length (s)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  sub->add_option("--dt", a->exp.dt, "identification sample time (s), a multiple of 0.001")->capture_default_str();
+  sub->add_option("--dt", a->exp.dt, "identification sample time (s), a multiple of 0.001; with --data: the "
+                                     "record's sample time instead of its time column")
+      ->each([a](const std::string&) { a->dt_given = true; })
+      ->capture_default_str();
   sub->add_option("--p", a->p, "horizon p of the Hankel-Toeplitz model (samples), or auto (best validation fit "
                                "of the Eq. 15 baseline)")
       ->capture_default_str();
   sub->add_option("--order", a->order, "model order n (0: from the singular values)")->capture_default_str();
   sub->add_option("--block-rows", a->block_rows, "block rows of the subspace Hankel matrices")->capture_default_str();
-  sub->add_option("--inputs", a->inputs, "model inputs: u,xr (actuator forces N and rail displacements m), u, or xr")
+  sub->add_option("--inputs", a->inputs, "model inputs: u,xr (actuator forces N and rail displacements m), u, or xr; "
+                                         "with --data: the input columns, comma-separated")
+      ->capture_default_str();
+  sub->add_option("--data", a->data, "identify from a recorded CSV instead of the engine (header row of column "
+                                     "names; time in the first column unless --time)");
+  sub->add_option("--outputs", a->data_outputs, "with --data: the output columns, comma-separated");
+  sub->add_option("--time", a->time_column, "with --data: the time column (s)");
+  sub->add_option("--holdout", a->holdout, "with --data: the last fraction of the record kept for validation")
       ->capture_default_str();
   sub->add_option("--noise-scale", a->exp.noise_scale, "sensor noise, times the documented RMS (x_c 1e-6 m, "
                                                        "theta 1e-6 rad, a_com 3e-3 m/s^2, theta_ddot 3e-3 rad/s^2)")

@@ -50,18 +50,7 @@ int run(const RideArgs& a) {
   } catch (const InputError& e) {
     throw InputError("--column: " + a.data + ": " + e.what());
   }
-  double dt = a.dt;
-  if (dt == 0) {
-    const std::string tc = a.time_column.empty() ? t.names[0] : a.time_column;
-    const std::vector<double>& time = t.column(tc);
-    if (time.size() < 3) throw InputError(a.data + ": fewer than 3 samples");
-    dt = (time.back() - time.front()) / (time.size() - 1);
-    for (size_t i = 1; i < time.size(); ++i)
-      if (std::abs(time[i] - time[i - 1] - dt) > 1e-3 * dt)
-        throw InputError(a.data + ":" + std::to_string(t.lines[i]) + ": time column '" + tc + "' is not uniform" +
-                         " (step " + std::to_string(time[i] - time[i - 1]) + " s, mean " + std::to_string(dt) +
-                         " s); resample, or give --dt");
-  }
+  const double dt = a.dt != 0 ? a.dt : uniform_sample_time(t, a.data, a.time_column);
   if (!(dt > 0)) throw InputError("--dt or the time column: the sample time must be positive");
   const double fs = 1 / dt;
   if (fs <= 250) throw InputError(a.data + ": sample rate " + std::to_string(fs) + " Hz; the ISO 2631-1 weighting needs more than 250 Hz");

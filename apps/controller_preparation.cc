@@ -135,6 +135,7 @@ LqrWeights load_lqr_weights(const std::string& file) {
 ControllerSetup prepare_controller(const std::string& name, const EngineModel& engine, const ControlOptions& control,
                                    const RailOptions& rail, const PreparationOptions& prep, nlohmann::json& report) {
   ControllerSetup s = controller_setup(control);
+  s.seed = rail.seed;
   if (control.noise != "on") {  // the filters still assume a little noise, to stay well posed
     s.noise.accel = 1e-6;
     s.noise.tilt = 1e-9;

@@ -3,12 +3,13 @@
 #include <stdexcept>
 
 #include "controllers/control_design_model.h"
+#include "controllers/excitation_controller.h"
 #include "controllers/im_smc_controller.h"
 #include "controllers/passive_controller.h"
 
 namespace elevsim {
 
-std::vector<std::string> controller_names() { return {"passive", "lqg", "ga-lqr", "im-smc", "lqr-oracle"}; }
+std::vector<std::string> controller_names() { return {"passive", "lqg", "ga-lqr", "im-smc", "lqr-oracle", "prbs", "multisine"}; }
 
 std::string controller_help() {
   return "guide-shoe controller:\n"
@@ -16,12 +17,16 @@ std::string controller_help() {
          "  lqg         LQR with a Kalman filter from the car's sensors, hand weights\n"
          "  ga-lqr      the same with weights tuned by a genetic algorithm (paper section 7)\n"
          "  im-smc      sliding-mode control on an identified model (paper section 4)\n"
-         "  lqr-oracle  full-state LQR reading the engine's true state: a reference, not a real controller";
+         "  lqr-oracle  full-state LQR reading the engine's true state: a reference, not a real controller\n"
+         "  prbs, multisine  open-loop excitation of the actuators (+-100 N), to record an identification experiment";
 }
 
 std::unique_ptr<Controller> make_controller(const std::string& name, const CarParameters& p,
                                             const ControllerSetup& s) {
   if (name == "passive") return std::make_unique<PassiveController>();
+  if (name == "prbs" || name == "multisine")
+    return std::make_unique<ExcitationController>(
+        name == "prbs" ? ExcitationController::Kind::Prbs : ExcitationController::Kind::Multisine, 100.0, s.seed);
   if (name == "lqg" || name == "ga-lqr" || name == "lqr-oracle") {
     const DesignModel dm = analytic_design_model(p, s.control_period_s, s.actuator_lag_s);
     return std::make_unique<LqgController>(dm, p, s.lqr, s.noise, name == "lqr-oracle", name);

@@ -23,6 +23,7 @@ struct ControllerSetup {
   LqrWeights lqr;                 // lqg, lqr-oracle; ga-lqr: the tuned weights
   std::optional<DiscreteStateSpace> identified;  // im-smc: the identified model (inputs u1..4, xr1..4)
   std::vector<std::string> identified_outputs;
+  uint64_t seed = 1;              // prbs, multisine: the excitation's seed
   ImSmcOptions smc;               // im-smc: the law's parameters
 };
 

@@ -259,4 +259,48 @@ TEST(CliCompare, BadFlagsExitWithStatus2) {
   expect_usage_error("run --controller im-smc --identified " + bad.string() + o, "state_space", out);
 }
 
+TEST(CliIdentify, FromRecordedDataHoldsOutTheEnd) {
+  const fs::path rec = scratch("identify_record"), out = scratch("identify_data");
+  ASSERT_EQ(run("run --controller prbs --duration 40 --sample-rate 500 --seed 3 --out " + rec.string()).status, 0);
+  const std::string csv = (rec / "timeseries.csv").string();
+  const Result r = run("identify --data " + csv + " --inputs u1,u2,u3,u4,xr1,xr2,xr3,xr4 --outputs x_c,theta,a_com "
+                       "--holdout 0.25 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto j = nlohmann::json::parse(std::ifstream(out / "identification.json"));
+  EXPECT_EQ(j["samples"], 15000);  // 75% of 20 000
+  EXPECT_DOUBLE_EQ(j["dt_s"].get<double>(), 0.002);
+  EXPECT_EQ(j["table1_column"], "a_com");
+  EXPECT_GE(j["fit_percent"]["a_com"].get<double>(), 90.0);
+  EXPECT_NEAR(j["table1"]["identified"]["rms"].get<double>() / j["table1"]["measured"]["rms"].get<double>(), 1.0, 0.05);
+  // the same record with a sample-time flag instead of the time column
+  const fs::path out2 = scratch("identify_data_dt");
+  ASSERT_EQ(run("identify --data " + csv + " --dt 0.002 --time t --inputs u1,u2,u3,u4,xr1,xr2,xr3,xr4 "
+                "--outputs x_c,theta,a_com --holdout 0.25 --out " + out2.string()).status, 0);
+  const auto j2 = nlohmann::json::parse(std::ifstream(out2 / "identification.json"));
+  EXPECT_EQ(j2["fit_percent"], j["fit_percent"]);
+}
+
+TEST(CliIdentify, BadRecordsExitWithStatus2) {
+  const fs::path out = scratch("identify_data_bad");
+  const std::string o = " --out " + out.string();
+  const fs::path ok = scratch("rec_ok.csv"), gap = scratch("rec_gap.csv"), nan = scratch("rec_nan.csv");
+  {
+    std::ofstream a(ok), b(gap), c(nan);
+    a << "t,u,y\n";
+    b << "t,u,y\n";
+    c << "t,u,y\n";
+    for (int k = 0; k < 400; ++k) {
+      a << k * 0.01 << "," << std::sin(k * 0.3) << "," << std::cos(k * 0.2) << "\n";
+      b << (k < 200 ? k * 0.01 : k * 0.01 + 0.005) << "," << std::sin(k * 0.3) << ",0\n";
+      c << k * 0.01 << "," << (k == 37 ? "nan" : "0.5") << ",1\n";
+    }
+  }
+  expect_usage_error("identify --data " + ok.string() + " --inputs u --outputs z" + o, "no column 'z'", out);
+  expect_usage_error("identify --data " + ok.string() + " --inputs u" + o, "--outputs", out);
+  expect_usage_error("identify --data " + ok.string() + " --inputs u --outputs y --holdout 1.5" + o, "--holdout", out);
+  expect_usage_error("identify --data " + ok.string() + " --inputs u --outputs y --time w" + o, "no column 'w'", out);
+  expect_usage_error("identify --data " + gap.string() + " --inputs u --outputs y" + o, ":202: time column", out);
+  expect_usage_error("identify --data " + nan.string() + " --inputs u --outputs y" + o, ":39", out);
+}
+
 }  // namespace
