@@ -9,5 +9,6 @@ add_executable(elevsim
   cmd_ride.cc
   cmd_identify.cc
   cmd_compare.cc
+  cmd_render.cc
 )
-target_link_libraries(elevsim PRIVATE elevsim_plugin CLI11::CLI11)
+target_link_libraries(elevsim PRIVATE elevsim_plugin elevsim_render CLI11::CLI11)

@@ -12,7 +12,8 @@ int main(int argc, char** argv) {
   app.failure_message(CLI::FailureMessage::help);
   const std::vector<elevsim::Command> commands = {elevsim::add_crosscheck_command(app),
                                                   elevsim::add_run_command(app), elevsim::add_ride_command(app),
-                                                  elevsim::add_identify_command(app), elevsim::add_compare_command(app)};
+                                                  elevsim::add_identify_command(app), elevsim::add_compare_command(app),
+                                                  elevsim::add_render_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -9,6 +9,8 @@ packages=(
   libfftw3-dev           # spectra and rail-profile synthesis
   libslicot-dev          # Riccati equations (LQR, Kalman filter)
   libpagmo-dev           # genetic algorithm (GA-LQR)
+  libosmesa6-dev         # off-screen OpenGL for rendering (no display, no GPU)
+  libavcodec-dev libavformat-dev libswscale-dev libavutil-dev  # H.264 MP4 and PNG
   libcli11-dev           # command line
   nlohmann-json3-dev     # JSON results
   libgtest-dev           # tests

@@ -1,0 +1,210 @@
+// elevsim render: a video of the car's motion and tilt (H.264 MP4), off-screen
+// with OSMesa; one controller, or two side by side on the same rail.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "analysis/atomic_output.h"
+#include "analysis/input_error.h"
+#include "apps/commands.h"
+#include "apps/common_options.h"
+#include "apps/controller_preparation.h"
+#include "apps/progress_bar.h"
+#include "plugin/engine_simulation.h"
+#include "render/car_renderer.h"
+
+namespace elevsim {
+
+namespace {
+
+struct RenderArgs {
+  CarOptions car;
+  RailOptions rail;
+  ControlOptions control;
+  PreparationOptions prep;
+  std::string controller = "passive";
+  std::string compare;
+  double duration_s = 10;
+  int fps = 30;
+  std::string size = "1280x720";
+  std::string exaggerate = "auto";
+  std::string quality = "fast";
+  int png_every = 0;
+  std::vector<double> snapshots;
+  std::string out = "car.mp4";
+};
+
+std::pair<int, int> parse_size(const std::string& s) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  std::istringstream in(s);
+  if (!(in >> w >> x >> h) || x != 'x' || (in >> extra) || w < 16 || h < 16 || w % 2 || h % 2 || w > 7680 || h > 4320)
+    throw InputError("--size " + s + ": WIDTHxHEIGHT, even numbers from 16x16 to 7680x4320");
+  return {w, h};
+}
+
+// the largest of 1, 2, 5 x 10^n not above x
+double nice_floor(double x) {
+  const double p = std::pow(10.0, std::floor(std::log10(x)));
+  for (double m : {5.0, 2.0, 1.0})
+    if (m * p <= x) return m * p;
+  return p;
+}
+
+struct Record {
+  std::string controller;
+  Table ts;
+};
+
+int run(const RenderArgs& a) {
+  const auto [W, H] = parse_size(a.size);
+  if (a.fps < 1 || a.fps > 240) throw InputError("--fps must be in 1..240");
+  if (a.png_every < 0) throw InputError("--png-every must be a non-negative frame count");
+  for (double t : a.snapshots)
+    if (!(t >= 0 && t <= a.duration_s)) throw InputError("--snapshot " + std::to_string(t) + " s is outside the run");
+  std::vector<std::string> names;
+  if (a.compare.empty()) {
+    names = {a.controller};
+  } else {
+    std::stringstream ss(a.compare);
+    for (std::string n; std::getline(ss, n, ',');) names.push_back(n);
+    if (names.size() != 2) throw InputError("--compare: name two controllers, e.g. passive,im-smc");
+  }
+  const auto known = controller_names();
+  for (const auto& n : names)
+    if (std::find(known.begin(), known.end(), n) == known.end())
+      throw InputError("--compare: unknown controller '" + n + "'");
+  double k_fixed = 0;
+  if (a.exaggerate != "auto") {
+    try {
+      size_t used = 0;
+      k_fixed = std::stod(a.exaggerate, &used);
+      if (used != a.exaggerate.size()) throw std::invalid_argument("");
+    } catch (...) {
+      throw InputError("--exaggerate: a factor > 0 or auto");
+    }
+    if (!(k_fixed > 0)) throw InputError("--exaggerate: a factor > 0 or auto");
+  }
+  const std::filesystem::path out(a.out);
+  if (out.extension() != ".mp4") throw InputError("--out " + a.out + ": the video file must end in .mp4");
+  if (!out.parent_path().empty()) std::filesystem::create_directories(out.parent_path());
+
+  const EngineModel engine = load_engine(a.car);
+  const auto rail = build_rail(a.rail, engine, a.duration_s + 1);
+  // simulate each controller first (same rail), then draw
+  std::vector<Record> recs;
+  for (const auto& name : names) {
+    nlohmann::json prepared;
+    const ControllerSetup setup = prepare_controller(name, engine, a.control, a.rail, a.prep, prepared);
+    auto controller = make_controller(name, engine.parameters(), setup);
+    SimulationOptions so;
+    so.duration_s = a.duration_s;
+    so.host = host_options(a.control, a.rail.seed);
+    ProgressBar bar("simulating " + name);
+    so.progress = [&](double f) { bar.update(f); };
+    recs.push_back({name, simulate_engine(engine, controller.get(), *rail, so)});
+  }
+  double k = k_fixed;
+  if (k == 0) {  // auto: the largest motion shows as 0.1 m, or the largest tilt as 0.04 rad
+    double xm = 1e-12, tm = 1e-12;
+    for (const auto& r : recs) {
+      for (double v : r.ts.column("x_c")) xm = std::max(xm, std::abs(v));
+      for (double v : r.ts.column("theta")) tm = std::max(tm, std::abs(v));
+    }
+    k = std::max(1.0, nice_floor(std::min(0.1 / xm, 0.04 / tm)));
+  }
+  std::printf("elevsim render: %s, %s car, %dx%d at %d fps, motion and tilt exaggerated x%g (picture only)\n",
+              a.compare.empty() ? a.controller.c_str() : a.compare.c_str(), a.car.load.load.c_str(), W, H, a.fps, k);
+
+  CarRenderer renderer(engine, W, H, a.quality == "full");
+  VideoWriter video(out, W, H, a.fps);
+  std::unique_ptr<OutputFolder> frames;
+  if (a.png_every > 0 || !a.snapshots.empty())
+    frames = std::make_unique<OutputFolder>(out.parent_path() / (out.stem().string() + "_frames"));
+  const long n_frames = std::lround(std::floor(a.duration_s * a.fps + 1e-9));
+  const double rate = 1000.0;  // simulate_engine's default sample rate (Hz)
+  const double trace_dt = 0.01;
+  const int trace_n = 60;
+  std::vector<long> snapshot_frames;
+  for (double t : a.snapshots) snapshot_frames.push_back(std::min(n_frames - 1, std::lround(t * a.fps)));
+  ProgressBar bar("rendering " + std::to_string(n_frames) + " frames");
+  for (long f = 0; f < n_frames; ++f) {
+    const double t = static_cast<double>(f) / a.fps;
+    std::vector<CarView> views;
+    for (const auto& r : recs) {
+      const long row = std::min<long>(static_cast<long>(r.ts.rows()) - 1, std::lround(t * rate));
+      CarView v;
+      v.x_c = r.ts.column("x_c")[row];
+      v.theta = r.ts.column("theta")[row];
+      for (int i = 0; i < 4; ++i) {
+        const std::string n = std::to_string(i + 1);
+        v.x_shoe[i] = r.ts.column("x" + n)[row];
+        v.force[i] = r.ts.column("u" + n)[row];
+        for (int j = 0; j < trace_n; ++j) {
+          const long rj = row - std::lround(j * trace_dt * rate);
+          if (rj < 0) break;
+          v.rail[i].push_back(r.ts.column("xr" + n)[rj]);
+        }
+      }
+      v.trace_step_m = a.rail.speed_mps * trace_dt;
+      v.title = r.controller + ", " + a.car.load.load + " car";
+      char values[200];
+      std::snprintf(values, sizeof values, "%.2f s\n%+.2f mg\n%+.4f mrad\nx%g (picture only)", t,
+                    1e3 * r.ts.column("a_com")[row] / 9.81, 1e3 * v.theta, k);
+      v.lines_left = "time\ncar acceleration\ntilt\nexaggeration";
+      v.lines_right = values;
+      views.push_back(std::move(v));
+    }
+    const RgbImage& img = renderer.render(views, k);
+    video.add(img);
+    if (frames && a.png_every > 0 && f % a.png_every == 0) {
+      char name[64];
+      std::snprintf(name, sizeof name, "frame_%05ld.png", f);
+      write_png(frames->staged(name), img);
+    }
+    for (size_t s = 0; s < snapshot_frames.size(); ++s)
+      if (snapshot_frames[s] == f) {
+        char name[64];
+        std::snprintf(name, sizeof name, "snapshot_%.3fs.png", a.snapshots[s]);
+        write_png(frames->staged(name), img);
+      }
+    if (f % 10 == 0) bar.update(static_cast<double>(f) / n_frames);
+  }
+  bar.update(1.0);
+  video.finish();
+  if (frames) frames->commit();
+  std::printf("wrote %s (%ld frames, %.2f s)%s\n", a.out.c_str(), video.frames(), video.frames() / double(a.fps),
+              frames ? (" and " + frames->dir().string() + "/").c_str() : "");
+  return 0;
+}
+
+}  // namespace
+
+Command add_render_command(CLI::App& app) {
+  auto a = std::make_shared<RenderArgs>();
+  CLI::App* sub = app.add_subcommand("render", "video of the car's motion and tilt (H.264 MP4, off-screen with OSMesa); "
+                                               "one controller, or two side by side (--compare)");
+  add_car_options(*sub, a->car);
+  add_rail_options(*sub, a->rail);
+  add_control_options(*sub, a->control);
+  sub->add_option("--controller", a->controller, controller_help())->check(CLI::IsMember(controller_names()))->capture_default_str();
+  sub->add_option("--compare", a->compare, "two controllers side by side on the same rail, e.g. passive,im-smc");
+  sub->add_option("--duration", a->duration_s, "simulated and rendered time (s)")->check(CLI::PositiveNumber)->capture_default_str();
+  sub->add_option("--fps", a->fps, "frames per second of the video")->capture_default_str();
+  sub->add_option("--size", a->size, "frame size WIDTHxHEIGHT (pixels, even)")->capture_default_str();
+  sub->add_option("--exaggerate", a->exaggerate, "scale of displacements and tilt in the picture only, or auto (the "
+                                                 "largest motion shows as 0.1 m or 0.04 rad)")
+      ->capture_default_str();
+  sub->add_option("--quality", a->quality, "fast (no shadows or reflections) or full")
+      ->check(CLI::IsMember({"fast", "full"}))
+      ->capture_default_str();
+  sub->add_option("--png-every", a->png_every, "also write every N-th frame as PNG into OUT_frames/");
+  sub->add_option("--snapshot", a->snapshots, "also write the frame at T seconds as PNG into OUT_frames/ (repeatable)");
+  sub->add_option("--identified", a->prep.identified_file, "im-smc: identified_model.json")->check(CLI::ExistingFile);
+  sub->add_option("--weights", a->prep.weights_file, "ga-lqr: LQR weights file")->check(CLI::ExistingFile);
+  sub->add_option("--out", a->out, "the video file (.mp4)")->capture_default_str();
+  return {sub, [a] { return run(*a); }};
+}
+
+}  // namespace elevsim

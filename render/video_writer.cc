@@ -1,0 +1,263 @@
+#include "render/video_writer.h"
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+#include <unistd.h>
+
+#include "analysis/atomic_output.h"
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/imgutils.h>
+#include <libavutil/opt.h>
+#include <libswscale/swscale.h>
+}
+
+namespace elevsim {
+
+namespace {
+
+std::string av_error(int code) {
+  char buf[AV_ERROR_MAX_STRING_SIZE] = {};
+  av_strerror(code, buf, sizeof buf);
+  return buf;
+}
+
+void check(int code, const std::string& what) {
+  if (code < 0) throw std::runtime_error(what + ": " + av_error(code));
+}
+
+}  // namespace
+
+struct VideoWriter::Impl {
+  std::filesystem::path target, temp;
+  AVFormatContext* fmt = nullptr;
+  AVCodecContext* enc = nullptr;
+  AVStream* stream = nullptr;
+  AVFrame* frame = nullptr;
+  AVPacket* packet = nullptr;
+  SwsContext* sws = nullptr;
+  int width = 0, height = 0;
+  bool finished = false;
+
+  void drain(bool flush) {
+    if (flush) check(avcodec_send_frame(enc, nullptr), "H.264 encoder");
+    while (true) {
+      const int r = avcodec_receive_packet(enc, packet);
+      if (r == AVERROR(EAGAIN) || r == AVERROR_EOF) return;
+      check(r, "H.264 encoder");
+      av_packet_rescale_ts(packet, enc->time_base, stream->time_base);
+      packet->stream_index = stream->index;
+      check(av_interleaved_write_frame(fmt, packet), "writing " + target.string());
+    }
+  }
+
+  ~Impl() {
+    if (sws) sws_freeContext(sws);
+    av_packet_free(&packet);
+    av_frame_free(&frame);
+    avcodec_free_context(&enc);
+    if (fmt) {
+      if (fmt->pb) avio_closep(&fmt->pb);
+      avformat_free_context(fmt);
+    }
+    if (!finished && !temp.empty()) {
+      std::error_code ec;
+      std::filesystem::remove(temp, ec);
+    }
+  }
+};
+
+VideoWriter::VideoWriter(std::filesystem::path file, int width, int height, int fps) : impl_(new Impl) {
+  Impl& m = *impl_;
+  try {
+    if (width <= 0 || height <= 0 || width % 2 || height % 2)
+      throw std::runtime_error("video size " + std::to_string(width) + "x" + std::to_string(height) +
+                               ": width and height must be positive and even");
+    m.target = file;
+    m.temp = file.parent_path() / ("." + file.filename().string() + ".partial-" + std::to_string(getpid()) + ".mp4");
+    m.width = width;
+    m.height = height;
+    av_log_set_level(AV_LOG_ERROR);  // the encoder's statistics are not for the terminal
+    const AVCodec* codec = avcodec_find_encoder(AV_CODEC_ID_H264);
+    if (!codec) throw std::runtime_error("FFmpeg has no H.264 encoder (libavcodec built without libx264)");
+    check(avformat_alloc_output_context2(&m.fmt, nullptr, "mp4", m.temp.c_str()), "MP4 muxer");
+    m.stream = avformat_new_stream(m.fmt, nullptr);
+    m.enc = avcodec_alloc_context3(codec);
+    if (!m.stream || !m.enc) throw std::runtime_error("FFmpeg: out of memory");
+    m.enc->width = width;
+    m.enc->height = height;
+    m.enc->time_base = AVRational{1, fps};
+    m.enc->framerate = AVRational{fps, 1};
+    m.enc->gop_size = fps;
+    m.enc->pix_fmt = AV_PIX_FMT_YUV420P;
+    m.enc->thread_count = 2;
+    if (m.fmt->oformat->flags & AVFMT_GLOBALHEADER) m.enc->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+    av_opt_set(m.enc->priv_data, "preset", "veryfast", 0);
+    av_opt_set(m.enc->priv_data, "crf", "23", 0);
+    check(avcodec_open2(m.enc, codec, nullptr), "H.264 encoder");
+    check(avcodec_parameters_from_context(m.stream->codecpar, m.enc), "H.264 stream");
+    m.stream->time_base = m.enc->time_base;
+    check(avio_open(&m.fmt->pb, m.temp.c_str(), AVIO_FLAG_WRITE), "cannot write " + m.temp.string());
+    check(avformat_write_header(m.fmt, nullptr), "MP4 header");
+    m.frame = av_frame_alloc();
+    m.packet = av_packet_alloc();
+    m.frame->format = AV_PIX_FMT_YUV420P;
+    m.frame->width = width;
+    m.frame->height = height;
+    check(av_frame_get_buffer(m.frame, 0), "frame buffer");
+    m.sws = sws_getContext(width, height, AV_PIX_FMT_RGB24, width, height, AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr,
+                           nullptr, nullptr);
+    if (!m.sws) throw std::runtime_error("swscale: no RGB to YUV conversion");
+  } catch (...) {
+    delete impl_;
+    throw;
+  }
+}
+
+VideoWriter::~VideoWriter() { delete impl_; }
+
+void VideoWriter::add(const RgbImage& img) {
+  Impl& m = *impl_;
+  if (img.width != m.width || img.height != m.height) throw std::logic_error("VideoWriter: frame size changed");
+  check(av_frame_make_writable(m.frame), "frame buffer");
+  const uint8_t* src[1] = {img.rgb.data()};
+  const int stride[1] = {3 * img.width};
+  sws_scale(m.sws, src, stride, 0, img.height, m.frame->data, m.frame->linesize);
+  m.frame->pts = frames_++;
+  check(avcodec_send_frame(m.enc, m.frame), "H.264 encoder");
+  m.drain(false);
+}
+
+void VideoWriter::finish() {
+  Impl& m = *impl_;
+  m.drain(true);
+  check(av_write_trailer(m.fmt), "MP4 trailer");
+  avio_closep(&m.fmt->pb);
+  std::filesystem::rename(m.temp, m.target);
+  m.finished = true;
+}
+
+void write_png(const std::filesystem::path& file, const RgbImage& img) {
+  const AVCodec* codec = avcodec_find_encoder(AV_CODEC_ID_PNG);
+  if (!codec) throw std::runtime_error("FFmpeg has no PNG encoder");
+  AVCodecContext* c = avcodec_alloc_context3(codec);
+  AVFrame* f = av_frame_alloc();
+  AVPacket* p = av_packet_alloc();
+  std::string bytes;
+  try {
+    c->width = img.width;
+    c->height = img.height;
+    c->pix_fmt = AV_PIX_FMT_RGB24;
+    c->time_base = AVRational{1, 1};
+    check(avcodec_open2(c, codec, nullptr), "PNG encoder");
+    f->format = AV_PIX_FMT_RGB24;
+    f->width = img.width;
+    f->height = img.height;
+    check(av_frame_get_buffer(f, 0), "frame buffer");
+    for (int y = 0; y < img.height; ++y)
+      std::memcpy(f->data[0] + y * f->linesize[0], img.rgb.data() + 3 * y * img.width, 3 * img.width);
+    check(avcodec_send_frame(c, f), "PNG encoder");
+    check(avcodec_send_frame(c, nullptr), "PNG encoder");
+    while (avcodec_receive_packet(c, p) == 0) {
+      bytes.append(reinterpret_cast<const char*>(p->data), p->size);
+      av_packet_unref(p);
+    }
+  } catch (...) {
+    av_packet_free(&p);
+    av_frame_free(&f);
+    avcodec_free_context(&c);
+    throw;
+  }
+  av_packet_free(&p);
+  av_frame_free(&f);
+  avcodec_free_context(&c);
+  write_file_atomically(file, bytes);
+}
+
+namespace {
+
+// decodes every frame of the first video stream; calls on_frame(index, RGB image)
+template <class F>
+void decode_all(const std::filesystem::path& file, VideoInfo& info, F on_frame) {
+  AVFormatContext* fmt = nullptr;
+  check(avformat_open_input(&fmt, file.c_str(), nullptr, nullptr), "cannot open " + file.string());
+  AVCodecContext* dec = nullptr;
+  AVFrame* frame = av_frame_alloc();
+  AVPacket* pkt = av_packet_alloc();
+  SwsContext* sws = nullptr;
+  try {
+    check(avformat_find_stream_info(fmt, nullptr), "stream info");
+    const int si = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+    check(si, "no video stream in " + file.string());
+    AVStream* st = fmt->streams[si];
+    const AVCodec* codec = avcodec_find_decoder(st->codecpar->codec_id);
+    if (!codec) throw std::runtime_error("no decoder");
+    dec = avcodec_alloc_context3(codec);
+    check(avcodec_parameters_to_context(dec, st->codecpar), "decoder");
+    check(avcodec_open2(dec, codec, nullptr), "decoder");
+    info.width = st->codecpar->width;
+    info.height = st->codecpar->height;
+    info.codec = codec->name;
+    info.duration_s = fmt->duration > 0 ? fmt->duration / static_cast<double>(AV_TIME_BASE) : 0;
+    info.fps = av_q2d(st->avg_frame_rate);
+    auto receive = [&] {
+      while (avcodec_receive_frame(dec, frame) == 0) {
+        if (!sws)
+          sws = sws_getContext(frame->width, frame->height, static_cast<AVPixelFormat>(frame->format), frame->width,
+                               frame->height, AV_PIX_FMT_RGB24, SWS_POINT, nullptr, nullptr, nullptr);
+        RgbImage img;
+        img.width = frame->width;
+        img.height = frame->height;
+        img.rgb.resize(3 * img.width * img.height);
+        uint8_t* dst[1] = {img.rgb.data()};
+        const int stride[1] = {3 * img.width};
+        sws_scale(sws, frame->data, frame->linesize, 0, frame->height, dst, stride);
+        on_frame(info.frames++, std::move(img));
+      }
+    };
+    while (av_read_frame(fmt, pkt) >= 0) {
+      if (pkt->stream_index == si) {
+        check(avcodec_send_packet(dec, pkt), "decoding");
+        receive();
+      }
+      av_packet_unref(pkt);
+    }
+    avcodec_send_packet(dec, nullptr);
+    receive();
+  } catch (...) {
+    if (sws) sws_freeContext(sws);
+    av_packet_free(&pkt);
+    av_frame_free(&frame);
+    avcodec_free_context(&dec);
+    avformat_close_input(&fmt);
+    throw;
+  }
+  if (sws) sws_freeContext(sws);
+  av_packet_free(&pkt);
+  av_frame_free(&frame);
+  avcodec_free_context(&dec);
+  avformat_close_input(&fmt);
+}
+
+}  // namespace
+
+VideoInfo probe_video(const std::filesystem::path& file, const std::vector<long>& keep) {
+  VideoInfo info;
+  decode_all(file, info, [&](long i, RgbImage img) {
+    if (std::find(keep.begin(), keep.end(), i) != keep.end()) info.sample.push_back(std::move(img));
+  });
+  return info;
+}
+
+RgbImage read_png(const std::filesystem::path& file) {
+  VideoInfo info;
+  RgbImage out;
+  decode_all(file, info, [&](long, RgbImage img) { out = std::move(img); });
+  if (info.frames != 1) throw std::runtime_error(file.string() + ": not a single image");
+  return out;
+}
+
+}  // namespace elevsim
