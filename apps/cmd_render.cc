@@ -88,7 +88,6 @@ int run(const RenderArgs& a) {
   }
   const std::filesystem::path out(a.out);
   if (out.extension() != ".mp4") throw InputError("--out " + a.out + ": the video file must end in .mp4");
-  if (!out.parent_path().empty()) std::filesystem::create_directories(out.parent_path());
 
   const EngineModel engine = load_engine(a.car);
   const auto rail = build_rail(a.rail, engine, a.duration_s + 1);
@@ -118,6 +117,7 @@ int run(const RenderArgs& a) {
               a.compare.empty() ? a.controller.c_str() : a.compare.c_str(), a.car.load.load.c_str(), W, H, a.fps, k);
 
   CarRenderer renderer(engine, W, H, a.quality == "full");
+  if (!out.parent_path().empty()) std::filesystem::create_directories(out.parent_path());
   VideoWriter video(out, W, H, a.fps);
   std::unique_ptr<OutputFolder> frames;
   if (a.png_every > 0 || !a.snapshots.empty())

@@ -40,7 +40,7 @@ class CarRenderer {
   CarRenderer& operator=(const CarRenderer&) = delete;
 
   // one frame with the views side by side (1 or more), each scaled by exaggeration
-  RgbImage render(const std::vector<CarView>& views, double exaggeration, double force_scale_m_per_n = 2e-3);
+  RgbImage render(const std::vector<CarView>& views, double exaggeration, double force_scale_m_per_n = 4e-3);
   int width() const { return width_; }
   int height() const { return height_; }
 

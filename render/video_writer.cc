@@ -48,6 +48,7 @@ struct VideoWriter::Impl {
       const int r = avcodec_receive_packet(enc, packet);
       if (r == AVERROR(EAGAIN) || r == AVERROR_EOF) return;
       check(r, "H.264 encoder");
+      if (packet->duration == 0) packet->duration = 1;  // one frame, so the last frame counts in the duration
       av_packet_rescale_ts(packet, enc->time_base, stream->time_base);
       packet->stream_index = stream->index;
       check(av_interleaved_write_frame(fmt, packet), "writing " + target.string());
@@ -77,7 +78,12 @@ VideoWriter::VideoWriter(std::filesystem::path file, int width, int height, int 
       throw std::runtime_error("video size " + std::to_string(width) + "x" + std::to_string(height) +
                                ": width and height must be positive and even");
     m.target = file;
-    m.temp = file.parent_path() / ("." + file.filename().string() + ".partial-" + std::to_string(getpid()) + ".mp4");
+    std::string temp_name = ".";  // built step by step: GCC 12 warns (-Wrestrict) on the one-line concatenation
+    temp_name += file.filename().string();
+    temp_name += ".partial-";
+    temp_name += std::to_string(getpid());
+    temp_name += ".mp4";
+    m.temp = file.parent_path() / temp_name;
     m.width = width;
     m.height = height;
     av_log_set_level(AV_LOG_ERROR);  // the encoder's statistics are not for the terminal

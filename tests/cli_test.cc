@@ -1,6 +1,8 @@
 // The elevsim command as a user meets it: exit status, messages, no partial output.
 #include <gtest/gtest.h>
 
+#include "render/video_writer.h"
+
 #include <sys/wait.h>
 
 #include <cmath>
@@ -301,6 +303,38 @@ TEST(CliIdentify, BadRecordsExitWithStatus2) {
   expect_usage_error("identify --data " + ok.string() + " --inputs u --outputs y --time w" + o, "no column 'w'", out);
   expect_usage_error("identify --data " + gap.string() + " --inputs u --outputs y" + o, ":202: time column", out);
   expect_usage_error("identify --data " + nan.string() + " --inputs u --outputs y" + o, ":39", out);
+}
+
+TEST(CliRender, OneSecondClipAndSnapshot) {
+  const fs::path dir = scratch("render");
+  fs::create_directories(dir);
+  const Result r = run("render --duration 1 --fps 30 --size 320x240 --snapshot 0.5 --out " + (dir / "c.mp4").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("exaggerated x"), std::string::npos);
+  const elevsim::VideoInfo v = elevsim::probe_video(dir / "c.mp4", {10, 11});
+  EXPECT_EQ(v.frames, 30);
+  EXPECT_EQ(v.width, 320);
+  EXPECT_EQ(v.height, 240);
+  EXPECT_NEAR(v.duration_s, 1.0, 0.05);
+  ASSERT_EQ(v.sample.size(), 2u);
+  EXPECT_NE(v.sample[0].rgb, v.sample[1].rgb);  // the overlay clock and the car move
+  const elevsim::RgbImage s = elevsim::read_png(dir / "c_frames" / "snapshot_0.500s.png");
+  EXPECT_EQ(s.width, 320);
+  EXPECT_EQ(s.height, 240);
+}
+
+TEST(CliRender, BadFlagsExitWithStatus2AndWriteNothing) {
+  const fs::path dir = scratch("render_bad");
+  fs::create_directories(dir);
+  const std::string o = " --out " + (dir / "c.mp4").string();
+  expect_usage_error("render --size 321x240" + o, "--size", dir / "c.mp4");
+  expect_usage_error("render --size big" + o, "--size", dir / "c.mp4");
+  expect_usage_error("render --compare passive" + o, "--compare", dir / "c.mp4");
+  expect_usage_error("render --compare passive,nosuch" + o, "nosuch", dir / "c.mp4");
+  expect_usage_error("render --duration 1 --snapshot 3" + o, "--snapshot", dir / "c.mp4");
+  expect_usage_error("render --exaggerate -2" + o, "--exaggerate", dir / "c.mp4");
+  expect_usage_error("render --out " + (dir / "c.avi").string(), ".mp4", dir / "c.avi");
+  EXPECT_FALSE(fs::exists(dir / "c_frames"));
 }
 
 }  // namespace
