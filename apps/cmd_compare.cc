@@ -184,6 +184,21 @@ int run(CompareArgs a) {
     plot_indicators(load, cases, mo, out, warned);
   }
 
+  // Table 5: the reductions side by side, every load
+  std::printf("\nTable 5: reduction of the centre-of-mass acceleration against passive (%%, Max / RMS)\n");
+  std::printf("  %-14s", "controller");
+  for (const auto& load : loads) std::printf(" %22s", (load + " car").c_str());
+  std::printf("\n");
+  for (const auto& name : names) {
+    if (name == "passive") continue;
+    std::printf("  %-14s", name.c_str());
+    for (const auto& load : loads) {
+      const auto& r = reduction[load][name]["acceleration"];
+      std::printf(" %10.1f / %9.1f", r["max"].get<double>(), r["rms"].get<double>());
+    }
+    std::printf("\n");
+  }
+
   nlohmann::json j;
   j["rows"] = rows;
   j["reduction_percent"] = reduction;
