@@ -30,6 +30,8 @@ pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_library(SLICOT_LIBRARY slicot REQUIRED)
 # pagmo2 (libpagmo-dev): the genetic algorithm that tunes the LQR weights
 find_package(Pagmo REQUIRED)
+# toml++ (libtomlplusplus-dev): sweep files
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 
 add_subdirectory(controllers)
 add_subdirectory(analysis)

@@ -1,5 +1,6 @@
 #include "analysis/vibration_metrics.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "analysis/input_error.h"
@@ -58,6 +59,24 @@ nlohmann::json vibration_metrics(const Table& ts, const MetricsOptions& opt) {
                            {"vdv", "m/s^1.75"}, {"mtvv", "m/s^2"}};
   j["units"] = units;
   return j;
+}
+
+nlohmann::json actuator_metrics(const Table& ts, double warmup_s) {
+  const auto& t = ts.column("t");
+  double fmax = 0, ss = 0, p = 0;
+  long n = 0;
+  for (size_t k = 0; k < t.size(); ++k) {
+    if (t[k] < warmup_s) continue;
+    for (int i = 1; i <= 4; ++i) {
+      const double u = ts.column("u" + std::to_string(i))[k];
+      fmax = std::max(fmax, std::abs(u));
+      ss += u * u;
+    }
+    p += ts.column("power")[k];
+    ++n;
+  }
+  return {{"force", {{"max", fmax}, {"rms", std::sqrt(ss / std::max<long>(1, 4 * n))}}},
+          {"power_w", p / std::max<long>(1, n)}};
 }
 
 }  // namespace elevsim

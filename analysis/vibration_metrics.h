@@ -25,4 +25,8 @@ const std::vector<MetricSource>& metric_sources();
 // window [t0, t1] and the indicators; the table needs columns t and those of metric_sources()
 nlohmann::json vibration_metrics(const Table& ts, const MetricsOptions& opt = {});
 
+// the actuators over the same window: {"force": {"max", "rms"}} (N, over the
+// four actuators) and "power_w", the mean of the power column (W)
+nlohmann::json actuator_metrics(const Table& ts, double warmup_s);
+
 }  // namespace elevsim

@@ -10,5 +10,7 @@ add_executable(elevsim
   cmd_identify.cc
   cmd_compare.cc
   cmd_render.cc
+  cmd_sweep.cc
+  sweep_spec.cc
 )
-target_link_libraries(elevsim PRIVATE elevsim_plugin elevsim_render CLI11::CLI11)
+target_link_libraries(elevsim PRIVATE elevsim_plugin elevsim_render CLI11::CLI11 PkgConfig::TOMLPP)

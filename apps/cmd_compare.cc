@@ -50,24 +50,6 @@ struct CaseResult {
   nlohmann::json row;
 };
 
-nlohmann::json force_and_power(const Table& ts, double warmup_s) {
-  const auto& t = ts.column("t");
-  double fmax = 0, ss = 0, p = 0;
-  long n = 0;
-  for (size_t k = 0; k < t.size(); ++k) {
-    if (t[k] < warmup_s) continue;
-    for (int i = 1; i <= 4; ++i) {
-      const double u = ts.column("u" + std::to_string(i))[k];
-      fmax = std::max(fmax, std::abs(u));
-      ss += u * u;
-    }
-    p += ts.column("power")[k];
-    ++n;
-  }
-  return {{"force", {{"max", fmax}, {"rms", std::sqrt(ss / std::max<long>(1, 4 * n))}}},
-          {"power_w", p / std::max<long>(1, n)}};
-}
-
 void print_table(const std::string& load, const std::vector<CaseResult>& cases, const nlohmann::json& red, int number) {
   std::printf("\nTable %d: %s car, indicators at the centre of mass (value and reduction against passive)\n", number,
               load.c_str());
@@ -166,7 +148,7 @@ int run(CompareArgs a) {
       for (const char* k : kIndicators) c.row[k] = m[k];
       c.row["floor_acceleration"] = m["floor_acceleration"];
       c.row["ride_quality"] = m["ride_quality"];
-      c.row.update(force_and_power(c.ts, a.warmup_s));
+      c.row.update(actuator_metrics(c.ts, a.warmup_s));
       if (!prepared.empty()) preparation[load][name] = prepared;
       rows.push_back(c.row);
       cases.push_back(std::move(c));

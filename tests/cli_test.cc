@@ -1,6 +1,8 @@
 // The elevsim command as a user meets it: exit status, messages, no partial output.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "render/video_writer.h"
 
 #include <sys/wait.h>
@@ -335,6 +337,68 @@ TEST(CliRender, BadFlagsExitWithStatus2AndWriteNothing) {
   expect_usage_error("render --exaggerate -2" + o, "--exaggerate", dir / "c.mp4");
   expect_usage_error("render --out " + (dir / "c.avi").string(), ".mp4", dir / "c.avi");
   EXPECT_FALSE(fs::exists(dir / "c_frames"));
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST(CliSweep, SameResultsWithOneOrTwoJobsAndAfterResume) {
+  const std::string smoke = std::string(ELEVSIM_SOURCE_DIR) + "/models/sweeps/smoke.toml";
+  const fs::path a = scratch("sweep_a"), b = scratch("sweep_b");
+  ASSERT_EQ(run("sweep " + smoke + " --jobs 1 --out " + a.string()).status, 0);
+  const Result rb = run("sweep " + smoke + " --jobs 2 --plot acceleration_rms_m_s2:seed --out " + b.string());
+  ASSERT_EQ(rb.status, 0) << rb.output;
+  const std::string table = slurp(a / "results.csv");
+  EXPECT_EQ(table, slurp(b / "results.csv"));
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 13);  // header + 12 cases
+  // a stopped sweep: keep half of the journal, lose the table; --resume finishes it
+  std::vector<std::string> lines;
+  {
+    std::ifstream in(a / "journal.tsv");
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+  }
+  ASSERT_EQ(lines.size(), 12u);
+  {
+    std::ofstream out(a / "journal.tsv");
+    for (size_t i = 0; i < 6; ++i) out << lines[i] << "\n";
+    out << lines[6].substr(0, 5);  // a line cut by the kill
+  }
+  fs::remove(a / "results.csv");
+  expect_usage_error("sweep " + smoke + " --out " + a.string(), "--resume", a / "results.csv");
+  const Result r = run("sweep " + smoke + " --resume --out " + a.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("6 done before"), std::string::npos) << r.output;
+  EXPECT_EQ(slurp(a / "results.csv"), table);
+}
+
+TEST(CliSweep, FailedCasesAreRecordedAndCounted) {
+  const fs::path dir = scratch("sweep_fail"), spec = scratch("sweep_fail.toml");
+  std::ofstream(spec) << "[sweep]\nduration_s = 3\nwarmup_s = 1\n[grid]\nrail = [\"white\", \"nosuch\"]\n";
+  const Result r = run("sweep " + spec.string() + " --out " + dir.string());
+  EXPECT_EQ(r.status, 101) << r.output;  // 100 + one failed case
+  const std::string table = slurp(dir / "results.csv");
+  EXPECT_NE(table.find(",ok,"), std::string::npos);
+  EXPECT_NE(table.find(",failed,"), std::string::npos);
+  EXPECT_NE(table.find("nosuch"), std::string::npos);
+}
+
+TEST(CliSweep, BadSweepFilesNameTheKeyAndLine) {
+  const fs::path out = scratch("sweep_bad");
+  auto bad = [&](const std::string& text, const std::string& fragment) {
+    const fs::path f = scratch("bad.toml");
+    std::ofstream(f) << text;
+    expect_usage_error("sweep " + f.string() + " --out " + out.string(), fragment, out);
+  };
+  bad("[grid]\nload = [\"light\"]\nspeeed_mps = [4.0]\n", ":3: unknown key grid.speeed_mps");
+  bad("[grid]\nseed = 3\n", ":2: grid.seed must be a list");
+  bad("[grid]\ncontroller = []\n", ":2: grid.controller is empty");
+  bad("[grid]\ncontroller = [\"passive\", \"fuzzy\"]\n", "unknown controller 'fuzzy'");
+  bad("[grid]\nspeed_mps = [\"fast\"]\n", "grid.speed_mps holds numbers");
+  bad("[sweep]\nduration = 3\n[grid]\n", ":2: unknown key sweep.duration");
+  bad("[grid\n", ":1:");
+  bad("[sweep]\n", "no [grid] table");
 }
 
 }  // namespace

@@ -1,0 +1,291 @@
+// elevsim sweep: a grid of cases (TOML) on every core, one table at the end.
+// Rows go to DIR/journal.tsv as cases finish (a stopped sweep resumes with
+// --resume); DIR/results.csv is written in case order when all are done.
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "analysis/atomic_output.h"
+#include "analysis/gnuplot.h"
+#include "analysis/input_error.h"
+#include "analysis/vibration_metrics.h"
+#include "apps/commands.h"
+#include "apps/common_options.h"
+#include "apps/controller_preparation.h"
+#include "apps/progress_bar.h"
+#include "apps/sweep_spec.h"
+#include "plugin/engine_simulation.h"
+
+namespace elevsim {
+
+namespace {
+
+struct SweepArgs {
+  std::string file;
+  std::string out = "elevsim-sweep";
+  int jobs = 0;
+  bool dry_run = false, resume = false;
+  std::string plot;
+};
+
+// indicator columns of results.csv, after the parameters (SI units in the names)
+const std::vector<std::string>& indicator_columns() {
+  static const std::vector<std::string> c = [] {
+    std::vector<std::string> v;
+    // indicator, unit of max and rms, unit of the PSD peak fp
+    const char* ind[][3] = {{"acceleration", "m_s2", "m2_s4_per_hz"}, {"displacement", "m", "m2_per_hz"},
+                            {"angle", "rad", "rad2_per_hz"}, {"angular_acceleration", "rad_s2", "rad2_s4_per_hz"},
+                            {"floor_acceleration", "m_s2", "m2_s4_per_hz"}};
+    for (const auto& i : ind) {
+      v.push_back(std::string(i[0]) + "_max_" + i[1]);
+      v.push_back(std::string(i[0]) + "_rms_" + i[1]);
+      v.push_back(std::string(i[0]) + "_fp_" + i[2]);
+    }
+    for (const char* k : {"floor_max_pk_pk_m_s2", "floor_a95_pk_pk_m_s2", "floor_wd_rms_m_s2", "force_max_n",
+                          "force_rms_n", "power_w", "status", "error"})
+      v.push_back(k);
+    return v;
+  }();
+  return c;
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c == '\n' ? ' ' : c);
+  return q + "\"";
+}
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.8g", v);
+  return b;
+}
+
+struct Models {
+  std::map<std::string, std::unique_ptr<EngineModel>> by_key;  // one shared mjModel per variant
+  static std::string key(const SweepCase& c) { return c.load + "/" + num(c.mass_kg) + "/" + num(c.force_limit_n); }
+};
+
+std::string run_case(const SweepCase& c, const SweepSpec& spec, const EngineModel& engine) {
+  std::vector<std::string> out;
+  try {
+    RailOptions rail;
+    rail.spec = c.rail;
+    rail.seed = c.seed;
+    rail.speed_mps = c.speed_mps;
+    ControlOptions control;
+    control.noise = c.noise;
+    control.actuator_lag_s = c.actuator_lag_s;
+    nlohmann::json prepared;
+    const ControllerSetup setup = prepare_controller(c.controller, engine, control, rail, PreparationOptions{}, prepared);
+    auto controller = make_controller(c.controller, engine.parameters(), setup);
+    const auto r = build_rail(rail, engine, spec.duration_s);
+    SimulationOptions so;
+    so.duration_s = spec.duration_s;
+    so.host = host_options(control, c.seed);
+    const Table ts = simulate_engine(engine, controller.get(), *r, so);
+    MetricsOptions mo;
+    mo.warmup_s = spec.warmup_s;
+    const nlohmann::json m = vibration_metrics(ts, mo), act = actuator_metrics(ts, spec.warmup_s);
+    for (const char* k : {"acceleration", "displacement", "angle", "angular_acceleration", "floor_acceleration"})
+      for (const char* s : {"max", "rms", "fp"}) out.push_back(num(m[k][s].get<double>()));
+    const auto& f = m["ride_quality"]["floor"];
+    out.push_back(num(f["max_pk_pk"].get<double>()));
+    out.push_back(num(f["a95_pk_pk"].get<double>()));
+    out.push_back(num(f["wd_rms"].get<double>()));
+    out.push_back(num(act["force"]["max"].get<double>()));
+    out.push_back(num(act["force"]["rms"].get<double>()));
+    out.push_back(num(act["power_w"].get<double>()));
+    out.push_back("ok");
+    out.push_back("");
+  } catch (const std::exception& e) {
+    out.assign(indicator_columns().size() - 2, "");
+    out.push_back("failed");
+    out.push_back(e.what());
+  }
+  std::string row;
+  for (const auto& v : sweep_parameter_values(c)) row += csv_field(v) + ",";
+  for (size_t i = 0; i < out.size(); ++i) row += csv_field(out[i]) + (i + 1 < out.size() ? "," : "");
+  return row;
+}
+
+// fields of a CSV row (quotes respected)
+size_t field_count(const std::string& row) {
+  size_t n = 1;
+  bool quoted = false;
+  for (char ch : row) {
+    if (ch == '"') quoted = !quoted;
+    else if (ch == ',' && !quoted) ++n;
+  }
+  return n;
+}
+
+std::map<long, std::string> read_journal(const std::filesystem::path& p) {
+  const size_t fields = sweep_parameter_columns().size() + indicator_columns().size();
+  std::map<long, std::string> done;
+  std::ifstream in(p);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto tab = line.find('\t');
+    // a line cut by a kill (no tab, or too few fields) is computed again
+    if (tab == std::string::npos || field_count(line.substr(tab + 1)) != fields) continue;
+    try {
+      done[std::stol(line.substr(0, tab))] = line.substr(tab + 1);
+    } catch (const std::exception&) {
+    }
+  }
+  return done;
+}
+
+int run(const SweepArgs& a) {
+  const SweepSpec spec = read_sweep(a.file);
+  if (a.dry_run) {
+    std::printf("%zu cases, %g s each (indicators from %g s)\n", spec.cases.size(), spec.duration_s, spec.warmup_s);
+    for (const auto& n : sweep_parameter_columns()) std::printf("%s ", n.c_str());
+    std::printf("\n");
+    for (const auto& c : spec.cases) {
+      for (const auto& v : sweep_parameter_values(c)) std::printf("%s ", v.c_str());
+      std::printf("\n");
+    }
+    return 0;
+  }
+  std::string plot_y, plot_x;
+  if (!a.plot.empty()) {
+    const auto colon = a.plot.find(':');
+    if (colon == std::string::npos) throw InputError("--plot: INDICATOR:PARAMETER, e.g. acceleration_rms_m_s2:speed_mps");
+    plot_y = a.plot.substr(0, colon);
+    plot_x = a.plot.substr(colon + 1);
+    const auto& ic = indicator_columns();
+    const auto& pc = sweep_parameter_columns();
+    if (std::find(ic.begin(), ic.end(), plot_y) == ic.end())
+      throw InputError("--plot: '" + plot_y + "' is not an indicator column of results.csv");
+    if (std::find(pc.begin(), pc.end(), plot_x) == pc.end())
+      throw InputError("--plot: '" + plot_x + "' is not a parameter column of results.csv");
+  }
+  const std::filesystem::path dir(a.out), journal = dir / "journal.tsv";
+  if (std::filesystem::exists(journal) && !a.resume)
+    throw InputError("--out " + a.out + " holds a sweep already (journal.tsv): --resume to finish it, or another --out");
+  std::filesystem::create_directories(dir);
+  std::map<long, std::string> done = a.resume ? read_journal(journal) : std::map<long, std::string>{};
+
+  Models models;
+  for (const auto& c : spec.cases) {
+    auto& slot = models.by_key[Models::key(c)];
+    if (!slot) {
+      CarOptions car;
+      car.load.load = c.load;
+      car.load.mass_kg = c.mass_kg;
+      car.load.force_limit_n = c.force_limit_n;
+      slot = std::make_unique<EngineModel>(load_engine(car));
+    }
+  }
+  std::vector<const SweepCase*> todo;
+  for (const auto& c : spec.cases)
+    if (!done.count(c.id)) todo.push_back(&c);
+  const int jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
+  std::printf("elevsim sweep: %zu cases (%zu done before), %d jobs, %g s each\n", spec.cases.size(), done.size(), jobs,
+              spec.duration_s);
+
+  bool ends_cut = false;  // a line cut by a kill: the next row starts on a new line
+  if (std::filesystem::exists(journal) && std::filesystem::file_size(journal) > 0) {
+    std::ifstream in(journal, std::ios::binary);
+    in.seekg(-1, std::ios::end);
+    ends_cut = in.get() != '\n';
+  }
+  std::ofstream log(journal, std::ios::app);
+  if (ends_cut) log << '\n';
+  std::mutex mutex;
+  std::atomic<size_t> next{0};
+  size_t finished = 0;
+  ProgressBar bar("cases");
+  auto worker = [&] {
+    for (size_t i = next++; i < todo.size(); i = next++) {
+      const SweepCase& c = *todo[i];
+      const std::string row = run_case(c, spec, *models.by_key[Models::key(c)]);
+      std::lock_guard lock(mutex);
+      log << c.id << '\t' << row << '\n';
+      log.flush();
+      done[c.id] = row;
+      ++finished;
+      bar.update(static_cast<double>(finished) / todo.size());
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < std::min<int>(jobs, std::max<size_t>(1, todo.size())); ++j) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  log.close();
+
+  // the table, in case order
+  std::string csv;
+  for (const auto& n : sweep_parameter_columns()) csv += n + ",";
+  const auto& ic = indicator_columns();
+  for (size_t i = 0; i < ic.size(); ++i) csv += ic[i] + (i + 1 < ic.size() ? "," : "\n");
+  long failed = 0;
+  for (const auto& [id, row] : done) {
+    csv += row + "\n";
+    if (row.find(",failed,") != std::string::npos) ++failed;
+  }
+  write_file_atomically(dir / "results.csv", csv);
+  if (!plot_y.empty()) {
+    // one series per controller: indicator against the parameter
+    const auto& pc = sweep_parameter_columns();
+    const size_t xi = std::find(pc.begin(), pc.end(), plot_x) - pc.begin();
+    const size_t yi = pc.size() + (std::find(ic.begin(), ic.end(), plot_y) - ic.begin());
+    const size_t ci = std::find(pc.begin(), pc.end(), "controller") - pc.begin();
+    std::map<std::string, Series> by_controller;
+    for (const auto& [id, row] : done) {
+      std::vector<std::string> f;
+      std::string cur;
+      bool quoted = false;
+      for (char ch : row) {
+        if (ch == '"') quoted = !quoted;
+        else if (ch == ',' && !quoted) f.push_back(cur), cur.clear();
+        else cur += ch;
+      }
+      f.push_back(cur);
+      if (f.size() <= yi || f[yi].empty()) continue;
+      Series& s = by_controller[f[ci]];
+      s.title = f[ci];
+      s.style = "points";
+      try {
+        s.x.push_back(std::stod(f[xi]));
+      } catch (...) {
+        s.x.push_back(static_cast<double>(id));  // a text parameter: by case
+      }
+      s.y.push_back(std::stod(f[yi]));
+    }
+    Panel p{plot_y + " against " + plot_x, plot_x, plot_y, false, false, std::nullopt, {}};
+    for (auto& [k, s] : by_controller) p.series.push_back(s);
+    OutputFolder figs(dir / "figures");
+    if (plot_png({p}, figs.staged(plot_y + "_vs_" + plot_x + ".png")))
+      figs.commit();
+  }
+  std::printf("wrote %s/results.csv: %zu cases, %ld failed\n", a.out.c_str(), spec.cases.size(), failed);
+  return failed == 0 ? 0 : 100 + static_cast<int>(std::min<long>(failed, 100));
+}
+
+}  // namespace
+
+Command add_sweep_command(CLI::App& app) {
+  auto a = std::make_shared<SweepArgs>();
+  CLI::App* sub = app.add_subcommand("sweep", "a grid of cases from a TOML file on every core; DIR/results.csv has one "
+                                              "row per case (parameters and indicators); exit status 100 + failures "
+                                              "when cases fail");
+  sub->add_option("file", a->file, "sweep file (TOML, see models/sweeps/smoke.toml)")->required()->check(CLI::ExistingFile);
+  sub->add_option("--out", a->out, "output folder")->capture_default_str();
+  sub->add_option("--jobs", a->jobs, "parallel cases (default: the number of cores)")->check(CLI::NonNegativeNumber);
+  sub->add_flag("--dry-run", a->dry_run, "print the cases and stop");
+  sub->add_flag("--resume", a->resume, "finish a stopped sweep in --out (computes only the missing cases)");
+  sub->add_option("--plot", a->plot, "INDICATOR:PARAMETER, a PNG of a results.csv column against a parameter, "
+                                     "e.g. acceleration_rms_m_s2:speed_mps");
+  return {sub, [a] { return run(*a); }};
+}
+
+}  // namespace elevsim

@@ -1,0 +1,132 @@
+#include "apps/sweep_spec.h"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <sstream>
+
+#include "analysis/input_error.h"
+#include "controllers/controller_registry.h"
+
+namespace elevsim {
+
+namespace {
+
+std::string where(const std::string& file, const toml::node& n) {
+  return file + ":" + std::to_string(n.source().begin.line);
+}
+
+template <class T>
+std::vector<T> list(const toml::table& grid, const std::string& file, const char* key, std::vector<T> fallback) {
+  const toml::node* n = grid.get(key);
+  if (!n) return fallback;
+  const toml::array* a = n->as_array();
+  if (!a) throw InputError(where(file, *n) + ": grid." + key + " must be a list, e.g. " + key + " = [...]");
+  if (a->empty()) throw InputError(where(file, *n) + ": grid." + key + " is empty: the sweep would have no cases");
+  std::vector<T> out;
+  for (const toml::node& e : *a) {
+    if constexpr (std::is_same_v<T, std::string>) {
+      if (!e.is_string()) throw InputError(where(file, e) + ": grid." + key + " holds strings");
+      out.push_back(*e.value<std::string>());
+    } else if constexpr (std::is_same_v<T, double>) {
+      if (!e.is_number()) throw InputError(where(file, e) + ": grid." + key + " holds numbers");
+      out.push_back(*e.value<double>());
+    } else {
+      if (!e.is_integer() || *e.value<int64_t>() < 0)
+        throw InputError(where(file, e) + ": grid." + key + " holds non-negative integers");
+      out.push_back(static_cast<T>(*e.value<int64_t>()));
+    }
+  }
+  return out;
+}
+
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(12);
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+SweepSpec read_sweep(const std::string& file) {
+  toml::table doc;
+  try {
+    doc = toml::parse_file(file);
+  } catch (const toml::parse_error& e) {
+    throw InputError(file + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
+  }
+  for (const auto& [k, v] : doc)
+    if (k != "sweep" && k != "grid")
+      throw InputError(where(file, v) + ": unknown table or key '" + std::string(k.str()) + "' (use [sweep] and [grid])");
+  SweepSpec spec;
+  if (const toml::table* s = doc["sweep"].as_table()) {
+    for (const auto& [k, v] : *s) {
+      const std::string key(k.str());
+      if (key != "duration_s" && key != "warmup_s")
+        throw InputError(where(file, v) + ": unknown key sweep." + key + " (duration_s, warmup_s)");
+      if (!v.is_number()) throw InputError(where(file, v) + ": sweep." + key + " must be a number (s)");
+      (key == "duration_s" ? spec.duration_s : spec.warmup_s) = *v.value<double>();
+    }
+  } else if (doc.contains("sweep")) {
+    throw InputError(where(file, *doc.get("sweep")) + ": sweep must be a table: [sweep]");
+  }
+  if (!(spec.duration_s > 0)) throw InputError(file + ": sweep.duration_s must be positive");
+  if (!(spec.warmup_s >= 0 && spec.warmup_s < spec.duration_s))
+    throw InputError(file + ": sweep.warmup_s must be in [0, duration_s)");
+  const toml::table* g = doc["grid"].as_table();
+  if (!g) throw InputError(file + ": no [grid] table: name at least one list of values");
+  static const std::vector<std::string> keys = {"load", "mass_kg", "speed_mps", "rail", "seed", "controller",
+                                                "force_limit_n", "actuator_lag_s", "noise"};
+  for (const auto& [k, v] : *g)
+    if (std::find(keys.begin(), keys.end(), std::string(k.str())) == keys.end())
+      throw InputError(where(file, v) + ": unknown key grid." + std::string(k.str()) +
+                       " (load, mass_kg, speed_mps, rail, seed, controller, force_limit_n, actuator_lag_s, noise)");
+  const auto loads = list<std::string>(*g, file, "load", {"light"});
+  const auto masses = list<double>(*g, file, "mass_kg", {0.0});
+  const auto speeds = list<double>(*g, file, "speed_mps", {4.0});
+  const auto rails = list<std::string>(*g, file, "rail", {"white"});
+  const auto seeds = list<uint64_t>(*g, file, "seed", {1});
+  const auto controllers = list<std::string>(*g, file, "controller", {"passive"});
+  const auto limits = list<double>(*g, file, "force_limit_n", {0.0});
+  const auto lags = list<double>(*g, file, "actuator_lag_s", {0.005});
+  const auto noises = list<std::string>(*g, file, "noise", {"on"});
+  auto check = [&](bool ok, const char* key, const std::string& what) {
+    if (!ok) throw InputError(where(file, *g->get(key)) + ": grid." + key + ": " + what);
+  };
+  for (const auto& l : loads) check(l == "light" || l == "heavy", "load", "'" + l + "' is not light or heavy");
+  for (double m : masses) check(m > 0 || (m == 0 && !g->contains("mass_kg")), "mass_kg", "masses must be positive (kg)");
+  for (double v : speeds) check(v > 0, "speed_mps", "speeds must be positive (m/s)");
+  for (double f : limits) check(f > 0 || (f == 0 && !g->contains("force_limit_n")), "force_limit_n", "limits must be positive (N)");
+  for (double t : lags) check(t >= 0, "actuator_lag_s", "lags must be non-negative (s)");
+  for (const auto& n : noises) check(n == "on" || n == "off", "noise", "'" + n + "' is not on or off");
+  const auto known = controller_names();
+  for (const auto& c : controllers)
+    check(std::find(known.begin(), known.end(), c) != known.end(), "controller", "unknown controller '" + c + "'");
+
+  long id = 0;
+  for (const auto& load : loads)
+    for (double mass : masses)
+      for (double speed : speeds)
+        for (const auto& rail : rails)
+          for (uint64_t seed : seeds)
+            for (const auto& ctrl : controllers)
+              for (double limit : limits)
+                for (double lag : lags)
+                  for (const auto& noise : noises)
+                    spec.cases.push_back({id++, load, mass, speed, rail, seed, ctrl, limit, lag, noise});
+  return spec;
+}
+
+const std::vector<std::string>& sweep_parameter_columns() {
+  static const std::vector<std::string> c = {"case", "load", "mass_kg", "speed_mps", "rail", "seed",
+                                             "controller", "force_limit_n", "actuator_lag_s", "noise"};
+  return c;
+}
+
+std::vector<std::string> sweep_parameter_values(const SweepCase& c) {
+  return {std::to_string(c.id), c.load,           num(c.mass_kg),        num(c.speed_mps), c.rail,
+          std::to_string(c.seed), c.controller, num(c.force_limit_n), num(c.actuator_lag_s), c.noise};
+}
+
+}  // namespace elevsim

@@ -1,0 +1,52 @@
+#pragma once
+// A sweep file (TOML) and the cases it names. Every combination of the [grid]
+// values is one case; cases are numbered in a fixed order (the order of the
+// keys below, the last varying fastest), so a case's id does not depend on how
+// or where it runs.
+//
+//   [sweep]                       # settings shared by every case
+//   duration_s = 30               # simulated time per case (s)
+//   warmup_s = 10                 # start of the record left out of the indicators (s)
+//   [grid]                        # lists; a missing key takes the default in ()
+//   load = ["light", "heavy"]     # (["light"])
+//   mass_kg = [2500.0]            # overrides the load's mass (none)
+//   speed_mps = [4.0]             # ([4.0])
+//   rail = ["white"]              # --rail specifications (["white"])
+//   seed = [1, 2]                 # rail and noise seeds ([1])
+//   controller = ["passive"]      # (["passive"])
+//   force_limit_n = [300.0]       # (the model's)
+//   actuator_lag_s = [0.005]      # ([0.005])
+//   noise = ["on"]                # sensor noise on/off (["on"])
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace elevsim {
+
+struct SweepCase {
+  long id = 0;
+  std::string load = "light";
+  double mass_kg = 0;  // 0: the load case's
+  double speed_mps = 4;
+  std::string rail = "white";
+  uint64_t seed = 1;
+  std::string controller = "passive";
+  double force_limit_n = 0;  // 0: the model's
+  double actuator_lag_s = 0.005;
+  std::string noise = "on";
+};
+
+struct SweepSpec {
+  double duration_s = 30, warmup_s = 10;
+  std::vector<SweepCase> cases;
+};
+
+// throws InputError naming the file, the key and its line
+SweepSpec read_sweep(const std::string& file);
+
+// the parameter columns of results.csv and a case's values for them
+const std::vector<std::string>& sweep_parameter_columns();
+std::vector<std::string> sweep_parameter_values(const SweepCase& c);
+
+}  // namespace elevsim
