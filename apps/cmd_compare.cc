@@ -110,9 +110,14 @@ int run(CompareArgs a) {
   for (const auto& n : names) {
     const auto all = controller_names();
     if (std::find(all.begin(), all.end(), n) == all.end())
-      throw InputError("--controllers: unknown controller '" + n + "' (known: passive, lqg, ga-lqr, im-smc, lqr-oracle)");
+      throw InputError("--controllers: unknown controller '" + n + "' (see elevsim compare --help)");
   }
-  if (std::find(names.begin(), names.end(), "passive") == names.end()) names.insert(names.begin(), "passive");
+  std::vector<std::string> unique;
+  for (const auto& n : names)
+    if (std::find(unique.begin(), unique.end(), n) == unique.end()) unique.push_back(n);
+  names = unique;
+  names.erase(std::remove(names.begin(), names.end(), "passive"), names.end());
+  names.insert(names.begin(), "passive");  // first: the reductions are against it
   if (std::find(names.begin(), names.end(), "lqr-oracle") == names.end()) names.push_back("lqr-oracle");
   if (!(a.warmup_s >= 0 && a.warmup_s < a.duration_s)) throw InputError("--warmup must be in [0, --duration)");
   if (loads.size() > 1 && !a.prep.identified_file.empty())
@@ -123,7 +128,6 @@ int run(CompareArgs a) {
 
   nlohmann::json rows = nlohmann::json::array(), reduction, preparation;
   bool warned = false;
-  int table = 3;
   for (const auto& load : loads) {
     CarOptions car = a.car;
     car.load.load = load;
@@ -135,7 +139,7 @@ int run(CompareArgs a) {
     for (const auto& name : names) {
       nlohmann::json prepared;
       const ControllerSetup setup = prepare_controller(name, engine, a.control, a.rail, a.prep, prepared);
-      std::unique_ptr<Controller> controller = make_controller(name, engine.parameters(), setup);
+      std::unique_ptr<Controller> controller = build_controller(name, engine, setup, a.prep);
       SimulationOptions so;
       so.duration_s = a.duration_s;
       so.host = host_options(a.control, a.rail.seed);
@@ -162,7 +166,7 @@ int run(CompareArgs a) {
           reduction[load][c.controller][k][stat] = p > 0 ? 100.0 * (1 - v / p) : 0.0;
         }
     }
-    print_table(load, cases, reduction[load], table++);
+    print_table(load, cases, reduction[load], load == "light" ? 3 : 4);
     plot_indicators(load, cases, mo, out, warned);
   }
 
@@ -189,8 +193,7 @@ int run(CompareArgs a) {
   j["seed"] = a.rail.seed;
   j["duration_s"] = a.duration_s;
   j["window_s"] = {a.warmup_s, a.duration_s};
-  j["control"] = {{"rate_hz", a.control.control_rate_hz}, {"sensor_noise", a.control.noise},
-                  {"delay_s", a.control.delay_s}, {"actuator_lag_s", a.control.actuator_lag_s}};
+  j["control"] = control_settings_json(a.control, load_engine(a.car));
   j["units"] = {{"acceleration", "m/s^2"}, {"displacement", "m"}, {"angle", "rad"},
                 {"angular_acceleration", "rad/s^2"}, {"fp", "unit^2/Hz (PSD peak)"}, {"force", "N"},
                 {"power_w", "W, mean of sum |u_i v_i| over the window"}};
@@ -215,7 +218,7 @@ Command add_compare_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   add_rail_options(*sub, a->rail);
   add_control_options(*sub, a->control);
-  sub->add_option("--controllers", a->controllers, "comma-separated controllers (passive and lqr-oracle are always in)")
+  sub->add_option("--controllers", a->controllers, "comma-separated controllers (passive and lqr-oracle are always in); " + controller_help())
       ->capture_default_str();
   sub->add_option("--duration", a->duration_s, "simulated time per case (s)")->check(CLI::PositiveNumber)->capture_default_str();
   sub->add_option("--warmup", a->warmup_s, "start of each record left out of the indicators (s)")->capture_default_str();

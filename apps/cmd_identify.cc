@@ -33,7 +33,8 @@ struct IdentifyArgs {
   std::string out = "elevsim-identify";
   // recorded data instead of the engine
   std::string data, data_outputs, time_column;
-  bool dt_given = false;  // --dt on the command line (with --data: the record's sample time)
+  bool dt_given = false;
+  bool inputs_given = false;  // --inputs on the command line  // --dt on the command line (with --data: the record's sample time)
   double holdout = 0.3;
 };
 
@@ -119,7 +120,7 @@ std::vector<std::string> names_list(const std::string& s, const char* flag) {
 // a recorded CSV: the first part trains, the last `holdout` validates; the
 // identified model runs free over the whole record and is scored on the holdout
 Records data_records(const IdentifyArgs& a) {
-  if (a.inputs.empty() || a.data_outputs.empty())
+  if (!a.inputs_given || a.data_outputs.empty())
     throw InputError("--data needs --inputs COLS and --outputs COLS (comma-separated column names)");
   if (!(a.holdout > 0 && a.holdout < 1)) throw InputError("--holdout must be in (0, 1)");
   bool header = false;
@@ -260,6 +261,9 @@ int run(IdentifyArgs a) {
   model["inputs"] = train.input_names;
   model["outputs"] = train.output_names;
   model["load"] = a.data.empty() ? a.car.load.load : "recorded: " + a.data;
+  // the engine experiment averages 1 ms samples over each dt; a record is taken as point samples
+  model["output_sampling"] = a.data.empty() ? "block_mean" : "point";
+  if (a.data.empty()) model["block_mean_subsample_s"] = 0.001;
   model["state_space"] = {{"A", matrix(real.model.A)}, {"B", matrix(real.model.B)}, {"C", matrix(real.model.C)},
                           {"D", matrix(real.model.D)}};
   model["hankel_toeplitz"] = {{"Theta", matrix(lifted.Theta())}, {"Xi", matrix(lifted.Xi())}, {"Dp", matrix(lifted.Dp())}};
@@ -274,7 +278,7 @@ int run(IdentifyArgs a) {
       {{train.output_names[ia] + " on " + rec.describe + ": measured and identified model, free run", "t (s)",
         train.output_names[ia], false, false, std::make_pair(first * valid.dt, first * valid.dt + 5.0),
         {{"measured", t, col(valid.Y, ia)}, {"identified", t, col(y_sub, ia), "lines dt 2"}}},
-       {"frequency domain (Welch PSD)", "f (Hz)", "(m/s^2)^2/Hz", false, true, std::make_pair(0.0, 40.0),
+       {"frequency domain (Welch PSD)", "f (Hz)", "PSD of " + train.output_names[ia] + " (unit^2/Hz)", false, true, std::make_pair(0.0, 40.0),
         {{"measured", sm.f_hz, sm.psd}, {"identified", si.f_hz, si.psd, "lines dt 2"}}}},
       out.staged("fig4_acceleration.png"));
   if (!drawn) std::cerr << "elevsim: gnuplot not found: PNG figure skipped\n";
@@ -324,6 +328,7 @@ Command add_identify_command(CLI::App& app) {
   sub->add_option("--block-rows", a->block_rows, "block rows of the subspace Hankel matrices")->capture_default_str();
   sub->add_option("--inputs", a->inputs, "model inputs: u,xr (actuator forces N and rail displacements m), u, or xr; "
                                          "with --data: the input columns, comma-separated")
+      ->each([a](const std::string&) { a->inputs_given = true; })
       ->capture_default_str();
   sub->add_option("--data", a->data, "identify from a recorded CSV instead of the engine (header row of column "
                                      "names; time in the first column unless --time)");

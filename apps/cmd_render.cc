@@ -96,7 +96,7 @@ int run(const RenderArgs& a) {
   for (const auto& name : names) {
     nlohmann::json prepared;
     const ControllerSetup setup = prepare_controller(name, engine, a.control, a.rail, a.prep, prepared);
-    auto controller = make_controller(name, engine.parameters(), setup);
+    auto controller = build_controller(name, engine, setup, a.prep);
     SimulationOptions so;
     so.duration_s = a.duration_s;
     so.host = host_options(a.control, a.rail.seed);

@@ -78,12 +78,7 @@ int run(const RunArgs& a) {
   const auto rail = build_rail(a.rail, engine, a.duration_s);
   nlohmann::json prepared;
   const ControllerSetup setup = prepare_controller(a.controller, engine, a.control, a.rail, a.prep, prepared);
-  std::unique_ptr<Controller> controller;
-  try {
-    controller = make_controller(a.controller, engine.parameters(), setup);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(std::string("--controller: ") + e.what());
-  }
+  const std::unique_ptr<Controller> controller = build_controller(a.controller, engine, setup, a.prep);
 
   std::printf("elevsim run: %s car (m_c %.0f kg, I_c %.0f kg m^2), controller %s\n  rail: %s\n", a.car.load.load.c_str(),
               engine.parameters().m_c, engine.parameters().I_c, controller->name().c_str(), rail->describe().c_str());
@@ -108,6 +103,7 @@ int run(const RunArgs& a) {
   metrics["seed"] = a.rail.seed;
   metrics["speed_mps"] = a.rail.speed_mps;
   metrics["model"] = engine.source();
+  metrics["control"] = control_settings_json(a.control, engine);
   nlohmann::json cols;
   for (const auto& c : ts.names) cols[c] = timeseries_unit(c);
   metrics["timeseries_units"] = cols;

@@ -85,7 +85,7 @@ std::string run_case(const SweepCase& c, const SweepSpec& spec, const EngineMode
     control.actuator_lag_s = c.actuator_lag_s;
     nlohmann::json prepared;
     const ControllerSetup setup = prepare_controller(c.controller, engine, control, rail, PreparationOptions{}, prepared);
-    auto controller = make_controller(c.controller, engine.parameters(), setup);
+    auto controller = build_controller(c.controller, engine, setup, PreparationOptions{});
     const auto r = build_rail(rail, engine, spec.duration_s);
     SimulationOptions so;
     so.duration_s = spec.duration_s;

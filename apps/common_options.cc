@@ -53,11 +53,12 @@ void add_control_options(CLI::App& app, ControlOptions& o) {
                                      "gyro 1e-5 rad/s/sqrt(Hz), gap sensors 1e-7 m/sqrt(Hz)) or off")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
-  app.add_option("--delay", o.delay_s, "measurement delay (s), rounded to whole control periods")
+  app.add_option("--delay", o.delay_s, "measurement delay (s), a whole number of control periods")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--smc", o.smc, "IM-SMC law parameters KEY=VALUE,...: lambda_x, lambda_theta (1/s), q (1/s), "
-                                 "eta (m/s^2), delta (m/s), horizon (steps), mu, law_with_lag (0/1); see docs/control.md");
+                                 "eta (m/s^2), delta (m/s), horizon (steps), mu, rho_m (m), law_with_lag (0/1), block_mean_outputs "
+                                 "(0/1); see docs/control.md");
   app.add_option("--actuator-lag", o.actuator_lag_s, "first-order time constant of the guide-shoe actuators (s)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
@@ -89,9 +90,11 @@ ImSmcOptions parse_smc(const std::string& spec) {
     else if (key == "horizon") o.horizon = static_cast<int>(v);
     else if (key == "mu") o.mu = v;
     else if (key == "law_with_lag") o.law_with_lag = v != 0;
+    else if (key == "block_mean_outputs") o.block_mean_outputs = v != 0;
+    else if (key == "rho_m") o.rho_m = v;
     else
-      throw InputError("--smc: unknown key '" + key + "' (lambda_x, lambda_theta, q, eta, delta, horizon, mu, law_with_lag)");
-    if (!(v >= 0) || (key == "horizon" && (v < 1 || v != std::floor(v))) || (key == "delta" && !(v > 0)))
+      throw InputError("--smc: unknown key '" + key + "' (lambda_x, lambda_theta, q, eta, delta, horizon, mu, law_with_lag, block_mean_outputs, rho_m)");
+    if (!std::isfinite(v) || !(v >= 0) || (key == "rho_m" && !(v > 0)) || (key == "horizon" && (v < 1 || v != std::floor(v))) || (key == "delta" && !(v > 0)))
       throw InputError("--smc: " + key + " out of range");
   }
   return o;
@@ -106,6 +109,14 @@ HostOptions host_options(const ControlOptions& o, uint64_t seed) {
   h.delay_s = o.delay_s;
   h.actuator_lag_s = o.actuator_lag_s;
   return h;
+}
+
+nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel& engine) {
+  return {{"rate_hz", o.control_rate_hz},
+          {"sensor_noise", o.noise},
+          {"delay_s", o.delay_s},
+          {"actuator_lag_s", o.actuator_lag_s},
+          {"force_limit_n", engine.parameters().u_max[0]}};
 }
 
 ControllerSetup controller_setup(const ControlOptions& o) {

@@ -2,6 +2,7 @@
 // Flags shared by the subcommands: the car (model and load case) and the rail.
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <memory>
 #include <string>
@@ -39,6 +40,8 @@ void add_control_options(CLI::App& app, ControlOptions& o);
 // assumptions of the controller designs
 HostOptions host_options(const ControlOptions& o, uint64_t seed);
 ControllerSetup controller_setup(const ControlOptions& o);
+// the control settings of a run, for its JSON results (SI units in the keys)
+nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel& engine);
 void add_rail_options(CLI::App& app, RailOptions& o);
 extern const char* const kRailHelp;
 

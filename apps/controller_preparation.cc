@@ -60,8 +60,16 @@ Eigen::MatrixXd training_rail(const RailOptions& rail, const EngineModel& engine
 }  // namespace
 
 ControllerSetup& load_identified_model(const std::string& file, ControllerSetup& setup) {
-  const nlohmann::json j = read_json(file);
-  if (j.value("format", "") != "elevsim-identified-model-1")
+  try {
+    return load_identified_model_json(read_json(file), file, setup);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file + ": a key of the wrong type (" + std::string(e.what()) + ")");
+  }
+}
+
+ControllerSetup& load_identified_model_json(const nlohmann::json& j, const std::string& file, ControllerSetup& setup) {
+  if (!j.is_object() || !j.contains("format") || !j["format"].is_string() ||
+      j["format"].get<std::string>() != "elevsim-identified-model-1")
     throw InputError(file + ": not an identified model (\"format\" must be \"elevsim-identified-model-1\")");
   if (!j.contains("state_space") || !j.contains("dt_s") || !j["dt_s"].is_number() || !j.contains("outputs") ||
       !j.contains("inputs"))
@@ -84,7 +92,11 @@ ControllerSetup& load_identified_model(const std::string& file, ControllerSetup&
     throw InputError(file + ": outputs do not match the rows of C");
   setup.identified = ss;
   // elevsim identify block-averages its records; a model of point samples says so
-  setup.smc.block_mean_outputs = j.value("output_sampling", "block_mean") == "block_mean";
+  const std::string sampling = j.value("output_sampling", "block_mean");
+  if (sampling != "block_mean" && sampling != "point")
+    throw InputError(file + ": output_sampling must be \"block_mean\" or \"point\"");
+  setup.smc.block_mean_outputs = sampling == "block_mean";
+  setup.smc.block_mean_subsample_s = j.value("block_mean_subsample_s", 0.001);
   return setup;
 }
 
@@ -104,6 +116,7 @@ nlohmann::json identified_model_json(const ControllerSetup& s, const std::string
           {"inputs", {"u1", "u2", "u3", "u4", "xr1", "xr2", "xr3", "xr4"}},
           {"outputs", s.identified_outputs},
           {"output_sampling", s.smc.block_mean_outputs ? "block_mean" : "point"},
+          {"block_mean_subsample_s", s.smc.block_mean_subsample_s},
           {"load", load},
           {"state_space", {{"A", matrix(ss.A)}, {"B", matrix(ss.B)}, {"C", matrix(ss.C)}, {"D", matrix(ss.D)}}}};
 }
@@ -119,6 +132,8 @@ nlohmann::json lqr_weights_json(const LqrWeights& w) {
 
 LqrWeights load_lqr_weights(const std::string& file) {
   const nlohmann::json j = read_json(file);
+  if (!j.is_object() || !j.contains("format") || !j["format"].is_string())
+    throw InputError(file + ": not an LQR weights file (\"format\": \"elevsim-lqr-weights-1\", \"q\", \"r\")");
   if (j.value("format", "") != "elevsim-lqr-weights-1" || !j.contains("q") || !j.contains("r") || !j["r"].is_number())
     throw InputError(file + ": not an LQR weights file (\"format\": \"elevsim-lqr-weights-1\", \"q\", \"r\")");
   LqrWeights w;
@@ -130,6 +145,18 @@ LqrWeights load_lqr_weights(const std::string& file) {
   w.r = j["r"].get<double>();
   if (!(w.r > 0)) throw InputError(file + ": r must be positive");
   return w;
+}
+
+std::unique_ptr<Controller> build_controller(const std::string& name, const EngineModel& engine,
+                                             const ControllerSetup& setup, const PreparationOptions& prep) {
+  try {
+    return make_controller(name, engine.parameters(), setup);
+  } catch (const std::exception& e) {
+    std::string from;
+    if (name == "im-smc" && !prep.identified_file.empty()) from = " (model " + prep.identified_file + ")";
+    if (name == "ga-lqr" && !prep.weights_file.empty()) from = " (weights " + prep.weights_file + ")";
+    throw InputError("--controller " + name + from + ": " + e.what());
+  }
 }
 
 ControllerSetup prepare_controller(const std::string& name, const EngineModel& engine, const ControlOptions& control,

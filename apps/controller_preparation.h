@@ -27,8 +27,14 @@ struct PreparationOptions {
 ControllerSetup prepare_controller(const std::string& name, const EngineModel& engine, const ControlOptions& control,
                                    const RailOptions& rail, const PreparationOptions& prep, nlohmann::json& report);
 
+// make_controller with the errors of a bad setup (an identified model it cannot
+// use, weights that do not stabilise) as InputError naming the file
+std::unique_ptr<Controller> build_controller(const std::string& name, const EngineModel& engine,
+                                             const ControllerSetup& setup, const PreparationOptions& prep);
+
 // files (throw InputError naming the file and key)
 ControllerSetup& load_identified_model(const std::string& file, ControllerSetup& setup);
+ControllerSetup& load_identified_model_json(const nlohmann::json& j, const std::string& file, ControllerSetup& setup);
 LqrWeights load_lqr_weights(const std::string& file);
 nlohmann::json lqr_weights_json(const LqrWeights& w);
 // setup.identified as an identified_model.json that --identified loads back

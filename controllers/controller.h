@@ -19,8 +19,8 @@ struct Measurement {
   std::array<double, kShoes> gap{};     // roller gap sensors: x_i - (x_c + h_i theta), + towards +x (m)
   // Not sensors. Filled only for a controller whose uses_truth() is true (a
   // labelled reference): the engine's true state in the analytic model's order
-  // [x_c, x_c', theta, theta', x_1, x_1', ..., x_4, x_4'] (SI), without noise or
-  // delay; and the rail at the rollers [x_r1..4 (m), v_r1..4 (m/s)].
+  // [x_c, x_c', theta, theta', x_1, x_1', ..., x_4, x_4'] (SI), without noise but
+  // with the measurement delay; and the rail at the rollers [x_r1..4 (m), v_r1..4 (m/s)].
   std::array<double, 12> truth_state{};
   std::array<double, 8> truth_rail{};
 };

@@ -32,15 +32,18 @@ ImSmcController::ImSmcController(const DiscreteStateSpace& identified, const std
   // the identified model at the control period, with the actuator lag appended
   ContinuousModel cm = to_continuous(identified);
   if (opt.block_mean_outputs) {
-    // the identification's outputs are means over each sample (block-mean
-    // decimation): y_mean(k) = C M x(k) with M = (1/T) int_0^T exp(Ac t) dt, so
-    // the point-sampled output matrix is C M^{-1} (docs/control.md)
+    // the identification's outputs are means of r samples, delta apart, over each
+    // sample time T = r delta: y_mean(k) = C M x(k), M = (1/r) sum_{q<r} exp(Ac q delta),
+    // so the point-sampled output matrix is C M^{-1} (docs/control.md)
     const int nn = static_cast<int>(cm.Ac.rows());
-    Eigen::MatrixXd aug = Eigen::MatrixXd::Zero(2 * nn, 2 * nn);
-    aug.topLeftCorner(nn, nn) = cm.Ac * identified.dt;
-    aug.topRightCorner(nn, nn) = Eigen::MatrixXd::Identity(nn, nn) * identified.dt;
-    const Eigen::MatrixXd M = aug.exp().topRightCorner(nn, nn) / identified.dt;
-    cm.C = cm.C * M.inverse();
+    const int r = std::max(1, static_cast<int>(std::lround(identified.dt / opt.block_mean_subsample_s)));
+    const Eigen::MatrixXd step = (cm.Ac * (identified.dt / r)).exp();
+    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(nn, nn), P = Eigen::MatrixXd::Identity(nn, nn);
+    for (int q = 0; q < r; ++q) {
+      M += P;
+      P = step * P;
+    }
+    cm.C = cm.C * (M / r).inverse();
   }
   DiscreteStateSpace ss = resample(identified, dt);
   ss.C = cm.C;

@@ -43,6 +43,7 @@ struct ImSmcOptions {
   int horizon = 2;            // prediction steps N of the equivalent control
   bool law_with_lag = true;   // predict with the actuator lag in the law's model
   bool block_mean_outputs = true;  // the model's outputs are block means (elevsim identify)
+  double block_mean_subsample_s = 0.001;  // the period of the samples each block mean averages (s)
   double mu = 1e-3;           // weight on the virtual input, relative to the prediction's gain
   double rho_m = 1.5;         // length that scales the tilt row (m)
 };

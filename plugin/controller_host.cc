@@ -76,9 +76,14 @@ ControllerHost::ControllerHost(const EngineModel& engine, mjData* d, Controller*
     for (int j = 0; j < m->njnt; ++j)
       if (m->jnt_qposadr[j] == truth_qpos_[k]) truth_dof_[k] = m->jnt_dofadr[j];
   if (!(opt.delay_s >= 0)) throw InputError("--delay must be non-negative (s)");
-  delayed_.resize(static_cast<size_t>(std::lround(opt.delay_s / period_)) + 1);
+  const double ticks = opt.delay_s / period_;
+  if (std::abs(ticks - std::round(ticks)) > 1e-6)
+    throw InputError("--delay " + std::to_string(opt.delay_s) + " s: use a whole number of control periods (" +
+                     std::to_string(period_) + " s)");
+  delayed_.resize(static_cast<size_t>(std::lround(ticks)) + 1);
   if (!(opt.actuator_lag_s >= 0)) throw InputError("--actuator-lag must be non-negative (s)");
   lag_a_ = opt.actuator_lag_s > 0 ? std::exp(-h / opt.actuator_lag_s) : 0.0;
+  lag_mean_ = opt.actuator_lag_s > 0 ? opt.actuator_lag_s / h * (1 - lag_a_) : 0.0;
   if (controller_) controller_->reset();
   install_callback_once();
   std::unique_lock lock(registry_mutex());
@@ -163,9 +168,12 @@ void ControllerHost::on_control(const mjModel*, mjData* d) {
   const double h = engine_.timestep();
   if (step_start && tau >= next_step_ - 1e-6 * h) {
     const CarParameters& p = engine_.parameters();
+    // over the step the force relaxes from f_s towards the command: MuJoCo gets its
+    // mean, cmd + (f_s - cmd) (tau/h)(1 - a); the state advances to f_{s+1} = a f_s + (1 - a) cmd
     for (int i = 0; i < 4; ++i) {
       const double cmd = std::clamp(held_[i], -p.u_max[i], p.u_max[i]);
-      applied_[i] = lag_a_ * applied_[i] + (1 - lag_a_) * cmd;
+      applied_[i] = lag_a_ > 0 ? cmd + (lag_state_[i] - cmd) * lag_mean_ : cmd;
+      lag_state_[i] = lag_a_ * lag_state_[i] + (1 - lag_a_) * cmd;
     }
     while (next_step_ <= tau + 1e-6 * h) next_step_ += h;
   }

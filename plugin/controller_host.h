@@ -21,8 +21,9 @@
 //    deviation of one sample at control rate fc is density * sqrt(fc / 2);
 //  - a measurement delay of whole control periods (a ring buffer);
 //  - the force limit (the model's forcerange) on the command, then a first-order
-//    actuator lag tau: f_s = a f_{s-1} + (1 - a) u_s, a = exp(-h / tau), updated
-//    once per physics step s (the exact zero-order-hold discretisation).
+//    actuator lag tau, advanced once per physics step by its exact solution:
+//    f_{s+1} = a f_s + (1 - a) u, a = exp(-h / tau); MuJoCo gets the force's
+//    mean over the step, u + (f_s - u)(tau / h)(1 - a).
 
 #include <mujoco/mujoco.h>
 
@@ -49,7 +50,7 @@ struct SensorNoise {
 struct HostOptions {
   double control_rate_hz = 1000;  // controller tick rate (Hz); 1/rate must be a multiple of the timestep
   SensorNoise noise;
-  double delay_s = 0;             // measurement delay (s), rounded to whole control periods
+  double delay_s = 0;             // measurement delay (s), whole control periods
   double actuator_lag_s = 0.005;  // first-order actuator time constant (s); 0: none
 };
 
@@ -64,7 +65,7 @@ class ControllerHost {
 
   long ticks() const { return ticks_; }
   const Forces& held_forces() const { return held_; }      // the controller's command (N)
-  const Forces& applied_forces() const { return applied_; }  // after limit and lag (N)
+  const Forces& applied_forces() const { return applied_; }  // after limit and lag, mean over the step (N)
   int delay_ticks() const { return static_cast<int>(delayed_.size()) - 1; }
   static int bound_count();  // number of mjData currently bound (for tests)
 
@@ -94,6 +95,8 @@ class ControllerHost {
   size_t ring_ = 0;
   bool ring_filled_ = false;
   double lag_a_ = 0;                  // exp(-h / tau)
+  double lag_mean_ = 0;               // (tau / h)(1 - a): the step mean of the relaxation
+  Forces lag_state_{};                // the lag's force at the start of the step
   double next_step_;                  // time of the next physics-step start
   Forces applied_{};
   RailSample rail_truth_;

@@ -184,6 +184,13 @@ TEST(ControlStep, ImSmcAndLqgAllocateNothing) {
     lqg.compute(y, u);
   }
   EXPECT_EQ(g_allocations.load(), before);
+  // the counter sees Eigen's allocations (so the check above can fail)
+  const Eigen::MatrixXd M = Eigen::MatrixXd::Random(20, 20);
+  const Eigen::VectorXd x = Eigen::VectorXd::Random(20);
+  const long mark = g_allocations.load();
+  const Eigen::VectorXd Mx = M * x;
+  EXPECT_GT(g_allocations.load(), mark);
+  EXPECT_NE(Mx(0), 12345.0);
 }
 
 TEST(Lqg, DesignIsStableAndBeatsPassiveOnTheModel) {

@@ -162,8 +162,9 @@ TEST(ControllerHost, ActuatorLagIsTheFirstOrderStepResponse) {
   const double h = e.timestep();
   for (int s = 0; s < 40; ++s) {
     mj_step(e.model(), d.get());
-    // the force over step s is f_s = 100 (1 - a^(s+1)), a = exp(-h / tau)
-    const double expected = 100.0 * (1 - std::exp(-(s + 1) * h / 0.005));
+    // the mean force over step s of 100 (1 - exp(-t / tau)): 100 (1 - a^s (tau / h)(1 - a))
+    const double a = std::exp(-h / 0.005);
+    const double expected = 100.0 * (1 - std::pow(a, s) * (0.005 / h) * (1 - a));
     ASSERT_NEAR(host.applied_forces()[0], expected, 1e-9) << "step " << s;
     ASSERT_NEAR(d->actuator_force[e.idx().act_guide[0]], expected, 1e-9);
   }

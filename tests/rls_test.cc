@@ -4,7 +4,6 @@
 
 #include <atomic>
 #include <cstdlib>
-#include <new>
 #include <memory>
 #include <random>
 #include <vector>
@@ -13,15 +12,28 @@
 #include "controllers/discretization.h"
 #include "tests/test_parameters.h"
 
-// count heap allocations, to show that an RLS update makes none
+// count heap allocations, to show that an RLS update (and a control step) makes
+// none. Eigen allocates with malloc, operator new ends in malloc too: so malloc
+// itself is counted, by interposing glibc's (the other allocation functions stay
+// glibc's; calloc and realloc are counted as well).
 std::atomic<long> g_allocations{0};  // also read by control_test.cc
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* malloc(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(n);
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void* calloc(std::size_t n, std::size_t m) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(n, m);
+}
+void* realloc(void* p, std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(p, n);
+}
+}
 
 namespace elevsim {
 namespace {
