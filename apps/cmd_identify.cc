@@ -11,6 +11,7 @@
 #include "analysis/input_error.h"
 #include "apps/commands.h"
 #include "apps/common_options.h"
+#include "apps/controller_preparation.h"
 #include "apps/progress_bar.h"
 #include "controllers/lifted_identification.h"
 #include "plugin/identification_experiment.h"
@@ -47,15 +48,7 @@ struct Records {
   std::string describe;
 };
 
-nlohmann::json matrix(const Eigen::MatrixXd& M) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (long i = 0; i < M.rows(); ++i) {
-    std::vector<double> r(M.cols());
-    for (long j = 0; j < M.cols(); ++j) r[j] = M(i, j);
-    rows.push_back(r);
-  }
-  return rows;
-}
+const auto matrix = matrix_json;
 
 nlohmann::json fits(const Eigen::VectorXd& f, const std::vector<std::string>& names) {
   nlohmann::json j;

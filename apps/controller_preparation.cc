@@ -100,16 +100,18 @@ ControllerSetup& load_identified_model_json(const nlohmann::json& j, const std::
   return setup;
 }
 
+nlohmann::json matrix_json(const Eigen::MatrixXd& M) {
+  nlohmann::json j = nlohmann::json::array();
+  for (int r = 0; r < M.rows(); ++r) {
+    std::vector<double> row(M.cols());
+    for (int c = 0; c < M.cols(); ++c) row[c] = M(r, c);
+    j.push_back(row);
+  }
+  return j;
+}
+
 nlohmann::json identified_model_json(const ControllerSetup& s, const std::string& load) {
-  auto matrix = [](const Eigen::MatrixXd& M) {
-    nlohmann::json j = nlohmann::json::array();
-    for (int r = 0; r < M.rows(); ++r) {
-      std::vector<double> row(M.cols());
-      for (int c = 0; c < M.cols(); ++c) row[c] = M(r, c);
-      j.push_back(row);
-    }
-    return j;
-  };
+  const auto matrix = matrix_json;
   const DiscreteStateSpace& ss = *s.identified;
   return {{"format", "elevsim-identified-model-1"},
           {"dt_s", ss.dt},

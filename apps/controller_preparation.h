@@ -37,6 +37,8 @@ ControllerSetup& load_identified_model(const std::string& file, ControllerSetup&
 ControllerSetup& load_identified_model_json(const nlohmann::json& j, const std::string& file, ControllerSetup& setup);
 LqrWeights load_lqr_weights(const std::string& file);
 nlohmann::json lqr_weights_json(const LqrWeights& w);
+// a matrix as a JSON array of rows
+nlohmann::json matrix_json(const Eigen::MatrixXd& M);
 // setup.identified as an identified_model.json that --identified loads back
 nlohmann::json identified_model_json(const ControllerSetup& setup, const std::string& load);
 
