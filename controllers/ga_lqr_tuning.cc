@@ -103,13 +103,27 @@ GaResult tune_lqr_weights(const DesignModel& dm, const std::array<double, kShoes
   pop.set_x(0, x0);
   GaResult res;
   res.initial_cost = pop.get_f()[0][0];
+  // the best seen over all generations (sga replaces its parents, so a
+  // generation's champion may be worse than an earlier one), the hand weights included
+  pagmo::vector_double best_x = x0;
+  double best_f = res.initial_cost;
+  auto keep_best = [&] {
+    if (pop.champion_f()[0] < best_f) {
+      best_f = pop.champion_f()[0];
+      best_x = pop.champion_x();
+    }
+  };
+  keep_best();
+  long evaluations = static_cast<long>(pop.get_problem().get_fevals());
   for (int g = 0; g < opt.generations; ++g) {
     pop = algo.evolve(pop);
+    keep_best();
     if (opt.progress) opt.progress(static_cast<double>(g + 1) / opt.generations);
   }
-  res.weights = weights_from(pop.champion_x());
-  res.cost = pop.champion_f()[0];
-  res.evaluations = static_cast<int>(pop.get_problem().get_fevals());
+  evaluations = std::max(evaluations, static_cast<long>(pop.get_problem().get_fevals()));
+  res.weights = weights_from(best_x);
+  res.cost = best_f;
+  res.evaluations = static_cast<int>(evaluations);
   return res;
 }
 

@@ -204,7 +204,7 @@ TEST(Lqg, DesignIsStableAndBeatsPassiveOnTheModel) {
   EXPECT_LT(closed_loop_rms(c, p, 0.005, 5), 0.3 * closed_loop_rms(passive, p, 0.005, 5));
 }
 
-TEST(GaLqr, SameSeedSameWeightsAndNoWorseThanTheHandWeights) {
+TEST(GaLqr, SameSeedSameWeightsAndBetterThanTheHandWeights) {
   const CarParameters p = test::table2();
   const DesignModel dm = analytic_design_model(p, 1e-3, 0.005);
   std::mt19937_64 rng(9);
@@ -212,15 +212,19 @@ TEST(GaLqr, SameSeedSameWeightsAndNoWorseThanTheHandWeights) {
   Eigen::MatrixXd R(3000, 8);
   for (int k = 0; k < R.rows(); ++k)
     for (int i = 0; i < 4; ++i) R(k, i) = 1e-4 * n(rng), R(k, 4 + i) = 0;
-  GaOptions o;
-  o.population = 8;
-  o.generations = 3;
+  GaOptions o;  // the defaults: population 24, 20 generations
   o.warmup_s = 1;
   const GaResult a = tune_lqr_weights(dm, p.u_max, NoiseModel{}, R, o), b = tune_lqr_weights(dm, p.u_max, NoiseModel{}, R, o);
   EXPECT_EQ(a.weights.q, b.weights.q);
   EXPECT_EQ(a.weights.r, b.weights.r);
-  EXPECT_LE(a.cost, a.initial_cost);
+  // the GA finds better weights than the hand ones on this record (not only as good:
+  // the hand weights are in the first generation, so "no worse" would hold by construction)
+  EXPECT_LT(a.cost, 0.97 * a.initial_cost);
   EXPECT_GT(a.evaluations, o.population);
+  GaOptions other = o;
+  other.seed = 2;
+  const GaResult c = tune_lqr_weights(dm, p.u_max, NoiseModel{}, R, other);
+  EXPECT_NE(c.weights.q, a.weights.q);  // the seed matters
   EXPECT_DOUBLE_EQ(a.cost, lqg_training_cost(dm, p.u_max, a.weights, NoiseModel{}, R, o.seed + 101, o.warmup_s));
 }
 
