@@ -32,7 +32,45 @@ struct SweepArgs {
   int jobs = 0;
   bool dry_run = false, resume = false;
   std::string plot;
+  std::string shard;
 };
+
+long write_results(const std::filesystem::path& dir, const std::map<long, std::string>& done);
+std::map<long, std::string> read_journal(const std::filesystem::path& p);
+
+struct MergeArgs {
+  std::string file;
+  std::vector<std::string> dirs;
+  std::string out = "elevsim-sweep";
+};
+
+// sweep-merge: the shards' journals joined into the table an unsharded run writes
+int merge(const MergeArgs& a) {
+  const SweepSpec spec = read_sweep(a.file);
+  std::map<long, std::string> done;
+  for (const auto& d : a.dirs) {
+    const std::filesystem::path j = std::filesystem::path(d) / "journal.tsv";
+    if (!std::filesystem::exists(j)) throw InputError(d + ": no journal.tsv (not a sweep folder)");
+    for (const auto& [id, row] : read_journal(j)) {
+      const auto it = done.find(id);
+      if (it != done.end() && it->second != row)
+        throw InputError(d + ": case " + std::to_string(id) + " differs from another shard's");
+      done[id] = row;
+    }
+  }
+  std::vector<long> missing;
+  for (const auto& c : spec.cases)
+    if (!done.count(c.id)) missing.push_back(c.id);
+  if (!missing.empty())
+    throw InputError(std::to_string(missing.size()) + " of " + std::to_string(spec.cases.size()) +
+                     " cases are in no shard (first: case " + std::to_string(missing.front()) + ")");
+  if (done.size() != spec.cases.size()) throw InputError("the shards hold cases that " + a.file + " does not name");
+  std::filesystem::create_directories(a.out);
+  const long failed = write_results(a.out, done);
+  std::printf("wrote %s/results.csv: %zu cases from %zu shards, %ld failed\n", a.out.c_str(), done.size(),
+              a.dirs.size(), failed);
+  return failed == 0 ? 0 : 100 + static_cast<int>(std::min<long>(failed, 100));
+}
 
 // indicator columns of results.csv, after the parameters (SI units in the names)
 const std::vector<std::string>& indicator_columns() {
@@ -144,6 +182,32 @@ std::map<long, std::string> read_journal(const std::filesystem::path& p) {
   return done;
 }
 
+// the table, in case order; returns the number of failed cases
+long write_results(const std::filesystem::path& dir, const std::map<long, std::string>& done) {
+  std::string csv;
+  for (const auto& n : sweep_parameter_columns()) csv += n + ",";
+  const auto& ic = indicator_columns();
+  for (size_t i = 0; i < ic.size(); ++i) csv += ic[i] + (i + 1 < ic.size() ? "," : "\n");
+  long failed = 0;
+  for (const auto& [id, row] : done) {
+    csv += row + "\n";
+    if (row.find(",failed,") != std::string::npos) ++failed;
+  }
+  write_file_atomically(dir / "results.csv", csv);
+  return failed;
+}
+
+// --shard I/N: the cases whose id % N == I
+std::pair<long, long> parse_shard(const std::string& s) {
+  long i = -1, n = 0;
+  char slash = 0, extra = 0;
+  std::istringstream in(s);
+  if (s.empty()) return {0, 1};
+  if (!(in >> i >> slash >> n) || slash != '/' || (in >> extra) || n < 1 || i < 0 || i >= n)
+    throw InputError("--shard " + s + ": I/N with 0 <= I < N, e.g. 0/4");
+  return {i, n};
+}
+
 int run(const SweepArgs& a) {
   const SweepSpec spec = read_sweep(a.file);
   if (a.dry_run) {
@@ -169,6 +233,7 @@ int run(const SweepArgs& a) {
     if (std::find(pc.begin(), pc.end(), plot_x) == pc.end())
       throw InputError("--plot: '" + plot_x + "' is not a parameter column of results.csv");
   }
+  const auto [shard_i, shard_n] = parse_shard(a.shard);
   const std::filesystem::path dir(a.out), journal = dir / "journal.tsv";
   if (std::filesystem::exists(journal) && !a.resume)
     throw InputError("--out " + a.out + " holds a sweep already (journal.tsv): --resume to finish it, or another --out");
@@ -188,7 +253,7 @@ int run(const SweepArgs& a) {
   }
   std::vector<const SweepCase*> todo;
   for (const auto& c : spec.cases)
-    if (!done.count(c.id)) todo.push_back(&c);
+    if (c.id % shard_n == shard_i && !done.count(c.id)) todo.push_back(&c);
   const int jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
   std::printf("elevsim sweep: %zu cases (%zu done before), %d jobs, %g s each\n", spec.cases.size(), done.size(), jobs,
               spec.duration_s);
@@ -222,17 +287,8 @@ int run(const SweepArgs& a) {
   for (auto& t : pool) t.join();
   log.close();
 
-  // the table, in case order
-  std::string csv;
-  for (const auto& n : sweep_parameter_columns()) csv += n + ",";
+  const long failed = write_results(dir, done);
   const auto& ic = indicator_columns();
-  for (size_t i = 0; i < ic.size(); ++i) csv += ic[i] + (i + 1 < ic.size() ? "," : "\n");
-  long failed = 0;
-  for (const auto& [id, row] : done) {
-    csv += row + "\n";
-    if (row.find(",failed,") != std::string::npos) ++failed;
-  }
-  write_file_atomically(dir / "results.csv", csv);
   if (!plot_y.empty()) {
     // one series per controller: indicator against the parameter
     const auto& pc = sweep_parameter_columns();
@@ -267,7 +323,7 @@ int run(const SweepArgs& a) {
     if (plot_png({p}, figs.staged(plot_y + "_vs_" + plot_x + ".png")))
       figs.commit();
   }
-  std::printf("wrote %s/results.csv: %zu cases, %ld failed\n", a.out.c_str(), spec.cases.size(), failed);
+  std::printf("wrote %s/results.csv: %zu cases, %ld failed\n", a.out.c_str(), done.size(), failed);
   return failed == 0 ? 0 : 100 + static_cast<int>(std::min<long>(failed, 100));
 }
 
@@ -283,9 +339,21 @@ Command add_sweep_command(CLI::App& app) {
   sub->add_option("--jobs", a->jobs, "parallel cases (default: the number of cores)")->check(CLI::NonNegativeNumber);
   sub->add_flag("--dry-run", a->dry_run, "print the cases and stop");
   sub->add_flag("--resume", a->resume, "finish a stopped sweep in --out (computes only the missing cases)");
+  sub->add_option("--shard", a->shard, "I/N: run only the cases whose number modulo N is I (0 <= I < N); join "
+                                       "the shards with elevsim sweep-merge");
   sub->add_option("--plot", a->plot, "INDICATOR:PARAMETER, a PNG of a results.csv column against a parameter, "
                                      "e.g. acceleration_rms_m_s2:speed_mps");
   return {sub, [a] { return run(*a); }};
+}
+
+Command add_sweep_merge_command(CLI::App& app) {
+  auto a = std::make_shared<MergeArgs>();
+  CLI::App* sub = app.add_subcommand("sweep-merge", "join the folders of a sharded sweep (--shard I/N) into the "
+                                                    "results.csv an unsharded run writes");
+  sub->add_option("file", a->file, "the sweep file the shards ran")->required()->check(CLI::ExistingFile);
+  sub->add_option("dirs", a->dirs, "the shards' output folders")->required();
+  sub->add_option("--out", a->out, "output folder")->capture_default_str();
+  return {sub, [a] { return merge(*a); }};
 }
 
 }  // namespace elevsim

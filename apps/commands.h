@@ -19,5 +19,6 @@ Command add_identify_command(CLI::App& app);
 Command add_compare_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
 Command add_sweep_command(CLI::App& app);
+Command add_sweep_merge_command(CLI::App& app);
 
 }  // namespace elevsim

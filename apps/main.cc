@@ -13,7 +13,8 @@ int main(int argc, char** argv) {
   const std::vector<elevsim::Command> commands = {elevsim::add_crosscheck_command(app),
                                                   elevsim::add_run_command(app), elevsim::add_ride_command(app),
                                                   elevsim::add_identify_command(app), elevsim::add_compare_command(app),
-                                                  elevsim::add_render_command(app), elevsim::add_sweep_command(app)};
+                                                  elevsim::add_render_command(app), elevsim::add_sweep_command(app),
+                                                  elevsim::add_sweep_merge_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -401,4 +401,23 @@ TEST(CliSweep, BadSweepFilesNameTheKeyAndLine) {
   bad("[sweep]\n", "no [grid] table");
 }
 
+TEST(CliSweep, TwoShardsMergedEqualTheUnshardedTable) {
+  const std::string smoke = std::string(ELEVSIM_SOURCE_DIR) + "/models/sweeps/smoke.toml";
+  const fs::path whole = scratch("sweep_whole"), s0 = scratch("sweep_s0"), s1 = scratch("sweep_s1"),
+                 merged = scratch("sweep_merged");
+  ASSERT_EQ(run("sweep " + smoke + " --out " + whole.string()).status, 0);
+  ASSERT_EQ(run("sweep " + smoke + " --shard 0/2 --out " + s0.string()).status, 0);
+  ASSERT_EQ(run("sweep " + smoke + " --shard 1/2 --out " + s1.string()).status, 0);
+  const std::string t0 = slurp(s0 / "results.csv");
+  EXPECT_EQ(std::count(t0.begin(), t0.end(), '\n'), 7);  // header + cases 0, 2, ..., 10
+  fs::create_directories(merged);
+  expect_usage_error("sweep-merge " + smoke + " " + s0.string() + " --out " + merged.string(), "in no shard",
+                     merged / "results.csv");
+  ASSERT_EQ(run("sweep-merge " + smoke + " " + s0.string() + " " + s1.string() + " --out " + merged.string()).status, 0);
+  EXPECT_EQ(slurp(merged / "results.csv"), slurp(whole / "results.csv"));
+  const fs::path s2 = scratch("sweep_s2");
+  fs::create_directories(s2);
+  expect_usage_error("sweep " + smoke + " --shard 2/2 --out " + s2.string(), "--shard", s2 / "results.csv");
+}
+
 }  // namespace
