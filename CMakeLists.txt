@@ -30,6 +30,11 @@ pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_library(SLICOT_LIBRARY slicot REQUIRED)
 # pagmo2 (libpagmo-dev): the genetic algorithm that tunes the LQR weights
 find_package(Pagmo REQUIRED)
+# MPI (libopenmpi-dev), optional: sweeps over many machines
+option(ELEVSIM_WITH_MPI "Build elevsim sweep with MPI when MPI is found" ON)
+if(ELEVSIM_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
 # toml++ (libtomlplusplus-dev): sweep files
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 

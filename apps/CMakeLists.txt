@@ -12,5 +12,12 @@ add_executable(elevsim
   cmd_render.cc
   cmd_sweep.cc
   sweep_spec.cc
+  sweep_mpi.cc
 )
 target_link_libraries(elevsim PRIVATE elevsim_plugin elevsim_render CLI11::CLI11 PkgConfig::TOMLPP)
+
+# MPI for sweeps across machines, when found (Debian: libopenmpi-dev)
+if(ELEVSIM_WITH_MPI AND MPI_CXX_FOUND)
+  target_compile_definitions(elevsim PRIVATE ELEVSIM_HAVE_MPI=1)
+  target_link_libraries(elevsim PRIVATE MPI::MPI_CXX)
+endif()

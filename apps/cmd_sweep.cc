@@ -19,6 +19,7 @@
 #include "apps/common_options.h"
 #include "apps/controller_preparation.h"
 #include "apps/progress_bar.h"
+#include "apps/sweep_mpi.h"
 #include "apps/sweep_spec.h"
 #include "plugin/engine_simulation.h"
 
@@ -233,7 +234,18 @@ int run(const SweepArgs& a) {
     if (std::find(pc.begin(), pc.end(), plot_x) == pc.end())
       throw InputError("--plot: '" + plot_x + "' is not a parameter column of results.csv");
   }
-  const auto [shard_i, shard_n] = parse_shard(a.shard);
+  auto [shard_i, shard_n] = parse_shard(a.shard);
+  const MpiWorld world = mpi_start();
+  struct Finish {  // MPI_Finalize on every way out
+    const MpiWorld& w;
+    ~Finish() { mpi_finish(w); }
+  } finish{world};
+  if (world.size > 1) {
+    if (!a.shard.empty()) throw InputError("--shard: under mpirun the ranks are the shards");
+    if (a.resume) throw InputError("--resume: not under mpirun (resume with one process)");
+    shard_i = world.rank;
+    shard_n = world.size;
+  }
   const std::filesystem::path dir(a.out), journal = dir / "journal.tsv";
   if (std::filesystem::exists(journal) && !a.resume)
     throw InputError("--out " + a.out + " holds a sweep already (journal.tsv): --resume to finish it, or another --out");
@@ -255,8 +267,10 @@ int run(const SweepArgs& a) {
   for (const auto& c : spec.cases)
     if (c.id % shard_n == shard_i && !done.count(c.id)) todo.push_back(&c);
   const int jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
-  std::printf("elevsim sweep: %zu cases (%zu done before), %d jobs, %g s each\n", spec.cases.size(), done.size(), jobs,
-              spec.duration_s);
+  if (world.rank == 0)
+    std::printf("elevsim sweep: %zu cases (%zu done before), %d jobs%s, %g s each\n", spec.cases.size(), done.size(),
+                jobs, world.size > 1 ? (" on each of " + std::to_string(world.size) + " MPI ranks").c_str() : "",
+                spec.duration_s);
 
   bool ends_cut = false;  // a line cut by a kill: the next row starts on a new line
   if (std::filesystem::exists(journal) && std::filesystem::file_size(journal) > 0) {
@@ -264,8 +278,11 @@ int run(const SweepArgs& a) {
     in.seekg(-1, std::ios::end);
     ends_cut = in.get() != '\n';
   }
-  std::ofstream log(journal, std::ios::app);
-  if (ends_cut) log << '\n';
+  std::ofstream log;
+  if (world.rank == 0) {
+    log.open(journal, std::ios::app);
+    if (ends_cut) log << '\n';
+  }
   std::mutex mutex;
   std::atomic<size_t> next{0};
   size_t finished = 0;
@@ -275,8 +292,10 @@ int run(const SweepArgs& a) {
       const SweepCase& c = *todo[i];
       const std::string row = run_case(c, spec, *models.by_key[Models::key(c)]);
       std::lock_guard lock(mutex);
-      log << c.id << '\t' << row << '\n';
-      log.flush();
+      if (world.rank == 0) {
+        log << c.id << '\t' << row << '\n';
+        log.flush();
+      }
       done[c.id] = row;
       ++finished;
       bar.update(static_cast<double>(finished) / todo.size());
@@ -285,6 +304,14 @@ int run(const SweepArgs& a) {
   std::vector<std::thread> pool;
   for (int j = 0; j < std::min<int>(jobs, std::max<size_t>(1, todo.size())); ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
+  // MPI: rank 0 takes every rank's rows into its journal and the table
+  if (world.size > 1) {
+    const std::map<long, std::string> all = mpi_gather_rows(world, done);
+    if (world.rank != 0) return 0;
+    for (const auto& [id, row] : all)
+      if (!done.count(id)) log << id << '\t' << row << '\n';
+    done = all;
+  }
   log.close();
 
   const long failed = write_results(dir, done);

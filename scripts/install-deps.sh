@@ -12,6 +12,7 @@ packages=(
   libosmesa6-dev         # off-screen OpenGL for rendering (no display, no GPU)
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev  # H.264 MP4 and PNG
   libtomlplusplus-dev    # sweep files
+  libopenmpi-dev openmpi-bin  # sweeps over many machines (mpirun)
   libcli11-dev           # command line
   nlohmann-json3-dev     # JSON results
   libgtest-dev           # tests

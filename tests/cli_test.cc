@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 
 #include "render/video_writer.h"
 
@@ -418,6 +419,19 @@ TEST(CliSweep, TwoShardsMergedEqualTheUnshardedTable) {
   const fs::path s2 = scratch("sweep_s2");
   fs::create_directories(s2);
   expect_usage_error("sweep " + smoke + " --shard 2/2 --out " + s2.string(), "--shard", s2 / "results.csv");
+}
+
+TEST(CliSweep, TwoMpiRanksGiveTheUnshardedTable) {
+  if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "mpirun not installed";
+  const std::string smoke = std::string(ELEVSIM_SOURCE_DIR) + "/models/sweeps/smoke.toml";
+  const fs::path whole = scratch("sweep_mpi_whole"), ranks = scratch("sweep_mpi");
+  ASSERT_EQ(run("sweep " + smoke + " --out " + whole.string()).status, 0);
+  // root may run mpirun here (CI machines run as root); two ranks on one machine
+  const std::string cmd = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 " +
+                          std::string(ELEVSIM_BIN) + " sweep " + smoke + " --jobs 1 --out " + ranks.string() +
+                          " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_EQ(slurp(ranks / "results.csv"), slurp(whole / "results.csv"));
 }
 
 }  // namespace
