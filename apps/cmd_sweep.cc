@@ -31,7 +31,7 @@ struct SweepArgs {
   std::string file;
   std::string out = "elevsim-sweep";
   int jobs = 0;
-  bool dry_run = false, resume = false;
+  bool dry_run = false, resume = false, keep_timeseries = false;
   std::string plot;
   std::string shard;
 };
@@ -112,7 +112,8 @@ struct Models {
   static std::string key(const SweepCase& c) { return c.load + "/" + num(c.mass_kg) + "/" + num(c.force_limit_n); }
 };
 
-std::string run_case(const SweepCase& c, const SweepSpec& spec, const EngineModel& engine) {
+std::string run_case(const SweepCase& c, const SweepSpec& spec, const EngineModel& engine,
+                     const std::filesystem::path& keep_dir) {
   std::vector<std::string> out;
   try {
     RailOptions rail;
@@ -133,6 +134,14 @@ std::string run_case(const SweepCase& c, const SweepSpec& spec, const EngineMode
     MetricsOptions mo;
     mo.warmup_s = spec.warmup_s;
     const nlohmann::json m = vibration_metrics(ts, mo), act = actuator_metrics(ts, spec.warmup_s);
+    if (!keep_dir.empty()) {  // --keep-timeseries: the case's own files
+      const std::filesystem::path d = keep_dir / std::to_string(c.id);
+      std::filesystem::create_directories(d);
+      write_file_atomically(d / "timeseries.csv", to_csv(ts));
+      nlohmann::json mm = m;
+      mm.update(act);
+      write_file_atomically(d / "metrics.json", mm.dump(2) + "\n");
+    }
     for (const char* k : {"acceleration", "displacement", "angle", "angular_acceleration", "floor_acceleration"})
       for (const char* s : {"max", "rms", "fp"}) out.push_back(num(m[k][s].get<double>()));
     const auto& f = m["ride_quality"]["floor"];
@@ -285,12 +294,13 @@ int run(const SweepArgs& a) {
   }
   std::mutex mutex;
   std::atomic<size_t> next{0};
-  size_t finished = 0;
+  size_t finished = 0, failed_so_far = 0;
   ProgressBar bar("cases");
   auto worker = [&] {
     for (size_t i = next++; i < todo.size(); i = next++) {
       const SweepCase& c = *todo[i];
-      const std::string row = run_case(c, spec, *models.by_key[Models::key(c)]);
+      const std::string row =
+          run_case(c, spec, *models.by_key[Models::key(c)], a.keep_timeseries ? dir / "cases" : std::filesystem::path());
       std::lock_guard lock(mutex);
       if (world.rank == 0) {
         log << c.id << '\t' << row << '\n';
@@ -298,6 +308,9 @@ int run(const SweepArgs& a) {
       }
       done[c.id] = row;
       ++finished;
+      if (row.find(",failed,") != std::string::npos) ++failed_so_far;
+      bar.set_label("cases " + std::to_string(finished) + "/" + std::to_string(todo.size()) + ", " +
+                    std::to_string(failed_so_far) + " failed");
       bar.update(static_cast<double>(finished) / todo.size());
     }
   };
@@ -365,6 +378,7 @@ Command add_sweep_command(CLI::App& app) {
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   sub->add_option("--jobs", a->jobs, "parallel cases (default: the number of cores)")->check(CLI::NonNegativeNumber);
   sub->add_flag("--dry-run", a->dry_run, "print the cases and stop");
+  sub->add_flag("--keep-timeseries", a->keep_timeseries, "also write DIR/cases/<case>/timeseries.csv and metrics.json");
   sub->add_flag("--resume", a->resume, "finish a stopped sweep in --out (computes only the missing cases)");
   sub->add_option("--shard", a->shard, "I/N: run only the cases whose number modulo N is I (0 <= I < N); join "
                                        "the shards with elevsim sweep-merge");

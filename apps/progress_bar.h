@@ -12,6 +12,7 @@ class ProgressBar {
   explicit ProgressBar(std::string label);
   ~ProgressBar();
   void update(double fraction);
+  void set_label(std::string label) { label_ = std::move(label); }
 
  private:
   std::string label_;

@@ -377,8 +377,11 @@ TEST(CliSweep, SameResultsWithOneOrTwoJobsAndAfterResume) {
 TEST(CliSweep, FailedCasesAreRecordedAndCounted) {
   const fs::path dir = scratch("sweep_fail"), spec = scratch("sweep_fail.toml");
   std::ofstream(spec) << "[sweep]\nduration_s = 3\nwarmup_s = 1\n[grid]\nrail = [\"white\", \"nosuch\"]\n";
-  const Result r = run("sweep " + spec.string() + " --out " + dir.string());
+  const Result r = run("sweep " + spec.string() + " --keep-timeseries --out " + dir.string());
   EXPECT_EQ(r.status, 101) << r.output;  // 100 + one failed case
+  EXPECT_TRUE(fs::exists(dir / "cases" / "0" / "timeseries.csv"));  // the case that ran keeps its files
+  EXPECT_TRUE(fs::exists(dir / "cases" / "0" / "metrics.json"));
+  EXPECT_FALSE(fs::exists(dir / "cases" / "1"));
   const std::string table = slurp(dir / "results.csv");
   EXPECT_NE(table.find(",ok,"), std::string::npos);
   EXPECT_NE(table.find(",failed,"), std::string::npos);
