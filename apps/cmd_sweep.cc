@@ -122,13 +122,14 @@ std::string run_case(const SweepCase& c, const SweepSpec& spec, const EngineMode
     rail.speed_mps = c.speed_mps;
     ControlOptions control;
     control.noise = c.noise;
+    control.noise_scale = c.noise_scale;
     control.actuator_lag_s = c.actuator_lag_s;
     nlohmann::json prepared;
     const ControllerSetup setup = prepare_controller(c.controller, engine, control, rail, PreparationOptions{}, prepared);
     auto controller = build_controller(c.controller, engine, setup, PreparationOptions{});
-    const auto r = build_rail(rail, engine, spec.duration_s);
+    const auto r = build_rail(rail, engine, c.duration_s);
     SimulationOptions so;
-    so.duration_s = spec.duration_s;
+    so.duration_s = c.duration_s;
     so.host = host_options(control, c.seed);
     const Table ts = simulate_engine(engine, controller.get(), *r, so);
     MetricsOptions mo;
@@ -221,7 +222,7 @@ std::pair<long, long> parse_shard(const std::string& s) {
 int run(const SweepArgs& a) {
   const SweepSpec spec = read_sweep(a.file);
   if (a.dry_run) {
-    std::printf("%zu cases, %g s each (indicators from %g s)\n", spec.cases.size(), spec.duration_s, spec.warmup_s);
+    std::printf("%zu cases (indicators from %g s)\n", spec.cases.size(), spec.warmup_s);
     for (const auto& n : sweep_parameter_columns()) std::printf("%s ", n.c_str());
     std::printf("\n");
     for (const auto& c : spec.cases) {
@@ -277,9 +278,8 @@ int run(const SweepArgs& a) {
     if (c.id % shard_n == shard_i && !done.count(c.id)) todo.push_back(&c);
   const int jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
   if (world.rank == 0)
-    std::printf("elevsim sweep: %zu cases (%zu done before), %d jobs%s, %g s each\n", spec.cases.size(), done.size(),
-                jobs, world.size > 1 ? (" on each of " + std::to_string(world.size) + " MPI ranks").c_str() : "",
-                spec.duration_s);
+    std::printf("elevsim sweep: %zu cases (%zu done before), %d jobs%s\n", spec.cases.size(), done.size(), jobs,
+                world.size > 1 ? (" on each of " + std::to_string(world.size) + " MPI ranks").c_str() : "");
 
   bool ends_cut = false;  // a line cut by a kill: the next row starts on a new line
   if (std::filesystem::exists(journal) && std::filesystem::file_size(journal) > 0) {

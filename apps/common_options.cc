@@ -53,6 +53,9 @@ void add_control_options(CLI::App& app, ControlOptions& o) {
                                      "gyro 1e-5 rad/s/sqrt(Hz), gap sensors 1e-7 m/sqrt(Hz)) or off")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
+  app.add_option("--noise-scale", o.noise_scale, "the sensor noise densities times this factor")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--delay", o.delay_s, "measurement delay (s), a whole number of control periods")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
@@ -105,6 +108,11 @@ HostOptions host_options(const ControlOptions& o, uint64_t seed) {
   HostOptions h;
   h.control_rate_hz = o.control_rate_hz;
   h.noise.on = o.noise == "on";
+  if (!(o.noise_scale > 0) || !std::isfinite(o.noise_scale)) throw InputError("--noise-scale must be positive");
+  h.noise.accel *= o.noise_scale;
+  h.noise.tilt *= o.noise_scale;
+  h.noise.rate *= o.noise_scale;
+  h.noise.gap *= o.noise_scale;
   h.noise.seed = seed * 7919 + 17;  // not the rail's own stream
   h.delay_s = o.delay_s;
   h.actuator_lag_s = o.actuator_lag_s;
@@ -114,6 +122,7 @@ HostOptions host_options(const ControlOptions& o, uint64_t seed) {
 nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel& engine) {
   return {{"rate_hz", o.control_rate_hz},
           {"sensor_noise", o.noise},
+          {"sensor_noise_scale", o.noise_scale},
           {"delay_s", o.delay_s},
           {"actuator_lag_s", o.actuator_lag_s},
           {"force_limit_n", engine.parameters().u_max[0]}};

@@ -29,6 +29,7 @@ struct RailOptions {
 struct ControlOptions {
   double control_rate_hz = 1000;
   std::string noise = "on";
+  double noise_scale = 1;  // the densities times this (when on)
   double delay_s = 0;
   double actuator_lag_s = 0.005;
   std::string smc;  // --smc KEY=VALUE,...: the IM-SMC law's parameters

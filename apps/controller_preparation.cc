@@ -165,7 +165,12 @@ ControllerSetup prepare_controller(const std::string& name, const EngineModel& e
                                    const RailOptions& rail, const PreparationOptions& prep, nlohmann::json& report) {
   ControllerSetup s = controller_setup(control);
   s.seed = rail.seed;
-  if (control.noise != "on") {  // the filters still assume a little noise, to stay well posed
+  if (control.noise == "on") {  // the filters assume the noise the host adds
+    s.noise.accel *= control.noise_scale;
+    s.noise.tilt *= control.noise_scale;
+    s.noise.rate *= control.noise_scale;
+    s.noise.gap *= control.noise_scale;
+  } else {  // the filters still assume a little noise, to stay well posed
     s.noise.accel = 1e-6;
     s.noise.tilt = 1e-9;
     s.noise.rate = 1e-7;

@@ -77,11 +77,11 @@ SweepSpec read_sweep(const std::string& file) {
   const toml::table* g = doc["grid"].as_table();
   if (!g) throw InputError(file + ": no [grid] table: name at least one list of values");
   static const std::vector<std::string> keys = {"load", "mass_kg", "speed_mps", "rail", "seed", "controller",
-                                                "force_limit_n", "actuator_lag_s", "noise"};
+                                                "force_limit_n", "actuator_lag_s", "noise", "noise_scale", "duration_s"};
   for (const auto& [k, v] : *g)
     if (std::find(keys.begin(), keys.end(), std::string(k.str())) == keys.end())
       throw InputError(where(file, v) + ": unknown key grid." + std::string(k.str()) +
-                       " (load, mass_kg, speed_mps, rail, seed, controller, force_limit_n, actuator_lag_s, noise)");
+                       " (load, mass_kg, speed_mps, rail, seed, controller, force_limit_n, actuator_lag_s, noise, noise_scale, duration_s)");
   const auto loads = list<std::string>(*g, file, "load", {"light"});
   const auto masses = list<double>(*g, file, "mass_kg", {0.0});
   const auto speeds = list<double>(*g, file, "speed_mps", {4.0});
@@ -91,6 +91,8 @@ SweepSpec read_sweep(const std::string& file) {
   const auto limits = list<double>(*g, file, "force_limit_n", {0.0});
   const auto lags = list<double>(*g, file, "actuator_lag_s", {0.005});
   const auto noises = list<std::string>(*g, file, "noise", {"on"});
+  const auto noise_scales = list<double>(*g, file, "noise_scale", {1.0});
+  const auto durations = list<double>(*g, file, "duration_s", {spec.duration_s});
   auto check = [&](bool ok, const char* key, const std::string& what) {
     if (!ok) throw InputError(where(file, *g->get(key)) + ": grid." + key + ": " + what);
   };
@@ -100,6 +102,9 @@ SweepSpec read_sweep(const std::string& file) {
   for (double f : limits) check(f > 0 || (f == 0 && !g->contains("force_limit_n")), "force_limit_n", "limits must be positive (N)");
   for (double t : lags) check(t >= 0, "actuator_lag_s", "lags must be non-negative (s)");
   for (const auto& n : noises) check(n == "on" || n == "off", "noise", "'" + n + "' is not on or off");
+  for (double x : noise_scales) check(x > 0, "noise_scale", "scales must be positive");
+  for (double d : durations)
+    check(d > spec.warmup_s, "duration_s", "durations must exceed sweep.warmup_s (s)");
   const auto known = controller_names();
   for (const auto& c : controllers)
     check(std::find(known.begin(), known.end(), c) != known.end(), "controller", "unknown controller '" + c + "'");
@@ -114,19 +119,23 @@ SweepSpec read_sweep(const std::string& file) {
               for (double limit : limits)
                 for (double lag : lags)
                   for (const auto& noise : noises)
-                    spec.cases.push_back({id++, load, mass, speed, rail, seed, ctrl, limit, lag, noise});
+                    for (double ns : noise_scales)
+                      for (double dur : durations)
+                        spec.cases.push_back({id++, load, mass, speed, rail, seed, ctrl, limit, lag, noise, ns, dur});
   return spec;
 }
 
 const std::vector<std::string>& sweep_parameter_columns() {
   static const std::vector<std::string> c = {"case", "load", "mass_kg", "speed_mps", "rail", "seed",
-                                             "controller", "force_limit_n", "actuator_lag_s", "noise"};
+                                             "controller", "force_limit_n", "actuator_lag_s", "noise", "noise_scale",
+                                             "duration_s"};
   return c;
 }
 
 std::vector<std::string> sweep_parameter_values(const SweepCase& c) {
   return {std::to_string(c.id), c.load,           num(c.mass_kg),        num(c.speed_mps), c.rail,
-          std::to_string(c.seed), c.controller, num(c.force_limit_n), num(c.actuator_lag_s), c.noise};
+          std::to_string(c.seed), c.controller, num(c.force_limit_n), num(c.actuator_lag_s), c.noise,
+          num(c.noise_scale), num(c.duration_s)};
 }
 
 }  // namespace elevsim

@@ -17,6 +17,8 @@
 //   force_limit_n = [300.0]       # (the model's)
 //   actuator_lag_s = [0.005]      # ([0.005])
 //   noise = ["on"]                # sensor noise on/off (["on"])
+//   noise_scale = [1.0]           # the sensor noise densities times this ([1.0])
+//   duration_s = [30.0]           # per-case simulated time (s) ([sweep] duration_s)
 
 #include <cstdint>
 #include <string>
@@ -35,10 +37,12 @@ struct SweepCase {
   double force_limit_n = 0;  // 0: the model's
   double actuator_lag_s = 0.005;
   std::string noise = "on";
+  double noise_scale = 1;
+  double duration_s = 30;  // simulated time (s)
 };
 
 struct SweepSpec {
-  double duration_s = 30, warmup_s = 10;
+  double duration_s = 30, warmup_s = 10;  // defaults of the cases; warmup for all
   std::vector<SweepCase> cases;
 };
 
