@@ -126,12 +126,13 @@ int run(CompareArgs a) {
   MetricsOptions mo;
   mo.warmup_s = a.warmup_s;
 
-  nlohmann::json rows = nlohmann::json::array(), reduction, preparation;
+  nlohmann::json rows = nlohmann::json::array(), reduction, preparation, control_settings;
   bool warned = false;
   for (const auto& load : loads) {
     CarOptions car = a.car;
     car.load.load = load;
     const EngineModel engine = load_engine(car);
+    control_settings = control_settings_json(a.control, engine);  // the same rating at every load
     const auto rail = build_rail(a.rail, engine, a.duration_s);
     std::printf("elevsim compare: %s car (m_c %.0f kg), rail %s, seed %lu\n", load.c_str(), engine.parameters().m_c,
                 rail->describe().c_str(), (unsigned long)a.rail.seed);
@@ -193,7 +194,7 @@ int run(CompareArgs a) {
   j["seed"] = a.rail.seed;
   j["duration_s"] = a.duration_s;
   j["window_s"] = {a.warmup_s, a.duration_s};
-  j["control"] = control_settings_json(a.control, load_engine(a.car));
+  j["control"] = control_settings;
   j["units"] = {{"acceleration", "m/s^2"}, {"displacement", "m"}, {"angle", "rad"},
                 {"angular_acceleration", "rad/s^2"}, {"fp", "unit^2/Hz (PSD peak)"}, {"force", "N"},
                 {"power_w", "W, mean of sum |u_i v_i| over the window"}};

@@ -48,7 +48,6 @@ struct Records {
   std::string describe;
 };
 
-const auto matrix = matrix_json;
 
 nlohmann::json fits(const Eigen::VectorXd& f, const std::vector<std::string>& names) {
   nlohmann::json j;
@@ -257,9 +256,9 @@ int run(IdentifyArgs a) {
   // the engine experiment averages 1 ms samples over each dt; a record is taken as point samples
   model["output_sampling"] = a.data.empty() ? "block_mean" : "point";
   if (a.data.empty()) model["block_mean_subsample_s"] = 0.001;
-  model["state_space"] = {{"A", matrix(real.model.A)}, {"B", matrix(real.model.B)}, {"C", matrix(real.model.C)},
-                          {"D", matrix(real.model.D)}};
-  model["hankel_toeplitz"] = {{"Theta", matrix(lifted.Theta())}, {"Xi", matrix(lifted.Xi())}, {"Dp", matrix(lifted.Dp())}};
+  model["state_space"] = {{"A", matrix_json(real.model.A)}, {"B", matrix_json(real.model.B)}, {"C", matrix_json(real.model.C)},
+                          {"D", matrix_json(real.model.D)}};
+  model["hankel_toeplitz"] = {{"Theta", matrix_json(lifted.Theta())}, {"Xi", matrix_json(lifted.Xi())}, {"Dp", matrix_json(lifted.Dp())}};
 
   write_file_atomically(out.staged("identification.json"), j.dump(2) + "\n");
   write_file_atomically(out.staged("identified_model.json"), model.dump() + "\n");

@@ -36,6 +36,28 @@ struct SweepArgs {
   std::string shard;
 };
 
+// the fields of a results row (quotes respected, removed)
+std::vector<std::string> split_row(const std::string& row) {
+  std::vector<std::string> f;
+  std::string cur;
+  bool quoted = false;
+  for (char ch : row) {
+    if (ch == '"') quoted = !quoted;
+    else if (ch == ',' && !quoted) f.push_back(cur), cur.clear();
+    else cur += ch;
+  }
+  f.push_back(cur);
+  return f;
+}
+
+bool row_failed(const std::string& row) {
+  const auto f = split_row(row);
+  return f.size() >= 2 && f[f.size() - 2] == "failed";  // the status column, before the error
+}
+
+// 0 when every case passed, else 100 + the number failed (at most 200)
+int exit_status(long failed) { return failed == 0 ? 0 : 100 + static_cast<int>(std::min<long>(failed, 100)); }
+
 long write_results(const std::filesystem::path& dir, const std::map<long, std::string>& done);
 std::map<long, std::string> read_journal(const std::filesystem::path& p);
 
@@ -70,7 +92,7 @@ int merge(const MergeArgs& a) {
   const long failed = write_results(a.out, done);
   std::printf("wrote %s/results.csv: %zu cases from %zu shards, %ld failed\n", a.out.c_str(), done.size(),
               a.dirs.size(), failed);
-  return failed == 0 ? 0 : 100 + static_cast<int>(std::min<long>(failed, 100));
+  return exit_status(failed);
 }
 
 // indicator columns of results.csv, after the parameters (SI units in the names)
@@ -165,16 +187,6 @@ std::string run_case(const SweepCase& c, const SweepSpec& spec, const EngineMode
   return row;
 }
 
-// fields of a CSV row (quotes respected)
-size_t field_count(const std::string& row) {
-  size_t n = 1;
-  bool quoted = false;
-  for (char ch : row) {
-    if (ch == '"') quoted = !quoted;
-    else if (ch == ',' && !quoted) ++n;
-  }
-  return n;
-}
 
 std::map<long, std::string> read_journal(const std::filesystem::path& p) {
   const size_t fields = sweep_parameter_columns().size() + indicator_columns().size();
@@ -184,7 +196,7 @@ std::map<long, std::string> read_journal(const std::filesystem::path& p) {
   while (std::getline(in, line)) {
     const auto tab = line.find('\t');
     // a line cut by a kill (no tab, or too few fields) is computed again
-    if (tab == std::string::npos || field_count(line.substr(tab + 1)) != fields) continue;
+    if (tab == std::string::npos || split_row(line.substr(tab + 1)).size() != fields) continue;
     try {
       done[std::stol(line.substr(0, tab))] = line.substr(tab + 1);
     } catch (const std::exception&) {
@@ -202,7 +214,7 @@ long write_results(const std::filesystem::path& dir, const std::map<long, std::s
   long failed = 0;
   for (const auto& [id, row] : done) {
     csv += row + "\n";
-    if (row.find(",failed,") != std::string::npos) ++failed;
+    if (row_failed(row)) ++failed;
   }
   write_file_atomically(dir / "results.csv", csv);
   return failed;
@@ -308,7 +320,7 @@ int run(const SweepArgs& a) {
       }
       done[c.id] = row;
       ++finished;
-      if (row.find(",failed,") != std::string::npos) ++failed_so_far;
+      if (row_failed(row)) ++failed_so_far;
       bar.set_label("cases " + std::to_string(finished) + "/" + std::to_string(todo.size()) + ", " +
                     std::to_string(failed_so_far) + " failed");
       bar.update(static_cast<double>(finished) / todo.size());
@@ -337,15 +349,7 @@ int run(const SweepArgs& a) {
     const size_t ci = std::find(pc.begin(), pc.end(), "controller") - pc.begin();
     std::map<std::string, Series> by_controller;
     for (const auto& [id, row] : done) {
-      std::vector<std::string> f;
-      std::string cur;
-      bool quoted = false;
-      for (char ch : row) {
-        if (ch == '"') quoted = !quoted;
-        else if (ch == ',' && !quoted) f.push_back(cur), cur.clear();
-        else cur += ch;
-      }
-      f.push_back(cur);
+      const std::vector<std::string> f = split_row(row);
       if (f.size() <= yi || f[yi].empty()) continue;
       Series& s = by_controller[f[ci]];
       s.title = f[ci];
@@ -364,7 +368,7 @@ int run(const SweepArgs& a) {
       figs.commit();
   }
   std::printf("wrote %s/results.csv: %zu cases, %ld failed\n", a.out.c_str(), done.size(), failed);
-  return failed == 0 ? 0 : 100 + static_cast<int>(std::min<long>(failed, 100));
+  return exit_status(failed);
 }
 
 }  // namespace

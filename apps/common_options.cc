@@ -133,6 +133,19 @@ ControllerSetup controller_setup(const ControlOptions& o) {
   s.control_period_s = 1.0 / o.control_rate_hz;
   s.actuator_lag_s = o.actuator_lag_s;
   s.smc = parse_smc(o.smc);
+  // the filters assume the noise the host adds (one source of the densities)
+  const SensorNoise host = host_options(o, 0).noise;
+  if (host.on) {
+    s.noise.accel = host.accel;
+    s.noise.tilt = host.tilt;
+    s.noise.rate = host.rate;
+    s.noise.gap = host.gap;
+  } else {  // a little noise still, to keep the filters well posed
+    s.noise.accel = 1e-6;
+    s.noise.tilt = 1e-9;
+    s.noise.rate = 1e-7;
+    s.noise.gap = 1e-9;
+  }
   return s;
 }
 

@@ -111,7 +111,6 @@ nlohmann::json matrix_json(const Eigen::MatrixXd& M) {
 }
 
 nlohmann::json identified_model_json(const ControllerSetup& s, const std::string& load) {
-  const auto matrix = matrix_json;
   const DiscreteStateSpace& ss = *s.identified;
   return {{"format", "elevsim-identified-model-1"},
           {"dt_s", ss.dt},
@@ -120,7 +119,7 @@ nlohmann::json identified_model_json(const ControllerSetup& s, const std::string
           {"output_sampling", s.smc.block_mean_outputs ? "block_mean" : "point"},
           {"block_mean_subsample_s", s.smc.block_mean_subsample_s},
           {"load", load},
-          {"state_space", {{"A", matrix(ss.A)}, {"B", matrix(ss.B)}, {"C", matrix(ss.C)}, {"D", matrix(ss.D)}}}};
+          {"state_space", {{"A", matrix_json(ss.A)}, {"B", matrix_json(ss.B)}, {"C", matrix_json(ss.C)}, {"D", matrix_json(ss.D)}}}};
 }
 
 nlohmann::json lqr_weights_json(const LqrWeights& w) {
@@ -165,17 +164,6 @@ ControllerSetup prepare_controller(const std::string& name, const EngineModel& e
                                    const RailOptions& rail, const PreparationOptions& prep, nlohmann::json& report) {
   ControllerSetup s = controller_setup(control);
   s.seed = rail.seed;
-  if (control.noise == "on") {  // the filters assume the noise the host adds
-    s.noise.accel *= control.noise_scale;
-    s.noise.tilt *= control.noise_scale;
-    s.noise.rate *= control.noise_scale;
-    s.noise.gap *= control.noise_scale;
-  } else {  // the filters still assume a little noise, to stay well posed
-    s.noise.accel = 1e-6;
-    s.noise.tilt = 1e-9;
-    s.noise.rate = 1e-7;
-    s.noise.gap = 1e-9;
-  }
   if (name == "ga-lqr") {
     if (!prep.weights_file.empty()) {
       s.lqr = load_lqr_weights(prep.weights_file);

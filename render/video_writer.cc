@@ -149,37 +149,38 @@ void VideoWriter::finish() {
 void write_png(const std::filesystem::path& file, const RgbImage& img) {
   const AVCodec* codec = avcodec_find_encoder(AV_CODEC_ID_PNG);
   if (!codec) throw std::runtime_error("FFmpeg has no PNG encoder");
-  AVCodecContext* c = avcodec_alloc_context3(codec);
-  AVFrame* f = av_frame_alloc();
-  AVPacket* p = av_packet_alloc();
-  std::string bytes;
-  try {
-    c->width = img.width;
-    c->height = img.height;
-    c->pix_fmt = AV_PIX_FMT_RGB24;
-    c->time_base = AVRational{1, 1};
-    check(avcodec_open2(c, codec, nullptr), "PNG encoder");
-    f->format = AV_PIX_FMT_RGB24;
-    f->width = img.width;
-    f->height = img.height;
-    check(av_frame_get_buffer(f, 0), "frame buffer");
-    for (int y = 0; y < img.height; ++y)
-      std::memcpy(f->data[0] + y * f->linesize[0], img.rgb.data() + 3 * y * img.width, 3 * img.width);
-    check(avcodec_send_frame(c, f), "PNG encoder");
-    check(avcodec_send_frame(c, nullptr), "PNG encoder");
-    while (avcodec_receive_packet(c, p) == 0) {
-      bytes.append(reinterpret_cast<const char*>(p->data), p->size);
-      av_packet_unref(p);
+  struct Owned {  // freed on every way out
+    AVCodecContext* c = nullptr;
+    AVFrame* f = av_frame_alloc();
+    AVPacket* p = av_packet_alloc();
+    ~Owned() {
+      av_packet_free(&p);
+      av_frame_free(&f);
+      avcodec_free_context(&c);
     }
-  } catch (...) {
-    av_packet_free(&p);
-    av_frame_free(&f);
-    avcodec_free_context(&c);
-    throw;
+  } o;
+  o.c = avcodec_alloc_context3(codec);
+  AVCodecContext* c = o.c;
+  AVFrame* f = o.f;
+  AVPacket* p = o.p;
+  c->width = img.width;
+  c->height = img.height;
+  c->pix_fmt = AV_PIX_FMT_RGB24;
+  c->time_base = AVRational{1, 1};
+  check(avcodec_open2(c, codec, nullptr), "PNG encoder");
+  f->format = AV_PIX_FMT_RGB24;
+  f->width = img.width;
+  f->height = img.height;
+  check(av_frame_get_buffer(f, 0), "frame buffer");
+  for (int y = 0; y < img.height; ++y)
+    std::memcpy(f->data[0] + y * f->linesize[0], img.rgb.data() + 3 * y * img.width, 3 * img.width);
+  check(avcodec_send_frame(c, f), "PNG encoder");
+  check(avcodec_send_frame(c, nullptr), "PNG encoder");
+  std::string bytes;
+  while (avcodec_receive_packet(c, p) == 0) {
+    bytes.append(reinterpret_cast<const char*>(p->data), p->size);
+    av_packet_unref(p);
   }
-  av_packet_free(&p);
-  av_frame_free(&f);
-  avcodec_free_context(&c);
   write_file_atomically(file, bytes);
 }
 
@@ -188,64 +189,59 @@ namespace {
 // decodes every frame of the first video stream; calls on_frame(index, RGB image)
 template <class F>
 void decode_all(const std::filesystem::path& file, VideoInfo& info, F on_frame) {
-  AVFormatContext* fmt = nullptr;
-  check(avformat_open_input(&fmt, file.c_str(), nullptr, nullptr), "cannot open " + file.string());
-  AVCodecContext* dec = nullptr;
-  AVFrame* frame = av_frame_alloc();
-  AVPacket* pkt = av_packet_alloc();
-  SwsContext* sws = nullptr;
-  try {
-    check(avformat_find_stream_info(fmt, nullptr), "stream info");
-    const int si = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
-    check(si, "no video stream in " + file.string());
-    AVStream* st = fmt->streams[si];
-    const AVCodec* codec = avcodec_find_decoder(st->codecpar->codec_id);
-    if (!codec) throw std::runtime_error("no decoder");
-    dec = avcodec_alloc_context3(codec);
-    check(avcodec_parameters_to_context(dec, st->codecpar), "decoder");
-    check(avcodec_open2(dec, codec, nullptr), "decoder");
-    info.width = st->codecpar->width;
-    info.height = st->codecpar->height;
-    info.codec = codec->name;
-    info.duration_s = fmt->duration > 0 ? fmt->duration / static_cast<double>(AV_TIME_BASE) : 0;
-    info.fps = av_q2d(st->avg_frame_rate);
-    auto receive = [&] {
-      while (avcodec_receive_frame(dec, frame) == 0) {
-        if (!sws)
-          sws = sws_getContext(frame->width, frame->height, static_cast<AVPixelFormat>(frame->format), frame->width,
-                               frame->height, AV_PIX_FMT_RGB24, SWS_POINT, nullptr, nullptr, nullptr);
-        RgbImage img;
-        img.width = frame->width;
-        img.height = frame->height;
-        img.rgb.resize(3 * img.width * img.height);
-        uint8_t* dst[1] = {img.rgb.data()};
-        const int stride[1] = {3 * img.width};
-        sws_scale(sws, frame->data, frame->linesize, 0, frame->height, dst, stride);
-        on_frame(info.frames++, std::move(img));
-      }
-    };
-    while (av_read_frame(fmt, pkt) >= 0) {
-      if (pkt->stream_index == si) {
-        check(avcodec_send_packet(dec, pkt), "decoding");
-        receive();
-      }
-      av_packet_unref(pkt);
+  struct Owned {  // freed on every way out
+    AVFormatContext* fmt = nullptr;
+    AVCodecContext* dec = nullptr;
+    AVFrame* frame = av_frame_alloc();
+    AVPacket* pkt = av_packet_alloc();
+    SwsContext* sws = nullptr;
+    ~Owned() {
+      if (sws) sws_freeContext(sws);
+      av_packet_free(&pkt);
+      av_frame_free(&frame);
+      avcodec_free_context(&dec);
+      avformat_close_input(&fmt);
     }
-    avcodec_send_packet(dec, nullptr);
-    receive();
-  } catch (...) {
-    if (sws) sws_freeContext(sws);
-    av_packet_free(&pkt);
-    av_frame_free(&frame);
-    avcodec_free_context(&dec);
-    avformat_close_input(&fmt);
-    throw;
+  } o;
+  check(avformat_open_input(&o.fmt, file.c_str(), nullptr, nullptr), "cannot open " + file.string());
+  check(avformat_find_stream_info(o.fmt, nullptr), "stream info");
+  const int si = av_find_best_stream(o.fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+  check(si, "no video stream in " + file.string());
+  AVStream* st = o.fmt->streams[si];
+  const AVCodec* codec = avcodec_find_decoder(st->codecpar->codec_id);
+  if (!codec) throw std::runtime_error("no decoder");
+  o.dec = avcodec_alloc_context3(codec);
+  check(avcodec_parameters_to_context(o.dec, st->codecpar), "decoder");
+  check(avcodec_open2(o.dec, codec, nullptr), "decoder");
+  info.width = st->codecpar->width;
+  info.height = st->codecpar->height;
+  info.codec = codec->name;
+  info.duration_s = o.fmt->duration > 0 ? o.fmt->duration / static_cast<double>(AV_TIME_BASE) : 0;
+  info.fps = av_q2d(st->avg_frame_rate);
+  auto receive = [&] {
+    while (avcodec_receive_frame(o.dec, o.frame) == 0) {
+      if (!o.sws)
+        o.sws = sws_getContext(o.frame->width, o.frame->height, static_cast<AVPixelFormat>(o.frame->format),
+                               o.frame->width, o.frame->height, AV_PIX_FMT_RGB24, SWS_POINT, nullptr, nullptr, nullptr);
+      RgbImage img;
+      img.width = o.frame->width;
+      img.height = o.frame->height;
+      img.rgb.resize(3 * img.width * img.height);
+      uint8_t* dst[1] = {img.rgb.data()};
+      const int stride[1] = {3 * img.width};
+      sws_scale(o.sws, o.frame->data, o.frame->linesize, 0, o.frame->height, dst, stride);
+      on_frame(info.frames++, std::move(img));
+    }
+  };
+  while (av_read_frame(o.fmt, o.pkt) >= 0) {
+    if (o.pkt->stream_index == si) {
+      check(avcodec_send_packet(o.dec, o.pkt), "decoding");
+      receive();
+    }
+    av_packet_unref(o.pkt);
   }
-  if (sws) sws_freeContext(sws);
-  av_packet_free(&pkt);
-  av_frame_free(&frame);
-  avcodec_free_context(&dec);
-  avformat_close_input(&fmt);
+  avcodec_send_packet(o.dec, nullptr);
+  receive();
 }
 
 }  // namespace
