@@ -141,12 +141,10 @@ int run(CompareArgs a) {
       nlohmann::json prepared;
       const ControllerSetup setup = prepare_controller(name, engine, a.control, a.rail, a.prep, prepared);
       std::unique_ptr<Controller> controller = build_controller(name, engine, setup, a.prep);
-      SimulationOptions so;
-      so.duration_s = a.duration_s;
-      so.host = host_options(a.control, a.rail.seed);
-      ProgressBar bar(load + " car, " + name);
-      so.progress = [&](double f) { bar.update(f); };
-      CaseResult c{name, simulate_engine(engine, controller.get(), *rail, so), {}};
+      CaseResult c{name,
+                   simulate_controller(engine, controller.get(), *rail, a.control, a.rail.seed, a.duration_s,
+                                       load + " car, " + name),
+                   {}};
       const nlohmann::json m = vibration_metrics(c.ts, mo);
       c.row = {{"load", load}, {"controller", name}, {"sensors", controller->sensors_used()},
                {"reference_only", controller->uses_truth()}};

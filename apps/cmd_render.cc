@@ -97,12 +97,8 @@ int run(const RenderArgs& a) {
     nlohmann::json prepared;
     const ControllerSetup setup = prepare_controller(name, engine, a.control, a.rail, a.prep, prepared);
     auto controller = build_controller(name, engine, setup, a.prep);
-    SimulationOptions so;
-    so.duration_s = a.duration_s;
-    so.host = host_options(a.control, a.rail.seed);
-    ProgressBar bar("simulating " + name);
-    so.progress = [&](double f) { bar.update(f); };
-    recs.push_back({name, simulate_engine(engine, controller.get(), *rail, so)});
+    recs.push_back({name, simulate_controller(engine, controller.get(), *rail, a.control, a.rail.seed, a.duration_s,
+                                              "simulating " + name)});
   }
   double k = k_fixed;
   if (k == 0) {  // auto: the largest motion shows as 0.1 m, or the largest tilt as 0.04 rad

@@ -82,13 +82,9 @@ int run(const RunArgs& a) {
 
   std::printf("elevsim run: %s car (m_c %.0f kg, I_c %.0f kg m^2), controller %s\n  rail: %s\n", a.car.load.load.c_str(),
               engine.parameters().m_c, engine.parameters().I_c, controller->name().c_str(), rail->describe().c_str());
-  SimulationOptions so;
-  so.duration_s = a.duration_s;
-  so.sample_rate_hz = a.sample_rate_hz;
-  so.host = host_options(a.control, a.rail.seed);
-  ProgressBar bar("simulating " + std::to_string(static_cast<int>(a.duration_s)) + " s");
-  so.progress = [&](double f) { bar.update(f); };
-  const Table ts = simulate_engine(engine, controller.get(), *rail, so);
+  const Table ts = simulate_controller(engine, controller.get(), *rail, a.control, a.rail.seed, a.duration_s,
+                                      "simulating " + std::to_string(static_cast<int>(a.duration_s)) + " s",
+                                      a.sample_rate_hz);
 
   MetricsOptions mo;
   mo.warmup_s = a.warmup_s;

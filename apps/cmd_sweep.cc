@@ -150,10 +150,7 @@ std::string run_case(const SweepCase& c, const SweepSpec& spec, const EngineMode
     const ControllerSetup setup = prepare_controller(c.controller, engine, control, rail, PreparationOptions{}, prepared);
     auto controller = build_controller(c.controller, engine, setup, PreparationOptions{});
     const auto r = build_rail(rail, engine, c.duration_s);
-    SimulationOptions so;
-    so.duration_s = c.duration_s;
-    so.host = host_options(control, c.seed);
-    const Table ts = simulate_engine(engine, controller.get(), *r, so);
+    const Table ts = simulate_controller(engine, controller.get(), *r, control, c.seed, c.duration_s, "");
     MetricsOptions mo;
     mo.warmup_s = spec.warmup_s;
     const nlohmann::json m = vibration_metrics(ts, mo), act = actuator_metrics(ts, spec.warmup_s);

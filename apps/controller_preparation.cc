@@ -7,6 +7,7 @@
 #include "apps/progress_bar.h"
 #include "controllers/control_design_model.h"
 #include "controllers/lifted_identification.h"
+#include "plugin/engine_simulation.h"
 #include "plugin/identification_experiment.h"
 
 namespace elevsim {
@@ -158,6 +159,21 @@ std::unique_ptr<Controller> build_controller(const std::string& name, const Engi
     if (name == "ga-lqr" && !prep.weights_file.empty()) from = " (weights " + prep.weights_file + ")";
     throw InputError("--controller " + name + from + ": " + e.what());
   }
+}
+
+Table simulate_controller(const EngineModel& engine, Controller* controller, const RailExcitation& rail,
+                          const ControlOptions& control, uint64_t seed, double duration_s,
+                          const std::string& progress_label, double sample_rate_hz) {
+  SimulationOptions so;
+  so.duration_s = duration_s;
+  so.sample_rate_hz = sample_rate_hz;
+  so.host = host_options(control, seed);
+  std::unique_ptr<ProgressBar> bar;
+  if (!progress_label.empty()) {
+    bar = std::make_unique<ProgressBar>(progress_label);
+    so.progress = [&](double f) { bar->update(f); };
+  }
+  return simulate_engine(engine, controller, rail, so);
 }
 
 ControllerSetup prepare_controller(const std::string& name, const EngineModel& engine, const ControlOptions& control,

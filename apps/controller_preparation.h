@@ -11,6 +11,7 @@
 
 #include <string>
 
+#include "analysis/csv_table.h"
 #include "apps/common_options.h"
 #include "controllers/ga_lqr_tuning.h"
 
@@ -31,6 +32,12 @@ ControllerSetup prepare_controller(const std::string& name, const EngineModel& e
 // use, weights that do not stabilise) as InputError naming the file
 std::unique_ptr<Controller> build_controller(const std::string& name, const EngineModel& engine,
                                              const ControllerSetup& setup, const PreparationOptions& prep);
+
+// simulate_engine with the host options of a run (noise seeded from `seed`);
+// a progress bar with that label when it is not empty
+Table simulate_controller(const EngineModel& engine, Controller* controller, const RailExcitation& rail,
+                          const ControlOptions& control, uint64_t seed, double duration_s,
+                          const std::string& progress_label, double sample_rate_hz = 1000);
 
 // files (throw InputError naming the file and key)
 ControllerSetup& load_identified_model(const std::string& file, ControllerSetup& setup);
