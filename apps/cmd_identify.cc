@@ -46,6 +46,7 @@ struct Records {
   long table1_from = 0;  // first validation row of Table 1
   nlohmann::json validation;
   std::string describe;
+  double car_mass_kg = 0, car_inertia_kgm2 = 0;  // the engine car's (0 for recorded data)
 };
 
 
@@ -76,6 +77,8 @@ Records engine_records(IdentifyArgs& a, ProgressBar& bar) {
               a.car.load.load.c_str(), a.exp.excite.c_str(), a.exp.amplitude_n, a.exp.duration_s, a.exp.dt,
               a.inputs.c_str(), a.exp.noise_scale);
   Records r;
+  r.car_mass_kg = engine.parameters().m_c;
+  r.car_inertia_kgm2 = engine.parameters().I_c;
   const auto rail_train = build_rail(a.rail, engine, a.exp.duration_s);
   a.exp.seed = a.rail.seed;
   r.train = run_identification_experiment(engine, *rail_train, a.exp);
@@ -255,7 +258,11 @@ int run(IdentifyArgs a) {
   model["load"] = a.data.empty() ? a.car.load.load : "recorded: " + a.data;
   // the engine experiment averages 1 ms samples over each dt; a record is taken as point samples
   model["output_sampling"] = a.data.empty() ? "block_mean" : "point";
-  if (a.data.empty()) model["block_mean_subsample_s"] = 0.001;
+  if (a.data.empty()) {
+    model["block_mean_subsample_s"] = 0.001;
+    model["car_mass_kg"] = rec.car_mass_kg;  // the car the model describes (for --adapt)
+    model["car_inertia_kgm2"] = rec.car_inertia_kgm2;
+  }
   model["state_space"] = {{"A", matrix_json(real.model.A)}, {"B", matrix_json(real.model.B)}, {"C", matrix_json(real.model.C)},
                           {"D", matrix_json(real.model.D)}};
   model["hankel_toeplitz"] = {{"Theta", matrix_json(lifted.Theta())}, {"Xi", matrix_json(lifted.Xi())}, {"Dp", matrix_json(lifted.Dp())}};

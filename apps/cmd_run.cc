@@ -12,6 +12,7 @@
 #include "apps/controller_preparation.h"
 #include "apps/progress_bar.h"
 #include "controllers/controller_registry.h"
+#include "controllers/im_smc_controller.h"
 #include "plugin/engine_simulation.h"
 
 namespace elevsim {
@@ -25,6 +26,7 @@ struct RunArgs {
   double duration_s = 30;
   double warmup_s = 10;
   double sample_rate_hz = 1000;
+  double load_change_s = -1;
   ControlOptions control;
   PreparationOptions prep;
   std::string out = "elevsim-run";
@@ -82,9 +84,31 @@ int run(const RunArgs& a) {
 
   std::printf("elevsim run: %s car (m_c %.0f kg, I_c %.0f kg m^2), controller %s\n  rail: %s\n", a.car.load.load.c_str(),
               engine.parameters().m_c, engine.parameters().I_c, controller->name().c_str(), rail->describe().c_str());
-  const Table ts = simulate_controller(engine, controller.get(), *rail, a.control, a.rail.seed, a.duration_s,
-                                      "simulating " + std::to_string(static_cast<int>(a.duration_s)) + " s",
-                                      a.sample_rate_hz);
+  // --load-change: the other load case from then on
+  LoadChange change;
+  if (a.load_change_s >= 0) {
+    if (!(a.load_change_s < a.duration_s)) throw InputError("--load-change must be inside [0, --duration) (s)");
+    if (a.car.load.mass_kg != 0 || a.car.load.inertia_kgm2 != 0)
+      throw InputError("--load-change switches between --load light and heavy: it does not combine with --mass or --inertia");
+    LoadCase other = a.car.load;
+    other.load = a.car.load.load == "light" ? "heavy" : "light";
+    const EngineModel to = EngineModel::load(a.car.mjcf, other);
+    change = {a.load_change_s, to.parameters().m_c, to.parameters().I_c};
+    std::printf("  at t = %.2f s the car becomes %s (m_c %.0f kg, I_c %.0f kg m^2)\n", a.load_change_s,
+                other.load.c_str(), change.mass_kg, change.inertia_kgm2);
+  }
+  const auto* smc = dynamic_cast<const ImSmcController*>(controller.get());
+  const CarBodyEstimator* estimator = smc ? smc->estimator() : nullptr;
+  const Table ts = simulate_controller(
+      engine, controller.get(), *rail, a.control, a.rail.seed, a.duration_s,
+      "simulating " + std::to_string(static_cast<int>(a.duration_s)) + " s", a.sample_rate_hz,
+      [&](SimulationOptions& so) {
+        so.load_change = change;
+        if (estimator) {  // the adaptation's estimates, recorded with the run
+          so.extra.push_back({"m_c_estimate", [estimator] { return estimator->mass_kg(); }});
+          so.extra.push_back({"I_c_estimate", [estimator] { return estimator->inertia_kgm2(); }});
+        }
+      });
 
   MetricsOptions mo;
   mo.warmup_s = a.warmup_s;
@@ -95,6 +119,17 @@ int run(const RunArgs& a) {
   metrics["load"] = a.car.load.load;
   metrics["car_mass_kg"] = engine.parameters().m_c;
   metrics["car_inertia_kgm2"] = engine.parameters().I_c;
+  if (change.time_s >= 0)
+    metrics["load_change"] = {{"time_s", change.time_s}, {"car_mass_kg", change.mass_kg},
+                              {"car_inertia_kgm2", change.inertia_kgm2}};
+  if (estimator) {
+    metrics["adaptation"] = {{"model_car_mass_kg", setup.smc.model_mass_kg},
+                             {"model_car_inertia_kgm2", setup.smc.model_inertia_kgm2},
+                             {"final_mass_estimate_kg", estimator->mass_kg()},
+                             {"final_inertia_estimate_kgm2", estimator->inertia_kgm2()}};
+    std::printf("adaptation: m_c estimate %.0f kg, I_c estimate %.0f kg m^2 at the end (model car %.0f kg, %.0f kg m^2)\n",
+                estimator->mass_kg(), estimator->inertia_kgm2(), setup.smc.model_mass_kg, setup.smc.model_inertia_kgm2);
+  }
   metrics["rail"] = rail->describe();
   metrics["seed"] = a.rail.seed;
   metrics["speed_mps"] = a.rail.speed_mps;
@@ -140,6 +175,9 @@ Command add_run_command(CLI::App& app) {
   sub->add_option("--weights", a->prep.weights_file,
                   "ga-lqr: LQR weights file (ga_lqr_weights.json; default: tune them first)")
       ->check(CLI::ExistingFile);
+  sub->add_option("--load-change", a->load_change_s,
+                  "time (s) at which the rated load is added (--load light) or taken off (--load heavy)")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   return {sub, [a] { return run(*a); }};
 }

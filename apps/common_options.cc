@@ -62,6 +62,10 @@ void add_control_options(CLI::App& app, ControlOptions& o) {
   app.add_option("--smc", o.smc, "IM-SMC law parameters KEY=VALUE,...: lambda_x, lambda_theta (1/s), q (1/s), "
                                  "eta (m/s^2), delta (m/s), horizon (steps), mu, rho_m (m), law_with_lag (0/1), block_mean_outputs "
                                  "(0/1); see docs/control.md");
+  app.add_option("--adapt", o.adapt, "im-smc: on estimates the car's mass (kg) and tilt inertia (kg m^2) online (RLS "
+                                     "in the control tick) and moves the law to the identified model corrected for them")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
   app.add_option("--actuator-lag", o.actuator_lag_s, "first-order time constant of the guide-shoe actuators (s)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
@@ -95,9 +99,15 @@ ImSmcOptions parse_smc(const std::string& spec) {
     else if (key == "law_with_lag") o.law_with_lag = v != 0;
     else if (key == "block_mean_outputs") o.block_mean_outputs = v != 0;
     else if (key == "rho_m") o.rho_m = v;
+    else if (key == "adapt_memory_s") o.adapt_memory_s = v;
+    else if (key == "adapt_warmup_s") o.adapt_warmup_s = v;
+    else if (key == "adapt_update_s") o.adapt_update_s = v;
+    else if (key == "adapt_window") o.estimator.window = static_cast<int>(v);
+    else if (key == "adapt_passes") o.estimator.passes = static_cast<int>(v);
     else
-      throw InputError("--smc: unknown key '" + key + "' (lambda_x, lambda_theta, q, eta, delta, horizon, mu, law_with_lag, block_mean_outputs, rho_m)");
-    if (!std::isfinite(v) || !(v >= 0) || (key == "rho_m" && !(v > 0)) || (key == "horizon" && (v < 1 || v != std::floor(v))) || (key == "delta" && !(v > 0)))
+      throw InputError("--smc: unknown key '" + key + "' (lambda_x, lambda_theta, q, eta, delta, horizon, mu, law_with_lag, block_mean_outputs, rho_m, adapt_memory_s, adapt_warmup_s, adapt_update_s)");
+    if (!std::isfinite(v) || !(v >= 0) || (key == "rho_m" && !(v > 0)) || (key == "adapt_memory_s" && !(v > 0.05)) ||
+        (key == "adapt_update_s" && !(v > 0)) || (key == "horizon" && (v < 1 || v != std::floor(v))) || (key == "delta" && !(v > 0)))
       throw InputError("--smc: " + key + " out of range");
   }
   return o;
@@ -113,6 +123,7 @@ HostOptions host_options(const ControlOptions& o, uint64_t seed) {
   h.noise.tilt *= o.noise_scale;
   h.noise.rate *= o.noise_scale;
   h.noise.gap *= o.noise_scale;
+  h.noise.force *= o.noise_scale;
   h.noise.seed = seed * 7919 + 17;  // not the rail's own stream
   h.delay_s = o.delay_s;
   h.actuator_lag_s = o.actuator_lag_s;
@@ -125,6 +136,7 @@ nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel&
           {"sensor_noise_scale", o.noise_scale},
           {"delay_s", o.delay_s},
           {"actuator_lag_s", o.actuator_lag_s},
+          {"adapt", o.adapt},
           {"force_limit_n", engine.parameters().u_max[0]}};
 }
 
@@ -133,6 +145,7 @@ ControllerSetup controller_setup(const ControlOptions& o) {
   s.control_period_s = 1.0 / o.control_rate_hz;
   s.actuator_lag_s = o.actuator_lag_s;
   s.smc = parse_smc(o.smc);
+  s.smc.adapt = o.adapt == "on";
   // the filters assume the noise the host adds (one source of the densities)
   const SensorNoise host = host_options(o, 0).noise;
   if (host.on) {

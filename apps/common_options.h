@@ -33,6 +33,7 @@ struct ControlOptions {
   double delay_s = 0;
   double actuator_lag_s = 0.005;
   std::string smc;  // --smc KEY=VALUE,...: the IM-SMC law's parameters
+  std::string adapt = "off";  // --adapt: IM-SMC estimates the car's mass and inertia online
 };
 
 void add_car_options(CLI::App& app, CarOptions& o);

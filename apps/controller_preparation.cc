@@ -98,6 +98,11 @@ ControllerSetup& load_identified_model_json(const nlohmann::json& j, const std::
     throw InputError(file + ": output_sampling must be \"block_mean\" or \"point\"");
   setup.smc.block_mean_outputs = sampling == "block_mean";
   setup.smc.block_mean_subsample_s = j.value("block_mean_subsample_s", 0.001);
+  // the car the model describes, for --adapt (a model from --data may not know it)
+  setup.smc.model_mass_kg = j.value("car_mass_kg", 0.0);
+  setup.smc.model_inertia_kgm2 = j.value("car_inertia_kgm2", 0.0);
+  if (setup.smc.adapt && !(setup.smc.model_mass_kg > 0 && setup.smc.model_inertia_kgm2 > 0))
+    throw InputError(file + ": --adapt on needs the model car's \"car_mass_kg\" and \"car_inertia_kgm2\" (positive)");
   return setup;
 }
 
@@ -120,6 +125,8 @@ nlohmann::json identified_model_json(const ControllerSetup& s, const std::string
           {"output_sampling", s.smc.block_mean_outputs ? "block_mean" : "point"},
           {"block_mean_subsample_s", s.smc.block_mean_subsample_s},
           {"load", load},
+          {"car_mass_kg", s.smc.model_mass_kg},
+          {"car_inertia_kgm2", s.smc.model_inertia_kgm2},
           {"state_space", {{"A", matrix_json(ss.A)}, {"B", matrix_json(ss.B)}, {"C", matrix_json(ss.C)}, {"D", matrix_json(ss.D)}}}};
 }
 
@@ -163,7 +170,8 @@ std::unique_ptr<Controller> build_controller(const std::string& name, const Engi
 
 Table simulate_controller(const EngineModel& engine, Controller* controller, const RailExcitation& rail,
                           const ControlOptions& control, uint64_t seed, double duration_s,
-                          const std::string& progress_label, double sample_rate_hz) {
+                          const std::string& progress_label, double sample_rate_hz,
+                          const std::function<void(SimulationOptions&)>& customize) {
   SimulationOptions so;
   so.duration_s = duration_s;
   so.sample_rate_hz = sample_rate_hz;
@@ -173,6 +181,7 @@ Table simulate_controller(const EngineModel& engine, Controller* controller, con
     bar = std::make_unique<ProgressBar>(progress_label);
     so.progress = [&](double f) { bar->update(f); };
   }
+  if (customize) customize(so);
   return simulate_engine(engine, controller, rail, so);
 }
 
@@ -229,6 +238,8 @@ ControllerSetup prepare_controller(const std::string& name, const EngineModel& e
       bar.update(1.0);
       s.identified = real.model;
       s.identified_outputs = d.output_names;
+      s.smc.model_mass_kg = engine.parameters().m_c;
+      s.smc.model_inertia_kgm2 = engine.parameters().I_c;
       report["identified"] = {{"experiment_seed", e.seed}, {"duration_s", e.duration_s}, {"dt_s", d.dt},
                               {"order", real.model.A.rows()}};
     }

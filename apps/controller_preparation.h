@@ -9,10 +9,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <string>
 
 #include "analysis/csv_table.h"
 #include "apps/common_options.h"
+#include "plugin/engine_simulation.h"
 #include "controllers/ga_lqr_tuning.h"
 
 namespace elevsim {
@@ -37,7 +39,8 @@ std::unique_ptr<Controller> build_controller(const std::string& name, const Engi
 // a progress bar with that label when it is not empty
 Table simulate_controller(const EngineModel& engine, Controller* controller, const RailExcitation& rail,
                           const ControlOptions& control, uint64_t seed, double duration_s,
-                          const std::string& progress_label, double sample_rate_hz = 1000);
+                          const std::string& progress_label, double sample_rate_hz = 1000,
+                          const std::function<void(SimulationOptions&)>& customize = {});
 
 // files (throw InputError naming the file and key)
 ControllerSetup& load_identified_model(const std::string& file, ControllerSetup& setup);

@@ -16,6 +16,8 @@ add_library(elevsim_controllers STATIC
   control_design_model.cc
   lqg_controller.cc
   model_resampling.cc
+  car_body_estimator.cc
+  load_correction.cc
   im_smc_controller.cc
   ga_lqr_tuning.cc
   riccati.cc

@@ -17,6 +17,13 @@ struct Measurement {
   double theta = 0;                     // tilt sensor (rad)
   double theta_dot = 0;                 // tilt rate gyro (rad/s)
   std::array<double, kShoes> gap{};     // roller gap sensors: x_i - (x_c + h_i theta), + towards +x (m)
+  // actuator force sensors (load cells, or the actuators' current): u_1..u_4 as
+  // applied, + pushes the car toward +x (N); sampled with the accelerometers
+  std::array<double, kShoes> force{};
+  // a second pair of accelerometers beside the first (m/s^2), with noise of its
+  // own: the load estimator reads these, so that the noise the law acts on is not
+  // in its regression (docs/control.md "Adaptation")
+  double a_com_2 = 0, a_floor_2 = 0;
   // Not sensors. Filled only for a controller whose uses_truth() is true (a
   // labelled reference): the engine's true state in the analytic model's order
   // [x_c, x_c', theta, theta', x_1, x_1', ..., x_4, x_4'] (SI), without noise but

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "controllers/control_design_model.h"
+#include "controllers/load_correction.h"
 #include "controllers/model_resampling.h"
 #include "controllers/riccati.h"
 #include <unsupported/Eigen/MatrixFunctions>
@@ -27,7 +28,6 @@ ImSmcController::ImSmcController(const DiscreteStateSpace& identified, const std
   const int ix = find_output(output_names, "x_c"), it = find_output(output_names, "theta");
   if (ix < 0 || it < 0) throw std::invalid_argument("im-smc needs a model with the outputs x_c and theta");
   if (opt.horizon < 1) throw std::invalid_argument("im-smc: the horizon must be at least one step");
-  const int n = static_cast<int>(identified.A.rows());
 
   // the identified model at the control period, with the actuator lag appended
   ContinuousModel cm = to_continuous(identified);
@@ -45,6 +45,35 @@ ImSmcController::ImSmcController(const DiscreteStateSpace& identified, const std
     }
     cm.C = cm.C * (M / r).inverse();
   }
+  // allocation T = G'(G G')^{-1}
+  Eigen::Matrix<double, 2, 4> G;
+  G << 1, 1, 1, 1, p.h[0], p.h[1], p.h[2], p.h[3];
+  T_ = G.transpose() * (G * G.transpose()).inverse();
+
+  use(design(cm, output_names, p, lag_s, noise));
+  if (opt.adapt) {
+    // designs for the loads the car may carry, made now: the control tick only interpolates
+    CarBodyEstimatorOptions eo = opt.estimator;
+    eo.memory_s = opt.adapt_memory_s;
+    estimator_.emplace(p, opt.model_mass_kg, opt.model_inertia_kgm2, dt, eo);
+    for (double rm : adaptation_grid())
+      for (double ri : adaptation_grid())
+        grid_.push_back(design(correct_for_load(cm, output_names, p.h, 1 / rm, 1 / ri), output_names, p, lag_s, noise));
+  }
+  const int nz = static_cast<int>(A_.rows());
+  z_.setZero(nz);
+  zpost_.setZero(nz);
+  ym_.setZero(Cm_.rows());
+  e_.setZero(Cm_.rows());
+  u_.setZero(4);
+}
+
+ImSmcLaw ImSmcController::design(const ContinuousModel& cm, const std::vector<std::string>& output_names,
+                                 const CarParameters& p, double lag_s, const NoiseModel& noise) {
+  const ImSmcOptions& opt = opt_;
+  const double dt = dt_;
+  const int n = static_cast<int>(cm.Ac.rows());
+  const int ix = find_output(output_names, "x_c"), it = find_output(output_names, "theta");
   // the lag-free model at the control period, from the continuous form above
   const ZohSystem zs = discretize_zoh(cm.Ac, cm.Bc, dt);
   DiscreteStateSpace ss;
@@ -56,20 +85,16 @@ ImSmcController::ImSmcController(const DiscreteStateSpace& identified, const std
   const LagModel lm = discretize_with_lag(cm.Ac, cm.Bc.leftCols(4), cm.Bc.rightCols(4), cm.C, cm.D.leftCols(4), dt,
                                           lag_s);
   const Eigen::MatrixXd &A = lm.A, &Bu = lm.Bu, &Br = lm.Br, &C = lm.C, &Du = lm.Du;
-  A_ = A;
-  Bu_ = Bu;
-  Br_ = Br;
+  ImSmcLaw law;
+  law.A = A;
+  law.Bu = Bu;
+  law.Br = Br;
   const int nz = static_cast<int>(A.rows());
 
   // sliding function s = Sigma z (Eqs. 17-18); velocities d/dt (C x) = C Ac x
-  Sigma_ = Eigen::MatrixXd::Zero(2, nz);
-  Sigma_.row(0).head(n) = cm.C.row(ix) * cm.Ac + opt.lambda_x * cm.C.row(ix);
-  Sigma_.row(1).head(n) = opt.rho_m * (cm.C.row(it) * cm.Ac + opt.lambda_theta * cm.C.row(it));
-
-  // allocation T = G'(G G')^{-1}
-  Eigen::Matrix<double, 2, 4> G;
-  G << 1, 1, 1, 1, p.h[0], p.h[1], p.h[2], p.h[3];
-  T_ = G.transpose() * (G * G.transpose()).inverse();
+  law.Sigma = Eigen::MatrixXd::Zero(2, nz);
+  law.Sigma.row(0).head(n) = cm.C.row(ix) * cm.Ac + opt.lambda_x * cm.C.row(ix);
+  law.Sigma.row(1).head(n) = opt.rho_m * (cm.C.row(it) * cm.Ac + opt.lambda_theta * cm.C.row(it));
 
   // predictions j = 1..N with v held: s(k+j) = Sigma A^j z + Sigma Gamma_j T v, Gamma_j = sum_{i<j} A^i B_u.
   // The equivalent control fits the whole predicted path to the reaching law in
@@ -82,7 +107,7 @@ ImSmcController::ImSmcController(const DiscreteStateSpace& identified, const std
   const int nl = opt.law_with_lag ? nz : n;
   const Eigen::MatrixXd Al = opt.law_with_lag ? A : ss.A;
   const Eigen::MatrixXd Bl = opt.law_with_lag ? Bu : Eigen::MatrixXd(ss.B.leftCols(4));
-  const Eigen::MatrixXd Sl = Sigma_.leftCols(nl);
+  const Eigen::MatrixXd Sl = law.Sigma.leftCols(nl);
   Eigen::MatrixXd Psi = Eigen::MatrixXd::Zero(2 * N, nz), Phi(2 * N, 2);
   Eigen::MatrixXd Aj = Eigen::MatrixXd::Identity(nl, nl), Gamma = Eigen::MatrixXd::Zero(nl, 4);
   for (int j = 1; j <= N; ++j) {
@@ -102,30 +127,30 @@ ImSmcController::ImSmcController(const DiscreteStateSpace& identified, const std
     Rj.middleRows(2 * (j - 1), 2) = std::max(0.0, 1 - opt.q * j * dt) * Eigen::Matrix2d::Identity();
     Ej.middleRows(2 * (j - 1), 2) = j * dt * Eigen::Matrix2d::Identity();
   }
-  Gi_ = Wls * Rj;          // v from s (linear reaching part)
-  Ge_ = Wls * Ej;          // v from the switching term eta s / (|s| + delta)
-  Kz_ = Wls * Psi;         // v from z (the equivalent control)
+  law.Gi = Wls * Rj;          // v from s (linear reaching part)
+  law.Ge = Wls * Ej;          // v from the switching term eta s / (|s| + delta)
+  law.Kz = Wls * Psi;         // v from z (the equivalent control)
 
   // observer from the sensors the car carries
   const int ia = find_output(output_names, "a_com"), itt = find_output(output_names, "theta_ddot");
-  std::vector<int> rows;
+  std::vector<int> rows, measured;
   std::vector<double> sd;
   const double k = std::sqrt(0.5 / dt);  // density -> std of one sample
-  rows.push_back(it), measured_.push_back(0), sd.push_back(noise.tilt * k);
-  if (ia >= 0) rows.push_back(ia), measured_.push_back(1), sd.push_back(noise.accel * k * 1.05);
+  rows.push_back(it), measured.push_back(0), sd.push_back(noise.tilt * k);
+  if (ia >= 0) rows.push_back(ia), measured.push_back(1), sd.push_back(noise.accel * k * 1.05);
   if (itt >= 0)
-    rows.push_back(itt), measured_.push_back(2), sd.push_back(noise.accel * k * std::sqrt(2.0) / std::abs(p.floor_height));
+    rows.push_back(itt), measured.push_back(2), sd.push_back(noise.accel * k * std::sqrt(2.0) / std::abs(p.floor_height));
   for (int i = 0; i < 4; ++i) {
     const int ig = find_output(output_names, "gap" + std::to_string(i + 1));
-    if (ig >= 0) rows.push_back(ig), measured_.push_back(3 + i), sd.push_back(noise.gap * k);
+    if (ig >= 0) rows.push_back(ig), measured.push_back(3 + i), sd.push_back(noise.gap * k);
   }
   const int nm = static_cast<int>(rows.size());
-  Cm_.resize(nm, nz);
-  Dm_.resize(nm, 4);
+  law.Cm.resize(nm, nz);
+  law.Dm.resize(nm, 4);
   Eigen::VectorXd v(nm);
   for (int r = 0; r < nm; ++r) {
-    Cm_.row(r) = C.row(rows[r]);
-    Dm_.row(r) = Du.row(rows[r]);  // zero when the lag is modelled (y sees f, a state)
+    law.Cm.row(r) = C.row(rows[r]);
+    law.Dm.row(r) = Du.row(rows[r]);  // zero when the lag is modelled (y sees f, a state)
     v(r) = sd[r];
   }
   // process noise: the rail at the rollers (identified B_r), white at the control rate
@@ -141,14 +166,60 @@ ImSmcController::ImSmcController(const DiscreteStateSpace& identified, const std
   Ws = 0.5 * (Ws + Ws.transpose()).eval();
   const Eigen::MatrixXd Syi = v.cwiseInverse().asDiagonal();
   const KalmanFilterGains kf =
-      steady_state_kalman(Tzi * A * Tz, Syi * Cm_ * Tz, Ws, Eigen::MatrixXd::Identity(nm, nm));
-  L_ = Tz * kf.L * Syi;
+      steady_state_kalman(Tzi * A * Tz, Syi * law.Cm * Tz, Ws, Eigen::MatrixXd::Identity(nm, nm));
+  law.L = Tz * kf.L * Syi;
 
-  z_.setZero(nz);
-  zpost_.setZero(nz);
-  ym_.setZero(nm);
-  e_.setZero(nm);
-  u_.setZero(4);
+  measured_ = measured;  // the same for every design
+  return law;
+}
+
+void ImSmcController::use(const ImSmcLaw& law) {
+  A_ = law.A;
+  Bu_ = law.Bu;
+  Br_ = law.Br;
+  Cm_ = law.Cm;
+  Dm_ = law.Dm;
+  Sigma_ = law.Sigma;
+  L_ = law.L;
+  Kz_ = law.Kz;
+  Gi_ = law.Gi;
+  Ge_ = law.Ge;
+}
+
+const std::vector<double>& ImSmcController::adaptation_grid() {
+  // m_c/m0 (and I_c/I0): from half the model car to twice it, evenly in log
+  static const std::vector<double> g = {0.5, 0.5 * std::sqrt(2.0), 1.0, std::sqrt(2.0), 2.0};
+  return g;
+}
+
+void ImSmcController::interpolate(double rm, double ri) {
+  const std::vector<double>& g = adaptation_grid();
+  const int m = static_cast<int>(g.size());
+  auto locate = [&](double r, int& i, double& w) {  // r in [g_i, g_i+1], weight w on g_i+1
+    r = std::clamp(r, g.front(), g.back());
+    i = 0;
+    while (i < m - 2 && r > g[i + 1]) ++i;
+    w = std::log(r / g[i]) / std::log(g[i + 1] / g[i]);
+  };
+  int a = 0, b = 0;
+  double wa = 0, wb = 0;
+  locate(rm, a, wa);
+  locate(ri, b, wb);
+  const ImSmcLaw &l00 = grid_[a * m + b], &l01 = grid_[a * m + b + 1], &l10 = grid_[(a + 1) * m + b],
+                 &l11 = grid_[(a + 1) * m + b + 1];
+  const double w00 = (1 - wa) * (1 - wb), w01 = (1 - wa) * wb, w10 = wa * (1 - wb), w11 = wa * wb;
+  // same sizes: Eigen assigns in place, nothing is allocated
+  A_ = w00 * l00.A + w01 * l01.A + w10 * l10.A + w11 * l11.A;
+  Bu_ = w00 * l00.Bu + w01 * l01.Bu + w10 * l10.Bu + w11 * l11.Bu;
+  Cm_ = w00 * l00.Cm + w01 * l01.Cm + w10 * l10.Cm + w11 * l11.Cm;
+  Dm_ = w00 * l00.Dm + w01 * l01.Dm + w10 * l10.Dm + w11 * l11.Dm;
+  Sigma_ = w00 * l00.Sigma + w01 * l01.Sigma + w10 * l10.Sigma + w11 * l11.Sigma;
+  L_ = w00 * l00.L + w01 * l01.L + w10 * l10.L + w11 * l11.L;
+  Kz_ = w00 * l00.Kz + w01 * l01.Kz + w10 * l10.Kz + w11 * l11.Kz;
+  Gi_ = w00 * l00.Gi + w01 * l01.Gi + w10 * l10.Gi + w11 * l11.Gi;
+  Ge_ = w00 * l00.Ge + w01 * l01.Ge + w10 * l10.Ge + w11 * l11.Ge;
+  ratio_ << std::exp((1 - wa) * std::log(g[a]) + wa * std::log(g[a + 1])),
+      std::exp((1 - wb) * std::log(g[b]) + wb * std::log(g[b + 1]));
 }
 
 std::string ImSmcController::sensors_used() const {
@@ -160,6 +231,11 @@ void ImSmcController::reset() {
   z_.setZero();
   zpost_.setZero();
   u_.setZero();
+  tick_ = 0;
+  if (estimator_) {
+    estimator_->reset();
+    interpolate(1, 1);
+  }
 }
 
 // Eq. 19 along the horizon: s(k+j) = (1 - q j dt) s - eta j dt s / (|s| + delta)
@@ -173,6 +249,7 @@ Eigen::Vector4d ImSmcController::law(const Eigen::VectorXd& z) const {
 }
 
 void ImSmcController::compute(const Measurement& y, Forces& u) {
+  if (estimator_) estimator_->update(y);
   // measured outputs of the model: theta; x_c'' = a_com + g theta (the accelerometer
   // tilts with the car); theta'' from the two accelerometers
   for (int r = 0; r < static_cast<int>(measured_.size()); ++r) {
@@ -192,13 +269,18 @@ void ImSmcController::compute(const Measurement& y, Forces& u) {
   v_.noalias() -= (opt_.eta / (s_.norm() + opt_.delta)) * (Ge_ * s_);
   v_.noalias() -= Kz_ * zpost_;
   u_.noalias() = T_ * v_;
-  // force limit: scale the four forces together, so that the force and the
-  // moment keep their ratio (clipping one shoe alone would turn a moment
-  // demand into a force error)
   limit_forces(u_, u_max_);
   for (int i = 0; i < kShoes; ++i) u[i] = u_(i);
   z_.noalias() = A_ * zpost_;
   z_.noalias() += Bu_ * u_;
+  if (estimator_) {
+    // adaptation: estimate the load from this tick, and now and then move the law
+    // (and the observer's model, for the next tick) to the estimated load
+    ++tick_;
+    const long every = std::max(1L, std::lround(opt_.adapt_update_s / dt_));
+    if (tick_ * dt_ >= opt_.adapt_warmup_s && tick_ % every == 0)
+      interpolate(1 / estimator_->mass_ratio(), 1 / estimator_->inertia_ratio());
+  }
 }
 
 }  // namespace elevsim

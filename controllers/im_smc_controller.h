@@ -22,15 +22,18 @@
 // least-squares split of a force and a moment over the four shoes), then each
 // u_i limited to its rating.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Dense>
 
+#include "controllers/car_body_estimator.h"
 #include "controllers/car_parameters.h"
 #include "controllers/controller.h"
 #include "controllers/hankel_toeplitz_model.h"
 #include "controllers/lqg_controller.h"
+#include "controllers/model_resampling.h"
 
 namespace elevsim {
 
@@ -46,6 +49,23 @@ struct ImSmcOptions {
   double block_mean_subsample_s = 0.001;  // the period of the samples each block mean averages (s)
   double mu = 1e-3;           // weight on the virtual input, relative to the prediction's gain
   double rho_m = 1.5;         // length that scales the tilt row (m)
+  // adaptation (--adapt on): the car's mass and inertia estimated online
+  // (CarBodyEstimator); the law and its observer are those of the identified model
+  // corrected for that load (correct_for_load), interpolated from a grid of
+  // designs made at construction
+  bool adapt = false;
+  double model_mass_kg = 0;      // m0: the car the identified model describes (kg)
+  double model_inertia_kgm2 = 0; // I0 (kg m^2)
+  double adapt_memory_s = 2;     // the estimator's memory (s)
+  CarBodyEstimatorOptions estimator;  // its instrument (memory_s is set from adapt_memory_s)
+  double adapt_warmup_s = 2;     // estimates are used from this time of the run on (s)
+  double adapt_update_s = 0.05;  // the law is re-interpolated this often (s)
+};
+
+// the matrices of one design of the law (a model, its observer and its gains)
+struct ImSmcLaw {
+  Eigen::MatrixXd A, Bu, Br, Cm, Dm, Sigma, L, Kz;
+  Eigen::Matrix2d Gi, Ge;
 };
 
 class ImSmcController final : public Controller {
@@ -67,9 +87,19 @@ class ImSmcController final : public Controller {
   // the law from a known state z (no observer): u = T (Gi s_des(Sigma z) - Kz z), unlimited
   Eigen::Vector4d law(const Eigen::VectorXd& z) const;
   const ImSmcOptions& options() const { return opt_; }
+  // the adaptation's estimates (m_c, I_c); null without --adapt
+  const CarBodyEstimator* estimator() const { return estimator_ ? &*estimator_ : nullptr; }
+  // the load the law in use is designed for: m_c/m0 and I_c/I0 (1, 1 without adaptation)
+  const Eigen::Vector2d& design_ratio() const { return ratio_; }
+  // the grid of load ratios the adaptive law interpolates between
+  static const std::vector<double>& adaptation_grid();
 
  private:
   Eigen::Vector2d virtual_input(const Eigen::Vector2d& s, const Eigen::VectorXd& z) const;
+  ImSmcLaw design(const ContinuousModel& cm, const std::vector<std::string>& output_names, const CarParameters& p,
+                  double lag_s, const NoiseModel& noise);
+  void use(const ImSmcLaw& law);
+  void interpolate(double mass_ratio, double inertia_ratio);  // bilinear in log ratio
 
   ImSmcOptions opt_;
   double dt_;
@@ -78,6 +108,10 @@ class ImSmcController final : public Controller {
   Eigen::MatrixXd A_, Bu_, Br_, Cm_, Dm_, Sigma_, L_, Kz_, T_;
   Eigen::Matrix2d Gi_, Ge_;
   std::vector<int> measured_;  // which sensor feeds each row of Cm_: 0 theta, 1 a_com, 2 theta'', 3+i gap i
+  std::optional<CarBodyEstimator> estimator_;
+  std::vector<ImSmcLaw> grid_;  // adaptation: row-major over (mass ratio, inertia ratio)
+  Eigen::Vector2d ratio_ = Eigen::Vector2d::Ones();
+  long tick_ = 0;
   // preallocated
   Eigen::VectorXd z_, zpost_, ym_, e_, u_;
   Eigen::Vector2d v_, s_;

@@ -71,10 +71,11 @@ LqgGains design_lqg(const DesignModel& dm, const LqrWeights& w, const NoiseModel
   return {design_lqr(dm, w), design_kalman(dm, noise)};
 }
 
-void limit_forces(Eigen::Ref<Eigen::VectorXd> u, const std::array<double, kShoes>& u_max) {
+double limit_forces(Eigen::Ref<Eigen::VectorXd> u, const std::array<double, kShoes>& u_max) {
   double over = 1;
   for (int i = 0; i < kShoes; ++i) over = std::max(over, std::abs(u(i)) / u_max[i]);
   u /= over;
+  return 1 / over;
 }
 
 LqgController::LqgController(const DesignModel& dm, const CarParameters& p, const LqrWeights& w,

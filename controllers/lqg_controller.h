@@ -47,7 +47,8 @@ Eigen::MatrixXd design_kalman(const DesignModel& dm, const NoiseModel& noise);  
 
 // The force limit applied to a command vector: all four scaled by the same
 // factor, so that the direction (the force and moment it asks for) is kept.
-void limit_forces(Eigen::Ref<Eigen::VectorXd> u, const std::array<double, kShoes>& u_max);
+// Returns that factor (1 inside the limit).
+double limit_forces(Eigen::Ref<Eigen::VectorXd> u, const std::array<double, kShoes>& u_max);
 
 class LqgController final : public Controller {
  public:

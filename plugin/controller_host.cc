@@ -60,15 +60,18 @@ ControllerHost::ControllerHost(const EngineModel& engine, mjData* d, Controller*
   next_step_ = d->time;
   opt_ = opt;
   if (opt.noise.on) {
-    if (!(opt.noise.accel >= 0 && opt.noise.tilt >= 0 && opt.noise.rate >= 0 && opt.noise.gap >= 0))
+    if (!(opt.noise.accel >= 0 && opt.noise.tilt >= 0 && opt.noise.rate >= 0 && opt.noise.gap >= 0 &&
+          opt.noise.force >= 0))
       throw InputError("sensor noise densities must be non-negative");
     const double k = std::sqrt(opt.control_rate_hz / 2);  // density -> std of one sample
     sd_accel_ = opt.noise.accel * k;
     sd_tilt_ = opt.noise.tilt * k;
     sd_rate_ = opt.noise.rate * k;
     sd_gap_ = opt.noise.gap * k;
+    sd_force_ = opt.noise.force * k;
   }
   rng_.seed(opt.noise.seed);
+  rng_force_.seed(opt.noise.seed ^ 0x9e3779b97f4a7c15ULL);
   const EngineIndices& x = engine.idx();
   truth_qpos_ = {x.qpos_x, x.qpos_tilt, x.qpos_shoe[0], x.qpos_shoe[1], x.qpos_shoe[2], x.qpos_shoe[3]};
   const mjModel* m = engine.model();
@@ -110,12 +113,19 @@ Measurement ControllerHost::measure(const mjData* d) {
   y.theta = s[x.s_tilt];
   y.theta_dot = s[x.s_tilt_rate + 1];
   for (int i = 0; i < 4; ++i) y.gap[i] = x.gap_sign[i] * (s[x.s_gap[i]] - x.gap_rest[i]);
+  for (int i = 0; i < 4; ++i) y.force[i] = s[x.s_force[i]];
+  y.a_com_2 = y.a_com;
+  y.a_floor_2 = y.a_floor;
   if (opt_.noise.on) {
     y.a_com += sd_accel_ * normal_(rng_);
     y.a_floor += sd_accel_ * normal_(rng_);
     y.theta += sd_tilt_ * normal_(rng_);
     y.theta_dot += sd_rate_ * normal_(rng_);
     for (int i = 0; i < 4; ++i) y.gap[i] += sd_gap_ * normal_(rng_);
+    // the adaptation's sensors: a stream of their own, so that the law's noise is unchanged
+    for (int i = 0; i < 4; ++i) y.force[i] += sd_force_ * normal_force_(rng_force_);
+    y.a_com_2 += sd_accel_ * normal_force_(rng_force_);
+    y.a_floor_2 += sd_accel_ * normal_force_(rng_force_);
   }
   if (controller_->uses_truth()) {
     for (int k = 0; k < 6; ++k) {

@@ -13,8 +13,9 @@
 //    last stage of a step and the next step's mj_forward share that time), and
 //    a tick is computed once: repeated calls reuse the held forces;
 //  - time may jump back (reset, finite differences): the schedule restarts there.
-// Acceleration sensors are computed by MuJoCo after the control callback, so a
-// tick sees accelerometers of the previous physics step (one timestep of delay).
+// Acceleration sensors (and the actuator force sensors) are computed by MuJoCo
+// after the control callback, so a tick sees those of the previous physics step
+// (one timestep of delay), positions and rates of this one.
 //
 // What a real car adds, all per mjData (no shared state):
 //  - sensor noise: white Gaussian, given as a one-sided density; the standard
@@ -44,6 +45,7 @@ struct SensorNoise {
   double tilt = 1e-7;      // tilt sensor (rad/sqrt(Hz))
   double rate = 1e-5;      // rate gyro (rad/s/sqrt(Hz))
   double gap = 1e-7;       // roller gap sensors (m/sqrt(Hz)): an eddy-current probe
+  double force = 0.02;     // actuator force sensors (N/sqrt(Hz)): a load cell (its own random stream)
   uint64_t seed = 1;       // same seed, same noise
 };
 
@@ -90,7 +92,9 @@ class ControllerHost {
   HostOptions opt_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
-  double sd_accel_ = 0, sd_tilt_ = 0, sd_rate_ = 0, sd_gap_ = 0;  // per-sample noise (SI)
+  std::normal_distribution<double> normal_force_{0.0, 1.0};  // its own: a distribution caches a draw
+  std::mt19937_64 rng_force_;  // the force sensors' noise: a stream of its own
+  double sd_accel_ = 0, sd_tilt_ = 0, sd_rate_ = 0, sd_gap_ = 0, sd_force_ = 0;  // per-sample noise (SI)
   std::vector<Measurement> delayed_;  // ring buffer, delay_ticks + 1 entries
   size_t ring_ = 0;
   bool ring_filled_ = false;

@@ -18,6 +18,8 @@ const std::vector<std::string>& timeseries_columns() {
 std::string timeseries_unit(const std::string& c) {
   if (c == "t") return "s";
   if (c == "power") return "W";
+  if (c == "m_c_estimate") return "kg";
+  if (c == "I_c_estimate") return "kg m^2";
   if (c == "theta") return "rad";
   if (c == "theta_dot") return "rad/s";
   if (c == "theta_ddot") return "rad/s^2";
@@ -31,6 +33,16 @@ Table simulate_engine(const EngineModel& engine, Controller* controller, const R
                       const SimulationOptions& opt) {
   const mjModel* m = engine.model();
   const double h = engine.timestep();
+  // a load change needs a model of its own: the shared one may serve other runs
+  ModelPtr own;
+  long change_step = -1;
+  if (opt.load_change.time_s >= 0) {
+    if (!(opt.load_change.mass_kg > 0 && opt.load_change.inertia_kgm2 > 0))
+      throw InputError("--load-change: the new mass and inertia must be positive");
+    own.reset(mj_copyModel(nullptr, m));
+    m = own.get();
+    change_step = std::lround(opt.load_change.time_s / h);
+  }
   if (!(opt.duration_s > 0)) throw InputError("--duration must be positive (s)");
   const double ratio = 1.0 / (opt.sample_rate_hz * h);
   if (!(opt.sample_rate_hz > 0) || ratio < 1 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6)
@@ -44,10 +56,22 @@ Table simulate_engine(const EngineModel& engine, Controller* controller, const R
 
   const auto& names = timeseries_columns();
   std::vector<std::vector<double>> col(names.size());
+  col.resize(names.size() + opt.extra.size());
   for (auto& c : col) c.reserve(steps / every + 1);
   const EngineIndices& x = engine.idx();
   RailSample r;
   for (long s = 0; s < steps; ++s) {
+    if (s == change_step) {
+      // the car body gets the new mass and inertia (same principal axes); the
+      // derived constants are recomputed on a scratch mjData, this run's state is kept
+      mjModel* mm = own.get();
+      const int car = x.car_body;
+      const double I0 = mm->body_inertia[3 * car + 1];
+      mm->body_mass[car] = opt.load_change.mass_kg;
+      for (int k = 0; k < 3; ++k) mm->body_inertia[3 * car + k] *= opt.load_change.inertia_kgm2 / I0;
+      DataPtr scratch(mj_makeData(mm));
+      mj_setConst(mm, scratch.get());
+    }
     mj_step(m, d);  // forward at t = s h (sensors), then integrate to (s + 1) h
     if (d->warning[mjWARN_BADQACC].number > 0 || !std::isfinite(d->qpos[x.qpos_x]))
       throw std::runtime_error("the simulation diverged at t = " + std::to_string(s * h) + " s");
@@ -76,12 +100,14 @@ Table simulate_engine(const EngineModel& engine, Controller* controller, const R
       for (int i = 0; i < 4; ++i)
         power += std::abs(d->actuator_force[x.act_guide[i]] * d->actuator_velocity[x.act_guide[i]]);
       put(power);
+      for (const ExtraColumn& e : opt.extra) put(e.value());
     }
     if (opt.progress && s % 2000 == 0) opt.progress(static_cast<double>(s) / steps);
   }
   if (opt.progress) opt.progress(1.0);
   Table t;
   for (size_t j = 0; j < names.size(); ++j) t.add(names[j], std::move(col[j]));
+  for (size_t j = 0; j < opt.extra.size(); ++j) t.add(opt.extra[j].name, std::move(col[names.size() + j]));
   return t;
 }
 

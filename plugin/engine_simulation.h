@@ -3,6 +3,8 @@
 // controller hosted in the control callback. Records one row per sample.
 
 #include <functional>
+#include <string>
+#include <vector>
 
 #include "analysis/csv_table.h"
 #include "controllers/controller.h"
@@ -12,11 +14,27 @@
 
 namespace elevsim {
 
+// a change of the car's load during a run (doors open at a landing, or a test):
+// from time_s on, the car body has this mass and tilt inertia
+struct LoadChange {
+  double time_s = -1;  // < 0: none
+  double mass_kg = 0;
+  double inertia_kgm2 = 0;
+};
+
+// an extra recorded column: its name and a function sampled at each row
+struct ExtraColumn {
+  std::string name;
+  std::function<double()> value;
+};
+
 struct SimulationOptions {
   double duration_s = 30;
   double sample_rate_hz = 1000;    // recording rate; 1/rate a multiple of the timestep
   HostOptions host;
   std::function<void(double fraction)> progress;  // called now and then with 0..1
+  LoadChange load_change;          // the run gets its own copy of the model if set
+  std::vector<ExtraColumn> extra;  // appended after the columns below
 };
 
 // Columns (SI units): t (s); x_c (m); theta (rad); a_com, a_floor (m/s^2, lateral

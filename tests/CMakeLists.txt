@@ -22,6 +22,7 @@ add_executable(elevsim_engine_tests
   engine_model_test.cc
   crosscheck_test.cc
   controller_host_test.cc
+  adaptation_test.cc
   cli_test.cc
   render_test.cc
 )

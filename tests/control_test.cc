@@ -10,8 +10,10 @@
 #include "controllers/discretization.h"
 #include "controllers/ga_lqr_tuning.h"
 #include "controllers/im_smc_controller.h"
+#include "controllers/load_correction.h"
 #include "controllers/lqg_controller.h"
 #include "controllers/model_resampling.h"
+#include "tests/analytic_identified.h"
 #include "tests/test_parameters.h"
 
 extern std::atomic<long> g_allocations;  // tests/rls_test.cc
@@ -19,33 +21,13 @@ extern std::atomic<long> g_allocations;  // tests/rls_test.cc
 namespace elevsim {
 namespace {
 
-const std::vector<std::string> kOutputs = {"x_c", "theta", "a_com", "theta_ddot", "gap1", "gap2", "gap3", "gap4"};
+using test::analytic_as_identified;
+using test::kOutputs;
 
 ImSmcOptions point_sampled() {  // the analytic model's outputs are point samples, not block means
   ImSmcOptions o;
   o.block_mean_outputs = false;
   return o;
-}
-
-// the analytic car as an "identified" model: inputs u1..4, xr1..4 (the rail
-// velocity enters as the derivative of x_r: c2 v_r is folded into a FOH-free
-// ZOH of x_r alone, which is what an identified model sees), outputs kOutputs
-DiscreteStateSpace analytic_as_identified(const CarParameters& p, double dt) {
-  using O = Output;
-  StateSpace c = make_state_space(p, {O::CarDisplacement, O::Tilt, O::CarAcceleration, O::TiltAcceleration, O::Shoe1,
-                                      O::Shoe2, O::Shoe3, O::Shoe4});
-  for (int i = 0; i < 4; ++i) c.C.row(4 + i) -= c.C.row(0) + p.h[i] * c.C.row(1);
-  Eigen::MatrixXd B(kStates, 8);
-  B << c.B_u, c.B_rail.leftCols(4);
-  const ZohSystem z = discretize_zoh(c.A, B, dt);
-  DiscreteStateSpace ss;
-  ss.A = z.Ad;
-  ss.B = z.Bd;
-  ss.C = c.C;
-  ss.D.resize(8, 8);
-  ss.D << c.D_u, c.D_rail.leftCols(4);
-  ss.dt = dt;
-  return ss;
 }
 
 TEST(ModelResampling, FiveMillisecondModelAtOneMillisecondIsTheExactZoh) {
@@ -59,6 +41,28 @@ TEST(ModelResampling, FiveMillisecondModelAtOneMillisecondIsTheExactZoh) {
   neg.A.row(0).tail(kStates - 1).setZero();
   neg.A.col(0).tail(kStates - 1).setZero();
   EXPECT_THROW(resample(neg, 0.001), std::runtime_error);
+}
+
+// the load correction of an identified model, on the analytic model: the light
+// car corrected by m0/m and I0/I is the heavy car (same coordinates)
+TEST(LoadCorrection, TheLightCarCorrectedIsTheHeavyCar) {
+  const CarParameters light = test::table2();
+  CarParameters heavy = light;
+  heavy.m_c = 3000;
+  heavy.I_c = 6072;
+  const ContinuousModel l = to_continuous(analytic_as_identified(light, 0.002));
+  const ContinuousModel h = to_continuous(analytic_as_identified(heavy, 0.002));
+  const ContinuousModel c = correct_for_load(l, kOutputs, light.h, light.m_c / heavy.m_c, light.I_c / heavy.I_c);
+  EXPECT_LT((c.Ac - h.Ac).norm(), 1e-6 * h.Ac.norm());
+  EXPECT_LT((c.Bc - h.Bc).norm(), 1e-6 * h.Bc.norm());
+  EXPECT_LT((c.C - h.C).norm(), 1e-6 * h.C.norm());
+  EXPECT_LT((c.D - h.D).norm(), 1e-5 * h.D.norm());  // through the matrix logarithm's rounding
+  // and it changed something: the two cars differ
+  EXPECT_GT((l.Ac - h.Ac).norm(), 1e-3 * h.Ac.norm());
+  // a model without the position outputs has no physical coordinates
+  std::vector<std::string> no_gaps = kOutputs;
+  no_gaps[4] = "other";
+  EXPECT_THROW(correct_for_load(l, no_gaps, light.h, 0.5, 0.5), std::invalid_argument);
 }
 
 // the closed loop of a controller's law z -> u on its own design model
@@ -184,7 +188,23 @@ TEST(ControlStep, ImSmcAndLqgAllocateNothing) {
     lqg.compute(y, u);
   }
   EXPECT_EQ(g_allocations.load(), before);
-  // the counter sees Eigen's allocations (so the check above can fail)
+  // the adaptive law: estimator update every tick, the law re-interpolated every 50
+  ImSmcOptions ao = point_sampled();
+  ao.adapt = true;
+  ao.model_mass_kg = p.m_c;
+  ao.model_inertia_kgm2 = p.I_c;
+  ao.adapt_warmup_s = 0;
+  ImSmcController adaptive(analytic_as_identified(p, 0.005), kOutputs, p, 1e-3, 0.005, NoiseModel{}, ao);
+  adaptive.reset();
+  adaptive.compute(y, u);
+  const long before_adaptive = g_allocations.load();
+  for (int k = 0; k < 500; ++k) {
+    y.a_com = 0.01 * std::sin(0.05 * k), y.gap[1] = 1e-5 * std::cos(0.03 * k), y.force[0] = 10 * std::sin(0.07 * k);
+    adaptive.compute(y, u);
+  }
+  EXPECT_EQ(g_allocations.load(), before_adaptive);
+  EXPECT_NE(adaptive.design_ratio()(0), 1.0);  // the interpolation did run
+  // the counter sees Eigen's allocations (so the checks above can fail)
   const Eigen::MatrixXd M = Eigen::MatrixXd::Random(20, 20);
   const Eigen::VectorXd x = Eigen::VectorXd::Random(20);
   const long mark = g_allocations.load();

@@ -1,0 +1,120 @@
+// Adaptive IM-SMC on the engine: the car's mass and inertia estimated inside the
+// control callback (CarBodyEstimator), and the law moved to the estimated load.
+// The law's model is the analytic light car, used as an identified one.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+
+#include "controllers/im_smc_controller.h"
+#include "plugin/engine_simulation.h"
+#include "tests/analytic_identified.h"
+
+namespace elevsim {
+namespace {
+
+std::unique_ptr<RailExcitation> white_rail(const EngineModel& e, double duration, uint64_t seed) {
+  RailContext c;
+  c.duration_s = duration;
+  c.h = e.parameters().h;
+  c.seed = seed;
+  return make_rail("white", c);
+}
+
+// IM-SMC on the analytic model of `design`, adaptive or not
+ImSmcController smc_for(const CarParameters& design, const CarParameters& plant, bool adapt) {
+  ImSmcOptions o;
+  o.block_mean_outputs = false;  // the analytic model's outputs are point samples
+  o.adapt = adapt;
+  o.model_mass_kg = design.m_c;
+  o.model_inertia_kgm2 = design.I_c;
+  CarParameters p = plant;  // the running car's k1, c1, h_i and limits (its mass is not used)
+  return ImSmcController(test::analytic_as_identified(design, 0.002), test::kOutputs, p, 1e-3, 0.005, NoiseModel{}, o);
+}
+
+double mean_between(const Table& t, const std::string& c, double from, double to) {
+  const auto& tt = t.column("t");
+  const auto& v = t.column(c);
+  double s = 0;
+  long n = 0;
+  for (size_t k = 0; k < tt.size(); ++k)
+    if (tt[k] >= from && tt[k] < to) s += v[k], ++n;
+  return s / n;
+}
+
+double rms_between(const Table& t, const std::string& c, double from, double to) {
+  const auto& tt = t.column("t");
+  const auto& v = t.column(c);
+  double s = 0;
+  long n = 0;
+  for (size_t k = 0; k < tt.size(); ++k)
+    if (tt[k] >= from && tt[k] < to) s += v[k] * v[k], ++n;
+  return std::sqrt(s / n);
+}
+
+SimulationOptions with_estimates(const ImSmcController& c, double duration) {
+  SimulationOptions o;  // host defaults: sensor noise on, 5 ms lag, 1 kHz
+  o.duration_s = duration;
+  const CarBodyEstimator* e = c.estimator();
+  if (e) {
+    o.extra.push_back({"m_c_estimate", [e] { return e->mass_kg(); }});
+    o.extra.push_back({"I_c_estimate", [e] { return e->inertia_kgm2(); }});
+  }
+  return o;
+}
+
+TEST(Adaptation, ALightCarModelOnTheHeavyCarFindsItsLoadAndControlsAsTheHeavyDesign) {
+  const EngineModel light = EngineModel::load(""), heavy = EngineModel::load("", {"heavy"});
+  const CarParameters &pl = light.parameters(), &ph = heavy.parameters();
+  const auto rail = white_rail(heavy, 20, 5);
+  ImSmcController adaptive = smc_for(pl, ph, true), own = smc_for(ph, ph, false);
+  const Table ta = simulate_engine(heavy, &adaptive, *rail, with_estimates(adaptive, 20));
+  const Table to = simulate_engine(heavy, &own, *rail, with_estimates(own, 20));
+  // the estimates, from 2000 kg and 4048 kg m^2, within 3% of the heavy car's
+  EXPECT_NEAR(mean_between(ta, "m_c_estimate", 10, 20), ph.m_c, 0.03 * ph.m_c);
+  EXPECT_NEAR(mean_between(ta, "I_c_estimate", 10, 20), ph.I_c, 0.03 * ph.I_c);
+  EXPECT_NEAR(adaptive.design_ratio()(0), ph.m_c / pl.m_c, 0.05 * ph.m_c / pl.m_c);
+  // and the car's acceleration within 10% of the law designed on the heavy car
+  const double ra = rms_between(ta, "a_com", 10, 20), ro = rms_between(to, "a_com", 10, 20);
+  EXPECT_LT(ra, 1.10 * ro) << ra << " against " << ro;
+  std::printf("estimates %.0f kg, %.0f kg m^2; a_com rms %.5f adaptive, %.5f heavy design\n",
+              mean_between(ta, "m_c_estimate", 10, 20), mean_between(ta, "I_c_estimate", 10, 20), ra, ro);
+  EXPECT_EQ(to.names.size() + 2, ta.names.size());  // the estimates were recorded
+}
+
+TEST(Adaptation, TracksALightToHeavyLoadChangeWithinFiveSeconds) {
+  const EngineModel light = EngineModel::load(""), heavy = EngineModel::load("", {"heavy"});
+  const CarParameters &pl = light.parameters(), &ph = heavy.parameters();
+  const auto rail = white_rail(light, 16, 6);
+  ImSmcController c = smc_for(pl, pl, true);
+  SimulationOptions o = with_estimates(c, 16);
+  o.load_change = {8.0, ph.m_c, ph.I_c};
+  const Table t = simulate_engine(light, &c, *rail, o);
+  // before the change: the light car, within 3%
+  EXPECT_NEAR(mean_between(t, "m_c_estimate", 4, 8), pl.m_c, 0.03 * pl.m_c);
+  EXPECT_NEAR(mean_between(t, "I_c_estimate", 4, 8), pl.I_c, 0.03 * pl.I_c);
+  // the estimate is not told: just after the change it still reads near the light car
+  EXPECT_LT(mean_between(t, "m_c_estimate", 8.0, 8.1), 1.1 * pl.m_c);
+  // from 5 s after the change on: the heavy car, within 5%
+  EXPECT_NEAR(mean_between(t, "m_c_estimate", 13, 16), ph.m_c, 0.05 * ph.m_c);
+  EXPECT_NEAR(mean_between(t, "I_c_estimate", 13, 16), ph.I_c, 0.05 * ph.I_c);
+  std::printf("estimates: %.0f kg %.0f kg m^2 before, %.0f kg %.0f kg m^2 from 5 s after\n",
+              mean_between(t, "m_c_estimate", 4, 8), mean_between(t, "I_c_estimate", 4, 8),
+              mean_between(t, "m_c_estimate", 13, 16), mean_between(t, "I_c_estimate", 13, 16));
+}
+
+TEST(Adaptation, ALoadChangeNeedsAPositiveMassAndLeavesTheSharedModelAlone) {
+  const EngineModel light = EngineModel::load("");
+  const auto rail = white_rail(light, 1, 1);
+  SimulationOptions o;
+  o.duration_s = 1;
+  o.load_change = {0.5, -1, 100};
+  EXPECT_THROW(simulate_engine(light, nullptr, *rail, o), std::exception);
+  o.load_change = {0.5, 3000, 6072};
+  simulate_engine(light, nullptr, *rail, o);
+  EXPECT_EQ(light.model()->body_mass[light.idx().car_body], 2000.0);
+}
+
+}  // namespace
+}  // namespace elevsim

@@ -1,0 +1,37 @@
+#pragma once
+// The analytic car as an "identified" model, for tests of the controllers that
+// take one: inputs u1..4, xr1..4 (the rail velocity enters as the derivative of
+// x_r: c2 v_r is folded into a ZOH of x_r alone, which is what an identified model
+// sees), outputs kOutputs, point samples.
+
+#include <string>
+#include <vector>
+
+#include "controllers/car_state_space.h"
+#include "controllers/discretization.h"
+#include "controllers/hankel_toeplitz_model.h"
+
+namespace elevsim::test {
+
+inline const std::vector<std::string> kOutputs = {"x_c", "theta", "a_com", "theta_ddot",
+                                                  "gap1", "gap2", "gap3", "gap4"};
+
+inline DiscreteStateSpace analytic_as_identified(const CarParameters& p, double dt) {
+  using O = Output;
+  StateSpace c = make_state_space(p, {O::CarDisplacement, O::Tilt, O::CarAcceleration, O::TiltAcceleration, O::Shoe1,
+                                      O::Shoe2, O::Shoe3, O::Shoe4});
+  for (int i = 0; i < 4; ++i) c.C.row(4 + i) -= c.C.row(0) + p.h[i] * c.C.row(1);
+  Eigen::MatrixXd B(kStates, 8);
+  B << c.B_u, c.B_rail.leftCols(4);
+  const ZohSystem z = discretize_zoh(c.A, B, dt);
+  DiscreteStateSpace ss;
+  ss.A = z.Ad;
+  ss.B = z.Bd;
+  ss.C = c.C;
+  ss.D.resize(8, 8);
+  ss.D << c.D_u, c.D_rail.leftCols(4);
+  ss.dt = dt;
+  return ss;
+}
+
+}  // namespace elevsim::test
