@@ -67,6 +67,12 @@ void plot_run(const Table& ts, const MetricsOptions& mo, OutputFolder& out, cons
                            "PSD ((" + std::string(src.unit) + ")^2/Hz)", false, true,
                            std::make_pair(0.0, 40.0), {{src.column, s.f_hz, s.psd}}});
   }
+  if (ts.has("m_c_estimate")) {  // --adapt on: the load the law adapted to
+    time_panels.push_back({"car mass estimate (adaptation) - " + title, "t (s)", "m_c estimate (kg)", false, false,
+                           std::nullopt, {{"m_c_estimate", t, ts.column("m_c_estimate")}}});
+    time_panels.push_back({"car tilt inertia estimate (adaptation) - " + title, "t (s)", "I_c estimate (kg m^2)", false,
+                           false, std::nullopt, {{"I_c_estimate", t, ts.column("I_c_estimate")}}});
+  }
   if (!plot_png(time_panels, out.staged("timeseries.png"), 1100, 260))
     std::cerr << "elevsim: gnuplot not found: PNG figures skipped\n";
   else
@@ -77,6 +83,7 @@ int run(const RunArgs& a) {
   OutputFolder out(a.out);
   const EngineModel engine = load_engine(a.car);
   if (!(a.warmup_s >= 0 && a.warmup_s < a.duration_s)) throw InputError("--warmup must be in [0, --duration)");
+  if (a.control.adapt == "on" && a.controller != "im-smc") throw InputError("--adapt on is for --controller im-smc");
   const auto rail = build_rail(a.rail, engine, a.duration_s);
   nlohmann::json prepared;
   const ControllerSetup setup = prepare_controller(a.controller, engine, a.control, a.rail, a.prep, prepared);

@@ -77,11 +77,13 @@ SweepSpec read_sweep(const std::string& file) {
   const toml::table* g = doc["grid"].as_table();
   if (!g) throw InputError(file + ": no [grid] table: name at least one list of values");
   static const std::vector<std::string> keys = {"load", "mass_kg", "speed_mps", "rail", "seed", "controller",
-                                                "force_limit_n", "actuator_lag_s", "noise", "noise_scale", "duration_s"};
+                                                "force_limit_n", "actuator_lag_s", "noise", "noise_scale", "duration_s",
+                                                "adapt"};
   for (const auto& [k, v] : *g)
     if (std::find(keys.begin(), keys.end(), std::string(k.str())) == keys.end())
       throw InputError(where(file, v) + ": unknown key grid." + std::string(k.str()) +
-                       " (load, mass_kg, speed_mps, rail, seed, controller, force_limit_n, actuator_lag_s, noise, noise_scale, duration_s)");
+                       " (load, mass_kg, speed_mps, rail, seed, controller, force_limit_n, actuator_lag_s, noise, noise_scale, "
+                       "duration_s, adapt)");
   const auto loads = list<std::string>(*g, file, "load", {"light"});
   const auto masses = list<double>(*g, file, "mass_kg", {0.0});
   const auto speeds = list<double>(*g, file, "speed_mps", {4.0});
@@ -93,6 +95,7 @@ SweepSpec read_sweep(const std::string& file) {
   const auto noises = list<std::string>(*g, file, "noise", {"on"});
   const auto noise_scales = list<double>(*g, file, "noise_scale", {1.0});
   const auto durations = list<double>(*g, file, "duration_s", {spec.duration_s});
+  const auto adapts = list<std::string>(*g, file, "adapt", {"off"});
   auto check = [&](bool ok, const char* key, const std::string& what) {
     if (!ok) throw InputError(where(file, *g->get(key)) + ": grid." + key + ": " + what);
   };
@@ -103,6 +106,7 @@ SweepSpec read_sweep(const std::string& file) {
   for (double t : lags) check(t >= 0, "actuator_lag_s", "lags must be non-negative (s)");
   for (const auto& n : noises) check(n == "on" || n == "off", "noise", "'" + n + "' is not on or off");
   for (double x : noise_scales) check(x > 0, "noise_scale", "scales must be positive");
+  for (const auto& a : adapts) check(a == "on" || a == "off", "adapt", "'" + a + "' is not on or off");
   for (double d : durations)
     check(d > spec.warmup_s, "duration_s", "durations must exceed sweep.warmup_s (s)");
   const auto known = controller_names();
@@ -121,21 +125,23 @@ SweepSpec read_sweep(const std::string& file) {
                   for (const auto& noise : noises)
                     for (double ns : noise_scales)
                       for (double dur : durations)
-                        spec.cases.push_back({id++, load, mass, speed, rail, seed, ctrl, limit, lag, noise, ns, dur});
+                        for (const auto& adapt : adapts)
+                          spec.cases.push_back({id++, load, mass, speed, rail, seed, ctrl, limit, lag, noise, ns, dur,
+                                                adapt});
   return spec;
 }
 
 const std::vector<std::string>& sweep_parameter_columns() {
   static const std::vector<std::string> c = {"case", "load", "mass_kg", "speed_mps", "rail", "seed",
                                              "controller", "force_limit_n", "actuator_lag_s", "noise", "noise_scale",
-                                             "duration_s"};
+                                             "duration_s", "adapt"};
   return c;
 }
 
 std::vector<std::string> sweep_parameter_values(const SweepCase& c) {
   return {std::to_string(c.id), c.load,           num(c.mass_kg),        num(c.speed_mps), c.rail,
           std::to_string(c.seed), c.controller, num(c.force_limit_n), num(c.actuator_lag_s), c.noise,
-          num(c.noise_scale), num(c.duration_s)};
+          num(c.noise_scale), num(c.duration_s), c.adapt};
 }
 
 }  // namespace elevsim

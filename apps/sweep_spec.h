@@ -19,6 +19,7 @@
 //   noise = ["on"]                # sensor noise on/off (["on"])
 //   noise_scale = [1.0]           # the sensor noise densities times this ([1.0])
 //   duration_s = [30.0]           # per-case simulated time (s) ([sweep] duration_s)
+//   adapt = ["off"]               # im-smc's online load estimate, on/off (["off"])
 
 #include <cstdint>
 #include <string>
@@ -39,6 +40,7 @@ struct SweepCase {
   std::string noise = "on";
   double noise_scale = 1;
   double duration_s = 30;  // simulated time (s)
+  std::string adapt = "off";  // im-smc: --adapt
 };
 
 struct SweepSpec {

@@ -252,6 +252,36 @@ TEST(CliCompare, EveryControllerOnTheSameRailWithTheOracleAlwaysIn) {
   EXPECT_DOUBLE_EQ(j["rows"][0]["acceleration"]["rms"].get<double>(), m["acceleration"]["rms"].get<double>());
 }
 
+TEST(CliRun, AdaptiveImSmcFollowsALoadChange) {
+  const fs::path out = scratch("adapt");
+  const Result r = run("run --controller im-smc --adapt on --load-change 6 --duration 14 --warmup 2 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream csv(out / "timeseries.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_NE(header.find(",m_c_estimate,I_c_estimate"), std::string::npos) << header;
+  const auto m = nlohmann::json::parse(std::ifstream(out / "metrics.json"));
+  EXPECT_EQ(m["load_change"]["car_mass_kg"].get<double>(), 3000.0);
+  EXPECT_EQ(m["adaptation"]["model_car_mass_kg"].get<double>(), 2000.0);
+  EXPECT_NEAR(m["adaptation"]["final_mass_estimate_kg"].get<double>(), 3000.0, 150.0);
+  EXPECT_EQ(m["timeseries_units"]["m_c_estimate"], "kg");
+  EXPECT_EQ(m["control"]["adapt"], "on");
+  const auto model = nlohmann::json::parse(std::ifstream(out / "identified_model.json"));
+  EXPECT_EQ(model["car_mass_kg"].get<double>(), 2000.0);  // the car the model describes, for reuse with --adapt
+  // bad input: exit status 2, one message, nothing written
+  const fs::path bad_out = scratch("adapt_bad");
+  const std::string o = " --out " + bad_out.string();
+  auto no_mass = model;
+  no_mass.erase("car_mass_kg");
+  const fs::path file = scratch("no_mass_model.json");
+  std::ofstream(file) << no_mass.dump();
+  expect_usage_error("run --controller im-smc --adapt on --identified " + file.string() + o, "car_mass_kg", bad_out);
+  expect_usage_error("run --load-change 20 --duration 12" + o, "--load-change", bad_out);
+  expect_usage_error("run --load-change 5 --mass 2500" + o, "--load-change", bad_out);
+  expect_usage_error("run --adapt maybe" + o, "--adapt", bad_out);
+  expect_usage_error("run --adapt on --controller lqg" + o, "--adapt on is for --controller im-smc", bad_out);
+}
+
 TEST(CliCompare, BadFlagsExitWithStatus2) {
   const fs::path out = scratch("compare_bad");
   const std::string o = " --out " + out.string();
@@ -400,6 +430,7 @@ TEST(CliSweep, BadSweepFilesNameTheKeyAndLine) {
   bad("[grid]\ncontroller = []\n", ":2: grid.controller is empty");
   bad("[grid]\ncontroller = [\"passive\", \"fuzzy\"]\n", "unknown controller 'fuzzy'");
   bad("[grid]\nspeed_mps = [\"fast\"]\n", "grid.speed_mps holds numbers");
+  bad("[grid]\ncontroller = [\"im-smc\"]\nadapt = [\"on\", \"maybe\"]\n", ":3: grid.adapt: 'maybe' is not on or off");
   bad("[sweep]\nduration = 3\n[grid]\n", ":2: unknown key sweep.duration");
   bad("[grid\n", ":1:");
   bad("[sweep]\n", "no [grid] table");

@@ -3,6 +3,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+
 #include "controllers/control_design_model.h"
 #include "controllers/controller_registry.h"
 #include "controllers/im_smc_controller.h"
@@ -34,6 +36,13 @@ std::unique_ptr<elevsim::Controller> make(const std::string& name, const EngineM
   s.identified = analytic_model(e.parameters());
   s.identified_outputs = {"x_c", "theta", "a_com", "theta_ddot", "gap1", "gap2", "gap3", "gap4"};
   s.smc.block_mean_outputs = false;
+  if (name == "im-smc-adaptive") {  // --adapt on: the load estimator and the interpolated law
+    s.smc.adapt = true;
+    s.smc.model_mass_kg = e.parameters().m_c;
+    s.smc.model_inertia_kgm2 = e.parameters().I_c;
+    s.smc.adapt_warmup_s = 0;
+    return elevsim::make_controller("im-smc", e.parameters(), s);
+  }
   return elevsim::make_controller(name, e.parameters(), s);
 }
 
@@ -44,8 +53,10 @@ void BM_ControlStep(benchmark::State& state, const std::string& name) {
   y.a_com = 0.01;
   y.gap[0] = 1e-5;
   elevsim::Forces u{};
+  c->reset();
   for (auto _ : state) {
     y.t += 1e-3;
+    y.force[0] = 10 * std::sin(1e3 * y.t);
     c->compute(y, u);
     benchmark::DoNotOptimize(u[0]);
   }
@@ -53,7 +64,15 @@ void BM_ControlStep(benchmark::State& state, const std::string& name) {
 }
 BENCHMARK_CAPTURE(BM_ControlStep, lqg, std::string("lqg"));
 BENCHMARK_CAPTURE(BM_ControlStep, im_smc, std::string("im-smc"));
+BENCHMARK_CAPTURE(BM_ControlStep, im_smc_adaptive, std::string("im-smc-adaptive"));
 BENCHMARK_CAPTURE(BM_ControlStep, lqr_oracle, std::string("lqr-oracle"));
+
+// building the adaptive law: the nominal design and the 25 load-corrected ones
+void BM_ImSmcAdaptiveDesign(benchmark::State& state) {
+  const auto engine = EngineModel::load("");
+  for (auto _ : state) benchmark::DoNotOptimize(make("im-smc-adaptive", engine).get());
+}
+BENCHMARK(BM_ImSmcAdaptiveDesign)->Unit(benchmark::kMillisecond);
 
 // engine steps per second with each controller hosted in the callback
 void BM_EngineWithController(benchmark::State& state, const std::string& name) {
@@ -76,5 +95,6 @@ void BM_EngineWithController(benchmark::State& state, const std::string& name) {
 BENCHMARK_CAPTURE(BM_EngineWithController, passive, std::string("passive"));
 BENCHMARK_CAPTURE(BM_EngineWithController, lqg, std::string("lqg"));
 BENCHMARK_CAPTURE(BM_EngineWithController, im_smc, std::string("im-smc"));
+BENCHMARK_CAPTURE(BM_EngineWithController, im_smc_adaptive, std::string("im-smc-adaptive"));
 
 }  // namespace
