@@ -53,6 +53,23 @@ void print_metrics(const nlohmann::json& m) {
   }
 }
 
+// --adapt on: the estimates against the car's true mass and inertia
+void plot_adaptation(const Table& ts, const EngineModel& engine, const LoadChange& change, OutputFolder& out) {
+  const auto& t = ts.column("t");
+  std::vector<double> m(t.size()), I(t.size());
+  for (size_t k = 0; k < t.size(); ++k) {
+    const bool after = change.time_s >= 0 && t[k] >= change.time_s;
+    m[k] = after ? change.mass_kg : engine.parameters().m_c;
+    I[k] = after ? change.inertia_kgm2 : engine.parameters().I_c;
+  }
+  const std::vector<Panel> panels = {
+      {"car mass: online estimate (adaptation) and the engine car's", "t (s)", "m_c (kg)", false, false, std::nullopt,
+       {{"estimate", t, ts.column("m_c_estimate")}, {"engine car", t, m}}},
+      {"car tilt inertia: online estimate and the engine car's", "t (s)", "I_c (kg m^2)", false, false, std::nullopt,
+       {{"estimate", t, ts.column("I_c_estimate")}, {"engine car", t, I}}}};
+  plot_png(panels, out.staged("adaptation.png"), 1100, 300);
+}
+
 void plot_run(const Table& ts, const MetricsOptions& mo, OutputFolder& out, const std::string& title) {
   const auto& t = ts.column("t");
   std::vector<Panel> time_panels, freq_panels;
@@ -66,12 +83,6 @@ void plot_run(const Table& ts, const MetricsOptions& mo, OutputFolder& out, cons
     freq_panels.push_back({std::string(src.key) + " PSD (Welch, steady window)", "f (Hz)",
                            "PSD ((" + std::string(src.unit) + ")^2/Hz)", false, true,
                            std::make_pair(0.0, 40.0), {{src.column, s.f_hz, s.psd}}});
-  }
-  if (ts.has("m_c_estimate")) {  // --adapt on: the load the law adapted to
-    time_panels.push_back({"car mass estimate (adaptation) - " + title, "t (s)", "m_c estimate (kg)", false, false,
-                           std::nullopt, {{"m_c_estimate", t, ts.column("m_c_estimate")}}});
-    time_panels.push_back({"car tilt inertia estimate (adaptation) - " + title, "t (s)", "I_c estimate (kg m^2)", false,
-                           false, std::nullopt, {{"I_c_estimate", t, ts.column("I_c_estimate")}}});
   }
   if (!plot_png(time_panels, out.staged("timeseries.png"), 1100, 260))
     std::cerr << "elevsim: gnuplot not found: PNG figures skipped\n";
@@ -153,9 +164,11 @@ int run(const RunArgs& a) {
   if (a.controller == "ga-lqr" && a.prep.weights_file.empty())
     write_file_atomically(out.staged("ga_lqr_weights.json"), prepared["weights"].dump(2) + "\n");
   plot_run(ts, mo, out, a.car.load.load + " load, " + controller->name());
+  if (estimator && gnuplot_available()) plot_adaptation(ts, engine, change, out);
   out.commit();
   print_metrics(metrics);
-  std::printf("wrote %s/{timeseries.csv, metrics.json, timeseries.png, spectrum.png}\n", a.out.c_str());
+  std::printf("wrote %s/{timeseries.csv, metrics.json, timeseries.png, spectrum.png%s}\n", a.out.c_str(),
+              estimator ? ", adaptation.png" : "");
   return 0;
 }
 

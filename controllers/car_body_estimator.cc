@@ -8,10 +8,11 @@
 namespace elevsim {
 
 namespace {
+constexpr double kInitialP = 10;  // regressors in units of 1 mm/s^2 over the window: the prior weighs as a few ms of data
 RlsOptions rls_options(double dt, double memory_s) {
   RlsOptions o;
   o.lambda = 1 - dt / memory_s;
-  o.initial_p = 10;  // regressors in units of 1 mm/s^2 over the window: the prior weighs as a few ms of data
+  o.initial_p = kInitialP;
   o.max_trace = 1e6;
   return o;
 }
@@ -109,8 +110,10 @@ void CarBodyEstimator::update(const Measurement& y) {
   phi_(0) = q[1] / I0_ / unit;
   y_(0) = q[3] / unit - phi_(0);
   rls_m_.update(phi_, y_);
-  rho_(0) = 1 + rls_f_.theta()(0, 0);
-  rho_(1) = 1 + rls_m_.theta()(0, 0);
+  // reported once the data outweigh the prior a hundredfold (P below P(0)/100): the
+  // first samples, of a car at rest, would say little and swing wildly
+  if (rls_f_.covariance_trace() < 0.01 * kInitialP) rho_(0) = 1 + rls_f_.theta()(0, 0);
+  if (rls_m_.covariance_trace() < 0.01 * kInitialP) rho_(1) = 1 + rls_m_.theta()(0, 0);
 }
 
 double CarBodyEstimator::Boxcar::push(double x, int W) {
