@@ -282,6 +282,20 @@ TEST(CliRun, AdaptiveImSmcFollowsALoadChange) {
   expect_usage_error("run --adapt on --controller lqg" + o, "--adapt on is for --controller im-smc", bad_out);
 }
 
+TEST(CliCompare, SameSeedSameComparisonOtherSeedOther) {
+  auto compare = [&](const std::string& name, int seed) {
+    const fs::path out = scratch(name);
+    const Result r = run("compare --load light --controllers passive,lqg --duration 8 --warmup 2 --seed " +
+                         std::to_string(seed) + " --out " + out.string());
+    EXPECT_EQ(r.status, 0) << r.output;
+    return nlohmann::json::parse(std::ifstream(out / "comparison.json"));
+  };
+  const auto a = compare("compare_seed_a", 3), b = compare("compare_seed_b", 3), c = compare("compare_seed_c", 4);
+  EXPECT_EQ(a["rows"], b["rows"]);
+  EXPECT_EQ(a["reduction_percent"], b["reduction_percent"]);
+  EXPECT_NE(a["rows"][1]["acceleration"]["rms"], c["rows"][1]["acceleration"]["rms"]);
+}
+
 TEST(CliCompare, BadFlagsExitWithStatus2) {
   const fs::path out = scratch("compare_bad");
   const std::string o = " --out " + out.string();

@@ -213,6 +213,38 @@ TEST(ControlStep, ImSmcAndLqgAllocateNothing) {
   EXPECT_NE(Mx(0), 12345.0);
 }
 
+TEST(ForceLimit, ScalesAllFourTogetherSoTheForceAndMomentKeepTheirRatio) {
+  const std::array<double, kShoes> u_max = {300, 300, 300, 200};
+  Eigen::VectorXd u(4);
+  u << 600, -150, 300, 0;
+  EXPECT_DOUBLE_EQ(limit_forces(u, u_max), 0.5);
+  EXPECT_DOUBLE_EQ(u(0), 300);
+  EXPECT_DOUBLE_EQ(u(1), -75);
+  EXPECT_DOUBLE_EQ(u(2), 150);
+  EXPECT_DOUBLE_EQ(u(3), 0);
+  u << 0, 0, 0, -400;  // the tightest rating decides
+  EXPECT_DOUBLE_EQ(limit_forces(u, u_max), 0.5);
+  EXPECT_DOUBLE_EQ(u(3), -200);
+  u << 100, -200, 50, 199;  // inside: untouched
+  EXPECT_DOUBLE_EQ(limit_forces(u, u_max), 1.0);
+  EXPECT_DOUBLE_EQ(u(1), -200);
+  // a controller asked for far more than the rating stays at it
+  const CarParameters p = test::table2();
+  ImSmcController smc(analytic_as_identified(p, 0.005), kOutputs, p, 1e-3, 0.005, NoiseModel{}, point_sampled());
+  Measurement y;
+  y.a_com = 50;  // 5 g
+  Forces f{};
+  double peak = 0;
+  for (int k = 0; k < 20; ++k) {
+    smc.compute(y, f);
+    for (int i = 0; i < kShoes; ++i) {
+      EXPECT_LE(std::abs(f[i]), p.u_max[i] * (1 + 1e-12));
+      peak = std::max(peak, std::abs(f[i]) / p.u_max[i]);
+    }
+  }
+  EXPECT_NEAR(peak, 1.0, 1e-12);  // saturated, not merely small
+}
+
 TEST(Lqg, DesignIsStableAndBeatsPassiveOnTheModel) {
   const CarParameters p = test::table2();
   const DesignModel dm = analytic_design_model(p, 1e-3, 0.005);
