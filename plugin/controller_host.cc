@@ -13,6 +13,8 @@ namespace elevsim {
 
 namespace {
 
+constexpr uint64_t kForceStream = 0x9e3779b97f4a7c15ULL;  // the force sensors' and second accelerometers' stream
+
 std::shared_mutex& registry_mutex() {
   static std::shared_mutex m;
   return m;
@@ -71,7 +73,7 @@ ControllerHost::ControllerHost(const EngineModel& engine, mjData* d, Controller*
     sd_force_ = opt.noise.force * k;
   }
   rng_.seed(opt.noise.seed);
-  rng_force_.seed(opt.noise.seed ^ 0x9e3779b97f4a7c15ULL);
+  rng_force_.seed(opt.noise.seed ^ kForceStream);
   const EngineIndices& x = engine.idx();
   truth_qpos_ = {x.qpos_x, x.qpos_tilt, x.qpos_shoe[0], x.qpos_shoe[1], x.qpos_shoe[2], x.qpos_shoe[3]};
   const mjModel* m = engine.model();
@@ -91,6 +93,21 @@ ControllerHost::ControllerHost(const EngineModel& engine, mjData* d, Controller*
   install_callback_once();
   std::unique_lock lock(registry_mutex());
   if (!registry().emplace(d, this).second) throw std::logic_error("this mjData already has a controller bound");
+}
+
+void ControllerHost::restart(double t) {
+  next_tick_ = t;
+  next_step_ = t;
+  held_.fill(0);
+  applied_.fill(0);
+  lag_state_.fill(0);
+  ring_ = 0;
+  ring_filled_ = false;
+  rng_.seed(opt_.noise.seed);
+  rng_force_.seed(opt_.noise.seed ^ kForceStream);
+  normal_.reset();
+  normal_force_.reset();
+  if (controller_) controller_->reset();
 }
 
 ControllerHost::~ControllerHost() {
@@ -163,9 +180,8 @@ void ControllerHost::on_control(const mjModel*, mjData* d) {
 
   // sampled-data controller with zero-order hold
   bool step_start = !rk4_ || std::abs(tau - last_call_) <= tol;
-  if (tau < last_call_ - tol) {  // time went back: restart the schedule here
-    next_tick_ = tau;
-    next_step_ = tau;
+  if (tau < last_call_ - tol) {  // time went back (mj_resetData): a new run from here
+    restart(tau);
     step_start = true;
   }
   last_call_ = tau;

@@ -12,7 +12,9 @@
 //    of a physics step (RK4: a call at the same time as the previous call; the
 //    last stage of a step and the next step's mj_forward share that time), and
 //    a tick is computed once: repeated calls reuse the held forces;
-//  - time may jump back (reset, finite differences): the schedule restarts there.
+//  - time may jump back (mj_resetData): that starts a new run there, with the
+//    controller reset, the lag at rest, the delay line empty and the noise
+//    streams from their seeds, so the run repeats the first exactly.
 // Acceleration sensors (and the actuator force sensors) are computed by MuJoCo
 // after the control callback, so a tick sees those of the previous physics step
 // (one timestep of delay), positions and rates of this one.
@@ -75,6 +77,7 @@ class ControllerHost {
 
  private:
   Measurement measure(const mjData* d);
+  void restart(double t);
 
   const EngineModel& engine_;
   mjData* d_;

@@ -94,10 +94,34 @@ TEST(ControllerHost, TimeGoingBackRestartsTheSchedule) {
   ControllerHost host(e, d.get(), &c, *rail);
   for (int s = 0; s < 100; ++s) mj_step(e.model(), d.get());
   mj_resetData(e.model(), d.get());  // back to t = 0
-  const long before = c.ticks;
   mj_step(e.model(), d.get());
-  EXPECT_EQ(c.ticks, before + 1);
+  EXPECT_EQ(c.ticks, 1);  // the controller was reset, then ticked at t = 0
   EXPECT_EQ(c.last_t, 0.0);
+}
+
+TEST(ControllerHost, ARunAfterAResetRepeatsTheFirstExactly) {
+  // sensor noise, the 5 ms lag and a delay: all of the host's state restarts
+  const EngineModel e = EngineModel::load("");
+  const auto rail = rail_for(e, 2, 1);
+  DataPtr d = e.make_data();
+  CountingDamper c(1e4);
+  HostOptions o;
+  o.delay_s = 0.002;
+  ControllerHost host(e, d.get(), &c, *rail, o);
+  auto record = [&] {
+    std::vector<double> u;
+    for (int s = 0; s < 600; ++s) {
+      mj_step(e.model(), d.get());
+      u.push_back(host.applied_forces()[0]);
+      u.push_back(d->qpos[e.idx().qpos_x]);
+    }
+    return u;
+  };
+  const std::vector<double> first = record();
+  mj_resetData(e.model(), d.get());
+  const std::vector<double> second = record();
+  EXPECT_EQ(first, second);
+  EXPECT_NE(first[2 * 300], 0.0);  // the controller did act
 }
 
 TEST(ControllerHost, UnboundDataIsLeftAlone) {
@@ -149,6 +173,29 @@ HostOptions quiet_host() {
   o.noise.on = false;
   o.actuator_lag_s = 0;
   return o;
+}
+
+TEST(ControllerHost, ForceSensorsReadTheForceAppliedWithTheAccelerometersStep) {
+  // with the lag the applied force changes every physics step; a tick reads the
+  // force of the step before it, as its accelerometers do
+  const EngineModel e = EngineModel::load("");
+  const auto rail = rail_for(e, 1, 1);
+  DataPtr d = e.make_data();
+  Recorder c(100.0);
+  HostOptions o = quiet_host();
+  o.actuator_lag_s = 0.005;
+  ControllerHost host(e, d.get(), &c, *rail, o);
+  std::vector<double> applied;  // after each physics step
+  for (int s = 0; s < 40; ++s) {
+    mj_step(e.model(), d.get());
+    applied.push_back(host.applied_forces()[2]);
+  }
+  ASSERT_EQ(c.seen.size(), 20u);
+  EXPECT_EQ(c.seen[0].force[2], 0.0);
+  for (size_t k = 1; k < c.seen.size(); ++k)  // tick k at step 2k reads the force of step 2k - 1
+    EXPECT_NEAR(c.seen[k].force[2], applied[2 * k - 1], 1e-9) << k;
+  EXPECT_GT(c.seen.back().force[2], 50.0);  // the lag's rise, seen
+  EXPECT_EQ(c.seen.back().a_com_2, c.seen.back().a_com);  // noise off: the second pair reads the first
 }
 
 TEST(ControllerHost, ActuatorLagIsTheFirstOrderStepResponse) {
