@@ -116,6 +116,8 @@ int run(CompareArgs a) {
   for (const auto& n : names)
     if (std::find(unique.begin(), unique.end(), n) == unique.end()) unique.push_back(n);
   names = unique;
+  if (a.control.adapt == "on" && std::find(names.begin(), names.end(), "im-smc") == names.end())
+    throw InputError("--adapt on is for the controller im-smc: add it to --controllers");
   names.erase(std::remove(names.begin(), names.end(), "passive"), names.end());
   names.insert(names.begin(), "passive");  // first: the reductions are against it
   if (std::find(names.begin(), names.end(), "lqr-oracle") == names.end()) names.push_back("lqr-oracle");

@@ -324,6 +324,9 @@ Command add_identify_command(CLI::App& app) {
                                "of the Eq. 15 baseline)")
       ->capture_default_str();
   sub->add_option("--order", a->order, "model order n (0: from the singular values)")->capture_default_str();
+  sub->add_flag("--gap-outputs", a->exp.gap_outputs,
+                "also identify the roller gaps gap1..gap4 (m) as outputs, as im-smc's own identification does; "
+                "--adapt on needs them (and order 12)");
   sub->add_option("--block-rows", a->block_rows, "block rows of the subspace Hankel matrices")->capture_default_str();
   sub->add_option("--inputs", a->inputs, "model inputs: u,xr (actuator forces N and rail displacements m), u, or xr; "
                                          "with --data: the input columns, comma-separated")

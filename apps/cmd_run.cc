@@ -95,13 +95,6 @@ int run(const RunArgs& a) {
   const EngineModel engine = load_engine(a.car);
   if (!(a.warmup_s >= 0 && a.warmup_s < a.duration_s)) throw InputError("--warmup must be in [0, --duration)");
   if (a.control.adapt == "on" && a.controller != "im-smc") throw InputError("--adapt on is for --controller im-smc");
-  const auto rail = build_rail(a.rail, engine, a.duration_s);
-  nlohmann::json prepared;
-  const ControllerSetup setup = prepare_controller(a.controller, engine, a.control, a.rail, a.prep, prepared);
-  const std::unique_ptr<Controller> controller = build_controller(a.controller, engine, setup, a.prep);
-
-  std::printf("elevsim run: %s car (m_c %.0f kg, I_c %.0f kg m^2), controller %s\n  rail: %s\n", a.car.load.load.c_str(),
-              engine.parameters().m_c, engine.parameters().I_c, controller->name().c_str(), rail->describe().c_str());
   // --load-change: the other load case from then on
   LoadChange change;
   if (a.load_change_s >= 0) {
@@ -115,6 +108,13 @@ int run(const RunArgs& a) {
     std::printf("  at t = %.2f s the car becomes %s (m_c %.0f kg, I_c %.0f kg m^2)\n", a.load_change_s,
                 other.load.c_str(), change.mass_kg, change.inertia_kgm2);
   }
+  const auto rail = build_rail(a.rail, engine, a.duration_s);
+  nlohmann::json prepared;
+  const ControllerSetup setup = prepare_controller(a.controller, engine, a.control, a.rail, a.prep, prepared);
+  const std::unique_ptr<Controller> controller = build_controller(a.controller, engine, setup, a.prep);
+
+  std::printf("elevsim run: %s car (m_c %.0f kg, I_c %.0f kg m^2), controller %s\n  rail: %s\n", a.car.load.load.c_str(),
+              engine.parameters().m_c, engine.parameters().I_c, controller->name().c_str(), rail->describe().c_str());
   const auto* smc = dynamic_cast<const ImSmcController*>(controller.get());
   const CarBodyEstimator* estimator = smc ? smc->estimator() : nullptr;
   const Table ts = simulate_controller(
@@ -144,7 +144,10 @@ int run(const RunArgs& a) {
     metrics["adaptation"] = {{"model_car_mass_kg", setup.smc.model_mass_kg},
                              {"model_car_inertia_kgm2", setup.smc.model_inertia_kgm2},
                              {"final_mass_estimate_kg", estimator->mass_kg()},
-                             {"final_inertia_estimate_kgm2", estimator->inertia_kgm2()}};
+                             {"final_inertia_estimate_kgm2", estimator->inertia_kgm2()},
+                             // the load the law was designed for at the end, held in [0.5, 2] x the model car's
+                             {"final_design_mass_ratio", smc->design_ratio()(0)},
+                             {"final_design_inertia_ratio", smc->design_ratio()(1)}};
     std::printf("adaptation: m_c estimate %.0f kg, I_c estimate %.0f kg m^2 at the end (model car %.0f kg, %.0f kg m^2)\n",
                 estimator->mass_kg(), estimator->inertia_kgm2(), setup.smc.model_mass_kg, setup.smc.model_inertia_kgm2);
   }

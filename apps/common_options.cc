@@ -1,5 +1,6 @@
 #include "apps/common_options.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -94,7 +95,7 @@ ImSmcOptions parse_smc(const std::string& spec) {
     else if (key == "q") o.q = v;
     else if (key == "eta") o.eta = v;
     else if (key == "delta") o.delta = v;
-    else if (key == "horizon") o.horizon = static_cast<int>(v);
+    else if (key == "horizon") o.horizon = static_cast<int>(std::clamp(v, -1.0, 1e6));
     else if (key == "mu") o.mu = v;
     else if (key == "law_with_lag") o.law_with_lag = v != 0;
     else if (key == "block_mean_outputs") o.block_mean_outputs = v != 0;
@@ -102,11 +103,14 @@ ImSmcOptions parse_smc(const std::string& spec) {
     else if (key == "adapt_memory_s") o.adapt_memory_s = v;
     else if (key == "adapt_warmup_s") o.adapt_warmup_s = v;
     else if (key == "adapt_update_s") o.adapt_update_s = v;
-    else if (key == "adapt_window") o.estimator.window = static_cast<int>(v);
-    else if (key == "adapt_passes") o.estimator.passes = static_cast<int>(v);
+    else if (key == "adapt_window") o.estimator.window = static_cast<int>(std::clamp(v, -1.0, 1e6));  // range: below
+    else if (key == "adapt_passes") o.estimator.passes = static_cast<int>(std::clamp(v, -1.0, 1e6));
     else
-      throw InputError("--smc: unknown key '" + key + "' (lambda_x, lambda_theta, q, eta, delta, horizon, mu, law_with_lag, block_mean_outputs, rho_m, adapt_memory_s, adapt_warmup_s, adapt_update_s)");
-    if (!std::isfinite(v) || !(v >= 0) || (key == "rho_m" && !(v > 0)) || (key == "adapt_memory_s" && !(v > 0.05)) ||
+      throw InputError("--smc: unknown key '" + key + "' (lambda_x, lambda_theta, q, eta, delta, horizon, mu, law_with_lag, block_mean_outputs, rho_m, adapt_memory_s, adapt_warmup_s, adapt_update_s, adapt_window, adapt_passes)");
+    const bool whole = v == std::floor(v);
+    if ((key == "adapt_window" && !(whole && v >= 1 && v <= 127)) || (key == "adapt_passes" && !(whole && v <= 3)))
+      throw InputError("--smc: " + key + " must be a whole number in " + (key == "adapt_window" ? "1..127" : "0..3"));
+    if (!std::isfinite(v) || !(v >= 0) || (key == "rho_m" && !(v > 0)) || (key == "adapt_memory_s" && !(v > 0)) ||
         (key == "adapt_update_s" && !(v > 0)) || (key == "horizon" && (v < 1 || v != std::floor(v))) || (key == "delta" && !(v > 0)))
       throw InputError("--smc: " + key + " out of range");
   }

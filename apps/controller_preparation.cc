@@ -231,7 +231,9 @@ ControllerSetup prepare_controller(const std::string& name, const EngineModel& e
       bar.update(0.6);
       Realisation real;
       try {
-        real = identify_realisation(d.F, d.Y, d.dt, d.input_names, RealisationOptions{});
+        RealisationOptions ro;
+        if (s.smc.adapt) ro.order = 12;  // the load correction needs the physical coordinates (docs/control.md)
+        real = identify_realisation(d.F, d.Y, d.dt, d.input_names, ro);
       } catch (const IdentificationError& err) {
         throw InputError(std::string("identification for im-smc failed: ") + err.what());
       }

@@ -126,8 +126,9 @@ SweepSpec read_sweep(const std::string& file) {
                     for (double ns : noise_scales)
                       for (double dur : durations)
                         for (const auto& adapt : adapts)
-                          spec.cases.push_back({id++, load, mass, speed, rail, seed, ctrl, limit, lag, noise, ns, dur,
-                                                adapt});
+                          if (adapt == "off" || ctrl == "im-smc")  // adapt = on is im-smc's alone
+                            spec.cases.push_back({id++, load, mass, speed, rail, seed, ctrl, limit, lag, noise, ns,
+                                                  dur, adapt});
   return spec;
 }
 

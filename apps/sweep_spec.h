@@ -19,7 +19,8 @@
 //   noise = ["on"]                # sensor noise on/off (["on"])
 //   noise_scale = [1.0]           # the sensor noise densities times this ([1.0])
 //   duration_s = [30.0]           # per-case simulated time (s) ([sweep] duration_s)
-//   adapt = ["off"]               # im-smc's online load estimate, on/off (["off"])
+//   adapt = ["off"]               # im-smc's online load estimate, on/off (["off"]); other
+//                                 # controllers get the "off" cases only
 
 #include <cstdint>
 #include <string>

@@ -211,6 +211,7 @@ void ImSmcController::interpolate(double rm, double ri) {
   // same sizes: Eigen assigns in place, nothing is allocated
   A_ = w00 * l00.A + w01 * l01.A + w10 * l10.A + w11 * l11.A;
   Bu_ = w00 * l00.Bu + w01 * l01.Bu + w10 * l10.Bu + w11 * l11.Bu;
+  Br_ = w00 * l00.Br + w01 * l01.Br + w10 * l10.Br + w11 * l11.Br;
   Cm_ = w00 * l00.Cm + w01 * l01.Cm + w10 * l10.Cm + w11 * l11.Cm;
   Dm_ = w00 * l00.Dm + w01 * l01.Dm + w10 * l10.Dm + w11 * l11.Dm;
   Sigma_ = w00 * l00.Sigma + w01 * l01.Sigma + w10 * l10.Sigma + w11 * l11.Sigma;
@@ -223,8 +224,9 @@ void ImSmcController::interpolate(double rm, double ri) {
 }
 
 std::string ImSmcController::sensors_used() const {
-  return "tilt sensor, accelerometers at the centre of mass and the floor, gap sensors (when the model has them); "
-         "the identified model gives x_c";
+  return std::string("tilt sensor, accelerometers at the centre of mass and the floor, gap sensors (when the model has "
+                     "them); the identified model gives x_c") +
+         (estimator_ ? "; adaptation: actuator force sensors and the second accelerometer pair" : "");
 }
 
 void ImSmcController::reset() {
@@ -278,8 +280,11 @@ void ImSmcController::compute(const Measurement& y, Forces& u) {
     // (and the observer's model, for the next tick) to the estimated load
     ++tick_;
     const long every = std::max(1L, std::lround(opt_.adapt_update_s / dt_));
-    if (tick_ * dt_ >= opt_.adapt_warmup_s && tick_ % every == 0)
-      interpolate(1 / estimator_->mass_ratio(), 1 / estimator_->inertia_ratio());
+    const double rf = estimator_->mass_ratio(), rm = estimator_->inertia_ratio();
+    // a ratio that is not a positive number (no excitation yet) keeps the law in use
+    if (tick_ * dt_ >= opt_.adapt_warmup_s && tick_ % every == 0 && std::isfinite(rf) && std::isfinite(rm) && rf > 0 &&
+        rm > 0)
+      interpolate(1 / rf, 1 / rm);
   }
 }
 

@@ -89,7 +89,8 @@ class ImSmcController final : public Controller {
   const ImSmcOptions& options() const { return opt_; }
   // the adaptation's estimates (m_c, I_c); null without --adapt
   const CarBodyEstimator* estimator() const { return estimator_ ? &*estimator_ : nullptr; }
-  // the load the law in use is designed for: m_c/m0 and I_c/I0 (1, 1 without adaptation)
+  // the load the law in use is designed for: m_c/m0 and I_c/I0 (1, 1 without
+  // adaptation), each held in the grid's range [0.5, 2]
   const Eigen::Vector2d& design_ratio() const { return ratio_; }
   // the grid of load ratios the adaptive law interpolates between
   static const std::vector<double>& adaptation_grid();

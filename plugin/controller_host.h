@@ -14,7 +14,8 @@
 //    a tick is computed once: repeated calls reuse the held forces;
 //  - time may jump back (mj_resetData): that starts a new run there, with the
 //    controller reset, the lag at rest, the delay line empty and the noise
-//    streams from their seeds, so the run repeats the first exactly.
+//    streams from their seeds, so the run repeats the first exactly. (So a
+//    bound mjData is not the one to take finite differences on.)
 // Acceleration sensors (and the actuator force sensors) are computed by MuJoCo
 // after the control callback, so a tick sees those of the previous physics step
 // (one timestep of delay), positions and rates of this one.

@@ -39,6 +39,7 @@ Table simulate_engine(const EngineModel& engine, Controller* controller, const R
   if (opt.load_change.time_s >= 0) {
     if (!(opt.load_change.mass_kg > 0 && opt.load_change.inertia_kgm2 > 0))
       throw InputError("--load-change: the new mass and inertia must be positive");
+    if (!(opt.load_change.time_s < opt.duration_s)) throw InputError("--load-change must be inside the run (s)");
     own.reset(mj_copyModel(nullptr, m));
     m = own.get();
     change_step = std::lround(opt.load_change.time_s / h);

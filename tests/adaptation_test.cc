@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <numeric>
 
+#include "analysis/input_error.h"
 #include "controllers/im_smc_controller.h"
 #include "plugin/engine_simulation.h"
 #include "tests/analytic_identified.h"
@@ -110,10 +111,32 @@ TEST(Adaptation, ALoadChangeNeedsAPositiveMassAndLeavesTheSharedModelAlone) {
   SimulationOptions o;
   o.duration_s = 1;
   o.load_change = {0.5, -1, 100};
-  EXPECT_THROW(simulate_engine(light, nullptr, *rail, o), std::exception);
-  o.load_change = {0.5, 3000, 6072};
-  simulate_engine(light, nullptr, *rail, o);
-  EXPECT_EQ(light.model()->body_mass[light.idx().car_body], 2000.0);
+  EXPECT_THROW(simulate_engine(light, nullptr, *rail, o), InputError);
+  o.load_change = {1.5, 3000, 6072};  // after the end of the run
+  EXPECT_THROW(simulate_engine(light, nullptr, *rail, o), InputError);
+  // on straight rails, a car pushed by its actuators: the change shows in its acceleration
+  const int car = light.idx().car_body;
+  const double I0 = light.model()->body_inertia[3 * car + 1];
+  RailContext c;
+  c.duration_s = 1;
+  c.h = light.parameters().h;
+  const auto straight = make_rail("none", c);
+  struct Push final : Controller {
+    std::string name() const override { return "push"; }
+    std::string sensors_used() const override { return "none"; }
+    void reset() override {}
+    void compute(const Measurement&, Forces& u) override { u.fill(100.0); }
+  } push;
+  o.host.actuator_lag_s = 0;
+  o.load_change = {0.5, 4000, 8096};
+  const Table changed = simulate_engine(light, &push, *straight, o);
+  o.load_change = {};
+  const Table same = simulate_engine(light, &push, *straight, o);
+  auto a_at = [](const Table& t, double time) { return t.column("a_com")[std::lround(time * 1000)]; };
+  EXPECT_EQ(a_at(changed, 0.3), a_at(same, 0.3));       // before the change: the same run
+  EXPECT_NE(a_at(changed, 0.7), a_at(same, 0.7));       // after it: another car
+  EXPECT_EQ(light.model()->body_mass[car], 2000.0);     // the shared model is untouched
+  EXPECT_EQ(light.model()->body_inertia[3 * car + 1], I0);
 }
 
 }  // namespace

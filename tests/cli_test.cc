@@ -216,6 +216,22 @@ TEST(CliIdentify, IdentifiedModelRunsFreeAndMatchesTable1) {
   EXPECT_EQ(model["hankel_toeplitz"]["Xi"].size(), 3u * 4u);
 }
 
+TEST(CliIdentify, GapOutputsGiveAModelTheAdaptiveLawTakes) {
+  const fs::path out = scratch("identify_gaps");
+  const Result r = run("identify --gap-outputs --order 12 --dt 0.002 --duration 20 --validation-duration 12 --warmup 2 "
+                       "--out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto model = nlohmann::json::parse(std::ifstream(out / "identified_model.json"));
+  const auto outputs = model["outputs"].get<std::vector<std::string>>();
+  EXPECT_NE(std::find(outputs.begin(), outputs.end(), "gap4"), outputs.end());
+  EXPECT_EQ(model["state_space"]["A"].size(), 12u);
+  EXPECT_EQ(model["car_mass_kg"].get<double>(), 2000.0);
+  const fs::path run_out = scratch("identify_gaps_run");
+  const Result a = run("run --controller im-smc --adapt on --load heavy --duration 6 --warmup 1 --identified " +
+                       (out / "identified_model.json").string() + " --out " + run_out.string());
+  EXPECT_EQ(a.status, 0) << a.output;
+}
+
 TEST(CliIdentify, BadFlagsExitWithStatus2) {
   const fs::path out = scratch("identify_bad");
   const std::string o = " --out " + out.string();
@@ -280,6 +296,10 @@ TEST(CliRun, AdaptiveImSmcFollowsALoadChange) {
   expect_usage_error("run --load-change 5 --mass 2500" + o, "--load-change", bad_out);
   expect_usage_error("run --adapt maybe" + o, "--adapt", bad_out);
   expect_usage_error("run --adapt on --controller lqg" + o, "--adapt on is for --controller im-smc", bad_out);
+  expect_usage_error("compare --controllers passive,lqg --adapt on" + o, "--adapt on is for the controller im-smc", bad_out);
+  expect_usage_error("run --controller im-smc --adapt on --smc adapt_window=2.5" + o,
+                     "--smc: adapt_window must be a whole number in 1..127", bad_out);
+  expect_usage_error("run --controller im-smc --adapt on --smc adapt_passes=1e300" + o, "adapt_passes", bad_out);
 }
 
 TEST(CliCompare, SameSeedSameComparisonOtherSeedOther) {
