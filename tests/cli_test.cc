@@ -438,6 +438,17 @@ TEST(CliSweep, SameResultsWithOneOrTwoJobsAndAfterResume) {
   EXPECT_EQ(slurp(a / "results.csv"), table);
 }
 
+TEST(CliSweep, AdaptOnIsSweptForImSmcAlone) {
+  const fs::path spec = scratch("adapt.toml"), out = scratch("sweep_adapt");
+  std::ofstream(spec) << "[sweep]\nduration_s = 12\n[grid]\ncontroller = [\"passive\", \"im-smc\"]\n"
+                         "adapt = [\"off\", \"on\"]\n";
+  const Result r = run("sweep " + spec.string() + " --dry-run --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("3 cases"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(" im-smc 0 0.005 on 1 12 on"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find(" passive 0 0.005 on 1 12 on"), std::string::npos) << r.output;
+}
+
 TEST(CliSweep, FailedCasesAreRecordedAndCounted) {
   const fs::path dir = scratch("sweep_fail"), spec = scratch("sweep_fail.toml");
   std::ofstream(spec) << "[sweep]\nduration_s = 3\nwarmup_s = 1\n[grid]\nrail = [\"white\", \"nosuch\"]\n";
