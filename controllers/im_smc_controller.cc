@@ -12,12 +12,6 @@
 
 namespace elevsim {
 
-namespace {
-int find_output(const std::vector<std::string>& names, const std::string& n) {
-  const auto it = std::find(names.begin(), names.end(), n);
-  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
-}
-}  // namespace
 
 ImSmcController::ImSmcController(const DiscreteStateSpace& identified, const std::vector<std::string>& output_names,
                                  const CarParameters& p, double dt, double lag_s, const NoiseModel& noise,
@@ -25,7 +19,7 @@ ImSmcController::ImSmcController(const DiscreteStateSpace& identified, const std
     : opt_(opt), dt_(dt), u_max_(p.u_max), floor_height_(p.floor_height) {
   if (identified.B.cols() != 8)
     throw std::invalid_argument("im-smc needs a model with the inputs u1..u4, xr1..xr4");
-  const int ix = find_output(output_names, "x_c"), it = find_output(output_names, "theta");
+  const int ix = name_index(output_names, "x_c"), it = name_index(output_names, "theta");
   if (ix < 0 || it < 0) throw std::invalid_argument("im-smc needs a model with the outputs x_c and theta");
   if (opt.horizon < 1) throw std::invalid_argument("im-smc: the horizon must be at least one step");
 
@@ -73,7 +67,7 @@ ImSmcLaw ImSmcController::design(const ContinuousModel& cm, const std::vector<st
   const ImSmcOptions& opt = opt_;
   const double dt = dt_;
   const int n = static_cast<int>(cm.Ac.rows());
-  const int ix = find_output(output_names, "x_c"), it = find_output(output_names, "theta");
+  const int ix = name_index(output_names, "x_c"), it = name_index(output_names, "theta");
   // the lag-free model at the control period, from the continuous form above
   const ZohSystem zs = discretize_zoh(cm.Ac, cm.Bc, dt);
   DiscreteStateSpace ss;
@@ -132,7 +126,7 @@ ImSmcLaw ImSmcController::design(const ContinuousModel& cm, const std::vector<st
   law.Kz = Wls * Psi;         // v from z (the equivalent control)
 
   // observer from the sensors the car carries
-  const int ia = find_output(output_names, "a_com"), itt = find_output(output_names, "theta_ddot");
+  const int ia = name_index(output_names, "a_com"), itt = name_index(output_names, "theta_ddot");
   std::vector<int> rows, measured;
   std::vector<double> sd;
   const double k = std::sqrt(0.5 / dt);  // density -> std of one sample
@@ -141,7 +135,7 @@ ImSmcLaw ImSmcController::design(const ContinuousModel& cm, const std::vector<st
   if (itt >= 0)
     rows.push_back(itt), measured.push_back(2), sd.push_back(noise.accel * k * std::sqrt(2.0) / std::abs(p.floor_height));
   for (int i = 0; i < 4; ++i) {
-    const int ig = find_output(output_names, "gap" + std::to_string(i + 1));
+    const int ig = name_index(output_names, "gap" + std::to_string(i + 1));
     if (ig >= 0) rows.push_back(ig), measured.push_back(3 + i), sd.push_back(noise.gap * k);
   }
   const int nm = static_cast<int>(rows.size());

@@ -5,12 +5,10 @@
 
 namespace elevsim {
 
-namespace {
-int output_row(const std::vector<std::string>& names, const std::string& n) {
-  const auto it = std::find(names.begin(), names.end(), n);
+int name_index(const std::vector<std::string>& names, const std::string& name) {
+  const auto it = std::find(names.begin(), names.end(), name);
   return it == names.end() ? -1 : static_cast<int>(it - names.begin());
 }
-}  // namespace
 
 ContinuousModel correct_for_load(const ContinuousModel& cm, const std::vector<std::string>& outputs,
                                  const std::array<double, 4>& h, double mass_ratio, double inertia_ratio) {
@@ -18,7 +16,7 @@ ContinuousModel correct_for_load(const ContinuousModel& cm, const std::vector<st
   const std::vector<std::string> pos = {"x_c", "theta", "gap1", "gap2", "gap3", "gap4"};
   Eigen::MatrixXd Cq(6, n);
   for (int r = 0; r < 6; ++r) {
-    const int o = output_row(outputs, pos[r]);
+    const int o = name_index(outputs, pos[r]);
     if (o < 0 || n != 12)
       throw std::invalid_argument("adaptation needs an identified model of order 12 with the outputs x_c, theta and "
                                   "gap1..gap4 (its physical coordinates)");
@@ -48,7 +46,7 @@ ContinuousModel correct_for_load(const ContinuousModel& cm, const std::vector<st
   // the measured accelerations: the net force and moment are functions of the
   // gaps and forces, the same for both loads, so a_com = F/m_c and theta'' = M/I_c
   // scale as the car's rows
-  const int ia = output_row(outputs, "a_com"), it = output_row(outputs, "theta_ddot");
+  const int ia = name_index(outputs, "a_com"), it = name_index(outputs, "theta_ddot");
   if (ia >= 0) {
     out.C.row(ia) *= mass_ratio;
     out.D.row(ia) *= mass_ratio;

@@ -23,6 +23,9 @@
 
 namespace elevsim {
 
+// the index of `name` in `names`, or -1
+int name_index(const std::vector<std::string>& names, const std::string& name);
+
 // throws std::invalid_argument if the model lacks those outputs, is not of order
 // 12, or its physical coordinates are singular
 ContinuousModel correct_for_load(const ContinuousModel& cm, const std::vector<std::string>& outputs,

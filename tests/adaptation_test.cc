@@ -11,17 +11,10 @@
 #include "controllers/im_smc_controller.h"
 #include "plugin/engine_simulation.h"
 #include "tests/analytic_identified.h"
+#include "tests/test_models.h"
 
 namespace elevsim {
 namespace {
-
-std::unique_ptr<RailExcitation> white_rail(const EngineModel& e, double duration, uint64_t seed) {
-  RailContext c;
-  c.duration_s = duration;
-  c.h = e.parameters().h;
-  c.seed = seed;
-  return make_rail("white", c);
-}
 
 // IM-SMC on the analytic model of `design`, adaptive or not
 ImSmcController smc_for(const CarParameters& design, const CarParameters& plant, bool adapt) {
@@ -34,24 +27,22 @@ ImSmcController smc_for(const CarParameters& design, const CarParameters& plant,
   return ImSmcController(test::analytic_as_identified(design, 0.002), test::kOutputs, p, 1e-3, 0.005, NoiseModel{}, o);
 }
 
-double mean_between(const Table& t, const std::string& c, double from, double to) {
+// the mean of f(value) over the rows with from <= t < to
+template <class F>
+double mean_between(const Table& t, const std::string& c, double from, double to, F f) {
   const auto& tt = t.column("t");
   const auto& v = t.column(c);
   double s = 0;
   long n = 0;
   for (size_t k = 0; k < tt.size(); ++k)
-    if (tt[k] >= from && tt[k] < to) s += v[k], ++n;
+    if (tt[k] >= from && tt[k] < to) s += f(v[k]), ++n;
   return s / n;
 }
-
+double mean_between(const Table& t, const std::string& c, double from, double to) {
+  return mean_between(t, c, from, to, [](double x) { return x; });
+}
 double rms_between(const Table& t, const std::string& c, double from, double to) {
-  const auto& tt = t.column("t");
-  const auto& v = t.column(c);
-  double s = 0;
-  long n = 0;
-  for (size_t k = 0; k < tt.size(); ++k)
-    if (tt[k] >= from && tt[k] < to) s += v[k] * v[k], ++n;
-  return std::sqrt(s / n);
+  return std::sqrt(mean_between(t, c, from, to, [](double x) { return x * x; }));
 }
 
 SimulationOptions with_estimates(const ImSmcController& c, double duration) {
@@ -68,7 +59,7 @@ SimulationOptions with_estimates(const ImSmcController& c, double duration) {
 TEST(Adaptation, ALightCarModelOnTheHeavyCarFindsItsLoadAndControlsAsTheHeavyDesign) {
   const EngineModel light = EngineModel::load(""), heavy = EngineModel::load("", {"heavy"});
   const CarParameters &pl = light.parameters(), &ph = heavy.parameters();
-  const auto rail = white_rail(heavy, 20, 5);
+  const auto rail = test::rail_for(heavy, 20, 5);
   ImSmcController adaptive = smc_for(pl, ph, true), own = smc_for(ph, ph, false);
   const Table ta = simulate_engine(heavy, &adaptive, *rail, with_estimates(adaptive, 20));
   const Table to = simulate_engine(heavy, &own, *rail, with_estimates(own, 20));
@@ -87,7 +78,7 @@ TEST(Adaptation, ALightCarModelOnTheHeavyCarFindsItsLoadAndControlsAsTheHeavyDes
 TEST(Adaptation, TracksALightToHeavyLoadChangeWithinFiveSeconds) {
   const EngineModel light = EngineModel::load(""), heavy = EngineModel::load("", {"heavy"});
   const CarParameters &pl = light.parameters(), &ph = heavy.parameters();
-  const auto rail = white_rail(light, 16, 6);
+  const auto rail = test::rail_for(light, 16, 6);
   ImSmcController c = smc_for(pl, pl, true);
   SimulationOptions o = with_estimates(c, 16);
   o.load_change = {8.0, ph.m_c, ph.I_c};
@@ -107,7 +98,7 @@ TEST(Adaptation, TracksALightToHeavyLoadChangeWithinFiveSeconds) {
 
 TEST(Adaptation, ALoadChangeNeedsAPositiveMassAndLeavesTheSharedModelAlone) {
   const EngineModel light = EngineModel::load("");
-  const auto rail = white_rail(light, 1, 1);
+  const auto rail = test::rail_for(light, 1, 1);
   SimulationOptions o;
   o.duration_s = 1;
   o.load_change = {0.5, -1, 100};
@@ -117,10 +108,7 @@ TEST(Adaptation, ALoadChangeNeedsAPositiveMassAndLeavesTheSharedModelAlone) {
   // on straight rails, a car pushed by its actuators: the change shows in its acceleration
   const int car = light.idx().car_body;
   const double I0 = light.model()->body_inertia[3 * car + 1];
-  RailContext c;
-  c.duration_s = 1;
-  c.h = light.parameters().h;
-  const auto straight = make_rail("none", c);
+  const auto straight = test::rail_for(light, 1, 1, "none");
   struct Push final : Controller {
     std::string name() const override { return "push"; }
     std::string sensors_used() const override { return "none"; }

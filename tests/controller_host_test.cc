@@ -6,6 +6,7 @@
 
 #include "controllers/passive_controller.h"
 #include "plugin/engine_simulation.h"
+#include "tests/test_models.h"
 
 namespace elevsim {
 namespace {
@@ -31,13 +32,7 @@ class CountingDamper final : public Controller {
   double gain_;
 };
 
-std::unique_ptr<RailExcitation> rail_for(const EngineModel& e, double duration, uint64_t seed) {
-  RailContext c;
-  c.duration_s = duration;
-  c.h = e.parameters().h;
-  c.seed = seed;
-  return make_rail("white", c);
-}
+using test::rail_for;
 
 TEST(ControllerHost, TwoSimulationsOnTwoThreadsEqualTheirSerialRuns) {
   const EngineModel light = EngineModel::load(""), heavy = EngineModel::load("", {"heavy"});
