@@ -97,6 +97,7 @@ int run(const RunArgs& a) {
   if (a.control.adapt == "on" && a.controller != "im-smc") throw InputError("--adapt on is for --controller im-smc");
   // --load-change: the other load case from then on
   LoadChange change;
+  std::string change_note;
   if (a.load_change_s >= 0) {
     if (!(a.load_change_s < a.duration_s)) throw InputError("--load-change must be inside [0, --duration) (s)");
     if (a.car.load.mass_kg != 0 || a.car.load.inertia_kgm2 != 0)
@@ -105,8 +106,7 @@ int run(const RunArgs& a) {
     other.load = a.car.load.load == "light" ? "heavy" : "light";
     const EngineModel to = EngineModel::load(a.car.mjcf, other);
     change = {a.load_change_s, to.parameters().m_c, to.parameters().I_c};
-    std::printf("  at t = %.2f s the car becomes %s (m_c %.0f kg, I_c %.0f kg m^2)\n", a.load_change_s,
-                other.load.c_str(), change.mass_kg, change.inertia_kgm2);
+    change_note = other.load;
   }
   const auto rail = build_rail(a.rail, engine, a.duration_s);
   nlohmann::json prepared;
@@ -115,6 +115,9 @@ int run(const RunArgs& a) {
 
   std::printf("elevsim run: %s car (m_c %.0f kg, I_c %.0f kg m^2), controller %s\n  rail: %s\n", a.car.load.load.c_str(),
               engine.parameters().m_c, engine.parameters().I_c, controller->name().c_str(), rail->describe().c_str());
+  if (!change_note.empty())
+    std::printf("  at t = %.2f s the car becomes %s (m_c %.0f kg, I_c %.0f kg m^2)\n", change.time_s, change_note.c_str(),
+                change.mass_kg, change.inertia_kgm2);
   const auto* smc = dynamic_cast<const ImSmcController*>(controller.get());
   const CarBodyEstimator* estimator = smc ? smc->estimator() : nullptr;
   const Table ts = simulate_controller(
