@@ -2,6 +2,7 @@
 // heavy car; the paper's Tables 3-5 and Figs. 7-15. The full-state LQR on the
 // true model (lqr-oracle, a reference) is always in the table.
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -116,7 +117,7 @@ int run(CompareArgs a) {
   for (const auto& n : names)
     if (std::find(unique.begin(), unique.end(), n) == unique.end()) unique.push_back(n);
   names = unique;
-  if (a.control.adapt == "on" && std::find(names.begin(), names.end(), "im-smc") == names.end())
+  if (a.control.adapt == "on" && std::none_of(names.begin(), names.end(), is_im_smc))
     throw InputError("--adapt on is for the controller im-smc: add it to --controllers");
   names.erase(std::remove(names.begin(), names.end(), "passive"), names.end());
   names.insert(names.begin(), "passive");  // first: the reductions are against it
@@ -139,9 +140,16 @@ int run(CompareArgs a) {
     std::printf("elevsim compare: %s car (m_c %.0f kg), rail %s, seed %lu\n", load.c_str(), engine.parameters().m_c,
                 rail->describe().c_str(), (unsigned long)a.rail.seed);
     std::vector<CaseResult> cases;
+    std::optional<ControllerSetup> smc_setup;  // im-smc and im-smc-map share one identification
+    nlohmann::json smc_prepared;
     for (const auto& name : names) {
       nlohmann::json prepared;
-      const ControllerSetup setup = prepare_controller(name, engine, a.control, a.rail, a.prep, prepared);
+      if (is_im_smc(name) && !smc_setup) {
+        smc_setup = prepare_controller(name, engine, a.control, a.rail, a.prep, smc_prepared);
+      }
+      const ControllerSetup setup =
+          is_im_smc(name) ? *smc_setup : prepare_controller(name, engine, a.control, a.rail, a.prep, prepared);
+      if (is_im_smc(name)) prepared = smc_prepared;
       std::unique_ptr<Controller> controller = build_controller(name, engine, setup, a.prep);
       CaseResult c{name,
                    simulate_controller(engine, controller.get(), *rail, a.control, a.rail.seed, a.duration_s,

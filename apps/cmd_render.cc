@@ -75,7 +75,7 @@ int run(const RenderArgs& a) {
   for (const auto& n : names)
     if (std::find(known.begin(), known.end(), n) == known.end())
       throw InputError("--compare: unknown controller '" + n + "'");
-  if (a.control.adapt == "on" && std::find(names.begin(), names.end(), "im-smc") == names.end())
+  if (a.control.adapt == "on" && std::none_of(names.begin(), names.end(), is_im_smc))
     throw InputError("--adapt on is for the controller im-smc");
   double k_fixed = 0;
   if (a.exaggerate != "auto") {

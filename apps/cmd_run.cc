@@ -94,7 +94,7 @@ int run(const RunArgs& a) {
   OutputFolder out(a.out);
   const EngineModel engine = load_engine(a.car);
   if (!(a.warmup_s >= 0 && a.warmup_s < a.duration_s)) throw InputError("--warmup must be in [0, --duration)");
-  if (a.control.adapt == "on" && a.controller != "im-smc") throw InputError("--adapt on is for --controller im-smc");
+  if (a.control.adapt == "on" && !is_im_smc(a.controller)) throw InputError("--adapt on is for --controller im-smc (or im-smc-map)");
   // --load-change: the other load case from then on
   LoadChange change;
   std::string change_note;
@@ -165,7 +165,7 @@ int run(const RunArgs& a) {
 
   write_file_atomically(out.staged("timeseries.csv"), to_csv(ts));
   write_file_atomically(out.staged("metrics.json"), metrics.dump(2) + "\n");
-  if (a.controller == "im-smc" && a.prep.identified_file.empty())  // the model identified first, for reuse
+  if (is_im_smc(a.controller) && a.prep.identified_file.empty())  // the model identified first, for reuse
     write_file_atomically(out.staged("identified_model.json"), identified_model_json(setup, a.car.load.load).dump() + "\n");
   if (a.controller == "ga-lqr" && a.prep.weights_file.empty())
     write_file_atomically(out.staged("ga_lqr_weights.json"), prepared["weights"].dump(2) + "\n");

@@ -67,6 +67,13 @@ void add_control_options(CLI::App& app, ControlOptions& o) {
                                      "in the control tick) and moves the law to the identified model corrected for them")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
+  app.add_option("--rail-map-shift", o.rail_map_shift_s, "im-smc-map: the rail map's position registration error, as "
+                                                         "a time (s; at v m/s it is v times this in m)")
+      ->capture_default_str();
+  app.add_option("--rail-map-error", o.rail_map_error_m, "im-smc-map: the rail map's own error, white (m RMS per "
+                                                         "control sample)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_option("--actuator-lag", o.actuator_lag_s, "first-order time constant of the guide-shoe actuators (s)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
@@ -103,15 +110,16 @@ ImSmcOptions parse_smc(const std::string& spec) {
     else if (key == "adapt_memory_s") o.adapt_memory_s = v;
     else if (key == "adapt_warmup_s") o.adapt_warmup_s = v;
     else if (key == "adapt_update_s") o.adapt_update_s = v;
+    else if (key == "map_feedforward") o.map_feedforward = v;
     else if (key == "adapt_window") o.estimator.window = static_cast<int>(std::clamp(v, -1.0, 1e6));  // range: below
     else if (key == "adapt_passes") o.estimator.passes = static_cast<int>(std::clamp(v, -1.0, 1e6));
     else
-      throw InputError("--smc: unknown key '" + key + "' (lambda_x, lambda_theta, q, eta, delta, horizon, mu, law_with_lag, block_mean_outputs, rho_m, adapt_memory_s, adapt_warmup_s, adapt_update_s, adapt_window, adapt_passes)");
+      throw InputError("--smc: unknown key '" + key + "' (lambda_x, lambda_theta, q, eta, delta, horizon, mu, law_with_lag, block_mean_outputs, rho_m, adapt_memory_s, adapt_warmup_s, adapt_update_s, adapt_window, adapt_passes, map_feedforward)");
     const bool whole = v == std::floor(v);
     if ((key == "adapt_window" && !(whole && v >= 1 && v <= 127)) || (key == "adapt_passes" && !(whole && v <= 3)))
       throw InputError("--smc: " + key + " must be a whole number in " + (key == "adapt_window" ? "1..127" : "0..3"));
     if (!std::isfinite(v) || !(v >= 0) || (key == "rho_m" && !(v > 0)) || (key == "adapt_memory_s" && !(v > 0)) ||
-        (key == "adapt_update_s" && !(v > 0)) || (key == "horizon" && (v < 1 || v != std::floor(v))) || (key == "delta" && !(v > 0)))
+        (key == "adapt_update_s" && !(v > 0)) || (key == "map_feedforward" && !(v <= 1)) || (key == "horizon" && (v < 1 || v != std::floor(v))) || (key == "delta" && !(v > 0)))
       throw InputError("--smc: " + key + " out of range");
   }
   return o;
@@ -131,6 +139,9 @@ HostOptions host_options(const ControlOptions& o, uint64_t seed) {
   h.noise.seed = seed * 7919 + 17;  // not the rail's own stream
   h.delay_s = o.delay_s;
   h.actuator_lag_s = o.actuator_lag_s;
+  h.rail_map.shift_s = o.rail_map_shift_s;
+  h.rail_map.error_m = o.rail_map_error_m;
+  h.rail_map.seed = seed * 7919 + 23;
   return h;
 }
 
@@ -141,6 +152,8 @@ nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel&
           {"delay_s", o.delay_s},
           {"actuator_lag_s", o.actuator_lag_s},
           {"adapt", o.adapt},
+          {"rail_map_shift_s", o.rail_map_shift_s},
+          {"rail_map_error_m", o.rail_map_error_m},
           {"force_limit_n", engine.parameters().u_max[0]}};
 }
 

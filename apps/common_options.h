@@ -34,6 +34,8 @@ struct ControlOptions {
   double actuator_lag_s = 0.005;
   std::string smc;  // --smc KEY=VALUE,...: the IM-SMC law's parameters
   std::string adapt = "off";  // --adapt: IM-SMC estimates the car's mass and inertia online
+  double rail_map_shift_s = 0.001;  // im-smc-map: the map's registration error, as a time (s)
+  double rail_map_error_m = 2e-5;   // im-smc-map: the map's own error (m RMS per sample)
 };
 
 void add_car_options(CLI::App& app, CarOptions& o);

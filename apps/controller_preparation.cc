@@ -162,7 +162,7 @@ std::unique_ptr<Controller> build_controller(const std::string& name, const Engi
     return make_controller(name, engine.parameters(), setup);
   } catch (const std::exception& e) {
     std::string from;
-    if (name == "im-smc" && !prep.identified_file.empty()) from = " (model " + prep.identified_file + ")";
+    if (is_im_smc(name) && !prep.identified_file.empty()) from = " (model " + prep.identified_file + ")";
     if (name == "ga-lqr" && !prep.weights_file.empty()) from = " (weights " + prep.weights_file + ")";
     throw InputError("--controller " + name + from + ": " + e.what());
   }
@@ -214,7 +214,7 @@ ControllerSetup prepare_controller(const std::string& name, const EngineModel& e
                             {"cost_m_s2", g.cost},
                             {"hand_weights_cost_m_s2", g.initial_cost}};
     }
-  } else if (name == "im-smc") {
+  } else if (is_im_smc(name)) {
     if (!prep.identified_file.empty()) {
       load_identified_model(prep.identified_file, s);
       report["identified_from"] = prep.identified_file;

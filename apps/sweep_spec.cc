@@ -126,7 +126,7 @@ SweepSpec read_sweep(const std::string& file) {
                     for (double ns : noise_scales)
                       for (double dur : durations)
                         for (const auto& adapt : adapts)
-                          if (adapt == "off" || ctrl == "im-smc")  // adapt = on is im-smc's alone
+                          if (adapt == "off" || is_im_smc(ctrl))  // adapt = on is im-smc's alone
                             spec.cases.push_back({id++, load, mass, speed, rail, seed, ctrl, limit, lag, noise, ns,
                                                   dur, adapt});
   return spec;

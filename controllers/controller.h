@@ -30,6 +30,11 @@ struct Measurement {
   // with the measurement delay; and the rail at the rollers [x_r1..4 (m), v_r1..4 (m/s)].
   std::array<double, 12> truth_state{};
   std::array<double, 8> truth_rail{};
+  // Not a sensor either: a rail map, the rail at the rollers recorded on an
+  // earlier run and looked up at the car's position, with the map's errors
+  // [x_r1..4 (m), v_r1..4 (m/s)]. Filled only for a controller whose
+  // uses_rail_map() is true.
+  std::array<double, 8> rail_map{};
 };
 
 using Forces = std::array<double, kShoes>;  // u_1..u_4 (N), +x on the car
@@ -42,6 +47,8 @@ class Controller {
   virtual std::string sensors_used() const = 0;
   // true: a reference that reads Measurement::truth_* (the oracle)
   virtual bool uses_truth() const { return false; }
+  // true: the controller takes the rail as a known input from a rail map
+  virtual bool uses_rail_map() const { return false; }
   // back to the initial state (called before a run)
   virtual void reset() = 0;
   // one control tick; must not allocate

@@ -9,7 +9,11 @@
 
 namespace elevsim {
 
-std::vector<std::string> controller_names() { return {"passive", "lqg", "ga-lqr", "im-smc", "lqr-oracle", "prbs", "multisine"}; }
+std::vector<std::string> controller_names() {
+  return {"passive", "lqg", "ga-lqr", "im-smc", "im-smc-map", "lqr-oracle", "prbs", "multisine"};
+}
+
+bool is_im_smc(const std::string& name) { return name == "im-smc" || name == "im-smc-map"; }
 
 std::string controller_help() {
   return "guide-shoe controller:\n"
@@ -17,6 +21,8 @@ std::string controller_help() {
          "  lqg         LQR with a Kalman filter from the car's sensors, hand weights\n"
          "  ga-lqr      the same with weights tuned by a genetic algorithm (paper section 7)\n"
          "  im-smc      sliding-mode control on an identified model (paper section 4)\n"
+         "  im-smc-map  the same with the rail at the rollers from a rail map recorded on an earlier run, as a\n"
+         "              known input (--rail-map-shift, --rail-map-error)\n"
          "  lqr-oracle  full-state LQR reading the engine's true state: a reference, not a real controller\n"
          "  prbs, multisine  open-loop excitation of the actuators (+-100 N), to record an identification experiment";
 }
@@ -31,10 +37,12 @@ std::unique_ptr<Controller> make_controller(const std::string& name, const CarPa
     const DesignModel dm = analytic_design_model(p, s.control_period_s, s.actuator_lag_s);
     return std::make_unique<LqgController>(dm, p, s.lqr, s.noise, name == "lqr-oracle", name);
   }
-  if (name == "im-smc") {
-    if (!s.identified) throw std::invalid_argument("im-smc needs an identified model");
+  if (is_im_smc(name)) {
+    if (!s.identified) throw std::invalid_argument(name + " needs an identified model");
+    ImSmcOptions o = s.smc;
+    o.rail_map = name == "im-smc-map";
     return std::make_unique<ImSmcController>(*s.identified, s.identified_outputs, p, s.control_period_s,
-                                             s.actuator_lag_s, s.noise, s.smc);
+                                             s.actuator_lag_s, s.noise, o);
   }
   throw std::invalid_argument("unknown controller '" + name + "'");
 }

@@ -28,6 +28,8 @@ struct ControllerSetup {
 };
 
 std::vector<std::string> controller_names();
+// im-smc and im-smc-map: the controllers built on an identified model
+bool is_im_smc(const std::string& name);
 // one line per controller: name, what it is, what it measures
 std::string controller_help();
 // throws std::invalid_argument for an unknown name or a setup it cannot use

@@ -102,13 +102,18 @@ ImSmcLaw ImSmcController::design(const ContinuousModel& cm, const std::vector<st
   const Eigen::MatrixXd Al = opt.law_with_lag ? A : ss.A;
   const Eigen::MatrixXd Bl = opt.law_with_lag ? Bu : Eigen::MatrixXd(ss.B.leftCols(4));
   const Eigen::MatrixXd Sl = law.Sigma.leftCols(nl);
-  Eigen::MatrixXd Psi = Eigen::MatrixXd::Zero(2 * N, nz), Phi(2 * N, 2);
-  Eigen::MatrixXd Aj = Eigen::MatrixXd::Identity(nl, nl), Gamma = Eigen::MatrixXd::Zero(nl, 4);
+  // the rail r, held over the horizon like v, for im-smc-map: Phi_r = Sigma Gamma_r,j
+  const Eigen::MatrixXd Blr = opt.law_with_lag ? Br : Eigen::MatrixXd(ss.B.rightCols(4));
+  Eigen::MatrixXd Psi = Eigen::MatrixXd::Zero(2 * N, nz), Phi(2 * N, 2), Phir(2 * N, 4);
+  Eigen::MatrixXd Aj = Eigen::MatrixXd::Identity(nl, nl), Gamma = Eigen::MatrixXd::Zero(nl, 4),
+                  Gammar = Eigen::MatrixXd::Zero(nl, 4);
   for (int j = 1; j <= N; ++j) {
     Gamma += Aj * Bl;
+    Gammar += Aj * Blr;
     Aj = Al * Aj;
     Psi.block(2 * (j - 1), 0, 2, nl) = Sl * Aj;
     Phi.middleRows(2 * (j - 1), 2) = Sl * Gamma * T_;
+    Phir.middleRows(2 * (j - 1), 2) = Sl * Gammar;
   }
   const Eigen::Matrix2d PtP = Phi.transpose() * Phi;
   const Eigen::Matrix2d reg = opt.mu * PtP.trace() / 2 * Eigen::Matrix2d::Identity();
@@ -124,6 +129,7 @@ ImSmcLaw ImSmcController::design(const ContinuousModel& cm, const std::vector<st
   law.Gi = Wls * Rj;          // v from s (linear reaching part)
   law.Ge = Wls * Ej;          // v from the switching term eta s / (|s| + delta)
   law.Kz = Wls * Psi;         // v from z (the equivalent control)
+  law.Kr = Wls * Phir;        // v from the mapped rail r (im-smc-map)
 
   // observer from the sensors the car carries
   const int ia = name_index(output_names, "a_com"), itt = name_index(output_names, "theta_ddot");
@@ -176,6 +182,7 @@ void ImSmcController::use(const ImSmcLaw& law) {
   Sigma_ = law.Sigma;
   L_ = law.L;
   Kz_ = law.Kz;
+  Kr_ = law.Kr;
   Gi_ = law.Gi;
   Ge_ = law.Ge;
 }
@@ -211,6 +218,7 @@ void ImSmcController::interpolate(double rm, double ri) {
   Sigma_ = w00 * l00.Sigma + w01 * l01.Sigma + w10 * l10.Sigma + w11 * l11.Sigma;
   L_ = w00 * l00.L + w01 * l01.L + w10 * l10.L + w11 * l11.L;
   Kz_ = w00 * l00.Kz + w01 * l01.Kz + w10 * l10.Kz + w11 * l11.Kz;
+  Kr_ = w00 * l00.Kr + w01 * l01.Kr + w10 * l10.Kr + w11 * l11.Kr;
   Gi_ = w00 * l00.Gi + w01 * l01.Gi + w10 * l10.Gi + w11 * l11.Gi;
   Ge_ = w00 * l00.Ge + w01 * l01.Ge + w10 * l10.Ge + w11 * l11.Ge;
   ratio_ << std::exp((1 - wa) * std::log(g[a]) + wa * std::log(g[a + 1])),
@@ -220,7 +228,8 @@ void ImSmcController::interpolate(double rm, double ri) {
 std::string ImSmcController::sensors_used() const {
   return std::string("tilt sensor, accelerometers at the centre of mass and the floor, gap sensors (when the model has "
                      "them); the identified model gives x_c") +
-         (estimator_ ? "; adaptation: actuator force sensors and the second accelerometer pair" : "");
+         (estimator_ ? "; adaptation: actuator force sensors and the second accelerometer pair" : "") +
+         (opt_.rail_map ? "; the rail at the rollers from a rail map (a known input, recorded on an earlier run)" : "");
 }
 
 void ImSmcController::reset() {
@@ -228,6 +237,7 @@ void ImSmcController::reset() {
   zpost_.setZero();
   u_.setZero();
   tick_ = 0;
+  r_.setZero();
   if (estimator_) {
     estimator_->reset();
     interpolate(1, 1);
@@ -264,11 +274,16 @@ void ImSmcController::compute(const Measurement& y, Forces& u) {
   v_.noalias() = Gi_ * s_;
   v_.noalias() -= (opt_.eta / (s_.norm() + opt_.delta)) * (Ge_ * s_);
   v_.noalias() -= Kz_ * zpost_;
+  if (opt_.rail_map) {  // the mapped rail, held over the horizon: a part of its predicted effect on s is cancelled
+    for (int i = 0; i < 4; ++i) r_(i) = y.rail_map[i];
+    v_.noalias() -= opt_.map_feedforward * (Kr_ * r_);
+  }
   u_.noalias() = T_ * v_;
   limit_forces(u_, u_max_);
   for (int i = 0; i < kShoes; ++i) u[i] = u_(i);
   z_.noalias() = A_ * zpost_;
   z_.noalias() += Bu_ * u_;
+  if (opt_.rail_map) z_.noalias() += Br_ * r_;  // the rail as a known input (ZOH of the map's sample)
   if (estimator_) {
     // adaptation: estimate the load from this tick, and now and then move the law
     // (and the observer's model, for the next tick) to the estimated load

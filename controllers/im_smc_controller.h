@@ -60,11 +60,18 @@ struct ImSmcOptions {
   CarBodyEstimatorOptions estimator;  // its instrument (memory_s is set from adapt_memory_s)
   double adapt_warmup_s = 2;     // estimates are used from this time of the run on (s)
   double adapt_update_s = 0.05;  // the law is re-interpolated this often (s)
+  // im-smc-map: the rail at the rollers from a rail map (Measurement::rail_map) as
+  // a known input of the observer and of the equivalent control
+  bool rail_map = false;
+  // the part of the mapped rail's predicted effect on s the equivalent control
+  // cancels: all of it (1) over-compensates with a two-step horizon and spends
+  // the force budget (docs/control.md "Rail map")
+  double map_feedforward = 0.25;
 };
 
 // the matrices of one design of the law (a model, its observer and its gains)
 struct ImSmcLaw {
-  Eigen::MatrixXd A, Bu, Br, Cm, Dm, Sigma, L, Kz;
+  Eigen::MatrixXd A, Bu, Br, Cm, Dm, Sigma, L, Kz, Kr;
   Eigen::Matrix2d Gi, Ge;
 };
 
@@ -74,8 +81,9 @@ class ImSmcController final : public Controller {
   ImSmcController(const DiscreteStateSpace& identified, const std::vector<std::string>& output_names,
                   const CarParameters& p, double control_period_s, double actuator_lag_s, const NoiseModel& noise,
                   const ImSmcOptions& opt = {});
-  std::string name() const override { return "im-smc"; }
+  std::string name() const override { return opt_.rail_map ? "im-smc-map" : "im-smc"; }
   std::string sensors_used() const override;
+  bool uses_rail_map() const override { return opt_.rail_map; }
   void reset() override;
   void compute(const Measurement& y, Forces& u) override;
 
@@ -106,7 +114,7 @@ class ImSmcController final : public Controller {
   double dt_;
   std::array<double, kShoes> u_max_{};
   double floor_height_;
-  Eigen::MatrixXd A_, Bu_, Br_, Cm_, Dm_, Sigma_, L_, Kz_, T_;
+  Eigen::MatrixXd A_, Bu_, Br_, Cm_, Dm_, Sigma_, L_, Kz_, Kr_, T_;
   Eigen::Matrix2d Gi_, Ge_;
   std::vector<int> measured_;  // which sensor feeds each row of Cm_: 0 theta, 1 a_com, 2 theta'', 3+i gap i
   std::optional<CarBodyEstimator> estimator_;
@@ -116,6 +124,7 @@ class ImSmcController final : public Controller {
   // preallocated
   Eigen::VectorXd z_, zpost_, ym_, e_, u_;
   Eigen::Vector2d v_, s_;
+  Eigen::Vector4d r_ = Eigen::Vector4d::Zero();  // im-smc-map: the rail at the rollers from the map (m)
 };
 
 }  // namespace elevsim

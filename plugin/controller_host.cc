@@ -14,6 +14,7 @@ namespace elevsim {
 namespace {
 
 constexpr uint64_t kForceStream = 0x9e3779b97f4a7c15ULL;  // the force sensors' and second accelerometers' stream
+constexpr uint64_t kMapStream = 0xc2b2ae3d27d4eb4fULL;    // the rail map's errors
 
 std::shared_mutex& registry_mutex() {
   static std::shared_mutex m;
@@ -74,6 +75,9 @@ ControllerHost::ControllerHost(const EngineModel& engine, mjData* d, Controller*
   }
   rng_.seed(opt.noise.seed);
   rng_force_.seed(opt.noise.seed ^ kForceStream);
+  rng_map_.seed(opt.rail_map.seed ^ kMapStream);
+  if (!(opt.rail_map.error_m >= 0) || !std::isfinite(opt.rail_map.shift_s))
+    throw InputError("--rail-map-error must be non-negative (m) and --rail-map-shift finite (s)");
   const EngineIndices& x = engine.idx();
   truth_qpos_ = {x.qpos_x, x.qpos_tilt, x.qpos_shoe[0], x.qpos_shoe[1], x.qpos_shoe[2], x.qpos_shoe[3]};
   const mjModel* m = engine.model();
@@ -105,8 +109,10 @@ void ControllerHost::restart(double t) {
   ring_filled_ = false;
   rng_.seed(opt_.noise.seed);
   rng_force_.seed(opt_.noise.seed ^ kForceStream);
+  rng_map_.seed(opt_.rail_map.seed ^ kMapStream);
   normal_.reset();
   normal_force_.reset();
+  normal_map_.reset();
   if (controller_) controller_->reset();
 }
 
@@ -153,6 +159,15 @@ Measurement ControllerHost::measure(const mjData* d) {
     for (int i = 0; i < 4; ++i) {
       y.truth_rail[i] = rail_truth_.x[i];
       y.truth_rail[4 + i] = rail_truth_.v[i];
+    }
+  }
+  if (controller_->uses_rail_map()) {
+    // the map at the position the car believes it is at: the rail shifted, and the map's own error
+    rail_.at(d->time + opt_.rail_map.shift_s, rail_map_);
+    const double e = opt_.rail_map.error_m, ev = e * 2 * M_PI * 30;  // the rate's error over the rail's 30 Hz band
+    for (int i = 0; i < 4; ++i) {
+      y.rail_map[i] = rail_map_.x[i] + e * normal_map_(rng_map_);
+      y.rail_map[4 + i] = rail_map_.v[i] + ev * normal_map_(rng_map_);
     }
   }
   // measurement delay: the controller sees the sample of delay_ticks ticks ago

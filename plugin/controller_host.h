@@ -52,11 +52,22 @@ struct SensorNoise {
   uint64_t seed = 1;       // same seed, same noise
 };
 
+// a rail map, for a controller that uses one: the rail recorded on an earlier run
+// and looked up at the car's position. Its errors: the position registration,
+// as a time (s; at v m/s it is v times that in metres), and the map's own error
+// (white, RMS per control sample, in m and, scaled by the rail's rate, m/s)
+struct RailMapOptions {
+  double shift_s = 0.001;    // 4 mm at 4 m/s
+  double error_m = 2e-5;     // about 10% of the default rail's 1.9e-4 m RMS
+  uint64_t seed = 1;
+};
+
 struct HostOptions {
   double control_rate_hz = 1000;  // controller tick rate (Hz); 1/rate must be a multiple of the timestep
   SensorNoise noise;
   double delay_s = 0;             // measurement delay (s), whole control periods
   double actuator_lag_s = 0.005;  // first-order actuator time constant (s); 0: none
+  RailMapOptions rail_map;
 };
 
 class ControllerHost {
@@ -98,6 +109,9 @@ class ControllerHost {
   std::normal_distribution<double> normal_{0.0, 1.0};
   std::normal_distribution<double> normal_force_{0.0, 1.0};  // its own: a distribution caches a draw
   std::mt19937_64 rng_force_;  // the force sensors' noise: a stream of its own
+  std::mt19937_64 rng_map_;    // the rail map's error: another
+  std::normal_distribution<double> normal_map_{0.0, 1.0};
+  RailSample rail_map_;
   double sd_accel_ = 0, sd_tilt_ = 0, sd_rate_ = 0, sd_gap_ = 0, sd_force_ = 0;  // per-sample noise (SI)
   std::vector<Measurement> delayed_;  // ring buffer, delay_ticks + 1 entries
   size_t ring_ = 0;

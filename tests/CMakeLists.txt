@@ -23,6 +23,7 @@ add_executable(elevsim_engine_tests
   crosscheck_test.cc
   controller_host_test.cc
   adaptation_test.cc
+  rail_map_test.cc
   cli_test.cc
   render_test.cc
 )

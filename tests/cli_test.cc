@@ -302,6 +302,25 @@ TEST(CliRun, AdaptiveImSmcFollowsALoadChange) {
   expect_usage_error("run --controller im-smc --adapt on --smc adapt_passes=1e300" + o, "adapt_passes", bad_out);
 }
 
+TEST(CliCompare, RailMapVariantBesideImSmcOnOneIdentifiedModel) {
+  const fs::path out = scratch("compare_map");
+  const Result r = run("compare --load light --controllers im-smc,im-smc-map --duration 10 --warmup 2 --out " +
+                       out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto j = nlohmann::json::parse(std::ifstream(out / "comparison.json"));
+  std::vector<std::string> names;
+  for (const auto& row : j["rows"]) names.push_back(row["controller"]);
+  ASSERT_EQ(names, (std::vector<std::string>{"passive", "im-smc", "im-smc-map", "lqr-oracle"}));
+  // it says it uses the map, and the comparison shows IM-SMC without it beside it
+  EXPECT_NE(j["rows"][2]["sensors"].get<std::string>().find("rail map"), std::string::npos);
+  EXPECT_EQ(j["rows"][1]["sensors"].get<std::string>().find("rail map"), std::string::npos);
+  EXPECT_EQ(j["preparation"]["light"]["im-smc"], j["preparation"]["light"]["im-smc-map"]);
+  EXPECT_DOUBLE_EQ(j["control"]["rail_map_shift_s"].get<double>(), 0.001);
+  EXPECT_LT(j["rows"][2]["acceleration"]["rms"].get<double>(), j["rows"][1]["acceleration"]["rms"].get<double>());
+  expect_usage_error("compare --controllers im-smc-map --rail-map-error -1 --out " + out.string() + "_bad",
+                     "--rail-map-error", out.string() + "_bad");
+}
+
 TEST(CliCompare, SameSeedSameComparisonOtherSeedOther) {
   auto compare = [&](const std::string& name, int seed) {
     const fs::path out = scratch(name);

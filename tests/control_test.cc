@@ -69,7 +69,6 @@ TEST(LoadCorrection, TheLightCarCorrectedIsTheHeavyCar) {
 Eigen::MatrixXd closed_loop(const ImSmcController& k) {
   const int nz = static_cast<int>(k.A().rows());
   Eigen::MatrixXd Kc(4, nz);
-  ImSmcOptions o = k.options();
   for (int j = 0; j < nz; ++j) {  // linear part: the switching term is odd and bounded by eta
     Eigen::VectorXd e = Eigen::VectorXd::Zero(nz);
     e(j) = 1.0;
@@ -188,6 +187,15 @@ TEST(ControlStep, ImSmcAndLqgAllocateNothing) {
     lqg.compute(y, u);
   }
   EXPECT_EQ(g_allocations.load(), before);
+  // im-smc-map: the mapped rail into the observer and the equivalent control
+  ImSmcOptions mo = point_sampled();
+  mo.rail_map = true;
+  ImSmcController mapped(analytic_as_identified(p, 0.005), kOutputs, p, 1e-3, 0.005, NoiseModel{}, mo);
+  y.rail_map[0] = 1e-4, y.rail_map[2] = -1e-4;
+  mapped.compute(y, u);
+  const long before_map = g_allocations.load();
+  for (int k = 0; k < 100; ++k) mapped.compute(y, u);
+  EXPECT_EQ(g_allocations.load(), before_map);
   // the adaptive law: estimator update every tick, the law re-interpolated every 50
   ImSmcOptions ao = point_sampled();
   ao.adapt = true;

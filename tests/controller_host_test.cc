@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <thread>
 
 #include "controllers/passive_controller.h"
@@ -140,17 +141,21 @@ TEST(ControllerHost, ControlPeriodMustBeAMultipleOfTheTimestep) {
   const auto rail = rail_for(e, 2, 1);
   DataPtr d = e.make_data();
   PassiveController p;
-  EXPECT_ANY_THROW(ControllerHost(e, d.get(), &p, *rail, {3000.0}));
-  EXPECT_ANY_THROW(ControllerHost(e, d.get(), &p, *rail, {700.0}));
+  for (double rate_hz : {3000.0, 700.0}) {
+    HostOptions o;
+    o.control_rate_hz = rate_hz;
+    EXPECT_ANY_THROW(ControllerHost(e, d.get(), &p, *rail, o)) << rate_hz;
+  }
 }
 
 // a controller that commands a fixed force and remembers what it saw
 class Recorder final : public Controller {
  public:
-  explicit Recorder(double force, bool truth = false) : force_(force), truth_(truth) {}
+  explicit Recorder(double force, bool truth = false, bool map = false) : force_(force), truth_(truth), map_(map) {}
   std::string name() const override { return "recorder"; }
   std::string sensors_used() const override { return "all"; }
   bool uses_truth() const override { return truth_; }
+  bool uses_rail_map() const override { return map_; }
   void reset() override { seen.clear(); }
   void compute(const Measurement& y, Forces& u) override {
     seen.push_back(y);
@@ -160,7 +165,7 @@ class Recorder final : public Controller {
 
  private:
   double force_;
-  bool truth_;
+  bool truth_, map_;
 };
 
 HostOptions quiet_host() {
@@ -266,6 +271,61 @@ TEST(ControllerHost, TruthIsTheEngineStateOnlyForAReference) {
   // same rail, no forces: both runs are the same trajectory
   EXPECT_EQ(y.theta, plain.seen.back().theta);
   EXPECT_NEAR(y.truth_state[2], y.theta, 1e-15);  // quiet tilt sensor reads the joint angle
+}
+
+TEST(ControllerHost, RailMapIsTheRailShiftedWithItsOwnErrorAndOnlyForAMapUser) {
+  const EngineModel e = EngineModel::load("");
+  const auto rail = rail_for(e, 2, 1);
+  auto run = [&](bool map, double shift_s, double error_m, uint64_t seed) {
+    DataPtr d = e.make_data();
+    Recorder c(0.0, false, map);
+    HostOptions o = quiet_host();
+    o.rail_map = {shift_s, error_m, seed};
+    ControllerHost host(e, d.get(), &c, *rail, o);
+    for (int s = 0; s < 2001; ++s) mj_step(e.model(), d.get());
+    return c.seen;  // 1001 ticks, t = 0 .. 1 s
+  };
+  // exact and shifted maps: the rail itself, at t and at t + shift
+  for (double shift : {0.0, 0.004}) {
+    const auto seen = run(true, shift, 0, 1);
+    ASSERT_EQ(seen.size(), 1001u);
+    for (const Measurement& y : seen) {
+      RailSample r;
+      rail->at(y.t + shift, r);
+      for (int i = 0; i < 4; ++i) {
+        EXPECT_EQ(y.rail_map[i], r.x[i]);
+        EXPECT_EQ(y.rail_map[4 + i], r.v[i]);
+      }
+    }
+  }
+  // the map's own error: white, 2e-5 m RMS (and 2e-5 * 2 pi 30 m/s on the rate), seeded
+  const double err = 2e-5;
+  const auto noisy = run(true, 0, err, 1), again = run(true, 0, err, 1), other = run(true, 0, err, 2);
+  double sx = 0, sv = 0;
+  long n = 0;
+  for (const Measurement& y : noisy) {
+    RailSample r;
+    rail->at(y.t, r);
+    for (int i = 0; i < 4; ++i, ++n) {
+      sx += std::pow(y.rail_map[i] - r.x[i], 2);
+      sv += std::pow(y.rail_map[4 + i] - r.v[i], 2);
+    }
+  }
+  EXPECT_NEAR(std::sqrt(sx / n), err, 0.05 * err);  // 4004 samples: the RMS to about 1%
+  EXPECT_NEAR(std::sqrt(sv / n), err * 2 * M_PI * 30, 0.05 * err * 2 * M_PI * 30);
+  for (size_t k = 0; k < noisy.size(); ++k) EXPECT_EQ(noisy[k].rail_map, again[k].rail_map);
+  EXPECT_NE(noisy[500].rail_map[0], other[500].rail_map[0]);
+  // a controller without a map sees none, and the map's errors leave the other sensors alone
+  const auto plain = run(false, 0.004, err, 1);
+  for (const Measurement& y : plain)
+    for (double v : y.rail_map) EXPECT_EQ(v, 0.0);
+  EXPECT_EQ(plain.back().gap, noisy.back().gap);
+  // bad options are refused
+  DataPtr d = e.make_data();
+  Recorder c(0.0, false, true);
+  HostOptions bad = quiet_host();
+  bad.rail_map.error_m = -1e-5;
+  EXPECT_THROW(ControllerHost(e, d.get(), &c, *rail, bad), std::exception);
 }
 
 TEST(ControllerHost, SensorNoiseHasTheDocumentedDensityAndIsSeeded) {

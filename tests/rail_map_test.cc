@@ -1,0 +1,70 @@
+// im-smc-map on the engine: the rail at the rollers from a rail map, as a known
+// input of IM-SMC's observer and equivalent control, against IM-SMC without it.
+// The law's model is the analytic car, used as an identified one.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "controllers/im_smc_controller.h"
+#include "plugin/engine_simulation.h"
+#include "tests/analytic_identified.h"
+#include "tests/test_models.h"
+
+namespace elevsim {
+namespace {
+
+ImSmcController smc_on(const CarParameters& p, bool map, double feedforward = 0.25) {
+  ImSmcOptions o;
+  o.block_mean_outputs = false;  // the analytic model's outputs are point samples
+  o.rail_map = map;
+  o.map_feedforward = feedforward;
+  return ImSmcController(test::analytic_as_identified(p, 0.002), test::kOutputs, p, 1e-3, 0.005, NoiseModel{}, o);
+}
+
+// RMS of the car's acceleration from `from` s on, host defaults (noise, 5 ms lag)
+// and the map's default errors unless told
+double a_com_rms(const EngineModel& e, Controller& c, const RailExcitation& rail, double from, double to,
+                 RailMapOptions map = {}) {
+  SimulationOptions o;
+  o.duration_s = to;
+  o.host.rail_map = map;
+  const Table t = simulate_engine(e, &c, rail, o);
+  const auto& tt = t.column("t");
+  const auto& a = t.column("a_com");
+  double s = 0;
+  long n = 0;
+  for (size_t k = 0; k < tt.size(); ++k)
+    if (tt[k] >= from) s += a[k] * a[k], ++n;
+  return std::sqrt(s / n);
+}
+
+TEST(RailMap, SaysSoAndCutsTheCarAccelerationBelowImSmcWithoutIt) {
+  for (const char* load : {"light", "heavy"}) {
+    const EngineModel e = EngineModel::load("", {load});
+    const auto rail = test::rail_for(e, 12, 3);
+    ImSmcController plain = smc_on(e.parameters(), false), mapped = smc_on(e.parameters(), true);
+    EXPECT_EQ(mapped.name(), "im-smc-map");
+    EXPECT_TRUE(mapped.uses_rail_map());
+    EXPECT_FALSE(plain.uses_rail_map());
+    EXPECT_NE(mapped.sensors_used().find("rail map"), std::string::npos);
+    const double r0 = a_com_rms(e, plain, *rail, 2, 12), r1 = a_com_rms(e, mapped, *rail, 2, 12);
+    std::printf("%s: a_com rms %.5f im-smc, %.5f im-smc-map\n", load, r0, r1);
+    EXPECT_LT(r1, 0.9 * r0) << load;
+  }
+}
+
+TEST(RailMap, AMapRegisteredFarOffHelpsNoMore) {
+  // 25 ms off (100 mm at 4 m/s): the mapped rail is another stretch of rail
+  const EngineModel e = EngineModel::load("");
+  const auto rail = test::rail_for(e, 12, 3);
+  ImSmcController plain = smc_on(e.parameters(), false), mapped = smc_on(e.parameters(), true);
+  const double r0 = a_com_rms(e, plain, *rail, 2, 12), good = a_com_rms(e, mapped, *rail, 2, 12);
+  const double off = a_com_rms(e, mapped, *rail, 2, 12, {0.025, 2e-5, 1});
+  std::printf("a_com rms %.5f im-smc, %.5f map, %.5f map 25 ms off\n", r0, good, off);
+  EXPECT_GT(off, 0.95 * r0);
+  EXPECT_GT(off, 1.1 * good);
+}
+
+}  // namespace
+}  // namespace elevsim
