@@ -52,6 +52,7 @@ void BM_ControlStep(benchmark::State& state, const std::string& name) {
   elevsim::Measurement y;
   y.a_com = 0.01;
   y.gap[0] = 1e-5;
+  y.rail_map[0] = 1e-4;  // read by im-smc-map alone
   elevsim::Forces u{};
   c->reset();
   for (auto _ : state) {
@@ -65,6 +66,7 @@ void BM_ControlStep(benchmark::State& state, const std::string& name) {
 BENCHMARK_CAPTURE(BM_ControlStep, lqg, std::string("lqg"));
 BENCHMARK_CAPTURE(BM_ControlStep, im_smc, std::string("im-smc"));
 BENCHMARK_CAPTURE(BM_ControlStep, im_smc_adaptive, std::string("im-smc-adaptive"));
+BENCHMARK_CAPTURE(BM_ControlStep, im_smc_map, std::string("im-smc-map"));
 BENCHMARK_CAPTURE(BM_ControlStep, lqr_oracle, std::string("lqr-oracle"));
 
 // building the adaptive law: the nominal design and the 25 load-corrected ones
