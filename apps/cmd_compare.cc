@@ -118,7 +118,7 @@ int run(CompareArgs a) {
     if (std::find(unique.begin(), unique.end(), n) == unique.end()) unique.push_back(n);
   names = unique;
   if (a.control.adapt == "on" && std::none_of(names.begin(), names.end(), is_im_smc))
-    throw InputError("--adapt on is for the controller im-smc: add it to --controllers");
+    throw InputError("--adapt on is for the controllers im-smc and im-smc-map: add one to --controllers");
   names.erase(std::remove(names.begin(), names.end(), "passive"), names.end());
   names.insert(names.begin(), "passive");  // first: the reductions are against it
   if (std::find(names.begin(), names.end(), "lqr-oracle") == names.end()) names.push_back("lqr-oracle");
@@ -231,7 +231,7 @@ Command add_compare_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--duration", a->duration_s, "simulated time per case (s)")->check(CLI::PositiveNumber)->capture_default_str();
   sub->add_option("--warmup", a->warmup_s, "start of each record left out of the indicators (s)")->capture_default_str();
-  sub->add_option("--identified", a->prep.identified_file, "im-smc: identified_model.json (one load)")
+  sub->add_option("--identified", a->prep.identified_file, "im-smc, im-smc-map: identified_model.json (one load)")
       ->check(CLI::ExistingFile);
   sub->add_option("--weights", a->prep.weights_file, "ga-lqr: LQR weights file")->check(CLI::ExistingFile);
   sub->add_option("--out", a->out, "output folder")->capture_default_str();

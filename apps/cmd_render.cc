@@ -76,7 +76,7 @@ int run(const RenderArgs& a) {
     if (std::find(known.begin(), known.end(), n) == known.end())
       throw InputError("--compare: unknown controller '" + n + "'");
   if (a.control.adapt == "on" && std::none_of(names.begin(), names.end(), is_im_smc))
-    throw InputError("--adapt on is for the controller im-smc");
+    throw InputError("--adapt on is for the controllers im-smc and im-smc-map");
   double k_fixed = 0;
   if (a.exaggerate != "auto") {
     try {
@@ -199,7 +199,7 @@ Command add_render_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--png-every", a->png_every, "also write every N-th frame as PNG into OUT_frames/");
   sub->add_option("--snapshot", a->snapshots, "also write the frame at T seconds as PNG into OUT_frames/ (repeatable)");
-  sub->add_option("--identified", a->prep.identified_file, "im-smc: identified_model.json")->check(CLI::ExistingFile);
+  sub->add_option("--identified", a->prep.identified_file, "im-smc, im-smc-map: identified_model.json")->check(CLI::ExistingFile);
   sub->add_option("--weights", a->prep.weights_file, "ga-lqr: LQR weights file")->check(CLI::ExistingFile);
   sub->add_option("--out", a->out, "the video file (.mp4)")->capture_default_str();
   return {sub, [a] { return run(*a); }};

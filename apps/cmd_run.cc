@@ -196,7 +196,7 @@ Command add_run_command(CLI::App& app) {
       ->capture_default_str();
   add_control_options(*sub, a->control);
   sub->add_option("--identified", a->prep.identified_file,
-                  "im-smc: identified_model.json written by elevsim identify (default: identify the car first)")
+                  "im-smc, im-smc-map: identified_model.json written by elevsim identify (default: identify the car first)")
       ->check(CLI::ExistingFile);
   sub->add_option("--weights", a->prep.weights_file,
                   "ga-lqr: LQR weights file (ga_lqr_weights.json; default: tune them first)")

@@ -46,6 +46,27 @@ void add_rail_options(CLI::App& app, RailOptions& o) {
       ->capture_default_str();
 }
 
+namespace {
+// a finite number in [lo, hi] (CLI11's range checks let NaN through)
+CLI::Validator finite_within(double lo, double hi, const std::string& label) {
+  return CLI::Validator(
+      [lo, hi, label](std::string& in) -> std::string {
+        double v = 0;
+        try {
+          size_t end = 0;
+          v = std::stod(in, &end);
+          if (end != in.size()) return "not a number: " + in;
+        } catch (const std::exception&) {
+          return "not a number: " + in;
+        }
+        if (!std::isfinite(v) || v < lo || v > hi)
+          return "must be a finite number in " + label;
+        return {};
+      },
+      label);
+}
+}  // namespace
+
 void add_control_options(CLI::App& app, ControlOptions& o) {
   app.add_option("--control-rate", o.control_rate_hz, "controller tick rate (Hz), zero-order hold")
       ->check(CLI::PositiveNumber)
@@ -62,17 +83,19 @@ void add_control_options(CLI::App& app, ControlOptions& o) {
       ->capture_default_str();
   app.add_option("--smc", o.smc, "IM-SMC law parameters KEY=VALUE,...: lambda_x, lambda_theta (1/s), q (1/s), "
                                  "eta (m/s^2), delta (m/s), horizon (steps), mu, rho_m (m), law_with_lag (0/1), block_mean_outputs "
-                                 "(0/1); see docs/control.md");
+                                 "(0/1), adapt_memory_s, adapt_warmup_s, adapt_update_s (s), adapt_window (ticks), "
+                                 "adapt_passes, map_feedforward (im-smc-map, 0..1); see docs/control.md");
   app.add_option("--adapt", o.adapt, "im-smc: on estimates the car's mass (kg) and tilt inertia (kg m^2) online (RLS "
                                      "in the control tick) and moves the law to the identified model corrected for them")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
   app.add_option("--rail-map-shift", o.rail_map_shift_s, "im-smc-map: the rail map's position registration error, as "
-                                                         "a time (s; at v m/s it is v times this in m)")
+                                                         "a time (s, within +-0.1; at v m/s it is v times this in m)")
+      ->check(finite_within(-0.1, 0.1, "[-0.1, 0.1]"))
       ->capture_default_str();
   app.add_option("--rail-map-error", o.rail_map_error_m, "im-smc-map: the rail map's own error, white (m RMS per "
-                                                         "control sample)")
-      ->check(CLI::NonNegativeNumber)
+                                                         "control sample, at most 0.01)")
+      ->check(finite_within(0, 0.01, "[0, 0.01]"))
       ->capture_default_str();
   app.add_option("--actuator-lag", o.actuator_lag_s, "first-order time constant of the guide-shoe actuators (s)")
       ->check(CLI::NonNegativeNumber)

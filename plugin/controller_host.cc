@@ -76,8 +76,9 @@ ControllerHost::ControllerHost(const EngineModel& engine, mjData* d, Controller*
   rng_.seed(opt.noise.seed);
   rng_force_.seed(opt.noise.seed ^ kForceStream);
   rng_map_.seed(opt.rail_map.seed ^ kMapStream);
-  if (!(opt.rail_map.error_m >= 0) || !std::isfinite(opt.rail_map.shift_s))
-    throw InputError("--rail-map-error must be non-negative (m) and --rail-map-shift finite (s)");
+  if (!(opt.rail_map.error_m >= 0) || !std::isfinite(opt.rail_map.error_m))
+    throw InputError("--rail-map-error must be a finite non-negative number (m)");
+  if (!std::isfinite(opt.rail_map.shift_s)) throw InputError("--rail-map-shift must be a finite number (s)");
   const EngineIndices& x = engine.idx();
   truth_qpos_ = {x.qpos_x, x.qpos_tilt, x.qpos_shoe[0], x.qpos_shoe[1], x.qpos_shoe[2], x.qpos_shoe[3]};
   const mjModel* m = engine.model();

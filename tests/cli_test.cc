@@ -296,7 +296,7 @@ TEST(CliRun, AdaptiveImSmcFollowsALoadChange) {
   expect_usage_error("run --load-change 5 --mass 2500" + o, "--load-change", bad_out);
   expect_usage_error("run --adapt maybe" + o, "--adapt", bad_out);
   expect_usage_error("run --adapt on --controller lqg" + o, "--adapt on is for --controller im-smc", bad_out);
-  expect_usage_error("compare --controllers passive,lqg --adapt on" + o, "--adapt on is for the controller im-smc", bad_out);
+  expect_usage_error("compare --controllers passive,lqg --adapt on" + o, "--adapt on is for the controllers im-smc and im-smc-map", bad_out);
   expect_usage_error("run --controller im-smc --adapt on --smc adapt_window=2.5" + o,
                      "--smc: adapt_window must be a whole number in 1..127", bad_out);
   expect_usage_error("run --controller im-smc --adapt on --smc adapt_passes=1e300" + o, "adapt_passes", bad_out);
@@ -317,8 +317,11 @@ TEST(CliCompare, RailMapVariantBesideImSmcOnOneIdentifiedModel) {
   EXPECT_EQ(j["preparation"]["light"]["im-smc"], j["preparation"]["light"]["im-smc-map"]);
   EXPECT_DOUBLE_EQ(j["control"]["rail_map_shift_s"].get<double>(), 0.001);
   EXPECT_LT(j["rows"][2]["acceleration"]["rms"].get<double>(), j["rows"][1]["acceleration"]["rms"].get<double>());
-  expect_usage_error("compare --controllers im-smc-map --rail-map-error -1 --out " + out.string() + "_bad",
-                     "--rail-map-error", out.string() + "_bad");
+  const std::string bad = out.string() + "_bad";
+  expect_usage_error("compare --controllers im-smc-map --rail-map-error -1 --out " + bad, "--rail-map-error", bad);
+  expect_usage_error("compare --controllers im-smc-map --rail-map-shift nan --out " + bad, "--rail-map-shift", bad);
+  expect_usage_error("compare --controllers im-smc-map --rail-map-shift 5 --out " + bad, "--rail-map-shift", bad);
+  expect_usage_error("compare --controllers im-smc-map --smc map_feedforward=1.5 --out " + bad, "map_feedforward", bad);
 }
 
 TEST(CliCompare, SameSeedSameComparisonOtherSeedOther) {

@@ -276,10 +276,11 @@ TEST(ControllerHost, TruthIsTheEngineStateOnlyForAReference) {
 TEST(ControllerHost, RailMapIsTheRailShiftedWithItsOwnErrorAndOnlyForAMapUser) {
   const EngineModel e = EngineModel::load("");
   const auto rail = rail_for(e, 2, 1);
-  auto run = [&](bool map, double shift_s, double error_m, uint64_t seed) {
+  auto run = [&](bool map, double shift_s, double error_m, uint64_t seed, bool sensor_noise = false) {
     DataPtr d = e.make_data();
     Recorder c(0.0, false, map);
     HostOptions o = quiet_host();
+    o.noise.on = sensor_noise;
     o.rail_map = {shift_s, error_m, seed};
     ControllerHost host(e, d.get(), &c, *rail, o);
     for (int s = 0; s < 2001; ++s) mj_step(e.model(), d.get());
@@ -315,11 +316,16 @@ TEST(ControllerHost, RailMapIsTheRailShiftedWithItsOwnErrorAndOnlyForAMapUser) {
   EXPECT_NEAR(std::sqrt(sv / n), err * 2 * M_PI * 30, 0.05 * err * 2 * M_PI * 30);
   for (size_t k = 0; k < noisy.size(); ++k) EXPECT_EQ(noisy[k].rail_map, again[k].rail_map);
   EXPECT_NE(noisy[500].rail_map[0], other[500].rail_map[0]);
-  // a controller without a map sees none, and the map's errors leave the other sensors alone
-  const auto plain = run(false, 0.004, err, 1);
+  // a controller without a map sees none, and the map's errors leave the other sensors' noise alone
+  const auto plain = run(false, 0.004, err, 1, true), mapped = run(true, 0.004, err, 1, true);
   for (const Measurement& y : plain)
     for (double v : y.rail_map) EXPECT_EQ(v, 0.0);
-  EXPECT_EQ(plain.back().gap, noisy.back().gap);
+  EXPECT_NE(plain.back().gap, noisy.back().gap);  // the sensor noise is on here
+  for (size_t k = 0; k < plain.size(); ++k) {
+    EXPECT_EQ(plain[k].gap, mapped[k].gap);
+    EXPECT_EQ(plain[k].a_com, mapped[k].a_com);
+    EXPECT_EQ(plain[k].force, mapped[k].force);
+  }
   // bad options are refused
   DataPtr d = e.make_data();
   Recorder c(0.0, false, true);

@@ -55,15 +55,46 @@ TEST(RailMap, SaysSoAndCutsTheCarAccelerationBelowImSmcWithoutIt) {
 }
 
 TEST(RailMap, AMapRegisteredFarOffHelpsNoMore) {
-  // 25 ms off (100 mm at 4 m/s): the mapped rail is another stretch of rail
+  // 25 ms off either way (100 mm at 4 m/s): the mapped rail is another stretch of rail
   const EngineModel e = EngineModel::load("");
   const auto rail = test::rail_for(e, 12, 3);
   ImSmcController plain = smc_on(e.parameters(), false), mapped = smc_on(e.parameters(), true);
   const double r0 = a_com_rms(e, plain, *rail, 2, 12), good = a_com_rms(e, mapped, *rail, 2, 12);
-  const double off = a_com_rms(e, mapped, *rail, 2, 12, {0.025, 2e-5, 1});
-  std::printf("a_com rms %.5f im-smc, %.5f map, %.5f map 25 ms off\n", r0, good, off);
-  EXPECT_GT(off, 0.95 * r0);
-  EXPECT_GT(off, 1.1 * good);
+  for (double shift : {0.025, -0.025}) {
+    const double off = a_com_rms(e, mapped, *rail, 2, 12, {shift, 2e-5, 1});
+    std::printf("a_com rms %.5f im-smc, %.5f map, %.5f map %+.0f ms off\n", r0, good, off, 1e3 * shift);
+    EXPECT_GT(off, 0.95 * r0) << shift;
+    EXPECT_GT(off, 1.1 * good) << shift;
+  }
+}
+
+TEST(RailMap, TheAdaptiveLawAndTheLagFreeLawUseTheMapToo) {
+  // the rail's gains Kr are interpolated with the rest of the adaptive law, and
+  // built from the lag-free model when law_with_lag = 0
+  const EngineModel light = EngineModel::load(""), heavy = EngineModel::load("", {"heavy"});
+  const CarParameters &pl = light.parameters(), &ph = heavy.parameters();
+  const auto rail = test::rail_for(heavy, 12, 4);
+  for (bool with_lag : {true, false}) {
+    auto make = [&](bool map) {
+      ImSmcOptions o;
+      o.block_mean_outputs = false;
+      o.law_with_lag = with_lag;
+      o.adapt = with_lag;  // the adaptive law once, the lag-free law once
+      o.model_mass_kg = pl.m_c;
+      o.model_inertia_kgm2 = pl.I_c;
+      o.rail_map = map;
+      return ImSmcController(test::analytic_as_identified(pl, 0.002), test::kOutputs, ph, 1e-3, 0.005, NoiseModel{}, o);
+    };
+    ImSmcController plain = make(false), mapped = make(true);
+    const double r0 = a_com_rms(heavy, plain, *rail, 4, 12), r1 = a_com_rms(heavy, mapped, *rail, 4, 12);
+    std::printf("%s: a_com rms %.5f im-smc, %.5f im-smc-map\n", with_lag ? "adaptive" : "lag-free law", r0, r1);
+    EXPECT_TRUE(std::isfinite(r1));
+    // the lag-free law is the weaker one (0.007 against 0.0017 m/s^2), and the map helps it less
+    EXPECT_LT(r1, (with_lag ? 0.95 : 0.99) * r0) << (with_lag ? "adaptive" : "lag-free law");
+    if (with_lag) {
+      EXPECT_NE(mapped.design_ratio()(0), 1.0);  // the law did move to the heavy car
+    }
+  }
 }
 
 }  // namespace
