@@ -1,4 +1,5 @@
 // elevsim run: headless simulation of the car under rail excitation.
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -13,6 +14,7 @@
 #include "apps/progress_bar.h"
 #include "controllers/controller_registry.h"
 #include "controllers/im_smc_controller.h"
+#include "controllers/online_identifier.h"
 #include "plugin/engine_simulation.h"
 
 namespace elevsim {
@@ -27,6 +29,9 @@ struct RunArgs {
   double warmup_s = 10;
   double sample_rate_hz = 1000;
   double load_change_s = -1;
+  std::string online_id = "off";  // --online-id: RLS of the lifted model in the control callback
+  OnlineIdentifierOptions online;
+  double online_dt_s = 0.005;
   ControlOptions control;
   PreparationOptions prep;
   std::string out = "elevsim-run";
@@ -51,6 +56,29 @@ void print_metrics(const nlohmann::json& m) {
     std::printf("  %-30s %12.4g %12.4g %12.4g %12.4g %12.4g\n", where, r["max_pk_pk"].get<double>(),
                 r["a95_pk_pk"].get<double>(), r["wd_rms"].get<double>(), r["vdv"].get<double>(), r["mtvv"].get<double>());
   }
+}
+
+// --online-id on: the one-step prediction errors of the online identification
+void plot_online_identification(const Table& ts, const LoadChange& change, OutputFolder& out) {
+  const auto& t = ts.column("t");
+  const std::string note = change.time_s >= 0 ? " (load change at " + std::to_string(change.time_s).substr(0, 5) + " s)" : "";
+  const std::vector<Panel> panels = {
+      {"online identification: one-step prediction error of x_c''" + note, "t (s)", "error (m/s^2)", false, false,
+       std::nullopt, {{"rls_error_xddot_c", t, ts.column("rls_error_xddot_c")}}},
+      {"online identification: one-step prediction error of theta''", "t (s)", "error (rad/s^2)", false, false,
+       std::nullopt, {{"rls_error_theta_ddot", t, ts.column("rls_error_theta_ddot")}}}};
+  plot_png(panels, out.staged("online_identification.png"), 1100, 300);
+}
+
+// rms of a column from `from` s on
+double rms_from(const Table& ts, const std::string& c, double from) {
+  const auto& t = ts.column("t");
+  const auto& v = ts.column(c);
+  double s = 0;
+  long n = 0;
+  for (size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= from) s += v[k] * v[k], ++n;
+  return n ? std::sqrt(s / n) : 0.0;
 }
 
 // --adapt on: the estimates against the car's true mass and inertia
@@ -111,14 +139,28 @@ int run(const RunArgs& a) {
   const auto rail = build_rail(a.rail, engine, a.duration_s);
   nlohmann::json prepared;
   const ControllerSetup setup = prepare_controller(a.controller, engine, a.control, a.rail, a.prep, prepared);
-  const std::unique_ptr<Controller> controller = build_controller(a.controller, engine, setup, a.prep);
+  std::unique_ptr<Controller> controller = build_controller(a.controller, engine, setup, a.prep);
+  const Controller* law = controller.get();  // the controller itself, also when the identification watches it
+  const OnlineIdentifier* online = nullptr;
+  if (a.online_id == "on") {
+    const double period = 1.0 / a.control.control_rate_hz;
+    const double ratio = a.online_dt_s / period;
+    if (!(ratio >= 1 && std::abs(ratio - std::round(ratio)) < 1e-9))
+      throw InputError("--online-id-dt must be a whole number of control periods (" + std::to_string(period) + " s)");
+    OnlineIdentifierOptions o = a.online;
+    o.decimation = static_cast<int>(std::lround(ratio));
+    if (!(o.memory_s > a.online_dt_s)) throw InputError("--online-id-memory must exceed --online-id-dt (s)");
+    auto watcher = std::make_unique<OnlineIdentifier>(std::move(controller), period, engine.parameters().floor_height, o);
+    online = watcher.get();
+    controller = std::move(watcher);
+  }
 
   std::printf("elevsim run: %s car (m_c %.0f kg, I_c %.0f kg m^2), controller %s\n  rail: %s\n", a.car.load.load.c_str(),
               engine.parameters().m_c, engine.parameters().I_c, controller->name().c_str(), rail->describe().c_str());
   if (!change_note.empty())
     std::printf("  at t = %.2f s the car becomes %s (m_c %.0f kg, I_c %.0f kg m^2)\n", change.time_s, change_note.c_str(),
                 change.mass_kg, change.inertia_kgm2);
-  const auto* smc = dynamic_cast<const ImSmcController*>(controller.get());
+  const auto* smc = dynamic_cast<const ImSmcController*>(law);
   const CarBodyEstimator* estimator = smc ? smc->estimator() : nullptr;
   const Table ts = simulate_controller(
       engine, controller.get(), *rail, a.control, a.rail.seed, a.duration_s,
@@ -128,6 +170,11 @@ int run(const RunArgs& a) {
         if (estimator) {  // the adaptation's estimates, recorded with the run
           so.extra.push_back({"m_c_estimate", [estimator] { return estimator->mass_kg(); }});
           so.extra.push_back({"I_c_estimate", [estimator] { return estimator->inertia_kgm2(); }});
+        }
+        if (online) {  // the online identification's a-priori one-step prediction errors
+          so.extra.push_back({"rls_error_theta", [online] { return online->prediction_error()(0); }});
+          so.extra.push_back({"rls_error_xddot_c", [online] { return online->prediction_error()(1); }});
+          so.extra.push_back({"rls_error_theta_ddot", [online] { return online->prediction_error()(2); }});
         }
       });
 
@@ -154,6 +201,31 @@ int run(const RunArgs& a) {
     std::printf("adaptation: m_c estimate %.0f kg, I_c estimate %.0f kg m^2 at the end (model car %.0f kg, %.0f kg m^2)\n",
                 estimator->mass_kg(), estimator->inertia_kgm2(), setup.smc.model_mass_kg, setup.smc.model_inertia_kgm2);
   }
+  if (online) {
+    const double from = a.warmup_s;
+    metrics["online_identification"] = {
+        {"p", online->options().p},
+        {"sample_time_s", online->sample_time_s()},
+        {"memory_s", online->options().memory_s},
+        {"forgetting_factor", online->forgetting_factor()},
+        {"regressors", online->regressors()},
+        {"updates", online->updates()},
+        {"inputs", {"u1", "u2", "u3", "u4", "xr1 (rail map)", "xr2 (rail map)", "xr3 (rail map)", "xr4 (rail map)"}},
+        {"outputs", {"theta", "x_c_ddot", "theta_ddot"}},
+        // over the indicator window: the one-step prediction error and the output it predicts
+        {"prediction_error_rms", {{"theta_rad", rms_from(ts, "rls_error_theta", from)},
+                                  {"x_c_ddot_m_s2", rms_from(ts, "rls_error_xddot_c", from)},
+                                  {"theta_ddot_rad_s2", rms_from(ts, "rls_error_theta_ddot", from)}}},
+        {"output_rms", {{"theta_rad", rms_from(ts, "theta", from)},
+                        {"x_c_ddot_m_s2", rms_from(ts, "a_com", from)},
+                        {"theta_ddot_rad_s2", rms_from(ts, "theta_ddot", from)}}},
+        {"covariance_trace", online->covariance_trace()}};
+    std::printf("online identification: p %d, %.0f ms samples, memory %.2f s; one-step error rms x_c'' %.3g of %.3g "
+                "m/s^2, theta'' %.3g of %.3g rad/s^2\n",
+                online->options().p, 1e3 * online->sample_time_s(), online->options().memory_s,
+                rms_from(ts, "rls_error_xddot_c", from), rms_from(ts, "a_com", from),
+                rms_from(ts, "rls_error_theta_ddot", from), rms_from(ts, "theta_ddot", from));
+  }
   metrics["rail"] = rail->describe();
   metrics["seed"] = a.rail.seed;
   metrics["speed_mps"] = a.rail.speed_mps;
@@ -171,10 +243,11 @@ int run(const RunArgs& a) {
     write_file_atomically(out.staged("ga_lqr_weights.json"), prepared["weights"].dump(2) + "\n");
   plot_run(ts, mo, out, a.car.load.load + " load, " + controller->name());
   if (estimator && gnuplot_available()) plot_adaptation(ts, engine, change, out);
+  if (online && gnuplot_available()) plot_online_identification(ts, change, out);
   out.commit();
   print_metrics(metrics);
-  std::printf("wrote %s/{timeseries.csv, metrics.json, timeseries.png, spectrum.png%s}\n", a.out.c_str(),
-              estimator ? ", adaptation.png" : "");
+  std::printf("wrote %s/{timeseries.csv, metrics.json, timeseries.png, spectrum.png%s%s}\n", a.out.c_str(),
+              estimator ? ", adaptation.png" : "", online ? ", online_identification.png" : "");
   return 0;
 }
 
@@ -204,6 +277,23 @@ Command add_run_command(CLI::App& app) {
   sub->add_option("--load-change", a->load_change_s,
                   "time (s) at which the rated load is added (--load light) or taken off (--load heavy)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--online-id", a->online_id,
+                  "on: RLS of the lifted model (Eq. 11, first block row) in the control callback, watching the "
+                  "controller: inputs the actuator force sensors and the rail from a rail map (--rail-map-*), outputs "
+                  "theta, x_c'' and theta''; adds its one-step prediction errors to timeseries.csv")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  sub->add_option("--online-id-p", a->online.p, "online identification: horizon p of the lifted model (samples)")
+      ->check(CLI::Range(1, 20))
+      ->capture_default_str();
+  sub->add_option("--online-id-dt", a->online_dt_s,
+                  "online identification: sample time (s), a whole number of control periods (block means)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_option("--online-id-memory", a->online.memory_s,
+                  "online identification: memory of the forgetting factor (s), lambda = 1 - dt/memory")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   return {sub, [a] { return run(*a); }};
 }

@@ -19,6 +19,7 @@ add_library(elevsim_controllers STATIC
   car_body_estimator.cc
   load_correction.cc
   im_smc_controller.cc
+  online_identifier.cc
   ga_lqr_tuning.cc
   riccati.cc
 )

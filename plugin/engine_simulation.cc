@@ -20,6 +20,9 @@ std::string timeseries_unit(const std::string& c) {
   if (c == "power") return "W";
   if (c == "m_c_estimate") return "kg";
   if (c == "I_c_estimate") return "kg m^2";
+  if (c == "rls_error_theta") return "rad";
+  if (c == "rls_error_xddot_c") return "m/s^2";
+  if (c == "rls_error_theta_ddot") return "rad/s^2";
   if (c == "theta") return "rad";
   if (c == "theta_dot") return "rad/s";
   if (c == "theta_ddot") return "rad/s^2";

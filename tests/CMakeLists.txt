@@ -24,6 +24,7 @@ add_executable(elevsim_engine_tests
   controller_host_test.cc
   adaptation_test.cc
   rail_map_test.cc
+  online_identification_test.cc
   cli_test.cc
   render_test.cc
 )

@@ -324,6 +324,28 @@ TEST(CliCompare, RailMapVariantBesideImSmcOnOneIdentifiedModel) {
   expect_usage_error("compare --controllers im-smc-map --smc map_feedforward=1.5 --out " + bad, "map_feedforward", bad);
 }
 
+TEST(CliRun, OnlineIdentificationWatchesTheRunInTheCallback) {
+  const fs::path out = scratch("online_id");
+  const Result r = run("run --controller prbs --online-id on --load-change 6 --duration 12 --warmup 2 --out " +
+                       out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("online identification: p 4"), std::string::npos) << r.output;
+  const auto m = nlohmann::json::parse(std::ifstream(out / "metrics.json"));
+  const auto& j = m["online_identification"];
+  EXPECT_EQ(j["updates"], 12000 / 5 - 4);
+  EXPECT_DOUBLE_EQ(j["sample_time_s"].get<double>(), 0.005);
+  EXPECT_EQ(m["timeseries_units"]["rls_error_xddot_c"], "m/s^2");
+  // an excitation experiment: the one-step error is a small part of what it predicts
+  EXPECT_LT(j["prediction_error_rms"]["x_c_ddot_m_s2"].get<double>(), 0.15 * j["output_rms"]["x_c_ddot_m_s2"].get<double>());
+  EXPECT_NE(m["controller_sensors"].get<std::string>().find("rail map"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "online_identification.png") || r.output.find("gnuplot not found") != std::string::npos);
+  const std::string bad = out.string() + "_bad";
+  expect_usage_error("run --controller prbs --online-id on --online-id-dt 0.0015 --out " + bad, "--online-id-dt", bad);
+  expect_usage_error("run --controller prbs --online-id on --online-id-memory 0.004 --out " + bad, "--online-id-memory", bad);
+  expect_usage_error("run --online-id maybe --out " + bad, "--online-id", bad);
+  expect_usage_error("run --online-id on --online-id-p 0 --out " + bad, "--online-id-p", bad);
+}
+
 TEST(CliCompare, SameSeedSameComparisonOtherSeedOther) {
   auto compare = [&](const std::string& name, int seed) {
     const fs::path out = scratch(name);

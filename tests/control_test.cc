@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <memory>
 #include <random>
 
 #include "controllers/car_state_space.h"
@@ -13,6 +14,8 @@
 #include "controllers/load_correction.h"
 #include "controllers/lqg_controller.h"
 #include "controllers/model_resampling.h"
+#include "controllers/online_identifier.h"
+#include "controllers/passive_controller.h"
 #include "tests/analytic_identified.h"
 #include "tests/test_parameters.h"
 
@@ -196,6 +199,16 @@ TEST(ControlStep, ImSmcAndLqgAllocateNothing) {
   const long before_map = g_allocations.load();
   for (int k = 0; k < 100; ++k) mapped.compute(y, u);
   EXPECT_EQ(g_allocations.load(), before_map);
+  // the online identification of the lifted model, watching a passive car
+  OnlineIdentifier watcher(std::make_unique<PassiveController>(), 1e-3, p.floor_height);
+  for (int k = 0; k < 50; ++k) watcher.compute(y, u);  // past the first full window
+  const long before_watch = g_allocations.load();
+  for (int k = 0; k < 500; ++k) {
+    y.a_com = 0.01 * std::sin(0.05 * k), y.force[2] = 10 * std::cos(0.02 * k), y.rail_map[1] = 1e-4 * std::sin(0.1 * k);
+    watcher.compute(y, u);
+  }
+  EXPECT_EQ(g_allocations.load(), before_watch);
+  EXPECT_GT(watcher.updates(), 100);
   // the adaptive law: estimator update every tick, the law re-interpolated every 50
   ImSmcOptions ao = point_sampled();
   ao.adapt = true;

@@ -2,11 +2,15 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <memory>
 #include <random>
 
 #include "controllers/car_state_space.h"
 #include "controllers/discretization.h"
 #include "controllers/lifted_identification.h"
+#include "controllers/online_identifier.h"
+#include "controllers/passive_controller.h"
 #include "controllers/recursive_least_squares.h"
 #include "plugin/engine_model.h"
 
@@ -77,5 +81,26 @@ void BM_RlsUpdate(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_RlsUpdate)->Arg(32)->Arg(80);
+
+// one control tick of the online identification (elevsim run --online-id on)
+// at p = 4 (52 regressors), watching a passive car: the block means every
+// tick and, with decimation 5 (5 ms at 1 kHz), one RLS update in five ticks;
+// decimation 1 updates every tick
+void BM_OnlineIdentifierTick(benchmark::State& state) {
+  elevsim::OnlineIdentifierOptions o;
+  o.decimation = static_cast<int>(state.range(0));
+  elevsim::OnlineIdentifier id(std::make_unique<elevsim::PassiveController>(), 1e-3, -1.2, o);
+  elevsim::Measurement y;
+  elevsim::Forces u{};
+  long k = 0;
+  for (auto _ : state) {
+    ++k;
+    y.a_com = 0.01 * std::sin(0.05 * k), y.force[0] = 10 * std::cos(0.03 * k), y.rail_map[0] = 1e-4 * std::sin(0.1 * k);
+    id.compute(y, u);
+    benchmark::DoNotOptimize(id.prediction_error().data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_OnlineIdentifierTick)->Arg(5)->Arg(1);
 
 }  // namespace

@@ -1,0 +1,97 @@
+// Online identification of the lifted model inside the control callback
+// (OnlineIdentifier): the one-step prediction error of a PRBS experiment on the
+// engine, and its recovery after a light-to-heavy load change in the run.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "controllers/excitation_controller.h"
+#include "controllers/online_identifier.h"
+#include "plugin/engine_simulation.h"
+#include "tests/test_models.h"
+
+namespace elevsim {
+namespace {
+
+// mean square of column c over from <= t < to
+double mean_square(const Table& t, const std::string& c, double from, double to) {
+  const auto& tt = t.column("t");
+  const auto& v = t.column(c);
+  double s = 0;
+  long n = 0;
+  for (size_t k = 0; k < tt.size(); ++k)
+    if (tt[k] >= from && tt[k] < to) s += v[k] * v[k], ++n;
+  return s / n;
+}
+
+struct Experiment {
+  Table table;
+  long updates;
+};
+
+// PRBS +-100 N on the light car, sensor noise on, an exact rail map (a
+// recorded rail), the heavy car from change_s on if change_s >= 0
+Experiment prbs_run(double duration_s, double change_s, OnlineIdentifierOptions opt = {}) {
+  const EngineModel light = EngineModel::load(""), heavy = EngineModel::load("", {"heavy"});
+  const auto rail = test::rail_for(light, duration_s, 7);
+  OnlineIdentifier id(std::make_unique<ExcitationController>(ExcitationController::Kind::Prbs, 100, 11), 1e-3,
+                      light.parameters().floor_height, opt);
+  SimulationOptions o;
+  o.duration_s = duration_s;
+  o.host.rail_map = {0, 0, 1};
+  if (change_s >= 0) o.load_change = {change_s, heavy.parameters().m_c, heavy.parameters().I_c};
+  o.extra.push_back({"e_theta", [&id] { return id.prediction_error()(0); }});
+  o.extra.push_back({"e_xdd", [&id] { return id.prediction_error()(1); }});
+  o.extra.push_back({"e_thetadd", [&id] { return id.prediction_error()(2); }});
+  Table t = simulate_engine(light, &id, *rail, o);
+  return {std::move(t), id.updates()};
+}
+
+TEST(OnlineIdentification, PredictsTheCarOneStepAheadInTheCallback) {
+  const Experiment e = prbs_run(12, -1);
+  EXPECT_EQ(e.updates, 12000 / 5 - 4);  // one update per 5 ms once the window of p = 4 is full
+  // the one-step prediction error against the output itself, over 6-12 s
+  const double ex = std::sqrt(mean_square(e.table, "e_xdd", 6, 12)), x = std::sqrt(mean_square(e.table, "a_com", 6, 12));
+  const double et = std::sqrt(mean_square(e.table, "e_thetadd", 6, 12)),
+               th = std::sqrt(mean_square(e.table, "theta_ddot", 6, 12));
+  std::printf("one-step error rms: x_c'' %.3g of %.3g m/s^2, theta'' %.3g of %.3g rad/s^2\n", ex, x, et, th);
+  EXPECT_LT(ex, 0.1 * x);
+  EXPECT_LT(et, 0.1 * th);
+}
+
+TEST(OnlineIdentification, RecoversItsPredictionErrorAfterALightToHeavyLoadChange) {
+  const Experiment e = prbs_run(20, 10);
+  const double before = mean_square(e.table, "e_xdd", 6, 10), just_after = mean_square(e.table, "e_xdd", 10, 10.5),
+               later = mean_square(e.table, "e_xdd", 15, 20);
+  std::printf("x_c'' one-step error rms: %.3g before, %.3g in the 0.5 s after, %.3g from 5 s after\n",
+              std::sqrt(before), std::sqrt(just_after), std::sqrt(later));
+  EXPECT_GT(just_after, 2 * before);  // the change shows
+  EXPECT_LT(later, 1.3 * before);     // and the estimate has followed it within 5 s
+  // an estimator without forgetting (a memory of 1000 s) keeps the light car's model
+  OnlineIdentifierOptions slow;
+  slow.memory_s = 1000;
+  const double later_slow = mean_square(prbs_run(20, 10, slow).table, "e_xdd", 15, 20);
+  std::printf("  without forgetting: %.3g from 5 s after\n", std::sqrt(later_slow));
+  EXPECT_GT(later_slow, 2 * later);
+}
+
+TEST(OnlineIdentification, RefusesWhatItCannotUse) {
+  auto prbs = [] { return std::make_unique<ExcitationController>(ExcitationController::Kind::Prbs, 100, 1); };
+  OnlineIdentifierOptions bad_p;
+  bad_p.p = 0;
+  EXPECT_THROW(OnlineIdentifier(prbs(), 1e-3, -1.2, bad_p), std::invalid_argument);
+  OnlineIdentifierOptions short_memory;
+  short_memory.memory_s = 0.004;  // below the 5 ms sample time
+  EXPECT_THROW(OnlineIdentifier(prbs(), 1e-3, -1.2, short_memory), std::invalid_argument);
+  EXPECT_THROW(OnlineIdentifier(nullptr, 1e-3, -1.2), std::invalid_argument);
+  EXPECT_THROW(OnlineIdentifier(prbs(), 1e-3, 0.0), std::invalid_argument);
+  const OnlineIdentifier ok(prbs(), 1e-3, -1.2);
+  EXPECT_TRUE(ok.uses_rail_map());  // the host fills the map for it
+  EXPECT_EQ(ok.name(), "excitation-prbs");
+  EXPECT_NEAR(ok.forgetting_factor(), 1 - 0.005 / 2.5, 1e-15);
+  EXPECT_EQ(ok.regressors(), 4 * 11 + 8);
+}
+
+}  // namespace
+}  // namespace elevsim
