@@ -32,6 +32,7 @@ struct RunArgs {
   std::string online_id = "off";  // --online-id: RLS of the lifted model in the control callback
   OnlineIdentifierOptions online;
   double online_dt_s = 0.005;
+  bool online_flags_given = false;  // --online-id-p, -dt or -memory on the command line
   ControlOptions control;
   PreparationOptions prep;
   std::string out = "elevsim-run";
@@ -61,9 +62,10 @@ void print_metrics(const nlohmann::json& m) {
 // --online-id on: the one-step prediction errors of the online identification
 void plot_online_identification(const Table& ts, const LoadChange& change, OutputFolder& out) {
   const auto& t = ts.column("t");
-  const std::string note = change.time_s >= 0 ? " (load change at " + std::to_string(change.time_s).substr(0, 5) + " s)" : "";
+  char note[64] = "";
+  if (change.time_s >= 0) std::snprintf(note, sizeof note, " (load change at %.2f s)", change.time_s);
   const std::vector<Panel> panels = {
-      {"online identification: one-step prediction error of x_c''" + note, "t (s)", "error (m/s^2)", false, false,
+      {std::string("online identification: one-step prediction error of x_c''") + note, "t (s)", "error (m/s^2)", false, false,
        std::nullopt, {{"rls_error_xddot_c", t, ts.column("rls_error_xddot_c")}}},
       {"online identification: one-step prediction error of theta''", "t (s)", "error (rad/s^2)", false, false,
        std::nullopt, {{"rls_error_theta_ddot", t, ts.column("rls_error_theta_ddot")}}}};
@@ -122,7 +124,23 @@ int run(const RunArgs& a) {
   OutputFolder out(a.out);
   const EngineModel engine = load_engine(a.car);
   if (!(a.warmup_s >= 0 && a.warmup_s < a.duration_s)) throw InputError("--warmup must be in [0, --duration)");
-  if (a.control.adapt == "on" && !is_im_smc(a.controller)) throw InputError("--adapt on is for --controller im-smc (or im-smc-map)");
+  if (a.control.adapt == "on" && !is_im_smc(a.controller))
+    throw InputError("--adapt on is for --controller im-smc (or im-smc-map)");
+  // --online-id: its settings checked before any preparation
+  OnlineIdentifierOptions online_options = a.online;
+  if (a.online_id != "on" && a.online_flags_given)
+    throw InputError("--online-id-p, --online-id-dt and --online-id-memory need --online-id on");
+  if (a.online_id == "on") {
+    const double period = 1.0 / a.control.control_rate_hz;
+    const double ratio = a.online_dt_s / period;
+    if (!(ratio >= 1 && ratio <= 1e4 && std::abs(ratio - std::round(ratio)) < 1e-9))
+      throw InputError("--online-id-dt must be a whole number of control periods (" + std::to_string(period) +
+                       " s), at most 10 000 of them");
+    online_options.decimation = static_cast<int>(std::lround(ratio));
+    if (!((online_options.p + 2) * a.online_dt_s <= a.duration_s))
+      throw InputError("--online-id-dt: the run must hold p + 2 samples (--duration)");
+    if (!(online_options.memory_s > a.online_dt_s)) throw InputError("--online-id-memory must exceed --online-id-dt (s)");
+  }
   // --load-change: the other load case from then on
   LoadChange change;
   std::string change_note;
@@ -143,14 +161,8 @@ int run(const RunArgs& a) {
   const Controller* law = controller.get();  // the controller itself, also when the identification watches it
   const OnlineIdentifier* online = nullptr;
   if (a.online_id == "on") {
-    const double period = 1.0 / a.control.control_rate_hz;
-    const double ratio = a.online_dt_s / period;
-    if (!(ratio >= 1 && std::abs(ratio - std::round(ratio)) < 1e-9))
-      throw InputError("--online-id-dt must be a whole number of control periods (" + std::to_string(period) + " s)");
-    OnlineIdentifierOptions o = a.online;
-    o.decimation = static_cast<int>(std::lround(ratio));
-    if (!(o.memory_s > a.online_dt_s)) throw InputError("--online-id-memory must exceed --online-id-dt (s)");
-    auto watcher = std::make_unique<OnlineIdentifier>(std::move(controller), period, engine.parameters().floor_height, o);
+    auto watcher = std::make_unique<OnlineIdentifier>(std::move(controller), 1.0 / a.control.control_rate_hz,
+                                                      engine.parameters().floor_height, online_options);
     online = watcher.get();
     controller = std::move(watcher);
   }
@@ -216,7 +228,8 @@ int run(const RunArgs& a) {
         {"prediction_error_rms", {{"theta_rad", rms_from(ts, "rls_error_theta", from)},
                                   {"x_c_ddot_m_s2", rms_from(ts, "rls_error_xddot_c", from)},
                                   {"theta_ddot_rad_s2", rms_from(ts, "rls_error_theta_ddot", from)}}},
-        {"output_rms", {{"theta_rad", rms_from(ts, "theta", from)},
+        // of the engine's true outputs; the errors are against the sensors' block means, noise included
+        {"engine_output_rms", {{"theta_rad", rms_from(ts, "theta", from)},
                         {"x_c_ddot_m_s2", rms_from(ts, "a_com", from)},
                         {"theta_ddot_rad_s2", rms_from(ts, "theta_ddot", from)}}},
         {"covariance_trace", online->covariance_trace()}};
@@ -295,7 +308,11 @@ Command add_run_command(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
-  return {sub, [a] { return run(*a); }};
+  return {sub, [a, sub] {
+            a->online_flags_given = sub->count("--online-id-p") + sub->count("--online-id-dt") +
+                                        sub->count("--online-id-memory") > 0;
+            return run(*a);
+          }};
 }
 
 }  // namespace elevsim

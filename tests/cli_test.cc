@@ -336,7 +336,7 @@ TEST(CliRun, OnlineIdentificationWatchesTheRunInTheCallback) {
   EXPECT_DOUBLE_EQ(j["sample_time_s"].get<double>(), 0.005);
   EXPECT_EQ(m["timeseries_units"]["rls_error_xddot_c"], "m/s^2");
   // an excitation experiment: the one-step error is a small part of what it predicts
-  EXPECT_LT(j["prediction_error_rms"]["x_c_ddot_m_s2"].get<double>(), 0.15 * j["output_rms"]["x_c_ddot_m_s2"].get<double>());
+  EXPECT_LT(j["prediction_error_rms"]["x_c_ddot_m_s2"].get<double>(), 0.15 * j["engine_output_rms"]["x_c_ddot_m_s2"].get<double>());
   EXPECT_NE(m["controller_sensors"].get<std::string>().find("rail map"), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "online_identification.png") || r.output.find("gnuplot not found") != std::string::npos);
   const std::string bad = out.string() + "_bad";
@@ -344,6 +344,9 @@ TEST(CliRun, OnlineIdentificationWatchesTheRunInTheCallback) {
   expect_usage_error("run --controller prbs --online-id on --online-id-memory 0.004 --out " + bad, "--online-id-memory", bad);
   expect_usage_error("run --online-id maybe --out " + bad, "--online-id", bad);
   expect_usage_error("run --online-id on --online-id-p 0 --out " + bad, "--online-id-p", bad);
+  expect_usage_error("run --online-id on --online-id-dt 3e6 --online-id-memory 1e7 --out " + bad, "--online-id-dt", bad);
+  expect_usage_error("run --online-id on --duration 0.02 --warmup 0 --out " + bad, "--online-id-dt", bad);
+  expect_usage_error("run --online-id-p 3 --out " + bad, "need --online-id on", bad);
 }
 
 TEST(CliCompare, SameSeedSameComparisonOtherSeedOther) {

@@ -8,6 +8,7 @@
 
 #include "controllers/excitation_controller.h"
 #include "controllers/online_identifier.h"
+#include "controllers/passive_controller.h"
 #include "plugin/engine_simulation.h"
 #include "tests/test_models.h"
 
@@ -30,22 +31,30 @@ struct Experiment {
   long updates;
 };
 
-// PRBS +-100 N on the light car, sensor noise on, an exact rail map (a
-// recorded rail), the heavy car from change_s on if change_s >= 0
-Experiment prbs_run(double duration_s, double change_s, OnlineIdentifierOptions opt = {}) {
+std::unique_ptr<Controller> prbs() {
+  return std::make_unique<ExcitationController>(ExcitationController::Kind::Prbs, 100, 11);
+}
+
+// the identification watching `inner` on the light car, sensor noise on, an
+// exact rail map (a recorded rail) unless told, the heavy car from change_s on
+// if change_s >= 0
+Experiment watch(std::unique_ptr<Controller> inner, double duration_s, double change_s,
+                 OnlineIdentifierOptions opt = {}, RailMapOptions map = {0, 0, 1}) {
   const EngineModel light = EngineModel::load(""), heavy = EngineModel::load("", {"heavy"});
   const auto rail = test::rail_for(light, duration_s, 7);
-  OnlineIdentifier id(std::make_unique<ExcitationController>(ExcitationController::Kind::Prbs, 100, 11), 1e-3,
-                      light.parameters().floor_height, opt);
+  OnlineIdentifier id(std::move(inner), 1e-3, light.parameters().floor_height, opt);
   SimulationOptions o;
   o.duration_s = duration_s;
-  o.host.rail_map = {0, 0, 1};
+  o.host.rail_map = map;
   if (change_s >= 0) o.load_change = {change_s, heavy.parameters().m_c, heavy.parameters().I_c};
   o.extra.push_back({"e_theta", [&id] { return id.prediction_error()(0); }});
   o.extra.push_back({"e_xdd", [&id] { return id.prediction_error()(1); }});
   o.extra.push_back({"e_thetadd", [&id] { return id.prediction_error()(2); }});
   Table t = simulate_engine(light, &id, *rail, o);
   return {std::move(t), id.updates()};
+}
+Experiment prbs_run(double duration_s, double change_s, OnlineIdentifierOptions opt = {}) {
+  return watch(prbs(), duration_s, change_s, opt);
 }
 
 TEST(OnlineIdentification, PredictsTheCarOneStepAheadInTheCallback) {
@@ -56,8 +65,8 @@ TEST(OnlineIdentification, PredictsTheCarOneStepAheadInTheCallback) {
   const double et = std::sqrt(mean_square(e.table, "e_thetadd", 6, 12)),
                th = std::sqrt(mean_square(e.table, "theta_ddot", 6, 12));
   std::printf("one-step error rms: x_c'' %.3g of %.3g m/s^2, theta'' %.3g of %.3g rad/s^2\n", ex, x, et, th);
-  EXPECT_LT(ex, 0.1 * x);
-  EXPECT_LT(et, 0.1 * th);
+  EXPECT_LT(ex, 0.06 * x);  // 4%; without the rail input about 8%
+  EXPECT_LT(et, 0.06 * th);
 }
 
 TEST(OnlineIdentification, RecoversItsPredictionErrorAfterALightToHeavyLoadChange) {
@@ -76,9 +85,32 @@ TEST(OnlineIdentification, RecoversItsPredictionErrorAfterALightToHeavyLoadChang
   EXPECT_GT(later_slow, 2 * later);
 }
 
-TEST(OnlineIdentification, RefusesWhatItCannotUse) {
-  auto prbs = [] { return std::make_unique<ExcitationController>(ExcitationController::Kind::Prbs, 100, 1); };
-  OnlineIdentifierOptions bad_p;
+TEST(OnlineIdentification, TheRailFromTheMapIsWhatMakesItPredict) {
+  // a passive car, moved by the rail alone: with the map read at another stretch
+  // of rail (0.1 s off, 0.4 m at 4 m/s) the rail is, in effect, unmeasured
+  const Experiment good = watch(std::make_unique<PassiveController>(), 12, -1);
+  const Experiment off = watch(std::make_unique<PassiveController>(), 12, -1, {}, {0.1, 0, 1});
+  const double eg = std::sqrt(mean_square(good.table, "e_xdd", 6, 12)), eo = std::sqrt(mean_square(off.table, "e_xdd", 6, 12));
+  const double x = std::sqrt(mean_square(good.table, "a_com", 6, 12));
+  std::printf("passive car, x_c'' %.3g m/s^2 rms: one-step error %.3g with the map, %.3g with it 0.1 s off\n", x, eg, eo);
+  EXPECT_LT(eg, 0.15 * x);
+  EXPECT_LT(eg, 0.6 * eo);  // about half
+}
+
+TEST(OnlineIdentification, ASecondRunRepeatsTheFirst) {
+  // the host resets its controller before a run: nothing of the first run is left
+  const EngineModel e = EngineModel::load("");
+  const auto rail = test::rail_for(e, 3, 2);
+  OnlineIdentifier id(prbs(), 1e-3, e.parameters().floor_height);
+  SimulationOptions o;
+  o.duration_s = 3;
+  o.extra.push_back({"e_xdd", [&id] { return id.prediction_error()(1); }});
+  const Table first = simulate_engine(e, &id, *rail, o), second = simulate_engine(e, &id, *rail, o);
+  EXPECT_EQ(first.column("e_xdd"), second.column("e_xdd"));
+  EXPECT_NE(first.column("e_xdd").back(), 0.0);
+}
+
+TEST(OnlineIdentification, RefusesWhatItCannotUse) {  OnlineIdentifierOptions bad_p;
   bad_p.p = 0;
   EXPECT_THROW(OnlineIdentifier(prbs(), 1e-3, -1.2, bad_p), std::invalid_argument);
   OnlineIdentifierOptions short_memory;
