@@ -7,10 +7,6 @@
 namespace elevsim {
 
 namespace {
-// nominal channel scales, so that P and the regression are well conditioned:
-// forces in 100 N, the rail in 1e-4 m; theta 1e-5 rad, x_c'' 1e-2 m/s^2, theta'' 1e-2 rad/s^2
-constexpr double kForceScale = 100, kRailScale = 1e-4;
-const double kOutputScale[OnlineIdentifier::kOutputs] = {1e-5, 1e-2, 1e-2};
 
 RlsOptions rls_options(const OnlineIdentifierOptions& o, double dt) {
   if (o.p < 1 || o.decimation < 1) throw std::invalid_argument("online identification: p and decimation must be >= 1");

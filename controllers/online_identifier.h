@@ -38,6 +38,11 @@ struct OnlineIdentifierOptions {
 class OnlineIdentifier final : public Controller {
  public:
   static constexpr int kInputs = 8, kOutputs = 3;
+  // the channels' nominal scales, so that P and the regression are well
+  // conditioned: forces in 100 N, the rail in 1e-4 m; theta 1e-5 rad, x_c''
+  // 1e-2 m/s^2, theta'' 1e-2 rad/s^2. theta() is in these units.
+  static constexpr double kForceScale = 100, kRailScale = 1e-4;
+  static constexpr double kOutputScale[kOutputs] = {1e-5, 1e-2, 1e-2};
   OnlineIdentifier(std::unique_ptr<Controller> inner, double control_period_s, double floor_height_m,
                    const OnlineIdentifierOptions& opt = {});
   std::string name() const override { return inner_->name(); }

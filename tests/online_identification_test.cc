@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "controllers/control_design_model.h"  // kGravity
 #include "controllers/excitation_controller.h"
 #include "controllers/online_identifier.h"
 #include "controllers/passive_controller.h"
@@ -108,6 +109,76 @@ TEST(OnlineIdentification, ASecondRunRepeatsTheFirst) {
   const Table first = simulate_engine(e, &id, *rail, o), second = simulate_engine(e, &id, *rail, o);
   EXPECT_EQ(first.column("e_xdd"), second.column("e_xdd"));
   EXPECT_NE(first.column("e_xdd").back(), 0.0);
+}
+
+// PRBS excitation that also keeps every measurement it was given
+class RecordingPrbs final : public Controller {
+ public:
+  std::string name() const override { return "recording-prbs"; }
+  std::string sensors_used() const override { return "none"; }
+  void reset() override {
+    prbs_.reset();
+    seen.clear();
+  }
+  void compute(const Measurement& y, Forces& u) override {
+    seen.push_back(y);
+    prbs_.compute(y, u);
+  }
+  std::vector<Measurement> seen;
+
+ private:
+  ExcitationController prbs_{ExcitationController::Kind::Prbs, 100, 11};
+};
+
+TEST(OnlineIdentification, StartedFromZeroItReachesTheBatchLeastSquaresOfWhatItSaw) {
+  // the same data, by another route: block means and the first block row's
+  // regressor rebuilt here from the recorded measurements, solved by QR
+  const EngineModel e = EngineModel::load("");
+  const auto rail = test::rail_for(e, 8, 3);
+  auto inner = std::make_unique<RecordingPrbs>();
+  RecordingPrbs* rec = inner.get();
+  OnlineIdentifierOptions o;
+  o.memory_s = 1e9;    // no forgetting
+  o.initial_p = 1e10;  // and next to no prior
+  o.max_trace = 1e14;
+  OnlineIdentifier id(std::move(inner), 1e-3, e.parameters().floor_height, o);
+  SimulationOptions so;
+  so.duration_s = 8;
+  so.host.rail_map = {0, 0, 1};
+  simulate_engine(e, &id, *rail, so);
+  using O = OnlineIdentifier;
+  const int p = o.p, nf = O::kInputs, ny = O::kOutputs, nb = static_cast<int>(rec->seen.size()) / o.decimation;
+  const double g = kGravity, hf = e.parameters().floor_height;
+  Eigen::MatrixXd F(nb, nf), Y(nb, ny);
+  F.setZero(), Y.setZero();
+  for (int b = 0; b < nb; ++b)
+    for (int k = b * o.decimation; k < (b + 1) * o.decimation; ++k) {
+      const Measurement& y = rec->seen[k];
+      for (int i = 0; i < 4; ++i) {
+        F(b, i) += y.force[i] / O::kForceScale / o.decimation;
+        F(b, 4 + i) += y.rail_map[i] / O::kRailScale / o.decimation;
+      }
+      Y(b, 0) += y.theta / O::kOutputScale[0] / o.decimation;
+      Y(b, 1) += (y.a_com + g * y.theta) / O::kOutputScale[1] / o.decimation;
+      Y(b, 2) += (y.a_floor - y.a_com) / hf / O::kOutputScale[2] / o.decimation;
+    }
+  Eigen::MatrixXd Phi(nb - p, id.regressors()), T(nb - p, ny);
+  for (int k = p; k < nb; ++k) {
+    for (int j = 0; j < p; ++j) {
+      Phi.block(k - p, j * nf, 1, nf) = F.row(k - p + j);
+      Phi.block(k - p, p * nf + j * ny, 1, ny) = Y.row(k - p + j);
+    }
+    Phi.block(k - p, p * (nf + ny), 1, nf) = F.row(k);
+    T.row(k - p) = Y.row(k);
+  }
+  ASSERT_EQ(id.updates(), nb - p);
+  const Eigen::MatrixXd batch = Phi.colPivHouseholderQr().solve(T);
+  // the two fits of the data agree (the parameters themselves are poorly fixed along weakly excited directions)
+  const double diff = (Phi * (id.theta() - batch)).norm(), size = (Phi * batch).norm();
+  const double resid_batch = (T - Phi * batch).norm(), resid_rls = (T - Phi * id.theta()).norm();
+  std::printf("fit difference %.2e of %.2e; residual %.4e batch, %.4e online\n", diff, size, resid_batch, resid_rls);
+  EXPECT_LT(diff, 1e-5 * size);  // 2e-7 measured
+  EXPECT_LT(resid_rls, 1.001 * resid_batch);
 }
 
 TEST(OnlineIdentification, RefusesWhatItCannotUse) {  OnlineIdentifierOptions bad_p;
