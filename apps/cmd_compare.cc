@@ -119,6 +119,9 @@ int run(CompareArgs a) {
   names = unique;
   if (a.control.adapt == "on" && std::none_of(names.begin(), names.end(), is_im_smc))
     throw InputError("--adapt on is for the controllers im-smc and im-smc-map: add one to --controllers");
+  if (a.control.smc.find("map_feedforward") != std::string::npos &&
+      std::find(names.begin(), names.end(), "im-smc-map") == names.end())
+    throw InputError("--smc map_feedforward is for the controller im-smc-map: add it to --controllers");
   names.erase(std::remove(names.begin(), names.end(), "passive"), names.end());
   names.insert(names.begin(), "passive");  // first: the reductions are against it
   if (std::find(names.begin(), names.end(), "lqr-oracle") == names.end()) names.push_back("lqr-oracle");

@@ -126,6 +126,8 @@ int run(const RunArgs& a) {
   if (!(a.warmup_s >= 0 && a.warmup_s < a.duration_s)) throw InputError("--warmup must be in [0, --duration)");
   if (a.control.adapt == "on" && !is_im_smc(a.controller))
     throw InputError("--adapt on is for --controller im-smc (or im-smc-map)");
+  if (a.control.smc.find("map_feedforward") != std::string::npos && a.controller != "im-smc-map")
+    throw InputError("--smc map_feedforward is for --controller im-smc-map");
   // --online-id: its settings checked before any preparation
   OnlineIdentifierOptions online_options = a.online;
   if (a.online_id != "on" && a.online_flags_given)

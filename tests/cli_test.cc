@@ -322,6 +322,8 @@ TEST(CliCompare, RailMapVariantBesideImSmcOnOneIdentifiedModel) {
   expect_usage_error("compare --controllers im-smc-map --rail-map-shift nan --out " + bad, "--rail-map-shift", bad);
   expect_usage_error("compare --controllers im-smc-map --rail-map-shift 5 --out " + bad, "--rail-map-shift", bad);
   expect_usage_error("compare --controllers im-smc-map --smc map_feedforward=1.5 --out " + bad, "map_feedforward", bad);
+  expect_usage_error("compare --controllers im-smc --smc map_feedforward=0.5 --out " + bad, "is for the controller im-smc-map", bad);
+  expect_usage_error("run --controller im-smc --smc map_feedforward=0.5 --out " + bad, "is for --controller im-smc-map", bad);
 }
 
 TEST(CliRun, OnlineIdentificationWatchesTheRunInTheCallback) {
