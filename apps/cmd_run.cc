@@ -124,6 +124,8 @@ int run(const RunArgs& a) {
   OutputFolder out(a.out);
   const EngineModel engine = load_engine(a.car);
   if (!(a.warmup_s >= 0 && a.warmup_s < a.duration_s)) throw InputError("--warmup must be in [0, --duration)");
+  // checked again by the indicators; here before any preparation or simulation
+  if (!(a.sample_rate_hz > 250)) throw InputError("--sample-rate must be above 250 Hz for the ISO 2631-1 weighting");
   if (a.control.adapt == "on" && !is_im_smc(a.controller))
     throw InputError("--adapt on is for --controller im-smc (or im-smc-map)");
   if (a.control.smc.find("map_feedforward") != std::string::npos && a.controller != "im-smc-map")
@@ -279,7 +281,7 @@ Command add_run_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--duration", a->duration_s, "simulated time (s)")->check(CLI::PositiveNumber)->capture_default_str();
   sub->add_option("--warmup", a->warmup_s, "start of the record left out of the indicators (s)")->capture_default_str();
-  sub->add_option("--sample-rate", a->sample_rate_hz, "recording rate of timeseries.csv (Hz)")
+  sub->add_option("--sample-rate", a->sample_rate_hz, "recording rate of timeseries.csv (Hz, above 250)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   add_control_options(*sub, a->control);

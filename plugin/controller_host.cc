@@ -58,9 +58,8 @@ ControllerHost::ControllerHost(const EngineModel& engine, mjData* d, Controller*
     throw InputError("--control-rate: the control period 1/rate must be a multiple of the timestep " +
                      std::to_string(h) + " s");
   rk4_ = engine.model()->opt.integrator == mjINT_RK4;
-  next_tick_ = d->time;
+  t0_ = d->time;
   last_call_ = d->time;
-  next_step_ = d->time;
   opt_ = opt;
   if (opt.noise.on) {
     if (!(opt.noise.accel >= 0 && opt.noise.tilt >= 0 && opt.noise.rate >= 0 && opt.noise.gap >= 0 &&
@@ -101,8 +100,9 @@ ControllerHost::ControllerHost(const EngineModel& engine, mjData* d, Controller*
 }
 
 void ControllerHost::restart(double t) {
-  next_tick_ = t;
-  next_step_ = t;
+  t0_ = t;
+  tick_k_ = 0;
+  step_k_ = 0;
   held_.fill(0);
   applied_.fill(0);
   lag_state_.fill(0);
@@ -201,14 +201,19 @@ void ControllerHost::on_control(const mjModel*, mjData* d) {
     step_start = true;
   }
   last_call_ = tau;
-  if (controller_ && step_start && tau >= next_tick_ - 1e-6 * period_) {
+  // The schedules count ticks and steps from t0_ (an accumulated sum of periods
+  // drifts). MuJoCo's time gathers rounding error step by step too: ~1e-9 s after
+  // 170 s, where a tolerance of 1e-6 periods once let a tick slip a whole physics
+  // step. Step starts are h apart, so a quarter of h tells them apart for any run.
+  const double h = engine_.timestep();
+  const double slack = 0.25 * h;
+  if (controller_ && step_start && tau >= t0_ + static_cast<double>(tick_k_) * period_ - slack) {
     controller_->compute(measure(d), held_);
     ++ticks_;
-    while (next_tick_ <= tau + 1e-6 * period_) next_tick_ += period_;
+    while (t0_ + static_cast<double>(tick_k_) * period_ <= tau + slack) ++tick_k_;
   }
   // force limit and first-order lag, advanced once per physics step
-  const double h = engine_.timestep();
-  if (step_start && tau >= next_step_ - 1e-6 * h) {
+  if (step_start && tau >= t0_ + static_cast<double>(step_k_) * h - slack) {
     const CarParameters& p = engine_.parameters();
     // over the step the force relaxes from f_s towards the command: MuJoCo gets its
     // mean, cmd + (f_s - cmd) (tau/h)(1 - a); the state advances to f_{s+1} = a f_s + (1 - a) cmd
@@ -217,7 +222,7 @@ void ControllerHost::on_control(const mjModel*, mjData* d) {
       applied_[i] = lag_a_ > 0 ? cmd + (lag_state_[i] - cmd) * lag_mean_ : cmd;
       lag_state_[i] = lag_a_ * lag_state_[i] + (1 - lag_a_) * cmd;
     }
-    while (next_step_ <= tau + 1e-6 * h) next_step_ += h;
+    while (t0_ + static_cast<double>(step_k_) * h <= tau + slack) ++step_k_;
   }
   for (int i = 0; i < 4; ++i) d->ctrl[x.act_guide[i]] = applied_[i];
 }

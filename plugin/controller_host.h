@@ -98,7 +98,8 @@ class ControllerHost {
   double period_;
   bool rk4_;
   // sampled-data state of this simulation (not static)
-  double next_tick_;
+  double t0_;        // the schedules' origin (the run's start)
+  long tick_k_ = 0;  // the next control tick is at t0_ + tick_k_ period_
   double last_call_;
   Forces held_{};
   long ticks_ = 0;
@@ -119,7 +120,7 @@ class ControllerHost {
   double lag_a_ = 0;                  // exp(-h / tau)
   double lag_mean_ = 0;               // (tau / h)(1 - a): the step mean of the relaxation
   Forces lag_state_{};                // the lag's force at the start of the step
-  double next_step_;                  // time of the next physics-step start
+  long step_k_ = 0;                   // the next physics-step start is at t0_ + step_k_ h
   Forces applied_{};
   RailSample rail_truth_;
   std::array<int, 6> truth_qpos_{}, truth_dof_{};  // x_c, theta, x_1..x_4

@@ -82,6 +82,44 @@ TEST(ControllerHost, TicksAtTheControlRateWithZeroOrderHold) {
   for (int i = 0; i < 4; ++i) EXPECT_EQ(host.applied_forces()[i], held[i]);
 }
 
+// remembers the time of each tick, and nothing else (long runs)
+class TickTimes final : public Controller {
+ public:
+  std::string name() const override { return "tick-times"; }
+  std::string sensors_used() const override { return "none"; }
+  void reset() override { t.clear(); }
+  void compute(const Measurement& y, Forces& u) override {
+    t.push_back(y.t);
+    u.fill(0);
+  }
+  std::vector<double> t;
+};
+
+TEST(ControllerHost, TicksStayOnTheControlGridOverLongRuns) {
+  // MuJoCo's time and the tick schedule each gather rounding error step by step;
+  // over minutes that error outgrows a tolerance tied to it, and a tick fired a
+  // physics step late: an extra half-millisecond delay from then on
+  const EngineModel e = EngineModel::load("");
+  const auto none = make_rail("none", RailContext{});
+  DataPtr d = e.make_data();
+  TickTimes c;
+  HostOptions o;
+  o.noise.on = false;
+  ControllerHost host(e, d.get(), &c, *none, o);
+  const long steps = 2 * 300000;  // 300 s
+  for (long s = 0; s < steps; ++s) mj_step(e.model(), d.get());
+  ASSERT_EQ(c.t.size(), 300000u);
+  long off_grid = 0;
+  for (size_t k = 0; k < c.t.size(); ++k)
+    if (std::abs(c.t[k] - 1e-3 * static_cast<double>(k)) > 1e-4) ++off_grid;  // 1e-4 s: a fifth of a physics step
+  EXPECT_EQ(off_grid, 0) << "first tick off the grid at t = "
+                         << [&] {
+                              for (size_t k = 0; k < c.t.size(); ++k)
+                                if (std::abs(c.t[k] - 1e-3 * static_cast<double>(k)) > 1e-4) return c.t[k];
+                              return -1.0;
+                            }();
+}
+
 TEST(ControllerHost, TimeGoingBackRestartsTheSchedule) {
   const EngineModel e = EngineModel::load("");
   const auto rail = rail_for(e, 2, 1);
