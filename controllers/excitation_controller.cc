@@ -13,7 +13,7 @@ ExcitationController::ExcitationController(Kind kind, double amplitude_n, uint64
 
 void ExcitationController::reset() {
   rng_.seed(seed_);
-  next_switch_ = 0;
+  switches_ = 0;
   level_.fill(0);
   tones_.assign(kShoes, {});
   const int count = 40;
@@ -35,9 +35,11 @@ void ExcitationController::reset() {
 
 void ExcitationController::compute(const Measurement& y, Forces& u) {
   if (kind_ == Kind::Prbs) {
-    if (y.t >= next_switch_ - 1e-9) {
+    // switch k is at k hold_, counted (a sum of holds drifts, and so does the
+    // engine's time: a tolerance of 1e-3 holds covers both for any run)
+    if (y.t >= static_cast<double>(switches_) * hold_ - 1e-3 * hold_) {
       for (int i = 0; i < kShoes; ++i) level_[i] = (rng_() & 1) ? amplitude_ : -amplitude_;
-      next_switch_ += hold_;
+      ++switches_;
     }
     u = level_;
     return;

@@ -28,7 +28,7 @@ class ExcitationController final : public Controller {
   double amplitude_, hold_;
   uint64_t seed_;
   std::mt19937_64 rng_;
-  double next_switch_ = 0;
+  long switches_ = 0;  // the next switch is at switches_ hold_
   Forces level_{};
   struct Tone {
     double f_hz, phase;
