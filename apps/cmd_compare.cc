@@ -2,7 +2,6 @@
 // heavy car; the paper's Tables 3-5 and Figs. 7-15. The full-state LQR on the
 // true model (lqr-oracle, a reference) is always in the table.
 #include <algorithm>
-#include <optional>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -143,16 +142,10 @@ int run(CompareArgs a) {
     std::printf("elevsim compare: %s car (m_c %.0f kg), rail %s, seed %lu\n", load.c_str(), engine.parameters().m_c,
                 rail->describe().c_str(), (unsigned long)a.rail.seed);
     std::vector<CaseResult> cases;
-    std::optional<ControllerSetup> smc_setup;  // im-smc and im-smc-map share one identification
-    nlohmann::json smc_prepared;
+    SharedPreparation shared;  // im-smc and im-smc-map share one identification
     for (const auto& name : names) {
       nlohmann::json prepared;
-      if (is_im_smc(name) && !smc_setup) {
-        smc_setup = prepare_controller(name, engine, a.control, a.rail, a.prep, smc_prepared);
-      }
-      const ControllerSetup setup =
-          is_im_smc(name) ? *smc_setup : prepare_controller(name, engine, a.control, a.rail, a.prep, prepared);
-      if (is_im_smc(name)) prepared = smc_prepared;
+      const ControllerSetup setup = shared.prepare(name, engine, a.control, a.rail, a.prep, prepared);
       std::unique_ptr<Controller> controller = build_controller(name, engine, setup, a.prep);
       CaseResult c{name,
                    simulate_controller(engine, controller.get(), *rail, a.control, a.rail.seed, a.duration_s,

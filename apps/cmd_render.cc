@@ -1,7 +1,6 @@
 // elevsim render: a video of the car's motion and tilt (H.264 MP4), off-screen
 // with OSMesa; one controller, or two side by side on the same rail.
 #include <algorithm>
-#include <optional>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -96,12 +95,10 @@ int run(const RenderArgs& a) {
   const auto rail = build_rail(a.rail, engine, a.duration_s + 1);
   // simulate each controller first (same rail), then draw
   std::vector<Record> recs;
-  std::optional<ControllerSetup> smc_setup;  // im-smc and im-smc-map share one identification
+  SharedPreparation preparation;  // im-smc and im-smc-map share one identification
   for (const auto& name : names) {
     nlohmann::json prepared;
-    if (is_im_smc(name) && !smc_setup) smc_setup = prepare_controller(name, engine, a.control, a.rail, a.prep, prepared);
-    const ControllerSetup setup =
-        is_im_smc(name) ? *smc_setup : prepare_controller(name, engine, a.control, a.rail, a.prep, prepared);
+    const ControllerSetup setup = preparation.prepare(name, engine, a.control, a.rail, a.prep, prepared);
     auto controller = build_controller(name, engine, setup, a.prep);
     recs.push_back({name, simulate_controller(engine, controller.get(), *rail, a.control, a.rail.seed, a.duration_s,
                                               "simulating " + name)});

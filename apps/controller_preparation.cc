@@ -185,6 +185,15 @@ Table simulate_controller(const EngineModel& engine, Controller* controller, con
   return simulate_engine(engine, controller, rail, so);
 }
 
+ControllerSetup SharedPreparation::prepare(const std::string& name, const EngineModel& engine,
+                                           const ControlOptions& control, const RailOptions& rail,
+                                           const PreparationOptions& prep, nlohmann::json& report) {
+  if (!is_im_smc(name)) return prepare_controller(name, engine, control, rail, prep, report);
+  if (!smc_) smc_ = prepare_controller(name, engine, control, rail, prep, smc_report_);
+  report = smc_report_;
+  return *smc_;
+}
+
 ControllerSetup prepare_controller(const std::string& name, const EngineModel& engine, const ControlOptions& control,
                                    const RailOptions& rail, const PreparationOptions& prep, nlohmann::json& report) {
   ControllerSetup s = controller_setup(control);

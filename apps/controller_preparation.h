@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "analysis/csv_table.h"
@@ -29,6 +30,18 @@ struct PreparationOptions {
 // report: what was done (tuned weights, identification fit) for the results JSON
 ControllerSetup prepare_controller(const std::string& name, const EngineModel& engine, const ControlOptions& control,
                                    const RailOptions& rail, const PreparationOptions& prep, nlohmann::json& report);
+
+// prepare_controller for several controllers on one car: im-smc and im-smc-map
+// share one identification (and its report)
+class SharedPreparation {
+ public:
+  ControllerSetup prepare(const std::string& name, const EngineModel& engine, const ControlOptions& control,
+                          const RailOptions& rail, const PreparationOptions& prep, nlohmann::json& report);
+
+ private:
+  std::optional<ControllerSetup> smc_;
+  nlohmann::json smc_report_;
+};
 
 // make_controller with the errors of a bad setup (an identified model it cannot
 // use, weights that do not stabilise) as InputError naming the file
