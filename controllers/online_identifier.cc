@@ -24,12 +24,11 @@ OnlineIdentifier::OnlineIdentifier(std::unique_ptr<Controller> inner, double con
     : inner_(std::move(inner)),
       opt_(opt),
       dt_(control_period_s * opt.decimation),
-      lambda_(rls_options(opt, control_period_s * opt.decimation).lambda),
       floor_height_(floor_height_m),
-      rls_(opt.p * (kInputs + kOutputs) + kInputs, kOutputs, rls_options(opt, control_period_s * opt.decimation)),
+      rls_(regressors(), kOutputs, rls_options(opt, dt_)),
       f_hist_(kInputs, opt.p),
       y_hist_(kOutputs, opt.p),
-      phi_(opt.p * (kInputs + kOutputs) + kInputs) {
+      phi_(regressors()) {
   if (!inner_) throw std::invalid_argument("online identification needs a controller to watch");
   if (!(floor_height_m != 0)) throw std::invalid_argument("online identification: the floor accelerometer's height is 0");
   reset();

@@ -55,7 +55,7 @@ class OnlineIdentifier final : public Controller {
   Controller* inner() const { return inner_.get(); }
   const OnlineIdentifierOptions& options() const { return opt_; }
   double sample_time_s() const { return dt_; }
-  double forgetting_factor() const { return lambda_; }
+  double forgetting_factor() const { return 1 - dt_ / opt_.memory_s; }  // lambda
   // the last update's a-priori one-step prediction error, SI: [theta (rad),
   // x_c'' (m/s^2), theta'' (rad/s^2)]; zero until the first update
   const Eigen::Vector3d& prediction_error() const { return error_si_; }
@@ -69,7 +69,7 @@ class OnlineIdentifier final : public Controller {
  private:
   std::unique_ptr<Controller> inner_;
   OnlineIdentifierOptions opt_;
-  double dt_, lambda_, floor_height_;
+  double dt_, floor_height_;  // declared before rls_: its options come from dt_
   RecursiveLeastSquares rls_;
   // block-mean accumulators and the last p samples (scaled), newest last
   Eigen::Matrix<double, kInputs, 1> f_sum_;
