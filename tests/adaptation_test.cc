@@ -27,23 +27,8 @@ ImSmcController smc_for(const CarParameters& design, const CarParameters& plant,
   return ImSmcController(test::analytic_as_identified(design, 0.002), test::kOutputs, p, 1e-3, 0.005, NoiseModel{}, o);
 }
 
-// the mean of f(value) over the rows with from <= t < to
-template <class F>
-double mean_between(const Table& t, const std::string& c, double from, double to, F f) {
-  const auto& tt = t.column("t");
-  const auto& v = t.column(c);
-  double s = 0;
-  long n = 0;
-  for (size_t k = 0; k < tt.size(); ++k)
-    if (tt[k] >= from && tt[k] < to) s += f(v[k]), ++n;
-  return s / n;
-}
-double mean_between(const Table& t, const std::string& c, double from, double to) {
-  return mean_between(t, c, from, to, [](double x) { return x; });
-}
-double rms_between(const Table& t, const std::string& c, double from, double to) {
-  return std::sqrt(mean_between(t, c, from, to, [](double x) { return x * x; }));
-}
+using test::mean_between;
+using test::rms_between;
 
 SimulationOptions with_estimates(const ImSmcController& c, double duration) {
   SimulationOptions o;  // host defaults: sensor noise on, 5 ms lag, 1 kHz

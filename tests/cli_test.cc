@@ -94,6 +94,13 @@ TEST(Cli, CrosscheckJson) {
   EXPECT_LT(j["acceleration_nrmse"].get<double>(), 0.01);
 }
 
+// the controllers of a comparison.json's rows, in order
+std::vector<std::string> controllers_in(const nlohmann::json& comparison) {
+  std::vector<std::string> names;
+  for (const auto& row : comparison["rows"]) names.push_back(row["controller"]);
+  return names;
+}
+
 void expect_usage_error(const std::string& args, const std::string& fragment, const fs::path& out) {
   const Result r = run(args);
   EXPECT_EQ(r.status, 2) << args << "\n" << r.output;
@@ -249,8 +256,7 @@ TEST(CliCompare, EveryControllerOnTheSameRailWithTheOracleAlwaysIn) {
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("Table 3"), std::string::npos);
   const auto j = nlohmann::json::parse(std::ifstream(out / "comparison.json"));
-  std::vector<std::string> names;
-  for (const auto& row : j["rows"]) names.push_back(row["controller"]);
+  const std::vector<std::string> names = controllers_in(j);
   EXPECT_EQ(names, (std::vector<std::string>{"passive", "ga-lqr", "im-smc", "lqr-oracle"}));
   for (const auto& row : j["rows"]) {
     EXPECT_LE(row["force"]["max"].get<double>(), 300.0 + 1e-9);
@@ -308,8 +314,7 @@ TEST(CliCompare, RailMapVariantBesideImSmcOnOneIdentifiedModel) {
                        out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   const auto j = nlohmann::json::parse(std::ifstream(out / "comparison.json"));
-  std::vector<std::string> names;
-  for (const auto& row : j["rows"]) names.push_back(row["controller"]);
+  const std::vector<std::string> names = controllers_in(j);
   ASSERT_EQ(names, (std::vector<std::string>{"passive", "im-smc", "im-smc-map", "lqr-oracle"}));
   // it says it uses the map, and the comparison shows IM-SMC without it beside it
   EXPECT_NE(j["rows"][2]["sensors"].get<std::string>().find("rail map"), std::string::npos);

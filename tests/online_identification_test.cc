@@ -16,16 +16,7 @@
 namespace elevsim {
 namespace {
 
-// mean square of column c over from <= t < to
-double mean_square(const Table& t, const std::string& c, double from, double to) {
-  const auto& tt = t.column("t");
-  const auto& v = t.column(c);
-  double s = 0;
-  long n = 0;
-  for (size_t k = 0; k < tt.size(); ++k)
-    if (tt[k] >= from && tt[k] < to) s += v[k] * v[k], ++n;
-  return s / n;
-}
+using test::mean_square_between;
 
 struct Experiment {
   Table table;
@@ -62,9 +53,9 @@ TEST(OnlineIdentification, PredictsTheCarOneStepAheadInTheCallback) {
   const Experiment e = prbs_run(12, -1);
   EXPECT_EQ(e.updates, 12000 / 5 - 4);  // one update per 5 ms once the window of p = 4 is full
   // the one-step prediction error against the output itself, over 6-12 s
-  const double ex = std::sqrt(mean_square(e.table, "e_xdd", 6, 12)), x = std::sqrt(mean_square(e.table, "a_com", 6, 12));
-  const double et = std::sqrt(mean_square(e.table, "e_thetadd", 6, 12)),
-               th = std::sqrt(mean_square(e.table, "theta_ddot", 6, 12));
+  const double ex = std::sqrt(mean_square_between(e.table, "e_xdd", 6, 12)), x = std::sqrt(mean_square_between(e.table, "a_com", 6, 12));
+  const double et = std::sqrt(mean_square_between(e.table, "e_thetadd", 6, 12)),
+               th = std::sqrt(mean_square_between(e.table, "theta_ddot", 6, 12));
   std::printf("one-step error rms: x_c'' %.3g of %.3g m/s^2, theta'' %.3g of %.3g rad/s^2\n", ex, x, et, th);
   EXPECT_LT(ex, 0.06 * x);  // 4%; without the rail input about 8%
   EXPECT_LT(et, 0.06 * th);
@@ -72,8 +63,8 @@ TEST(OnlineIdentification, PredictsTheCarOneStepAheadInTheCallback) {
 
 TEST(OnlineIdentification, RecoversItsPredictionErrorAfterALightToHeavyLoadChange) {
   const Experiment e = prbs_run(20, 10);
-  const double before = mean_square(e.table, "e_xdd", 6, 10), just_after = mean_square(e.table, "e_xdd", 10, 10.5),
-               later = mean_square(e.table, "e_xdd", 15, 20);
+  const double before = mean_square_between(e.table, "e_xdd", 6, 10), just_after = mean_square_between(e.table, "e_xdd", 10, 10.5),
+               later = mean_square_between(e.table, "e_xdd", 15, 20);
   std::printf("x_c'' one-step error rms: %.3g before, %.3g in the 0.5 s after, %.3g from 5 s after\n",
               std::sqrt(before), std::sqrt(just_after), std::sqrt(later));
   EXPECT_GT(just_after, 2 * before);  // the change shows
@@ -81,7 +72,7 @@ TEST(OnlineIdentification, RecoversItsPredictionErrorAfterALightToHeavyLoadChang
   // an estimator without forgetting (a memory of 1000 s) keeps the light car's model
   OnlineIdentifierOptions slow;
   slow.memory_s = 1000;
-  const double later_slow = mean_square(prbs_run(20, 10, slow).table, "e_xdd", 15, 20);
+  const double later_slow = mean_square_between(prbs_run(20, 10, slow).table, "e_xdd", 15, 20);
   std::printf("  without forgetting: %.3g from 5 s after\n", std::sqrt(later_slow));
   EXPECT_GT(later_slow, 2 * later);
 }
@@ -91,8 +82,8 @@ TEST(OnlineIdentification, TheRailFromTheMapIsWhatMakesItPredict) {
   // of rail (0.1 s off, 0.4 m at 4 m/s) the rail is, in effect, unmeasured
   const Experiment good = watch(std::make_unique<PassiveController>(), 12, -1);
   const Experiment off = watch(std::make_unique<PassiveController>(), 12, -1, {}, {0.1, 0, 1});
-  const double eg = std::sqrt(mean_square(good.table, "e_xdd", 6, 12)), eo = std::sqrt(mean_square(off.table, "e_xdd", 6, 12));
-  const double x = std::sqrt(mean_square(good.table, "a_com", 6, 12));
+  const double eg = std::sqrt(mean_square_between(good.table, "e_xdd", 6, 12)), eo = std::sqrt(mean_square_between(off.table, "e_xdd", 6, 12));
+  const double x = std::sqrt(mean_square_between(good.table, "a_com", 6, 12));
   std::printf("passive car, x_c'' %.3g m/s^2 rms: one-step error %.3g with the map, %.3g with it 0.1 s off\n", x, eg, eo);
   EXPECT_LT(eg, 0.15 * x);
   EXPECT_LT(eg, 0.6 * eo);  // about half

@@ -29,14 +29,7 @@ double a_com_rms(const EngineModel& e, Controller& c, const RailExcitation& rail
   SimulationOptions o;
   o.duration_s = to;
   o.host.rail_map = map;
-  const Table t = simulate_engine(e, &c, rail, o);
-  const auto& tt = t.column("t");
-  const auto& a = t.column("a_com");
-  double s = 0;
-  long n = 0;
-  for (size_t k = 0; k < tt.size(); ++k)
-    if (tt[k] >= from) s += a[k] * a[k], ++n;
-  return std::sqrt(s / n);
+  return test::rms_between(simulate_engine(e, &c, rail, o), "a_com", from, to);  // the record ends before `to`
 }
 
 TEST(RailMap, SaysSoAndCutsTheCarAccelerationBelowImSmcWithoutIt) {

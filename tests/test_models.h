@@ -4,11 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <memory>
 #include <string>
+
+#include "analysis/csv_table.h"
 
 #include "plugin/engine_model.h"
 #include "plugin/rail_profile.h"
@@ -34,6 +37,27 @@ inline std::unique_ptr<RailExcitation> rail_for(const EngineModel& e, double dur
   c.h = e.parameters().h;
   c.seed = seed;
   return make_rail(spec, c);
+}
+
+// the mean of f(value) over the rows of column c with from <= t < to
+template <class F>
+double mean_between(const Table& t, const std::string& c, double from, double to, F f) {
+  const auto& tt = t.column("t");
+  const auto& v = t.column(c);
+  double s = 0;
+  long n = 0;
+  for (size_t k = 0; k < tt.size(); ++k)
+    if (tt[k] >= from && tt[k] < to) s += f(v[k]), ++n;
+  return s / n;
+}
+inline double mean_between(const Table& t, const std::string& c, double from, double to) {
+  return mean_between(t, c, from, to, [](double x) { return x; });
+}
+inline double mean_square_between(const Table& t, const std::string& c, double from, double to) {
+  return mean_between(t, c, from, to, [](double x) { return x * x; });
+}
+inline double rms_between(const Table& t, const std::string& c, double from, double to) {
+  return std::sqrt(mean_square_between(t, c, from, to));
 }
 
 }  // namespace elevsim::test
