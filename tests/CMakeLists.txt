@@ -26,6 +26,7 @@ add_executable(elevsim_engine_tests
   rail_map_test.cc
   online_identification_test.cc
   cli_test.cc
+  sweep_resume_test.cc
   render_test.cc
 )
 target_compile_definitions(elevsim_engine_tests PRIVATE
