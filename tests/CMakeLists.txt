@@ -28,6 +28,7 @@ add_executable(elevsim_engine_tests
   cli_test.cc
   sweep_resume_test.cc
   render_test.cc
+  mujoco_fixture_test.cc
 )
 target_compile_definitions(elevsim_engine_tests PRIVATE
   ELEVSIM_BIN="$<TARGET_FILE:elevsim>" ELEVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
