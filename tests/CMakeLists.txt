@@ -8,6 +8,7 @@ add_executable(elevsim_unit_tests
   indicators_test.cc
   rail_profile_test.cc
   csv_table_test.cc
+  seed_statistics_test.cc
   ride_quality_test.cc
   identification_test.cc
   rls_test.cc
