@@ -13,6 +13,7 @@
 #include "analysis/vibration_metrics.h"
 #include "analysis/welch_psd.h"
 #include "apps/commands.h"
+#include "apps/flag_checks.h"
 #include "apps/common_options.h"
 #include "apps/controller_preparation.h"
 #include "apps/progress_bar.h"
@@ -107,23 +108,19 @@ int run(CompareArgs a) {
   else loads = {a.loads};
   std::vector<std::string> names = split(a.controllers);
   if (names.empty()) throw InputError("--controllers: name at least one controller");
-  for (const auto& n : names) {
-    const auto all = controller_names();
-    if (std::find(all.begin(), all.end(), n) == all.end())
-      throw InputError("--controllers: unknown controller '" + n + "' (see elevsim compare --help)");
-  }
+  for (const auto& n : names)
+    if (!is_controller(n)) throw InputError("--controllers: unknown controller '" + n + "' (see elevsim compare --help)");
   std::vector<std::string> unique;
   for (const auto& n : names)
     if (std::find(unique.begin(), unique.end(), n) == unique.end()) unique.push_back(n);
   names = unique;
-  if (a.control.adapt == "on" && std::none_of(names.begin(), names.end(), is_im_smc))
-    throw InputError("--adapt on is for the controllers im-smc and im-smc-map: add one to --controllers");
-  if (a.control.smc.find("map_feedforward") != std::string::npos &&
-      std::find(names.begin(), names.end(), "im-smc-map") == names.end())
-    throw InputError("--smc map_feedforward is for the controller im-smc-map: add it to --controllers");
-  names.erase(std::remove(names.begin(), names.end(), "passive"), names.end());
-  names.insert(names.begin(), "passive");  // first: the reductions are against it
-  if (std::find(names.begin(), names.end(), "lqr-oracle") == names.end()) names.push_back("lqr-oracle");
+  check_controller_flags(names, a.control, "--controllers");
+  // the baseline first (the reductions are against it), the references last
+  const std::vector<std::string> baseline = controllers_where(&ControllerEntry::baseline);
+  std::erase_if(names, [](const std::string& n) { return controller_entry(n).baseline; });
+  names.insert(names.begin(), baseline.begin(), baseline.end());
+  for (const auto& r : controllers_where(&ControllerEntry::reference_only))
+    if (std::find(names.begin(), names.end(), r) == names.end()) names.push_back(r);
   if (!(a.warmup_s >= 0 && a.warmup_s < a.duration_s)) throw InputError("--warmup must be in [0, --duration)");
   if (loads.size() > 1 && !a.prep.identified_file.empty())
     throw InputError("--identified holds one car's model: give it with --load light or --load heavy");
@@ -181,7 +178,7 @@ int run(CompareArgs a) {
   for (const auto& load : loads) std::printf(" %22s", (load + " car").c_str());
   std::printf("\n");
   for (const auto& name : names) {
-    if (name == "passive") continue;
+    if (controller_entry(name).baseline) continue;
     std::printf("  %-14s", name.c_str());
     for (const auto& load : loads) {
       const auto& r = reduction[load][name]["acceleration"];
@@ -220,12 +217,12 @@ Command add_compare_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--mjcf", a->car.mjcf, "MJCF file of a car with the structure of models/car.xml");
   sub->add_option("--force-limit", a->car.load.force_limit_n, "force limit of each guide-shoe actuator (N)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive("N"));
   add_rail_options(*sub, a->rail);
   add_control_options(*sub, a->control);
   sub->add_option("--controllers", a->controllers, "comma-separated controllers (passive and lqr-oracle are always in); " + controller_help())
       ->capture_default_str();
-  sub->add_option("--duration", a->duration_s, "simulated time per case (s)")->check(CLI::PositiveNumber)->capture_default_str();
+  sub->add_option("--duration", a->duration_s, "simulated time per case (s)")->check(positive("s"))->capture_default_str();
   sub->add_option("--warmup", a->warmup_s, "start of each record left out of the indicators (s)")->capture_default_str();
   sub->add_option("--identified", a->prep.identified_file, "im-smc, im-smc-map: identified_model.json (one load)")
       ->check(CLI::ExistingFile);

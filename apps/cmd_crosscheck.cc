@@ -7,6 +7,7 @@
 #include "analysis/gnuplot.h"
 #include "analysis/input_error.h"
 #include "apps/commands.h"
+#include "apps/flag_checks.h"
 #include "apps/common_options.h"
 #include "apps/progress_bar.h"
 #include "plugin/crosscheck.h"
@@ -107,7 +108,7 @@ Command add_crosscheck_command(CLI::App& app) {
                     "study of where the linear model departs from the engine");
   add_car_options(*sub, a->car);
   add_rail_options(*sub, a->rail);
-  sub->add_option("--duration", a->duration_s, "time response length (s)")->check(CLI::PositiveNumber)->capture_default_str();
+  sub->add_option("--duration", a->duration_s, "time response length (s)")->check(positive("s"))->capture_default_str();
   sub->add_option("--json", a->json, "write the result as JSON to this file");
   sub->add_option("--out", a->out, "folder for crosscheck.json, the response CSV and PNG figures");
   return {sub, [a] { return run(*a); }};

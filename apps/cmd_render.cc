@@ -8,6 +8,7 @@
 #include "analysis/atomic_output.h"
 #include "analysis/input_error.h"
 #include "apps/commands.h"
+#include "apps/flag_checks.h"
 #include "apps/common_options.h"
 #include "apps/controller_preparation.h"
 #include "apps/progress_bar.h"
@@ -71,12 +72,9 @@ int run(const RenderArgs& a) {
     for (std::string n; std::getline(ss, n, ',');) names.push_back(n);
     if (names.size() != 2) throw InputError("--compare: name two controllers, e.g. passive,im-smc");
   }
-  const auto known = controller_names();
   for (const auto& n : names)
-    if (std::find(known.begin(), known.end(), n) == known.end())
-      throw InputError("--compare: unknown controller '" + n + "'");
-  if (a.control.adapt == "on" && std::none_of(names.begin(), names.end(), is_im_smc))
-    throw InputError("--adapt on is for the controllers im-smc and im-smc-map");
+    if (!is_controller(n)) throw InputError("--compare: unknown controller '" + n + "'");
+  check_controller_flags(names, a.control, a.compare.empty() ? "--controller" : "--compare");
   double k_fixed = 0;
   if (a.exaggerate != "auto") {
     try {
@@ -189,7 +187,7 @@ Command add_render_command(CLI::App& app) {
   add_control_options(*sub, a->control);
   sub->add_option("--controller", a->controller, controller_help())->check(CLI::IsMember(controller_names()))->capture_default_str();
   sub->add_option("--compare", a->compare, "two controllers side by side on the same rail, e.g. passive,im-smc");
-  sub->add_option("--duration", a->duration_s, "simulated and rendered time (s)")->check(CLI::PositiveNumber)->capture_default_str();
+  sub->add_option("--duration", a->duration_s, "simulated and rendered time (s)")->check(positive("s"))->capture_default_str();
   sub->add_option("--fps", a->fps, "frames per second of the video")->capture_default_str();
   sub->add_option("--size", a->size, "frame size WIDTHxHEIGHT (pixels, even)")->capture_default_str();
   sub->add_option("--exaggerate", a->exaggerate, "scale of displacements and tilt in the picture only, or auto (the "

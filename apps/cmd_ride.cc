@@ -12,6 +12,7 @@
 #include "analysis/ride_quality.h"
 #include "analysis/welch_psd.h"
 #include "apps/commands.h"
+#include "apps/flag_checks.h"
 
 namespace elevsim {
 
@@ -129,23 +130,23 @@ Command add_ride_command(CLI::App& app) {
   sub->add_option("--data", a->data, "CSV file with a header row")->required();
   sub->add_option("--column", a->column, "column holding the acceleration (m/s^2)")->required();
   sub->add_option("--time", a->time_column, "time column (s); default the first column");
-  sub->add_option("--dt", a->dt, "sample time (s), instead of a time column")->check(CLI::PositiveNumber);
+  sub->add_option("--dt", a->dt, "sample time (s), instead of a time column")->check(positive("s"));
   sub->add_option("--weighting", a->weighting, "wd (horizontal, default) or wk (vertical)")
       ->check(CLI::IsMember({"wd", "wk"}));
   sub->add_option("--settle", a->settle_s, "start of the record left out while the weighting filter settles (s)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative("s"));
   sub->add_option("--from", a->from_s, "start of the constant-speed window (s from the record start)")
-      ->check(CLI::NonNegativeNumber);
-  sub->add_option("--to", a->to_s, "end of the constant-speed window (s)")->check(CLI::NonNegativeNumber);
+      ->check(non_negative("s"));
+  sub->add_option("--to", a->to_s, "end of the constant-speed window (s)")->check(non_negative("s"));
   sub->add_option("--lowpass", a->lowpass_hz, "optional second-order Butterworth low-pass of the weighted signal (Hz)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive("Hz"));
   sub->add_option("--limits", a->limits, "acceptance limits: gb10058 (GB/T 10058-2009: horizontal max pk-pk 0.20, "
                                          "A95 0.15 m/s^2; vertical 0.30, 0.20) or custom")
       ->check(CLI::IsMember({"gb10058", "custom"}))
       ->capture_default_str();
   sub->add_option("--limit-max-pk-pk", a->limit_max, "limit on the maximum peak-to-peak value (m/s^2)")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--limit-a95", a->limit_a95, "limit on A95 (m/s^2)")->check(CLI::PositiveNumber);
+      ->check(positive("m/s^2"));
+  sub->add_option("--limit-a95", a->limit_a95, "limit on A95 (m/s^2)")->check(positive("m/s^2"));
   sub->add_option("--out", a->out, "folder for ride.json and ride.png");
   return {sub, [a] { return run(*a); }};
 }

@@ -9,6 +9,7 @@
 #include "analysis/input_error.h"
 #include "analysis/vibration_metrics.h"
 #include "apps/commands.h"
+#include "apps/flag_checks.h"
 #include "apps/common_options.h"
 #include "apps/controller_preparation.h"
 #include "apps/progress_bar.h"
@@ -126,10 +127,8 @@ int run(const RunArgs& a) {
   if (!(a.warmup_s >= 0 && a.warmup_s < a.duration_s)) throw InputError("--warmup must be in [0, --duration)");
   // checked again by the indicators; here before any preparation or simulation
   if (!(a.sample_rate_hz > 250)) throw InputError("--sample-rate must be above 250 Hz for the ISO 2631-1 weighting");
-  if (a.control.adapt == "on" && !is_im_smc(a.controller))
-    throw InputError("--adapt on is for --controller im-smc (or im-smc-map)");
-  if (a.control.smc.find("map_feedforward") != std::string::npos && a.controller != "im-smc-map")
-    throw InputError("--smc map_feedforward is for --controller im-smc-map");
+  check_controller_flags({a.controller}, a.control, "--controller");
+  const ControllerEntry& entry = controller_entry(a.controller);
   // --online-id: its settings checked before any preparation
   OnlineIdentifierOptions online_options = a.online;
   if (a.online_id != "on" && a.online_flags_given)
@@ -178,11 +177,13 @@ int run(const RunArgs& a) {
                 change.mass_kg, change.inertia_kgm2);
   const auto* smc = dynamic_cast<const ImSmcController*>(law);
   const CarBodyEstimator* estimator = smc ? smc->estimator() : nullptr;
+  std::vector<std::string> engine_warnings;  // MuJoCo's warnings that did not stop the run
   const Table ts = simulate_controller(
       engine, controller.get(), *rail, a.control, a.rail.seed, a.duration_s,
       "simulating " + std::to_string(static_cast<int>(a.duration_s)) + " s", a.sample_rate_hz,
       [&](SimulationOptions& so) {
         so.load_change = change;
+        so.warnings = &engine_warnings;
         if (estimator) {  // the adaptation's estimates, recorded with the run
           so.extra.push_back({"m_c_estimate", [estimator] { return estimator->mass_kg(); }});
           so.extra.push_back({"I_c_estimate", [estimator] { return estimator->inertia_kgm2(); }});
@@ -243,6 +244,8 @@ int run(const RunArgs& a) {
                 rms_from(ts, "rls_error_xddot_c", from), rms_from(ts, "a_com", from),
                 rms_from(ts, "rls_error_theta_ddot", from), rms_from(ts, "theta_ddot", from));
   }
+  metrics["engine_warnings"] = engine_warnings;
+  for (const auto& w : engine_warnings) std::fprintf(stderr, "elevsim: MuJoCo warning in the run: %s\n", w.c_str());
   metrics["rail"] = rail->describe();
   metrics["seed"] = a.rail.seed;
   metrics["speed_mps"] = a.rail.speed_mps;
@@ -254,9 +257,9 @@ int run(const RunArgs& a) {
 
   write_file_atomically(out.staged("timeseries.csv"), to_csv(ts));
   write_file_atomically(out.staged("metrics.json"), metrics.dump(2) + "\n");
-  if (is_im_smc(a.controller) && a.prep.identified_file.empty())  // the model identified first, for reuse
+  if (entry.needs_identified_model && a.prep.identified_file.empty())  // the model identified first, for reuse
     write_file_atomically(out.staged("identified_model.json"), identified_model_json(setup, a.car.load.load).dump() + "\n");
-  if (a.controller == "ga-lqr" && a.prep.weights_file.empty())
+  if (entry.needs_tuned_lqr_weights && a.prep.weights_file.empty())
     write_file_atomically(out.staged("ga_lqr_weights.json"), prepared["weights"].dump(2) + "\n");
   plot_run(ts, mo, out, a.car.load.load + " load, " + controller->name());
   if (estimator && gnuplot_available()) plot_adaptation(ts, engine, change, out);
@@ -279,10 +282,10 @@ Command add_run_command(CLI::App& app) {
   sub->add_option("--controller", a->controller, controller_help())
       ->check(CLI::IsMember(controller_names()))
       ->capture_default_str();
-  sub->add_option("--duration", a->duration_s, "simulated time (s)")->check(CLI::PositiveNumber)->capture_default_str();
+  sub->add_option("--duration", a->duration_s, "simulated time (s)")->check(positive("s"))->capture_default_str();
   sub->add_option("--warmup", a->warmup_s, "start of the record left out of the indicators (s)")->capture_default_str();
   sub->add_option("--sample-rate", a->sample_rate_hz, "recording rate of timeseries.csv (Hz, above 250)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive("Hz"))
       ->capture_default_str();
   add_control_options(*sub, a->control);
   sub->add_option("--identified", a->prep.identified_file,
@@ -293,7 +296,7 @@ Command add_run_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   sub->add_option("--load-change", a->load_change_s,
                   "time (s) at which the rated load is added (--load light) or taken off (--load heavy)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative("s"));
   sub->add_option("--online-id", a->online_id,
                   "on: RLS of the lifted model (Eq. 11, first block row) in the control callback, watching the "
                   "controller: inputs the actuator force sensors and the rail from a rail map (--rail-map-*), outputs "
@@ -301,15 +304,15 @@ Command add_run_command(CLI::App& app) {
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
   sub->add_option("--online-id-p", a->online.p, "online identification: horizon p of the lifted model (samples)")
-      ->check(CLI::Range(1, 20))
+      ->check(whole_within(1, 20, "samples"))
       ->capture_default_str();
   sub->add_option("--online-id-dt", a->online_dt_s,
                   "online identification: sample time (s), a whole number of control periods (block means)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive("s"))
       ->capture_default_str();
   sub->add_option("--online-id-memory", a->online.memory_s,
                   "online identification: memory of the forgetting factor (s), lambda = 1 - dt/memory")
-      ->check(CLI::PositiveNumber)
+      ->check(positive("s"))
       ->capture_default_str();
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   return {sub, [a, sub] {

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "analysis/input_error.h"
+#include "apps/flag_checks.h"
 
 namespace elevsim {
 
@@ -26,12 +28,12 @@ void add_car_options(CLI::App& app, CarOptions& o) {
       ->capture_default_str();
   app.add_option("--mass", o.load.mass_kg, "override the car mass m_c (kg); the inertia scales with it unless "
                                            "--inertia is given")
-      ->check(CLI::PositiveNumber);
+      ->check(positive("kg"));
   app.add_option("--inertia", o.load.inertia_kgm2, "override the car tilt inertia I_c (kg m^2)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive("kg m^2"));
   app.add_option("--force-limit", o.load.force_limit_n, "force limit of each guide-shoe actuator (N; default: the "
                                                         "model's forcerange, 300 N)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive("N"));
   app.add_option("--mjcf", o.mjcf, "MJCF file of a car with the structure of models/car.xml (default: the "
                                    "built-in car)");
 }
@@ -39,47 +41,31 @@ void add_car_options(CLI::App& app, CarOptions& o) {
 void add_rail_options(CLI::App& app, RailOptions& o) {
   app.add_option("--rail", o.spec, kRailHelp)->capture_default_str();
   app.add_option("--seed", o.seed, "random seed of the rail profile, a non-negative integer (same seed, same result)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative(""))
       ->capture_default_str();
   app.add_option("--speed", o.speed_mps, "car speed along the rails (m/s)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive("m/s"))
       ->capture_default_str();
 }
-
-namespace {
-// a finite number in [lo, hi] (CLI11's range checks let NaN through)
-CLI::Validator finite_within(double lo, double hi, const std::string& label) {
-  return CLI::Validator(
-      [lo, hi, label](std::string& in) -> std::string {
-        double v = 0;
-        try {
-          size_t end = 0;
-          v = std::stod(in, &end);
-          if (end != in.size()) return "not a number: " + in;
-        } catch (const std::exception&) {
-          return "not a number: " + in;
-        }
-        if (!std::isfinite(v) || v < lo || v > hi)
-          return "must be a finite number in " + label;
-        return {};
-      },
-      label);
-}
-}  // namespace
 
 void add_control_options(CLI::App& app, ControlOptions& o) {
   app.add_option("--control-rate", o.control_rate_hz, "controller tick rate (Hz), zero-order hold")
-      ->check(CLI::PositiveNumber)
+      ->check(positive("Hz"))
       ->capture_default_str();
-  app.add_option("--noise", o.noise, "sensor noise: on (accelerometers 1e-4 m/s^2/sqrt(Hz), tilt 1e-7 rad/sqrt(Hz), "
-                                     "gyro 1e-5 rad/s/sqrt(Hz), gap sensors 1e-7 m/sqrt(Hz)) or off")
+  const SensorDensities d;
+  char noise_help[256];
+  std::snprintf(noise_help, sizeof noise_help,
+                "sensor noise: on (accelerometers %g m/s^2/sqrt(Hz), tilt %g rad/sqrt(Hz), gyro %g rad/s/sqrt(Hz), gap "
+                "sensors %g m/sqrt(Hz), force sensors %g N/sqrt(Hz)) or off",
+                d.accel, d.tilt, d.rate, d.gap, d.force);
+  app.add_option("--noise", o.noise, noise_help)
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
   app.add_option("--noise-scale", o.noise_scale, "the sensor noise densities times this factor")
-      ->check(CLI::PositiveNumber)
+      ->check(positive(""))
       ->capture_default_str();
   app.add_option("--delay", o.delay_s, "measurement delay (s), a whole number of control periods")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative("s"))
       ->capture_default_str();
   app.add_option("--smc", o.smc, "IM-SMC law parameters KEY=VALUE,...: lambda_x, lambda_theta (1/s), q (1/s), "
                                  "eta (m/s^2), delta (m/s), horizon (steps), mu, rho_m (m), law_with_lag (0/1), block_mean_outputs "
@@ -91,18 +77,21 @@ void add_control_options(CLI::App& app, ControlOptions& o) {
       ->capture_default_str();
   app.add_option("--rail-map-shift", o.rail_map_shift_s, "im-smc-map: the rail map's position registration error, as "
                                                          "a time (s, within +-0.1; at v m/s it is v times this in m)")
-      ->check(finite_within(-0.1, 0.1, "[-0.1, 0.1]"))
+      ->check(within(-0.1, 0.1, "s"))
       ->capture_default_str();
   app.add_option("--rail-map-error", o.rail_map_error_m, "im-smc-map: the rail map's own error, white (m RMS per "
                                                          "control sample, at most 0.01)")
-      ->check(finite_within(0, 0.01, "[0, 0.01]"))
+      ->check(within(0, 0.01, "m"))
       ->capture_default_str();
   app.add_option("--actuator-lag", o.actuator_lag_s, "first-order time constant of the guide-shoe actuators (s)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative("s"))
       ->capture_default_str();
 }
 
 namespace {
+// a count from a parsed number; NaN (refused below) as -1 rather than cast
+int as_count(double v) { return std::isnan(v) ? -1 : static_cast<int>(std::clamp(v, -1.0, 1e6)); }
+
 ImSmcOptions parse_smc(const std::string& spec) {
   ImSmcOptions o;
   std::stringstream ss(spec);
@@ -125,7 +114,7 @@ ImSmcOptions parse_smc(const std::string& spec) {
     else if (key == "q") o.q = v;
     else if (key == "eta") o.eta = v;
     else if (key == "delta") o.delta = v;
-    else if (key == "horizon") o.horizon = static_cast<int>(std::clamp(v, -1.0, 1e6));
+    else if (key == "horizon") o.horizon = as_count(v);
     else if (key == "mu") o.mu = v;
     else if (key == "law_with_lag") o.law_with_lag = v != 0;
     else if (key == "block_mean_outputs") o.block_mean_outputs = v != 0;
@@ -134,8 +123,8 @@ ImSmcOptions parse_smc(const std::string& spec) {
     else if (key == "adapt_warmup_s") o.adapt_warmup_s = v;
     else if (key == "adapt_update_s") o.adapt_update_s = v;
     else if (key == "map_feedforward") o.map_feedforward = v;
-    else if (key == "adapt_window") o.estimator.window = static_cast<int>(std::clamp(v, -1.0, 1e6));  // range: below
-    else if (key == "adapt_passes") o.estimator.passes = static_cast<int>(std::clamp(v, -1.0, 1e6));
+    else if (key == "adapt_window") o.estimator.window = as_count(v);  // range: below
+    else if (key == "adapt_passes") o.estimator.passes = as_count(v);
     else
       throw InputError("--smc: unknown key '" + key + "' (lambda_x, lambda_theta, q, eta, delta, horizon, mu, law_with_lag, block_mean_outputs, rho_m, adapt_memory_s, adapt_warmup_s, adapt_update_s, adapt_window, adapt_passes, map_feedforward)");
     const bool whole = v == std::floor(v);
@@ -149,16 +138,33 @@ ImSmcOptions parse_smc(const std::string& spec) {
 }
 }  // namespace
 
+namespace {
+// "a, b or c"
+std::string one_of(const std::vector<std::string>& names) {
+  std::string s;
+  for (size_t i = 0; i < names.size(); ++i) s += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  return s;
+}
+}  // namespace
+
+void check_controller_flags(const std::vector<std::string>& names, const ControlOptions& o, const std::string& flag) {
+  auto any = [&](bool ControllerEntry::*property) {
+    return std::any_of(names.begin(), names.end(), [&](const std::string& n) { return controller_entry(n).*property; });
+  };
+  if (o.adapt == "on" && !any(&ControllerEntry::supports_adaptation))
+    throw InputError("--adapt on is for " + one_of(controllers_where(&ControllerEntry::supports_adaptation)) +
+                     ": name one with " + flag);
+  if (o.smc.find("map_feedforward") != std::string::npos && !any(&ControllerEntry::uses_rail_map))
+    throw InputError("--smc map_feedforward is for " + one_of(controllers_where(&ControllerEntry::uses_rail_map)) +
+                     ": name one with " + flag);
+}
+
 HostOptions host_options(const ControlOptions& o, uint64_t seed) {
   HostOptions h;
   h.control_rate_hz = o.control_rate_hz;
   h.noise.on = o.noise == "on";
   if (!(o.noise_scale > 0) || !std::isfinite(o.noise_scale)) throw InputError("--noise-scale must be positive");
-  h.noise.accel *= o.noise_scale;
-  h.noise.tilt *= o.noise_scale;
-  h.noise.rate *= o.noise_scale;
-  h.noise.gap *= o.noise_scale;
-  h.noise.force *= o.noise_scale;
+  static_cast<SensorDensities&>(h.noise) = SensorDensities{}.scaled(o.noise_scale);
   h.noise.seed = seed * 7919 + 17;  // not the rail's own stream
   h.delay_s = o.delay_s;
   h.actuator_lag_s = o.actuator_lag_s;
@@ -188,17 +194,11 @@ ControllerSetup controller_setup(const ControlOptions& o) {
   s.smc.adapt = o.adapt == "on";
   // the filters assume the noise the host adds (one source of the densities)
   const SensorNoise host = host_options(o, 0).noise;
-  if (host.on) {
-    s.noise.accel = host.accel;
-    s.noise.tilt = host.tilt;
-    s.noise.rate = host.rate;
-    s.noise.gap = host.gap;
-  } else {  // a little noise still, to keep the filters well posed
-    s.noise.accel = 1e-6;
-    s.noise.tilt = 1e-9;
-    s.noise.rate = 1e-7;
-    s.noise.gap = 1e-9;
-  }
+  const SensorDensities assumed = host.on ? SensorDensities(host) : SensorDensities{}.scaled(kNoiseOffFilterFraction);
+  s.noise.accel = assumed.accel;
+  s.noise.tilt = assumed.tilt;
+  s.noise.rate = assumed.rate;
+  s.noise.gap = assumed.gap;
   return s;
 }
 

@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "controllers/controller_registry.h"
 #include "plugin/controller_host.h"
@@ -31,11 +32,11 @@ struct ControlOptions {
   std::string noise = "on";
   double noise_scale = 1;  // the densities times this (when on)
   double delay_s = 0;
-  double actuator_lag_s = 0.005;
+  double actuator_lag_s = kDefaultActuatorLag_s;
   std::string smc;  // --smc KEY=VALUE,...: the IM-SMC law's parameters
   std::string adapt = "off";  // --adapt: IM-SMC estimates the car's mass and inertia online
-  double rail_map_shift_s = 0.001;  // im-smc-map: the map's registration error, as a time (s)
-  double rail_map_error_m = 2e-5;   // im-smc-map: the map's own error (m RMS per sample)
+  double rail_map_shift_s = RailMapOptions{}.shift_s;  // im-smc-map: the map's registration error, as a time (s)
+  double rail_map_error_m = RailMapOptions{}.error_m;  // im-smc-map: the map's own error (m RMS per sample)
 };
 
 void add_car_options(CLI::App& app, CarOptions& o);
@@ -43,6 +44,9 @@ void add_control_options(CLI::App& app, ControlOptions& o);
 // the host's options (sensor noise seeded from the rail seed) and the matching
 // assumptions of the controller designs
 HostOptions host_options(const ControlOptions& o, uint64_t seed);
+// the control flags that only some controllers take (--adapt on, --smc
+// map_feedforward) refused, naming `flag`, when none of `names` takes them
+void check_controller_flags(const std::vector<std::string>& names, const ControlOptions& o, const std::string& flag);
 ControllerSetup controller_setup(const ControlOptions& o);
 // the control settings of a run, for its JSON results (SI units in the keys)
 nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel& engine);

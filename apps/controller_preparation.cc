@@ -22,7 +22,7 @@ nlohmann::json read_json(const std::string& file) {
   if (!in) throw InputError(file + ": cannot open");
   try {
     return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, out_of_range (a number beyond double)
     throw InputError(file + ": not JSON (" + e.what() + ")");
   }
 }
@@ -162,8 +162,9 @@ std::unique_ptr<Controller> build_controller(const std::string& name, const Engi
     return make_controller(name, engine.parameters(), setup);
   } catch (const std::exception& e) {
     std::string from;
-    if (is_im_smc(name) && !prep.identified_file.empty()) from = " (model " + prep.identified_file + ")";
-    if (name == "ga-lqr" && !prep.weights_file.empty()) from = " (weights " + prep.weights_file + ")";
+    const ControllerEntry& entry = controller_entry(name);
+    if (entry.needs_identified_model && !prep.identified_file.empty()) from = " (model " + prep.identified_file + ")";
+    if (entry.needs_tuned_lqr_weights && !prep.weights_file.empty()) from = " (weights " + prep.weights_file + ")";
     throw InputError("--controller " + name + from + ": " + e.what());
   }
 }
@@ -188,7 +189,7 @@ Table simulate_controller(const EngineModel& engine, Controller* controller, con
 ControllerSetup SharedPreparation::prepare(const std::string& name, const EngineModel& engine,
                                            const ControlOptions& control, const RailOptions& rail,
                                            const PreparationOptions& prep, nlohmann::json& report) {
-  if (!is_im_smc(name)) return prepare_controller(name, engine, control, rail, prep, report);
+  if (!controller_entry(name).needs_identified_model) return prepare_controller(name, engine, control, rail, prep, report);
   if (!smc_) smc_ = prepare_controller(name, engine, control, rail, prep, smc_report_);
   report = smc_report_;
   return *smc_;
@@ -198,7 +199,8 @@ ControllerSetup prepare_controller(const std::string& name, const EngineModel& e
                                    const RailOptions& rail, const PreparationOptions& prep, nlohmann::json& report) {
   ControllerSetup s = controller_setup(control);
   s.seed = rail.seed;
-  if (name == "ga-lqr") {
+  const ControllerEntry& entry = controller_entry(name);
+  if (entry.needs_tuned_lqr_weights) {
     if (!prep.weights_file.empty()) {
       s.lqr = load_lqr_weights(prep.weights_file);
       report["weights"] = lqr_weights_json(s.lqr);
@@ -223,7 +225,7 @@ ControllerSetup prepare_controller(const std::string& name, const EngineModel& e
                             {"cost_m_s2", g.cost},
                             {"hand_weights_cost_m_s2", g.initial_cost}};
     }
-  } else if (is_im_smc(name)) {
+  } else if (entry.needs_identified_model) {
     if (!prep.identified_file.empty()) {
       load_identified_model(prep.identified_file, s);
       report["identified_from"] = prep.identified_file;

@@ -4,15 +4,21 @@
 
 #include "analysis/input_error.h"
 #include "apps/commands.h"
+#include "plugin/simulation_error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"elevsim: simulator of the lateral vibration of a high-speed elevator car (6-DOF car on four "
                "guide-shoe rollers, MuJoCo engine) and of its active control.\nUnits are SI throughout."};
   app.require_subcommand(1, 1);
-  app.failure_message(CLI::FailureMessage::help);
+  // one line naming the flag and what it allows, and where the flags are listed
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return "elevsim: error: " + std::string(e.what()) + "\n(elevsim SUBCOMMAND --help lists the flags)\n";
+  });
+  elevsim::route_engine_messages();
   const std::vector<elevsim::Command> commands = {elevsim::add_crosscheck_command(app),
                                                   elevsim::add_run_command(app), elevsim::add_ride_command(app),
                                                   elevsim::add_identify_command(app), elevsim::add_compare_command(app),
+                                                  elevsim::add_benchmark_command(app),
                                                   elevsim::add_render_command(app), elevsim::add_sweep_command(app),
                                                   elevsim::add_sweep_merge_command(app)};
   try {
@@ -24,6 +30,9 @@ int main(int argc, char** argv) {
   try {
     for (const auto& c : commands)
       if (c.sub->parsed()) return c.run();
+  } catch (const elevsim::SimulationError& e) {
+    std::cerr << "elevsim: the engine could not integrate the run: " << e.what() << "\n";
+    return elevsim::kSimulationErrorStatus;
   } catch (const elevsim::InputError& e) {
     std::cerr << "elevsim: error: " << e.what() << "\n";
     return 2;

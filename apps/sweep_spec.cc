@@ -109,9 +109,16 @@ SweepSpec read_sweep(const std::string& file) {
   for (const auto& a : adapts) check(a == "on" || a == "off", "adapt", "'" + a + "' is not on or off");
   for (double d : durations)
     check(d > spec.warmup_s, "duration_s", "durations must exceed sweep.warmup_s (s)");
-  const auto known = controller_names();
-  for (const auto& c : controllers)
-    check(std::find(known.begin(), known.end(), c) != known.end(), "controller", "unknown controller '" + c + "'");
+  for (const auto& c : controllers) check(is_controller(c), "controller", "unknown controller '" + c + "'");
+
+  // the cases are held in memory: bound their number
+  double combinations = 1;
+  for (size_t n : {loads.size(), masses.size(), speeds.size(), rails.size(), seeds.size(), controllers.size(),
+                   limits.size(), lags.size(), noises.size(), noise_scales.size(), durations.size(), adapts.size()})
+    combinations *= n;
+  if (combinations > kMaxSweepCases)
+    throw InputError(file + ": the [grid] lists give " + num(combinations) + " combinations (at most " +
+                     num(kMaxSweepCases) + "); split the sweep into several files");
 
   long id = 0;
   for (const auto& load : loads)
@@ -126,7 +133,7 @@ SweepSpec read_sweep(const std::string& file) {
                     for (double ns : noise_scales)
                       for (double dur : durations)
                         for (const auto& adapt : adapts)
-                          if (adapt == "off" || is_im_smc(ctrl))  // adapt = on is im-smc's alone
+                          if (adapt == "off" || controller_entry(ctrl).supports_adaptation)
                             spec.cases.push_back({id++, load, mass, speed, rail, seed, ctrl, limit, lag, noise, ns,
                                                   dur, adapt});
   return spec;

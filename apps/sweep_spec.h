@@ -26,6 +26,8 @@
 #include <string>
 #include <vector>
 
+#include "controllers/instrumentation.h"
+
 namespace elevsim {
 
 struct SweepCase {
@@ -37,7 +39,7 @@ struct SweepCase {
   uint64_t seed = 1;
   std::string controller = "passive";
   double force_limit_n = 0;  // 0: the model's
-  double actuator_lag_s = 0.005;
+  double actuator_lag_s = kDefaultActuatorLag_s;
   std::string noise = "on";
   double noise_scale = 1;
   double duration_s = 30;  // simulated time (s)
@@ -48,6 +50,9 @@ struct SweepSpec {
   double duration_s = 30, warmup_s = 10;  // defaults of the cases; warmup for all
   std::vector<SweepCase> cases;
 };
+
+// at most this many combinations of the [grid] lists (the cases are held in memory)
+inline constexpr double kMaxSweepCases = 1e6;
 
 // throws InputError naming the file, the key and its line
 SweepSpec read_sweep(const std::string& file);

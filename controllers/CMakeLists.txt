@@ -6,6 +6,7 @@ add_library(elevsim_controllers STATIC
   car_state_space.cc
   discretization.cc
   modal_analysis.cc
+  integrator_stability.cc
   linear_simulator.cc
   passive_controller.cc
   controller_registry.cc

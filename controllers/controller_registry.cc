@@ -1,5 +1,6 @@
 #include "controllers/controller_registry.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "controllers/control_design_model.h"
@@ -9,42 +10,131 @@
 
 namespace elevsim {
 
-std::vector<std::string> controller_names() {
-  return {"passive", "lqg", "ga-lqr", "im-smc", "im-smc-map", "lqr-oracle", "prbs", "multisine"};
+namespace {
+
+std::unique_ptr<Controller> lqg(const std::string& name, bool oracle, const CarParameters& p,
+                                const ControllerSetup& s) {
+  const DesignModel dm = analytic_design_model(p, s.control_period_s, s.actuator_lag_s);
+  return std::make_unique<LqgController>(dm, p, s.lqr, s.noise, oracle, name);
 }
 
-bool is_im_smc(const std::string& name) { return name == "im-smc" || name == "im-smc-map"; }
+std::unique_ptr<Controller> im_smc(const std::string& name, bool rail_map, const ControllerSetup& s,
+                                   const CarParameters& p) {
+  if (!s.identified) throw std::invalid_argument(name + " needs an identified model");
+  ImSmcOptions o = s.smc;
+  o.rail_map = rail_map;
+  return std::make_unique<ImSmcController>(*s.identified, s.identified_outputs, p, s.control_period_s,
+                                           s.actuator_lag_s, s.noise, o);
+}
+
+ControllerEntry entry(std::string name, std::string help) {
+  ControllerEntry e;
+  e.name = std::move(name);
+  e.help = std::move(help);
+  return e;
+}
+
+std::vector<ControllerEntry> make_entries() {
+  std::vector<ControllerEntry> e;
+  auto add = [&e](ControllerEntry entry) { e.push_back(std::move(entry)); };
+  {
+    ControllerEntry c = entry("passive", "no active force (the paper's passive car)");
+    c.baseline = true;
+    c.make = [](const CarParameters&, const ControllerSetup&) { return std::make_unique<PassiveController>(); };
+    add(c);
+  }
+  {
+    ControllerEntry c = entry("lqg", "LQR with a Kalman filter from the car's sensors, hand weights");
+    c.make = [](const CarParameters& p, const ControllerSetup& s) { return lqg("lqg", false, p, s); };
+    add(c);
+  }
+  {
+    ControllerEntry c = entry("ga-lqr", "the same with weights tuned by a genetic algorithm (paper section 7)");
+    c.needs_tuned_lqr_weights = true;
+    c.make = [](const CarParameters& p, const ControllerSetup& s) { return lqg("ga-lqr", false, p, s); };
+    add(c);
+  }
+  {
+    ControllerEntry c = entry("im-smc", "sliding-mode control on an identified model (paper section 4)");
+    c.needs_identified_model = c.supports_adaptation = true;
+    c.make = [](const CarParameters& p, const ControllerSetup& s) { return im_smc("im-smc", false, s, p); };
+    add(c);
+  }
+  {
+    ControllerEntry c = entry("im-smc-map",
+                      "the same with the rail at the rollers from a rail map recorded on an earlier run, as a known "
+                      "input (--rail-map-shift, --rail-map-error)");
+    c.needs_identified_model = c.supports_adaptation = c.uses_rail_map = true;
+    c.make = [](const CarParameters& p, const ControllerSetup& s) { return im_smc("im-smc-map", true, s, p); };
+    add(c);
+  }
+  {
+    ControllerEntry c = entry("lqr-oracle", "full-state LQR reading the engine's true state: a reference, not a real controller");
+    c.reference_only = true;
+    c.make = [](const CarParameters& p, const ControllerSetup& s) { return lqg("lqr-oracle", true, p, s); };
+    add(c);
+  }
+  for (const auto kind : {ExcitationController::Kind::Prbs, ExcitationController::Kind::Multisine}) {
+    const bool prbs = kind == ExcitationController::Kind::Prbs;
+    ControllerEntry c = entry(prbs ? "prbs" : "multisine",
+                      std::string("open-loop ") + (prbs ? "PRBS" : "multisine") +
+                          " excitation of the actuators (+-100 N), to record an identification experiment");
+    c.excitation = true;
+    c.make = [kind](const CarParameters&, const ControllerSetup& s) {
+      return std::make_unique<ExcitationController>(kind, 100.0, s.seed);
+    };
+    add(c);
+  }
+  return e;
+}
+
+}  // namespace
+
+const std::vector<ControllerEntry>& controller_entries() {
+  static const std::vector<ControllerEntry> entries = make_entries();
+  return entries;
+}
+
+bool is_controller(const std::string& name) {
+  for (const auto& e : controller_entries())
+    if (e.name == name) return true;
+  return false;
+}
+
+const ControllerEntry& controller_entry(const std::string& name) {
+  for (const auto& e : controller_entries())
+    if (e.name == name) return e;
+  std::string known;
+  for (const auto& e : controller_entries()) known += (known.empty() ? "" : ", ") + e.name;
+  throw std::invalid_argument("unknown controller '" + name + "' (known: " + known + ")");
+}
+
+std::vector<std::string> controller_names() {
+  std::vector<std::string> n;
+  for (const auto& e : controller_entries()) n.push_back(e.name);
+  return n;
+}
+
+std::vector<std::string> controllers_where(bool ControllerEntry::*property) {
+  std::vector<std::string> n;
+  for (const auto& e : controller_entries())
+    if (e.*property) n.push_back(e.name);
+  return n;
+}
 
 std::string controller_help() {
-  return "guide-shoe controller:\n"
-         "  passive     no active force (the paper's passive car)\n"
-         "  lqg         LQR with a Kalman filter from the car's sensors, hand weights\n"
-         "  ga-lqr      the same with weights tuned by a genetic algorithm (paper section 7)\n"
-         "  im-smc      sliding-mode control on an identified model (paper section 4)\n"
-         "  im-smc-map  the same with the rail at the rollers from a rail map recorded on an earlier run, as a\n"
-         "              known input (--rail-map-shift, --rail-map-error)\n"
-         "  lqr-oracle  full-state LQR reading the engine's true state: a reference, not a real controller\n"
-         "  prbs, multisine  open-loop excitation of the actuators (+-100 N), to record an identification experiment";
+  std::string h = "guide-shoe controller:";
+  for (const auto& e : controller_entries()) {
+    std::string name = e.name;
+    name.resize(std::max<size_t>(name.size() + 1, 12), ' ');
+    h += "\n  " + name + e.help;
+  }
+  return h;
 }
 
 std::unique_ptr<Controller> make_controller(const std::string& name, const CarParameters& p,
                                             const ControllerSetup& s) {
-  if (name == "passive") return std::make_unique<PassiveController>();
-  if (name == "prbs" || name == "multisine")
-    return std::make_unique<ExcitationController>(
-        name == "prbs" ? ExcitationController::Kind::Prbs : ExcitationController::Kind::Multisine, 100.0, s.seed);
-  if (name == "lqg" || name == "ga-lqr" || name == "lqr-oracle") {
-    const DesignModel dm = analytic_design_model(p, s.control_period_s, s.actuator_lag_s);
-    return std::make_unique<LqgController>(dm, p, s.lqr, s.noise, name == "lqr-oracle", name);
-  }
-  if (is_im_smc(name)) {
-    if (!s.identified) throw std::invalid_argument(name + " needs an identified model");
-    ImSmcOptions o = s.smc;
-    o.rail_map = name == "im-smc-map";
-    return std::make_unique<ImSmcController>(*s.identified, s.identified_outputs, p, s.control_period_s,
-                                             s.actuator_lag_s, s.noise, o);
-  }
-  throw std::invalid_argument("unknown controller '" + name + "'");
+  return controller_entry(name).make(p, s);
 }
 
 }  // namespace elevsim

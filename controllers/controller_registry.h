@@ -1,9 +1,12 @@
 #pragma once
-// The controllers elevsim knows by name (--controller NAME), and what each
-// needs to be built: the control period, the actuator lag, the noise it
-// assumes, LQR weights (tuned ones for ga-lqr) and, for im-smc, an identified
-// model. Preparing those (tuning, identification) is done before, by the caller.
+// The controllers elevsim knows by name: the only list of them. Each entry says
+// what the controller is, what it needs before it can be built (tuned LQR
+// weights, an identified model), what it takes (a rail map, adaptation) and how
+// to build it. Commands read these properties; they never compare names.
+// Adding a controller is its own file plus one entry in controller_registry.cc
+// (the model: MJPC's planner and task lists).
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -13,26 +16,48 @@
 #include "controllers/hankel_toeplitz_model.h"
 #include "controllers/im_smc_controller.h"
 #include "controllers/lqg_controller.h"
+#include "controllers/instrumentation.h"
 
 namespace elevsim {
 
+// what a controller is built from; the preparation (tuning, identification)
+// that fills it is done before, by the caller
 struct ControllerSetup {
   double control_period_s = 1e-3;
-  double actuator_lag_s = 0.005;  // the actuator lag the design models assume (s)
+  double actuator_lag_s = kDefaultActuatorLag_s;  // the actuator lag the design models assume (s)
   NoiseModel noise;
-  LqrWeights lqr;                 // lqg, lqr-oracle; ga-lqr: the tuned weights
-  std::optional<DiscreteStateSpace> identified;  // im-smc: the identified model (inputs u1..4, xr1..4)
+  LqrWeights lqr;                 // LQR designs; tuned ones when the entry needs them
+  std::optional<DiscreteStateSpace> identified;  // the identified model (inputs u1..4, xr1..4)
   std::vector<std::string> identified_outputs;
-  uint64_t seed = 1;              // prbs, multisine: the excitation's seed
-  ImSmcOptions smc;               // im-smc: the law's parameters
+  uint64_t seed = 1;              // excitations: their seed
+  ImSmcOptions smc;               // the sliding-mode law's parameters
 };
 
+struct ControllerEntry {
+  std::string name;
+  std::string help;      // one line: what it is
+  bool baseline = false;        // the passive car the reductions are taken against
+  bool reference_only = false;  // reads the engine's true state: a labelled reference
+  bool excitation = false;      // open-loop actuator excitation, for identification records
+  bool needs_tuned_lqr_weights = false;  // LQR weights tuned by the GA (or a --weights file)
+  bool needs_identified_model = false;   // a model identified on the car (or an identified_model.json)
+  bool uses_rail_map = false;            // takes the rail at the rollers from a rail map
+  bool supports_adaptation = false;      // can estimate the car's mass and inertia online (--adapt)
+  // throws std::invalid_argument for a setup it cannot use
+  std::function<std::unique_ptr<Controller>(const CarParameters&, const ControllerSetup&)> make;
+};
+
+// every controller, in the order help texts list them
+const std::vector<ControllerEntry>& controller_entries();
+// throws std::invalid_argument naming the known controllers for an unknown name
+const ControllerEntry& controller_entry(const std::string& name);
+bool is_controller(const std::string& name);
 std::vector<std::string> controller_names();
-// im-smc and im-smc-map: the controllers built on an identified model
-bool is_im_smc(const std::string& name);
-// one line per controller: name, what it is, what it measures
+// the names whose entry has the property, e.g. controllers_where(&ControllerEntry::uses_rail_map)
+std::vector<std::string> controllers_where(bool ControllerEntry::*property);
+// the entries' help lines, aligned
 std::string controller_help();
-// throws std::invalid_argument for an unknown name or a setup it cannot use
+// controller_entry(name).make(p, setup)
 std::unique_ptr<Controller> make_controller(const std::string& name, const CarParameters& p,
                                             const ControllerSetup& setup = {});
 

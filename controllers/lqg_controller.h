@@ -18,6 +18,7 @@
 
 #include "controllers/control_design_model.h"
 #include "controllers/controller.h"
+#include "controllers/instrumentation.h"
 
 namespace elevsim {
 
@@ -30,9 +31,9 @@ struct LqrWeights {
   double r = 0.01;                                                       // on (u / 100 N)^2
 };
 
-// what the Kalman filter assumes of the noise (the defaults of the host)
-struct NoiseModel {
-  double accel = 1e-4, tilt = 1e-7, rate = 1e-5, gap = 1e-7;  // one-sided densities, as SensorNoise
+// what the Kalman filter assumes of the noise: the sensors' densities (by default
+// the ones the host adds) and the rail it cannot measure
+struct NoiseModel : SensorDensities {
   double rail_rms_m = 1.9e-4;       // rail displacement at a roller (m)
   double rail_rate_rms_mps = 2.1e-2;  // its rate (m/s)
 };

@@ -16,6 +16,7 @@ add_library(elevsim_plugin STATIC
   engine_model.cc
   controller_host.cc
   engine_simulation.cc
+  simulation_error.cc
   engine_linearization.cc
   crosscheck.cc
   identification_experiment.cc

@@ -37,18 +37,15 @@
 
 #include "controllers/controller.h"
 #include "plugin/engine_model.h"
+#include "controllers/instrumentation.h"
 #include "plugin/rail_profile.h"
 
 namespace elevsim {
 
-// one-sided noise densities of the car's sensors
-struct SensorNoise {
+// the noise the host adds to the car's sensors: the densities of
+// controllers/instrumentation.h (the force sensors on a random stream of their own)
+struct SensorNoise : SensorDensities {
   bool on = true;
-  double accel = 1e-4;     // accelerometers (m/s^2/sqrt(Hz)): 10 ug/sqrt(Hz), a servo accelerometer
-  double tilt = 1e-7;      // tilt sensor (rad/sqrt(Hz))
-  double rate = 1e-5;      // rate gyro (rad/s/sqrt(Hz))
-  double gap = 1e-7;       // roller gap sensors (m/sqrt(Hz)): an eddy-current probe
-  double force = 0.02;     // actuator force sensors (N/sqrt(Hz)): a load cell (its own random stream)
   uint64_t seed = 1;       // same seed, same noise
 };
 
@@ -66,7 +63,7 @@ struct HostOptions {
   double control_rate_hz = 1000;  // controller tick rate (Hz); 1/rate must be a multiple of the timestep
   SensorNoise noise;
   double delay_s = 0;             // measurement delay (s), whole control periods
-  double actuator_lag_s = 0.005;  // first-order actuator time constant (s); 0: none
+  double actuator_lag_s = kDefaultActuatorLag_s;  // first-order actuator time constant (s); 0: none
   RailMapOptions rail_map;
 };
 

@@ -1,9 +1,12 @@
 #include "plugin/engine_simulation.h"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "analysis/input_error.h"
+#include "controllers/car_state_space.h"
+#include "controllers/integrator_stability.h"
 
 namespace elevsim {
 
@@ -32,6 +35,39 @@ std::string timeseries_unit(const std::string& c) {
   return "m";
 }
 
+void check_timestep_stability(const EngineModel& engine) {
+  const mjModel* m = engine.model();
+  const double h = m->opt.timestep;
+  const Integrator method = m->opt.integrator == mjINT_RK4 ? Integrator::Rk4 : Integrator::SemiImplicitEuler;
+  const StabilityCheck c = check_integrator_stability(make_state_space(engine.parameters()).A, h, method);
+  if (c.stable) return;
+  char msg[400];
+  std::snprintf(msg, sizeof msg,
+                "the timestep %g s is too long for the car's stiffest mode at %.4g Hz: %s is stable only below "
+                "%.4g Hz at this step (the longest stable timestep for this car is %.3g s); lower the timestep in "
+                "the MJCF, or check --mass and --inertia",
+                h, c.stiffest_hz, method == Integrator::Rk4 ? "RK4" : "semi-implicit Euler", c.limit_hz,
+                c.largest_stable_h);
+  throw SimulationError(msg);
+}
+
+namespace {
+
+void check_bounds(const mjtNum* sd, const EngineIndices& x, const PhysicalBounds& b, double t) {
+  char at[48];
+  std::snprintf(at, sizeof at, " at t = %.4f s", t);
+  auto out = [&](double v, double limit, const char* what, const char* unit) {
+    if (std::abs(v) > limit)
+      throw SimulationError(std::string(what) + " " + std::to_string(v) + " " + unit + at + " is beyond the bound " +
+                            std::to_string(limit) + " " + unit + " a guided car cannot leave: the run diverged");
+  };
+  out(sd[x.s_car_x], b.car_displacement_m, "the car displacement x_c", "m");
+  out(sd[x.s_tilt], b.tilt_rad, "the car tilt theta", "rad");
+  for (int i = 0; i < 4; ++i) out(sd[x.s_roller_x[i]], b.roller_displacement_m, "a roller displacement", "m");
+}
+
+}  // namespace
+
 Table simulate_engine(const EngineModel& engine, Controller* controller, const RailExcitation& rail,
                       const SimulationOptions& opt) {
   const mjModel* m = engine.model();
@@ -53,6 +89,7 @@ Table simulate_engine(const EngineModel& engine, Controller* controller, const R
     throw InputError("--sample-rate: 1/rate must be a multiple of the timestep " + std::to_string(h) + " s");
   const long every = std::lround(ratio);
   const long steps = std::lround(opt.duration_s / h);
+  if (opt.check_stability) check_timestep_stability(engine);
 
   DataPtr data = engine.make_data();
   mjData* d = data.get();
@@ -77,11 +114,16 @@ Table simulate_engine(const EngineModel& engine, Controller* controller, const R
       mj_setConst(mm, scratch.get());
     }
     mj_step(m, d);  // forward at t = s h (sensors), then integrate to (s + 1) h
-    if (d->warning[mjWARN_BADQACC].number > 0 || !std::isfinite(d->qpos[x.qpos_x]))
-      throw std::runtime_error("the simulation diverged at t = " + std::to_string(s * h) + " s");
+    // MuJoCo's reset on a bad state also zeroes the time: a step that does not
+    // end at (s + 1) h was reset, whatever the warning counters say
+    if (std::abs(d->time - (s + 1) * h) > 0.25 * h)
+      throw SimulationError("MuJoCo reset the state at t = " + std::to_string(s * h) +
+                            " s (a bad position, velocity or acceleration): the run diverged");
+    check_engine_state(m, d, s * h);
     if (s % every == 0) {
       const double t = s * h;
       const mjtNum* sd = d->sensordata;
+      check_bounds(sd, x, opt.bounds, t);
       rail.at(t, r);
       size_t k = 0;
       auto put = [&](double v) { col[k++].push_back(v); };
@@ -109,6 +151,7 @@ Table simulate_engine(const EngineModel& engine, Controller* controller, const R
     if (opt.progress && s % 2000 == 0) opt.progress(static_cast<double>(s) / steps);
   }
   if (opt.progress) opt.progress(1.0);
+  if (opt.warnings) *opt.warnings = engine_warnings(d);
   Table t;
   for (size_t j = 0; j < names.size(); ++j) t.add(names[j], std::move(col[j]));
   for (size_t j = 0; j < opt.extra.size(); ++j) t.add(opt.extra[j].name, std::move(col[names.size() + j]));

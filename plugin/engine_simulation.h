@@ -11,6 +11,7 @@
 #include "plugin/controller_host.h"
 #include "plugin/engine_model.h"
 #include "plugin/rail_profile.h"
+#include "plugin/simulation_error.h"
 
 namespace elevsim {
 
@@ -35,7 +36,15 @@ struct SimulationOptions {
   std::function<void(double fraction)> progress;  // called now and then with 0..1
   LoadChange load_change;          // the run gets its own copy of the model if set
   std::vector<ExtraColumn> extra;  // appended after the columns below
+  PhysicalBounds bounds;           // the car leaving these is a SimulationError
+  bool check_stability = true;     // refuse a timestep the integrator cannot be stable at
+  // filled, when given, with MuJoCo's warnings of the run (engine_warnings)
+  std::vector<std::string>* warnings = nullptr;
 };
+
+// throws SimulationError when the engine's integrator cannot be stable at its
+// timestep on the loaded car's analytic model (its stiffest mode, in Hz, named)
+void check_timestep_stability(const EngineModel& engine);
 
 // Columns (SI units): t (s); x_c (m); theta (rad); a_com, a_floor (m/s^2, lateral
 // kinematic acceleration in the shaft frame); theta_ddot (rad/s^2); x1..x4 (m,
@@ -44,7 +53,8 @@ struct SimulationOptions {
 // (m/s^2, body-fixed accelerometers, which also read -g sin(theta)); gap1..gap4
 // (m, roller relative to the car at its mount, x_i - x_c - h_i theta); power (W,
 // sum over the actuators of |u_i v_i|, v_i the stroke rate).
-// Throws std::runtime_error if the simulation diverges.
+// Throws SimulationError, naming the time and the cause, if MuJoCo had to reset
+// the state, the state is not finite, or the car leaves opt.bounds.
 Table simulate_engine(const EngineModel& engine, Controller* controller, const RailExcitation& rail,
                       const SimulationOptions& opt);
 

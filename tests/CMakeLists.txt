@@ -1,19 +1,29 @@
 include(GoogleTest)
 
-# MuJoCo-free tests: the analytic model, discretisation, analysis, rails
-add_executable(elevsim_unit_tests
+# controllers/ alone: the analytic model, discretisation, estimators, control
+# laws. Linked with elevsim_controllers only, so the linker checks that
+# controllers/ never needs the engine.
+add_executable(elevsim_controller_tests
   car_dynamics_test.cc
   discretization_test.cc
   modal_analysis_test.cc
+  rls_test.cc
+  riccati_test.cc
+  integrator_stability_test.cc
+  control_test.cc
+)
+target_link_libraries(elevsim_controller_tests PRIVATE elevsim_controllers GTest::gtest_main)
+gtest_discover_tests(elevsim_controller_tests DISCOVERY_TIMEOUT 60)
+
+# MuJoCo-free tests of analysis/ and of the rail generators (plugin/'s
+# engine-free part), and the identification on generated rails
+add_executable(elevsim_unit_tests
   indicators_test.cc
   rail_profile_test.cc
   csv_table_test.cc
   seed_statistics_test.cc
   ride_quality_test.cc
   identification_test.cc
-  rls_test.cc
-  riccati_test.cc
-  control_test.cc
 )
 target_link_libraries(elevsim_unit_tests PRIVATE elevsim_plugin GTest::gtest_main)
 gtest_discover_tests(elevsim_unit_tests DISCOVERY_TIMEOUT 60)
@@ -21,13 +31,16 @@ gtest_discover_tests(elevsim_unit_tests DISCOVERY_TIMEOUT 60)
 # engine tests: MuJoCo model against the analytic model, callback routing, CLI
 add_executable(elevsim_engine_tests
   engine_model_test.cc
+  divergence_test.cc
   crosscheck_test.cc
   controller_host_test.cc
   adaptation_test.cc
   rail_map_test.cc
   online_identification_test.cc
   cli_test.cc
+  benchmark_cli_test.cc
   sweep_resume_test.cc
+  identify_time_base_test.cc
   render_test.cc
   mujoco_fixture_test.cc
 )
@@ -36,3 +49,4 @@ target_compile_definitions(elevsim_engine_tests PRIVATE
 add_dependencies(elevsim_engine_tests elevsim)
 target_link_libraries(elevsim_engine_tests PRIVATE elevsim_plugin elevsim_render GTest::gtest_main)
 gtest_discover_tests(elevsim_engine_tests DISCOVERY_TIMEOUT 60)
+add_subdirectory(fuzz)

@@ -138,6 +138,39 @@ TEST(Cli, BadInputExitsWithStatus2AndWritesNothing) {
   expect_usage_error("", "", out);
 }
 
+TEST(Cli, RangeErrorsNameTheFlagTheRangeAndTheUnitInOneLine) {
+  const fs::path out = scratch("range");
+  for (const auto& [args, says] : std::vector<std::pair<std::string, std::string>>{
+           {"run --mass -5", "--mass: -5 is not allowed: must be positive (kg)"},
+           {"run --inertia 0", "--inertia: 0 is not allowed: must be positive (kg m^2)"},
+           {"run --delay nan", "--delay: nan is not allowed: must be zero or positive (s)"},
+           {"run --rail-map-shift 0.5", "--rail-map-shift: 0.5 is not allowed: must be in [-0.1, 0.1] (s)"},
+           {"run --online-id-p 2.5", "--online-id-p: 2.5 is not allowed: must be a whole number in 1..20 (samples)"},
+           {"ride --data x.csv --column a --lowpass abc", "--lowpass: 'abc' is not a number: must be positive (Hz)"}}) {
+    const Result r = run(args + " --out " + out.string());
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_NE(r.output.find(says), std::string::npos) << args << "\n" << r.output;
+    // no help text after the error, no bound written out in hundreds of digits
+    EXPECT_EQ(r.output.find("OPTIONS"), std::string::npos) << r.output;
+    EXPECT_LT(r.output.size(), 240u) << r.output;
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
+TEST(CliRun, ACarTheIntegratorCannotHoldExitsWithStatus3AndWritesNothing) {
+  // a car of 1e-9 kg, or of 1e-6 kg m^2, has modes far beyond what RK4 holds at 0.5 ms
+  for (const std::string& car : {std::string("--mass 1e-9"), std::string("--inertia 1e-6")}) {
+    const fs::path out = scratch("unstable");
+    const Result r = run("run " + car + " --duration 2 --warmup 1 --out " + out.string());
+    EXPECT_EQ(r.status, 3) << car << "\n" << r.output;
+    EXPECT_NE(r.output.find("the timestep 0.0005 s is too long for the car's stiffest mode at"), std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("Hz"), std::string::npos);
+    EXPECT_FALSE(fs::exists(out / "metrics.json")) << car;
+    EXPECT_FALSE(fs::exists(out)) << car;
+  }
+}
+
 TEST(Cli, HelpExplainsEveryFlag) {
   const Result r = run("run --help");
   EXPECT_EQ(r.status, 0);
@@ -301,8 +334,8 @@ TEST(CliRun, AdaptiveImSmcFollowsALoadChange) {
   expect_usage_error("run --load-change 20 --duration 12" + o, "--load-change", bad_out);
   expect_usage_error("run --load-change 5 --mass 2500" + o, "--load-change", bad_out);
   expect_usage_error("run --adapt maybe" + o, "--adapt", bad_out);
-  expect_usage_error("run --adapt on --controller lqg" + o, "--adapt on is for --controller im-smc", bad_out);
-  expect_usage_error("compare --controllers passive,lqg --adapt on" + o, "--adapt on is for the controllers im-smc and im-smc-map", bad_out);
+  expect_usage_error("run --adapt on --controller lqg" + o, "--adapt on is for im-smc or im-smc-map: name one with --controller", bad_out);
+  expect_usage_error("compare --controllers passive,lqg --adapt on" + o, "--adapt on is for im-smc or im-smc-map: name one with --controllers", bad_out);
   expect_usage_error("run --controller im-smc --adapt on --smc adapt_window=2.5" + o,
                      "--smc: adapt_window must be a whole number in 1..127", bad_out);
   expect_usage_error("run --controller im-smc --adapt on --smc adapt_passes=1e300" + o, "adapt_passes", bad_out);
@@ -327,8 +360,8 @@ TEST(CliCompare, RailMapVariantBesideImSmcOnOneIdentifiedModel) {
   expect_usage_error("compare --controllers im-smc-map --rail-map-shift nan --out " + bad, "--rail-map-shift", bad);
   expect_usage_error("compare --controllers im-smc-map --rail-map-shift 5 --out " + bad, "--rail-map-shift", bad);
   expect_usage_error("compare --controllers im-smc-map --smc map_feedforward=1.5 --out " + bad, "map_feedforward", bad);
-  expect_usage_error("compare --controllers im-smc --smc map_feedforward=0.5 --out " + bad, "is for the controller im-smc-map", bad);
-  expect_usage_error("run --controller im-smc --smc map_feedforward=0.5 --out " + bad, "is for --controller im-smc-map", bad);
+  expect_usage_error("compare --controllers im-smc --smc map_feedforward=0.5 --out " + bad, "--smc map_feedforward is for im-smc-map: name one with --controllers", bad);
+  expect_usage_error("run --controller im-smc --smc map_feedforward=0.5 --out " + bad, "--smc map_feedforward is for im-smc-map: name one with --controller", bad);
 }
 
 TEST(CliRun, OnlineIdentificationWatchesTheRunInTheCallback) {
@@ -395,27 +428,30 @@ TEST(CliIdentify, FromRecordedDataHoldsOutTheEnd) {
   EXPECT_EQ(j["table1_column"], "a_com");
   EXPECT_GE(j["fit_percent"]["a_com"].get<double>(), 90.0);
   EXPECT_NEAR(j["table1"]["identified"]["rms"].get<double>() / j["table1"]["measured"]["rms"].get<double>(), 1.0, 0.05);
-  // the same record with a sample-time flag instead of the time column
-  const fs::path out2 = scratch("identify_data_dt");
-  ASSERT_EQ(run("identify --data " + csv + " --dt 0.002 --time t --inputs u1,u2,u3,u4,xr1,xr2,xr3,xr4 "
-                "--outputs x_c,theta,a_com --holdout 0.25 --out " + out2.string()).status, 0);
-  const auto j2 = nlohmann::json::parse(std::ifstream(out2 / "identification.json"));
-  EXPECT_EQ(j2["fit_percent"], j["fit_percent"]);
+  // the same record with --sample-time instead of the time column, and with a --dt that equals its step
+  for (const std::string time_base : {"--sample-time 0.002", "--dt 0.002 --time t"}) {
+    const fs::path out2 = scratch("identify_data_dt");
+    ASSERT_EQ(run("identify --data " + csv + " " + time_base + " --inputs u1,u2,u3,u4,xr1,xr2,xr3,xr4 "
+                  "--outputs x_c,theta,a_com --holdout 0.25 --out " + out2.string()).status, 0) << time_base;
+    const auto j2 = nlohmann::json::parse(std::ifstream(out2 / "identification.json"));
+    EXPECT_EQ(j2["fit_percent"], j["fit_percent"]) << time_base;
+  }
 }
 
 TEST(CliIdentify, BadRecordsExitWithStatus2) {
   const fs::path out = scratch("identify_data_bad");
   const std::string o = " --out " + out.string();
-  const fs::path ok = scratch("rec_ok.csv"), gap = scratch("rec_gap.csv"), nan = scratch("rec_nan.csv");
+  const fs::path ok = scratch("rec_ok.csv"), gap = scratch("rec_gap.csv"), nan = scratch("rec_nan.csv"),
+                 back = scratch("rec_back.csv"), same = scratch("rec_same.csv");
   {
-    std::ofstream a(ok), b(gap), c(nan);
-    a << "t,u,y\n";
-    b << "t,u,y\n";
-    c << "t,u,y\n";
+    std::ofstream a(ok), b(gap), c(nan), d(back), e(same);
+    for (std::ofstream* f : {&a, &b, &c, &d, &e}) *f << "t,u,y\n";
     for (int k = 0; k < 400; ++k) {
       a << k * 0.01 << "," << std::sin(k * 0.3) << "," << std::cos(k * 0.2) << "\n";
       b << (k < 200 ? k * 0.01 : k * 0.01 + 0.005) << "," << std::sin(k * 0.3) << ",0\n";
       c << k * 0.01 << "," << (k == 37 ? "nan" : "0.5") << ",1\n";
+      d << (k == 300 ? 2.5 : k * 0.01) << ",0.5,1\n";
+      e << (k == 300 ? 2.99 : k * 0.01) << ",0.5,1\n";
     }
   }
   expect_usage_error("identify --data " + ok.string() + " --inputs u --outputs z" + o, "no column 'z'", out);
@@ -424,6 +460,20 @@ TEST(CliIdentify, BadRecordsExitWithStatus2) {
   expect_usage_error("identify --data " + ok.string() + " --inputs u --outputs y --time w" + o, "no column 'w'", out);
   expect_usage_error("identify --data " + gap.string() + " --inputs u --outputs y" + o, ":202: time column", out);
   expect_usage_error("identify --data " + nan.string() + " --inputs u --outputs y" + o, ":39", out);
+  expect_usage_error("identify --data " + back.string() + " --inputs u --outputs y" + o,
+                     back.string() + ":302: time column 't' does not increase strictly", out);
+  expect_usage_error("identify --data " + same.string() + " --inputs u --outputs y" + o,
+                     same.string() + ":302: time column 't' does not increase strictly", out);
+  // --dt decimates the time column's 0.01 s: a non-multiple or a shorter one is refused
+  expect_usage_error("identify --data " + ok.string() + " --inputs u --outputs y --dt 0.015" + o,
+                     "--dt 0.015 s is not a whole multiple", out);
+  expect_usage_error("identify --data " + ok.string() + " --inputs u --outputs y --dt 0.005" + o,
+                     "--dt 0.005 s is shorter than the sample time", out);
+  expect_usage_error("identify --data " + ok.string() + " --inputs u --outputs y --dt 0.02" + o,
+                     "200 samples after decimation by 2 are too few", out);
+  expect_usage_error("identify --data " + ok.string() + " --inputs u --outputs y --time t --sample-time 0.01" + o,
+                     "--sample-time is for a record without a time column", out);
+  expect_usage_error("identify --sample-time 0.01" + o, "--sample-time is for a record (--data)", out);
 }
 
 TEST(CliRender, OneSecondClipAndSnapshot) {

@@ -1,0 +1,62 @@
+#include "apps/flag_checks.h"
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+
+namespace elevsim {
+
+namespace {
+
+std::string number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+std::string in_unit(const std::string& unit) { return unit.empty() ? "" : " (" + unit + ")"; }
+
+// parses the whole text as a number; empty string when it is none
+std::string parse(const std::string& in, double& v) {
+  try {
+    size_t end = 0;
+    v = std::stod(in, &end);
+    if (end == in.size()) return {};
+  } catch (const std::exception&) {
+  }
+  return "'" + in + "' is not a number";
+}
+
+// a validator: `allowed` tells whether a finite value passes, `range` says which do
+CLI::Validator numeric(std::function<bool(double)> allowed, const std::string& range) {
+  return CLI::Validator(
+      [allowed, range](std::string& in) -> std::string {
+        double v = 0;
+        if (std::string e = parse(in, v); !e.empty()) return e + ": must be " + range;
+        if (!std::isfinite(v) || !allowed(v)) return in + " is not allowed: must be " + range;
+        return {};
+      },
+      range);
+}
+
+}  // namespace
+
+CLI::Validator positive(const std::string& unit) {
+  return numeric([](double v) { return v > 0; }, "positive" + in_unit(unit));
+}
+
+CLI::Validator non_negative(const std::string& unit) {
+  return numeric([](double v) { return v >= 0; }, "zero or positive" + in_unit(unit));
+}
+
+CLI::Validator within(double lo, double hi, const std::string& unit) {
+  return numeric([lo, hi](double v) { return v >= lo && v <= hi; },
+                 "in [" + number(lo) + ", " + number(hi) + "]" + in_unit(unit));
+}
+
+CLI::Validator whole_within(long lo, long hi, const std::string& unit) {
+  return numeric([lo, hi](double v) { return v == std::floor(v) && v >= lo && v <= hi; },
+                 "a whole number in " + std::to_string(lo) + ".." + std::to_string(hi) + in_unit(unit));
+}
+
+}  // namespace elevsim
