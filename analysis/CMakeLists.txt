@@ -4,6 +4,7 @@ add_library(elevsim_analysis STATIC
   atomic_output.cc
   csv_table.cc
   seed_statistics.cc
+  decimation.cc
   welch_psd.cc
   indicators.cc
   gnuplot.cc

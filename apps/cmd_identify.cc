@@ -6,6 +6,7 @@
 
 #include "analysis/atomic_output.h"
 #include "analysis/csv_table.h"
+#include "analysis/decimation.h"
 #include "analysis/gnuplot.h"
 #include "analysis/indicators.h"
 #include "analysis/input_error.h"
@@ -14,6 +15,7 @@
 #include "apps/controller_preparation.h"
 #include "apps/progress_bar.h"
 #include "controllers/lifted_identification.h"
+#include "controllers/modal_analysis.h"
 #include "plugin/identification_experiment.h"
 
 namespace elevsim {
@@ -34,8 +36,9 @@ struct IdentifyArgs {
   std::string out = "elevsim-identify";
   // recorded data instead of the engine
   std::string data, data_outputs, time_column;
-  bool dt_given = false;
-  bool inputs_given = false;  // --inputs on the command line  // --dt on the command line (with --data: the record's sample time)
+  double sample_time_s = 0;  // --sample-time: a record without a time column (0: not given)
+  bool dt_given = false;      // --dt on the command line (with --data: decimate to it)
+  bool inputs_given = false;  // --inputs on the command line
   double holdout = 0.3;
 };
 
@@ -47,6 +50,8 @@ struct Records {
   nlohmann::json validation;
   std::string describe;
   double car_mass_kg = 0, car_inertia_kgm2 = 0;  // the engine car's (0 for recorded data)
+  double record_sample_time_s = 0.001;  // the samples each identification sample averages (s)
+  int decimation = 1;                   // how many of them (1: point samples of a record)
 };
 
 
@@ -112,6 +117,47 @@ std::vector<std::string> names_list(const std::string& s, const char* flag) {
   return v;
 }
 
+// The record's sample time: its time column's (--time, else the first column),
+// or --sample-time for a record without one. Never --dt.
+struct TimeBase {
+  double ts = 0;  // the record's sample time (s)
+  int m = 1;      // block means of m samples give the identification sample time m ts
+  std::string source;
+};
+
+TimeBase time_base(const IdentifyArgs& a, const Table& t) {
+  TimeBase b;
+  if (a.sample_time_s > 0) {
+    if (!a.time_column.empty())
+      throw InputError("--sample-time is for a record without a time column; --time names one (" + a.time_column +
+                       "): give one or the other");
+    b.ts = a.sample_time_s;
+    b.source = "--sample-time";
+  } else {
+    const std::string tc = a.time_column.empty() ? t.names.at(0) : a.time_column;
+    if (!t.has(tc)) throw InputError("--time: " + a.data + " has no column '" + tc + "'");
+    b.ts = record_sample_time(t.column(tc), t.lines, a.data, tc);
+    b.source = "time column '" + tc + "'";
+  }
+  if (!a.dt_given) return b;
+  if (!(a.exp.dt > 0)) throw InputError("--dt must be positive (s)");
+  b.m = whole_multiple(a.exp.dt, b.ts);
+  char msg[400];
+  if (a.exp.dt < b.ts * (1 - kWholeMultipleTolerance)) {
+    std::snprintf(msg, sizeof msg, "--dt %g s is shorter than the sample time of %s, %.9g s (%s): --dt decimates, "
+                  "it does not set the sample time%s", a.exp.dt, a.data.c_str(), b.ts, b.source.c_str(),
+                  a.sample_time_s > 0 ? "" : " (a record without a time column takes --sample-time)");
+    throw InputError(msg);
+  }
+  if (b.m == 0) {
+    std::snprintf(msg, sizeof msg, "--dt %g s is not a whole multiple of the sample time of %s, %.9g s (%s; "
+                  "nearest: %.9g or %.9g s)", a.exp.dt, a.data.c_str(), b.ts, b.source.c_str(),
+                  std::floor(a.exp.dt / b.ts) * b.ts, std::ceil(a.exp.dt / b.ts) * b.ts);
+    throw InputError(msg);
+  }
+  return b;
+}
+
 // a recorded CSV: the first part trains, the last `holdout` validates; the
 // identified model runs free over the whole record and is scored on the holdout
 Records data_records(const IdentifyArgs& a) {
@@ -121,8 +167,8 @@ Records data_records(const IdentifyArgs& a) {
   bool header = false;
   const Table t = read_csv(a.data, &header);
   if (!header) throw InputError(a.data + ": the first row must name the columns");
-  const double dt = a.dt_given ? a.exp.dt : uniform_sample_time(t, a.data, a.time_column);
-  if (!(dt > 0)) throw InputError("--dt must be positive (s)");
+  const TimeBase tb = time_base(a, t);
+  const double dt = tb.m * tb.ts;
   Records r;
   auto fill = [&](const std::vector<std::string>& cols, const char* flag, Eigen::MatrixXd& M,
                   std::vector<std::string>& names) {
@@ -133,16 +179,19 @@ Records data_records(const IdentifyArgs& a) {
       for (size_t k = 0; k < c.size(); ++k) M(k, j) = c[k];
       names.push_back(cols[j]);
     }
+    M = block_means(M, tb.m);  // inputs and outputs alike
   };
   ExperimentData all;
   all.dt = dt;
   fill(names_list(a.inputs, "--inputs"), "--inputs", all.F, all.input_names);
   fill(names_list(a.data_outputs, "--outputs"), "--outputs", all.Y, all.output_names);
   all.output_units.assign(all.output_names.size(), "as recorded");
-  const long n = static_cast<long>(t.rows()), split = std::lround(n * (1 - a.holdout));
+  const long n = all.F.rows(), split = std::lround(n * (1 - a.holdout));
   if (split < 200 || n - split < 100)
-    throw InputError(a.data + ": " + std::to_string(n) + " samples are too few (at least 200 to train and 100 to "
-                     "validate with --holdout " + std::to_string(a.holdout) + ")");
+    throw InputError(a.data + ": " + std::to_string(n) + " samples" +
+                     (tb.m > 1 ? " after decimation by " + std::to_string(tb.m) : std::string()) +
+                     " are too few (at least 200 to train and 100 to validate with --holdout " +
+                     std::to_string(a.holdout) + ")");
   r.train.dt = dt;
   r.train.F = all.F.topRows(split);
   r.train.Y = all.Y.topRows(split);
@@ -151,11 +200,16 @@ Records data_records(const IdentifyArgs& a) {
   r.train.output_units = all.output_units;
   r.valid = all;
   r.eval_from = r.table1_from = split;
+  r.record_sample_time_s = tb.ts;
+  r.decimation = tb.m;
   r.validation = {{"data", a.data}, {"holdout", a.holdout}, {"validation_from_s", split * dt},
-                  {"samples_total", n}};
+                  {"samples_total", n}, {"record_samples", t.rows()}, {"record_sample_time_s", tb.ts},
+                  {"record_sample_time_from", tb.source},
+                  {"decimation", {{"factor", tb.m}, {"method", tb.m > 1 ? "block_mean" : "none"}}}};
   r.describe = "the last " + std::to_string(static_cast<int>(std::lround(100 * a.holdout))) + "% of " + a.data;
-  std::printf("elevsim identify: %s, %ld samples at dt %g s, inputs %s, outputs %s, holdout %g\n", a.data.c_str(), n,
-              dt, a.inputs.c_str(), a.data_outputs.c_str(), a.holdout);
+  std::printf("elevsim identify: %s, %zu samples at %g s (%s)", a.data.c_str(), t.rows(), tb.ts, tb.source.c_str());
+  if (tb.m > 1) std::printf(", block means of %d: %ld samples at dt %g s", tb.m, n, dt);
+  std::printf(", inputs %s, outputs %s, holdout %g\n", a.inputs.c_str(), a.data_outputs.c_str(), a.holdout);
   return r;
 }
 
@@ -164,6 +218,7 @@ Eigen::MatrixXd from_row(const Eigen::MatrixXd& M, long k) { return M.bottomRows
 int run(IdentifyArgs a) {
   OutputFolder out(a.out);
   ProgressBar bar("identification");
+  if (a.data.empty() && a.sample_time_s > 0) throw InputError("--sample-time is for a record (--data)");
   const Records rec = a.data.empty() ? engine_records(a, bar) : data_records(a);
   const ExperimentData& train = rec.train;
   const ExperimentData& valid = rec.valid;
@@ -240,6 +295,8 @@ int run(IdentifyArgs a) {
   j["singular_values"] = std::vector<double>(real.singular_values.data(),
                                              real.singular_values.data() + std::min<long>(20, real.singular_values.size()));
   j["reflected_poles"] = real.reflected_poles;
+  const std::vector<Mode> modes = discrete_modes(real.model.A, train.dt);
+  for (const Mode& m : modes) j["modes"].push_back({{"frequency_hz", m.frequency_hz}, {"zeta", m.zeta}});
   j["fit_percent"] = fits(fit_sub, train.output_names);
   j["fit_percent_eq15_baseline"] = fits(fit_ls, train.output_names);
   j["eq15_free_run_spectral_radius"] = ls.free_run_radius();
@@ -256,10 +313,12 @@ int run(IdentifyArgs a) {
   model["inputs"] = train.input_names;
   model["outputs"] = train.output_names;
   model["load"] = a.data.empty() ? a.car.load.load : "recorded: " + a.data;
-  // the engine experiment averages 1 ms samples over each dt; a record is taken as point samples
-  model["output_sampling"] = a.data.empty() ? "block_mean" : "point";
+  // the engine experiment averages 1 ms samples over each dt, a record decimated by --dt its own samples; a
+  // record at its own sample time is taken as point samples
+  const bool block_mean = a.data.empty() || rec.decimation > 1;
+  model["output_sampling"] = block_mean ? "block_mean" : "point";
+  if (block_mean) model["block_mean_subsample_s"] = rec.record_sample_time_s;
   if (a.data.empty()) {
-    model["block_mean_subsample_s"] = 0.001;
     model["car_mass_kg"] = rec.car_mass_kg;  // the car the model describes (for --adapt)
     model["car_inertia_kgm2"] = rec.car_inertia_kgm2;
   }
@@ -285,6 +344,9 @@ int run(IdentifyArgs a) {
 
   std::printf("  model order %d (singular values %.3g %.3g ... %.3g | %.3g), p = %d\n", n, real.singular_values(0),
               real.singular_values(1), real.singular_values(n - 1), real.singular_values(n), p);
+  std::printf("  modes (Hz, damping):");
+  for (const Mode& m : modes) std::printf(" %.4g (%.3g)", m.frequency_hz, m.zeta);
+  std::printf("\n");
   std::printf("  free-run fit on %s, %%:\n  %-12s %12s %14s\n", rec.describe.c_str(), "output", "identified",
               "Eq.15 baseline");
   for (int o = 0; o < ny; ++o)
@@ -316,8 +378,9 @@ Command add_identify_command(CLI::App& app) {
   sub->add_option("--duration", a->exp.duration_s, "identification experiment length (s)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  sub->add_option("--dt", a->exp.dt, "identification sample time (s), a multiple of 0.001; with --data: the "
-                                     "record's sample time instead of its time column")
+  sub->add_option("--dt", a->exp.dt, "identification sample time (s), a multiple of 0.001; with --data: a whole "
+                                     "multiple of the record's sample time, reached by block means (default there: "
+                                     "the record's own)")
       ->each([a](const std::string&) { a->dt_given = true; })
       ->capture_default_str();
   sub->add_option("--p", a->p, "horizon p of the Hankel-Toeplitz model (samples), or auto (best validation fit "
@@ -333,9 +396,16 @@ Command add_identify_command(CLI::App& app) {
       ->each([a](const std::string&) { a->inputs_given = true; })
       ->capture_default_str();
   sub->add_option("--data", a->data, "identify from a recorded CSV instead of the engine (header row of column "
-                                     "names; time in the first column unless --time)");
+                                     "names; time in the first column unless --time names it; --sample-time for a record "
+                                     "without one)");
   sub->add_option("--outputs", a->data_outputs, "with --data: the output columns, comma-separated");
-  sub->add_option("--time", a->time_column, "with --data: the time column (s)");
+  char uniform[160];
+  std::snprintf(uniform, sizeof uniform, "with --data: the time column (s), strictly increasing, every step within "
+                "%g%% of the first", 100 * kUniformStepTolerance);
+  sub->add_option("--time", a->time_column, uniform);
+  sub->add_option("--sample-time", a->sample_time_s, "with --data: the sample time (s) of a record without a time "
+                                                     "column (every column is then data)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--holdout", a->holdout, "with --data: the last fraction of the record kept for validation")
       ->capture_default_str();
   sub->add_option("--noise-scale", a->exp.noise_scale, "sensor noise, times the documented RMS (x_c 1e-6 m, "
