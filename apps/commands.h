@@ -17,6 +17,7 @@ Command add_crosscheck_command(CLI::App& app);
 Command add_ride_command(CLI::App& app);
 Command add_identify_command(CLI::App& app);
 Command add_compare_command(CLI::App& app);
+Command add_benchmark_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
 Command add_sweep_command(CLI::App& app);
 Command add_sweep_merge_command(CLI::App& app);

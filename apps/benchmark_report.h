@@ -1,0 +1,55 @@
+#pragma once
+// The files of elevsim benchmark: every case (load, controller, evaluation
+// seed), and over the seeds the mean, sample std and 95 % Student-t interval
+// of each reduction against passive, and the paired differences against
+// im-smc (seed by seed).
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "analysis/atomic_output.h"
+
+namespace elevsim {
+
+// the indicators of the reductions, at the car's centre of mass
+extern const char* const kBenchmarkIndicators[4];
+
+struct BenchmarkCase {
+  long id = 0;  // position in (load, controller, seed) order
+  std::string load, controller;
+  uint64_t seed = 0;
+  nlohmann::json indicators;  // as metrics.json: vibration and actuator metrics
+  nlohmann::json reduction;   // INDICATOR: {max, rms}: 100 (1 - case / passive on the seed) (%)
+};
+
+struct BenchmarkResults {
+  std::vector<std::string> loads, controllers;  // controllers: the baseline first
+  std::string baseline = "passive";             // the reductions are against it
+  std::string paired_reference = "im-smc";      // the paired differences are against it
+  std::vector<uint64_t> seeds;                  // evaluation seeds, ascending
+  nlohmann::json preparation;                   // preparation seed and what each load prepared
+  nlohmann::json settings;                      // rail, duration, window, control
+  std::vector<BenchmarkCase> cases;             // sorted by id
+};
+
+// fills every case's reduction from the passive case of its load and seed
+void compute_reductions(BenchmarkResults& r);
+
+// benchmark.json: seeds, preparation, cases, summary, summary_values,
+// paired_vs_im_smc (against paired_reference), settings and units
+nlohmann::json benchmark_json(const BenchmarkResults& r);
+// benchmark.csv: one row per case, SI units and % in the headers
+std::string benchmark_csv(const BenchmarkResults& r);
+// report.md: per load, acceleration Max / RMS reduction mean ± CI half width
+// and the paired differences; links to the figures
+std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::string>& figures);
+// the same table on the terminal
+void print_benchmark_table(const nlohmann::json& j);
+// per load, box plots of the acceleration Max and RMS reduction per controller
+// over the seeds; the names of the PNGs written (none without gnuplot)
+std::vector<std::string> plot_benchmark(const BenchmarkResults& r, OutputFolder& out);
+
+}  // namespace elevsim

@@ -1,0 +1,100 @@
+// report.md and the terminal table of elevsim benchmark, from benchmark.json
+#include <cstdio>
+#include <string>
+
+#include "apps/benchmark_report.h"
+
+namespace elevsim {
+
+namespace {
+
+// "mean ± half width" of a {mean, ci95} entry, with `digits` after the point
+// (significant digits when `general`)
+std::string pm(const nlohmann::json& s, int digits, bool general = false, bool sign = false) {
+  const double mean = s["mean"].get<double>();
+  const double half = 0.5 * (s["ci95"][1].get<double>() - s["ci95"][0].get<double>());
+  char b[96];
+  if (general) std::snprintf(b, sizeof b, "%.*g ± %.*g", digits, mean, 2, half);
+  else std::snprintf(b, sizeof b, sign ? "%+.*f ± %.*f" : "%.*f ± %.*f", digits, mean, digits, half);
+  return b;
+}
+
+std::string cell(const nlohmann::json& j, const std::string& a, const std::string& b, const char* stat, int digits,
+                 bool sign = false) {
+  if (!j.contains(a) || !j[a].contains(b)) return "—";
+  return pm(j[a][b]["acceleration"][stat], digits, false, sign);
+}
+
+std::string num_text(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+std::string seed_range(const nlohmann::json& j) {
+  const auto& s = j["seeds"];
+  return std::to_string(s.front().get<uint64_t>()) + "–" + std::to_string(s.back().get<uint64_t>());
+}
+
+}  // namespace
+
+std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::string>& figures) {
+  const auto& set = j["settings"];
+  const size_t n = j["seeds"].size();
+  std::string md = "# elevsim benchmark\n\n";
+  md += std::to_string(n) + " evaluation seeds (" + seed_range(j) + "), rail `" + set["rail"].get<std::string>() +
+        "`, " + num_text(set["duration_s"].get<double>()) + " s per case, indicators over " +
+        num_text(set["window_s"][0].get<double>()) + "–" + num_text(set["window_s"][1].get<double>()) + " s. ";
+  md += "On each seed every controller meets the same rail and sensor noise, and its reduction is against the "
+        "passive car on that seed.\n\n";
+  const auto& prep = j["preparation"];
+  md += "Preparation once per load on seed " + std::to_string(prep["seed"].get<uint64_t>()) +
+        " (GA-LQR training rail " + std::to_string(prep["ga_lqr_training_rail_seed"].get<uint64_t>()) +
+        ", IM-SMC identification " + std::to_string(prep["im_smc_identification_seed"].get<uint64_t>()) +
+        "), none of them an evaluation seed.\n\n";
+  md += "Each entry: mean ± half width of the 95 % confidence interval of the mean (Student's t, n − 1 = " +
+        std::to_string(n - 1) + " degrees of freedom). The paired column is the reduction of im-smc minus that of "
+        "the controller, seed by seed (percentage points; positive: im-smc reduces more).\n";
+  for (const auto& load_j : j["loads"]) {
+    const std::string load = load_j.get<std::string>();
+    md += "\n## " + load + " car: reduction of the centre-of-mass acceleration against passive\n\n";
+    md += "| controller | Max (%) | RMS (%) | im-smc − controller, Max (points) | im-smc − controller, RMS (points) |\n";
+    md += "|---|---|---|---|---|\n";
+    const std::string baseline = j["baseline"].get<std::string>();
+    const auto& v = j["summary_values"][load][baseline]["acceleration"];
+    md += "| " + baseline + " (value, m/s²) | " + pm(v["max"], 3, true) + " | " + pm(v["rms"], 3, true) + " | | |\n";
+    for (const auto& c : j["controllers"]) {
+      const std::string name = c.get<std::string>();
+      if (name == j["baseline"]) continue;
+      md += "| " + name + " | " + cell(j["summary"], load, name, "max", 1) + " | " +
+            cell(j["summary"], load, name, "rms", 1) + " | " + cell(j["paired_vs_im_smc"], load, name, "max", 1, true) +
+            " | " + cell(j["paired_vs_im_smc"], load, name, "rms", 1, true) + " |\n";
+    }
+    for (const auto& f : figures)
+      if (f.rfind(load + "_", 0) == 0) md += "\n![" + load + " car: acceleration reduction over the seeds](" + f + ")\n";
+  }
+  md += "\nEvery case: `benchmark.csv` and `benchmark.json` (`cases`); the other indicators' statistics: "
+        "`benchmark.json` (`summary`, `summary_values`, `paired_vs_im_smc`).\n";
+  return md;
+}
+
+void print_benchmark_table(const nlohmann::json& j) {
+  std::printf("\nreduction of the centre-of-mass acceleration against passive over %zu seeds (%s): mean ± 95 %% CI "
+              "half width (%%)\n",
+              j["seeds"].size(), seed_range(j).c_str());
+  for (const auto& load_j : j["loads"]) {
+    const std::string load = load_j.get<std::string>();
+    std::printf("  %s car\n  %-12s %16s %16s %22s %22s\n", load.c_str(), "controller", "Max (%)", "RMS (%)",
+                "im-smc - it, Max (pp)", "im-smc - it, RMS (pp)");
+    for (const auto& c : j["controllers"]) {
+      const std::string name = c.get<std::string>();
+      if (name == j["baseline"]) continue;
+      std::printf("  %-12s %16s %16s %22s %22s\n", name.c_str(), cell(j["summary"], load, name, "max", 1).c_str(),
+                  cell(j["summary"], load, name, "rms", 1).c_str(),
+                  cell(j["paired_vs_im_smc"], load, name, "max", 1, true).c_str(),
+                  cell(j["paired_vs_im_smc"], load, name, "rms", 1, true).c_str());
+    }
+  }
+}
+
+}  // namespace elevsim

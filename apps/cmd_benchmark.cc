@@ -1,0 +1,260 @@
+// elevsim benchmark: every controller on the same evaluation seeds (rail and
+// sensor noise), light and heavy car, and every number with its spread over
+// the seeds. The controllers are prepared (GA-LQR tuning, IM-SMC
+// identification) once per load, on a preparation seed that is never an
+// evaluation seed.
+#include <algorithm>
+#include <atomic>
+#include <map>
+#include <cstdio>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "analysis/atomic_output.h"
+#include "analysis/input_error.h"
+#include "analysis/vibration_metrics.h"
+#include "apps/benchmark_report.h"
+#include "apps/commands.h"
+#include "apps/common_options.h"
+#include "apps/controller_preparation.h"
+#include "apps/flag_checks.h"
+#include "apps/progress_bar.h"
+#include "plugin/engine_simulation.h"
+
+namespace elevsim {
+
+namespace {
+
+// prepare_controller trains GA-LQR on seed + 1000 and identifies on seed + 2000
+constexpr uint64_t kTrainingOffset = 1000, kIdentificationOffset = 2000;
+
+struct BenchmarkArgs {
+  CarOptions car;
+  std::string loads = "both";
+  RailOptions rail;
+  ControlOptions control;
+  std::string controllers = "passive,lqg,ga-lqr,im-smc,lqr-oracle";
+  std::string seeds = "1-20";
+  uint64_t preparation_seed = 1000000;
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  double duration_s = 30;
+  double warmup_s = 10;
+  std::string out = "elevsim-benchmark";
+};
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> v;
+  std::stringstream ss(s);
+  std::string x;
+  while (std::getline(ss, x, ',')) v.push_back(x);
+  return v;
+}
+
+// --seeds A-B: A < B, both non-negative integers
+std::vector<uint64_t> parse_seeds(const std::string& s) {
+  const std::string usage = "--seeds " + s + ": A-B with integers 0 <= A < B (at least two seeds for a spread), e.g. 1-20";
+  const auto dash = s.find('-');
+  if (dash == std::string::npos || dash == 0 || dash + 1 == s.size()) throw InputError(usage);
+  const std::string a = s.substr(0, dash), b = s.substr(dash + 1);
+  if (a.find_first_not_of("0123456789") != std::string::npos || b.find_first_not_of("0123456789") != std::string::npos ||
+      a.size() > 15 || b.size() > 15)
+    throw InputError(usage);
+  const uint64_t first = std::stoull(a), last = std::stoull(b);
+  if (!(first < last)) throw InputError(usage);
+  if (last - first >= 100000) throw InputError("--seeds " + s + ": at most 100000 seeds");
+  std::vector<uint64_t> v;
+  for (uint64_t k = first; k <= last; ++k) v.push_back(k);
+  return v;
+}
+
+// the controllers of --controllers, once each, the baseline (passive) first:
+// the reductions are against it
+std::vector<std::string> controller_list(const BenchmarkArgs& a) {
+  std::vector<std::string> names;
+  for (const auto& n : split(a.controllers)) {
+    if (!is_controller(n))
+      throw InputError("--controllers: unknown controller '" + n + "' (see elevsim benchmark --help)");
+    if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+  }
+  if (names.empty()) throw InputError("--controllers: name at least one controller");
+  check_controller_flags(names, a.control, "--controllers");
+  const std::vector<std::string> baseline = controllers_where(&ControllerEntry::baseline);
+  std::erase_if(names, [](const std::string& n) { return controller_entry(n).baseline; });
+  names.insert(names.begin(), baseline.begin(), baseline.end());
+  return names;
+}
+
+// the seeds preparation uses must not be evaluation seeds
+void check_preparation_seed(uint64_t p, const std::vector<uint64_t>& seeds) {
+  for (uint64_t s : {p, p + kTrainingOffset, p + kIdentificationOffset})
+    if (s >= seeds.front() && s <= seeds.back())
+      throw InputError("--preparation-seed " + std::to_string(p) + ": its seeds " + std::to_string(p) + ", " +
+                       std::to_string(p + kTrainingOffset) + " and " + std::to_string(p + kIdentificationOffset) +
+                       " must lie outside --seeds " + std::to_string(seeds.front()) + "-" +
+                       std::to_string(seeds.back()));
+}
+
+struct PreparedLoad {
+  std::unique_ptr<EngineModel> engine;  // one shared mjModel per load
+  std::map<std::string, ControllerSetup> setups;
+};
+
+BenchmarkCase run_case(const BenchmarkCase& c, const PreparedLoad& load, const BenchmarkArgs& a) {
+  BenchmarkCase r = c;
+  auto controller = build_controller(c.controller, *load.engine, load.setups.at(c.controller), PreparationOptions{});
+  RailOptions rail = a.rail;
+  rail.seed = c.seed;
+  const auto profile = build_rail(rail, *load.engine, a.duration_s);
+  const Table ts = simulate_controller(*load.engine, controller.get(), *profile, a.control, c.seed, a.duration_s, "");
+  MetricsOptions mo;
+  mo.warmup_s = a.warmup_s;
+  r.indicators = vibration_metrics(ts, mo);
+  r.indicators.update(actuator_metrics(ts, a.warmup_s));
+  return r;
+}
+
+// the cases on `jobs` threads, each with its own mjData and controller; the
+// first failure stops the others and is thrown here
+void run_cases(std::vector<BenchmarkCase>& cases, const std::map<std::string, PreparedLoad>& loads,
+               const BenchmarkArgs& a) {
+  std::mutex mutex;
+  std::atomic<size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::exception_ptr error;
+  size_t finished = 0;
+  ProgressBar bar("benchmark cases");
+  auto worker = [&] {
+    for (size_t i = next++; i < cases.size() && !stop; i = next++) {
+      try {
+        BenchmarkCase done = run_case(cases[i], loads.at(cases[i].load), a);
+        std::lock_guard lock(mutex);
+        cases[i] = std::move(done);
+        ++finished;
+        bar.set_label("benchmark cases " + std::to_string(finished) + "/" + std::to_string(cases.size()));
+        bar.update(static_cast<double>(finished) / cases.size());
+      } catch (...) {
+        std::lock_guard lock(mutex);
+        if (!error) error = std::current_exception();
+        stop = true;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < std::min<int>(a.jobs, static_cast<int>(cases.size())); ++j) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+int run(const BenchmarkArgs& a) {
+  const std::vector<uint64_t> seeds = parse_seeds(a.seeds);
+  check_preparation_seed(a.preparation_seed, seeds);
+  const std::vector<std::string> names = controller_list(a);
+  if (!(a.warmup_s >= 0 && a.warmup_s < a.duration_s)) throw InputError("--warmup must be in [0, --duration)");
+  BenchmarkResults r;
+  r.loads = a.loads == "both" ? std::vector<std::string>{"light", "heavy"} : std::vector<std::string>{a.loads};
+  r.controllers = names;
+  r.baseline = names.front();
+  r.seeds = seeds;
+  OutputFolder out(a.out);
+
+  // preparation: once per load, on the preparation seed
+  RailOptions prep_rail = a.rail;
+  prep_rail.seed = a.preparation_seed;
+  r.preparation = {{"seed", a.preparation_seed},
+                   {"ga_lqr_training_rail_seed", a.preparation_seed + kTrainingOffset},
+                   {"ga_seed", a.preparation_seed},
+                   {"im_smc_identification_seed", a.preparation_seed + kIdentificationOffset},
+                   {"loads", nlohmann::json::object()}};
+  std::map<std::string, PreparedLoad> loads;
+  for (const auto& load : r.loads) {
+    CarOptions car = a.car;
+    car.load.load = load;
+    PreparedLoad& p = loads[load];
+    p.engine = std::make_unique<EngineModel>(load_engine(car));
+    r.settings["control"] = control_settings_json(a.control, *p.engine);
+    std::printf("elevsim benchmark: preparing the %s car (m_c %.0f kg) on seed %lu\n", load.c_str(),
+                p.engine->parameters().m_c, (unsigned long)a.preparation_seed);
+    std::fflush(stdout);
+    SharedPreparation shared;  // im-smc and im-smc-map share one identification
+    for (const auto& name : names) {
+      nlohmann::json report;
+      p.setups[name] = shared.prepare(name, *p.engine, a.control, prep_rail, PreparationOptions{}, report);
+      build_controller(name, *p.engine, p.setups[name], PreparationOptions{});  // a bad setup fails here, once
+      if (!report.empty()) r.preparation["loads"][load][name] = report;
+    }
+  }
+  r.settings["rail"] = a.rail.spec;
+  r.settings["speed_mps"] = a.rail.speed_mps;
+  r.settings["duration_s"] = a.duration_s;
+  r.settings["window_s"] = {a.warmup_s, a.duration_s};
+
+  for (const auto& load : r.loads)
+    for (const auto& name : names)
+      for (uint64_t s : seeds) {
+        BenchmarkCase c;
+        c.id = static_cast<long>(r.cases.size());
+        c.load = load, c.controller = name, c.seed = s;
+        r.cases.push_back(c);
+      }
+  std::printf("elevsim benchmark: %zu cases (%zu loads x %zu controllers x %zu seeds %lu-%lu), %d jobs\n",
+              r.cases.size(), r.loads.size(), names.size(), seeds.size(), (unsigned long)seeds.front(),
+              (unsigned long)seeds.back(), a.jobs);
+  std::fflush(stdout);
+  run_cases(r.cases, loads, a);
+  std::sort(r.cases.begin(), r.cases.end(), [](const auto& x, const auto& y) { return x.id < y.id; });
+  compute_reductions(r);
+
+  const nlohmann::json j = benchmark_json(r);
+  const std::vector<std::string> figures = plot_benchmark(r, out);
+  if (figures.empty() && names.size() > 1) std::fprintf(stderr, "elevsim: gnuplot not found: PNG figures skipped\n");
+  write_file_atomically(out.staged("benchmark.json"), j.dump(2) + "\n");
+  write_file_atomically(out.staged("benchmark.csv"), benchmark_csv(r));
+  write_file_atomically(out.staged("report.md"), benchmark_markdown(j, figures));
+  out.commit();
+  print_benchmark_table(j);
+  std::printf("wrote %s/{benchmark.json, benchmark.csv, report.md%s}\n", a.out.c_str(),
+              figures.empty() ? "" : ", <load>_acceleration_reduction.png");
+  return 0;
+}
+
+}  // namespace
+
+Command add_benchmark_command(CLI::App& app) {
+  auto a = std::make_shared<BenchmarkArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "benchmark", "every controller on the same evaluation seeds, light and heavy car; mean, std and 95 % CI over "
+                   "the seeds of each reduction against passive, and paired differences against im-smc; writes "
+                   "DIR/benchmark.json, benchmark.csv, report.md and PNG figures");
+  sub->add_option("--load", a->loads, "light, heavy or both")
+      ->check(CLI::IsMember({"light", "heavy", "both"}))
+      ->capture_default_str();
+  sub->add_option("--mjcf", a->car.mjcf, "MJCF file of a car with the structure of models/car.xml");
+  sub->add_option("--force-limit", a->car.load.force_limit_n, "force limit of each guide-shoe actuator (N)")
+      ->check(positive("N"));
+  sub->add_option("--rail", a->rail.spec, kRailHelp)->capture_default_str();
+  sub->add_option("--speed", a->rail.speed_mps, "car speed along the rails (m/s)")
+      ->check(positive("m/s"))
+      ->capture_default_str();
+  add_control_options(*sub, a->control);
+  sub->add_option("--controllers", a->controllers, "comma-separated controllers (passive is always in); " +
+                                                       controller_help())
+      ->capture_default_str();
+  sub->add_option("--seeds", a->seeds, "evaluation seeds A-B (rail and sensor noise), A < B")->capture_default_str();
+  sub->add_option("--preparation-seed", a->preparation_seed,
+                  "seed of the preparation, once per load: GA-LQR trains on seed + 1000 and IM-SMC identifies on "
+                  "seed + 2000; none of the three may be an evaluation seed")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  sub->add_option("--jobs", a->jobs, "parallel cases (default: the number of hardware threads)")
+      ->check(whole_within(1, 4096))
+      ->capture_default_str();
+  sub->add_option("--duration", a->duration_s, "simulated time per case (s)")->check(positive("s"))->capture_default_str();
+  sub->add_option("--warmup", a->warmup_s, "start of each record left out of the indicators (s)")
+      ->check(non_negative("s"))
+      ->capture_default_str();
+  sub->add_option("--out", a->out, "output folder")->capture_default_str();
+  return {sub, [a] { return run(*a); }};
+}
+
+}  // namespace elevsim

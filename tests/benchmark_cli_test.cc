@@ -1,0 +1,143 @@
+// elevsim benchmark as a user meets it: bad flags, and the statistics of a
+// small real run checked against its own case rows.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status;
+  std::string output;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(ELEVSIM_BIN) + " benchmark " + args + " 2>&1";
+  Result r{0, ""};
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[4096];
+  while (size_t n = fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("elevsim_benchmark_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+const std::string kSmallRun = "--load light --seeds 1-2 --duration 4 --warmup 1 ";
+
+TEST(BenchmarkCli, BadFlagsExitWithStatusTwoAndWriteNothing) {
+  const fs::path out = scratch("bad");
+  for (const std::string bad :
+       {"--seeds 5-2", "--seeds 3-3", "--seeds 1-x", "--seeds 7", "--jobs 0", "--controllers passive,nope",
+        "--preparation-seed 3 --seeds 1-5", "--seeds 999990-1000010", "--seeds 1001000-1001001", "--load medium",
+        "--duration 4 --warmup 4"}) {
+    const Result r = run(bad + " --out " + out.string());
+    EXPECT_EQ(r.status, 2) << bad << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(out)) << bad;
+  }
+  for (const auto& e : fs::directory_iterator(out.parent_path()))  // no staging folder left behind
+    EXPECT_EQ(e.path().filename().string().rfind(".elevsim_benchmark_bad.partial", 0), std::string::npos);
+}
+
+TEST(BenchmarkCli, TwoSeedsGiveStatisticsOfTheCaseRowsAndTheSameBytesWithOneOrTwoJobs) {
+  const fs::path one = scratch("jobs1"), two = scratch("jobs2");
+  const Result r1 = run(kSmallRun + "--controllers passive,lqg --jobs 1 --out " + one.string());
+  ASSERT_EQ(r1.status, 0) << r1.output;
+  const Result r2 = run(kSmallRun + "--controllers lqg --jobs 2 --out " + two.string());  // passive is always in
+  ASSERT_EQ(r2.status, 0) << r2.output;
+  EXPECT_EQ(read(one / "benchmark.json"), read(two / "benchmark.json"));
+  EXPECT_EQ(read(one / "benchmark.csv"), read(two / "benchmark.csv"));
+
+  const auto j = nlohmann::json::parse(read(one / "benchmark.json"));
+  EXPECT_EQ(j["seeds"], nlohmann::json({1, 2}));
+  const auto& prep = j["preparation"];
+  EXPECT_EQ(prep["seed"].get<uint64_t>(), 1000000u);
+  EXPECT_EQ(prep["ga_lqr_training_rail_seed"].get<uint64_t>(), 1001000u);
+  EXPECT_EQ(prep["im_smc_identification_seed"].get<uint64_t>(), 1002000u);
+  ASSERT_EQ(j["cases"].size(), 4u);  // passive and lqg on seeds 1 and 2
+  double sum_max = 0, sum_rms = 0;
+  for (const auto& c : j["cases"]) {
+    EXPECT_EQ(c["load"], "light");
+    for (const char* k : {"acceleration", "displacement", "angle", "angular_acceleration"})
+      for (const char* s : {"max", "rms", "fp"}) EXPECT_GT(c["indicators"][k][s].get<double>(), 0) << k << s;
+    EXPECT_TRUE(c["indicators"].contains("force"));
+    if (c["controller"] == "passive") {
+      EXPECT_TRUE(c["reduction_percent"].empty());
+      continue;
+    }
+    sum_max += c["reduction_percent"]["acceleration"]["max"].get<double>();
+    sum_rms += c["reduction_percent"]["acceleration"]["rms"].get<double>();
+  }
+  const auto& acc = j["summary"]["light"]["lqg"]["acceleration"];
+  EXPECT_EQ(acc["max"]["n"].get<int>(), 2);
+  EXPECT_EQ(acc["rms"]["n"].get<int>(), 2);
+  EXPECT_NEAR(acc["max"]["mean"].get<double>(), sum_max / 2, 1e-9);
+  EXPECT_NEAR(acc["rms"]["mean"].get<double>(), sum_rms / 2, 1e-9);
+  for (const char* s : {"max", "rms"}) {
+    EXPECT_GE(acc[s]["std"].get<double>(), 0);
+    EXPECT_LE(acc[s]["ci95"][0].get<double>(), acc[s]["mean"].get<double>());
+    EXPECT_GE(acc[s]["ci95"][1].get<double>(), acc[s]["mean"].get<double>());
+  }
+  EXPECT_FALSE(j["summary"]["light"].contains("passive"));  // the baseline's reduction is zero by definition
+  EXPECT_EQ(j["summary_values"]["light"]["passive"]["acceleration"]["rms"]["n"].get<int>(), 2);
+  EXPECT_TRUE(j["paired_vs_im_smc"].empty());  // no im-smc in the run
+  EXPECT_TRUE(j["units"].contains("reduction_percent"));
+
+  std::ifstream csv(one / "benchmark.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("case,load,controller,seed,acceleration_max_m_s2,acceleration_rms_m_s2", 0), 0u) << header;
+  EXPECT_NE(header.find("acceleration_rms_reduction_percent"), std::string::npos);
+  int rows = 0;
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, 4);
+  const std::string md = read(one / "report.md");
+  EXPECT_NE(md.find("| lqg |"), std::string::npos) << md;
+  EXPECT_NE(md.find("1000000"), std::string::npos);
+}
+
+TEST(BenchmarkCli, PairedDifferencesAgainstImSmcAreTakenSeedBySeed) {
+  const fs::path out = scratch("paired");
+  const Result r = run(kSmallRun + "--controllers passive,lqg,im-smc --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto j = nlohmann::json::parse(read(out / "benchmark.json"));
+  std::map<uint64_t, double> smc, lqg;
+  for (const auto& c : j["cases"]) {
+    if (c["controller"] == "passive") continue;
+    (c["controller"] == "im-smc" ? smc : lqg)[c["seed"].get<uint64_t>()] =
+        c["reduction_percent"]["acceleration"]["rms"].get<double>();
+  }
+  ASSERT_EQ(smc.size(), 2u);
+  const auto& d = j["paired_vs_im_smc"]["light"]["lqg"]["acceleration"]["rms"];
+  EXPECT_EQ(d["n"].get<int>(), 2);
+  EXPECT_NEAR(d["mean"].get<double>(), 0.5 * ((smc[1] - lqg[1]) + (smc[2] - lqg[2])), 1e-9);
+  // n = 2: half width t_{0.975,1} |d1 - d2| / 2
+  const double half = 12.7062047 * std::abs((smc[1] - lqg[1]) - (smc[2] - lqg[2])) / 2;
+  EXPECT_NEAR(d["ci95"][1].get<double>() - d["mean"].get<double>(), half, 1e-5 * (1 + half));
+  EXPECT_FALSE(j["paired_vs_im_smc"]["light"].contains("im-smc"));
+  EXPECT_TRUE(j["preparation"]["loads"]["light"]["im-smc"].contains("identified"));
+}
+
+}  // namespace
