@@ -1,9 +1,17 @@
+# the parsers of user input the commands share (flags, weights, models, sweep
+# files), a library so that tests/fuzz links them too
+add_library(elevsim_app_parsers STATIC
+  common_options.cc
+  flag_checks.cc
+  controller_preparation.cc
+  progress_bar.cc
+  sweep_spec.cc
+)
+target_link_libraries(elevsim_app_parsers PUBLIC elevsim_plugin CLI11::CLI11 PkgConfig::TOMLPP)
+
 # the elevsim command: one small file per subcommand
 add_executable(elevsim
   main.cc
-  common_options.cc
-  controller_preparation.cc
-  progress_bar.cc
   cmd_run.cc
   cmd_crosscheck.cc
   cmd_ride.cc
@@ -12,10 +20,9 @@ add_executable(elevsim
   cmd_benchmark.cc benchmark_report.cc benchmark_tables.cc benchmark_figures.cc
   cmd_render.cc
   cmd_sweep.cc
-  sweep_spec.cc
   sweep_mpi.cc
 )
-target_link_libraries(elevsim PRIVATE elevsim_plugin elevsim_render CLI11::CLI11 PkgConfig::TOMLPP)
+target_link_libraries(elevsim PRIVATE elevsim_app_parsers elevsim_render)
 
 # MPI for sweeps across machines, when found (Debian: libopenmpi-dev)
 if(ELEVSIM_WITH_MPI AND MPI_CXX_FOUND)

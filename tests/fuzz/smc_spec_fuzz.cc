@@ -1,0 +1,14 @@
+// The --smc KEY=VALUE,... list: any text gives IM-SMC options or an InputError.
+#include "analysis/input_error.h"
+#include "apps/common_options.h"
+#include "tests/fuzz/fuzz_input.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  elevsim::ControlOptions o;
+  o.smc = elevsim::fuzz::text(data, size);
+  try {
+    elevsim::controller_setup(o);
+  } catch (const elevsim::InputError&) {
+  }
+  return 0;
+}

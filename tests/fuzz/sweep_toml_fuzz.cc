@@ -1,0 +1,14 @@
+// The sweep file (elevsim sweep FILE): any file gives the cases, or an InputError.
+#include "analysis/input_error.h"
+#include "apps/sweep_spec.h"
+#include "tests/fuzz/fuzz_input.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string file = elevsim::fuzz::write_input(data, size, ".toml");
+  try {
+    const elevsim::SweepSpec spec = elevsim::read_sweep(file);
+    if (!spec.cases.empty()) elevsim::sweep_parameter_values(spec.cases.back());
+  } catch (const elevsim::InputError&) {
+  }
+  return 0;
+}
