@@ -192,8 +192,10 @@ std::map<long, std::string> read_journal(const std::filesystem::path& p) {
   std::ifstream in(p);
   std::string line;
   while (std::getline(in, line)) {
+    // a last line without its '\n' was cut by a kill (a failed row cut in its
+    // message still has every field): its case is computed again
+    if (in.eof()) break;
     const auto tab = line.find('\t');
-    // a line cut by a kill (no tab, or too few fields) is computed again
     if (tab == std::string::npos || split_row(line.substr(tab + 1)).size() != fields) continue;
     try {
       done[std::stol(line.substr(0, tab))] = line.substr(tab + 1);
@@ -291,17 +293,18 @@ int run(const SweepArgs& a) {
     std::printf("elevsim sweep: %zu cases (%zu done before), %d jobs%s\n", spec.cases.size(), done.size(), jobs,
                 world.size > 1 ? (" on each of " + std::to_string(world.size) + " MPI ranks").c_str() : "");
 
-  bool ends_cut = false;  // a line cut by a kill: the next row starts on a new line
-  if (std::filesystem::exists(journal) && std::filesystem::file_size(journal) > 0) {
+  // a line cut by a kill is dropped from the journal (not ended with a '\n',
+  // which would make it a whole row for a later --resume)
+  if (world.rank == 0 && std::filesystem::exists(journal)) {
     std::ifstream in(journal, std::ios::binary);
-    in.seekg(-1, std::ios::end);
-    ends_cut = in.get() != '\n';
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    const size_t end = text.rfind('\n');
+    in.close();
+    if (text.size() != (end == std::string::npos ? 0 : end + 1))
+      std::filesystem::resize_file(journal, end == std::string::npos ? 0 : end + 1);
   }
   std::ofstream log;
-  if (world.rank == 0) {
-    log.open(journal, std::ios::app);
-    if (ends_cut) log << '\n';
-  }
+  if (world.rank == 0) log.open(journal, std::ios::app);
   std::mutex mutex;
   std::atomic<size_t> next{0};
   size_t finished = 0, failed_so_far = 0;

@@ -42,8 +42,26 @@ Result run(const std::string& args) {
   return r;
 }
 
+// a folder of this process's own (ctest may run these tests side by side)
+const fs::path& scratch_root() {
+  static const fs::path root = [] {
+    const fs::path r = fs::temp_directory_path() / ("elevsim_sweep_resume_" + std::to_string(getpid()));
+    fs::create_directories(r);
+    return r;
+  }();
+  return root;
+}
+
+// the folders go when every test passed (kept to look at otherwise)
+struct RemoveScratch : ::testing::Environment {
+  void TearDown() override {
+    if (::testing::UnitTest::GetInstance()->Passed()) fs::remove_all(scratch_root());
+  }
+};
+[[maybe_unused]] ::testing::Environment* const remove_scratch = ::testing::AddGlobalTestEnvironment(new RemoveScratch);
+
 fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("elevsim_sweep_resume_" + name);
+  const fs::path p = scratch_root() / name;
   fs::remove_all(p);
   return p;
 }
@@ -110,7 +128,8 @@ const std::string& reference_table() {
 }
 
 const fs::path& reference_dir() {
-  static const fs::path d = fs::temp_directory_path() / "elevsim_sweep_resume_reference";
+  reference_table();
+  static const fs::path d = scratch_root() / "reference";
   return d;
 }
 
@@ -187,19 +206,23 @@ TEST(SweepResume, AJournalCutMidLineIsReadWithoutTheCutLine) {
   ASSERT_EQ(lines.size(), kSmallCases);
   const std::set<std::string> whole(lines.begin(), lines.end());
   const fs::path spec = write_spec("small", kSmallSweep), dir = scratch("cut");
-  // cut in the case number, after the tab, in a number, just before the last field
-  const std::vector<size_t> cuts = {1, lines[3].find('\t') + 1, lines[3].size() / 2, lines[3].rfind(',')};
+  // the last case's row cut in the case number, after the tab, in a number,
+  // just before the last field
+  const std::string& last = lines.back();
+  const size_t kept = lines.size() - 1;
+  const std::vector<size_t> cuts = {1, last.find('\t') + 1, last.size() / 2, last.rfind(',')};
   for (size_t cut : cuts) {
     fs::remove_all(dir);
     fs::create_directories(dir);
     {
       std::ofstream out(dir / "journal.tsv", std::ios::binary);
-      for (size_t i = 0; i < 3; ++i) out << lines[i] << "\n";
-      out << lines[3].substr(0, cut);  // the last write, cut by the kill
+      for (size_t i = 0; i < kept; ++i) out << lines[i] << "\n";
+      out << last.substr(0, cut);  // the last write, cut by the kill
     }
     const Result r = run("sweep " + spec.string() + " --jobs 2 --resume --out " + dir.string());
     ASSERT_EQ(r.status, 0) << "cut at " << cut << "\n" << r.output;
-    EXPECT_NE(r.output.find("(3 done before)"), std::string::npos) << "cut at " << cut << "\n" << r.output;
+    EXPECT_NE(r.output.find("(" + std::to_string(kept) + " done before)"), std::string::npos)
+        << "cut at " << cut << "\n" << r.output;
     EXPECT_EQ(slurp(dir / "results.csv"), table) << "cut at " << cut;
     // the cut piece is gone: the journal holds whole rows only, so a later kill
     // and resume read it the same way
