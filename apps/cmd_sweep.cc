@@ -16,6 +16,7 @@
 #include "analysis/input_error.h"
 #include "analysis/vibration_metrics.h"
 #include "apps/commands.h"
+#include "apps/flag_checks.h"
 #include "apps/common_options.h"
 #include "apps/controller_preparation.h"
 #include "apps/progress_bar.h"
@@ -381,7 +382,7 @@ Command add_sweep_command(CLI::App& app) {
                                               "when cases fail");
   sub->add_option("file", a->file, "sweep file (TOML, see models/sweeps/smoke.toml)")->required()->check(CLI::ExistingFile);
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
-  sub->add_option("--jobs", a->jobs, "parallel cases (default: the number of cores)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--jobs", a->jobs, "parallel cases (default: the number of cores)")->check(non_negative(""));
   sub->add_flag("--dry-run", a->dry_run, "print the cases and stop");
   sub->add_flag("--keep-timeseries", a->keep_timeseries, "also write DIR/cases/<case>/timeseries.csv and metrics.json");
   sub->add_flag("--resume", a->resume, "finish a stopped sweep in --out (computes only the missing cases)");

@@ -7,6 +7,7 @@
 
 #include "analysis/input_error.h"
 #include "apps/flag_checks.h"
+#include "controllers/im_smc_parameters.h"
 
 namespace elevsim {
 
@@ -67,10 +68,8 @@ void add_control_options(CLI::App& app, ControlOptions& o) {
   app.add_option("--delay", o.delay_s, "measurement delay (s), a whole number of control periods")
       ->check(non_negative("s"))
       ->capture_default_str();
-  app.add_option("--smc", o.smc, "IM-SMC law parameters KEY=VALUE,...: lambda_x, lambda_theta (1/s), q (1/s), "
-                                 "eta (m/s^2), delta (m/s), horizon (steps), mu, rho_m (m), law_with_lag (0/1), block_mean_outputs "
-                                 "(0/1), adapt_memory_s, adapt_warmup_s, adapt_update_s (s), adapt_window (ticks), "
-                                 "adapt_passes, map_feedforward (im-smc-map, 0..1); see docs/control.md");
+  app.add_option("--smc", o.smc, "IM-SMC law parameters KEY=VALUE,...: " + im_smc_parameter_help() +
+                                 "; see docs/control.md");
   app.add_option("--adapt", o.adapt, "im-smc: on estimates the car's mass (kg) and tilt inertia (kg m^2) online (RLS "
                                      "in the control tick) and moves the law to the identified model corrected for them")
       ->check(CLI::IsMember({"on", "off"}))
@@ -89,9 +88,7 @@ void add_control_options(CLI::App& app, ControlOptions& o) {
 }
 
 namespace {
-// a count from a parsed number; NaN (refused below) as -1 rather than cast
-int as_count(double v) { return std::isnan(v) ? -1 : static_cast<int>(std::clamp(v, -1.0, 1e6)); }
-
+// --smc KEY=VALUE,...: each key and its range from the law's parameter table
 ImSmcOptions parse_smc(const std::string& spec) {
   ImSmcOptions o;
   std::stringstream ss(spec);
@@ -109,30 +106,14 @@ ImSmcOptions parse_smc(const std::string& spec) {
     } catch (const std::exception&) {
       throw InputError("--smc: '" + item + "' is not KEY=NUMBER");
     }
-    if (key == "lambda_x") o.lambda_x = v;
-    else if (key == "lambda_theta") o.lambda_theta = v;
-    else if (key == "q") o.q = v;
-    else if (key == "eta") o.eta = v;
-    else if (key == "delta") o.delta = v;
-    else if (key == "horizon") o.horizon = as_count(v);
-    else if (key == "mu") o.mu = v;
-    else if (key == "law_with_lag") o.law_with_lag = v != 0;
-    else if (key == "block_mean_outputs") o.block_mean_outputs = v != 0;
-    else if (key == "rho_m") o.rho_m = v;
-    else if (key == "adapt_memory_s") o.adapt_memory_s = v;
-    else if (key == "adapt_warmup_s") o.adapt_warmup_s = v;
-    else if (key == "adapt_update_s") o.adapt_update_s = v;
-    else if (key == "map_feedforward") o.map_feedforward = v;
-    else if (key == "adapt_window") o.estimator.window = as_count(v);  // range: below
-    else if (key == "adapt_passes") o.estimator.passes = as_count(v);
-    else
-      throw InputError("--smc: unknown key '" + key + "' (lambda_x, lambda_theta, q, eta, delta, horizon, mu, law_with_lag, block_mean_outputs, rho_m, adapt_memory_s, adapt_warmup_s, adapt_update_s, adapt_window, adapt_passes, map_feedforward)");
-    const bool whole = v == std::floor(v);
-    if ((key == "adapt_window" && !(whole && v >= 1 && v <= 127)) || (key == "adapt_passes" && !(whole && v <= 3)))
-      throw InputError("--smc: " + key + " must be a whole number in " + (key == "adapt_window" ? "1..127" : "0..3"));
-    if (!std::isfinite(v) || !(v >= 0) || (key == "rho_m" && !(v > 0)) || (key == "adapt_memory_s" && !(v > 0)) ||
-        (key == "adapt_update_s" && !(v > 0)) || (key == "map_feedforward" && !(v <= 1)) || (key == "horizon" && (v < 1 || v != std::floor(v))) || (key == "delta" && !(v > 0)))
-      throw InputError("--smc: " + key + " out of range");
+    const ImSmcParameter* p = nullptr;
+    try {
+      p = &im_smc_parameter(key);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(std::string("--smc: ") + e.what());
+    }
+    if (const std::string e = p->check(v); !e.empty()) throw InputError("--smc " + key + "=" + item.substr(eq + 1) + ": " + e);
+    p->set(o, v);
   }
   return o;
 }

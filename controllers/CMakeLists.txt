@@ -20,6 +20,7 @@ add_library(elevsim_controllers STATIC
   car_body_estimator.cc
   load_correction.cc
   im_smc_controller.cc
+  im_smc_parameters.cc
   online_identifier.cc
   ga_lqr_tuning.cc
   riccati.cc

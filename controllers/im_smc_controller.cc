@@ -1,4 +1,5 @@
 #include "controllers/im_smc_controller.h"
+#include "controllers/im_smc_parameters.h"
 
 #include <algorithm>
 #include <cmath>
@@ -21,7 +22,7 @@ ImSmcController::ImSmcController(const DiscreteStateSpace& identified, const std
     throw std::invalid_argument("im-smc needs a model with the inputs u1..u4, xr1..xr4");
   const int ix = name_index(output_names, "x_c"), it = name_index(output_names, "theta");
   if (ix < 0 || it < 0) throw std::invalid_argument("im-smc needs a model with the outputs x_c and theta");
-  if (opt.horizon < 1) throw std::invalid_argument("im-smc: the horizon must be at least one step");
+  validate_im_smc_options(opt);  // every parameter in its range (controllers/im_smc_parameters.cc)
 
   // the identified model at the control period, with the actuator lag appended
   ContinuousModel cm = to_continuous(identified);

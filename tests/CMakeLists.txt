@@ -10,6 +10,7 @@ add_executable(elevsim_controller_tests
   rls_test.cc
   riccati_test.cc
   integrator_stability_test.cc
+  im_smc_parameters_test.cc
   control_test.cc
 )
 target_link_libraries(elevsim_controller_tests PRIVATE elevsim_controllers GTest::gtest_main)

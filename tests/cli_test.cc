@@ -337,7 +337,7 @@ TEST(CliRun, AdaptiveImSmcFollowsALoadChange) {
   expect_usage_error("run --adapt on --controller lqg" + o, "--adapt on is for im-smc or im-smc-map: name one with --controller", bad_out);
   expect_usage_error("compare --controllers passive,lqg --adapt on" + o, "--adapt on is for im-smc or im-smc-map: name one with --controllers", bad_out);
   expect_usage_error("run --controller im-smc --adapt on --smc adapt_window=2.5" + o,
-                     "--smc: adapt_window must be a whole number in 1..127", bad_out);
+                     "--smc adapt_window=2.5: must be a whole number in 1..127 (ticks)", bad_out);
   expect_usage_error("run --controller im-smc --adapt on --smc adapt_passes=1e300" + o, "adapt_passes", bad_out);
 }
 
