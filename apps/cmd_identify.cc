@@ -11,6 +11,7 @@
 #include "analysis/indicators.h"
 #include "analysis/input_error.h"
 #include "apps/commands.h"
+#include "apps/flag_checks.h"
 #include "apps/common_options.h"
 #include "apps/controller_preparation.h"
 #include "apps/progress_bar.h"
@@ -376,7 +377,7 @@ Command add_identify_command(CLI::App& app) {
   sub->add_option("--amplitude", a->exp.amplitude_n, "excitation amplitude per actuator (N), inside the force limit")
       ->capture_default_str();
   sub->add_option("--duration", a->exp.duration_s, "identification experiment length (s)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive("s"))
       ->capture_default_str();
   sub->add_option("--dt", a->exp.dt, "identification sample time (s), a multiple of 0.001; with --data: a whole "
                                      "multiple of the record's sample time, reached by block means (default there: "
@@ -405,12 +406,12 @@ Command add_identify_command(CLI::App& app) {
   sub->add_option("--time", a->time_column, uniform);
   sub->add_option("--sample-time", a->sample_time_s, "with --data: the sample time (s) of a record without a time "
                                                      "column (every column is then data)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive("s"));
   sub->add_option("--holdout", a->holdout, "with --data: the last fraction of the record kept for validation")
       ->capture_default_str();
   sub->add_option("--noise-scale", a->exp.noise_scale, "sensor noise, times the documented RMS (x_c 1e-6 m, "
                                                        "theta 1e-6 rad, a_com 3e-3 m/s^2, theta_ddot 3e-3 rad/s^2)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative(""))
       ->capture_default_str();
   sub->add_option("--validation-seed", a->validation_seed, "seed of the validation run (default --seed + 1)");
   sub->add_option("--validation-duration", a->validation_duration_s, "validation run length (s)")->capture_default_str();

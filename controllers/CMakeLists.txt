@@ -9,6 +9,7 @@ add_library(elevsim_controllers STATIC
   integrator_stability.cc
   linear_simulator.cc
   passive_controller.cc
+  skyhook_controller.cc
   controller_registry.cc
   hankel_toeplitz_model.cc
   lifted_identification.cc

@@ -7,6 +7,7 @@
 #include "controllers/excitation_controller.h"
 #include "controllers/im_smc_controller.h"
 #include "controllers/passive_controller.h"
+#include "controllers/skyhook_controller.h"
 
 namespace elevsim {
 
@@ -66,6 +67,15 @@ std::vector<ControllerEntry> make_entries() {
                       "input (--rail-map-shift, --rail-map-error)");
     c.needs_identified_model = c.supports_adaptation = c.uses_rail_map = true;
     c.make = [](const CarParameters& p, const ControllerSetup& s) { return im_smc("im-smc-map", true, s, p); };
+    add(c);
+  }
+  {
+    ControllerEntry c = entry("skyhook",
+                              "skyhook damping of the car's absolute velocity and tilt rate from its accelerometers "
+                              "(the industry's active roller guides)");
+    c.make = [](const CarParameters& p, const ControllerSetup& s) {
+      return std::make_unique<SkyhookController>(p, s.control_period_s);
+    };
     add(c);
   }
   {

@@ -11,6 +11,7 @@ add_executable(elevsim_controller_tests
   riccati_test.cc
   integrator_stability_test.cc
   im_smc_parameters_test.cc
+  skyhook_test.cc
   control_test.cc
 )
 target_link_libraries(elevsim_controller_tests PRIVATE elevsim_controllers GTest::gtest_main)
@@ -33,6 +34,7 @@ gtest_discover_tests(elevsim_unit_tests DISCOVERY_TIMEOUT 60)
 add_executable(elevsim_engine_tests
   engine_model_test.cc
   divergence_test.cc
+  skyhook_engine_test.cc
   crosscheck_test.cc
   controller_host_test.cc
   adaptation_test.cc
