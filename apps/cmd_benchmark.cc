@@ -34,7 +34,7 @@ struct BenchmarkArgs {
   std::string loads = "both";
   RailOptions rail;
   ControlOptions control;
-  std::string controllers = "passive,lqg,ga-lqr,im-smc,lqr-oracle";
+  std::string controllers = "passive,skyhook,lqg,ga-lqr,im-smc,lqr-oracle";
   std::string seeds = "1-20";
   uint64_t preparation_seed = 1000000;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -244,7 +244,7 @@ Command add_benchmark_command(CLI::App& app) {
   sub->add_option("--preparation-seed", a->preparation_seed,
                   "seed of the preparation, once per load: GA-LQR trains on seed + 1000 and IM-SMC identifies on "
                   "seed + 2000; none of the three may be an evaluation seed")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative(""))
       ->capture_default_str();
   sub->add_option("--jobs", a->jobs, "parallel cases (default: the number of hardware threads)")
       ->check(whole_within(1, 4096))

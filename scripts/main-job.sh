@@ -1,15 +1,22 @@
 #!/usr/bin/env bash
-# The main job on its defaults: build, then the controller comparison (passive,
-# GA-LQR, IM-SMC and the lqr-oracle reference, light and heavy car, Tables 3-5),
-# and for both load cases the cross-check of the analytic model against the
-# engine and the identification of the Hankel-Toeplitz model.
+# The main job on its defaults: build, then
+#  - the controller benchmark: every controller of its default list (passive,
+#    skyhook, LQG, GA-LQR, IM-SMC and the lqr-oracle reference) on the same 20
+#    evaluation seeds, light and heavy car, each figure with its 95 % interval
+#    (Table 5);
+#  - the one-seed comparison of Tables 3 and 4 (elevsim compare);
+#  - a short video, passive | IM-SMC side by side (OSMesa, H.264);
+#  - for both load cases the cross-check of the analytic model against the
+#    engine and the identification of the Hankel-Toeplitz model.
 # Results go to the folder given as the first argument (default: results/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out="${1:-results}"
 bash scripts/build.sh
 mkdir -p "$out"
+build/bin/elevsim benchmark --load both --seeds 1-20 --out "$out/benchmark"
 build/bin/elevsim compare --load both --out "$out/compare"
+build/bin/elevsim render --compare passive,im-smc --duration 6 --out "$out/passive-vs-im-smc.mp4"
 for load in light heavy; do
   echo "== $load load =="
   build/bin/elevsim crosscheck --load "$load" --out "$out/crosscheck-$load"
