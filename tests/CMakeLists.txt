@@ -42,6 +42,7 @@ add_executable(elevsim_engine_tests
   online_identification_test.cc
   cli_test.cc
   benchmark_cli_test.cc
+  benchmark_mismatch_test.cc
   sweep_resume_test.cc
   identify_time_base_test.cc
   render_test.cc
