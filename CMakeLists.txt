@@ -12,6 +12,13 @@ add_compile_options(-Wall -Wextra)
 
 option(ELEVSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ELEVSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(ELEVSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(ELEVSIM_SANITIZE)
+  # every UBSan finding aborts; scripts/test-sanitizers.sh sets the run-time options
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # every dependency is a Debian 12 package (scripts/install-deps.sh installs them)
 # MuJoCo 2.2.2 (libmujoco-dev). Its CMake package points at qhull headers that

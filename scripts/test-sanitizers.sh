@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Builds elevsim with AddressSanitizer and UndefinedBehaviorSanitizer into
+# build-sanitize/ and runs the test suite under them; any finding fails the run.
+#   scripts/test-sanitizers.sh               # the whole suite
+#   scripts/test-sanitizers.sh -L cli        # extra arguments go to ctest
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+start=$SECONDS
+bash scripts/install-deps.sh
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
+  -DELEVSIM_SANITIZE=ON -DELEVSIM_BUILD_TESTS=ON -DELEVSIM_BUILD_BENCHMARKS=OFF "${launcher[@]}" >/dev/null
+cmake --build build-sanitize -j"$(nproc)"
+built=$SECONDS
+
+# findings of the tests and of the elevsim processes they start go to logs/;
+# a test that expects the command to fail would not notice its report otherwise
+logs=$root/build-sanitize/logs
+rm -rf "$logs" && mkdir -p "$logs"
+export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:log_path=$logs/asan"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:log_path=$logs/ubsan"
+# leaks inside third-party libraries only (tests/sanitizers/lsan.supp says which)
+export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
+
+status=0
+(cd build-sanitize && ctest -j"$(nproc)" --output-on-failure "$@") || status=$?
+if compgen -G "$logs/*" >/dev/null; then
+  echo "sanitizer reports:" >&2
+  for f in "$logs"/*; do echo "== $f" >&2; cat "$f" >&2; done
+  status=1
+fi
+echo "sanitizers: build $((built - start)) s, tests $((SECONDS - built)) s, status $status"
+exit $status
