@@ -19,11 +19,17 @@ std::unique_ptr<Controller> lqg(const std::string& name, bool oracle, const CarP
   return std::make_unique<LqgController>(dm, p, s.lqr, s.noise, oracle, name);
 }
 
+// `part`: an IM-SMC with one term of its law switched off, to show what that term does
+enum class SmcPart { Whole, NoSwitching, NoReaching };
+
 std::unique_ptr<Controller> im_smc(const std::string& name, bool rail_map, const ControllerSetup& s,
-                                   const CarParameters& p) {
+                                   const CarParameters& p, SmcPart part = SmcPart::Whole) {
   if (!s.identified) throw std::invalid_argument(name + " needs an identified model");
   ImSmcOptions o = s.smc;
   o.rail_map = rail_map;
+  o.name = name;
+  if (part == SmcPart::NoSwitching) o.eta = 0;  // Eq. 19 without eta s / (|s| + delta)
+  if (part == SmcPart::NoReaching) o.q = 0;     // without the linear reaching term q s
   return std::make_unique<ImSmcController>(*s.identified, s.identified_outputs, p, s.control_period_s,
                                            s.actuator_lag_s, s.noise, o);
 }
@@ -59,6 +65,24 @@ std::vector<ControllerEntry> make_entries() {
     ControllerEntry c = entry("im-smc", "sliding-mode control on an identified model (paper section 4)");
     c.needs_identified_model = c.supports_adaptation = true;
     c.make = [](const CarParameters& p, const ControllerSetup& s) { return im_smc("im-smc", false, s, p); };
+    add(c);
+  }
+  {
+    ControllerEntry c = entry("im-smc-no-switching",
+                              "im-smc with its switching term off (eta = 0): what the sliding mode's switching adds");
+    c.needs_identified_model = c.supports_adaptation = true;
+    c.make = [](const CarParameters& p, const ControllerSetup& s) {
+      return im_smc("im-smc-no-switching", false, s, p, SmcPart::NoSwitching);
+    };
+    add(c);
+  }
+  {
+    ControllerEntry c = entry("im-smc-no-reaching",
+                              "im-smc with its linear reaching term off (q = 0), the switching term alone (Eq. 19)");
+    c.needs_identified_model = c.supports_adaptation = true;
+    c.make = [](const CarParameters& p, const ControllerSetup& s) {
+      return im_smc("im-smc-no-reaching", false, s, p, SmcPart::NoReaching);
+    };
     add(c);
   }
   {

@@ -67,6 +67,8 @@ struct ImSmcOptions {
   // cancels: all of it (1) over-compensates with a two-step horizon and spends
   // the force budget (docs/control.md "Rail map")
   double map_feedforward = 0.25;
+  // the controller's name in results; empty: im-smc (im-smc-map with a rail map)
+  std::string name;
 };
 
 // the matrices of one design of the law (a model, its observer and its gains)
@@ -81,7 +83,9 @@ class ImSmcController final : public Controller {
   ImSmcController(const DiscreteStateSpace& identified, const std::vector<std::string>& output_names,
                   const CarParameters& p, double control_period_s, double actuator_lag_s, const NoiseModel& noise,
                   const ImSmcOptions& opt = {});
-  std::string name() const override { return opt_.rail_map ? "im-smc-map" : "im-smc"; }
+  std::string name() const override {
+    return !opt_.name.empty() ? opt_.name : opt_.rail_map ? "im-smc-map" : "im-smc";
+  }
   std::string sensors_used() const override;
   bool uses_rail_map() const override { return opt_.rail_map; }
   void reset() override;

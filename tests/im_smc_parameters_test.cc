@@ -5,7 +5,10 @@
 #include <cmath>
 #include <limits>
 
+#include "controllers/controller_registry.h"
 #include "controllers/im_smc_parameters.h"
+#include "tests/analytic_identified.h"
+#include "tests/test_parameters.h"
 
 namespace elevsim {
 namespace {
@@ -49,6 +52,40 @@ TEST(ImSmcParameters, ValidationNamesTheFirstBadMember) {
 TEST(ImSmcParameters, TheHelpListsEveryKey) {
   const std::string h = im_smc_parameter_help();
   for (const auto& p : im_smc_parameters()) EXPECT_NE(h.find(p.key + " ("), std::string::npos) << p.key;
+}
+
+}  // namespace
+}  // namespace elevsim
+
+namespace elevsim {
+namespace {
+
+TEST(ImSmcAblation, EachEntrySwitchesOffOneTermOfTheLawAndKeepsTheRest) {
+  ControllerSetup s;
+  const CarParameters p = test::table2();
+  s.identified = test::analytic_as_identified(p, 0.002);
+  s.identified_outputs = test::kOutputs;
+  s.smc.block_mean_outputs = false;  // point samples
+  s.smc.eta = 3e-3;
+  s.smc.q = 15;
+  auto whole = make_controller("im-smc", p, s);
+  auto no_switching = make_controller("im-smc-no-switching", p, s);
+  auto no_reaching = make_controller("im-smc-no-reaching", p, s);
+  const auto& w = dynamic_cast<const ImSmcController&>(*whole).options();
+  const auto& ns = dynamic_cast<const ImSmcController&>(*no_switching).options();
+  const auto& nr = dynamic_cast<const ImSmcController&>(*no_reaching).options();
+  EXPECT_EQ(whole->name(), "im-smc");
+  EXPECT_EQ(no_switching->name(), "im-smc-no-switching");
+  EXPECT_EQ(no_reaching->name(), "im-smc-no-reaching");
+  EXPECT_EQ(w.eta, 3e-3);
+  EXPECT_EQ(ns.eta, 0);
+  EXPECT_EQ(ns.q, 15);
+  EXPECT_EQ(nr.q, 0);
+  EXPECT_EQ(nr.eta, 3e-3);
+  // the same sliding surface and equivalent control: the laws agree on a state
+  // where the switching and reaching terms vanish (s = 0 has no switching, no reaching)
+  EXPECT_TRUE(dynamic_cast<const ImSmcController&>(*whole).sliding().isApprox(
+      dynamic_cast<const ImSmcController&>(*no_switching).sliding()));
 }
 
 }  // namespace
