@@ -9,6 +9,7 @@ packages=(
   libfftw3-dev           # spectra and rail-profile synthesis
   libslicot-dev          # Riccati equations (LQR, Kalman filter)
   libpagmo-dev           # genetic algorithm (GA-LQR)
+  libboost1.74-dev       # Boost.Math: Student-t quantiles of the benchmark's intervals
   libosmesa6-dev         # off-screen OpenGL for rendering (no display, no GPU)
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev  # H.264 MP4 and PNG
   libtomlplusplus-dev    # sweep files
