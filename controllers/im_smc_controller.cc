@@ -134,24 +134,43 @@ ImSmcLaw ImSmcController::design(const ContinuousModel& cm, const std::vector<st
 
   // observer from the sensors the car carries
   const int ia = name_index(output_names, "a_com"), itt = name_index(output_names, "theta_ddot");
-  std::vector<int> rows, measured;
+  std::vector<int> rows;  // the model's output of each measured row; -1: the rate gyro
+  std::vector<Sensor> measured;
   std::vector<double> sd;
   const double k = std::sqrt(0.5 / dt);  // density -> std of one sample
-  rows.push_back(it), measured.push_back(0), sd.push_back(noise.tilt * k);
-  if (ia >= 0) rows.push_back(ia), measured.push_back(1), sd.push_back(noise.accel * k * 1.05);
+  rows.push_back(it), measured.push_back(Sensor::Tilt), sd.push_back(noise.tilt * k);
+  if (ia >= 0) rows.push_back(ia), measured.push_back(Sensor::AccelCom), sd.push_back(noise.accel * k * 1.05);
   if (itt >= 0)
-    rows.push_back(itt), measured.push_back(2), sd.push_back(noise.accel * k * std::sqrt(2.0) / std::abs(p.floor_height));
+    rows.push_back(itt), measured.push_back(Sensor::TiltAccel),
+        sd.push_back(noise.accel * k * std::sqrt(2.0) / std::abs(p.floor_height));
+  if (opt.rate_gyro) rows.push_back(-1), measured.push_back(Sensor::TiltRate), sd.push_back(noise.rate * k);
   for (int i = 0; i < 4; ++i) {
     const int ig = name_index(output_names, "gap" + std::to_string(i + 1));
-    if (ig >= 0) rows.push_back(ig), measured.push_back(3 + i), sd.push_back(noise.gap * k);
+    if (ig >= 0)
+      rows.push_back(ig), measured.push_back(static_cast<Sensor>(static_cast<int>(Sensor::Gap1) + i)),
+          sd.push_back(noise.gap * k);
   }
   const int nm = static_cast<int>(rows.size());
   law.Cm.resize(nm, nz);
   law.Dm.resize(nm, 4);
   Eigen::VectorXd v(nm);
   for (int r = 0; r < nm; ++r) {
-    law.Cm.row(r) = C.row(rows[r]);
-    law.Dm.row(r) = Du.row(rows[r]);  // zero when the lag is modelled (y sees f, a state)
+    if (rows[r] >= 0) {
+      law.Cm.row(r) = C.row(rows[r]);
+      law.Dm.row(r) = Du.row(rows[r]);  // zero when the lag is modelled (y sees f, a state)
+    } else {
+      // the rate gyro: theta' = d/dt (C_theta x) = C_theta (Ac x + Bu f), point samples; the
+      // rail's direct part C_theta Br r is left to the filter's noise
+      law.Cm.row(r).setZero();
+      law.Cm.row(r).head(n) = cm.C.row(it) * cm.Ac;
+      const Eigen::RowVectorXd through = cm.C.row(it) * cm.Bc.leftCols(4);
+      if (nz > n) {  // the lag modelled: the applied force f is a state
+        law.Cm.row(r).segment(n, 4) = through;
+        law.Dm.row(r).setZero();
+      } else {
+        law.Dm.row(r) = through;
+      }
+    }
     v(r) = sd[r];
   }
   // process noise: the rail at the rollers (identified B_r), white at the control rate
@@ -227,8 +246,8 @@ void ImSmcController::interpolate(double rm, double ri) {
 }
 
 std::string ImSmcController::sensors_used() const {
-  return std::string("tilt sensor, accelerometers at the centre of mass and the floor, gap sensors (when the model has "
-                     "them); the identified model gives x_c") +
+  return std::string("tilt sensor, accelerometers at the centre of mass and the floor") +
+         (opt_.rate_gyro ? ", rate gyro" : "") + ", gap sensors (when the model has them); the identified model gives x_c" +
          (estimator_ ? "; adaptation: actuator force sensors and the second accelerometer pair" : "") +
          (opt_.rail_map ? "; the rail at the rollers from a rail map (a known input, recorded on an earlier run)" : "");
 }
@@ -261,10 +280,11 @@ void ImSmcController::compute(const Measurement& y, Forces& u) {
   // tilts with the car); theta'' from the two accelerometers
   for (int r = 0; r < static_cast<int>(measured_.size()); ++r) {
     switch (measured_[r]) {
-      case 0: ym_(r) = y.theta; break;
-      case 1: ym_(r) = y.a_com + kGravity * y.theta; break;
-      case 2: ym_(r) = (y.a_floor - y.a_com) / floor_height_; break;
-      default: ym_(r) = y.gap[measured_[r] - 3]; break;
+      case Sensor::Tilt: ym_(r) = y.theta; break;
+      case Sensor::AccelCom: ym_(r) = y.a_com + kGravity * y.theta; break;
+      case Sensor::TiltAccel: ym_(r) = (y.a_floor - y.a_com) / floor_height_; break;
+      case Sensor::TiltRate: ym_(r) = y.theta_dot; break;
+      default: ym_(r) = y.gap[static_cast<int>(measured_[r]) - static_cast<int>(Sensor::Gap1)]; break;
     }
   }
   e_.noalias() = ym_ - Cm_ * z_;

@@ -45,6 +45,7 @@ struct ImSmcOptions {
   double delta = 1e-4;        // boundary layer (m/s)
   int horizon = 2;            // prediction steps N of the equivalent control
   bool law_with_lag = true;   // predict with the actuator lag in the law's model
+  bool rate_gyro = true;      // the observer also reads the tilt rate gyro (as LQG's Kalman filter does)
   bool block_mean_outputs = true;  // the model's outputs are block means (elevsim identify)
   double block_mean_subsample_s = 0.001;  // the period of the samples each block mean averages (s)
   double mu = 1e-3;           // weight on the virtual input, relative to the prediction's gain
@@ -120,7 +121,9 @@ class ImSmcController final : public Controller {
   double floor_height_;
   Eigen::MatrixXd A_, Bu_, Br_, Cm_, Dm_, Sigma_, L_, Kz_, Kr_, T_;
   Eigen::Matrix2d Gi_, Ge_;
-  std::vector<int> measured_;  // which sensor feeds each row of Cm_: 0 theta, 1 a_com, 2 theta'', 3+i gap i
+  // the sensor that feeds each row of Cm_
+  enum class Sensor { Tilt, AccelCom, TiltAccel, TiltRate, Gap1, Gap2, Gap3, Gap4 };
+  std::vector<Sensor> measured_;
   std::optional<CarBodyEstimator> estimator_;
   std::vector<ImSmcLaw> grid_;  // adaptation: row-major over (mass ratio, inertia ratio)
   Eigen::Vector2d ratio_ = Eigen::Vector2d::Ones();

@@ -53,6 +53,7 @@ std::vector<ImSmcParameter> make_table() {
       real("mu", "", "weight on the virtual input, relative to the prediction's gain", 0, kInf, false,
            &ImSmcOptions::mu),
       flag("law_with_lag", "predict with the actuator lag in the law's model", &ImSmcOptions::law_with_lag),
+      flag("rate_gyro", "the observer also reads the tilt rate gyro", &ImSmcOptions::rate_gyro),
       flag("block_mean_outputs", "the model's outputs are block means", &ImSmcOptions::block_mean_outputs),
       real("rho_m", "m", "length that scales the tilt row", 0, kInf, true, &ImSmcOptions::rho_m),
       real("adapt_memory_s", "s", "--adapt: the estimator's memory", 0, kInf, true, &ImSmcOptions::adapt_memory_s),
