@@ -1,12 +1,15 @@
 // The figures of elevsim benchmark: per load, the acceleration Max and RMS
 // reduction of each controller over the seeds (box plot, the seeds as points,
-// and the mean with its 95 % Student-t interval beside the box).
+// and the mean with its 95 % Student-t interval beside the box); with plant
+// mismatch, per load the RMS reduction of each perturbed run against the
+// factor of each perturbed parameter (one panel per parameter).
 #include <cmath>
 #include <limits>
 
 #include "analysis/gnuplot.h"
 #include "analysis/seed_statistics.h"
 #include "apps/benchmark_report.h"
+#include "plugin/plant_perturbation.h"
 
 namespace elevsim {
 
@@ -47,6 +50,34 @@ Panel reduction_panel(const BenchmarkResults& r, const std::string& load, const 
   return p;
 }
 
+// the perturbed runs of one load: RMS reduction against the factor of each
+// perturbed parameter, one series per controller (unstable runs not drawn)
+std::vector<Panel> mismatch_panels(const BenchmarkResults& r, const std::string& load) {
+  std::vector<Panel> panels;
+  const char* const styles[] = {"points pt 7 ps 0.8", "points pt 5 ps 0.8", "points pt 9 ps 0.9",
+                                "points pt 11 ps 0.9", "points pt 13 ps 0.9", "points pt 1 ps 1.0"};
+  for (const auto& info : kPlantParameterInfo) {
+    if (r.mismatch["relative_half_width"].value(info.key, 0.0) == 0) continue;
+    Panel p{load + " car: acceleration RMS reduction against " + r.baseline + " on the perturbed plant, " +
+                std::to_string(r.draws) + " draws (unstable runs not shown)",
+            std::string(info.meaning) + ": factor on the nominal value", "acceleration RMS reduction (%)", false,
+            false, std::nullopt, {}};
+    int k = 0;
+    for (const auto& name : r.controllers) {
+      if (name == r.baseline) continue;
+      Series s{name, {}, {}, styles[k++ % 6]};
+      for (const auto& c : r.cases)
+        if (c.load == load && c.controller == name && c.draw > 0 && c.reduction.contains("acceleration")) {
+          s.x.push_back(c.plant_factors[info.key].get<double>());
+          s.y.push_back(c.reduction["acceleration"]["rms"].get<double>());
+        }
+      p.series.push_back(s);
+    }
+    panels.push_back(p);
+  }
+  return panels;
+}
+
 }  // namespace
 
 std::vector<std::string> plot_benchmark(const BenchmarkResults& r, OutputFolder& out) {
@@ -56,6 +87,14 @@ std::vector<std::string> plot_benchmark(const BenchmarkResults& r, OutputFolder&
     const std::string name = load + "_acceleration_reduction.png";
     if (!plot_png({reduction_panel(r, load, "max"), reduction_panel(r, load, "rms")}, out.staged(name), 900, 400))
       return written;  // no gnuplot
+    written.push_back(name);
+  }
+  if (r.draws == 0) return written;
+  for (const auto& load : r.loads) {
+    const std::vector<Panel> panels = mismatch_panels(r, load);
+    if (panels.empty()) continue;
+    const std::string name = load + "_mismatch.png";
+    if (!plot_png(panels, out.staged(name), 900, 300)) return written;
     written.push_back(name);
   }
   return written;

@@ -4,8 +4,11 @@
 #include <cstdio>
 #include <map>
 #include <stdexcept>
+#include <tuple>
 
 #include "analysis/seed_statistics.h"
+#include "apps/benchmark_mismatch.h"
+#include "plugin/plant_perturbation.h"
 
 namespace elevsim {
 
@@ -22,12 +25,12 @@ nlohmann::json summary_json(const SampleSummary& s, bool with_std) {
   return j;
 }
 
-// the cases of one load and controller, in seed order
+// the nominal-plant cases of one load and controller, in seed order
 std::vector<const BenchmarkCase*> cases_of(const BenchmarkResults& r, const std::string& load,
                                            const std::string& controller) {
   std::vector<const BenchmarkCase*> v;
   for (const auto& c : r.cases)
-    if (c.load == load && c.controller == controller) v.push_back(&c);
+    if (c.load == load && c.controller == controller && c.draw == 0) v.push_back(&c);
   return v;
 }
 
@@ -46,15 +49,17 @@ std::string num(double v) {
 }  // namespace
 
 void compute_reductions(BenchmarkResults& r) {
-  std::map<std::pair<std::string, uint64_t>, const BenchmarkCase*> passive;
+  std::map<std::tuple<std::string, int, uint64_t>, const BenchmarkCase*> passive;
   for (const auto& c : r.cases)
-    if (c.controller == r.baseline) passive[{c.load, c.seed}] = &c;
+    if (c.controller == r.baseline) passive[{c.load, c.draw, c.seed}] = &c;
   for (auto& c : r.cases) {
     c.reduction = nlohmann::json::object();
-    if (c.controller == r.baseline) continue;
-    const auto it = passive.find({c.load, c.seed});
+    if (c.controller == r.baseline || c.unstable) continue;
+    const auto it = passive.find({c.load, c.draw, c.seed});
     if (it == passive.end())
-      throw std::logic_error("benchmark: no " + r.baseline + " case for " + c.load + " seed " + std::to_string(c.seed));
+      throw std::logic_error("benchmark: no " + r.baseline + " case for " + c.load + " draw " +
+                             std::to_string(c.draw) + " seed " + std::to_string(c.seed));
+    if (it->second->unstable) continue;  // no reference on this plant
     for (const char* k : kBenchmarkIndicators)
       for (const char* s : kStats) {
         const double p = it->second->indicators[k][s].get<double>(), v = c.indicators[k][s].get<double>();
@@ -65,9 +70,20 @@ void compute_reductions(BenchmarkResults& r) {
 
 nlohmann::json benchmark_json(const BenchmarkResults& r) {
   nlohmann::json cases = nlohmann::json::array(), summary, values, paired = nlohmann::json::object();
-  for (const auto& c : r.cases)
-    cases.push_back({{"load", c.load}, {"controller", c.controller}, {"seed", c.seed},
-                     {"indicators", c.indicators}, {"reduction_percent", c.reduction}});
+  for (const auto& c : r.cases) {
+    nlohmann::json e = {{"load", c.load},
+                        {"controller", c.controller},
+                        {"seed", c.seed},
+                        {"draw", c.draw},
+                        {"plant", c.plant},
+                        {"plant_factors", c.plant_factors},
+                        {"unstable", c.unstable},
+                        {"saturated_tick_share", c.saturated_tick_share},
+                        {"indicators", c.indicators},
+                        {"reduction_percent", c.reduction}};
+    if (c.unstable) e["failure"] = c.failure;
+    cases.push_back(std::move(e));
+  }
   const std::string& ref = r.paired_reference;
   const bool has_ref = std::find(r.controllers.begin(), r.controllers.end(), ref) != r.controllers.end();
   for (const auto& load : r.loads) {
@@ -102,10 +118,21 @@ nlohmann::json benchmark_json(const BenchmarkResults& r) {
   j["summary"] = summary;
   j["summary_values"] = values;
   j["paired_vs_im_smc"] = paired;
+  if (r.draws > 0) {
+    j["mismatch"] = r.mismatch;
+    j["mismatch_summary"] = mismatch_summary(r);
+  }
   j["units"] = {
       {"acceleration", "m/s^2"}, {"displacement", "m"}, {"angle", "rad"}, {"angular_acceleration", "rad/s^2"},
       {"fp", "unit^2/Hz (PSD peak)"}, {"force", "N"}, {"power_w", "W, mean of sum |u_i v_i| over the window"},
-      {"reduction_percent", "%, 100 (1 - controller / passive), passive on the same load and seed"},
+      {"reduction_percent", "%, 100 (1 - controller / passive), passive on the same load, plant (draw) and seed"},
+      {"draw", "0: the nominal plant, on every seed; 1..N: a perturbed plant (--mismatch), on the mismatch seeds"},
+      {"plant", "the plant simulated, SI: mass_kg, inertia_kgm2, per shoe k1_n_m, k2_n_m, c1_n_s_m, c2_n_s_m, "
+                "and actuator_lag_s; the controllers' designs keep the nominal plant (draw 0)"},
+      {"plant_factors", "the draw's factors on the nominal values (1: nominal)"},
+      {"saturated_tick_share", "share (0..1) of the control ticks in the indicator window with a command "
+                               "|u_i| >= 0.999 u_max on any shoe, before the host's limit"},
+      {"mismatch_summary", kMismatchSummaryUnits},
       {"summary", "of reduction_percent over the seeds (%): mean, sample std (n - 1), ci95 of the mean by "
                   "Student's t with n - 1 degrees of freedom"},
       {"summary_values", "of the indicators over the seeds, in their units; as summary"},
@@ -120,17 +147,28 @@ std::string benchmark_csv(const BenchmarkResults& r) {
     for (const char* s : kStats) csv += std::string(",") + kBenchmarkIndicators[k] + "_" + s + "_" + kColumnUnits[k];
   for (const char* k : kBenchmarkIndicators)
     for (const char* s : kStats) csv += std::string(",") + k + "_" + s + "_reduction_percent";
-  csv += ",force_max_n,force_rms_n,power_w\n";
+  csv += ",force_max_n,force_rms_n,power_w,draw,unstable,saturated_tick_share";
+  for (const auto& p : kPlantParameterInfo) csv += std::string(",") + p.key + "_factor";
+  csv += "\n";
   for (const auto& c : r.cases) {
     csv += std::to_string(c.id) + "," + c.load + "," + c.controller + "," + std::to_string(c.seed);
+    const bool has = !c.unstable;  // an unstable run has no indicators: empty fields
     for (const char* k : kBenchmarkIndicators)
-      for (const char* s : kStats) csv += "," + num(c.indicators[k][s].get<double>());
+      for (const char* s : kStats) csv += "," + (has ? num(c.indicators[k][s].get<double>()) : std::string());
     for (const char* k : kBenchmarkIndicators)
       for (const char* s : kStats)
         csv += "," + (c.reduction.contains(k) ? num(c.reduction[k][s].get<double>()) : std::string());
-    const auto& f = c.indicators["force"];
-    csv += "," + num(f["max"].get<double>()) + "," + num(f["rms"].get<double>()) + "," +
-           num(c.indicators["power_w"].get<double>()) + "\n";
+    if (has) {
+      const auto& f = c.indicators["force"];
+      csv += "," + num(f["max"].get<double>()) + "," + num(f["rms"].get<double>()) + "," +
+             num(c.indicators["power_w"].get<double>());
+    } else {
+      csv += ",,,";
+    }
+    csv += "," + std::to_string(c.draw) + "," + (c.unstable ? "1" : "0") + "," + num(c.saturated_tick_share);
+    for (const auto& p : kPlantParameterInfo)
+      csv += "," + (c.plant_factors.contains(p.key) ? num(c.plant_factors[p.key].get<double>()) : std::string());
+    csv += "\n";
   }
   return csv;
 }

@@ -18,11 +18,17 @@ namespace elevsim {
 extern const char* const kBenchmarkIndicators[4];
 
 struct BenchmarkCase {
-  long id = 0;  // position in (load, controller, seed) order
+  long id = 0;  // position in (load, controller, draw, seed) order
   std::string load, controller;
   uint64_t seed = 0;
-  nlohmann::json indicators;  // as metrics.json: vibration and actuator metrics
-  nlohmann::json reduction;   // INDICATOR: {max, rms}: 100 (1 - case / passive on the seed) (%)
+  int draw = 0;                // 0: the nominal plant; 1..N: a perturbed plant (--mismatch)
+  nlohmann::json plant;        // the plant simulated: plant_json, SI
+  nlohmann::json plant_factors;  // the draw's factors on the nominal values
+  bool unstable = false;       // a perturbed run the engine stopped (SimulationError): no indicators
+  std::string failure;         // its message
+  double saturated_tick_share = 0;  // control ticks in the window with a command |u_i| >= 0.999 u_max
+  nlohmann::json indicators;   // as metrics.json: vibration and actuator metrics
+  nlohmann::json reduction;    // INDICATOR: {max, rms}: 100 (1 - case / passive on the draw and seed) (%)
 };
 
 struct BenchmarkResults {
@@ -33,13 +39,21 @@ struct BenchmarkResults {
   nlohmann::json preparation;                   // preparation seed and what each load prepared
   nlohmann::json settings;                      // rail, duration, window, control
   std::vector<BenchmarkCase> cases;             // sorted by id
+  // plant mismatch (--mismatch, --draws): the spec ({} without), the draws
+  // 1..draws and the seeds each draw runs on
+  nlohmann::json mismatch = nlohmann::json::object();
+  int draws = 0;
+  std::vector<uint64_t> mismatch_seeds;
 };
 
-// fills every case's reduction from the passive case of its load and seed
+// fills every case's reduction from the passive case of its load, draw and
+// seed (none for an unstable case, or when that passive case was unstable)
 void compute_reductions(BenchmarkResults& r);
 
 // benchmark.json: seeds, preparation, cases, summary, summary_values,
-// paired_vs_im_smc (against paired_reference), settings and units
+// paired_vs_im_smc (against paired_reference), settings and units; the
+// summaries are of the nominal plant (draw 0); with draws, mismatch and
+// mismatch_summary (apps/benchmark_mismatch.h)
 nlohmann::json benchmark_json(const BenchmarkResults& r);
 // benchmark.csv: one row per case, SI units and % in the headers
 std::string benchmark_csv(const BenchmarkResults& r);
@@ -49,7 +63,8 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
 // the same table on the terminal
 void print_benchmark_table(const nlohmann::json& j);
 // per load, box plots of the acceleration Max and RMS reduction per controller
-// over the seeds; the names of the PNGs written (none without gnuplot)
+// over the seeds; with draws, per load the RMS reduction against each perturbed
+// parameter; the names of the PNGs written (none without gnuplot)
 std::vector<std::string> plot_benchmark(const BenchmarkResults& r, OutputFolder& out);
 
 }  // namespace elevsim

@@ -31,6 +31,31 @@ std::string num_text(double v) {
   return b;
 }
 
+bool is_mismatch_figure(const std::string& f) {
+  const std::string tail = "_mismatch.png";
+  return f.size() >= tail.size() && f.compare(f.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// a reduction statistic of mismatch_summary (%), "unstable" when null
+std::string stat_text(const nlohmann::json& s) {
+  if (s.is_null()) return "unstable";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f", s.get<double>());
+  return b;
+}
+
+std::string share_text(double share) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.0f", 100 * share);
+  return b;
+}
+
+std::string list_text(const nlohmann::json& a) {
+  std::string t;
+  for (const auto& v : a) t += (t.empty() ? "" : ", ") + std::to_string(v.get<uint64_t>());
+  return t;
+}
+
 std::string seed_range(const nlohmann::json& j) {
   const auto& s = j["seeds"];
   return std::to_string(s.front().get<uint64_t>()) + "–" + std::to_string(s.back().get<uint64_t>());
@@ -71,7 +96,30 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
             " | " + cell(j["paired_vs_im_smc"], load, name, "rms", 1, true) + " |\n";
     }
     for (const auto& f : figures)
-      if (f.rfind(load + "_", 0) == 0) md += "\n![" + load + " car: acceleration reduction over the seeds](" + f + ")\n";
+      if (f.rfind(load + "_", 0) == 0 && !is_mismatch_figure(f))
+        md += "\n![" + load + " car: acceleration reduction over the seeds](" + f + ")\n";
+    if (!j.contains("mismatch_summary")) continue;
+    const auto& mm = j["mismatch"];
+    md += "\n### " + load + " car, plant mismatch: acceleration RMS reduction against passive on each perturbed "
+          "plant\n\n";
+    md += std::to_string(mm["draws"].get<int>()) + " perturbed plants (`--mismatch " +
+          mm["spec"].get<std::string>() + "`) on seed " + list_text(mm["seeds"]) +
+          "; every controller designed on the nominal plant. Median, 5th percentile and worst over the runs; an "
+          "unstable run ranks below every stable one, and a statistic that falls on one reads *unstable*. "
+          "Saturated: more than 1 % of the control ticks with a command within 0.1 % of the force limit.\n\n";
+    md += "| controller | median (%) | 5th percentile (%) | worst (%) | unstable (% of runs) | saturated (% of runs) "
+          "| runs |\n|---|---|---|---|---|---|---|\n";
+    for (const auto& c : j["controllers"]) {
+      const std::string name = c.get<std::string>();
+      if (!j["mismatch_summary"][load].contains(name)) continue;
+      const auto& s = j["mismatch_summary"][load][name];
+      md += "| " + name + " | " + stat_text(s["median"]) + " | " + stat_text(s["p5"]) + " | " + stat_text(s["worst"]) +
+            " | " + share_text(s["unstable_share"].get<double>()) + " | " +
+            share_text(s["saturated_share"].get<double>()) + " | " + std::to_string(s["n"].get<int>()) + " |\n";
+    }
+    for (const auto& f : figures)
+      if (f.rfind(load + "_", 0) == 0 && is_mismatch_figure(f))
+        md += "\n![" + load + " car: acceleration RMS reduction against each perturbed parameter](" + f + ")\n";
   }
   md += "\nEvery case: `benchmark.csv` and `benchmark.json` (`cases`); the other indicators' statistics: "
         "`benchmark.json` (`summary`, `summary_values`, `paired_vs_im_smc`).\n";
@@ -93,6 +141,24 @@ void print_benchmark_table(const nlohmann::json& j) {
                   cell(j["summary"], load, name, "rms", 1).c_str(),
                   cell(j["paired_vs_im_smc"], load, name, "max", 1, true).c_str(),
                   cell(j["paired_vs_im_smc"], load, name, "rms", 1, true).c_str());
+    }
+  }
+  if (!j.contains("mismatch_summary")) return;
+  const auto& mm = j["mismatch"];
+  std::printf("\nplant mismatch: acceleration RMS reduction against passive on %d perturbed plants (seed %s)\n",
+              mm["draws"].get<int>(), list_text(mm["seeds"]).c_str());
+  for (const auto& load_j : j["loads"]) {
+    const std::string load = load_j.get<std::string>();
+    std::printf("  %s car\n  %-12s %10s %10s %10s %14s %15s %6s\n", load.c_str(), "controller", "median (%)",
+                "p5 (%)", "worst (%)", "unstable (%)", "saturated (%)", "runs");
+    for (const auto& c : j["controllers"]) {
+      const std::string name = c.get<std::string>();
+      if (!j["mismatch_summary"][load].contains(name)) continue;
+      const auto& s = j["mismatch_summary"][load][name];
+      std::printf("  %-12s %10s %10s %10s %14s %15s %6d\n", name.c_str(), stat_text(s["median"]).c_str(),
+                  stat_text(s["p5"]).c_str(), stat_text(s["worst"]).c_str(),
+                  share_text(s["unstable_share"].get<double>()).c_str(),
+                  share_text(s["saturated_share"].get<double>()).c_str(), s["n"].get<int>());
     }
   }
 }

@@ -2,7 +2,8 @@
 // sensor noise), light and heavy car, and every number with its spread over
 // the seeds. The controllers are prepared (GA-LQR tuning, IM-SMC
 // identification) once per load, on a preparation seed that is never an
-// evaluation seed.
+// evaluation seed. With --mismatch and --draws, the same controllers also run
+// on perturbed plants (apps/benchmark_mismatch.h).
 #include <algorithm>
 #include <atomic>
 #include <map>
@@ -14,6 +15,7 @@
 #include "analysis/atomic_output.h"
 #include "analysis/input_error.h"
 #include "analysis/vibration_metrics.h"
+#include "apps/benchmark_mismatch.h"
 #include "apps/benchmark_report.h"
 #include "apps/commands.h"
 #include "apps/common_options.h"
@@ -21,6 +23,8 @@
 #include "apps/flag_checks.h"
 #include "apps/progress_bar.h"
 #include "plugin/engine_simulation.h"
+#include "plugin/plant_perturbation.h"
+#include "plugin/simulation_error.h"
 
 namespace elevsim {
 
@@ -34,13 +38,16 @@ struct BenchmarkArgs {
   std::string loads = "both";
   RailOptions rail;
   ControlOptions control;
-  std::string controllers = "passive,skyhook,lqg,ga-lqr,im-smc,lqr-oracle";
+  std::string controllers = "passive,skyhook,lqg,ga-lqr,im-smc,im-smc-no-switching,im-smc-no-reaching,lqr-oracle";
   std::string seeds = "1-20";
   uint64_t preparation_seed = 1000000;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   double duration_s = 30;
   double warmup_s = 10;
   std::string out = "elevsim-benchmark";
+  std::string mismatch;        // --mismatch KEY=W,...
+  int draws = 0;               // --draws N
+  std::string mismatch_seeds;  // --mismatch-seeds A[-B]
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -95,18 +102,46 @@ void check_preparation_seed(uint64_t p, const std::vector<uint64_t>& seeds) {
                        std::to_string(seeds.back()));
 }
 
-struct PreparedLoad {
-  std::unique_ptr<EngineModel> engine;  // one shared mjModel per load
-  std::map<std::string, ControllerSetup> setups;
+// a plant of the study: draw 0 the nominal one, 1..N perturbed
+struct Plant {
+  PlantPerturbation perturbation;
+  std::unique_ptr<EngineModel> engine;  // null for draw 0: the load's own
+  double actuator_lag_s = 0;            // the host's lag (the designs keep the nominal one)
+  nlohmann::json json, factors;
 };
 
+struct PreparedLoad {
+  std::unique_ptr<EngineModel> engine;  // one shared mjModel per load, and per perturbed plant
+  std::map<std::string, ControllerSetup> setups;
+  std::vector<Plant> plants;  // by draw
+};
+
+// the controller designed on the nominal car, run on the case's plant; a
+// perturbed run the engine stops is recorded as unstable
 BenchmarkCase run_case(const BenchmarkCase& c, const PreparedLoad& load, const BenchmarkArgs& a) {
   BenchmarkCase r = c;
+  const Plant& plant = load.plants.at(c.draw);
+  const EngineModel& engine = plant.engine ? *plant.engine : *load.engine;
   auto controller = build_controller(c.controller, *load.engine, load.setups.at(c.controller), PreparationOptions{});
+  SaturationCounter counted(controller.get(), load.engine->parameters().u_max, a.warmup_s);
   RailOptions rail = a.rail;
   rail.seed = c.seed;
   const auto profile = build_rail(rail, *load.engine, a.duration_s);
-  const Table ts = simulate_controller(*load.engine, controller.get(), *profile, a.control, c.seed, a.duration_s, "");
+  ControlOptions control = a.control;
+  control.actuator_lag_s = plant.actuator_lag_s;
+  r.plant = plant.json;
+  r.plant_factors = plant.factors;
+  Table ts;
+  try {
+    ts = simulate_controller(engine, &counted, *profile, control, c.seed, a.duration_s, "");
+  } catch (const SimulationError& e) {
+    if (c.draw == 0) throw;  // on the nominal plant a failure stops the benchmark, as before
+    r.unstable = true;
+    r.failure = e.what();
+    r.indicators = nlohmann::json::object();
+    return r;
+  }
+  r.saturated_tick_share = counted.saturated_share();
   MetricsOptions mo;
   mo.warmup_s = a.warmup_s;
   r.indicators = vibration_metrics(ts, mo);
@@ -151,7 +186,19 @@ int run(const BenchmarkArgs& a) {
   check_preparation_seed(a.preparation_seed, seeds);
   const std::vector<std::string> names = controller_list(a);
   if (!(a.warmup_s >= 0 && a.warmup_s < a.duration_s)) throw InputError("--warmup must be in [0, --duration)");
+  if (a.draws > 0 && a.mismatch.empty())
+    throw InputError("--draws needs --mismatch KEY=W,... (the relative half-widths of the perturbed plants)");
+  if (!a.mismatch.empty() && a.draws == 0)
+    throw InputError("--mismatch needs --draws N (the number of perturbed plants)");
+  if (!a.mismatch_seeds.empty() && a.draws == 0)
+    throw InputError("--mismatch-seeds needs --mismatch and --draws");
+  const MismatchSpec spec = a.draws > 0 ? parse_mismatch(a.mismatch) : MismatchSpec{};
+  const std::vector<uint64_t> mismatch_seeds =
+      a.draws > 0 ? parse_mismatch_seeds(a.mismatch_seeds, seeds) : std::vector<uint64_t>{};
   BenchmarkResults r;
+  r.draws = a.draws;
+  r.mismatch_seeds = mismatch_seeds;
+  if (a.draws > 0) r.mismatch = mismatch_json(a.mismatch, spec, a.draws, mismatch_seeds);
   r.loads = a.loads == "both" ? std::vector<std::string>{"light", "heavy"} : std::vector<std::string>{a.loads};
   r.controllers = names;
   r.baseline = names.front();
@@ -183,6 +230,16 @@ int run(const BenchmarkArgs& a) {
       build_controller(name, *p.engine, p.setups[name], PreparationOptions{});  // a bad setup fails here, once
       if (!report.empty()) r.preparation["loads"][load][name] = report;
     }
+    // the plants: the nominal one (draw 0) and the perturbed ones, each on a model of its own
+    for (int draw = 0; draw <= a.draws; ++draw) {
+      Plant plant;
+      plant.perturbation = draw_perturbation(spec, draw, load);
+      if (draw > 0) plant.engine = std::make_unique<EngineModel>(perturbed_engine(*p.engine, plant.perturbation));
+      plant.actuator_lag_s = a.control.actuator_lag_s * plant.perturbation.factor[kPlantLag];
+      plant.json = plant_json(plant.engine ? *plant.engine : *p.engine, plant.actuator_lag_s);
+      plant.factors = plant_factors_json(plant.perturbation);
+      p.plants.push_back(std::move(plant));
+    }
   }
   r.settings["rail"] = a.rail.spec;
   r.settings["speed_mps"] = a.rail.speed_mps;
@@ -191,15 +248,17 @@ int run(const BenchmarkArgs& a) {
 
   for (const auto& load : r.loads)
     for (const auto& name : names)
-      for (uint64_t s : seeds) {
-        BenchmarkCase c;
-        c.id = static_cast<long>(r.cases.size());
-        c.load = load, c.controller = name, c.seed = s;
-        r.cases.push_back(c);
-      }
-  std::printf("elevsim benchmark: %zu cases (%zu loads x %zu controllers x %zu seeds %lu-%lu), %d jobs\n",
+      for (int draw = 0; draw <= a.draws; ++draw)
+        for (uint64_t s : draw == 0 ? seeds : mismatch_seeds) {
+          BenchmarkCase c;
+          c.id = static_cast<long>(r.cases.size());
+          c.load = load, c.controller = name, c.seed = s, c.draw = draw;
+          r.cases.push_back(c);
+        }
+  std::printf("elevsim benchmark: %zu cases (%zu loads x %zu controllers x (%zu seeds %lu-%lu + %d perturbed "
+              "plants x %zu seeds)), %d jobs\n",
               r.cases.size(), r.loads.size(), names.size(), seeds.size(), (unsigned long)seeds.front(),
-              (unsigned long)seeds.back(), a.jobs);
+              (unsigned long)seeds.back(), a.draws, mismatch_seeds.size(), a.jobs);
   std::fflush(stdout);
   run_cases(r.cases, loads, a);
   std::sort(r.cases.begin(), r.cases.end(), [](const auto& x, const auto& y) { return x.id < y.id; });
@@ -214,7 +273,8 @@ int run(const BenchmarkArgs& a) {
   out.commit();
   print_benchmark_table(j);
   std::printf("wrote %s/{benchmark.json, benchmark.csv, report.md%s}\n", a.out.c_str(),
-              figures.empty() ? "" : ", <load>_acceleration_reduction.png");
+              figures.empty() ? "" : (a.draws > 0 ? ", <load>_acceleration_reduction.png, <load>_mismatch.png"
+                                                   : ", <load>_acceleration_reduction.png"));
   return 0;
 }
 
@@ -253,6 +313,19 @@ Command add_benchmark_command(CLI::App& app) {
   sub->add_option("--warmup", a->warmup_s, "start of each record left out of the indicators (s)")
       ->check(non_negative("s"))
       ->capture_default_str();
+  sub->add_option("--mismatch", a->mismatch,
+                  "plant mismatch: KEY=W,... relative half-widths W in [0, 1) of uniform factors on the car mass, "
+                  "tilt inertia, shoe spring k1 (N/m) and damping c1 (N s/m), rail contact k2 (N/m) and c2 "
+                  "(N s/m), actuator lag (s): keys mass, inertia, k1, k2, c1, c2, lag, e.g. "
+                  "mass=0.3,inertia=0.3,k1=0.2,k2=0.3,c1=0.5,c2=0.5,lag=0.5; the designs keep the nominal plant; "
+                  "needs --draws");
+  sub->add_option("--draws", a->draws,
+                  "number of perturbed plants per load (the same for every controller, drawn from a fixed rule of "
+                  "the draw and the load); default: none")
+      ->check(whole_within(1, 10000));
+  sub->add_option("--mismatch-seeds", a->mismatch_seeds,
+                  "evaluation seeds of each perturbed plant, A or A-B within --seeds (default: the first of "
+                  "--seeds)");
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   return {sub, [a] { return run(*a); }};
 }

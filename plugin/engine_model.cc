@@ -67,7 +67,44 @@ ModelPtr compile(const std::string& file, std::string& source) {
   return ModelPtr(m);
 }
 
+// the analytic model's parameters that are numbers of the compiled model (not
+// its geometry): masses, inertia, springs, rail contact, force limits
+void read_dynamics(const mjModel* m, const EngineIndices& x, CarParameters& p) {
+  p.m_c = m->body_mass[x.car_body];
+  p.I_c = m->body_inertia[3 * x.car_body + 1];
+  for (int i = 0; i < 4; ++i) {
+    const int spring = m->actuator_trnid[2 * x.act_guide[i]];
+    const int shoe_body = m->jnt_bodyid[m->actuator_trnid[2 * x.act_rail_x[i]]];
+    p.m_r[i] = m->body_subtreemass[shoe_body];
+    p.k1[i] = m->tendon_stiffness[spring];
+    p.c1[i] = m->tendon_damping[spring];
+    p.k2[i] = m->actuator_gainprm[mjNGAIN * x.act_rail_x[i]];
+    p.c2[i] = m->actuator_gainprm[mjNGAIN * x.act_rail_v[i]];
+    p.u_max[i] = m->actuator_forcerange[2 * x.act_guide[i] + 1];
+  }
+}
+
 }  // namespace
+
+EngineModel EngineModel::edited(const std::function<void(mjModel*)>& edit) const {
+  EngineModel e;
+  e.m_.reset(mj_copyModel(nullptr, m_.get()));
+  if (!e.m_) throw std::runtime_error("mj_copyModel failed");
+  e.idx_ = idx_;
+  e.p_ = p_;
+  e.source_ = source_;
+  e.load_ = load_;
+  edit(e.m_.get());
+  DataPtr d = e.make_data();
+  mj_setConst(e.m_.get(), d.get());  // derived quantities after the edit
+  read_dynamics(e.m_.get(), e.idx_, e.p_);
+  try {
+    e.p_.validate();
+  } catch (const InvalidParameter& err) {
+    throw InputError(e.source_ + " (edited): " + err.what());
+  }
+  return e;
+}
 
 DataPtr EngineModel::make_data() const {
   DataPtr d(mj_makeData(m_.get()));
@@ -157,8 +194,6 @@ EngineModel EngineModel::load(const std::string& mjcf_file, const LoadCase& load
 
   // parameters of the analytic model, read back from the compiled model
   CarParameters& p = e.p_;
-  p.m_c = m->body_mass[car];
-  p.I_c = m->body_inertia[3 * car + 1];
   const double* com = d->xipos + 3 * car;
   p.floor_height = d->site_xpos[3 * L.id(mjOBJ_SITE, "car_floor", "site") + 2] - com[2];
   for (int i = 0; i < 4; ++i) {
@@ -177,9 +212,6 @@ EngineModel EngineModel::load(const std::string& mjcf_file, const LoadCase& load
     if (m->tendon_lengthspring[spring] != d->ten_length[spring])
       L.fail("tendon 'spring" + n + "' must be unstretched at rest (leave springlength unset)");
     p.h[i] = a[2] - com[2];
-    p.m_r[i] = m->body_subtreemass[shoe_body];
-    p.k1[i] = m->tendon_stiffness[spring];
-    p.c1[i] = m->tendon_damping[spring];
     x.gap_rest[i] = d->ten_length[spring];
 
     const int rx = x.act_rail_x[i], rv = x.act_rail_v[i], g = x.act_guide[i];
@@ -201,8 +233,6 @@ EngineModel EngineModel::load(const std::string& mjcf_file, const LoadCase& load
       L.fail("actuator 'rail_v" + n + "' must be a plain <velocity> servo on joint shoe" + n + "_x");
     if (m->actuator_trntype[rv] != mjTRN_JOINT || gv[0] < 0 || bv[2] != -gv[0] || m->actuator_ctrllimited[rv])
       L.fail("actuator 'rail_v" + n + "' must be an unlimited <velocity> servo on joint shoe" + n + "_x (kv = c2)");
-    p.k2[i] = gx[0];
-    p.c2[i] = gv[0];
 
     // guide actuator: a motor on spring i whose + force pushes the car towards +x
     const double sign_dx = a[0] > b[0] ? 1.0 : -1.0;  // d(length)/d(x_c)
@@ -226,8 +256,8 @@ EngineModel EngineModel::load(const std::string& mjcf_file, const LoadCase& load
         m->actuator_ctrlrange[2 * g + 1] = load.force_limit_n;
       }
     }
-    p.u_max[i] = m->actuator_forcerange[2 * g + 1];
   }
+  read_dynamics(m, x, p);
   try {
     p.validate();
   } catch (const InvalidParameter& err) {

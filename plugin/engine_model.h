@@ -7,6 +7,7 @@
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -60,6 +61,10 @@ class EngineModel {
   const std::string& load_name() const { return load_; }
   double timestep() const { return m_->opt.timestep; }
   DataPtr make_data() const;
+  // A copy on a model of its own with `edit` applied to the model's numbers
+  // (masses, stiffnesses, gains; never its structure), mj_setConst called and
+  // the analytic parameters read back from the edited model.
+  EngineModel edited(const std::function<void(mjModel*)>& edit) const;
 
  private:
   ModelPtr m_;
