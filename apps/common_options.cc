@@ -49,17 +49,57 @@ void add_rail_options(CLI::App& app, RailOptions& o) {
       ->capture_default_str();
 }
 
+namespace {
+// each set's densities and bandwidths, from the table
+std::string sensors_help() {
+  std::string h = "sensor set, datasheet classes of docs/control.md \"Sensor sets\" (density; first-order bandwidth, "
+                  "none: unlimited):";
+  auto bw = [](double hz) {
+    char b[32];
+    if (hz > 0) std::snprintf(b, sizeof b, " to %g Hz", hz);
+    return std::string(hz > 0 ? b : "");
+  };
+  for (const SensorSet& s : sensor_sets()) {
+    const SensorDensities& d = s.density;
+    const SensorResponse& r = s.response;
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "\n  %s: accelerometers %g m/s^2/sqrt(Hz)%s, tilt %g rad/sqrt(Hz)%s%s, gyro %g rad/s/sqrt(Hz)%s, "
+                  "gaps %g m/sqrt(Hz)%s, force sensors %g N/sqrt(Hz)%s",
+                  s.name, d.accel, bw(r.accel_hz).c_str(), d.tilt, bw(r.tilt_hz).c_str(),
+                  r.tilt_reads_lateral_acceleration ? " (an inclinometer: reads theta - a_lat/g)" : "", d.rate,
+                  bw(r.rate_hz).c_str(), d.gap, bw(r.gap_hz).c_str(), d.force, bw(r.force_hz).c_str());
+    h += line;
+  }
+  return h;
+}
+
+const SensorSet& chosen_sensor_set(const ControlOptions& o) {
+  try {
+    return sensor_set(o.sensors);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("--sensors: ") + e.what());
+  }
+}
+}  // namespace
+
 void add_control_options(CLI::App& app, ControlOptions& o) {
   app.add_option("--control-rate", o.control_rate_hz, "controller tick rate (Hz), zero-order hold")
       ->check(positive("Hz"))
       ->capture_default_str();
-  const SensorDensities d;
-  char noise_help[256];
-  std::snprintf(noise_help, sizeof noise_help,
-                "sensor noise: on (accelerometers %g m/s^2/sqrt(Hz), tilt %g rad/sqrt(Hz), gyro %g rad/s/sqrt(Hz), gap "
-                "sensors %g m/sqrt(Hz), force sensors %g N/sqrt(Hz)) or off",
-                d.accel, d.tilt, d.rate, d.gap, d.force);
-  app.add_option("--noise", o.noise, noise_help)
+  app.add_option("--sensors", o.sensors, sensors_help())
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            try {
+              sensor_set(v);
+              return std::string();
+            } catch (const std::invalid_argument& e) {
+              return std::string(e.what());
+            }
+          },
+          "SET", "sensor set"))
+      ->capture_default_str();
+  app.add_option("--noise", o.noise, "sensor noise: on (the densities of --sensors) or off")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
   app.add_option("--noise-scale", o.noise_scale, "the sensor noise densities times this factor")
@@ -145,7 +185,9 @@ HostOptions host_options(const ControlOptions& o, uint64_t seed) {
   h.control_rate_hz = o.control_rate_hz;
   h.noise.on = o.noise == "on";
   if (!(o.noise_scale > 0) || !std::isfinite(o.noise_scale)) throw InputError("--noise-scale must be positive");
-  static_cast<SensorDensities&>(h.noise) = SensorDensities{}.scaled(o.noise_scale);
+  const SensorSet& set = chosen_sensor_set(o);
+  static_cast<SensorDensities&>(h.noise) = set.density.scaled(o.noise_scale);
+  h.sensors = set.response;
   h.noise.seed = seed * 7919 + 17;  // not the rail's own stream
   h.delay_s = o.delay_s;
   h.actuator_lag_s = o.actuator_lag_s;
@@ -155,10 +197,30 @@ HostOptions host_options(const ControlOptions& o, uint64_t seed) {
   return h;
 }
 
+namespace {
+// the sensor set by name and its numbers (the densities before --noise-scale;
+// a bandwidth of 0 Hz: none)
+nlohmann::json sensors_json(const ControlOptions& o) {
+  const SensorSet& s = chosen_sensor_set(o);
+  const SensorDensities& d = s.density;
+  const SensorResponse& r = s.response;
+  return {{"set", s.name},
+          {"density", {{"accel_mps2_per_sqrt_hz", d.accel},
+                       {"tilt_rad_per_sqrt_hz", d.tilt},
+                       {"rate_radps_per_sqrt_hz", d.rate},
+                       {"gap_m_per_sqrt_hz", d.gap},
+                       {"force_n_per_sqrt_hz", d.force}}},
+          {"bandwidth_hz", {{"accel", r.accel_hz}, {"tilt", r.tilt_hz}, {"rate", r.rate_hz}, {"gap", r.gap_hz},
+                            {"force", r.force_hz}}},
+          {"tilt_reads_lateral_acceleration", r.tilt_reads_lateral_acceleration}};
+}
+}  // namespace
+
 nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel& engine) {
   return {{"rate_hz", o.control_rate_hz},
           {"sensor_noise", o.noise},
           {"sensor_noise_scale", o.noise_scale},
+          {"sensors", sensors_json(o)},
           {"delay_s", o.delay_s},
           {"actuator_lag_s", o.actuator_lag_s},
           {"adapt", o.adapt},
@@ -173,13 +235,12 @@ ControllerSetup controller_setup(const ControlOptions& o) {
   s.actuator_lag_s = o.actuator_lag_s;
   s.smc = parse_smc(o.smc);
   s.smc.adapt = o.adapt == "on";
-  // the filters assume the noise the host adds (one source of the densities)
+  // the filters assume the noise the host adds: the sensor set's densities (one
+  // source of the densities, one set for every controller)
   const SensorNoise host = host_options(o, 0).noise;
-  const SensorDensities assumed = host.on ? SensorDensities(host) : SensorDensities{}.scaled(kNoiseOffFilterFraction);
-  s.noise.accel = assumed.accel;
-  s.noise.tilt = assumed.tilt;
-  s.noise.rate = assumed.rate;
-  s.noise.gap = assumed.gap;
+  const SensorDensities assumed =
+      host.on ? SensorDensities(host) : chosen_sensor_set(o).density.scaled(kNoiseOffFilterFraction);
+  static_cast<SensorDensities&>(s.noise) = assumed;
   return s;
 }
 

@@ -26,11 +26,12 @@ struct RailOptions {
   double speed_mps = 4.0;
 };
 
-// how the controller meets the car: rate, sensor noise, delay, actuator lag
+// how the controller meets the car: rate, sensors and their noise, delay, actuator lag
 struct ControlOptions {
   double control_rate_hz = 1000;
   std::string noise = "on";
   double noise_scale = 1;  // the densities times this (when on)
+  std::string sensors = "ideal";  // --sensors: a named sensor set (controllers/instrumentation.h)
   double delay_s = 0;
   double actuator_lag_s = kDefaultActuatorLag_s;
   std::string smc;  // --smc KEY=VALUE,...: the IM-SMC law's parameters

@@ -1,9 +1,19 @@
 #pragma once
-// The car's sensors and actuators as elevsim assumes them by default, written
-// once. The noise of the sensors: the host adds it, the filters
-// (Kalman filters of LQG and IM-SMC) assume it, and the help texts print it.
-// White Gaussian, given as one-sided densities; at a sample rate f_s the
-// standard deviation of one sample is density * sqrt(f_s / 2).
+// The car's sensors and actuators as elevsim assumes them, written once. The
+// noise of the sensors: the host adds it, the filters (Kalman filters of LQG
+// and IM-SMC) assume it, and the help texts print it. White Gaussian, given as
+// one-sided densities; at a sample rate f_s the standard deviation of one
+// sample is density * sqrt(f_s / 2).
+//
+// A sensor set (--sensors) names the densities, the bandwidth of each sensor
+// and whether the inclinometer reads the car's lateral acceleration, from
+// classes of datasheets (docs/control.md "Sensor sets"). `ideal` is the set of
+// the earlier results: these densities, no bandwidth limit, no coupling.
+
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace elevsim {
 
@@ -18,12 +28,99 @@ struct SensorDensities {
   SensorDensities scaled(double k) const { return {accel * k, tilt * k, rate * k, gap * k, force * k}; }
 };
 
+// How each sensor follows its signal: a first-order low-pass of corner f_c
+// (Hz; 0: none, the sensor follows at once), and whether the tilt sensor is an
+// inclinometer that reads the direction of gravity, so also the car's lateral
+// acceleration (docs/control.md "Sensor sets").
+struct SensorResponse {
+  double accel_hz = 0, tilt_hz = 0, rate_hz = 0, gap_hz = 0, force_hz = 0;
+  bool tilt_reads_lateral_acceleration = false;
+
+  bool any() const {
+    return accel_hz > 0 || tilt_hz > 0 || rate_hz > 0 || gap_hz > 0 || force_hz > 0 ||
+           tilt_reads_lateral_acceleration;
+  }
+};
+
+// a named set of sensors: representative values of datasheet classes, not of
+// one product (the classes and the sources: docs/control.md "Sensor sets")
+struct SensorSet {
+  const char* name;
+  SensorDensities density;
+  SensorResponse response;
+};
+
+inline const std::array<SensorSet, 3>& sensor_sets() {
+  static const std::array<SensorSet, 3> sets = {{
+      // the earlier results' sensors: near-ideal tilt and gaps, no bandwidth limit
+      {"ideal", SensorDensities{}, SensorResponse{}},
+      // servo accelerometers, MEMS inclinometer, industrial MEMS gyro,
+      // eddy-current probes, load cells
+      {"typical", {1e-4, 2e-5, 1e-4, 3e-7, 0.05}, {300, 10, 100, 10000, 1000, true}},
+      // MEMS accelerometers, low-cost inclinometer and gyro, lower-grade gap and
+      // force sensors
+      {"low-cost", {1e-3, 1e-4, 3e-4, 1e-6, 0.1}, {200, 5, 50, 1000, 200, true}},
+  }};
+  return sets;
+}
+
+// "ideal, typical or low-cost"
+inline std::string sensor_set_names() {
+  std::string s;
+  const auto& sets = sensor_sets();
+  for (size_t i = 0; i < sets.size(); ++i)
+    s += std::string(i == 0 ? "" : i + 1 == sets.size() ? " or " : ", ") + sets[i].name;
+  return s;
+}
+
+// the set of that name; throws std::invalid_argument naming the sets
+inline const SensorSet& sensor_set(const std::string& name) {
+  for (const SensorSet& s : sensor_sets())
+    if (name == s.name) return s;
+  throw std::invalid_argument("unknown sensor set '" + name + "': use " + sensor_set_names());
+}
+
+// A sensor's bandwidth: the first-order low-pass y' = w (x - y), w = 2 pi f_c,
+// advanced once per sample of period T by its exact solution for an input
+// linear between samples (first-order hold):
+//   y_k = a y_{k-1} + (c - a) x_{k-1} + (1 - c) x_k,  a = exp(-w T), c = (1 - a) / (w T)
+// No delay as f_c grows (a, c -> 0: y_k = x_k). f_c = 0: none, y_k = x_k.
+// Starts at rest (x = y = 0); allocates nothing.
+class FirstOrderLowPass {
+ public:
+  FirstOrderLowPass() = default;
+  FirstOrderLowPass(double corner_hz, double period_s) {
+    if (!(corner_hz >= 0) || !std::isfinite(corner_hz) || !(period_s > 0))
+      throw std::invalid_argument("a low-pass needs a finite corner >= 0 Hz and a period > 0 s");
+    if (corner_hz == 0) return;
+    const double wT = 2 * M_PI * corner_hz * period_s;
+    a_ = std::exp(-wT);
+    const double c = -std::expm1(-wT) / wT;  // (1 - a) / (w T)
+    b_prev_ = c - a_;
+    b_now_ = 1 - c;
+    on_ = true;
+  }
+  double step(double x) {
+    if (!on_) return x;
+    y_ = a_ * y_ + b_prev_ * x_prev_ + b_now_ * x;
+    x_prev_ = x;
+    return y_;
+  }
+  void reset() { y_ = x_prev_ = 0; }
+  bool on() const { return on_; }
+
+ private:
+  bool on_ = false;
+  double a_ = 0, b_prev_ = 0, b_now_ = 1;
+  double y_ = 0, x_prev_ = 0;
+};
+
 // the first-order time constant of the guide-shoe actuators (s): the host's lag
 // and what the designs assume, unless a flag says otherwise
 inline constexpr double kDefaultActuatorLag_s = 0.005;
 
 // with the sensor noise off, the filters still assume this fraction of the
-// default densities, to stay well posed
+// sensor set's densities, to stay well posed
 inline constexpr double kNoiseOffFilterFraction = 0.01;
 
 }  // namespace elevsim

@@ -23,6 +23,13 @@
 // What a real car adds, all per mjData (no shared state):
 //  - sensor noise: white Gaussian, given as a one-sided density; the standard
 //    deviation of one sample at control rate fc is density * sqrt(fc / 2);
+//  - the sensors' bandwidths (a sensor set's SensorResponse): a first-order
+//    low-pass per sensor on what it sees, before its noise, advanced once per
+//    tick (FirstOrderLowPass); with the coupling on, the tilt sensor is an
+//    inclinometer that reads theta - a_lat / g through its low-pass, a_lat the
+//    car's lateral acceleration at the centre of mass (from the accelerometer's
+//    true reading, one physics step old like it). None of it for a
+//    SensorResponse{} (the `ideal` set): the measurement is then as before;
 //  - a measurement delay of whole control periods (a ring buffer);
 //  - the force limit (the model's forcerange) on the command, then a first-order
 //    actuator lag tau, advanced once per physics step by its exact solution:
@@ -65,6 +72,7 @@ struct HostOptions {
   double delay_s = 0;             // measurement delay (s), whole control periods
   double actuator_lag_s = kDefaultActuatorLag_s;  // first-order actuator time constant (s); 0: none
   RailMapOptions rail_map;
+  SensorResponse sensors;         // the sensors' bandwidths and the inclinometer's coupling; {}: none
 };
 
 class ControllerHost {
@@ -111,6 +119,14 @@ class ControllerHost {
   std::normal_distribution<double> normal_map_{0.0, 1.0};
   RailSample rail_map_;
   double sd_accel_ = 0, sd_tilt_ = 0, sd_rate_ = 0, sd_gap_ = 0, sd_force_ = 0;  // per-sample noise (SI)
+  // the sensors' low-passes, one per sensor (the second accelerometers read the
+  // first ones' filtered signal, with noise of their own)
+  struct SensorFilters {
+    FirstOrderLowPass a_com, a_floor, tilt, rate;
+    std::array<FirstOrderLowPass, kShoes> gap, force;
+  } filters_;
+  bool sensor_response_ = false;      // any low-pass or the coupling
+  double gravity_ = 0;                // g (m/s^2), from the model
   std::vector<Measurement> delayed_;  // ring buffer, delay_ticks + 1 entries
   size_t ring_ = 0;
   bool ring_filled_ = false;

@@ -13,6 +13,7 @@ add_executable(elevsim_controller_tests
   im_smc_parameters_test.cc
   skyhook_test.cc
   control_test.cc
+  sensor_set_test.cc
 )
 target_link_libraries(elevsim_controller_tests PRIVATE elevsim_controllers GTest::gtest_main)
 gtest_discover_tests(elevsim_controller_tests DISCOVERY_TIMEOUT 60)
@@ -37,6 +38,7 @@ add_executable(elevsim_engine_tests
   skyhook_engine_test.cc
   crosscheck_test.cc
   controller_host_test.cc
+  sensor_set_host_test.cc
   adaptation_test.cc
   rail_map_test.cc
   online_identification_test.cc
