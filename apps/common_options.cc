@@ -52,8 +52,8 @@ void add_rail_options(CLI::App& app, RailOptions& o) {
 namespace {
 // each set's densities and bandwidths, from the table
 std::string sensors_help() {
-  std::string h = "sensor set, datasheet classes of docs/control.md \"Sensor sets\" (density; first-order bandwidth, "
-                  "none: unlimited):";
+  std::string h = "sensor set: noise densities and first-order bandwidths of datasheet classes (docs/control.md "
+                  "\"Sensor sets\"; no bandwidth given: unlimited):";
   auto bw = [](double hz) {
     char b[32];
     if (hz > 0) std::snprintf(b, sizeof b, " to %g Hz", hz);
