@@ -11,6 +11,7 @@
 #include "controllers/im_smc_controller.h"
 #include "plugin/engine_simulation.h"
 #include "tests/analytic_identified.h"
+#include "tests/mujoco_fixture.h"
 #include "tests/test_models.h"
 
 namespace elevsim {
@@ -41,7 +42,7 @@ SimulationOptions with_estimates(const ImSmcController& c, double duration) {
   return o;
 }
 
-TEST(Adaptation, ALightCarModelOnTheHeavyCarFindsItsLoadAndControlsAsTheHeavyDesign) {
+ENGINE_TEST(Adaptation, ALightCarModelOnTheHeavyCarFindsItsLoadAndControlsAsTheHeavyDesign) {
   const EngineModel light = EngineModel::load(""), heavy = EngineModel::load("", {"heavy"});
   const CarParameters &pl = light.parameters(), &ph = heavy.parameters();
   const auto rail = test::rail_for(heavy, 20, 5);
@@ -60,7 +61,7 @@ TEST(Adaptation, ALightCarModelOnTheHeavyCarFindsItsLoadAndControlsAsTheHeavyDes
   EXPECT_EQ(to.names.size() + 2, ta.names.size());  // the estimates were recorded
 }
 
-TEST(Adaptation, TracksALightToHeavyLoadChangeWithinFiveSeconds) {
+ENGINE_TEST(Adaptation, TracksALightToHeavyLoadChangeWithinFiveSeconds) {
   const EngineModel light = EngineModel::load(""), heavy = EngineModel::load("", {"heavy"});
   const CarParameters &pl = light.parameters(), &ph = heavy.parameters();
   const auto rail = test::rail_for(light, 16, 6);
@@ -81,7 +82,7 @@ TEST(Adaptation, TracksALightToHeavyLoadChangeWithinFiveSeconds) {
               mean_between(t, "m_c_estimate", 13, 16), mean_between(t, "I_c_estimate", 13, 16));
 }
 
-TEST(Adaptation, ALoadChangeNeedsAPositiveMassAndLeavesTheSharedModelAlone) {
+ENGINE_TEST(Adaptation, ALoadChangeNeedsAPositiveMassAndLeavesTheSharedModelAlone) {
   const EngineModel light = EngineModel::load("");
   const auto rail = test::rail_for(light, 1, 1);
   SimulationOptions o;

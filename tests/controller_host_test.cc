@@ -7,6 +7,7 @@
 
 #include "controllers/passive_controller.h"
 #include "plugin/engine_simulation.h"
+#include "tests/mujoco_fixture.h"
 #include "tests/test_models.h"
 
 namespace elevsim {
@@ -35,7 +36,7 @@ class CountingDamper final : public Controller {
 
 using test::rail_for;
 
-TEST(ControllerHost, TwoSimulationsOnTwoThreadsEqualTheirSerialRuns) {
+ENGINE_TEST(ControllerHost, TwoSimulationsOnTwoThreadsEqualTheirSerialRuns) {
   const EngineModel light = EngineModel::load(""), heavy = EngineModel::load("", {"heavy"});
   const auto rail_a = rail_for(light, 3, 1), rail_b = rail_for(heavy, 3, 2);
   SimulationOptions o;
@@ -56,7 +57,7 @@ TEST(ControllerHost, TwoSimulationsOnTwoThreadsEqualTheirSerialRuns) {
   EXPECT_EQ(ControllerHost::bound_count(), 0);
 }
 
-TEST(ControllerHost, TicksAtTheControlRateWithZeroOrderHold) {
+ENGINE_TEST(ControllerHost, TicksAtTheControlRateWithZeroOrderHold) {
   const EngineModel e = EngineModel::load("");
   const auto rail = rail_for(e, 2, 1);
   DataPtr d = e.make_data();
@@ -95,7 +96,7 @@ class TickTimes final : public Controller {
   std::vector<double> t;
 };
 
-TEST(ControllerHost, TicksStayOnTheControlGridOverLongRuns) {
+ENGINE_TEST(ControllerHost, TicksStayOnTheControlGridOverLongRuns) {
   // MuJoCo's time and the tick schedule each gather rounding error step by step;
   // over minutes that error outgrows a tolerance tied to it, and a tick fired a
   // physics step late: an extra half-millisecond delay from then on
@@ -120,7 +121,7 @@ TEST(ControllerHost, TicksStayOnTheControlGridOverLongRuns) {
                             }();
 }
 
-TEST(ControllerHost, TimeGoingBackRestartsTheSchedule) {
+ENGINE_TEST(ControllerHost, TimeGoingBackRestartsTheSchedule) {
   const EngineModel e = EngineModel::load("");
   const auto rail = rail_for(e, 2, 1);
   DataPtr d = e.make_data();
@@ -133,7 +134,7 @@ TEST(ControllerHost, TimeGoingBackRestartsTheSchedule) {
   EXPECT_EQ(c.last_t, 0.0);
 }
 
-TEST(ControllerHost, ARunAfterAResetRepeatsTheFirstExactly) {
+ENGINE_TEST(ControllerHost, ARunAfterAResetRepeatsTheFirstExactly) {
   // sensor noise, the 5 ms lag and a delay: all of the host's state restarts
   const EngineModel e = EngineModel::load("");
   const auto rail = rail_for(e, 2, 1);
@@ -158,7 +159,7 @@ TEST(ControllerHost, ARunAfterAResetRepeatsTheFirstExactly) {
   EXPECT_NE(first[2 * 300], 0.0);  // the controller did act
 }
 
-TEST(ControllerHost, UnboundDataIsLeftAlone) {
+ENGINE_TEST(ControllerHost, UnboundDataIsLeftAlone) {
   const EngineModel e = EngineModel::load("");
   const auto rail = rail_for(e, 2, 1);
   DataPtr bound = e.make_data(), other = e.make_data();
@@ -174,7 +175,7 @@ TEST(ControllerHost, UnboundDataIsLeftAlone) {
   EXPECT_THROW(ControllerHost(e, bound.get(), &p, *rail), std::logic_error);
 }
 
-TEST(ControllerHost, ControlPeriodMustBeAMultipleOfTheTimestep) {
+ENGINE_TEST(ControllerHost, ControlPeriodMustBeAMultipleOfTheTimestep) {
   const EngineModel e = EngineModel::load("");
   const auto rail = rail_for(e, 2, 1);
   DataPtr d = e.make_data();
@@ -213,7 +214,7 @@ HostOptions quiet_host() {
   return o;
 }
 
-TEST(ControllerHost, ForceSensorsReadTheForceAppliedWithTheAccelerometersStep) {
+ENGINE_TEST(ControllerHost, ForceSensorsReadTheForceAppliedWithTheAccelerometersStep) {
   // with the lag the applied force changes every physics step; a tick reads the
   // force of the step before it, as its accelerometers do
   const EngineModel e = EngineModel::load("");
@@ -236,7 +237,7 @@ TEST(ControllerHost, ForceSensorsReadTheForceAppliedWithTheAccelerometersStep) {
   EXPECT_EQ(c.seen.back().a_com_2, c.seen.back().a_com);  // noise off: the second pair reads the first
 }
 
-TEST(ControllerHost, ActuatorLagIsTheFirstOrderStepResponse) {
+ENGINE_TEST(ControllerHost, ActuatorLagIsTheFirstOrderStepResponse) {
   const EngineModel e = EngineModel::load("");
   const auto rail = rail_for(e, 1, 1);
   DataPtr d = e.make_data();
@@ -255,7 +256,7 @@ TEST(ControllerHost, ActuatorLagIsTheFirstOrderStepResponse) {
   }
 }
 
-TEST(ControllerHost, CommandsAreLimitedToTheActuatorRating) {
+ENGINE_TEST(ControllerHost, CommandsAreLimitedToTheActuatorRating) {
   const EngineModel e = EngineModel::load("", {"light", 0, 0, 120.0});  // --force-limit 120
   EXPECT_EQ(e.parameters().u_max[2], 120.0);
   const auto rail = rail_for(e, 1, 1);
@@ -267,7 +268,7 @@ TEST(ControllerHost, CommandsAreLimitedToTheActuatorRating) {
   EXPECT_EQ(host.held_forces()[0], -500.0);
 }
 
-TEST(ControllerHost, MeasurementDelayIsWholeControlPeriods) {
+ENGINE_TEST(ControllerHost, MeasurementDelayIsWholeControlPeriods) {
   const EngineModel e = EngineModel::load("");
   const auto rail = rail_for(e, 1, 1);
   DataPtr d = e.make_data();
@@ -287,7 +288,7 @@ TEST(ControllerHost, MeasurementDelayIsWholeControlPeriods) {
   for (size_t k = 0; k < 3; ++k) EXPECT_EQ(c.seen[k].t, 0.0);  // before the buffer fills: the first sample
 }
 
-TEST(ControllerHost, TruthIsTheEngineStateOnlyForAReference) {
+ENGINE_TEST(ControllerHost, TruthIsTheEngineStateOnlyForAReference) {
   const EngineModel e = EngineModel::load("");
   const auto rail = rail_for(e, 1, 1);
   DataPtr d = e.make_data();
@@ -311,7 +312,7 @@ TEST(ControllerHost, TruthIsTheEngineStateOnlyForAReference) {
   EXPECT_NEAR(y.truth_state[2], y.theta, 1e-15);  // quiet tilt sensor reads the joint angle
 }
 
-TEST(ControllerHost, RailMapIsTheRailShiftedWithItsOwnErrorAndOnlyForAMapUser) {
+ENGINE_TEST(ControllerHost, RailMapIsTheRailShiftedWithItsOwnErrorAndOnlyForAMapUser) {
   const EngineModel e = EngineModel::load("");
   const auto rail = rail_for(e, 2, 1);
   auto run = [&](bool map, double shift_s, double error_m, uint64_t seed, bool sensor_noise = false) {
@@ -372,7 +373,7 @@ TEST(ControllerHost, RailMapIsTheRailShiftedWithItsOwnErrorAndOnlyForAMapUser) {
   EXPECT_THROW(ControllerHost(e, d.get(), &c, *rail, bad), std::exception);
 }
 
-TEST(ControllerHost, SensorNoiseHasTheDocumentedDensityAndIsSeeded) {
+ENGINE_TEST(ControllerHost, SensorNoiseHasTheDocumentedDensityAndIsSeeded) {
   const EngineModel e = EngineModel::load("");
   const auto none = make_rail("none", RailContext{});
   auto run = [&](uint64_t seed, bool on) {

@@ -7,12 +7,13 @@
 #include "controllers/car_state_space.h"
 #include "controllers/discretization.h"
 #include "plugin/engine_linearization.h"
+#include "tests/mujoco_fixture.h"
 #include "tests/test_models.h"
 
 namespace elevsim {
 namespace {
 
-class Crosscheck : public ::testing::TestWithParam<const char*> {};
+class Crosscheck : public test::MujocoTestWithParam<const char*> {};
 
 TEST_P(Crosscheck, EngineModesMatchTheAnalyticModelWithinHalfAPercent) {
   const EngineModel e = EngineModel::load("", {GetParam()});
@@ -43,7 +44,7 @@ TEST_P(Crosscheck, CarAccelerationUnderTheSameRailAgreesWithinOnePercent) {
 
 INSTANTIATE_TEST_SUITE_P(Loads, Crosscheck, ::testing::Values("light", "heavy"));
 
-TEST(EngineLinearization, Rk4StepJacobianIsTheExactDiscretisationOfTheAnalyticModel) {
+ENGINE_TEST(EngineLinearization, Rk4StepJacobianIsTheExactDiscretisationOfTheAnalyticModel) {
   // the production integrator's one-step map against expm(A dt) of the analytic
   // model: RK4's truncation error at dt = 0.5 ms is far below this bound
   const EngineModel e = EngineModel::load("");
@@ -54,7 +55,7 @@ TEST(EngineLinearization, Rk4StepJacobianIsTheExactDiscretisationOfTheAnalyticMo
   EXPECT_LT((J - Ad).norm() / Ad.norm(), 1e-6);
 }
 
-TEST(EngineLinearization, MjdTransitionFdIsExactUnderEulerButNotUnderRk4) {
+ENGINE_TEST(EngineLinearization, MjdTransitionFdIsExactUnderEulerButNotUnderRk4) {
   // why linearize_engine() switches to Euler: MuJoCo 2.2.2's mjd_transitionFD
   // equals a central difference of mj_step under Euler, but not under RK4
   const EngineModel euler = EngineModel::load(test::edited_car_model("integrator=\"RK4\"", "integrator=\"Euler\""));

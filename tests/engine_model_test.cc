@@ -4,13 +4,14 @@
 
 
 #include "analysis/input_error.h"
+#include "tests/mujoco_fixture.h"
 #include "tests/test_models.h"
 #include "tests/test_parameters.h"
 
 namespace elevsim {
 namespace {
 
-TEST(EngineModel, ParametersReadBackFromTheModelAreTable2) {
+ENGINE_TEST(EngineModel, ParametersReadBackFromTheModelAreTable2) {
   const EngineModel e = EngineModel::load("");
   const CarParameters p = e.parameters(), t = test::table2();
   EXPECT_DOUBLE_EQ(p.m_c, t.m_c);
@@ -27,7 +28,7 @@ TEST(EngineModel, ParametersReadBackFromTheModelAreTable2) {
   EXPECT_NEAR(p.floor_height, -1.2, 1e-12);
 }
 
-TEST(EngineModel, LoadCases) {
+ENGINE_TEST(EngineModel, LoadCases) {
   const EngineModel heavy = EngineModel::load("", {"heavy"});
   EXPECT_DOUBLE_EQ(heavy.parameters().m_c, 3000);
   EXPECT_DOUBLE_EQ(heavy.parameters().I_c, 6072);
@@ -42,7 +43,7 @@ TEST(EngineModel, LoadCases) {
   EXPECT_THROW(EngineModel::load("", {"light", -5, 0}), InputError);
 }
 
-TEST(EngineModel, RailActuatorsAreExactlyTheContactSpringDamper) {
+ENGINE_TEST(EngineModel, RailActuatorsAreExactlyTheContactSpringDamper) {
   // the rail actuators are position/velocity servos on the roller joint: their
   // force is k2 (x_r - x_i) + c2 (v_r - x_i') in N, with k2 in N/m and c2 in N s/m
   const EngineModel e = EngineModel::load("");
@@ -59,7 +60,7 @@ TEST(EngineModel, RailActuatorsAreExactlyTheContactSpringDamper) {
   EXPECT_NEAR(f, 6.71e4 * (xr - xi) + 134 * (vr - vi), 1e-9);
 }
 
-TEST(EngineModel, ShoeSpringAndGuideActuatorActAsDerived) {
+ENGINE_TEST(EngineModel, ShoeSpringAndGuideActuatorActAsDerived) {
   // spring 1: force k1 e + c1 e' with e = x_1 - x_c - l1 theta; guide 1: +u on
   // the car at height l1, -u on shoe 1
   const EngineModel e = EngineModel::load("");
@@ -84,7 +85,7 @@ TEST(EngineModel, ShoeSpringAndGuideActuatorActAsDerived) {
   EXPECT_NEAR(d->qfrc_actuator[x.qpos_x], 50 + 100 + 150 + 300, 1e-9);
 }
 
-TEST(EngineModel, GapSensorsReadTheRollerRelativeToTheCarOnBothRails) {
+ENGINE_TEST(EngineModel, GapSensorsReadTheRollerRelativeToTheCarOnBothRails) {
   // the right-hand springs point the other way; gap_i = x_i - (x_c + h_i theta) on all four
   const EngineModel e = EngineModel::load("");
   DataPtr d = e.make_data();
@@ -111,7 +112,7 @@ void expect_load_error(const std::string& file, const std::string& fragment) {
   }
 }
 
-TEST(EngineModel, BadModelsGetAClearMessage) {
+ENGINE_TEST(EngineModel, BadModelsGetAClearMessage) {
   expect_load_error(edited_car_model("<jointpos name=\"tilt\" joint=\"car_tilt\"/>", ""), "no sensor named 'tilt'");
   expect_load_error(edited_car_model("<position kp=\"6.71e4\"/>", "<position kp=\"-6.71e4\"/>"), "rail_x1");
   expect_load_error(edited_car_model("mass=\"2000\"", "mass=\"-2000\""), "MuJoCo cannot load");
@@ -136,7 +137,7 @@ TEST(EngineModel, BadModelsGetAClearMessage) {
   EXPECT_THROW(EngineModel::load("/nonexistent/car.xml"), InputError);
 }
 
-TEST(EngineModel, UserModelOfTheSameStructureLoads) {
+ENGINE_TEST(EngineModel, UserModelOfTheSameStructureLoads) {
   const std::string f = edited_car_model("mass=\"2000\"", "mass=\"2600\"");
   const EngineModel e = EngineModel::load(f);
   EXPECT_DOUBLE_EQ(e.parameters().m_c, 2600);

@@ -11,6 +11,7 @@
 #include "controllers/online_identifier.h"
 #include "controllers/passive_controller.h"
 #include "plugin/engine_simulation.h"
+#include "tests/mujoco_fixture.h"
 #include "tests/test_models.h"
 
 namespace elevsim {
@@ -49,7 +50,7 @@ Experiment prbs_run(double duration_s, double change_s, OnlineIdentifierOptions 
   return watch(prbs(), duration_s, change_s, opt);
 }
 
-TEST(OnlineIdentification, PredictsTheCarOneStepAheadInTheCallback) {
+ENGINE_TEST(OnlineIdentification, PredictsTheCarOneStepAheadInTheCallback) {
   const Experiment e = prbs_run(12, -1);
   EXPECT_EQ(e.updates, 12000 / 5 - 4);  // one update per 5 ms once the window of p = 4 is full
   // the one-step prediction error against the output itself, over 6-12 s
@@ -61,7 +62,7 @@ TEST(OnlineIdentification, PredictsTheCarOneStepAheadInTheCallback) {
   EXPECT_LT(et, 0.06 * th);
 }
 
-TEST(OnlineIdentification, RecoversItsPredictionErrorAfterALightToHeavyLoadChange) {
+ENGINE_TEST(OnlineIdentification, RecoversItsPredictionErrorAfterALightToHeavyLoadChange) {
   const Experiment e = prbs_run(20, 10);
   const double before = mean_square_between(e.table, "e_xdd", 6, 10), just_after = mean_square_between(e.table, "e_xdd", 10, 10.5),
                later = mean_square_between(e.table, "e_xdd", 15, 20);
@@ -77,7 +78,7 @@ TEST(OnlineIdentification, RecoversItsPredictionErrorAfterALightToHeavyLoadChang
   EXPECT_GT(later_slow, 2 * later);
 }
 
-TEST(OnlineIdentification, TheRailFromTheMapIsWhatMakesItPredict) {
+ENGINE_TEST(OnlineIdentification, TheRailFromTheMapIsWhatMakesItPredict) {
   // a passive car, moved by the rail alone: with the map read at another stretch
   // of rail (0.1 s off, 0.4 m at 4 m/s) the rail is, in effect, unmeasured
   const Experiment good = watch(std::make_unique<PassiveController>(), 12, -1);
@@ -89,7 +90,7 @@ TEST(OnlineIdentification, TheRailFromTheMapIsWhatMakesItPredict) {
   EXPECT_LT(eg, 0.6 * eo);  // about half
 }
 
-TEST(OnlineIdentification, ASecondRunRepeatsTheFirst) {
+ENGINE_TEST(OnlineIdentification, ASecondRunRepeatsTheFirst) {
   // the host resets its controller before a run: nothing of the first run is left
   const EngineModel e = EngineModel::load("");
   const auto rail = test::rail_for(e, 3, 2);
@@ -121,7 +122,7 @@ class RecordingPrbs final : public Controller {
   ExcitationController prbs_{ExcitationController::Kind::Prbs, 100, 11};
 };
 
-TEST(OnlineIdentification, StartedFromZeroItReachesTheBatchLeastSquaresOfWhatItSaw) {
+ENGINE_TEST(OnlineIdentification, StartedFromZeroItReachesTheBatchLeastSquaresOfWhatItSaw) {
   // the same data, by another route: block means and the first block row's
   // regressor rebuilt here from the recorded measurements, solved by QR
   const EngineModel e = EngineModel::load("");
@@ -172,7 +173,7 @@ TEST(OnlineIdentification, StartedFromZeroItReachesTheBatchLeastSquaresOfWhatItS
   EXPECT_LT(resid_rls, 1.001 * resid_batch);
 }
 
-TEST(OnlineIdentification, RefusesWhatItCannotUse) {  OnlineIdentifierOptions bad_p;
+ENGINE_TEST(OnlineIdentification, RefusesWhatItCannotUse) {  OnlineIdentifierOptions bad_p;
   bad_p.p = 0;
   EXPECT_THROW(OnlineIdentifier(prbs(), 1e-3, -1.2, bad_p), std::invalid_argument);
   OnlineIdentifierOptions short_memory;

@@ -9,6 +9,7 @@
 #include "controllers/im_smc_controller.h"
 #include "plugin/engine_simulation.h"
 #include "tests/analytic_identified.h"
+#include "tests/mujoco_fixture.h"
 #include "tests/test_models.h"
 
 namespace elevsim {
@@ -32,7 +33,7 @@ double a_com_rms(const EngineModel& e, Controller& c, const RailExcitation& rail
   return test::rms_between(simulate_engine(e, &c, rail, o), "a_com", from, to);  // the record ends before `to`
 }
 
-TEST(RailMap, SaysSoAndCutsTheCarAccelerationBelowImSmcWithoutIt) {
+ENGINE_TEST(RailMap, SaysSoAndCutsTheCarAccelerationBelowImSmcWithoutIt) {
   for (const char* load : {"light", "heavy"}) {
     const EngineModel e = EngineModel::load("", {load});
     const auto rail = test::rail_for(e, 12, 3);
@@ -47,7 +48,7 @@ TEST(RailMap, SaysSoAndCutsTheCarAccelerationBelowImSmcWithoutIt) {
   }
 }
 
-TEST(RailMap, AMapRegisteredFarOffHelpsNoMore) {
+ENGINE_TEST(RailMap, AMapRegisteredFarOffHelpsNoMore) {
   // 25 ms off either way (100 mm at 4 m/s): the mapped rail is another stretch of rail
   const EngineModel e = EngineModel::load("");
   const auto rail = test::rail_for(e, 12, 3);
@@ -61,7 +62,7 @@ TEST(RailMap, AMapRegisteredFarOffHelpsNoMore) {
   }
 }
 
-TEST(RailMap, TheAdaptiveLawAndTheLagFreeLawUseTheMapToo) {
+ENGINE_TEST(RailMap, TheAdaptiveLawAndTheLagFreeLawUseTheMapToo) {
   // the rail's gains Kr are interpolated with the rest of the adaptive law, and
   // built from the lag-free model when law_with_lag = 0
   const EngineModel light = EngineModel::load(""), heavy = EngineModel::load("", {"heavy"});

@@ -6,6 +6,7 @@
 
 #include "render/car_renderer.h"
 #include "render/video_writer.h"
+#include "tests/mujoco_fixture.h"
 
 namespace elevsim {
 namespace {
@@ -28,7 +29,7 @@ long differing_pixels(const RgbImage& a, const RgbImage& b, int threshold = 24) 
   return n;
 }
 
-TEST(VideoWriter, OneSecondClipDecodesWithItsFramesSizeAndDuration) {
+ENGINE_TEST(VideoWriter, OneSecondClipDecodesWithItsFramesSizeAndDuration) {
   const fs::path dir = scratch("clip");
   {
     VideoWriter v(dir / "clip.mp4", 64, 48, 30);
@@ -56,7 +57,7 @@ TEST(VideoWriter, OneSecondClipDecodesWithItsFramesSizeAndDuration) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
 }
 
-TEST(VideoWriter, AbandonedVideoLeavesNoFile) {
+ENGINE_TEST(VideoWriter, AbandonedVideoLeavesNoFile) {
   const fs::path dir = scratch("abandoned");
   {
     VideoWriter v(dir / "x.mp4", 32, 32, 10);
@@ -66,7 +67,7 @@ TEST(VideoWriter, AbandonedVideoLeavesNoFile) {
   EXPECT_THROW(VideoWriter(dir / "odd.mp4", 33, 32, 10), std::runtime_error);
 }
 
-TEST(VideoWriter, PngRoundTrip) {
+ENGINE_TEST(VideoWriter, PngRoundTrip) {
   const fs::path dir = scratch("png");
   RgbImage img{20, 10, std::vector<uint8_t>(600)};
   for (size_t i = 0; i < img.rgb.size(); ++i) img.rgb[i] = static_cast<uint8_t>(i * 7);
@@ -88,7 +89,7 @@ double cabin_centroid(const RgbImage& img) {
   return n > 100 ? sx / n : NAN;
 }
 
-TEST(CarRenderer, ExaggerationMovesTheCarAndNeverThePhysics) {
+ENGINE_TEST(CarRenderer, ExaggerationMovesTheCarAndNeverThePhysics) {
   const EngineModel e = EngineModel::load("");
   CarRenderer r(e, 320, 240);
   CarView rest, left, right;
