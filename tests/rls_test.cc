@@ -17,6 +17,15 @@
 // itself is counted, by interposing glibc's (the other allocation functions stay
 // glibc's; calloc and realloc are counted as well).
 std::atomic<long> g_allocations{0};  // also read by control_test.cc
+#if defined(__SANITIZE_ADDRESS__)
+// under AddressSanitizer malloc is the sanitizer's (an interposed one would
+// bypass it); it tells a hook of each allocation, calloc and realloc included
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*)(const volatile void*, std::size_t),
+                                                         void (*)(const volatile void*));
+[[maybe_unused]] static const int g_allocation_hook = __sanitizer_install_malloc_and_free_hooks(
+    [](const volatile void*, std::size_t) { g_allocations.fetch_add(1, std::memory_order_relaxed); },
+    [](const volatile void*) {});
+#else
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
@@ -34,6 +43,7 @@ void* realloc(void* p, std::size_t n) {
   return __libc_realloc(p, n);
 }
 }
+#endif
 
 namespace elevsim {
 namespace {
