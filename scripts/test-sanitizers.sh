@@ -1,19 +1,29 @@
 #!/usr/bin/env bash
 # Builds elevsim with AddressSanitizer and UndefinedBehaviorSanitizer into
 # build-sanitize/ and runs the test suite under them; any finding fails the run.
-#   scripts/test-sanitizers.sh               # the whole suite
-#   scripts/test-sanitizers.sh -L cli        # extra arguments go to ctest
+#   scripts/test-sanitizers.sh                 # the whole suite (through ctest)
+#   scripts/test-sanitizers.sh -R '^Cli'       # extra arguments go to ctest
+#   scripts/test-sanitizers.sh --engine-free   # the engine-free tests (what CI runs)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
 start=$SECONDS
+engine_free=0
+if [[ ${1:-} == --engine-free ]]; then
+  engine_free=1
+  shift
+fi
 bash scripts/install-deps.sh
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
   -DELEVSIM_SANITIZE=ON -DELEVSIM_BUILD_TESTS=ON -DELEVSIM_BUILD_BENCHMARKS=OFF "${launcher[@]}" >/dev/null
-cmake --build build-sanitize -j"$(nproc)"
+if ((engine_free)); then
+  cmake --build build-sanitize -j"$(nproc)" --target elevsim_controller_tests elevsim_unit_tests
+else
+  cmake --build build-sanitize -j"$(nproc)"
+fi
 built=$SECONDS
 
 # findings of the tests and of the elevsim processes they start go to logs/;
@@ -26,7 +36,13 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:log_path=$logs/ubsan"
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
 
 status=0
-(cd build-sanitize && ctest -j"$(nproc)" --output-on-failure "$@") || status=$?
+if ((engine_free)); then
+  for t in elevsim_controller_tests elevsim_unit_tests; do
+    build-sanitize/bin/$t "$@" || status=$?
+  done
+else
+  (cd build-sanitize && ctest -j"$(nproc)" --output-on-failure "$@") || status=$?
+fi
 if compgen -G "$logs/*" >/dev/null; then
   echo "sanitizer reports:" >&2
   for f in "$logs"/*; do echo "== $f" >&2; cat "$f" >&2; done
