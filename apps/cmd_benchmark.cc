@@ -296,6 +296,7 @@ Command add_benchmark_command(CLI::App& app) {
   sub->add_option("--speed", a->rail.speed_mps, "car speed along the rails (m/s)")
       ->check(positive("m/s"))
       ->capture_default_str();
+  a->control.sensors = "typical";  // the benchmark's sensors: datasheet classes (docs/control.md "Sensor sets")
   add_control_options(*sub, a->control);
   sub->add_option("--controllers", a->controllers, "comma-separated controllers (passive is always in); " +
                                                        controller_help())
