@@ -32,6 +32,10 @@ Response respond(const EngineModel& engine, const RailExcitation& rail, double d
   SimulationOptions so;
   so.duration_s = duration;
   so.sample_rate_hz = 1.0 / engine.timestep();  // every physics step
+  // the amplitude sweep drives the car far beyond any ride on purpose (the
+  // small-angle limit of the linear model): no travel bounds, only the engine's
+  // own divergence checks
+  so.bounds = {1e9, 1e9, 1e9};
   const Table ts = simulate_engine(engine, nullptr, rail, so);
 
   // the same rail samples into the analytic model, inputs linear between samples

@@ -53,7 +53,7 @@ void check_timestep_stability(const EngineModel& engine) {
 
 namespace {
 
-void check_bounds(const mjtNum* sd, const EngineIndices& x, const PhysicalBounds& b, double t) {
+void check_bounds(const mjtNum* sd, const EngineIndices& x, const RailSample& r, const PhysicalBounds& b, double t) {
   char at[48];
   std::snprintf(at, sizeof at, " at t = %.4f s", t);
   auto out = [&](double v, double limit, const char* what, const char* unit) {
@@ -61,9 +61,11 @@ void check_bounds(const mjtNum* sd, const EngineIndices& x, const PhysicalBounds
       throw SimulationError(std::string(what) + " " + std::to_string(v) + " " + unit + at + " is beyond the bound " +
                             std::to_string(limit) + " " + unit + " a guided car cannot leave: the run diverged");
   };
-  out(sd[x.s_car_x], b.car_displacement_m, "the car displacement x_c", "m");
   out(sd[x.s_tilt], b.tilt_rad, "the car tilt theta", "rad");
-  for (int i = 0; i < 4; ++i) out(sd[x.s_roller_x[i]], b.roller_displacement_m, "a roller displacement", "m");
+  for (int i = 0; i < 4; ++i) {
+    out(x.gap_sign[i] * (sd[x.s_gap[i]] - x.gap_rest[i]), b.gap_m, "a roller's gap to the car", "m");
+    out(sd[x.s_roller_x[i]] - r.x[i], b.contact_m, "a roller's displacement against its rail", "m");
+  }
 }
 
 }  // namespace
@@ -123,8 +125,8 @@ Table simulate_engine(const EngineModel& engine, Controller* controller, const R
     if (s % every == 0) {
       const double t = s * h;
       const mjtNum* sd = d->sensordata;
-      check_bounds(sd, x, opt.bounds, t);
       rail.at(t, r);
+      check_bounds(sd, x, r, opt.bounds, t);
       size_t k = 0;
       auto put = [&](double v) { col[k++].push_back(v); };
       put(t);

@@ -18,12 +18,14 @@ struct SimulationError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// the bounds a car of the elevsim structure cannot leave without the run being
-// wrong: the guide shoes' travel and the car's tilt far beyond any ride
+// the bounds a guided car cannot leave without the run being wrong, far beyond
+// any ride: a roller's travel against the car (its gap) and against its rail
+// (the contact's compression), and the car's tilt. Relative to the rails, so a
+// rail profile that moves the whole shaft is not taken for a divergence.
 struct PhysicalBounds {
-  double car_displacement_m = 0.05;  // |x_c| (m): beyond the guide shoes' travel
-  double roller_displacement_m = 0.05;  // |x_i| (m)
-  double tilt_rad = 0.05;            // |theta| (rad)
+  double gap_m = 0.05;      // |x_i - x_c - h_i theta| (m): the guide shoe's travel
+  double contact_m = 0.05;  // |x_i - x_r,i| (m): the roller against its rail
+  double tilt_rad = 0.05;   // |theta| (rad)
 };
 
 // MuJoCo's warnings counted in d->warning, as "name: count (last info)"

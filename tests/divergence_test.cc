@@ -57,18 +57,18 @@ ENGINE_TEST(Divergence, WithoutThePrecheckTheResetIsCaughtAndNoRowIsAResult) {
 }
 
 ENGINE_TEST(Divergence, ACarPushedBeyondItsBoundsStops) {
-  // the same run with a bound tighter than the passive car's motion (about 0.5 mm)
+  // the same run with a bound tighter than the rollers' travel against the car
   const EngineModel e = EngineModel::load("");
   const auto rail = test::rail_for(e, 3, 1);
   PassiveController passive;
   SimulationOptions so;
   so.duration_s = 3;
-  so.bounds.car_displacement_m = 1e-5;
+  so.bounds.gap_m = 1e-6;
   try {
     simulate_engine(e, &passive, *rail, so);
     FAIL() << "no bound was crossed";
   } catch (const SimulationError& err) {
-    EXPECT_NE(std::string(err.what()).find("the car displacement x_c"), std::string::npos) << err.what();
+    EXPECT_NE(std::string(err.what()).find("a roller's gap to the car"), std::string::npos) << err.what();
   }
   so.bounds = {};
   EXPECT_NO_THROW(simulate_engine(e, &passive, *rail, so));

@@ -30,10 +30,11 @@ ENGINE_TEST(MujocoFixture, AnEngineWarningInANestedScopeIsRecordedAndCounted) {
   EXPECT_EQ(d->warning[mjWARN_BADQPOS].number, 1);
   ASSERT_EQ(engine_warnings().size(), 1u);
   EXPECT_NE(engine_warnings()[0].find("QPOS"), std::string::npos) << engine_warnings()[0];
-  // again on the same mjData: counted, but the hook hears of a kind once
+  // again on the same mjData: the hook hears of a kind once; the count, cleared
+  // by the reset that follows the warning, is 1 again
   d->qpos[e.idx().qpos_x] = NAN;
   mj_step(e.model(), d.get());
-  EXPECT_EQ(d->warning[mjWARN_BADQPOS].number, 2);
+  EXPECT_EQ(d->warning[mjWARN_BADQPOS].number, 1);
   EXPECT_EQ(engine_warnings().size(), 1u);
   EXPECT_NONFATAL_FAILURE(test::expect_no_warning_counts(d.get()), "QPOS");
   // a warning the inner scope does not name goes to the outer one
