@@ -3,6 +3,7 @@
 // multiple of it, or shorter, is refused. The record comes from the analytic
 // model (first-order-hold simulation), not from the engine.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <sys/wait.h>
 
@@ -107,7 +108,9 @@ const fs::path& two_kilohertz_record() {
       for (long k = 0; k < n; k += 40) inputs.block(k, kRailInputs + i, std::min(40L, n - k), 1).setConstant(flip(rng) ? 100 : -100);
     const Eigen::MatrixXd y = simulate_foh(ss, inputs, ts);
     const double noise[4] = {1e-6, 1e-6, 3e-3, 3e-3};  // x_c, theta, a_com, theta_ddot
-    const fs::path f = fs::temp_directory_path() / "elevsim_time_base_2khz.csv";
+    // one file per process: ctest runs the tests of this file in processes side by side
+    const fs::path f =
+        fs::temp_directory_path() / ("elevsim_time_base_2khz_" + std::to_string(getpid()) + ".csv");
     std::ofstream out(f);
     out.precision(12);
     out << "t,u1,u2,u3,u4,x_c,theta,a_com,theta_ddot\n";
@@ -139,7 +142,7 @@ Result run(const std::string& args) {
 }
 
 fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("elevsim_time_base_" + name);
+  const fs::path p = fs::temp_directory_path() / ("elevsim_time_base_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(p);
   return p;
 }
