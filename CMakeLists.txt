@@ -49,6 +49,7 @@ add_subdirectory(controllers)
 add_subdirectory(analysis)
 add_subdirectory(plugin)
 add_subdirectory(render)
+add_subdirectory(cases)
 add_subdirectory(apps)
 
 if(ELEVSIM_BUILD_TESTS)

@@ -1,13 +1,12 @@
-# the parsers of user input the commands share (flags, weights, models, sweep
-# files), a library so that tests/fuzz links them too
+# the parsers of user input the commands share (flags, sweep files), a library
+# so that tests/fuzz links them too
 add_library(elevsim_app_parsers STATIC
   common_options.cc
   flag_checks.cc
-  controller_preparation.cc
   progress_bar.cc
   sweep_spec.cc
 )
-target_link_libraries(elevsim_app_parsers PUBLIC elevsim_plugin CLI11::CLI11 PkgConfig::TOMLPP)
+target_link_libraries(elevsim_app_parsers PUBLIC elevsim_cases CLI11::CLI11 PkgConfig::TOMLPP)
 
 # the elevsim command: one small file per subcommand
 add_executable(elevsim

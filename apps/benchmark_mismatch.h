@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -44,18 +45,21 @@ extern const char* const kMismatchSummaryUnits;
 // the host's limit). Counts restart with reset().
 class SaturationCounter final : public Controller {
  public:
-  SaturationCounter(Controller* inner, const Forces& u_max, double window_start_s)
-      : inner_(inner), u_max_(u_max), start_s_(window_start_s) {}
+  SaturationCounter(std::unique_ptr<Controller> inner, const Forces& u_max, double window_start_s)
+      : inner_(std::move(inner)), u_max_(u_max), start_s_(window_start_s) {}
   std::string name() const override { return inner_->name(); }
   std::string sensors_used() const override { return inner_->sensors_used(); }
   bool uses_truth() const override { return inner_->uses_truth(); }
   bool uses_rail_map() const override { return inner_->uses_rail_map(); }
   void reset() override;
   void compute(const Measurement& y, Forces& u) override;
+  std::vector<DiagnosticColumn> diagnostic_columns() const override { return inner_->diagnostic_columns(); }
+  std::string diagnostics_key() const override { return inner_->diagnostics_key(); }
+  std::vector<DiagnosticValue> diagnostic_values() const override { return inner_->diagnostic_values(); }
   double saturated_share() const { return ticks_ > 0 ? static_cast<double>(saturated_) / ticks_ : 0.0; }
 
  private:
-  Controller* inner_;
+  std::unique_ptr<Controller> inner_;
   Forces u_max_;
   double start_s_;
   long ticks_ = 0, saturated_ = 0;

@@ -19,19 +19,15 @@
 #include "apps/benchmark_report.h"
 #include "apps/commands.h"
 #include "apps/common_options.h"
-#include "apps/controller_preparation.h"
 #include "apps/flag_checks.h"
 #include "apps/progress_bar.h"
-#include "plugin/engine_simulation.h"
+#include "cases/case_pipeline.h"
 #include "plugin/plant_perturbation.h"
 #include "plugin/simulation_error.h"
 
 namespace elevsim {
 
 namespace {
-
-// prepare_controller trains GA-LQR on seed + 1000 and identifies on seed + 2000
-constexpr uint64_t kTrainingOffset = 1000, kIdentificationOffset = 2000;
 
 struct BenchmarkArgs {
   CarOptions car;
@@ -94,10 +90,10 @@ std::vector<std::string> controller_list(const BenchmarkArgs& a) {
 
 // the seeds preparation uses must not be evaluation seeds
 void check_preparation_seed(uint64_t p, const std::vector<uint64_t>& seeds) {
-  for (uint64_t s : {p, p + kTrainingOffset, p + kIdentificationOffset})
+  for (uint64_t s : {p, p + kTrainingSeedOffset, p + kIdentificationSeedOffset})
     if (s >= seeds.front() && s <= seeds.back())
       throw InputError("--preparation-seed " + std::to_string(p) + ": its seeds " + std::to_string(p) + ", " +
-                       std::to_string(p + kTrainingOffset) + " and " + std::to_string(p + kIdentificationOffset) +
+                       std::to_string(p + kTrainingSeedOffset) + " and " + std::to_string(p + kIdentificationSeedOffset) +
                        " must lie outside --seeds " + std::to_string(seeds.front()) + "-" +
                        std::to_string(seeds.back()));
 }
@@ -112,28 +108,36 @@ struct Plant {
 
 struct PreparedLoad {
   std::unique_ptr<EngineModel> engine;  // one shared mjModel per load, and per perturbed plant
-  std::map<std::string, ControllerSetup> setups;
+  std::map<std::string, PreparedController> prepared;
   std::vector<Plant> plants;  // by draw
 };
 
 // the controller designed on the nominal car, run on the case's plant; a
 // perturbed run the engine stops is recorded as unstable
-BenchmarkCase run_case(const BenchmarkCase& c, const PreparedLoad& load, const BenchmarkArgs& a) {
+BenchmarkCase run_benchmark_case(const BenchmarkCase& c, const PreparedLoad& load, const BenchmarkArgs& a) {
   BenchmarkCase r = c;
   const Plant& plant = load.plants.at(c.draw);
-  const EngineModel& engine = plant.engine ? *plant.engine : *load.engine;
-  auto controller = build_controller(c.controller, *load.engine, load.setups.at(c.controller), PreparationOptions{});
-  SaturationCounter counted(controller.get(), load.engine->parameters().u_max, a.warmup_s);
-  RailOptions rail = a.rail;
-  rail.seed = c.seed;
-  const auto profile = build_rail(rail, *load.engine, a.duration_s);
-  ControlOptions control = a.control;
-  control.actuator_lag_s = plant.actuator_lag_s;
+  CaseDescription d;
+  d.controller = c.controller;
+  d.control = a.control;
+  d.control.actuator_lag_s = plant.actuator_lag_s;  // the host's; the design keeps the nominal lag
+  d.rail = a.rail;
+  d.rail.seed = c.seed;
+  d.duration_s = a.duration_s;
+  d.warmup_s = a.warmup_s;
+  const SaturationCounter* counted = nullptr;
+  CaseHooks hooks;
+  hooks.watch = [&](std::unique_ptr<Controller> law) {
+    auto counter = std::make_unique<SaturationCounter>(std::move(law), load.engine->parameters().u_max, a.warmup_s);
+    counted = counter.get();
+    return std::unique_ptr<Controller>(std::move(counter));
+  };
   r.plant = plant.json;
   r.plant_factors = plant.factors;
-  Table ts;
+  CaseResult result;
   try {
-    ts = simulate_controller(engine, &counted, *profile, control, c.seed, a.duration_s, "");
+    result = run_prepared_case(plant.engine ? *plant.engine : *load.engine, *load.engine, d,
+                               load.prepared.at(c.controller), hooks);
   } catch (const SimulationError& e) {
     if (c.draw == 0) throw;  // on the nominal plant a failure stops the benchmark, as before
     r.unstable = true;
@@ -141,11 +145,9 @@ BenchmarkCase run_case(const BenchmarkCase& c, const PreparedLoad& load, const B
     r.indicators = nlohmann::json::object();
     return r;
   }
-  r.saturated_tick_share = counted.saturated_share();
-  MetricsOptions mo;
-  mo.warmup_s = a.warmup_s;
-  r.indicators = vibration_metrics(ts, mo);
-  r.indicators.update(actuator_metrics(ts, a.warmup_s));
+  r.saturated_tick_share = counted->saturated_share();
+  r.indicators = result.indicators;
+  r.indicators.update(result.actuator);
   return r;
 }
 
@@ -162,7 +164,7 @@ void run_cases(std::vector<BenchmarkCase>& cases, const std::map<std::string, Pr
   auto worker = [&] {
     for (size_t i = next++; i < cases.size() && !stop; i = next++) {
       try {
-        BenchmarkCase done = run_case(cases[i], loads.at(cases[i].load), a);
+        BenchmarkCase done = run_benchmark_case(cases[i], loads.at(cases[i].load), a);
         std::lock_guard lock(mutex);
         cases[i] = std::move(done);
         ++finished;
@@ -209,9 +211,9 @@ int run(const BenchmarkArgs& a) {
   RailOptions prep_rail = a.rail;
   prep_rail.seed = a.preparation_seed;
   r.preparation = {{"seed", a.preparation_seed},
-                   {"ga_lqr_training_rail_seed", a.preparation_seed + kTrainingOffset},
+                   {"ga_lqr_training_rail_seed", a.preparation_seed + kTrainingSeedOffset},
                    {"ga_seed", a.preparation_seed},
-                   {"im_smc_identification_seed", a.preparation_seed + kIdentificationOffset},
+                   {"im_smc_identification_seed", a.preparation_seed + kIdentificationSeedOffset},
                    {"loads", nlohmann::json::object()}};
   std::map<std::string, PreparedLoad> loads;
   for (const auto& load : r.loads) {
@@ -224,11 +226,11 @@ int run(const BenchmarkArgs& a) {
                 p.engine->parameters().m_c, (unsigned long)a.preparation_seed);
     std::fflush(stdout);
     SharedPreparation shared;  // im-smc and im-smc-map share one identification
+    const PreparationOptions defaults;  // tuned and identified on the preparation seed, no files
     for (const auto& name : names) {
-      nlohmann::json report;
-      p.setups[name] = shared.prepare(name, *p.engine, a.control, prep_rail, PreparationOptions{}, report);
-      build_controller(name, *p.engine, p.setups[name], PreparationOptions{});  // a bad setup fails here, once
-      if (!report.empty()) r.preparation["loads"][load][name] = report;
+      p.prepared[name] = shared.prepare(name, *p.engine, a.control, prep_rail, defaults, progress_bars());
+      build_controller(name, *p.engine, p.prepared[name].setup, defaults);  // a bad setup fails here, once
+      if (!p.prepared[name].report.empty()) r.preparation["loads"][load][name] = p.prepared[name].report;
     }
     // the plants: the nominal one (draw 0) and the perturbed ones, each on a model of its own
     for (int draw = 0; draw <= a.draws; ++draw) {

@@ -15,23 +15,17 @@
 #include "apps/commands.h"
 #include "apps/flag_checks.h"
 #include "apps/common_options.h"
-#include "apps/controller_preparation.h"
 #include "apps/progress_bar.h"
-#include "plugin/engine_simulation.h"
+#include "cases/case_pipeline.h"
 
 namespace elevsim {
 
 namespace {
 
 struct CompareArgs {
-  CarOptions car;
+  CaseDescription description;  // every case's car, rail, control, preparation and duration; the load and controller vary
   std::string loads = "both";
-  RailOptions rail;
-  ControlOptions control;
-  PreparationOptions prep;
   std::string controllers = "passive,ga-lqr,im-smc";
-  double duration_s = 30;
-  double warmup_s = 10;
   std::string out = "elevsim-compare";
 };
 
@@ -45,13 +39,14 @@ std::vector<std::string> split(const std::string& s) {
   return v;
 }
 
-struct CaseResult {
+// one controller's run, as the tables and figures read it
+struct ComparedCase {
   std::string controller;
   Table ts;
   nlohmann::json row;
 };
 
-void print_table(const std::string& load, const std::vector<CaseResult>& cases, const nlohmann::json& red, int number) {
+void print_table(const std::string& load, const std::vector<ComparedCase>& cases, const nlohmann::json& red, int number) {
   std::printf("\nTable %d: %s car, indicators at the centre of mass (value and reduction against passive)\n", number,
               load.c_str());
   std::printf("  %-32s %-5s", "indicator", "");
@@ -63,7 +58,7 @@ void print_table(const std::string& load, const std::vector<CaseResult>& cases, 
       std::printf("  %-32s %-5s", (std::string(kIndicators[k]) + " (" + units[k] + ")").c_str(), stat);
       for (const auto& c : cases) {
         const double v = c.row[kIndicators[k]][stat].get<double>();
-        if (c.controller == "passive")
+        if (controller_entry(c.controller).baseline)
           std::printf(" %20.4g", v);
         else
           std::printf(" %11.4g (%5.1f%%)", v, red[c.controller][kIndicators[k]][stat].get<double>());
@@ -78,7 +73,7 @@ void print_table(const std::string& load, const std::vector<CaseResult>& cases, 
   std::printf("\n");
 }
 
-void plot_indicators(const std::string& load, const std::vector<CaseResult>& cases, const MetricsOptions& mo,
+void plot_indicators(const std::string& load, const std::vector<ComparedCase>& cases, const MetricsOptions& mo,
                      OutputFolder& out, bool& warned) {
   for (const auto& src : metric_sources()) {
     if (std::string(src.key) == "floor_acceleration") continue;
@@ -102,7 +97,8 @@ void plot_indicators(const std::string& load, const std::vector<CaseResult>& cas
   }
 }
 
-int run(CompareArgs a) {
+int run(const CompareArgs& a) {
+  const CaseDescription& base = a.description;  // what every case shares
   std::vector<std::string> loads;
   if (a.loads == "both") loads = {"light", "heavy"};
   else loads = {a.loads};
@@ -114,54 +110,52 @@ int run(CompareArgs a) {
   for (const auto& n : names)
     if (std::find(unique.begin(), unique.end(), n) == unique.end()) unique.push_back(n);
   names = unique;
-  check_controller_flags(names, a.control, "--controllers");
+  check_controller_flags(names, base.control, "--controllers");
   // the baseline first (the reductions are against it), the references last
   const std::vector<std::string> baseline = controllers_where(&ControllerEntry::baseline);
   std::erase_if(names, [](const std::string& n) { return controller_entry(n).baseline; });
   names.insert(names.begin(), baseline.begin(), baseline.end());
   for (const auto& r : controllers_where(&ControllerEntry::reference_only))
     if (std::find(names.begin(), names.end(), r) == names.end()) names.push_back(r);
-  if (!(a.warmup_s >= 0 && a.warmup_s < a.duration_s)) throw InputError("--warmup must be in [0, --duration)");
-  if (loads.size() > 1 && !a.prep.identified_file.empty())
+  if (!(base.warmup_s >= 0 && base.warmup_s < base.duration_s)) throw InputError("--warmup must be in [0, --duration)");
+  if (loads.size() > 1 && !base.preparation.identified_file.empty())
     throw InputError("--identified holds one car's model: give it with --load light or --load heavy");
   OutputFolder out(a.out);
   MetricsOptions mo;
-  mo.warmup_s = a.warmup_s;
+  mo.warmup_s = base.warmup_s;
 
   nlohmann::json rows = nlohmann::json::array(), reduction, preparation, control_settings;
   bool warned = false;
   for (const auto& load : loads) {
-    CarOptions car = a.car;
-    car.load.load = load;
-    const EngineModel engine = load_engine(car);
-    control_settings = control_settings_json(a.control, engine);  // the same rating at every load
-    const auto rail = build_rail(a.rail, engine, a.duration_s);
+    CaseDescription d = a.description;
+    d.car.load.load = load;
+    const EngineModel engine = load_engine(d.car);
+    control_settings = control_settings_json(d.control, engine);  // the same rating at every load
     std::printf("elevsim compare: %s car (m_c %.0f kg), rail %s, seed %lu\n", load.c_str(), engine.parameters().m_c,
-                rail->describe().c_str(), (unsigned long)a.rail.seed);
-    std::vector<CaseResult> cases;
+                describe_case_rail(engine, d).c_str(), (unsigned long)base.rail.seed);
+    std::vector<ComparedCase> cases;
     SharedPreparation shared;  // im-smc and im-smc-map share one identification
     for (const auto& name : names) {
-      nlohmann::json prepared;
-      const ControllerSetup setup = shared.prepare(name, engine, a.control, a.rail, a.prep, prepared);
-      std::unique_ptr<Controller> controller = build_controller(name, engine, setup, a.prep);
-      CaseResult c{name,
-                   simulate_controller(engine, controller.get(), *rail, a.control, a.rail.seed, a.duration_s,
-                                       load + " car, " + name),
-                   {}};
-      const nlohmann::json m = vibration_metrics(c.ts, mo);
-      c.row = {{"load", load}, {"controller", name}, {"sensors", controller->sensors_used()},
-               {"reference_only", controller->uses_truth()}};
+      d.controller = name;
+      CaseHooks hooks;
+      hooks.progress = progress_bars();
+      hooks.simulation_label = load + " car, " + name;
+      const CaseResult r = run_case(engine, d, hooks, &shared);
+      ComparedCase c{name, r.timeseries, {}};
+      const nlohmann::json& m = r.indicators;
+      c.row = {{"load", load}, {"controller", name}, {"sensors", r.sensors_used},
+               {"reference_only", r.reference_only}};
       for (const char* k : kIndicators) c.row[k] = m[k];
       c.row["floor_acceleration"] = m["floor_acceleration"];
       c.row["ride_quality"] = m["ride_quality"];
-      c.row.update(actuator_metrics(c.ts, a.warmup_s));
-      if (!prepared.empty()) preparation[load][name] = prepared;
+      c.row.update(r.actuator);
+      if (!r.prepared.report.empty()) preparation[load][name] = r.prepared.report;
       rows.push_back(c.row);
       cases.push_back(std::move(c));
     }
     const nlohmann::json& passive = cases.front().row;
     for (const auto& c : cases) {
-      if (c.controller == "passive") continue;
+      if (controller_entry(c.controller).baseline) continue;
       for (const char* k : kIndicators)
         for (const char* stat : {"max", "rms", "fp"}) {
           const double p = passive[k][stat].get<double>(), v = c.row[k][stat].get<double>();
@@ -191,10 +185,10 @@ int run(CompareArgs a) {
   j["rows"] = rows;
   j["reduction_percent"] = reduction;
   j["preparation"] = preparation;
-  j["rail"] = a.rail.spec;
-  j["seed"] = a.rail.seed;
-  j["duration_s"] = a.duration_s;
-  j["window_s"] = {a.warmup_s, a.duration_s};
+  j["rail"] = base.rail.spec;
+  j["seed"] = base.rail.seed;
+  j["duration_s"] = base.duration_s;
+  j["window_s"] = {base.warmup_s, base.duration_s};
   j["control"] = control_settings;
   j["units"] = {{"acceleration", "m/s^2"}, {"displacement", "m"}, {"angle", "rad"},
                 {"angular_acceleration", "rad/s^2"}, {"fp", "unit^2/Hz (PSD peak)"}, {"force", "N"},
@@ -215,18 +209,18 @@ Command add_compare_command(CLI::App& app) {
   sub->add_option("--load", a->loads, "light, heavy or both")
       ->check(CLI::IsMember({"light", "heavy", "both"}))
       ->capture_default_str();
-  sub->add_option("--mjcf", a->car.mjcf, "MJCF file of a car with the structure of models/car.xml");
-  sub->add_option("--force-limit", a->car.load.force_limit_n, "force limit of each guide-shoe actuator (N)")
+  sub->add_option("--mjcf", a->description.car.mjcf, "MJCF file of a car with the structure of models/car.xml");
+  sub->add_option("--force-limit", a->description.car.load.force_limit_n, "force limit of each guide-shoe actuator (N)")
       ->check(positive("N"));
-  add_rail_options(*sub, a->rail);
-  add_control_options(*sub, a->control);
+  add_rail_options(*sub, a->description.rail);
+  add_control_options(*sub, a->description.control);
   sub->add_option("--controllers", a->controllers, "comma-separated controllers (passive and lqr-oracle are always in); " + controller_help())
       ->capture_default_str();
-  sub->add_option("--duration", a->duration_s, "simulated time per case (s)")->check(positive("s"))->capture_default_str();
-  sub->add_option("--warmup", a->warmup_s, "start of each record left out of the indicators (s)")->capture_default_str();
-  sub->add_option("--identified", a->prep.identified_file, "im-smc, im-smc-map: identified_model.json (one load)")
+  sub->add_option("--duration", a->description.duration_s, "simulated time per case (s)")->check(positive("s"))->capture_default_str();
+  sub->add_option("--warmup", a->description.warmup_s, "start of each record left out of the indicators (s)")->capture_default_str();
+  sub->add_option("--identified", a->description.preparation.identified_file, "im-smc, im-smc-map: identified_model.json (one load)")
       ->check(CLI::ExistingFile);
-  sub->add_option("--weights", a->prep.weights_file, "ga-lqr: LQR weights file")->check(CLI::ExistingFile);
+  sub->add_option("--weights", a->description.preparation.weights_file, "ga-lqr: LQR weights file")->check(CLI::ExistingFile);
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   return {sub, [a] { return run(*a); }};
 }

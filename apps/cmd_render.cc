@@ -10,23 +10,27 @@
 #include "apps/commands.h"
 #include "apps/flag_checks.h"
 #include "apps/common_options.h"
-#include "apps/controller_preparation.h"
 #include "apps/progress_bar.h"
-#include "plugin/engine_simulation.h"
+#include "cases/case_pipeline.h"
 #include "render/car_renderer.h"
 
 namespace elevsim {
 
 namespace {
 
+// a video's case: 10 s, the rail a second longer, no indicators
+CaseDescription video_case() {
+  CaseDescription d;
+  d.duration_s = 10;
+  d.rail_margin_s = 1;
+  d.with_metrics = false;
+  return d;
+}
+
 struct RenderArgs {
-  CarOptions car;
-  RailOptions rail;
-  ControlOptions control;
-  PreparationOptions prep;
+  CaseDescription description = video_case();  // the car, rail, control, preparation and duration
   std::string controller = "passive";
   std::string compare;
-  double duration_s = 10;
   int fps = 30;
   std::string size = "1280x720";
   std::string exaggerate = "auto";
@@ -59,11 +63,12 @@ struct Record {
 };
 
 int run(const RenderArgs& a) {
+  CaseDescription d = a.description;
   const auto [W, H] = parse_size(a.size);
   if (a.fps < 1 || a.fps > 240) throw InputError("--fps must be in 1..240");
   if (a.png_every < 0) throw InputError("--png-every must be a non-negative frame count");
   for (double t : a.snapshots)
-    if (!(t >= 0 && t <= a.duration_s)) throw InputError("--snapshot " + std::to_string(t) + " s is outside the run");
+    if (!(t >= 0 && t <= d.duration_s)) throw InputError("--snapshot " + std::to_string(t) + " s is outside the run");
   std::vector<std::string> names;
   if (a.compare.empty()) {
     names = {a.controller};
@@ -74,7 +79,7 @@ int run(const RenderArgs& a) {
   }
   for (const auto& n : names)
     if (!is_controller(n)) throw InputError("--compare: unknown controller '" + n + "'");
-  check_controller_flags(names, a.control, a.compare.empty() ? "--controller" : "--compare");
+  check_controller_flags(names, d.control, a.compare.empty() ? "--controller" : "--compare");
   double k_fixed = 0;
   if (a.exaggerate != "auto") {
     try {
@@ -89,17 +94,16 @@ int run(const RenderArgs& a) {
   const std::filesystem::path out(a.out);
   if (out.extension() != ".mp4") throw InputError("--out " + a.out + ": the video file must end in .mp4");
 
-  const EngineModel engine = load_engine(a.car);
-  const auto rail = build_rail(a.rail, engine, a.duration_s + 1);
+  const EngineModel engine = load_engine(d.car);
   // simulate each controller first (same rail), then draw
   std::vector<Record> recs;
   SharedPreparation preparation;  // im-smc and im-smc-map share one identification
   for (const auto& name : names) {
-    nlohmann::json prepared;
-    const ControllerSetup setup = preparation.prepare(name, engine, a.control, a.rail, a.prep, prepared);
-    auto controller = build_controller(name, engine, setup, a.prep);
-    recs.push_back({name, simulate_controller(engine, controller.get(), *rail, a.control, a.rail.seed, a.duration_s,
-                                              "simulating " + name)});
+    d.controller = name;
+    CaseHooks hooks;
+    hooks.progress = progress_bars();
+    hooks.simulation_label = "simulating " + name;
+    recs.push_back({name, run_case(engine, d, hooks, &preparation).timeseries});
   }
   double k = k_fixed;
   if (k == 0) {  // auto: the largest motion shows as 0.1 m, or the largest tilt as 0.04 rad
@@ -111,7 +115,7 @@ int run(const RenderArgs& a) {
     k = std::max(1.0, nice_floor(std::min(0.1 / xm, 0.04 / tm)));
   }
   std::printf("elevsim render: %s, %s car, %dx%d at %d fps, motion and tilt exaggerated x%g (picture only)\n",
-              a.compare.empty() ? a.controller.c_str() : a.compare.c_str(), a.car.load.load.c_str(), W, H, a.fps, k);
+              a.compare.empty() ? a.controller.c_str() : a.compare.c_str(), d.car.load.load.c_str(), W, H, a.fps, k);
 
   CarRenderer renderer(engine, W, H, a.quality == "full");
   if (!out.parent_path().empty()) std::filesystem::create_directories(out.parent_path());
@@ -119,8 +123,8 @@ int run(const RenderArgs& a) {
   std::unique_ptr<OutputFolder> frames;
   if (a.png_every > 0 || !a.snapshots.empty())
     frames = std::make_unique<OutputFolder>(out.parent_path() / (out.stem().string() + "_frames"));
-  const long n_frames = std::lround(std::floor(a.duration_s * a.fps + 1e-9));
-  const double rate = 1000.0;  // simulate_engine's default sample rate (Hz)
+  const long n_frames = std::lround(std::floor(d.duration_s * a.fps + 1e-9));
+  const double rate = d.sample_rate_hz;  // the record's sample rate (Hz)
   const double trace_dt = 0.01;
   const int trace_n = 60;
   std::vector<long> snapshot_frames;
@@ -144,8 +148,8 @@ int run(const RenderArgs& a) {
           v.rail[i].push_back(r.ts.column("xr" + n)[rj]);
         }
       }
-      v.trace_step_m = a.rail.speed_mps * trace_dt;
-      v.title = r.controller + ", " + a.car.load.load + " car";
+      v.trace_step_m = d.rail.speed_mps * trace_dt;
+      v.title = r.controller + ", " + d.car.load.load + " car";
       char values[200];
       std::snprintf(values, sizeof values, "%.2f s\n%+.2f mg\n%+.4f mrad\nx%g (picture only)", t,
                     1e3 * r.ts.column("a_com")[row] / 9.81, 1e3 * v.theta, k);
@@ -182,12 +186,12 @@ Command add_render_command(CLI::App& app) {
   auto a = std::make_shared<RenderArgs>();
   CLI::App* sub = app.add_subcommand("render", "video of the car's motion and tilt (H.264 MP4, off-screen with OSMesa); "
                                                "one controller, or two side by side (--compare)");
-  add_car_options(*sub, a->car);
-  add_rail_options(*sub, a->rail);
-  add_control_options(*sub, a->control);
+  add_car_options(*sub, a->description.car);
+  add_rail_options(*sub, a->description.rail);
+  add_control_options(*sub, a->description.control);
   sub->add_option("--controller", a->controller, controller_help())->check(CLI::IsMember(controller_names()))->capture_default_str();
   sub->add_option("--compare", a->compare, "two controllers side by side on the same rail, e.g. passive,im-smc");
-  sub->add_option("--duration", a->duration_s, "simulated and rendered time (s)")->check(positive("s"))->capture_default_str();
+  sub->add_option("--duration", a->description.duration_s, "simulated and rendered time (s)")->check(positive("s"))->capture_default_str();
   sub->add_option("--fps", a->fps, "frames per second of the video")->capture_default_str();
   sub->add_option("--size", a->size, "frame size WIDTHxHEIGHT (pixels, even)")->capture_default_str();
   sub->add_option("--exaggerate", a->exaggerate, "scale of displacements and tilt in the picture only, or auto (the "
@@ -198,8 +202,8 @@ Command add_render_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--png-every", a->png_every, "also write every N-th frame as PNG into OUT_frames/");
   sub->add_option("--snapshot", a->snapshots, "also write the frame at T seconds as PNG into OUT_frames/ (repeatable)");
-  sub->add_option("--identified", a->prep.identified_file, "im-smc, im-smc-map: identified_model.json")->check(CLI::ExistingFile);
-  sub->add_option("--weights", a->prep.weights_file, "ga-lqr: LQR weights file")->check(CLI::ExistingFile);
+  sub->add_option("--identified", a->description.preparation.identified_file, "im-smc, im-smc-map: identified_model.json")->check(CLI::ExistingFile);
+  sub->add_option("--weights", a->description.preparation.weights_file, "ga-lqr: LQR weights file")->check(CLI::ExistingFile);
   sub->add_option("--out", a->out, "the video file (.mp4)")->capture_default_str();
   return {sub, [a] { return run(*a); }};
 }

@@ -11,31 +11,23 @@
 #include "apps/commands.h"
 #include "apps/flag_checks.h"
 #include "apps/common_options.h"
-#include "apps/controller_preparation.h"
 #include "apps/progress_bar.h"
+#include "cases/case_pipeline.h"
+#include "cases/controller_files.h"
 #include "controllers/controller_registry.h"
-#include "controllers/im_smc_controller.h"
 #include "controllers/online_identifier.h"
-#include "plugin/engine_simulation.h"
 
 namespace elevsim {
 
 namespace {
 
 struct RunArgs {
-  CarOptions car;
-  RailOptions rail;
-  std::string controller = "passive";
-  double duration_s = 30;
-  double warmup_s = 10;
-  double sample_rate_hz = 1000;
+  CaseDescription description;  // the car, controller, rail, control, preparation, duration and rates
   double load_change_s = -1;
   std::string online_id = "off";  // --online-id: RLS of the lifted model in the control callback
   OnlineIdentifierOptions online;
   double online_dt_s = 0.005;
   bool online_flags_given = false;  // --online-id-p, -dt or -memory on the command line
-  ControlOptions control;
-  PreparationOptions prep;
   std::string out = "elevsim-run";
 };
 
@@ -122,25 +114,26 @@ void plot_run(const Table& ts, const MetricsOptions& mo, OutputFolder& out, cons
 }
 
 int run(const RunArgs& a) {
+  CaseDescription c = a.description;
   OutputFolder out(a.out);
-  const EngineModel engine = load_engine(a.car);
-  if (!(a.warmup_s >= 0 && a.warmup_s < a.duration_s)) throw InputError("--warmup must be in [0, --duration)");
+  const EngineModel engine = load_engine(c.car);
+  if (!(c.warmup_s >= 0 && c.warmup_s < c.duration_s)) throw InputError("--warmup must be in [0, --duration)");
   // checked again by the indicators; here before any preparation or simulation
-  if (!(a.sample_rate_hz > 250)) throw InputError("--sample-rate must be above 250 Hz for the ISO 2631-1 weighting");
-  check_controller_flags({a.controller}, a.control, "--controller");
-  const ControllerEntry& entry = controller_entry(a.controller);
+  if (!(c.sample_rate_hz > 250)) throw InputError("--sample-rate must be above 250 Hz for the ISO 2631-1 weighting");
+  check_controller_flags({c.controller}, c.control, "--controller");
+  const ControllerEntry& entry = controller_entry(c.controller);
   // --online-id: its settings checked before any preparation
   OnlineIdentifierOptions online_options = a.online;
   if (a.online_id != "on" && a.online_flags_given)
     throw InputError("--online-id-p, --online-id-dt and --online-id-memory need --online-id on");
   if (a.online_id == "on") {
-    const double period = 1.0 / a.control.control_rate_hz;
+    const double period = 1.0 / c.control.control_rate_hz;
     const double ratio = a.online_dt_s / period;
     if (!(ratio >= 1 && ratio <= 1e4 && std::abs(ratio - std::round(ratio)) < 1e-9))
       throw InputError("--online-id-dt must be a whole number of control periods (" + std::to_string(period) +
                        " s), at most 10 000 of them");
     online_options.decimation = static_cast<int>(std::lround(ratio));
-    if (!((online_options.p + 2) * a.online_dt_s <= a.duration_s))
+    if (!((online_options.p + 2) * a.online_dt_s <= c.duration_s))
       throw InputError("--online-id-dt: the run must hold p + 2 samples (--duration)");
     if (!(online_options.memory_s > a.online_dt_s)) throw InputError("--online-id-memory must exceed --online-id-dt (s)");
   }
@@ -148,78 +141,58 @@ int run(const RunArgs& a) {
   LoadChange change;
   std::string change_note;
   if (a.load_change_s >= 0) {
-    if (!(a.load_change_s < a.duration_s)) throw InputError("--load-change must be inside [0, --duration) (s)");
-    if (a.car.load.mass_kg != 0 || a.car.load.inertia_kgm2 != 0)
+    if (!(a.load_change_s < c.duration_s)) throw InputError("--load-change must be inside [0, --duration) (s)");
+    if (c.car.load.mass_kg != 0 || c.car.load.inertia_kgm2 != 0)
       throw InputError("--load-change switches between --load light and heavy: it does not combine with --mass or --inertia");
-    LoadCase other = a.car.load;
-    other.load = a.car.load.load == "light" ? "heavy" : "light";
-    const EngineModel to = EngineModel::load(a.car.mjcf, other);
+    LoadCase other = c.car.load;
+    other.load = c.car.load.load == "light" ? "heavy" : "light";
+    const EngineModel to = EngineModel::load(c.car.mjcf, other);
     change = {a.load_change_s, to.parameters().m_c, to.parameters().I_c};
     change_note = other.load;
   }
-  const auto rail = build_rail(a.rail, engine, a.duration_s);
-  nlohmann::json prepared;
-  const ControllerSetup setup = prepare_controller(a.controller, engine, a.control, a.rail, a.prep, prepared);
-  std::unique_ptr<Controller> controller = build_controller(a.controller, engine, setup, a.prep);
-  const Controller* law = controller.get();  // the controller itself, also when the identification watches it
+  c.load_change = change;
+  CaseHooks hooks;
+  hooks.progress = progress_bars();
+  hooks.simulation_label = "simulating " + std::to_string(static_cast<int>(c.duration_s)) + " s";
   const OnlineIdentifier* online = nullptr;
-  if (a.online_id == "on") {
-    auto watcher = std::make_unique<OnlineIdentifier>(std::move(controller), 1.0 / a.control.control_rate_hz,
-                                                      engine.parameters().floor_height, online_options);
-    online = watcher.get();
-    controller = std::move(watcher);
-  }
+  if (a.online_id == "on")
+    hooks.watch = [&](std::unique_ptr<Controller> law) {
+      auto watcher = std::make_unique<OnlineIdentifier>(std::move(law), 1.0 / c.control.control_rate_hz,
+                                                        engine.parameters().floor_height, online_options);
+      online = watcher.get();
+      return std::unique_ptr<Controller>(std::move(watcher));
+    };
+  hooks.before_simulation = [&](const Controller& controller, const RailExcitation& rail) {
+    std::printf("elevsim run: %s car (m_c %.0f kg, I_c %.0f kg m^2), controller %s\n  rail: %s\n",
+                c.car.load.load.c_str(), engine.parameters().m_c, engine.parameters().I_c, controller.name().c_str(),
+                rail.describe().c_str());
+    if (!change_note.empty())
+      std::printf("  at t = %.2f s the car becomes %s (m_c %.0f kg, I_c %.0f kg m^2)\n", change.time_s,
+                  change_note.c_str(), change.mass_kg, change.inertia_kgm2);
+  };
+  const CaseResult r = run_case(engine, c, hooks);
+  const Table& ts = r.timeseries;
 
-  std::printf("elevsim run: %s car (m_c %.0f kg, I_c %.0f kg m^2), controller %s\n  rail: %s\n", a.car.load.load.c_str(),
-              engine.parameters().m_c, engine.parameters().I_c, controller->name().c_str(), rail->describe().c_str());
-  if (!change_note.empty())
-    std::printf("  at t = %.2f s the car becomes %s (m_c %.0f kg, I_c %.0f kg m^2)\n", change.time_s, change_note.c_str(),
-                change.mass_kg, change.inertia_kgm2);
-  const auto* smc = dynamic_cast<const ImSmcController*>(law);
-  const CarBodyEstimator* estimator = smc ? smc->estimator() : nullptr;
-  std::vector<std::string> engine_warnings;  // MuJoCo's warnings that did not stop the run
-  const Table ts = simulate_controller(
-      engine, controller.get(), *rail, a.control, a.rail.seed, a.duration_s,
-      "simulating " + std::to_string(static_cast<int>(a.duration_s)) + " s", a.sample_rate_hz,
-      [&](SimulationOptions& so) {
-        so.load_change = change;
-        so.warnings = &engine_warnings;
-        if (estimator) {  // the adaptation's estimates, recorded with the run
-          so.extra.push_back({"m_c_estimate", [estimator] { return estimator->mass_kg(); }});
-          so.extra.push_back({"I_c_estimate", [estimator] { return estimator->inertia_kgm2(); }});
-        }
-        if (online) {  // the online identification's a-priori one-step prediction errors
-          so.extra.push_back({"rls_error_theta", [online] { return online->prediction_error()(0); }});
-          so.extra.push_back({"rls_error_xddot_c", [online] { return online->prediction_error()(1); }});
-          so.extra.push_back({"rls_error_theta_ddot", [online] { return online->prediction_error()(2); }});
-        }
-      });
-
-  MetricsOptions mo;
-  mo.warmup_s = a.warmup_s;
-  nlohmann::json metrics = vibration_metrics(ts, mo);
-  metrics["controller"] = controller->name();
-  metrics["controller_sensors"] = controller->sensors_used();
-  if (!prepared.empty()) metrics["controller_preparation"] = prepared;
-  metrics["load"] = a.car.load.load;
+  nlohmann::json metrics = r.indicators;
+  metrics["controller"] = r.controller;
+  metrics["controller_sensors"] = r.sensors_used;
+  if (!r.prepared.report.empty()) metrics["controller_preparation"] = r.prepared.report;
+  metrics["load"] = c.car.load.load;
   metrics["car_mass_kg"] = engine.parameters().m_c;
   metrics["car_inertia_kgm2"] = engine.parameters().I_c;
   if (change.time_s >= 0)
     metrics["load_change"] = {{"time_s", change.time_s}, {"car_mass_kg", change.mass_kg},
                               {"car_inertia_kgm2", change.inertia_kgm2}};
-  if (estimator) {
-    metrics["adaptation"] = {{"model_car_mass_kg", setup.smc.model_mass_kg},
-                             {"model_car_inertia_kgm2", setup.smc.model_inertia_kgm2},
-                             {"final_mass_estimate_kg", estimator->mass_kg()},
-                             {"final_inertia_estimate_kgm2", estimator->inertia_kgm2()},
-                             // the load the law was designed for at the end, held in [0.5, 2] x the model car's
-                             {"final_design_mass_ratio", smc->design_ratio()(0)},
-                             {"final_design_inertia_ratio", smc->design_ratio()(1)}};
+  metrics.update(r.diagnostics);
+  const bool adapted = ts.has("m_c_estimate");  // the adaptation's estimates, recorded with the run
+  if (r.diagnostics.contains("adaptation")) {
+    const nlohmann::json& d = r.diagnostics["adaptation"];
     std::printf("adaptation: m_c estimate %.0f kg, I_c estimate %.0f kg m^2 at the end (model car %.0f kg, %.0f kg m^2)\n",
-                estimator->mass_kg(), estimator->inertia_kgm2(), setup.smc.model_mass_kg, setup.smc.model_inertia_kgm2);
+                d["final_mass_estimate_kg"].get<double>(), d["final_inertia_estimate_kgm2"].get<double>(),
+                d["model_car_mass_kg"].get<double>(), d["model_car_inertia_kgm2"].get<double>());
   }
   if (online) {
-    const double from = a.warmup_s;
+    const double from = c.warmup_s;
     metrics["online_identification"] = {
         {"p", online->options().p},
         {"sample_time_s", online->sample_time_s()},
@@ -244,30 +217,32 @@ int run(const RunArgs& a) {
                 rms_from(ts, "rls_error_xddot_c", from), rms_from(ts, "a_com", from),
                 rms_from(ts, "rls_error_theta_ddot", from), rms_from(ts, "theta_ddot", from));
   }
-  metrics["engine_warnings"] = engine_warnings;
-  for (const auto& w : engine_warnings) std::fprintf(stderr, "elevsim: MuJoCo warning in the run: %s\n", w.c_str());
-  metrics["rail"] = rail->describe();
-  metrics["seed"] = a.rail.seed;
-  metrics["speed_mps"] = a.rail.speed_mps;
+  metrics["engine_warnings"] = r.engine_warnings;
+  for (const auto& w : r.engine_warnings) std::fprintf(stderr, "elevsim: MuJoCo warning in the run: %s\n", w.c_str());
+  metrics["rail"] = r.rail;
+  metrics["seed"] = c.rail.seed;
+  metrics["speed_mps"] = c.rail.speed_mps;
   metrics["model"] = engine.source();
-  metrics["control"] = control_settings_json(a.control, engine);
+  metrics["control"] = control_settings_json(c.control, engine);
   nlohmann::json cols;
-  for (const auto& c : ts.names) cols[c] = timeseries_unit(c);
+  for (const auto& name : ts.names) cols[name] = timeseries_unit(name);
   metrics["timeseries_units"] = cols;
 
   write_file_atomically(out.staged("timeseries.csv"), to_csv(ts));
   write_file_atomically(out.staged("metrics.json"), metrics.dump(2) + "\n");
-  if (entry.needs_identified_model && a.prep.identified_file.empty())  // the model identified first, for reuse
-    write_file_atomically(out.staged("identified_model.json"), identified_model_json(setup, a.car.load.load).dump() + "\n");
-  if (entry.needs_tuned_lqr_weights && a.prep.weights_file.empty())
-    write_file_atomically(out.staged("ga_lqr_weights.json"), prepared["weights"].dump(2) + "\n");
-  plot_run(ts, mo, out, a.car.load.load + " load, " + controller->name());
-  if (estimator && gnuplot_available()) plot_adaptation(ts, engine, change, out);
+  if (entry.needs_identified_model && c.preparation.identified_file.empty())  // the model identified first, for reuse
+    write_file_atomically(out.staged("identified_model.json"), identified_model_json(r.prepared.setup, c.car.load.load).dump() + "\n");
+  if (entry.needs_tuned_lqr_weights && c.preparation.weights_file.empty())
+    write_file_atomically(out.staged("ga_lqr_weights.json"), r.prepared.report["weights"].dump(2) + "\n");
+  MetricsOptions mo;
+  mo.warmup_s = c.warmup_s;
+  plot_run(ts, mo, out, c.car.load.load + " load, " + r.controller);
+  if (adapted && gnuplot_available()) plot_adaptation(ts, engine, change, out);
   if (online && gnuplot_available()) plot_online_identification(ts, change, out);
   out.commit();
   print_metrics(metrics);
   std::printf("wrote %s/{timeseries.csv, metrics.json, timeseries.png, spectrum.png%s%s}\n", a.out.c_str(),
-              estimator ? ", adaptation.png" : "", online ? ", online_identification.png" : "");
+              adapted ? ", adaptation.png" : "", online ? ", online_identification.png" : "");
   return 0;
 }
 
@@ -277,21 +252,21 @@ Command add_run_command(CLI::App& app) {
   auto a = std::make_shared<RunArgs>();
   CLI::App* sub = app.add_subcommand("run", "headless simulation of the engine model under rail excitation; writes "
                                             "DIR/timeseries.csv (SI units), DIR/metrics.json and PNG figures");
-  add_car_options(*sub, a->car);
-  add_rail_options(*sub, a->rail);
-  sub->add_option("--controller", a->controller, controller_help())
+  add_car_options(*sub, a->description.car);
+  add_rail_options(*sub, a->description.rail);
+  sub->add_option("--controller", a->description.controller, controller_help())
       ->check(CLI::IsMember(controller_names()))
       ->capture_default_str();
-  sub->add_option("--duration", a->duration_s, "simulated time (s)")->check(positive("s"))->capture_default_str();
-  sub->add_option("--warmup", a->warmup_s, "start of the record left out of the indicators (s)")->capture_default_str();
-  sub->add_option("--sample-rate", a->sample_rate_hz, "recording rate of timeseries.csv (Hz, above 250)")
+  sub->add_option("--duration", a->description.duration_s, "simulated time (s)")->check(positive("s"))->capture_default_str();
+  sub->add_option("--warmup", a->description.warmup_s, "start of the record left out of the indicators (s)")->capture_default_str();
+  sub->add_option("--sample-rate", a->description.sample_rate_hz, "recording rate of timeseries.csv (Hz, above 250)")
       ->check(positive("Hz"))
       ->capture_default_str();
-  add_control_options(*sub, a->control);
-  sub->add_option("--identified", a->prep.identified_file,
+  add_control_options(*sub, a->description.control);
+  sub->add_option("--identified", a->description.preparation.identified_file,
                   "im-smc, im-smc-map: identified_model.json written by elevsim identify (default: identify the car first)")
       ->check(CLI::ExistingFile);
-  sub->add_option("--weights", a->prep.weights_file,
+  sub->add_option("--weights", a->description.preparation.weights_file,
                   "ga-lqr: LQR weights file (ga_lqr_weights.json; default: tune them first)")
       ->check(CLI::ExistingFile);
   sub->add_option("--load-change", a->load_change_s,

@@ -18,11 +18,10 @@
 #include "apps/commands.h"
 #include "apps/flag_checks.h"
 #include "apps/common_options.h"
-#include "apps/controller_preparation.h"
 #include "apps/progress_bar.h"
 #include "apps/sweep_mpi.h"
 #include "apps/sweep_spec.h"
-#include "plugin/engine_simulation.h"
+#include "cases/case_pipeline.h"
 
 namespace elevsim {
 
@@ -135,34 +134,33 @@ struct Models {
   static std::string key(const SweepCase& c) { return c.load + "/" + num(c.mass_kg) + "/" + num(c.force_limit_n); }
 };
 
-std::string run_case(const SweepCase& c, const SweepSpec& spec, const EngineModel& engine,
-                     const std::filesystem::path& keep_dir) {
+// one case of the grid as its results row (a failed case: its error)
+std::string sweep_row(const SweepCase& c, const SweepSpec& spec, const EngineModel& engine,
+                      const std::filesystem::path& keep_dir) {
   std::vector<std::string> out;
   try {
-    RailOptions rail;
-    rail.spec = c.rail;
-    rail.seed = c.seed;
-    rail.speed_mps = c.speed_mps;
-    ControlOptions control;
-    control.noise = c.noise;
-    control.noise_scale = c.noise_scale;
-    control.actuator_lag_s = c.actuator_lag_s;
-    control.adapt = c.adapt;
-    nlohmann::json prepared;
-    const ControllerSetup setup = prepare_controller(c.controller, engine, control, rail, PreparationOptions{}, prepared);
-    auto controller = build_controller(c.controller, engine, setup, PreparationOptions{});
-    const auto r = build_rail(rail, engine, c.duration_s);
-    const Table ts = simulate_controller(engine, controller.get(), *r, control, c.seed, c.duration_s, "");
-    MetricsOptions mo;
-    mo.warmup_s = spec.warmup_s;
-    const nlohmann::json m = vibration_metrics(ts, mo), act = actuator_metrics(ts, spec.warmup_s);
+    CaseDescription d;
+    d.controller = c.controller;
+    d.rail.spec = c.rail;
+    d.rail.seed = c.seed;
+    d.rail.speed_mps = c.speed_mps;
+    d.control.noise = c.noise;
+    d.control.noise_scale = c.noise_scale;
+    d.control.actuator_lag_s = c.actuator_lag_s;
+    d.control.adapt = c.adapt;
+    d.duration_s = c.duration_s;
+    d.warmup_s = spec.warmup_s;
+    CaseHooks hooks;
+    hooks.progress = progress_bars();  // the preparation's; the simulations run unreported
+    const CaseResult r = run_case(engine, d, hooks);
+    const nlohmann::json &m = r.indicators, &act = r.actuator;
     if (!keep_dir.empty()) {  // --keep-timeseries: the case's own files
-      const std::filesystem::path d = keep_dir / std::to_string(c.id);
-      std::filesystem::create_directories(d);
-      write_file_atomically(d / "timeseries.csv", to_csv(ts));
+      const std::filesystem::path dir = keep_dir / std::to_string(c.id);
+      std::filesystem::create_directories(dir);
+      write_file_atomically(dir / "timeseries.csv", to_csv(r.timeseries));
       nlohmann::json mm = m;
       mm.update(act);
-      write_file_atomically(d / "metrics.json", mm.dump(2) + "\n");
+      write_file_atomically(dir / "metrics.json", mm.dump(2) + "\n");
     }
     for (const char* k : {"acceleration", "displacement", "angle", "angular_acceleration", "floor_acceleration"})
       for (const char* s : {"max", "rms", "fp"}) out.push_back(num(m[k][s].get<double>()));
@@ -314,7 +312,7 @@ int run(const SweepArgs& a) {
     for (size_t i = next++; i < todo.size(); i = next++) {
       const SweepCase& c = *todo[i];
       const std::string row =
-          run_case(c, spec, *models.by_key[Models::key(c)], a.keep_timeseries ? dir / "cases" : std::filesystem::path());
+          sweep_row(c, spec, *models.by_key[Models::key(c)], a.keep_timeseries ? dir / "cases" : std::filesystem::path());
       std::lock_guard lock(mutex);
       if (world.rank == 0) {
         log << c.id << '\t' << row << '\n';

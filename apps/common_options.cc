@@ -1,11 +1,7 @@
 #include "apps/common_options.h"
 
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
-#include <sstream>
 
-#include "analysis/input_error.h"
 #include "apps/flag_checks.h"
 #include "controllers/im_smc_parameters.h"
 
@@ -73,14 +69,6 @@ std::string sensors_help() {
   }
   return h;
 }
-
-const SensorSet& chosen_sensor_set(const ControlOptions& o) {
-  try {
-    return sensor_set(o.sensors);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(std::string("--sensors: ") + e.what());
-  }
-}
 }  // namespace
 
 void add_control_options(CLI::App& app, ControlOptions& o) {
@@ -125,134 +113,6 @@ void add_control_options(CLI::App& app, ControlOptions& o) {
   app.add_option("--actuator-lag", o.actuator_lag_s, "first-order time constant of the guide-shoe actuators (s)")
       ->check(non_negative("s"))
       ->capture_default_str();
-}
-
-namespace {
-// --smc KEY=VALUE,...: each key and its range from the law's parameter table
-ImSmcOptions parse_smc(const std::string& spec) {
-  ImSmcOptions o;
-  std::stringstream ss(spec);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    if (item.empty()) continue;
-    const auto eq = item.find('=');
-    const std::string key = item.substr(0, eq);
-    double v = 0;
-    try {
-      size_t used = 0;
-      if (eq == std::string::npos) throw std::invalid_argument("no value");
-      v = std::stod(item.substr(eq + 1), &used);
-      if (used != item.size() - eq - 1) throw std::invalid_argument("trailing text");
-    } catch (const std::exception&) {
-      throw InputError("--smc: '" + item + "' is not KEY=NUMBER");
-    }
-    const ImSmcParameter* p = nullptr;
-    try {
-      p = &im_smc_parameter(key);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(std::string("--smc: ") + e.what());
-    }
-    if (const std::string e = p->check(v); !e.empty()) throw InputError("--smc " + key + "=" + item.substr(eq + 1) + ": " + e);
-    p->set(o, v);
-  }
-  return o;
-}
-}  // namespace
-
-namespace {
-// "a, b or c"
-std::string one_of(const std::vector<std::string>& names) {
-  std::string s;
-  for (size_t i = 0; i < names.size(); ++i) s += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
-  return s;
-}
-}  // namespace
-
-void check_controller_flags(const std::vector<std::string>& names, const ControlOptions& o, const std::string& flag) {
-  auto any = [&](bool ControllerEntry::*property) {
-    return std::any_of(names.begin(), names.end(), [&](const std::string& n) { return controller_entry(n).*property; });
-  };
-  if (o.adapt == "on" && !any(&ControllerEntry::supports_adaptation))
-    throw InputError("--adapt on is for " + one_of(controllers_where(&ControllerEntry::supports_adaptation)) +
-                     ": name one with " + flag);
-  if (o.smc.find("map_feedforward") != std::string::npos && !any(&ControllerEntry::uses_rail_map))
-    throw InputError("--smc map_feedforward is for " + one_of(controllers_where(&ControllerEntry::uses_rail_map)) +
-                     ": name one with " + flag);
-}
-
-HostOptions host_options(const ControlOptions& o, uint64_t seed) {
-  HostOptions h;
-  h.control_rate_hz = o.control_rate_hz;
-  h.noise.on = o.noise == "on";
-  if (!(o.noise_scale > 0) || !std::isfinite(o.noise_scale)) throw InputError("--noise-scale must be positive");
-  const SensorSet& set = chosen_sensor_set(o);
-  static_cast<SensorDensities&>(h.noise) = set.density.scaled(o.noise_scale);
-  h.sensors = set.response;
-  h.noise.seed = seed * 7919 + 17;  // not the rail's own stream
-  h.delay_s = o.delay_s;
-  h.actuator_lag_s = o.actuator_lag_s;
-  h.rail_map.shift_s = o.rail_map_shift_s;
-  h.rail_map.error_m = o.rail_map_error_m;
-  h.rail_map.seed = seed * 7919 + 23;
-  return h;
-}
-
-namespace {
-// the sensor set by name and its numbers (the densities before --noise-scale;
-// a bandwidth of 0 Hz: none)
-nlohmann::json sensors_json(const ControlOptions& o) {
-  const SensorSet& s = chosen_sensor_set(o);
-  const SensorDensities& d = s.density;
-  const SensorResponse& r = s.response;
-  return {{"set", s.name},
-          {"density", {{"accel_mps2_per_sqrt_hz", d.accel},
-                       {"tilt_rad_per_sqrt_hz", d.tilt},
-                       {"rate_radps_per_sqrt_hz", d.rate},
-                       {"gap_m_per_sqrt_hz", d.gap},
-                       {"force_n_per_sqrt_hz", d.force}}},
-          {"bandwidth_hz", {{"accel", r.accel_hz}, {"tilt", r.tilt_hz}, {"rate", r.rate_hz}, {"gap", r.gap_hz},
-                            {"force", r.force_hz}}},
-          {"tilt_reads_lateral_acceleration", r.tilt_reads_lateral_acceleration}};
-}
-}  // namespace
-
-nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel& engine) {
-  return {{"rate_hz", o.control_rate_hz},
-          {"sensor_noise", o.noise},
-          {"sensor_noise_scale", o.noise_scale},
-          {"sensors", sensors_json(o)},
-          {"delay_s", o.delay_s},
-          {"actuator_lag_s", o.actuator_lag_s},
-          {"adapt", o.adapt},
-          {"rail_map_shift_s", o.rail_map_shift_s},
-          {"rail_map_error_m", o.rail_map_error_m},
-          {"force_limit_n", engine.parameters().u_max[0]}};
-}
-
-ControllerSetup controller_setup(const ControlOptions& o) {
-  ControllerSetup s;
-  s.control_period_s = 1.0 / o.control_rate_hz;
-  s.actuator_lag_s = o.actuator_lag_s;
-  s.smc = parse_smc(o.smc);
-  s.smc.adapt = o.adapt == "on";
-  // the filters assume the noise the host adds: the sensor set's densities (one
-  // source of the densities, one set for every controller)
-  const SensorNoise host = host_options(o, 0).noise;
-  const SensorDensities assumed =
-      host.on ? SensorDensities(host) : chosen_sensor_set(o).density.scaled(kNoiseOffFilterFraction);
-  static_cast<SensorDensities&>(s.noise) = assumed;
-  return s;
-}
-
-EngineModel load_engine(const CarOptions& o) { return EngineModel::load(o.mjcf, o.load); }
-
-std::unique_ptr<RailExcitation> build_rail(const RailOptions& o, const EngineModel& engine, double duration_s) {
-  RailContext ctx;
-  ctx.duration_s = duration_s;
-  ctx.speed_mps = o.speed_mps;
-  ctx.h = engine.parameters().h;
-  ctx.seed = o.seed;
-  return make_rail(o.spec, ctx);
 }
 
 }  // namespace elevsim

@@ -1,60 +1,16 @@
 #pragma once
-// Flags shared by the subcommands: the car (model and load case) and the rail.
+// Flags shared by the subcommands: the car (model and load case), the rail and
+// the control settings, into the case options (cases/case_options.h).
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
-#include <memory>
-#include <string>
-#include <vector>
-
-#include "controllers/controller_registry.h"
-#include "plugin/controller_host.h"
-#include "plugin/engine_model.h"
-#include "plugin/rail_profile.h"
+#include "cases/case_options.h"
 
 namespace elevsim {
 
-struct CarOptions {
-  std::string mjcf;            // empty: built-in models/car.xml
-  LoadCase load;
-};
-
-struct RailOptions {
-  std::string spec = "white";
-  uint64_t seed = 1;
-  double speed_mps = 4.0;
-};
-
-// how the controller meets the car: rate, sensors and their noise, delay, actuator lag
-struct ControlOptions {
-  double control_rate_hz = 1000;
-  std::string noise = "on";
-  double noise_scale = 1;  // the densities times this (when on)
-  std::string sensors = "ideal";  // --sensors: a named sensor set (controllers/instrumentation.h)
-  double delay_s = 0;
-  double actuator_lag_s = kDefaultActuatorLag_s;
-  std::string smc;  // --smc KEY=VALUE,...: the IM-SMC law's parameters
-  std::string adapt = "off";  // --adapt: IM-SMC estimates the car's mass and inertia online
-  double rail_map_shift_s = RailMapOptions{}.shift_s;  // im-smc-map: the map's registration error, as a time (s)
-  double rail_map_error_m = RailMapOptions{}.error_m;  // im-smc-map: the map's own error (m RMS per sample)
-};
-
 void add_car_options(CLI::App& app, CarOptions& o);
 void add_control_options(CLI::App& app, ControlOptions& o);
-// the host's options (sensor noise seeded from the rail seed) and the matching
-// assumptions of the controller designs
-HostOptions host_options(const ControlOptions& o, uint64_t seed);
-// the control flags that only some controllers take (--adapt on, --smc
-// map_feedforward) refused, naming `flag`, when none of `names` takes them
-void check_controller_flags(const std::vector<std::string>& names, const ControlOptions& o, const std::string& flag);
-ControllerSetup controller_setup(const ControlOptions& o);
-// the control settings of a run, for its JSON results (SI units in the keys)
-nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel& engine);
 void add_rail_options(CLI::App& app, RailOptions& o);
 extern const char* const kRailHelp;
-
-EngineModel load_engine(const CarOptions& o);
-std::unique_ptr<RailExcitation> build_rail(const RailOptions& o, const EngineModel& engine, double duration_s);
 
 }  // namespace elevsim

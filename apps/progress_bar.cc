@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <memory>
 
 namespace elevsim {
 
@@ -23,6 +24,13 @@ void ProgressBar::update(double f) {
   std::fprintf(stderr, "\r%-28s [%.*s%*s] %3.0f%%  %5.1f s left ", label_.c_str(), fill,
                "##############################", width - fill, "", 100 * f, eta);
   std::fflush(stderr);
+}
+
+ProgressReports progress_bars() {
+  return [](const std::string& label) {
+    auto bar = std::make_shared<ProgressBar>(label);
+    return ProgressReport([bar](double f) { bar->update(f); });
+  };
 }
 
 }  // namespace elevsim

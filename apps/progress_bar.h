@@ -5,6 +5,8 @@
 #include <chrono>
 #include <string>
 
+#include "cases/progress.h"
+
 namespace elevsim {
 
 class ProgressBar {
@@ -19,5 +21,8 @@ class ProgressBar {
   std::chrono::steady_clock::time_point start_;
   bool tty_, shown_ = false;
 };
+
+// the case pipeline's progress reports (cases/progress.h) as bars on stderr
+ProgressReports progress_bars();
 
 }  // namespace elevsim

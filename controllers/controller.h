@@ -4,7 +4,9 @@
 // a control tick) and returns the four actuator forces.
 
 #include <array>
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "controllers/car_parameters.h"
 
@@ -39,6 +41,20 @@ struct Measurement {
 
 using Forces = std::array<double, kShoes>;  // u_1..u_4 (N), +x on the car
 
+// a quantity of the controller's own recorded with a run, beside the engine's
+// columns (an estimate, an error); its unit is the column's in timeseries.csv
+struct DiagnosticColumn {
+  std::string name;
+  std::function<double()> value;  // read at each recorded sample
+};
+
+// a number of the controller's own for a run's metrics, read when it ends; the
+// key carries the unit (final_mass_estimate_kg)
+struct DiagnosticValue {
+  std::string key;
+  double value = 0;
+};
+
 class Controller {
  public:
   virtual ~Controller() = default;
@@ -53,6 +69,13 @@ class Controller {
   virtual void reset() = 0;
   // one control tick; must not allocate
   virtual void compute(const Measurement& y, Forces& u) = 0;
+
+  // Diagnostics, none by default: columns recorded with a run, and numbers for
+  // its metrics under diagnostics_key(). A controller that wraps another
+  // passes the inner one's on, before its own.
+  virtual std::vector<DiagnosticColumn> diagnostic_columns() const { return {}; }
+  virtual std::string diagnostics_key() const { return {}; }
+  virtual std::vector<DiagnosticValue> diagnostic_values() const { return {}; }
 };
 
 }  // namespace elevsim

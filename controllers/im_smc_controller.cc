@@ -318,4 +318,21 @@ void ImSmcController::compute(const Measurement& y, Forces& u) {
   }
 }
 
+std::vector<DiagnosticColumn> ImSmcController::diagnostic_columns() const {
+  if (!estimator_) return {};
+  const CarBodyEstimator* e = &*estimator_;
+  return {{"m_c_estimate", [e] { return e->mass_kg(); }}, {"I_c_estimate", [e] { return e->inertia_kgm2(); }}};
+}
+
+std::vector<DiagnosticValue> ImSmcController::diagnostic_values() const {
+  if (!estimator_) return {};
+  return {{"model_car_mass_kg", opt_.model_mass_kg},
+          {"model_car_inertia_kgm2", opt_.model_inertia_kgm2},
+          {"final_mass_estimate_kg", estimator_->mass_kg()},
+          {"final_inertia_estimate_kgm2", estimator_->inertia_kgm2()},
+          // the load the law was designed for at the end, held in [0.5, 2] x the model car's
+          {"final_design_mass_ratio", ratio_(0)},
+          {"final_design_inertia_ratio", ratio_(1)}};
+}
+
 }  // namespace elevsim

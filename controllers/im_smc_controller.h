@@ -91,6 +91,12 @@ class ImSmcController final : public Controller {
   bool uses_rail_map() const override { return opt_.rail_map; }
   void reset() override;
   void compute(const Measurement& y, Forces& u) override;
+  // with --adapt: the estimates m_c_estimate (kg) and I_c_estimate (kg m^2) as
+  // columns; under "adaptation" the model car, the final estimates and the
+  // final design ratios
+  std::vector<DiagnosticColumn> diagnostic_columns() const override;
+  std::string diagnostics_key() const override { return estimator_ ? "adaptation" : ""; }
+  std::vector<DiagnosticValue> diagnostic_values() const override;
 
   // for tests: the closed-loop design model and the law's matrices
   const Eigen::MatrixXd& A() const { return A_; }

@@ -92,4 +92,12 @@ void OnlineIdentifier::compute(const Measurement& y, Forces& u) {
   in_block_ = 0;
 }
 
+std::vector<DiagnosticColumn> OnlineIdentifier::diagnostic_columns() const {
+  std::vector<DiagnosticColumn> c = inner_->diagnostic_columns();
+  c.push_back({"rls_error_theta", [this] { return error_si_(0); }});
+  c.push_back({"rls_error_xddot_c", [this] { return error_si_(1); }});
+  c.push_back({"rls_error_theta_ddot", [this] { return error_si_(2); }});
+  return c;
+}
+
 }  // namespace elevsim

@@ -51,6 +51,11 @@ class OnlineIdentifier final : public Controller {
   bool uses_rail_map() const override { return true; }
   void reset() override;
   void compute(const Measurement& y, Forces& u) override;
+  // the watched controller's, then the a-priori one-step prediction errors
+  // rls_error_theta (rad), rls_error_xddot_c (m/s^2), rls_error_theta_ddot (rad/s^2)
+  std::vector<DiagnosticColumn> diagnostic_columns() const override;
+  std::string diagnostics_key() const override { return inner_->diagnostics_key(); }
+  std::vector<DiagnosticValue> diagnostic_values() const override { return inner_->diagnostic_values(); }
 
   Controller* inner() const { return inner_.get(); }
   const OnlineIdentifierOptions& options() const { return opt_; }

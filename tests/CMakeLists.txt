@@ -49,10 +49,11 @@ add_executable(elevsim_engine_tests
   identify_time_base_test.cc
   render_test.cc
   mujoco_fixture_test.cc
+  case_pipeline_test.cc
 )
 target_compile_definitions(elevsim_engine_tests PRIVATE
   ELEVSIM_BIN="$<TARGET_FILE:elevsim>" ELEVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(elevsim_engine_tests elevsim)
-target_link_libraries(elevsim_engine_tests PRIVATE elevsim_plugin elevsim_render GTest::gtest_main)
+target_link_libraries(elevsim_engine_tests PRIVATE elevsim_cases elevsim_render GTest::gtest_main)
 gtest_discover_tests(elevsim_engine_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(fuzz)

@@ -31,15 +31,30 @@ ImSmcController smc_for(const CarParameters& design, const CarParameters& plant,
 using test::mean_between;
 using test::rms_between;
 
+// the adaptation's estimates recorded with the run (the controller's diagnostics)
 SimulationOptions with_estimates(const ImSmcController& c, double duration) {
   SimulationOptions o;  // host defaults: sensor noise on, 5 ms lag, 1 kHz
   o.duration_s = duration;
-  const CarBodyEstimator* e = c.estimator();
-  if (e) {
-    o.extra.push_back({"m_c_estimate", [e] { return e->mass_kg(); }});
-    o.extra.push_back({"I_c_estimate", [e] { return e->inertia_kgm2(); }});
-  }
+  for (const DiagnosticColumn& d : c.diagnostic_columns()) o.extra.push_back({d.name, d.value});
   return o;
+}
+
+ENGINE_TEST(Adaptation, TheAdaptiveLawReportsItsEstimatesAsDiagnostics) {
+  const EngineModel light = EngineModel::load("");
+  const CarParameters& p = light.parameters();
+  const ImSmcController adaptive = smc_for(p, p, true), fixed = smc_for(p, p, false);
+  std::vector<std::string> names;
+  for (const DiagnosticColumn& d : adaptive.diagnostic_columns()) names.push_back(d.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"m_c_estimate", "I_c_estimate"}));
+  EXPECT_EQ(adaptive.diagnostics_key(), "adaptation");
+  const std::vector<DiagnosticValue> values = adaptive.diagnostic_values();
+  ASSERT_EQ(values.size(), 6u);
+  EXPECT_EQ(values[0].key, "model_car_mass_kg");
+  EXPECT_EQ(values[0].value, p.m_c);
+  // without adaptation: nothing beyond the engine's record
+  EXPECT_TRUE(fixed.diagnostic_columns().empty());
+  EXPECT_TRUE(fixed.diagnostics_key().empty());
+  EXPECT_TRUE(fixed.diagnostic_values().empty());
 }
 
 ENGINE_TEST(Adaptation, ALightCarModelOnTheHeavyCarFindsItsLoadAndControlsAsTheHeavyDesign) {

@@ -1,14 +1,8 @@
-#include "apps/controller_preparation.h"
+#include "cases/controller_files.h"
 
-#include <cstdio>
 #include <fstream>
 
 #include "analysis/input_error.h"
-#include "apps/progress_bar.h"
-#include "controllers/control_design_model.h"
-#include "controllers/lifted_identification.h"
-#include "plugin/engine_simulation.h"
-#include "plugin/identification_experiment.h"
 
 namespace elevsim {
 
@@ -41,21 +35,6 @@ Eigen::MatrixXd matrix_from(const nlohmann::json& j, const std::string& file, co
     }
   }
   return M;
-}
-
-Eigen::MatrixXd training_rail(const RailOptions& rail, const EngineModel& engine, double duration_s, double dt) {
-  const auto r = build_rail(rail, engine, duration_s);
-  const long n = std::lround(duration_s / dt);
-  Eigen::MatrixXd R(n, 8);
-  RailSample s;
-  for (long k = 0; k < n; ++k) {
-    r->at(k * dt, s);
-    for (int i = 0; i < 4; ++i) {
-      R(k, i) = s.x[i];
-      R(k, 4 + i) = s.v[i];
-    }
-  }
-  return R;
 }
 
 }  // namespace
@@ -106,16 +85,6 @@ ControllerSetup& load_identified_model_json(const nlohmann::json& j, const std::
   return setup;
 }
 
-nlohmann::json matrix_json(const Eigen::MatrixXd& M) {
-  nlohmann::json j = nlohmann::json::array();
-  for (int r = 0; r < M.rows(); ++r) {
-    std::vector<double> row(M.cols());
-    for (int c = 0; c < M.cols(); ++c) row[c] = M(r, c);
-    j.push_back(row);
-  }
-  return j;
-}
-
 nlohmann::json identified_model_json(const ControllerSetup& s, const std::string& load) {
   const DiscreteStateSpace& ss = *s.identified;
   return {{"format", "elevsim-identified-model-1"},
@@ -156,108 +125,14 @@ LqrWeights load_lqr_weights(const std::string& file) {
   return w;
 }
 
-std::unique_ptr<Controller> build_controller(const std::string& name, const EngineModel& engine,
-                                             const ControllerSetup& setup, const PreparationOptions& prep) {
-  try {
-    return make_controller(name, engine.parameters(), setup);
-  } catch (const std::exception& e) {
-    std::string from;
-    const ControllerEntry& entry = controller_entry(name);
-    if (entry.needs_identified_model && !prep.identified_file.empty()) from = " (model " + prep.identified_file + ")";
-    if (entry.needs_tuned_lqr_weights && !prep.weights_file.empty()) from = " (weights " + prep.weights_file + ")";
-    throw InputError("--controller " + name + from + ": " + e.what());
+nlohmann::json matrix_json(const Eigen::MatrixXd& M) {
+  nlohmann::json j = nlohmann::json::array();
+  for (int r = 0; r < M.rows(); ++r) {
+    std::vector<double> row(M.cols());
+    for (int c = 0; c < M.cols(); ++c) row[c] = M(r, c);
+    j.push_back(row);
   }
-}
-
-Table simulate_controller(const EngineModel& engine, Controller* controller, const RailExcitation& rail,
-                          const ControlOptions& control, uint64_t seed, double duration_s,
-                          const std::string& progress_label, double sample_rate_hz,
-                          const std::function<void(SimulationOptions&)>& customize) {
-  SimulationOptions so;
-  so.duration_s = duration_s;
-  so.sample_rate_hz = sample_rate_hz;
-  so.host = host_options(control, seed);
-  std::unique_ptr<ProgressBar> bar;
-  if (!progress_label.empty()) {
-    bar = std::make_unique<ProgressBar>(progress_label);
-    so.progress = [&](double f) { bar->update(f); };
-  }
-  if (customize) customize(so);
-  return simulate_engine(engine, controller, rail, so);
-}
-
-ControllerSetup SharedPreparation::prepare(const std::string& name, const EngineModel& engine,
-                                           const ControlOptions& control, const RailOptions& rail,
-                                           const PreparationOptions& prep, nlohmann::json& report) {
-  if (!controller_entry(name).needs_identified_model) return prepare_controller(name, engine, control, rail, prep, report);
-  if (!smc_) smc_ = prepare_controller(name, engine, control, rail, prep, smc_report_);
-  report = smc_report_;
-  return *smc_;
-}
-
-ControllerSetup prepare_controller(const std::string& name, const EngineModel& engine, const ControlOptions& control,
-                                   const RailOptions& rail, const PreparationOptions& prep, nlohmann::json& report) {
-  ControllerSetup s = controller_setup(control);
-  s.seed = rail.seed;
-  const ControllerEntry& entry = controller_entry(name);
-  if (entry.needs_tuned_lqr_weights) {
-    if (!prep.weights_file.empty()) {
-      s.lqr = load_lqr_weights(prep.weights_file);
-      report["weights"] = lqr_weights_json(s.lqr);
-      report["weights_from"] = prep.weights_file;
-    } else {
-      RailOptions train = rail;
-      train.seed = rail.seed + 1000;
-      const DesignModel dm = analytic_design_model(engine.parameters(), s.control_period_s, s.actuator_lag_s);
-      const Eigen::MatrixXd R = training_rail(train, engine, prep.training_duration_s, s.control_period_s);
-      ProgressBar bar("GA-LQR tuning (" + engine.load_name() + ")");
-      GaOptions ga = prep.ga;
-      ga.seed = rail.seed;
-      ga.progress = [&](double f) { bar.update(f); };
-      const GaResult g = tune_lqr_weights(dm, engine.parameters().u_max, s.noise, R, ga);
-      s.lqr = g.weights;
-      report["weights"] = lqr_weights_json(g.weights);
-      report["training"] = {{"rail_seed", train.seed},
-                            {"duration_s", prep.training_duration_s},
-                            {"population", ga.population},
-                            {"generations", ga.generations},
-                            {"evaluations", g.evaluations},
-                            {"cost_m_s2", g.cost},
-                            {"hand_weights_cost_m_s2", g.initial_cost}};
-    }
-  } else if (entry.needs_identified_model) {
-    if (!prep.identified_file.empty()) {
-      load_identified_model(prep.identified_file, s);
-      report["identified_from"] = prep.identified_file;
-    } else {
-      ExperimentOptions e;
-      e.seed = rail.seed + 2000;
-      e.gap_outputs = true;  // the gap sensors a car with active guides carries
-      e.dt = 0.002;          // 5 ms block means blur the roller band the law acts in (docs/control.md)
-      RailOptions ir = rail;
-      ir.seed = e.seed;
-      const auto r = build_rail(ir, engine, e.duration_s);
-      ProgressBar bar("identifying the " + engine.load_name() + " car for im-smc");
-      const ExperimentData d = run_identification_experiment(engine, *r, e);
-      bar.update(0.6);
-      Realisation real;
-      try {
-        RealisationOptions ro;
-        if (s.smc.adapt) ro.order = 12;  // the load correction needs the physical coordinates (docs/control.md)
-        real = identify_realisation(d.F, d.Y, d.dt, d.input_names, ro);
-      } catch (const IdentificationError& err) {
-        throw InputError(std::string("identification for im-smc failed: ") + err.what());
-      }
-      bar.update(1.0);
-      s.identified = real.model;
-      s.identified_outputs = d.output_names;
-      s.smc.model_mass_kg = engine.parameters().m_c;
-      s.smc.model_inertia_kgm2 = engine.parameters().I_c;
-      report["identified"] = {{"experiment_seed", e.seed}, {"duration_s", e.duration_s}, {"dt_s", d.dt},
-                              {"order", real.model.A.rows()}};
-    }
-  }
-  return s;
+  return j;
 }
 
 }  // namespace elevsim

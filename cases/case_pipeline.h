@@ -1,0 +1,81 @@
+#pragma once
+// One case: one controller on one car under one rail, and what it gives.
+//   prepare (cases/controller_preparation) -> build the controller (the
+//   registry) -> build the rail -> simulate on the engine (plugin/) -> metrics
+//   (analysis/).
+// The commands describe their cases, call run_case and print; a command that
+// shares a stage (one preparation for many seeds, one car for many cases)
+// calls the stages it does not share.
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "analysis/csv_table.h"
+#include "cases/case_options.h"
+#include "cases/controller_preparation.h"
+#include "cases/progress.h"
+#include "plugin/engine_simulation.h"
+
+namespace elevsim {
+
+struct CaseDescription {
+  CarOptions car;                      // the car and its load case
+  std::string controller = "passive";  // a controller of the registry
+  ControlOptions control;              // the host (rate, sensors, noise, delay, lag) and the designs' assumptions
+  RailOptions rail;                    // its seed is also the sensor noise's and the preparation's base seed
+  PreparationOptions preparation;
+  double duration_s = 30;              // simulated time (s)
+  double warmup_s = 10;                // start of the record left out of the indicators (s)
+  double sample_rate_hz = 1000;        // recording rate of the timeseries (Hz)
+  double rail_margin_s = 0;            // the rail is generated this much beyond the run (s)
+  LoadChange load_change;              // the car's load changing during the run (none by default)
+  bool with_metrics = true;            // false: the record only (a video needs no indicators)
+};
+
+struct CaseResult {
+  std::string controller;       // the name the controller gives itself
+  std::string sensors_used;     // what its law reads
+  bool reference_only = false;  // it read the engine's true state (the oracle)
+  std::string rail;             // the rail's description
+  PreparedController prepared;  // the setup it was built from, and what the preparation did
+  Table timeseries;             // the engine's columns (SI), then the controller's diagnostic columns
+  nlohmann::json indicators;    // vibration_metrics over [warmup_s, duration_s]
+  nlohmann::json actuator;      // actuator_metrics (force, power) over the same window
+  nlohmann::json diagnostics;   // the controller's diagnostic values, {key: {name: value}}; empty: none
+  std::vector<std::string> engine_warnings;  // MuJoCo's warnings that did not stop the run
+  // the controller as the run left it (the outermost one when watched)
+  std::unique_ptr<Controller> final_controller;
+};
+
+// what a caller adds to a case without changing it
+struct CaseHooks {
+  ProgressReports progress;      // reports of the long stages; empty: none
+  std::string simulation_label;  // the simulation's progress label; empty: no report
+  // wraps the built controller in one that watches it (an online identification,
+  // a saturation count); the wrapper is what the engine runs
+  std::function<std::unique_ptr<Controller>(std::unique_ptr<Controller>)> watch;
+  // called when the controller and the rail are built, before the simulation
+  std::function<void(const Controller&, const RailExcitation&)> before_simulation;
+};
+
+// the whole pipeline on c.car
+CaseResult run_case(const CaseDescription& c, const CaseHooks& hooks = {});
+// on a car loaded already (c.car's); im-smc and im-smc-map share one
+// identification through `shared` when given
+CaseResult run_case(const EngineModel& engine, const CaseDescription& c, const CaseHooks& hooks = {},
+                    SharedPreparation* shared = nullptr);
+// build -> rail -> simulate -> metrics for a controller prepared already on
+// `design` (c.preparation is then only used to name its files in errors);
+// simulated on `plant`, the same car or a perturbed copy of it; the rail
+// comes from the design car. Throws SimulationError when the engine stops.
+CaseResult run_prepared_case(const EngineModel& plant, const EngineModel& design, const CaseDescription& c,
+                             const PreparedController& prepared, const CaseHooks& hooks = {});
+
+// the description of the rail a case runs on (what CaseResult::rail will say)
+std::string describe_case_rail(const EngineModel& engine, const CaseDescription& c);
+
+}  // namespace elevsim

@@ -1,0 +1,136 @@
+#include "cases/controller_preparation.h"
+
+#include <cmath>
+
+#include "analysis/input_error.h"
+#include "cases/controller_files.h"
+#include "controllers/control_design_model.h"
+#include "controllers/lifted_identification.h"
+
+namespace elevsim {
+
+namespace {
+
+// the rail at the rollers, one row per control period: x_r1..4 (m), v_r1..4 (m/s)
+Eigen::MatrixXd training_rail(const RailOptions& rail, const EngineModel& engine, double duration_s, double dt) {
+  const auto r = build_rail(rail, engine, duration_s);
+  const long n = std::lround(duration_s / dt);
+  Eigen::MatrixXd R(n, 8);
+  RailSample s;
+  for (long k = 0; k < n; ++k) {
+    r->at(k * dt, s);
+    for (int i = 0; i < 4; ++i) {
+      R(k, i) = s.x[i];
+      R(k, 4 + i) = s.v[i];
+    }
+  }
+  return R;
+}
+
+// GA-LQR: the weights from prep.weights_file, or tuned on the training rail
+void prepare_lqr_weights(const EngineModel& engine, const RailOptions& rail, const PreparationOptions& prep,
+                         const ProgressReports& progress, ControllerSetup& s, nlohmann::json& report) {
+  if (!prep.weights_file.empty()) {
+    s.lqr = load_lqr_weights(prep.weights_file);
+    report["weights"] = lqr_weights_json(s.lqr);
+    report["weights_from"] = prep.weights_file;
+    return;
+  }
+  RailOptions train = rail;
+  train.seed = rail.seed + kTrainingSeedOffset;
+  const DesignModel dm = analytic_design_model(engine.parameters(), s.control_period_s, s.actuator_lag_s);
+  const Eigen::MatrixXd R = training_rail(train, engine, prep.training_duration_s, s.control_period_s);
+  const ProgressReport bar = open_progress(progress, "GA-LQR tuning (" + engine.load_name() + ")");
+  GaOptions ga = prep.ga;
+  ga.seed = rail.seed;
+  ga.progress = bar;
+  const GaResult g = tune_lqr_weights(dm, engine.parameters().u_max, s.noise, R, ga);
+  s.lqr = g.weights;
+  report["weights"] = lqr_weights_json(g.weights);
+  report["training"] = {{"rail_seed", train.seed},
+                        {"duration_s", prep.training_duration_s},
+                        {"population", ga.population},
+                        {"generations", ga.generations},
+                        {"evaluations", g.evaluations},
+                        {"cost_m_s2", g.cost},
+                        {"hand_weights_cost_m_s2", g.initial_cost}};
+}
+
+// IM-SMC: the model from prep.identified_file, or identified on the engine
+void prepare_identified_model(const EngineModel& engine, const RailOptions& rail, const PreparationOptions& prep,
+                              const ProgressReports& progress, ControllerSetup& s, nlohmann::json& report) {
+  if (!prep.identified_file.empty()) {
+    load_identified_model(prep.identified_file, s);
+    report["identified_from"] = prep.identified_file;
+    return;
+  }
+  ExperimentOptions e = prep.identification;
+  e.seed = rail.seed + kIdentificationSeedOffset;
+  RailOptions ir = rail;
+  ir.seed = e.seed;
+  const auto r = build_rail(ir, engine, e.duration_s);
+  const ProgressReport bar = open_progress(progress, "identifying the " + engine.load_name() + " car for im-smc");
+  const ExperimentData d = run_identification_experiment(engine, *r, e);
+  bar(0.6);
+  Realisation real;
+  try {
+    RealisationOptions ro;
+    if (s.smc.adapt) ro.order = 12;  // the load correction needs the physical coordinates (docs/control.md)
+    real = identify_realisation(d.F, d.Y, d.dt, d.input_names, ro);
+  } catch (const IdentificationError& err) {
+    throw InputError(std::string("identification for im-smc failed: ") + err.what());
+  }
+  bar(1.0);
+  s.identified = real.model;
+  s.identified_outputs = d.output_names;
+  s.smc.model_mass_kg = engine.parameters().m_c;
+  s.smc.model_inertia_kgm2 = engine.parameters().I_c;
+  report["identified"] = {{"experiment_seed", e.seed}, {"duration_s", e.duration_s}, {"dt_s", d.dt},
+                          {"order", real.model.A.rows()}};
+}
+
+}  // namespace
+
+ExperimentOptions im_smc_identification_experiment() {
+  ExperimentOptions e;
+  e.gap_outputs = true;
+  e.dt = 0.002;
+  return e;
+}
+
+PreparedController prepare_controller(const std::string& name, const EngineModel& engine,
+                                      const ControlOptions& control, const RailOptions& rail,
+                                      const PreparationOptions& prep, const ProgressReports& progress) {
+  PreparedController p{controller_setup(control), nlohmann::json()};
+  p.setup.seed = rail.seed;
+  const ControllerEntry& entry = controller_entry(name);
+  if (entry.needs_tuned_lqr_weights)
+    prepare_lqr_weights(engine, rail, prep, progress, p.setup, p.report);
+  else if (entry.needs_identified_model)
+    prepare_identified_model(engine, rail, prep, progress, p.setup, p.report);
+  return p;
+}
+
+PreparedController SharedPreparation::prepare(const std::string& name, const EngineModel& engine,
+                                              const ControlOptions& control, const RailOptions& rail,
+                                              const PreparationOptions& prep, const ProgressReports& progress) {
+  if (!controller_entry(name).needs_identified_model)
+    return prepare_controller(name, engine, control, rail, prep, progress);
+  if (!identified_) identified_ = prepare_controller(name, engine, control, rail, prep, progress);
+  return *identified_;
+}
+
+std::unique_ptr<Controller> build_controller(const std::string& name, const EngineModel& engine,
+                                             const ControllerSetup& setup, const PreparationOptions& prep) {
+  try {
+    return make_controller(name, engine.parameters(), setup);
+  } catch (const std::exception& e) {
+    std::string from;
+    const ControllerEntry& entry = controller_entry(name);
+    if (entry.needs_identified_model && !prep.identified_file.empty()) from = " (model " + prep.identified_file + ")";
+    if (entry.needs_tuned_lqr_weights && !prep.weights_file.empty()) from = " (weights " + prep.weights_file + ")";
+    throw InputError("--controller " + name + from + ": " + e.what());
+  }
+}
+
+}  // namespace elevsim

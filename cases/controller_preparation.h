@@ -1,0 +1,65 @@
+#pragma once
+// What a controller needs before it can run, done the way the paper does it:
+//   ga-lqr: LQR weights tuned by the GA on a training rail record (seed + 1000),
+//           or loaded from a weights file;
+//   im-smc: a model identified on the car first (the identification
+//           experiment, seed + 2000), or loaded from an identified_model.json.
+// The training and identification seeds are never the evaluation seed.
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+
+#include "cases/case_options.h"
+#include "cases/progress.h"
+#include "controllers/ga_lqr_tuning.h"
+#include "plugin/identification_experiment.h"
+
+namespace elevsim {
+
+// the preparation's seeds: the rail seed plus these
+constexpr uint64_t kTrainingSeedOffset = 1000;        // GA-LQR's training rail
+constexpr uint64_t kIdentificationSeedOffset = 2000;  // IM-SMC's identification experiment
+
+// IM-SMC's identification experiment: the gap sensors a car with active guides
+// carries, 2 ms samples (5 ms block means blur the roller band the law acts
+// in, docs/control.md); its seed comes from the rail's
+ExperimentOptions im_smc_identification_experiment();
+
+struct PreparationOptions {
+  std::string identified_file;  // an identified_model.json for IM-SMC (empty: identify the car first)
+  std::string weights_file;     // a ga_lqr_weights.json for GA-LQR (empty: tune them first)
+  GaOptions ga;                 // its seed is the rail's
+  double training_duration_s = 20;  // GA training record (s)
+  ExperimentOptions identification = im_smc_identification_experiment();
+};
+
+struct PreparedController {
+  ControllerSetup setup;
+  // what was done (tuned weights, identification fit), for the results JSON; empty: nothing
+  nlohmann::json report;
+};
+
+PreparedController prepare_controller(const std::string& name, const EngineModel& engine,
+                                      const ControlOptions& control, const RailOptions& rail,
+                                      const PreparationOptions& prep, const ProgressReports& progress = {});
+
+// prepare_controller for several controllers on one car: im-smc and im-smc-map
+// share one identification (and its report)
+class SharedPreparation {
+ public:
+  PreparedController prepare(const std::string& name, const EngineModel& engine, const ControlOptions& control,
+                             const RailOptions& rail, const PreparationOptions& prep,
+                             const ProgressReports& progress = {});
+
+ private:
+  std::optional<PreparedController> identified_;
+};
+
+// make_controller with the errors of a bad setup (an identified model it cannot
+// use, weights that do not stabilise) as InputError naming the file
+std::unique_ptr<Controller> build_controller(const std::string& name, const EngineModel& engine,
+                                             const ControllerSetup& setup, const PreparationOptions& prep);
+
+}  // namespace elevsim
