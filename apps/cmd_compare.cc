@@ -137,10 +137,7 @@ int run(const CompareArgs& a) {
     SharedPreparation shared;  // im-smc and im-smc-map share one identification
     for (const auto& name : names) {
       d.controller = name;
-      CaseHooks hooks;
-      hooks.progress = progress_bars();
-      hooks.simulation_label = load + " car, " + name;
-      const CaseResult r = run_case(engine, d, hooks, &shared);
+      const CaseResult r = run_case(engine, d, progress_bar_hooks(load + " car, " + name), &shared);
       ComparedCase c{name, r.timeseries, {}};
       const nlohmann::json& m = r.indicators;
       c.row = {{"load", load}, {"controller", name}, {"sensors", r.sensors_used},

@@ -100,10 +100,7 @@ int run(const RenderArgs& a) {
   SharedPreparation preparation;  // im-smc and im-smc-map share one identification
   for (const auto& name : names) {
     d.controller = name;
-    CaseHooks hooks;
-    hooks.progress = progress_bars();
-    hooks.simulation_label = "simulating " + name;
-    recs.push_back({name, run_case(engine, d, hooks, &preparation).timeseries});
+    recs.push_back({name, run_case(engine, d, progress_bar_hooks("simulating " + name), &preparation).timeseries});
   }
   double k = k_fixed;
   if (k == 0) {  // auto: the largest motion shows as 0.1 m, or the largest tilt as 0.04 rad

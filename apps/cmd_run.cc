@@ -151,9 +151,7 @@ int run(const RunArgs& a) {
     change_note = other.load;
   }
   c.load_change = change;
-  CaseHooks hooks;
-  hooks.progress = progress_bars();
-  hooks.simulation_label = "simulating " + std::to_string(static_cast<int>(c.duration_s)) + " s";
+  CaseHooks hooks = progress_bar_hooks("simulating " + std::to_string(static_cast<int>(c.duration_s)) + " s");
   const OnlineIdentifier* online = nullptr;
   if (a.online_id == "on")
     hooks.watch = [&](std::unique_ptr<Controller> law) {

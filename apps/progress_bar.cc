@@ -33,4 +33,11 @@ ProgressReports progress_bars() {
   };
 }
 
+CaseHooks progress_bar_hooks(const std::string& simulation_label) {
+  CaseHooks h;
+  h.progress = progress_bars();
+  h.simulation_label = simulation_label;
+  return h;
+}
+
 }  // namespace elevsim

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <string>
 
+#include "cases/case_pipeline.h"
 #include "cases/progress.h"
 
 namespace elevsim {
@@ -24,5 +25,8 @@ class ProgressBar {
 
 // the case pipeline's progress reports (cases/progress.h) as bars on stderr
 ProgressReports progress_bars();
+// a case's hooks with its stages shown as bars, the simulation's under
+// `simulation_label` (empty: not shown)
+CaseHooks progress_bar_hooks(const std::string& simulation_label = "");
 
 }  // namespace elevsim

@@ -45,7 +45,7 @@ struct CaseResult {
   Table timeseries;             // the engine's columns (SI), then the controller's diagnostic columns
   nlohmann::json indicators;    // vibration_metrics over [warmup_s, duration_s]
   nlohmann::json actuator;      // actuator_metrics (force, power) over the same window
-  nlohmann::json diagnostics;   // the controller's diagnostic values, {key: {name: value}}; empty: none
+  nlohmann::json diagnostics = nlohmann::json::object();  // the controller's values, {key: {name: value}}
   std::vector<std::string> engine_warnings;  // MuJoCo's warnings that did not stop the run
   // the controller as the run left it (the outermost one when watched)
   std::unique_ptr<Controller> final_controller;
