@@ -12,38 +12,19 @@
 #include <sstream>
 #include <string>
 
+#include "tests/cli_process.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status;
-  std::string output;
-};
+using elevsim::cli::Result;
 
-Result run(const std::string& args) {
-  const std::string cmd = std::string(ELEVSIM_BIN) + " benchmark " + args + " 2>&1";
-  Result r{0, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+Result run(const std::string& args) { return elevsim::cli::run("benchmark " + args); }
 
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("elevsim_benchmark_" + name);
-  fs::remove_all(p);
-  return p;
-}
+using elevsim::cli::scratch;
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string read(const fs::path& p) { return elevsim::cli::read_file(p); }
 
 const std::string kSmallRun = "--load light --seeds 1-2 --duration 4 --warmup 1 ";
 

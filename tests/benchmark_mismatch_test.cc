@@ -2,6 +2,7 @@
 // draws are fixed by (draw, load), and elevsim benchmark --mismatch --draws
 // reports them; bad specs are refused naming the flag.
 #include "plugin/plant_perturbation.h"
+#include "tests/cli_process.h"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -134,34 +135,13 @@ TEST(PlantDraws, AreFixedByTheDrawAndTheLoadAndStayWithinTheHalfWidths) {
   EXPECT_THROW(spec.validate(), std::invalid_argument);
 }
 
-struct Result {
-  int status;
-  std::string output;
-};
+using elevsim::cli::Result;
 
-Result benchmark(const std::string& args) {
-  const std::string cmd = std::string(ELEVSIM_BIN) + " benchmark " + args + " 2>&1";
-  Result r{0, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+Result benchmark(const std::string& args) { return elevsim::cli::run("benchmark " + args); }
 
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("elevsim_mismatch_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(p);
-  return p;
-}
+using elevsim::cli::scratch;
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string read(const fs::path& p) { return elevsim::cli::read_file(p); }
 
 const std::string kSpec = "mass=0.3,inertia=0.3,k1=0.2,k2=0.3,c1=0.5,c2=0.5,lag=0.5";
 

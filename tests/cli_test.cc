@@ -1,6 +1,8 @@
 // The elevsim command as a user meets it: exit status, messages, no partial output.
 #include <gtest/gtest.h>
 
+#include "tests/cli_process.h"
+
 #include <algorithm>
 #include <cstdlib>
 
@@ -18,27 +20,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status;
-  std::string output;
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = std::string(ELEVSIM_BIN) + " " + args + " 2>&1";
-  Result r{0, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("elevsim_cli_" + name);
-  fs::remove_all(p);
-  return p;
-}
+using elevsim::cli::Result;
+using elevsim::cli::run;
+using elevsim::cli::scratch;
 
 TEST(Cli, RunWritesTimeseriesAndMetrics) {
   const fs::path out = scratch("run");
@@ -508,10 +492,7 @@ TEST(CliRender, BadFlagsExitWithStatus2AndWriteNothing) {
   EXPECT_FALSE(fs::exists(dir / "c_frames"));
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+std::string slurp(const fs::path& p) { return elevsim::cli::read_file(p); }
 
 TEST(CliSweep, SameResultsWithOneOrTwoJobsAndAfterResume) {
   const std::string smoke = std::string(ELEVSIM_SOURCE_DIR) + "/models/sweeps/smoke.toml";

@@ -3,6 +3,8 @@
 // multiple of it, or shorter, is refused. The record comes from the analytic
 // model (first-order-hold simulation), not from the engine.
 #include <gtest/gtest.h>
+
+#include "tests/cli_process.h"
 #include <unistd.h>
 
 #include <sys/wait.h>
@@ -125,27 +127,9 @@ const fs::path& two_kilohertz_record() {
   return file;
 }
 
-struct Result {
-  int status;
-  std::string output;
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = std::string(ELEVSIM_BIN) + " " + args + " 2>&1";
-  Result r{0, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (size_t k = fread(buf, 1, sizeof buf, p)) r.output.append(buf, k);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("elevsim_time_base_" + std::to_string(getpid()) + "_" + name);
-  fs::remove_all(p);
-  return p;
-}
+using elevsim::cli::Result;
+using elevsim::cli::run;
+using elevsim::cli::scratch;
 
 const std::string kColumns = " --inputs u1,u2,u3,u4 --outputs x_c,theta,a_com,theta_ddot";
 

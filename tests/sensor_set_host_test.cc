@@ -3,6 +3,8 @@
 // its density; and --sensors on the command line.
 #include <gtest/gtest.h>
 
+#include "tests/cli_process.h"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -195,27 +197,11 @@ ENGINE_TEST(SensorSetHost, NegativeBandwidthIsRefused) {
   EXPECT_THROW(ControllerHost(e, d.get(), &c, *none, o), std::exception);
 }
 
-struct Result {
-  int status;
-  std::string output;
-};
+using elevsim::cli::Result;
 
-Result elevsim(const std::string& args) {
-  const std::string cmd = std::string(ELEVSIM_BIN) + " " + args + " 2>&1";
-  Result r{0, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+Result elevsim(const std::string& args) { return elevsim::cli::run("" + args); }
 
-std::filesystem::path scratch(const std::string& name) {
-  const auto p = std::filesystem::temp_directory_path() / ("elevsim_sensors_" + std::to_string(getpid()) + "_" + name);
-  std::filesystem::remove_all(p);
-  return p;
-}
+using elevsim::cli::scratch;
 
 TEST(CliSensors, AnUnknownSetExitsTwoNamingTheFlagAndWritesNothing) {
   const auto out = scratch("unknown");

@@ -4,6 +4,8 @@
 // failed row naming its cause, and the sweep goes on.
 #include <gtest/gtest.h>
 
+#include "tests/cli_process.h"
+
 #include <signal.h>
 #include <spawn.h>
 #include <fcntl.h>
@@ -26,50 +28,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status;
-  std::string output;
-};
+using elevsim::cli::Result;
+using elevsim::cli::run;
+using elevsim::cli::scratch_root;
+using elevsim::cli::scratch;
 
-Result run(const std::string& args) {
-  const std::string cmd = std::string(ELEVSIM_BIN) + " " + args + " 2>&1";
-  Result r{0, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
-
-// a folder of this process's own (ctest may run these tests side by side)
-const fs::path& scratch_root() {
-  static const fs::path root = [] {
-    const fs::path r = fs::temp_directory_path() / ("elevsim_sweep_resume_" + std::to_string(getpid()));
-    fs::create_directories(r);
-    return r;
-  }();
-  return root;
-}
-
-// the folders go when every test passed (kept to look at otherwise)
-struct RemoveScratch : ::testing::Environment {
-  void TearDown() override {
-    if (::testing::UnitTest::GetInstance()->Passed()) fs::remove_all(scratch_root());
-  }
-};
-[[maybe_unused]] ::testing::Environment* const remove_scratch = ::testing::AddGlobalTestEnvironment(new RemoveScratch);
-
-fs::path scratch(const std::string& name) {
-  const fs::path p = scratch_root() / name;
-  fs::remove_all(p);
-  return p;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+std::string slurp(const fs::path& p) { return elevsim::cli::read_file(p); }
 
 fs::path write_spec(const std::string& name, const std::string& text) {
   const fs::path f = scratch(name + ".toml");

@@ -11,8 +11,9 @@
 #include <memory>
 #include <string>
 
-#include "analysis/csv_table.h"
+#include <unistd.h>
 
+#include "analysis/csv_table.h"
 #include "plugin/engine_model.h"
 #include "plugin/rail_profile.h"
 
@@ -23,8 +24,10 @@ inline std::string edited_car_model(const std::string& from, const std::string& 
   const auto pos = xml.find(from);
   EXPECT_NE(pos, std::string::npos) << from;
   if (pos != std::string::npos) xml.replace(pos, from.size(), to);
+  // one file per test process and edit: ctest runs tests side by side
   const auto path = std::filesystem::temp_directory_path() /
-                    ("elevsim_model_" + std::to_string(std::hash<std::string>{}(from + "\n" + to)) + ".xml");
+                    ("elevsim_model_" + std::to_string(getpid()) + "_" +
+                     std::to_string(std::hash<std::string>{}(from + "\n" + to)) + ".xml");
   std::ofstream(path) << xml;
   return path.string();
 }

@@ -1,0 +1,69 @@
+#pragma once
+// The elevsim command as a test starts it: one child process, its exit status
+// and everything it printed (stdout and stderr), and scratch folders of this
+// test process's own (ctest runs the tests of one file side by side, each in a
+// process of its own). The folders go when every test of the process passed
+// and are kept to look at otherwise.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace elevsim::cli {
+
+struct Result {
+  int status;          // the exit status, -1 when the process did not exit (a signal)
+  std::string output;  // stdout and stderr as they came
+};
+
+// `elevsim ARGS` (ARGS as a shell would split them)
+inline Result run(const std::string& args) {
+  const std::string cmd = std::string(ELEVSIM_BIN) + " " + args + " 2>&1";
+  Result r{0, ""};
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return {-1, "popen failed: " + cmd};
+  char buf[4096];
+  while (size_t n = fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+inline const std::filesystem::path& scratch_root() {
+  static const std::filesystem::path root = [] {
+    const auto r = std::filesystem::temp_directory_path() / ("elevsim_test_" + std::to_string(getpid()));
+    std::filesystem::create_directories(r);
+    return r;
+  }();
+  return root;
+}
+
+struct RemoveScratchWhenPassed : ::testing::Environment {
+  void TearDown() override {
+    if (::testing::UnitTest::GetInstance()->Passed()) std::filesystem::remove_all(scratch_root());
+  }
+};
+inline ::testing::Environment* const kRemoveScratch = ::testing::AddGlobalTestEnvironment(new RemoveScratchWhenPassed);
+
+// an empty path NAME under this process's scratch folder (removed if it exists)
+inline std::filesystem::path scratch(const std::string& name) {
+  const auto p = scratch_root() / name;
+  std::filesystem::remove_all(p);
+  return p;
+}
+
+// a whole file as bytes ("" when it cannot be read)
+inline std::string read_file(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace elevsim::cli
