@@ -23,7 +23,10 @@ add_library(elevsim_controllers STATIC
   im_smc_controller.cc
   im_smc_parameters.cc
   online_identifier.cc
+  ga_search.cc
   ga_lqr_tuning.cc
+  training_loop.cc
+  ga_smc_tuning.cc
   riccati.cc
 )
 target_include_directories(elevsim_controllers PUBLIC ${PROJECT_SOURCE_DIR})

@@ -5,9 +5,6 @@
 #include <limits>
 #include <random>
 
-#include <pagmo/algorithms/sga.hpp>
-#include <pagmo/population.hpp>
-#include <pagmo/problem.hpp>
 
 namespace elevsim {
 
@@ -57,73 +54,34 @@ double lqg_training_cost(const DesignModel& dm, const std::array<double, kShoes>
 
 namespace {
 
-LqrWeights weights_from(const pagmo::vector_double& x) {
+LqrWeights weights_from(const std::vector<double>& x) {
   LqrWeights w;
   for (int i = 0; i < kPerformance; ++i) w.q[i] = std::pow(10.0, x[i]);
   w.r = std::pow(10.0, x[kPerformance]);
   return w;
 }
 
-struct LqrWeightProblem {
-  const DesignModel* dm = nullptr;
-  std::array<double, kShoes> u_max{};
-  const NoiseModel* noise = nullptr;
-  const Eigen::MatrixXd* R = nullptr;
-  GaOptions opt;
-
-  pagmo::vector_double fitness(const pagmo::vector_double& x) const {
-    const double c = lqg_training_cost(*dm, u_max, weights_from(x), *noise, *R, opt.seed + 101, opt.warmup_s);
-    return {std::isfinite(c) ? c : 1e6};
-  }
-  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
-    pagmo::vector_double lo(kPerformance + 1, opt.log10_q_min), hi(kPerformance + 1, opt.log10_q_max);
-    lo[kPerformance] = opt.log10_r_min;
-    hi[kPerformance] = opt.log10_r_max;
-    return {lo, hi};
-  }
-  std::string get_name() const { return "elevsim LQR weights"; }
-};
-
 }  // namespace
 
 GaResult tune_lqr_weights(const DesignModel& dm, const std::array<double, kShoes>& u_max, const NoiseModel& noise,
                           const Eigen::MatrixXd& R, const GaOptions& opt) {
-  LqrWeightProblem lp{&dm, u_max, &noise, &R, opt};
-  pagmo::problem prob{lp};
-  // single-objective GA: tournament selection, simulated binary crossover, polynomial mutation
-  pagmo::algorithm algo{pagmo::sga(1, 0.9, 10.0, 0.1, 20.0, 2, "sbx", "polynomial", "tournament",
-                                   static_cast<unsigned>(opt.seed))};
-  pagmo::population pop{prob, static_cast<pagmo::population::size_type>(opt.population),
-                        static_cast<unsigned>(opt.seed)};
+  std::vector<double> lo(kPerformance + 1, opt.log10_q_min), hi(kPerformance + 1, opt.log10_q_max);
+  lo[kPerformance] = opt.log10_r_min;
+  hi[kPerformance] = opt.log10_r_max;
   // the hand weights join the first generation
   const LqrWeights hand;
-  pagmo::vector_double x0(kPerformance + 1);
+  std::vector<double> x0(kPerformance + 1);
   for (int i = 0; i < kPerformance; ++i) x0[i] = std::log10(std::max(hand.q[i], std::pow(10.0, opt.log10_q_min)));
   x0[kPerformance] = std::log10(hand.r);
-  pop.set_x(0, x0);
-  GaResult res;
-  res.initial_cost = pop.get_f()[0][0];
-  // the best seen over all generations (sga replaces its parents, so a
-  // generation's champion may be worse than an earlier one), the hand weights included
-  pagmo::vector_double best_x = x0;
-  double best_f = res.initial_cost;
-  auto keep_best = [&] {
-    if (pop.champion_f()[0] < best_f) {
-      best_f = pop.champion_f()[0];
-      best_x = pop.champion_x();
-    }
+  const auto cost = [&](const std::vector<double>& x) {
+    return lqg_training_cost(dm, u_max, weights_from(x), noise, R, opt.seed + 101, opt.warmup_s);
   };
-  keep_best();
-  long evaluations = static_cast<long>(pop.get_problem().get_fevals());
-  for (int g = 0; g < opt.generations; ++g) {
-    pop = algo.evolve(pop);
-    keep_best();
-    if (opt.progress) opt.progress(static_cast<double>(g + 1) / opt.generations);
-  }
-  evaluations = std::max(evaluations, static_cast<long>(pop.get_problem().get_fevals()));
-  res.weights = weights_from(best_x);
-  res.cost = best_f;
-  res.evaluations = static_cast<int>(evaluations);
+  const GaSearchResult g = ga_search(cost, lo, hi, x0, opt, "elevsim LQR weights");
+  GaResult res;
+  res.weights = weights_from(g.x);
+  res.cost = g.cost;
+  res.initial_cost = g.initial_cost;
+  res.evaluations = g.evaluations;
   return res;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // GA-LQR (paper section 7): the LQR weights tuned by a genetic algorithm
-// (pagmo2's sga) on the fast analytic model. The decision vector is
+// (pagmo2's sga, controllers/ga_search) on the fast analytic model. The decision vector is
 // log10 of the six performance weights and of the force weight (LqrWeights).
 // Fitness: RMS of the car's centre-of-mass acceleration of the LQG closed loop
 // (Kalman filter, sensor noise, actuator lag, force limit) over a training
@@ -14,19 +14,10 @@
 #include <Eigen/Dense>
 
 #include "controllers/control_design_model.h"
+#include "controllers/ga_search.h"
 #include "controllers/lqg_controller.h"
 
 namespace elevsim {
-
-struct GaOptions {
-  int population = 24;
-  int generations = 20;
-  uint64_t seed = 1;
-  double log10_q_min = -4, log10_q_max = 2;  // bounds of each performance weight
-  double log10_r_min = -5, log10_r_max = 1;  // bounds of the force weight
-  double warmup_s = 2;                       // start of the record left out of the cost
-  std::function<void(double)> progress;      // 0..1, per generation
-};
 
 struct GaResult {
   LqrWeights weights;

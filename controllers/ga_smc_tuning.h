@@ -1,0 +1,54 @@
+#pragma once
+// GA-SMC: IM-SMC's law parameters tuned by the same genetic algorithm, budget
+// and training record as GA-LQR's weights (controllers/ga_search), so that the
+// two model-based controllers get the same chance. The decision vector is
+// log10 of lambda_x, lambda_theta (1/s, Eqs. 17-18), q (1/s), eta (m/s^2,
+// Eq. 19), delta (m/s, Eq. 19) and mu, and the horizon N (steps, rounded);
+// the cost is controller_training_cost (controllers/training_loop.h): the
+// law on its identified model, in closed loop with the analytic design model.
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "controllers/control_design_model.h"
+#include "controllers/controller.h"
+#include "controllers/ga_search.h"
+#include "controllers/im_smc_controller.h"
+#include "controllers/lqg_controller.h"
+
+namespace elevsim {
+
+// one tuned parameter: its --smc key and its search range
+struct SmcTunedParameter {
+  std::string key;
+  double lo, hi;   // bounds of the decision variable (log10 of the value, or the value for a count)
+  bool log10;      // the decision variable is log10 of the value
+};
+// lambda_x, lambda_theta, q, eta, delta, mu, horizon
+const std::vector<SmcTunedParameter>& smc_tuned_parameters();
+
+struct SmcTuningResult {
+  ImSmcOptions options;      // the hand options with the tuned parameters
+  double cost = 0;           // J of the tuned law (m/s^2)
+  double initial_cost = 0;   // J of the hand parameters
+  int evaluations = 0;
+};
+
+// make: the IM-SMC controller for a set of options (on its identified model);
+// a throw counts as a law that cannot be built (cost +infinity)
+using SmcFactory = std::function<std::unique_ptr<Controller>(const ImSmcOptions&)>;
+
+double smc_training_cost(const SmcFactory& make, const ImSmcOptions& o, const DesignModel& dm,
+                         const std::array<double, kShoes>& u_max, const NoiseModel& noise, const Eigen::MatrixXd& R,
+                         uint64_t noise_seed, double warmup_s);
+
+SmcTuningResult tune_smc_parameters(const SmcFactory& make, const ImSmcOptions& hand, const DesignModel& dm,
+                                    const std::array<double, kShoes>& u_max, const NoiseModel& noise,
+                                    const Eigen::MatrixXd& R, const GaOptions& opt);
+
+}  // namespace elevsim
