@@ -3,24 +3,26 @@
 # build-sanitize/ and runs the test suite under them; any finding fails the run.
 #   scripts/test-sanitizers.sh                 # the whole suite (through ctest)
 #   scripts/test-sanitizers.sh -R '^Cli'       # extra arguments go to ctest
-#   scripts/test-sanitizers.sh --engine-free   # the engine-free tests (what CI runs)
+#   scripts/test-sanitizers.sh --engine-free   # the engine-free tests (both binaries)
+#   scripts/test-sanitizers.sh --controllers   # controllers/ alone (what CI runs: its build is the shortest)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
 start=$SECONDS
-engine_free=0
-if [[ ${1:-} == --engine-free ]]; then
-  engine_free=1
-  shift
-fi
+# the test binaries to build and run; empty: the whole suite through ctest
+binaries=()
+case ${1:-} in
+  --engine-free) binaries=(elevsim_controller_tests elevsim_unit_tests); shift ;;
+  --controllers) binaries=(elevsim_controller_tests); shift ;;
+esac
 bash scripts/install-deps.sh
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
   -DELEVSIM_SANITIZE=ON -DELEVSIM_BUILD_TESTS=ON -DELEVSIM_BUILD_BENCHMARKS=OFF "${launcher[@]}" >/dev/null
-if ((engine_free)); then
-  cmake --build build-sanitize -j"$(nproc)" --target elevsim_controller_tests elevsim_unit_tests
+if ((${#binaries[@]})); then
+  cmake --build build-sanitize -j"$(nproc)" --target "${binaries[@]}"
 else
   cmake --build build-sanitize -j"$(nproc)"
 fi
@@ -36,8 +38,8 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:log_path=$logs/ubsan"
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
 
 status=0
-if ((engine_free)); then
-  for t in elevsim_controller_tests elevsim_unit_tests; do
+if ((${#binaries[@]})); then
+  for t in "${binaries[@]}"; do
     build-sanitize/bin/$t "$@" || status=$?
   done
 else
