@@ -227,6 +227,8 @@ Command add_compare_command(CLI::App& app) {
   sub->add_option("--identified", a->prep.identified_file, "im-smc, im-smc-map: identified_model.json (one load)")
       ->check(CLI::ExistingFile);
   sub->add_option("--weights", a->prep.weights_file, "ga-lqr: LQR weights file")->check(CLI::ExistingFile);
+  sub->add_option("--smc-parameters", a->prep.smc_parameters_file, "ga-smc: IM-SMC parameters file")
+      ->check(CLI::ExistingFile);
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   return {sub, [a] { return run(*a); }};
 }

@@ -261,6 +261,8 @@ int run(const RunArgs& a) {
     write_file_atomically(out.staged("identified_model.json"), identified_model_json(setup, a.car.load.load).dump() + "\n");
   if (entry.needs_tuned_lqr_weights && a.prep.weights_file.empty())
     write_file_atomically(out.staged("ga_lqr_weights.json"), prepared["weights"].dump(2) + "\n");
+  if (entry.needs_tuned_smc_parameters && a.prep.smc_parameters_file.empty())
+    write_file_atomically(out.staged("ga_smc_parameters.json"), prepared["smc_parameters"].dump(2) + "\n");
   plot_run(ts, mo, out, a.car.load.load + " load, " + controller->name());
   if (estimator && gnuplot_available()) plot_adaptation(ts, engine, change, out);
   if (online && gnuplot_available()) plot_online_identification(ts, change, out);
@@ -293,6 +295,9 @@ Command add_run_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   sub->add_option("--weights", a->prep.weights_file,
                   "ga-lqr: LQR weights file (ga_lqr_weights.json; default: tune them first)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--smc-parameters", a->prep.smc_parameters_file,
+                  "ga-smc: IM-SMC parameters file (ga_smc_parameters.json; default: tune them first)")
       ->check(CLI::ExistingFile);
   sub->add_option("--load-change", a->load_change_s,
                   "time (s) at which the rated load is added (--load light) or taken off (--load heavy)")

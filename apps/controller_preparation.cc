@@ -6,6 +6,8 @@
 #include "analysis/input_error.h"
 #include "apps/progress_bar.h"
 #include "controllers/control_design_model.h"
+#include "controllers/ga_smc_tuning.h"
+#include "controllers/im_smc_parameters.h"
 #include "controllers/lifted_identification.h"
 #include "plugin/engine_simulation.h"
 #include "plugin/identification_experiment.h"
@@ -156,6 +158,36 @@ LqrWeights load_lqr_weights(const std::string& file) {
   return w;
 }
 
+nlohmann::json smc_parameters_json(const ImSmcOptions& o) {
+  nlohmann::json p, units;
+  for (const auto& t : smc_tuned_parameters()) {
+    const ImSmcParameter& q = im_smc_parameter(t.key);
+    if (q.whole) p[t.key] = static_cast<long>(q.get(o));
+    else p[t.key] = q.get(o);
+    units[t.key] = q.unit.empty() ? "1" : q.unit;
+  }
+  return {{"format", "elevsim-smc-parameters-1"}, {"parameters", p}, {"units", units}};
+}
+
+ImSmcOptions load_smc_parameters(const std::string& file, ImSmcOptions hand) {
+  const nlohmann::json j = read_json(file);
+  const std::string what = ": not an IM-SMC parameters file (\"format\": \"elevsim-smc-parameters-1\", \"parameters\")";
+  if (!j.is_object() || !j.contains("format") || !j["format"].is_string() ||
+      j["format"].get<std::string>() != "elevsim-smc-parameters-1" || !j.contains("parameters") ||
+      !j["parameters"].is_object())
+    throw InputError(file + what);
+  for (const auto& t : smc_tuned_parameters()) {
+    const ImSmcParameter& q = im_smc_parameter(t.key);
+    if (!j["parameters"].contains(t.key) || !j["parameters"][t.key].is_number())
+      throw InputError(file + ": parameters." + t.key + " must be a number");
+    const double v = j["parameters"][t.key].get<double>();
+    const std::string bad = q.check(v);
+    if (!bad.empty()) throw InputError(file + ": parameters." + t.key + " " + bad);
+    q.set(hand, v);
+  }
+  return hand;
+}
+
 std::unique_ptr<Controller> build_controller(const std::string& name, const EngineModel& engine,
                                              const ControllerSetup& setup, const PreparationOptions& prep) {
   try {
@@ -165,6 +197,8 @@ std::unique_ptr<Controller> build_controller(const std::string& name, const Engi
     const ControllerEntry& entry = controller_entry(name);
     if (entry.needs_identified_model && !prep.identified_file.empty()) from = " (model " + prep.identified_file + ")";
     if (entry.needs_tuned_lqr_weights && !prep.weights_file.empty()) from = " (weights " + prep.weights_file + ")";
+    if (entry.needs_tuned_smc_parameters && !prep.smc_parameters_file.empty())
+      from = " (parameters " + prep.smc_parameters_file + ")";
     throw InputError("--controller " + name + from + ": " + e.what());
   }
 }
@@ -189,10 +223,52 @@ Table simulate_controller(const EngineModel& engine, Controller* controller, con
 ControllerSetup SharedPreparation::prepare(const std::string& name, const EngineModel& engine,
                                            const ControlOptions& control, const RailOptions& rail,
                                            const PreparationOptions& prep, nlohmann::json& report) {
-  if (!controller_entry(name).needs_identified_model) return prepare_controller(name, engine, control, rail, prep, report);
-  if (!smc_) smc_ = prepare_controller(name, engine, control, rail, prep, smc_report_);
+  const ControllerEntry& entry = controller_entry(name);
+  if (!entry.needs_identified_model) return prepare_controller(name, engine, control, rail, prep, report);
+  if (entry.needs_tuned_smc_parameters && !prep.smc_parameters_file.empty())  // refused before the identification
+    load_smc_parameters(prep.smc_parameters_file, controller_setup(control).smc);
+  if (!smc_) smc_ = prepare_controller("im-smc", engine, control, rail, prep, smc_report_);
   report = smc_report_;
-  return *smc_;
+  if (!entry.needs_tuned_smc_parameters) return *smc_;
+  ControllerSetup s = *smc_;
+  prepare_smc_parameters(engine, rail, prep, s, report);
+  return s;
+}
+
+void prepare_smc_parameters(const EngineModel& engine, const RailOptions& rail, const PreparationOptions& prep,
+                         ControllerSetup& s, nlohmann::json& report) {
+  if (!prep.smc_parameters_file.empty()) {
+    s.tuned_smc = load_smc_parameters(prep.smc_parameters_file, s.smc);
+    report["smc_parameters"] = smc_parameters_json(*s.tuned_smc);
+    report["smc_parameters_from"] = prep.smc_parameters_file;
+    return;
+  }
+  // GA-LQR's training rail, design model, budget and noise seed (tune_lqr_weights)
+  RailOptions train = rail;
+  train.seed = rail.seed + 1000;
+  const DesignModel dm = analytic_design_model(engine.parameters(), s.control_period_s, s.actuator_lag_s);
+  const Eigen::MatrixXd R = training_rail(train, engine, prep.training_duration_s, s.control_period_s);
+  const CarParameters& p = engine.parameters();
+  const SmcFactory make = [&](const ImSmcOptions& o) {
+    ControllerSetup t = s;
+    t.smc = o;
+    t.smc.adapt = false;  // the law tuned for the car it is identified on; --adapt moves it later
+    return make_controller("im-smc", p, t);
+  };
+  ProgressBar bar("GA-SMC tuning (" + engine.load_name() + ")");
+  GaOptions ga = prep.ga;
+  ga.seed = rail.seed;
+  ga.progress = [&](double f) { bar.update(f); };
+  const SmcTuningResult g = tune_smc_parameters(make, s.smc, dm, p.u_max, s.noise, R, ga);
+  s.tuned_smc = g.options;
+  report["smc_parameters"] = smc_parameters_json(g.options);
+  report["smc_training"] = {{"rail_seed", train.seed},
+                            {"duration_s", prep.training_duration_s},
+                            {"population", ga.population},
+                            {"generations", ga.generations},
+                            {"evaluations", g.evaluations},
+                            {"cost_m_s2", g.cost},
+                            {"hand_parameters_cost_m_s2", g.initial_cost}};
 }
 
 ControllerSetup prepare_controller(const std::string& name, const EngineModel& engine, const ControlOptions& control,
@@ -200,6 +276,9 @@ ControllerSetup prepare_controller(const std::string& name, const EngineModel& e
   ControllerSetup s = controller_setup(control);
   s.seed = rail.seed;
   const ControllerEntry& entry = controller_entry(name);
+  // a bad parameters file is refused before the identification
+  if (entry.needs_tuned_smc_parameters && !prep.smc_parameters_file.empty())
+    load_smc_parameters(prep.smc_parameters_file, s.smc);
   if (entry.needs_tuned_lqr_weights) {
     if (!prep.weights_file.empty()) {
       s.lqr = load_lqr_weights(prep.weights_file);
@@ -256,6 +335,7 @@ ControllerSetup prepare_controller(const std::string& name, const EngineModel& e
       report["identified"] = {{"experiment_seed", e.seed}, {"duration_s", e.duration_s}, {"dt_s", d.dt},
                               {"order", real.model.A.rows()}};
     }
+    if (entry.needs_tuned_smc_parameters) prepare_smc_parameters(engine, rail, prep, s, report);
   }
   return s;
 }

@@ -68,6 +68,18 @@ std::vector<ControllerEntry> make_entries() {
     add(c);
   }
   {
+    ControllerEntry c = entry("ga-smc",
+                              "im-smc with its parameters tuned by the GA, with GA-LQR's budget and training rail");
+    c.needs_identified_model = c.needs_tuned_smc_parameters = c.supports_adaptation = true;
+    c.make = [](const CarParameters& p, const ControllerSetup& s) {
+      if (!s.tuned_smc) throw std::invalid_argument("ga-smc needs its tuned parameters");
+      ControllerSetup tuned = s;
+      tuned.smc = *s.tuned_smc;
+      return im_smc("ga-smc", false, tuned, p);
+    };
+    add(c);
+  }
+  {
     ControllerEntry c = entry("im-smc-no-switching",
                               "im-smc with its switching term off (eta = 0): what the sliding mode's switching adds");
     c.needs_identified_model = c.supports_adaptation = true;

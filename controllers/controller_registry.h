@@ -30,7 +30,9 @@ struct ControllerSetup {
   std::optional<DiscreteStateSpace> identified;  // the identified model (inputs u1..4, xr1..4)
   std::vector<std::string> identified_outputs;
   uint64_t seed = 1;              // excitations: their seed
-  ImSmcOptions smc;               // the sliding-mode law's parameters
+  ImSmcOptions smc;               // the sliding-mode law's parameters (hand-set, or --smc)
+  // ga-smc: the law's parameters tuned by the GA (controllers/ga_smc_tuning) or loaded
+  std::optional<ImSmcOptions> tuned_smc;
 };
 
 struct ControllerEntry {
@@ -41,6 +43,7 @@ struct ControllerEntry {
   bool excitation = false;      // open-loop actuator excitation, for identification records
   bool needs_tuned_lqr_weights = false;  // LQR weights tuned by the GA (or a --weights file)
   bool needs_identified_model = false;   // a model identified on the car (or an identified_model.json)
+  bool needs_tuned_smc_parameters = false;  // IM-SMC's parameters tuned by the GA (or a --smc-parameters file)
   bool uses_rail_map = false;            // takes the rail at the rollers from a rail map
   bool supports_adaptation = false;      // can estimate the car's mass and inertia online (--adapt)
   // throws std::invalid_argument for a setup it cannot use

@@ -48,6 +48,7 @@ add_executable(elevsim_engine_tests
   benchmark_mismatch_test.cc
   sweep_resume_test.cc
   identify_time_base_test.cc
+  ga_smc_cli_test.cc
   render_test.cc
   mujoco_fixture_test.cc
 )

@@ -318,8 +318,8 @@ TEST(CliRun, AdaptiveImSmcFollowsALoadChange) {
   expect_usage_error("run --load-change 20 --duration 12" + o, "--load-change", bad_out);
   expect_usage_error("run --load-change 5 --mass 2500" + o, "--load-change", bad_out);
   expect_usage_error("run --adapt maybe" + o, "--adapt", bad_out);
-  expect_usage_error("run --adapt on --controller lqg" + o, "--adapt on is for im-smc, im-smc-no-switching, im-smc-no-reaching or im-smc-map: name one with --controller", bad_out);
-  expect_usage_error("compare --controllers passive,lqg --adapt on" + o, "--adapt on is for im-smc, im-smc-no-switching, im-smc-no-reaching or im-smc-map: name one with --controllers", bad_out);
+  expect_usage_error("run --adapt on --controller lqg" + o, "--adapt on is for im-smc, ga-smc, im-smc-no-switching, im-smc-no-reaching or im-smc-map: name one with --controller", bad_out);
+  expect_usage_error("compare --controllers passive,lqg --adapt on" + o, "--adapt on is for im-smc, ga-smc, im-smc-no-switching, im-smc-no-reaching or im-smc-map: name one with --controllers", bad_out);
   expect_usage_error("run --controller im-smc --adapt on --smc adapt_window=2.5" + o,
                      "--smc adapt_window=2.5: must be a whole number in 1..127 (ticks)", bad_out);
   expect_usage_error("run --controller im-smc --adapt on --smc adapt_passes=1e300" + o, "adapt_passes", bad_out);
