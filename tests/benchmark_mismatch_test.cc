@@ -172,7 +172,7 @@ TEST(BenchmarkMismatchCli, BadSpecsExitWithStatusTwoNamingTheFlagAndWriteNothing
   }
 }
 
-TEST(BenchmarkMismatchCli, TwoDrawsGiveTheSummaryAndThePlantsOfTheDraws) {
+TEST(BenchmarkMismatchCli, TwoDrawsGiveTheSummaryAndThePlantsOfTheDrawsOnOneJobAsOnTwo) {
   const fs::path out = scratch("run");
   const Result r = benchmark("--load light --seeds 1-2 --duration 4 --warmup 1 --controllers passive,lqg --jobs 2 "
                              "--mismatch " + kSpec + " --draws 2 --out " + out.string());
@@ -230,6 +230,13 @@ TEST(BenchmarkMismatchCli, TwoDrawsGiveTheSummaryAndThePlantsOfTheDraws) {
   const std::string md = read(out / "report.md");
   EXPECT_NE(md.find("plant mismatch"), std::string::npos) << md;
   EXPECT_NE(read(out / "benchmark.csv").find("mass_factor"), std::string::npos);
+  // the draws are the same on one job as on two: the same bytes
+  const fs::path one = scratch("run_one_job");
+  const Result r1 = benchmark("--load light --seeds 1-2 --duration 4 --warmup 1 --controllers passive,lqg --jobs 1 "
+                              "--mismatch " + kSpec + " --draws 2 --out " + one.string());
+  ASSERT_EQ(r1.status, 0) << r1.output;
+  EXPECT_EQ(read(one / "benchmark.json"), read(out / "benchmark.json"));
+  EXPECT_EQ(read(one / "benchmark.csv"), read(out / "benchmark.csv"));
 }
 
 }  // namespace
