@@ -1,6 +1,7 @@
 #include "controllers/control_design_model.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "controllers/car_state_space.h"
 #include "controllers/discretization.h"
@@ -77,6 +78,75 @@ DesignModel analytic_design_model(const CarParameters& p, double dt, double lag_
   // the lag appended in continuous time, then the whole held over a period
   const LagModel y = discretize_with_lag(ss.A, ss.B_u, ss.B_rail, Cy, Dy, dt, lag_s);
   const LagModel perf = discretize_with_lag(ss.A, ss.B_u, ss.B_rail, Cp, Dp, dt, lag_s);
+  dm.A = y.A;
+  dm.Bu = y.Bu;
+  dm.Br = y.Br;
+  dm.C = y.C;
+  dm.Du = y.Du;
+  dm.Cp = perf.C;
+  dm.Dp = perf.Du;
+  return dm;
+}
+
+const char* design_basis_name(DesignBasis b) { return b == DesignBasis::Analytic ? "analytic" : "identified"; }
+
+DesignModel identified_design_model(const ContinuousModel& cm, const std::vector<std::string>& outputs,
+                                    const CarParameters& p, double dt, double lag_s) {
+  const auto row = [&](const std::string& name) {
+    for (size_t i = 0; i < outputs.size(); ++i)
+      if (outputs[i] == name) return static_cast<int>(i);
+    throw std::invalid_argument("the identified model has no output " + name +
+                                " (a design model needs x_c, theta, a_com, theta_ddot and gap1..gap4)");
+  };
+  const int ix = row("x_c"), it = row("theta"), ia = row("a_com"), itt = row("theta_ddot");
+  const int n = static_cast<int>(cm.Ac.rows());
+  if (cm.Bc.cols() != kForceInputs + kShoes) throw std::invalid_argument("the identified model needs the inputs u1..u4, xr1..xr4");
+  const Eigen::MatrixXd Bu = cm.Bc.leftCols(kForceInputs);
+  Eigen::MatrixXd Br = Eigen::MatrixXd::Zero(n, kRailInputs);
+  Br.leftCols(kShoes) = cm.Bc.rightCols(kShoes);
+  const Eigen::MatrixXd Du = cm.D.leftCols(kForceInputs);
+  // a derivative row: d/dt (c x + d u) = c (Ac x + Bu u) for an output without feedthrough
+  const auto rate = [&](int r, Eigen::RowVectorXd& c, Eigen::RowVectorXd& d) {
+    c = cm.C.row(r) * cm.Ac;
+    d = cm.C.row(r) * Bu;
+  };
+  Eigen::MatrixXd Cy(kSensors, n), Dy(kSensors, kForceInputs);
+  Cy.row(0) = cm.C.row(ia) - kGravity * cm.C.row(it);
+  Dy.row(0) = Du.row(ia);
+  Cy.row(1) = cm.C.row(ia) + p.floor_height * cm.C.row(itt) - kGravity * cm.C.row(it);
+  Dy.row(1) = Du.row(ia) + p.floor_height * Du.row(itt);
+  Cy.row(2) = cm.C.row(it);
+  Dy.row(2).setZero();
+  Eigen::RowVectorXd c, d;
+  rate(it, c, d);
+  Cy.row(3) = c;
+  Dy.row(3) = d;
+  for (int i = 0; i < kShoes; ++i) {
+    Cy.row(4 + i) = cm.C.row(row("gap" + std::to_string(i + 1)));
+    Dy.row(4 + i).setZero();
+  }
+  Eigen::MatrixXd Cp(kPerformance, n), Dp(kPerformance, kForceInputs);
+  Cp.row(0) = cm.C.row(ia);
+  Dp.row(0) = Du.row(ia);
+  rate(ix, c, d);
+  Cp.row(1) = c;
+  Dp.row(1) = d;
+  Cp.row(2) = cm.C.row(ix);
+  Dp.row(2).setZero();
+  Cp.row(3) = cm.C.row(itt);
+  Dp.row(3) = Du.row(itt);
+  rate(it, c, d);
+  Cp.row(4) = c;
+  Dp.row(4) = d;
+  Cp.row(5) = cm.C.row(it);
+  Dp.row(5).setZero();
+
+  DesignModel dm;
+  dm.dt = dt;
+  dm.lag_s = lag_s;
+  dm.plant_states = n;
+  const LagModel y = discretize_with_lag(cm.Ac, Bu, Br, Cy, Dy, dt, lag_s);
+  const LagModel perf = discretize_with_lag(cm.Ac, Bu, Br, Cp, Dp, dt, lag_s);
   dm.A = y.A;
   dm.Bu = y.Bu;
   dm.Br = y.Br;

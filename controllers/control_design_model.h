@@ -14,6 +14,7 @@
 
 #include "controllers/car_parameters.h"
 #include "controllers/discretization.h"
+#include "controllers/model_resampling.h"
 
 namespace elevsim {
 
@@ -40,6 +41,26 @@ struct DesignModel {
 // continuous model with the lag appended, discretised by zero-order hold at dt
 // (inputs u and r held over a period)
 DesignModel analytic_design_model(const CarParameters& p, double dt, double lag_s);
+
+// What the model-based controllers (LQG, GA-LQR) are designed on
+// (--design-model): the analytic model, or the model identified on the car,
+// the paper's setting, which IM-SMC is always designed on.
+enum class DesignBasis { Analytic, Identified };
+const char* design_basis_name(DesignBasis b);  // "analytic", "identified"
+
+// The same design model from an identified model, continuous and with
+// point-sampled outputs (to_continuous, with_point_sampled_outputs): inputs
+// u1..u4, xr1..xr4; outputs named `outputs`, which must hold x_c, theta, a_com
+// (x_c'', the lateral acceleration), theta_ddot and gap1..gap4. Its rows:
+//   a_com, a_floor sensors: x_c'' - g theta and x_c'' + h_f theta'' - g theta (body-fixed);
+//   theta' (rate gyro) and x_c': d/dt (C x) = C Ac x (+ C Bu u, the applied force);
+//   performance: [x_c'', x_c', x_c, theta'', theta', theta].
+// The identified model takes the rail as x_r alone (its rate is in the
+// dynamics), so Br's v_r columns are zero; a rail feedthrough D_r of the
+// identified outputs is left out (the analytic sensors have none).
+// Throws std::invalid_argument naming a missing output.
+DesignModel identified_design_model(const ContinuousModel& cm, const std::vector<std::string>& outputs,
+                                    const CarParameters& p, double dt, double lag_s);
 
 // x' = Ac x + Bu u + Br r, y = C x + Du u with the lag f' = (u - f) / tau
 // appended in continuous time (state [x; f], the plant driven by f), discretised

@@ -45,7 +45,8 @@ double lqg_training_cost(const DesignModel& dm, const std::array<double, kShoes>
     }
     zh = dm.A * zp + dm.Bu * u;
     z = dm.A * z + dm.Bu * u + dm.Br * R.row(s).transpose();
-    if (!std::isfinite(z(0)) || std::abs(z(0)) > 1) return std::numeric_limits<double>::infinity();
+    const double x_c = dm.Cp.row(2).dot(z);  // the car's displacement, in any model's coordinates
+    if (!std::isfinite(x_c) || std::abs(x_c) > 1) return std::numeric_limits<double>::infinity();
   }
   const double rms = std::sqrt(sum_a2 / std::max<long>(1, count));
   // penalty: mean squared excess over the limit, relative to the limit

@@ -26,20 +26,7 @@ ImSmcController::ImSmcController(const DiscreteStateSpace& identified, const std
 
   // the identified model at the control period, with the actuator lag appended
   ContinuousModel cm = to_continuous(identified);
-  if (opt.block_mean_outputs) {
-    // the identification's outputs are means of r samples, delta apart, over each
-    // sample time T = r delta: y_mean(k) = C M x(k), M = (1/r) sum_{q<r} exp(Ac q delta),
-    // so the point-sampled output matrix is C M^{-1} (docs/control.md)
-    const int nn = static_cast<int>(cm.Ac.rows());
-    const int r = std::max(1, static_cast<int>(std::lround(identified.dt / opt.block_mean_subsample_s)));
-    const Eigen::MatrixXd step = (cm.Ac * (identified.dt / r)).exp();
-    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(nn, nn), P = Eigen::MatrixXd::Identity(nn, nn);
-    for (int q = 0; q < r; ++q) {
-      M += P;
-      P = step * P;
-    }
-    cm.C = cm.C * (M / r).inverse();
-  }
+  if (opt.block_mean_outputs) cm = with_point_sampled_outputs(cm, identified.dt, opt.block_mean_subsample_s);
   // allocation T = G'(G G')^{-1}
   Eigen::Matrix<double, 2, 4> G;
   G << 1, 1, 1, 1, p.h[0], p.h[1], p.h[2], p.h[3];

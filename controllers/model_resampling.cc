@@ -1,5 +1,7 @@
 #include "controllers/model_resampling.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include <unsupported/Eigen/MatrixFunctions>
@@ -38,6 +40,19 @@ DiscreteStateSpace resample(const DiscreteStateSpace& ss, double dt) {
   out.D = ss.D;
   out.dt = dt;
   return out;
+}
+
+ContinuousModel with_point_sampled_outputs(ContinuousModel cm, double sample_time_s, double subsample_s) {
+  const int nn = static_cast<int>(cm.Ac.rows());
+  const int r = std::max(1, static_cast<int>(std::lround(sample_time_s / subsample_s)));
+  const Eigen::MatrixXd step = (cm.Ac * (sample_time_s / r)).exp();
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(nn, nn), P = Eigen::MatrixXd::Identity(nn, nn);
+  for (int q = 0; q < r; ++q) {
+    M += P;
+    P = step * P;
+  }
+  cm.C = cm.C * (M / r).inverse();
+  return cm;
 }
 
 }  // namespace elevsim

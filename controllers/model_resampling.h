@@ -18,4 +18,10 @@ struct ContinuousModel {
 ContinuousModel to_continuous(const DiscreteStateSpace& ss);
 DiscreteStateSpace resample(const DiscreteStateSpace& ss, double dt);
 
+// An identification whose outputs are block means of r samples, delta apart,
+// over each sample time T = r delta (elevsim identify): y_mean(k) = C M x(k),
+// M = (1/r) sum_{q<r} exp(Ac q delta), so the point-sampled output matrix is
+// C M^{-1} (docs/control.md). Returns cm with that C; r = round(T / subsample_s).
+ContinuousModel with_point_sampled_outputs(ContinuousModel cm, double sample_time_s, double subsample_s);
+
 }  // namespace elevsim

@@ -38,7 +38,8 @@ double controller_training_cost(const DesignModel& dm, const std::array<double, 
       m.gap[i] = y(4 + i);
       m.force[i] = lag ? z(dm.plant_states + i) : u(i);
     }
-    for (int i = 0; i < 12; ++i) m.truth_state[i] = z(i);
+    if (dm.plant_states == 12)  // the analytic coordinates (an identified model has its own)
+      for (int i = 0; i < 12; ++i) m.truth_state[i] = z(i);
     for (int i = 0; i < 8; ++i) m.truth_rail[i] = m.rail_map[i] = R(s, i);
     c.compute(m, f);
     for (int i = 0; i < kShoes; ++i) {
@@ -52,7 +53,8 @@ double controller_training_cost(const DesignModel& dm, const std::array<double, 
       ++count;
     }
     z = dm.A * z + dm.Bu * u + dm.Br * R.row(s).transpose();
-    if (!std::isfinite(z(0)) || std::abs(z(0)) > 1) return std::numeric_limits<double>::infinity();
+    const double x_c = dm.Cp.row(2).dot(z);
+    if (!std::isfinite(x_c) || std::abs(x_c) > 1) return std::numeric_limits<double>::infinity();
   }
   const double rms = std::sqrt(sum_a2 / std::max<long>(1, count));
   return rms * (1 + 10 * excess / std::max<long>(1, R.rows()));
