@@ -232,6 +232,8 @@ int run(const RunArgs& a) {
     write_file_atomically(out.staged("identified_model.json"), identified_model_json(r.prepared.setup, c.car.load.load).dump() + "\n");
   if (entry.needs_tuned_lqr_weights && c.preparation.weights_file.empty())
     write_file_atomically(out.staged("ga_lqr_weights.json"), r.prepared.report["weights"].dump(2) + "\n");
+  if (entry.needs_tuned_smc_parameters && c.preparation.smc_parameters_file.empty())
+    write_file_atomically(out.staged("ga_smc_parameters.json"), r.prepared.report["smc_parameters"].dump(2) + "\n");
   MetricsOptions mo;
   mo.warmup_s = c.warmup_s;
   plot_run(ts, mo, out, c.car.load.load + " load, " + r.controller);
@@ -266,6 +268,9 @@ Command add_run_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   sub->add_option("--weights", a->description.preparation.weights_file,
                   "ga-lqr: LQR weights file (ga_lqr_weights.json; default: tune them first)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--smc-parameters", a->description.preparation.smc_parameters_file,
+                  "ga-smc: IM-SMC parameters file (ga_smc_parameters.json; default: tune them first)")
       ->check(CLI::ExistingFile);
   sub->add_option("--load-change", a->load_change_s,
                   "time (s) at which the rated load is added (--load light) or taken off (--load heavy)")

@@ -3,6 +3,8 @@
 #include <fstream>
 
 #include "analysis/input_error.h"
+#include "controllers/ga_smc_tuning.h"
+#include "controllers/im_smc_parameters.h"
 
 namespace elevsim {
 
@@ -133,6 +135,36 @@ nlohmann::json matrix_json(const Eigen::MatrixXd& M) {
     j.push_back(row);
   }
   return j;
+}
+
+nlohmann::json smc_parameters_json(const ImSmcOptions& o) {
+  nlohmann::json p, units;
+  for (const auto& t : smc_tuned_parameters()) {
+    const ImSmcParameter& q = im_smc_parameter(t.key);
+    if (q.whole) p[t.key] = static_cast<long>(q.get(o));
+    else p[t.key] = q.get(o);
+    units[t.key] = q.unit.empty() ? "1" : q.unit;
+  }
+  return {{"format", "elevsim-smc-parameters-1"}, {"parameters", p}, {"units", units}};
+}
+
+ImSmcOptions load_smc_parameters(const std::string& file, ImSmcOptions hand) {
+  const nlohmann::json j = read_json(file);
+  const std::string what = ": not an IM-SMC parameters file (\"format\": \"elevsim-smc-parameters-1\", \"parameters\")";
+  if (!j.is_object() || !j.contains("format") || !j["format"].is_string() ||
+      j["format"].get<std::string>() != "elevsim-smc-parameters-1" || !j.contains("parameters") ||
+      !j["parameters"].is_object())
+    throw InputError(file + what);
+  for (const auto& t : smc_tuned_parameters()) {
+    const ImSmcParameter& q = im_smc_parameter(t.key);
+    if (!j["parameters"].contains(t.key) || !j["parameters"][t.key].is_number())
+      throw InputError(file + ": parameters." + t.key + " must be a number");
+    const double v = j["parameters"][t.key].get<double>();
+    const std::string bad = q.check(v);
+    if (!bad.empty()) throw InputError(file + ": parameters." + t.key + " " + bad);
+    q.set(hand, v);
+  }
+  return hand;
 }
 
 }  // namespace elevsim

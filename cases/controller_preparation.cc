@@ -5,6 +5,7 @@
 #include "analysis/input_error.h"
 #include "cases/controller_files.h"
 #include "controllers/control_design_model.h"
+#include "controllers/ga_smc_tuning.h"
 #include "controllers/lifted_identification.h"
 
 namespace elevsim {
@@ -89,6 +90,43 @@ void prepare_identified_model(const EngineModel& engine, const RailOptions& rail
                           {"order", real.model.A.rows()}};
 }
 
+// GA-SMC: IM-SMC's parameters from prep.smc_parameters_file, or tuned by the GA
+// with GA-LQR's budget, training rail, design model and noise seed
+void prepare_smc_parameters(const EngineModel& engine, const RailOptions& rail, const PreparationOptions& prep,
+                            const ProgressReports& progress, ControllerSetup& s, nlohmann::json& report) {
+  if (!prep.smc_parameters_file.empty()) {
+    s.tuned_smc = load_smc_parameters(prep.smc_parameters_file, s.smc);
+    report["smc_parameters"] = smc_parameters_json(*s.tuned_smc);
+    report["smc_parameters_from"] = prep.smc_parameters_file;
+    return;
+  }
+  RailOptions train = rail;
+  train.seed = rail.seed + kTrainingSeedOffset;
+  const CarParameters& p = engine.parameters();
+  const DesignModel dm = analytic_design_model(p, s.control_period_s, s.actuator_lag_s);
+  const Eigen::MatrixXd R = training_rail(train, engine, prep.training_duration_s, s.control_period_s);
+  const SmcFactory make = [&](const ImSmcOptions& o) {
+    ControllerSetup t = s;
+    t.smc = o;
+    t.smc.adapt = false;  // the law tuned for the car it is identified on; --adapt moves it later
+    return make_controller("im-smc", p, t);
+  };
+  const ProgressReport bar = open_progress(progress, "GA-SMC tuning (" + engine.load_name() + ")");
+  GaOptions ga = prep.ga;
+  ga.seed = rail.seed;
+  ga.progress = bar;
+  const SmcTuningResult g = tune_smc_parameters(make, s.smc, dm, p.u_max, s.noise, R, ga);
+  s.tuned_smc = g.options;
+  report["smc_parameters"] = smc_parameters_json(g.options);
+  report["smc_training"] = {{"rail_seed", train.seed},
+                            {"duration_s", prep.training_duration_s},
+                            {"population", ga.population},
+                            {"generations", ga.generations},
+                            {"evaluations", g.evaluations},
+                            {"cost_m_s2", g.cost},
+                            {"hand_parameters_cost_m_s2", g.initial_cost}};
+}
+
 }  // namespace
 
 ExperimentOptions im_smc_identification_experiment() {
@@ -104,20 +142,30 @@ PreparedController prepare_controller(const std::string& name, const EngineModel
   PreparedController p{controller_setup(control), nlohmann::json()};
   p.setup.seed = rail.seed;
   const ControllerEntry& entry = controller_entry(name);
+  // a bad parameters file is refused before the identification
+  if (entry.needs_tuned_smc_parameters && !prep.smc_parameters_file.empty())
+    load_smc_parameters(prep.smc_parameters_file, p.setup.smc);
   if (entry.needs_tuned_lqr_weights)
     prepare_lqr_weights(engine, rail, prep, progress, p.setup, p.report);
   else if (entry.needs_identified_model)
     prepare_identified_model(engine, rail, prep, progress, p.setup, p.report);
+  if (entry.needs_tuned_smc_parameters) prepare_smc_parameters(engine, rail, prep, progress, p.setup, p.report);
   return p;
 }
 
 PreparedController SharedPreparation::prepare(const std::string& name, const EngineModel& engine,
                                               const ControlOptions& control, const RailOptions& rail,
                                               const PreparationOptions& prep, const ProgressReports& progress) {
-  if (!controller_entry(name).needs_identified_model)
-    return prepare_controller(name, engine, control, rail, prep, progress);
-  if (!identified_) identified_ = prepare_controller(name, engine, control, rail, prep, progress);
-  return *identified_;
+  const ControllerEntry& entry = controller_entry(name);
+  if (!entry.needs_identified_model) return prepare_controller(name, engine, control, rail, prep, progress);
+  if (entry.needs_tuned_smc_parameters && !prep.smc_parameters_file.empty())  // refused before the identification
+    load_smc_parameters(prep.smc_parameters_file, controller_setup(control).smc);
+  // ga-smc shares the identification of im-smc, and tunes on it
+  if (!identified_) identified_ = prepare_controller("im-smc", engine, control, rail, prep, progress);
+  if (!entry.needs_tuned_smc_parameters) return *identified_;
+  PreparedController p = *identified_;
+  prepare_smc_parameters(engine, rail, prep, progress, p.setup, p.report);
+  return p;
 }
 
 std::unique_ptr<Controller> build_controller(const std::string& name, const EngineModel& engine,
@@ -129,6 +177,8 @@ std::unique_ptr<Controller> build_controller(const std::string& name, const Engi
     const ControllerEntry& entry = controller_entry(name);
     if (entry.needs_identified_model && !prep.identified_file.empty()) from = " (model " + prep.identified_file + ")";
     if (entry.needs_tuned_lqr_weights && !prep.weights_file.empty()) from = " (weights " + prep.weights_file + ")";
+    if (entry.needs_tuned_smc_parameters && !prep.smc_parameters_file.empty())
+      from = " (parameters " + prep.smc_parameters_file + ")";
     throw InputError("--controller " + name + from + ": " + e.what());
   }
 }

@@ -3,7 +3,10 @@
 //   ga-lqr: LQR weights tuned by the GA on a training rail record (seed + 1000),
 //           or loaded from a weights file;
 //   im-smc: a model identified on the car first (the identification
-//           experiment, seed + 2000), or loaded from an identified_model.json.
+//           experiment, seed + 2000), or loaded from an identified_model.json;
+//   ga-smc: that model, and IM-SMC's parameters tuned by the GA with GA-LQR's
+//           budget on GA-LQR's training rail (seed + 1000), or loaded from a
+//           ga_smc_parameters.json.
 // The training and identification seeds are never the evaluation seed.
 
 #include <nlohmann/json.hpp>
@@ -30,6 +33,7 @@ ExperimentOptions im_smc_identification_experiment();
 struct PreparationOptions {
   std::string identified_file;  // an identified_model.json for IM-SMC (empty: identify the car first)
   std::string weights_file;     // a ga_lqr_weights.json for GA-LQR (empty: tune them first)
+  std::string smc_parameters_file;  // a ga_smc_parameters.json for GA-SMC (empty: tune them first)
   GaOptions ga;                 // its seed is the rail's
   double training_duration_s = 20;  // GA training record (s)
   ExperimentOptions identification = im_smc_identification_experiment();
@@ -45,8 +49,8 @@ PreparedController prepare_controller(const std::string& name, const EngineModel
                                       const ControlOptions& control, const RailOptions& rail,
                                       const PreparationOptions& prep, const ProgressReports& progress = {});
 
-// prepare_controller for several controllers on one car: im-smc and im-smc-map
-// share one identification (and its report)
+// prepare_controller for several controllers on one car: im-smc, im-smc-map and
+// ga-smc share one identification (and its report)
 class SharedPreparation {
  public:
   PreparedController prepare(const std::string& name, const EngineModel& engine, const ControlOptions& control,

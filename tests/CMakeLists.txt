@@ -14,6 +14,8 @@ add_executable(elevsim_controller_tests
   skyhook_test.cc
   control_test.cc
   sensor_set_test.cc
+  ga_smc_test.cc
+  design_basis_test.cc
 )
 target_link_libraries(elevsim_controller_tests PRIVATE elevsim_controllers GTest::gtest_main)
 gtest_discover_tests(elevsim_controller_tests DISCOVERY_TIMEOUT 60)
@@ -47,6 +49,7 @@ add_executable(elevsim_engine_tests
   benchmark_mismatch_test.cc
   sweep_resume_test.cc
   identify_time_base_test.cc
+  ga_smc_cli_test.cc
   render_test.cc
   mujoco_fixture_test.cc
   case_pipeline_test.cc
