@@ -25,6 +25,7 @@ add_library(elevsim_controllers STATIC
   online_identifier.cc
   ga_lqr_tuning.cc
   riccati.cc
+  trip_profile.cc
 )
 target_include_directories(elevsim_controllers PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(elevsim_controllers PUBLIC Eigen3::Eigen ${SLICOT_LIBRARY} Pagmo::pagmo)

@@ -14,6 +14,7 @@ add_executable(elevsim_controller_tests
   skyhook_test.cc
   control_test.cc
   sensor_set_test.cc
+  trip_profile_test.cc
 )
 target_link_libraries(elevsim_controller_tests PRIVATE elevsim_controllers GTest::gtest_main)
 gtest_discover_tests(elevsim_controller_tests DISCOVERY_TIMEOUT 60)
