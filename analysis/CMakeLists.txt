@@ -12,6 +12,10 @@ add_library(elevsim_analysis STATIC
   frequency_weighting.cc
   ride_quality.cc
   ride_limits.cc
+  ride_regions.cc
+  spectrogram.cc
+  gnuplot_heatmap.cc
+  trip_report.cc
 )
 target_include_directories(elevsim_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(elevsim_analysis PUBLIC Eigen3::Eigen PkgConfig::FFTW3 nlohmann_json::nlohmann_json)

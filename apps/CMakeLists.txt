@@ -21,6 +21,7 @@ add_executable(elevsim
   cmd_render.cc
   cmd_sweep.cc
   sweep_mpi.cc
+  cmd_trip.cc
 )
 target_link_libraries(elevsim PRIVATE elevsim_app_parsers elevsim_render)
 

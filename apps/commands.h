@@ -21,5 +21,6 @@ Command add_benchmark_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
 Command add_sweep_command(CLI::App& app);
 Command add_sweep_merge_command(CLI::App& app);
+Command add_trip_command(CLI::App& app);
 
 }  // namespace elevsim

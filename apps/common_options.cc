@@ -18,7 +18,8 @@ const char* const kRailHelp =
     "  psd[:rms=M,lmin=M,lmax=M,slope=W]  spatial random profile per rail, PSD ~ n^-W between\n"
     "                                  wavelengths lmin..lmax (default 1e-4 m, 0.2-20 m, 2),\n"
     "                                  swept at --speed: bottom rollers follow the top ones\n"
-    "  joints[:length=M,step=M,kink=RAD,blend=M]  rail joints (default 5 m, 2e-4 m, 2e-4 rad, 0.02 m)\n"
+    "  joints[:length=M,step=M,kink=RAD,blend=M,kink_mean=RAD]  rail joints (default 5 m, 2e-4 m, 2e-4 rad,\n"
+    "                                  0.02 m); kinks kink_mean +- kink (default 0: random signs alone)\n"
     "  csv:FILE                        measured profile, columns height, left, right (m)\n"
     "  none                            straight rails";
 

@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
                                                   elevsim::add_identify_command(app), elevsim::add_compare_command(app),
                                                   elevsim::add_benchmark_command(app),
                                                   elevsim::add_render_command(app), elevsim::add_sweep_command(app),
-                                                  elevsim::add_sweep_merge_command(app)};
+                                                  elevsim::add_sweep_merge_command(app),
+                                                  elevsim::add_trip_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

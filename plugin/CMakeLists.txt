@@ -13,6 +13,7 @@ add_library(elevsim_plugin STATIC
   rail_generators.cc
   rail_csv.cc
   rail_spec.cc
+  shaft_rails.cc
   engine_model.cc
   plant_perturbation.cc
   controller_host.cc

@@ -124,6 +124,9 @@ std::unique_ptr<RailExcitation> make_psd(const TermParams& p, const RailContext&
 std::unique_ptr<RailExcitation> make_joints(const TermParams& p, const RailContext& ctx, uint64_t seed) {
   const double length = param(p, "length", 5.0), step = param(p, "step", 2.0e-4);
   const double kink = param(p, "kink", 2.0e-4), blend = param(p, "blend", 0.02);
+  // a kink common to every joint (rails bowed the same way in each section): a
+  // periodic profile, so lines at n / length in the spectrum; 0 keeps the random signs alone
+  const double kink_mean = param(p, "kink_mean", 0.0);
   require(length > 0, "joints: length must be positive (m)");
   require(step >= 0 && kink >= 0, "joints: step and kink must be >= 0");
   require(blend > 0 && blend < length / 4, "joints: need 0 < blend < length/4 (m)");
@@ -132,6 +135,7 @@ std::unique_ptr<RailExcitation> make_joints(const TermParams& p, const RailConte
   const size_t n = checked_samples(std::ceil((span.hi - span.lo) / ds) + 1, "joints");
   checked_samples((span.hi - span.lo) / length, "joints");
   std::array<HermiteSpline, 2> rails;
+  std::array<std::vector<double>, 2> joint_heights;
   GaussianSource g(seed * 7 + 2000003);
   for (int r = 0; r < 2; ++r) {
     // joints at s_j = phase + j length; section j is offset by o_j ~ U(-step/2, step/2),
@@ -143,8 +147,9 @@ std::unique_ptr<RailExcitation> make_joints(const TermParams& p, const RailConte
     const int last = static_cast<int>(std::ceil((span.hi - phase) / length)) + 1;
     std::vector<double> offset, kappa;
     for (int j = first; j <= last; ++j) {
+      if (phase + j * length >= span.lo && phase + j * length <= span.hi) joint_heights[r].push_back(phase + j * length);
       offset.push_back((g.uniform() - 0.5) * step);
-      kappa.push_back(g.uniform() < 0.5 ? -kink : kink);
+      kappa.push_back(kink_mean + (g.uniform() < 0.5 ? -kink : kink));
     }
     const std::vector<double> s = grid(n, span.lo, ds);
     std::vector<double> y(n);
@@ -170,8 +175,14 @@ std::unique_ptr<RailExcitation> make_joints(const TermParams& p, const RailConte
     rails[r] = HermiteSpline(s, y);
   }
   char what[200];
-  std::snprintf(what, sizeof what, "rail joints every %.3g m, steps up to %.3g m, kinks %.3g rad", length, step, kink);
-  return std::make_unique<SpatialRail>(std::move(rails[0]), std::move(rails[1]), span.s0, ctx, what);
+  if (kink_mean != 0)
+    std::snprintf(what, sizeof what, "rail joints every %.3g m, steps up to %.3g m, kinks %.3g +- %.3g rad", length,
+                  step, kink_mean, kink);
+  else
+    std::snprintf(what, sizeof what, "rail joints every %.3g m, steps up to %.3g m, kinks %.3g rad", length, step, kink);
+  auto rail = std::make_unique<SpatialRail>(std::move(rails[0]), std::move(rails[1]), span.s0, ctx, what);
+  rail->set_joints(std::move(joint_heights));
+  return rail;
 }
 
 }  // namespace elevsim

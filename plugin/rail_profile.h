@@ -10,7 +10,8 @@
 //                                                 independent at each roller (paper sec. 5)
 //         | psd[:rms=M,lmin=M,lmax=M,slope=W]    spatial random profile per rail, PSD ~ n^-W
 //                                                 between wavelengths lmin..lmax, swept at --speed
-//         | joints[:length=M,step=M,kink=RAD,blend=M]  rail joints every `length` metres
+//         | joints[:length=M,step=M,kink=RAD,blend=M,kink_mean=RAD]  rail joints every `length` metres
+//                                                 (kinks kink_mean +- kink; kink_mean 0 by default)
 //         | csv:FILE                              measured profile: height, left, right (m)
 //         | none                                  straight rails
 

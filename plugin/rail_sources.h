@@ -33,9 +33,17 @@ class SpatialRail final : public RailExcitation {
       : rail_{std::move(left), std::move(right)}, s0_(s0), v_(ctx.speed_mps), h_(ctx.h), what_(std::move(what)) {}
   void at(double t, RailSample& out) const override;
   std::string describe() const override { return what_; }
+  // the profile of rail r (0 left, 1 right) over profile height s (m), and the
+  // profile height of the car's centre of mass at t = 0 (the shaft map reads these)
+  const HermiteSpline& profile(int r) const { return rail_[r]; }
+  double start_height() const { return s0_; }
+  // heights of the rail joints on rail r (profile heights, m), when the profile has joints
+  const std::vector<double>& joints(int r) const { return joints_[r]; }
+  void set_joints(std::array<std::vector<double>, 2> joints) { joints_ = std::move(joints); }
 
  private:
   std::array<HermiteSpline, 2> rail_;
+  std::array<std::vector<double>, 2> joints_;
   double s0_, v_;
   std::array<double, 4> h_;
   std::string what_;

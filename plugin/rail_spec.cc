@@ -14,7 +14,7 @@ const std::map<std::string, std::set<std::string>>& known_keys() {
   static const std::map<std::string, std::set<std::string>> k = {
       {"white", {"rms", "fmin", "fmax"}},
       {"psd", {"rms", "lmin", "lmax", "slope"}},
-      {"joints", {"length", "step", "kink", "blend"}},
+      {"joints", {"length", "step", "kink", "blend", "kink_mean"}},
       {"none", {}},
   };
   return k;

@@ -24,6 +24,7 @@ gtest_discover_tests(elevsim_controller_tests DISCOVERY_TIMEOUT 60)
 add_executable(elevsim_unit_tests
   indicators_test.cc
   rail_profile_test.cc
+  shaft_rails_test.cc
   csv_table_test.cc
   seed_statistics_test.cc
   ride_quality_test.cc
@@ -50,6 +51,7 @@ add_executable(elevsim_engine_tests
   identify_time_base_test.cc
   render_test.cc
   mujoco_fixture_test.cc
+  trip_engine_test.cc
 )
 target_compile_definitions(elevsim_engine_tests PRIVATE
   ELEVSIM_BIN="$<TARGET_FILE:elevsim>" ELEVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

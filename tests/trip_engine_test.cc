@@ -1,0 +1,156 @@
+// Whole trips on the engine: the height-driven rail played into MuJoCo, the
+// joint line at v / L, and `elevsim trip` end to end.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "analysis/trip_report.h"
+#include "controllers/passive_controller.h"
+#include "plugin/engine_simulation.h"
+#include "plugin/shaft_rails.h"
+#include "tests/mujoco_fixture.h"
+
+namespace elevsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+TripSpec trip_spec(double H, double V) {
+  TripSpec s;
+  s.height_m = H;
+  s.speed_mps = V;
+  s.acceleration_mps2 = 1;
+  s.jerk_mps3 = 1.5;
+  return s;
+}
+
+Table simulate_trip(const EngineModel& e, const HeightDrivenRail& rail) {
+  PassiveController passive;
+  SimulationOptions o;
+  o.duration_s = rail.trip().duration_s();
+  o.host.noise.on = false;
+  return simulate_engine(e, &passive, rail, o);
+}
+
+ENGINE_TEST(Trip, TwentyMetreTripRunsEndToEndWithTheRailReadAtEachRollersHeight) {
+  const EngineModel e = EngineModel::load("", {"light"});
+  const auto rail = make_trip_rail("psd+joints", trip_spec(20, 10), e.parameters().h, 2);
+  const Table ts = simulate_trip(e, *rail);
+  const auto& t = ts.column("t");
+  ASSERT_GT(t.size(), 5000u);
+  EXPECT_NEAR(t.back(), rail->trip().duration_s(), 2e-3);
+  // the engine's rail columns are the shaft read at each roller's height z(t) + h_i
+  double x, slope, seen = 0;
+  for (size_t k = 0; k < t.size(); k += 97) {
+    const TripState s = rail->trip().at(t[k]);
+    for (int i = 0; i < 4; ++i) {
+      rail->rails().at(i < 2 ? 0 : 1, s.z + e.parameters().h[i], x, slope);
+      EXPECT_NEAR(ts.column("xr" + std::to_string(i + 1))[k], x, 1e-12);
+      EXPECT_NEAR(ts.column("vr" + std::to_string(i + 1))[k], slope * s.v, 1e-12);
+      seen = std::max(seen, std::abs(x));
+    }
+    EXPECT_TRUE(std::isfinite(ts.column("a_floor")[k]));
+  }
+  EXPECT_GT(seen, 1e-5);
+  // a 20 m trip at V = 10 m/s never cruises: the constant-speed region is empty and not measured
+  Table with = ts;
+  std::vector<double> z, v, a;
+  for (double tt : t) z.push_back(rail->trip().at(tt).z), v.push_back(rail->trip().at(tt).v), a.push_back(rail->trip().at(tt).a);
+  with.add("z", z);
+  with.add("v_z", v);
+  with.add("a_z", a);
+  const TripProfile& p = rail->trip();
+  const auto r = trip_ride_report(with, {p.motion_start_s(), p.motion_end_s(), p.cruise_start_s(), p.cruise_end_s(),
+                                         p.peak_speed_mps()},
+                                  {});
+  EXPECT_TRUE(r["whole_motion"]["measured"].get<bool>());
+  EXPECT_GT(r["whole_motion"]["max_pk_pk"].get<double>(), 0);
+  EXPECT_FALSE(r["constant_speed"]["measured"].get<bool>());
+}
+
+ENGINE_TEST(Trip, JointsEveryFiveMetresAtTenMetresPerSecondGiveTheTwoHertzLineAndItsHarmonic) {
+  const EngineModel e = EngineModel::load("", {"light"});
+  const auto rail = make_trip_rail("joints:length=5,kink_mean=1e-4", trip_spec(400, 10), e.parameters().h, 1);
+  const Table ts = simulate_trip(e, *rail);
+  const TripProfile& p = rail->trip();
+  ASSERT_NEAR(p.cruise_end_s() - p.cruise_start_s(), 400.0 / 10 - 10 - 1 / 1.5, 1e-9);
+  // the lines measured in the floor acceleration over the constant-speed region
+  const auto lines = joint_lines(ts.column("a_floor"), 1000, p.cruise_start_s(), p.cruise_end_s(), 10, 5, 2);
+  ASSERT_EQ(lines.size(), 2u);
+  const double df = 1000.0 / 8192;
+  for (const JointLine& l : lines) {
+    EXPECT_NEAR(l.peak_hz, 2.0 * l.harmonic, df) << "harmonic " << l.harmonic;
+    EXPECT_GT(l.peak_psd, 20 * l.background_psd) << "harmonic " << l.harmonic;
+  }
+}
+
+struct Result {
+  int status;
+  std::string output;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(ELEVSIM_BIN) + " " + args + " 2>&1";
+  Result r{0, ""};
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[4096];
+  while (size_t n = fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("elevsim_trip_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(p);
+  return p;
+}
+
+TEST(TripCli, ShortTripWritesTheRecordAndTheReport) {
+  const fs::path out = scratch("short");
+  const Result r = run("trip --trip height=20,speed=10,acceleration=1,jerk=1.5,direction=down,dwell=1 --out " +
+                       out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream csv(out / "timeseries.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_NE(header.find(",z,v_z,a_z"), std::string::npos) << header;
+  const auto j = nlohmann::json::parse(std::ifstream(out / "trip.json"));
+  EXPECT_EQ(j["trip"]["direction"], "down");
+  EXPECT_DOUBLE_EQ(j["trip"]["start_height_m"].get<double>(), 20);
+  EXPECT_NEAR(j["trip"]["motion_s"][0].get<double>(), 1, 1e-12);
+  EXPECT_FALSE(j["trip"]["reaches_rated_speed"].get<bool>());
+  EXPECT_TRUE(j["ride"]["whole_motion"]["measured"].get<bool>());
+  EXPECT_TRUE(j["ride"]["whole_motion"]["assessment"].contains("max_pk_pk_ok"));
+  EXPECT_TRUE(fs::exists(out / "metrics.json"));
+  EXPECT_NE(r.output.find("whole_motion"), std::string::npos) << r.output;
+  fs::remove_all(out);
+}
+
+TEST(TripCli, BadTripOrRailExitsTwoNamingTheKeyAndWritesNothing) {
+  const struct {
+    std::string args, message;
+  } cases[] = {
+      {"--trip height=20,speed=10,acceleration=1", "--trip: needs jerk=VALUE (m/s^3)"},
+      {"--trip height=20,speed=fast,acceleration=1,jerk=1", "--trip: speed=fast is not a number (m/s)"},
+      {"--trip height=20,speed=10,acceleration=0,jerk=1", "acceleration=0 must be positive (m/s^2)"},
+      {"--trip height=20,speed=10,acceleration=1,jerk=1 --rail white", "--rail white"},
+      {"--trip height=20,speed=10,acceleration=1,jerk=1 --rail joints:length=x", "is not a number"},
+  };
+  for (const auto& c : cases) {
+    const fs::path out = scratch("bad");
+    const Result r = run("trip " + c.args + " --out " + out.string());
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(out)) << c.args;
+  }
+}
+
+}  // namespace
+}  // namespace elevsim
