@@ -155,13 +155,13 @@ bool plot_trip_figures(const Table& ts, const TripTimes& times, const std::vecto
       std::vector<double> db(col.size());
       for (size_t k = 0; k < col.size(); ++k) {
         db[k] = 10 * std::log10(std::max(col[k], 1e-40));
-        if (sg.f_hz[k] <= 20) top = std::max(top, db[k]);
+        if (sg.f_hz[k] <= 12) top = std::max(top, db[k]);
       }
       hm.z.push_back(db);
     }
-    hm.yrange = std::make_pair(0.0, 20.0);
+    hm.yrange = std::make_pair(0.0, 12.0);
     hm.zrange = std::make_pair(top - 60, top);
-    if (opt.joint_length_m > 0)
+    if (opt.joint_length_m > 0 && opt.spectrogram_overlays)
       for (int k = 1; k <= opt.harmonics; ++k) {
         std::vector<double> tt, ff;
         for (size_t i = 0; i < t.size(); i += 50) tt.push_back(t[i]), ff.push_back(k * std::abs(v[i]) / opt.joint_length_m);

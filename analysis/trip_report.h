@@ -34,6 +34,7 @@ struct TripReportOptions {
   double joint_length_m = 0;       // L, rail section length (m); 0: no joint lines
   int harmonics = 3;               // joint lines k v / L for k = 1..harmonics
   int welch_segment = 8192;        // samples per Welch segment of the constant-speed spectrum
+  bool spectrogram_overlays = false;  // draw k v_z / L over the spectrogram (it hides the lines it predicts)
 };
 
 // one rail-joint line in the spectrum of the constant-speed region

@@ -22,7 +22,7 @@ namespace elevsim {
 namespace {
 
 // the default shaft: a random profile and joints every 5 m that kink the same way on average
-constexpr const char* kDefaultTripRail = "psd+joints:kink_mean=1e-4";
+constexpr const char* kDefaultTripRail = "psd+joints:kink_mean=2e-4";
 
 struct TripArgs {
   CarOptions car;

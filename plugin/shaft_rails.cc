@@ -1,6 +1,8 @@
 #include "plugin/shaft_rails.h"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -124,10 +126,19 @@ HeightDrivenRail::HeightDrivenRail(std::shared_ptr<const ShaftRails> rails, Trip
 void HeightDrivenRail::at(double t, RailSample& out) const {
   const TripState s = trip_.at(t);
   const auto& h = rails_->roller_heights();
+  // the fade-in w(t) over the first dwell and its rate
+  const double dwell = trip_.spec().dwell_s;
+  double w = 1, w_rate = 0;
+  if (dwell > 0 && t < dwell) {
+    const double u = std::max(0.0, t) / dwell;
+    w = 0.5 - 0.5 * std::cos(std::numbers::pi * u);
+    w_rate = t > 0 ? 0.5 * std::numbers::pi / dwell * std::sin(std::numbers::pi * u) : 0.0;
+  }
   for (int i = 0; i < 4; ++i) {
-    double slope;
-    rails_->at(i < 2 ? 0 : 1, s.z + h[i], out.x[i], slope);
-    out.v[i] = slope * s.v;  // d/dt r(z(t) + h_i) = r' v_z
+    double x, slope;
+    rails_->at(i < 2 ? 0 : 1, s.z + h[i], x, slope);
+    out.x[i] = w * x;
+    out.v[i] = w * slope * s.v + w_rate * x;  // d/dt [w r(z(t) + h_i)] = w r' v_z + w' r
   }
 }
 

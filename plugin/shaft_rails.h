@@ -18,6 +18,11 @@
 // HeightDrivenRail is a RailExcitation: at time t the car is at z(t) with speed
 // v_z(t) (a TripProfile), and roller i sees x_ri = r(z + h_i) and
 // v_ri = r'(z + h_i) v_z, so the excitation follows the speed.
+// With a dwell, the rail's offsets are faded in over the first dwell by
+// w(t) = (1 - cos(pi t / dwell)) / 2, slowly against the car's modes, so the
+// car rests on its rollers in static equilibrium when the motion starts (a
+// step onto the offsets at t = 0 would ring the lightly damped car for tens of
+// seconds). From the motion's start on, w = 1.
 
 #include <array>
 #include <cstdint>

@@ -23,8 +23,9 @@ std::shared_ptr<const ShaftRails> shaft(const std::string& spec, double H = 400,
   return make_shaft_rails(spec, c);
 }
 
-TripProfile trip(double H, TripDirection dir, double V = 10) {
+TripProfile trip(double H, TripDirection dir, double V = 10, double dwell = 0) {
   TripSpec s;
+  s.dwell_s = dwell;
   s.height_m = H;
   s.speed_mps = V;
   s.acceleration_mps2 = 1;
@@ -89,7 +90,8 @@ TEST(ShaftRails, ShaftSeedAloneFixesTheRails) {
 }
 
 TEST(ShaftRails, RailVelocityIsTheTimeDerivativeOfTheRailAtTheRoller) {
-  const HeightDrivenRail r(shaft("psd+joints", 100), trip(100, TripDirection::up, 6));
+  // the dwell's fade-in included
+  const HeightDrivenRail r(shaft("psd+joints", 100), trip(100, TripDirection::up, 6, 3));
   RailSample lo, mid, hi;
   const double dt = 1e-6;
   for (double t = 0.3; t < r.trip().duration_s(); t += 0.41) {
@@ -169,6 +171,20 @@ TEST(ShaftRails, WhiteNoiseIsNotAMapAndIsRefused) {
     EXPECT_NE(std::string(e.what()).find("--rail white"), std::string::npos) << e.what();
   }
   EXPECT_THROW(shaft("joints:length=-1"), InputError);
+}
+
+TEST(ShaftRails, DwellFadesTheRailInAndTheMotionStartsOnTheFullRail) {
+  const HeightDrivenRail r(shaft("psd", 50), trip(50, TripDirection::up, 4, 2));
+  double x, slope;
+  r.rails().at(0, 2.0, x, slope);  // roller 1 of the car at the bottom landing
+  RailSample s;
+  r.at(0, s);
+  EXPECT_EQ(s.x[0], 0);
+  r.at(1, s);
+  EXPECT_NEAR(s.x[0], 0.5 * x, 1e-15);  // w(dwell / 2) = 1/2
+  r.at(2, s);
+  EXPECT_NEAR(s.x[0], x, 1e-15);
+  EXPECT_NEAR(s.v[0], 0, 1e-15);
 }
 
 TEST(ShaftRails, TripLongerThanTheShaftIsRefused) {
