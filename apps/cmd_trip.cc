@@ -1,6 +1,7 @@
 // elevsim trip: a whole trip through the shaft on a jerk-limited profile, and
 // its ride report (ISO 18738-1 over the motion and the constant-speed region).
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <iostream>
 
@@ -101,10 +102,12 @@ int run(const TripArgs& a) {
 
   std::vector<std::string> engine_warnings;
   const auto wall0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
   Table ts = simulate_controller(engine, controller.get(), *rail, a.control, a.seed, trip.duration_s(),
                                  "simulating the trip", a.sample_rate_hz,
                                  [&](SimulationOptions& so) { so.warnings = &engine_warnings; });
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;  // the process's CPU time
   // the car's height, speed and acceleration along the shaft
   std::vector<double> z, vz, az;
   for (double t : ts.column("t")) {
@@ -149,6 +152,7 @@ int run(const TripArgs& a) {
   report["seed"] = a.seed;
   report["rail_joints_m"] = {{"left", rail->rails().joints(0)}, {"right", rail->rails().joints(1)}};
   report["simulation_wall_s"] = wall_s;
+  report["simulation_cpu_s"] = cpu_s;
   report["engine_warnings"] = engine_warnings;
   if (!prepared.empty()) report["controller_preparation"] = prepared;
   report["control"] = control_settings_json(a.control, engine);
@@ -179,7 +183,7 @@ int run(const TripArgs& a) {
   if (!figures) std::cerr << "elevsim: gnuplot not found: PNG figures skipped\n";
   out.commit();
   print_report(report["ride"]);
-  std::printf("simulated %.2f s of trip in %.2f s wall\n", trip.duration_s(), wall_s);
+  std::printf("simulated %.2f s of trip in %.2f s wall (%.2f s CPU)\n", trip.duration_s(), wall_s, cpu_s);
   std::printf("wrote %s/{timeseries.csv, trip.json, metrics.json%s}\n", a.out.c_str(),
               figures ? ", trip_profile.png, floor_vs_height.png, spectrogram.png" : "");
   return 0;

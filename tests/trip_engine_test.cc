@@ -21,8 +21,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-TripSpec trip_spec(double H, double V) {
+TripSpec trip_spec(double H, double V, double dwell = 0) {
   TripSpec s;
+  s.dwell_s = dwell;
   s.height_m = H;
   s.speed_mps = V;
   s.acceleration_mps2 = 1;
@@ -76,7 +77,8 @@ ENGINE_TEST(Trip, TwentyMetreTripRunsEndToEndWithTheRailReadAtEachRollersHeight)
 
 ENGINE_TEST(Trip, JointsEveryFiveMetresAtTenMetresPerSecondGiveTheTwoHertzLineAndItsHarmonic) {
   const EngineModel e = EngineModel::load("", {"light"});
-  const auto rail = make_trip_rail("joints:length=5,kink_mean=1e-4", trip_spec(400, 10), e.parameters().h, 1);
+  // the rail faded in over a 5 s dwell: the car starts at rest on it
+  const auto rail = make_trip_rail("joints:length=5,kink_mean=2e-4", trip_spec(400, 10, 5), e.parameters().h, 1);
   const Table ts = simulate_trip(e, *rail);
   const TripProfile& p = rail->trip();
   ASSERT_NEAR(p.cruise_end_s() - p.cruise_start_s(), 400.0 / 10 - 10 - 1 / 1.5, 1e-9);
@@ -84,10 +86,16 @@ ENGINE_TEST(Trip, JointsEveryFiveMetresAtTenMetresPerSecondGiveTheTwoHertzLineAn
   const auto lines = joint_lines(ts.column("a_floor"), 1000, p.cruise_start_s(), p.cruise_end_s(), 10, 5, 2);
   ASSERT_EQ(lines.size(), 2u);
   const double df = 1000.0 / 8192;
-  for (const JointLine& l : lines) {
-    EXPECT_NEAR(l.peak_hz, 2.0 * l.harmonic, df) << "harmonic " << l.harmonic;
-    EXPECT_GT(l.peak_psd, 20 * l.background_psd) << "harmonic " << l.harmonic;
-  }
+  for (const JointLine& l : lines) EXPECT_NEAR(l.peak_hz, 2.0 * l.harmonic, df) << "harmonic " << l.harmonic;
+  // the line stands far above its neighbourhood; the harmonic (1/4 of the
+  // fundamental's amplitude in the rail, less after the car) clearly too
+  EXPECT_GT(lines[0].peak_psd, 50 * lines[0].background_psd);
+  EXPECT_GT(lines[1].peak_psd, 3 * lines[1].background_psd);
+  // without the common kink the joints are pulses of random sign: no line
+  const auto random = make_trip_rail("joints:length=5", trip_spec(400, 10, 5), e.parameters().h, 1);
+  const Table tr = simulate_trip(e, *random);
+  const auto none = joint_lines(tr.column("a_floor"), 1000, p.cruise_start_s(), p.cruise_end_s(), 10, 5, 1);
+  EXPECT_LT(none[0].peak_psd, 0.1 * lines[0].peak_psd);
 }
 
 struct Result {
