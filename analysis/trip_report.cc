@@ -139,6 +139,31 @@ bool plot_trip_figures(const Table& ts, const TripTimes& times, const std::vecto
   height[1].xrange = std::make_pair(zmid - 10, zmid + 10);
   plot_png(height, staged("floor_vs_height.png"), 1100, 340);
 
+  // spectrum of the constant-speed region, the joint lines k V / L marked
+  const size_t c0 = static_cast<size_t>(std::lround(times.cruise_start_s * fs));
+  const size_t c1 = std::min(a.size(), static_cast<size_t>(std::lround(times.cruise_end_s * fs)));
+  if (c1 > c0 + 1024) {
+    WelchOptions wo;
+    wo.segment = opt.welch_segment;
+    const Spectrum sp = welch_psd(std::vector<double>(a.begin() + c0, a.begin() + c1), fs, wo);
+    double top = 0;
+    for (size_t k = 0; k < sp.f_hz.size(); ++k)
+      if (sp.f_hz[k] <= 20) top = std::max(top, sp.psd[k]);
+    char head[200];
+    std::snprintf(head, sizeof head, "PSD of %s at constant speed (%.2f-%.2f s, V = %.3g m/s; Welch, %d-sample Hann segments) - ",
+                  opt.column.c_str(), times.cruise_start_s, times.cruise_end_s, V, opt.welch_segment);
+    Panel p{head + title, "f (Hz)", "PSD ((m/s^2)^2/Hz)", false, true, std::make_pair(0.0, 20.0),
+            {{"PSD", sp.f_hz, sp.psd}}};
+    if (opt.joint_length_m > 0) {
+      std::vector<double> fk;
+      for (int k = 1; k <= opt.harmonics; ++k) fk.push_back(k * V / opt.joint_length_m);
+      char label[80];
+      std::snprintf(label, sizeof label, "k V / L, k = 1..%d (L = %g m)", opt.harmonics, opt.joint_length_m);
+      p.series.push_back({label, fk, std::vector<double>(fk.size(), 3 * top), "impulses lc rgb '#888888' dt 2"});
+    }
+    plot_png({p}, staged("constant_speed_spectrum.png"), 1100, 380);
+  }
+
   // spectrogram of the floor acceleration with the lines k v_z / L
   const int frame = static_cast<int>(std::lround(4.096 * fs)), step = static_cast<int>(std::lround(0.128 * fs));
   if (a.size() >= static_cast<size_t>(frame)) {

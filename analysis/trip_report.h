@@ -54,7 +54,8 @@ std::vector<JointLine> joint_lines(const std::vector<double>& x, double fs_hz, d
 // "joint_lines": [...]} (the table needs columns t and opt.column; uniform sampling)
 nlohmann::json trip_ride_report(const Table& ts, const TripTimes& times, const TripReportOptions& opt);
 
-// trip_profile.png, floor_vs_height.png, spectrogram.png into `dir` (the table
+// trip_profile.png, floor_vs_height.png, constant_speed_spectrum.png and
+// spectrogram.png through `staged` (the table
 // needs t, z, v_z, a_z and opt.column); joints: shaft heights of the joints of
 // each rail (m). Returns false when gnuplot is not installed.
 bool plot_trip_figures(const Table& ts, const TripTimes& times, const std::vector<std::vector<double>>& joints,

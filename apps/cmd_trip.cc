@@ -185,7 +185,7 @@ int run(const TripArgs& a) {
   print_report(report["ride"]);
   std::printf("simulated %.2f s of trip in %.2f s wall (%.2f s CPU)\n", trip.duration_s(), wall_s, cpu_s);
   std::printf("wrote %s/{timeseries.csv, trip.json, metrics.json%s}\n", a.out.c_str(),
-              figures ? ", trip_profile.png, floor_vs_height.png, spectrogram.png" : "");
+              figures ? ", trip_profile.png, floor_vs_height.png, constant_speed_spectrum.png, spectrogram.png" : "");
   return 0;
 }
 
