@@ -43,8 +43,12 @@ std::string TripSpec::validate() const {
       return std::string(k.name) + "=" + number(v) + " must be " + (k.positive ? "positive" : "non-negative") +
              " (" + k.unit + ")";
   }
-  // bounds that keep a record in memory: a shaft of 10 km, a trip of a day
+  // physical ranges, which also keep the record in memory and the closed forms finite
   if (height_m > 1e4) return "height=" + number(height_m) + " is above 10000 (m)";
+  if (speed_mps < 1e-3 || speed_mps > 100) return "speed=" + number(speed_mps) + " is outside 0.001..100 (m/s)";
+  if (acceleration_mps2 < 1e-3 || acceleration_mps2 > 100)
+    return "acceleration=" + number(acceleration_mps2) + " is outside 0.001..100 (m/s^2)";
+  if (jerk_mps3 < 1e-3 || jerk_mps3 > 1000) return "jerk=" + number(jerk_mps3) + " is outside 0.001..1000 (m/s^3)";
   if (dwell_s > 3600) return "dwell=" + number(dwell_s) + " is above 3600 (s)";
   return "";
 }
@@ -88,6 +92,10 @@ TripSpec parse_trip_spec(const std::string& text) {
     if (!seen[i])
       throw std::invalid_argument(std::string("needs ") + kKeys[i].name + "=" + "VALUE (" + kKeys[i].unit + ")");
   if (const std::string e = spec.validate(); !e.empty()) throw std::invalid_argument(e);
+  const TripProfile p(spec);
+  if (!(p.motion_time_s() <= 3600))
+    throw std::invalid_argument("the trip would take " + number(p.motion_time_s()) +
+                                " s (at most 3600 s): raise speed, acceleration or jerk, or lower height");
   return spec;
 }
 

@@ -168,6 +168,9 @@ TEST(TripSpec, ErrorsNameTheKeyAndItsUnit) {
   EXPECT_NE(parse_error("height=400,speed=10,acceleration=1,jerk").find("'jerk' is not KEY=VALUE"), std::string::npos);
   EXPECT_NE(parse_error("height=nan,speed=10,acceleration=1,jerk=1").find("height=nan is not a number (m)"),
             std::string::npos);
+  EXPECT_NE(parse_error("height=400,speed=1e-300,acceleration=1,jerk=1").find("outside 0.001..100 (m/s)"),
+            std::string::npos);
+  EXPECT_NE(parse_error("height=10000,speed=0.002,acceleration=1,jerk=1").find("at most 3600 s"), std::string::npos);
 }
 
 }  // namespace
