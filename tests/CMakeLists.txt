@@ -25,6 +25,7 @@ add_executable(elevsim_unit_tests
   indicators_test.cc
   rail_profile_test.cc
   shaft_rails_test.cc
+  trip_report_test.cc
   csv_table_test.cc
   seed_statistics_test.cc
   ride_quality_test.cc
