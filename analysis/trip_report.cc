@@ -150,7 +150,8 @@ bool plot_trip_figures(const Table& ts, const TripTimes& times, const std::vecto
     for (size_t k = 0; k < sp.f_hz.size(); ++k)
       if (sp.f_hz[k] <= 20) top = std::max(top, sp.psd[k]);
     char head[200];
-    std::snprintf(head, sizeof head, "PSD of %s at constant speed (%.2f-%.2f s, V = %.3g m/s; Welch, %d-sample Hann segments) - ",
+    std::snprintf(head, sizeof head,
+                  "PSD of %s at constant speed (%.2f-%.2f s, V = %.3g m/s; Welch, %d-sample Hann segments) - ",
                   opt.column.c_str(), times.cruise_start_s, times.cruise_end_s, V, opt.welch_segment);
     Panel p{head + title, "f (Hz)", "PSD ((m/s^2)^2/Hz)", false, true, std::make_pair(0.0, 20.0),
             {{"PSD", sp.f_hz, sp.psd}}};

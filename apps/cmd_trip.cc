@@ -45,10 +45,12 @@ double joint_length(const ShaftRails& s) {
 }
 
 void print_report(const nlohmann::json& r) {
+  const double lowpass = r["lowpass_hz"].get<double>();
+  const std::string band = lowpass > 0 ? ", low-pass " + std::to_string(lowpass) + " Hz" : "";
   std::printf("ride quality (ISO 18738-1: %s-weighted lateral floor acceleration%s; limits %s: max pk-pk %.2f, "
               "A95 %.2f m/s^2):\n",
               r["weighting"].get<std::string>().c_str(),
-              r["lowpass_hz"].get<double>() > 0 ? (", low-pass " + std::to_string(r["lowpass_hz"].get<double>()) + " Hz").c_str() : "",
+              band.c_str(),
               r["limits"]["source"].get<std::string>().c_str(), r["limits"]["max_pk_pk_m_s2"].get<double>(),
               r["limits"]["a95_pk_pk_m_s2"].get<double>());
   std::printf("  %-16s %9s %9s %14s %14s %10s\n", "region", "from (s)", "to (s)", "max pk-pk", "A95 pk-pk", "verdict");

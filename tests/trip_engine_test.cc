@@ -62,7 +62,12 @@ ENGINE_TEST(Trip, TwentyMetreTripRunsEndToEndWithTheRailReadAtEachRollersHeight)
   // a 20 m trip at V = 10 m/s never cruises: the constant-speed region is empty and not measured
   Table with = ts;
   std::vector<double> z, v, a;
-  for (double tt : t) z.push_back(rail->trip().at(tt).z), v.push_back(rail->trip().at(tt).v), a.push_back(rail->trip().at(tt).a);
+  for (double tt : t) {
+    const TripState s = rail->trip().at(tt);
+    z.push_back(s.z);
+    v.push_back(s.v);
+    a.push_back(s.a);
+  }
   with.add("z", z);
   with.add("v_z", v);
   with.add("a_z", a);
