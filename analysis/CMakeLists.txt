@@ -16,6 +16,7 @@ add_library(elevsim_analysis STATIC
   spectrogram.cc
   gnuplot_heatmap.cc
   trip_report.cc
+  band_rms.cc
 )
 target_include_directories(elevsim_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(elevsim_analysis PUBLIC Eigen3::Eigen PkgConfig::FFTW3 nlohmann_json::nlohmann_json)

@@ -16,6 +16,7 @@
 #include "apps/flag_checks.h"
 #include "controllers/controller_registry.h"
 #include "plugin/engine_simulation.h"
+#include "plugin/learned_rail_map.h"
 #include "plugin/shaft_rails.h"
 
 namespace elevsim {
@@ -33,6 +34,7 @@ struct TripArgs {
   std::string controller = "passive";
   double sample_rate_hz = 1000;
   double lowpass_hz = 0;
+  bool learn_map = false;  // --learn-map
   ControlOptions control;
   PreparationOptions prep;
   std::string out = "elevsim-trip";
@@ -171,6 +173,12 @@ int run(const TripArgs& a) {
   for (const auto& c : ts.names) cols[c] = c == "z" ? "m" : c == "v_z" ? "m/s" : timeseries_unit(c);
   metrics["timeseries_units"] = cols;
 
+  if (a.learn_map) {  // the map the car learns from its own measurements, against the shaft's truth
+    const RailMapEstimate learned = learn_rail_map(ts, engine.parameters());
+    report["learned_map"] = rail_map_error(learned, rail->rails());
+    report["learned_map"]["from"] = "gaps, tilt, centre accelerometer, actuator forces (noise-free record)";
+    write_file_atomically(out.staged("rail_map_learned.csv"), to_csv(rail_map_table(learned)));
+  }
   write_file_atomically(out.staged("timeseries.csv"), to_csv(ts));
   write_file_atomically(out.staged("trip.json"), report.dump(2) + "\n");
   write_file_atomically(out.staged("metrics.json"), metrics.dump(2) + "\n");
@@ -185,6 +193,13 @@ int run(const TripArgs& a) {
   if (!figures) std::cerr << "elevsim: gnuplot not found: PNG figures skipped\n";
   out.commit();
   print_report(report["ride"]);
+  if (a.learn_map)
+    for (const char* side : {"left", "right"})
+      for (const auto& b : report["learned_map"][side])
+        std::printf("  learned map, %s rail, wavelengths %g-%g m: error %.3g m RMS of a %.3g m RMS rail (%.1f%%)\n",
+                    side, b["wavelength_m"][0].get<double>(), b["wavelength_m"][1].get<double>(),
+                    b["error_rms_m"].get<double>(), b["rail_rms_m"].get<double>(),
+                    100 * b["relative_error"].get<double>());
   std::printf("simulated %.2f s of trip in %.2f s wall (%.2f s CPU)\n", trip.duration_s(), wall_s, cpu_s);
   std::printf("wrote %s/{timeseries.csv, trip.json, metrics.json%s}\n", a.out.c_str(),
               figures ? ", trip_profile.png, floor_vs_height.png, constant_speed_spectrum.png, spectrogram.png" : "");
@@ -226,6 +241,10 @@ Command add_trip_command(CLI::App& app) {
   sub->add_option("--weights", a->prep.weights_file,
                   "ga-lqr: LQR weights file (ga_lqr_weights.json; default: tune them first)")
       ->check(CLI::ExistingFile);
+  sub->add_flag("--learn-map", a->learn_map,
+               "also learn the rail map from the car's measurements (gaps, tilt, accelerometer, forces, through the "
+               "analytic car): DIR/rail_map_learned.csv (height_m, left_m, right_m) and its error against the shaft "
+               "per wavelength band in trip.json's learned_map");
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   return {sub, [a] { return run(*a); }};
 }

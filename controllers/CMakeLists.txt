@@ -26,6 +26,7 @@ add_library(elevsim_controllers STATIC
   ga_lqr_tuning.cc
   riccati.cc
   trip_profile.cc
+  rail_map_estimator.cc
 )
 target_include_directories(elevsim_controllers PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(elevsim_controllers PUBLIC Eigen3::Eigen ${SLICOT_LIBRARY} Pagmo::pagmo)

@@ -14,6 +14,7 @@ add_library(elevsim_plugin STATIC
   rail_csv.cc
   rail_spec.cc
   shaft_rails.cc
+  learned_rail_map.cc
   engine_model.cc
   plant_perturbation.cc
   controller_host.cc

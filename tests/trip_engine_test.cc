@@ -13,6 +13,7 @@
 #include "analysis/trip_report.h"
 #include "controllers/passive_controller.h"
 #include "plugin/engine_simulation.h"
+#include "plugin/learned_rail_map.h"
 #include "plugin/shaft_rails.h"
 #include "tests/mujoco_fixture.h"
 
@@ -103,6 +104,28 @@ ENGINE_TEST(Trip, JointsEveryFiveMetresAtTenMetresPerSecondGiveTheTwoHertzLineAn
   EXPECT_LT(none[0].peak_psd, 0.1 * lines[0].peak_psd);
 }
 
+ENGINE_TEST(Trip, RailMapLearnedFromTheCarsMeasurementsMatchesTheShaftWithinAFewPercent) {
+  const EngineModel e = EngineModel::load("", {"light"});
+  TripSpec spec = trip_spec(100, 10, 3);
+  const auto rail = make_trip_rail("psd+joints:kink_mean=2e-4", spec, e.parameters().h, 4);
+  Table ts = simulate_trip(e, *rail);
+  std::vector<double> z, v;
+  for (double t : ts.column("t")) z.push_back(rail->trip().at(t).z), v.push_back(rail->trip().at(t).v);
+  ts.add("z", z);
+  ts.add("v_z", v);
+  // learned from gaps, tilt, the accelerometer and the forces; the truth only compared
+  const RailMapEstimate learned = learn_rail_map(ts, e.parameters());
+  const auto err = rail_map_error(learned, rail->rails());
+  EXPECT_LT(err["heights_m"][0].get<double>(), 0.0);    // from the bottom rollers at the bottom landing
+  EXPECT_GT(err["heights_m"][1].get<double>(), 100.0);  // to the top rollers at the top
+  for (const char* side : {"left", "right"}) {
+    ASSERT_EQ(err[side].size(), 4u);
+    EXPECT_LT(err[side][1]["relative_error"].get<double>(), 0.02) << side << " 1-5 m";
+    EXPECT_LT(err[side][3]["relative_error"].get<double>(), 0.03) << side << " 0.2-20 m";
+    EXPECT_GT(err[side][3]["rail_rms_m"].get<double>(), 5e-5) << side;
+  }
+}
+
 struct Result {
   int status;
   std::string output;
@@ -127,8 +150,8 @@ fs::path scratch(const std::string& name) {
 
 TEST(TripCli, ShortTripWritesTheRecordAndTheReport) {
   const fs::path out = scratch("short");
-  const Result r = run("trip --trip height=20,speed=10,acceleration=1,jerk=1.5,direction=down,dwell=1 --out " +
-                       out.string());
+  const Result r = run("trip --trip height=20,speed=10,acceleration=1,jerk=1.5,direction=down,dwell=1 --learn-map "
+                       "--out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream csv(out / "timeseries.csv");
   std::string header;
@@ -142,6 +165,8 @@ TEST(TripCli, ShortTripWritesTheRecordAndTheReport) {
   EXPECT_TRUE(j["ride"]["whole_motion"]["measured"].get<bool>());
   EXPECT_TRUE(j["ride"]["whole_motion"]["assessment"].contains("max_pk_pk_ok"));
   EXPECT_TRUE(fs::exists(out / "metrics.json"));
+  EXPECT_TRUE(fs::exists(out / "rail_map_learned.csv"));
+  EXPECT_EQ(j["learned_map"]["left"].size(), 4u);
   EXPECT_NE(r.output.find("whole_motion"), std::string::npos) << r.output;
   fs::remove_all(out);
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "analysis/band_rms.h"
 #include "analysis/ride_regions.h"
 #include "analysis/spectrogram.h"
 #include "analysis/trip_report.h"
@@ -73,6 +74,19 @@ TEST(Spectrogram, RidgeFollowsALinearChirp) {
     EXPECT_NEAR(s.f_hz[best], 1 + 0.5 * s.t_s[i], 1.5 * df) << "frame at " << s.t_s[i] << " s";
   }
   EXPECT_THROW(spectrogram(std::vector<double>(100, 0.0), fs, 1024, 256), std::invalid_argument);
+}
+
+TEST(BandRms, SineOfOneWavelengthFallsInItsBandAlone) {
+  // 2e-4 m at a 2.5 m wavelength plus 5e-5 m at 0.5 m, 100 m at 1 cm: RMS a / sqrt(2) in each band
+  const double ds = 0.01;
+  std::vector<double> x(10000);
+  for (size_t k = 0; k < x.size(); ++k)
+    x[k] = 2e-4 * std::sin(2 * kPi * k * ds / 2.5) + 5e-5 * std::cos(2 * kPi * k * ds / 0.5) + 1e-3;
+  const auto r = band_rms(x, ds, {{1, 5}, {0.2, 1}, {5, 20}, {0.2, 20}});
+  EXPECT_NEAR(r[0], 2e-4 / std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(r[1], 5e-5 / std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(r[2], 0, 1e-9);  // the mean is removed
+  EXPECT_NEAR(r[3], std::hypot(2e-4, 5e-5) / std::sqrt(2.0), 1e-9);
 }
 
 }  // namespace
