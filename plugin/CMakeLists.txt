@@ -13,6 +13,8 @@ add_library(elevsim_plugin STATIC
   rail_generators.cc
   rail_csv.cc
   rail_spec.cc
+  shaft_rails.cc
+  learned_rail_map.cc
   engine_model.cc
   plant_perturbation.cc
   controller_host.cc

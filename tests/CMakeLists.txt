@@ -16,6 +16,7 @@ add_executable(elevsim_controller_tests
   sensor_set_test.cc
   ga_smc_test.cc
   design_basis_test.cc
+  trip_profile_test.cc
 )
 target_link_libraries(elevsim_controller_tests PRIVATE elevsim_controllers GTest::gtest_main)
 gtest_discover_tests(elevsim_controller_tests DISCOVERY_TIMEOUT 60)
@@ -25,6 +26,8 @@ gtest_discover_tests(elevsim_controller_tests DISCOVERY_TIMEOUT 60)
 add_executable(elevsim_unit_tests
   indicators_test.cc
   rail_profile_test.cc
+  shaft_rails_test.cc
+  trip_report_test.cc
   csv_table_test.cc
   seed_statistics_test.cc
   ride_quality_test.cc
@@ -53,6 +56,7 @@ add_executable(elevsim_engine_tests
   render_test.cc
   mujoco_fixture_test.cc
   case_pipeline_test.cc
+  trip_engine_test.cc
 )
 target_compile_definitions(elevsim_engine_tests PRIVATE
   ELEVSIM_BIN="$<TARGET_FILE:elevsim>" ELEVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
