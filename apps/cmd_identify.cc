@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "analysis/atomic_output.h"
 #include "analysis/csv_table.h"
@@ -15,6 +16,7 @@
 #include "apps/common_options.h"
 #include "apps/controller_preparation.h"
 #include "apps/progress_bar.h"
+#include "controllers/actuator_model_completion.h"
 #include "controllers/lifted_identification.h"
 #include "controllers/modal_analysis.h"
 #include "plugin/identification_experiment.h"
@@ -28,6 +30,7 @@ struct IdentifyArgs {
   RailOptions rail;
   ExperimentOptions exp;
   std::string inputs = "u,xr";
+  std::string experiment = "exact";  // --experiment (plugin/identification_experiment.h)
   std::string p = "auto";
   int order = 0;
   int block_rows = 20;
@@ -51,6 +54,7 @@ struct Records {
   nlohmann::json validation;
   std::string describe;
   double car_mass_kg = 0, car_inertia_kgm2 = 0;  // the engine car's (0 for recorded data)
+  std::optional<CarParameters> car;     // the engine car's (the analytic structure for parked and moving)
   double record_sample_time_s = 0.001;  // the samples each identification sample averages (s)
   int decimation = 1;                   // how many of them (1: point samples of a record)
 };
@@ -70,6 +74,14 @@ std::vector<double> col(const Eigen::MatrixXd& M, int c, long from = 0) {
 
 Records engine_records(IdentifyArgs& a, ProgressBar& bar) {
   const EngineModel engine = load_engine(a.car);
+  a.exp.experiment = parse_experiment(a.experiment);
+  const ExperimentEntry& ex = experiment_entry(a.exp.experiment);
+  if (!ex.rail_measured) {
+    if (a.inputs_given && a.inputs != "u")
+      throw InputError("--inputs " + a.inputs + ": the " + ex.name + " experiment's inputs are the forces u alone "
+                       "(the rail is " + (ex.rail_moves ? "not measured" : "still") + ")");
+    a.inputs = "u";
+  }
   if (a.inputs != "u,xr" && a.inputs != "xr,u" && a.inputs != "u" && a.inputs != "xr")
     throw InputError("--inputs: use u,xr (forces and rail, default), u or xr");
   a.exp.forces = a.inputs.find('u') != std::string::npos;
@@ -79,10 +91,11 @@ Records engine_records(IdentifyArgs& a, ProgressBar& bar) {
   if (!(a.warmup_s >= 0 && a.warmup_s + 5 < a.validation_duration_s))
     throw InputError("--validation-duration must exceed --warmup by at least 5 s");
 
-  std::printf("elevsim identify: %s car, %s excitation %.0f N, %g s at dt %g s, inputs %s, sensor noise x%g\n",
-              a.car.load.load.c_str(), a.exp.excite.c_str(), a.exp.amplitude_n, a.exp.duration_s, a.exp.dt,
-              a.inputs.c_str(), a.exp.noise_scale);
+  std::printf("elevsim identify: %s car, %s experiment, %s excitation %.0f N, %g s at dt %g s, inputs %s, sensor "
+              "noise x%g\n", a.car.load.load.c_str(), ex.name, a.exp.excite.c_str(), a.exp.amplitude_n,
+              a.exp.duration_s, a.exp.dt, a.inputs.c_str(), a.exp.noise_scale);
   Records r;
+  r.car = engine.parameters();
   r.car_mass_kg = engine.parameters().m_c;
   r.car_inertia_kgm2 = engine.parameters().I_c;
   const auto rail_train = build_rail(a.rail, engine, a.exp.duration_s);
@@ -162,6 +175,9 @@ TimeBase time_base(const IdentifyArgs& a, const Table& t) {
 // a recorded CSV: the first part trains, the last `holdout` validates; the
 // identified model runs free over the whole record and is scored on the holdout
 Records data_records(const IdentifyArgs& a) {
+  if (a.experiment != IdentifyArgs{}.experiment)
+    throw InputError("--experiment is for the engine experiment; a record's inputs and outputs are its columns "
+                     "(--inputs, --outputs)");
   if (!a.inputs_given || a.data_outputs.empty())
     throw InputError("--data needs --inputs COLS and --outputs COLS (comma-separated column names)");
   if (!(a.holdout > 0 && a.holdout < 1)) throw InputError("--holdout must be in (0, 1)");
@@ -274,6 +290,24 @@ int run(IdentifyArgs a) {
   const Eigen::VectorXd fit_sub = fit_percent(from_row(valid.Y, rec.eval_from), from_row(y_sub, rec.eval_from));
   const Eigen::VectorXd fit_ls = fit_percent(from_row(valid.Y, rec.eval_from), from_row(y_ls, rec.eval_from));
 
+  // parked, moving: the model IM-SMC takes (x_c and the rail's columns added), checked on what the
+  // simulation knows and the car does not (the true rail and x_c of the validation run)
+  std::optional<CompletedModel> completed;
+  Eigen::VectorXd fit_completed;
+  const ExperimentEntry& ex = experiment_entry(a.data.empty() ? a.exp.experiment : Experiment::Exact);
+  if (!ex.rail_measured) {
+    try {
+      completed = complete_for_im_smc(real.model, train.output_names, *rec.car);
+    } catch (const std::exception& e) {
+      throw InputError(std::string("--experiment ") + ex.name + ": the identified model cannot be completed for "
+                       "im-smc: " + e.what());
+    }
+    Eigen::MatrixXd Fc(valid.F.rows(), 8), Yc(valid.Y.rows(), ny + 1);
+    Fc << valid.F, valid.rail_unmeasured;
+    Yc << valid.x_c_unmeasured, valid.Y;
+    fit_completed = fit_percent(from_row(Yc, rec.eval_from), from_row(completed->model.simulate(Fc), rec.eval_from));
+  }
+
   // Table 1 of the paper: indicators of the car acceleration, measured and identified
   int ia = 0;  // the car acceleration: a_com when there is one, else the first output
   for (size_t o = 0; o < train.output_names.size(); ++o)
@@ -286,6 +320,10 @@ int run(IdentifyArgs a) {
   bar.update(1.0);
 
   nlohmann::json j;
+  j["experiment"] = {{"name", ex.name}, {"description", a.data.empty() ? ex.help : "a record (--data)"},
+                     {"inputs", train.input_names}, {"outputs", train.output_names},
+                     {"rail", !a.data.empty() ? "as recorded" : ex.rail_measured ? "measured input"
+                                                : ex.rail_moves ? "unmeasured input" : "still"}};
   j["p"] = p;
   j["inputs"] = train.input_names;
   j["outputs"] = train.output_names;
@@ -306,13 +344,27 @@ int run(IdentifyArgs a) {
   j["validation"] = rec.validation;
   j["table1_column"] = train.output_names[ia];
   j["table1"] = {{"measured", to_json(measured)}, {"identified", to_json(identified)}};
+  if (completed)
+    j["completed_for_im_smc"] = {
+        {"outputs", completed->outputs},
+        {"inputs", {"u1", "u2", "u3", "u4", "xr1", "xr2", "xr3", "xr4"}},
+        {"x_c", "C_a Ac^-2: the double integral of a_com"},
+        {"rail_columns", "the analytic model's rail path mapped by the T that takes its actuator path onto the "
+                         "identified one"},
+        {"rail_map_residual", completed->rail_map_residual},
+        {"x_c_direct_residual", completed->x_c_direct_residual},
+        {"fit_percent_with_true_rail", fits(fit_completed, completed->outputs)}};
 
   nlohmann::json model;
   model["format"] = "elevsim-identified-model-1";
   model["dt_s"] = train.dt;
   model["p"] = p;
-  model["inputs"] = train.input_names;
-  model["outputs"] = train.output_names;
+  // parked, moving: state_space is the completed model (what --identified gives im-smc); the identified
+  // actuator path alone is identified_state_space
+  const DiscreteStateSpace& written = completed ? completed->model : real.model;
+  model["experiment"] = ex.name;
+  model["inputs"] = completed ? j["completed_for_im_smc"]["inputs"] : nlohmann::json(train.input_names);
+  model["outputs"] = completed ? completed->outputs : train.output_names;
   model["load"] = a.data.empty() ? a.car.load.load : "recorded: " + a.data;
   // the engine experiment averages 1 ms samples over each dt, a record decimated by --dt its own samples; a
   // record at its own sample time is taken as point samples
@@ -323,9 +375,15 @@ int run(IdentifyArgs a) {
     model["car_mass_kg"] = rec.car_mass_kg;  // the car the model describes (for --adapt)
     model["car_inertia_kgm2"] = rec.car_inertia_kgm2;
   }
-  model["state_space"] = {{"A", matrix_json(real.model.A)}, {"B", matrix_json(real.model.B)}, {"C", matrix_json(real.model.C)},
-                          {"D", matrix_json(real.model.D)}};
-  model["hankel_toeplitz"] = {{"Theta", matrix_json(lifted.Theta())}, {"Xi", matrix_json(lifted.Xi())}, {"Dp", matrix_json(lifted.Dp())}};
+  model["state_space"] = {{"A", matrix_json(written.A)}, {"B", matrix_json(written.B)}, {"C", matrix_json(written.C)},
+                          {"D", matrix_json(written.D)}};
+  if (completed)
+    model["identified_state_space"] = {{"inputs", train.input_names}, {"outputs", train.output_names},
+                                       {"A", matrix_json(real.model.A)}, {"B", matrix_json(real.model.B)},
+                                       {"C", matrix_json(real.model.C)}, {"D", matrix_json(real.model.D)}};
+  const HankelToeplitzModel written_lifted = completed ? HankelToeplitzModel::from_state_space(written, p) : lifted;
+  model["hankel_toeplitz"] = {{"Theta", matrix_json(written_lifted.Theta())}, {"Xi", matrix_json(written_lifted.Xi())},
+                              {"Dp", matrix_json(written_lifted.Dp())}};
 
   write_file_atomically(out.staged("identification.json"), j.dump(2) + "\n");
   write_file_atomically(out.staged("identified_model.json"), model.dump() + "\n");
@@ -352,6 +410,13 @@ int run(IdentifyArgs a) {
               "Eq.15 baseline");
   for (int o = 0; o < ny; ++o)
     std::printf("  %-12s %12.2f %14.2f\n", train.output_names[o].c_str(), fit_sub(o), fit_ls(o));
+  if (completed) {
+    std::printf("  completed for im-smc (x_c from a_com, rail columns from the analytic structure; rail map residual "
+                "%.3g), fit with the true rail, %%:", completed->rail_map_residual);
+    for (size_t o = 0; o < completed->outputs.size(); ++o)
+      std::printf(" %s %.2f", completed->outputs[o].c_str(), fit_completed(o));
+    std::printf("\n");
+  }
   std::printf("  Table 1, %s (FP per Hz):\n  %-14s %10s %10s %12s %10s %14s\n", train.output_names[ia].c_str(), "",
               "Max", "Rms", "FB (Hz)", "FP", "FP at (Hz)");
   for (const auto& [name, ind] : {std::pair{"measured", measured}, std::pair{"identified", identified}})
@@ -370,6 +435,10 @@ Command add_identify_command(CLI::App& app) {
                   "model (guide-shoe actuators + rail), validated by a free run on a fresh experiment");
   add_car_options(*sub, a->car);
   add_rail_options(*sub, a->rail);
+  sub->add_option("--experiment", a->experiment, "the experiment: " + experiment_names() + ". exact: inputs u and "
+                  "the exact rail xr, outputs with x_c; parked: the car at a landing, inputs u, outputs theta, a_com, "
+                  "theta_ddot (what a car measures); moving: the same while the car travels, the rail unmeasured")
+      ->capture_default_str();
   sub->add_option("--excite", a->exp.excite, "actuator excitation: prbs (+-amplitude, 20 ms holds) or multisine "
                                              "(0.2-40 Hz)")
       ->check(CLI::IsMember({"prbs", "multisine"}))

@@ -8,6 +8,7 @@
 #include "analysis/input_error.h"
 #include "apps/flag_checks.h"
 #include "controllers/im_smc_parameters.h"
+#include "plugin/identification_experiment.h"
 
 namespace elevsim {
 
@@ -122,6 +123,17 @@ void add_control_options(CLI::App& app, ControlOptions& o) {
                                                          "control sample, at most 0.01)")
       ->check(within(0, 0.01, "m"))
       ->capture_default_str();
+  app.add_option("--experiment", o.experiment, "im-smc: the identification experiment of its model: " +
+                                             experiment_names() + " (docs/identification.md)")
+      ->check([](const std::string& v) {
+        try {
+          parse_experiment(v);
+          return std::string();
+        } catch (const std::exception& e) {
+          return std::string(e.what());
+        }
+      })
+      ->capture_default_str();
   app.add_option("--actuator-lag", o.actuator_lag_s, "first-order time constant of the guide-shoe actuators (s)")
       ->check(non_negative("s"))
       ->capture_default_str();
@@ -175,6 +187,9 @@ void check_controller_flags(const std::vector<std::string>& names, const Control
   if (o.adapt == "on" && !any(&ControllerEntry::supports_adaptation))
     throw InputError("--adapt on is for " + one_of(controllers_where(&ControllerEntry::supports_adaptation)) +
                      ": name one with " + flag);
+  if (o.experiment != ControlOptions{}.experiment && !any(&ControllerEntry::needs_identified_model))
+    throw InputError("--experiment is for " + one_of(controllers_where(&ControllerEntry::needs_identified_model)) +
+                     ": name one with " + flag);
   if (o.smc.find("map_feedforward") != std::string::npos && !any(&ControllerEntry::uses_rail_map))
     throw InputError("--smc map_feedforward is for " + one_of(controllers_where(&ControllerEntry::uses_rail_map)) +
                      ": name one with " + flag);
@@ -224,6 +239,7 @@ nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel&
           {"delay_s", o.delay_s},
           {"actuator_lag_s", o.actuator_lag_s},
           {"adapt", o.adapt},
+          {"identification_experiment", o.experiment},
           {"rail_map_shift_s", o.rail_map_shift_s},
           {"rail_map_error_m", o.rail_map_error_m},
           {"force_limit_n", engine.parameters().u_max[0]}};

@@ -38,6 +38,7 @@ struct ControlOptions {
   std::string adapt = "off";  // --adapt: IM-SMC estimates the car's mass and inertia online
   double rail_map_shift_s = RailMapOptions{}.shift_s;  // im-smc-map: the map's registration error, as a time (s)
   double rail_map_error_m = RailMapOptions{}.error_m;  // im-smc-map: the map's own error (m RMS per sample)
+  std::string experiment = "exact";  // --experiment: IM-SMC's identification experiment (plugin/identification_experiment.h)
 };
 
 void add_car_options(CLI::App& app, CarOptions& o);

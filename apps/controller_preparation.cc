@@ -5,6 +5,7 @@
 
 #include "analysis/input_error.h"
 #include "apps/progress_bar.h"
+#include "controllers/actuator_model_completion.h"
 #include "controllers/control_design_model.h"
 #include "controllers/lifted_identification.h"
 #include "plugin/engine_simulation.h"
@@ -227,10 +228,15 @@ ControllerSetup prepare_controller(const std::string& name, const EngineModel& e
     }
   } else if (entry.needs_identified_model) {
     if (!prep.identified_file.empty()) {
+      if (control.experiment != ControlOptions{}.experiment)
+        throw InputError("--experiment " + control.experiment + " is for the identification im-smc runs itself; "
+                         "--identified gives the model (its identified_model.json names its experiment)");
       load_identified_model(prep.identified_file, s);
       report["identified_from"] = prep.identified_file;
     } else {
       ExperimentOptions e;
+      e.experiment = parse_experiment(control.experiment);  // parked, moving: the actuator path alone
+      e.rail = experiment_entry(e.experiment).rail_measured;
       e.seed = rail.seed + 2000;
       e.gap_outputs = true;  // the gap sensors a car with active guides carries
       e.dt = 0.002;          // 5 ms block means blur the roller band the law acts in (docs/control.md)
@@ -251,10 +257,19 @@ ControllerSetup prepare_controller(const std::string& name, const EngineModel& e
       bar.update(1.0);
       s.identified = real.model;
       s.identified_outputs = d.output_names;
+      nlohmann::json completion;
+      if (!e.rail) {  // x_c and the rail's columns added (controllers/actuator_model_completion.h)
+        const CompletedModel c = complete_for_im_smc(real.model, d.output_names, engine.parameters());
+        s.identified = c.model;
+        s.identified_outputs = c.outputs;
+        completion = {{"rail_map_residual", c.rail_map_residual}, {"x_c_direct_residual", c.x_c_direct_residual}};
+      }
       s.smc.model_mass_kg = engine.parameters().m_c;
       s.smc.model_inertia_kgm2 = engine.parameters().I_c;
-      report["identified"] = {{"experiment_seed", e.seed}, {"duration_s", e.duration_s}, {"dt_s", d.dt},
-                              {"order", real.model.A.rows()}};
+      report["identified"] = {{"experiment", experiment_entry(e.experiment).name}, {"inputs", d.input_names},
+                              {"outputs", d.output_names}, {"experiment_seed", e.seed},
+                              {"duration_s", e.duration_s}, {"dt_s", d.dt}, {"order", real.model.A.rows()}};
+      if (!completion.is_null()) report["identified"]["completed_for_im_smc"] = completion;
     }
   }
   return s;

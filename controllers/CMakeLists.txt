@@ -20,6 +20,7 @@ add_library(elevsim_controllers STATIC
   model_resampling.cc
   car_body_estimator.cc
   load_correction.cc
+  actuator_model_completion.cc
   im_smc_controller.cc
   im_smc_parameters.cc
   online_identifier.cc

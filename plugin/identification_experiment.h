@@ -4,10 +4,18 @@
 // sensors record the outputs, sensor noise is added, and the record is reduced
 // to the identification sample time by block averaging.
 //
-// Inputs f: the actuator forces u1..u4 (N) and the rail displacements at the
-// rollers xr1..xr4 (m), so that the rail is a known input, not an unmodelled
-// disturbance (a rail map, as some commercial systems record); either group
-// may be left out. Outputs: the paper's Y = [x_c, theta, a_com, theta_ddot].
+// Three experiments (docs/identification.md, "Experiments"):
+//   exact:  inputs the actuator forces u1..u4 (N) and the rail displacements at
+//           the rollers xr1..xr4 (m), a known input (a rail map, as some
+//           commercial systems record; either group may be left out);
+//           outputs the paper's Y = [x_c, theta, a_com, theta_ddot];
+//   parked: the car stands at a landing (the rail does not move), the
+//           actuators excite it; inputs u1..u4, outputs only what a car
+//           measures: [theta, a_com, theta_ddot] (no x_c);
+//   moving: the car travels on the rail while the actuators excite it; the
+//           rail is an unmeasured input; inputs u1..u4, the same outputs.
+// a_com is x_c'' at the centre of mass: the accelerometer's reading with the
+// tilt's gravity term removed (a_com_sensor + g theta, as IM-SMC's observer forms it).
 // Sensor noise (white, RMS at the 1 kHz record, times --noise-scale):
 //   x_c 1e-6 m, theta 1e-6 rad, a_com 3e-3 m/s^2, theta_ddot 3e-3 rad/s^2.
 
@@ -21,14 +29,31 @@
 
 namespace elevsim {
 
+enum class Experiment { Exact, Parked, Moving };
+
+// the one list of experiments: name and help line
+struct ExperimentEntry {
+  Experiment experiment;
+  const char* name;
+  const char* help;
+  bool rail_moves;     // the car travels on the rail
+  bool rail_measured;  // the rail at the rollers is an input of the model
+};
+const std::vector<ExperimentEntry>& experiment_entries();
+const ExperimentEntry& experiment_entry(Experiment e);
+// throws InputError naming `flag` and the choices
+Experiment parse_experiment(const std::string& name, const std::string& flag = "--experiment");
+std::string experiment_names();  // "exact, parked or moving"
+
 struct ExperimentOptions {
+  Experiment experiment = Experiment::Exact;
   std::string excite = "prbs";  // prbs or multisine
   double amplitude_n = 100;     // excitation amplitude (N), inside the force limit
   double duration_s = 60;
   double dt = 0.005;            // identification sample time (s), a multiple of 1 ms
   uint64_t seed = 1;            // excitation and noise seed
   double noise_scale = 1;       // 0: no sensor noise
-  bool forces = true, rail = true;
+  bool forces = true, rail = true;  // exact: which input groups (parked and moving: u alone)
   bool gap_outputs = false;     // also record the four gap sensors (outputs gap1..gap4)
 };
 
@@ -36,11 +61,18 @@ struct ExperimentData {
   Eigen::MatrixXd F, Y, Y_clean;  // samples x inputs, samples x outputs (noisy and noise-free)
   std::vector<std::string> input_names, output_names, output_units;
   double dt = 0;
+  Experiment experiment = Experiment::Exact;
+  // what the car does not measure (parked, moving), block means kept only to
+  // check the model a simulation allows: the rail at the rollers xr1..xr4 (m)
+  // and x_c (m), noise-free
+  Eigen::MatrixXd rail_unmeasured;
+  Eigen::VectorXd x_c_unmeasured;
 };
 
 // sensor noise of one 1 kHz sample: x_c (m), theta (rad), a_com (m/s^2), theta'' (rad/s^2), gaps (m)
 inline const double kSensorNoiseRms[5] = {1e-6, 1e-6, 3e-3, 3e-3, 2.2e-6};
 
+// parked: `rail` is not played (the car stands still); moving and exact play it
 ExperimentData run_identification_experiment(const EngineModel& engine, const RailExcitation& rail,
                                              const ExperimentOptions& opt);
 

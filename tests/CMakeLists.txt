@@ -14,6 +14,7 @@ add_executable(elevsim_controller_tests
   skyhook_test.cc
   control_test.cc
   sensor_set_test.cc
+  actuator_model_completion_test.cc
 )
 target_link_libraries(elevsim_controller_tests PRIVATE elevsim_controllers GTest::gtest_main)
 gtest_discover_tests(elevsim_controller_tests DISCOVERY_TIMEOUT 60)
@@ -47,6 +48,7 @@ add_executable(elevsim_engine_tests
   benchmark_mismatch_test.cc
   sweep_resume_test.cc
   identify_time_base_test.cc
+  identification_experiment_test.cc
   render_test.cc
   mujoco_fixture_test.cc
 )

@@ -1,0 +1,130 @@
+// The model IM-SMC takes from a parked or moving experiment: x_c and the rail
+// columns added to an identified actuator path. On the analytic car, seen in
+// other state coordinates, both must come back as the analytic model's own.
+#include "controllers/actuator_model_completion.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "controllers/car_state_space.h"
+#include "controllers/discretization.h"
+#include "tests/test_parameters.h"
+
+namespace elevsim {
+namespace {
+
+constexpr double kDt = 0.002;  // IM-SMC's identification sample time (s)
+
+// the analytic car with the rail input x_r alone: z' = z - G_v x_r turns
+// [x_r; v_r] into B_r = A G_v + G_x, D_r = C G_v (exact, not an approximation)
+struct Analytic {
+  DiscreteStateSpace u_path, full;  // inputs u; inputs [u, x_r]
+};
+Analytic analytic(const CarParameters& p, const std::vector<Output>& outputs) {
+  const StateSpace c = make_state_space(p, outputs);
+  const Eigen::MatrixXd Gv = c.B_rail.rightCols(4);
+  Eigen::MatrixXd B(kStates, 8), D(outputs.size(), 8);
+  B << c.B_u, c.A * Gv + c.B_rail.leftCols(4);
+  D << c.D_u, c.C * Gv + c.D_rail.leftCols(4);
+  const ZohSystem z = discretize_zoh(c.A, B, kDt);
+  Analytic a;
+  a.full = {z.Ad, z.Bd, c.C, D, kDt};
+  a.u_path = {z.Ad, z.Bd.leftCols(4), c.C, D.leftCols(4), kDt};
+  return a;
+}
+
+// the same model in other coordinates x' = S x
+DiscreteStateSpace transformed(const DiscreteStateSpace& m, uint64_t seed) {
+  std::mt19937_64 g(seed);
+  std::normal_distribution<double> nd(0, 1);
+  Eigen::MatrixXd S = Eigen::MatrixXd::Identity(m.A.rows(), m.A.rows());
+  for (int i = 0; i < S.rows(); ++i)
+    for (int j = 0; j < S.cols(); ++j) S(i, j) += 0.3 * nd(g);
+  const Eigen::MatrixXd Si = S.inverse();
+  return {S * m.A * Si, S * m.B, m.C * Si, m.D, m.dt};
+}
+
+// the largest Markov-parameter error of `got` against `want` over 2 s, relative to the largest of `want`
+double markov_error(const DiscreteStateSpace& got, const DiscreteStateSpace& want, int row_got, int row_want,
+                    int col0, int cols) {
+  const int count = static_cast<int>(2.0 / kDt);
+  const auto hg = got.markov(count), hw = want.markov(count);
+  double err = 0, size = 0;
+  for (int k = 0; k < count; ++k) {
+    err = std::max(err, (hg[k].block(row_got, col0, 1, cols) - hw[k].block(row_want, col0, 1, cols)).norm());
+    size = std::max(size, hw[k].block(row_want, col0, 1, cols).norm());
+  }
+  return err / size;
+}
+
+const std::vector<Output> kWithXc = {Output::CarDisplacement, Output::Tilt, Output::CarAcceleration,
+                                     Output::TiltAcceleration};
+const std::vector<std::string> kMeasured = {"theta", "a_com", "theta_ddot"};
+
+TEST(ActuatorModelCompletion, AnalyticActuatorPathInOtherCoordinatesGivesTheAnalyticXcAndRailPath) {
+  // the car's measured outputs (theta, a_com, theta_ddot) from u alone, all 12
+  // states, in coordinates of their own: the completed model's x_c and its rail
+  // columns must be the analytic model's. 1e-6: the matrix logarithm and the
+  // least squares of T in double precision; a wrong structure (a rail entering
+  // where u does, x_c as one integral) is off by order 1.
+  const Analytic a = analytic(test::table2(), kWithXc);
+  DiscreteStateSpace id = transformed(a.u_path, 7);
+  id.C = id.C.bottomRows(3).eval();  // no x_c
+  id.D = id.D.bottomRows(3).eval();
+  const CompletedModel c = complete_for_im_smc(id, kMeasured, test::table2());
+  ASSERT_EQ(c.outputs, (std::vector<std::string>{"x_c", "theta", "a_com", "theta_ddot"}));
+  ASSERT_EQ(c.model.B.cols(), 8);
+  EXPECT_LT(c.rail_map_residual, 1e-9);
+  EXPECT_LT(c.x_c_direct_residual, 1e-6);
+  for (int o = 0; o < 4; ++o) {
+    EXPECT_LT(markov_error(c.model, a.full, o, o, 0, 4), 1e-6) << "u -> " << c.outputs[o];
+    EXPECT_LT(markov_error(c.model, a.full, o, o, 4, 4), 1e-6) << "x_r -> " << c.outputs[o];
+  }
+}
+
+TEST(ActuatorModelCompletion, ObservablePartOfOrderEightGivesTheAnalyticRailPath) {
+  // what the subspace step finds from body outputs: the observable part, order
+  // 8 (two roller modes put no force on the car). T is then 8 x 12, exact.
+  const Analytic a = analytic(test::table2(), kWithXc);
+  DiscreteStateSpace body = a.u_path;
+  body.C = body.C.bottomRows(3).eval();
+  body.D = body.D.bottomRows(3).eval();
+  const DiscreteStateSpace id = transformed(body.observable_part(), 11);
+  ASSERT_EQ(id.A.rows(), 8);
+  const CompletedModel c = complete_for_im_smc(id, kMeasured, test::table2());
+  EXPECT_LT(c.rail_map_residual, 1e-9);
+  for (int o = 0; o < 4; ++o) {
+    EXPECT_LT(markov_error(c.model, a.full, o, o, 0, 4), 1e-6) << "u -> " << c.outputs[o];
+    EXPECT_LT(markov_error(c.model, a.full, o, o, 4, 4), 1e-6) << "x_r -> " << c.outputs[o];
+  }
+}
+
+TEST(ActuatorModelCompletion, AnotherCarsStructureLeavesAResidual) {
+  // T from the analytic structure of a car that is not the identified one
+  // (twice the contact stiffness): the fit cannot be exact, and says so
+  const Analytic a = analytic(test::table2(), kWithXc);
+  DiscreteStateSpace id = a.u_path;
+  id.C = id.C.bottomRows(3).eval();
+  id.D = id.D.bottomRows(3).eval();
+  CarParameters other = test::table2();
+  other.k2.fill(2 * 6.71e4);
+  EXPECT_GT(complete_for_im_smc(id, kMeasured, other).rail_map_residual, 1e-3);
+}
+
+TEST(ActuatorModelCompletion, RefusesAModelWithTheRailOrWithoutTheAcceleration) {
+  const Analytic a = analytic(test::table2(), kWithXc);
+  DiscreteStateSpace id = a.full;
+  id.C = id.C.bottomRows(3).eval();
+  id.D = id.D.bottomRows(3).eval();
+  EXPECT_THROW(complete_for_im_smc(id, kMeasured, test::table2()), std::invalid_argument);  // 8 inputs
+  DiscreteStateSpace u = a.u_path;
+  EXPECT_THROW(complete_for_im_smc(u, {"x_c", "theta", "a_com", "theta_ddot"}, test::table2()),
+               std::invalid_argument);  // x_c already there
+  u.C = u.C.bottomRows(3).eval();
+  u.D = u.D.bottomRows(3).eval();
+  EXPECT_THROW(complete_for_im_smc(u, {"theta", "a_floor", "theta_ddot"}, test::table2()), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace elevsim

@@ -1,0 +1,166 @@
+// The experiments a real car allows (elevsim identify --experiment parked|moving):
+// the car parked at a landing or travelling, the actuators exciting it, the
+// outputs only what a car measures. The parked experiment's actuator path is
+// checked against the analytic model of the engine's own car.
+#include "plugin/identification_experiment.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <sys/wait.h>
+
+#include <complex>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "analysis/input_error.h"
+#include "controllers/actuator_model_completion.h"
+#include "controllers/car_state_space.h"
+#include "controllers/lifted_identification.h"
+#include "controllers/modal_analysis.h"
+#include "tests/mujoco_fixture.h"
+
+namespace elevsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kMeasured = {"theta", "a_com", "theta_ddot"};
+
+// |G(j 2 pi f)| of the sum of the four forces (N) to a_com (m/s^2): analytic, continuous
+double analytic_gain(const StateSpace& ss, double f) {
+  const std::complex<double> s(0, 2 * M_PI * f);
+  const Eigen::MatrixXcd G = ss.C * (s * Eigen::MatrixXcd::Identity(kStates, kStates) - ss.A).inverse() * ss.B_u + ss.D_u;
+  return std::abs(G.row(0).sum());
+}
+
+// the same of an identified discrete model (output row `o`), at z = exp(j 2 pi f dt)
+double identified_gain(const DiscreteStateSpace& m, int o, double f) {
+  const std::complex<double> z = std::exp(std::complex<double>(0, 2 * M_PI * f * m.dt));
+  const long n = m.A.rows();
+  const Eigen::MatrixXcd G = m.C * (z * Eigen::MatrixXcd::Identity(n, n) - m.A).inverse() * m.B + m.D;
+  return std::abs(G.row(o).sum());
+}
+
+ENGINE_TEST(IdentificationExperiment, ParkedActuatorPathHasTheHeavyCarsAnalyticModesAndGain) {
+  const EngineModel heavy = EngineModel::load("", {"heavy"});
+  ExperimentOptions e;
+  e.experiment = Experiment::Parked;
+  e.rail = false;
+  e.duration_s = 60;
+  e.seed = 3;
+  RailContext rc;
+  rc.duration_s = 61;
+  const auto rail = make_rail("white", rc);  // handed over, and not played: the car is parked
+  const ExperimentData d = run_identification_experiment(heavy, *rail, e);
+  ASSERT_EQ(d.input_names, (std::vector<std::string>{"u1", "u2", "u3", "u4"}));
+  ASSERT_EQ(d.output_names, kMeasured);  // no x_c
+  EXPECT_EQ(d.rail_unmeasured.cwiseAbs().maxCoeff(), 0.0);  // the rail stood still
+  EXPECT_GT(d.x_c_unmeasured.cwiseAbs().maxCoeff(), 1e-6);  // the car moved
+
+  const Realisation r = identify_realisation(d.F, d.Y, d.dt, d.input_names, {});
+  EXPECT_EQ(r.model.A.rows(), 8);
+  // the car body's lateral and rocking modes (analytic heavy car: 1.318 and 1.703 Hz) within 1%
+  const StateSpace an = make_state_space(heavy.parameters(), {Output::CarAcceleration});
+  const std::vector<Mode> am = continuous_modes(an.A), im = discrete_modes(r.model.A, d.dt);
+  ASSERT_GE(im.size(), 2u);
+  for (int i = 0; i < 2; ++i) EXPECT_NEAR(im[i].frequency_hz / am[i].frequency_hz, 1.0, 0.01) << "mode " << i;
+  // the gain from the summed force to a_com off the resonances: 5% (the block means of 5 ms
+  // lower it by less than 0.5% up to 10 Hz; the engine's contact is the analytic one's)
+  for (double f : {0.5, 3.0, 10.0}) {
+    const double ga = analytic_gain(an, f), gi = identified_gain(r.model, 1, f);
+    EXPECT_NEAR(gi / ga, 1.0, 0.05) << f << " Hz: analytic " << ga << ", identified " << gi;
+  }
+  // completed for im-smc with the engine car's own analytic structure: T maps it closely
+  const CompletedModel c = complete_for_im_smc(r.model, d.output_names, heavy.parameters());
+  EXPECT_LT(c.rail_map_residual, 0.05);
+}
+
+ENGINE_TEST(IdentificationExperiment, MovingCarKeepsTheRailAsAnUnmeasuredInput) {
+  const EngineModel light = EngineModel::load("");
+  ExperimentOptions e;
+  e.experiment = Experiment::Moving;
+  e.rail = false;
+  e.duration_s = 20;
+  RailContext rc;
+  rc.duration_s = 21;
+  const auto rail = make_rail("white", rc);
+  const ExperimentData d = run_identification_experiment(light, *rail, e);
+  EXPECT_EQ(d.input_names.size(), 4u);
+  EXPECT_EQ(d.output_names, kMeasured);
+  EXPECT_GT(d.rail_unmeasured.cwiseAbs().maxCoeff(), 1e-5);  // the rail ran, unmeasured
+  // an exact experiment's inputs cannot be asked of it
+  e.rail = true;
+  EXPECT_THROW(run_identification_experiment(light, *rail, e), InputError);
+}
+
+struct Result {
+  int status;
+  std::string output;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(ELEVSIM_BIN) + " " + args + " 2>&1";
+  Result r{0, ""};
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[4096];
+  while (size_t k = fread(buf, 1, sizeof buf, p)) r.output.append(buf, k);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("elevsim_experiment_" + std::to_string(getpid()) + "_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+ENGINE_TEST(IdentificationExperiment, IdentifyNamesTheExperimentAndWritesAModelImSmcTakes) {
+  const fs::path out = scratch("parked");
+  const Result r = run("identify --experiment parked --duration 30 --validation-duration 20 --warmup 5 --out " +
+                       out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto j = nlohmann::json::parse(std::ifstream(out / "identification.json"));
+  EXPECT_EQ(j["experiment"]["name"], "parked");
+  EXPECT_EQ(j["experiment"]["rail"], "still");
+  EXPECT_EQ(j["experiment"]["inputs"], (std::vector<std::string>{"u1", "u2", "u3", "u4"}));
+  EXPECT_EQ(j["experiment"]["outputs"], kMeasured);
+  EXPECT_EQ(j["outputs"], kMeasured);
+  EXPECT_FALSE(j["fit_percent"].contains("x_c"));
+  // the actuator path of a parked car fits its validation run closely
+  for (const auto& name : kMeasured) EXPECT_GT(j["fit_percent"][name].get<double>(), 90) << name;
+  const auto m = nlohmann::json::parse(std::ifstream(out / "identified_model.json"));
+  EXPECT_EQ(m["experiment"], "parked");
+  EXPECT_EQ(m["inputs"].size(), 8u);  // completed: u1..u4, xr1..xr4
+  EXPECT_EQ(m["outputs"][0], "x_c");
+  EXPECT_EQ(m["identified_state_space"]["inputs"].size(), 4u);
+  // x_c, the double integral of a_com, against the engine's x_c of the validation run
+  EXPECT_GT(j["completed_for_im_smc"]["fit_percent_with_true_rail"]["x_c"].get<double>(), 90);
+
+  // the same model drives im-smc (--identified), and the exact experiment stays the default
+  const fs::path run_out = scratch("parked_run");
+  const Result rr = run("run --controller im-smc --duration 3 --identified " + (out / "identified_model.json").string() +
+                        " --out " + run_out.string());
+  EXPECT_EQ(rr.status, 0) << rr.output;
+  fs::remove_all(out);
+  fs::remove_all(run_out);
+}
+
+ENGINE_TEST(IdentificationExperiment, BadExperimentFlagsAreRefused) {
+  const fs::path out = scratch("refused");
+  auto refused = [&](const std::string& args, const std::string& fragment) {
+    const Result r = run(args + " --out " + out.string());
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(fragment), std::string::npos) << args << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  };
+  refused("identify --experiment standing", "--experiment: 'standing' is not an experiment (exact, parked or moving)");
+  refused("identify --experiment moving --inputs u,xr", "the moving experiment's inputs are the forces u alone");
+  refused("run --controller passive --experiment parked --duration 1", "--experiment is for im-smc");
+}
+
+}  // namespace
+}  // namespace elevsim
