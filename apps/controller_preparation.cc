@@ -250,6 +250,7 @@ ControllerSetup prepare_controller(const std::string& name, const EngineModel& e
       try {
         RealisationOptions ro;
         if (s.smc.adapt) ro.order = 12;  // the load correction needs the physical coordinates (docs/control.md)
+        if (!e.rail) ro.order = 12;  // with the gaps every mode is seen; an unmeasured rail blurs the drop
         real = identify_realisation(d.F, d.Y, d.dt, d.input_names, ro);
       } catch (const IdentificationError& err) {
         throw InputError(std::string("identification for im-smc failed: ") + err.what());

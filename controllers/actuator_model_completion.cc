@@ -46,10 +46,7 @@ CompletedModel complete_for_im_smc(const DiscreteStateSpace& id, const std::vect
   const Eigen::VectorXd w1 = lut.solve(Ca.transpose());
   const Eigen::RowVectorXd Cxc = lut.solve(w1).transpose();
 
-  // a velocity that jumps with u (C_x Bc), against the acceleration over one sample (C_x Ac Bc dt)
   CompletedModel out;
-  const double a_from_u = (w1.transpose() * cm.Bc).norm() * id.dt;
-  out.x_c_direct_residual = a_from_u > 0 ? (Cxc * cm.Bc).norm() / a_from_u : 0;
 
   // the analytic car: actuator path and the rail path of x_r alone (state shift z' = z - G_v x_r)
   const StateSpace an = make_state_space(p, {Output::CarAcceleration, Output::TiltAcceleration});
@@ -73,7 +70,18 @@ CompletedModel complete_for_im_smc(const DiscreteStateSpace& id, const std::vect
   m.B.resize(n, 8);
   m.B << id.B, T * zr.Bd;
   m.C.resize(ny + 1, n);
-  m.C << Cxc, id.C;
+  if (opt.x_c_from == ModelCompletionOptions::XcFrom::AnalyticStructure) {
+    // x_c of the analytic model carried by T: C_x T = e_xc in least squares (minimum norm)
+    const StateSpace ax = make_state_space(p, {Output::CarDisplacement});
+    const Eigen::MatrixXd Tt = T.transpose();
+    m.C << Tt.completeOrthogonalDecomposition().solve(ax.C.transpose()).transpose(), id.C;
+  } else {
+    m.C << Cxc, id.C;
+  }
+  // a velocity that jumps with u (C_x Bc), against the acceleration over one sample (C_x Ac Bc dt)
+  const Eigen::RowVectorXd Cx = m.C.row(0);
+  const double a_from_u = (Cx * cm.Ac * cm.Bc).norm() * id.dt;
+  out.x_c_direct_residual = a_from_u > 0 ? (Cx * cm.Bc).norm() / a_from_u : 0;
   m.D = Eigen::MatrixXd::Zero(ny + 1, 8);
   m.D.block(1, 0, ny, 4) = id.D;
   // the rail's direct part C G_v: only the accelerations see it (positions and gaps do not)

@@ -8,22 +8,24 @@
 // (Eqs. 17-18), the rail's input matrix B_r as its observer's process noise.
 // They are added here, and the identified actuator path is kept as it is:
 //
-//  - x_c is the double integral of the car acceleration. A car on springs has
-//    an acceleration with a double zero at s = 0 (x_c'' = s^2 x_c), so with the
-//    identified continuous form (Ac, Bc) and a = C_a x + D_a u,
-//      x_c = C_a Ac^-2 x        (D = 0).
-//    It is exact when the identified path has that double zero; the residual
-//    |C_x Bc| (a velocity that would jump with u) is reported.
-//  - the rail columns come from the analytic model's structure (the rail acts
+//  - the rail columns and, by default, x_c come from the analytic model's structure (the rail acts
 //    on each roller through its contact spring and damper, Eq. 1), carried
 //    into the identified coordinates by the map T that takes the analytic
 //    actuator path onto the identified one, fitted on the impulse responses
 //    of the states over a horizon:
-//      T = argmin sum_k |A^k B_u - T Aa^k Ba_u|^2,   B_r = T Ba_r.
+//      T = argmin sum_k |A^k B_u - T Aa^k Ba_u|^2,   B_r = T Ba_r,
+//    and x_c's row C_x solves C_x T = e_xc (the analytic x_c) in least squares.
 //    The analytic rail input [x_r; v_r] is turned into one of x_r alone by the
 //    state shift z' = z - G_v x_r (Ba_r = Aa G_v + G_x, D_r = C G_v).
 //    T is exact when the identified model is a realisation of the analytic
 //    one; the relative residual of the fit says how far it is from that.
+//  - x_c may instead be the double integral of the car acceleration
+//    (XcFrom::AccelerationIntegral). A car on springs has an acceleration with
+//    a double zero at s = 0 (x_c'' = s^2 x_c), so with the identified
+//    continuous form (Ac, Bc) and a = C_a x + D_a u,  x_c = C_a Ac^-2 x (D = 0).
+//    It needs no analytic model, but it is exact only when the identified path
+//    has that double zero, which the data pin down poorly below the first mode;
+//    the residual |C_x Bc| (a velocity that would jump with u) is reported.
 
 #include <string>
 #include <vector>
@@ -35,6 +37,9 @@ namespace elevsim {
 
 struct ModelCompletionOptions {
   double horizon_s = 2.0;  // impulse responses fitted for T (s)
+  // x_c: the analytic model's x_c carried by T (C_x T = e_xc in least squares),
+  // or the double integral of a_com (C_a Ac^-2); see the header comment
+  enum class XcFrom { AnalyticStructure, AccelerationIntegral } x_c_from = XcFrom::AnalyticStructure;
 };
 
 struct CompletedModel {

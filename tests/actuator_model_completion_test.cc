@@ -72,14 +72,19 @@ TEST(ActuatorModelCompletion, AnalyticActuatorPathInOtherCoordinatesGivesTheAnal
   DiscreteStateSpace id = transformed(a.u_path, 7);
   id.C = id.C.bottomRows(3).eval();  // no x_c
   id.D = id.D.bottomRows(3).eval();
-  const CompletedModel c = complete_for_im_smc(id, kMeasured, test::table2());
-  ASSERT_EQ(c.outputs, (std::vector<std::string>{"x_c", "theta", "a_com", "theta_ddot"}));
-  ASSERT_EQ(c.model.B.cols(), 8);
-  EXPECT_LT(c.rail_map_residual, 1e-9);
-  EXPECT_LT(c.x_c_direct_residual, 1e-6);
-  for (int o = 0; o < 4; ++o) {
-    EXPECT_LT(markov_error(c.model, a.full, o, o, 0, 4), 1e-6) << "u -> " << c.outputs[o];
-    EXPECT_LT(markov_error(c.model, a.full, o, o, 4, 4), 1e-6) << "x_r -> " << c.outputs[o];
+  for (const auto from : {ModelCompletionOptions::XcFrom::AnalyticStructure,
+                          ModelCompletionOptions::XcFrom::AccelerationIntegral}) {
+    ModelCompletionOptions o;
+    o.x_c_from = from;
+    const CompletedModel c = complete_for_im_smc(id, kMeasured, test::table2(), o);
+    ASSERT_EQ(c.outputs, (std::vector<std::string>{"x_c", "theta", "a_com", "theta_ddot"}));
+    ASSERT_EQ(c.model.B.cols(), 8);
+    EXPECT_LT(c.rail_map_residual, 1e-9);
+    EXPECT_LT(c.x_c_direct_residual, 1e-6);
+    for (int o = 0; o < 4; ++o) {
+      EXPECT_LT(markov_error(c.model, a.full, o, o, 0, 4), 1e-6) << "u -> " << c.outputs[o];
+      EXPECT_LT(markov_error(c.model, a.full, o, o, 4, 4), 1e-6) << "x_r -> " << c.outputs[o];
+    }
   }
 }
 
