@@ -348,9 +348,9 @@ int run(IdentifyArgs a) {
     j["completed_for_im_smc"] = {
         {"outputs", completed->outputs},
         {"inputs", {"u1", "u2", "u3", "u4", "xr1", "xr2", "xr3", "xr4"}},
-        {"x_c", "C_a Ac^-2: the double integral of a_com"},
+        {"x_c", "the analytic model's x_c row mapped by T (C_x T = e_xc, least squares)"},
         {"rail_columns", "the analytic model's rail path mapped by the T that takes its actuator path onto the "
-                         "identified one"},
+                         "identified one (B_r = T Ba_r)"},
         {"rail_map_residual", completed->rail_map_residual},
         {"x_c_direct_residual", completed->x_c_direct_residual},
         {"fit_percent_with_true_rail", fits(fit_completed, completed->outputs)}};
@@ -411,8 +411,8 @@ int run(IdentifyArgs a) {
   for (int o = 0; o < ny; ++o)
     std::printf("  %-12s %12.2f %14.2f\n", train.output_names[o].c_str(), fit_sub(o), fit_ls(o));
   if (completed) {
-    std::printf("  completed for im-smc (x_c from a_com, rail columns from the analytic structure; rail map residual "
-                "%.3g), fit with the true rail, %%:", completed->rail_map_residual);
+    std::printf("  completed for im-smc (x_c and the rail columns from the analytic structure; T's residual %.3g), "
+                "fit with the true rail and x_c, %%:", completed->rail_map_residual);
     for (size_t o = 0; o < completed->outputs.size(); ++o)
       std::printf(" %s %.2f", completed->outputs[o].c_str(), fit_completed(o));
     std::printf("\n");
