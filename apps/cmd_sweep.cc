@@ -148,6 +148,7 @@ std::string run_case(const SweepCase& c, const SweepSpec& spec, const EngineMode
     control.noise_scale = c.noise_scale;
     control.actuator_lag_s = c.actuator_lag_s;
     control.adapt = c.adapt;
+    control.experiment = c.experiment;
     nlohmann::json prepared;
     const ControllerSetup setup = prepare_controller(c.controller, engine, control, rail, PreparationOptions{}, prepared);
     auto controller = build_controller(c.controller, engine, setup, PreparationOptions{});

@@ -7,6 +7,7 @@
 
 #include "analysis/input_error.h"
 #include "controllers/controller_registry.h"
+#include "plugin/identification_experiment.h"
 
 namespace elevsim {
 
@@ -78,12 +79,12 @@ SweepSpec read_sweep(const std::string& file) {
   if (!g) throw InputError(file + ": no [grid] table: name at least one list of values");
   static const std::vector<std::string> keys = {"load", "mass_kg", "speed_mps", "rail", "seed", "controller",
                                                 "force_limit_n", "actuator_lag_s", "noise", "noise_scale", "duration_s",
-                                                "adapt"};
+                                                "adapt", "experiment"};
   for (const auto& [k, v] : *g)
     if (std::find(keys.begin(), keys.end(), std::string(k.str())) == keys.end())
       throw InputError(where(file, v) + ": unknown key grid." + std::string(k.str()) +
                        " (load, mass_kg, speed_mps, rail, seed, controller, force_limit_n, actuator_lag_s, noise, noise_scale, "
-                       "duration_s, adapt)");
+                       "duration_s, adapt, experiment)");
   const auto loads = list<std::string>(*g, file, "load", {"light"});
   const auto masses = list<double>(*g, file, "mass_kg", {0.0});
   const auto speeds = list<double>(*g, file, "speed_mps", {4.0});
@@ -96,6 +97,7 @@ SweepSpec read_sweep(const std::string& file) {
   const auto noise_scales = list<double>(*g, file, "noise_scale", {1.0});
   const auto durations = list<double>(*g, file, "duration_s", {spec.duration_s});
   const auto adapts = list<std::string>(*g, file, "adapt", {"off"});
+  const auto experiments = list<std::string>(*g, file, "experiment", {"exact"});
   auto check = [&](bool ok, const char* key, const std::string& what) {
     if (!ok) throw InputError(where(file, *g->get(key)) + ": grid." + key + ": " + what);
   };
@@ -107,6 +109,10 @@ SweepSpec read_sweep(const std::string& file) {
   for (const auto& n : noises) check(n == "on" || n == "off", "noise", "'" + n + "' is not on or off");
   for (double x : noise_scales) check(x > 0, "noise_scale", "scales must be positive");
   for (const auto& a : adapts) check(a == "on" || a == "off", "adapt", "'" + a + "' is not on or off");
+  for (const auto& e : experiments)
+    check(std::any_of(experiment_entries().begin(), experiment_entries().end(),
+                      [&](const ExperimentEntry& x) { return e == x.name; }),
+          "experiment", "'" + e + "' is not " + experiment_names());
   for (double d : durations)
     check(d > spec.warmup_s, "duration_s", "durations must exceed sweep.warmup_s (s)");
   for (const auto& c : controllers) check(is_controller(c), "controller", "unknown controller '" + c + "'");
@@ -114,7 +120,8 @@ SweepSpec read_sweep(const std::string& file) {
   // the cases are held in memory: bound their number
   double combinations = 1;
   for (size_t n : {loads.size(), masses.size(), speeds.size(), rails.size(), seeds.size(), controllers.size(),
-                   limits.size(), lags.size(), noises.size(), noise_scales.size(), durations.size(), adapts.size()})
+                   limits.size(), lags.size(), noises.size(), noise_scales.size(), durations.size(), adapts.size(),
+                   experiments.size()})
     combinations *= n;
   if (combinations > kMaxSweepCases)
     throw InputError(file + ": the [grid] lists give " + num(combinations) + " combinations (at most " +
@@ -133,23 +140,25 @@ SweepSpec read_sweep(const std::string& file) {
                     for (double ns : noise_scales)
                       for (double dur : durations)
                         for (const auto& adapt : adapts)
-                          if (adapt == "off" || controller_entry(ctrl).supports_adaptation)
-                            spec.cases.push_back({id++, load, mass, speed, rail, seed, ctrl, limit, lag, noise, ns,
-                                                  dur, adapt});
+                          for (const auto& exp : experiments)
+                            if ((adapt == "off" || controller_entry(ctrl).supports_adaptation) &&
+                                (exp == "exact" || controller_entry(ctrl).needs_identified_model))
+                              spec.cases.push_back({id++, load, mass, speed, rail, seed, ctrl, limit, lag, noise, ns,
+                                                    dur, adapt, exp});
   return spec;
 }
 
 const std::vector<std::string>& sweep_parameter_columns() {
   static const std::vector<std::string> c = {"case", "load", "mass_kg", "speed_mps", "rail", "seed",
                                              "controller", "force_limit_n", "actuator_lag_s", "noise", "noise_scale",
-                                             "duration_s", "adapt"};
+                                             "duration_s", "adapt", "experiment"};
   return c;
 }
 
 std::vector<std::string> sweep_parameter_values(const SweepCase& c) {
   return {std::to_string(c.id), c.load,           num(c.mass_kg),        num(c.speed_mps), c.rail,
           std::to_string(c.seed), c.controller, num(c.force_limit_n), num(c.actuator_lag_s), c.noise,
-          num(c.noise_scale), num(c.duration_s), c.adapt};
+          num(c.noise_scale), num(c.duration_s), c.adapt, c.experiment};
 }
 
 }  // namespace elevsim

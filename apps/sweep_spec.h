@@ -21,6 +21,8 @@
 //   duration_s = [30.0]           # per-case simulated time (s) ([sweep] duration_s)
 //   adapt = ["off"]               # im-smc's online load estimate, on/off (["off"]); other
 //                                 # controllers get the "off" cases only
+//   experiment = ["exact"]        # im-smc's identification experiment: exact, parked or
+//                                 # moving (["exact"]); other controllers get "exact" only
 
 #include <cstdint>
 #include <string>
@@ -44,6 +46,7 @@ struct SweepCase {
   double noise_scale = 1;
   double duration_s = 30;  // simulated time (s)
   std::string adapt = "off";  // im-smc: --adapt
+  std::string experiment = "exact";  // im-smc: --experiment
 };
 
 struct SweepSpec {

@@ -165,5 +165,22 @@ ENGINE_TEST(IdentificationExperiment, BadExperimentFlagsAreRefused) {
   refused("run --controller passive --experiment parked --duration 3 --warmup 1", "--experiment is for im-smc");
 }
 
+ENGINE_TEST(IdentificationExperiment, SweepFilesSweepTheExperimentForImSmcAlone) {
+  const fs::path spec = scratch("experiment.toml"), out = scratch("sweep_experiment");
+  std::ofstream(spec) << "[sweep]\nduration_s = 12\n[grid]\ncontroller = [\"passive\", \"im-smc\"]\n"
+                         "experiment = [\"exact\", \"parked\"]\n";
+  const Result r = run("sweep " + spec.string() + " --dry-run --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("3 cases"), std::string::npos) << r.output;  // passive: exact only
+  EXPECT_NE(r.output.find(" im-smc 0 0.005 on 1 12 off parked"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find(" passive 0 0.005 on 1 12 off parked"), std::string::npos) << r.output;
+  std::ofstream(spec) << "[grid]\nexperiment = [\"standing\"]\n";
+  const Result bad = run("sweep " + spec.string() + " --dry-run --out " + out.string());
+  EXPECT_EQ(bad.status, 2) << bad.output;
+  EXPECT_NE(bad.output.find("grid.experiment: 'standing' is not exact, parked or moving"), std::string::npos)
+      << bad.output;
+  fs::remove(spec);
+}
+
 }  // namespace
 }  // namespace elevsim
