@@ -134,6 +134,11 @@ void add_control_options(CLI::App& app, ControlOptions& o) {
         }
       })
       ->capture_default_str();
+  app.add_option("--smc-model", o.smc_model, "im-smc: the identified model its law and observer are designed on: "
+                                             "subspace (PO-MOESP) or eq15 (the paper's Eq. 15 least squares, realised "
+                                             "by Ho-Kalman; docs/identification.md)")
+      ->check(CLI::IsMember({"subspace", "eq15"}))
+      ->capture_default_str();
   app.add_option("--actuator-lag", o.actuator_lag_s, "first-order time constant of the guide-shoe actuators (s)")
       ->check(non_negative("s"))
       ->capture_default_str();
@@ -186,6 +191,9 @@ void check_controller_flags(const std::vector<std::string>& names, const Control
   };
   if (o.adapt == "on" && !any(&ControllerEntry::supports_adaptation))
     throw InputError("--adapt on is for " + one_of(controllers_where(&ControllerEntry::supports_adaptation)) +
+                     ": name one with " + flag);
+  if (o.smc_model != ControlOptions{}.smc_model && !any(&ControllerEntry::needs_identified_model))
+    throw InputError("--smc-model is for " + one_of(controllers_where(&ControllerEntry::needs_identified_model)) +
                      ": name one with " + flag);
   if (o.experiment != ControlOptions{}.experiment && !any(&ControllerEntry::needs_identified_model))
     throw InputError("--experiment is for " + one_of(controllers_where(&ControllerEntry::needs_identified_model)) +
@@ -240,6 +248,7 @@ nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel&
           {"actuator_lag_s", o.actuator_lag_s},
           {"adapt", o.adapt},
           {"identification_experiment", o.experiment},
+          {"smc_model", o.smc_model},
           {"rail_map_shift_s", o.rail_map_shift_s},
           {"rail_map_error_m", o.rail_map_error_m},
           {"force_limit_n", engine.parameters().u_max[0]}};

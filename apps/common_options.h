@@ -39,6 +39,7 @@ struct ControlOptions {
   double rail_map_shift_s = RailMapOptions{}.shift_s;  // im-smc-map: the map's registration error, as a time (s)
   double rail_map_error_m = RailMapOptions{}.error_m;  // im-smc-map: the map's own error (m RMS per sample)
   std::string experiment = "exact";  // --experiment: IM-SMC's identification experiment (plugin/identification_experiment.h)
+  std::string smc_model = "subspace";  // --smc-model: IM-SMC on the subspace model or on the Eq. (15) model realised
 };
 
 void add_car_options(CLI::App& app, CarOptions& o);

@@ -8,6 +8,7 @@
 #include "controllers/actuator_model_completion.h"
 #include "controllers/control_design_model.h"
 #include "controllers/lifted_identification.h"
+#include "controllers/lifted_realisation.h"
 #include "plugin/engine_simulation.h"
 #include "plugin/identification_experiment.h"
 
@@ -228,8 +229,8 @@ ControllerSetup prepare_controller(const std::string& name, const EngineModel& e
     }
   } else if (entry.needs_identified_model) {
     if (!prep.identified_file.empty()) {
-      if (control.experiment != ControlOptions{}.experiment)
-        throw InputError("--experiment " + control.experiment + " is for the identification im-smc runs itself; "
+      if (control.experiment != ControlOptions{}.experiment || control.smc_model != ControlOptions{}.smc_model)
+        throw InputError("--experiment and --smc-model are for the identification im-smc runs itself; "
                          "--identified gives the model (its identified_model.json names its experiment)");
       load_identified_model(prep.identified_file, s);
       report["identified_from"] = prep.identified_file;
@@ -252,7 +253,17 @@ ControllerSetup prepare_controller(const std::string& name, const EngineModel& e
         if (s.smc.adapt) ro.order = 12;  // the load correction needs the physical coordinates (docs/control.md)
         if (!e.rail) ro.order = 12;  // with the gaps every mode is seen; an unmeasured rail blurs the drop
         real = identify_realisation(d.F, d.Y, d.dt, d.input_names, ro);
+        if (control.smc_model == "eq15") {  // the paper's Eq. (15) at p = 2 (p ny >= 12), realised (Ho-Kalman)
+          const HankelToeplitzModel ls = identify_lifted_ls(d.F, d.Y, d.input_names, {2, 0.0});
+          const Eigen::VectorXd sf = (d.F.colwise().squaredNorm() / d.F.rows()).cwiseSqrt().transpose();
+          const Eigen::VectorXd sy = (d.Y.colwise().squaredNorm() / d.Y.rows()).cwiseSqrt().transpose();
+          LiftedRealisationOptions lo;
+          lo.order = static_cast<int>(real.model.A.rows());
+          real.model = realise_lifted(ls, d.dt, sf, sy, lo).model;
+        }
       } catch (const IdentificationError& err) {
+        throw InputError(std::string("identification for im-smc failed: ") + err.what());
+      } catch (const std::invalid_argument& err) {
         throw InputError(std::string("identification for im-smc failed: ") + err.what());
       }
       bar.update(1.0);
@@ -267,7 +278,8 @@ ControllerSetup prepare_controller(const std::string& name, const EngineModel& e
       }
       s.smc.model_mass_kg = engine.parameters().m_c;
       s.smc.model_inertia_kgm2 = engine.parameters().I_c;
-      report["identified"] = {{"experiment", experiment_entry(e.experiment).name}, {"inputs", d.input_names},
+      report["identified"] = {{"experiment", experiment_entry(e.experiment).name}, {"model", control.smc_model},
+                              {"inputs", d.input_names},
                               {"outputs", d.output_names}, {"experiment_seed", e.seed},
                               {"duration_s", e.duration_s}, {"dt_s", d.dt}, {"order", real.model.A.rows()}};
       if (!completion.is_null()) report["identified"]["completed_for_im_smc"] = completion;

@@ -21,6 +21,7 @@ add_library(elevsim_controllers STATIC
   car_body_estimator.cc
   load_correction.cc
   actuator_model_completion.cc
+  lifted_realisation.cc
   im_smc_controller.cc
   im_smc_parameters.cc
   online_identifier.cc

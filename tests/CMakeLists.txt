@@ -15,6 +15,7 @@ add_executable(elevsim_controller_tests
   control_test.cc
   sensor_set_test.cc
   actuator_model_completion_test.cc
+  lifted_realisation_test.cc
 )
 target_link_libraries(elevsim_controller_tests PRIVATE elevsim_controllers GTest::gtest_main)
 gtest_discover_tests(elevsim_controller_tests DISCOVERY_TIMEOUT 60)
