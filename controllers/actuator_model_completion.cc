@@ -38,7 +38,7 @@ CompletedModel complete_for_im_smc(const DiscreteStateSpace& id, const std::vect
   if (name_index(outputs, "x_c") >= 0) throw std::invalid_argument("the model already has x_c");
   if (!(id.dt > 0)) throw std::invalid_argument("the model's sample time must be positive");
 
-  // x_c = C_a Ac^-2 x: the double integral of the acceleration
+  // x_c = C_a Ac^-2 x, the double integral of the acceleration (XcFrom::AccelerationIntegral)
   const ContinuousModel cm = to_continuous(id);
   const Eigen::RowVectorXd Ca = cm.C.row(ia);
   // Ac^T w = Ca^T gives w^T = Ca Ac^-1; twice, Ca Ac^-2
