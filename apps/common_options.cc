@@ -4,6 +4,7 @@
 
 #include "apps/flag_checks.h"
 #include "controllers/im_smc_parameters.h"
+#include "plugin/identification_experiment.h"
 
 namespace elevsim {
 
@@ -102,6 +103,22 @@ void add_control_options(CLI::App& app, ControlOptions& o) {
   app.add_option("--adapt", o.adapt, "im-smc: on estimates the car's mass (kg) and tilt inertia (kg m^2) online (RLS "
                                      "in the control tick) and moves the law to the identified model corrected for them")
       ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  app.add_option("--experiment", o.experiment, "im-smc: the identification experiment of its model: " +
+                                             experiment_names() + " (docs/identification.md)")
+      ->check([](const std::string& v) {
+        try {
+          parse_experiment(v);
+          return std::string();
+        } catch (const std::exception& e) {
+          return std::string(e.what());
+        }
+      })
+      ->capture_default_str();
+  app.add_option("--smc-model", o.smc_model, "im-smc: the identified model its law and observer are designed on: "
+                                             "subspace (PO-MOESP) or eq15 (the paper's Eq. 15 least squares, realised "
+                                             "by Ho-Kalman; docs/identification.md)")
+      ->check(CLI::IsMember({"subspace", "eq15"}))
       ->capture_default_str();
   app.add_option("--rail-map-shift", o.rail_map_shift_s, "im-smc-map: the rail map's position registration error, as "
                                                          "a time (s, within +-0.1; at v m/s it is v times this in m)")

@@ -63,6 +63,12 @@ void check_controller_flags(const std::vector<std::string>& names, const Control
   if (o.adapt == "on" && !any(&ControllerEntry::supports_adaptation))
     throw InputError("--adapt on is for " + one_of(controllers_where(&ControllerEntry::supports_adaptation)) +
                      ": name one with " + flag);
+  if (o.smc_model != ControlOptions{}.smc_model && !any(&ControllerEntry::needs_identified_model))
+    throw InputError("--smc-model is for " + one_of(controllers_where(&ControllerEntry::needs_identified_model)) +
+                     ": name one with " + flag);
+  if (o.experiment != ControlOptions{}.experiment && !any(&ControllerEntry::needs_identified_model))
+    throw InputError("--experiment is for " + one_of(controllers_where(&ControllerEntry::needs_identified_model)) +
+                     ": name one with " + flag);
   if (o.smc.find("map_feedforward") != std::string::npos && !any(&ControllerEntry::uses_rail_map))
     throw InputError("--smc map_feedforward is for " + one_of(controllers_where(&ControllerEntry::uses_rail_map)) +
                      ": name one with " + flag);
@@ -112,6 +118,8 @@ nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel&
           {"delay_s", o.delay_s},
           {"actuator_lag_s", o.actuator_lag_s},
           {"adapt", o.adapt},
+          {"identification_experiment", o.experiment},
+          {"smc_model", o.smc_model},
           {"rail_map_shift_s", o.rail_map_shift_s},
           {"rail_map_error_m", o.rail_map_error_m},
           {"force_limit_n", engine.parameters().u_max[0]}};

@@ -37,6 +37,8 @@ struct ControlOptions {
   double actuator_lag_s = kDefaultActuatorLag_s;
   std::string smc;  // --smc KEY=VALUE,...: the IM-SMC law's parameters
   std::string adapt = "off";  // --adapt: IM-SMC estimates the car's mass and inertia online
+  std::string experiment = "exact";    // --experiment: IM-SMC's identification experiment (plugin/identification_experiment.h)
+  std::string smc_model = "subspace";  // --smc-model: IM-SMC on the subspace model or on the Eq. (15) model realised
   double rail_map_shift_s = RailMapOptions{}.shift_s;  // im-smc-map: the map's registration error, as a time (s)
   double rail_map_error_m = RailMapOptions{}.error_m;  // im-smc-map: the map's own error (m RMS per sample)
 };

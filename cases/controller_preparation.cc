@@ -6,7 +6,9 @@
 #include "cases/controller_files.h"
 #include "controllers/control_design_model.h"
 #include "controllers/ga_smc_tuning.h"
+#include "controllers/actuator_model_completion.h"
 #include "controllers/lifted_identification.h"
+#include "controllers/lifted_realisation.h"
 
 namespace elevsim {
 
@@ -58,14 +60,20 @@ void prepare_lqr_weights(const EngineModel& engine, const RailOptions& rail, con
 }
 
 // IM-SMC: the model from prep.identified_file, or identified on the engine
-void prepare_identified_model(const EngineModel& engine, const RailOptions& rail, const PreparationOptions& prep,
-                              const ProgressReports& progress, ControllerSetup& s, nlohmann::json& report) {
+void prepare_identified_model(const EngineModel& engine, const ControlOptions& control, const RailOptions& rail,
+                              const PreparationOptions& prep, const ProgressReports& progress, ControllerSetup& s,
+                              nlohmann::json& report) {
   if (!prep.identified_file.empty()) {
+    if (control.experiment != ControlOptions{}.experiment || control.smc_model != ControlOptions{}.smc_model)
+      throw InputError("--experiment and --smc-model are for the identification im-smc runs itself; "
+                       "--identified gives the model (its identified_model.json names its experiment)");
     load_identified_model(prep.identified_file, s);
     report["identified_from"] = prep.identified_file;
     return;
   }
   ExperimentOptions e = prep.identification;
+  e.experiment = parse_experiment(control.experiment);  // parked, moving: the actuator path alone
+  e.rail = experiment_entry(e.experiment).rail_measured;
   e.seed = rail.seed + kIdentificationSeedOffset;
   RailOptions ir = rail;
   ir.seed = e.seed;
@@ -77,17 +85,37 @@ void prepare_identified_model(const EngineModel& engine, const RailOptions& rail
   try {
     RealisationOptions ro;
     if (s.smc.adapt) ro.order = 12;  // the load correction needs the physical coordinates (docs/control.md)
+    if (!e.rail) ro.order = 12;      // with the gaps every mode is seen; an unmeasured rail blurs the drop
     real = identify_realisation(d.F, d.Y, d.dt, d.input_names, ro);
+    if (control.smc_model == "eq15") {  // the paper's Eq. (15) at p = 2 (p ny >= 12), realised (Ho-Kalman)
+      const HankelToeplitzModel ls = identify_lifted_ls(d.F, d.Y, d.input_names, {2, 0.0});
+      const Eigen::VectorXd sf = (d.F.colwise().squaredNorm() / d.F.rows()).cwiseSqrt().transpose();
+      const Eigen::VectorXd sy = (d.Y.colwise().squaredNorm() / d.Y.rows()).cwiseSqrt().transpose();
+      LiftedRealisationOptions lo;
+      lo.order = static_cast<int>(real.model.A.rows());
+      real.model = realise_lifted(ls, d.dt, sf, sy, lo).model;
+    }
   } catch (const IdentificationError& err) {
+    throw InputError(std::string("identification for im-smc failed: ") + err.what());
+  } catch (const std::invalid_argument& err) {
     throw InputError(std::string("identification for im-smc failed: ") + err.what());
   }
   bar(1.0);
   s.identified = real.model;
   s.identified_outputs = d.output_names;
+  nlohmann::json completion;
+  if (!e.rail) {  // x_c and the rail's columns added (controllers/actuator_model_completion.h)
+    const CompletedModel c = complete_for_im_smc(real.model, d.output_names, engine.parameters());
+    s.identified = c.model;
+    s.identified_outputs = c.outputs;
+    completion = {{"rail_map_residual", c.rail_map_residual}, {"x_c_direct_residual", c.x_c_direct_residual}};
+  }
   s.smc.model_mass_kg = engine.parameters().m_c;
   s.smc.model_inertia_kgm2 = engine.parameters().I_c;
-  report["identified"] = {{"experiment_seed", e.seed}, {"duration_s", e.duration_s}, {"dt_s", d.dt},
-                          {"order", real.model.A.rows()}};
+  report["identified"] = {{"experiment", experiment_entry(e.experiment).name}, {"model", control.smc_model},
+                          {"inputs", d.input_names}, {"outputs", d.output_names}, {"experiment_seed", e.seed},
+                          {"duration_s", e.duration_s}, {"dt_s", d.dt}, {"order", real.model.A.rows()}};
+  if (!completion.is_null()) report["identified"]["completed_for_im_smc"] = completion;
 }
 
 // GA-SMC: IM-SMC's parameters from prep.smc_parameters_file, or tuned by the GA
@@ -148,7 +176,7 @@ PreparedController prepare_controller(const std::string& name, const EngineModel
   if (entry.needs_tuned_lqr_weights)
     prepare_lqr_weights(engine, rail, prep, progress, p.setup, p.report);
   else if (entry.needs_identified_model)
-    prepare_identified_model(engine, rail, prep, progress, p.setup, p.report);
+    prepare_identified_model(engine, control, rail, prep, progress, p.setup, p.report);
   if (entry.needs_tuned_smc_parameters) prepare_smc_parameters(engine, rail, prep, progress, p.setup, p.report);
   return p;
 }

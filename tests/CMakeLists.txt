@@ -17,6 +17,8 @@ add_executable(elevsim_controller_tests
   ga_smc_test.cc
   design_basis_test.cc
   trip_profile_test.cc
+  actuator_model_completion_test.cc
+  lifted_realisation_test.cc
 )
 target_link_libraries(elevsim_controller_tests PRIVATE elevsim_controllers GTest::gtest_main)
 gtest_discover_tests(elevsim_controller_tests DISCOVERY_TIMEOUT 60)
@@ -53,6 +55,7 @@ add_executable(elevsim_engine_tests
   sweep_resume_test.cc
   identify_time_base_test.cc
   ga_smc_cli_test.cc
+  identification_experiment_test.cc
   render_test.cc
   mujoco_fixture_test.cc
   case_pipeline_test.cc
