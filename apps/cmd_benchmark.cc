@@ -34,7 +34,7 @@ struct BenchmarkArgs {
   std::string loads = "both";
   RailOptions rail;
   ControlOptions control;
-  std::string controllers = "passive,skyhook,lqg,ga-lqr,im-smc,im-smc-no-switching,im-smc-no-reaching,lqr-oracle";
+  std::string controllers = "passive,skyhook,lqg,ga-lqr,im-smc,ga-smc,im-smc-no-switching,im-smc-no-reaching,lqr-oracle";
   std::string seeds = "1-20";
   uint64_t preparation_seed = 1000000;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
