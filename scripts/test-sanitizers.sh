@@ -32,7 +32,11 @@ built=$SECONDS
 # a test that expects the command to fail would not notice its report otherwise
 logs=$root/build-sanitize/logs
 rm -rf "$logs" && mkdir -p "$logs"
-export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:fast_unwind_on_malloc=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:log_path=$logs/asan"
+# the whole suite runs Open MPI under mpirun: its leak stacks need the slow
+# unwinder to reach the libraries tests/sanitizers/lsan.supp names
+unwind=""
+((${#binaries[@]})) || unwind="fast_unwind_on_malloc=0:"
+export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:${unwind}strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:log_path=$logs/asan"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:log_path=$logs/ubsan"
 # leaks inside third-party libraries only (tests/sanitizers/lsan.supp says which)
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
