@@ -3,10 +3,48 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <random>
 
+#include "controllers/training_loop.h"
 
 namespace elevsim {
+
+namespace {
+
+// GA-LQR's LQG as the training loop runs it: the Kalman filter updates with the
+// limited command, and the command is returned unlimited so that the loop's
+// penalty sees how far beyond the limit the weights ask for
+class TrainingLqg final : public Controller {
+ public:
+  TrainingLqg(const DesignModel& dm, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+              const std::array<double, kShoes>& u_max)
+      : dm_(dm), K_(K), L_(L), u_max_(u_max) {
+    reset();
+  }
+  std::string name() const override { return "lqg (training)"; }
+  std::string sensors_used() const override { return "accelerometers, tilt, rate gyro, gaps"; }
+  void reset() override {
+    zh_ = Eigen::VectorXd::Zero(dm_.states());
+    zp_.resize(dm_.states());
+    y_.resize(kSensors);
+    u_ = Eigen::VectorXd::Zero(kShoes);
+  }
+  void compute(const Measurement& m, Forces& f) override {
+    y_ << m.a_com, m.a_floor, m.theta, m.theta_dot, m.gap[0], m.gap[1], m.gap[2], m.gap[3];
+    zp_ = zh_ + L_ * (y_ - dm_.C * zh_ - dm_.Du * u_);
+    u_ = -K_ * zp_;
+    for (int i = 0; i < kShoes; ++i) f[i] = u_(i);
+    limit_forces(u_, u_max_);
+    zh_ = dm_.A * zp_ + dm_.Bu * u_;
+  }
+
+ private:
+  const DesignModel& dm_;
+  Eigen::MatrixXd K_, L_;
+  std::array<double, kShoes> u_max_;
+  Eigen::VectorXd zh_, zp_, y_, u_;
+};
+
+}  // namespace
 
 double lqg_training_cost(const DesignModel& dm, const std::array<double, kShoes>& u_max, const LqrWeights& w,
                          const NoiseModel& noise, const Eigen::MatrixXd& R, uint64_t noise_seed, double warmup_s) {
@@ -17,40 +55,8 @@ double lqg_training_cost(const DesignModel& dm, const std::array<double, kShoes>
   } catch (const std::exception&) {
     return std::numeric_limits<double>::infinity();
   }
-  const int nz = dm.states();
-  const double k = std::sqrt(0.5 / dm.dt);
-  Eigen::VectorXd sd(kSensors);
-  sd << noise.accel, noise.accel, noise.tilt, noise.rate, noise.gap, noise.gap, noise.gap, noise.gap;
-  sd *= k;
-  std::mt19937_64 rng(noise_seed);
-  std::normal_distribution<double> normal(0.0, 1.0);
-  Eigen::VectorXd z = Eigen::VectorXd::Zero(nz), zh = Eigen::VectorXd::Zero(nz), zp(nz), y(kSensors),
-                  u = Eigen::VectorXd::Zero(kShoes);
-  const long first = std::lround(warmup_s / dm.dt);
-  double sum_a2 = 0, excess = 0;
-  long count = 0;
-  for (long s = 0; s < R.rows(); ++s) {
-    // sensors of the true (design) model, with noise
-    y = dm.C * z + dm.Du * u;
-    for (int i = 0; i < kSensors; ++i) y(i) += sd(i) * normal(rng);
-    zp = zh + L * (y - dm.C * zh - dm.Du * u);
-    u = -K * zp;
-    for (int i = 0; i < kShoes; ++i)
-      if (std::abs(u(i)) > u_max[i]) excess += std::pow((std::abs(u(i)) - u_max[i]) / u_max[i], 2);
-    limit_forces(u, u_max);
-    if (s >= first) {
-      const double a = dm.Cp.row(0).dot(z) + dm.Dp.row(0).dot(u);  // x_c''
-      sum_a2 += a * a;
-      ++count;
-    }
-    zh = dm.A * zp + dm.Bu * u;
-    z = dm.A * z + dm.Bu * u + dm.Br * R.row(s).transpose();
-    const double x_c = dm.Cp.row(2).dot(z);  // the car's displacement, in any model's coordinates
-    if (!std::isfinite(x_c) || std::abs(x_c) > 1) return std::numeric_limits<double>::infinity();
-  }
-  const double rms = std::sqrt(sum_a2 / std::max<long>(1, count));
-  // penalty: mean squared excess over the limit, relative to the limit
-  return rms * (1 + 10 * excess / std::max<long>(1, R.rows()));
+  TrainingLqg c(dm, K, L, u_max);
+  return controller_training_cost(dm, u_max, c, noise, R, noise_seed, warmup_s);
 }
 
 namespace {

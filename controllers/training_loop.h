@@ -1,7 +1,7 @@
 #pragma once
 // Any controller in closed loop with a design model, the fast stand-in for the
-// engine that the GA tunes on (GA-SMC; GA-LQR's LQG has its own copy of this
-// loop in lqg_training_cost). The plant is DesignModel z(k+1) = A z + Bu u + Br r
+// engine that the GA tunes on (GA-LQR's LQG through lqg_training_cost, and
+// GA-SMC). The plant is DesignModel z(k+1) = A z + Bu u + Br r
 // at the control period: the analytic car with the actuator lag; its sensors
 // y = C z + Du u are read with white noise of the NoiseModel's densities
 // (RMS = density * sqrt(1 / (2 dt)) per sample), the force sensors read the
