@@ -16,8 +16,7 @@ bool gnuplot_available() {
   return found;
 }
 
-namespace {
-std::string quoted(const std::string& s) {
+std::string gnuplot_quoted(const std::string& s) {
   std::string q = "\"";
   for (char c : s) {
     if (c == '"' || c == '\\') q += '\\';
@@ -25,6 +24,24 @@ std::string quoted(const std::string& s) {
   }
   return q + "\"";
 }
+
+bool run_gnuplot_script(const fs::path& script, const fs::path& dir, const fs::path& png) {
+  const std::string cmd =
+      "gnuplot " + gnuplot_quoted(script.string()) + " 2>" + gnuplot_quoted((dir / "err.txt").string());
+  const int rc = std::system(cmd.c_str());
+  std::string err;
+  if (rc != 0) {
+    std::ifstream e(dir / "err.txt");
+    err.assign(std::istreambuf_iterator<char>(e), {});
+  }
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  if (rc != 0) throw std::runtime_error("gnuplot failed drawing " + png.string() + ": " + err);
+  return true;
+}
+
+namespace {
+std::string quoted(const std::string& s) { return gnuplot_quoted(s); }
 }  // namespace
 
 bool plot_png(const std::vector<Panel>& panels, const fs::path& png, int width, int height_per_panel) {
@@ -68,17 +85,7 @@ bool plot_png(const std::vector<Panel>& panels, const fs::path& png, int width, 
   }
   if (panels.size() > 1) gp << "unset multiplot\n";
   gp.close();
-  const std::string cmd = "gnuplot " + quoted(script.string()) + " 2>" + quoted((dir / "err.txt").string());
-  const int rc = std::system(cmd.c_str());
-  std::string err;
-  if (rc != 0) {
-    std::ifstream e(dir / "err.txt");
-    err.assign(std::istreambuf_iterator<char>(e), {});
-  }
-  std::error_code ec;
-  fs::remove_all(dir, ec);
-  if (rc != 0) throw std::runtime_error("gnuplot failed drawing " + png.string() + ": " + err);
-  return true;
+  return run_gnuplot_script(script, dir, png);
 }
 
 }  // namespace elevsim

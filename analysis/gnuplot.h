@@ -23,6 +23,12 @@ struct Panel {
 };
 
 bool gnuplot_available();
+// s in double quotes, '"' and '\\' escaped, as gnuplot reads a string
+std::string gnuplot_quoted(const std::string& s);
+// runs gnuplot on `script` (its stderr to dir/err.txt), then removes the work
+// folder `dir`; throws std::runtime_error naming png with gnuplot's message
+bool run_gnuplot_script(const std::filesystem::path& script, const std::filesystem::path& dir,
+                        const std::filesystem::path& png);
 
 // Draws the panels stacked vertically into one PNG. Returns false (and draws
 // nothing) when gnuplot is not installed; throws on a gnuplot failure.

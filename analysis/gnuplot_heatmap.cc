@@ -2,7 +2,6 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <stdexcept>
 
@@ -13,14 +12,7 @@ namespace elevsim {
 namespace fs = std::filesystem;
 
 namespace {
-std::string quoted(const std::string& s) {
-  std::string q = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') q += '\\';
-    q += c;
-  }
-  return q + "\"";
-}
+std::string quoted(const std::string& s) { return gnuplot_quoted(s); }
 }  // namespace
 
 bool plot_heatmap_png(const HeatMap& map, const fs::path& png, int width, int height) {
@@ -62,18 +54,7 @@ bool plot_heatmap_png(const HeatMap& map, const fs::path& png, int width, int he
   }
   gp << "\n";
   gp.close();
-  const std::string cmd =
-      "gnuplot " + quoted((dir / "plot.gp").string()) + " 2>" + quoted((dir / "err.txt").string());
-  const int rc = std::system(cmd.c_str());
-  std::string err;
-  if (rc != 0) {
-    std::ifstream e(dir / "err.txt");
-    err.assign(std::istreambuf_iterator<char>(e), {});
-  }
-  std::error_code ec;
-  fs::remove_all(dir, ec);
-  if (rc != 0) throw std::runtime_error("gnuplot failed drawing " + png.string() + ": " + err);
-  return true;
+  return run_gnuplot_script(dir / "plot.gp", dir, png);
 }
 
 }  // namespace elevsim

@@ -13,6 +13,10 @@ namespace elevsim {
 
 using TermParams = std::map<std::string, double>;
 
+// a --rail spec's terms, split at '+' (a csv:FILE spec is one term, its name
+// may hold '+'); throws InputError for an empty spec
+std::vector<std::string> rail_spec_terms(const std::string& spec);
+
 // four signals of time, one per roller
 class TimeSignalRail final : public RailExcitation {
  public:

@@ -50,9 +50,7 @@ TermParams parse_params(const std::string& kind, const std::string& body, const 
 
 }  // namespace
 
-std::unique_ptr<RailExcitation> make_rail(const std::string& spec, const RailContext& ctx) {
-  if (!(ctx.duration_s > 0)) throw InputError("--duration must be positive");
-  if (!(ctx.speed_mps > 0)) throw InputError("--speed must be positive (m/s)");
+std::vector<std::string> rail_spec_terms(const std::string& spec) {
   std::vector<std::string> terms;
   if (spec.rfind("csv:", 0) == 0) {
     terms.push_back(spec);  // a file name may contain '+'
@@ -62,6 +60,13 @@ std::unique_ptr<RailExcitation> make_rail(const std::string& spec, const RailCon
     while (std::getline(ss, t, '+')) terms.push_back(t);
   }
   if (terms.empty()) throw InputError("--rail: empty specification");
+  return terms;
+}
+
+std::unique_ptr<RailExcitation> make_rail(const std::string& spec, const RailContext& ctx) {
+  if (!(ctx.duration_s > 0)) throw InputError("--duration must be positive");
+  if (!(ctx.speed_mps > 0)) throw InputError("--speed must be positive (m/s)");
+  const std::vector<std::string> terms = rail_spec_terms(spec);
   std::vector<std::unique_ptr<RailExcitation>> parts;
   for (size_t k = 0; k < terms.size(); ++k) {
     const std::string& term = terms[k];

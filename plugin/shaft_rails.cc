@@ -4,7 +4,6 @@
 #include <cmath>
 #include <numbers>
 #include <cstdio>
-#include <sstream>
 #include <stdexcept>
 
 #include "analysis/input_error.h"
@@ -72,15 +71,7 @@ void ShaftRails::at(int rail, double z, double& x, double& slope) const {
 
 std::shared_ptr<const ShaftRails> make_shaft_rails(const std::string& spec, const ShaftContext& ctx) {
   if (!(ctx.height_m > 0)) throw InputError("the shaft's height must be positive (m)");
-  std::vector<std::string> terms;
-  if (spec.rfind("csv:", 0) == 0) {
-    terms.push_back(spec);  // a file name may contain '+'
-  } else {
-    std::stringstream ss(spec);
-    std::string t;
-    while (std::getline(ss, t, '+')) terms.push_back(t);
-  }
-  if (terms.empty()) throw InputError("--rail: empty specification");
+  const std::vector<std::string> terms = rail_spec_terms(spec);
   std::vector<std::unique_ptr<SpatialRail>> parts;
   std::string what;
   for (size_t k = 0; k < terms.size(); ++k) {
