@@ -38,7 +38,8 @@ void CarBodyEstimator::reset() {
   rls_f_.reset();
   rls_m_.reset();
   gap_prev_.fill(0);
-  theta_prev_ = 0;
+  force_prev_.fill(0);
+  theta_prev_ = a_com_prev_ = a_floor_prev_ = 0;
   have_prev_ = false;
   ring_.fill(Tick{});
   head_ = 0;
@@ -50,22 +51,26 @@ void CarBodyEstimator::reset() {
 }
 
 void CarBodyEstimator::update(const Measurement& y) {
-  // this tick's sample of the period [k-1, k], at its midpoint: the gaps' mean,
-  // the measured forces and accelerations
+  // this tick's share of the integrals over the period [k-1, k]: the trapezoid,
+  // the mean of this tick's and the last tick's samples of every quantity
+  auto mean = [this](double now, double before) { return have_prev_ ? 0.5 * (now + before) : now; };
   Tick t;
   for (int i = 0; i < kShoes; ++i) {
-    const double g_mid = have_prev_ ? 0.5 * (y.gap[i] + gap_prev_[i]) : y.gap[i];
-    const double j = (p_.k1[i] * g_mid + y.force[i]) * dt_;  // Eq. 1 without the damper, times T
+    const double j = (p_.k1[i] * mean(y.gap[i], gap_prev_[i]) + mean(y.force[i], force_prev_[i])) *
+                     dt_;  // Eq. 1 without the damper, times T
     t.jf += j;
     t.jm += p_.h[i] * j;
     t.cf += p_.c1[i] * y.gap[i];
     t.cm += p_.c1[i] * p_.h[i] * y.gap[i];
   }
-  const double theta_mid = have_prev_ ? 0.5 * (y.theta + theta_prev_) : y.theta;
-  t.dv = (y.a_com_2 + kGravity * theta_mid) * dt_;         // x_c'' T
-  t.dw = (y.a_floor_2 - y.a_com_2) / p_.floor_height * dt_;  // theta'' T
-  for (int i = 0; i < kShoes; ++i) gap_prev_[i] = y.gap[i];
+  const double a_com = mean(y.a_com_2, a_com_prev_), a_floor = mean(y.a_floor_2, a_floor_prev_);
+  t.dv = (a_com + kGravity * mean(y.theta, theta_prev_)) * dt_;  // x_c'' T
+  t.dw = (a_floor - a_com) / p_.floor_height * dt_;              // theta'' T
+  gap_prev_ = y.gap;
+  force_prev_ = y.force;
   theta_prev_ = y.theta;
+  a_com_prev_ = y.a_com_2;
+  a_floor_prev_ = y.a_floor_2;
   const bool first = !have_prev_;
   have_prev_ = true;
   if (first) {  // no period behind the first tick: only its gaps

@@ -34,9 +34,10 @@
 // (by 6.5% in mass on the engine car). The estimator reads a second pair, whose
 // noise the law never sees (Measurement::a_com_2, a_floor_2).
 //
-// Timing: the host's accelerometers and force sensors lag one physics step; with
-// the default 1 kHz control and 0.5 ms physics step that is the period's
-// midpoint, where the gaps' mean sits.
+// Timing: the host samples every sensor at the tick; the integral over the
+// period [k-1, k] is the trapezoid, the mean of the two ticks' samples of
+// every quantity (gaps, forces, accelerations, tilt), so each term of the
+// relation is integrated alike.
 //
 // update() allocates nothing.
 
@@ -77,8 +78,9 @@ class CarBodyEstimator {
   double m0_, I0_, dt_;
   RecursiveLeastSquares rls_f_, rls_m_;
   // state (fixed size)
-  std::array<double, kShoes> gap_prev_{};
-  double theta_prev_ = 0;
+  // the previous tick's samples (the trapezoid's other end)
+  std::array<double, kShoes> gap_prev_{}, force_prev_{};
+  double theta_prev_ = 0, a_com_prev_ = 0, a_floor_prev_ = 0;
   bool have_prev_ = false;
   // per tick, the last kRing ticks: impulses of the force and moment without the
   // damper (k1 gap + u) T, the damper's gap sums sum_i c1_i gap_i and sum_i c1_i h_i gap_i,

@@ -104,7 +104,7 @@ ControllerHost::ControllerHost(const EngineModel& engine, mjData* d, Controller*
   delayed_.resize(static_cast<size_t>(std::lround(ticks)) + 1);
   if (!(opt.actuator_lag_s >= 0)) throw InputError("--actuator-lag must be non-negative (s)");
   lag_a_ = opt.actuator_lag_s > 0 ? std::exp(-h / opt.actuator_lag_s) : 0.0;
-  lag_mean_ = opt.actuator_lag_s > 0 ? opt.actuator_lag_s / h * (1 - lag_a_) : 0.0;
+  probe_ = engine.make_data();
   if (controller_) controller_->reset();
   install_callback_once();
   std::unique_lock lock(registry_mutex());
@@ -118,6 +118,8 @@ void ControllerHost::restart(double t) {
   held_.fill(0);
   applied_.fill(0);
   lag_state_.fill(0);
+  command_.fill(0);
+  step_start_time_ = t;
   ring_ = 0;
   ring_filled_ = false;
   rng_.seed(opt_.noise.seed);
@@ -211,7 +213,33 @@ Measurement ControllerHost::measure(const mjData* d) {
   return delayed_[ring_];  // the oldest entry
 }
 
-void ControllerHost::on_control(const mjModel*, mjData* d) {
+// MuJoCo evaluates this callback before the actuation and the accelerations
+// of the forward pass, and computes the acceleration-stage sensors
+// (accelerometers, actuator forces) after it; RK4's inner stages skip the
+// sensors altogether. At a step start d->sensordata's accelerometers and force
+// sensors are therefore those of the previous step, h late, while its position
+// and velocity sensors are current: a controller reading them would see its
+// accelerometers one physics step late, a delay that grows with the timestep
+// (scripts/bench-timestep.sh measured LQG 18 % worse at 0.5 ms than at 50 us).
+// The sample at the tick is taken on a probe instead: the state at tau, the
+// rail at tau and the actuators' force acting at tau (the lag's state at the
+// step start, or the command held so far when there is no lag), one forward
+// pass.
+const mjData* ControllerHost::sample_sensors(const mjModel* m, const mjData* d) {
+  mjData* p = probe_.get();
+  p->time = d->time;
+  mju_copy(p->qpos, d->qpos, m->nq);
+  mju_copy(p->qvel, d->qvel, m->nv);
+  if (m->na) mju_copy(p->act, d->act, m->na);
+  mju_copy(p->qacc_warmstart, d->qacc_warmstart, m->nv);
+  mju_copy(p->ctrl, d->ctrl, m->nu);  // the rail actuators at tau (set above)
+  const EngineIndices& x = engine_.idx();
+  for (int i = 0; i < 4; ++i) p->ctrl[x.act_guide[i]] = lag_a_ > 0 ? lag_state_[i] : command_[i];
+  mj_forward(m, p);  // the callback returns at once: probe_ is not bound
+  return p;
+}
+
+void ControllerHost::on_control(const mjModel* m, mjData* d) {
   const EngineIndices& x = engine_.idx();
   const double tau = d->time;
   const double tol = 1e-9 * engine_.timestep();
@@ -236,23 +264,28 @@ void ControllerHost::on_control(const mjModel*, mjData* d) {
   // step. Step starts are h apart, so a quarter of h tells them apart for any run.
   const double h = engine_.timestep();
   const double slack = 0.25 * h;
+  // force limit and first-order lag f' = (cmd - f) / T: the force at the step
+  // start, then, at every stage of the step, its exact relaxation towards the
+  // step's command, a pure function of the stage time (idempotent), which RK4
+  // integrates as the continuous force the design models assume
+  const bool new_step = step_start && tau >= t0_ + static_cast<double>(step_k_) * h - slack;
+  if (new_step) {
+    if (step_k_ > 0 && lag_a_ > 0)
+      for (int i = 0; i < 4; ++i) lag_state_[i] = command_[i] + (lag_state_[i] - command_[i]) * lag_a_;
+    step_start_time_ = tau;
+    while (t0_ + static_cast<double>(step_k_) * h <= tau + slack) ++step_k_;
+  }
   if (controller_ && step_start && tau >= t0_ + static_cast<double>(tick_k_) * period_ - slack) {
-    controller_->compute(measure(d), held_);
+    controller_->compute(measure(opt_.sample_at_tick ? sample_sensors(m, d) : d), held_);
     ++ticks_;
     while (t0_ + static_cast<double>(tick_k_) * period_ <= tau + slack) ++tick_k_;
   }
-  // force limit and first-order lag, advanced once per physics step
-  if (step_start && tau >= t0_ + static_cast<double>(step_k_) * h - slack) {
+  if (new_step) {
     const CarParameters& p = engine_.parameters();
-    // over the step the force relaxes from f_s towards the command: MuJoCo gets its
-    // mean, cmd + (f_s - cmd) (tau/h)(1 - a); the state advances to f_{s+1} = a f_s + (1 - a) cmd
-    for (int i = 0; i < 4; ++i) {
-      const double cmd = std::clamp(held_[i], -p.u_max[i], p.u_max[i]);
-      applied_[i] = lag_a_ > 0 ? cmd + (lag_state_[i] - cmd) * lag_mean_ : cmd;
-      lag_state_[i] = lag_a_ * lag_state_[i] + (1 - lag_a_) * cmd;
-    }
-    while (t0_ + static_cast<double>(step_k_) * h <= tau + slack) ++step_k_;
+    for (int i = 0; i < 4; ++i) command_[i] = std::clamp(held_[i], -p.u_max[i], p.u_max[i]);
   }
+  const double relax = lag_a_ > 0 ? std::exp(-(tau - step_start_time_) / opt_.actuator_lag_s) : 0.0;
+  for (int i = 0; i < 4; ++i) applied_[i] = command_[i] + (lag_state_[i] - command_[i]) * relax;
   for (int i = 0; i < 4; ++i) d->ctrl[x.act_guide[i]] = applied_[i];
 }
 

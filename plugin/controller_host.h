@@ -17,8 +17,11 @@
 //    streams from their seeds, so the run repeats the first exactly. (So a
 //    bound mjData is not the one to take finite differences on.)
 // Acceleration sensors (and the actuator force sensors) are computed by MuJoCo
-// after the control callback, so a tick sees those of the previous physics step
-// (one timestep of delay), positions and rates of this one.
+// after the control callback, and RK4's inner stages skip the sensors, so
+// d->sensordata holds the previous step's values of those at a tick. A tick
+// therefore reads every sensor from one forward pass on a probe mjData of the
+// host's own (never bound) at the tick's state, rail and acting force: what the
+// car's sensors read at that instant, whatever the timestep.
 //
 // What a real car adds, all per mjData (no shared state):
 //  - sensor noise: white Gaussian, given as a one-sided density; the standard
@@ -28,13 +31,14 @@
 //    tick (FirstOrderLowPass); with the coupling on, the tilt sensor is an
 //    inclinometer that reads theta - a_lat / g through its low-pass, a_lat the
 //    car's lateral acceleration at the centre of mass (from the accelerometer's
-//    true reading, one physics step old like it). None of it for a
+//    true reading). None of it for a
 //    SensorResponse{} (the `ideal` set): the measurement is then as before;
 //  - a measurement delay of whole control periods (a ring buffer);
 //  - the force limit (the model's forcerange) on the command, then a first-order
-//    actuator lag tau, advanced once per physics step by its exact solution:
-//    f_{s+1} = a f_s + (1 - a) u, a = exp(-h / tau); MuJoCo gets the force's
-//    mean over the step, u + (f_s - u)(tau / h)(1 - a).
+//    actuator lag tau, f' = (u - f) / tau, by its exact solution: at each stage
+//    time t_s + c h of a step MuJoCo gets u + (f_s - u) exp(-c h / tau), and the
+//    step start advances f_{s+1} = a f_s + (1 - a) u, a = exp(-h / tau); so the
+//    integrator sees the continuous force, as the design models assume.
 
 #include <mujoco/mujoco.h>
 
@@ -73,6 +77,10 @@ struct HostOptions {
   double actuator_lag_s = kDefaultActuatorLag_s;  // first-order actuator time constant (s); 0: none
   RailMapOptions rail_map;
   SensorResponse sensors;         // the sensors' bandwidths and the inclinometer's coupling; {}: none
+  // true: every sensor read from a forward pass at the tick (what a car's sensors
+  // read then); false: d->sensordata as MuJoCo left it (its accelerometers and
+  // force sensors a step late), for tests that write sensordata themselves
+  bool sample_at_tick = true;
 };
 
 class ControllerHost {
@@ -86,7 +94,8 @@ class ControllerHost {
 
   long ticks() const { return ticks_; }
   const Forces& held_forces() const { return held_; }      // the controller's command (N)
-  const Forces& applied_forces() const { return applied_; }  // after limit and lag, mean over the step (N)
+  // after limit and lag, as last given to MuJoCo (N): at the step's last RK4 stage, t + h, after mj_step
+  const Forces& applied_forces() const { return applied_; }
   int delay_ticks() const { return static_cast<int>(delayed_.size()) - 1; }
   static int bound_count();  // number of mjData currently bound (for tests)
 
@@ -94,6 +103,8 @@ class ControllerHost {
 
  private:
   Measurement measure(const mjData* d);
+  // the engine's sensors at the tick instant, on probe_ (see on_control)
+  const mjData* sample_sensors(const mjModel* m, const mjData* d);
   void restart(double t);
 
   const EngineModel& engine_;
@@ -131,12 +142,15 @@ class ControllerHost {
   size_t ring_ = 0;
   bool ring_filled_ = false;
   double lag_a_ = 0;                  // exp(-h / tau)
-  double lag_mean_ = 0;               // (tau / h)(1 - a): the step mean of the relaxation
-  Forces lag_state_{};                // the lag's force at the start of the step
+  Forces lag_state_{};                // the lag's force f at the start of the step (N)
+  Forces command_{};                  // the command the force relaxes to over the step, limited (N)
+  double step_start_time_ = 0;        // the step's start (s)
   long step_k_ = 0;                   // the next physics-step start is at t0_ + step_k_ h
   Forces applied_{};
   RailSample rail_truth_;
   std::array<int, 6> truth_qpos_{}, truth_dof_{};  // x_c, theta, x_1..x_4
+  // a scratch mjData, never bound: the sensors are evaluated on it at each tick
+  DataPtr probe_;
 };
 
 }  // namespace elevsim

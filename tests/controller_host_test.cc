@@ -214,9 +214,9 @@ HostOptions quiet_host() {
   return o;
 }
 
-ENGINE_TEST(ControllerHost, ForceSensorsReadTheForceAppliedWithTheAccelerometersStep) {
-  // with the lag the applied force changes every physics step; a tick reads the
-  // force of the step before it, as its accelerometers do
+ENGINE_TEST(ControllerHost, ForceSensorsReadTheForceActingAtTheTick) {
+  // a 100 N step through the 5 ms lag, f(t) = 100 (1 - exp(-t / T)): the tick at
+  // t_k reads f(t_k), the force acting at that instant, before its own command
   const EngineModel e = EngineModel::load("");
   const auto rail = rail_for(e, 1, 1);
   DataPtr d = e.make_data();
@@ -224,20 +224,17 @@ ENGINE_TEST(ControllerHost, ForceSensorsReadTheForceAppliedWithTheAccelerometers
   HostOptions o = quiet_host();
   o.actuator_lag_s = 0.005;
   ControllerHost host(e, d.get(), &c, *rail, o);
-  std::vector<double> applied;  // after each physics step
-  for (int s = 0; s < 40; ++s) {
-    mj_step(e.model(), d.get());
-    applied.push_back(host.applied_forces()[2]);
-  }
-  ASSERT_EQ(c.seen.size(), 20u);
-  EXPECT_EQ(c.seen[0].force[2], 0.0);
-  for (size_t k = 1; k < c.seen.size(); ++k)  // tick k at step 2k reads the force of step 2k - 1
-    EXPECT_NEAR(c.seen[k].force[2], applied[2 * k - 1], 1e-9) << k;
+  for (int s = 0; s < 40; ++s) mj_step(e.model(), d.get());
+  ASSERT_EQ(c.seen.size(), static_cast<size_t>(std::lround(40 * e.timestep() / 1e-3)));
+  for (size_t k = 0; k < c.seen.size(); ++k)
+    EXPECT_NEAR(c.seen[k].force[2], 100.0 * (1 - std::exp(-c.seen[k].t / 0.005)), 1e-9) << k;
   EXPECT_GT(c.seen.back().force[2], 50.0);  // the lag's rise, seen
   EXPECT_EQ(c.seen.back().a_com_2, c.seen.back().a_com);  // noise off: the second pair reads the first
 }
 
 ENGINE_TEST(ControllerHost, ActuatorLagIsTheFirstOrderStepResponse) {
+  // the force MuJoCo integrates is the lag's exact response at every RK4 stage;
+  // after step s the last stage was at t = (s + 1) h
   const EngineModel e = EngineModel::load("");
   const auto rail = rail_for(e, 1, 1);
   DataPtr d = e.make_data();
@@ -248,12 +245,40 @@ ENGINE_TEST(ControllerHost, ActuatorLagIsTheFirstOrderStepResponse) {
   const double h = e.timestep();
   for (int s = 0; s < 40; ++s) {
     mj_step(e.model(), d.get());
-    // the mean force over step s of 100 (1 - exp(-t / tau)): 100 (1 - a^s (tau / h)(1 - a))
-    const double a = std::exp(-h / 0.005);
-    const double expected = 100.0 * (1 - std::pow(a, s) * (0.005 / h) * (1 - a));
+    const double expected = 100.0 * (1 - std::exp(-(s + 1) * h / 0.005));
     ASSERT_NEAR(host.applied_forces()[0], expected, 1e-9) << "step " << s;
     ASSERT_NEAR(d->actuator_force[e.idx().act_guide[0]], expected, 1e-9);
   }
+}
+
+ENGINE_TEST(ControllerHost, AccelerometersReadTheAccelerationAtTheTick) {
+  // MuJoCo computes its accelerometers after the control callback; the host's
+  // sample must still be the acceleration at the tick, not the step before's.
+  // The recorder of a run (mj_step's own sensors at each step start) is the
+  // independent reading: passive car, no force, no noise, so both see the same car.
+  const EngineModel e = EngineModel::load("");
+  const auto rail = rail_for(e, 2, 1);
+  DataPtr d = e.make_data();
+  Recorder c(0.0);
+  ControllerHost host(e, d.get(), &c, *rail, quiet_host());
+  const EngineIndices& x = e.idx();
+  const int steps_per_tick = static_cast<int>(std::lround(1e-3 / e.timestep()));
+  std::vector<double> a_com, a_floor;  // at each step start
+  for (int s = 0; s < 2000; ++s) {
+    mj_step(e.model(), d.get());  // forward at s h: sensors at s h, then integrate
+    if (s % steps_per_tick == 0) {
+      a_com.push_back(d->sensordata[x.s_acc_com]);
+      a_floor.push_back(d->sensordata[x.s_acc_floor]);
+    }
+  }
+  ASSERT_EQ(c.seen.size(), a_com.size());
+  double largest = 0;
+  for (size_t k = 1; k < c.seen.size(); ++k) {
+    EXPECT_NEAR(c.seen[k].a_com, a_com[k], 1e-12 + 1e-9 * std::abs(a_com[k])) << k;
+    EXPECT_NEAR(c.seen[k].a_floor, a_floor[k], 1e-12 + 1e-9 * std::abs(a_floor[k])) << k;
+    largest = std::max(largest, std::abs(a_com[k]));
+  }
+  EXPECT_GT(largest, 1e-3);  // the rail did move the car
 }
 
 ENGINE_TEST(ControllerHost, CommandsAreLimitedToTheActuatorRating) {

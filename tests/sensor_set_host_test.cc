@@ -56,10 +56,11 @@ std::vector<Measurement> run(const EngineModel& e, const RailExcitation& rail, c
 
 // the host's ticks on sensors that read what is written into sensordata: the
 // accelerometer at the centre of mass a_com (m/s^2), the tilt theta (rad), the rest zero
-std::vector<Measurement> held(const EngineModel& e, const HostOptions& o, double a_com, double theta, int ticks) {
+std::vector<Measurement> held(const EngineModel& e, HostOptions o, double a_com, double theta, int ticks) {
   const auto none = make_rail("none", RailContext{});
   DataPtr d = e.make_data();
   Readings c;
+  o.sample_at_tick = false;  // the readings written below, not a forward pass's
   ControllerHost host(e, d.get(), &c, *none, o);
   const EngineIndices& x = e.idx();
   for (int k = 0; k < ticks; ++k) {
