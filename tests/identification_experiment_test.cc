@@ -5,6 +5,8 @@
 #include "plugin/identification_experiment.h"
 
 #include <gtest/gtest.h>
+
+#include <functional>
 #include <unistd.h>
 
 #include <sys/wait.h>
@@ -67,15 +69,28 @@ ENGINE_TEST(IdentificationExperiment, ParkedActuatorPathHasTheHeavyCarsAnalyticM
   const std::vector<Mode> am = continuous_modes(an.A), im = discrete_modes(r.model.A, d.dt);
   ASSERT_GE(im.size(), 2u);
   for (int i = 0; i < 2; ++i) EXPECT_NEAR(im[i].frequency_hz / am[i].frequency_hz, 1.0, 0.01) << "mode " << i;
-  // the gain from the summed force to a_com between the body modes and the roller modes:
-  // 5% (measured: 0.994 at 2.5 Hz, 0.997 at 3, 1.000 at 5, 1.035 at 10, 1.038 at 20). Below
-  // the first mode the acceleration's gain falls as f^2 towards a double zero that the
-  // output-error fit does not pin down (0.73 at 0.5 Hz, where the gain is a ninth of
-  // that at 2.5 Hz); at the modes the gain is the damping's, checked above by the modes
-  for (double f : {2.5, 3.0, 5.0, 10.0, 20.0}) {
+  // the gain from the summed force to a_com between the body modes and the roller modes,
+  // within 5% away from the anti-resonance near 11.5 Hz (measured: 0.994 at 2.5 Hz, 0.997
+  // at 5, 0.999 at 20), and that anti-resonance (the gain's minimum over 5..20 Hz) at the
+  // analytic car's frequency within 5%: next to a zero the ratio of gains says little (0.93
+  // at 10 Hz, 0.65 at 11.5), where it is. Below the first mode the acceleration's gain
+  // falls as f^2 towards a double zero that the output-error fit does not pin down; at the
+  // modes the gain is the damping's, checked above by the modes
+  for (double f : {2.5, 3.0, 5.0, 20.0}) {
     const double ga = analytic_gain(an, f), gi = identified_gain(r.model, 1, f);
     EXPECT_NEAR(gi / ga, 1.0, 0.05) << f << " Hz: analytic " << ga << ", identified " << gi;
   }
+  auto minimum_hz = [](const std::function<double(double)>& gain) {
+    double best = 5.0;
+    for (double f = 5.0; f <= 20.0; f += 0.01)
+      if (gain(f) < gain(best)) best = f;
+    return best;
+  };
+  const double fa = minimum_hz([&](double f) { return analytic_gain(an, f); });
+  const double fi = minimum_hz([&](double f) { return identified_gain(r.model, 1, f); });
+  EXPECT_GT(fa, 6.0);
+  EXPECT_LT(fa, 19.0);  // a minimum inside the band, not at its ends
+  EXPECT_NEAR(fi / fa, 1.0, 0.05) << "anti-resonance: analytic " << fa << " Hz, identified " << fi << " Hz";
   // completed for im-smc with the engine car's own analytic structure: T maps it closely
   const CompletedModel c = complete_for_im_smc(r.model, d.output_names, heavy.parameters());
   EXPECT_LT(c.rail_map_residual, 0.05);
