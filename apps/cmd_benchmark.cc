@@ -22,6 +22,7 @@
 #include "apps/flag_checks.h"
 #include "apps/progress_bar.h"
 #include "cases/case_pipeline.h"
+#include "cases/controller_files.h"
 #include "plugin/plant_perturbation.h"
 #include "plugin/simulation_error.h"
 
@@ -34,7 +35,7 @@ struct BenchmarkArgs {
   std::string loads = "both";
   RailOptions rail;
   ControlOptions control;
-  std::string controllers = "passive,skyhook,lqg,ga-lqr,im-smc,ga-smc,im-smc-no-switching,im-smc-no-reaching,lqr-oracle";
+  std::string controllers = "passive,skyhook,ga-skyhook,lqg,ga-lqr,im-smc,ga-smc,im-smc-no-switching,im-smc-no-reaching,lqr-oracle";
   std::string seeds = "1-20";
   uint64_t preparation_seed = 1000000;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -44,6 +45,7 @@ struct BenchmarkArgs {
   std::string mismatch;        // --mismatch KEY=W,...
   int draws = 0;               // --draws N
   std::string mismatch_seeds;  // --mismatch-seeds A[-B]
+  std::string skyhook_gains;   // --skyhook-gains FILE, for every load
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -187,6 +189,7 @@ int run(const BenchmarkArgs& a) {
   const std::vector<uint64_t> seeds = parse_seeds(a.seeds);
   check_preparation_seed(a.preparation_seed, seeds);
   const std::vector<std::string> names = controller_list(a);
+  if (!a.skyhook_gains.empty()) load_skyhook_gains(a.skyhook_gains, {});  // a bad file refused before any preparation
   if (!(a.warmup_s >= 0 && a.warmup_s < a.duration_s)) throw InputError("--warmup must be in [0, --duration)");
   if (a.draws > 0 && a.mismatch.empty())
     throw InputError("--draws needs --mismatch KEY=W,... (the relative half-widths of the perturbed plants)");
@@ -226,7 +229,8 @@ int run(const BenchmarkArgs& a) {
                 p.engine->parameters().m_c, (unsigned long)a.preparation_seed);
     std::fflush(stdout);
     SharedPreparation shared;  // im-smc and im-smc-map share one identification
-    const PreparationOptions defaults;  // tuned and identified on the preparation seed, no files
+    PreparationOptions defaults;  // tuned and identified on the preparation seed, no files but --skyhook-gains
+    defaults.skyhook_gains_file = a.skyhook_gains;
     for (const auto& name : names) {
       p.prepared[name] = shared.prepare(name, *p.engine, a.control, prep_rail, defaults, progress_bars());
       build_controller(name, *p.engine, p.prepared[name].setup, defaults);  // a bad setup fails here, once
@@ -309,6 +313,10 @@ Command add_benchmark_command(CLI::App& app) {
                   "seed + 2000; none of the three may be an evaluation seed")
       ->check(non_negative(""))
       ->capture_default_str();
+  sub->add_option("--skyhook-gains", a->skyhook_gains,
+                  "ga-skyhook: skyhook gains file for every load (ga_skyhook_gains.json, gains in N s/m, N m s/rad, "
+                  "s; default: tuned per load on the preparation seed)")
+      ->check(CLI::ExistingFile);
   sub->add_option("--jobs", a->jobs, "parallel cases (default: the number of hardware threads)")
       ->check(whole_within(1, 4096))
       ->capture_default_str();

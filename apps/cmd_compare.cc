@@ -220,6 +220,9 @@ Command add_compare_command(CLI::App& app) {
   sub->add_option("--weights", a->description.preparation.weights_file, "ga-lqr: LQR weights file")->check(CLI::ExistingFile);
   sub->add_option("--smc-parameters", a->description.preparation.smc_parameters_file, "ga-smc: IM-SMC parameters file")
       ->check(CLI::ExistingFile);
+  sub->add_option("--skyhook-gains", a->description.preparation.skyhook_gains_file,
+                  "ga-skyhook: skyhook gains file (ga_skyhook_gains.json, gains in N s/m, N m s/rad, s)")
+      ->check(CLI::ExistingFile);
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   return {sub, [a] { return run(*a); }};
 }

@@ -234,6 +234,8 @@ int run(const RunArgs& a) {
     write_file_atomically(out.staged("ga_lqr_weights.json"), r.prepared.report["weights"].dump(2) + "\n");
   if (entry.needs_tuned_smc_parameters && c.preparation.smc_parameters_file.empty())
     write_file_atomically(out.staged("ga_smc_parameters.json"), r.prepared.report["smc_parameters"].dump(2) + "\n");
+  if (entry.needs_tuned_skyhook_gains && c.preparation.skyhook_gains_file.empty())
+    write_file_atomically(out.staged("ga_skyhook_gains.json"), r.prepared.report["skyhook_gains"].dump(2) + "\n");
   MetricsOptions mo;
   mo.warmup_s = c.warmup_s;
   plot_run(ts, mo, out, c.car.load.load + " load, " + r.controller);
@@ -271,6 +273,10 @@ Command add_run_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   sub->add_option("--smc-parameters", a->description.preparation.smc_parameters_file,
                   "ga-smc: IM-SMC parameters file (ga_smc_parameters.json; default: tune them first)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--skyhook-gains", a->description.preparation.skyhook_gains_file,
+                  "ga-skyhook: skyhook gains file (ga_skyhook_gains.json: c_x N s/m, c_theta N m s/rad, tau_s s, "
+                  "tilt_tau_s s; default: tune them first)")
       ->check(CLI::ExistingFile);
   sub->add_option("--load-change", a->load_change_s,
                   "time (s) at which the rated load is added (--load light) or taken off (--load heavy)")

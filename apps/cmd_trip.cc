@@ -197,6 +197,8 @@ int run(const TripArgs& a) {
     write_file_atomically(out.staged("ga_lqr_weights.json"), prepared["weights"].dump(2) + "\n");
   if (entry.needs_tuned_smc_parameters && a.prep.smc_parameters_file.empty())
     write_file_atomically(out.staged("ga_smc_parameters.json"), prepared["smc_parameters"].dump(2) + "\n");
+  if (entry.needs_tuned_skyhook_gains && a.prep.skyhook_gains_file.empty())
+    write_file_atomically(out.staged("ga_skyhook_gains.json"), prepared["skyhook_gains"].dump(2) + "\n");
   const std::string title = a.car.load.load + " load, " + controller->name() + ", seed " + std::to_string(a.seed);
   const bool figures =
       plot_trip_figures(ts, times, {rail->rails().joints(0), rail->rails().joints(1)}, ro, title,

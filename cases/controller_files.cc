@@ -5,6 +5,7 @@
 #include "analysis/input_error.h"
 #include "controllers/ga_smc_tuning.h"
 #include "controllers/im_smc_parameters.h"
+#include "controllers/skyhook_gains.h"
 
 namespace elevsim {
 
@@ -163,6 +164,31 @@ ImSmcOptions load_smc_parameters(const std::string& file, ImSmcOptions hand) {
     const std::string bad = q.check(v);
     if (!bad.empty()) throw InputError(file + ": parameters." + t.key + " " + bad);
     q.set(hand, v);
+  }
+  return hand;
+}
+
+nlohmann::json skyhook_gains_json(const SkyhookOptions& o) {
+  nlohmann::json k, units;
+  for (const SkyhookGain& g : skyhook_gains()) {
+    k[g.key] = o.*g.member;
+    units[g.key] = g.unit;
+  }
+  return {{"format", "elevsim-skyhook-gains-1"}, {"gains", k}, {"units", units}};
+}
+
+SkyhookOptions load_skyhook_gains(const std::string& file, SkyhookOptions hand) {
+  const nlohmann::json j = read_json(file);
+  if (!j.is_object() || !j.contains("format") || !j["format"].is_string() ||
+      j["format"].get<std::string>() != "elevsim-skyhook-gains-1" || !j.contains("gains") || !j["gains"].is_object())
+    throw InputError(file + ": not a skyhook gains file (\"format\": \"elevsim-skyhook-gains-1\", \"gains\")");
+  for (const SkyhookGain& g : skyhook_gains()) {
+    if (!j["gains"].contains(g.key) || !j["gains"][g.key].is_number())
+      throw InputError(file + ": gains." + g.key + " must be a number (" + g.unit + ")");
+    const double v = j["gains"][g.key].get<double>();
+    const std::string bad = g.check(v);
+    if (!bad.empty()) throw InputError(file + ": gains." + g.key + " " + bad);
+    hand.*g.member = v;
   }
   return hand;
 }

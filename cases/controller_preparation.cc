@@ -5,6 +5,7 @@
 #include "analysis/input_error.h"
 #include "cases/controller_files.h"
 #include "controllers/control_design_model.h"
+#include "controllers/ga_skyhook_tuning.h"
 #include "controllers/ga_smc_tuning.h"
 #include "controllers/actuator_model_completion.h"
 #include "controllers/lifted_identification.h"
@@ -155,6 +156,37 @@ void prepare_smc_parameters(const EngineModel& engine, const RailOptions& rail, 
                             {"hand_parameters_cost_m_s2", g.initial_cost}};
 }
 
+// ga-skyhook: skyhook's gains from prep.skyhook_gains_file, or tuned by the GA
+// with GA-LQR's budget, training rail, design model and noise seed
+void prepare_skyhook_gains(const EngineModel& engine, const RailOptions& rail, const PreparationOptions& prep,
+                           const ProgressReports& progress, ControllerSetup& s, nlohmann::json& report) {
+  if (!prep.skyhook_gains_file.empty()) {
+    s.tuned_skyhook = load_skyhook_gains(prep.skyhook_gains_file, s.skyhook);
+    report["skyhook_gains"] = skyhook_gains_json(*s.tuned_skyhook);
+    report["skyhook_gains_from"] = prep.skyhook_gains_file;
+    return;
+  }
+  RailOptions train = rail;
+  train.seed = rail.seed + kTrainingSeedOffset;
+  const CarParameters& p = engine.parameters();
+  const DesignModel dm = analytic_design_model(p, s.control_period_s, s.actuator_lag_s);
+  const Eigen::MatrixXd R = training_rail(train, engine, prep.training_duration_s, s.control_period_s);
+  const ProgressReport bar = open_progress(progress, "GA-skyhook tuning (" + engine.load_name() + ")");
+  GaOptions ga = prep.ga;
+  ga.seed = rail.seed;
+  ga.progress = bar;
+  const SkyhookTuningResult g = tune_skyhook_gains(s.skyhook, p, dm, s.noise, R, ga);
+  s.tuned_skyhook = g.options;
+  report["skyhook_gains"] = skyhook_gains_json(g.options);
+  report["skyhook_training"] = {{"rail_seed", train.seed},
+                                {"duration_s", prep.training_duration_s},
+                                {"population", ga.population},
+                                {"generations", ga.generations},
+                                {"evaluations", g.evaluations},
+                                {"cost_m_s2", g.cost},
+                                {"hand_gains_cost_m_s2", g.initial_cost}};
+}
+
 }  // namespace
 
 ExperimentOptions im_smc_identification_experiment() {
@@ -178,6 +210,7 @@ PreparedController prepare_controller(const std::string& name, const EngineModel
   else if (entry.needs_identified_model)
     prepare_identified_model(engine, control, rail, prep, progress, p.setup, p.report);
   if (entry.needs_tuned_smc_parameters) prepare_smc_parameters(engine, rail, prep, progress, p.setup, p.report);
+  if (entry.needs_tuned_skyhook_gains) prepare_skyhook_gains(engine, rail, prep, progress, p.setup, p.report);
   return p;
 }
 
@@ -207,6 +240,8 @@ std::unique_ptr<Controller> build_controller(const std::string& name, const Engi
     if (entry.needs_tuned_lqr_weights && !prep.weights_file.empty()) from = " (weights " + prep.weights_file + ")";
     if (entry.needs_tuned_smc_parameters && !prep.smc_parameters_file.empty())
       from = " (parameters " + prep.smc_parameters_file + ")";
+    if (entry.needs_tuned_skyhook_gains && !prep.skyhook_gains_file.empty())
+      from = " (gains " + prep.skyhook_gains_file + ")";
     throw InputError("--controller " + name + from + ": " + e.what());
   }
 }

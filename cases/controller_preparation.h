@@ -6,7 +6,10 @@
 //           experiment, seed + 2000), or loaded from an identified_model.json;
 //   ga-smc: that model, and IM-SMC's parameters tuned by the GA with GA-LQR's
 //           budget on GA-LQR's training rail (seed + 1000), or loaded from a
-//           ga_smc_parameters.json.
+//           ga_smc_parameters.json;
+//   ga-skyhook: skyhook's gains tuned by the GA with GA-LQR's budget on
+//           GA-LQR's training rail (seed + 1000), or loaded from a
+//           ga_skyhook_gains.json.
 // The training and identification seeds are never the evaluation seed.
 
 #include <nlohmann/json.hpp>
@@ -34,6 +37,7 @@ struct PreparationOptions {
   std::string identified_file;  // an identified_model.json for IM-SMC (empty: identify the car first)
   std::string weights_file;     // a ga_lqr_weights.json for GA-LQR (empty: tune them first)
   std::string smc_parameters_file;  // a ga_smc_parameters.json for GA-SMC (empty: tune them first)
+  std::string skyhook_gains_file;   // a ga_skyhook_gains.json for ga-skyhook (empty: tune them first)
   GaOptions ga;                 // its seed is the rail's
   double training_duration_s = 20;  // GA training record (s)
   ExperimentOptions identification = im_smc_identification_experiment();

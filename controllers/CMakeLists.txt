@@ -10,6 +10,7 @@ add_library(elevsim_controllers STATIC
   linear_simulator.cc
   passive_controller.cc
   skyhook_controller.cc
+  skyhook_gains.cc
   controller_registry.cc
   hankel_toeplitz_model.cc
   lifted_identification.cc
@@ -29,6 +30,7 @@ add_library(elevsim_controllers STATIC
   ga_lqr_tuning.cc
   training_loop.cc
   ga_smc_tuning.cc
+  ga_skyhook_tuning.cc
   riccati.cc
   trip_profile.cc
   rail_map_estimator.cc

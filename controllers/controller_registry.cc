@@ -108,9 +108,19 @@ std::vector<ControllerEntry> make_entries() {
   {
     ControllerEntry c = entry("skyhook",
                               "skyhook damping of the car's absolute velocity and tilt rate from its accelerometers "
-                              "(the industry's active roller guides)");
+                              "(the industry's active roller guides), their gravity reading corrected with a gyro-based tilt; hand gains");
     c.make = [](const CarParameters& p, const ControllerSetup& s) {
-      return std::make_unique<SkyhookController>(p, s.control_period_s);
+      return std::make_unique<SkyhookController>(p, s.control_period_s, s.skyhook);
+    };
+    add(c);
+  }
+  {
+    ControllerEntry c = entry("ga-skyhook",
+                              "skyhook with its gains tuned by the GA, with GA-LQR's budget and training rail");
+    c.needs_tuned_skyhook_gains = true;
+    c.make = [](const CarParameters& p, const ControllerSetup& s) {
+      if (!s.tuned_skyhook) throw std::invalid_argument("ga-skyhook needs its tuned gains");
+      return std::make_unique<SkyhookController>(p, s.control_period_s, *s.tuned_skyhook, "ga-skyhook");
     };
     add(c);
   }

@@ -17,6 +17,7 @@
 #include "controllers/im_smc_controller.h"
 #include "controllers/lqg_controller.h"
 #include "controllers/instrumentation.h"
+#include "controllers/skyhook_controller.h"
 
 namespace elevsim {
 
@@ -33,6 +34,9 @@ struct ControllerSetup {
   ImSmcOptions smc;               // the sliding-mode law's parameters (hand-set, or --smc)
   // ga-smc: the law's parameters tuned by the GA (controllers/ga_smc_tuning) or loaded
   std::optional<ImSmcOptions> tuned_smc;
+  SkyhookOptions skyhook;         // skyhook's hand gains
+  // ga-skyhook: skyhook's gains tuned by the GA (controllers/ga_skyhook_tuning) or loaded
+  std::optional<SkyhookOptions> tuned_skyhook;
 };
 
 struct ControllerEntry {
@@ -44,6 +48,7 @@ struct ControllerEntry {
   bool needs_tuned_lqr_weights = false;  // LQR weights tuned by the GA (or a --weights file)
   bool needs_identified_model = false;   // a model identified on the car (or an identified_model.json)
   bool needs_tuned_smc_parameters = false;  // IM-SMC's parameters tuned by the GA (or a --smc-parameters file)
+  bool needs_tuned_skyhook_gains = false;   // skyhook's gains tuned by the GA (or a --skyhook-gains file)
   bool uses_rail_map = false;            // takes the rail at the rollers from a rail map
   bool supports_adaptation = false;      // can estimate the car's mass and inertia online (--adapt)
   // throws std::invalid_argument for a setup it cannot use

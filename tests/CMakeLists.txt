@@ -15,6 +15,7 @@ add_executable(elevsim_controller_tests
   control_test.cc
   sensor_set_test.cc
   ga_smc_test.cc
+  ga_skyhook_test.cc
   design_basis_test.cc
   trip_profile_test.cc
   actuator_model_completion_test.cc
@@ -55,6 +56,7 @@ add_executable(elevsim_engine_tests
   sweep_resume_test.cc
   identify_time_base_test.cc
   ga_smc_cli_test.cc
+  ga_skyhook_cli_test.cc
   identification_experiment_test.cc
   render_test.cc
   mujoco_fixture_test.cc

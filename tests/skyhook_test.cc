@@ -1,13 +1,17 @@
 // Skyhook damping against closed forms: the leaky integrators' response to a
-// held and to a sinusoidal acceleration, the gravity reading cancelled, the
-// force and moment split over the shoes, the force limit.
+// held and to a sinusoidal acceleration, the gravity reading cancelled (by the
+// gyro-based tilt, also through an inclinometer that reads the lateral
+// acceleration), the force and moment split over the shoes, the force limit.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
 #include <numbers>
 
 #include "controllers/controller_registry.h"
+#include "controllers/instrumentation.h"
 #include "controllers/skyhook_controller.h"
+#include "controllers/skyhook_gains.h"
 #include "tests/test_parameters.h"
 
 namespace elevsim {
@@ -104,15 +108,145 @@ TEST(Skyhook, ForcesStayWithinTheRatingInTheirDirection) {
   EXPECT_EQ(c.velocity_estimate(), 0);
 }
 
-TEST(Skyhook, IsOneRegistryEntryThatReadsOnlyTheAccelerometersAndTilt) {
+TEST(Skyhook, IsOneRegistryEntryThatReadsTheAccelerometersTiltAndGyroButNoGaps) {
   const ControllerEntry& e = controller_entry("skyhook");
-  EXPECT_FALSE(e.needs_identified_model || e.needs_tuned_lqr_weights || e.uses_rail_map || e.reference_only);
+  EXPECT_FALSE(e.needs_identified_model || e.needs_tuned_lqr_weights || e.uses_rail_map || e.reference_only ||
+               e.needs_tuned_skyhook_gains);
   auto c = make_controller("skyhook", test::table2());
   EXPECT_EQ(c->name(), "skyhook");
   EXPECT_EQ(c->sensors_used().find("gap"), std::string::npos);
+  EXPECT_NE(c->sensors_used().find("rate gyro"), std::string::npos);
+  for (const SkyhookGain& k : skyhook_gains()) {
+    SkyhookOptions bad;
+    bad.*k.member = -1;
+    try {
+      SkyhookController(test::table2(), kDt, bad);
+      ADD_FAILURE() << k.key << " = -1 accepted";
+    } catch (const std::invalid_argument& err) {
+      EXPECT_NE(std::string(err.what()).find(k.key + " must be"), std::string::npos) << err.what();
+      EXPECT_NE(std::string(err.what()).find("(" + k.unit + ")"), std::string::npos) << err.what();
+    }
+  }
   SkyhookOptions bad;
   bad.tau_s = 0;
   EXPECT_THROW(SkyhookController(test::table2(), kDt, bad), std::invalid_argument);
+}
+
+TEST(Skyhook, GaSkyhookIsAnEntryThatNeedsTunedGainsAndIsBuiltFromThem) {
+  const ControllerEntry& e = controller_entry("ga-skyhook");
+  EXPECT_TRUE(e.needs_tuned_skyhook_gains);
+  EXPECT_FALSE(e.needs_identified_model || e.needs_tuned_lqr_weights || e.needs_tuned_smc_parameters);
+  EXPECT_THROW(make_controller("ga-skyhook", test::table2()), std::invalid_argument);  // no gains, no controller
+  ControllerSetup s;
+  SkyhookOptions tuned;
+  tuned.c_x = 3e4;
+  tuned.tau_s = 2;
+  s.tuned_skyhook = tuned;
+  auto c = make_controller("ga-skyhook", test::table2(), s);
+  EXPECT_EQ(c->name(), "ga-skyhook");
+  const auto& sky = dynamic_cast<const SkyhookController&>(*c);
+  EXPECT_EQ(sky.options().c_x, 3e4);
+  EXPECT_EQ(sky.options().tau_s, 2);
+}
+
+// The gravity correction through the sensors of the `typical` set, as the host
+// simulates them (plugin/controller_host: the accelerometers read x_c'' - g
+// sin(theta), the inclinometer theta - a_lat / g, each through its first-order
+// bandwidth), for x_c = X sin(w t) and theta = Th sin(w t + phi), noise-free.
+// The estimate's complex amplitude at w, from whole periods, against the
+// closed form of the chain in the frequency domain, L(f_c) = 1 / (1 + j w / (2 pi f_c)):
+//   theta^ = [tau_c j w L_r Th + L_i (Th - A / g)] / (1 + j w tau_c)   (tau_c = 0: L_i (Th - A / g))
+//   a_x = L_a (A - g Th) + g theta^,   v^ = tau / (1 + j w tau) a_x
+// with A = -w^2 X the acceleration. The gyro-based tilt gives the velocity
+// X w back within 2 % in amplitude, with the phase lead of the two high-passes
+// (atan(1 / (w tau)) + atan(1 / (w tau_c)), 12 degrees at 1.5 Hz); the
+// inclinometer alone (the earlier correction) gives back 14 % of it.
+struct SineResponse {
+  std::complex<double> measured, closed_form;
+};
+
+SineResponse sine_response(const SkyhookOptions& o, double f_hz) {
+  using C = std::complex<double>;
+  const CarParameters p = test::table2();
+  const SensorResponse r = sensor_set("typical").response;
+  const double w = 2 * std::numbers::pi * f_hz, g = o.g, X = 1e-4, Th = 2e-4, phi = 0.7;
+  FirstOrderLowPass acc_com(r.accel_hz, kDt), acc_floor(r.accel_hz, kDt), tilt(r.tilt_hz, kDt), rate(r.rate_hz, kDt);
+  SkyhookController c(p, kDt, o);
+  Measurement y;
+  Forces u{};
+  const double periods = 30, settle_s = 20;
+  const long first = std::lround(settle_s / kDt), n = std::lround((settle_s + periods / f_hz) / kDt);
+  C sum = 0;
+  for (long k = 0; k < n; ++k) {
+    const double t = k * kDt;
+    const double a = -X * w * w * std::sin(w * t), th = Th * std::sin(w * t + phi);
+    const double th_dot = Th * w * std::cos(w * t + phi), th_ddot = -Th * w * w * std::sin(w * t + phi);
+    const double a_com = a - g * std::sin(th);
+    const double a_lat = a_com + g * th;  // the host's inclinometer: theta - a_lat / g
+    y.a_com = acc_com.step(a_com);
+    y.a_floor = acc_floor.step(a + p.floor_height * th_ddot - g * std::sin(th));
+    y.theta = tilt.step(th - a_lat / g);
+    y.theta_dot = rate.step(th_dot);
+    c.compute(y, u);
+    if (k >= first) sum += c.velocity_estimate() * std::exp(C(0, -w * t));
+  }
+  const auto L = [&](double fc) { return 1.0 / (1.0 + C(0, w / (2 * std::numbers::pi * fc))); };
+  const C A = C(0, 1) * X * w * w;   // a = Re(A e^{jwt}) = -X w^2 sin(w t)
+  const C T = C(0, -1) * Th * std::exp(C(0, phi));  // theta = Re(T e^{jwt})
+  const C theta_hat = o.tilt_tau_s > 0 ? (o.tilt_tau_s * C(0, w) * L(r.rate_hz) * T + L(r.tilt_hz) * (T - A / g)) /
+                                             (1.0 + C(0, w * o.tilt_tau_s))
+                                       : L(r.tilt_hz) * (T - A / g);
+  const C a_x = L(r.accel_hz) * (A - g * T) + g * theta_hat;
+  return {2.0 * sum / static_cast<double>(n - first), o.tau_s / (1.0 + C(0, w * o.tau_s)) * a_x / (X * w)};
+}
+
+TEST(Skyhook, TheGyroBasedTiltGivesTheVelocityBackThroughAnInclinometerThatReadsAcceleration) {
+  const SkyhookOptions o;  // tau = tau_c = 1 s
+  for (const double f : {1.0, 1.5, 2.5}) {
+    const SineResponse r = sine_response(o, f);
+    const double X = 1e-4, V = X * 2 * std::numbers::pi * f;  // the velocity's amplitude, v = V cos(w t)
+    const std::complex<double> measured = r.measured / V;
+    // the code against the closed form: 0.5 % in amplitude, 0.5 degree in phase (the
+    // integrator's half-sample lead at 1 kHz is 0.45 degree at 2.5 Hz)
+    EXPECT_NEAR(std::abs(measured), std::abs(r.closed_form), 0.005 * std::abs(r.closed_form)) << f << " Hz";
+    EXPECT_NEAR(std::arg(measured), std::arg(r.closed_form), 0.5 * std::numbers::pi / 180) << f << " Hz";
+    // the velocity back: amplitude within 2 %, the phase lead of the two high-passes within 1 degree
+    const double w = 2 * std::numbers::pi * f;
+    const double lead = std::atan(1 / (w * o.tau_s)) + std::atan(1 / (w * o.tilt_tau_s));
+    EXPECT_NEAR(std::abs(measured), 1.0, 0.02) << f << " Hz";
+    EXPECT_NEAR(std::arg(measured), lead, 1.0 * std::numbers::pi / 180) << f << " Hz";
+  }
+}
+
+TEST(Skyhook, TheInclinometerAloneFailsTheSameTestItCancelsTheAcceleration) {
+  SkyhookOptions old;
+  old.tilt_tau_s = 0;  // the earlier correction: a_x = a_com + g theta_i
+  for (const double f : {1.0, 1.5, 2.5}) {
+    const SineResponse r = sine_response(old, f);
+    const std::complex<double> measured = r.measured / (1e-4 * 2 * std::numbers::pi * f);
+    EXPECT_NEAR(std::abs(measured), std::abs(r.closed_form), 0.005 * std::abs(r.closed_form)) << f << " Hz";
+    // what is left is the inclinometer's lag behind the accelerometer, 1 - L_i / L_a: 10 to 23 %
+    EXPECT_LT(std::abs(measured), 0.3) << f << " Hz";
+  }
+}
+
+TEST(Skyhook, TheTiltEstimateFollowsAStaticTiltAndStartsAtTheFirstReading) {
+  // a held tilt with no rate: the complementary tilt stays at the inclinometer's reading
+  const CarParameters p = test::table2();
+  SkyhookController c(p, kDt);
+  Measurement y;
+  y.theta = 3e-4;
+  Forces u{};
+  c.compute(y, u);
+  EXPECT_EQ(c.tilt_estimate(), 3e-4);
+  // the tilt steps to 5e-4 with the gyro silent: the estimate follows with the corner tau_c
+  y.theta = 5e-4;
+  const int n = 700;
+  for (int k = 0; k < n; ++k) c.compute(y, u);
+  const double expected = 5e-4 - 2e-4 * std::exp(-n * kDt / c.options().tilt_tau_s);
+  EXPECT_NEAR(c.tilt_estimate(), expected, 1e-12);
+  c.reset();
+  EXPECT_EQ(c.tilt_estimate(), 0);
 }
 
 }  // namespace

@@ -1,0 +1,38 @@
+#pragma once
+// GA-skyhook: skyhook's gains tuned by the genetic algorithm, budget, training
+// record and closed loop that tune GA-LQR's weights and GA-SMC's parameters
+// (controllers/ga_search, controllers/training_loop), so that the industry's
+// baseline gets the chance the model-based controllers get. The decision
+// vector is log10 of the tuned gains of skyhook_gains() (c_x, c_theta, tau);
+// the cost is controller_training_cost: the skyhook law in closed loop with the
+// analytic design model, J = rms(x_c'') (1 + 10 mean excess^2).
+
+#include <array>
+#include <cstdint>
+
+#include <Eigen/Dense>
+
+#include "controllers/control_design_model.h"
+#include "controllers/ga_search.h"
+#include "controllers/lqg_controller.h"
+#include "controllers/skyhook_controller.h"
+
+namespace elevsim {
+
+struct SkyhookTuningResult {
+  SkyhookOptions options;   // the hand options with the tuned gains
+  double cost = 0;          // J of the tuned gains (m/s^2)
+  double initial_cost = 0;  // J of the hand gains
+  int evaluations = 0;
+};
+
+// J of skyhook with these options on the design model dm (the car p at dm.dt);
+// +infinity for options it cannot be built with
+double skyhook_training_cost(const SkyhookOptions& o, const CarParameters& p, const DesignModel& dm,
+                             const NoiseModel& noise, const Eigen::MatrixXd& R, uint64_t noise_seed, double warmup_s);
+
+// the GA from `hand` (in its first generation); the noise seed is GA-LQR's, opt.seed + 101
+SkyhookTuningResult tune_skyhook_gains(const SkyhookOptions& hand, const CarParameters& p, const DesignModel& dm,
+                                       const NoiseModel& noise, const Eigen::MatrixXd& R, const GaOptions& opt);
+
+}  // namespace elevsim
