@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job on its defaults: build, then
 #  - the controller benchmark: every controller of its default list (passive,
-#    skyhook, LQG, GA-LQR, IM-SMC and the lqr-oracle reference) on the same 20
+#    skyhook, GA-skyhook, LQG, GA-LQR, IM-SMC, GA-SMC, the IM-SMC ablations and
+#    the lqr-oracle reference) on the same 20
 #    evaluation seeds, light and heavy car, each figure with its 95 % interval
 #    (Table 5);
 #  - the one-seed comparison of Tables 3 and 4 (elevsim compare);

@@ -1,10 +1,14 @@
 // Skyhook on the engine car: with the host's sensor noise, lag and force limit,
-// it damps the car below the passive car on the same rail.
+// it damps the car below the passive car on the same rail; with the `typical`
+// inclinometer, which reads the lateral acceleration, the gyro-based gravity
+// correction keeps that damping and the inclinometer's alone loses most of it.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "controllers/controller_registry.h"
+#include "controllers/instrumentation.h"
+#include "controllers/skyhook_controller.h"
 #include "controllers/passive_controller.h"
 #include "plugin/engine_simulation.h"
 #include "tests/mujoco_fixture.h"
@@ -32,6 +36,28 @@ ENGINE_TEST(SkyhookEngine, DampsTheCarBelowThePassiveCarOnTheSameRail) {
   EXPECT_LT(t_s, 0.9 * t_p) << t_s << " vs " << t_p;
   // and it pushes against the motion: force and power are spent
   EXPECT_GT(rms_after(s, "u1", 2), 1.0);
+}
+
+ENGINE_TEST(SkyhookEngine, TheGyroBasedTiltKeepsTheDampingThatTheInclinometerAloneCancels) {
+  const EngineModel e = EngineModel::load("");
+  const auto rail = test::rail_for(e, 12, 3);
+  SimulationOptions so;
+  so.duration_s = 12;
+  const SensorSet& typical = sensor_set("typical");
+  static_cast<SensorDensities&>(so.host.noise) = typical.density;
+  so.host.sensors = typical.response;
+  PassiveController passive;
+  const double a_p = rms_after(simulate_engine(e, &passive, *rail, so), "a_com", 2);
+  SkyhookOptions old;
+  old.tilt_tau_s = 0;  // a_com + g theta_i: the inclinometer's -a_lat/g cancels the acceleration
+  SkyhookController gyro(e.parameters(), 1e-3), inclinometer(e.parameters(), 1e-3, old);
+  const double a_gyro = rms_after(simulate_engine(e, &gyro, *rail, so), "a_com", 2);
+  const double a_incl = rms_after(simulate_engine(e, &inclinometer, *rail, so), "a_com", 2);
+  // the reductions 1 - a / a_p: the inclinometer alone keeps about a seventh of the
+  // signal at the body modes (tests/skyhook_test.cc), so of the reduction too
+  EXPECT_LT(a_gyro, 0.8 * a_p) << a_gyro << " vs passive " << a_p;
+  EXPECT_GT(1 - a_incl / a_p, 0) << a_incl << " vs passive " << a_p;
+  EXPECT_LT(1 - a_incl / a_p, 0.5 * (1 - a_gyro / a_p)) << a_incl << ", gyro " << a_gyro << ", passive " << a_p;
 }
 
 }  // namespace
