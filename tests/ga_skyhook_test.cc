@@ -15,8 +15,8 @@
 namespace elevsim {
 namespace {
 
-// a rail of the GA's training kind: the default rail's RMS at each roller, its
-// rate from the differences (m, m/s)
+// a random rail with the default rail's RMS at each roller (1.9e-4 m), its rate
+// from the differences (m, m/s)
 Eigen::MatrixXd random_rail(long samples, double dt, uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> n(0, 1);
