@@ -40,6 +40,7 @@ struct BenchmarkArgs {
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   double duration_s = 30;
   double warmup_s = 10;
+  std::string trip;  // --trip: every case a whole trip through the shaft
   std::string out = "elevsim-benchmark";
   std::string mismatch;        // --mismatch KEY=W,...
   int draws = 0;               // --draws N
@@ -208,7 +209,7 @@ int run(const BenchmarkArgs& a) {
   OutputFolder out(a.out);
 
   // preparation: once per load, on the preparation seed
-  RailOptions prep_rail = a.rail;
+  RailOptions prep_rail = preparation_rail(a.rail);
   prep_rail.seed = a.preparation_seed;
   r.preparation = {{"seed", a.preparation_seed},
                    {"ga_lqr_training_rail_seed", a.preparation_seed + kTrainingSeedOffset},
@@ -244,7 +245,10 @@ int run(const BenchmarkArgs& a) {
     }
   }
   r.settings["rail"] = a.rail.spec;
-  r.settings["speed_mps"] = a.rail.speed_mps;
+  if (a.rail.trip)
+    r.settings["trip"] = trip_settings_json(*a.rail.trip);
+  else
+    r.settings["speed_mps"] = a.rail.speed_mps;
   r.settings["duration_s"] = a.duration_s;
   r.settings["window_s"] = {a.warmup_s, a.duration_s};
 
@@ -298,6 +302,7 @@ Command add_benchmark_command(CLI::App& app) {
   sub->add_option("--speed", a->rail.speed_mps, "car speed along the rails (m/s)")
       ->check(positive("m/s"))
       ->capture_default_str();
+  add_trip_option(*sub, a->trip);
   a->control.sensors = "typical";  // the benchmark's sensors: datasheet classes (docs/control.md "Sensor sets")
   add_control_options(*sub, a->control);
   sub->add_option("--controllers", a->controllers, "comma-separated controllers (passive is always in); " +
@@ -330,7 +335,17 @@ Command add_benchmark_command(CLI::App& app) {
                   "evaluation seeds of each perturbed plant, A or A-B within --seeds (default: the first of "
                   "--seeds)");
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
-  return {sub, [a] { return run(*a); }};
+  return {sub, [a, sub] {
+            CaseDescription d;  // the trip's rail, duration and warm-up, as every command reads --trip
+            d.rail = a->rail;
+            d.duration_s = a->duration_s;
+            d.warmup_s = a->warmup_s;
+            apply_trip_option(*sub, a->trip, d);
+            a->rail = d.rail;
+            a->duration_s = d.duration_s;
+            a->warmup_s = d.warmup_s;
+            return run(*a);
+          }};
 }
 
 }  // namespace elevsim

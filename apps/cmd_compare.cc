@@ -27,6 +27,7 @@ struct CompareArgs {
   std::string loads = "both";
   std::string controllers = "passive,ga-lqr,im-smc";
   std::string out = "elevsim-compare";
+  std::string trip;  // --trip: every case a whole trip through the shaft
 };
 
 const char* const kIndicators[] = {"acceleration", "displacement", "angle", "angular_acceleration"};
@@ -185,6 +186,7 @@ int run(const CompareArgs& a) {
   j["rail"] = base.rail.spec;
   j["seed"] = base.rail.seed;
   j["duration_s"] = base.duration_s;
+  if (base.rail.trip) j["trip"] = trip_settings_json(*base.rail.trip);
   j["window_s"] = {base.warmup_s, base.duration_s};
   j["control"] = control_settings;
   j["units"] = {{"acceleration", "m/s^2"}, {"displacement", "m"}, {"angle", "rad"},
@@ -210,6 +212,7 @@ Command add_compare_command(CLI::App& app) {
   sub->add_option("--force-limit", a->description.car.load.force_limit_n, "force limit of each guide-shoe actuator (N)")
       ->check(positive("N"));
   add_rail_options(*sub, a->description.rail);
+  add_trip_option(*sub, a->trip);
   add_control_options(*sub, a->description.control);
   sub->add_option("--controllers", a->controllers, "comma-separated controllers (passive and lqr-oracle are always in); " + controller_help())
       ->capture_default_str();
@@ -221,7 +224,10 @@ Command add_compare_command(CLI::App& app) {
   sub->add_option("--smc-parameters", a->description.preparation.smc_parameters_file, "ga-smc: IM-SMC parameters file")
       ->check(CLI::ExistingFile);
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
-  return {sub, [a] { return run(*a); }};
+  return {sub, [a, sub] {
+            apply_trip_option(*sub, a->trip, a->description);
+            return run(*a);
+          }};
 }
 
 }  // namespace elevsim

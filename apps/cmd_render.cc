@@ -13,6 +13,7 @@
 #include "apps/progress_bar.h"
 #include "cases/case_pipeline.h"
 #include "render/car_renderer.h"
+#include "render/trip_view.h"
 
 namespace elevsim {
 
@@ -38,6 +39,7 @@ struct RenderArgs {
   int png_every = 0;
   std::vector<double> snapshots;
   std::string out = "car.mp4";
+  std::string trip;  // --trip: the car through the shaft
 };
 
 std::pair<int, int> parse_size(const std::string& s) {
@@ -95,6 +97,9 @@ int run(const RenderArgs& a) {
   if (out.extension() != ".mp4") throw InputError("--out " + a.out + ": the video file must end in .mp4");
 
   const EngineModel engine = load_engine(d.car);
+  // a trip: the shaft's rails scroll past the rollers, its joints marked
+  const std::shared_ptr<const HeightDrivenRail> shaft =
+      d.rail.trip ? make_trip_rail(d.rail.spec, *d.rail.trip, engine.parameters().h, d.rail.seed) : nullptr;
   // simulate each controller first (same rail), then draw
   std::vector<Record> recs;
   SharedPreparation preparation;  // im-smc and im-smc-map share one identification
@@ -146,12 +151,19 @@ int run(const RenderArgs& a) {
         }
       }
       v.trace_step_m = d.rail.speed_mps * trace_dt;
+      if (shaft) show_shaft(shaft->rails(), r.ts.column("z")[row], ShaftWindow{}, v);
       v.title = r.controller + ", " + d.car.load.load + " car";
       char values[200];
       std::snprintf(values, sizeof values, "%.2f s\n%+.2f mg\n%+.4f mrad\nx%g (picture only)", t,
                     1e3 * r.ts.column("a_com")[row] / 9.81, 1e3 * v.theta, k);
       v.lines_left = "time\ncar acceleration\ntilt\nexaggeration";
       v.lines_right = values;
+      if (shaft) {
+        char trip[96];
+        std::snprintf(trip, sizeof trip, "\n%.2f m\n%+.2f m/s", r.ts.column("z")[row], r.ts.column("v_z")[row]);
+        v.lines_left += "\nheight in the shaft\nspeed";
+        v.lines_right += trip;
+      }
       views.push_back(std::move(v));
     }
     const RgbImage& img = renderer.render(views, k);
@@ -185,6 +197,7 @@ Command add_render_command(CLI::App& app) {
                                                "one controller, or two side by side (--compare)");
   add_car_options(*sub, a->description.car);
   add_rail_options(*sub, a->description.rail);
+  add_trip_option(*sub, a->trip);
   add_control_options(*sub, a->description.control);
   sub->add_option("--controller", a->controller, controller_help())->check(CLI::IsMember(controller_names()))->capture_default_str();
   sub->add_option("--compare", a->compare, "two controllers side by side on the same rail, e.g. passive,im-smc");
@@ -202,7 +215,10 @@ Command add_render_command(CLI::App& app) {
   sub->add_option("--identified", a->description.preparation.identified_file, "im-smc, im-smc-map: identified_model.json")->check(CLI::ExistingFile);
   sub->add_option("--weights", a->description.preparation.weights_file, "ga-lqr: LQR weights file")->check(CLI::ExistingFile);
   sub->add_option("--out", a->out, "the video file (.mp4)")->capture_default_str();
-  return {sub, [a] { return run(*a); }};
+  return {sub, [a, sub] {
+            apply_trip_option(*sub, a->trip, a->description);
+            return run(*a);
+          }};
 }
 
 }  // namespace elevsim

@@ -28,6 +28,7 @@ struct RunArgs {
   OnlineIdentifierOptions online;
   double online_dt_s = 0.005;
   bool online_flags_given = false;  // --online-id-p, -dt or -memory on the command line
+  std::string trip;                 // --trip: a whole trip through the shaft
   std::string out = "elevsim-run";
 };
 
@@ -219,7 +220,10 @@ int run(const RunArgs& a) {
   for (const auto& w : r.engine_warnings) std::fprintf(stderr, "elevsim: MuJoCo warning in the run: %s\n", w.c_str());
   metrics["rail"] = r.rail;
   metrics["seed"] = c.rail.seed;
-  metrics["speed_mps"] = c.rail.speed_mps;
+  if (c.rail.trip)
+    metrics["trip"] = trip_settings_json(*c.rail.trip);
+  else
+    metrics["speed_mps"] = c.rail.speed_mps;
   metrics["model"] = engine.source();
   metrics["control"] = control_settings_json(c.control, engine);
   nlohmann::json cols;
@@ -254,6 +258,7 @@ Command add_run_command(CLI::App& app) {
                                             "DIR/timeseries.csv (SI units), DIR/metrics.json and PNG figures");
   add_car_options(*sub, a->description.car);
   add_rail_options(*sub, a->description.rail);
+  add_trip_option(*sub, a->trip);
   sub->add_option("--controller", a->description.controller, controller_help())
       ->check(CLI::IsMember(controller_names()))
       ->capture_default_str();
@@ -294,6 +299,7 @@ Command add_run_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   return {sub, [a, sub] {
+            apply_trip_option(*sub, a->trip, a->description);
             a->online_flags_given = sub->count("--online-id-p") + sub->count("--online-id-dt") +
                                         sub->count("--online-id-memory") > 0;
             return run(*a);

@@ -1,7 +1,5 @@
 // elevsim trip: a whole trip through the shaft on a jerk-limited profile, and
 // its ride report (ISO 18738-1 over the motion and the constant-speed region).
-#include <chrono>
-#include <ctime>
 #include <cstdio>
 #include <iostream>
 
@@ -13,6 +11,7 @@
 #include "apps/commands.h"
 #include "apps/common_options.h"
 #include "apps/progress_bar.h"
+#include "cases/case_pipeline.h"
 #include "cases/controller_files.h"
 #include "cases/controller_preparation.h"
 #include "apps/flag_checks.h"
@@ -25,13 +24,10 @@ namespace elevsim {
 
 namespace {
 
-// the default shaft: a random profile and joints every 5 m that kink the same way on average
-constexpr const char* kDefaultTripRail = "psd+joints:kink_mean=2e-4";
-
 struct TripArgs {
   CarOptions car;
   std::string trip;
-  std::string rail = kDefaultTripRail;
+  std::string rail = kDefaultShaftRail;
   uint64_t seed = 1;
   std::string controller = "passive";
   double sample_rate_hz = 1000;
@@ -76,87 +72,85 @@ void print_report(const nlohmann::json& r) {
                 l["peak_over_background"].get<double>());
 }
 
+// the report's trip times of a profile
+TripTimes trip_times(const TripProfile& trip) {
+  return {trip.motion_start_s(), trip.motion_end_s(), trip.cruise_start_s(), trip.cruise_end_s(),
+          trip.peak_speed_mps()};
+}
+
+// --learn-map: the trip back the other way with im-smc-map on the map learned
+// on this one (registered by height, no error added), and its ride report
+nlohmann::json next_trip_on_learned_map(const EngineModel& engine, const CaseDescription& up, const HeightDrivenRail& rail,
+                                        const RailMapEstimate& learned, const TripReportOptions& ro,
+                                        SharedPreparation& shared) {
+  CaseDescription down = up;
+  down.controller = "im-smc-map";
+  TripSpec spec = *up.rail.trip;
+  spec.direction = spec.direction == TripDirection::up ? TripDirection::down : TripDirection::up;
+  set_trip(down, spec);
+  down.rail.map = learned_shaft_rails(learned, rail.rails());
+  const CaseResult r = run_case(engine, down, progress_bar_hooks("the trip back with im-smc-map on the learned map"),
+                                &shared);
+  const nlohmann::json ride = trip_ride_report(r.timeseries, trip_times(TripProfile(spec)), ro);
+  return {{"controller", r.controller},
+          {"direction", spec.direction == TripDirection::up ? "up" : "down"},
+          {"rail_map", down.rail.map->describe() + ", registered by height, no error added"},
+          {"ride", {{"whole_motion", ride["whole_motion"]}, {"constant_speed", ride["constant_speed"]}}},
+          {"acceleration", r.indicators["acceleration"]},
+          {"force", r.actuator["force"]},
+          {"simulation_wall_s", r.simulation_wall_s}};
+}
+
 int run(const TripArgs& a) {
   OutputFolder out(a.out);
-  const TripSpec spec = parse_trip_flag(a.trip);
+  CaseDescription c;
+  c.car = a.car;
+  c.controller = a.controller;
+  c.control = a.control;
+  c.preparation = a.prep;
+  c.rail.spec = a.rail;
+  c.rail.seed = a.seed;
+  set_trip(c, parse_trip_flag(a.trip));
+  const TripSpec& spec = *c.rail.trip;
+  c.rail.speed_mps = spec.speed_mps;  // the preparation's rail sweeps the shaft at the rated speed
+  c.sample_rate_hz = a.sample_rate_hz;
   const EngineModel engine = load_engine(a.car);
   if (!(a.sample_rate_hz > 250)) throw InputError("--sample-rate must be above 250 Hz for the ISO 2631-1 weighting");
   if (a.lowpass_hz > 0 && !(a.lowpass_hz < a.sample_rate_hz / 2))
     throw InputError("--lowpass must be below half of --sample-rate (Hz)");
-  check_controller_flags({a.controller}, a.control, "--controller");
+  check_controller_flags(a.learn_map ? std::vector<std::string>{a.controller, "im-smc-map"}
+                                     : std::vector<std::string>{a.controller},
+                         a.control, "--controller");
   const ControllerEntry& entry = controller_entry(a.controller);
-  const auto rail = make_trip_rail(a.rail, spec, engine.parameters().h, a.seed);
+  const auto rail = make_trip_rail(a.rail, spec, engine.parameters().h, a.seed);  // the rails the case plays back
   const TripProfile& trip = rail->trip();
 
-  // the controller's preparation on the same kind of rail at the rated speed (its own seeds)
-  RailOptions prep_rail;
-  prep_rail.spec = a.rail;
-  prep_rail.seed = a.seed;
-  prep_rail.speed_mps = spec.speed_mps;
-  const PreparedController preparation =
-      prepare_controller(a.controller, engine, a.control, prep_rail, a.prep, progress_bars());
-  const ControllerSetup& setup = preparation.setup;
-  const nlohmann::json& prepared = preparation.report;
-  std::unique_ptr<Controller> controller = build_controller(a.controller, engine, setup, a.prep);
+  CaseHooks hooks = progress_bar_hooks("simulating the trip");
+  hooks.before_simulation = [&](const Controller& controller, const RailExcitation&) {
+    std::printf("elevsim trip: %s car (m_c %.0f kg, I_c %.0f kg m^2), controller %s\n  rail: %s\n",
+                a.car.load.load.c_str(), engine.parameters().m_c, engine.parameters().I_c, controller.name().c_str(),
+                rail->describe().c_str());
+    std::printf("  motion %.2f-%.2f s (T = %.3f s), peak speed %.3g m/s%s, peak acceleration %.3g m/s^2, constant "
+                "speed %.2f-%.2f s\n",
+                trip.motion_start_s(), trip.motion_end_s(), trip.motion_time_s(), trip.peak_speed_mps(),
+                trip.reaches_rated_speed() ? " (rated)" : " (below the rated speed: a short trip)",
+                trip.peak_acceleration_mps2(), trip.cruise_start_s(), trip.cruise_end_s());
+  };
+  SharedPreparation shared;  // with --learn-map, the trip back's im-smc-map shares an im-smc identification
+  const CaseResult r = run_case(engine, c, hooks, &shared);
+  const Table& ts = r.timeseries;
+  const std::vector<std::string>& engine_warnings = r.engine_warnings;
+  const nlohmann::json& prepared = r.prepared.report;
 
-  std::printf("elevsim trip: %s car (m_c %.0f kg, I_c %.0f kg m^2), controller %s\n  rail: %s\n",
-              a.car.load.load.c_str(), engine.parameters().m_c, engine.parameters().I_c, controller->name().c_str(),
-              rail->describe().c_str());
-  std::printf("  motion %.2f-%.2f s (T = %.3f s), peak speed %.3g m/s%s, peak acceleration %.3g m/s^2, constant speed "
-              "%.2f-%.2f s\n",
-              trip.motion_start_s(), trip.motion_end_s(), trip.motion_time_s(), trip.peak_speed_mps(),
-              trip.reaches_rated_speed() ? " (rated)" : " (below the rated speed: a short trip)",
-              trip.peak_acceleration_mps2(), trip.cruise_start_s(), trip.cruise_end_s());
-
-  std::vector<std::string> engine_warnings;
-  const auto wall0 = std::chrono::steady_clock::now();
-  const std::clock_t cpu0 = std::clock();
-  SimulationOptions so;
-  so.duration_s = trip.duration_s();
-  so.sample_rate_hz = a.sample_rate_hz;
-  so.host = host_options(a.control, a.seed);
-  so.warnings = &engine_warnings;
-  ProgressBar bar("simulating the trip");
-  so.progress = [&](double f) { bar.update(f); };
-  Table ts = simulate_engine(engine, controller.get(), *rail, so);
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  const double cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;  // the process's CPU time
-  // the car's height, speed and acceleration along the shaft
-  std::vector<double> z, vz, az;
-  for (double t : ts.column("t")) {
-    const TripState s = trip.at(t);
-    z.push_back(s.z);
-    vz.push_back(s.v);
-    az.push_back(s.a);
-  }
-  ts.add("z", z);
-  ts.add("v_z", vz);
-  ts.add("a_z", az);
-
-  const TripTimes times{trip.motion_start_s(), trip.motion_end_s(), trip.cruise_start_s(), trip.cruise_end_s(),
-                        trip.peak_speed_mps()};
+  const TripTimes times = trip_times(trip);
   TripReportOptions ro;
   ro.lowpass_hz = a.lowpass_hz;
   ro.joint_length_m = joint_length(rail->rails());
   nlohmann::json report;
   report["format"] = "elevsim-trip-report-1";
-  report["trip"] = {{"height_m", spec.height_m},
-                    {"rated_speed_mps", spec.speed_mps},
-                    {"acceleration_limit_mps2", spec.acceleration_mps2},
-                    {"jerk_limit_mps3", spec.jerk_mps3},
-                    {"direction", spec.direction == TripDirection::up ? "up" : "down"},
-                    {"dwell_s", spec.dwell_s},
-                    {"trip_time_s", trip.motion_time_s()},
-                    {"record_s", trip.duration_s()},
-                    {"peak_speed_mps", trip.peak_speed_mps()},
-                    {"peak_acceleration_mps2", trip.peak_acceleration_mps2()},
-                    {"reaches_rated_speed", trip.reaches_rated_speed()},
-                    {"motion_s", {trip.motion_start_s(), trip.motion_end_s()}},
-                    {"constant_speed_s", {trip.cruise_start_s(), trip.cruise_end_s()}},
-                    {"start_height_m", trip.start_height_m()},
-                    {"end_height_m", trip.end_height_m()}};
+  report["trip"] = trip_settings_json(spec);
   report["ride"] = trip_ride_report(ts, times, ro);
-  report["controller"] = controller->name();
+  report["controller"] = r.controller;
   report["load"] = a.car.load.load;
   report["car_mass_kg"] = engine.parameters().m_c;
   report["car_inertia_kgm2"] = engine.parameters().I_c;
@@ -164,54 +158,61 @@ int run(const TripArgs& a) {
   report["rail_spec"] = a.rail;
   report["seed"] = a.seed;
   report["rail_joints_m"] = {{"left", rail->rails().joints(0)}, {"right", rail->rails().joints(1)}};
-  report["simulation_wall_s"] = wall_s;
-  report["simulation_cpu_s"] = cpu_s;
+  report["simulation_wall_s"] = r.simulation_wall_s;
+  report["simulation_cpu_s"] = r.simulation_cpu_s;
   report["engine_warnings"] = engine_warnings;
   if (!prepared.empty()) report["controller_preparation"] = prepared;
   report["control"] = control_settings_json(a.control, engine);
   for (const auto& w : engine_warnings) std::fprintf(stderr, "elevsim: MuJoCo warning in the trip: %s\n", w.c_str());
 
-  MetricsOptions mo;
-  mo.warmup_s = trip.motion_start_s();
-  nlohmann::json metrics = vibration_metrics(ts, mo);
-  metrics["controller"] = controller->name();
+  nlohmann::json metrics = r.indicators;
+  metrics["controller"] = r.controller;
   metrics["load"] = a.car.load.load;
   metrics["rail"] = rail->describe();
   metrics["seed"] = a.seed;
   nlohmann::json cols;
-  for (const auto& c : ts.names) cols[c] = c == "z" ? "m" : c == "v_z" ? "m/s" : timeseries_unit(c);
+  for (const auto& name : ts.names) cols[name] = timeseries_unit(name);
   metrics["timeseries_units"] = cols;
 
   if (a.learn_map) {  // the map the car learns from its own measurements, against the shaft's truth
     const RailMapEstimate learned = learn_rail_map(ts, engine.parameters());
     report["learned_map"] = rail_map_error(learned, rail->rails());
     report["learned_map"]["from"] = "gaps, tilt, centre accelerometer, actuator forces (noise-free record)";
+    report["learned_map"]["next_trip"] = next_trip_on_learned_map(engine, c, *rail, learned, ro, shared);
     write_file_atomically(out.staged("rail_map_learned.csv"), to_csv(rail_map_table(learned)));
   }
   write_file_atomically(out.staged("timeseries.csv"), to_csv(ts));
   write_file_atomically(out.staged("trip.json"), report.dump(2) + "\n");
   write_file_atomically(out.staged("metrics.json"), metrics.dump(2) + "\n");
+  const ControllerSetup& setup = r.prepared.setup;
   if (entry.needs_identified_model && a.prep.identified_file.empty())
     write_file_atomically(out.staged("identified_model.json"), identified_model_json(setup, a.car.load.load).dump() + "\n");
   if (entry.needs_tuned_lqr_weights && a.prep.weights_file.empty())
     write_file_atomically(out.staged("ga_lqr_weights.json"), prepared["weights"].dump(2) + "\n");
   if (entry.needs_tuned_smc_parameters && a.prep.smc_parameters_file.empty())
     write_file_atomically(out.staged("ga_smc_parameters.json"), prepared["smc_parameters"].dump(2) + "\n");
-  const std::string title = a.car.load.load + " load, " + controller->name() + ", seed " + std::to_string(a.seed);
+  const std::string title = a.car.load.load + " load, " + r.controller + ", seed " + std::to_string(a.seed);
   const bool figures =
       plot_trip_figures(ts, times, {rail->rails().joints(0), rail->rails().joints(1)}, ro, title,
                         [&](const std::string& name) { return out.staged(name); });
   if (!figures) std::cerr << "elevsim: gnuplot not found: PNG figures skipped\n";
   out.commit();
   print_report(report["ride"]);
-  if (a.learn_map)
+  if (a.learn_map) {
     for (const char* side : {"left", "right"})
       for (const auto& b : report["learned_map"][side])
         std::printf("  learned map, %s rail, wavelengths %g-%g m: error %.3g m RMS of a %.3g m RMS rail (%.1f%%)\n",
                     side, b["wavelength_m"][0].get<double>(), b["wavelength_m"][1].get<double>(),
                     b["error_rms_m"].get<double>(), b["rail_rms_m"].get<double>(),
                     100 * b["relative_error"].get<double>());
-  std::printf("simulated %.2f s of trip in %.2f s wall (%.2f s CPU)\n", trip.duration_s(), wall_s, cpu_s);
+    const nlohmann::json& next = report["learned_map"]["next_trip"];
+    std::printf("  the trip %s with %s on the learned map: acceleration RMS %.4g m/s^2, max pk-pk %.4g m/s^2 over "
+                "the motion\n",
+                next["direction"].get<std::string>().c_str(), next["controller"].get<std::string>().c_str(),
+                next["acceleration"]["rms"].get<double>(), next["ride"]["whole_motion"]["max_pk_pk"].get<double>());
+  }
+  std::printf("simulated %.2f s of trip in %.2f s wall (%.2f s CPU)\n", trip.duration_s(), r.simulation_wall_s,
+              r.simulation_cpu_s);
   std::printf("wrote %s/{timeseries.csv, trip.json, metrics.json%s}\n", a.out.c_str(),
               figures ? ", trip_profile.png, floor_vs_height.png, constant_speed_spectrum.png, spectrogram.png" : "");
   return 0;
@@ -255,7 +256,8 @@ Command add_trip_command(CLI::App& app) {
   sub->add_flag("--learn-map", a->learn_map,
                "also learn the rail map from the car's measurements (gaps, tilt, accelerometer, forces, through the "
                "analytic car): DIR/rail_map_learned.csv (height_m, left_m, right_m) and its error against the shaft "
-               "per wavelength band in trip.json's learned_map");
+               "per wavelength band in trip.json's learned_map; then the trip back the other way with im-smc-map "
+               "reading that map (registered by height, no error added), its ride report in learned_map.next_trip");
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   return {sub, [a] { return run(*a); }};
 }

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "analysis/input_error.h"
 #include "apps/flag_checks.h"
 #include "controllers/im_smc_parameters.h"
 #include "plugin/identification_experiment.h"
@@ -45,6 +46,24 @@ void add_rail_options(CLI::App& app, RailOptions& o) {
   app.add_option("--speed", o.speed_mps, "car speed along the rails (m/s)")
       ->check(positive("m/s"))
       ->capture_default_str();
+}
+
+void add_trip_option(CLI::App& app, std::string& text) {
+  app.add_option("--trip", text, std::string(kTripSpecHelp) +
+                                     "; the rails are then the shaft's map over height (--rail, default " +
+                                     kDefaultShaftRail + "), the record lasts the trip (no --duration, --warmup or "
+                                     "--speed), the indicators start with the motion, and timeseries.csv gains z (m), "
+                                     "v_z (m/s) and a_z (m/s^2)");
+}
+
+void apply_trip_option(const CLI::App& app, const std::string& text, CaseDescription& c) {
+  if (app.count("--trip") == 0) return;
+  for (const char* flag : {"--duration", "--warmup", "--speed"})
+    if (app.get_option_no_throw(flag) && app.count(flag) > 0)
+      throw InputError(std::string(flag) + " does not combine with --trip: the trip sets the record's length, the "
+                       "indicators' start (the motion's) and the speed");
+  set_trip(c, parse_trip_flag(text));
+  if (app.count("--rail") == 0) c.rail.spec = kDefaultShaftRail;
 }
 
 namespace {

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cases/case_options.h"
+#include "cases/case_pipeline.h"
 
 namespace elevsim {
 
@@ -12,5 +13,12 @@ void add_car_options(CLI::App& app, CarOptions& o);
 void add_control_options(CLI::App& app, ControlOptions& o);
 void add_rail_options(CLI::App& app, RailOptions& o);
 extern const char* const kRailHelp;
+// --trip TEXT: a whole trip through the shaft instead of a constant --speed
+void add_trip_option(CLI::App& app, std::string& text);
+// after parsing: the --trip text into c (the record's duration and the
+// indicators' start follow the trip), errors naming the key; --duration,
+// --warmup and --speed refused beside it; the shaft's default rail
+// (kDefaultShaftRail) when --rail is not given. Nothing without --trip.
+void apply_trip_option(const CLI::App& app, const std::string& text, CaseDescription& c);
 
 }  // namespace elevsim

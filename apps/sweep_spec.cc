@@ -7,6 +7,7 @@
 
 #include "analysis/input_error.h"
 #include "controllers/controller_registry.h"
+#include "plugin/shaft_rails.h"
 #include "plugin/identification_experiment.h"
 
 namespace elevsim {
@@ -64,14 +65,29 @@ SweepSpec read_sweep(const std::string& file) {
   if (const toml::table* s = doc["sweep"].as_table()) {
     for (const auto& [k, v] : *s) {
       const std::string key(k.str());
+      if (key == "trip") {
+        if (!v.is_string()) throw InputError(where(file, v) + ": sweep.trip must be a string, as --trip takes it");
+        try {
+          spec.trip = parse_trip_spec(*v.value<std::string>());
+        } catch (const std::invalid_argument& e) {
+          throw InputError(where(file, v) + ": sweep.trip: " + e.what());
+        }
+        continue;
+      }
       if (key != "duration_s" && key != "warmup_s")
-        throw InputError(where(file, v) + ": unknown key sweep." + key + " (duration_s, warmup_s)");
+        throw InputError(where(file, v) + ": unknown key sweep." + key + " (duration_s, warmup_s, trip)");
       if (!v.is_number()) throw InputError(where(file, v) + ": sweep." + key + " must be a number (s)");
       (key == "duration_s" ? spec.duration_s : spec.warmup_s) = *v.value<double>();
     }
   } else if (doc.contains("sweep")) {
     throw InputError(where(file, *doc.get("sweep")) + ": sweep must be a table: [sweep]");
   }
+  if (spec.trip)
+    if (const toml::table* t = doc["sweep"].as_table())
+      for (const char* key : {"duration_s", "warmup_s"})
+        if (t->contains(key))
+          throw InputError(where(file, *t->get(key)) + ": sweep." + key + " does not combine with sweep.trip: the "
+                           "trip sets the record's length and the indicators' start (the motion's)");
   if (!(spec.duration_s > 0)) throw InputError(file + ": sweep.duration_s must be positive");
   if (!(spec.warmup_s >= 0 && spec.warmup_s < spec.duration_s))
     throw InputError(file + ": sweep.warmup_s must be in [0, duration_s)");
@@ -79,16 +95,34 @@ SweepSpec read_sweep(const std::string& file) {
   if (!g) throw InputError(file + ": no [grid] table: name at least one list of values");
   static const std::vector<std::string> keys = {"load", "mass_kg", "speed_mps", "rail", "seed", "controller",
                                                 "force_limit_n", "actuator_lag_s", "noise", "noise_scale", "duration_s",
-                                                "adapt", "experiment"};
+                                                "adapt", "experiment", "trip_height_m", "trip_speed_mps",
+                                                "trip_acceleration_mps2", "trip_jerk_mps3"};
   for (const auto& [k, v] : *g)
     if (std::find(keys.begin(), keys.end(), std::string(k.str())) == keys.end())
       throw InputError(where(file, v) + ": unknown key grid." + std::string(k.str()) +
                        " (load, mass_kg, speed_mps, rail, seed, controller, force_limit_n, actuator_lag_s, noise, noise_scale, "
-                       "duration_s, adapt, experiment)");
+                       "duration_s, adapt, experiment, trip_height_m, trip_speed_mps, trip_acceleration_mps2, "
+                       "trip_jerk_mps3)");
+  static const std::vector<std::string> trip_keys = {"trip_height_m", "trip_speed_mps", "trip_acceleration_mps2",
+                                                     "trip_jerk_mps3"};
+  for (const auto& key : trip_keys)
+    if (g->contains(key) && !spec.trip)
+      throw InputError(where(file, *g->get(key)) + ": grid." + key + " varies a trip: give the trip in [sweep] as "
+                       "trip = \"height=H,speed=V,acceleration=A,jerk=J\"");
+  if (spec.trip)
+    for (const char* key : {"speed_mps", "duration_s"})
+      if (g->contains(key))
+        throw InputError(where(file, *g->get(key)) + ": grid." + key + " does not combine with sweep.trip: vary "
+                         "trip_speed_mps; the record lasts the trip");
   const auto loads = list<std::string>(*g, file, "load", {"light"});
   const auto masses = list<double>(*g, file, "mass_kg", {0.0});
   const auto speeds = list<double>(*g, file, "speed_mps", {4.0});
-  const auto rails = list<std::string>(*g, file, "rail", {"white"});
+  const auto rails = list<std::string>(*g, file, "rail", {spec.trip ? kDefaultShaftRail : "white"});
+  const TripSpec base = spec.trip.value_or(TripSpec{});
+  const auto trip_heights = list<double>(*g, file, "trip_height_m", {base.height_m});
+  const auto trip_speeds = list<double>(*g, file, "trip_speed_mps", {base.speed_mps});
+  const auto trip_accelerations = list<double>(*g, file, "trip_acceleration_mps2", {base.acceleration_mps2});
+  const auto trip_jerks = list<double>(*g, file, "trip_jerk_mps3", {base.jerk_mps3});
   const auto seeds = list<uint64_t>(*g, file, "seed", {1});
   const auto controllers = list<std::string>(*g, file, "controller", {"passive"});
   const auto limits = list<double>(*g, file, "force_limit_n", {0.0});
@@ -116,12 +150,29 @@ SweepSpec read_sweep(const std::string& file) {
   for (double d : durations)
     check(d > spec.warmup_s, "duration_s", "durations must exceed sweep.warmup_s (s)");
   for (const auto& c : controllers) check(is_controller(c), "controller", "unknown controller '" + c + "'");
+  // each trip of the grid, checked as --trip checks it (the key in the message)
+  std::vector<std::optional<TripSpec>> trips;
+  for (double h : trip_heights)
+    for (double v : trip_speeds)
+      for (double acc : trip_accelerations)
+        for (double j : trip_jerks) {
+          if (!spec.trip) {
+            trips.push_back(std::nullopt);
+            continue;
+          }
+          TripSpec t = base;
+          t.height_m = h, t.speed_mps = v, t.acceleration_mps2 = acc, t.jerk_mps3 = j;
+          if (const std::string e = t.validate(); !e.empty())
+            throw InputError(file + ": the grid's trip (height " + num(h) + " m, speed " + num(v) + " m/s, "
+                             "acceleration " + num(acc) + " m/s^2, jerk " + num(j) + " m/s^3): " + e);
+          trips.push_back(t);
+        }
 
   // the cases are held in memory: bound their number
   double combinations = 1;
   for (size_t n : {loads.size(), masses.size(), speeds.size(), rails.size(), seeds.size(), controllers.size(),
                    limits.size(), lags.size(), noises.size(), noise_scales.size(), durations.size(), adapts.size(),
-                   experiments.size()})
+                   experiments.size(), trips.size()})
     combinations *= n;
   if (combinations > kMaxSweepCases)
     throw InputError(file + ": the [grid] lists give " + num(combinations) + " combinations (at most " +
@@ -141,24 +192,30 @@ SweepSpec read_sweep(const std::string& file) {
                       for (double dur : durations)
                         for (const auto& adapt : adapts)
                           for (const auto& exp : experiments)
-                            if ((adapt == "off" || controller_entry(ctrl).supports_adaptation) &&
-                                (exp == "exact" || controller_entry(ctrl).needs_identified_model))
-                              spec.cases.push_back({id++, load, mass, speed, rail, seed, ctrl, limit, lag, noise, ns,
-                                                    dur, adapt, exp});
+                            for (const auto& trip : trips)
+                              if ((adapt == "off" || controller_entry(ctrl).supports_adaptation) &&
+                                  (exp == "exact" || controller_entry(ctrl).needs_identified_model))
+                                spec.cases.push_back({id++, load, mass, trip ? trip->speed_mps : speed, rail, seed,
+                                                      ctrl, limit, lag, noise, ns,
+                                                      trip ? TripProfile(*trip).duration_s() : dur, adapt, exp,
+                                                      trip});
   return spec;
 }
 
 const std::vector<std::string>& sweep_parameter_columns() {
   static const std::vector<std::string> c = {"case", "load", "mass_kg", "speed_mps", "rail", "seed",
                                              "controller", "force_limit_n", "actuator_lag_s", "noise", "noise_scale",
-                                             "duration_s", "adapt", "experiment"};
+                                             "duration_s", "adapt", "experiment", "trip_height_m",
+                                             "trip_speed_mps", "trip_acceleration_mps2", "trip_jerk_mps3"};
   return c;
 }
 
 std::vector<std::string> sweep_parameter_values(const SweepCase& c) {
   return {std::to_string(c.id), c.load,           num(c.mass_kg),        num(c.speed_mps), c.rail,
           std::to_string(c.seed), c.controller, num(c.force_limit_n), num(c.actuator_lag_s), c.noise,
-          num(c.noise_scale), num(c.duration_s), c.adapt, c.experiment};
+          num(c.noise_scale), num(c.duration_s), c.adapt, c.experiment,
+          c.trip ? num(c.trip->height_m) : "", c.trip ? num(c.trip->speed_mps) : "",
+          c.trip ? num(c.trip->acceleration_mps2) : "", c.trip ? num(c.trip->jerk_mps3) : ""};
 }
 
 }  // namespace elevsim

@@ -23,12 +23,24 @@
 //                                 # controllers get the "off" cases only
 //   experiment = ["exact"]        # im-smc's identification experiment: exact, parked or
 //                                 # moving (["exact"]); other controllers get "exact" only
+//
+// Whole trips: `trip = "height=H,speed=V,acceleration=A,jerk=J[,...]"` in
+// [sweep] (the --trip grammar) makes every case that trip, its record the
+// trip's and its indicators from the motion's start (no duration_s, warmup_s
+// or speed_mps then). The grid may vary its fields (the [sweep] trip's value
+// when missing):
+//   trip_height_m = [400.0]  trip_speed_mps = [6.0, 10.0]
+//   trip_acceleration_mps2 = [0.8, 1.0]  trip_jerk_mps3 = [1.0, 1.5]
+// The rail of a trip is the shaft's map (default the trips' shaft, not white).
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include <optional>
+
 #include "controllers/instrumentation.h"
+#include "controllers/trip_profile.h"
 
 namespace elevsim {
 
@@ -47,10 +59,12 @@ struct SweepCase {
   double duration_s = 30;  // simulated time (s)
   std::string adapt = "off";  // im-smc: --adapt
   std::string experiment = "exact";  // im-smc: --experiment
+  std::optional<TripSpec> trip;      // a whole trip (then duration_s and speed_mps are the trip's)
 };
 
 struct SweepSpec {
   double duration_s = 30, warmup_s = 10;  // defaults of the cases; warmup for all
+  std::optional<TripSpec> trip;           // [sweep] trip: every case a trip
   std::vector<SweepCase> cases;
 };
 

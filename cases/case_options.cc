@@ -143,12 +143,46 @@ ControllerSetup controller_setup(const ControlOptions& o) {
 EngineModel load_engine(const CarOptions& o) { return EngineModel::load(o.mjcf, o.load); }
 
 std::unique_ptr<RailExcitation> build_rail(const RailOptions& o, const EngineModel& engine, double duration_s) {
+  if (o.trip) return make_trip_rail(o.spec, *o.trip, engine.parameters().h, o.seed);
   RailContext ctx;
   ctx.duration_s = duration_s;
   ctx.speed_mps = o.speed_mps;
   ctx.h = engine.parameters().h;
   ctx.seed = o.seed;
   return make_rail(o.spec, ctx);
+}
+
+std::unique_ptr<RailExcitation> build_rail_map(const RailOptions& o) {
+  if (!o.map) return nullptr;
+  if (!o.trip) throw InputError("a rail map over the shaft's height needs a trip (--trip)");
+  return std::make_unique<HeightDrivenRail>(o.map, TripProfile(*o.trip));
+}
+
+RailOptions preparation_rail(const RailOptions& o) {
+  RailOptions p = o;
+  if (o.trip) p.speed_mps = o.trip->speed_mps;
+  p.trip.reset();
+  p.map.reset();
+  return p;
+}
+
+nlohmann::json trip_settings_json(const TripSpec& spec) {
+  const TripProfile trip(spec);
+  return {{"height_m", spec.height_m},
+          {"rated_speed_mps", spec.speed_mps},
+          {"acceleration_limit_mps2", spec.acceleration_mps2},
+          {"jerk_limit_mps3", spec.jerk_mps3},
+          {"direction", spec.direction == TripDirection::up ? "up" : "down"},
+          {"dwell_s", spec.dwell_s},
+          {"trip_time_s", trip.motion_time_s()},
+          {"record_s", trip.duration_s()},
+          {"peak_speed_mps", trip.peak_speed_mps()},
+          {"peak_acceleration_mps2", trip.peak_acceleration_mps2()},
+          {"reaches_rated_speed", trip.reaches_rated_speed()},
+          {"motion_s", {trip.motion_start_s(), trip.motion_end_s()}},
+          {"constant_speed_s", {trip.cruise_start_s(), trip.cruise_end_s()}},
+          {"start_height_m", trip.start_height_m()},
+          {"end_height_m", trip.end_height_m()}};
 }
 
 }  // namespace elevsim

@@ -6,13 +6,16 @@
 #include <nlohmann/json.hpp>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "controllers/controller_registry.h"
+#include "controllers/trip_profile.h"
 #include "plugin/controller_host.h"
 #include "plugin/engine_model.h"
 #include "plugin/rail_profile.h"
+#include "plugin/shaft_rails.h"
 
 namespace elevsim {
 
@@ -25,6 +28,14 @@ struct RailOptions {
   std::string spec = "white";
   uint64_t seed = 1;  // the rail's; also the sensor noise's and the preparation's base seed
   double speed_mps = 4.0;
+  // a whole trip through a shaft (--trip): spec is then the shaft's map over
+  // height (plugin/shaft_rails), played along the trip's profile, and the
+  // record lasts the trip; none: the car at the constant speed_mps
+  std::optional<TripSpec> trip;
+  // im-smc-map on a trip: the map of the shaft it reads, over shaft height (a
+  // map learned on an earlier trip), with no error added; null: the rail it
+  // plays back, shifted and with RailMapOptions' error (ControlOptions)
+  std::shared_ptr<const ShaftRails> map;
 };
 
 // how the controller meets the car: rate, sensors and their noise, delay, actuator lag
@@ -54,6 +65,16 @@ ControllerSetup controller_setup(const ControlOptions& o);
 nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel& engine);
 
 EngineModel load_engine(const CarOptions& o);
+// the rail a case runs on: with o.trip the shaft's rails along the trip
+// (duration_s is then the trip's own), else the rail at o.speed_mps
 std::unique_ptr<RailExcitation> build_rail(const RailOptions& o, const EngineModel& engine, double duration_s);
+// the map source of o.map along o.trip; null without a map. Throws InputError
+// for a map without a trip.
+std::unique_ptr<RailExcitation> build_rail_map(const RailOptions& o);
+// the rail a case's controller is prepared on (tuned, identified): a trip's
+// shaft swept at the trip's rated speed, as a rail in time
+RailOptions preparation_rail(const RailOptions& o);
+// the trip's settings and its profile's times, for the JSON results (SI units in the keys)
+nlohmann::json trip_settings_json(const TripSpec& spec);
 
 }  // namespace elevsim

@@ -1,12 +1,29 @@
 #include "cases/case_pipeline.h"
 
+#include <chrono>
+#include <ctime>
+
 #include "analysis/vibration_metrics.h"
 
 namespace elevsim {
 
 namespace {
 
-double rail_duration_s(const CaseDescription& c) { return c.duration_s + c.rail_margin_s; }
+double rail_duration_s(const CaseDescription& c) { return record_duration_s(c) + c.rail_margin_s; }
+
+// a trip's record: the car's height z (m), speed v_z (m/s) and acceleration a_z (m/s^2) along the shaft
+void add_trip_columns(Table& ts, const TripProfile& trip) {
+  std::vector<double> z, vz, az;
+  for (double t : ts.column("t")) {
+    const TripState s = trip.at(t);
+    z.push_back(s.z);
+    vz.push_back(s.v);
+    az.push_back(s.a);
+  }
+  ts.add("z", z);
+  ts.add("v_z", vz);
+  ts.add("a_z", az);
+}
 
 // build -> simulate -> metrics on a rail built already
 CaseResult simulate_prepared(const EngineModel& plant, const EngineModel& design, const CaseDescription& c,
@@ -22,14 +39,21 @@ CaseResult simulate_prepared(const EngineModel& plant, const EngineModel& design
   if (hooks.before_simulation) hooks.before_simulation(*controller, rail);
 
   SimulationOptions so;
-  so.duration_s = c.duration_s;
+  so.duration_s = record_duration_s(c);
   so.sample_rate_hz = c.sample_rate_hz;
   so.host = host_options(c.control, c.rail.seed);
   if (!hooks.simulation_label.empty() && hooks.progress) so.progress = hooks.progress(hooks.simulation_label);
   so.load_change = c.load_change;
   so.warnings = &r.engine_warnings;
   for (DiagnosticColumn& d : controller->diagnostic_columns()) so.extra.push_back({d.name, std::move(d.value)});
+  const auto map = build_rail_map(c.rail);  // im-smc-map's own map of the shaft, when given
+  if (map) so.host.rail_map = {0, 0, so.host.rail_map.seed, map.get()};
+  const auto wall0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
   r.timeseries = simulate_engine(plant, controller.get(), rail, so);
+  r.simulation_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  r.simulation_cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  if (c.rail.trip) add_trip_columns(r.timeseries, TripProfile(*c.rail.trip));
 
   if (const std::string key = controller->diagnostics_key(); !key.empty()) {
     nlohmann::json values = nlohmann::json::object();
@@ -38,15 +62,31 @@ CaseResult simulate_prepared(const EngineModel& plant, const EngineModel& design
   }
   if (c.with_metrics) {
     MetricsOptions mo;
-    mo.warmup_s = c.warmup_s;
+    mo.warmup_s = indicator_start_s(c);
     r.indicators = vibration_metrics(r.timeseries, mo);
-    r.actuator = actuator_metrics(r.timeseries, c.warmup_s);
+    r.actuator = actuator_metrics(r.timeseries, mo.warmup_s);
   }
   r.final_controller = std::move(controller);
   return r;
 }
 
 }  // namespace
+
+void set_trip(CaseDescription& c, const TripSpec& trip) {
+  const TripProfile profile(trip);
+  c.rail.trip = trip;
+  c.rail.speed_mps = trip.speed_mps;  // what the preparation sweeps the shaft at
+  c.duration_s = profile.duration_s();
+  c.warmup_s = profile.motion_start_s();
+}
+
+double record_duration_s(const CaseDescription& c) {
+  return c.rail.trip ? TripProfile(*c.rail.trip).duration_s() : c.duration_s;
+}
+
+double indicator_start_s(const CaseDescription& c) {
+  return c.rail.trip ? TripProfile(*c.rail.trip).motion_start_s() : c.warmup_s;
+}
 
 CaseResult run_case(const CaseDescription& c, const CaseHooks& hooks) {
   const EngineModel engine = load_engine(c.car);
@@ -57,9 +97,10 @@ CaseResult run_case(const EngineModel& engine, const CaseDescription& c, const C
                     SharedPreparation* shared) {
   // the rail first: a bad rail is refused before a long preparation
   const auto rail = build_rail(c.rail, engine, rail_duration_s(c));
+  const RailOptions prep_rail = preparation_rail(c.rail);
   PreparedController prepared =
-      shared ? shared->prepare(c.controller, engine, c.control, c.rail, c.preparation, hooks.progress)
-             : prepare_controller(c.controller, engine, c.control, c.rail, c.preparation, hooks.progress);
+      shared ? shared->prepare(c.controller, engine, c.control, prep_rail, c.preparation, hooks.progress)
+             : prepare_controller(c.controller, engine, c.control, prep_rail, c.preparation, hooks.progress);
   return simulate_prepared(engine, engine, c, std::move(prepared), *rail, hooks);
 }
 

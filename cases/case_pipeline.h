@@ -28,6 +28,8 @@ struct CaseDescription {
   ControlOptions control;              // the host (rate, sensors, noise, delay, lag) and the designs' assumptions
   RailOptions rail;                    // its seed is also the sensor noise's and the preparation's base seed
   PreparationOptions preparation;
+  // with rail.trip, these two follow the trip (set_trip): the record is the
+  // trip's duration and the indicators start with its motion
   double duration_s = 30;              // simulated time (s)
   double warmup_s = 10;                // start of the record left out of the indicators (s)
   double sample_rate_hz = 1000;        // recording rate of the timeseries (Hz)
@@ -47,6 +49,8 @@ struct CaseResult {
   nlohmann::json actuator;      // actuator_metrics (force, power) over the same window
   nlohmann::json diagnostics = nlohmann::json::object();  // the controller's values, {key: {name: value}}
   std::vector<std::string> engine_warnings;  // MuJoCo's warnings that did not stop the run
+  double simulation_wall_s = 0;  // the engine's simulation alone (s of wall time)
+  double simulation_cpu_s = 0;   // and the process's CPU time over it (s)
   // the controller as the run left it (the outermost one when watched)
   std::unique_ptr<Controller> final_controller;
 };
@@ -61,6 +65,13 @@ struct CaseHooks {
   // called when the controller and the rail are built, before the simulation
   std::function<void(const Controller&, const RailExcitation&)> before_simulation;
 };
+
+// a whole trip for c: c.rail.trip, and the duration and warm-up of its record
+// (the trip's duration_s, the motion's start)
+void set_trip(CaseDescription& c, const TripSpec& trip);
+// the record's duration and the indicators' start: the trip's when c has one
+double record_duration_s(const CaseDescription& c);
+double indicator_start_s(const CaseDescription& c);
 
 // the whole pipeline on c.car
 CaseResult run_case(const CaseDescription& c, const CaseHooks& hooks = {});

@@ -192,8 +192,10 @@ Measurement ControllerHost::measure(const mjData* d) {
     }
   }
   if (controller_->uses_rail_map()) {
-    // the map at the position the car believes it is at: the rail shifted, and the map's own error
-    rail_.at(d->time + opt_.rail_map.shift_s, rail_map_);
+    // the map at the position the car believes it is at: the rail (or the map's own
+    // source) shifted, and the map's own error
+    const RailExcitation& map = opt_.rail_map.source ? *opt_.rail_map.source : rail_;
+    map.at(d->time + opt_.rail_map.shift_s, rail_map_);
     const double e = opt_.rail_map.error_m, ev = e * 2 * M_PI * 30;  // the rate's error over the rail's 30 Hz band
     for (int i = 0; i < 4; ++i) {
       y.rail_map[i] = rail_map_.x[i] + e * normal_map_(rng_map_);

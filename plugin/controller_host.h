@@ -59,11 +59,14 @@ struct SensorNoise : SensorDensities {
 // a rail map, for a controller that uses one: the rail recorded on an earlier run
 // and looked up at the car's position. Its errors: the position registration,
 // as a time (s; at v m/s it is v times that in metres), and the map's own error
-// (white, RMS per control sample, in m and, scaled by the rail's rate, m/s)
+// (white, RMS per control sample, in m and, scaled by the rail's rate, m/s).
+// A source of its own (a map learned on an earlier trip, registered by height
+// along this trip) replaces the played rail; the shift and error still apply to it.
 struct RailMapOptions {
   double shift_s = 0.001;    // 4 mm at 4 m/s
   double error_m = 2e-5;     // about 10% of the default rail's 1.9e-4 m RMS
   uint64_t seed = 1;
+  const RailExcitation* source = nullptr;  // the map read at t + shift_s; null: the rail played back
 };
 
 struct HostOptions {

@@ -31,7 +31,7 @@ std::string timeseries_unit(const std::string& c) {
   if (c == "theta_ddot") return "rad/s^2";
   if (c.rfind("a_", 0) == 0) return "m/s^2";
   if (c[0] == 'u') return "N";
-  if (c.rfind("vr", 0) == 0 || c == "v_c") return "m/s";
+  if (c.rfind("vr", 0) == 0 || c == "v_c" || c == "v_z") return "m/s";
   return "m";
 }
 

@@ -1,8 +1,11 @@
 #include "plugin/learned_rail_map.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "analysis/band_rms.h"
+#include "analysis/input_error.h"
+#include "plugin/rail_sources.h"
 
 namespace elevsim {
 
@@ -74,6 +77,30 @@ Table rail_map_table(const RailMapEstimate& e) {
   t.add("left_m", l);
   t.add("right_m", r);
   return t;
+}
+
+std::shared_ptr<const ShaftRails> learned_shaft_rails(const RailMapEstimate& e, const ShaftRails& shaft) {
+  const auto [c0, c1] = seen(e);
+  if (c1 < c0 + 2) throw InputError("the learned rail map holds fewer than two heights");
+  std::vector<double> s;
+  std::array<std::vector<double>, 2> x;
+  for (size_t c = c0; c < c1; ++c) {
+    s.push_back(e.s0 + c * e.ds);  // shaft heights: the term's profile height is the shaft's (s0 = 0)
+    for (int r = 0; r < 2; ++r) x[r].push_back(e.rail[r][c]);
+  }
+  ShaftContext ctx;
+  ctx.height_m = shaft.height_m();
+  ctx.h = shaft.roller_heights();
+  ctx.seed = 0;
+  RailContext rc;
+  rc.speed_mps = 1;
+  rc.h = ctx.h;
+  char what[160];
+  std::snprintf(what, sizeof what, "rail map learned on a trip (%.6g to %.6g m, %.3g m grid)", s.front(), s.back(),
+                e.ds);
+  std::vector<std::unique_ptr<SpatialRail>> terms;
+  terms.push_back(std::make_unique<SpatialRail>(HermiteSpline(s, x[0]), HermiteSpline(s, x[1]), 0.0, rc, what));
+  return std::make_shared<ShaftRails>(std::move(terms), ctx, what);
 }
 
 }  // namespace elevsim

@@ -21,4 +21,11 @@ nlohmann::json rail_map_error(const RailMapEstimate& e, const ShaftRails& truth)
 // height_m, left_m, right_m over the heights where both rails were seen
 Table rail_map_table(const RailMapEstimate& e);
 
+// the learned map as a map of a shaft like `shaft` (its height and roller
+// heights), for im-smc-map on a later trip through it: registered by height,
+// the learned values between grid points by cubic Hermite interpolation, the
+// nearest seen value beyond the heights seen. Throws InputError when fewer
+// than two heights were seen.
+std::shared_ptr<const ShaftRails> learned_shaft_rails(const RailMapEstimate& e, const ShaftRails& shaft);
+
 }  // namespace elevsim

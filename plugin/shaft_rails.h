@@ -37,6 +37,10 @@ namespace elevsim {
 
 class SpatialRail;
 
+// the default shaft of a trip: a random profile and joints every 5 m that kink
+// the same way on average (docs/trips.md)
+inline constexpr const char* kDefaultShaftRail = "psd+joints:kink_mean=2e-4";
+
 struct ShaftContext {
   double height_m = 0;                            // H, travel between the landings (m)
   std::array<double, 4> h{2.0, -1.5, 2.0, -1.5};  // roller heights above the car's centre (m)

@@ -123,6 +123,18 @@ RgbImage CarRenderer::render(const std::vector<CarView>& views, double k, double
         add(mjGEOM_CAPSULE, 0.012, a, b, rail_rgba);
       }
     }
+    // the rail joints in view: a mark across each rail's face at the joint's height
+    const float joint_rgba[4] = {0.95f, 0.85f, 0.1f, 1};
+    for (int i : {0, 2}) {  // a top roller of each rail gives the rail's side and the car's centre height
+      if (r.mount_site[i] < 0) continue;
+      const double* p = r.d->site_xpos + 3 * r.mount_site[i];
+      const double side = p[0] > 0 ? 1 : -1, x0 = side * 1.26 - side * 0.07;
+      const double z_centre = r.d->xipos[3 * r.idx.car_body + 2];  // the car's centre of mass
+      for (double j : cv.joints_m[i / 2]) {
+        const double a[3] = {x0 - 0.06, -0.1, z_centre + j}, b[3] = {x0 + 0.06, -0.1, z_centre + j};
+        add(mjGEOM_CAPSULE, 0.02, a, b, joint_rgba);
+      }
+    }
     const mjrRect vp = {v * w, 0, w, height_};
     mjr_render(vp, &r.scene, &r.context);
     mjr_overlay(mjFONT_BIG, mjGRID_TOPLEFT, vp, cv.title.c_str(), nullptr, &r.context);

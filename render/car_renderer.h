@@ -7,7 +7,8 @@
 // `exaggeration` in a render-only copy of the state; the physics is never
 // touched. Each guide-shoe force is drawn as an arrow at its mount, its length
 // proportional to the force; the rail under each roller is drawn as a trace of
-// its recent displacement, scaled as the motion.
+// its recent displacement, scaled as the motion (on a trip, the shaft's rail
+// below the roller, scrolling past as the car travels, with its joints marked).
 
 #include <array>
 #include <memory>
@@ -26,6 +27,9 @@ struct CarView {
   std::array<double, 4> force{};             // guide-shoe forces (N), + pushes the car to +x
   std::array<std::vector<double>, 4> rail;   // rail at each roller, newest first, one per trace step (m)
   double trace_step_m = 0.1;                 // height between rail samples (m): speed / sample rate
+  // a trip: the rail joints in view on the left (rollers 1, 2) and right rail,
+  // as heights above the car's centre (m), drawn as marks across the rail
+  std::array<std::vector<double>, 2> joints_m;
   std::string title;                         // top-left overlay, e.g. controller and load
   std::string lines_left, lines_right;       // bottom-left overlay: labels and values (newline separated)
 };

@@ -60,6 +60,9 @@ add_executable(elevsim_engine_tests
   mujoco_fixture_test.cc
   case_pipeline_test.cc
   trip_engine_test.cc
+  trip_pipeline_test.cc
+  trip_rail_map_test.cc
+  trip_render_test.cc
 )
 target_compile_definitions(elevsim_engine_tests PRIVATE
   ELEVSIM_BIN="$<TARGET_FILE:elevsim>" ELEVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
