@@ -60,7 +60,7 @@ TEST(TripPipeline, RunWithATripGivesTheTripCommandsRecordAndLastsTheTrip) {
   // goes from the bottom landing to the top at the rated speed
   const auto t = column(csv, "t"), z = column(csv, "z"), v = column(csv, "v_z"), acc = column(csv, "a_z");
   EXPECT_NEAR(t.back(), 2 * kDwell_s + kMotion_s, 1.5e-3);
-  EXPECT_EQ(t.size(), static_cast<size_t>(std::lround((2 * kDwell_s + kMotion_s) * 1000)) + 1);
+  EXPECT_EQ(t.size(), static_cast<size_t>(std::lround((2 * kDwell_s + kMotion_s) * 1000)));  // [0, T) at 1 kHz
   EXPECT_NEAR(z.front(), 0, 1e-12);
   EXPECT_NEAR(z.back(), 20, 1e-9);
   EXPECT_NEAR(*std::max_element(v.begin(), v.end()), 2, 1e-9);

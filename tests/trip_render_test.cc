@@ -66,7 +66,7 @@ std::pair<long, long> differing(const RgbImage& a, const RgbImage& b, int x0, in
   return {all, band};
 }
 
-ENGINE_TEST(TripView, FramesOfACarMovingThroughTheShaftDifferWhereTheRailsAndJointsAre) {
+ENGINE_TEST(TripFrames, OfACarMovingThroughTheShaftDifferWhereTheRailsAndJointsAre) {
   const EngineModel e = EngineModel::load("");
   const auto rail = make_trip_rail("psd+joints:length=5,kink_mean=2e-4", up_trip(), e.parameters().h, 2);
   CarRenderer renderer(e, 320, 240);
@@ -80,9 +80,10 @@ ENGINE_TEST(TripView, FramesOfACarMovingThroughTheShaftDifferWhereTheRailsAndJoi
   show_shaft(rail->rails(), 10.0, ShaftWindow{}, still);
   const RgbImage again = renderer.render({still}, 300.0);
   EXPECT_EQ(differing(frames[0], again, 0, 320).first, 0);  // the same height draws the same frame
-  const auto [all, centre] = differing(frames[0], frames[1], 110, 210);
-  EXPECT_GT(all, 50);         // the rails and the joint marks moved
-  EXPECT_LT(centre, all / 4);  // ... at the sides, where the rails are, not across the car's middle
+  // the side camera shows the rails at 0.4 and 0.6 of the width, the car between them
+  const auto [all, centre] = differing(frames[0], frames[1], 144, 176);
+  EXPECT_GT(all, 50);     // the rails and the joint marks moved
+  EXPECT_EQ(centre, 0);  // ... along the rails: the car's middle is the same
 }
 
 }  // namespace
