@@ -167,6 +167,12 @@ TEST(TripCli, ShortTripWritesTheRecordAndTheReport) {
   EXPECT_TRUE(fs::exists(out / "metrics.json"));
   EXPECT_TRUE(fs::exists(out / "rail_map_learned.csv"));
   EXPECT_EQ(j["learned_map"]["left"].size(), 4u);
+  // then the trip back up with im-smc-map on the learned map
+  const auto& next = j["learned_map"]["next_trip"];
+  EXPECT_EQ(next["controller"], "im-smc-map");
+  EXPECT_EQ(next["direction"], "up");
+  EXPECT_TRUE(next["ride"]["whole_motion"]["measured"].get<bool>());
+  EXPECT_GT(next["acceleration"]["rms"].get<double>(), 0);
   EXPECT_NE(r.output.find("whole_motion"), std::string::npos) << r.output;
   fs::remove_all(out);
 }
