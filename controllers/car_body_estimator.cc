@@ -116,6 +116,10 @@ void CarBodyEstimator::update(const Measurement& y) {
   if (rls_m_.covariance_trace() < 0.01 * kInitialP) rho_(1) = 1 + rls_m_.theta()(0, 0);
 }
 
+bool CarBodyEstimator::has_usable_estimate() const {
+  return std::isfinite(rho_(0)) && std::isfinite(rho_(1)) && rho_(0) > 0 && rho_(1) > 0;
+}
+
 double CarBodyEstimator::Boxcar::push(double x, int W) {
   const int slot = static_cast<int>(n % kRing);
   sum += x;

@@ -46,6 +46,7 @@
 
 #include "controllers/car_parameters.h"
 #include "controllers/controller.h"
+#include "controllers/load_over_model.h"
 #include "controllers/recursive_least_squares.h"
 
 namespace elevsim {
@@ -65,8 +66,12 @@ class CarBodyEstimator {
   void reset();
   void update(const Measurement& y);  // one tick
 
-  double mass_ratio() const { return rho_(0); }     // m0 / m_c estimate
-  double inertia_ratio() const { return rho_(1); }  // I0 / I_c estimate
+  // the estimated car over the model car, m_c/m0 and I_c/I0 (1/rho_F, 1/rho_M;
+  // {1, 1} until the data outweigh the prior)
+  LoadOverModel load_over_model() const { return {1 / rho_(0), 1 / rho_(1)}; }
+  // rho_F and rho_M are positive numbers: an estimate a law can be moved to (not
+  // so without excitation)
+  bool has_usable_estimate() const;
   double mass_kg() const { return m0_ / rho_(0); }
   double inertia_kgm2() const { return I0_ / rho_(1); }
   long samples() const { return samples_; }
@@ -101,7 +106,7 @@ class CarBodyEstimator {
   std::array<std::array<Boxcar, 4>, kMaxPasses> smooth_{};
 
   long samples_ = 0;
-  Eigen::Vector2d rho_;
+  Eigen::Vector2d rho_;  // (rho_F, rho_M) = (m0/m_c, I0/I_c): the regressions' parameters
   Eigen::Matrix<double, 1, 1> phi_, y_;
 };
 

@@ -32,26 +32,48 @@ ImSmcController::ImSmcController(const DiscreteStateSpace& identified, const std
   G << 1, 1, 1, 1, p.h[0], p.h[1], p.h[2], p.h[3];
   T_ = G.transpose() * (G * G.transpose()).inverse();
 
-  use(design(cm, output_names, p, lag_s, noise));
+  measured_ = im_smc_measured_sensors(output_names, opt, noise, p.floor_height, dt);
+  law_ = design(cm, output_names, lag_s, noise);
   if (opt.adapt) {
     // designs for the loads the car may carry, made now: the control tick only interpolates
     CarBodyEstimatorOptions eo = opt.estimator;
     eo.memory_s = opt.adapt_memory_s;
     estimator_.emplace(p, opt.model_mass_kg, opt.model_inertia_kgm2, dt, eo);
-    for (double rm : adaptation_grid())
-      for (double ri : adaptation_grid())
-        grid_.push_back(design(correct_for_load(cm, output_names, p.h, 1 / rm, 1 / ri), output_names, p, lag_s, noise));
+    for (double mass : adaptation_grid())
+      for (double inertia : adaptation_grid())
+        grid_.push_back(design(correct_for_load(cm, output_names, p.h, {mass, inertia}), output_names, lag_s, noise));
   }
-  const int nz = static_cast<int>(A_.rows());
+  const int nz = static_cast<int>(law_.A.rows());
   z_.setZero(nz);
   zpost_.setZero(nz);
-  ym_.setZero(Cm_.rows());
-  e_.setZero(Cm_.rows());
+  ym_.setZero(law_.Cm.rows());
+  e_.setZero(law_.Cm.rows());
   u_.setZero(4);
 }
 
+std::vector<ImSmcController::MeasuredSensor> im_smc_measured_sensors(const std::vector<std::string>& output_names,
+                                                                     const ImSmcOptions& opt, const NoiseModel& noise,
+                                                                     double floor_height, double dt) {
+  using Sensor = ImSmcController::Sensor;
+  const int it = name_index(output_names, "theta"), ia = name_index(output_names, "a_com"),
+            itt = name_index(output_names, "theta_ddot");
+  const double k = std::sqrt(0.5 / dt);  // density -> std of one sample
+  std::vector<ImSmcController::MeasuredSensor> m;
+  m.push_back({Sensor::Tilt, -1, it, noise.tilt * k});
+  // x_c'' = a_com + g theta (the accelerometer tilts with the car)
+  if (ia >= 0) m.push_back({Sensor::AccelCom, -1, ia, noise.accel * k * 1.05});
+  // theta'' = (a_floor - a_com) / h_floor, the difference of two accelerometers
+  if (itt >= 0) m.push_back({Sensor::TiltAccel, -1, itt, noise.accel * k * std::sqrt(2.0) / std::abs(floor_height)});
+  if (opt.rate_gyro) m.push_back({Sensor::TiltRate, -1, -1, noise.rate * k});
+  for (int i = 0; i < 4; ++i) {
+    const int ig = name_index(output_names, "gap" + std::to_string(i + 1));
+    if (ig >= 0) m.push_back({Sensor::Gap, i, ig, noise.gap * k});
+  }
+  return m;
+}
+
 ImSmcLaw ImSmcController::design(const ContinuousModel& cm, const std::vector<std::string>& output_names,
-                                 const CarParameters& p, double lag_s, const NoiseModel& noise) {
+                                 double lag_s, const NoiseModel& noise) const {
   const ImSmcOptions& opt = opt_;
   const double dt = dt_;
   const int n = static_cast<int>(cm.Ac.rows());
@@ -119,32 +141,16 @@ ImSmcLaw ImSmcController::design(const ContinuousModel& cm, const std::vector<st
   law.Kz = Wls * Psi;         // v from z (the equivalent control)
   law.Kr = Wls * Phir;        // v from the mapped rail r (im-smc-map)
 
-  // observer from the sensors the car carries
-  const int ia = name_index(output_names, "a_com"), itt = name_index(output_names, "theta_ddot");
-  std::vector<int> rows;  // the model's output of each measured row; -1: the rate gyro
-  std::vector<Sensor> measured;
-  std::vector<double> sd;
-  const double k = std::sqrt(0.5 / dt);  // density -> std of one sample
-  rows.push_back(it), measured.push_back(Sensor::Tilt), sd.push_back(noise.tilt * k);
-  if (ia >= 0) rows.push_back(ia), measured.push_back(Sensor::AccelCom), sd.push_back(noise.accel * k * 1.05);
-  if (itt >= 0)
-    rows.push_back(itt), measured.push_back(Sensor::TiltAccel),
-        sd.push_back(noise.accel * k * std::sqrt(2.0) / std::abs(p.floor_height));
-  if (opt.rate_gyro) rows.push_back(-1), measured.push_back(Sensor::TiltRate), sd.push_back(noise.rate * k);
-  for (int i = 0; i < 4; ++i) {
-    const int ig = name_index(output_names, "gap" + std::to_string(i + 1));
-    if (ig >= 0)
-      rows.push_back(ig), measured.push_back(static_cast<Sensor>(static_cast<int>(Sensor::Gap1) + i)),
-          sd.push_back(noise.gap * k);
-  }
-  const int nm = static_cast<int>(rows.size());
+  // observer from the sensors the car carries (measured_, one row each)
+  const int nm = static_cast<int>(measured_.size());
   law.Cm.resize(nm, nz);
   law.Dm.resize(nm, 4);
   Eigen::VectorXd v(nm);
   for (int r = 0; r < nm; ++r) {
-    if (rows[r] >= 0) {
-      law.Cm.row(r) = C.row(rows[r]);
-      law.Dm.row(r) = Du.row(rows[r]);  // zero when the lag is modelled (y sees f, a state)
+    const int row = measured_[r].model_output;
+    if (row >= 0) {
+      law.Cm.row(r) = C.row(row);
+      law.Dm.row(r) = Du.row(row);  // zero when the lag is modelled (y sees f, a state)
     } else {
       // the rate gyro: theta' = d/dt (C_theta x) = C_theta (Ac x + Bu f), point samples; the
       // rail's direct part C_theta Br r is left to the filter's noise
@@ -158,7 +164,7 @@ ImSmcLaw ImSmcController::design(const ContinuousModel& cm, const std::vector<st
         law.Dm.row(r) = through;
       }
     }
-    v(r) = sd[r];
+    v(r) = measured_[r].noise_sd;
   }
   // process noise: the rail at the rollers (identified B_r), white at the control rate
   const double sx = noise.rail_rms_m;
@@ -175,23 +181,7 @@ ImSmcLaw ImSmcController::design(const ContinuousModel& cm, const std::vector<st
   const KalmanFilterGains kf =
       steady_state_kalman(Tzi * A * Tz, Syi * law.Cm * Tz, Ws, Eigen::MatrixXd::Identity(nm, nm));
   law.L = Tz * kf.L * Syi;
-
-  measured_ = measured;  // the same for every design
   return law;
-}
-
-void ImSmcController::use(const ImSmcLaw& law) {
-  A_ = law.A;
-  Bu_ = law.Bu;
-  Br_ = law.Br;
-  Cm_ = law.Cm;
-  Dm_ = law.Dm;
-  Sigma_ = law.Sigma;
-  L_ = law.L;
-  Kz_ = law.Kz;
-  Kr_ = law.Kr;
-  Gi_ = law.Gi;
-  Ge_ = law.Ge;
 }
 
 const std::vector<double>& ImSmcController::adaptation_grid() {
@@ -200,7 +190,7 @@ const std::vector<double>& ImSmcController::adaptation_grid() {
   return g;
 }
 
-void ImSmcController::interpolate(double rm, double ri) {
+void ImSmcController::interpolate(const LoadOverModel& load) {
   const std::vector<double>& g = adaptation_grid();
   const int m = static_cast<int>(g.size());
   auto locate = [&](double r, int& i, double& w) {  // r in [g_i, g_i+1], weight w on g_i+1
@@ -209,27 +199,30 @@ void ImSmcController::interpolate(double rm, double ri) {
     while (i < m - 2 && r > g[i + 1]) ++i;
     w = std::log(r / g[i]) / std::log(g[i + 1] / g[i]);
   };
-  int a = 0, b = 0;
+  int a = 0, b = 0;  // the cell: mass ratios g_a..g_a+1, inertia ratios g_b..g_b+1
   double wa = 0, wb = 0;
-  locate(rm, a, wa);
-  locate(ri, b, wb);
+  locate(load.mass, a, wa);
+  locate(load.inertia, b, wb);
   const ImSmcLaw &l00 = grid_[a * m + b], &l01 = grid_[a * m + b + 1], &l10 = grid_[(a + 1) * m + b],
                  &l11 = grid_[(a + 1) * m + b + 1];
   const double w00 = (1 - wa) * (1 - wb), w01 = (1 - wa) * wb, w10 = wa * (1 - wb), w11 = wa * wb;
   // same sizes: Eigen assigns in place, nothing is allocated
-  A_ = w00 * l00.A + w01 * l01.A + w10 * l10.A + w11 * l11.A;
-  Bu_ = w00 * l00.Bu + w01 * l01.Bu + w10 * l10.Bu + w11 * l11.Bu;
-  Br_ = w00 * l00.Br + w01 * l01.Br + w10 * l10.Br + w11 * l11.Br;
-  Cm_ = w00 * l00.Cm + w01 * l01.Cm + w10 * l10.Cm + w11 * l11.Cm;
-  Dm_ = w00 * l00.Dm + w01 * l01.Dm + w10 * l10.Dm + w11 * l11.Dm;
-  Sigma_ = w00 * l00.Sigma + w01 * l01.Sigma + w10 * l10.Sigma + w11 * l11.Sigma;
-  L_ = w00 * l00.L + w01 * l01.L + w10 * l10.L + w11 * l11.L;
-  Kz_ = w00 * l00.Kz + w01 * l01.Kz + w10 * l10.Kz + w11 * l11.Kz;
-  Kr_ = w00 * l00.Kr + w01 * l01.Kr + w10 * l10.Kr + w11 * l11.Kr;
-  Gi_ = w00 * l00.Gi + w01 * l01.Gi + w10 * l10.Gi + w11 * l11.Gi;
-  Ge_ = w00 * l00.Ge + w01 * l01.Ge + w10 * l10.Ge + w11 * l11.Ge;
-  ratio_ << std::exp((1 - wa) * std::log(g[a]) + wa * std::log(g[a + 1])),
-      std::exp((1 - wb) * std::log(g[b]) + wb * std::log(g[b + 1]));
+  auto blend = [&](auto ImSmcLaw::*matrix) {
+    law_.*matrix = w00 * (l00.*matrix) + w01 * (l01.*matrix) + w10 * (l10.*matrix) + w11 * (l11.*matrix);
+  };
+  blend(&ImSmcLaw::A);
+  blend(&ImSmcLaw::Bu);
+  blend(&ImSmcLaw::Br);
+  blend(&ImSmcLaw::Cm);
+  blend(&ImSmcLaw::Dm);
+  blend(&ImSmcLaw::Sigma);
+  blend(&ImSmcLaw::L);
+  blend(&ImSmcLaw::Kz);
+  blend(&ImSmcLaw::Kr);
+  blend(&ImSmcLaw::Gi);
+  blend(&ImSmcLaw::Ge);
+  design_load_ = {std::exp((1 - wa) * std::log(g[a]) + wa * std::log(g[a + 1])),
+                  std::exp((1 - wb) * std::log(g[b]) + wb * std::log(g[b + 1]))};
 }
 
 std::string ImSmcController::sensors_used() const {
@@ -247,17 +240,22 @@ void ImSmcController::reset() {
   r_.setZero();
   if (estimator_) {
     estimator_->reset();
-    interpolate(1, 1);
+    interpolate({1, 1});
   }
 }
 
-// Eq. 19 along the horizon: s(k+j) = (1 - q j dt) s - eta j dt s / (|s| + delta)
+// Eq. 19 along the horizon: s(k+j) = (1 - q j dt) s - eta j dt s / (|s| + delta),
+// in least squares: v = Gi s - eta Ge s / (|s| + delta) - Kz z (allocates nothing)
 Eigen::Vector2d ImSmcController::virtual_input(const Eigen::Vector2d& s, const Eigen::VectorXd& z) const {
-  return Gi_ * s - (opt_.eta / (s.norm() + opt_.delta)) * (Ge_ * s) - Kz_ * z;
+  Eigen::Vector2d v;
+  v.noalias() = law_.Gi * s;
+  v.noalias() -= (opt_.eta / (s.norm() + opt_.delta)) * (law_.Ge * s);
+  v.noalias() -= law_.Kz * z;
+  return v;
 }
 
 Eigen::Vector4d ImSmcController::law(const Eigen::VectorXd& z) const {
-  const Eigen::Vector2d s = Sigma_ * z;
+  const Eigen::Vector2d s = law_.Sigma * z;
   return T_ * virtual_input(s, z);
 }
 
@@ -266,42 +264,38 @@ void ImSmcController::compute(const Measurement& y, Forces& u) {
   // measured outputs of the model: theta; x_c'' = a_com + g theta (the accelerometer
   // tilts with the car); theta'' from the two accelerometers
   for (int r = 0; r < static_cast<int>(measured_.size()); ++r) {
-    switch (measured_[r]) {
+    switch (measured_[r].sensor) {
       case Sensor::Tilt: ym_(r) = y.theta; break;
       case Sensor::AccelCom: ym_(r) = y.a_com + kGravity * y.theta; break;
       case Sensor::TiltAccel: ym_(r) = (y.a_floor - y.a_com) / floor_height_; break;
       case Sensor::TiltRate: ym_(r) = y.theta_dot; break;
-      default: ym_(r) = y.gap[static_cast<int>(measured_[r]) - static_cast<int>(Sensor::Gap1)]; break;
+      case Sensor::Gap: ym_(r) = y.gap[measured_[r].shoe]; break;
     }
   }
-  e_.noalias() = ym_ - Cm_ * z_;
-  e_.noalias() -= Dm_ * u_;
+  e_.noalias() = ym_ - law_.Cm * z_;
+  e_.noalias() -= law_.Dm * u_;
   zpost_ = z_;
-  zpost_.noalias() += L_ * e_;
-  s_.noalias() = Sigma_ * zpost_;
-  v_.noalias() = Gi_ * s_;
-  v_.noalias() -= (opt_.eta / (s_.norm() + opt_.delta)) * (Ge_ * s_);
-  v_.noalias() -= Kz_ * zpost_;
+  zpost_.noalias() += law_.L * e_;
+  s_.noalias() = law_.Sigma * zpost_;
+  v_ = virtual_input(s_, zpost_);
   if (opt_.rail_map) {  // the mapped rail, held over the horizon: a part of its predicted effect on s is cancelled
     for (int i = 0; i < 4; ++i) r_(i) = y.rail_map[i];
-    v_.noalias() -= opt_.map_feedforward * (Kr_ * r_);
+    v_.noalias() -= opt_.map_feedforward * (law_.Kr * r_);
   }
   u_.noalias() = T_ * v_;
   limit_forces(u_, u_max_);
   for (int i = 0; i < kShoes; ++i) u[i] = u_(i);
-  z_.noalias() = A_ * zpost_;
-  z_.noalias() += Bu_ * u_;
-  if (opt_.rail_map) z_.noalias() += Br_ * r_;  // the rail as a known input (ZOH of the map's sample)
+  z_.noalias() = law_.A * zpost_;
+  z_.noalias() += law_.Bu * u_;
+  if (opt_.rail_map) z_.noalias() += law_.Br * r_;  // the rail as a known input (ZOH of the map's sample)
   if (estimator_) {
     // adaptation: estimate the load from this tick, and now and then move the law
     // (and the observer's model, for the next tick) to the estimated load
     ++tick_;
     const long every = std::max(1L, std::lround(opt_.adapt_update_s / dt_));
-    const double rf = estimator_->mass_ratio(), rm = estimator_->inertia_ratio();
-    // a ratio that is not a positive number (no excitation yet) keeps the law in use
-    if (tick_ * dt_ >= opt_.adapt_warmup_s && tick_ % every == 0 && std::isfinite(rf) && std::isfinite(rm) && rf > 0 &&
-        rm > 0)
-      interpolate(1 / rf, 1 / rm);
+    // an estimate that is not a positive number (no excitation yet) keeps the law in use
+    if (tick_ * dt_ >= opt_.adapt_warmup_s && tick_ % every == 0 && estimator_->has_usable_estimate())
+      interpolate(estimator_->load_over_model());
   }
 }
 
@@ -318,8 +312,8 @@ std::vector<DiagnosticValue> ImSmcController::diagnostic_values() const {
           {"final_mass_estimate_kg", estimator_->mass_kg()},
           {"final_inertia_estimate_kgm2", estimator_->inertia_kgm2()},
           // the load the law was designed for at the end, held in [0.5, 2] x the model car's
-          {"final_design_mass_ratio", ratio_(0)},
-          {"final_design_inertia_ratio", ratio_(1)}};
+          {"final_design_mass_ratio", design_load_.mass},
+          {"final_design_inertia_ratio", design_load_.inertia}};
 }
 
 }  // namespace elevsim

@@ -32,6 +32,7 @@
 #include "controllers/car_parameters.h"
 #include "controllers/controller.h"
 #include "controllers/hankel_toeplitz_model.h"
+#include "controllers/load_over_model.h"
 #include "controllers/lqg_controller.h"
 #include "controllers/model_resampling.h"
 
@@ -74,8 +75,12 @@ struct ImSmcOptions {
 
 // the matrices of one design of the law (a model, its observer and its gains)
 struct ImSmcLaw {
-  Eigen::MatrixXd A, Bu, Br, Cm, Dm, Sigma, L, Kz, Kr;
-  Eigen::Matrix2d Gi, Ge;
+  Eigen::MatrixXd A, Bu, Br;  // the design model z(k+1) = A z + B_u u + B_r r (lag appended)
+  Eigen::MatrixXd Cm, Dm;     // its measured outputs y_m = C_m z + D_m u, one row per MeasuredSensor
+  Eigen::MatrixXd Sigma;      // the sliding function s = Sigma z (Eqs. 17-18), 2 x nz
+  Eigen::MatrixXd L;          // the steady-state Kalman gain (nz x rows of C_m)
+  Eigen::MatrixXd Kz, Kr;     // v from z (the equivalent control, Eq. 19) and from the mapped rail r (2 x nz, 2 x 4)
+  Eigen::Matrix2d Gi, Ge;     // v from s (the linear reaching part) and from eta s / (|s| + delta)
 };
 
 class ImSmcController final : public Controller {
@@ -99,45 +104,60 @@ class ImSmcController final : public Controller {
   std::vector<DiagnosticValue> diagnostic_values() const override;
 
   // for tests: the closed-loop design model and the law's matrices
-  const Eigen::MatrixXd& A() const { return A_; }
-  const Eigen::MatrixXd& Bu() const { return Bu_; }
-  const Eigen::MatrixXd& Br() const { return Br_; }
-  const Eigen::MatrixXd& sliding() const { return Sigma_; }  // s = Sigma z
+  const Eigen::MatrixXd& A() const { return law_.A; }
+  const Eigen::MatrixXd& Bu() const { return law_.Bu; }
+  const Eigen::MatrixXd& Br() const { return law_.Br; }
+  const Eigen::MatrixXd& sliding() const { return law_.Sigma; }  // s = Sigma z
   // the law from a known state z (no observer): u = T (Gi s_des(Sigma z) - Kz z), unlimited
   Eigen::Vector4d law(const Eigen::VectorXd& z) const;
   const ImSmcOptions& options() const { return opt_; }
   // the adaptation's estimates (m_c, I_c); null without --adapt
   const CarBodyEstimator* estimator() const { return estimator_ ? &*estimator_ : nullptr; }
-  // the load the law in use is designed for: m_c/m0 and I_c/I0 (1, 1 without
-  // adaptation), each held in the grid's range [0.5, 2]
-  const Eigen::Vector2d& design_ratio() const { return ratio_; }
-  // the grid of load ratios the adaptive law interpolates between
+  // the load the law in use is designed for ({1, 1} without adaptation), each
+  // ratio held in the grid's range [0.5, 2]
+  const LoadOverModel& design_load() const { return design_load_; }
+  // the loads over the model car (m_c/m0, and I_c/I0) the adaptive law interpolates between
   static const std::vector<double>& adaptation_grid();
 
+  // the sensor that feeds a row of the observer's outputs C_m
+  enum class Sensor { Tilt, AccelCom, TiltAccel, TiltRate, Gap };
+  struct MeasuredSensor {
+    Sensor sensor;
+    int shoe = -1;          // Sensor::Gap: the gap sensor of shoe 0..3
+    int model_output = -1;  // the identified model's output; -1: the rate gyro, a derivative of theta
+    double noise_sd = 0;    // one sample's noise (m, rad, m/s^2, rad/s^2, rad/s)
+  };
+
  private:
+  // v = [F; M] of Eq. (19) from the sliding function's value s and the state z
   Eigen::Vector2d virtual_input(const Eigen::Vector2d& s, const Eigen::VectorXd& z) const;
-  ImSmcLaw design(const ContinuousModel& cm, const std::vector<std::string>& output_names, const CarParameters& p,
-                  double lag_s, const NoiseModel& noise);
-  void use(const ImSmcLaw& law);
-  void interpolate(double mass_ratio, double inertia_ratio);  // bilinear in log ratio
+  ImSmcLaw design(const ContinuousModel& cm, const std::vector<std::string>& output_names, double lag_s,
+                  const NoiseModel& noise) const;
+  void interpolate(const LoadOverModel& load);  // bilinear in log ratio
 
   ImSmcOptions opt_;
   double dt_;
   std::array<double, kShoes> u_max_{};
   double floor_height_;
-  Eigen::MatrixXd A_, Bu_, Br_, Cm_, Dm_, Sigma_, L_, Kz_, Kr_, T_;
-  Eigen::Matrix2d Gi_, Ge_;
-  // the sensor that feeds each row of Cm_
-  enum class Sensor { Tilt, AccelCom, TiltAccel, TiltRate, Gap1, Gap2, Gap3, Gap4 };
-  std::vector<Sensor> measured_;
+  Eigen::MatrixXd T_;                   // the allocation u = T v (4 x 2)
+  std::vector<MeasuredSensor> measured_;  // the rows of C_m: the same for every design
+  ImSmcLaw law_;                        // the law in use
   std::optional<CarBodyEstimator> estimator_;
   std::vector<ImSmcLaw> grid_;  // adaptation: row-major over (mass ratio, inertia ratio)
-  Eigen::Vector2d ratio_ = Eigen::Vector2d::Ones();
+  LoadOverModel design_load_;
   long tick_ = 0;
   // preallocated
   Eigen::VectorXd z_, zpost_, ym_, e_, u_;
   Eigen::Vector2d v_, s_;
   Eigen::Vector4d r_ = Eigen::Vector4d::Zero();  // im-smc-map: the rail at the rollers from the map (m)
 };
+
+// the sensors the observer reads, in the order of C_m's rows: the tilt, the
+// accelerometers (when the model has a_com, theta_ddot as outputs), the rate gyro
+// (opt.rate_gyro), the gaps (when the model has them); noise as one sample's
+// standard deviation at the control period dt
+std::vector<ImSmcController::MeasuredSensor> im_smc_measured_sensors(const std::vector<std::string>& output_names,
+                                                                     const ImSmcOptions& opt, const NoiseModel& noise,
+                                                                     double floor_height, double dt);
 
 }  // namespace elevsim

@@ -11,7 +11,9 @@ int name_index(const std::vector<std::string>& names, const std::string& name) {
 }
 
 ContinuousModel correct_for_load(const ContinuousModel& cm, const std::vector<std::string>& outputs,
-                                 const std::array<double, 4>& h, double mass_ratio, double inertia_ratio) {
+                                 const std::array<double, 4>& h, const LoadOverModel& load) {
+  // the scales of the car's rows: rho_F = m0/m_c, rho_M = I0/I_c
+  const double rho_f = 1 / load.mass, rho_m = 1 / load.inertia;
   const int n = static_cast<int>(cm.Ac.rows());
   const std::vector<std::string> pos = {"x_c", "theta", "gap1", "gap2", "gap3", "gap4"};
   Eigen::MatrixXd Cq(6, n);
@@ -35,8 +37,8 @@ ContinuousModel correct_for_load(const ContinuousModel& cm, const std::vector<st
   if (!lu.isInvertible() || lu.rcond() < 1e-12)
     throw std::invalid_argument("adaptation: the identified model's physical coordinates are singular");
   Eigen::VectorXd s = Eigen::VectorXd::Ones(12);
-  s(6) = mass_ratio;
-  s(7) = inertia_ratio;
+  s(6) = rho_f;
+  s(7) = rho_m;
   // Q = T^{-1} (S - I) T: the change of the state derivative
   const Eigen::MatrixXd dS = (s.array() - 1).matrix().asDiagonal();
   const Eigen::MatrixXd Q = lu.solve(dS * T);
@@ -48,12 +50,12 @@ ContinuousModel correct_for_load(const ContinuousModel& cm, const std::vector<st
   // scale as the car's rows
   const int ia = name_index(outputs, "a_com"), it = name_index(outputs, "theta_ddot");
   if (ia >= 0) {
-    out.C.row(ia) *= mass_ratio;
-    out.D.row(ia) *= mass_ratio;
+    out.C.row(ia) *= rho_f;
+    out.D.row(ia) *= rho_f;
   }
   if (it >= 0) {
-    out.C.row(it) *= inertia_ratio;
-    out.D.row(it) *= inertia_ratio;
+    out.C.row(it) *= rho_m;
+    out.D.row(it) *= rho_m;
   }
   return out;
 }

@@ -9,7 +9,8 @@
 // theta) and their rates, both read from the model,
 //   q = P C_q x,  q' = P C_q Ac x,  T = [P C_q; P C_q Ac]  (12 x 12).
 // There the car's accelerations are rows 6 and 7 of T (Ac x + Bc u); scaling them
-// by rho_F = m0/m_c and rho_M = I0/I_c, S = diag(1, .., rho_F, rho_M, .., 1), gives
+// by rho_F = m0/m_c and rho_M = I0/I_c (the inverses of the load over the model
+// car, LoadOverModel), S = diag(1, .., rho_F, rho_M, .., 1), gives
 //   Ac' = T^{-1} S T Ac,   Bc' = T^{-1} S T Bc,
 // and the acceleration outputs a_com = F/m_c and theta_ddot = M/I_c are scaled by
 // rho_F and rho_M (F and M are functions of the gaps and forces, which the load
@@ -19,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "controllers/load_over_model.h"
 #include "controllers/model_resampling.h"
 
 namespace elevsim {
@@ -26,9 +28,10 @@ namespace elevsim {
 // the index of `name` in `names`, or -1
 int name_index(const std::vector<std::string>& names, const std::string& name);
 
-// throws std::invalid_argument if the model lacks those outputs, is not of order
-// 12, or its physical coordinates are singular
+// the model of the model car `cm` corrected to the car `load`; throws
+// std::invalid_argument if the model lacks those outputs, is not of order 12, or
+// its physical coordinates are singular
 ContinuousModel correct_for_load(const ContinuousModel& cm, const std::vector<std::string>& outputs,
-                                 const std::array<double, 4>& h, double mass_ratio, double inertia_ratio);
+                                 const std::array<double, 4>& h, const LoadOverModel& load);
 
 }  // namespace elevsim

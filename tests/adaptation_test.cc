@@ -67,7 +67,7 @@ ENGINE_TEST(Adaptation, ALightCarModelOnTheHeavyCarFindsItsLoadAndControlsAsTheH
   // the estimates, from 2000 kg and 4048 kg m^2, within 3% of the heavy car's
   EXPECT_NEAR(mean_between(ta, "m_c_estimate", 10, 20), ph.m_c, 0.03 * ph.m_c);
   EXPECT_NEAR(mean_between(ta, "I_c_estimate", 10, 20), ph.I_c, 0.03 * ph.I_c);
-  EXPECT_NEAR(adaptive.design_ratio()(0), ph.m_c / pl.m_c, 0.05 * ph.m_c / pl.m_c);
+  EXPECT_NEAR(adaptive.design_load().mass, ph.m_c / pl.m_c, 0.05 * ph.m_c / pl.m_c);
   // and the car's acceleration within 10% of the law designed on the heavy car
   const double ra = rms_between(ta, "a_com", 10, 20), ro = rms_between(to, "a_com", 10, 20);
   EXPECT_LT(ra, 1.10 * ro) << ra << " against " << ro;

@@ -47,7 +47,7 @@ TEST(ModelResampling, FiveMillisecondModelAtOneMillisecondIsTheExactZoh) {
 }
 
 // the load correction of an identified model, on the analytic model: the light
-// car corrected by m0/m and I0/I is the heavy car (same coordinates)
+// car corrected to the load m/m0, I/I0 is the heavy car (same coordinates)
 TEST(LoadCorrection, TheLightCarCorrectedIsTheHeavyCar) {
   const CarParameters light = test::table2();
   CarParameters heavy = light;
@@ -55,7 +55,7 @@ TEST(LoadCorrection, TheLightCarCorrectedIsTheHeavyCar) {
   heavy.I_c = 6072;
   const ContinuousModel l = to_continuous(analytic_as_identified(light, 0.002));
   const ContinuousModel h = to_continuous(analytic_as_identified(heavy, 0.002));
-  const ContinuousModel c = correct_for_load(l, kOutputs, light.h, light.m_c / heavy.m_c, light.I_c / heavy.I_c);
+  const ContinuousModel c = correct_for_load(l, kOutputs, light.h, {heavy.m_c / light.m_c, heavy.I_c / light.I_c});
   EXPECT_LT((c.Ac - h.Ac).norm(), 1e-6 * h.Ac.norm());
   EXPECT_LT((c.Bc - h.Bc).norm(), 1e-6 * h.Bc.norm());
   EXPECT_LT((c.C - h.C).norm(), 1e-6 * h.C.norm());
@@ -65,7 +65,7 @@ TEST(LoadCorrection, TheLightCarCorrectedIsTheHeavyCar) {
   // a model without the position outputs has no physical coordinates
   std::vector<std::string> no_gaps = kOutputs;
   no_gaps[4] = "other";
-  EXPECT_THROW(correct_for_load(l, no_gaps, light.h, 0.5, 0.5), std::invalid_argument);
+  EXPECT_THROW(correct_for_load(l, no_gaps, light.h, {2, 2}), std::invalid_argument);
 }
 
 // the closed loop of a controller's law z -> u on its own design model
@@ -224,7 +224,7 @@ TEST(ControlStep, ImSmcAndLqgAllocateNothing) {
     adaptive.compute(y, u);
   }
   EXPECT_EQ(g_allocations.load(), before_adaptive);
-  EXPECT_NE(adaptive.design_ratio()(0), 1.0);  // the interpolation did run
+  EXPECT_NE(adaptive.design_load().mass, 1.0);  // the interpolation did run
   // the counter sees Eigen's allocations (so the checks above can fail)
   const Eigen::MatrixXd M = Eigen::MatrixXd::Random(20, 20);
   const Eigen::VectorXd x = Eigen::VectorXd::Random(20);

@@ -86,7 +86,7 @@ ENGINE_TEST(RailMap, TheAdaptiveLawAndTheLagFreeLawUseTheMapToo) {
     // the lag-free law is the weaker one (0.007 against 0.0017 m/s^2), and the map helps it less
     EXPECT_LT(r1, (with_lag ? 0.95 : 0.99) * r0) << (with_lag ? "adaptive" : "lag-free law");
     if (with_lag) {
-      EXPECT_NE(mapped.design_ratio()(0), 1.0);  // the law did move to the heavy car
+      EXPECT_NE(mapped.design_load().mass, 1.0);  // the law did move to the heavy car
     }
   }
 }
