@@ -16,6 +16,7 @@ add_library(elevsim_plugin STATIC
   shaft_rails.cc
   learned_rail_map.cc
   engine_model.cc
+  engine_model_checks.cc
   plant_perturbation.cc
   controller_host.cc
   engine_simulation.cc

@@ -1,0 +1,112 @@
+#include "apps/sweep_runner.h"
+
+#include <algorithm>
+#include <atomic>
+#include <mutex>
+#include <thread>
+
+#include "analysis/atomic_output.h"
+#include "analysis/csv_table.h"
+#include "apps/progress_bar.h"
+#include "apps/sweep_results.h"
+#include "cases/case_pipeline.h"
+
+namespace elevsim {
+
+std::string SweepModels::key(const SweepCase& c) {
+  return c.load + "/" + csv_number(c.mass_kg) + "/" + csv_number(c.force_limit_n);
+}
+
+SweepModels load_sweep_models(const SweepSpec& spec) {
+  SweepModels models;
+  for (const auto& c : spec.cases) {
+    auto& slot = models.by_key[SweepModels::key(c)];
+    if (!slot) {
+      CarOptions car;
+      car.load.load = c.load;
+      car.load.mass_kg = c.mass_kg;
+      car.load.force_limit_n = c.force_limit_n;
+      slot = std::make_unique<EngineModel>(load_engine(car));
+    }
+  }
+  return models;
+}
+
+std::string sweep_row(const SweepCase& c, const SweepSpec& spec, const EngineModel& engine,
+                      const std::filesystem::path& keep_dir) {
+  std::vector<std::string> out;
+  try {
+    CaseDescription d;
+    d.controller = c.controller;
+    d.rail.spec = c.rail;
+    d.rail.seed = c.seed;
+    d.rail.speed_mps = c.speed_mps;
+    d.control.noise = c.noise;
+    d.control.noise_scale = c.noise_scale;
+    d.control.actuator_lag_s = c.actuator_lag_s;
+    d.control.adapt = c.adapt;
+    d.control.experiment = c.experiment;
+    d.duration_s = c.duration_s;
+    d.warmup_s = spec.warmup_s;
+    const CaseResult r = run_case(engine, d, progress_bar_hooks());  // the preparation's bars; the simulations unreported
+    const nlohmann::json &m = r.indicators, &act = r.actuator;
+    if (!keep_dir.empty()) {  // --keep-timeseries: the case's own files
+      const std::filesystem::path dir = keep_dir / std::to_string(c.id);
+      std::filesystem::create_directories(dir);
+      write_file_atomically(dir / "timeseries.csv", to_csv(r.timeseries));
+      nlohmann::json mm = m;
+      mm.update(act);
+      write_file_atomically(dir / "metrics.json", mm.dump(2) + "\n");
+    }
+    for (const char* k : {"acceleration", "displacement", "angle", "angular_acceleration", "floor_acceleration"})
+      for (const char* s : {"max", "rms", "fp"}) out.push_back(csv_number(m[k][s].get<double>()));
+    const auto& f = m["ride_quality"]["floor"];
+    out.push_back(csv_number(f["max_pk_pk"].get<double>()));
+    out.push_back(csv_number(f["a95_pk_pk"].get<double>()));
+    out.push_back(csv_number(f["wd_rms"].get<double>()));
+    out.push_back(csv_number(act["force"]["max"].get<double>()));
+    out.push_back(csv_number(act["force"]["rms"].get<double>()));
+    out.push_back(csv_number(act["power_w"].get<double>()));
+    out.push_back("ok");
+    out.push_back("");
+  } catch (const std::exception& e) {
+    out.assign(indicator_columns().size() - 2, "");
+    out.push_back("failed");
+    out.push_back(e.what());
+  }
+  std::string row;
+  for (const auto& v : sweep_parameter_values(c)) row += csv_field(v) + ",";
+  for (size_t i = 0; i < out.size(); ++i) row += csv_field(out[i]) + (i + 1 < out.size() ? "," : "");
+  return row;
+}
+
+void run_sweep_cases(const std::vector<const SweepCase*>& todo, const SweepSpec& spec, const SweepModels& models,
+                     int jobs, const std::filesystem::path& keep_dir, std::ostream* journal,
+                     std::map<long, std::string>& done) {
+  std::mutex mutex;
+  std::atomic<size_t> next{0};
+  size_t finished = 0, failed_so_far = 0;
+  ProgressBar bar("cases");
+  auto worker = [&] {
+    for (size_t i = next++; i < todo.size(); i = next++) {
+      const SweepCase& c = *todo[i];
+      const std::string row = sweep_row(c, spec, models.of(c), keep_dir);
+      std::lock_guard lock(mutex);
+      if (journal) {
+        *journal << c.id << '\t' << row << '\n';
+        journal->flush();
+      }
+      done[c.id] = row;
+      ++finished;
+      if (row_failed(row)) ++failed_so_far;
+      bar.set_label("cases " + std::to_string(finished) + "/" + std::to_string(todo.size()) + ", " +
+                    std::to_string(failed_so_far) + " failed");
+      bar.update(static_cast<double>(finished) / todo.size());
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < std::min<int>(jobs, std::max<size_t>(1, todo.size())); ++j) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+}
+
+}  // namespace elevsim

@@ -1,0 +1,37 @@
+#pragma once
+// The cases of a sweep on a pool of threads: each case runs through the case
+// pipeline (run_case) on its variant's shared EngineModel, and its results row
+// goes to the journal and to the table as it finishes.
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "apps/sweep_spec.h"
+#include "plugin/engine_model.h"
+
+namespace elevsim {
+
+// one compiled car per variant of the grid (load, mass, force limit), shared by its cases
+struct SweepModels {
+  std::map<std::string, std::unique_ptr<EngineModel>> by_key;
+  static std::string key(const SweepCase& c);
+  const EngineModel& of(const SweepCase& c) const { return *by_key.at(key(c)); }
+};
+SweepModels load_sweep_models(const SweepSpec& spec);
+
+// one case of the grid as its results row (a failed case: its error); with
+// keep_dir, its timeseries.csv and metrics.json in keep_dir/<id>/
+std::string sweep_row(const SweepCase& c, const SweepSpec& spec, const EngineModel& engine,
+                      const std::filesystem::path& keep_dir);
+
+// the cases `todo` on `jobs` threads: each row into `done` and, when journal is
+// not null, as "id<TAB>row" into it; a progress bar counts the cases and failures
+void run_sweep_cases(const std::vector<const SweepCase*>& todo, const SweepSpec& spec, const SweepModels& models,
+                     int jobs, const std::filesystem::path& keep_dir, std::ostream* journal,
+                     std::map<long, std::string>& done);
+
+}  // namespace elevsim
