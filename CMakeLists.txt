@@ -45,6 +45,7 @@ endif()
 # toml++ (libtomlplusplus-dev): sweep files
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 
+add_subdirectory(common)
 add_subdirectory(controllers)
 add_subdirectory(analysis)
 add_subdirectory(plugin)

@@ -19,4 +19,4 @@ add_library(elevsim_analysis STATIC
   band_rms.cc
 )
 target_include_directories(elevsim_analysis PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(elevsim_analysis PUBLIC Eigen3::Eigen PkgConfig::FFTW3 nlohmann_json::nlohmann_json)
+target_link_libraries(elevsim_analysis PUBLIC elevsim_common Eigen3::Eigen PkgConfig::FFTW3 nlohmann_json::nlohmann_json)

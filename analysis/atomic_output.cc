@@ -5,7 +5,7 @@
 #include <fstream>
 #include <system_error>
 
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 
 namespace elevsim {
 

@@ -1,14 +1,4 @@
 #pragma once
-// Bad input from a user (a file, a flag, a value): the command prints the
-// message, writes nothing and exits with status 2.
-
-#include <stdexcept>
-#include <string>
-
-namespace elevsim {
-
-struct InputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-}  // namespace elevsim
+// InputError lives in common/input_error.h, below every layer; this forward
+// keeps files that still name the old path building (to be removed once none do)
+#include "common/input_error.h"

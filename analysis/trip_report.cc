@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "analysis/gnuplot.h"
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "analysis/ride_regions.h"
 #include "analysis/spectrogram.h"
 #include "analysis/welch_psd.h"

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "analysis/ride_limits.h"
 #include "analysis/ride_quality.h"
 

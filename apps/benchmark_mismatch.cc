@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <tuple>
 
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 
 namespace elevsim {
 

@@ -2,7 +2,7 @@
 #include <iostream>
 #include <vector>
 
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "apps/commands.h"
 #include "plugin/simulation_error.h"
 

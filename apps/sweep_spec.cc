@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <sstream>
 
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "controllers/controller_registry.h"
 #include "plugin/identification_experiment.h"
 

@@ -2,7 +2,7 @@
 
 #include <fstream>
 
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "controllers/ga_smc_tuning.h"
 #include "controllers/im_smc_parameters.h"
 

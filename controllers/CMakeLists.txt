@@ -34,4 +34,4 @@ add_library(elevsim_controllers STATIC
   rail_map_estimator.cc
 )
 target_include_directories(elevsim_controllers PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(elevsim_controllers PUBLIC Eigen3::Eigen ${SLICOT_LIBRARY} Pagmo::pagmo)
+target_link_libraries(elevsim_controllers PUBLIC elevsim_common Eigen3::Eigen ${SLICOT_LIBRARY} Pagmo::pagmo)

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 
 namespace elevsim {
 

@@ -4,7 +4,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "plugin/engine_model_checks.h"
 
 namespace elevsim {

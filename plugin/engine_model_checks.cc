@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 
 namespace elevsim {
 

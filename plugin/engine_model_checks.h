@@ -8,7 +8,7 @@
 #include <cmath>
 #include <string>
 
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "controllers/car_parameters.h"
 #include "plugin/engine_model.h"
 

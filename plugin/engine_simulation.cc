@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "controllers/car_state_space.h"
 #include "controllers/integrator_stability.h"
 

@@ -4,7 +4,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "controllers/excitation_controller.h"
 #include "plugin/engine_simulation.h"
 

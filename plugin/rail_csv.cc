@@ -1,7 +1,7 @@
 // A measured rail profile: CSV columns height, left rail, right rail (m).
 #include <algorithm>
 #include "analysis/csv_table.h"
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "plugin/rail_sources.h"
 
 namespace elevsim {

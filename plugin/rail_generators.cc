@@ -5,7 +5,7 @@
 #include <mutex>
 #include <numbers>
 
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "analysis/welch_psd.h"
 #include "plugin/rail_sources.h"
 

@@ -3,7 +3,7 @@
 #include <set>
 #include <sstream>
 
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "plugin/rail_sources.h"
 
 namespace elevsim {

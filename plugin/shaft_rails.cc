@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "plugin/rail_sources.h"
 
 namespace elevsim {

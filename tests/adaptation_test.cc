@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <numeric>
 
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "controllers/im_smc_controller.h"
 #include "plugin/engine_simulation.h"
 #include "tests/analytic_identified.h"

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "tests/mujoco_fixture.h"
 #include "tests/test_models.h"
 #include "tests/test_parameters.h"

@@ -15,7 +15,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "controllers/actuator_model_completion.h"
 #include "controllers/car_state_space.h"
 #include "controllers/lifted_identification.h"

@@ -17,7 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/decimation.h"
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "controllers/car_state_space.h"
 #include "controllers/linear_simulator.h"
 #include "controllers/modal_analysis.h"

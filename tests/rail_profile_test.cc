@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "analysis/welch_psd.h"
 
 namespace elevsim {

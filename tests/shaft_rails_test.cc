@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 
 namespace elevsim {
 namespace {

@@ -1,7 +1,7 @@
 // The recorded CSV of identify and ride (--data FILE): read_csv, the named
 // columns and uniform_sample_time give a table and a sample time, or an InputError.
 #include "analysis/csv_table.h"
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "tests/fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

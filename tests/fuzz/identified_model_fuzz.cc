@@ -1,6 +1,6 @@
 // The identified model (--identified FILE): any file gives a state-space model
 // of consistent sizes, or an InputError; with and without --adapt on.
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "cases/controller_files.h"
 #include "tests/fuzz/fuzz_input.h"
 

@@ -1,5 +1,5 @@
 // The LQR weights (--weights FILE): any file gives weights, or an InputError.
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "cases/controller_files.h"
 #include "tests/fuzz/fuzz_input.h"
 

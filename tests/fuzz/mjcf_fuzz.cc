@@ -2,7 +2,7 @@
 // against the structure of models/car.xml, or gives an InputError.
 #include <mujoco/mujoco.h>
 
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "plugin/engine_model.h"
 #include "tests/fuzz/fuzz_input.h"
 

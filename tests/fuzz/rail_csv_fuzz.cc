@@ -1,6 +1,6 @@
 // The measured rail profile (--rail csv:FILE): any file gives a profile that
 // plays back, or an InputError.
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "plugin/rail_profile.h"
 #include "tests/fuzz/fuzz_input.h"
 

@@ -3,7 +3,7 @@
 // that ask for millions of samples (allowed up to 5e7) are skipped for speed.
 #include <cstdlib>
 
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "plugin/rail_profile.h"
 #include "tests/fuzz/fuzz_input.h"
 

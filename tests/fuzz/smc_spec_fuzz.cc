@@ -1,5 +1,5 @@
 // The --smc KEY=VALUE,... list: any text gives IM-SMC options or an InputError.
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "cases/case_options.h"
 #include "tests/fuzz/fuzz_input.h"
 

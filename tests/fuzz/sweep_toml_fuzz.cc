@@ -1,5 +1,5 @@
 // The sweep file (elevsim sweep FILE): any file gives the cases, or an InputError.
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "apps/sweep_spec.h"
 #include "tests/fuzz/fuzz_input.h"
 

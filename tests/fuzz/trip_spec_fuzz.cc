@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "plugin/shaft_rails.h"
 #include "tests/fuzz/fuzz_input.h"
 
