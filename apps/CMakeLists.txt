@@ -3,6 +3,7 @@
 add_library(elevsim_app_parsers STATIC
   common_options.cc
   flag_checks.cc
+  flag_names.cc
   progress_bar.cc
   sweep_spec.cc
 )

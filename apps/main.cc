@@ -4,6 +4,7 @@
 
 #include "common/input_error.h"
 #include "apps/commands.h"
+#include "apps/flag_names.h"
 #include "plugin/simulation_error.h"
 
 int main(int argc, char** argv) {
@@ -35,7 +36,7 @@ int main(int argc, char** argv) {
     std::cerr << "elevsim: the engine could not integrate the run: " << e.what() << "\n";
     return elevsim::kSimulationErrorStatus;
   } catch (const elevsim::InputError& e) {
-    std::cerr << "elevsim: error: " << e.what() << "\n";
+    std::cerr << "elevsim: error: " << elevsim::user_message(e) << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "elevsim: failed: " << e.what() << "\n";

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "controllers/im_smc_parameters.h"
 
 namespace elevsim {
@@ -14,7 +14,7 @@ const SensorSet& chosen_sensor_set(const ControlOptions& o) {
   try {
     return sensor_set(o.sensors);
   } catch (const std::invalid_argument& e) {
-    throw InputError(std::string("--sensors: ") + e.what());
+    throw InputError::about_fields(std::string("{sensors}: ") + e.what());
   }
 }
 
@@ -34,15 +34,16 @@ ImSmcOptions parse_smc(const std::string& spec) {
       v = std::stod(item.substr(eq + 1), &used);
       if (used != item.size() - eq - 1) throw std::invalid_argument("trailing text");
     } catch (const std::exception&) {
-      throw InputError("--smc: '" + item + "' is not KEY=NUMBER");
+      throw InputError::about_fields("{smc}: '" + item + "' is not KEY=NUMBER");
     }
     const ImSmcParameter* p = nullptr;
     try {
       p = &im_smc_parameter(key);
     } catch (const std::invalid_argument& e) {
-      throw InputError(std::string("--smc: ") + e.what());
+      throw InputError::about_fields(std::string("{smc}: ") + e.what());
     }
-    if (const std::string e = p->check(v); !e.empty()) throw InputError("--smc " + key + "=" + item.substr(eq + 1) + ": " + e);
+    if (const std::string e = p->check(v); !e.empty())
+      throw InputError::about_fields("{smc} " + key + "=" + item.substr(eq + 1) + ": " + e);
     p->set(o, v);
   }
   return o;
@@ -61,24 +62,51 @@ void check_controller_flags(const std::vector<std::string>& names, const Control
     return std::any_of(names.begin(), names.end(), [&](const std::string& n) { return controller_entry(n).*property; });
   };
   if (o.adapt == "on" && !any(&ControllerEntry::supports_adaptation))
-    throw InputError("--adapt on is for " + one_of(controllers_where(&ControllerEntry::supports_adaptation)) +
-                     ": name one with " + flag);
+    throw InputError::about_fields("{adapt} on is for " +
+                                   one_of(controllers_where(&ControllerEntry::supports_adaptation)) +
+                                   ": name one with " + flag);
   if (o.smc_model != ControlOptions{}.smc_model && !any(&ControllerEntry::needs_identified_model))
-    throw InputError("--smc-model is for " + one_of(controllers_where(&ControllerEntry::needs_identified_model)) +
-                     ": name one with " + flag);
+    throw InputError::about_fields("{smc_model} is for " +
+                                   one_of(controllers_where(&ControllerEntry::needs_identified_model)) +
+                                   ": name one with " + flag);
   if (o.experiment != ControlOptions{}.experiment && !any(&ControllerEntry::needs_identified_model))
-    throw InputError("--experiment is for " + one_of(controllers_where(&ControllerEntry::needs_identified_model)) +
-                     ": name one with " + flag);
+    throw InputError::about_fields("{experiment} is for " +
+                                   one_of(controllers_where(&ControllerEntry::needs_identified_model)) +
+                                   ": name one with " + flag);
   if (o.smc.find("map_feedforward") != std::string::npos && !any(&ControllerEntry::uses_rail_map))
-    throw InputError("--smc map_feedforward is for " + one_of(controllers_where(&ControllerEntry::uses_rail_map)) +
-                     ": name one with " + flag);
+    throw InputError::about_fields("{smc} map_feedforward is for " +
+                                   one_of(controllers_where(&ControllerEntry::uses_rail_map)) +
+                                   ": name one with " + flag);
+}
+
+void ControlOptions::validate() const {
+  auto fail = [](const std::string& text) { throw InputError::about_fields(text); };
+  auto number = [](double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+  };
+  if (!(control_rate_hz > 0) || !std::isfinite(control_rate_hz))
+    fail("{control_rate_hz} " + number(control_rate_hz) + ": must be positive (Hz)");
+  if (noise != "on" && noise != "off") fail("{noise} " + noise + ": use on or off");
+  if (!(noise_scale > 0) || !std::isfinite(noise_scale))
+    fail("{noise_scale} " + number(noise_scale) + ": must be positive (a factor of the sensor densities)");
+  if (!(delay_s >= 0) || !std::isfinite(delay_s)) fail("{delay_s} " + number(delay_s) + ": must be non-negative (s)");
+  if (!(actuator_lag_s >= 0) || !std::isfinite(actuator_lag_s))
+    fail("{actuator_lag_s} " + number(actuator_lag_s) + ": must be non-negative (s)");
+  if (adapt != "on" && adapt != "off") fail("{adapt} " + adapt + ": use on or off");
+  if (smc_model != "subspace" && smc_model != "eq15") fail("{smc_model} " + smc_model + ": use subspace or eq15");
+  if (!(rail_map_shift_s >= -0.1 && rail_map_shift_s <= 0.1))
+    fail("{rail_map_shift_s} " + number(rail_map_shift_s) + ": must be within -0.1..0.1 (s)");
+  if (!(rail_map_error_m >= 0 && rail_map_error_m <= 0.01))
+    fail("{rail_map_error_m} " + number(rail_map_error_m) + ": must be within 0..0.01 (m)");
 }
 
 HostOptions host_options(const ControlOptions& o, uint64_t seed) {
   HostOptions h;
   h.control_rate_hz = o.control_rate_hz;
   h.noise.on = o.noise == "on";
-  if (!(o.noise_scale > 0) || !std::isfinite(o.noise_scale)) throw InputError("--noise-scale must be positive");
+  o.validate();
   const SensorSet& set = chosen_sensor_set(o);
   static_cast<SensorDensities&>(h.noise) = set.density.scaled(o.noise_scale);
   h.sensors = set.response;

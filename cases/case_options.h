@@ -41,13 +41,17 @@ struct ControlOptions {
   std::string smc_model = "subspace";  // --smc-model: IM-SMC on the subspace model or on the Eq. (15) model realised
   double rail_map_shift_s = RailMapOptions{}.shift_s;  // im-smc-map: the map's registration error, as a time (s)
   double rail_map_error_m = RailMapOptions{}.error_m;  // im-smc-map: the map's own error (m RMS per sample)
+
+  // throws an InputError naming the field, its unit and its allowed range
+  void validate() const;
 };
 
 // the host's options (sensor noise seeded from the rail seed) and the matching
 // assumptions of the controller designs
 HostOptions host_options(const ControlOptions& o, uint64_t seed);
-// the control flags that only some controllers take (--adapt on, --smc
-// map_feedforward) refused, naming `flag`, when none of `names` takes them
+// the control settings that only some controllers take (adapt on, smc
+// map_feedforward, ...) refused when none of `names` takes them; `flag` is the
+// caller's flag that names them
 void check_controller_flags(const std::vector<std::string>& names, const ControlOptions& o, const std::string& flag);
 ControllerSetup controller_setup(const ControlOptions& o);
 // the control settings of a run, for its JSON results (SI units in the keys)

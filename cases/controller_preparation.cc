@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "cases/controller_files.h"
 #include "controllers/control_design_model.h"
 #include "controllers/ga_smc_tuning.h"
@@ -65,8 +65,9 @@ void prepare_identified_model(const EngineModel& engine, const ControlOptions& c
                               nlohmann::json& report) {
   if (!prep.identified_file.empty()) {
     if (control.experiment != ControlOptions{}.experiment || control.smc_model != ControlOptions{}.smc_model)
-      throw InputError("--experiment and --smc-model are for the identification im-smc runs itself; "
-                       "--identified gives the model (its identified_model.json names its experiment)");
+      throw InputError::about_fields("{experiment} and {smc_model} are for the identification im-smc runs itself; "
+                                     "{identified_file} gives the model (its identified_model.json names its "
+                                     "experiment)");
     load_identified_model(prep.identified_file, s);
     report["identified_from"] = prep.identified_file;
     return;
@@ -207,7 +208,7 @@ std::unique_ptr<Controller> build_controller(const std::string& name, const Engi
     if (entry.needs_tuned_lqr_weights && !prep.weights_file.empty()) from = " (weights " + prep.weights_file + ")";
     if (entry.needs_tuned_smc_parameters && !prep.smc_parameters_file.empty())
       from = " (parameters " + prep.smc_parameters_file + ")";
-    throw InputError("--controller " + name + from + ": " + e.what());
+    throw InputError::about_fields("{controller} " + name + from + ": " + field_text_of(e));
   }
 }
 

@@ -3,7 +3,10 @@
 // controller's diagnostics.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "cases/case_pipeline.h"
+#include "common/input_error.h"
 #include "tests/mujoco_fixture.h"
 
 namespace elevsim {
@@ -87,6 +90,43 @@ ENGINE_TEST(CasePipeline, ThePreparationGetsTheLongStagesReported) {
   hooks.simulation_label = "simulating";
   run_case(engine, c, hooks);
   EXPECT_EQ(labels, (std::vector<std::string>{"simulating"}));  // passive: no preparation
+}
+
+}  // namespace
+}  // namespace elevsim
+
+namespace elevsim {
+namespace {
+
+// ControlOptions check themselves in their own terms: the field, the value, the
+// range and its unit; the {field} marks are left for the command layer
+TEST(ControlOptionsValidate, NamesTheFieldTheValueAndTheUnit) {
+  EXPECT_NO_THROW(ControlOptions{}.validate());
+  auto message = [](ControlOptions o) {
+    try {
+      o.validate();
+    } catch (const InputError& e) {
+      EXPECT_EQ(InputError::plain(e.field_text()), e.what());
+      return e.field_text();
+    }
+    return std::string("no error");
+  };
+  ControlOptions o;
+  o.noise_scale = -1;
+  EXPECT_EQ(message(o), "{noise_scale} -1: must be positive (a factor of the sensor densities)");
+  o = {};
+  o.actuator_lag_s = -0.005;
+  EXPECT_EQ(message(o), "{actuator_lag_s} -0.005: must be non-negative (s)");
+  o = {};
+  o.rail_map_shift_s = 0.2;
+  EXPECT_EQ(message(o), "{rail_map_shift_s} 0.2: must be within -0.1..0.1 (s)");
+  o = {};
+  o.adapt = "maybe";
+  EXPECT_EQ(message(o), "{adapt} maybe: use on or off");
+  // the host's options are checked the same way
+  o = {};
+  o.noise_scale = std::nan("");
+  EXPECT_THROW(host_options(o, 1), InputError);
 }
 
 }  // namespace

@@ -141,6 +141,22 @@ TEST(Cli, RangeErrorsNameTheFlagTheRangeAndTheUnitInOneLine) {
   }
 }
 
+// a check below the command layer (cases/) names the options' field; the user
+// reads the field's flag (apps/flag_names)
+TEST(Cli, ACaseOptionsErrorReachesTheUserNamingTheFlag) {
+  const fs::path out = scratch("bad_case_options");
+  const std::string o = " --duration 2 --warmup 1 --out " + out.string();
+  // any existing file: the experiment is refused before the model is read
+  const std::string file = std::string(ELEVSIM_SOURCE_DIR) + "/models/sweeps/smoke.toml";
+  expect_usage_error("run --controller im-smc --experiment parked --identified " + file + o,
+                     "error: --experiment and --smc-model are for the identification im-smc runs itself; "
+                     "--identified gives the model",
+                     out);
+  const Result r = run("run --controller im-smc --smc lambda_x" + o);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("error: --smc: 'lambda_x' is not KEY=NUMBER"), std::string::npos) << r.output;
+}
+
 TEST(CliRun, ACarTheIntegratorCannotHoldExitsWithStatus3AndWritesNothing) {
   // a car of 1e-9 kg, or of 1e-6 kg m^2, has modes far beyond what RK4 holds at 0.5 ms
   for (const std::string& car : {std::string("--mass 1e-9"), std::string("--inertia 1e-6")}) {

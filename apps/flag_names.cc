@@ -1,0 +1,39 @@
+#include "apps/flag_names.h"
+
+#include <map>
+
+namespace elevsim {
+
+std::string flag_of_field(const std::string& field) {
+  // {options field, its flag} (cases/case_options.h, cases/controller_preparation.h)
+  static const std::map<std::string, std::string> flags = {
+      {"controller", "--controller"},           {"noise", "--noise"},
+      {"noise_scale", "--noise-scale"},         {"sensors", "--sensors"},
+      {"control_rate_hz", "--control-rate"},    {"delay_s", "--delay"},
+      {"actuator_lag_s", "--actuator-lag"},     {"smc", "--smc"},
+      {"adapt", "--adapt"},                     {"experiment", "--experiment"},
+      {"smc_model", "--smc-model"},             {"rail_map_shift_s", "--rail-map-shift"},
+      {"rail_map_error_m", "--rail-map-error"}, {"identified_file", "--identified"},
+  };
+  const auto it = flags.find(field);
+  return it == flags.end() ? "" : it->second;
+}
+
+std::string user_message(const InputError& e) {
+  const std::string& text = e.field_text();
+  if (text.empty()) return e.what();
+  std::string out;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const size_t close = text[i] == '{' ? text.find('}', i) : std::string::npos;
+    if (close == std::string::npos) {
+      if (text[i] != '}') out += text[i];
+      continue;
+    }
+    const std::string field = text.substr(i + 1, close - i - 1), flag = flag_of_field(field);
+    out += flag.empty() ? field : flag;
+    i = close;
+  }
+  return out;
+}
+
+}  // namespace elevsim
