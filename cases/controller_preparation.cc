@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "cases/controller_files.h"
 #include "controllers/control_design_model.h"
 #include "controllers/ga_skyhook_tuning.h"
@@ -66,8 +66,9 @@ void prepare_identified_model(const EngineModel& engine, const ControlOptions& c
                               nlohmann::json& report) {
   if (!prep.identified_file.empty()) {
     if (control.experiment != ControlOptions{}.experiment || control.smc_model != ControlOptions{}.smc_model)
-      throw InputError("--experiment and --smc-model are for the identification im-smc runs itself; "
-                       "--identified gives the model (its identified_model.json names its experiment)");
+      throw InputError::about_fields("{experiment} and {smc_model} are for the identification im-smc runs itself; "
+                                     "{identified_file} gives the model (its identified_model.json names its "
+                                     "experiment)");
     load_identified_model(prep.identified_file, s);
     report["identified_from"] = prep.identified_file;
     return;
@@ -242,7 +243,7 @@ std::unique_ptr<Controller> build_controller(const std::string& name, const Engi
       from = " (parameters " + prep.smc_parameters_file + ")";
     if (entry.needs_tuned_skyhook_gains && !prep.skyhook_gains_file.empty())
       from = " (gains " + prep.skyhook_gains_file + ")";
-    throw InputError("--controller " + name + from + ": " + e.what());
+    throw InputError::about_fields("{controller} " + name + from + ": " + field_text_of(e));
   }
 }
 
