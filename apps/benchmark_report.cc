@@ -108,6 +108,7 @@ nlohmann::json benchmark_json(const BenchmarkResults& r) {
     }
   }
   nlohmann::json j;
+  j["design_model"] = r.design_model;
   j["seeds"] = r.seeds;
   j["loads"] = r.loads;
   j["controllers"] = r.controllers;

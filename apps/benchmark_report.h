@@ -36,6 +36,7 @@ struct BenchmarkResults {
   std::string baseline = "passive";             // the reductions are against it
   std::string paired_reference = "im-smc";      // the paired differences are against it
   std::vector<uint64_t> seeds;                  // evaluation seeds, ascending
+  std::string design_model = "identified";      // what lqg, ga-lqr (and ga-smc's GA) were designed on
   nlohmann::json preparation;                   // preparation seed and what each load prepared
   nlohmann::json settings;                      // rail, duration, window, control
   std::vector<BenchmarkCase> cases;             // sorted by id
@@ -50,7 +51,7 @@ struct BenchmarkResults {
 // seed (none for an unstable case, or when that passive case was unstable)
 void compute_reductions(BenchmarkResults& r);
 
-// benchmark.json: seeds, preparation, cases, summary, summary_values,
+// benchmark.json: design_model, seeds, preparation, cases, summary, summary_values,
 // paired_vs_im_smc (against paired_reference), settings and units; the
 // summaries are of the nominal plant (draw 0); with draws, mismatch and
 // mismatch_summary (apps/benchmark_mismatch.h)

@@ -76,7 +76,8 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
   md += "Preparation once per load on seed " + std::to_string(prep["seed"].get<uint64_t>()) +
         " (GA-LQR training rail " + std::to_string(prep["ga_lqr_training_rail_seed"].get<uint64_t>()) +
         ", IM-SMC identification " + std::to_string(prep["im_smc_identification_seed"].get<uint64_t>()) +
-        "), none of them an evaluation seed.\n\n";
+        "), none of them an evaluation seed. LQG and GA-LQR designed, and GA-LQR and GA-SMC tuned, on the " +
+        j["design_model"].get<std::string>() + " model (`--design-model`).\n\n";
   md += "Each entry: mean ± half width of the 95 % confidence interval of the mean (Student's t, n − 1 = " +
         std::to_string(n - 1) + " degrees of freedom). The paired column is the reduction of im-smc minus that of "
         "the controller, seed by seed (percentage points; positive: im-smc reduces more).\n";

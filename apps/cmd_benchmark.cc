@@ -205,6 +205,7 @@ int run(const BenchmarkArgs& a) {
   r.controllers = names;
   r.baseline = names.front();
   r.seeds = seeds;
+  r.design_model = design_basis_name(design_basis(a.control));
   OutputFolder out(a.out);
 
   // preparation: once per load, on the preparation seed

@@ -215,7 +215,7 @@ Command add_compare_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--duration", a->description.duration_s, "simulated time per case (s)")->check(positive("s"))->capture_default_str();
   sub->add_option("--warmup", a->description.warmup_s, "start of each record left out of the indicators (s)")->capture_default_str();
-  sub->add_option("--identified", a->description.preparation.identified_file, "im-smc, im-smc-map: identified_model.json (one load)")
+  sub->add_option("--identified", a->description.preparation.identified_file, "im-smc and the controllers on --design-model identified: identified_model.json (one load)")
       ->check(CLI::ExistingFile);
   sub->add_option("--weights", a->description.preparation.weights_file, "ga-lqr: LQR weights file")->check(CLI::ExistingFile);
   sub->add_option("--smc-parameters", a->description.preparation.smc_parameters_file, "ga-smc: IM-SMC parameters file")

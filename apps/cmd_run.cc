@@ -228,7 +228,7 @@ int run(const RunArgs& a) {
 
   write_file_atomically(out.staged("timeseries.csv"), to_csv(ts));
   write_file_atomically(out.staged("metrics.json"), metrics.dump(2) + "\n");
-  if (entry.needs_identified_model && c.preparation.identified_file.empty())  // the model identified first, for reuse
+  if (needs_identified_model(entry, design_basis(c.control)) && c.preparation.identified_file.empty())  // for reuse
     write_file_atomically(out.staged("identified_model.json"), identified_model_json(r.prepared.setup, c.car.load.load).dump() + "\n");
   if (entry.needs_tuned_lqr_weights && c.preparation.weights_file.empty())
     write_file_atomically(out.staged("ga_lqr_weights.json"), r.prepared.report["weights"].dump(2) + "\n");
@@ -264,7 +264,7 @@ Command add_run_command(CLI::App& app) {
       ->capture_default_str();
   add_control_options(*sub, a->description.control);
   sub->add_option("--identified", a->description.preparation.identified_file,
-                  "im-smc, im-smc-map: identified_model.json written by elevsim identify (default: identify the car first)")
+                  "im-smc and the controllers on --design-model identified: identified_model.json written by elevsim identify (default: identify the car first)")
       ->check(CLI::ExistingFile);
   sub->add_option("--weights", a->description.preparation.weights_file,
                   "ga-lqr: LQR weights file (ga_lqr_weights.json; default: tune them first)")

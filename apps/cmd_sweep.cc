@@ -149,6 +149,7 @@ std::string sweep_row(const SweepCase& c, const SweepSpec& spec, const EngineMod
     d.control.actuator_lag_s = c.actuator_lag_s;
     d.control.adapt = c.adapt;
     d.control.experiment = c.experiment;
+    d.control.design_model = c.design_model;
     d.duration_s = c.duration_s;
     d.warmup_s = spec.warmup_s;
     const CaseResult r = run_case(engine, d, progress_bar_hooks());  // the preparation's bars; the simulations unreported

@@ -191,7 +191,7 @@ int run(const TripArgs& a) {
   write_file_atomically(out.staged("timeseries.csv"), to_csv(ts));
   write_file_atomically(out.staged("trip.json"), report.dump(2) + "\n");
   write_file_atomically(out.staged("metrics.json"), metrics.dump(2) + "\n");
-  if (entry.needs_identified_model && a.prep.identified_file.empty())
+  if (needs_identified_model(entry, design_basis(a.control)) && a.prep.identified_file.empty())
     write_file_atomically(out.staged("identified_model.json"), identified_model_json(setup, a.car.load.load).dump() + "\n");
   if (entry.needs_tuned_lqr_weights && a.prep.weights_file.empty())
     write_file_atomically(out.staged("ga_lqr_weights.json"), prepared["weights"].dump(2) + "\n");
@@ -247,7 +247,7 @@ Command add_trip_command(CLI::App& app) {
       ->check(positive("Hz"));
   add_control_options(*sub, a->control);
   sub->add_option("--identified", a->prep.identified_file,
-                  "im-smc, im-smc-map: identified_model.json written by elevsim identify (default: identify the car first)")
+                  "im-smc and the controllers on --design-model identified: identified_model.json written by elevsim identify (default: identify the car first)")
       ->check(CLI::ExistingFile);
   sub->add_option("--weights", a->prep.weights_file,
                   "ga-lqr: LQR weights file (ga_lqr_weights.json; default: tune them first)")

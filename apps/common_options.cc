@@ -120,6 +120,12 @@ void add_control_options(CLI::App& app, ControlOptions& o) {
                                              "by Ho-Kalman; docs/identification.md)")
       ->check(CLI::IsMember({"subspace", "eq15"}))
       ->capture_default_str();
+  app.add_option("--design-model", o.design_model,
+                 "what lqg and ga-lqr are designed on, and what the GA tunes ga-lqr and ga-smc against: identified "
+                 "(the model identified on the car for im-smc, same experiment and seed; the paper's setting) or "
+                 "analytic (the analytic car); lqr-oracle stays on the analytic model (docs/control.md 2)")
+      ->check(CLI::IsMember({design_basis_name(DesignBasis::Identified), design_basis_name(DesignBasis::Analytic)}))
+      ->capture_default_str();
   app.add_option("--rail-map-shift", o.rail_map_shift_s, "im-smc-map: the rail map's position registration error, as "
                                                          "a time (s, within +-0.1; at v m/s it is v times this in m)")
       ->check(within(-0.1, 0.1, "s"))

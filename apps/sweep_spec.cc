@@ -79,12 +79,12 @@ SweepSpec read_sweep(const std::string& file) {
   if (!g) throw InputError(file + ": no [grid] table: name at least one list of values");
   static const std::vector<std::string> keys = {"load", "mass_kg", "speed_mps", "rail", "seed", "controller",
                                                 "force_limit_n", "actuator_lag_s", "noise", "noise_scale", "duration_s",
-                                                "adapt", "experiment"};
+                                                "adapt", "experiment", "design_model"};
   for (const auto& [k, v] : *g)
     if (std::find(keys.begin(), keys.end(), std::string(k.str())) == keys.end())
       throw InputError(where(file, v) + ": unknown key grid." + std::string(k.str()) +
                        " (load, mass_kg, speed_mps, rail, seed, controller, force_limit_n, actuator_lag_s, noise, noise_scale, "
-                       "duration_s, adapt, experiment)");
+                       "duration_s, adapt, experiment, design_model)");
   const auto loads = list<std::string>(*g, file, "load", {"light"});
   const auto masses = list<double>(*g, file, "mass_kg", {0.0});
   const auto speeds = list<double>(*g, file, "speed_mps", {4.0});
@@ -98,6 +98,7 @@ SweepSpec read_sweep(const std::string& file) {
   const auto durations = list<double>(*g, file, "duration_s", {spec.duration_s});
   const auto adapts = list<std::string>(*g, file, "adapt", {"off"});
   const auto experiments = list<std::string>(*g, file, "experiment", {"exact"});
+  const auto design_models = list<std::string>(*g, file, "design_model", {"identified"});
   auto check = [&](bool ok, const char* key, const std::string& what) {
     if (!ok) throw InputError(where(file, *g->get(key)) + ": grid." + key + ": " + what);
   };
@@ -113,6 +114,8 @@ SweepSpec read_sweep(const std::string& file) {
     check(std::any_of(experiment_entries().begin(), experiment_entries().end(),
                       [&](const ExperimentEntry& x) { return e == x.name; }),
           "experiment", "'" + e + "' is not " + experiment_names());
+  for (const auto& b : design_models)
+    check(b == "identified" || b == "analytic", "design_model", "'" + b + "' is not identified or analytic");
   for (double d : durations)
     check(d > spec.warmup_s, "duration_s", "durations must exceed sweep.warmup_s (s)");
   for (const auto& c : controllers) check(is_controller(c), "controller", "unknown controller '" + c + "'");
@@ -121,7 +124,7 @@ SweepSpec read_sweep(const std::string& file) {
   double combinations = 1;
   for (size_t n : {loads.size(), masses.size(), speeds.size(), rails.size(), seeds.size(), controllers.size(),
                    limits.size(), lags.size(), noises.size(), noise_scales.size(), durations.size(), adapts.size(),
-                   experiments.size()})
+                   experiments.size(), design_models.size()})
     combinations *= n;
   if (combinations > kMaxSweepCases)
     throw InputError(file + ": the [grid] lists give " + num(combinations) + " combinations (at most " +
@@ -141,24 +144,27 @@ SweepSpec read_sweep(const std::string& file) {
                       for (double dur : durations)
                         for (const auto& adapt : adapts)
                           for (const auto& exp : experiments)
-                            if ((adapt == "off" || controller_entry(ctrl).supports_adaptation) &&
-                                (exp == "exact" || controller_entry(ctrl).needs_identified_model))
-                              spec.cases.push_back({id++, load, mass, speed, rail, seed, ctrl, limit, lag, noise, ns,
-                                                    dur, adapt, exp});
+                            for (const auto& basis : design_models)
+                              if ((adapt == "off" || controller_entry(ctrl).supports_adaptation) &&
+                                  (exp == "exact" || controller_entry(ctrl).needs_identified_model ||
+                                   (controller_entry(ctrl).uses_design_basis && basis == "identified")) &&
+                                  (basis == "identified" || controller_entry(ctrl).uses_design_basis))
+                                spec.cases.push_back({id++, load, mass, speed, rail, seed, ctrl, limit, lag, noise, ns,
+                                                      dur, adapt, exp, basis});
   return spec;
 }
 
 const std::vector<std::string>& sweep_parameter_columns() {
   static const std::vector<std::string> c = {"case", "load", "mass_kg", "speed_mps", "rail", "seed",
                                              "controller", "force_limit_n", "actuator_lag_s", "noise", "noise_scale",
-                                             "duration_s", "adapt", "experiment"};
+                                             "duration_s", "adapt", "experiment", "design_model"};
   return c;
 }
 
 std::vector<std::string> sweep_parameter_values(const SweepCase& c) {
   return {std::to_string(c.id), c.load,           num(c.mass_kg),        num(c.speed_mps), c.rail,
           std::to_string(c.seed), c.controller, num(c.force_limit_n), num(c.actuator_lag_s), c.noise,
-          num(c.noise_scale), num(c.duration_s), c.adapt, c.experiment};
+          num(c.noise_scale), num(c.duration_s), c.adapt, c.experiment, c.design_model};
 }
 
 }  // namespace elevsim

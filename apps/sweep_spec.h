@@ -23,6 +23,9 @@
 //                                 # controllers get the "off" cases only
 //   experiment = ["exact"]        # im-smc's identification experiment: exact, parked or
 //                                 # moving (["exact"]); other controllers get "exact" only
+//   design_model = ["identified"] # what lqg, ga-lqr (and ga-smc's GA) are designed on:
+//                                 # identified or analytic (["identified"]); other
+//                                 # controllers get the "identified" cases only
 
 #include <cstdint>
 #include <string>
@@ -47,6 +50,7 @@ struct SweepCase {
   double duration_s = 30;  // simulated time (s)
   std::string adapt = "off";  // im-smc: --adapt
   std::string experiment = "exact";  // im-smc: --experiment
+  std::string design_model = "identified";  // lqg, ga-lqr, ga-smc: --design-model
 };
 
 struct SweepSpec {

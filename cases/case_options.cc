@@ -63,12 +63,17 @@ void check_controller_flags(const std::vector<std::string>& names, const Control
   if (o.adapt == "on" && !any(&ControllerEntry::supports_adaptation))
     throw InputError("--adapt on is for " + one_of(controllers_where(&ControllerEntry::supports_adaptation)) +
                      ": name one with " + flag);
-  if (o.smc_model != ControlOptions{}.smc_model && !any(&ControllerEntry::needs_identified_model))
-    throw InputError("--smc-model is for " + one_of(controllers_where(&ControllerEntry::needs_identified_model)) +
-                     ": name one with " + flag);
-  if (o.experiment != ControlOptions{}.experiment && !any(&ControllerEntry::needs_identified_model))
-    throw InputError("--experiment is for " + one_of(controllers_where(&ControllerEntry::needs_identified_model)) +
-                     ": name one with " + flag);
+  // the identification's flags: for the controllers that identify the car on this design basis
+  const DesignBasis basis = design_basis(o);
+  const auto identifies = [&](const std::string& n) { return needs_identified_model(controller_entry(n), basis); };
+  std::vector<std::string> identifying;
+  for (const auto& n : controller_names())
+    if (identifies(n)) identifying.push_back(n);
+  const bool any_identifies = std::any_of(names.begin(), names.end(), identifies);
+  if (o.smc_model != ControlOptions{}.smc_model && !any_identifies)
+    throw InputError("--smc-model is for " + one_of(identifying) + ": name one with " + flag);
+  if (o.experiment != ControlOptions{}.experiment && !any_identifies)
+    throw InputError("--experiment is for " + one_of(identifying) + ": name one with " + flag);
   if (o.smc.find("map_feedforward") != std::string::npos && !any(&ControllerEntry::uses_rail_map))
     throw InputError("--smc map_feedforward is for " + one_of(controllers_where(&ControllerEntry::uses_rail_map)) +
                      ": name one with " + flag);
@@ -120,13 +125,21 @@ nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel&
           {"adapt", o.adapt},
           {"identification_experiment", o.experiment},
           {"smc_model", o.smc_model},
+          {"design_model", o.design_model},
           {"rail_map_shift_s", o.rail_map_shift_s},
           {"rail_map_error_m", o.rail_map_error_m},
           {"force_limit_n", engine.parameters().u_max[0]}};
 }
 
+DesignBasis design_basis(const ControlOptions& o) {
+  for (const DesignBasis b : {DesignBasis::Identified, DesignBasis::Analytic})
+    if (o.design_model == design_basis_name(b)) return b;
+  throw InputError("--design-model: '" + o.design_model + "' is not identified or analytic");
+}
+
 ControllerSetup controller_setup(const ControlOptions& o) {
   ControllerSetup s;
+  s.design_basis = design_basis(o);
   s.control_period_s = 1.0 / o.control_rate_hz;
   s.actuator_lag_s = o.actuator_lag_s;
   s.smc = parse_smc(o.smc);

@@ -39,6 +39,9 @@ struct ControlOptions {
   std::string adapt = "off";  // --adapt: IM-SMC estimates the car's mass and inertia online
   std::string experiment = "exact";    // --experiment: IM-SMC's identification experiment (plugin/identification_experiment.h)
   std::string smc_model = "subspace";  // --smc-model: IM-SMC on the subspace model or on the Eq. (15) model realised
+  // --design-model: lqg and ga-lqr designed, and the GA's training loops run, on the
+  // model identified on the car (IM-SMC's, the paper's setting) or on the analytic one
+  std::string design_model = "identified";
   double rail_map_shift_s = RailMapOptions{}.shift_s;  // im-smc-map: the map's registration error, as a time (s)
   double rail_map_error_m = RailMapOptions{}.error_m;  // im-smc-map: the map's own error (m RMS per sample)
 };
@@ -50,6 +53,8 @@ HostOptions host_options(const ControlOptions& o, uint64_t seed);
 // map_feedforward) refused, naming `flag`, when none of `names` takes them
 void check_controller_flags(const std::vector<std::string>& names, const ControlOptions& o, const std::string& flag);
 ControllerSetup controller_setup(const ControlOptions& o);
+// o.design_model; throws InputError naming --design-model for another value
+DesignBasis design_basis(const ControlOptions& o);
 // the control settings of a run, for its JSON results (SI units in the keys)
 nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel& engine);
 

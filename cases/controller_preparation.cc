@@ -5,6 +5,7 @@
 #include "analysis/input_error.h"
 #include "cases/controller_files.h"
 #include "controllers/control_design_model.h"
+#include "controllers/design_basis.h"
 #include "controllers/ga_smc_tuning.h"
 #include "controllers/actuator_model_completion.h"
 #include "controllers/lifted_identification.h"
@@ -30,6 +31,19 @@ Eigen::MatrixXd training_rail(const RailOptions& rail, const EngineModel& engine
   return R;
 }
 
+// the model of the setup's design basis; a model that cannot give it (a loaded
+// identified_model.json without an output the design needs) is an InputError
+// naming the file
+DesignModel design_model_of(const EngineModel& engine, const ControllerSetup& s, const PreparationOptions& prep) {
+  try {
+    return basis_design_model(engine.parameters(), s);
+  } catch (const std::exception& e) {
+    const std::string from = prep.identified_file.empty() ? "the identified model" : prep.identified_file;
+    throw InputError(from + " as the design model (--design-model " + design_basis_name(s.design_basis) +
+                     "): " + e.what());
+  }
+}
+
 // GA-LQR: the weights from prep.weights_file, or tuned on the training rail
 void prepare_lqr_weights(const EngineModel& engine, const RailOptions& rail, const PreparationOptions& prep,
                          const ProgressReports& progress, ControllerSetup& s, nlohmann::json& report) {
@@ -41,7 +55,8 @@ void prepare_lqr_weights(const EngineModel& engine, const RailOptions& rail, con
   }
   RailOptions train = rail;
   train.seed = rail.seed + kTrainingSeedOffset;
-  const DesignModel dm = analytic_design_model(engine.parameters(), s.control_period_s, s.actuator_lag_s);
+  // designed and tuned on one basis: the GA's closed loop is the model its LQG is designed on
+  const DesignModel dm = design_model_of(engine, s, prep);
   const Eigen::MatrixXd R = training_rail(train, engine, prep.training_duration_s, s.control_period_s);
   const ProgressReport bar = open_progress(progress, "GA-LQR tuning (" + engine.load_name() + ")");
   GaOptions ga = prep.ga;
@@ -56,13 +71,15 @@ void prepare_lqr_weights(const EngineModel& engine, const RailOptions& rail, con
                         {"generations", ga.generations},
                         {"evaluations", g.evaluations},
                         {"cost_m_s2", g.cost},
-                        {"hand_weights_cost_m_s2", g.initial_cost}};
+                        {"hand_weights_cost_m_s2", g.initial_cost},
+                        {"design_model", design_basis_name(s.design_basis)}};
 }
 
-// IM-SMC: the model from prep.identified_file, or identified on the engine
-void prepare_identified_model(const EngineModel& engine, const ControlOptions& control, const RailOptions& rail,
-                              const PreparationOptions& prep, const ProgressReports& progress, ControllerSetup& s,
-                              nlohmann::json& report) {
+// IM-SMC (and lqg, ga-lqr on the identified basis, `name`): the model from
+// prep.identified_file, or identified on the engine
+void prepare_identified_model(const std::string& name, const EngineModel& engine, const ControlOptions& control,
+                              const RailOptions& rail, const PreparationOptions& prep,
+                              const ProgressReports& progress, ControllerSetup& s, nlohmann::json& report) {
   if (!prep.identified_file.empty()) {
     if (control.experiment != ControlOptions{}.experiment || control.smc_model != ControlOptions{}.smc_model)
       throw InputError("--experiment and --smc-model are for the identification im-smc runs itself; "
@@ -78,7 +95,7 @@ void prepare_identified_model(const EngineModel& engine, const ControlOptions& c
   RailOptions ir = rail;
   ir.seed = e.seed;
   const auto r = build_rail(ir, engine, e.duration_s);
-  const ProgressReport bar = open_progress(progress, "identifying the " + engine.load_name() + " car for im-smc");
+  const ProgressReport bar = open_progress(progress, "identifying the " + engine.load_name() + " car for " + name);
   const ExperimentData d = run_identification_experiment(engine, *r, e);
   bar(0.6);
   Realisation real;
@@ -96,9 +113,9 @@ void prepare_identified_model(const EngineModel& engine, const ControlOptions& c
       real.model = realise_lifted(ls, d.dt, sf, sy, lo).model;
     }
   } catch (const IdentificationError& err) {
-    throw InputError(std::string("identification for im-smc failed: ") + err.what());
+    throw InputError("identification for " + name + " failed: " + err.what());
   } catch (const std::invalid_argument& err) {
-    throw InputError(std::string("identification for im-smc failed: ") + err.what());
+    throw InputError("identification for " + name + " failed: " + err.what());
   }
   bar(1.0);
   s.identified = real.model;
@@ -131,7 +148,8 @@ void prepare_smc_parameters(const EngineModel& engine, const RailOptions& rail, 
   RailOptions train = rail;
   train.seed = rail.seed + kTrainingSeedOffset;
   const CarParameters& p = engine.parameters();
-  const DesignModel dm = analytic_design_model(p, s.control_period_s, s.actuator_lag_s);
+  // the closed loop of the design basis: the identified model IM-SMC is designed on, or the analytic car
+  const DesignModel dm = design_model_of(engine, s, prep);
   const Eigen::MatrixXd R = training_rail(train, engine, prep.training_duration_s, s.control_period_s);
   const SmcFactory make = [&](const ImSmcOptions& o) {
     ControllerSetup t = s;
@@ -152,7 +170,8 @@ void prepare_smc_parameters(const EngineModel& engine, const RailOptions& rail, 
                             {"generations", ga.generations},
                             {"evaluations", g.evaluations},
                             {"cost_m_s2", g.cost},
-                            {"hand_parameters_cost_m_s2", g.initial_cost}};
+                            {"hand_parameters_cost_m_s2", g.initial_cost},
+                            {"design_model", design_basis_name(s.design_basis)}};
 }
 
 }  // namespace
@@ -173,10 +192,12 @@ PreparedController prepare_controller(const std::string& name, const EngineModel
   // a bad parameters file is refused before the identification
   if (entry.needs_tuned_smc_parameters && !prep.smc_parameters_file.empty())
     load_smc_parameters(prep.smc_parameters_file, p.setup.smc);
-  if (entry.needs_tuned_lqr_weights)
-    prepare_lqr_weights(engine, rail, prep, progress, p.setup, p.report);
-  else if (entry.needs_identified_model)
-    prepare_identified_model(engine, control, rail, prep, progress, p.setup, p.report);
+  // the identification first: ga-lqr on the identified basis is tuned on its model
+  if (needs_identified_model(entry, p.setup.design_basis)) {
+    prepare_identified_model(name, engine, control, rail, prep, progress, p.setup, p.report);
+    if (entry.uses_design_basis) design_model_of(engine, p.setup, prep);  // a model the design cannot use, refused now
+  }
+  if (entry.needs_tuned_lqr_weights) prepare_lqr_weights(engine, rail, prep, progress, p.setup, p.report);
   if (entry.needs_tuned_smc_parameters) prepare_smc_parameters(engine, rail, prep, progress, p.setup, p.report);
   return p;
 }
@@ -185,14 +206,17 @@ PreparedController SharedPreparation::prepare(const std::string& name, const Eng
                                               const ControlOptions& control, const RailOptions& rail,
                                               const PreparationOptions& prep, const ProgressReports& progress) {
   const ControllerEntry& entry = controller_entry(name);
-  if (!entry.needs_identified_model) return prepare_controller(name, engine, control, rail, prep, progress);
+  if (!needs_identified_model(entry, design_basis(control)))
+    return prepare_controller(name, engine, control, rail, prep, progress);
   if (entry.needs_tuned_smc_parameters && !prep.smc_parameters_file.empty())  // refused before the identification
     load_smc_parameters(prep.smc_parameters_file, controller_setup(control).smc);
-  // ga-smc shares the identification of im-smc, and tunes on it
+  // every controller that needs the car identified shares im-smc's identification;
+  // ga-lqr and ga-smc tune on it
   if (!identified_) identified_ = prepare_controller("im-smc", engine, control, rail, prep, progress);
-  if (!entry.needs_tuned_smc_parameters) return *identified_;
   PreparedController p = *identified_;
-  prepare_smc_parameters(engine, rail, prep, progress, p.setup, p.report);
+  if (entry.uses_design_basis) design_model_of(engine, p.setup, prep);  // a model the design cannot use, refused now
+  if (entry.needs_tuned_lqr_weights) prepare_lqr_weights(engine, rail, prep, progress, p.setup, p.report);
+  if (entry.needs_tuned_smc_parameters) prepare_smc_parameters(engine, rail, prep, progress, p.setup, p.report);
   return p;
 }
 
@@ -203,7 +227,8 @@ std::unique_ptr<Controller> build_controller(const std::string& name, const Engi
   } catch (const std::exception& e) {
     std::string from;
     const ControllerEntry& entry = controller_entry(name);
-    if (entry.needs_identified_model && !prep.identified_file.empty()) from = " (model " + prep.identified_file + ")";
+    if (needs_identified_model(entry, setup.design_basis) && !prep.identified_file.empty())
+      from = " (model " + prep.identified_file + ")";
     if (entry.needs_tuned_lqr_weights && !prep.weights_file.empty()) from = " (weights " + prep.weights_file + ")";
     if (entry.needs_tuned_smc_parameters && !prep.smc_parameters_file.empty())
       from = " (parameters " + prep.smc_parameters_file + ")";

@@ -7,6 +7,10 @@
 //   ga-smc: that model, and IM-SMC's parameters tuned by the GA with GA-LQR's
 //           budget on GA-LQR's training rail (seed + 1000), or loaded from a
 //           ga_smc_parameters.json.
+// On the identified design basis (--design-model identified, the default) lqg
+// and ga-lqr take IM-SMC's identified model too (the same experiment and seed),
+// and the GA tunes ga-lqr and ga-smc in closed loop with that model
+// (controllers/design_basis.h); on the analytic basis, with the analytic car.
 // The training and identification seeds are never the evaluation seed.
 
 #include <nlohmann/json.hpp>
@@ -31,7 +35,8 @@ constexpr uint64_t kIdentificationSeedOffset = 2000;  // IM-SMC's identification
 ExperimentOptions im_smc_identification_experiment();
 
 struct PreparationOptions {
-  std::string identified_file;  // an identified_model.json for IM-SMC (empty: identify the car first)
+  std::string identified_file;  // an identified_model.json for IM-SMC, and lqg, ga-lqr on the identified basis
+                                // (empty: identify the car first)
   std::string weights_file;     // a ga_lqr_weights.json for GA-LQR (empty: tune them first)
   std::string smc_parameters_file;  // a ga_smc_parameters.json for GA-SMC (empty: tune them first)
   GaOptions ga;                 // its seed is the rail's
@@ -49,8 +54,9 @@ PreparedController prepare_controller(const std::string& name, const EngineModel
                                       const ControlOptions& control, const RailOptions& rail,
                                       const PreparationOptions& prep, const ProgressReports& progress = {});
 
-// prepare_controller for several controllers on one car: im-smc, im-smc-map and
-// ga-smc share one identification (and its report)
+// prepare_controller for several controllers on one car: every controller that
+// needs the car identified (im-smc, im-smc-map, ga-smc, and lqg, ga-lqr on the
+// identified basis) shares one identification (and its report)
 class SharedPreparation {
  public:
   PreparedController prepare(const std::string& name, const EngineModel& engine, const ControlOptions& control,

@@ -16,6 +16,7 @@ add_library(elevsim_controllers STATIC
   excitation_controller.cc
   recursive_least_squares.cc
   control_design_model.cc
+  design_basis.cc
   lqg_controller.cc
   model_resampling.cc
   car_body_estimator.cc

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "controllers/control_design_model.h"
+#include "controllers/design_basis.h"
 #include "controllers/excitation_controller.h"
 #include "controllers/im_smc_controller.h"
 #include "controllers/passive_controller.h"
@@ -13,9 +14,12 @@ namespace elevsim {
 
 namespace {
 
+// lqg, ga-lqr: on the setup's design basis; the oracle reads the engine's true
+// state, so it stays on the analytic model, whose coordinates that state is in
 std::unique_ptr<Controller> lqg(const std::string& name, bool oracle, const CarParameters& p,
                                 const ControllerSetup& s) {
-  const DesignModel dm = analytic_design_model(p, s.control_period_s, s.actuator_lag_s);
+  const DesignModel dm =
+      oracle ? analytic_design_model(p, s.control_period_s, s.actuator_lag_s) : basis_design_model(p, s);
   return std::make_unique<LqgController>(dm, p, s.lqr, s.noise, oracle, name);
 }
 
@@ -52,12 +56,13 @@ std::vector<ControllerEntry> make_entries() {
   }
   {
     ControllerEntry c = entry("lqg", "LQR with a Kalman filter from the car's sensors, hand weights");
+    c.uses_design_basis = true;
     c.make = [](const CarParameters& p, const ControllerSetup& s) { return lqg("lqg", false, p, s); };
     add(c);
   }
   {
     ControllerEntry c = entry("ga-lqr", "the same with weights tuned by a genetic algorithm (paper section 7)");
-    c.needs_tuned_lqr_weights = true;
+    c.needs_tuned_lqr_weights = c.uses_design_basis = true;
     c.make = [](const CarParameters& p, const ControllerSetup& s) { return lqg("ga-lqr", false, p, s); };
     add(c);
   }
@@ -70,7 +75,7 @@ std::vector<ControllerEntry> make_entries() {
   {
     ControllerEntry c = entry("ga-smc",
                               "im-smc with its parameters tuned by the GA, with GA-LQR's budget and training rail");
-    c.needs_identified_model = c.needs_tuned_smc_parameters = c.supports_adaptation = true;
+    c.needs_identified_model = c.needs_tuned_smc_parameters = c.supports_adaptation = c.uses_design_basis = true;
     c.make = [](const CarParameters& p, const ControllerSetup& s) {
       if (!s.tuned_smc) throw std::invalid_argument("ga-smc needs its tuned parameters");
       ControllerSetup tuned = s;
@@ -153,6 +158,10 @@ const ControllerEntry& controller_entry(const std::string& name) {
   std::string known;
   for (const auto& e : controller_entries()) known += (known.empty() ? "" : ", ") + e.name;
   throw std::invalid_argument("unknown controller '" + name + "' (known: " + known + ")");
+}
+
+bool needs_identified_model(const ControllerEntry& e, DesignBasis basis) {
+  return e.needs_identified_model || (e.uses_design_basis && basis == DesignBasis::Identified);
 }
 
 std::vector<std::string> controller_names() {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "controllers/control_design_model.h"
 #include "controllers/controller.h"
 #include "controllers/hankel_toeplitz_model.h"
 #include "controllers/im_smc_controller.h"
@@ -33,6 +34,10 @@ struct ControllerSetup {
   ImSmcOptions smc;               // the sliding-mode law's parameters (hand-set, or --smc)
   // ga-smc: the law's parameters tuned by the GA (controllers/ga_smc_tuning) or loaded
   std::optional<ImSmcOptions> tuned_smc;
+  // what lqg and ga-lqr are designed on, and what the GA's training loop
+  // simulates (--design-model): Identified takes `identified` (the model
+  // IM-SMC is designed on); a setup without one is on the analytic model
+  DesignBasis design_basis = DesignBasis::Analytic;
 };
 
 struct ControllerEntry {
@@ -44,6 +49,7 @@ struct ControllerEntry {
   bool needs_tuned_lqr_weights = false;  // LQR weights tuned by the GA (or a --weights file)
   bool needs_identified_model = false;   // a model identified on the car (or an identified_model.json)
   bool needs_tuned_smc_parameters = false;  // IM-SMC's parameters tuned by the GA (or a --smc-parameters file)
+  bool uses_design_basis = false;  // designed (lqg, ga-lqr) or GA-tuned (ga-smc) on ControllerSetup::design_basis
   bool uses_rail_map = false;            // takes the rail at the rollers from a rail map
   bool supports_adaptation = false;      // can estimate the car's mass and inertia online (--adapt)
   // throws std::invalid_argument for a setup it cannot use
@@ -58,6 +64,9 @@ bool is_controller(const std::string& name);
 std::vector<std::string> controller_names();
 // the names whose entry has the property, e.g. controllers_where(&ControllerEntry::uses_rail_map)
 std::vector<std::string> controllers_where(bool ControllerEntry::*property);
+// the entry needs a model identified on the car: its own (IM-SMC), or its
+// design basis's (lqg, ga-lqr on DesignBasis::Identified)
+bool needs_identified_model(const ControllerEntry& e, DesignBasis basis);
 // the entries' help lines, aligned
 std::string controller_help();
 // controller_entry(name).make(p, setup)

@@ -16,6 +16,7 @@ add_executable(elevsim_controller_tests
   sensor_set_test.cc
   ga_smc_test.cc
   design_basis_test.cc
+  design_basis_registry_test.cc
   trip_profile_test.cc
   actuator_model_completion_test.cc
   lifted_realisation_test.cc
@@ -56,6 +57,7 @@ add_executable(elevsim_engine_tests
   identify_time_base_test.cc
   ga_smc_cli_test.cc
   identification_experiment_test.cc
+  design_basis_preparation_test.cc
   render_test.cc
   mujoco_fixture_test.cc
   case_pipeline_test.cc

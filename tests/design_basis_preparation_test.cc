@@ -1,0 +1,140 @@
+// The preparation on each design basis (cases/controller_preparation): on the
+// identified basis lqg, ga-lqr and ga-smc take IM-SMC's identified model, one
+// identification per car, and the GA tunes ga-lqr and ga-smc in closed loop
+// with the model they are designed on; the training costs the preparation
+// reports are recomputed here on each basis's model.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "analysis/input_error.h"
+#include "cases/controller_preparation.h"
+#include "controllers/design_basis.h"
+#include "controllers/ga_lqr_tuning.h"
+#include "controllers/ga_smc_tuning.h"
+#include "tests/mujoco_fixture.h"
+
+namespace elevsim {
+namespace {
+
+// a small GA budget: the tests check where the GA's cost is computed, not how well it tunes
+PreparationOptions small_budget() {
+  PreparationOptions prep;
+  prep.ga.population = 4;
+  prep.ga.generations = 1;
+  prep.training_duration_s = 4;
+  return prep;
+}
+
+// the training rail at the rollers, sampled at the control period as the
+// preparation's GA reads it: [x_r1..4 (m), v_r1..4 (m/s)] on the rail seed + 1000
+Eigen::MatrixXd training_record(const EngineModel& engine, RailOptions rail, double duration_s, double dt) {
+  rail.seed += kTrainingSeedOffset;
+  const auto r = build_rail(rail, engine, duration_s);
+  const long n = std::lround(duration_s / dt);
+  Eigen::MatrixXd R(n, 8);
+  RailSample s;
+  for (long k = 0; k < n; ++k) {
+    r->at(k * dt, s);
+    for (int i = 0; i < 4; ++i) R(k, i) = s.x[i], R(k, 4 + i) = s.v[i];
+  }
+  return R;
+}
+
+ControllerSetup on_basis(ControllerSetup s, DesignBasis b) {
+  s.design_basis = b;
+  return s;
+}
+
+ENGINE_TEST(DesignBasisPreparation, GaLqrAndGaSmcAreTunedOnTheIdentifiedModelTheyAreDesignedOn) {
+  const EngineModel engine = EngineModel::load("");
+  const CarParameters& p = engine.parameters();
+  RailOptions rail;
+  rail.seed = 5;
+  const PreparationOptions prep = small_budget();
+  const ControlOptions control;  // --design-model identified, the default
+  ASSERT_EQ(design_basis(control), DesignBasis::Identified);
+  int identifications = 0;
+  const ProgressReports count = [&](const std::string& label) {
+    if (label.rfind("identifying", 0) == 0) ++identifications;
+    return ProgressReport([](double) {});
+  };
+  SharedPreparation shared;
+  const PreparedController lqg = shared.prepare("lqg", engine, control, rail, prep, count);
+  const PreparedController lqr = shared.prepare("ga-lqr", engine, control, rail, prep, count);
+  const PreparedController smc = shared.prepare("ga-smc", engine, control, rail, prep, count);
+  const PreparedController im = shared.prepare("im-smc", engine, control, rail, prep, count);
+  EXPECT_EQ(identifications, 1);  // one identification for the car, shared
+  for (const PreparedController* c : {&lqg, &lqr, &smc}) {
+    ASSERT_TRUE(c->setup.identified);
+    EXPECT_EQ(c->setup.design_basis, DesignBasis::Identified);
+    EXPECT_EQ(c->setup.identified->A, im.setup.identified->A);  // IM-SMC's model
+    EXPECT_EQ(c->report["identified"], im.report["identified"]);
+  }
+  EXPECT_EQ(lqr.report["training"]["design_model"], "identified");
+  EXPECT_EQ(smc.report["smc_training"]["design_model"], "identified");
+
+  const Eigen::MatrixXd R = training_record(engine, rail, prep.training_duration_s, lqr.setup.control_period_s);
+  const uint64_t noise_seed = rail.seed + 101;  // the GA's seed is the rail's
+  const DesignModel id = basis_design_model(p, lqr.setup);
+  const DesignModel an = basis_design_model(p, on_basis(lqr.setup, DesignBasis::Analytic));
+  ASSERT_NE(id.states(), 0);
+
+  // GA-LQR: the reported cost of its tuned weights is their LQG's cost on the identified model
+  const double lqr_id = lqg_training_cost(id, p.u_max, lqr.setup.lqr, lqr.setup.noise, R, noise_seed, prep.ga.warmup_s);
+  const double lqr_an = lqg_training_cost(an, p.u_max, lqr.setup.lqr, lqr.setup.noise, R, noise_seed, prep.ga.warmup_s);
+  ASSERT_TRUE(std::isfinite(lqr_id));
+  EXPECT_NEAR(lqr.report["training"]["cost_m_s2"].get<double>(), lqr_id, 1e-12 * lqr_id);
+  EXPECT_GT(std::abs(lqr_an - lqr_id), 1e-3 * lqr_id);  // the other basis's loop would have given another cost
+
+  // GA-SMC: the tuned law in closed loop with the identified model
+  const SmcFactory make = [&](const ImSmcOptions& o) {
+    ControllerSetup t = smc.setup;
+    t.smc = o;
+    t.smc.adapt = false;
+    return make_controller("im-smc", p, t);
+  };
+  ASSERT_TRUE(smc.setup.tuned_smc);
+  const double smc_id =
+      smc_training_cost(make, *smc.setup.tuned_smc, id, p.u_max, smc.setup.noise, R, noise_seed, prep.ga.warmup_s);
+  const double smc_an =
+      smc_training_cost(make, *smc.setup.tuned_smc, an, p.u_max, smc.setup.noise, R, noise_seed, prep.ga.warmup_s);
+  ASSERT_TRUE(std::isfinite(smc_id));
+  EXPECT_NEAR(smc.report["smc_training"]["cost_m_s2"].get<double>(), smc_id, 1e-12 * smc_id);
+  EXPECT_GT(std::abs(smc_an - smc_id), 1e-3 * smc_id);
+}
+
+ENGINE_TEST(DesignBasisPreparation, OnTheAnalyticBasisGaLqrIsTunedOnTheAnalyticCarWithoutAnIdentification) {
+  const EngineModel engine = EngineModel::load("");
+  const CarParameters& p = engine.parameters();
+  RailOptions rail;
+  rail.seed = 5;
+  const PreparationOptions prep = small_budget();
+  ControlOptions control;
+  control.design_model = "analytic";
+  const PreparedController lqg = prepare_controller("lqg", engine, control, rail, prep);
+  const PreparedController lqr = prepare_controller("ga-lqr", engine, control, rail, prep);
+  EXPECT_FALSE(lqg.setup.identified);
+  EXPECT_FALSE(lqr.setup.identified);
+  EXPECT_TRUE(lqg.report.empty());
+  EXPECT_FALSE(lqr.report.contains("identified"));
+  EXPECT_EQ(lqr.report["training"]["design_model"], "analytic");
+  const Eigen::MatrixXd R = training_record(engine, rail, prep.training_duration_s, lqr.setup.control_period_s);
+  const DesignModel an = analytic_design_model(p, lqr.setup.control_period_s, lqr.setup.actuator_lag_s);
+  const double c = lqg_training_cost(an, p.u_max, lqr.setup.lqr, lqr.setup.noise, R, rail.seed + 101, prep.ga.warmup_s);
+  EXPECT_NEAR(lqr.report["training"]["cost_m_s2"].get<double>(), c, 1e-12 * c);
+}
+
+ENGINE_TEST(DesignBasisPreparation, ABadDesignModelValueIsRefusedNamingTheFlag) {
+  ControlOptions control;
+  control.design_model = "exact";
+  try {
+    controller_setup(control);
+    FAIL() << "accepted --design-model exact";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--design-model"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace elevsim
