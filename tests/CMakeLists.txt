@@ -58,6 +58,7 @@ add_executable(elevsim_engine_tests
   ga_smc_cli_test.cc
   identification_experiment_test.cc
   design_basis_preparation_test.cc
+  design_basis_cli_test.cc
   render_test.cc
   mujoco_fixture_test.cc
   case_pipeline_test.cc

@@ -162,8 +162,8 @@ ENGINE_TEST(IdentificationExperiment, BadExperimentFlagsAreRefused) {
   };
   refused("identify --experiment standing", "--experiment: 'standing' is not an experiment (exact, parked or moving)");
   refused("identify --experiment moving --inputs u,xr", "the moving experiment's inputs are the forces u alone");
-  refused("run --controller passive --experiment parked --duration 3 --warmup 1", "--experiment is for im-smc");
-  refused("run --controller passive --smc-model eq15 --duration 3 --warmup 1", "--smc-model is for im-smc");
+  refused("run --controller passive --experiment parked --duration 3 --warmup 1", "--experiment is for lqg, ga-lqr, im-smc");
+  refused("run --controller passive --smc-model eq15 --duration 3 --warmup 1", "--smc-model is for lqg, ga-lqr, im-smc");
   refused("run --controller im-smc --smc-model lqr --duration 3 --warmup 1", "--smc-model");
 }
 
