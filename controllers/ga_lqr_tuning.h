@@ -1,6 +1,7 @@
 #pragma once
 // GA-LQR (paper section 7): the LQR weights tuned by a genetic algorithm
-// (pagmo2's sga, controllers/ga_search) on the fast analytic model. The decision vector is
+// (pagmo2's sga, controllers/ga_search) on the fast model of the design basis
+// (controllers/design_basis.h), the one its LQG is designed on. The decision vector is
 // log10 of the six performance weights and of the force weight (LqrWeights).
 // Fitness: RMS of the car's centre-of-mass acceleration of the LQG closed loop
 // (Kalman filter, sensor noise, actuator lag, force limit) over a training

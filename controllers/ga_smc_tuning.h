@@ -5,7 +5,8 @@
 // log10 of lambda_x, lambda_theta (1/s, Eqs. 17-18), q (1/s), eta (m/s^2,
 // Eq. 19), delta (m/s, Eq. 19) and mu, and the horizon N (steps, rounded);
 // the cost is controller_training_cost (controllers/training_loop.h): the
-// law on its identified model, in closed loop with the analytic design model.
+// law on its identified model, in closed loop with the design basis's model
+// (controllers/design_basis.h: that identified model, or the analytic car).
 
 #include <array>
 #include <functional>

@@ -1,5 +1,6 @@
 #pragma once
-// LQR on the analytic model discretised at the control rate (paper section 7),
+// LQR on a design model discretised at the control rate (paper section 7; the
+// analytic car or the identified one, controllers/design_basis.h),
 // with the actuator lag in the design model, and the two ways of getting its
 // state:
 //   - LQG (name "lqg"): a steady-state Kalman filter from the car's sensors

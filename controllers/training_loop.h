@@ -2,7 +2,8 @@
 // Any controller in closed loop with a design model, the fast stand-in for the
 // engine that the GA tunes on (GA-LQR's LQG through lqg_training_cost, and
 // GA-SMC). The plant is DesignModel z(k+1) = A z + Bu u + Br r
-// at the control period: the analytic car with the actuator lag; its sensors
+// at the control period: the design basis's car (controllers/design_basis.h,
+// the identified model or the analytic one) with the actuator lag; its sensors
 // y = C z + Du u are read with white noise of the NoiseModel's densities
 // (RMS = density * sqrt(1 / (2 dt)) per sample), the force sensors read the
 // applied forces (the lag states), and the commands are held in the force limit.
