@@ -145,6 +145,7 @@ DesignModel identified_design_model(const ContinuousModel& cm, const std::vector
   dm.dt = dt;
   dm.lag_s = lag_s;
   dm.plant_states = n;
+  dm.analytic_states = false;
   const LagModel y = discretize_with_lag(cm.Ac, Bu, Br, Cy, Dy, dt, lag_s);
   const LagModel perf = discretize_with_lag(cm.Ac, Bu, Br, Cp, Dp, dt, lag_s);
   dm.A = y.A;

@@ -33,6 +33,7 @@ struct DesignModel {
   Eigen::MatrixXd C, Du;      // measured outputs
   Eigen::MatrixXd Cp, Dp;     // performance outputs
   int plant_states = 12;      // X; states beyond are the lag states f
+  bool analytic_states = true;  // X is the analytic car's state (paper order); false: an identified model's own
   double dt = 0;              // control period (s)
   double lag_s = 0;
   int states() const { return static_cast<int>(A.rows()); }

@@ -38,7 +38,7 @@ double controller_training_cost(const DesignModel& dm, const std::array<double, 
       m.gap[i] = y(4 + i);
       m.force[i] = lag ? z(dm.plant_states + i) : u(i);
     }
-    if (dm.plant_states == 12)  // the analytic coordinates (an identified model has its own)
+    if (dm.analytic_states)  // the true state in the analytic coordinates (an identified model has its own)
       for (int i = 0; i < 12; ++i) m.truth_state[i] = z(i);
     for (int i = 0; i < 8; ++i) m.truth_rail[i] = m.rail_map[i] = R(s, i);
     c.compute(m, f);

@@ -28,6 +28,8 @@ TEST_P(DesignBasisFromSampleTime, TheAnalyticCarAsIdentifiedGivesTheAnalyticDesi
   const DesignModel an = analytic_design_model(p, dt, lag);
   ASSERT_EQ(id.states(), an.states());
   EXPECT_EQ(id.plant_states, 12);
+  EXPECT_FALSE(id.analytic_states);  // its coordinates are its own, even at order 12
+  EXPECT_TRUE(an.analytic_states);
   // the matrix logarithm's rounding, not more
   EXPECT_LT(relative(id.A, an.A), 1e-8);
   EXPECT_LT(relative(id.Bu, an.Bu), 1e-6);
