@@ -96,13 +96,13 @@ SweepSpec read_sweep(const std::string& file) {
   static const std::vector<std::string> keys = {"load", "mass_kg", "speed_mps", "rail", "seed", "controller",
                                                 "force_limit_n", "actuator_lag_s", "noise", "noise_scale", "duration_s",
                                                 "adapt", "experiment", "trip_height_m", "trip_speed_mps",
-                                                "trip_acceleration_mps2", "trip_jerk_mps3"};
+                                                "trip_acceleration_mps2", "trip_jerk_mps3", "design_model"};
   for (const auto& [k, v] : *g)
     if (std::find(keys.begin(), keys.end(), std::string(k.str())) == keys.end())
       throw InputError(where(file, v) + ": unknown key grid." + std::string(k.str()) +
                        " (load, mass_kg, speed_mps, rail, seed, controller, force_limit_n, actuator_lag_s, noise, noise_scale, "
                        "duration_s, adapt, experiment, trip_height_m, trip_speed_mps, trip_acceleration_mps2, "
-                       "trip_jerk_mps3)");
+                       "trip_jerk_mps3, design_model)");
   static const std::vector<std::string> trip_keys = {"trip_height_m", "trip_speed_mps", "trip_acceleration_mps2",
                                                      "trip_jerk_mps3"};
   for (const auto& key : trip_keys)
@@ -132,6 +132,7 @@ SweepSpec read_sweep(const std::string& file) {
   const auto durations = list<double>(*g, file, "duration_s", {spec.duration_s});
   const auto adapts = list<std::string>(*g, file, "adapt", {"off"});
   const auto experiments = list<std::string>(*g, file, "experiment", {"exact"});
+  const auto design_models = list<std::string>(*g, file, "design_model", {"identified"});
   auto check = [&](bool ok, const char* key, const std::string& what) {
     if (!ok) throw InputError(where(file, *g->get(key)) + ": grid." + key + ": " + what);
   };
@@ -147,6 +148,8 @@ SweepSpec read_sweep(const std::string& file) {
     check(std::any_of(experiment_entries().begin(), experiment_entries().end(),
                       [&](const ExperimentEntry& x) { return e == x.name; }),
           "experiment", "'" + e + "' is not " + experiment_names());
+  for (const auto& b : design_models)
+    check(b == "identified" || b == "analytic", "design_model", "'" + b + "' is not identified or analytic");
   for (double d : durations)
     check(d > spec.warmup_s, "duration_s", "durations must exceed sweep.warmup_s (s)");
   for (const auto& c : controllers) check(is_controller(c), "controller", "unknown controller '" + c + "'");
@@ -172,7 +175,7 @@ SweepSpec read_sweep(const std::string& file) {
   double combinations = 1;
   for (size_t n : {loads.size(), masses.size(), speeds.size(), rails.size(), seeds.size(), controllers.size(),
                    limits.size(), lags.size(), noises.size(), noise_scales.size(), durations.size(), adapts.size(),
-                   experiments.size(), trips.size()})
+                   experiments.size(), trips.size(), design_models.size()})
     combinations *= n;
   if (combinations > kMaxSweepCases)
     throw InputError(file + ": the [grid] lists give " + num(combinations) + " combinations (at most " +
@@ -193,12 +196,15 @@ SweepSpec read_sweep(const std::string& file) {
                         for (const auto& adapt : adapts)
                           for (const auto& exp : experiments)
                             for (const auto& trip : trips)
-                              if ((adapt == "off" || controller_entry(ctrl).supports_adaptation) &&
-                                  (exp == "exact" || controller_entry(ctrl).needs_identified_model))
-                                spec.cases.push_back({id++, load, mass, trip ? trip->speed_mps : speed, rail, seed,
-                                                      ctrl, limit, lag, noise, ns,
-                                                      trip ? TripProfile(*trip).duration_s() : dur, adapt, exp,
-                                                      trip});
+                              for (const auto& basis : design_models)
+                                if ((adapt == "off" || controller_entry(ctrl).supports_adaptation) &&
+                                    (exp == "exact" || controller_entry(ctrl).needs_identified_model ||
+                                     (controller_entry(ctrl).uses_design_basis && basis == "identified")) &&
+                                    (basis == "identified" || controller_entry(ctrl).uses_design_basis))
+                                  spec.cases.push_back({id++, load, mass, trip ? trip->speed_mps : speed, rail, seed,
+                                                        ctrl, limit, lag, noise, ns,
+                                                        trip ? TripProfile(*trip).duration_s() : dur, adapt, exp,
+                                                        trip, basis});
   return spec;
 }
 
@@ -206,7 +212,8 @@ const std::vector<std::string>& sweep_parameter_columns() {
   static const std::vector<std::string> c = {"case", "load", "mass_kg", "speed_mps", "rail", "seed",
                                              "controller", "force_limit_n", "actuator_lag_s", "noise", "noise_scale",
                                              "duration_s", "adapt", "experiment", "trip_height_m",
-                                             "trip_speed_mps", "trip_acceleration_mps2", "trip_jerk_mps3"};
+                                             "trip_speed_mps", "trip_acceleration_mps2", "trip_jerk_mps3",
+                                             "design_model"};
   return c;
 }
 
@@ -215,7 +222,7 @@ std::vector<std::string> sweep_parameter_values(const SweepCase& c) {
           std::to_string(c.seed), c.controller, num(c.force_limit_n), num(c.actuator_lag_s), c.noise,
           num(c.noise_scale), num(c.duration_s), c.adapt, c.experiment,
           c.trip ? num(c.trip->height_m) : "", c.trip ? num(c.trip->speed_mps) : "",
-          c.trip ? num(c.trip->acceleration_mps2) : "", c.trip ? num(c.trip->jerk_mps3) : ""};
+          c.trip ? num(c.trip->acceleration_mps2) : "", c.trip ? num(c.trip->jerk_mps3) : "", c.design_model};
 }
 
 }  // namespace elevsim

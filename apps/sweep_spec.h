@@ -32,6 +32,9 @@
 //   trip_height_m = [400.0]  trip_speed_mps = [6.0, 10.0]
 //   trip_acceleration_mps2 = [0.8, 1.0]  trip_jerk_mps3 = [1.0, 1.5]
 // The rail of a trip is the shaft's map (default the trips' shaft, not white).
+//   design_model = ["identified"] # what lqg, ga-lqr (and ga-smc's GA) are designed on:
+//                                 # identified or analytic (["identified"]); other
+//                                 # controllers get the "identified" cases only
 
 #include <cstdint>
 #include <string>
@@ -60,6 +63,7 @@ struct SweepCase {
   std::string adapt = "off";  // im-smc: --adapt
   std::string experiment = "exact";  // im-smc: --experiment
   std::optional<TripSpec> trip;      // a whole trip (then duration_s and speed_mps are the trip's)
+  std::string design_model = "identified";  // lqg, ga-lqr, ga-smc: --design-model
 };
 
 struct SweepSpec {
