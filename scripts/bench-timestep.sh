@@ -13,7 +13,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 controllers=${1:-"passive lqg"}
 rails=${2:-"white"}
-elevsim=$PWD/build/bin/elevsim
+elevsim=${ELEVSIM:-$PWD/build/bin/elevsim}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
