@@ -85,7 +85,8 @@ TEST(CliDesignBasis, ASweepVariesTheBasisOfTheControllersThatHaveOne) {
   // passive and im-smc have no design basis: their identified cases only
   EXPECT_NE(r.output.find("4 cases"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(" design_model "), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find(" lqg 0 0.005 on 1 30 off exact analytic "), std::string::npos) << r.output;
+  // the four trip columns between the experiment and the basis are empty without a trip
+  EXPECT_NE(r.output.find(" lqg 0 0.005 on 1 30 off exact     analytic "), std::string::npos) << r.output;
 }
 
 }  // namespace
