@@ -222,7 +222,7 @@ Measurement ControllerHost::measure(const mjData* d) {
 // sensors are therefore those of the previous step, h late, while its position
 // and velocity sensors are current: a controller reading them would see its
 // accelerometers one physics step late, a delay that grows with the timestep
-// (scripts/bench-timestep.sh measured LQG 18 % worse at 0.5 ms than at 50 us).
+// (scripts/bench-timestep.sh: LQG's acceleration RMS was 18 % off at 0.5 ms against 50 us).
 // The sample at the tick is taken on a probe instead: the state at tau, the
 // rail at tau and the actuators' force acting at tau (the lag's state at the
 // step start, or the command held so far when there is no lag), one forward
