@@ -23,6 +23,9 @@
 //                                 # controllers get the "off" cases only
 //   experiment = ["exact"]        # im-smc's identification experiment: exact, parked or
 //                                 # moving (["exact"]); other controllers get "exact" only
+//   design_model = ["identified"] # what lqg, ga-lqr (and ga-smc's GA) are designed on:
+//                                 # identified or analytic (["identified"]); other
+//                                 # controllers get the "identified" cases only
 //
 // Whole trips: `trip = "height=H,speed=V,acceleration=A,jerk=J[,...]"` in
 // [sweep] (the --trip grammar) makes every case that trip, its record the
@@ -32,9 +35,6 @@
 //   trip_height_m = [400.0]  trip_speed_mps = [6.0, 10.0]
 //   trip_acceleration_mps2 = [0.8, 1.0]  trip_jerk_mps3 = [1.0, 1.5]
 // The rail of a trip is the shaft's map (default the trips' shaft, not white).
-//   design_model = ["identified"] # what lqg, ga-lqr (and ga-smc's GA) are designed on:
-//                                 # identified or analytic (["identified"]); other
-//                                 # controllers get the "identified" cases only
 
 #include <cstdint>
 #include <string>
