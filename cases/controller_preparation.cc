@@ -45,6 +45,24 @@ DesignModel design_model_of(const EngineModel& engine, const ControllerSetup& s,
   }
 }
 
+// the GA of every tuned controller: the preparation's budget, seeded from the
+// rail, reporting on `bar`
+GaOptions training_ga(const PreparationOptions& prep, const RailOptions& rail, const ProgressReport& bar) {
+  GaOptions ga = prep.ga;
+  ga.seed = rail.seed;
+  ga.progress = bar;
+  return ga;
+}
+
+// what a GA tuning did, for the results JSON; `hand_cost_key` names the cost of
+// the hand-set starting point
+nlohmann::json training_report(uint64_t rail_seed, const PreparationOptions& prep, const GaOptions& ga,
+                               int evaluations, double cost, const std::string& hand_cost_key, double hand_cost) {
+  return {{"rail_seed", rail_seed},       {"duration_s", prep.training_duration_s},
+          {"population", ga.population},  {"generations", ga.generations},
+          {"evaluations", evaluations},   {"cost_m_s2", cost},
+          {hand_cost_key, hand_cost}};
+}
 // GA-LQR: the weights from prep.weights_file, or tuned on the training rail
 void prepare_lqr_weights(const EngineModel& engine, const RailOptions& rail, const PreparationOptions& prep,
                          const ProgressReports& progress, ControllerSetup& s, nlohmann::json& report) {
@@ -60,20 +78,13 @@ void prepare_lqr_weights(const EngineModel& engine, const RailOptions& rail, con
   const DesignModel dm = design_model_of(engine, s, prep);
   const Eigen::MatrixXd R = training_rail(train, engine, prep.training_duration_s, s.control_period_s);
   const ProgressReport bar = open_progress(progress, "GA-LQR tuning (" + engine.load_name() + ")");
-  GaOptions ga = prep.ga;
-  ga.seed = rail.seed;
-  ga.progress = bar;
+  const GaOptions ga = training_ga(prep, rail, bar);
   const GaResult g = tune_lqr_weights(dm, engine.parameters().u_max, s.noise, R, ga);
   s.lqr = g.weights;
   report["weights"] = lqr_weights_json(g.weights);
-  report["training"] = {{"rail_seed", train.seed},
-                        {"duration_s", prep.training_duration_s},
-                        {"population", ga.population},
-                        {"generations", ga.generations},
-                        {"evaluations", g.evaluations},
-                        {"cost_m_s2", g.cost},
-                        {"hand_weights_cost_m_s2", g.initial_cost},
-                        {"design_model", design_basis_name(s.design_basis)}};
+  report["training"] = training_report(train.seed, prep, ga, g.evaluations, g.cost, "hand_weights_cost_m_s2",
+                                       g.initial_cost);
+  report["training"]["design_model"] = design_basis_name(s.design_basis);
 }
 
 // IM-SMC (and lqg, ga-lqr on the identified basis, `name`): the model from
@@ -160,24 +171,18 @@ void prepare_smc_parameters(const EngineModel& engine, const RailOptions& rail, 
     return make_controller("im-smc", p, t);
   };
   const ProgressReport bar = open_progress(progress, "GA-SMC tuning (" + engine.load_name() + ")");
-  GaOptions ga = prep.ga;
-  ga.seed = rail.seed;
-  ga.progress = bar;
+  const GaOptions ga = training_ga(prep, rail, bar);
   const SmcTuningResult g = tune_smc_parameters(make, s.smc, dm, p.u_max, s.noise, R, ga);
   s.tuned_smc = g.options;
   report["smc_parameters"] = smc_parameters_json(g.options);
-  report["smc_training"] = {{"rail_seed", train.seed},
-                            {"duration_s", prep.training_duration_s},
-                            {"population", ga.population},
-                            {"generations", ga.generations},
-                            {"evaluations", g.evaluations},
-                            {"cost_m_s2", g.cost},
-                            {"hand_parameters_cost_m_s2", g.initial_cost},
-                            {"design_model", design_basis_name(s.design_basis)}};
+  report["smc_training"] = training_report(train.seed, prep, ga, g.evaluations, g.cost,
+                                           "hand_parameters_cost_m_s2", g.initial_cost);
+  report["smc_training"]["design_model"] = design_basis_name(s.design_basis);
 }
 
 // ga-skyhook: skyhook's gains from prep.skyhook_gains_file, or tuned by the GA
-// with GA-LQR's budget, training rail, design model and noise seed
+// with GA-LQR's budget, training rail and noise seed, on the analytic car
+// whatever the design basis
 void prepare_skyhook_gains(const EngineModel& engine, const RailOptions& rail, const PreparationOptions& prep,
                            const ProgressReports& progress, ControllerSetup& s, nlohmann::json& report) {
   if (!prep.skyhook_gains_file.empty()) {
@@ -192,19 +197,12 @@ void prepare_skyhook_gains(const EngineModel& engine, const RailOptions& rail, c
   const DesignModel dm = analytic_design_model(p, s.control_period_s, s.actuator_lag_s);
   const Eigen::MatrixXd R = training_rail(train, engine, prep.training_duration_s, s.control_period_s);
   const ProgressReport bar = open_progress(progress, "GA-skyhook tuning (" + engine.load_name() + ")");
-  GaOptions ga = prep.ga;
-  ga.seed = rail.seed;
-  ga.progress = bar;
+  const GaOptions ga = training_ga(prep, rail, bar);
   const SkyhookTuningResult g = tune_skyhook_gains(s.skyhook, p, dm, s.noise, R, ga);
   s.tuned_skyhook = g.options;
   report["skyhook_gains"] = skyhook_gains_json(g.options);
-  report["skyhook_training"] = {{"rail_seed", train.seed},
-                                {"duration_s", prep.training_duration_s},
-                                {"population", ga.population},
-                                {"generations", ga.generations},
-                                {"evaluations", g.evaluations},
-                                {"cost_m_s2", g.cost},
-                                {"hand_gains_cost_m_s2", g.initial_cost}};
+  report["skyhook_training"] =
+      training_report(train.seed, prep, ga, g.evaluations, g.cost, "hand_gains_cost_m_s2", g.initial_cost);
 }
 
 }  // namespace
