@@ -16,7 +16,8 @@ OutputFolder::OutputFolder(fs::path dir) : dir_(std::move(dir)) {
   if (fs::exists(dir_) && !fs::is_directory(dir_))
     throw InputError("--out " + dir_.string() + ": exists and is not a folder");
   fs::path parent = fs::absolute(dir_).parent_path();
-  if (!fs::exists(parent)) throw InputError("--out " + dir_.string() + ": parent folder " + parent.string() + " does not exist");
+  if (!fs::exists(parent))
+    throw InputError("--out " + dir_.string() + ": parent folder " + parent.string() + " does not exist");
   staging_ = parent / ("." + fs::absolute(dir_).filename().string() + ".partial-" + std::to_string(::getpid()));
   std::error_code ec;
   fs::remove_all(staging_, ec);

@@ -10,10 +10,9 @@
 // It is applied to inputs and outputs alike, so the decimated record is the
 // same linear system seen through the same filter.
 
+#include <Eigen/Dense>
 #include <string>
 #include <vector>
-
-#include <Eigen/Dense>
 
 namespace elevsim {
 

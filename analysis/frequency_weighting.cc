@@ -23,8 +23,8 @@ std::vector<AnalogFactor> factors(Weighting wt) {
   auto w = [](double f) { return 2 * std::numbers::pi * f; };
   const double w1 = w(0.4), w2 = w(100);
   std::vector<AnalogFactor> f = {
-      {1, 0, 0, 1, w1 / kQ1, w1 * w1, 0.4},           // Hh
-      {0, 0, w2 * w2, 1, w2 / kQ1, w2 * w2, 100.0},   // Hl
+      {1, 0, 0, 1, w1 / kQ1, w1 * w1, 0.4},          // Hh
+      {0, 0, w2 * w2, 1, w2 / kQ1, w2 * w2, 100.0},  // Hl
   };
   if (wt == Weighting::Wd) {
     const double w3 = w(2.0), w4 = w(2.0), Q4 = 0.63;

@@ -58,16 +58,18 @@ bool plot_png(const std::vector<Panel>& panels, const fs::path& png, int width, 
   if (panels.size() > 1) gp << "set multiplot layout " << panels.size() << ",1\n";
   int file_no = 0;
   for (const auto& p : panels) {
-    gp << "set title " << quoted(p.title) << "\nset xlabel " << quoted(p.xlabel) << "\nset ylabel "
-       << quoted(p.ylabel) << "\n";
+    gp << "set title " << quoted(p.title) << "\nset xlabel " << quoted(p.xlabel) << "\nset ylabel " << quoted(p.ylabel)
+       << "\n";
     bool any_positive = false;
     for (const auto& se : p.series)
       for (double v : se.y) any_positive = any_positive || v > 0;
     const bool logy = p.logy && any_positive;  // an all-zero signal (straight rails) on a linear axis
     gp << (p.logx ? "set logscale x\nset format x '%.0e'\n" : "unset logscale x\nset format x '% g'\n");
     gp << (logy ? "set logscale y\nset format y '%.0e'\n" : "unset logscale y\nset format y '% g'\n");
-    if (p.xrange) gp << "set xrange [" << p.xrange->first << ":" << p.xrange->second << "]\n";
-    else gp << "set autoscale x\n";
+    if (p.xrange)
+      gp << "set xrange [" << p.xrange->first << ":" << p.xrange->second << "]\n";
+    else
+      gp << "set autoscale x\n";
     gp << "plot ";
     for (size_t s = 0; s < p.series.size(); ++s) {
       const fs::path data = dir / ("d" + std::to_string(file_no++) + ".dat");

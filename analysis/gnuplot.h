@@ -38,10 +38,10 @@ bool plot_png(const std::vector<Panel>& panels, const std::filesystem::path& png
 // a colour map z(x, y) on a regular grid, with line series drawn over it
 struct HeatMap {
   std::string title, xlabel, ylabel, cblabel;
-  std::vector<double> x, y;            // grid coordinates
-  std::vector<std::vector<double>> z;  // z[ix][iy]
+  std::vector<double> x, y;                                 // grid coordinates
+  std::vector<std::vector<double>> z;                       // z[ix][iy]
   std::optional<std::pair<double, double>> yrange, zrange;  // rows outside yrange are not drawn
-  std::vector<Series> overlays;        // drawn over the map
+  std::vector<Series> overlays;                             // drawn over the map
 };
 
 // Draws one heat map into a PNG (analysis/gnuplot_heatmap.cc). Returns false

@@ -40,8 +40,10 @@ bool plot_heatmap_png(const HeatMap& map, const fs::path& png, int width, int he
      << quoted(map.ylabel) << "\nset cblabel " << quoted(map.cblabel) << "\n";
   gp << "set palette defined (0 '#000004', 1 '#3b0f70', 2 '#8c2981', 3 '#de4968', 4 '#fe9f6d', 5 '#fcfdbf')\n";
   gp << "set key top left textcolor rgb 'white'\nset autoscale xfix\n";
-  if (map.yrange) gp << "set yrange [" << map.yrange->first << ":" << map.yrange->second << "]\n";
-  else gp << "set autoscale yfix\n";
+  if (map.yrange)
+    gp << "set yrange [" << map.yrange->first << ":" << map.yrange->second << "]\n";
+  else
+    gp << "set autoscale yfix\n";
   if (map.zrange) gp << "set cbrange [" << map.zrange->first << ":" << map.zrange->second << "]\n";
   gp << "plot " << quoted((dir / "grid.dat").string()) << " using 1:2:3 with image notitle";
   for (size_t s = 0; s < map.overlays.size(); ++s) {

@@ -41,7 +41,10 @@ Indicator compute_indicator(const std::vector<double>& x, double fs_hz, const We
 }
 
 nlohmann::json to_json(const Indicator& ind) {
-  return {{"max", ind.max}, {"rms", ind.rms}, {"fp", ind.fp}, {"fp_hz", ind.fp_hz},
+  return {{"max", ind.max},
+          {"rms", ind.rms},
+          {"fp", ind.fp},
+          {"fp_hz", ind.fp_hz},
           {"band_hz", {ind.band_lo_hz, ind.band_hi_hz}}};
 }
 

@@ -2,18 +2,17 @@
 // Acceptance limits for the ride-quality peak-to-peak values, configurable; the
 // default set is named after its source.
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "analysis/ride_quality.h"
 
 namespace elevsim {
 
 struct RideLimits {
-  std::string source;     // where the numbers come from
-  double max_pk_pk = 0;   // limit on the maximum peak-to-peak value (m/s^2)
-  double a95_pk_pk = 0;   // limit on A95 (m/s^2)
+  std::string source;    // where the numbers come from
+  double max_pk_pk = 0;  // limit on the maximum peak-to-peak value (m/s^2)
+  double a95_pk_pk = 0;  // limit on A95 (m/s^2)
 };
 
 // GB/T 10058-2009 (lift technical conditions), horizontal vibration:

@@ -8,9 +8,8 @@
 //  - ISO 2631-1: weighted RMS, VDV = (integral a_w^4 dt)^(1/4) and MTVV, the
 //    largest 1 s running RMS.
 
-#include <vector>
-
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "analysis/frequency_weighting.h"
 
@@ -26,10 +25,10 @@ struct PeakToPeak {
 PeakToPeak peak_to_peak(const std::vector<double>& x);
 
 struct RideQuality {
-  PeakToPeak pk;      // of the weighted acceleration (m/s^2)
-  double rms = 0;     // weighted RMS (m/s^2)
-  double vdv = 0;     // vibration dose value (m/s^1.75)
-  double mtvv = 0;    // maximum transient vibration value, 1 s running RMS (m/s^2)
+  PeakToPeak pk;    // of the weighted acceleration (m/s^2)
+  double rms = 0;   // weighted RMS (m/s^2)
+  double vdv = 0;   // vibration dose value (m/s^1.75)
+  double mtvv = 0;  // maximum transient vibration value, 1 s running RMS (m/s^2)
 };
 
 double vibration_dose_value(const std::vector<double>& aw, double fs_hz);

@@ -4,10 +4,9 @@
 // record's start (so the filter has settled when a region begins), optionally
 // low-passed as `elevsim ride --lowpass` does, then each region is measured.
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "analysis/ride_limits.h"
 #include "analysis/ride_quality.h"

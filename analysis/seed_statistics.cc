@@ -1,7 +1,6 @@
 #include "analysis/seed_statistics.h"
 
 #include <boost/math/distributions/students_t.hpp>
-
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -10,7 +9,8 @@
 namespace elevsim {
 
 double student_t_quantile(double p, double df) {
-  if (!(p > 0 && p < 1)) throw std::invalid_argument("student_t_quantile: p must be in (0, 1), got " + std::to_string(p));
+  if (!(p > 0 && p < 1))
+    throw std::invalid_argument("student_t_quantile: p must be in (0, 1), got " + std::to_string(p));
   if (!(df > 0)) throw std::invalid_argument("student_t_quantile: df must be positive, got " + std::to_string(df));
   return boost::math::quantile(boost::math::students_t_distribution<double>(df), p);
 }

@@ -19,7 +19,7 @@ double student_t_quantile(double p, double df);
 
 struct SampleSummary {
   double mean = 0;
-  double std = 0;  // sample standard deviation (divisor n - 1)
+  double std = 0;               // sample standard deviation (divisor n - 1)
   double ci_lo = 0, ci_hi = 0;  // confidence interval of the mean
   int n = 0;
   double half_width() const { return 0.5 * (ci_hi - ci_lo); }

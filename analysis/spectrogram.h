@@ -7,9 +7,9 @@
 namespace elevsim {
 
 struct Spectrogram {
-  std::vector<double> t_s;                // centre time of each frame (s, from the record start)
-  std::vector<double> f_hz;               // bin frequencies (Hz)
-  std::vector<std::vector<double>> psd;   // psd[frame][bin] (signal unit^2 / Hz)
+  std::vector<double> t_s;               // centre time of each frame (s, from the record start)
+  std::vector<double> f_hz;              // bin frequencies (Hz)
+  std::vector<std::vector<double>> psd;  // psd[frame][bin] (signal unit^2 / Hz)
 };
 
 // frame: samples per frame; step: samples between frame starts. Throws

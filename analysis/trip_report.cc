@@ -5,10 +5,10 @@
 #include <cstdio>
 
 #include "analysis/gnuplot.h"
-#include "common/input_error.h"
 #include "analysis/ride_regions.h"
 #include "analysis/spectrogram.h"
 #include "analysis/welch_psd.h"
+#include "common/input_error.h"
 
 namespace elevsim {
 
@@ -126,13 +126,18 @@ bool plot_trip_figures(const Table& ts, const TripTimes& times, const std::vecto
   const char* colours[2] = {"#d62728", "#2ca02c"};
   const char* names[2] = {"joints, left rail", "joints, right rail"};
   std::vector<Panel> height = {
-      {"lateral floor acceleration against the car's height - " + title, "z (m, car centre above the bottom landing)",
-       opt.column + " (m/s^2)", false, false, std::nullopt, {}},
+      {"lateral floor acceleration against the car's height - " + title,
+       "z (m, car centre above the bottom landing)",
+       opt.column + " (m/s^2)",
+       false,
+       false,
+       std::nullopt,
+       {}},
       {"the same, 20 m at constant speed", "z (m)", opt.column + " (m/s^2)", false, false, std::nullopt, {}}};
   for (auto& p : height)
     for (size_t r = 0; r < joints.size() && r < 2; ++r)
-      append(p.series, marks(joints[r], -1.05 * amax * (r ? 0.9 : 1), 1.05 * amax * (r ? 0.9 : 1), names[r],
-                             colours[r]));
+      append(p.series,
+             marks(joints[r], -1.05 * amax * (r ? 0.9 : 1), 1.05 * amax * (r ? 0.9 : 1), names[r], colours[r]));
   for (auto& p : height) p.series.insert(p.series.begin(), Series{opt.column, zm, am, "lines lc rgb '#1f77b4'"});
   const double zmid = 0.5 * (ts.column("z")[std::min(t.size() - 1, static_cast<size_t>(times.cruise_start_s * fs))] +
                              ts.column("z")[std::min(t.size() - 1, static_cast<size_t>(times.cruise_end_s * fs))]);
@@ -153,7 +158,12 @@ bool plot_trip_figures(const Table& ts, const TripTimes& times, const std::vecto
     std::snprintf(head, sizeof head,
                   "PSD of %s at constant speed (%.2f-%.2f s, V = %.3g m/s; Welch, %d-sample Hann segments) - ",
                   opt.column.c_str(), times.cruise_start_s, times.cruise_end_s, V, opt.welch_segment);
-    Panel p{head + title, "f (Hz)", "PSD ((m/s^2)^2/Hz)", false, true, std::make_pair(0.0, 20.0),
+    Panel p{head + title,
+            "f (Hz)",
+            "PSD ((m/s^2)^2/Hz)",
+            false,
+            true,
+            std::make_pair(0.0, 20.0),
             {{"PSD", sp.f_hz, sp.psd}}};
     if (opt.joint_length_m > 0) {
       std::vector<double> fk;
@@ -190,7 +200,8 @@ bool plot_trip_figures(const Table& ts, const TripTimes& times, const std::vecto
     if (opt.joint_length_m > 0 && opt.spectrogram_overlays)
       for (int k = 1; k <= opt.harmonics; ++k) {
         std::vector<double> tt, ff;
-        for (size_t i = 0; i < t.size(); i += 50) tt.push_back(t[i]), ff.push_back(k * std::abs(v[i]) / opt.joint_length_m);
+        for (size_t i = 0; i < t.size(); i += 50)
+          tt.push_back(t[i]), ff.push_back(k * std::abs(v[i]) / opt.joint_length_m);
         char label[64];
         std::snprintf(label, sizeof label, "%d v_z / L (L = %g m)", k, opt.joint_length_m);
         hm.overlays.push_back({label, tt, ff, "lines dt 2 lw 1 lc rgb '#9ecae1'"});

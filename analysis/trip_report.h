@@ -10,9 +10,8 @@
 
 #include <filesystem>
 #include <functional>
-#include <vector>
-
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "analysis/csv_table.h"
 #include "analysis/ride_limits.h"
@@ -31,9 +30,9 @@ struct TripReportOptions {
   std::string column = "a_floor";  // lateral floor acceleration (m/s^2)
   double lowpass_hz = 0;           // optional analysis low-pass after Wd (Hz; 0: none), as `elevsim ride --lowpass`
   RideLimits limits = gb10058_horizontal();
-  double joint_length_m = 0;       // L, rail section length (m); 0: no joint lines
-  int harmonics = 3;               // joint lines k v / L for k = 1..harmonics
-  int welch_segment = 8192;        // samples per Welch segment of the constant-speed spectrum
+  double joint_length_m = 0;          // L, rail section length (m); 0: no joint lines
+  int harmonics = 3;                  // joint lines k v / L for k = 1..harmonics
+  int welch_segment = 8192;           // samples per Welch segment of the constant-speed spectrum
   bool spectrogram_overlays = false;  // draw k v_z / L over the spectrogram (it hides the lines it predicts)
 };
 

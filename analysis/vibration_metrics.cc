@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "common/input_error.h"
 #include "analysis/ride_limits.h"
 #include "analysis/ride_quality.h"
+#include "common/input_error.h"
 
 namespace elevsim {
 
@@ -40,8 +40,11 @@ nlohmann::json vibration_metrics(const Table& ts, const MetricsOptions& opt) {
     const auto& c = ts.column(src.column);
     std::vector<double> w(c.begin() + first, c.end());
     j[src.key] = to_json(compute_indicator(w, fs, opt.welch));
-    units[src.key] = {{"max", src.unit}, {"rms", src.unit}, {"fp", std::string("(") + src.unit + ")^2/Hz"},
-                      {"fp_hz", "Hz"}, {"band_hz", "Hz"}};
+    units[src.key] = {{"max", src.unit},
+                      {"rms", src.unit},
+                      {"fp", std::string("(") + src.unit + ")^2/Hz"},
+                      {"fp_hz", "Hz"},
+                      {"band_hz", "Hz"}};
   }
   j["units"] = units;
 
@@ -55,8 +58,8 @@ nlohmann::json vibration_metrics(const Table& ts, const MetricsOptions& opt) {
     rq[key]["assessment"] = assess(r, gb10058_horizontal());
   }
   j["ride_quality"] = rq;
-  units["ride_quality"] = {{"max_pk_pk", "m/s^2"}, {"a95_pk_pk", "m/s^2"}, {"wd_rms", "m/s^2"},
-                           {"vdv", "m/s^1.75"}, {"mtvv", "m/s^2"}};
+  units["ride_quality"] = {
+      {"max_pk_pk", "m/s^2"}, {"a95_pk_pk", "m/s^2"}, {"wd_rms", "m/s^2"}, {"vdv", "m/s^1.75"}, {"mtvv", "m/s^2"}};
   j["units"] = units;
   return j;
 }

@@ -7,8 +7,8 @@
 namespace elevsim {
 
 struct WelchOptions {
-  int segment = 4096;     // samples per segment (4.096 s at 1 kHz)
-  double overlap = 0.5;   // fraction of a segment shared with the next
+  int segment = 4096;    // samples per segment (4.096 s at 1 kHz)
+  double overlap = 0.5;  // fraction of a segment shared with the next
   // Hann window; each segment's mean is removed (constant detrend)
 };
 

@@ -19,7 +19,12 @@ Panel reduction_panel(const BenchmarkResults& r, const std::string& load, const 
   std::string xlabel = "controller:";
   Panel p{std::string("acceleration ") + stat + " reduction against " + r.baseline + ", " + load + " car, " +
               std::to_string(r.seeds.size()) + " seeds",
-          "", std::string("acceleration ") + stat + " reduction (%)", false, false, std::nullopt, {}};
+          "",
+          std::string("acceleration ") + stat + " reduction (%)",
+          false,
+          false,
+          std::nullopt,
+          {}};
   Series seeds{"seeds", {}, {}, "points pt 7 ps 0.5 lc rgb '#404040'"};
   Series ci{"mean and 95 % CI", {}, {}, "linespoints pt 2 ps 1.2 lc rgb '#c00000'"};
   const double gap = std::numeric_limits<double>::quiet_NaN();  // breaks the line between controllers
@@ -54,14 +59,18 @@ Panel reduction_panel(const BenchmarkResults& r, const std::string& load, const 
 // perturbed parameter, one series per controller (unstable runs not drawn)
 std::vector<Panel> mismatch_panels(const BenchmarkResults& r, const std::string& load) {
   std::vector<Panel> panels;
-  const char* const styles[] = {"points pt 7 ps 0.8", "points pt 5 ps 0.8", "points pt 9 ps 0.9",
+  const char* const styles[] = {"points pt 7 ps 0.8",  "points pt 5 ps 0.8",  "points pt 9 ps 0.9",
                                 "points pt 11 ps 0.9", "points pt 13 ps 0.9", "points pt 1 ps 1.0"};
   for (const auto& info : kPlantParameterInfo) {
     if (r.mismatch["relative_half_width"].value(info.key, 0.0) == 0) continue;
     Panel p{load + " car: acceleration RMS reduction against " + r.baseline + " on the perturbed plant, " +
                 std::to_string(r.draws) + " draws (unstable runs not shown)",
-            std::string(info.meaning) + ": factor on the nominal value", "acceleration RMS reduction (%)", false,
-            false, std::nullopt, {}};
+            std::string(info.meaning) + ": factor on the nominal value",
+            "acceleration RMS reduction (%)",
+            false,
+            false,
+            std::nullopt,
+            {}};
     int k = 0;
     for (const auto& name : r.controllers) {
       if (name == r.baseline) continue;

@@ -54,7 +54,8 @@ nlohmann::json quantile(const std::vector<double>& v, double q) {
 }  // namespace
 
 MismatchSpec parse_mismatch(const std::string& text) {
-  const std::string usage = "KEY=W,... with KEY in " + keys() + " and W a relative half-width in [0, 1), e.g. "
+  const std::string usage = "KEY=W,... with KEY in " + keys() +
+                            " and W a relative half-width in [0, 1), e.g. "
                             "mass=0.3,k2=0.3";
   MismatchSpec spec;
   std::array<bool, kPlantParameters> seen{};
@@ -115,10 +116,11 @@ nlohmann::json mismatch_json(const std::string& text, const MismatchSpec& spec, 
           {"draws", draws},
           {"seeds", seeds},
           {"distribution", "factor uniform in [1 - w, 1 + w] per parameter, one factor for the four shoes"},
-          {"design", "every controller is designed and prepared on the nominal plant (draw 0), its actuator lag "
-                     "included"},
-          {"saturated_threshold", {{"command_fraction_of_force_limit", kSaturationFraction},
-                                   {"tick_share", kSaturatedRunShare}}}};
+          {"design",
+           "every controller is designed and prepared on the nominal plant (draw 0), its actuator lag "
+           "included"},
+          {"saturated_threshold",
+           {{"command_fraction_of_force_limit", kSaturationFraction}, {"tick_share", kSaturatedRunShare}}}};
 }
 
 nlohmann::json mismatch_summary(const BenchmarkResults& r) {

@@ -7,10 +7,9 @@
 // seed: median, 5th percentile and worst, and the shares of the runs that go
 // unstable or saturate.
 
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 

@@ -57,8 +57,8 @@ void compute_reductions(BenchmarkResults& r) {
     if (c.controller == r.baseline || c.unstable) continue;
     const auto it = passive.find({c.load, c.draw, c.seed});
     if (it == passive.end())
-      throw std::logic_error("benchmark: no " + r.baseline + " case for " + c.load + " draw " +
-                             std::to_string(c.draw) + " seed " + std::to_string(c.seed));
+      throw std::logic_error("benchmark: no " + r.baseline + " case for " + c.load + " draw " + std::to_string(c.draw) +
+                             " seed " + std::to_string(c.seed));
     if (it->second->unstable) continue;  // no reference on this plant
     for (const char* k : kBenchmarkIndicators)
       for (const char* s : kStats) {
@@ -124,21 +124,30 @@ nlohmann::json benchmark_json(const BenchmarkResults& r) {
     j["mismatch_summary"] = mismatch_summary(r);
   }
   j["units"] = {
-      {"acceleration", "m/s^2"}, {"displacement", "m"}, {"angle", "rad"}, {"angular_acceleration", "rad/s^2"},
-      {"fp", "unit^2/Hz (PSD peak)"}, {"force", "N"}, {"power_w", "W, mean of sum |u_i v_i| over the window"},
+      {"acceleration", "m/s^2"},
+      {"displacement", "m"},
+      {"angle", "rad"},
+      {"angular_acceleration", "rad/s^2"},
+      {"fp", "unit^2/Hz (PSD peak)"},
+      {"force", "N"},
+      {"power_w", "W, mean of sum |u_i v_i| over the window"},
       {"reduction_percent", "%, 100 (1 - controller / passive), passive on the same load, plant (draw) and seed"},
       {"draw", "0: the nominal plant, on every seed; 1..N: a perturbed plant (--mismatch), on the mismatch seeds"},
-      {"plant", "the plant simulated, SI: mass_kg, inertia_kgm2, per shoe k1_n_m, k2_n_m, c1_n_s_m, c2_n_s_m, "
-                "and actuator_lag_s; the controllers' designs keep the nominal plant (draw 0)"},
+      {"plant",
+       "the plant simulated, SI: mass_kg, inertia_kgm2, per shoe k1_n_m, k2_n_m, c1_n_s_m, c2_n_s_m, "
+       "and actuator_lag_s; the controllers' designs keep the nominal plant (draw 0)"},
       {"plant_factors", "the draw's factors on the nominal values (1: nominal)"},
-      {"saturated_tick_share", "share (0..1) of the control ticks in the indicator window with a command "
-                               "|u_i| >= 0.999 u_max on any shoe, before the host's limit"},
+      {"saturated_tick_share",
+       "share (0..1) of the control ticks in the indicator window with a command "
+       "|u_i| >= 0.999 u_max on any shoe, before the host's limit"},
       {"mismatch_summary", kMismatchSummaryUnits},
-      {"summary", "of reduction_percent over the seeds (%): mean, sample std (n - 1), ci95 of the mean by "
-                  "Student's t with n - 1 degrees of freedom"},
+      {"summary",
+       "of reduction_percent over the seeds (%): mean, sample std (n - 1), ci95 of the mean by "
+       "Student's t with n - 1 degrees of freedom"},
       {"summary_values", "of the indicators over the seeds, in their units; as summary"},
-      {"paired_vs_im_smc", "reduction_percent of im-smc minus that of CONTROLLER on the same seed (percentage "
-                           "points; positive: im-smc reduces more); mean and ci95 over the seeds"}};
+      {"paired_vs_im_smc",
+       "reduction_percent of im-smc minus that of CONTROLLER on the same seed (percentage "
+       "points; positive: im-smc reduces more); mean and ci95 over the seeds"}};
   return j;
 }
 

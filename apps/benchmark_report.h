@@ -4,9 +4,8 @@
 // of each reduction against passive, and the paired differences against
 // im-smc (seed by seed).
 
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -21,14 +20,14 @@ struct BenchmarkCase {
   long id = 0;  // position in (load, controller, draw, seed) order
   std::string load, controller;
   uint64_t seed = 0;
-  int draw = 0;                // 0: the nominal plant; 1..N: a perturbed plant (--mismatch)
-  nlohmann::json plant;        // the plant simulated: plant_json, SI
-  nlohmann::json plant_factors;  // the draw's factors on the nominal values
-  bool unstable = false;       // a perturbed run the engine stopped (SimulationError): no indicators
-  std::string failure;         // its message
+  int draw = 0;                     // 0: the nominal plant; 1..N: a perturbed plant (--mismatch)
+  nlohmann::json plant;             // the plant simulated: plant_json, SI
+  nlohmann::json plant_factors;     // the draw's factors on the nominal values
+  bool unstable = false;            // a perturbed run the engine stopped (SimulationError): no indicators
+  std::string failure;              // its message
   double saturated_tick_share = 0;  // control ticks in the window with a command |u_i| >= 0.999 u_max
-  nlohmann::json indicators;   // as metrics.json: vibration and actuator metrics
-  nlohmann::json reduction;    // INDICATOR: {max, rms}: 100 (1 - case / passive on the draw and seed) (%)
+  nlohmann::json indicators;        // as metrics.json: vibration and actuator metrics
+  nlohmann::json reduction;         // INDICATOR: {max, rms}: 100 (1 - case / passive on the draw and seed) (%)
 };
 
 struct BenchmarkResults {

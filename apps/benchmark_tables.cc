@@ -14,8 +14,10 @@ std::string pm(const nlohmann::json& s, int digits, bool general = false, bool s
   const double mean = s["mean"].get<double>();
   const double half = 0.5 * (s["ci95"][1].get<double>() - s["ci95"][0].get<double>());
   char b[96];
-  if (general) std::snprintf(b, sizeof b, "%.*g ± %.*g", digits, mean, 2, half);
-  else std::snprintf(b, sizeof b, sign ? "%+.*f ± %.*f" : "%.*f ± %.*f", digits, mean, digits, half);
+  if (general)
+    std::snprintf(b, sizeof b, "%.*g ± %.*g", digits, mean, 2, half);
+  else
+    std::snprintf(b, sizeof b, sign ? "%+.*f ± %.*f" : "%.*f ± %.*f", digits, mean, digits, half);
   return b;
 }
 
@@ -70,8 +72,9 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
   md += std::to_string(n) + " evaluation seeds (" + seed_range(j) + "), rail `" + set["rail"].get<std::string>() +
         "`, " + num_text(set["duration_s"].get<double>()) + " s per case, indicators over " +
         num_text(set["window_s"][0].get<double>()) + "–" + num_text(set["window_s"][1].get<double>()) + " s. ";
-  md += "On each seed every controller meets the same rail and sensor noise, and its reduction is against the "
-        "passive car on that seed.\n\n";
+  md +=
+      "On each seed every controller meets the same rail and sensor noise, and its reduction is against the "
+      "passive car on that seed.\n\n";
   const auto& prep = j["preparation"];
   md += "Preparation once per load on seed " + std::to_string(prep["seed"].get<uint64_t>()) +
         " (GA-LQR training rail " + std::to_string(prep["ga_lqr_training_rail_seed"].get<uint64_t>()) +
@@ -79,12 +82,14 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
         "), none of them an evaluation seed. LQG and GA-LQR designed, and GA-LQR and GA-SMC tuned, on the " +
         j["design_model"].get<std::string>() + " model (`--design-model`).\n\n";
   md += "Each entry: mean ± half width of the 95 % confidence interval of the mean (Student's t, n − 1 = " +
-        std::to_string(n - 1) + " degrees of freedom). The paired column is the reduction of im-smc minus that of "
+        std::to_string(n - 1) +
+        " degrees of freedom). The paired column is the reduction of im-smc minus that of "
         "the controller, seed by seed (percentage points; positive: im-smc reduces more).\n";
   for (const auto& load_j : j["loads"]) {
     const std::string load = load_j.get<std::string>();
     md += "\n## " + load + " car: reduction of the centre-of-mass acceleration against passive\n\n";
-    md += "| controller | Max (%) | RMS (%) | im-smc − controller, Max (points) | im-smc − controller, RMS (points) |\n";
+    md +=
+        "| controller | Max (%) | RMS (%) | im-smc − controller, Max (points) | im-smc − controller, RMS (points) |\n";
     md += "|---|---|---|---|---|\n";
     const std::string baseline = j["baseline"].get<std::string>();
     const auto& v = j["summary_values"][load][baseline]["acceleration"];
@@ -101,15 +106,17 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
         md += "\n![" + load + " car: acceleration reduction over the seeds](" + f + ")\n";
     if (!j.contains("mismatch_summary")) continue;
     const auto& mm = j["mismatch"];
-    md += "\n### " + load + " car, plant mismatch: acceleration RMS reduction against passive on each perturbed "
+    md += "\n### " + load +
+          " car, plant mismatch: acceleration RMS reduction against passive on each perturbed "
           "plant\n\n";
-    md += std::to_string(mm["draws"].get<int>()) + " perturbed plants (`--mismatch " +
-          mm["spec"].get<std::string>() + "`) on seed " + list_text(mm["seeds"]) +
+    md += std::to_string(mm["draws"].get<int>()) + " perturbed plants (`--mismatch " + mm["spec"].get<std::string>() +
+          "`) on seed " + list_text(mm["seeds"]) +
           "; every controller designed on the nominal plant. Median, 5th percentile and worst over the runs; an "
           "unstable run ranks below every stable one, and a statistic that falls on one reads *unstable*. "
           "Saturated: more than 1 % of the control ticks with a command within 0.1 % of the force limit.\n\n";
-    md += "| controller | median (%) | 5th percentile (%) | worst (%) | unstable (% of runs) | saturated (% of runs) "
-          "| runs |\n|---|---|---|---|---|---|---|\n";
+    md +=
+        "| controller | median (%) | 5th percentile (%) | worst (%) | unstable (% of runs) | saturated (% of runs) "
+        "| runs |\n|---|---|---|---|---|---|---|\n";
     for (const auto& c : j["controllers"]) {
       const std::string name = c.get<std::string>();
       if (!j["mismatch_summary"][load].contains(name)) continue;
@@ -122,15 +129,17 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
       if (f.rfind(load + "_", 0) == 0 && is_mismatch_figure(f))
         md += "\n![" + load + " car: acceleration RMS reduction against each perturbed parameter](" + f + ")\n";
   }
-  md += "\nEvery case: `benchmark.csv` and `benchmark.json` (`cases`); the other indicators' statistics: "
-        "`benchmark.json` (`summary`, `summary_values`, `paired_vs_im_smc`).\n";
+  md +=
+      "\nEvery case: `benchmark.csv` and `benchmark.json` (`cases`); the other indicators' statistics: "
+      "`benchmark.json` (`summary`, `summary_values`, `paired_vs_im_smc`).\n";
   return md;
 }
 
 void print_benchmark_table(const nlohmann::json& j) {
-  std::printf("\nreduction of the centre-of-mass acceleration against passive over %zu seeds (%s): mean ± 95 %% CI "
-              "half width (%%)\n",
-              j["seeds"].size(), seed_range(j).c_str());
+  std::printf(
+      "\nreduction of the centre-of-mass acceleration against passive over %zu seeds (%s): mean ± 95 %% CI "
+      "half width (%%)\n",
+      j["seeds"].size(), seed_range(j).c_str());
   for (const auto& load_j : j["loads"]) {
     const std::string load = load_j.get<std::string>();
     std::printf("  %s car\n  %-12s %16s %16s %22s %22s\n", load.c_str(), "controller", "Max (%)", "RMS (%)",
@@ -150,8 +159,8 @@ void print_benchmark_table(const nlohmann::json& j) {
               mm["draws"].get<int>(), list_text(mm["seeds"]).c_str());
   for (const auto& load_j : j["loads"]) {
     const std::string load = load_j.get<std::string>();
-    std::printf("  %s car\n  %-12s %10s %10s %10s %14s %15s %6s\n", load.c_str(), "controller", "median (%)",
-                "p5 (%)", "worst (%)", "unstable (%)", "saturated (%)", "runs");
+    std::printf("  %s car\n  %-12s %10s %10s %10s %14s %15s %6s\n", load.c_str(), "controller", "median (%)", "p5 (%)",
+                "worst (%)", "unstable (%)", "saturated (%)", "runs");
     for (const auto& c : j["controllers"]) {
       const std::string name = c.get<std::string>();
       if (!j["mismatch_summary"][load].contains(name)) continue;

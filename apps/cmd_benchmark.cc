@@ -6,8 +6,8 @@
 // on perturbed plants (apps/benchmark_mismatch.h).
 #include <algorithm>
 #include <atomic>
-#include <map>
 #include <cstdio>
+#include <map>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -35,7 +35,8 @@ struct BenchmarkArgs {
   std::string loads = "both";
   RailOptions rail;
   ControlOptions control;
-  std::string controllers = "passive,skyhook,ga-skyhook,lqg,ga-lqr,im-smc,ga-smc,im-smc-no-switching,im-smc-no-reaching,lqr-oracle";
+  std::string controllers =
+      "passive,skyhook,ga-skyhook,lqg,ga-lqr,im-smc,ga-smc,im-smc-no-switching,im-smc-no-reaching,lqr-oracle";
   std::string seeds = "1-20";
   uint64_t preparation_seed = 1000000;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -59,12 +60,13 @@ std::vector<std::string> split(const std::string& s) {
 
 // --seeds A-B: A < B, both non-negative integers
 std::vector<uint64_t> parse_seeds(const std::string& s) {
-  const std::string usage = "--seeds " + s + ": A-B with integers 0 <= A < B (at least two seeds for a spread), e.g. 1-20";
+  const std::string usage =
+      "--seeds " + s + ": A-B with integers 0 <= A < B (at least two seeds for a spread), e.g. 1-20";
   const auto dash = s.find('-');
   if (dash == std::string::npos || dash == 0 || dash + 1 == s.size()) throw InputError(usage);
   const std::string a = s.substr(0, dash), b = s.substr(dash + 1);
-  if (a.find_first_not_of("0123456789") != std::string::npos || b.find_first_not_of("0123456789") != std::string::npos ||
-      a.size() > 15 || b.size() > 15)
+  if (a.find_first_not_of("0123456789") != std::string::npos ||
+      b.find_first_not_of("0123456789") != std::string::npos || a.size() > 15 || b.size() > 15)
     throw InputError(usage);
   const uint64_t first = std::stoull(a), last = std::stoull(b);
   if (!(first < last)) throw InputError(usage);
@@ -96,9 +98,9 @@ void check_preparation_seed(uint64_t p, const std::vector<uint64_t>& seeds) {
   for (uint64_t s : {p, p + kTrainingSeedOffset, p + kIdentificationSeedOffset})
     if (s >= seeds.front() && s <= seeds.back())
       throw InputError("--preparation-seed " + std::to_string(p) + ": its seeds " + std::to_string(p) + ", " +
-                       std::to_string(p + kTrainingSeedOffset) + " and " + std::to_string(p + kIdentificationSeedOffset) +
-                       " must lie outside --seeds " + std::to_string(seeds.front()) + "-" +
-                       std::to_string(seeds.back()));
+                       std::to_string(p + kTrainingSeedOffset) + " and " +
+                       std::to_string(p + kIdentificationSeedOffset) + " must lie outside --seeds " +
+                       std::to_string(seeds.front()) + "-" + std::to_string(seeds.back()));
 }
 
 // a plant of the study: draw 0 the nominal one, 1..N perturbed
@@ -196,8 +198,7 @@ int run(const BenchmarkArgs& a) {
     throw InputError("--draws needs --mismatch KEY=W,... (the relative half-widths of the perturbed plants)");
   if (!a.mismatch.empty() && a.draws == 0)
     throw InputError("--mismatch needs --draws N (the number of perturbed plants)");
-  if (!a.mismatch_seeds.empty() && a.draws == 0)
-    throw InputError("--mismatch-seeds needs --mismatch and --draws");
+  if (!a.mismatch_seeds.empty() && a.draws == 0) throw InputError("--mismatch-seeds needs --mismatch and --draws");
   const MismatchSpec spec = a.draws > 0 ? parse_mismatch(a.mismatch) : MismatchSpec{};
   const std::vector<uint64_t> mismatch_seeds =
       a.draws > 0 ? parse_mismatch_seeds(a.mismatch_seeds, seeds) : std::vector<uint64_t>{};
@@ -230,7 +231,7 @@ int run(const BenchmarkArgs& a) {
     std::printf("elevsim benchmark: preparing the %s car (m_c %.0f kg) on seed %lu\n", load.c_str(),
                 p.engine->parameters().m_c, (unsigned long)a.preparation_seed);
     std::fflush(stdout);
-    SharedPreparation shared;  // im-smc and im-smc-map share one identification
+    SharedPreparation shared;     // im-smc and im-smc-map share one identification
     PreparationOptions defaults;  // tuned and identified on the preparation seed, no files but --skyhook-gains
     defaults.skyhook_gains_file = a.skyhook_gains;
     for (const auto& name : names) {
@@ -266,10 +267,11 @@ int run(const BenchmarkArgs& a) {
           c.load = load, c.controller = name, c.seed = s, c.draw = draw;
           r.cases.push_back(c);
         }
-  std::printf("elevsim benchmark: %zu cases (%zu loads x %zu controllers x (%zu seeds %lu-%lu + %d perturbed "
-              "plants x %zu seeds)), %d jobs\n",
-              r.cases.size(), r.loads.size(), names.size(), seeds.size(), (unsigned long)seeds.front(),
-              (unsigned long)seeds.back(), a.draws, mismatch_seeds.size(), a.jobs);
+  std::printf(
+      "elevsim benchmark: %zu cases (%zu loads x %zu controllers x (%zu seeds %lu-%lu + %d perturbed "
+      "plants x %zu seeds)), %d jobs\n",
+      r.cases.size(), r.loads.size(), names.size(), seeds.size(), (unsigned long)seeds.front(),
+      (unsigned long)seeds.back(), a.draws, mismatch_seeds.size(), a.jobs);
   std::fflush(stdout);
   run_cases(r.cases, loads, a);
   std::sort(r.cases.begin(), r.cases.end(), [](const auto& x, const auto& y) { return x.id < y.id; });
@@ -284,8 +286,9 @@ int run(const BenchmarkArgs& a) {
   out.commit();
   print_benchmark_table(j);
   std::printf("wrote %s/{benchmark.json, benchmark.csv, report.md%s}\n", a.out.c_str(),
-              figures.empty() ? "" : (a.draws > 0 ? ", <load>_acceleration_reduction.png, <load>_mismatch.png"
-                                                   : ", <load>_acceleration_reduction.png"));
+              figures.empty() ? ""
+                              : (a.draws > 0 ? ", <load>_acceleration_reduction.png, <load>_mismatch.png"
+                                             : ", <load>_acceleration_reduction.png"));
   return 0;
 }
 
@@ -294,9 +297,10 @@ int run(const BenchmarkArgs& a) {
 Command add_benchmark_command(CLI::App& app) {
   auto a = std::make_shared<BenchmarkArgs>();
   CLI::App* sub = app.add_subcommand(
-      "benchmark", "every controller on the same evaluation seeds, light and heavy car; mean, std and 95 % CI over "
-                   "the seeds of each reduction against passive, and paired differences against im-smc; writes "
-                   "DIR/benchmark.json, benchmark.csv, report.md and PNG figures");
+      "benchmark",
+      "every controller on the same evaluation seeds, light and heavy car; mean, std and 95 % CI over "
+      "the seeds of each reduction against passive, and paired differences against im-smc; writes "
+      "DIR/benchmark.json, benchmark.csv, report.md and PNG figures");
   sub->add_option("--load", a->loads, "light, heavy or both")
       ->check(CLI::IsMember({"light", "heavy", "both"}))
       ->capture_default_str();
@@ -310,8 +314,8 @@ Command add_benchmark_command(CLI::App& app) {
   add_trip_option(*sub, a->trip);
   a->control.sensors = "typical";  // the benchmark's sensors: datasheet classes (docs/control.md "Sensor sets")
   add_control_options(*sub, a->control);
-  sub->add_option("--controllers", a->controllers, "comma-separated controllers (passive is always in); " +
-                                                       controller_help())
+  sub->add_option("--controllers", a->controllers,
+                  "comma-separated controllers (passive is always in); " + controller_help())
       ->capture_default_str();
   sub->add_option("--seeds", a->seeds, "evaluation seeds A-B (rail and sensor noise), A < B")->capture_default_str();
   sub->add_option("--preparation-seed", a->preparation_seed,
@@ -326,7 +330,9 @@ Command add_benchmark_command(CLI::App& app) {
   sub->add_option("--jobs", a->jobs, "parallel cases (default: the number of hardware threads)")
       ->check(whole_within(1, 4096))
       ->capture_default_str();
-  sub->add_option("--duration", a->duration_s, "simulated time per case (s)")->check(positive("s"))->capture_default_str();
+  sub->add_option("--duration", a->duration_s, "simulated time per case (s)")
+      ->check(positive("s"))
+      ->capture_default_str();
   sub->add_option("--warmup", a->warmup_s, "start of each record left out of the indicators (s)")
       ->check(non_negative("s"))
       ->capture_default_str();

@@ -13,8 +13,8 @@
 #include "analysis/vibration_metrics.h"
 #include "analysis/welch_psd.h"
 #include "apps/commands.h"
-#include "apps/flag_checks.h"
 #include "apps/common_options.h"
+#include "apps/flag_checks.h"
 #include "apps/progress_bar.h"
 #include "cases/case_pipeline.h"
 
@@ -23,7 +23,8 @@ namespace elevsim {
 namespace {
 
 struct CompareArgs {
-  CaseDescription description;  // every case's car, rail, control, preparation and duration; the load and controller vary
+  CaseDescription
+      description;  // every case's car, rail, control, preparation and duration; the load and controller vary
   std::string loads = "both";
   std::string controllers = "passive,ga-lqr,im-smc";
   std::string out = "elevsim-compare";
@@ -47,7 +48,8 @@ struct ComparedCase {
   nlohmann::json row;
 };
 
-void print_table(const std::string& load, const std::vector<ComparedCase>& cases, const nlohmann::json& red, int number) {
+void print_table(const std::string& load, const std::vector<ComparedCase>& cases, const nlohmann::json& red,
+                 int number) {
   std::printf("\nTable %d: %s car, indicators at the centre of mass (value and reduction against passive)\n", number,
               load.c_str());
   std::printf("  %-32s %-5s", "indicator", "");
@@ -78,10 +80,20 @@ void plot_indicators(const std::string& load, const std::vector<ComparedCase>& c
                      OutputFolder& out, bool& warned) {
   for (const auto& src : metric_sources()) {
     if (std::string(src.key) == "floor_acceleration") continue;
-    Panel time{std::string(src.key) + ", " + load + " car", "t (s)", std::string(src.column) + " (" + src.unit + ")",
-               false, false, std::make_pair(mo.warmup_s, mo.warmup_s + 5.0), {}};
-    Panel freq{std::string(src.key) + " PSD (Welch, steady window)", "f (Hz)",
-               "PSD ((" + std::string(src.unit) + ")^2/Hz)", false, true, std::make_pair(0.0, 40.0), {}};
+    Panel time{std::string(src.key) + ", " + load + " car",
+               "t (s)",
+               std::string(src.column) + " (" + src.unit + ")",
+               false,
+               false,
+               std::make_pair(mo.warmup_s, mo.warmup_s + 5.0),
+               {}};
+    Panel freq{std::string(src.key) + " PSD (Welch, steady window)",
+               "f (Hz)",
+               "PSD ((" + std::string(src.unit) + ")^2/Hz)",
+               false,
+               true,
+               std::make_pair(0.0, 40.0),
+               {}};
     for (const auto& c : cases) {
       const auto& t = c.ts.column("t");
       const auto& y = c.ts.column(src.column);
@@ -101,12 +113,15 @@ void plot_indicators(const std::string& load, const std::vector<ComparedCase>& c
 int run(const CompareArgs& a) {
   const CaseDescription& base = a.description;  // what every case shares
   std::vector<std::string> loads;
-  if (a.loads == "both") loads = {"light", "heavy"};
-  else loads = {a.loads};
+  if (a.loads == "both")
+    loads = {"light", "heavy"};
+  else
+    loads = {a.loads};
   std::vector<std::string> names = split(a.controllers);
   if (names.empty()) throw InputError("--controllers: name at least one controller");
   for (const auto& n : names)
-    if (!is_controller(n)) throw InputError("--controllers: unknown controller '" + n + "' (see elevsim compare --help)");
+    if (!is_controller(n))
+      throw InputError("--controllers: unknown controller '" + n + "' (see elevsim compare --help)");
   std::vector<std::string> unique;
   for (const auto& n : names)
     if (std::find(unique.begin(), unique.end(), n) == unique.end()) unique.push_back(n);
@@ -141,8 +156,7 @@ int run(const CompareArgs& a) {
       const CaseResult r = run_case(engine, d, progress_bar_hooks(load + " car, " + name), &shared);
       ComparedCase c{name, r.timeseries, {}};
       const nlohmann::json& m = r.indicators;
-      c.row = {{"load", load}, {"controller", name}, {"sensors", r.sensors_used},
-               {"reference_only", r.reference_only}};
+      c.row = {{"load", load}, {"controller", name}, {"sensors", r.sensors_used}, {"reference_only", r.reference_only}};
       for (const char* k : kIndicators) c.row[k] = m[k];
       c.row["floor_acceleration"] = m["floor_acceleration"];
       c.row["ride_quality"] = m["ride_quality"];
@@ -189,8 +203,12 @@ int run(const CompareArgs& a) {
   if (base.rail.trip) j["trip"] = trip_settings_json(*base.rail.trip);
   j["window_s"] = {base.warmup_s, base.duration_s};
   j["control"] = control_settings;
-  j["units"] = {{"acceleration", "m/s^2"}, {"displacement", "m"}, {"angle", "rad"},
-                {"angular_acceleration", "rad/s^2"}, {"fp", "unit^2/Hz (PSD peak)"}, {"force", "N"},
+  j["units"] = {{"acceleration", "m/s^2"},
+                {"displacement", "m"},
+                {"angle", "rad"},
+                {"angular_acceleration", "rad/s^2"},
+                {"fp", "unit^2/Hz (PSD peak)"},
+                {"force", "N"},
                 {"power_w", "W, mean of sum |u_i v_i| over the window"}};
   write_file_atomically(out.staged("comparison.json"), j.dump(2) + "\n");
   out.commit();
@@ -203,8 +221,9 @@ int run(const CompareArgs& a) {
 Command add_compare_command(CLI::App& app) {
   auto a = std::make_shared<CompareArgs>();
   CLI::App* sub = app.add_subcommand(
-      "compare", "passive, GA-LQR, IM-SMC (and the lqr-oracle reference) on the same rail, light and heavy car; "
-                 "writes DIR/comparison.json and PNG figures, prints Tables 3-5");
+      "compare",
+      "passive, GA-LQR, IM-SMC (and the lqr-oracle reference) on the same rail, light and heavy car; "
+      "writes DIR/comparison.json and PNG figures, prints Tables 3-5");
   sub->add_option("--load", a->loads, "light, heavy or both")
       ->check(CLI::IsMember({"light", "heavy", "both"}))
       ->capture_default_str();
@@ -214,13 +233,19 @@ Command add_compare_command(CLI::App& app) {
   add_rail_options(*sub, a->description.rail);
   add_trip_option(*sub, a->trip);
   add_control_options(*sub, a->description.control);
-  sub->add_option("--controllers", a->controllers, "comma-separated controllers (passive and lqr-oracle are always in); " + controller_help())
+  sub->add_option("--controllers", a->controllers,
+                  "comma-separated controllers (passive and lqr-oracle are always in); " + controller_help())
       ->capture_default_str();
-  sub->add_option("--duration", a->description.duration_s, "simulated time per case (s)")->check(positive("s"))->capture_default_str();
-  sub->add_option("--warmup", a->description.warmup_s, "start of each record left out of the indicators (s)")->capture_default_str();
-  sub->add_option("--identified", a->description.preparation.identified_file, "im-smc and the controllers on --design-model identified: identified_model.json (one load)")
+  sub->add_option("--duration", a->description.duration_s, "simulated time per case (s)")
+      ->check(positive("s"))
+      ->capture_default_str();
+  sub->add_option("--warmup", a->description.warmup_s, "start of each record left out of the indicators (s)")
+      ->capture_default_str();
+  sub->add_option("--identified", a->description.preparation.identified_file,
+                  "im-smc and the controllers on --design-model identified: identified_model.json (one load)")
       ->check(CLI::ExistingFile);
-  sub->add_option("--weights", a->description.preparation.weights_file, "ga-lqr: LQR weights file")->check(CLI::ExistingFile);
+  sub->add_option("--weights", a->description.preparation.weights_file, "ga-lqr: LQR weights file")
+      ->check(CLI::ExistingFile);
   sub->add_option("--smc-parameters", a->description.preparation.smc_parameters_file, "ga-smc: IM-SMC parameters file")
       ->check(CLI::ExistingFile);
   sub->add_option("--skyhook-gains", a->description.preparation.skyhook_gains_file,

@@ -7,8 +7,8 @@
 #include "analysis/gnuplot.h"
 #include "analysis/input_error.h"
 #include "apps/commands.h"
-#include "apps/flag_checks.h"
 #include "apps/common_options.h"
+#include "apps/flag_checks.h"
 #include "apps/progress_bar.h"
 #include "plugin/crosscheck.h"
 
@@ -29,8 +29,12 @@ void plot(const CrosscheckResult& r, OutputFolder& out) {
   std::vector<double> diff(t.size());
   for (size_t k = 0; k < t.size(); ++k) diff[k] = r.response.columns[1][k] - r.response.columns[2][k];
   const bool drawn = plot_png(
-      {{"car acceleration at the COM: engine (MuJoCo) and analytic model, same rail", "t (s)", "a_com (m/s^2)",
-        false, false, std::nullopt,
+      {{"car acceleration at the COM: engine (MuJoCo) and analytic model, same rail",
+        "t (s)",
+        "a_com (m/s^2)",
+        false,
+        false,
+        std::nullopt,
         {{"engine", t, r.response.column("a_engine")}, {"analytic", t, r.response.column("a_analytic")}}},
        {"difference engine - analytic", "t (s)", "m/s^2", false, false, std::nullopt, {{"difference", t, diff}}}},
       out.staged("crosscheck_response.png"));
@@ -45,8 +49,17 @@ void plot(const CrosscheckResult& r, OutputFolder& out) {
   }
   const auto& tl = r.large.column("t");
   plot_png({{"where the linear model departs from the engine (small-angle and spring-geometry nonlinearity)",
-             "max |theta| (rad)", "acceleration NRMSE", true, true, std::nullopt, {{"NRMSE", th, e, "linespoints"}}},
-            {"largest amplitude: car acceleration, first 3 s", "t (s)", "a_com (m/s^2)", false, false,
+             "max |theta| (rad)",
+             "acceleration NRMSE",
+             true,
+             true,
+             std::nullopt,
+             {{"NRMSE", th, e, "linespoints"}}},
+            {"largest amplitude: car acceleration, first 3 s",
+             "t (s)",
+             "a_com (m/s^2)",
+             false,
+             false,
              std::make_pair(0.0, 3.0),
              {{"engine", tl, r.large.column("a_engine")}, {"analytic", tl, r.large.column("a_analytic")}}}},
            out.staged("crosscheck_amplitude.png"));
@@ -65,8 +78,8 @@ int run(const CrosscheckArgs& a) {
   opt.duration_s = a.duration_s;
   const CrosscheckResult r = run_crosscheck(engine, *rail, opt);
 
-  std::printf("elevsim crosscheck: %s car (m_c %.0f kg, I_c %.0f kg m^2), timestep %g s, %s\n",
-              a.car.load.load.c_str(), engine.parameters().m_c, engine.parameters().I_c, engine.timestep(),
+  std::printf("elevsim crosscheck: %s car (m_c %.0f kg, I_c %.0f kg m^2), timestep %g s, %s\n", a.car.load.load.c_str(),
+              engine.parameters().m_c, engine.parameters().I_c, engine.timestep(),
               engine.model()->opt.integrator == mjINT_RK4 ? "RK4" : "Euler");
   std::printf("  %-5s %12s %10s %12s %10s %9s %9s\n", "mode", "analytic_hz", "zeta", "engine_hz", "zeta", "df %",
               "dzeta %");
@@ -91,8 +104,10 @@ int run(const CrosscheckArgs& a) {
     write_file_atomically(out->staged("crosscheck_response.csv"), to_csv(r.response));
     plot(r, *out);
     out->commit();
-    std::printf("wrote %s/{crosscheck.json, crosscheck_response.csv, crosscheck_response.png, "
-                "crosscheck_amplitude.png}\n", a.out.c_str());
+    std::printf(
+        "wrote %s/{crosscheck.json, crosscheck_response.csv, crosscheck_response.png, "
+        "crosscheck_amplitude.png}\n",
+        a.out.c_str());
   }
   if (!a.json.empty()) write_file_atomically(a.json, j.dump(2) + "\n");  // last: nothing can fail after it
   return 0;
@@ -102,10 +117,11 @@ int run(const CrosscheckArgs& a) {
 
 Command add_crosscheck_command(CLI::App& app) {
   auto a = std::make_shared<CrosscheckArgs>();
-  CLI::App* sub = app.add_subcommand(
-      "crosscheck", "compare the analytic 6-DOF model with the engine model: natural frequencies and damping "
-                    "ratios (engine: mjd_transitionFD), car acceleration under the same rail, and an amplitude "
-                    "study of where the linear model departs from the engine");
+  CLI::App* sub =
+      app.add_subcommand("crosscheck",
+                         "compare the analytic 6-DOF model with the engine model: natural frequencies and damping "
+                         "ratios (engine: mjd_transitionFD), car acceleration under the same rail, and an amplitude "
+                         "study of where the linear model departs from the engine");
   add_car_options(*sub, a->car);
   add_rail_options(*sub, a->rail);
   sub->add_option("--duration", a->duration_s, "time response length (s)")->check(positive("s"))->capture_default_str();

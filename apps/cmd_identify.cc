@@ -12,8 +12,8 @@
 #include "analysis/indicators.h"
 #include "analysis/input_error.h"
 #include "apps/commands.h"
-#include "apps/flag_checks.h"
 #include "apps/common_options.h"
+#include "apps/flag_checks.h"
 #include "apps/progress_bar.h"
 #include "cases/controller_files.h"
 #include "controllers/actuator_model_completion.h"
@@ -40,7 +40,7 @@ struct IdentifyArgs {
   std::string out = "elevsim-identify";
   // recorded data instead of the engine
   std::string data, data_outputs, time_column;
-  double sample_time_s = 0;  // --sample-time: a record without a time column (0: not given)
+  double sample_time_s = 0;   // --sample-time: a record without a time column (0: not given)
   bool dt_given = false;      // --dt on the command line (with --data: decimate to it)
   bool inputs_given = false;  // --inputs on the command line
   double holdout = 0.3;
@@ -54,11 +54,10 @@ struct Records {
   nlohmann::json validation;
   std::string describe;
   double car_mass_kg = 0, car_inertia_kgm2 = 0;  // the engine car's (0 for recorded data)
-  std::optional<CarParameters> car;     // the engine car's (the analytic structure for parked and moving)
-  double record_sample_time_s = 0.001;  // the samples each identification sample averages (s)
-  int decimation = 1;                   // how many of them (1: point samples of a record)
+  std::optional<CarParameters> car;              // the engine car's (the analytic structure for parked and moving)
+  double record_sample_time_s = 0.001;           // the samples each identification sample averages (s)
+  int decimation = 1;                            // how many of them (1: point samples of a record)
 };
-
 
 nlohmann::json fits(const Eigen::VectorXd& f, const std::vector<std::string>& names) {
   nlohmann::json j;
@@ -78,8 +77,10 @@ Records engine_records(IdentifyArgs& a, ProgressBar& bar) {
   const ExperimentEntry& ex = experiment_entry(a.exp.experiment);
   if (!ex.rail_measured) {
     if (a.inputs_given && a.inputs != "u")
-      throw InputError("--inputs " + a.inputs + ": the " + ex.name + " experiment's inputs are the forces u alone "
-                       "(the rail is " + (ex.rail_moves ? "not measured" : "still") + ")");
+      throw InputError("--inputs " + a.inputs + ": the " + ex.name +
+                       " experiment's inputs are the forces u alone "
+                       "(the rail is " +
+                       (ex.rail_moves ? "not measured" : "still") + ")");
     a.inputs = "u";
   }
   if (a.inputs != "u,xr" && a.inputs != "xr,u" && a.inputs != "u" && a.inputs != "xr")
@@ -91,9 +92,11 @@ Records engine_records(IdentifyArgs& a, ProgressBar& bar) {
   if (!(a.warmup_s >= 0 && a.warmup_s + 5 < a.validation_duration_s))
     throw InputError("--validation-duration must exceed --warmup by at least 5 s");
 
-  std::printf("elevsim identify: %s car, %s experiment, %s excitation %.0f N, %g s at dt %g s, inputs %s, sensor "
-              "noise x%g\n", a.car.load.load.c_str(), ex.name, a.exp.excite.c_str(), a.exp.amplitude_n,
-              a.exp.duration_s, a.exp.dt, a.inputs.c_str(), a.exp.noise_scale);
+  std::printf(
+      "elevsim identify: %s car, %s experiment, %s excitation %.0f N, %g s at dt %g s, inputs %s, sensor "
+      "noise x%g\n",
+      a.car.load.load.c_str(), ex.name, a.exp.excite.c_str(), a.exp.amplitude_n, a.exp.duration_s, a.exp.dt,
+      a.inputs.c_str(), a.exp.noise_scale);
   Records r;
   r.car = engine.parameters();
   r.car_mass_kg = engine.parameters().m_c;
@@ -158,15 +161,19 @@ TimeBase time_base(const IdentifyArgs& a, const Table& t) {
   b.m = whole_multiple(a.exp.dt, b.ts);
   char msg[400];
   if (a.exp.dt < b.ts * (1 - kWholeMultipleTolerance)) {
-    std::snprintf(msg, sizeof msg, "--dt %g s is shorter than the sample time of %s, %.9g s (%s): --dt decimates, "
-                  "it does not set the sample time%s", a.exp.dt, a.data.c_str(), b.ts, b.source.c_str(),
+    std::snprintf(msg, sizeof msg,
+                  "--dt %g s is shorter than the sample time of %s, %.9g s (%s): --dt decimates, "
+                  "it does not set the sample time%s",
+                  a.exp.dt, a.data.c_str(), b.ts, b.source.c_str(),
                   a.sample_time_s > 0 ? "" : " (a record without a time column takes --sample-time)");
     throw InputError(msg);
   }
   if (b.m == 0) {
-    std::snprintf(msg, sizeof msg, "--dt %g s is not a whole multiple of the sample time of %s, %.9g s (%s; "
-                  "nearest: %.9g or %.9g s)", a.exp.dt, a.data.c_str(), b.ts, b.source.c_str(),
-                  std::floor(a.exp.dt / b.ts) * b.ts, std::ceil(a.exp.dt / b.ts) * b.ts);
+    std::snprintf(msg, sizeof msg,
+                  "--dt %g s is not a whole multiple of the sample time of %s, %.9g s (%s; "
+                  "nearest: %.9g or %.9g s)",
+                  a.exp.dt, a.data.c_str(), b.ts, b.source.c_str(), std::floor(a.exp.dt / b.ts) * b.ts,
+                  std::ceil(a.exp.dt / b.ts) * b.ts);
     throw InputError(msg);
   }
   return b;
@@ -176,8 +183,9 @@ TimeBase time_base(const IdentifyArgs& a, const Table& t) {
 // identified model runs free over the whole record and is scored on the holdout
 Records data_records(const IdentifyArgs& a) {
   if (a.experiment != IdentifyArgs{}.experiment)
-    throw InputError("--experiment is for the engine experiment; a record's inputs and outputs are its columns "
-                     "(--inputs, --outputs)");
+    throw InputError(
+        "--experiment is for the engine experiment; a record's inputs and outputs are its columns "
+        "(--inputs, --outputs)");
   if (!a.inputs_given || a.data_outputs.empty())
     throw InputError("--data needs --inputs COLS and --outputs COLS (comma-separated column names)");
   if (!(a.holdout > 0 && a.holdout < 1)) throw InputError("--holdout must be in (0, 1)");
@@ -219,8 +227,12 @@ Records data_records(const IdentifyArgs& a) {
   r.eval_from = r.table1_from = split;
   r.record_sample_time_s = tb.ts;
   r.decimation = tb.m;
-  r.validation = {{"data", a.data}, {"holdout", a.holdout}, {"validation_from_s", split * dt},
-                  {"samples_total", n}, {"record_samples", t.rows()}, {"record_sample_time_s", tb.ts},
+  r.validation = {{"data", a.data},
+                  {"holdout", a.holdout},
+                  {"validation_from_s", split * dt},
+                  {"samples_total", n},
+                  {"record_samples", t.rows()},
+                  {"record_sample_time_s", tb.ts},
                   {"record_sample_time_from", tb.source},
                   {"decimation", {{"factor", tb.m}, {"method", tb.m > 1 ? "block_mean" : "none"}}}};
   r.describe = "the last " + std::to_string(static_cast<int>(std::lround(100 * a.holdout))) + "% of " + a.data;
@@ -266,7 +278,8 @@ int run(IdentifyArgs a) {
   if (a.p == "auto") {
     double best = -1e300;
     for (int q = p_min; q <= std::max(p_min, 10); ++q) {
-      const Eigen::VectorXd f = fit_percent(from_row(valid.Y, rec.eval_from), from_row(baseline(q).simulate(valid.F), rec.eval_from));
+      const Eigen::VectorXd f =
+          fit_percent(from_row(valid.Y, rec.eval_from), from_row(baseline(q).simulate(valid.F), rec.eval_from));
       const double score = f.allFinite() ? f.mean() : -1e300;
       if (score > best) {
         best = score;
@@ -279,8 +292,9 @@ int run(IdentifyArgs a) {
     } catch (...) {
       throw InputError("--p: an integer or auto");
     }
-    if (p < p_min) throw InputError("--p must be at least " + std::to_string(p_min) + " (p * outputs >= model order " +
-                                    std::to_string(n) + ")");
+    if (p < p_min)
+      throw InputError("--p must be at least " + std::to_string(p_min) + " (p * outputs >= model order " +
+                       std::to_string(n) + ")");
   }
   const HankelToeplitzModel ls = baseline(p);
   const HankelToeplitzModel lifted = HankelToeplitzModel::from_state_space(real.model, p);
@@ -299,8 +313,10 @@ int run(IdentifyArgs a) {
     try {
       completed = complete_for_im_smc(real.model, train.output_names, *rec.car);
     } catch (const std::exception& e) {
-      throw InputError(std::string("--experiment ") + ex.name + ": the identified model cannot be completed for "
-                       "im-smc: " + e.what());
+      throw InputError(std::string("--experiment ") + ex.name +
+                       ": the identified model cannot be completed for "
+                       "im-smc: " +
+                       e.what());
     }
     Eigen::MatrixXd Fc(valid.F.rows(), 8), Yc(valid.Y.rows(), ny + 1);
     Fc << valid.F, valid.rail_unmeasured;
@@ -320,10 +336,14 @@ int run(IdentifyArgs a) {
   bar.update(1.0);
 
   nlohmann::json j;
-  j["experiment"] = {{"name", ex.name}, {"description", a.data.empty() ? ex.help : "a record (--data)"},
-                     {"inputs", train.input_names}, {"outputs", train.output_names},
-                     {"rail", !a.data.empty() ? "as recorded" : ex.rail_measured ? "measured input"
-                                                : ex.rail_moves ? "unmeasured input" : "still"}};
+  j["experiment"] = {{"name", ex.name},
+                     {"description", a.data.empty() ? ex.help : "a record (--data)"},
+                     {"inputs", train.input_names},
+                     {"outputs", train.output_names},
+                     {"rail", !a.data.empty()    ? "as recorded"
+                              : ex.rail_measured ? "measured input"
+                              : ex.rail_moves    ? "unmeasured input"
+                                                 : "still"}};
   j["p"] = p;
   j["inputs"] = train.input_names;
   j["outputs"] = train.output_names;
@@ -331,16 +351,17 @@ int run(IdentifyArgs a) {
   j["samples"] = train.F.rows();
   j["dt_s"] = train.dt;
   j["model_order"] = n;
-  j["singular_values"] = std::vector<double>(real.singular_values.data(),
-                                             real.singular_values.data() + std::min<long>(20, real.singular_values.size()));
+  j["singular_values"] = std::vector<double>(
+      real.singular_values.data(), real.singular_values.data() + std::min<long>(20, real.singular_values.size()));
   j["reflected_poles"] = real.reflected_poles;
   const std::vector<Mode> modes = discrete_modes(real.model.A, train.dt);
   for (const Mode& m : modes) j["modes"].push_back({{"frequency_hz", m.frequency_hz}, {"zeta", m.zeta}});
   j["fit_percent"] = fits(fit_sub, train.output_names);
   j["fit_percent_eq15_baseline"] = fits(fit_ls, train.output_names);
   j["eq15_free_run_spectral_radius"] = ls.free_run_radius();
-  j["method"] = "PO-MOESP subspace (A, C) + output-error least squares (B, D, x0), lifted to the Hankel-Toeplitz "
-                "model at p; baseline: Eq. (15) least squares of the lifted model";
+  j["method"] =
+      "PO-MOESP subspace (A, C) + output-error least squares (B, D, x0), lifted to the Hankel-Toeplitz "
+      "model at p; baseline: Eq. (15) least squares of the lifted model";
   j["validation"] = rec.validation;
   j["table1_column"] = train.output_names[ia];
   j["table1"] = {{"measured", to_json(measured)}, {"identified", to_json(identified)}};
@@ -349,8 +370,9 @@ int run(IdentifyArgs a) {
         {"outputs", completed->outputs},
         {"inputs", {"u1", "u2", "u3", "u4", "xr1", "xr2", "xr3", "xr4"}},
         {"x_c", "the analytic model's x_c row mapped by T (C_x T = e_xc, least squares)"},
-        {"rail_columns", "the analytic model's rail path mapped by the T that takes its actuator path onto the "
-                         "identified one (B_r = T Ba_r)"},
+        {"rail_columns",
+         "the analytic model's rail path mapped by the T that takes its actuator path onto the "
+         "identified one (B_r = T Ba_r)"},
         {"rail_map_residual", completed->rail_map_residual},
         {"x_c_direct_residual", completed->x_c_direct_residual},
         {"fit_percent_with_true_rail", fits(fit_completed, completed->outputs)}};
@@ -375,14 +397,17 @@ int run(IdentifyArgs a) {
     model["car_mass_kg"] = rec.car_mass_kg;  // the car the model describes (for --adapt)
     model["car_inertia_kgm2"] = rec.car_inertia_kgm2;
   }
-  model["state_space"] = {{"A", matrix_json(written.A)}, {"B", matrix_json(written.B)}, {"C", matrix_json(written.C)},
+  model["state_space"] = {{"A", matrix_json(written.A)},
+                          {"B", matrix_json(written.B)},
+                          {"C", matrix_json(written.C)},
                           {"D", matrix_json(written.D)}};
   if (completed)
-    model["identified_state_space"] = {{"inputs", train.input_names}, {"outputs", train.output_names},
+    model["identified_state_space"] = {{"inputs", train.input_names},    {"outputs", train.output_names},
                                        {"A", matrix_json(real.model.A)}, {"B", matrix_json(real.model.B)},
                                        {"C", matrix_json(real.model.C)}, {"D", matrix_json(real.model.D)}};
   const HankelToeplitzModel written_lifted = completed ? HankelToeplitzModel::from_state_space(written, p) : lifted;
-  model["hankel_toeplitz"] = {{"Theta", matrix_json(written_lifted.Theta())}, {"Xi", matrix_json(written_lifted.Xi())},
+  model["hankel_toeplitz"] = {{"Theta", matrix_json(written_lifted.Theta())},
+                              {"Xi", matrix_json(written_lifted.Xi())},
                               {"Dp", matrix_json(written_lifted.Dp())}};
 
   write_file_atomically(out.staged("identification.json"), j.dump(2) + "\n");
@@ -391,13 +416,22 @@ int run(IdentifyArgs a) {
   for (size_t k = 0; k < t.size(); ++k) t[k] = k * valid.dt;
   const Spectrum sm = welch_psd(col(valid.Y, ia, first), 1 / valid.dt, wo);
   const Spectrum si = welch_psd(col(y_sub, ia, first), 1 / valid.dt, wo);
-  const bool drawn = plot_png(
-      {{train.output_names[ia] + " on " + rec.describe + ": measured and identified model, free run", "t (s)",
-        train.output_names[ia], false, false, std::make_pair(first * valid.dt, first * valid.dt + 5.0),
-        {{"measured", t, col(valid.Y, ia)}, {"identified", t, col(y_sub, ia), "lines dt 2"}}},
-       {"frequency domain (Welch PSD)", "f (Hz)", "PSD of " + train.output_names[ia] + " (unit^2/Hz)", false, true, std::make_pair(0.0, 40.0),
-        {{"measured", sm.f_hz, sm.psd}, {"identified", si.f_hz, si.psd, "lines dt 2"}}}},
-      out.staged("fig4_acceleration.png"));
+  const bool drawn =
+      plot_png({{train.output_names[ia] + " on " + rec.describe + ": measured and identified model, free run",
+                 "t (s)",
+                 train.output_names[ia],
+                 false,
+                 false,
+                 std::make_pair(first * valid.dt, first * valid.dt + 5.0),
+                 {{"measured", t, col(valid.Y, ia)}, {"identified", t, col(y_sub, ia), "lines dt 2"}}},
+                {"frequency domain (Welch PSD)",
+                 "f (Hz)",
+                 "PSD of " + train.output_names[ia] + " (unit^2/Hz)",
+                 false,
+                 true,
+                 std::make_pair(0.0, 40.0),
+                 {{"measured", sm.f_hz, sm.psd}, {"identified", si.f_hz, si.psd, "lines dt 2"}}}},
+               out.staged("fig4_acceleration.png"));
   if (!drawn) std::cerr << "elevsim: gnuplot not found: PNG figure skipped\n";
   out.commit();
 
@@ -411,8 +445,10 @@ int run(IdentifyArgs a) {
   for (int o = 0; o < ny; ++o)
     std::printf("  %-12s %12.2f %14.2f\n", train.output_names[o].c_str(), fit_sub(o), fit_ls(o));
   if (completed) {
-    std::printf("  completed for im-smc (x_c and the rail columns from the analytic structure; T's residual %.3g), "
-                "fit with the true rail and x_c, %%:", completed->rail_map_residual);
+    std::printf(
+        "  completed for im-smc (x_c and the rail columns from the analytic structure; T's residual %.3g), "
+        "fit with the true rail and x_c, %%:",
+        completed->rail_map_residual);
     for (size_t o = 0; o < completed->outputs.size(); ++o)
       std::printf(" %s %.2f", completed->outputs[o].c_str(), fit_completed(o));
     std::printf("\n");
@@ -430,17 +466,22 @@ int run(IdentifyArgs a) {
 
 Command add_identify_command(CLI::App& app) {
   auto a = std::make_shared<IdentifyArgs>();
-  CLI::App* sub = app.add_subcommand(
-      "identify", "identify the Hankel-Toeplitz model of the car from an excitation experiment on the engine "
-                  "model (guide-shoe actuators + rail), validated by a free run on a fresh experiment");
+  CLI::App* sub =
+      app.add_subcommand("identify",
+                         "identify the Hankel-Toeplitz model of the car from an excitation experiment on the engine "
+                         "model (guide-shoe actuators + rail), validated by a free run on a fresh experiment");
   add_car_options(*sub, a->car);
   add_rail_options(*sub, a->rail);
-  sub->add_option("--experiment", a->experiment, "the experiment: " + experiment_names() + ". exact: inputs u and "
-                  "the exact rail xr, outputs with x_c; parked: the car at a landing, inputs u, outputs theta, a_com, "
-                  "theta_ddot (what a car measures); moving: the same while the car travels, the rail unmeasured")
+  sub->add_option(
+         "--experiment", a->experiment,
+         "the experiment: " + experiment_names() +
+             ". exact: inputs u and "
+             "the exact rail xr, outputs with x_c; parked: the car at a landing, inputs u, outputs theta, a_com, "
+             "theta_ddot (what a car measures); moving: the same while the car travels, the rail unmeasured")
       ->capture_default_str();
-  sub->add_option("--excite", a->exp.excite, "actuator excitation: prbs (+-amplitude, 20 ms holds) or multisine "
-                                             "(0.2-40 Hz)")
+  sub->add_option("--excite", a->exp.excite,
+                  "actuator excitation: prbs (+-amplitude, 20 ms holds) or multisine "
+                  "(0.2-40 Hz)")
       ->check(CLI::IsMember({"prbs", "multisine"}))
       ->capture_default_str();
   sub->add_option("--amplitude", a->exp.amplitude_n, "excitation amplitude per actuator (N), inside the force limit")
@@ -448,43 +489,53 @@ Command add_identify_command(CLI::App& app) {
   sub->add_option("--duration", a->exp.duration_s, "identification experiment length (s)")
       ->check(positive("s"))
       ->capture_default_str();
-  sub->add_option("--dt", a->exp.dt, "identification sample time (s), a multiple of 0.001; with --data: a whole "
-                                     "multiple of the record's sample time, reached by block means (default there: "
-                                     "the record's own)")
+  sub->add_option("--dt", a->exp.dt,
+                  "identification sample time (s), a multiple of 0.001; with --data: a whole "
+                  "multiple of the record's sample time, reached by block means (default there: "
+                  "the record's own)")
       ->each([a](const std::string&) { a->dt_given = true; })
       ->capture_default_str();
-  sub->add_option("--p", a->p, "horizon p of the Hankel-Toeplitz model (samples), or auto (best validation fit "
-                               "of the Eq. 15 baseline)")
+  sub->add_option("--p", a->p,
+                  "horizon p of the Hankel-Toeplitz model (samples), or auto (best validation fit "
+                  "of the Eq. 15 baseline)")
       ->capture_default_str();
   sub->add_option("--order", a->order, "model order n (0: from the singular values)")->capture_default_str();
   sub->add_flag("--gap-outputs", a->exp.gap_outputs,
                 "also identify the roller gaps gap1..gap4 (m) as outputs, as im-smc's own identification does; "
                 "--adapt on needs them (and order 12)");
   sub->add_option("--block-rows", a->block_rows, "block rows of the subspace Hankel matrices")->capture_default_str();
-  sub->add_option("--inputs", a->inputs, "model inputs: u,xr (actuator forces N and rail displacements m), u, or xr; "
-                                         "with --data: the input columns, comma-separated")
+  sub->add_option("--inputs", a->inputs,
+                  "model inputs: u,xr (actuator forces N and rail displacements m), u, or xr; "
+                  "with --data: the input columns, comma-separated")
       ->each([a](const std::string&) { a->inputs_given = true; })
       ->capture_default_str();
-  sub->add_option("--data", a->data, "identify from a recorded CSV instead of the engine (header row of column "
-                                     "names; time in the first column unless --time names it; --sample-time for a record "
-                                     "without one)");
+  sub->add_option("--data", a->data,
+                  "identify from a recorded CSV instead of the engine (header row of column "
+                  "names; time in the first column unless --time names it; --sample-time for a record "
+                  "without one)");
   sub->add_option("--outputs", a->data_outputs, "with --data: the output columns, comma-separated");
   char uniform[160];
-  std::snprintf(uniform, sizeof uniform, "with --data: the time column (s), strictly increasing, every step within "
-                "%g%% of the first", 100 * kUniformStepTolerance);
+  std::snprintf(uniform, sizeof uniform,
+                "with --data: the time column (s), strictly increasing, every step within "
+                "%g%% of the first",
+                100 * kUniformStepTolerance);
   sub->add_option("--time", a->time_column, uniform);
-  sub->add_option("--sample-time", a->sample_time_s, "with --data: the sample time (s) of a record without a time "
-                                                     "column (every column is then data)")
+  sub->add_option("--sample-time", a->sample_time_s,
+                  "with --data: the sample time (s) of a record without a time "
+                  "column (every column is then data)")
       ->check(positive("s"));
   sub->add_option("--holdout", a->holdout, "with --data: the last fraction of the record kept for validation")
       ->capture_default_str();
-  sub->add_option("--noise-scale", a->exp.noise_scale, "sensor noise, times the documented RMS (x_c 1e-6 m, "
-                                                       "theta 1e-6 rad, a_com 3e-3 m/s^2, theta_ddot 3e-3 rad/s^2)")
+  sub->add_option("--noise-scale", a->exp.noise_scale,
+                  "sensor noise, times the documented RMS (x_c 1e-6 m, "
+                  "theta 1e-6 rad, a_com 3e-3 m/s^2, theta_ddot 3e-3 rad/s^2)")
       ->check(non_negative(""))
       ->capture_default_str();
   sub->add_option("--validation-seed", a->validation_seed, "seed of the validation run (default --seed + 1)");
-  sub->add_option("--validation-duration", a->validation_duration_s, "validation run length (s)")->capture_default_str();
-  sub->add_option("--warmup", a->warmup_s, "start of the validation run left out of Table 1 (s)")->capture_default_str();
+  sub->add_option("--validation-duration", a->validation_duration_s, "validation run length (s)")
+      ->capture_default_str();
+  sub->add_option("--warmup", a->warmup_s, "start of the validation run left out of Table 1 (s)")
+      ->capture_default_str();
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   return {sub, [a] { return run(*a); }};
 }

@@ -8,8 +8,8 @@
 #include "analysis/atomic_output.h"
 #include "analysis/input_error.h"
 #include "apps/commands.h"
-#include "apps/flag_checks.h"
 #include "apps/common_options.h"
+#include "apps/flag_checks.h"
 #include "apps/progress_bar.h"
 #include "cases/case_pipeline.h"
 #include "render/car_renderer.h"
@@ -193,27 +193,36 @@ int run(const RenderArgs& a) {
 
 Command add_render_command(CLI::App& app) {
   auto a = std::make_shared<RenderArgs>();
-  CLI::App* sub = app.add_subcommand("render", "video of the car's motion and tilt (H.264 MP4, off-screen with OSMesa); "
-                                               "one controller, or two side by side (--compare)");
+  CLI::App* sub = app.add_subcommand("render",
+                                     "video of the car's motion and tilt (H.264 MP4, off-screen with OSMesa); "
+                                     "one controller, or two side by side (--compare)");
   add_car_options(*sub, a->description.car);
   add_rail_options(*sub, a->description.rail);
   add_trip_option(*sub, a->trip);
   add_control_options(*sub, a->description.control);
-  sub->add_option("--controller", a->controller, controller_help())->check(CLI::IsMember(controller_names()))->capture_default_str();
+  sub->add_option("--controller", a->controller, controller_help())
+      ->check(CLI::IsMember(controller_names()))
+      ->capture_default_str();
   sub->add_option("--compare", a->compare, "two controllers side by side on the same rail, e.g. passive,im-smc");
-  sub->add_option("--duration", a->description.duration_s, "simulated and rendered time (s)")->check(positive("s"))->capture_default_str();
+  sub->add_option("--duration", a->description.duration_s, "simulated and rendered time (s)")
+      ->check(positive("s"))
+      ->capture_default_str();
   sub->add_option("--fps", a->fps, "frames per second of the video")->capture_default_str();
   sub->add_option("--size", a->size, "frame size WIDTHxHEIGHT (pixels, even)")->capture_default_str();
-  sub->add_option("--exaggerate", a->exaggerate, "scale of displacements and tilt in the picture only, or auto (the "
-                                                 "largest motion shows as 0.1 m or 0.04 rad)")
+  sub->add_option("--exaggerate", a->exaggerate,
+                  "scale of displacements and tilt in the picture only, or auto (the "
+                  "largest motion shows as 0.1 m or 0.04 rad)")
       ->capture_default_str();
   sub->add_option("--quality", a->quality, "fast (no shadows or reflections) or full")
       ->check(CLI::IsMember({"fast", "full"}))
       ->capture_default_str();
   sub->add_option("--png-every", a->png_every, "also write every N-th frame as PNG into OUT_frames/");
   sub->add_option("--snapshot", a->snapshots, "also write the frame at T seconds as PNG into OUT_frames/ (repeatable)");
-  sub->add_option("--identified", a->description.preparation.identified_file, "im-smc and the controllers on --design-model identified: identified_model.json")->check(CLI::ExistingFile);
-  sub->add_option("--weights", a->description.preparation.weights_file, "ga-lqr: LQR weights file")->check(CLI::ExistingFile);
+  sub->add_option("--identified", a->description.preparation.identified_file,
+                  "im-smc and the controllers on --design-model identified: identified_model.json")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--weights", a->description.preparation.weights_file, "ga-lqr: LQR weights file")
+      ->check(CLI::ExistingFile);
   sub->add_option("--out", a->out, "the video file (.mp4)")->capture_default_str();
   return {sub, [a, sub] {
             apply_trip_option(*sub, a->trip, a->description);

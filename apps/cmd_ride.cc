@@ -21,8 +21,8 @@ namespace {
 struct RideArgs {
   std::string data, column, time_column, out, weighting = "wd";
   double dt = 0, settle_s = 0;
-  double from_s = -1, to_s = -1;   // constant-speed window (s), optional
-  double lowpass_hz = 0;           // optional analysis low-pass (Hz)
+  double from_s = -1, to_s = -1;  // constant-speed window (s), optional
+  double lowpass_hz = 0;          // optional analysis low-pass (Hz)
   std::string limits = "gb10058";
   double limit_max = 0, limit_a95 = 0;
 };
@@ -54,7 +54,9 @@ int run(const RideArgs& a) {
   const double dt = a.dt != 0 ? a.dt : uniform_sample_time(t, a.data, a.time_column);
   if (!(dt > 0)) throw InputError("--dt or the time column: the sample time must be positive");
   const double fs = 1 / dt;
-  if (fs <= 250) throw InputError(a.data + ": sample rate " + std::to_string(fs) + " Hz; the ISO 2631-1 weighting needs more than 250 Hz");
+  if (fs <= 250)
+    throw InputError(a.data + ": sample rate " + std::to_string(fs) +
+                     " Hz; the ISO 2631-1 weighting needs more than 250 Hz");
   const Weighting w = a.weighting == "wk" ? Weighting::Wk : Weighting::Wd;
   const size_t skip = static_cast<size_t>(std::lround(a.settle_s * fs));
   if (skip + static_cast<size_t>(fs) >= x.size()) throw InputError("--settle leaves less than 1 s of record");
@@ -76,15 +78,17 @@ int run(const RideArgs& a) {
   if (a.from_s >= 0 || a.to_s >= 0) {
     const size_t i0 = static_cast<size_t>(std::lround(std::max(a.from_s, a.settle_s) * fs));
     const size_t i1 = a.to_s >= 0 ? std::min(x.size(), static_cast<size_t>(std::lround(a.to_s * fs))) : x.size();
-    if (!(i1 > i0 + static_cast<size_t>(fs))) throw InputError("--from/--to: the window must hold at least 1 s of record");
+    if (!(i1 > i0 + static_cast<size_t>(fs)))
+      throw InputError("--from/--to: the window must hold at least 1 s of record");
     window = measure_weighted(std::vector<double>(aw.begin() + i0, aw.begin() + i1), fs);
   }
 
-  std::printf("ride quality of %s, column %s (%zu samples at %.6g Hz, %s weighting%s, first %.3g s settling), "
-              "limits %s:\n",
-              a.data.c_str(), a.column.c_str(), x.size(), fs, weighting_name(w).c_str(),
-              a.lowpass_hz > 0 ? (", low-pass " + std::to_string(a.lowpass_hz) + " Hz").c_str() : "", a.settle_s,
-              limits.source.c_str());
+  std::printf(
+      "ride quality of %s, column %s (%zu samples at %.6g Hz, %s weighting%s, first %.3g s settling), "
+      "limits %s:\n",
+      a.data.c_str(), a.column.c_str(), x.size(), fs, weighting_name(w).c_str(),
+      a.lowpass_hz > 0 ? (", low-pass " + std::to_string(a.lowpass_hz) + " Hz").c_str() : "", a.settle_s,
+      limits.source.c_str());
   print_block("whole run (after the settling time)", r, assess(r, limits));
   if (window) print_block("window (constant speed)", *window, assess(*window, limits));
   if (out) {
@@ -102,16 +106,26 @@ int run(const RideArgs& a) {
     j["sample_rate_hz"] = fs;
     j["settle_s"] = a.settle_s;
     j["pk_pk_count"] = r.pk.count;
-    j["units"] = {{"max_pk_pk", "m/s^2"}, {"a95_pk_pk", "m/s^2"}, {"rms", "m/s^2"}, {"vdv", "m/s^1.75"}, {"mtvv", "m/s^2"}};
+    j["units"] = {
+        {"max_pk_pk", "m/s^2"}, {"a95_pk_pk", "m/s^2"}, {"rms", "m/s^2"}, {"vdv", "m/s^1.75"}, {"mtvv", "m/s^2"}};
     write_file_atomically(out->staged("ride.json"), j.dump(2) + "\n");
     std::vector<double> time(aw.size()), hi(aw.size(), r.pk.max / 2), lo(aw.size(), -r.pk.max / 2);
     for (size_t i = 0; i < time.size(); ++i) time[i] = i * dt;
     const Spectrum s = welch_psd(std::vector<double>(aw.begin() + skip, aw.end()), fs);
-    if (!plot_png({{weighting_name(w) + "-weighted acceleration; lines at +-max peak-to-peak / 2", "t (s)", "m/s^2",
-                    false, false, std::nullopt,
+    if (!plot_png({{weighting_name(w) + "-weighted acceleration; lines at +-max peak-to-peak / 2",
+                    "t (s)",
+                    "m/s^2",
+                    false,
+                    false,
+                    std::nullopt,
                     {{"weighted", time, aw}, {"+max pk-pk/2", time, hi}, {"-max pk-pk/2", time, lo}}},
-                   {"spectrum of the weighted acceleration (Welch)", "f (Hz)", "(m/s^2)^2/Hz", false, true,
-                    std::make_pair(0.0, 80.0), {{"PSD", s.f_hz, s.psd}}}},
+                   {"spectrum of the weighted acceleration (Welch)",
+                    "f (Hz)",
+                    "(m/s^2)^2/Hz",
+                    false,
+                    true,
+                    std::make_pair(0.0, 80.0),
+                    {{"PSD", s.f_hz, s.psd}}}},
                   out->staged("ride.png")))
       std::cerr << "elevsim: gnuplot not found: PNG figure skipped\n";
     out->commit();
@@ -124,9 +138,10 @@ int run(const RideArgs& a) {
 
 Command add_ride_command(CLI::App& app) {
   auto a = std::make_shared<RideArgs>();
-  CLI::App* sub = app.add_subcommand("ride", "ride-quality report of a recorded acceleration (m/s^2) from a CSV "
-                                             "file: ISO 18738-1 max and A95 peak-to-peak, ISO 2631-1 weighted "
-                                             "RMS, VDV and MTVV");
+  CLI::App* sub = app.add_subcommand("ride",
+                                     "ride-quality report of a recorded acceleration (m/s^2) from a CSV "
+                                     "file: ISO 18738-1 max and A95 peak-to-peak, ISO 2631-1 weighted "
+                                     "RMS, VDV and MTVV");
   sub->add_option("--data", a->data, "CSV file with a header row")->required();
   sub->add_option("--column", a->column, "column holding the acceleration (m/s^2)")->required();
   sub->add_option("--time", a->time_column, "time column (s); default the first column");
@@ -140,8 +155,9 @@ Command add_ride_command(CLI::App& app) {
   sub->add_option("--to", a->to_s, "end of the constant-speed window (s)")->check(non_negative("s"));
   sub->add_option("--lowpass", a->lowpass_hz, "optional second-order Butterworth low-pass of the weighted signal (Hz)")
       ->check(positive("Hz"));
-  sub->add_option("--limits", a->limits, "acceptance limits: gb10058 (GB/T 10058-2009: horizontal max pk-pk 0.20, "
-                                         "A95 0.15 m/s^2; vertical 0.30, 0.20) or custom")
+  sub->add_option("--limits", a->limits,
+                  "acceptance limits: gb10058 (GB/T 10058-2009: horizontal max pk-pk 0.20, "
+                  "A95 0.15 m/s^2; vertical 0.30, 0.20) or custom")
       ->check(CLI::IsMember({"gb10058", "custom"}))
       ->capture_default_str();
   sub->add_option("--limit-max-pk-pk", a->limit_max, "limit on the maximum peak-to-peak value (m/s^2)")

@@ -9,8 +9,8 @@
 #include "analysis/input_error.h"
 #include "analysis/vibration_metrics.h"
 #include "apps/commands.h"
-#include "apps/flag_checks.h"
 #include "apps/common_options.h"
+#include "apps/flag_checks.h"
 #include "apps/progress_bar.h"
 #include "cases/case_pipeline.h"
 #include "cases/controller_files.h"
@@ -41,15 +41,17 @@ void print_metrics(const nlohmann::json& m) {
     const auto& j = m[src.key];
     const std::string label = std::string(src.key) + " (" + src.unit + ")";
     std::printf("  %-30s %12.4g %12.4g %12.4g %8.2f  %.2f-%.2f\n", label.c_str(), j["max"].get<double>(),
-                j["rms"].get<double>(), j["fp"].get<double>(), j["fp_hz"].get<double>(),
-                j["band_hz"][0].get<double>(), j["band_hz"][1].get<double>());
+                j["rms"].get<double>(), j["fp"].get<double>(), j["fp_hz"].get<double>(), j["band_hz"][0].get<double>(),
+                j["band_hz"][1].get<double>());
   }
   std::printf("ride quality (ISO 18738-1 / ISO 2631-1, Wd-weighted lateral acceleration, m/s^2):\n");
-  std::printf("  %-30s %12s %12s %12s %12s %12s\n", "position", "max_pk_pk", "a95_pk_pk", "wd_rms", "vdv m/s^1.75", "mtvv");
+  std::printf("  %-30s %12s %12s %12s %12s %12s\n", "position", "max_pk_pk", "a95_pk_pk", "wd_rms", "vdv m/s^1.75",
+              "mtvv");
   for (const char* where : {"floor", "com"}) {
     const auto& r = m["ride_quality"][where];
     std::printf("  %-30s %12.4g %12.4g %12.4g %12.4g %12.4g\n", where, r["max_pk_pk"].get<double>(),
-                r["a95_pk_pk"].get<double>(), r["wd_rms"].get<double>(), r["vdv"].get<double>(), r["mtvv"].get<double>());
+                r["a95_pk_pk"].get<double>(), r["wd_rms"].get<double>(), r["vdv"].get<double>(),
+                r["mtvv"].get<double>());
   }
 }
 
@@ -58,11 +60,20 @@ void plot_online_identification(const Table& ts, const LoadChange& change, Outpu
   const auto& t = ts.column("t");
   char note[64] = "";
   if (change.time_s >= 0) std::snprintf(note, sizeof note, " (load change at %.2f s)", change.time_s);
-  const std::vector<Panel> panels = {
-      {std::string("online identification: one-step prediction error of x_c''") + note, "t (s)", "error (m/s^2)", false, false,
-       std::nullopt, {{"rls_error_xddot_c", t, ts.column("rls_error_xddot_c")}}},
-      {"online identification: one-step prediction error of theta''", "t (s)", "error (rad/s^2)", false, false,
-       std::nullopt, {{"rls_error_theta_ddot", t, ts.column("rls_error_theta_ddot")}}}};
+  const std::vector<Panel> panels = {{std::string("online identification: one-step prediction error of x_c''") + note,
+                                      "t (s)",
+                                      "error (m/s^2)",
+                                      false,
+                                      false,
+                                      std::nullopt,
+                                      {{"rls_error_xddot_c", t, ts.column("rls_error_xddot_c")}}},
+                                     {"online identification: one-step prediction error of theta''",
+                                      "t (s)",
+                                      "error (rad/s^2)",
+                                      false,
+                                      false,
+                                      std::nullopt,
+                                      {{"rls_error_theta_ddot", t, ts.column("rls_error_theta_ddot")}}}};
   plot_png(panels, out.staged("online_identification.png"), 1100, 300);
 }
 
@@ -86,11 +97,20 @@ void plot_adaptation(const Table& ts, const EngineModel& engine, const LoadChang
     m[k] = after ? change.mass_kg : engine.parameters().m_c;
     I[k] = after ? change.inertia_kgm2 : engine.parameters().I_c;
   }
-  const std::vector<Panel> panels = {
-      {"car mass: online estimate (adaptation) and the engine car's", "t (s)", "m_c (kg)", false, false, std::nullopt,
-       {{"estimate", t, ts.column("m_c_estimate")}, {"engine car", t, m}}},
-      {"car tilt inertia: online estimate and the engine car's", "t (s)", "I_c (kg m^2)", false, false, std::nullopt,
-       {{"estimate", t, ts.column("I_c_estimate")}, {"engine car", t, I}}}};
+  const std::vector<Panel> panels = {{"car mass: online estimate (adaptation) and the engine car's",
+                                      "t (s)",
+                                      "m_c (kg)",
+                                      false,
+                                      false,
+                                      std::nullopt,
+                                      {{"estimate", t, ts.column("m_c_estimate")}, {"engine car", t, m}}},
+                                     {"car tilt inertia: online estimate and the engine car's",
+                                      "t (s)",
+                                      "I_c (kg m^2)",
+                                      false,
+                                      false,
+                                      std::nullopt,
+                                      {{"estimate", t, ts.column("I_c_estimate")}, {"engine car", t, I}}}};
   plot_png(panels, out.staged("adaptation.png"), 1100, 300);
 }
 
@@ -98,15 +118,24 @@ void plot_run(const Table& ts, const MetricsOptions& mo, OutputFolder& out, cons
   const auto& t = ts.column("t");
   std::vector<Panel> time_panels, freq_panels;
   for (const auto& src : metric_sources()) {
-    time_panels.push_back({std::string(src.key) + " - " + title, "t (s)", std::string(src.column) + " (" + src.unit + ")",
-                           false, false, std::nullopt, {{src.column, t, ts.column(src.column)}}});
+    time_panels.push_back({std::string(src.key) + " - " + title,
+                           "t (s)",
+                           std::string(src.column) + " (" + src.unit + ")",
+                           false,
+                           false,
+                           std::nullopt,
+                           {{src.column, t, ts.column(src.column)}}});
     const auto& c = ts.column(src.column);
     size_t first = 0;
     while (first < t.size() && t[first] < mo.warmup_s) ++first;
     const Spectrum s = welch_psd(std::vector<double>(c.begin() + first, c.end()), 1.0 / (t[1] - t[0]), mo.welch);
-    freq_panels.push_back({std::string(src.key) + " PSD (Welch, steady window)", "f (Hz)",
-                           "PSD ((" + std::string(src.unit) + ")^2/Hz)", false, true,
-                           std::make_pair(0.0, 40.0), {{src.column, s.f_hz, s.psd}}});
+    freq_panels.push_back({std::string(src.key) + " PSD (Welch, steady window)",
+                           "f (Hz)",
+                           "PSD ((" + std::string(src.unit) + ")^2/Hz)",
+                           false,
+                           true,
+                           std::make_pair(0.0, 40.0),
+                           {{src.column, s.f_hz, s.psd}}});
   }
   if (!plot_png(time_panels, out.staged("timeseries.png"), 1100, 260))
     std::cerr << "elevsim: gnuplot not found: PNG figures skipped\n";
@@ -136,7 +165,8 @@ int run(const RunArgs& a) {
     online_options.decimation = static_cast<int>(std::lround(ratio));
     if (!((online_options.p + 2) * a.online_dt_s <= c.duration_s))
       throw InputError("--online-id-dt: the run must hold p + 2 samples (--duration)");
-    if (!(online_options.memory_s > a.online_dt_s)) throw InputError("--online-id-memory must exceed --online-id-dt (s)");
+    if (!(online_options.memory_s > a.online_dt_s))
+      throw InputError("--online-id-memory must exceed --online-id-dt (s)");
   }
   // --load-change: the other load case from then on
   LoadChange change;
@@ -144,7 +174,8 @@ int run(const RunArgs& a) {
   if (a.load_change_s >= 0) {
     if (!(a.load_change_s < c.duration_s)) throw InputError("--load-change must be inside [0, --duration) (s)");
     if (c.car.load.mass_kg != 0 || c.car.load.inertia_kgm2 != 0)
-      throw InputError("--load-change switches between --load light and heavy: it does not combine with --mass or --inertia");
+      throw InputError(
+          "--load-change switches between --load light and heavy: it does not combine with --mass or --inertia");
     LoadCase other = c.car.load;
     other.load = c.car.load.load == "light" ? "heavy" : "light";
     const EngineModel to = EngineModel::load(c.car.mjcf, other);
@@ -180,15 +211,16 @@ int run(const RunArgs& a) {
   metrics["car_mass_kg"] = engine.parameters().m_c;
   metrics["car_inertia_kgm2"] = engine.parameters().I_c;
   if (change.time_s >= 0)
-    metrics["load_change"] = {{"time_s", change.time_s}, {"car_mass_kg", change.mass_kg},
-                              {"car_inertia_kgm2", change.inertia_kgm2}};
+    metrics["load_change"] = {
+        {"time_s", change.time_s}, {"car_mass_kg", change.mass_kg}, {"car_inertia_kgm2", change.inertia_kgm2}};
   metrics.update(r.diagnostics);
   const bool adapted = ts.has("m_c_estimate");  // the adaptation's estimates, recorded with the run
   if (r.diagnostics.contains("adaptation")) {
     const nlohmann::json& d = r.diagnostics["adaptation"];
-    std::printf("adaptation: m_c estimate %.0f kg, I_c estimate %.0f kg m^2 at the end (model car %.0f kg, %.0f kg m^2)\n",
-                d["final_mass_estimate_kg"].get<double>(), d["final_inertia_estimate_kgm2"].get<double>(),
-                d["model_car_mass_kg"].get<double>(), d["model_car_inertia_kgm2"].get<double>());
+    std::printf(
+        "adaptation: m_c estimate %.0f kg, I_c estimate %.0f kg m^2 at the end (model car %.0f kg, %.0f kg m^2)\n",
+        d["final_mass_estimate_kg"].get<double>(), d["final_inertia_estimate_kgm2"].get<double>(),
+        d["model_car_mass_kg"].get<double>(), d["model_car_inertia_kgm2"].get<double>());
   }
   if (online) {
     const double from = c.warmup_s;
@@ -202,19 +234,22 @@ int run(const RunArgs& a) {
         {"inputs", {"u1", "u2", "u3", "u4", "xr1 (rail map)", "xr2 (rail map)", "xr3 (rail map)", "xr4 (rail map)"}},
         {"outputs", {"theta", "x_c_ddot", "theta_ddot"}},
         // over the indicator window: the one-step prediction error and the output it predicts
-        {"prediction_error_rms", {{"theta_rad", rms_from(ts, "rls_error_theta", from)},
-                                  {"x_c_ddot_m_s2", rms_from(ts, "rls_error_xddot_c", from)},
-                                  {"theta_ddot_rad_s2", rms_from(ts, "rls_error_theta_ddot", from)}}},
+        {"prediction_error_rms",
+         {{"theta_rad", rms_from(ts, "rls_error_theta", from)},
+          {"x_c_ddot_m_s2", rms_from(ts, "rls_error_xddot_c", from)},
+          {"theta_ddot_rad_s2", rms_from(ts, "rls_error_theta_ddot", from)}}},
         // of the engine's true outputs; the errors are against the sensors' block means, noise included
-        {"engine_output_rms", {{"theta_rad", rms_from(ts, "theta", from)},
-                        {"x_c_ddot_m_s2", rms_from(ts, "a_com", from)},
-                        {"theta_ddot_rad_s2", rms_from(ts, "theta_ddot", from)}}},
+        {"engine_output_rms",
+         {{"theta_rad", rms_from(ts, "theta", from)},
+          {"x_c_ddot_m_s2", rms_from(ts, "a_com", from)},
+          {"theta_ddot_rad_s2", rms_from(ts, "theta_ddot", from)}}},
         {"covariance_trace", online->covariance_trace()}};
-    std::printf("online identification: p %d, %.0f ms samples, memory %.2f s; one-step error rms x_c'' %.3g of %.3g "
-                "m/s^2, theta'' %.3g of %.3g rad/s^2\n",
-                online->options().p, 1e3 * online->sample_time_s(), online->options().memory_s,
-                rms_from(ts, "rls_error_xddot_c", from), rms_from(ts, "a_com", from),
-                rms_from(ts, "rls_error_theta_ddot", from), rms_from(ts, "theta_ddot", from));
+    std::printf(
+        "online identification: p %d, %.0f ms samples, memory %.2f s; one-step error rms x_c'' %.3g of %.3g "
+        "m/s^2, theta'' %.3g of %.3g rad/s^2\n",
+        online->options().p, 1e3 * online->sample_time_s(), online->options().memory_s,
+        rms_from(ts, "rls_error_xddot_c", from), rms_from(ts, "a_com", from),
+        rms_from(ts, "rls_error_theta_ddot", from), rms_from(ts, "theta_ddot", from));
   }
   metrics["engine_warnings"] = r.engine_warnings;
   for (const auto& w : r.engine_warnings) std::fprintf(stderr, "elevsim: MuJoCo warning in the run: %s\n", w.c_str());
@@ -233,7 +268,8 @@ int run(const RunArgs& a) {
   write_file_atomically(out.staged("timeseries.csv"), to_csv(ts));
   write_file_atomically(out.staged("metrics.json"), metrics.dump(2) + "\n");
   if (needs_identified_model(entry, design_basis(c.control)) && c.preparation.identified_file.empty())  // for reuse
-    write_file_atomically(out.staged("identified_model.json"), identified_model_json(r.prepared.setup, c.car.load.load).dump() + "\n");
+    write_file_atomically(out.staged("identified_model.json"),
+                          identified_model_json(r.prepared.setup, c.car.load.load).dump() + "\n");
   if (entry.needs_tuned_lqr_weights && c.preparation.weights_file.empty())
     write_file_atomically(out.staged("ga_lqr_weights.json"), r.prepared.report["weights"].dump(2) + "\n");
   if (entry.needs_tuned_smc_parameters && c.preparation.smc_parameters_file.empty())
@@ -256,22 +292,27 @@ int run(const RunArgs& a) {
 
 Command add_run_command(CLI::App& app) {
   auto a = std::make_shared<RunArgs>();
-  CLI::App* sub = app.add_subcommand("run", "headless simulation of the engine model under rail excitation; writes "
-                                            "DIR/timeseries.csv (SI units), DIR/metrics.json and PNG figures");
+  CLI::App* sub = app.add_subcommand("run",
+                                     "headless simulation of the engine model under rail excitation; writes "
+                                     "DIR/timeseries.csv (SI units), DIR/metrics.json and PNG figures");
   add_car_options(*sub, a->description.car);
   add_rail_options(*sub, a->description.rail);
   add_trip_option(*sub, a->trip);
   sub->add_option("--controller", a->description.controller, controller_help())
       ->check(CLI::IsMember(controller_names()))
       ->capture_default_str();
-  sub->add_option("--duration", a->description.duration_s, "simulated time (s)")->check(positive("s"))->capture_default_str();
-  sub->add_option("--warmup", a->description.warmup_s, "start of the record left out of the indicators (s)")->capture_default_str();
+  sub->add_option("--duration", a->description.duration_s, "simulated time (s)")
+      ->check(positive("s"))
+      ->capture_default_str();
+  sub->add_option("--warmup", a->description.warmup_s, "start of the record left out of the indicators (s)")
+      ->capture_default_str();
   sub->add_option("--sample-rate", a->description.sample_rate_hz, "recording rate of timeseries.csv (Hz, above 250)")
       ->check(positive("Hz"))
       ->capture_default_str();
   add_control_options(*sub, a->description.control);
   sub->add_option("--identified", a->description.preparation.identified_file,
-                  "im-smc and the controllers on --design-model identified: identified_model.json written by elevsim identify (default: identify the car first)")
+                  "im-smc and the controllers on --design-model identified: identified_model.json written by elevsim "
+                  "identify (default: identify the car first)")
       ->check(CLI::ExistingFile);
   sub->add_option("--weights", a->description.preparation.weights_file,
                   "ga-lqr: LQR weights file (ga_lqr_weights.json; default: tune them first)")
@@ -306,8 +347,8 @@ Command add_run_command(CLI::App& app) {
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   return {sub, [a, sub] {
             apply_trip_option(*sub, a->trip, a->description);
-            a->online_flags_given = sub->count("--online-id-p") + sub->count("--online-id-dt") +
-                                        sub->count("--online-id-memory") > 0;
+            a->online_flags_given =
+                sub->count("--online-id-p") + sub->count("--online-id-dt") + sub->count("--online-id-memory") > 0;
             return run(*a);
           }};
 }

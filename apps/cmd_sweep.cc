@@ -156,7 +156,8 @@ int run(const SweepArgs& a) {
   const auto [shard_i, shard_n] = this_shard(a, shard, world);
   const std::filesystem::path dir(a.out), journal = dir / "journal.tsv";
   if (std::filesystem::exists(journal) && !a.resume)
-    throw InputError("--out " + a.out + " holds a sweep already (journal.tsv): --resume to finish it, or another --out");
+    throw InputError("--out " + a.out +
+                     " holds a sweep already (journal.tsv): --resume to finish it, or another --out");
   std::filesystem::create_directories(dir);
   std::map<long, std::string> done = a.resume ? read_journal(journal) : std::map<long, std::string>{};
 
@@ -196,26 +197,32 @@ int run(const SweepArgs& a) {
 
 Command add_sweep_command(CLI::App& app) {
   auto a = std::make_shared<SweepArgs>();
-  CLI::App* sub = app.add_subcommand("sweep", "a grid of cases from a TOML file on every core; DIR/results.csv has one "
-                                              "row per case (parameters and indicators); exit status 100 + failures "
-                                              "when cases fail");
-  sub->add_option("file", a->file, "sweep file (TOML, see models/sweeps/smoke.toml)")->required()->check(CLI::ExistingFile);
+  CLI::App* sub = app.add_subcommand("sweep",
+                                     "a grid of cases from a TOML file on every core; DIR/results.csv has one "
+                                     "row per case (parameters and indicators); exit status 100 + failures "
+                                     "when cases fail");
+  sub->add_option("file", a->file, "sweep file (TOML, see models/sweeps/smoke.toml)")
+      ->required()
+      ->check(CLI::ExistingFile);
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   sub->add_option("--jobs", a->jobs, "parallel cases (default: the number of cores)")->check(non_negative(""));
   sub->add_flag("--dry-run", a->dry_run, "print the cases and stop");
   sub->add_flag("--keep-timeseries", a->keep_timeseries, "also write DIR/cases/<case>/timeseries.csv and metrics.json");
   sub->add_flag("--resume", a->resume, "finish a stopped sweep in --out (computes only the missing cases)");
-  sub->add_option("--shard", a->shard, "I/N: run only the cases whose number modulo N is I (0 <= I < N); join "
-                                       "the shards with elevsim sweep-merge");
-  sub->add_option("--plot", a->plot, "INDICATOR:PARAMETER, a PNG of a results.csv column against a parameter, "
-                                     "e.g. acceleration_rms_m_s2:speed_mps");
+  sub->add_option("--shard", a->shard,
+                  "I/N: run only the cases whose number modulo N is I (0 <= I < N); join "
+                  "the shards with elevsim sweep-merge");
+  sub->add_option("--plot", a->plot,
+                  "INDICATOR:PARAMETER, a PNG of a results.csv column against a parameter, "
+                  "e.g. acceleration_rms_m_s2:speed_mps");
   return {sub, [a] { return run(*a); }};
 }
 
 Command add_sweep_merge_command(CLI::App& app) {
   auto a = std::make_shared<MergeArgs>();
-  CLI::App* sub = app.add_subcommand("sweep-merge", "join the folders of a sharded sweep (--shard I/N) into the "
-                                                    "results.csv an unsharded run writes");
+  CLI::App* sub = app.add_subcommand("sweep-merge",
+                                     "join the folders of a sharded sweep (--shard I/N) into the "
+                                     "results.csv an unsharded run writes");
   sub->add_option("file", a->file, "the sweep file the shards ran")->required()->check(CLI::ExistingFile);
   sub->add_option("dirs", a->dirs, "the shards' output folders")->required();
   sub->add_option("--out", a->out, "output folder")->capture_default_str();

@@ -10,11 +10,11 @@
 #include "analysis/vibration_metrics.h"
 #include "apps/commands.h"
 #include "apps/common_options.h"
+#include "apps/flag_checks.h"
 #include "apps/progress_bar.h"
 #include "cases/case_pipeline.h"
 #include "cases/controller_files.h"
 #include "cases/controller_preparation.h"
-#include "apps/flag_checks.h"
 #include "controllers/controller_registry.h"
 #include "plugin/engine_simulation.h"
 #include "plugin/learned_rail_map.h"
@@ -47,12 +47,11 @@ double joint_length(const ShaftRails& s) {
 void print_report(const nlohmann::json& r) {
   const double lowpass = r["lowpass_hz"].get<double>();
   const std::string band = lowpass > 0 ? ", low-pass " + std::to_string(lowpass) + " Hz" : "";
-  std::printf("ride quality (ISO 18738-1: %s-weighted lateral floor acceleration%s; limits %s: max pk-pk %.2f, "
-              "A95 %.2f m/s^2):\n",
-              r["weighting"].get<std::string>().c_str(),
-              band.c_str(),
-              r["limits"]["source"].get<std::string>().c_str(), r["limits"]["max_pk_pk_m_s2"].get<double>(),
-              r["limits"]["a95_pk_pk_m_s2"].get<double>());
+  std::printf(
+      "ride quality (ISO 18738-1: %s-weighted lateral floor acceleration%s; limits %s: max pk-pk %.2f, "
+      "A95 %.2f m/s^2):\n",
+      r["weighting"].get<std::string>().c_str(), band.c_str(), r["limits"]["source"].get<std::string>().c_str(),
+      r["limits"]["max_pk_pk_m_s2"].get<double>(), r["limits"]["a95_pk_pk_m_s2"].get<double>());
   std::printf("  %-16s %9s %9s %14s %14s %10s\n", "region", "from (s)", "to (s)", "max pk-pk", "A95 pk-pk", "verdict");
   for (const char* key : {"whole_motion", "constant_speed"}) {
     const auto& g = r[key];
@@ -80,17 +79,17 @@ TripTimes trip_times(const TripProfile& trip) {
 
 // --learn-map: the trip back the other way with im-smc-map on the map learned
 // on this one (registered by height, no error added), and its ride report
-nlohmann::json next_trip_on_learned_map(const EngineModel& engine, const CaseDescription& up, const HeightDrivenRail& rail,
-                                        const RailMapEstimate& learned, const TripReportOptions& ro,
-                                        SharedPreparation& shared) {
+nlohmann::json next_trip_on_learned_map(const EngineModel& engine, const CaseDescription& up,
+                                        const HeightDrivenRail& rail, const RailMapEstimate& learned,
+                                        const TripReportOptions& ro, SharedPreparation& shared) {
   CaseDescription down = up;
   down.controller = "im-smc-map";
   TripSpec spec = *up.rail.trip;
   spec.direction = spec.direction == TripDirection::up ? TripDirection::down : TripDirection::up;
   set_trip(down, spec);
   down.rail.map = learned_shaft_rails(learned, rail.rails());
-  const CaseResult r = run_case(engine, down, progress_bar_hooks("the trip back with im-smc-map on the learned map"),
-                                &shared);
+  const CaseResult r =
+      run_case(engine, down, progress_bar_hooks("the trip back with im-smc-map on the learned map"), &shared);
   const nlohmann::json ride = trip_ride_report(r.timeseries, trip_times(TripProfile(spec)), ro);
   return {{"controller", r.controller},
           {"direction", spec.direction == TripDirection::up ? "up" : "down"},
@@ -118,9 +117,9 @@ int run(const TripArgs& a) {
   if (!(a.sample_rate_hz > 250)) throw InputError("--sample-rate must be above 250 Hz for the ISO 2631-1 weighting");
   if (a.lowpass_hz > 0 && !(a.lowpass_hz < a.sample_rate_hz / 2))
     throw InputError("--lowpass must be below half of --sample-rate (Hz)");
-  check_controller_flags(a.learn_map ? std::vector<std::string>{a.controller, "im-smc-map"}
-                                     : std::vector<std::string>{a.controller},
-                         a.control, "--controller");
+  check_controller_flags(
+      a.learn_map ? std::vector<std::string>{a.controller, "im-smc-map"} : std::vector<std::string>{a.controller},
+      a.control, "--controller");
   const ControllerEntry& entry = controller_entry(a.controller);
   const auto rail = make_trip_rail(a.rail, spec, engine.parameters().h, a.seed);  // the rails the case plays back
   const TripProfile& trip = rail->trip();
@@ -130,11 +129,12 @@ int run(const TripArgs& a) {
     std::printf("elevsim trip: %s car (m_c %.0f kg, I_c %.0f kg m^2), controller %s\n  rail: %s\n",
                 a.car.load.load.c_str(), engine.parameters().m_c, engine.parameters().I_c, controller.name().c_str(),
                 rail->describe().c_str());
-    std::printf("  motion %.2f-%.2f s (T = %.3f s), peak speed %.3g m/s%s, peak acceleration %.3g m/s^2, constant "
-                "speed %.2f-%.2f s\n",
-                trip.motion_start_s(), trip.motion_end_s(), trip.motion_time_s(), trip.peak_speed_mps(),
-                trip.reaches_rated_speed() ? " (rated)" : " (below the rated speed: a short trip)",
-                trip.peak_acceleration_mps2(), trip.cruise_start_s(), trip.cruise_end_s());
+    std::printf(
+        "  motion %.2f-%.2f s (T = %.3f s), peak speed %.3g m/s%s, peak acceleration %.3g m/s^2, constant "
+        "speed %.2f-%.2f s\n",
+        trip.motion_start_s(), trip.motion_end_s(), trip.motion_time_s(), trip.peak_speed_mps(),
+        trip.reaches_rated_speed() ? " (rated)" : " (below the rated speed: a short trip)",
+        trip.peak_acceleration_mps2(), trip.cruise_start_s(), trip.cruise_end_s());
   };
   SharedPreparation shared;  // with --learn-map, the trip back's im-smc-map shares an im-smc identification
   const CaseResult r = run_case(engine, c, hooks, &shared);
@@ -186,7 +186,8 @@ int run(const TripArgs& a) {
   write_file_atomically(out.staged("metrics.json"), metrics.dump(2) + "\n");
   const ControllerSetup& setup = r.prepared.setup;
   if (needs_identified_model(entry, design_basis(a.control)) && a.prep.identified_file.empty())
-    write_file_atomically(out.staged("identified_model.json"), identified_model_json(setup, a.car.load.load).dump() + "\n");
+    write_file_atomically(out.staged("identified_model.json"),
+                          identified_model_json(setup, a.car.load.load).dump() + "\n");
   if (entry.needs_tuned_lqr_weights && a.prep.weights_file.empty())
     write_file_atomically(out.staged("ga_lqr_weights.json"), prepared["weights"].dump(2) + "\n");
   if (entry.needs_tuned_smc_parameters && a.prep.smc_parameters_file.empty())
@@ -194,9 +195,8 @@ int run(const TripArgs& a) {
   if (entry.needs_tuned_skyhook_gains && a.prep.skyhook_gains_file.empty())
     write_file_atomically(out.staged("ga_skyhook_gains.json"), prepared["skyhook_gains"].dump(2) + "\n");
   const std::string title = a.car.load.load + " load, " + r.controller + ", seed " + std::to_string(a.seed);
-  const bool figures =
-      plot_trip_figures(ts, times, {rail->rails().joints(0), rail->rails().joints(1)}, ro, title,
-                        [&](const std::string& name) { return out.staged(name); });
+  const bool figures = plot_trip_figures(ts, times, {rail->rails().joints(0), rail->rails().joints(1)}, ro, title,
+                                         [&](const std::string& name) { return out.staged(name); });
   if (!figures) std::cerr << "elevsim: gnuplot not found: PNG figures skipped\n";
   out.commit();
   print_report(report["ride"]);
@@ -208,10 +208,11 @@ int run(const TripArgs& a) {
                     b["error_rms_m"].get<double>(), b["rail_rms_m"].get<double>(),
                     100 * b["relative_error"].get<double>());
     const nlohmann::json& next = report["learned_map"]["next_trip"];
-    std::printf("  the trip %s with %s on the learned map: acceleration RMS %.4g m/s^2, max pk-pk %.4g m/s^2 over "
-                "the motion\n",
-                next["direction"].get<std::string>().c_str(), next["controller"].get<std::string>().c_str(),
-                next["acceleration"]["rms"].get<double>(), next["ride"]["whole_motion"]["max_pk_pk"].get<double>());
+    std::printf(
+        "  the trip %s with %s on the learned map: acceleration RMS %.4g m/s^2, max pk-pk %.4g m/s^2 over "
+        "the motion\n",
+        next["direction"].get<std::string>().c_str(), next["controller"].get<std::string>().c_str(),
+        next["acceleration"]["rms"].get<double>(), next["ride"]["whole_motion"]["max_pk_pk"].get<double>());
   }
   std::printf("simulated %.2f s of trip in %.2f s wall (%.2f s CPU)\n", trip.duration_s(), r.simulation_wall_s,
               r.simulation_cpu_s);
@@ -225,9 +226,10 @@ int run(const TripArgs& a) {
 Command add_trip_command(CLI::App& app) {
   auto a = std::make_shared<TripArgs>();
   CLI::App* sub = app.add_subcommand(
-      "trip", "a whole trip through the shaft on a jerk-limited profile, each roller reading the shaft's rail at its "
-              "own height; writes DIR/timeseries.csv (with z, v_z, a_z), DIR/trip.json (ISO 18738-1 over the motion "
-              "and the constant-speed region, limits, rail-joint lines), DIR/metrics.json and PNG figures");
+      "trip",
+      "a whole trip through the shaft on a jerk-limited profile, each roller reading the shaft's rail at its "
+      "own height; writes DIR/timeseries.csv (with z, v_z, a_z), DIR/trip.json (ISO 18738-1 over the motion "
+      "and the constant-speed region, limits, rail-joint lines), DIR/metrics.json and PNG figures");
   add_car_options(*sub, a->car);
   sub->add_option("--trip", a->trip, kTripSpecHelp)->required();
   sub->add_option("--rail", a->rail,
@@ -235,8 +237,9 @@ Command add_trip_command(CLI::App& app) {
                               "(first row at the bottom roller of the car at the bottom landing) or none (see "
                               "elevsim run --help; white noise is a signal in time and is refused)"))
       ->capture_default_str();
-  sub->add_option("--seed", a->seed, "seed of the shaft's rails (the same shaft on every trip, up or down) and of "
-                                     "the sensor noise")
+  sub->add_option("--seed", a->seed,
+                  "seed of the shaft's rails (the same shaft on every trip, up or down) and of "
+                  "the sensor noise")
       ->check(non_negative(""))
       ->capture_default_str();
   sub->add_option("--controller", a->controller, controller_help())
@@ -245,21 +248,23 @@ Command add_trip_command(CLI::App& app) {
   sub->add_option("--sample-rate", a->sample_rate_hz, "recording rate of timeseries.csv (Hz, above 250)")
       ->check(positive("Hz"))
       ->capture_default_str();
-  sub->add_option("--lowpass", a->lowpass_hz, "optional second-order Butterworth low-pass of the Wd-weighted floor "
-                                              "acceleration before the peak-to-peak analysis (Hz; default none)")
+  sub->add_option("--lowpass", a->lowpass_hz,
+                  "optional second-order Butterworth low-pass of the Wd-weighted floor "
+                  "acceleration before the peak-to-peak analysis (Hz; default none)")
       ->check(positive("Hz"));
   add_control_options(*sub, a->control);
   sub->add_option("--identified", a->prep.identified_file,
-                  "im-smc and the controllers on --design-model identified: identified_model.json written by elevsim identify (default: identify the car first)")
+                  "im-smc and the controllers on --design-model identified: identified_model.json written by elevsim "
+                  "identify (default: identify the car first)")
       ->check(CLI::ExistingFile);
   sub->add_option("--weights", a->prep.weights_file,
                   "ga-lqr: LQR weights file (ga_lqr_weights.json; default: tune them first)")
       ->check(CLI::ExistingFile);
   sub->add_flag("--learn-map", a->learn_map,
-               "also learn the rail map from the car's measurements (gaps, tilt, accelerometer, forces, through the "
-               "analytic car): DIR/rail_map_learned.csv (height_m, left_m, right_m) and its error against the shaft "
-               "per wavelength band in trip.json's learned_map; then the trip back the other way with im-smc-map "
-               "reading that map (registered by height, no error added), its ride report in learned_map.next_trip");
+                "also learn the rail map from the car's measurements (gaps, tilt, accelerometer, forces, through the "
+                "analytic car): DIR/rail_map_learned.csv (height_m, left_m, right_m) and its error against the shaft "
+                "per wavelength band in trip.json's learned_map; then the trip back the other way with im-smc-map "
+                "reading that map (registered by height, no error added), its ride report in learned_map.next_trip");
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   return {sub, [a] { return run(*a); }};
 }

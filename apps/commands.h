@@ -2,7 +2,6 @@
 // The subcommands of elevsim: each registers its flags and returns a runner.
 
 #include <CLI/CLI.hpp>
-
 #include <functional>
 
 namespace elevsim {

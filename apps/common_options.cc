@@ -22,20 +22,24 @@ const char* const kRailHelp =
     "  none                            straight rails";
 
 void add_car_options(CLI::App& app, CarOptions& o) {
-  app.add_option("--load", o.load.load, "load case: light (Table 2: m_c 2000 kg, I_c 4048 kg m^2) or heavy "
-                                        "(+1000 kg rated load: 3000 kg, 6072 kg m^2)")
+  app.add_option("--load", o.load.load,
+                 "load case: light (Table 2: m_c 2000 kg, I_c 4048 kg m^2) or heavy "
+                 "(+1000 kg rated load: 3000 kg, 6072 kg m^2)")
       ->check(CLI::IsMember({"light", "heavy"}))
       ->capture_default_str();
-  app.add_option("--mass", o.load.mass_kg, "override the car mass m_c (kg); the inertia scales with it unless "
-                                           "--inertia is given")
+  app.add_option("--mass", o.load.mass_kg,
+                 "override the car mass m_c (kg); the inertia scales with it unless "
+                 "--inertia is given")
       ->check(positive("kg"));
   app.add_option("--inertia", o.load.inertia_kgm2, "override the car tilt inertia I_c (kg m^2)")
       ->check(positive("kg m^2"));
-  app.add_option("--force-limit", o.load.force_limit_n, "force limit of each guide-shoe actuator (N; default: the "
-                                                        "model's forcerange, 300 N)")
+  app.add_option("--force-limit", o.load.force_limit_n,
+                 "force limit of each guide-shoe actuator (N; default: the "
+                 "model's forcerange, 300 N)")
       ->check(positive("N"));
-  app.add_option("--mjcf", o.mjcf, "MJCF file of a car with the structure of models/car.xml (default: the "
-                                   "built-in car)");
+  app.add_option("--mjcf", o.mjcf,
+                 "MJCF file of a car with the structure of models/car.xml (default: the "
+                 "built-in car)");
 }
 
 void add_rail_options(CLI::App& app, RailOptions& o) {
@@ -49,18 +53,20 @@ void add_rail_options(CLI::App& app, RailOptions& o) {
 }
 
 void add_trip_option(CLI::App& app, std::string& text) {
-  app.add_option("--trip", text, std::string(kTripSpecHelp) +
-                                     "; the rails are then the shaft's map over height (--rail, default " +
-                                     kDefaultShaftRail + "), the record lasts the trip (no --duration, --warmup or "
-                                     "--speed), the indicators start with the motion, and timeseries.csv gains z (m), "
-                                     "v_z (m/s) and a_z (m/s^2)");
+  app.add_option("--trip", text,
+                 std::string(kTripSpecHelp) + "; the rails are then the shaft's map over height (--rail, default " +
+                     kDefaultShaftRail +
+                     "), the record lasts the trip (no --duration, --warmup or "
+                     "--speed), the indicators start with the motion, and timeseries.csv gains z (m), "
+                     "v_z (m/s) and a_z (m/s^2)");
 }
 
 void apply_trip_option(const CLI::App& app, const std::string& text, CaseDescription& c) {
   if (app.count("--trip") == 0) return;
   for (const char* flag : {"--duration", "--warmup", "--speed"})
     if (app.get_option_no_throw(flag) && app.count(flag) > 0)
-      throw InputError(std::string(flag) + " does not combine with --trip: the trip sets the record's length, the "
+      throw InputError(std::string(flag) +
+                       " does not combine with --trip: the trip sets the record's length, the "
                        "indicators' start (the motion's) and the speed");
   set_trip(c, parse_trip_flag(text));
   if (app.count("--rail") == 0) c.rail.spec = kDefaultShaftRail;
@@ -69,8 +75,9 @@ void apply_trip_option(const CLI::App& app, const std::string& text, CaseDescrip
 namespace {
 // each set's densities and bandwidths, from the table
 std::string sensors_help() {
-  std::string h = "sensor set: noise densities and first-order bandwidths of datasheet classes (docs/control.md "
-                  "\"Sensor sets\"; no bandwidth given: unlimited):";
+  std::string h =
+      "sensor set: noise densities and first-order bandwidths of datasheet classes (docs/control.md "
+      "\"Sensor sets\"; no bandwidth given: unlimited):";
   auto bw = [](double hz) {
     char b[32];
     if (hz > 0) std::snprintf(b, sizeof b, " to %g Hz", hz);
@@ -117,14 +124,16 @@ void add_control_options(CLI::App& app, ControlOptions& o) {
   app.add_option("--delay", o.delay_s, "measurement delay (s), a whole number of control periods")
       ->check(non_negative("s"))
       ->capture_default_str();
-  app.add_option("--smc", o.smc, "IM-SMC law parameters KEY=VALUE,...: " + im_smc_parameter_help() +
-                                 "; see docs/control.md");
-  app.add_option("--adapt", o.adapt, "im-smc: on estimates the car's mass (kg) and tilt inertia (kg m^2) online (RLS "
-                                     "in the control tick) and moves the law to the identified model corrected for them")
+  app.add_option("--smc", o.smc,
+                 "IM-SMC law parameters KEY=VALUE,...: " + im_smc_parameter_help() + "; see docs/control.md");
+  app.add_option("--adapt", o.adapt,
+                 "im-smc: on estimates the car's mass (kg) and tilt inertia (kg m^2) online (RLS "
+                 "in the control tick) and moves the law to the identified model corrected for them")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
-  app.add_option("--experiment", o.experiment, "im-smc: the identification experiment of its model: " +
-                                             experiment_names() + " (docs/identification.md)")
+  app.add_option(
+         "--experiment", o.experiment,
+         "im-smc: the identification experiment of its model: " + experiment_names() + " (docs/identification.md)")
       ->check([](const std::string& v) {
         try {
           parse_experiment(v);
@@ -134,9 +143,10 @@ void add_control_options(CLI::App& app, ControlOptions& o) {
         }
       })
       ->capture_default_str();
-  app.add_option("--smc-model", o.smc_model, "im-smc: the identified model its law and observer are designed on: "
-                                             "subspace (PO-MOESP) or eq15 (the paper's Eq. 15 least squares, realised "
-                                             "by Ho-Kalman; docs/identification.md)")
+  app.add_option("--smc-model", o.smc_model,
+                 "im-smc: the identified model its law and observer are designed on: "
+                 "subspace (PO-MOESP) or eq15 (the paper's Eq. 15 least squares, realised "
+                 "by Ho-Kalman; docs/identification.md)")
       ->check(CLI::IsMember({"subspace", "eq15"}))
       ->capture_default_str();
   app.add_option("--design-model", o.design_model,
@@ -145,12 +155,14 @@ void add_control_options(CLI::App& app, ControlOptions& o) {
                  "analytic (the analytic car); lqr-oracle stays on the analytic model (docs/control.md 2)")
       ->check(CLI::IsMember({design_basis_name(DesignBasis::Identified), design_basis_name(DesignBasis::Analytic)}))
       ->capture_default_str();
-  app.add_option("--rail-map-shift", o.rail_map_shift_s, "im-smc-map: the rail map's position registration error, as "
-                                                         "a time (s, within +-0.1; at v m/s it is v times this in m)")
+  app.add_option("--rail-map-shift", o.rail_map_shift_s,
+                 "im-smc-map: the rail map's position registration error, as "
+                 "a time (s, within +-0.1; at v m/s it is v times this in m)")
       ->check(within(-0.1, 0.1, "s"))
       ->capture_default_str();
-  app.add_option("--rail-map-error", o.rail_map_error_m, "im-smc-map: the rail map's own error, white (m RMS per "
-                                                         "control sample, at most 0.01)")
+  app.add_option("--rail-map-error", o.rail_map_error_m,
+                 "im-smc-map: the rail map's own error, white (m RMS per "
+                 "control sample, at most 0.01)")
       ->check(within(0, 0.01, "m"))
       ->capture_default_str();
   app.add_option("--actuator-lag", o.actuator_lag_s, "first-order time constant of the guide-shoe actuators (s)")

@@ -4,7 +4,6 @@
 // instead of CLI11's bounds written out in full. NaN and infinities are refused.
 
 #include <CLI/CLI.hpp>
-
 #include <string>
 
 namespace elevsim {

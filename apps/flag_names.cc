@@ -7,13 +7,20 @@ namespace elevsim {
 std::string flag_of_field(const std::string& field) {
   // {options field, its flag} (cases/case_options.h, cases/controller_preparation.h)
   static const std::map<std::string, std::string> flags = {
-      {"controller", "--controller"},           {"noise", "--noise"},
-      {"noise_scale", "--noise-scale"},         {"sensors", "--sensors"},
-      {"control_rate_hz", "--control-rate"},    {"delay_s", "--delay"},
-      {"actuator_lag_s", "--actuator-lag"},     {"smc", "--smc"},
-      {"adapt", "--adapt"},                     {"experiment", "--experiment"},
-      {"smc_model", "--smc-model"},             {"rail_map_shift_s", "--rail-map-shift"},
-      {"rail_map_error_m", "--rail-map-error"}, {"identified_file", "--identified"},
+      {"controller", "--controller"},
+      {"noise", "--noise"},
+      {"noise_scale", "--noise-scale"},
+      {"sensors", "--sensors"},
+      {"control_rate_hz", "--control-rate"},
+      {"delay_s", "--delay"},
+      {"actuator_lag_s", "--actuator-lag"},
+      {"smc", "--smc"},
+      {"adapt", "--adapt"},
+      {"experiment", "--experiment"},
+      {"smc_model", "--smc-model"},
+      {"rail_map_shift_s", "--rail-map-shift"},
+      {"rail_map_error_m", "--rail-map-error"},
+      {"identified_file", "--identified"},
   };
   const auto it = flags.find(field);
   return it == flags.end() ? "" : it->second;

@@ -2,27 +2,26 @@
 #include <iostream>
 #include <vector>
 
-#include "common/input_error.h"
 #include "apps/commands.h"
 #include "apps/flag_names.h"
+#include "common/input_error.h"
 #include "plugin/simulation_error.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"elevsim: simulator of the lateral vibration of a high-speed elevator car (6-DOF car on four "
-               "guide-shoe rollers, MuJoCo engine) and of its active control.\nUnits are SI throughout."};
+  CLI::App app{
+      "elevsim: simulator of the lateral vibration of a high-speed elevator car (6-DOF car on four "
+      "guide-shoe rollers, MuJoCo engine) and of its active control.\nUnits are SI throughout."};
   app.require_subcommand(1, 1);
   // one line naming the flag and what it allows, and where the flags are listed
   app.failure_message([](const CLI::App*, const CLI::Error& e) {
     return "elevsim: error: " + std::string(e.what()) + "\n(elevsim SUBCOMMAND --help lists the flags)\n";
   });
   elevsim::route_engine_messages();
-  const std::vector<elevsim::Command> commands = {elevsim::add_crosscheck_command(app),
-                                                  elevsim::add_run_command(app), elevsim::add_ride_command(app),
-                                                  elevsim::add_identify_command(app), elevsim::add_compare_command(app),
-                                                  elevsim::add_benchmark_command(app),
-                                                  elevsim::add_render_command(app), elevsim::add_sweep_command(app),
-                                                  elevsim::add_sweep_merge_command(app),
-                                                  elevsim::add_trip_command(app)};
+  const std::vector<elevsim::Command> commands = {
+      elevsim::add_crosscheck_command(app), elevsim::add_run_command(app),     elevsim::add_ride_command(app),
+      elevsim::add_identify_command(app),   elevsim::add_compare_command(app), elevsim::add_benchmark_command(app),
+      elevsim::add_render_command(app),     elevsim::add_sweep_command(app),   elevsim::add_sweep_merge_command(app),
+      elevsim::add_trip_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

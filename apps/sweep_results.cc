@@ -14,9 +14,12 @@ std::vector<std::string> split_row(const std::string& row) {
   std::string cur;
   bool quoted = false;
   for (char ch : row) {
-    if (ch == '"') quoted = !quoted;
-    else if (ch == ',' && !quoted) f.push_back(cur), cur.clear();
-    else cur += ch;
+    if (ch == '"')
+      quoted = !quoted;
+    else if (ch == ',' && !quoted)
+      f.push_back(cur), cur.clear();
+    else
+      cur += ch;
   }
   f.push_back(cur);
   return f;
@@ -33,8 +36,10 @@ const std::vector<std::string>& indicator_columns() {
   static const std::vector<std::string> c = [] {
     std::vector<std::string> v;
     // indicator, unit of max and rms, unit of the PSD peak fp
-    const char* ind[][3] = {{"acceleration", "m_s2", "m2_s4_per_hz"}, {"displacement", "m", "m2_per_hz"},
-                            {"angle", "rad", "rad2_per_hz"}, {"angular_acceleration", "rad_s2", "rad2_s4_per_hz"},
+    const char* ind[][3] = {{"acceleration", "m_s2", "m2_s4_per_hz"},
+                            {"displacement", "m", "m2_per_hz"},
+                            {"angle", "rad", "rad2_per_hz"},
+                            {"angular_acceleration", "rad_s2", "rad2_s4_per_hz"},
                             {"floor_acceleration", "m_s2", "m2_s4_per_hz"}};
     for (const auto& i : ind) {
       v.push_back(std::string(i[0]) + "_max_" + i[1]);

@@ -50,7 +50,8 @@ std::string sweep_row(const SweepCase& c, const SweepSpec& spec, const EngineMod
     d.duration_s = c.duration_s;
     d.warmup_s = spec.warmup_s;
     if (c.trip) set_trip(d, *c.trip);
-    const CaseResult r = run_case(engine, d, progress_bar_hooks());  // the preparation's bars; the simulations unreported
+    const CaseResult r =
+        run_case(engine, d, progress_bar_hooks());  // the preparation's bars; the simulations unreported
     const nlohmann::json &m = r.indicators, &act = r.actuator;
     if (!keep_dir.empty()) {  // --keep-timeseries: the case's own files
       const std::filesystem::path dir = keep_dir / std::to_string(c.id);

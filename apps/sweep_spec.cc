@@ -7,8 +7,8 @@
 
 #include "common/input_error.h"
 #include "controllers/controller_registry.h"
-#include "plugin/shaft_rails.h"
 #include "plugin/identification_experiment.h"
+#include "plugin/shaft_rails.h"
 
 namespace elevsim {
 
@@ -60,7 +60,8 @@ SweepSpec read_sweep(const std::string& file) {
   }
   for (const auto& [k, v] : doc)
     if (k != "sweep" && k != "grid")
-      throw InputError(where(file, v) + ": unknown table or key '" + std::string(k.str()) + "' (use [sweep] and [grid])");
+      throw InputError(where(file, v) + ": unknown table or key '" + std::string(k.str()) +
+                       "' (use [sweep] and [grid])");
   SweepSpec spec;
   if (const toml::table* s = doc["sweep"].as_table()) {
     for (const auto& [k, v] : *s) {
@@ -86,33 +87,39 @@ SweepSpec read_sweep(const std::string& file) {
     if (const toml::table* t = doc["sweep"].as_table())
       for (const char* key : {"duration_s", "warmup_s"})
         if (t->contains(key))
-          throw InputError(where(file, *t->get(key)) + ": sweep." + key + " does not combine with sweep.trip: the "
+          throw InputError(where(file, *t->get(key)) + ": sweep." + key +
+                           " does not combine with sweep.trip: the "
                            "trip sets the record's length and the indicators' start (the motion's)");
   if (!(spec.duration_s > 0)) throw InputError(file + ": sweep.duration_s must be positive");
   if (!(spec.warmup_s >= 0 && spec.warmup_s < spec.duration_s))
     throw InputError(file + ": sweep.warmup_s must be in [0, duration_s)");
   const toml::table* g = doc["grid"].as_table();
   if (!g) throw InputError(file + ": no [grid] table: name at least one list of values");
-  static const std::vector<std::string> keys = {"load", "mass_kg", "speed_mps", "rail", "seed", "controller",
-                                                "force_limit_n", "actuator_lag_s", "noise", "noise_scale", "duration_s",
-                                                "adapt", "experiment", "trip_height_m", "trip_speed_mps",
-                                                "trip_acceleration_mps2", "trip_jerk_mps3", "design_model"};
+  static const std::vector<std::string> keys = {
+      "load",           "mass_kg",       "speed_mps",      "rail",
+      "seed",           "controller",    "force_limit_n",  "actuator_lag_s",
+      "noise",          "noise_scale",   "duration_s",     "adapt",
+      "experiment",     "trip_height_m", "trip_speed_mps", "trip_acceleration_mps2",
+      "trip_jerk_mps3", "design_model"};
   for (const auto& [k, v] : *g)
     if (std::find(keys.begin(), keys.end(), std::string(k.str())) == keys.end())
-      throw InputError(where(file, v) + ": unknown key grid." + std::string(k.str()) +
-                       " (load, mass_kg, speed_mps, rail, seed, controller, force_limit_n, actuator_lag_s, noise, noise_scale, "
-                       "duration_s, adapt, experiment, trip_height_m, trip_speed_mps, trip_acceleration_mps2, "
-                       "trip_jerk_mps3, design_model)");
+      throw InputError(
+          where(file, v) + ": unknown key grid." + std::string(k.str()) +
+          " (load, mass_kg, speed_mps, rail, seed, controller, force_limit_n, actuator_lag_s, noise, noise_scale, "
+          "duration_s, adapt, experiment, trip_height_m, trip_speed_mps, trip_acceleration_mps2, "
+          "trip_jerk_mps3, design_model)");
   static const std::vector<std::string> trip_keys = {"trip_height_m", "trip_speed_mps", "trip_acceleration_mps2",
                                                      "trip_jerk_mps3"};
   for (const auto& key : trip_keys)
     if (g->contains(key) && !spec.trip)
-      throw InputError(where(file, *g->get(key)) + ": grid." + key + " varies a trip: give the trip in [sweep] as "
+      throw InputError(where(file, *g->get(key)) + ": grid." + key +
+                       " varies a trip: give the trip in [sweep] as "
                        "trip = \"height=H,speed=V,acceleration=A,jerk=J\"");
   if (spec.trip)
     for (const char* key : {"speed_mps", "duration_s"})
       if (g->contains(key))
-        throw InputError(where(file, *g->get(key)) + ": grid." + key + " does not combine with sweep.trip: vary "
+        throw InputError(where(file, *g->get(key)) + ": grid." + key +
+                         " does not combine with sweep.trip: vary "
                          "trip_speed_mps; the record lasts the trip");
   const auto loads = list<std::string>(*g, file, "load", {"light"});
   const auto masses = list<double>(*g, file, "mass_kg", {0.0});
@@ -137,9 +144,11 @@ SweepSpec read_sweep(const std::string& file) {
     if (!ok) throw InputError(where(file, *g->get(key)) + ": grid." + key + ": " + what);
   };
   for (const auto& l : loads) check(l == "light" || l == "heavy", "load", "'" + l + "' is not light or heavy");
-  for (double m : masses) check(m > 0 || (m == 0 && !g->contains("mass_kg")), "mass_kg", "masses must be positive (kg)");
+  for (double m : masses)
+    check(m > 0 || (m == 0 && !g->contains("mass_kg")), "mass_kg", "masses must be positive (kg)");
   for (double v : speeds) check(v > 0, "speed_mps", "speeds must be positive (m/s)");
-  for (double f : limits) check(f > 0 || (f == 0 && !g->contains("force_limit_n")), "force_limit_n", "limits must be positive (N)");
+  for (double f : limits)
+    check(f > 0 || (f == 0 && !g->contains("force_limit_n")), "force_limit_n", "limits must be positive (N)");
   for (double t : lags) check(t >= 0, "actuator_lag_s", "lags must be non-negative (s)");
   for (const auto& n : noises) check(n == "on" || n == "off", "noise", "'" + n + "' is not on or off");
   for (double x : noise_scales) check(x > 0, "noise_scale", "scales must be positive");
@@ -150,8 +159,7 @@ SweepSpec read_sweep(const std::string& file) {
           "experiment", "'" + e + "' is not " + experiment_names());
   for (const auto& b : design_models)
     check(b == "identified" || b == "analytic", "design_model", "'" + b + "' is not identified or analytic");
-  for (double d : durations)
-    check(d > spec.warmup_s, "duration_s", "durations must exceed sweep.warmup_s (s)");
+  for (double d : durations) check(d > spec.warmup_s, "duration_s", "durations must exceed sweep.warmup_s (s)");
   for (const auto& c : controllers) check(is_controller(c), "controller", "unknown controller '" + c + "'");
   // each trip of the grid, checked as --trip checks it (the key in the message)
   std::vector<std::optional<TripSpec>> trips;
@@ -166,8 +174,10 @@ SweepSpec read_sweep(const std::string& file) {
           TripSpec t = base;
           t.height_m = h, t.speed_mps = v, t.acceleration_mps2 = acc, t.jerk_mps3 = j;
           if (const std::string e = t.validate(); !e.empty())
-            throw InputError(file + ": the grid's trip (height " + num(h) + " m, speed " + num(v) + " m/s, "
-                             "acceleration " + num(acc) + " m/s^2, jerk " + num(j) + " m/s^3): " + e);
+            throw InputError(file + ": the grid's trip (height " + num(h) + " m, speed " + num(v) +
+                             " m/s, "
+                             "acceleration " +
+                             num(acc) + " m/s^2, jerk " + num(j) + " m/s^3): " + e);
           trips.push_back(t);
         }
 
@@ -203,26 +213,54 @@ SweepSpec read_sweep(const std::string& file) {
                                     (basis == "identified" || controller_entry(ctrl).uses_design_basis))
                                   spec.cases.push_back({id++, load, mass, trip ? trip->speed_mps : speed, rail, seed,
                                                         ctrl, limit, lag, noise, ns,
-                                                        trip ? TripProfile(*trip).duration_s() : dur, adapt, exp,
-                                                        trip, basis});
+                                                        trip ? TripProfile(*trip).duration_s() : dur, adapt, exp, trip,
+                                                        basis});
   return spec;
 }
 
 const std::vector<std::string>& sweep_parameter_columns() {
-  static const std::vector<std::string> c = {"case", "load", "mass_kg", "speed_mps", "rail", "seed",
-                                             "controller", "force_limit_n", "actuator_lag_s", "noise", "noise_scale",
-                                             "duration_s", "adapt", "experiment", "trip_height_m",
-                                             "trip_speed_mps", "trip_acceleration_mps2", "trip_jerk_mps3",
+  static const std::vector<std::string> c = {"case",
+                                             "load",
+                                             "mass_kg",
+                                             "speed_mps",
+                                             "rail",
+                                             "seed",
+                                             "controller",
+                                             "force_limit_n",
+                                             "actuator_lag_s",
+                                             "noise",
+                                             "noise_scale",
+                                             "duration_s",
+                                             "adapt",
+                                             "experiment",
+                                             "trip_height_m",
+                                             "trip_speed_mps",
+                                             "trip_acceleration_mps2",
+                                             "trip_jerk_mps3",
                                              "design_model"};
   return c;
 }
 
 std::vector<std::string> sweep_parameter_values(const SweepCase& c) {
-  return {std::to_string(c.id), c.load,           num(c.mass_kg),        num(c.speed_mps), c.rail,
-          std::to_string(c.seed), c.controller, num(c.force_limit_n), num(c.actuator_lag_s), c.noise,
-          num(c.noise_scale), num(c.duration_s), c.adapt, c.experiment,
-          c.trip ? num(c.trip->height_m) : "", c.trip ? num(c.trip->speed_mps) : "",
-          c.trip ? num(c.trip->acceleration_mps2) : "", c.trip ? num(c.trip->jerk_mps3) : "", c.design_model};
+  return {std::to_string(c.id),
+          c.load,
+          num(c.mass_kg),
+          num(c.speed_mps),
+          c.rail,
+          std::to_string(c.seed),
+          c.controller,
+          num(c.force_limit_n),
+          num(c.actuator_lag_s),
+          c.noise,
+          num(c.noise_scale),
+          num(c.duration_s),
+          c.adapt,
+          c.experiment,
+          c.trip ? num(c.trip->height_m) : "",
+          c.trip ? num(c.trip->speed_mps) : "",
+          c.trip ? num(c.trip->acceleration_mps2) : "",
+          c.trip ? num(c.trip->jerk_mps3) : "",
+          c.design_model};
 }
 
 }  // namespace elevsim

@@ -37,10 +37,9 @@
 // The rail of a trip is the shaft's map (default the trips' shaft, not white).
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
-
-#include <optional>
 
 #include "controllers/instrumentation.h"
 #include "controllers/trip_profile.h"
@@ -59,10 +58,10 @@ struct SweepCase {
   double actuator_lag_s = kDefaultActuatorLag_s;
   std::string noise = "on";
   double noise_scale = 1;
-  double duration_s = 30;  // simulated time (s)
-  std::string adapt = "off";  // im-smc: --adapt
-  std::string experiment = "exact";  // im-smc: --experiment
-  std::optional<TripSpec> trip;      // a whole trip (then duration_s and speed_mps are the trip's)
+  double duration_s = 30;                   // simulated time (s)
+  std::string adapt = "off";                // im-smc: --adapt
+  std::string experiment = "exact";         // im-smc: --experiment
+  std::optional<TripSpec> trip;             // a whole trip (then duration_s and speed_mps are the trip's)
   std::string design_model = "identified";  // lqg, ga-lqr, ga-smc: --design-model
 };
 

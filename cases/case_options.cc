@@ -78,8 +78,8 @@ void check_controller_flags(const std::vector<std::string>& names, const Control
     throw InputError::about_fields("{experiment} is for " + one_of(identifying) + ": name one with " + flag);
   if (o.smc.find("map_feedforward") != std::string::npos && !any(&ControllerEntry::uses_rail_map))
     throw InputError::about_fields("{smc} map_feedforward is for " +
-                                   one_of(controllers_where(&ControllerEntry::uses_rail_map)) +
-                                   ": name one with " + flag);
+                                   one_of(controllers_where(&ControllerEntry::uses_rail_map)) + ": name one with " +
+                                   flag);
 }
 
 void ControlOptions::validate() const {
@@ -130,13 +130,14 @@ nlohmann::json sensors_json(const ControlOptions& o) {
   const SensorDensities& d = s.density;
   const SensorResponse& r = s.response;
   return {{"set", s.name},
-          {"density", {{"accel_mps2_per_sqrt_hz", d.accel},
-                       {"tilt_rad_per_sqrt_hz", d.tilt},
-                       {"rate_radps_per_sqrt_hz", d.rate},
-                       {"gap_m_per_sqrt_hz", d.gap},
-                       {"force_n_per_sqrt_hz", d.force}}},
-          {"bandwidth_hz", {{"accel", r.accel_hz}, {"tilt", r.tilt_hz}, {"rate", r.rate_hz}, {"gap", r.gap_hz},
-                            {"force", r.force_hz}}},
+          {"density",
+           {{"accel_mps2_per_sqrt_hz", d.accel},
+            {"tilt_rad_per_sqrt_hz", d.tilt},
+            {"rate_radps_per_sqrt_hz", d.rate},
+            {"gap_m_per_sqrt_hz", d.gap},
+            {"force_n_per_sqrt_hz", d.force}}},
+          {"bandwidth_hz",
+           {{"accel", r.accel_hz}, {"tilt", r.tilt_hz}, {"rate", r.rate_hz}, {"gap", r.gap_hz}, {"force", r.force_hz}}},
           {"tilt_reads_lateral_acceleration", r.tilt_reads_lateral_acceleration}};
 }
 }  // namespace

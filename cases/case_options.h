@@ -3,9 +3,8 @@
 // rail, and how the controller meets the car (host and design assumptions).
 // The command layer fills these from its flags (apps/common_options).
 
-#include <nlohmann/json.hpp>
-
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,13 +41,14 @@ struct RailOptions {
 struct ControlOptions {
   double control_rate_hz = 1000;
   std::string noise = "on";
-  double noise_scale = 1;  // the densities times this (when on)
+  double noise_scale = 1;         // the densities times this (when on)
   std::string sensors = "ideal";  // --sensors: a named sensor set (controllers/instrumentation.h)
   double delay_s = 0;
   double actuator_lag_s = kDefaultActuatorLag_s;
-  std::string smc;  // --smc KEY=VALUE,...: the IM-SMC law's parameters
+  std::string smc;            // --smc KEY=VALUE,...: the IM-SMC law's parameters
   std::string adapt = "off";  // --adapt: IM-SMC estimates the car's mass and inertia online
-  std::string experiment = "exact";    // --experiment: IM-SMC's identification experiment (plugin/identification_experiment.h)
+  std::string experiment =
+      "exact";  // --experiment: IM-SMC's identification experiment (plugin/identification_experiment.h)
   std::string smc_model = "subspace";  // --smc-model: IM-SMC on the subspace model or on the Eq. (15) model realised
   // --design-model: lqg and ga-lqr designed, and the GA's training loops run, on the
   // model identified on the car (IM-SMC's, the paper's setting) or on the analytic one

@@ -7,10 +7,9 @@
 // shares a stage (one preparation for many seeds, one car for many cases)
 // calls the stages it does not share.
 
-#include <nlohmann/json.hpp>
-
 #include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -30,12 +29,12 @@ struct CaseDescription {
   PreparationOptions preparation;
   // with rail.trip, these two follow the trip (set_trip): the record is the
   // trip's duration and the indicators start with its motion
-  double duration_s = 30;              // simulated time (s)
-  double warmup_s = 10;                // start of the record left out of the indicators (s)
-  double sample_rate_hz = 1000;        // recording rate of the timeseries (Hz)
-  double rail_margin_s = 0;            // the rail is generated this much beyond the run (s)
-  LoadChange load_change;              // the car's load changing during the run (none by default)
-  bool with_metrics = true;            // false: the record only (a video needs no indicators)
+  double duration_s = 30;        // simulated time (s)
+  double warmup_s = 10;          // start of the record left out of the indicators (s)
+  double sample_rate_hz = 1000;  // recording rate of the timeseries (Hz)
+  double rail_margin_s = 0;      // the rail is generated this much beyond the run (s)
+  LoadChange load_change;        // the car's load changing during the run (none by default)
+  bool with_metrics = true;      // false: the record only (a video needs no indicators)
 };
 
 struct CaseResult {
@@ -48,9 +47,9 @@ struct CaseResult {
   nlohmann::json indicators;    // vibration_metrics over [warmup_s, duration_s]
   nlohmann::json actuator;      // actuator_metrics (force, power) over the same window
   nlohmann::json diagnostics = nlohmann::json::object();  // the controller's values, {key: {name: value}}
-  std::vector<std::string> engine_warnings;  // MuJoCo's warnings that did not stop the run
-  double simulation_wall_s = 0;  // the engine's simulation alone (s of wall time)
-  double simulation_cpu_s = 0;   // and the process's CPU time over it (s)
+  std::vector<std::string> engine_warnings;               // MuJoCo's warnings that did not stop the run
+  double simulation_wall_s = 0;                           // the engine's simulation alone (s of wall time)
+  double simulation_cpu_s = 0;                            // and the process's CPU time over it (s)
   // the controller as the run left it (the outermost one when watched)
   std::unique_ptr<Controller> final_controller;
 };

@@ -11,7 +11,7 @@ namespace elevsim {
 
 namespace {
 
-const char* const kPerfKeys[kPerformance] = {"acceleration", "velocity", "displacement",
+const char* const kPerfKeys[kPerformance] = {"acceleration",         "velocity",         "displacement",
                                              "angular_acceleration", "angular_velocity", "angle"};
 
 nlohmann::json read_json(const std::string& file) {
@@ -65,7 +65,8 @@ ControllerSetup& load_identified_model_json(const nlohmann::json& j, const std::
   ss.dt = j["dt_s"].get<double>();
   const auto inputs = j["inputs"].get<std::vector<std::string>>();
   const std::vector<std::string> want = {"u1", "u2", "u3", "u4", "xr1", "xr2", "xr3", "xr4"};
-  if (inputs != want) throw InputError(file + ": im-smc needs a model with the inputs u1..u4, xr1..xr4 (in that order)");
+  if (inputs != want)
+    throw InputError(file + ": im-smc needs a model with the inputs u1..u4, xr1..xr4 (in that order)");
   const long n = ss.A.rows();
   if (ss.A.cols() != n || ss.B.rows() != n || ss.C.cols() != n || ss.D.rows() != ss.C.rows() ||
       ss.D.cols() != ss.B.cols() || ss.B.cols() != 8 || !(ss.dt > 0))
@@ -99,7 +100,8 @@ nlohmann::json identified_model_json(const ControllerSetup& s, const std::string
           {"load", load},
           {"car_mass_kg", s.smc.model_mass_kg},
           {"car_inertia_kgm2", s.smc.model_inertia_kgm2},
-          {"state_space", {{"A", matrix_json(ss.A)}, {"B", matrix_json(ss.B)}, {"C", matrix_json(ss.C)}, {"D", matrix_json(ss.D)}}}};
+          {"state_space",
+           {{"A", matrix_json(ss.A)}, {"B", matrix_json(ss.B)}, {"C", matrix_json(ss.C)}, {"D", matrix_json(ss.D)}}}};
 }
 
 nlohmann::json lqr_weights_json(const LqrWeights& w) {
@@ -142,8 +144,10 @@ nlohmann::json smc_parameters_json(const ImSmcOptions& o) {
   nlohmann::json p, units;
   for (const auto& t : smc_tuned_parameters()) {
     const ImSmcParameter& q = im_smc_parameter(t.key);
-    if (q.whole) p[t.key] = static_cast<long>(q.get(o));
-    else p[t.key] = q.get(o);
+    if (q.whole)
+      p[t.key] = static_cast<long>(q.get(o));
+    else
+      p[t.key] = q.get(o);
     units[t.key] = q.unit.empty() ? "1" : q.unit;
   }
   return {{"format", "elevsim-smc-parameters-1"}, {"parameters", p}, {"units", units}};

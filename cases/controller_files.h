@@ -11,7 +11,6 @@
 // A bad file is an InputError naming the file and the key.
 
 #include <nlohmann/json.hpp>
-
 #include <string>
 
 #include "controllers/controller_registry.h"

@@ -2,13 +2,13 @@
 
 #include <cmath>
 
-#include "common/input_error.h"
 #include "cases/controller_files.h"
-#include "controllers/control_design_model.h"
-#include "controllers/ga_skyhook_tuning.h"
-#include "controllers/design_basis.h"
-#include "controllers/ga_smc_tuning.h"
+#include "common/input_error.h"
 #include "controllers/actuator_model_completion.h"
+#include "controllers/control_design_model.h"
+#include "controllers/design_basis.h"
+#include "controllers/ga_skyhook_tuning.h"
+#include "controllers/ga_smc_tuning.h"
 #include "controllers/lifted_identification.h"
 #include "controllers/lifted_realisation.h"
 
@@ -56,11 +56,11 @@ GaOptions training_ga(const PreparationOptions& prep, const RailOptions& rail, c
 
 // what a GA tuning did, for the results JSON; `hand_cost_key` names the cost of
 // the hand-set starting point
-nlohmann::json training_report(uint64_t rail_seed, const PreparationOptions& prep, const GaOptions& ga,
-                               int evaluations, double cost, const std::string& hand_cost_key, double hand_cost) {
-  return {{"rail_seed", rail_seed},       {"duration_s", prep.training_duration_s},
-          {"population", ga.population},  {"generations", ga.generations},
-          {"evaluations", evaluations},   {"cost_m_s2", cost},
+nlohmann::json training_report(uint64_t rail_seed, const PreparationOptions& prep, const GaOptions& ga, int evaluations,
+                               double cost, const std::string& hand_cost_key, double hand_cost) {
+  return {{"rail_seed", rail_seed},      {"duration_s", prep.training_duration_s},
+          {"population", ga.population}, {"generations", ga.generations},
+          {"evaluations", evaluations},  {"cost_m_s2", cost},
           {hand_cost_key, hand_cost}};
 }
 // GA-LQR: the weights from prep.weights_file, or tuned on the training rail
@@ -82,21 +82,22 @@ void prepare_lqr_weights(const EngineModel& engine, const RailOptions& rail, con
   const GaResult g = tune_lqr_weights(dm, engine.parameters().u_max, s.noise, R, ga);
   s.lqr = g.weights;
   report["weights"] = lqr_weights_json(g.weights);
-  report["training"] = training_report(train.seed, prep, ga, g.evaluations, g.cost, "hand_weights_cost_m_s2",
-                                       g.initial_cost);
+  report["training"] =
+      training_report(train.seed, prep, ga, g.evaluations, g.cost, "hand_weights_cost_m_s2", g.initial_cost);
   report["training"]["design_model"] = design_basis_name(s.design_basis);
 }
 
 // IM-SMC (and lqg, ga-lqr on the identified basis, `name`): the model from
 // prep.identified_file, or identified on the engine
 void prepare_identified_model(const std::string& name, const EngineModel& engine, const ControlOptions& control,
-                              const RailOptions& rail, const PreparationOptions& prep,
-                              const ProgressReports& progress, ControllerSetup& s, nlohmann::json& report) {
+                              const RailOptions& rail, const PreparationOptions& prep, const ProgressReports& progress,
+                              ControllerSetup& s, nlohmann::json& report) {
   if (!prep.identified_file.empty()) {
     if (control.experiment != ControlOptions{}.experiment || control.smc_model != ControlOptions{}.smc_model)
-      throw InputError::about_fields("{experiment} and {smc_model} are for the identification im-smc runs itself; "
-                                     "{identified_file} gives the model (its identified_model.json names its "
-                                     "experiment)");
+      throw InputError::about_fields(
+          "{experiment} and {smc_model} are for the identification im-smc runs itself; "
+          "{identified_file} gives the model (its identified_model.json names its "
+          "experiment)");
     load_identified_model(prep.identified_file, s);
     report["identified_from"] = prep.identified_file;
     return;
@@ -142,9 +143,14 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
   }
   s.smc.model_mass_kg = engine.parameters().m_c;
   s.smc.model_inertia_kgm2 = engine.parameters().I_c;
-  report["identified"] = {{"experiment", experiment_entry(e.experiment).name}, {"model", control.smc_model},
-                          {"inputs", d.input_names}, {"outputs", d.output_names}, {"experiment_seed", e.seed},
-                          {"duration_s", e.duration_s}, {"dt_s", d.dt}, {"order", real.model.A.rows()}};
+  report["identified"] = {{"experiment", experiment_entry(e.experiment).name},
+                          {"model", control.smc_model},
+                          {"inputs", d.input_names},
+                          {"outputs", d.output_names},
+                          {"experiment_seed", e.seed},
+                          {"duration_s", e.duration_s},
+                          {"dt_s", d.dt},
+                          {"order", real.model.A.rows()}};
   if (!completion.is_null()) report["identified"]["completed_for_im_smc"] = completion;
 }
 
@@ -175,8 +181,8 @@ void prepare_smc_parameters(const EngineModel& engine, const RailOptions& rail, 
   const SmcTuningResult g = tune_smc_parameters(make, s.smc, dm, p.u_max, s.noise, R, ga);
   s.tuned_smc = g.options;
   report["smc_parameters"] = smc_parameters_json(g.options);
-  report["smc_training"] = training_report(train.seed, prep, ga, g.evaluations, g.cost,
-                                           "hand_parameters_cost_m_s2", g.initial_cost);
+  report["smc_training"] =
+      training_report(train.seed, prep, ga, g.evaluations, g.cost, "hand_parameters_cost_m_s2", g.initial_cost);
   report["smc_training"]["design_model"] = design_basis_name(s.design_basis);
 }
 
@@ -214,9 +220,9 @@ ExperimentOptions im_smc_identification_experiment() {
   return e;
 }
 
-PreparedController prepare_controller(const std::string& name, const EngineModel& engine,
-                                      const ControlOptions& control, const RailOptions& rail,
-                                      const PreparationOptions& prep, const ProgressReports& progress) {
+PreparedController prepare_controller(const std::string& name, const EngineModel& engine, const ControlOptions& control,
+                                      const RailOptions& rail, const PreparationOptions& prep,
+                                      const ProgressReports& progress) {
   PreparedController p{controller_setup(control), nlohmann::json()};
   p.setup.seed = rail.seed;
   const ControllerEntry& entry = controller_entry(name);

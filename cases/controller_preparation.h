@@ -17,7 +17,6 @@
 // The training and identification seeds are never the evaluation seed.
 
 #include <nlohmann/json.hpp>
-
 #include <optional>
 #include <string>
 
@@ -38,12 +37,12 @@ constexpr uint64_t kIdentificationSeedOffset = 2000;  // IM-SMC's identification
 ExperimentOptions im_smc_identification_experiment();
 
 struct PreparationOptions {
-  std::string identified_file;  // an identified_model.json for IM-SMC, and lqg, ga-lqr on the identified basis
-                                // (empty: identify the car first)
-  std::string weights_file;     // a ga_lqr_weights.json for GA-LQR (empty: tune them first)
+  std::string identified_file;      // an identified_model.json for IM-SMC, and lqg, ga-lqr on the identified basis
+                                    // (empty: identify the car first)
+  std::string weights_file;         // a ga_lqr_weights.json for GA-LQR (empty: tune them first)
   std::string smc_parameters_file;  // a ga_smc_parameters.json for GA-SMC (empty: tune them first)
   std::string skyhook_gains_file;   // a ga_skyhook_gains.json for ga-skyhook (empty: tune them first)
-  GaOptions ga;                 // its seed is the rail's
+  GaOptions ga;                     // its seed is the rail's
   double training_duration_s = 20;  // GA training record (s)
   ExperimentOptions identification = im_smc_identification_experiment();
 };
@@ -54,9 +53,9 @@ struct PreparedController {
   nlohmann::json report;
 };
 
-PreparedController prepare_controller(const std::string& name, const EngineModel& engine,
-                                      const ControlOptions& control, const RailOptions& rail,
-                                      const PreparationOptions& prep, const ProgressReports& progress = {});
+PreparedController prepare_controller(const std::string& name, const EngineModel& engine, const ControlOptions& control,
+                                      const RailOptions& rail, const PreparationOptions& prep,
+                                      const ProgressReports& progress = {});
 
 // prepare_controller for several controllers on one car: every controller that
 // needs the car identified (im-smc, im-smc-map, ga-smc, and lqg, ga-lqr on the

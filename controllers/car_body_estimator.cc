@@ -8,7 +8,8 @@
 namespace elevsim {
 
 namespace {
-constexpr double kInitialP = 10;  // regressors in units of 1 mm/s^2 over the window: the prior weighs as a few ms of data
+constexpr double kInitialP =
+    10;  // regressors in units of 1 mm/s^2 over the window: the prior weighs as a few ms of data
 RlsOptions rls_options(double dt, double memory_s) {
   RlsOptions o;
   o.lambda = 1 - dt / memory_s;

@@ -41,9 +41,8 @@
 //
 // update() allocates nothing.
 
-#include <array>
-
 #include <Eigen/Dense>
+#include <array>
 
 #include "controllers/car_parameters.h"
 #include "controllers/controller.h"
@@ -53,9 +52,9 @@
 namespace elevsim {
 
 struct CarBodyEstimatorOptions {
-  double memory_s = 2;   // forgetting factor lambda = 1 - dt / memory_s
-  int window = 20;       // W (ticks) of the integral form
-  int passes = 1;        // further moving averages of W ticks on both sides (against the sampling's errors at high frequency)
+  double memory_s = 2;  // forgetting factor lambda = 1 - dt / memory_s
+  int window = 20;      // W (ticks) of the integral form
+  int passes = 1;  // further moving averages of W ticks on both sides (against the sampling's errors at high frequency)
 };
 
 class CarBodyEstimator {

@@ -19,12 +19,12 @@ using Matrix6d = Eigen::Matrix<double, 6, 6>;
 using Matrix64d = Eigen::Matrix<double, 6, 4>;
 
 struct CarDynamics {
-  Matrix6d M;    // mass matrix diag(m_c, I_c, m_1..m_4)
-  Matrix6d C;    // damping matrix (N s/m, N s, N s/rad ...)
-  Matrix6d K;    // stiffness matrix
-  Matrix64d K_r; // rail displacement input (N/m): k_2 on the shoe rows
-  Matrix64d C_r; // rail velocity input (N s/m): c_2 on the shoe rows
-  Matrix64d B_u; // actuator force input: [1..1; h_1..h_4; -I]
+  Matrix6d M;     // mass matrix diag(m_c, I_c, m_1..m_4)
+  Matrix6d C;     // damping matrix (N s/m, N s, N s/rad ...)
+  Matrix6d K;     // stiffness matrix
+  Matrix64d K_r;  // rail displacement input (N/m): k_2 on the shoe rows
+  Matrix64d C_r;  // rail velocity input (N s/m): c_2 on the shoe rows
+  Matrix64d B_u;  // actuator force input: [1..1; h_1..h_4; -I]
 };
 
 CarDynamics make_car_dynamics(const CarParameters& p);

@@ -7,10 +7,9 @@
 // r = [x_r1..x_r4, v_r1..v_r4]  rail displacement (m) and velocity (m/s) at the rollers (8)
 // u = [u_1..u_4]                 guide-shoe actuator forces (N) (4)
 
+#include <Eigen/Dense>
 #include <string>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "controllers/car_dynamics.h"
 
@@ -29,7 +28,10 @@ enum class Output {
   FloorAcceleration,  // lateral acceleration at the floor centre (m/s^2)
   CarVelocity,        // x_c' (m/s)
   TiltRate,           // theta_c' (rad/s)
-  Shoe1, Shoe2, Shoe3, Shoe4,  // roller displacements x_i (m)
+  Shoe1,
+  Shoe2,
+  Shoe3,
+  Shoe4,  // roller displacements x_i (m)
 };
 std::string output_name(Output o);
 std::vector<Output> paper_outputs();  // [x_c, theta_c, x_c'', theta_c'']
@@ -48,8 +50,7 @@ struct StateSpace {
   Eigen::MatrixXd D() const;
 };
 
-StateSpace make_state_space(const CarParameters& p,
-                            const std::vector<Output>& outputs = paper_outputs());
+StateSpace make_state_space(const CarParameters& p, const std::vector<Output>& outputs = paper_outputs());
 
 // permutation from [q; q'] to the paper's interleaved state X
 Eigen::PermutationMatrix<kStates> paper_state_order();

@@ -9,8 +9,7 @@
 namespace elevsim {
 
 const std::vector<std::string>& sensor_names() {
-  static const std::vector<std::string> n = {"a_com", "a_floor", "theta", "theta_dot",
-                                             "gap1",  "gap2",    "gap3",  "gap4"};
+  static const std::vector<std::string> n = {"a_com", "a_floor", "theta", "theta_dot", "gap1", "gap2", "gap3", "gap4"};
   return n;
 }
 
@@ -45,9 +44,9 @@ LagModel discretize_with_lag(const Eigen::MatrixXd& Ac, const Eigen::MatrixXd& B
 DesignModel analytic_design_model(const CarParameters& p, double dt, double lag_s) {
   using O = Output;
   // sensors and performance outputs from the analytic model's outputs
-  const StateSpace ss = make_state_space(p, {O::CarAcceleration, O::FloorAcceleration, O::Tilt, O::TiltRate, O::Shoe1,
-                                             O::Shoe2, O::Shoe3, O::Shoe4, O::CarVelocity, O::CarDisplacement,
-                                             O::TiltAcceleration});
+  const StateSpace ss =
+      make_state_space(p, {O::CarAcceleration, O::FloorAcceleration, O::Tilt, O::TiltRate, O::Shoe1, O::Shoe2, O::Shoe3,
+                           O::Shoe4, O::CarVelocity, O::CarDisplacement, O::TiltAcceleration});
   const Eigen::MatrixXd& C = ss.C;
   Eigen::MatrixXd Cy(kSensors, kStates), Dy(kSensors, kForceInputs), Dyr(kSensors, kRailInputs);
   for (int r = 0; r < 4; ++r) {
@@ -100,7 +99,8 @@ DesignModel identified_design_model(const ContinuousModel& cm, const std::vector
   };
   const int ix = row("x_c"), it = row("theta"), ia = row("a_com"), itt = row("theta_ddot");
   const int n = static_cast<int>(cm.Ac.rows());
-  if (cm.Bc.cols() != kForceInputs + kShoes) throw std::invalid_argument("the identified model needs the inputs u1..u4, xr1..xr4");
+  if (cm.Bc.cols() != kForceInputs + kShoes)
+    throw std::invalid_argument("the identified model needs the inputs u1..u4, xr1..xr4");
   const Eigen::MatrixXd Bu = cm.Bc.leftCols(kForceInputs);
   Eigen::MatrixXd Br = Eigen::MatrixXd::Zero(n, kRailInputs);
   Br.leftCols(kShoes) = cm.Bc.rightCols(kShoes);

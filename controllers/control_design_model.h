@@ -7,10 +7,9 @@
 //   - the car's sensors as the measured output y (sensor_names()).
 // z(k+1) = A z + Bu u + Br r,   y = C z + Du u,   perf = Cp z + Dp u
 
+#include <Eigen/Dense>
 #include <string>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "controllers/car_parameters.h"
 #include "controllers/discretization.h"
@@ -29,12 +28,12 @@ inline constexpr int kSensors = 8;
 inline constexpr int kPerformance = 6;
 
 struct DesignModel {
-  Eigen::MatrixXd A, Bu, Br;  // nz x nz, nz x 4, nz x 8
-  Eigen::MatrixXd C, Du;      // measured outputs
-  Eigen::MatrixXd Cp, Dp;     // performance outputs
-  int plant_states = 12;      // X; states beyond are the lag states f
+  Eigen::MatrixXd A, Bu, Br;    // nz x nz, nz x 4, nz x 8
+  Eigen::MatrixXd C, Du;        // measured outputs
+  Eigen::MatrixXd Cp, Dp;       // performance outputs
+  int plant_states = 12;        // X; states beyond are the lag states f
   bool analytic_states = true;  // X is the analytic car's state (paper order); false: an identified model's own
-  double dt = 0;              // control period (s)
+  double dt = 0;                // control period (s)
   double lag_s = 0;
   int states() const { return static_cast<int>(A.rows()); }
 };

@@ -13,12 +13,12 @@
 namespace elevsim {
 
 struct Measurement {
-  double t = 0;                         // time of the control tick (s)
-  double a_com = 0;                     // lateral accelerometer at the centre of mass (m/s^2)
-  double a_floor = 0;                   // lateral accelerometer at the floor centre (m/s^2)
-  double theta = 0;                     // tilt sensor (rad)
-  double theta_dot = 0;                 // tilt rate gyro (rad/s)
-  std::array<double, kShoes> gap{};     // roller gap sensors: x_i - (x_c + h_i theta), + towards +x (m)
+  double t = 0;                      // time of the control tick (s)
+  double a_com = 0;                  // lateral accelerometer at the centre of mass (m/s^2)
+  double a_floor = 0;                // lateral accelerometer at the floor centre (m/s^2)
+  double theta = 0;                  // tilt sensor (rad)
+  double theta_dot = 0;              // tilt rate gyro (rad/s)
+  std::array<double, kShoes> gap{};  // roller gap sensors: x_i - (x_c + h_i theta), + towards +x (m)
   // actuator force sensors (load cells, or the actuators' current): u_1..u_4 as
   // applied, + pushes the car toward +x (N); sampled with the accelerometers
   std::array<double, kShoes> force{};

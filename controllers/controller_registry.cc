@@ -34,8 +34,8 @@ std::unique_ptr<Controller> im_smc(const std::string& name, bool rail_map, const
   o.name = name;
   if (part == SmcPart::NoSwitching) o.eta = 0;  // Eq. 19 without eta s / (|s| + delta)
   if (part == SmcPart::NoReaching) o.q = 0;     // without the linear reaching term q s
-  return std::make_unique<ImSmcController>(*s.identified, s.identified_outputs, p, s.control_period_s,
-                                           s.actuator_lag_s, s.noise, o);
+  return std::make_unique<ImSmcController>(*s.identified, s.identified_outputs, p, s.control_period_s, s.actuator_lag_s,
+                                           s.noise, o);
 }
 
 ControllerEntry entry(std::string name, std::string help) {
@@ -73,8 +73,8 @@ std::vector<ControllerEntry> make_entries() {
     add(c);
   }
   {
-    ControllerEntry c = entry("ga-smc",
-                              "im-smc with its parameters tuned by the GA, with GA-LQR's budget and training rail");
+    ControllerEntry c =
+        entry("ga-smc", "im-smc with its parameters tuned by the GA, with GA-LQR's budget and training rail");
     c.needs_identified_model = c.needs_tuned_smc_parameters = c.supports_adaptation = c.uses_design_basis = true;
     c.make = [](const CarParameters& p, const ControllerSetup& s) {
       if (!s.tuned_smc) throw std::invalid_argument("ga-smc needs its tuned parameters");
@@ -103,25 +103,27 @@ std::vector<ControllerEntry> make_entries() {
     add(c);
   }
   {
-    ControllerEntry c = entry("im-smc-map",
-                      "the same with the rail at the rollers from a rail map recorded on an earlier run, as a known "
-                      "input (--rail-map-shift, --rail-map-error)");
+    ControllerEntry c =
+        entry("im-smc-map",
+              "the same with the rail at the rollers from a rail map recorded on an earlier run, as a known "
+              "input (--rail-map-shift, --rail-map-error)");
     c.needs_identified_model = c.supports_adaptation = c.uses_rail_map = true;
     c.make = [](const CarParameters& p, const ControllerSetup& s) { return im_smc("im-smc-map", true, s, p); };
     add(c);
   }
   {
-    ControllerEntry c = entry("skyhook",
-                              "skyhook damping of the car's absolute velocity and tilt rate from its accelerometers "
-                              "(the industry's active roller guides), their gravity reading corrected with a gyro-based tilt; hand gains");
+    ControllerEntry c = entry(
+        "skyhook",
+        "skyhook damping of the car's absolute velocity and tilt rate from its accelerometers "
+        "(the industry's active roller guides), their gravity reading corrected with a gyro-based tilt; hand gains");
     c.make = [](const CarParameters& p, const ControllerSetup& s) {
       return std::make_unique<SkyhookController>(p, s.control_period_s, s.skyhook);
     };
     add(c);
   }
   {
-    ControllerEntry c = entry("ga-skyhook",
-                              "skyhook with its gains tuned by the GA, with GA-LQR's budget and training rail");
+    ControllerEntry c =
+        entry("ga-skyhook", "skyhook with its gains tuned by the GA, with GA-LQR's budget and training rail");
     c.needs_tuned_skyhook_gains = true;
     c.make = [](const CarParameters& p, const ControllerSetup& s) {
       if (!s.tuned_skyhook) throw std::invalid_argument("ga-skyhook needs its tuned gains");
@@ -130,7 +132,8 @@ std::vector<ControllerEntry> make_entries() {
     add(c);
   }
   {
-    ControllerEntry c = entry("lqr-oracle", "full-state LQR reading the engine's true state: a reference, not a real controller");
+    ControllerEntry c =
+        entry("lqr-oracle", "full-state LQR reading the engine's true state: a reference, not a real controller");
     c.reference_only = true;
     c.make = [](const CarParameters& p, const ControllerSetup& s) { return lqg("lqr-oracle", true, p, s); };
     add(c);
@@ -138,8 +141,8 @@ std::vector<ControllerEntry> make_entries() {
   for (const auto kind : {ExcitationController::Kind::Prbs, ExcitationController::Kind::Multisine}) {
     const bool prbs = kind == ExcitationController::Kind::Prbs;
     ControllerEntry c = entry(prbs ? "prbs" : "multisine",
-                      std::string("open-loop ") + (prbs ? "PRBS" : "multisine") +
-                          " excitation of the actuators (+-100 N), to record an identification experiment");
+                              std::string("open-loop ") + (prbs ? "PRBS" : "multisine") +
+                                  " excitation of the actuators (+-100 N), to record an identification experiment");
     c.excitation = true;
     c.make = [kind](const CarParameters&, const ControllerSetup& s) {
       return std::make_unique<ExcitationController>(kind, 100.0, s.seed);
@@ -197,8 +200,7 @@ std::string controller_help() {
   return h;
 }
 
-std::unique_ptr<Controller> make_controller(const std::string& name, const CarParameters& p,
-                                            const ControllerSetup& s) {
+std::unique_ptr<Controller> make_controller(const std::string& name, const CarParameters& p, const ControllerSetup& s) {
   return controller_entry(name).make(p, s);
 }
 

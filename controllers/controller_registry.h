@@ -16,8 +16,8 @@
 #include "controllers/controller.h"
 #include "controllers/hankel_toeplitz_model.h"
 #include "controllers/im_smc_controller.h"
-#include "controllers/lqg_controller.h"
 #include "controllers/instrumentation.h"
+#include "controllers/lqg_controller.h"
 #include "controllers/skyhook_controller.h"
 
 namespace elevsim {
@@ -28,14 +28,14 @@ struct ControllerSetup {
   double control_period_s = 1e-3;
   double actuator_lag_s = kDefaultActuatorLag_s;  // the actuator lag the design models assume (s)
   NoiseModel noise;
-  LqrWeights lqr;                 // LQR designs; tuned ones when the entry needs them
+  LqrWeights lqr;                                // LQR designs; tuned ones when the entry needs them
   std::optional<DiscreteStateSpace> identified;  // the identified model (inputs u1..4, xr1..4)
   std::vector<std::string> identified_outputs;
-  uint64_t seed = 1;              // excitations: their seed
-  ImSmcOptions smc;               // the sliding-mode law's parameters (hand-set, or --smc)
+  uint64_t seed = 1;  // excitations: their seed
+  ImSmcOptions smc;   // the sliding-mode law's parameters (hand-set, or --smc)
   // ga-smc: the law's parameters tuned by the GA (controllers/ga_smc_tuning) or loaded
   std::optional<ImSmcOptions> tuned_smc;
-  SkyhookOptions skyhook;         // skyhook's hand gains
+  SkyhookOptions skyhook;  // skyhook's hand gains
   // ga-skyhook: skyhook's gains tuned by the GA (controllers/ga_skyhook_tuning) or loaded
   std::optional<SkyhookOptions> tuned_skyhook;
   // what lqg and ga-lqr are designed on, and what the GA's training loop
@@ -46,17 +46,17 @@ struct ControllerSetup {
 
 struct ControllerEntry {
   std::string name;
-  std::string help;      // one line: what it is
-  bool baseline = false;        // the passive car the reductions are taken against
-  bool reference_only = false;  // reads the engine's true state: a labelled reference
-  bool excitation = false;      // open-loop actuator excitation, for identification records
-  bool needs_tuned_lqr_weights = false;  // LQR weights tuned by the GA (or a --weights file)
-  bool needs_identified_model = false;   // a model identified on the car (or an identified_model.json)
+  std::string help;                         // one line: what it is
+  bool baseline = false;                    // the passive car the reductions are taken against
+  bool reference_only = false;              // reads the engine's true state: a labelled reference
+  bool excitation = false;                  // open-loop actuator excitation, for identification records
+  bool needs_tuned_lqr_weights = false;     // LQR weights tuned by the GA (or a --weights file)
+  bool needs_identified_model = false;      // a model identified on the car (or an identified_model.json)
   bool needs_tuned_smc_parameters = false;  // IM-SMC's parameters tuned by the GA (or a --smc-parameters file)
   bool needs_tuned_skyhook_gains = false;   // skyhook's gains tuned by the GA (or a --skyhook-gains file)
-  bool uses_design_basis = false;  // designed (lqg, ga-lqr) or GA-tuned (ga-smc) on ControllerSetup::design_basis
-  bool uses_rail_map = false;            // takes the rail at the rollers from a rail map
-  bool supports_adaptation = false;      // can estimate the car's mass and inertia online (--adapt)
+  bool uses_design_basis = false;    // designed (lqg, ga-lqr) or GA-tuned (ga-smc) on ControllerSetup::design_basis
+  bool uses_rail_map = false;        // takes the rail at the rollers from a rail map
+  bool supports_adaptation = false;  // can estimate the car's mass and inertia online (--adapt)
   // throws std::invalid_argument for a setup it cannot use
   std::function<std::unique_ptr<Controller>(const CarParameters&, const ControllerSetup&)> make;
 };

@@ -1,7 +1,6 @@
 #include "controllers/discretization.h"
 
 #include <stdexcept>
-
 #include <unsupported/Eigen/MatrixFunctions>
 
 namespace elevsim {

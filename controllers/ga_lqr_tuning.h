@@ -8,11 +8,10 @@
 // rail record, plus a penalty for commands beyond the force limit:
 //   J = rms(x_c'') (1 + 10 * mean((|u| - u_max)_+^2) / u_max^2 ... )  see .cc
 
+#include <Eigen/Dense>
 #include <cstdint>
 #include <functional>
 #include <string>
-
-#include <Eigen/Dense>
 
 #include "controllers/control_design_model.h"
 #include "controllers/ga_search.h"
@@ -22,8 +21,8 @@ namespace elevsim {
 
 struct GaResult {
   LqrWeights weights;
-  double cost = 0;           // fitness of the best weights (m/s^2)
-  double initial_cost = 0;   // of the hand weights LqrWeights{}
+  double cost = 0;          // fitness of the best weights (m/s^2)
+  double initial_cost = 0;  // of the hand weights LqrWeights{}
   int evaluations = 0;
 };
 

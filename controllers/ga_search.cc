@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
-
 #include <pagmo/algorithms/sga.hpp>
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
+#include <stdexcept>
 
 namespace elevsim {
 
@@ -27,14 +26,16 @@ struct BoxProblem {
 
 }  // namespace
 
-GaSearchResult ga_search(const std::function<double(const std::vector<double>&)>& cost,
-                         const std::vector<double>& lo, const std::vector<double>& hi, const std::vector<double>& x0,
-                         const GaOptions& opt, const std::string& problem_name) {
-  if (lo.size() != hi.size() || x0.size() != lo.size()) throw std::invalid_argument("ga_search: box and start differ in size");
-  if (opt.population < 2 || opt.generations < 0) throw std::invalid_argument("ga_search: population >= 2, generations >= 0");
+GaSearchResult ga_search(const std::function<double(const std::vector<double>&)>& cost, const std::vector<double>& lo,
+                         const std::vector<double>& hi, const std::vector<double>& x0, const GaOptions& opt,
+                         const std::string& problem_name) {
+  if (lo.size() != hi.size() || x0.size() != lo.size())
+    throw std::invalid_argument("ga_search: box and start differ in size");
+  if (opt.population < 2 || opt.generations < 0)
+    throw std::invalid_argument("ga_search: population >= 2, generations >= 0");
   pagmo::problem prob{BoxProblem{cost, lo, hi, problem_name}};
-  pagmo::algorithm algo{pagmo::sga(1, 0.9, 10.0, 0.1, 20.0, 2, "sbx", "polynomial", "tournament",
-                                   static_cast<unsigned>(opt.seed))};
+  pagmo::algorithm algo{
+      pagmo::sga(1, 0.9, 10.0, 0.1, 20.0, 2, "sbx", "polynomial", "tournament", static_cast<unsigned>(opt.seed))};
   pagmo::population pop{prob, static_cast<pagmo::population::size_type>(opt.population),
                         static_cast<unsigned>(opt.seed)};
   pop.set_x(0, x0);

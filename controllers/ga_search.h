@@ -24,16 +24,16 @@ struct GaOptions {
 };
 
 struct GaSearchResult {
-  std::vector<double> x;     // the best point
-  double cost = 0;           // its cost
-  double initial_cost = 0;   // the hand-set point's cost
-  int evaluations = 0;       // cost evaluations spent
+  std::vector<double> x;    // the best point
+  double cost = 0;          // its cost
+  double initial_cost = 0;  // the hand-set point's cost
+  int evaluations = 0;      // cost evaluations spent
 };
 
 // minimises cost over lo <= x <= hi from x0 (inside the box); a non-finite
 // cost counts as 1e6
-GaSearchResult ga_search(const std::function<double(const std::vector<double>&)>& cost,
-                         const std::vector<double>& lo, const std::vector<double>& hi, const std::vector<double>& x0,
-                         const GaOptions& opt, const std::string& problem_name);
+GaSearchResult ga_search(const std::function<double(const std::vector<double>&)>& cost, const std::vector<double>& lo,
+                         const std::vector<double>& hi, const std::vector<double>& x0, const GaOptions& opt,
+                         const std::string& problem_name);
 
 }  // namespace elevsim

@@ -7,10 +7,9 @@
 // the cost is controller_training_cost: the skyhook law in closed loop with the
 // analytic design model, J = rms(x_c'') (1 + 10 mean excess^2).
 
+#include <Eigen/Dense>
 #include <array>
 #include <cstdint>
-
-#include <Eigen/Dense>
 
 #include "controllers/control_design_model.h"
 #include "controllers/ga_search.h"

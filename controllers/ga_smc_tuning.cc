@@ -13,7 +13,7 @@ const std::vector<SmcTunedParameter>& smc_tuned_parameters() {
   // ranges around the hand values (lambda 2, q 20, eta 2e-3, delta 1e-4, mu 1e-3, N 2),
   // each one to three decades either side
   static const std::vector<SmcTunedParameter> t = {
-      {"lambda_x", -1, 2, true}, {"lambda_theta", -1, 2, true}, {"q", -1, 3, true},   {"eta", -6, -1, true},
+      {"lambda_x", -1, 2, true}, {"lambda_theta", -1, 2, true}, {"q", -1, 3, true},       {"eta", -6, -1, true},
       {"delta", -6, -2, true},   {"mu", -6, 0, true},           {"horizon", 1, 8, false},
   };
   return t;

@@ -8,13 +8,12 @@
 // law on its identified model, in closed loop with the design basis's model
 // (controllers/design_basis.h: that identified model, or the analytic car).
 
+#include <Eigen/Dense>
 #include <array>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "controllers/control_design_model.h"
 #include "controllers/controller.h"
@@ -27,16 +26,16 @@ namespace elevsim {
 // one tuned parameter: its --smc key and its search range
 struct SmcTunedParameter {
   std::string key;
-  double lo, hi;   // bounds of the decision variable (log10 of the value, or the value for a count)
-  bool log10;      // the decision variable is log10 of the value
+  double lo, hi;  // bounds of the decision variable (log10 of the value, or the value for a count)
+  bool log10;     // the decision variable is log10 of the value
 };
 // lambda_x, lambda_theta, q, eta, delta, mu, horizon
 const std::vector<SmcTunedParameter>& smc_tuned_parameters();
 
 struct SmcTuningResult {
-  ImSmcOptions options;      // the hand options with the tuned parameters
-  double cost = 0;           // J of the tuned law (m/s^2)
-  double initial_cost = 0;   // J of the hand parameters
+  ImSmcOptions options;     // the hand options with the tuned parameters
+  double cost = 0;          // J of the tuned law (m/s^2)
+  double initial_cost = 0;  // J of the hand parameters
   int evaluations = 0;
 };
 

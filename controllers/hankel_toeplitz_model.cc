@@ -78,11 +78,11 @@ HankelToeplitzModel HankelToeplitzModel::from_state_space(const DiscreteStateSpa
   // deadbeat M: A^p + M C_p = 0 (Eq. 7), least-norm solution through C_p's pseudo-inverse
   Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(Cp);
   if (cod.rank() < n)
-    throw std::invalid_argument("HankelToeplitzModel: C_p has rank " + std::to_string(cod.rank()) + " < n = " +
-                                std::to_string(n) + "; increase p");
-  const Eigen::MatrixXd Ap = Ak;  // A^p
+    throw std::invalid_argument("HankelToeplitzModel: C_p has rank " + std::to_string(cod.rank()) +
+                                " < n = " + std::to_string(n) + "; increase p");
+  const Eigen::MatrixXd Ap = Ak;                        // A^p
   const Eigen::MatrixXd M = -Ap * cod.pseudoInverse();  // M = -A^p C_p^+
-  const Eigen::MatrixXd Theta = Cp * (Bp + M * Dp);                   // Eq. 8
+  const Eigen::MatrixXd Theta = Cp * (Bp + M * Dp);     // Eq. 8
   const Eigen::MatrixXd Xi = -Cp * M;
   return HankelToeplitzModel(p, nf, ny, Theta, Xi, Dp);
 }

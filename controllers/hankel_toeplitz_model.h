@@ -11,15 +11,14 @@
 // D_p the lower block-triangular Toeplitz matrix of the Markov parameters
 // D, CB, CAB, ..., CA^{p-2}B. See docs/identification.md.
 
-#include <vector>
-
 #include <Eigen/Dense>
+#include <vector>
 
 namespace elevsim {
 
 struct DiscreteStateSpace {
-  Eigen::MatrixXd A, B, C, D;  // x(k+1) = A x + B f,  y = C x + D f
-  double dt = 0;               // sample time (s)
+  Eigen::MatrixXd A, B, C, D;                                // x(k+1) = A x + B f,  y = C x + D f
+  double dt = 0;                                             // sample time (s)
   Eigen::MatrixXd simulate(const Eigen::MatrixXd& F) const;  // rows = samples, from x = 0
   // Markov parameters D, CB, CAB, ... (count of them)
   std::vector<Eigen::MatrixXd> markov(int count) const;

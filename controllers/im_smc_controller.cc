@@ -1,25 +1,23 @@
 #include "controllers/im_smc_controller.h"
-#include "controllers/im_smc_parameters.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <unsupported/Eigen/MatrixFunctions>
 
 #include "controllers/control_design_model.h"
+#include "controllers/im_smc_parameters.h"
 #include "controllers/load_correction.h"
 #include "controllers/model_resampling.h"
 #include "controllers/riccati.h"
-#include <unsupported/Eigen/MatrixFunctions>
 
 namespace elevsim {
-
 
 ImSmcController::ImSmcController(const DiscreteStateSpace& identified, const std::vector<std::string>& output_names,
                                  const CarParameters& p, double dt, double lag_s, const NoiseModel& noise,
                                  const ImSmcOptions& opt)
     : opt_(opt), dt_(dt), u_max_(p.u_max), floor_height_(p.floor_height) {
-  if (identified.B.cols() != 8)
-    throw std::invalid_argument("im-smc needs a model with the inputs u1..u4, xr1..xr4");
+  if (identified.B.cols() != 8) throw std::invalid_argument("im-smc needs a model with the inputs u1..u4, xr1..xr4");
   const int ix = name_index(output_names, "x_c"), it = name_index(output_names, "theta");
   if (ix < 0 || it < 0) throw std::invalid_argument("im-smc needs a model with the outputs x_c and theta");
   validate_im_smc_options(opt);  // every parameter in its range (controllers/im_smc_parameters.cc)
@@ -72,8 +70,8 @@ std::vector<ImSmcController::MeasuredSensor> im_smc_measured_sensors(const std::
   return m;
 }
 
-ImSmcLaw ImSmcController::design(const ContinuousModel& cm, const std::vector<std::string>& output_names,
-                                 double lag_s, const NoiseModel& noise) const {
+ImSmcLaw ImSmcController::design(const ContinuousModel& cm, const std::vector<std::string>& output_names, double lag_s,
+                                 const NoiseModel& noise) const {
   const ImSmcOptions& opt = opt_;
   const double dt = dt_;
   const int n = static_cast<int>(cm.Ac.rows());
@@ -86,8 +84,8 @@ ImSmcLaw ImSmcController::design(const ContinuousModel& cm, const std::vector<st
   ss.C = cm.C;
   ss.D = cm.D;
   ss.dt = dt;
-  const LagModel lm = discretize_with_lag(cm.Ac, cm.Bc.leftCols(4), cm.Bc.rightCols(4), cm.C, cm.D.leftCols(4), dt,
-                                          lag_s);
+  const LagModel lm =
+      discretize_with_lag(cm.Ac, cm.Bc.leftCols(4), cm.Bc.rightCols(4), cm.C, cm.D.leftCols(4), dt, lag_s);
   const Eigen::MatrixXd &A = lm.A, &Bu = lm.Bu, &Br = lm.Br, &C = lm.C, &Du = lm.Du;
   ImSmcLaw law;
   law.A = A;
@@ -136,10 +134,10 @@ ImSmcLaw ImSmcController::design(const ContinuousModel& cm, const std::vector<st
     Rj.middleRows(2 * (j - 1), 2) = std::max(0.0, 1 - opt.q * j * dt) * Eigen::Matrix2d::Identity();
     Ej.middleRows(2 * (j - 1), 2) = j * dt * Eigen::Matrix2d::Identity();
   }
-  law.Gi = Wls * Rj;          // v from s (linear reaching part)
-  law.Ge = Wls * Ej;          // v from the switching term eta s / (|s| + delta)
-  law.Kz = Wls * Psi;         // v from z (the equivalent control)
-  law.Kr = Wls * Phir;        // v from the mapped rail r (im-smc-map)
+  law.Gi = Wls * Rj;    // v from s (linear reaching part)
+  law.Ge = Wls * Ej;    // v from the switching term eta s / (|s| + delta)
+  law.Kz = Wls * Psi;   // v from z (the equivalent control)
+  law.Kr = Wls * Phir;  // v from the mapped rail r (im-smc-map)
 
   // observer from the sensors the car carries (measured_, one row each)
   const int nm = static_cast<int>(measured_.size());
@@ -227,7 +225,8 @@ void ImSmcController::interpolate(const LoadOverModel& load) {
 
 std::string ImSmcController::sensors_used() const {
   return std::string("tilt sensor, accelerometers at the centre of mass and the floor") +
-         (opt_.rate_gyro ? ", rate gyro" : "") + ", gap sensors (when the model has them); the identified model gives x_c" +
+         (opt_.rate_gyro ? ", rate gyro" : "") +
+         ", gap sensors (when the model has them); the identified model gives x_c" +
          (estimator_ ? "; adaptation: actuator force sensors and the second accelerometer pair" : "") +
          (opt_.rail_map ? "; the rail at the rollers from a rail map (a known input, recorded on an earlier run)" : "");
 }
@@ -265,11 +264,21 @@ void ImSmcController::compute(const Measurement& y, Forces& u) {
   // tilts with the car); theta'' from the two accelerometers
   for (int r = 0; r < static_cast<int>(measured_.size()); ++r) {
     switch (measured_[r].sensor) {
-      case Sensor::Tilt: ym_(r) = y.theta; break;
-      case Sensor::AccelCom: ym_(r) = y.a_com + kGravity * y.theta; break;
-      case Sensor::TiltAccel: ym_(r) = (y.a_floor - y.a_com) / floor_height_; break;
-      case Sensor::TiltRate: ym_(r) = y.theta_dot; break;
-      case Sensor::Gap: ym_(r) = y.gap[measured_[r].shoe]; break;
+      case Sensor::Tilt:
+        ym_(r) = y.theta;
+        break;
+      case Sensor::AccelCom:
+        ym_(r) = y.a_com + kGravity * y.theta;
+        break;
+      case Sensor::TiltAccel:
+        ym_(r) = (y.a_floor - y.a_com) / floor_height_;
+        break;
+      case Sensor::TiltRate:
+        ym_(r) = y.theta_dot;
+        break;
+      case Sensor::Gap:
+        ym_(r) = y.gap[measured_[r].shoe];
+        break;
     }
   }
   e_.noalias() = ym_ - law_.Cm * z_;

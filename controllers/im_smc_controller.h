@@ -22,11 +22,10 @@
 // least-squares split of a force and a moment over the four shoes), then each
 // u_i limited to its rating.
 
+#include <Eigen/Dense>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "controllers/car_body_estimator.h"
 #include "controllers/car_parameters.h"
@@ -39,29 +38,29 @@
 namespace elevsim {
 
 struct ImSmcOptions {
-  double lambda_x = 2.0;      // sliding-surface slope, translation (1/s)
-  double lambda_theta = 2.0;  // sliding-surface slope, tilt (1/s)
-  double q = 20.0;            // linear reaching rate (1/s)
-  double eta = 2e-3;          // switching gain (m/s^2)
-  double delta = 1e-4;        // boundary layer (m/s)
-  int horizon = 2;            // prediction steps N of the equivalent control
-  bool law_with_lag = true;   // predict with the actuator lag in the law's model
-  bool rate_gyro = true;      // the observer also reads the tilt rate gyro (as LQG's Kalman filter does)
-  bool block_mean_outputs = true;  // the model's outputs are block means (elevsim identify)
+  double lambda_x = 2.0;                  // sliding-surface slope, translation (1/s)
+  double lambda_theta = 2.0;              // sliding-surface slope, tilt (1/s)
+  double q = 20.0;                        // linear reaching rate (1/s)
+  double eta = 2e-3;                      // switching gain (m/s^2)
+  double delta = 1e-4;                    // boundary layer (m/s)
+  int horizon = 2;                        // prediction steps N of the equivalent control
+  bool law_with_lag = true;               // predict with the actuator lag in the law's model
+  bool rate_gyro = true;                  // the observer also reads the tilt rate gyro (as LQG's Kalman filter does)
+  bool block_mean_outputs = true;         // the model's outputs are block means (elevsim identify)
   double block_mean_subsample_s = 0.001;  // the period of the samples each block mean averages (s)
-  double mu = 1e-3;           // weight on the virtual input, relative to the prediction's gain
-  double rho_m = 1.5;         // length that scales the tilt row (m)
+  double mu = 1e-3;                       // weight on the virtual input, relative to the prediction's gain
+  double rho_m = 1.5;                     // length that scales the tilt row (m)
   // adaptation (--adapt on): the car's mass and inertia estimated online
   // (CarBodyEstimator); the law and its observer are those of the identified model
   // corrected for that load (correct_for_load), interpolated from a grid of
   // designs made at construction
   bool adapt = false;
-  double model_mass_kg = 0;      // m0: the car the identified model describes (kg)
-  double model_inertia_kgm2 = 0; // I0 (kg m^2)
-  double adapt_memory_s = 2;     // the estimator's memory (s)
+  double model_mass_kg = 0;           // m0: the car the identified model describes (kg)
+  double model_inertia_kgm2 = 0;      // I0 (kg m^2)
+  double adapt_memory_s = 2;          // the estimator's memory (s)
   CarBodyEstimatorOptions estimator;  // its instrument (memory_s is set from adapt_memory_s)
-  double adapt_warmup_s = 2;     // estimates are used from this time of the run on (s)
-  double adapt_update_s = 0.05;  // the law is re-interpolated this often (s)
+  double adapt_warmup_s = 2;          // estimates are used from this time of the run on (s)
+  double adapt_update_s = 0.05;       // the law is re-interpolated this often (s)
   // im-smc-map: the rail at the rollers from a rail map (Measurement::rail_map) as
   // a known input of the observer and of the equivalent control
   bool rail_map = false;
@@ -89,9 +88,7 @@ class ImSmcController final : public Controller {
   ImSmcController(const DiscreteStateSpace& identified, const std::vector<std::string>& output_names,
                   const CarParameters& p, double control_period_s, double actuator_lag_s, const NoiseModel& noise,
                   const ImSmcOptions& opt = {});
-  std::string name() const override {
-    return !opt_.name.empty() ? opt_.name : opt_.rail_map ? "im-smc-map" : "im-smc";
-  }
+  std::string name() const override { return !opt_.name.empty() ? opt_.name : opt_.rail_map ? "im-smc-map" : "im-smc"; }
   std::string sensors_used() const override;
   bool uses_rail_map() const override { return opt_.rail_map; }
   void reset() override;
@@ -139,9 +136,9 @@ class ImSmcController final : public Controller {
   double dt_;
   std::array<double, kShoes> u_max_{};
   double floor_height_;
-  Eigen::MatrixXd T_;                   // the allocation u = T v (4 x 2)
+  Eigen::MatrixXd T_;                     // the allocation u = T v (4 x 2)
   std::vector<MeasuredSensor> measured_;  // the rows of C_m: the same for every design
-  ImSmcLaw law_;                        // the law in use
+  ImSmcLaw law_;                          // the law in use
   std::optional<CarBodyEstimator> estimator_;
   std::vector<ImSmcLaw> grid_;  // adaptation: row-major over (mass ratio, inertia ratio)
   LoadOverModel design_load_;

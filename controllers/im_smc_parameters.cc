@@ -19,31 +19,48 @@ std::string number(double v) {
 
 std::string range_text(const ImSmcParameter& p) {
   std::string r;
-  if (p.whole && p.lo == 0 && p.hi == 1 && p.unit.empty()) r = "0 or 1";
-  else if (p.whole && std::isfinite(p.hi)) r = "a whole number in " + number(p.lo) + ".." + number(p.hi);
-  else if (p.lo == 0 && std::isinf(p.hi)) r = p.lo_open ? "positive" : "zero or positive";
-  else r = "in " + std::string(p.lo_open ? "(" : "[") + number(p.lo) + ", " + number(p.hi) + "]";
+  if (p.whole && p.lo == 0 && p.hi == 1 && p.unit.empty())
+    r = "0 or 1";
+  else if (p.whole && std::isfinite(p.hi))
+    r = "a whole number in " + number(p.lo) + ".." + number(p.hi);
+  else if (p.lo == 0 && std::isinf(p.hi))
+    r = p.lo_open ? "positive" : "zero or positive";
+  else
+    r = "in " + std::string(p.lo_open ? "(" : "[") + number(p.lo) + ", " + number(p.hi) + "]";
   return p.unit.empty() ? r : r + " (" + p.unit + ")";
 }
 
 // a real member of ImSmcOptions
 ImSmcParameter real(std::string key, std::string unit, std::string meaning, double lo, double hi, bool lo_open,
                     double ImSmcOptions::*m) {
-  return {std::move(key), std::move(unit), std::move(meaning), lo, hi, lo_open, false,
-          [m](ImSmcOptions& o, double v) { o.*m = v; }, [m](const ImSmcOptions& o) { return o.*m; }};
+  return {std::move(key),
+          std::move(unit),
+          std::move(meaning),
+          lo,
+          hi,
+          lo_open,
+          false,
+          [m](ImSmcOptions& o, double v) { o.*m = v; },
+          [m](const ImSmcOptions& o) { return o.*m; }};
 }
 
 ImSmcParameter flag(std::string key, std::string meaning, bool ImSmcOptions::*m) {
-  return {std::move(key), "", std::move(meaning), 0, 1, false, true,
-          [m](ImSmcOptions& o, double v) { o.*m = v != 0; }, [m](const ImSmcOptions& o) { return o.*m ? 1.0 : 0.0; }};
+  return {std::move(key),
+          "",
+          std::move(meaning),
+          0,
+          1,
+          false,
+          true,
+          [m](ImSmcOptions& o, double v) { o.*m = v != 0; },
+          [m](const ImSmcOptions& o) { return o.*m ? 1.0 : 0.0; }};
 }
 
 std::vector<ImSmcParameter> make_table() {
   std::vector<ImSmcParameter> t = {
       real("lambda_x", "1/s", "sliding-surface slope of translation, lambda in Eq. 17", 0, kInf, false,
            &ImSmcOptions::lambda_x),
-      real("lambda_theta", "1/s", "sliding-surface slope of tilt, Eq. 18", 0, kInf, false,
-           &ImSmcOptions::lambda_theta),
+      real("lambda_theta", "1/s", "sliding-surface slope of tilt, Eq. 18", 0, kInf, false, &ImSmcOptions::lambda_theta),
       real("q", "1/s", "linear reaching rate (not in the paper's Eq. 19)", 0, kInf, false, &ImSmcOptions::q),
       real("eta", "m/s^2", "switching gain eta of Eq. 19", 0, kInf, false, &ImSmcOptions::eta),
       real("delta", "m/s", "boundary layer delta of Eq. 19", 0, kInf, true, &ImSmcOptions::delta),

@@ -17,7 +17,7 @@ struct ImSmcParameter {
   std::string meaning;  // a few words, with the paper's symbol
   double lo, hi;        // allowed range [lo, hi] (lo excluded when lo_open)
   bool lo_open = false;
-  bool whole = false;   // a whole number (a count, or a 0/1 switch)
+  bool whole = false;  // a whole number (a count, or a 0/1 switch)
   std::function<void(ImSmcOptions&, double)> set;
   std::function<double(const ImSmcOptions&)> get;
 

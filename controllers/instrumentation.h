@@ -37,8 +37,7 @@ struct SensorResponse {
   bool tilt_reads_lateral_acceleration = false;
 
   bool any() const {
-    return accel_hz > 0 || tilt_hz > 0 || rate_hz > 0 || gap_hz > 0 || force_hz > 0 ||
-           tilt_reads_lateral_acceleration;
+    return accel_hz > 0 || tilt_hz > 0 || rate_hz > 0 || gap_hz > 0 || force_hz > 0 || tilt_reads_lateral_acceleration;
   }
 };
 

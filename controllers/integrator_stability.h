@@ -6,9 +6,8 @@
 // imaginary axis |z| <= 2 sqrt(2)); for the semi-implicit (symplectic) Euler
 // method MuJoCo uses, an undamped mode of angular frequency w needs w h < 2.
 
-#include <complex>
-
 #include <Eigen/Dense>
+#include <complex>
 
 namespace elevsim {
 
@@ -19,10 +18,10 @@ double rk4_amplification(std::complex<double> z);
 
 struct StabilityCheck {
   bool stable = true;
-  double stiffest_hz = 0;      // the highest natural frequency |s| / 2 pi of A (Hz)
-  double limit_hz = 0;         // the highest undamped frequency the method is stable at, at h (Hz)
-  double worst_margin = 0;     // RK4: max |R(s h)| - 1 over the eigenvalues; Euler: max |s| h - 2
-  double largest_stable_h = 0; // the longest timestep that is stable for every mode (s)
+  double stiffest_hz = 0;       // the highest natural frequency |s| / 2 pi of A (Hz)
+  double limit_hz = 0;          // the highest undamped frequency the method is stable at, at h (Hz)
+  double worst_margin = 0;      // RK4: max |R(s h)| - 1 over the eigenvalues; Euler: max |s| h - 2
+  double largest_stable_h = 0;  // the longest timestep that is stable for every mode (s)
 };
 
 // throws std::invalid_argument for a non-square A or h <= 0

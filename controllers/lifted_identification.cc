@@ -182,7 +182,7 @@ Realisation identify_realisation(const Eigen::MatrixXd& F, const Eigen::MatrixXd
       for (int o = 0; o < ny; ++o) R.block(k * ny + o, j * n, 1, n) = CX.row(o);
     }
     for (int o = 0; o < ny; ++o) {
-      R.block(k * ny + o, n * nf + o * nf, 1, nf) = Fs.row(k);  // D(o, :)
+      R.block(k * ny + o, n * nf + o * nf, 1, nf) = Fs.row(k);          // D(o, :)
       R.block(k * ny + o, n * nf + ny * nf, 1, n) = (m.C * Ak).row(o);  // x0
       t(k * ny + o) = Ys(k, o);
     }

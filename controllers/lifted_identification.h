@@ -15,11 +15,10 @@
 //     Unstable poles, if any, are reflected into the unit circle.
 // Data are scaled to unit RMS per channel inside; results are in the data's units.
 
+#include <Eigen/Dense>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "controllers/hankel_toeplitz_model.h"
 
@@ -38,9 +37,9 @@ HankelToeplitzModel identify_lifted_ls(const Eigen::MatrixXd& F, const Eigen::Ma
                                        const std::vector<std::string>& input_names, const LiftedLsOptions& opt);
 
 struct RealisationOptions {
-  int hankel_blocks = 20; // block rows i of the past and future Hankel matrices (i ny > n)
-  int order = 0;          // state dimension n; 0: at the largest drop of the singular values
-                          // (8 for the car seen from its body: two roller modes are unobservable)
+  int hankel_blocks = 20;  // block rows i of the past and future Hankel matrices (i ny > n)
+  int order = 0;           // state dimension n; 0: at the largest drop of the singular values
+                           // (8 for the car seen from its body: two roller modes are unobservable)
 };
 
 struct Realisation {

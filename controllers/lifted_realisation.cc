@@ -10,8 +10,8 @@ LiftedRealisation realise_lifted(const HankelToeplitzModel& lifted, double dt, c
   const int nf = lifted.inputs(), ny = lifted.outputs(), r = opt.hankel_blocks, n = opt.order;
   if (sf.size() != nf || sy.size() != ny)
     throw std::invalid_argument("realise_lifted: scales of " + std::to_string(sf.size()) + " inputs and " +
-                                std::to_string(sy.size()) + " outputs for a model of " + std::to_string(nf) +
-                                " and " + std::to_string(ny));
+                                std::to_string(sy.size()) + " outputs for a model of " + std::to_string(nf) + " and " +
+                                std::to_string(ny));
   if (!(n > 0 && n <= r * std::min(nf, ny))) throw std::invalid_argument("realise_lifted: order out of range");
   // impulse responses h_0 .. h_{2r+1} (scaled), one input at a time from rest
   const int L = 2 * r + 2;

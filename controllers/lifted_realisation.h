@@ -18,8 +18,8 @@
 namespace elevsim {
 
 struct LiftedRealisationOptions {
-  int order = 12;            // state dimension n
-  int hankel_blocks = 200;   // r: the Hankel matrices span 2 r samples
+  int order = 12;           // state dimension n
+  int hankel_blocks = 200;  // r: the Hankel matrices span 2 r samples
 };
 
 struct LiftedRealisation {

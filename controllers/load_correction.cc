@@ -20,8 +20,9 @@ ContinuousModel correct_for_load(const ContinuousModel& cm, const std::vector<st
   for (int r = 0; r < 6; ++r) {
     const int o = name_index(outputs, pos[r]);
     if (o < 0 || n != 12)
-      throw std::invalid_argument("adaptation needs an identified model of order 12 with the outputs x_c, theta and "
-                                  "gap1..gap4 (its physical coordinates)");
+      throw std::invalid_argument(
+          "adaptation needs an identified model of order 12 with the outputs x_c, theta and "
+          "gap1..gap4 (its physical coordinates)");
     Cq.row(r) = cm.C.row(o);
   }
   // q = P [x_c, theta, gap_1..4]: x_i = gap_i + x_c + h_i theta

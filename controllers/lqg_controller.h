@@ -12,10 +12,9 @@
 // The cost is sum_k perf' W perf + rho |u / u_ref|^2 over the performance
 // outputs [x_c'', x_c', x_c, theta'', theta', theta] in units of kPerfScale.
 
+#include <Eigen/Dense>
 #include <array>
 #include <string>
-
-#include <Eigen/Dense>
 
 #include "controllers/control_design_model.h"
 #include "controllers/controller.h"
@@ -29,13 +28,13 @@ inline constexpr double kForceScale = 100.0;  // N
 
 struct LqrWeights {
   std::array<double, kPerformance> q = {1.0, 0.0, 0.0, 0.1, 0.0, 0.0};  // a, v, x, theta'', theta', theta
-  double r = 0.01;                                                       // on (u / 100 N)^2
+  double r = 0.01;                                                      // on (u / 100 N)^2
 };
 
 // what the Kalman filter assumes of the noise: the sensors' densities (by default
 // the ones the host adds) and the rail it cannot measure
 struct NoiseModel : SensorDensities {
-  double rail_rms_m = 1.9e-4;       // rail displacement at a roller (m)
+  double rail_rms_m = 1.9e-4;         // rail displacement at a roller (m)
   double rail_rate_rms_mps = 2.1e-2;  // its rate (m/s)
 };
 
@@ -44,7 +43,7 @@ struct LqgGains {
   Eigen::MatrixXd K, L;
 };
 LqgGains design_lqg(const DesignModel& dm, const LqrWeights& w, const NoiseModel& noise);
-Eigen::MatrixXd design_lqr(const DesignModel& dm, const LqrWeights& w);        // K
+Eigen::MatrixXd design_lqr(const DesignModel& dm, const LqrWeights& w);         // K
 Eigen::MatrixXd design_kalman(const DesignModel& dm, const NoiseModel& noise);  // L
 
 // The force limit applied to a command vector: all four scaled by the same

@@ -2,9 +2,8 @@
 // Natural frequencies and damping ratios from the eigenvalues of a
 // continuous-time system matrix (or of a discrete one, mapped by s = ln(z)/dt).
 
-#include <vector>
-
 #include <Eigen/Dense>
+#include <vector>
 
 namespace elevsim {
 

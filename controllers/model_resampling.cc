@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "controllers/discretization.h"

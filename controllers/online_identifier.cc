@@ -30,7 +30,8 @@ OnlineIdentifier::OnlineIdentifier(std::unique_ptr<Controller> inner, double con
       y_hist_(kOutputs, opt.p),
       phi_(regressors()) {
   if (!inner_) throw std::invalid_argument("online identification needs a controller to watch");
-  if (!(floor_height_m != 0)) throw std::invalid_argument("online identification: the floor accelerometer's height is 0");
+  if (!(floor_height_m != 0))
+    throw std::invalid_argument("online identification: the floor accelerometer's height is 0");
   reset();
 }
 

@@ -18,9 +18,8 @@
 //
 // All storage is allocated at construction; compute() allocates nothing.
 
-#include <memory>
-
 #include <Eigen/Dense>
+#include <memory>
 
 #include "controllers/controller.h"
 #include "controllers/recursive_least_squares.h"
@@ -28,9 +27,9 @@
 namespace elevsim {
 
 struct OnlineIdentifierOptions {
-  int p = 4;             // horizon of the lifted model (samples); p * 3 outputs >= the car's order 12
-  int decimation = 5;    // one RLS sample per this many control ticks (block means): 5 ms at 1 kHz
-  double memory_s = 2.5; // forgetting: lambda = 1 - sample time / memory
+  int p = 4;               // horizon of the lifted model (samples); p * 3 outputs >= the car's order 12
+  int decimation = 5;      // one RLS sample per this many control ticks (block means): 5 ms at 1 kHz
+  double memory_s = 2.5;   // forgetting: lambda = 1 - sample time / memory
   double initial_p = 1e4;  // P(0) = initial_p I, in the scaled channels below
   double max_trace = 1e6;
 };

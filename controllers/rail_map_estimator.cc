@@ -24,8 +24,7 @@ std::vector<double> derivative(const std::vector<double>& x, double dt) {
 
 }  // namespace
 
-RailMapEstimate estimate_rail_map(const TripMeasurements& m, const CarParameters& p, double ds,
-                                  double min_speed_mps) {
+RailMapEstimate estimate_rail_map(const TripMeasurements& m, const CarParameters& p, double ds, double min_speed_mps) {
   const size_t n = m.z.size();
   if (!(m.dt > 0) || n < 3 || m.v_z.size() != n || m.accel.size() != n || m.theta.size() != n)
     throw std::invalid_argument("estimate_rail_map: z, v_z, accel and theta need one value per sample");

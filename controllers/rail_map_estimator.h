@@ -16,16 +16,16 @@
 namespace elevsim {
 
 struct TripMeasurements {
-  double dt = 0;                                 // sample time (s)
-  std::vector<double> z, v_z;                    // car centre's height (m) and speed (m/s)
-  std::vector<double> accel;                     // body-fixed lateral accelerometer at the centre (m/s^2)
-  std::vector<double> theta;                     // tilt (rad)
+  double dt = 0;                                  // sample time (s)
+  std::vector<double> z, v_z;                     // car centre's height (m) and speed (m/s)
+  std::vector<double> accel;                      // body-fixed lateral accelerometer at the centre (m/s^2)
+  std::vector<double> theta;                      // tilt (rad)
   std::array<std::vector<double>, 4> gap, force;  // e_i (m), u_i (N)
 };
 
 struct RailMapEstimate {
-  double s0 = 0, ds = 0;                          // grid: heights s0 + k ds (m)
-  std::array<std::vector<double>, 2> rail;        // left, right (m); NaN where no roller passed
+  double s0 = 0, ds = 0;                    // grid: heights s0 + k ds (m)
+  std::array<std::vector<double>, 2> rail;  // left, right (m); NaN where no roller passed
 };
 
 // samples where |v_z| < min_speed (the car standing, the rail fading in) are left out

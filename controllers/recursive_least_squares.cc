@@ -13,7 +13,8 @@ RecursiveLeastSquares::RecursiveLeastSquares(int regressors, int outputs, RlsOpt
       e_(outputs),
       phiP_(regressors) {
   if (!(opt.lambda > 0 && opt.lambda <= 1)) throw std::invalid_argument("RLS: forgetting factor must be in (0, 1]");
-  if (!(opt.initial_p > 0 && opt.max_trace > 0)) throw std::invalid_argument("RLS: P(0) and its bound must be positive");
+  if (!(opt.initial_p > 0 && opt.max_trace > 0))
+    throw std::invalid_argument("RLS: P(0) and its bound must be positive");
   reset();
 }
 

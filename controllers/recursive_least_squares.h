@@ -16,9 +16,9 @@
 namespace elevsim {
 
 struct RlsOptions {
-  double lambda = 0.999;      // forgetting factor (memory ~ 1/(1 - lambda) samples)
-  double initial_p = 1e4;     // P(0) = initial_p I
-  double max_trace = 1e6;     // bound on trace(P)
+  double lambda = 0.999;   // forgetting factor (memory ~ 1/(1 - lambda) samples)
+  double initial_p = 1e4;  // P(0) = initial_p I
+  double max_trace = 1e6;  // bound on trace(P)
 };
 
 class RecursiveLeastSquares {

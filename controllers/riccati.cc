@@ -16,16 +16,14 @@
 //   | Q -I  L | - z | 0 -A'  0 |,   X = U2 U1^{-1}.
 //   | L' 0  R |     | 0 -B'  0 |
 // Q, R and L are scaled in place and restored on exit.
-extern "C" void sb02od_(const char* dico, const char* jobb, const char* fact, const char* uplo,
-                        const char* jobl, const char* sort, const int* n, const int* m, const int* p,
-                        const double* a, const int* lda, const double* b, const int* ldb, double* q,
-                        const int* ldq, double* r, const int* ldr, double* l, const int* ldl,
-                        double* rcond, double* x, const int* ldx, double* alfar, double* alfai,
-                        double* beta, double* s, const int* lds, double* t, const int* ldt, double* u,
-                        const int* ldu, const double* tol, int* iwork, double* dwork, const int* ldwork,
-                        int* bwork, int* info, std::size_t dico_len, std::size_t jobb_len,
-                        std::size_t fact_len, std::size_t uplo_len, std::size_t jobl_len,
-                        std::size_t sort_len);
+extern "C" void sb02od_(const char* dico, const char* jobb, const char* fact, const char* uplo, const char* jobl,
+                        const char* sort, const int* n, const int* m, const int* p, const double* a, const int* lda,
+                        const double* b, const int* ldb, double* q, const int* ldq, double* r, const int* ldr,
+                        double* l, const int* ldl, double* rcond, double* x, const int* ldx, double* alfar,
+                        double* alfai, double* beta, double* s, const int* lds, double* t, const int* ldt, double* u,
+                        const int* ldu, const double* tol, int* iwork, double* dwork, const int* ldwork, int* bwork,
+                        int* info, std::size_t dico_len, std::size_t jobb_len, std::size_t fact_len,
+                        std::size_t uplo_len, std::size_t jobl_len, std::size_t sort_len);
 
 namespace elevsim {
 
@@ -44,18 +42,20 @@ struct Names {
   const char* not_detectable;
 };
 
-constexpr Names kDareNames{"solve_dare", "A", "B", "Q", "R", "S",
-                           "(A,B) not stabilisable", "(A,Q) not detectable"};
+constexpr Names kDareNames{"solve_dare", "A", "B", "Q", "R", "S", "(A,B) not stabilisable", "(A,Q) not detectable"};
 // dual problem: A -> A', B -> C', Q -> W, R -> V
-constexpr Names kKalmanNames{"steady_state_kalman", "A'", "C'", "W", "V", "-",
-                             "(A,C) not detectable", "(A,W) not stabilisable (noise does not reach a mode)"};
+constexpr Names kKalmanNames{"steady_state_kalman",
+                             "A'",
+                             "C'",
+                             "W",
+                             "V",
+                             "-",
+                             "(A,C) not detectable",
+                             "(A,W) not stabilisable (noise does not reach a mode)"};
 
-std::string dims(const Eigen::MatrixXd& M) {
-  return std::to_string(M.rows()) + "x" + std::to_string(M.cols());
-}
+std::string dims(const Eigen::MatrixXd& M) { return std::to_string(M.rows()) + "x" + std::to_string(M.cols()); }
 
-void require_shape(const Names& nm, const char* name, const Eigen::MatrixXd& M, Eigen::Index rows,
-                   Eigen::Index cols) {
+void require_shape(const Names& nm, const char* name, const Eigen::MatrixXd& M, Eigen::Index rows, Eigen::Index cols) {
   if (M.rows() != rows || M.cols() != cols)
     throw std::invalid_argument(std::string(nm.fn) + ": " + name + " is " + dims(M) + ", expected " +
                                 std::to_string(rows) + "x" + std::to_string(cols));
@@ -66,8 +66,8 @@ void require_shape(const Names& nm, const char* name, const Eigen::MatrixXd& M, 
 Eigen::MatrixXd symmetric(const Names& nm, const char* name, const Eigen::MatrixXd& M) {
   const double asym = (M - M.transpose()).norm();
   if (asym > 1e-10 * std::max(M.norm(), 1e-300))
-    throw std::invalid_argument(std::string(nm.fn) + ": " + name + " is not symmetric (||M - M'||_F = " +
-                                std::to_string(asym) + ")");
+    throw std::invalid_argument(std::string(nm.fn) + ": " + name +
+                                " is not symmetric (||M - M'||_F = " + std::to_string(asym) + ")");
   return 0.5 * (M + M.transpose());
 }
 
@@ -75,19 +75,22 @@ std::string sb02od_message(int info, const Names& nm) {
   const std::string both = std::string(nm.not_stabilisable) + " or " + nm.not_detectable;
   switch (info) {
     case 1:
-      return "the extended (2n+m) pencil is singular after compression: " + std::string(nm.R) +
-             " (with " + nm.B + ", " + nm.S + ") numerically singular";
+      return "the extended (2n+m) pencil is singular after compression: " + std::string(nm.R) + " (with " + nm.B +
+             ", " + nm.S + ") numerically singular";
     case 2:
       return "the QZ algorithm failed to converge";
     case 3:
       return "reordering of the generalised eigenvalues failed (eigenvalues too close to swap, "
-             "close to the unit circle): " + both + "?";
+             "close to the unit circle): " +
+             both + "?";
     case 4:
       return "after reordering, rounding moved eigenvalues across the unit circle: the symplectic "
-             "pencil has eigenvalues (numerically) on the unit circle: " + both;
+             "pencil has eigenvalues (numerically) on the unit circle: " +
+             both;
     case 5:
       return "the stable deflating subspace does not have dimension n: the symplectic pencil has "
-             "eigenvalues on the unit circle: " + both;
+             "eigenvalues on the unit circle: " +
+             both;
     case 6:
       return "U1 in X = U2 U1^{-1} is (nearly) singular: no stabilising solution exists, typically " +
              std::string(nm.not_stabilisable);
@@ -126,13 +129,12 @@ DareSolution solve(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eig
   int info = 0;
   const int one = 1;
   double l_dummy = 0;
-  sb02od_("D", "B", "N", "U", has_s ? "N" : "Z", "S", &N, &M, &P, a.data(), &N, b.data(), &N, Q.data(), &N,
-          R.data(), &M, has_s ? S.data() : &l_dummy, has_s ? &N : &one, &rcond, X.data(), &N, alfar.data(),
-          alfai.data(), beta.data(), Ss.data(), &nnm, T.data(), &nnm, U.data(), &nn, &tol, iwork.data(),
-          dwork.data(), &ldwork, bwork.data(), &info, 1, 1, 1, 1, 1, 1);
+  sb02od_("D", "B", "N", "U", has_s ? "N" : "Z", "S", &N, &M, &P, a.data(), &N, b.data(), &N, Q.data(), &N, R.data(),
+          &M, has_s ? S.data() : &l_dummy, has_s ? &N : &one, &rcond, X.data(), &N, alfar.data(), alfai.data(),
+          beta.data(), Ss.data(), &nnm, T.data(), &nnm, U.data(), &nn, &tol, iwork.data(), dwork.data(), &ldwork,
+          bwork.data(), &info, 1, 1, 1, 1, 1, 1);
   if (info != 0)
-    throw std::runtime_error(fn + ": SB02OD failed (INFO = " + std::to_string(info) + "): " +
-                             sb02od_message(info, nm));
+    throw std::runtime_error(fn + ": SB02OD failed (INFO = " + std::to_string(info) + "): " + sb02od_message(info, nm));
 
   DareSolution sol;
   sol.X = 0.5 * (X + X.transpose());
@@ -155,14 +157,14 @@ DareSolution solve(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eig
   const double rho = sol.closed_loop_poles.cwiseAbs().maxCoeff();
   if (!(rho < 1.0)) {
     std::ostringstream os;
-    os << fn << ": the computed solution is not stabilising, spectral radius of the closed loop = " << rho
-       << ": " << nm.not_stabilisable << " or " << nm.not_detectable;
+    os << fn << ": the computed solution is not stabilising, spectral radius of the closed loop = " << rho << ": "
+       << nm.not_stabilisable << " or " << nm.not_detectable;
     throw std::runtime_error(os.str());
   }
   if (!(sol.residual <= kDareResidualTolerance)) {
     std::ostringstream os;
-    os << fn << ": inaccurate Riccati solution, relative residual " << sol.residual << " > "
-       << kDareResidualTolerance << " (SB02OD rcond = " << rcond << ")";
+    os << fn << ": inaccurate Riccati solution, relative residual " << sol.residual << " > " << kDareResidualTolerance
+       << " (SB02OD rcond = " << rcond << ")";
     throw std::runtime_error(os.str());
   }
   return sol;
@@ -175,8 +177,8 @@ DareSolution solve_dare(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, cons
   return solve(A, B, Q, R, S, kDareNames);
 }
 
-KalmanFilterGains steady_state_kalman(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C,
-                                      const Eigen::MatrixXd& W, const Eigen::MatrixXd& V) {
+KalmanFilterGains steady_state_kalman(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C, const Eigen::MatrixXd& W,
+                                      const Eigen::MatrixXd& V) {
   constexpr Names nm{"steady_state_kalman", "A", "C", "W", "V", "-", "", ""};
   const Eigen::Index n = A.rows(), p = C.rows();
   if (n < 1) throw std::invalid_argument("steady_state_kalman: A is empty");

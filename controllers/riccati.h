@@ -16,10 +16,10 @@ namespace elevsim {
 // The LQR problem it solves: minimise sum_k x'Qx + 2 x'S u + u'R u subject to
 // x_{k+1} = A x_k + B u_k; the optimal law is u = -K x, the cost x_0' X x_0.
 struct DareSolution {
-  Eigen::MatrixXd X;   // n x n, symmetric
-  Eigen::MatrixXd K;   // m x n, K = (R + B'XB)^{-1}(B'XA + S'); u = -K x stabilises A - BK
-  double residual;     // ||lhs - rhs||_F / max(1, ||X||_F)
-  double rcond;        // SB02OD's reciprocal condition estimate of U1 in X = U2 U1^{-1}
+  Eigen::MatrixXd X;                   // n x n, symmetric
+  Eigen::MatrixXd K;                   // m x n, K = (R + B'XB)^{-1}(B'XA + S'); u = -K x stabilises A - BK
+  double residual;                     // ||lhs - rhs||_F / max(1, ||X||_F)
+  double rcond;                        // SB02OD's reciprocal condition estimate of U1 in X = U2 U1^{-1}
   Eigen::VectorXcd closed_loop_poles;  // eigenvalues of A - BK (all inside the unit circle)
 };
 
@@ -41,7 +41,7 @@ struct KalmanFilterGains {
 // Via the dual DARE (A -> A', B -> C', Q -> W, R -> V):
 //   P = A P A' - A P C'(C P C' + V)^{-1} C P A' + W,  A - Kp C stable.
 // A n x n, C p x n, W n x n symmetric, V p x p symmetric positive definite.
-KalmanFilterGains steady_state_kalman(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C,
-                                      const Eigen::MatrixXd& W, const Eigen::MatrixXd& V);
+KalmanFilterGains steady_state_kalman(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C, const Eigen::MatrixXd& W,
+                                      const Eigen::MatrixXd& V);
 
 }  // namespace elevsim

@@ -60,7 +60,7 @@ class SkyhookController final : public Controller {
   std::string name_;
   double floor_height_;
   std::array<double, kShoes> u_max_{};
-  double decay_, gain_;  // one step of the leaky integrator: x <- decay x + gain input
+  double decay_, gain_;                    // one step of the leaky integrator: x <- decay x + gain input
   double tilt_decay_ = 0, tilt_gain_ = 1;  // one step of the complementary tilt
   Eigen::Matrix<double, 4, 2> T_;
   bool started_ = false;  // the tilt estimate starts at the first inclinometer reading

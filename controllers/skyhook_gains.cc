@@ -6,8 +6,8 @@ namespace elevsim {
 
 std::string SkyhookGain::check(double v) const {
   const bool in = std::isfinite(v) && (zero_allowed ? v >= 0 : v > 0);
-  return in ? std::string() : std::string("must be ") + (zero_allowed ? "zero or positive" : "positive") + " (" +
-                                  unit + ")";
+  return in ? std::string()
+            : std::string("must be ") + (zero_allowed ? "zero or positive" : "positive") + " (" + unit + ")";
 }
 
 const std::vector<SkyhookGain>& skyhook_gains() {

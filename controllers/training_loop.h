@@ -10,10 +10,9 @@
 // Cost, as GA-LQR's:  J = rms(x_c'') * (1 + 10 * sum_k sum_i ((|u_i| - u_max,i)_+ / u_max,i)^2 / N)
 // over the record after warmup_s.
 
+#include <Eigen/Dense>
 #include <array>
 #include <cstdint>
-
-#include <Eigen/Dense>
 
 #include "controllers/control_design_model.h"
 #include "controllers/controller.h"

@@ -40,8 +40,8 @@ std::string TripSpec::validate() const {
   for (const Key& k : kKeys) {
     const double v = this->*k.member;
     if (!std::isfinite(v) || (k.positive ? !(v > 0) : !(v >= 0)))
-      return std::string(k.name) + "=" + number(v) + " must be " + (k.positive ? "positive" : "non-negative") +
-             " (" + k.unit + ")";
+      return std::string(k.name) + "=" + number(v) + " must be " + (k.positive ? "positive" : "non-negative") + " (" +
+             k.unit + ")";
   }
   // physical ranges, which also keep the record in memory and the closed forms finite
   if (height_m > 1e4) return "height=" + number(height_m) + " is above 10000 (m)";
@@ -64,9 +64,12 @@ TripSpec parse_trip_spec(const std::string& text) {
     if (eq == std::string::npos) throw std::invalid_argument("'" + item + "' is not KEY=VALUE");
     const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
     if (key == "direction") {
-      if (value == "up") spec.direction = TripDirection::up;
-      else if (value == "down") spec.direction = TripDirection::down;
-      else throw std::invalid_argument("direction=" + value + ": must be up or down");
+      if (value == "up")
+        spec.direction = TripDirection::up;
+      else if (value == "down")
+        spec.direction = TripDirection::down;
+      else
+        throw std::invalid_argument("direction=" + value + ": must be up or down");
       continue;
     }
     int found = -1;

@@ -57,8 +57,8 @@ class TripProfile {
   // the constant-speed region (equal when the trip never cruises)
   double cruise_start_s() const { return spec_.dwell_s + t_acc_; }
   double cruise_end_s() const { return spec_.dwell_s + t_acc_ + t_c_; }
-  double motion_time_s() const { return motion_s_; }  // T
-  double peak_speed_mps() const { return v_p_; }           // v_p <= V
+  double motion_time_s() const { return motion_s_; }      // T
+  double peak_speed_mps() const { return v_p_; }          // v_p <= V
   double peak_acceleration_mps2() const { return a_p_; }  // a_p <= A
   bool reaches_rated_speed() const { return t_c_ > 0; }
   double start_height_m() const;

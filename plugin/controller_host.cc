@@ -47,8 +47,8 @@ void install_callback_once() {
 
 }  // namespace
 
-ControllerHost::ControllerHost(const EngineModel& engine, mjData* d, Controller* controller,
-                               const RailExcitation& rail, HostOptions opt)
+ControllerHost::ControllerHost(const EngineModel& engine, mjData* d, Controller* controller, const RailExcitation& rail,
+                               HostOptions opt)
     : engine_(engine), d_(d), controller_(controller), rail_(rail) {
   const double h = engine.timestep();
   if (!(opt.control_rate_hz > 0)) throw InputError("--control-rate must be positive (Hz)");
@@ -148,7 +148,7 @@ Measurement ControllerHost::measure(const mjData* d) {
   const mjtNum* s = d->sensordata;
   Measurement y;
   y.t = d->time;
-  y.a_com = s[x.s_acc_com];        // body-frame x: also reads -g sin(theta)
+  y.a_com = s[x.s_acc_com];  // body-frame x: also reads -g sin(theta)
   y.a_floor = s[x.s_acc_floor];
   y.theta = s[x.s_tilt];
   y.theta_dot = s[x.s_tilt_rate + 1];

@@ -47,8 +47,8 @@
 #include <vector>
 
 #include "controllers/controller.h"
-#include "plugin/engine_model.h"
 #include "controllers/instrumentation.h"
+#include "plugin/engine_model.h"
 #include "plugin/rail_profile.h"
 
 namespace elevsim {
@@ -57,7 +57,7 @@ namespace elevsim {
 // controllers/instrumentation.h (the force sensors on a random stream of their own)
 struct SensorNoise : SensorDensities {
   bool on = true;
-  uint64_t seed = 1;       // same seed, same noise
+  uint64_t seed = 1;  // same seed, same noise
 };
 
 // a rail map, for a controller that uses one: the rail recorded on an earlier run
@@ -67,8 +67,8 @@ struct SensorNoise : SensorDensities {
 // A source of its own (a map learned on an earlier trip, registered by height
 // along this trip) replaces the played rail; the shift and error still apply to it.
 struct RailMapOptions {
-  double shift_s = 0.001;    // 4 mm at 4 m/s
-  double error_m = 2e-5;     // about 10% of the default rail's 1.9e-4 m RMS
+  double shift_s = 0.001;  // 4 mm at 4 m/s
+  double error_m = 2e-5;   // about 10% of the default rail's 1.9e-4 m RMS
   uint64_t seed = 1;
   const RailExcitation* source = nullptr;  // the map read at t + shift_s; null: the rail played back
 };
@@ -76,10 +76,10 @@ struct RailMapOptions {
 struct HostOptions {
   double control_rate_hz = 1000;  // controller tick rate (Hz); 1/rate must be a multiple of the timestep
   SensorNoise noise;
-  double delay_s = 0;             // measurement delay (s), whole control periods
+  double delay_s = 0;                             // measurement delay (s), whole control periods
   double actuator_lag_s = kDefaultActuatorLag_s;  // first-order actuator time constant (s); 0: none
   RailMapOptions rail_map;
-  SensorResponse sensors;         // the sensors' bandwidths and the inclinometer's coupling; {}: none
+  SensorResponse sensors;  // the sensors' bandwidths and the inclinometer's coupling; {}: none
   // true: every sensor read from a forward pass at the tick (what a car's sensors
   // read then); false: d->sensordata as MuJoCo left it (its accelerometers and
   // force sensors a step late), for tests that write sensordata themselves
@@ -96,7 +96,7 @@ class ControllerHost {
   ControllerHost& operator=(const ControllerHost&) = delete;
 
   long ticks() const { return ticks_; }
-  const Forces& held_forces() const { return held_; }      // the controller's command (N)
+  const Forces& held_forces() const { return held_; }  // the controller's command (N)
   // after limit and lag, as last given to MuJoCo (N): at the step's last RK4 stage, t + h, after mj_step
   const Forces& applied_forces() const { return applied_; }
   int delay_ticks() const { return static_cast<int>(delayed_.size()) - 1; }
@@ -128,8 +128,8 @@ class ControllerHost {
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
   std::normal_distribution<double> normal_force_{0.0, 1.0};  // its own: a distribution caches a draw
-  std::mt19937_64 rng_force_;  // the force sensors' noise: a stream of its own
-  std::mt19937_64 rng_map_;    // the rail map's error: another
+  std::mt19937_64 rng_force_;                                // the force sensors' noise: a stream of its own
+  std::mt19937_64 rng_map_;                                  // the rail map's error: another
   std::normal_distribution<double> normal_map_{0.0, 1.0};
   RailSample rail_map_;
   double sd_accel_ = 0, sd_tilt_ = 0, sd_rate_ = 0, sd_gap_ = 0, sd_force_ = 0;  // per-sample noise (SI)
@@ -144,11 +144,11 @@ class ControllerHost {
   std::vector<Measurement> delayed_;  // ring buffer, delay_ticks + 1 entries
   size_t ring_ = 0;
   bool ring_filled_ = false;
-  double lag_a_ = 0;                  // exp(-h / tau)
-  Forces lag_state_{};                // the lag's force f at the start of the step (N)
-  Forces command_{};                  // the command the force relaxes to over the step, limited (N)
-  double step_start_time_ = 0;        // the step's start (s)
-  long step_k_ = 0;                   // the next physics-step start is at t0_ + step_k_ h
+  double lag_a_ = 0;            // exp(-h / tau)
+  Forces lag_state_{};          // the lag's force f at the start of the step (N)
+  Forces command_{};            // the command the force relaxes to over the step, limited (N)
+  double step_start_time_ = 0;  // the step's start (s)
+  long step_k_ = 0;             // the next physics-step start is at t0_ + step_k_ h
   Forces applied_{};
   RailSample rail_truth_;
   std::array<int, 6> truth_qpos_{}, truth_dof_{};  // x_c, theta, x_1..x_4

@@ -106,14 +106,18 @@ nlohmann::json to_json(const CrosscheckResult& r, const EngineModel& engine) {
   j["engine_modes_method"] = r.engine_modes_method;
   nlohmann::json modes = nlohmann::json::array();
   for (size_t i = 0; i < r.analytic.size() && i < r.engine.size(); ++i) {
-    modes.push_back({{"analytic_hz", r.analytic[i].frequency_hz}, {"analytic_zeta", r.analytic[i].zeta},
-                     {"engine_hz", r.engine[i].frequency_hz}, {"engine_zeta", r.engine[i].zeta}});
+    modes.push_back({{"analytic_hz", r.analytic[i].frequency_hz},
+                     {"analytic_zeta", r.analytic[i].zeta},
+                     {"engine_hz", r.engine[i].frequency_hz},
+                     {"engine_zeta", r.engine[i].zeta}});
   }
   j["modes"] = modes;
   j["acceleration_nrmse"] = r.acceleration_nrmse;
   nlohmann::json sweep = nlohmann::json::array();
   for (const auto& p : r.sweep)
-    sweep.push_back({{"rail_scale", p.scale}, {"theta_max_rad", p.theta_max_rad}, {"x_max_m", p.x_max_m},
+    sweep.push_back({{"rail_scale", p.scale},
+                     {"theta_max_rad", p.theta_max_rad},
+                     {"x_max_m", p.x_max_m},
                      {"acceleration_nrmse", p.acceleration_nrmse}});
   j["amplitude_sweep"] = sweep;
   return j;

@@ -29,8 +29,10 @@ Eigen::MatrixXd step_jacobian_fd(const EngineModel& engine, double eps) {
   for (int j = 0; j < 2 * nv; ++j) {
     for (int sign : {1, -1}) {
       mj_resetData(m, d.get());
-      if (j < nv) d->qpos[j] += sign * eps;  // slide and hinge joints: qpos is the tangent space
-      else d->qvel[j - nv] += sign * eps;
+      if (j < nv)
+        d->qpos[j] += sign * eps;  // slide and hinge joints: qpos is the tangent space
+      else
+        d->qvel[j - nv] += sign * eps;
       mj_step(m, d.get());
       Eigen::VectorXd& x = sign > 0 ? plus : minus;
       for (int i = 0; i < nv; ++i) {

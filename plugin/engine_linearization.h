@@ -19,10 +19,10 @@
 namespace elevsim {
 
 struct EngineLinearization {
-  Eigen::MatrixXd A;       // 12 x 12
-  Eigen::MatrixXd B;       // 12 x nu
-  double dt;               // timestep of the transition (s)
-  std::string method;      // how it was obtained
+  Eigen::MatrixXd A;   // 12 x 12
+  Eigen::MatrixXd B;   // 12 x nu
+  double dt;           // timestep of the transition (s)
+  std::string method;  // how it was obtained
 };
 
 EngineLinearization linearize_engine(const EngineModel& engine, double eps = 1e-6);

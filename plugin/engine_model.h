@@ -27,14 +27,14 @@ struct LoadCase {
 // addresses in mjModel/mjData of everything elevsim reads or drives
 struct EngineIndices {
   int car_body = -1;
-  int qpos_x = -1, qpos_tilt = -1;                   // car_x, car_tilt
-  std::array<int, 4> qpos_shoe{};                    // shoe<i>_x
+  int qpos_x = -1, qpos_tilt = -1;  // car_x, car_tilt
+  std::array<int, 4> qpos_shoe{};   // shoe<i>_x
   std::array<int, 4> act_rail_x{}, act_rail_v{}, act_guide{};
   // sensordata addresses (first component)
   int s_acc_com = -1, s_acc_floor = -1, s_linacc_com = -1, s_linacc_floor = -1;
   int s_car_x = -1, s_car_v = -1, s_tilt = -1, s_tilt_rate = -1, s_tilt_acc = -1;
   std::array<int, 4> s_roller_x{}, s_gap{}, s_force{};
-  std::array<double, 4> gap_rest{};                  // spring lengths at rest (m)
+  std::array<double, 4> gap_rest{};  // spring lengths at rest (m)
   // gap_i = gap_sign_i (length_i - rest_i) = x_i - (x_c + h_i theta): the roller's
   // displacement relative to the car at its mount, + towards +x, on both rails
   std::array<double, 4> gap_sign{};

@@ -16,7 +16,8 @@ void check_joints_and_integrator(const ModelChecker& L) {
     const std::string n = mj_id2name(m, mjOBJ_JOINT, j) ? mj_id2name(m, mjOBJ_JOINT, j) : std::to_string(j);
     if (m->dof_armature[dof] != 0 || m->dof_damping[dof] != 0 || m->jnt_stiffness[j] != 0 ||
         m->dof_frictionloss[dof] != 0 || m->jnt_limited[j])
-      L.fail("joint '" + n + "' must have no armature, damping, stiffness, friction loss or limits: the springs "
+      L.fail("joint '" + n +
+             "' must have no armature, damping, stiffness, friction loss or limits: the springs "
              "and dampers of the car are its tendons and rail actuators");
     const double* jp = m->jnt_pos + 3 * j;
     if (std::abs(jp[0]) + std::abs(jp[1]) + std::abs(jp[2]) > 1e-12)
@@ -120,8 +121,9 @@ void check_rail_servos(const ModelChecker& L, int i, const EngineIndices& x) {
   const double* bx = m->actuator_biasprm + mjNBIAS * rx;
   const double* gv = m->actuator_gainprm + mjNGAIN * rv;
   const double* bv = m->actuator_biasprm + mjNBIAS * rv;
-  if (m->actuator_trntype[rx] != mjTRN_JOINT || m->actuator_trnid[2 * rx] != mj_name2id(m, mjOBJ_JOINT, ("shoe" + n + "_x").c_str()) ||
-      gx[0] <= 0 || bx[1] != -gx[0] || m->actuator_ctrllimited[rx])
+  if (m->actuator_trntype[rx] != mjTRN_JOINT ||
+      m->actuator_trnid[2 * rx] != mj_name2id(m, mjOBJ_JOINT, ("shoe" + n + "_x").c_str()) || gx[0] <= 0 ||
+      bx[1] != -gx[0] || m->actuator_ctrllimited[rx])
     L.fail("actuator 'rail_x" + n + "' must be an unlimited <position> servo on joint shoe" + n + "_x (kp = k2)");
   auto plain = [&](int a) {
     return m->actuator_dyntype[a] == mjDYN_NONE && m->actuator_gaintype[a] == mjGAIN_FIXED &&

@@ -11,10 +11,37 @@
 namespace elevsim {
 
 const std::vector<std::string>& timeseries_columns() {
-  static const std::vector<std::string> c = {
-      "t",  "x_c", "theta", "a_com", "a_floor", "theta_ddot", "x1", "x2", "x3", "x4", "xr1", "xr2", "xr3",
-      "xr4", "vr1", "vr2", "vr3", "vr4", "u1", "u2", "u3", "u4", "v_c", "theta_dot", "a_com_sensor",
-      "a_floor_sensor", "gap1", "gap2", "gap3", "gap4", "power"};
+  static const std::vector<std::string> c = {"t",
+                                             "x_c",
+                                             "theta",
+                                             "a_com",
+                                             "a_floor",
+                                             "theta_ddot",
+                                             "x1",
+                                             "x2",
+                                             "x3",
+                                             "x4",
+                                             "xr1",
+                                             "xr2",
+                                             "xr3",
+                                             "xr4",
+                                             "vr1",
+                                             "vr2",
+                                             "vr3",
+                                             "vr4",
+                                             "u1",
+                                             "u2",
+                                             "u3",
+                                             "u4",
+                                             "v_c",
+                                             "theta_dot",
+                                             "a_com_sensor",
+                                             "a_floor_sensor",
+                                             "gap1",
+                                             "gap2",
+                                             "gap3",
+                                             "gap4",
+                                             "power"};
   return c;
 }
 

@@ -31,13 +31,13 @@ struct ExtraColumn {
 
 struct SimulationOptions {
   double duration_s = 30;
-  double sample_rate_hz = 1000;    // recording rate; 1/rate a multiple of the timestep
+  double sample_rate_hz = 1000;  // recording rate; 1/rate a multiple of the timestep
   HostOptions host;
   std::function<void(double fraction)> progress;  // called now and then with 0..1
-  LoadChange load_change;          // the run gets its own copy of the model if set
-  std::vector<ExtraColumn> extra;  // appended after the columns below
-  PhysicalBounds bounds;           // the car leaving these is a SimulationError
-  bool check_stability = true;     // refuse a timestep the integrator cannot be stable at
+  LoadChange load_change;                         // the run gets its own copy of the model if set
+  std::vector<ExtraColumn> extra;                 // appended after the columns below
+  PhysicalBounds bounds;                          // the car leaving these is a SimulationError
+  bool check_stability = true;                    // refuse a timestep the integrator cannot be stable at
   // filled, when given, with MuJoCo's warnings of the run (engine_warnings)
   std::vector<std::string>* warnings = nullptr;
 };

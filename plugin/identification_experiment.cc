@@ -63,9 +63,9 @@ ExperimentData run_identification_experiment(const EngineModel& engine, const Ra
   const long r = std::lround(opt.dt * 1000.0);
   if (r < 1 || std::abs(r * 1e-3 - opt.dt) > 1e-12) throw InputError("--dt must be a multiple of 0.001 s");
 
-  ExcitationController excite(opt.excite == "prbs" ? ExcitationController::Kind::Prbs
-                                                   : ExcitationController::Kind::Multisine,
-                              opt.amplitude_n, opt.seed, std::max(0.02, opt.dt));
+  ExcitationController excite(
+      opt.excite == "prbs" ? ExcitationController::Kind::Prbs : ExcitationController::Kind::Multisine, opt.amplitude_n,
+      opt.seed, std::max(0.02, opt.dt));
   SimulationOptions so;
   so.duration_s = opt.duration_s;
   so.sample_rate_hz = 1000;

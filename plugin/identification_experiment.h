@@ -19,10 +19,9 @@
 // Sensor noise (white, RMS at the 1 kHz record, times --noise-scale):
 //   x_c 1e-6 m, theta 1e-6 rad, a_com 3e-3 m/s^2, theta_ddot 3e-3 rad/s^2.
 
+#include <Eigen/Dense>
 #include <string>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "plugin/engine_model.h"
 #include "plugin/rail_profile.h"
@@ -50,11 +49,11 @@ struct ExperimentOptions {
   std::string excite = "prbs";  // prbs or multisine
   double amplitude_n = 100;     // excitation amplitude (N), inside the force limit
   double duration_s = 60;
-  double dt = 0.005;            // identification sample time (s), a multiple of 1 ms
-  uint64_t seed = 1;            // excitation and noise seed
-  double noise_scale = 1;       // 0: no sensor noise
+  double dt = 0.005;                // identification sample time (s), a multiple of 1 ms
+  uint64_t seed = 1;                // excitation and noise seed
+  double noise_scale = 1;           // 0: no sensor noise
   bool forces = true, rail = true;  // exact: which input groups (parked and moving: u alone)
-  bool gap_outputs = false;     // also record the four gap sensors (outputs gap1..gap4)
+  bool gap_outputs = false;         // also record the four gap sensors (outputs gap1..gap4)
 };
 
 struct ExperimentData {

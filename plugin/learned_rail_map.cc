@@ -42,8 +42,7 @@ RailMapEstimate learn_rail_map(const Table& ts, const CarParameters& p) {
 
 nlohmann::json rail_map_error(const RailMapEstimate& e, const ShaftRails& truth) {
   const auto [c0, c1] = seen(e);
-  nlohmann::json j = {{"grid_m", e.ds},
-                      {"heights_m", {e.s0 + c0 * e.ds, e.s0 + (c1 > c0 ? c1 - 1 : c0) * e.ds}}};
+  nlohmann::json j = {{"grid_m", e.ds}, {"heights_m", {e.s0 + c0 * e.ds, e.s0 + (c1 > c0 ? c1 - 1 : c0) * e.ds}}};
   const char* names[2] = {"left", "right"};
   for (int r = 0; r < 2; ++r) {
     std::vector<double> est, err, real;

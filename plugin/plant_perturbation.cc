@@ -83,8 +83,12 @@ EngineModel perturbed_engine(const EngineModel& nominal, const PlantPerturbation
 nlohmann::json plant_json(const EngineModel& engine, double actuator_lag_s) {
   const CarParameters& p = engine.parameters();
   auto four = [](const std::array<double, kShoes>& v) { return std::vector<double>(v.begin(), v.end()); };
-  return {{"mass_kg", p.m_c},       {"inertia_kgm2", p.I_c},     {"k1_n_m", four(p.k1)},
-          {"k2_n_m", four(p.k2)},   {"c1_n_s_m", four(p.c1)},    {"c2_n_s_m", four(p.c2)},
+  return {{"mass_kg", p.m_c},
+          {"inertia_kgm2", p.I_c},
+          {"k1_n_m", four(p.k1)},
+          {"k2_n_m", four(p.k2)},
+          {"c1_n_s_m", four(p.c1)},
+          {"c2_n_s_m", four(p.c2)},
           {"actuator_lag_s", actuator_lag_s}};
 }
 

@@ -14,10 +14,9 @@
 // every machine and run, whatever the threads, and a parameter's draw does not
 // depend on which others are perturbed.
 
-#include <nlohmann/json.hpp>
-
 #include <array>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "plugin/engine_model.h"

@@ -1,5 +1,6 @@
 // A measured rail profile: CSV columns height, left rail, right rail (m).
 #include <algorithm>
+
 #include "analysis/csv_table.h"
 #include "common/input_error.h"
 #include "plugin/rail_sources.h"

@@ -5,14 +5,13 @@
 #include <mutex>
 #include <numbers>
 
-#include "common/input_error.h"
 #include "analysis/welch_psd.h"
+#include "common/input_error.h"
 #include "plugin/rail_sources.h"
 
 namespace elevsim {
 
 namespace {
-
 
 double param(const TermParams& p, const std::string& key, double fallback) {
   auto it = p.find(key);
@@ -96,8 +95,7 @@ std::unique_ptr<RailExcitation> make_white(const TermParams& p, const RailContex
     x[i] = HermiteSpline(grid(n, 0.0, 1.0 / fs), shaped_noise(n, 1.0 / fs, rms, seed * 4 + i, band));
   }
   char what[160];
-  std::snprintf(what, sizeof what, "white noise %.3g m RMS, %.3g-%.3g Hz, independent at each roller", rms, fmin,
-                fmax);
+  std::snprintf(what, sizeof what, "white noise %.3g m RMS, %.3g-%.3g Hz, independent at each roller", rms, fmin, fmax);
   return std::make_unique<TimeSignalRail>(std::move(x), what);
 }
 
@@ -116,8 +114,9 @@ std::unique_ptr<RailExcitation> make_psd(const TermParams& p, const RailContext&
     rails[r] = HermiteSpline(grid(n, span.lo, ds), shaped_noise(n, ds, rms, seed * 2 + r + 1000003, shape));
   }
   char what[200];
-  std::snprintf(what, sizeof what, "spatial random profile %.3g m RMS, wavelengths %.3g-%.3g m, PSD ~ n^-%.3g at %.3g m/s",
-                rms, lmin, lmax, slope, ctx.speed_mps);
+  std::snprintf(what, sizeof what,
+                "spatial random profile %.3g m RMS, wavelengths %.3g-%.3g m, PSD ~ n^-%.3g at %.3g m/s", rms, lmin,
+                lmax, slope, ctx.speed_mps);
   return std::make_unique<SpatialRail>(std::move(rails[0]), std::move(rails[1]), span.s0, ctx, what);
 }
 
@@ -147,7 +146,8 @@ std::unique_ptr<RailExcitation> make_joints(const TermParams& p, const RailConte
     const int last = static_cast<int>(std::ceil((span.hi - phase) / length)) + 1;
     std::vector<double> offset, kappa;
     for (int j = first; j <= last; ++j) {
-      if (phase + j * length >= span.lo && phase + j * length <= span.hi) joint_heights[r].push_back(phase + j * length);
+      if (phase + j * length >= span.lo && phase + j * length <= span.hi)
+        joint_heights[r].push_back(phase + j * length);
       offset.push_back((g.uniform() - 0.5) * step);
       kappa.push_back(kink_mean + (g.uniform() < 0.5 ? -kink : kink));
     }
@@ -179,7 +179,8 @@ std::unique_ptr<RailExcitation> make_joints(const TermParams& p, const RailConte
     std::snprintf(what, sizeof what, "rail joints every %.3g m, steps up to %.3g m, kinks %.3g +- %.3g rad", length,
                   step, kink_mean, kink);
   else
-    std::snprintf(what, sizeof what, "rail joints every %.3g m, steps up to %.3g m, kinks %.3g rad", length, step, kink);
+    std::snprintf(what, sizeof what, "rail joints every %.3g m, steps up to %.3g m, kinks %.3g rad", length, step,
+                  kink);
   auto rail = std::make_unique<SpatialRail>(std::move(rails[0]), std::move(rails[1]), span.s0, ctx, what);
   rail->set_joints(std::move(joint_heights));
   return rail;

@@ -29,8 +29,8 @@ struct RailSample {
 };
 
 struct RailContext {
-  double duration_s = 30;         // the excitation must cover [0, duration_s]
-  double speed_mps = 4;           // car speed along the rails (m/s)
+  double duration_s = 30;                         // the excitation must cover [0, duration_s]
+  double speed_mps = 4;                           // car speed along the rails (m/s)
   std::array<double, 4> h{2.0, -1.5, 2.0, -1.5};  // roller heights above the car COM (m)
   uint64_t seed = 1;
 };

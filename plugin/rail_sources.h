@@ -86,8 +86,8 @@ class GaussianSource {
 // heights covered by spatial profiles: from below the bottom roller at t = 0
 // to above the top roller at t = duration
 struct SpatialSpan {
-  double s0;        // car COM height at t = 0 (m)
-  double lo, hi;    // profile must cover [lo, hi] (m)
+  double s0;      // car COM height at t = 0 (m)
+  double lo, hi;  // profile must cover [lo, hi] (m)
 };
 SpatialSpan spatial_span(const RailContext& ctx);
 

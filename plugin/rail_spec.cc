@@ -81,10 +81,14 @@ std::unique_ptr<RailExcitation> make_rail(const std::string& spec, const RailCon
     if (!known_keys().count(kind))
       throw InputError("--rail: unknown profile '" + kind + "' (use white, psd, joints, csv:FILE or none)");
     const TermParams p = parse_params(kind, colon == std::string::npos ? "" : term.substr(colon + 1), term);
-    if (kind == "white") parts.push_back(make_white(p, ctx, seed));
-    else if (kind == "psd") parts.push_back(make_psd(p, ctx, seed));
-    else if (kind == "joints") parts.push_back(make_joints(p, ctx, seed));
-    else parts.push_back(std::make_unique<NoRail>());
+    if (kind == "white")
+      parts.push_back(make_white(p, ctx, seed));
+    else if (kind == "psd")
+      parts.push_back(make_psd(p, ctx, seed));
+    else if (kind == "joints")
+      parts.push_back(make_joints(p, ctx, seed));
+    else
+      parts.push_back(std::make_unique<NoRail>());
   }
   if (parts.size() == 1) return std::move(parts[0]);
   return std::make_unique<SumRail>(std::move(parts));

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <cstdio>
+#include <numbers>
 #include <stdexcept>
 
 #include "common/input_error.h"
@@ -82,7 +82,8 @@ std::shared_ptr<const ShaftRails> make_shaft_rails(const std::string& spec, cons
       part = csv_map(term.substr(4), ctx);
     } else {
       if (term.rfind("white", 0) == 0)
-        throw InputError("--rail " + term + ": white noise is a signal in time at each roller, not a map of the "
+        throw InputError("--rail " + term +
+                         ": white noise is a signal in time at each roller, not a map of the "
                          "shaft; a trip takes psd, joints, csv:FILE or none");
       // the generators cover the rollers of a car from 0 to H when swept at 1 m/s for H s
       RailContext rc;
@@ -102,9 +103,8 @@ std::shared_ptr<const ShaftRails> make_shaft_rails(const std::string& spec, cons
     what += (what.empty() ? "" : " + ") + without_speed(part->describe());
     parts.push_back(std::move(part));
   }
-  return std::make_shared<ShaftRails>(std::move(parts), ctx,
-                                      "shaft of " + fmt(ctx.height_m) + " m (seed " + std::to_string(ctx.seed) +
-                                          "): " + what);
+  return std::make_shared<ShaftRails>(
+      std::move(parts), ctx, "shaft of " + fmt(ctx.height_m) + " m (seed " + std::to_string(ctx.seed) + "): " + what);
 }
 
 HeightDrivenRail::HeightDrivenRail(std::shared_ptr<const ShaftRails> rails, TripProfile trip)

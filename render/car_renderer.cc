@@ -49,8 +49,7 @@ CarRenderer::CarRenderer(const EngineModel& engine, int width, int height, bool 
   r.m->vis.quality.shadowsize = std::min(r.m->vis.quality.shadowsize, 1024);
   r.d = mj_makeData(r.m);
   r.idx = engine.idx();
-  for (int i = 0; i < 4; ++i)
-    r.mount_site[i] = mj_name2id(r.m, mjOBJ_SITE, ("mount" + std::to_string(i + 1)).c_str());
+  for (int i = 0; i < 4; ++i) r.mount_site[i] = mj_name2id(r.m, mjOBJ_SITE, ("mount" + std::to_string(i + 1)).c_str());
   mjv_defaultScene(&r.scene);
   mjv_defaultCamera(&r.camera);
   mjv_defaultOption(&r.option);

@@ -22,16 +22,16 @@ namespace elevsim {
 
 // what one panel shows at one instant
 struct CarView {
-  double x_c = 0, theta = 0;                 // car displacement (m) and tilt (rad)
-  std::array<double, 4> x_shoe{};            // roller displacements (m)
-  std::array<double, 4> force{};             // guide-shoe forces (N), + pushes the car to +x
-  std::array<std::vector<double>, 4> rail;   // rail at each roller, newest first, one per trace step (m)
-  double trace_step_m = 0.1;                 // height between rail samples (m): speed / sample rate
+  double x_c = 0, theta = 0;                // car displacement (m) and tilt (rad)
+  std::array<double, 4> x_shoe{};           // roller displacements (m)
+  std::array<double, 4> force{};            // guide-shoe forces (N), + pushes the car to +x
+  std::array<std::vector<double>, 4> rail;  // rail at each roller, newest first, one per trace step (m)
+  double trace_step_m = 0.1;                // height between rail samples (m): speed / sample rate
   // a trip: the rail joints in view on the left (rollers 1, 2) and right rail,
   // as heights above the car's centre (m), drawn as marks across the rail
   std::array<std::vector<double>, 2> joints_m;
-  std::string title;                         // top-left overlay, e.g. controller and load
-  std::string lines_left, lines_right;       // bottom-left overlay: labels and values (newline separated)
+  std::string title;                    // top-left overlay, e.g. controller and load
+  std::string lines_left, lines_right;  // bottom-left overlay: labels and values (newline separated)
 };
 
 class CarRenderer {

@@ -1,9 +1,10 @@
 #include "render/video_writer.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
-#include <unistd.h>
 
 #include "analysis/atomic_output.h"
 

@@ -41,8 +41,8 @@ void write_png(const std::filesystem::path& file, const RgbImage& image);
 // what a decoder finds in a video file (for tests and checks)
 struct VideoInfo {
   int width = 0, height = 0;
-  long frames = 0;            // decoded frames
-  double duration_s = 0;      // container duration
+  long frames = 0;        // decoded frames
+  double duration_s = 0;  // container duration
   double fps = 0;
   std::string codec;
   std::vector<RgbImage> sample;  // decoded frames at the requested indices

@@ -19,6 +19,7 @@ packages=(
   libgtest-dev           # tests
   libbenchmark-dev       # benchmarks
   gnuplot-nox            # PNG figures
+  clang-format-14        # the tree's format (.clang-format), checked by scripts/test.sh
 )
 
 missing=()

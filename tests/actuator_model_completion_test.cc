@@ -46,8 +46,8 @@ DiscreteStateSpace transformed(const DiscreteStateSpace& m, uint64_t seed) {
 }
 
 // the largest Markov-parameter error of `got` against `want` over 2 s, relative to the largest of `want`
-double markov_error(const DiscreteStateSpace& got, const DiscreteStateSpace& want, int row_got, int row_want,
-                    int col0, int cols) {
+double markov_error(const DiscreteStateSpace& got, const DiscreteStateSpace& want, int row_got, int row_want, int col0,
+                    int cols) {
   const int count = static_cast<int>(2.0 / kDt);
   const auto hg = got.markov(count), hw = want.markov(count);
   double err = 0, size = 0;
@@ -72,8 +72,8 @@ TEST(ActuatorModelCompletion, AnalyticActuatorPathInOtherCoordinatesGivesTheAnal
   DiscreteStateSpace id = transformed(a.u_path, 7);
   id.C = id.C.bottomRows(3).eval();  // no x_c
   id.D = id.D.bottomRows(3).eval();
-  for (const auto from : {ModelCompletionOptions::XcFrom::AnalyticStructure,
-                          ModelCompletionOptions::XcFrom::AccelerationIntegral}) {
+  for (const auto from :
+       {ModelCompletionOptions::XcFrom::AnalyticStructure, ModelCompletionOptions::XcFrom::AccelerationIntegral}) {
     ModelCompletionOptions o;
     o.x_c_from = from;
     const CompletedModel c = complete_for_im_smc(id, kMeasured, test::table2(), o);

@@ -122,9 +122,9 @@ ENGINE_TEST(Adaptation, ALoadChangeNeedsAPositiveMassAndLeavesTheSharedModelAlon
   o.load_change = {};
   const Table same = simulate_engine(light, &push, *straight, o);
   auto a_at = [](const Table& t, double time) { return t.column("a_com")[std::lround(time * 1000)]; };
-  EXPECT_EQ(a_at(changed, 0.3), a_at(same, 0.3));       // before the change: the same run
-  EXPECT_NE(a_at(changed, 0.7), a_at(same, 0.7));       // after it: another car
-  EXPECT_EQ(light.model()->body_mass[car], 2000.0);     // the shared model is untouched
+  EXPECT_EQ(a_at(changed, 0.3), a_at(same, 0.3));    // before the change: the same run
+  EXPECT_NE(a_at(changed, 0.7), a_at(same, 0.7));    // after it: another car
+  EXPECT_EQ(light.model()->body_mass[car], 2000.0);  // the shared model is untouched
   EXPECT_EQ(light.model()->body_inertia[3 * car + 1], I0);
 }
 

@@ -13,8 +13,8 @@
 
 namespace elevsim::test {
 
-inline const std::vector<std::string> kOutputs = {"x_c", "theta", "a_com", "theta_ddot",
-                                                  "gap1", "gap2", "gap3", "gap4"};
+inline const std::vector<std::string> kOutputs = {"x_c",  "theta", "a_com", "theta_ddot",
+                                                  "gap1", "gap2",  "gap3",  "gap4"};
 
 inline DiscreteStateSpace analytic_as_identified(const CarParameters& p, double dt) {
   using O = Output;

@@ -1,9 +1,6 @@
 // Plant mismatch: a perturbed plant is the one the engine simulates, its
 // draws are fixed by (draw, load), and elevsim benchmark --mismatch --draws
 // reports them; bad specs are refused naming the flag.
-#include "plugin/plant_perturbation.h"
-#include "tests/cli_process.h"
-
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -19,7 +16,9 @@
 #include "controllers/instrumentation.h"
 #include "controllers/modal_analysis.h"
 #include "plugin/engine_simulation.h"
+#include "plugin/plant_perturbation.h"
 #include "plugin/rail_profile.h"
+#include "tests/cli_process.h"
 #include "tests/mujoco_fixture.h"
 
 namespace elevsim {
@@ -174,8 +173,10 @@ TEST(BenchmarkMismatchCli, BadSpecsExitWithStatusTwoNamingTheFlagAndWriteNothing
 
 TEST(BenchmarkMismatchCli, TwoDrawsGiveTheSummaryAndThePlantsOfTheDrawsOnOneJobAsOnTwo) {
   const fs::path out = scratch("run");
-  const Result r = benchmark("--load light --seeds 1-2 --duration 4 --warmup 1 --controllers passive,lqg --jobs 2 "
-                             "--mismatch " + kSpec + " --draws 2 --out " + out.string());
+  const Result r = benchmark(
+      "--load light --seeds 1-2 --duration 4 --warmup 1 --controllers passive,lqg --jobs 2 "
+      "--mismatch " +
+      kSpec + " --draws 2 --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   const auto j = nlohmann::json::parse(read(out / "benchmark.json"));
   EXPECT_EQ(j["mismatch"]["spec"], kSpec);
@@ -232,8 +233,10 @@ TEST(BenchmarkMismatchCli, TwoDrawsGiveTheSummaryAndThePlantsOfTheDrawsOnOneJobA
   EXPECT_NE(read(out / "benchmark.csv").find("mass_factor"), std::string::npos);
   // the draws are the same on one job as on two: the same bytes
   const fs::path one = scratch("run_one_job");
-  const Result r1 = benchmark("--load light --seeds 1-2 --duration 4 --warmup 1 --controllers passive,lqg --jobs 1 "
-                              "--mismatch " + kSpec + " --draws 2 --out " + one.string());
+  const Result r1 = benchmark(
+      "--load light --seeds 1-2 --duration 4 --warmup 1 --controllers passive,lqg --jobs 1 "
+      "--mismatch " +
+      kSpec + " --draws 2 --out " + one.string());
   ASSERT_EQ(r1.status, 0) << r1.output;
   EXPECT_EQ(read(one / "benchmark.json"), read(out / "benchmark.json"));
   EXPECT_EQ(read(one / "benchmark.csv"), read(out / "benchmark.csv"));

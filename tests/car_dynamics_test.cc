@@ -107,9 +107,10 @@ TEST(CarStateSpace, OutputsAreConsistentWithTheSecondOrderForm) {
   // random state and inputs: the acceleration outputs equal M^-1 (F - C q' - K q)
   const CarParameters p = test::table2();
   const CarDynamics d = make_car_dynamics(p);
-  const StateSpace ss = make_state_space(p, {Output::CarAcceleration, Output::TiltAcceleration,
-                                             Output::FloorAcceleration, Output::Shoe3});
-  Eigen::Matrix<double, 6, 1> q = Eigen::Matrix<double, 6, 1>::Random() * 1e-3, qd = Eigen::Matrix<double, 6, 1>::Random() * 1e-2;
+  const StateSpace ss = make_state_space(
+      p, {Output::CarAcceleration, Output::TiltAcceleration, Output::FloorAcceleration, Output::Shoe3});
+  Eigen::Matrix<double, 6, 1> q = Eigen::Matrix<double, 6, 1>::Random() * 1e-3,
+                              qd = Eigen::Matrix<double, 6, 1>::Random() * 1e-2;
   Eigen::Vector4d xr = Eigen::Vector4d::Random() * 1e-4, vr = Eigen::Vector4d::Random() * 1e-3,
                   u = Eigen::Vector4d::Random() * 100;
   const Eigen::Matrix<double, 6, 1> qdd = d.M.inverse() * (d.K_r * xr + d.C_r * vr + d.B_u * u - d.C * qd - d.K * q);

@@ -1,11 +1,12 @@
 // The case pipeline (cases/case_pipeline.h): one call gives the record the
 // engine gives directly, with the indicators, the preparation's report and the
 // controller's diagnostics.
+#include "cases/case_pipeline.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "cases/case_pipeline.h"
 #include "common/input_error.h"
 #include "tests/mujoco_fixture.h"
 

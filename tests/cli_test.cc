@@ -1,20 +1,17 @@
 // The elevsim command as a user meets it: exit status, messages, no partial output.
 #include <gtest/gtest.h>
-
-#include "tests/cli_process.h"
-
-#include <algorithm>
-#include <cstdlib>
-
-#include "render/video_writer.h"
-
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+
+#include "render/video_writer.h"
+#include "tests/cli_process.h"
 
 namespace {
 
@@ -31,7 +28,9 @@ TEST(Cli, RunWritesTimeseriesAndMetrics) {
   std::ifstream csv(out / "timeseries.csv");
   std::string header;
   std::getline(csv, header);
-  EXPECT_EQ(header.rfind("t,x_c,theta,a_com,a_floor,theta_ddot,x1,x2,x3,x4,xr1,xr2,xr3,xr4,vr1,vr2,vr3,vr4,u1,u2,u3,u4", 0), 0u);
+  EXPECT_EQ(
+      header.rfind("t,x_c,theta,a_com,a_floor,theta_ddot,x1,x2,x3,x4,xr1,xr2,xr3,xr4,vr1,vr2,vr3,vr4,u1,u2,u3,u4", 0),
+      0u);
   const auto m = nlohmann::json::parse(std::ifstream(out / "metrics.json"));
   for (const char* k : {"acceleration", "displacement", "angle", "angular_acceleration"})
     for (const char* f : {"max", "rms", "fp", "fp_hz", "band_hz"}) EXPECT_TRUE(m[k].contains(f)) << k << f;
@@ -40,7 +39,8 @@ TEST(Cli, RunWritesTimeseriesAndMetrics) {
     for (const char* f : {"max_pk_pk", "a95_pk_pk", "wd_rms", "vdv", "mtvv"})
       EXPECT_GT(m["ride_quality"][where][f].get<double>(), 0.0) << where << f;
   // peak-to-peak of a zero-mean signal exceeds its RMS
-  EXPECT_GT(m["ride_quality"]["floor"]["max_pk_pk"].get<double>(), 2 * m["ride_quality"]["floor"]["wd_rms"].get<double>());
+  EXPECT_GT(m["ride_quality"]["floor"]["max_pk_pk"].get<double>(),
+            2 * m["ride_quality"]["floor"]["wd_rms"].get<double>());
   EXPECT_GT(m["acceleration"]["rms"].get<double>(), 0.0);
   // the same seed gives the same result
   const fs::path again = scratch("run_again");
@@ -258,8 +258,10 @@ TEST(CliIdentify, IdentifiedModelRunsFreeAndMatchesTable1) {
 
 TEST(CliIdentify, GapOutputsGiveAModelTheAdaptiveLawTakes) {
   const fs::path out = scratch("identify_gaps");
-  const Result r = run("identify --gap-outputs --order 12 --dt 0.002 --duration 20 --validation-duration 12 --warmup 2 "
-                       "--out " + out.string());
+  const Result r =
+      run("identify --gap-outputs --order 12 --dt 0.002 --duration 20 --validation-duration 12 --warmup 2 "
+          "--out " +
+          out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   const auto model = nlohmann::json::parse(std::ifstream(out / "identified_model.json"));
   const auto outputs = model["outputs"].get<std::vector<std::string>>();
@@ -276,7 +278,8 @@ TEST(CliIdentify, BadFlagsExitWithStatus2) {
   const fs::path out = scratch("identify_bad");
   const std::string o = " --out " + out.string();
   expect_usage_error("identify --amplitude 500" + o, "force limit", out);
-  expect_usage_error("identify --p 1 --duration 20 --validation-duration 12 --warmup 2" + o, "--p must be at least", out);
+  expect_usage_error("identify --p 1 --duration 20 --validation-duration 12 --warmup 2" + o, "--p must be at least",
+                     out);
   expect_usage_error("identify --inputs v" + o, "--inputs", out);
   expect_usage_error("identify --dt 0.0025" + o, "--dt", out);
   expect_usage_error("identify --validation-seed 1" + o, "--validation-seed", out);
@@ -309,7 +312,8 @@ TEST(CliCompare, EveryControllerOnTheSameRailWithTheOracleAlwaysIn) {
 
 TEST(CliRun, AdaptiveImSmcFollowsALoadChange) {
   const fs::path out = scratch("adapt");
-  const Result r = run("run --controller im-smc --adapt on --load-change 6 --duration 14 --warmup 2 --out " + out.string());
+  const Result r =
+      run("run --controller im-smc --adapt on --load-change 6 --duration 14 --warmup 2 --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream csv(out / "timeseries.csv");
   std::string header;
@@ -334,8 +338,14 @@ TEST(CliRun, AdaptiveImSmcFollowsALoadChange) {
   expect_usage_error("run --load-change 20 --duration 12" + o, "--load-change", bad_out);
   expect_usage_error("run --load-change 5 --mass 2500" + o, "--load-change", bad_out);
   expect_usage_error("run --adapt maybe" + o, "--adapt", bad_out);
-  expect_usage_error("run --adapt on --controller lqg" + o, "--adapt on is for im-smc, ga-smc, im-smc-no-switching, im-smc-no-reaching or im-smc-map: name one with --controller", bad_out);
-  expect_usage_error("compare --controllers passive,lqg --adapt on" + o, "--adapt on is for im-smc, ga-smc, im-smc-no-switching, im-smc-no-reaching or im-smc-map: name one with --controllers", bad_out);
+  expect_usage_error("run --adapt on --controller lqg" + o,
+                     "--adapt on is for im-smc, ga-smc, im-smc-no-switching, im-smc-no-reaching or im-smc-map: name "
+                     "one with --controller",
+                     bad_out);
+  expect_usage_error("compare --controllers passive,lqg --adapt on" + o,
+                     "--adapt on is for im-smc, ga-smc, im-smc-no-switching, im-smc-no-reaching or im-smc-map: name "
+                     "one with --controllers",
+                     bad_out);
   expect_usage_error("run --controller im-smc --adapt on --smc adapt_window=2.5" + o,
                      "--smc adapt_window=2.5: must be a whole number in 1..127 (ticks)", bad_out);
   expect_usage_error("run --controller im-smc --adapt on --smc adapt_passes=1e300" + o, "adapt_passes", bad_out);
@@ -343,8 +353,8 @@ TEST(CliRun, AdaptiveImSmcFollowsALoadChange) {
 
 TEST(CliCompare, RailMapVariantBesideImSmcOnOneIdentifiedModel) {
   const fs::path out = scratch("compare_map");
-  const Result r = run("compare --load light --controllers im-smc,im-smc-map --duration 10 --warmup 2 --out " +
-                       out.string());
+  const Result r =
+      run("compare --load light --controllers im-smc,im-smc-map --duration 10 --warmup 2 --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   const auto j = nlohmann::json::parse(std::ifstream(out / "comparison.json"));
   const std::vector<std::string> names = controllers_in(j);
@@ -360,14 +370,16 @@ TEST(CliCompare, RailMapVariantBesideImSmcOnOneIdentifiedModel) {
   expect_usage_error("compare --controllers im-smc-map --rail-map-shift nan --out " + bad, "--rail-map-shift", bad);
   expect_usage_error("compare --controllers im-smc-map --rail-map-shift 5 --out " + bad, "--rail-map-shift", bad);
   expect_usage_error("compare --controllers im-smc-map --smc map_feedforward=1.5 --out " + bad, "map_feedforward", bad);
-  expect_usage_error("compare --controllers im-smc --smc map_feedforward=0.5 --out " + bad, "--smc map_feedforward is for im-smc-map: name one with --controllers", bad);
-  expect_usage_error("run --controller im-smc --smc map_feedforward=0.5 --out " + bad, "--smc map_feedforward is for im-smc-map: name one with --controller", bad);
+  expect_usage_error("compare --controllers im-smc --smc map_feedforward=0.5 --out " + bad,
+                     "--smc map_feedforward is for im-smc-map: name one with --controllers", bad);
+  expect_usage_error("run --controller im-smc --smc map_feedforward=0.5 --out " + bad,
+                     "--smc map_feedforward is for im-smc-map: name one with --controller", bad);
 }
 
 TEST(CliRun, OnlineIdentificationWatchesTheRunInTheCallback) {
   const fs::path out = scratch("online_id");
-  const Result r = run("run --controller prbs --online-id on --load-change 6 --duration 12 --warmup 2 --out " +
-                       out.string());
+  const Result r =
+      run("run --controller prbs --online-id on --load-change 6 --duration 12 --warmup 2 --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("online identification: p 4"), std::string::npos) << r.output;
   const auto m = nlohmann::json::parse(std::ifstream(out / "metrics.json"));
@@ -376,15 +388,18 @@ TEST(CliRun, OnlineIdentificationWatchesTheRunInTheCallback) {
   EXPECT_DOUBLE_EQ(j["sample_time_s"].get<double>(), 0.005);
   EXPECT_EQ(m["timeseries_units"]["rls_error_xddot_c"], "m/s^2");
   // an excitation experiment: the one-step error is a small part of what it predicts
-  EXPECT_LT(j["prediction_error_rms"]["x_c_ddot_m_s2"].get<double>(), 0.15 * j["engine_output_rms"]["x_c_ddot_m_s2"].get<double>());
+  EXPECT_LT(j["prediction_error_rms"]["x_c_ddot_m_s2"].get<double>(),
+            0.15 * j["engine_output_rms"]["x_c_ddot_m_s2"].get<double>());
   EXPECT_NE(m["controller_sensors"].get<std::string>().find("rail map"), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "online_identification.png") || r.output.find("gnuplot not found") != std::string::npos);
   const std::string bad = out.string() + "_bad";
   expect_usage_error("run --controller prbs --online-id on --online-id-dt 0.0015 --out " + bad, "--online-id-dt", bad);
-  expect_usage_error("run --controller prbs --online-id on --online-id-memory 0.004 --out " + bad, "--online-id-memory", bad);
+  expect_usage_error("run --controller prbs --online-id on --online-id-memory 0.004 --out " + bad, "--online-id-memory",
+                     bad);
   expect_usage_error("run --online-id maybe --out " + bad, "--online-id", bad);
   expect_usage_error("run --online-id on --online-id-p 0 --out " + bad, "--online-id-p", bad);
-  expect_usage_error("run --online-id on --online-id-dt 3e6 --online-id-memory 1e7 --out " + bad, "--online-id-dt", bad);
+  expect_usage_error("run --online-id on --online-id-dt 3e6 --online-id-memory 1e7 --out " + bad, "--online-id-dt",
+                     bad);
   expect_usage_error("run --online-id on --duration 0.02 --warmup 0 --out " + bad, "--online-id-dt", bad);
   expect_usage_error("run --online-id-p 3 --out " + bad, "need --online-id on", bad);
 }
@@ -419,8 +434,10 @@ TEST(CliIdentify, FromRecordedDataHoldsOutTheEnd) {
   const fs::path rec = scratch("identify_record"), out = scratch("identify_data");
   ASSERT_EQ(run("run --controller prbs --duration 40 --sample-rate 500 --seed 3 --out " + rec.string()).status, 0);
   const std::string csv = (rec / "timeseries.csv").string();
-  const Result r = run("identify --data " + csv + " --inputs u1,u2,u3,u4,xr1,xr2,xr3,xr4 --outputs x_c,theta,a_com "
-                       "--holdout 0.25 --out " + out.string());
+  const Result r = run("identify --data " + csv +
+                       " --inputs u1,u2,u3,u4,xr1,xr2,xr3,xr4 --outputs x_c,theta,a_com "
+                       "--holdout 0.25 --out " +
+                       out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   const auto j = nlohmann::json::parse(std::ifstream(out / "identification.json"));
   EXPECT_EQ(j["samples"], 15000);  // 75% of 20 000
@@ -431,8 +448,13 @@ TEST(CliIdentify, FromRecordedDataHoldsOutTheEnd) {
   // the same record with --sample-time instead of the time column, and with a --dt that equals its step
   for (const std::string time_base : {"--sample-time 0.002", "--dt 0.002 --time t"}) {
     const fs::path out2 = scratch("identify_data_dt");
-    ASSERT_EQ(run("identify --data " + csv + " " + time_base + " --inputs u1,u2,u3,u4,xr1,xr2,xr3,xr4 "
-                  "--outputs x_c,theta,a_com --holdout 0.25 --out " + out2.string()).status, 0) << time_base;
+    ASSERT_EQ(run("identify --data " + csv + " " + time_base +
+                  " --inputs u1,u2,u3,u4,xr1,xr2,xr3,xr4 "
+                  "--outputs x_c,theta,a_com --holdout 0.25 --out " +
+                  out2.string())
+                  .status,
+              0)
+        << time_base;
     const auto j2 = nlohmann::json::parse(std::ifstream(out2 / "identification.json"));
     EXPECT_EQ(j2["fit_percent"], j["fit_percent"]) << time_base;
   }
@@ -554,7 +576,7 @@ TEST(CliSweep, FailedCasesAreRecordedAndCounted) {
   const fs::path dir = scratch("sweep_fail"), spec = scratch("sweep_fail.toml");
   std::ofstream(spec) << "[sweep]\nduration_s = 3\nwarmup_s = 1\n[grid]\nrail = [\"white\", \"nosuch\"]\n";
   const Result r = run("sweep " + spec.string() + " --keep-timeseries --out " + dir.string());
-  EXPECT_EQ(r.status, 101) << r.output;  // 100 + one failed case
+  EXPECT_EQ(r.status, 101) << r.output;                             // 100 + one failed case
   EXPECT_TRUE(fs::exists(dir / "cases" / "0" / "timeseries.csv"));  // the case that ran keeps its files
   EXPECT_TRUE(fs::exists(dir / "cases" / "0" / "metrics.json"));
   EXPECT_FALSE(fs::exists(dir / "cases" / "1"));
@@ -594,7 +616,8 @@ TEST(CliSweep, TwoShardsMergedEqualTheUnshardedTable) {
   fs::create_directories(merged);
   expect_usage_error("sweep-merge " + smoke + " " + s0.string() + " --out " + merged.string(), "in no shard",
                      merged / "results.csv");
-  ASSERT_EQ(run("sweep-merge " + smoke + " " + s0.string() + " " + s1.string() + " --out " + merged.string()).status, 0);
+  ASSERT_EQ(run("sweep-merge " + smoke + " " + s0.string() + " " + s1.string() + " --out " + merged.string()).status,
+            0);
   EXPECT_EQ(slurp(merged / "results.csv"), slurp(whole / "results.csv"));
   const fs::path s2 = scratch("sweep_s2");
   fs::create_directories(s2);

@@ -167,7 +167,8 @@ TEST(ImSmc, StaysStableWithThirtyPercentErrorInMassAndContactStiffness) {
       plant.m_c *= dm;
       plant.I_c *= dm;
       for (double& k : plant.k2) k *= dk;
-      ImSmcController c(analytic_as_identified(design, 0.005), kOutputs, design, 1e-3, 0.005, NoiseModel{}, point_sampled());
+      ImSmcController c(analytic_as_identified(design, 0.005), kOutputs, design, 1e-3, 0.005, NoiseModel{},
+                        point_sampled());
       Zero passive;
       const double rms = closed_loop_rms(c, plant, 0.005, 11), rms0 = closed_loop_rms(passive, plant, 0.005, 11);
       EXPECT_TRUE(std::isfinite(rms)) << "mass x" << dm << ", k2 x" << dk;
@@ -287,7 +288,8 @@ TEST(GaLqr, SameSeedSameWeightsAndBetterThanTheHandWeights) {
     for (int i = 0; i < 4; ++i) R(k, i) = 1e-4 * n(rng), R(k, 4 + i) = 0;
   GaOptions o;  // the defaults: population 24, 20 generations
   o.warmup_s = 1;
-  const GaResult a = tune_lqr_weights(dm, p.u_max, NoiseModel{}, R, o), b = tune_lqr_weights(dm, p.u_max, NoiseModel{}, R, o);
+  const GaResult a = tune_lqr_weights(dm, p.u_max, NoiseModel{}, R, o),
+                 b = tune_lqr_weights(dm, p.u_max, NoiseModel{}, R, o);
   EXPECT_EQ(a.weights.q, b.weights.q);
   EXPECT_EQ(a.weights.r, b.weights.r);
   // the GA finds better weights than the hand ones on this record (not only as good:

@@ -66,7 +66,7 @@ ENGINE_TEST(ControllerHost, TicksAtTheControlRateWithZeroOrderHold) {
   o.control_rate_hz = 500;  // 2 ms period = 4 physics steps
   o.actuator_lag_s = 0;     // the held forces go straight to the engine
   ControllerHost host(e, d.get(), &c, *rail, o);
-  const int steps = 400;                                 // 0.2 s
+  const int steps = 400;  // 0.2 s
   for (int s = 0; s < steps; ++s) {
     mj_step(e.model(), d.get());
     // within a period the held forces stay; ticks fall on multiples of 2 ms
@@ -113,12 +113,11 @@ ENGINE_TEST(ControllerHost, TicksStayOnTheControlGridOverLongRuns) {
   long off_grid = 0;
   for (size_t k = 0; k < c.t.size(); ++k)
     if (std::abs(c.t[k] - 1e-3 * static_cast<double>(k)) > 1e-4) ++off_grid;  // 1e-4 s: a fifth of a physics step
-  EXPECT_EQ(off_grid, 0) << "first tick off the grid at t = "
-                         << [&] {
-                              for (size_t k = 0; k < c.t.size(); ++k)
-                                if (std::abs(c.t[k] - 1e-3 * static_cast<double>(k)) > 1e-4) return c.t[k];
-                              return -1.0;
-                            }();
+  EXPECT_EQ(off_grid, 0) << "first tick off the grid at t = " << [&] {
+    for (size_t k = 0; k < c.t.size(); ++k)
+      if (std::abs(c.t[k] - 1e-3 * static_cast<double>(k)) > 1e-4) return c.t[k];
+    return -1.0;
+  }();
 }
 
 ENGINE_TEST(ControllerHost, TimeGoingBackRestartsTheSchedule) {
@@ -228,7 +227,7 @@ ENGINE_TEST(ControllerHost, ForceSensorsReadTheForceActingAtTheTick) {
   ASSERT_EQ(c.seen.size(), static_cast<size_t>(std::lround(40 * e.timestep() / 1e-3)));
   for (size_t k = 0; k < c.seen.size(); ++k)
     EXPECT_NEAR(c.seen[k].force[2], 100.0 * (1 - std::exp(-c.seen[k].t / 0.005)), 1e-9) << k;
-  EXPECT_GT(c.seen.back().force[2], 50.0);  // the lag's rise, seen
+  EXPECT_GT(c.seen.back().force[2], 50.0);                // the lag's rise, seen
   EXPECT_EQ(c.seen.back().a_com_2, c.seen.back().a_com);  // noise off: the second pair reads the first
 }
 

@@ -49,7 +49,8 @@ TEST(DesignBasisRegistry, LqgAndGaLqrOnAnIdentifiedHeavierCarAreTheHeavierCarsAn
   const ControllerSetup id = setup_on(DesignBasis::Identified, h), an = setup_on(DesignBasis::Analytic, h);
   // the independent computation: the analytic design of the car the model describes
   const LqgGains want = design_lqg(analytic_design_model(h, an.control_period_s, an.actuator_lag_s), an.lqr, an.noise);
-  const LqgGains nominal = design_lqg(analytic_design_model(p, an.control_period_s, an.actuator_lag_s), an.lqr, an.noise);
+  const LqgGains nominal =
+      design_lqg(analytic_design_model(p, an.control_period_s, an.actuator_lag_s), an.lqr, an.noise);
   ASSERT_GT(relative(want.K, nominal.K), 1e-2);  // the two cars' gains differ, so the test can tell them apart
   for (const char* name : {"lqg", "ga-lqr"}) {
     const auto on_id = make_controller(name, p, id), on_an = make_controller(name, p, an);

@@ -16,7 +16,9 @@
 namespace elevsim {
 namespace {
 
-double relative(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return (a - b).norm() / std::max(1e-300, b.norm()); }
+double relative(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return (a - b).norm() / std::max(1e-300, b.norm());
+}
 
 class DesignBasisFromSampleTime : public ::testing::TestWithParam<double> {};
 
@@ -64,8 +66,8 @@ TEST(DesignBasis, AModelWithoutAnOutputTheDesignNeedsIsRefusedNamingIt) {
 TEST(DesignBasis, LqgOnTheIdentifiedBasisOfTheAnalyticCarCostsWhatTheAnalyticLqgCosts) {
   const CarParameters p = test::table2();
   const DesignModel an = analytic_design_model(p, 1e-3, 0.005);
-  const DesignModel id = identified_design_model(to_continuous(test::analytic_as_identified(p, 0.005)), test::kOutputs,
-                                                 p, 1e-3, 0.005);
+  const DesignModel id =
+      identified_design_model(to_continuous(test::analytic_as_identified(p, 0.005)), test::kOutputs, p, 1e-3, 0.005);
   std::mt19937_64 rng(4);
   std::normal_distribution<double> n(0, 1);
   Eigen::MatrixXd R = Eigen::MatrixXd::Zero(4000, 8);

@@ -5,10 +5,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "controllers/modal_analysis.h"
-
 #include "controllers/car_state_space.h"
 #include "controllers/linear_simulator.h"
+#include "controllers/modal_analysis.h"
 #include "tests/test_parameters.h"
 
 namespace elevsim {
@@ -69,7 +68,7 @@ TEST(Discretization, FreeDecayOscillatesAtThePredictedFrequencyAndDecay) {
   const double dt = 1e-3;
   const ZohSystem z = discretize_zoh(ss.A, ss.B(), dt);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(12);
-  x(0) = 1e-3;  // x_c
+  x(0) = 1e-3;                                                             // x_c
   for (int i = 0; i < 4; ++i) x(4 + 2 * i) = 1e-3 * 3e5 / (3e5 + 6.71e4);  // rollers at their static share
   std::vector<double> crossings, peaks;
   double prev = x(0), prev2 = x(0);

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-
 #include "common/input_error.h"
 #include "tests/mujoco_fixture.h"
 #include "tests/test_models.h"
@@ -120,19 +119,20 @@ ENGINE_TEST(EngineModel, BadModelsGetAClearMessage) {
   expect_load_error(edited_car_model("tendon=\"spring3\" gear=\"-1\"", "tendon=\"spring3\" gear=\"1\""), "guide3");
   // properties that would make the engine depart from the analytic model
   expect_load_error(edited_car_model("<joint name=\"shoe2_x\" type=\"slide\" axis=\"1 0 0\"/>",
-                                 "<joint name=\"shoe2_x\" type=\"slide\" axis=\"1 0 0\" armature=\"20\"/>"),
+                                     "<joint name=\"shoe2_x\" type=\"slide\" axis=\"1 0 0\" armature=\"20\"/>"),
                     "joint 'shoe2_x' must have no armature");
   expect_load_error(edited_car_model("<joint name=\"car_tilt\" type=\"hinge\" axis=\"0 1 0\"/>",
-                                 "<joint name=\"car_tilt\" type=\"hinge\" axis=\"0 1 0\" pos=\"0 0 1\"/>"),
+                                     "<joint name=\"car_tilt\" type=\"hinge\" axis=\"0 1 0\" pos=\"0 0 1\"/>"),
                     "joint 'car_tilt' must sit at its body's origin");
   expect_load_error(edited_car_model("<joint name=\"car_x\" type=\"slide\" axis=\"1 0 0\"/>",
-                                 "<joint name=\"car_x\" type=\"slide\" axis=\"1 0 0\" damping=\"50\"/>"),
+                                     "<joint name=\"car_x\" type=\"slide\" axis=\"1 0 0\" damping=\"50\"/>"),
                     "joint 'car_x'");
-  expect_load_error(edited_car_model("<position name=\"rail_x1\" class=\"rail_stiffness\" joint=\"shoe1_x\"/>",
-                                 "<position name=\"rail_x1\" class=\"rail_stiffness\" joint=\"shoe1_x\" gear=\"2\"/>"),
-                    "rail_x1");
+  expect_load_error(
+      edited_car_model("<position name=\"rail_x1\" class=\"rail_stiffness\" joint=\"shoe1_x\"/>",
+                       "<position name=\"rail_x1\" class=\"rail_stiffness\" joint=\"shoe1_x\" gear=\"2\"/>"),
+      "rail_x1");
   expect_load_error(edited_car_model("<velocity name=\"rail_v1\" class=\"rail_damping\" joint=\"shoe1_x\"/>",
-                                 "<velocity name=\"rail_v1\" class=\"rail_damping\" joint=\"shoe2_x\"/>"),
+                                     "<velocity name=\"rail_v1\" class=\"rail_damping\" joint=\"shoe2_x\"/>"),
                     "rail_v1");
   EXPECT_THROW(EngineModel::load("/nonexistent/car.xml"), InputError);
 }

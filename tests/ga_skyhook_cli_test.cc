@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "cases/controller_files.h"
 #include "analysis/input_error.h"
+#include "cases/controller_files.h"
 #include "tests/cli_process.h"
 
 namespace {
@@ -78,7 +78,8 @@ TEST(CliGaSkyhook, TheHandGainsLoadedIntoGaSkyhookGiveSkyhooksOwnRun) {
   const Result c = run("run --controller ga-skyhook --skyhook-gains " + gains_file("other", other).string() + " " +
                        kShortRun + "--out " + o.string());
   ASSERT_EQ(c.status, 0) << c.output;
-  EXPECT_NE(read_json(o / "metrics.json")["acceleration"]["rms"], read_json(ga / "metrics.json")["acceleration"]["rms"]);
+  EXPECT_NE(read_json(o / "metrics.json")["acceleration"]["rms"],
+            read_json(ga / "metrics.json")["acceleration"]["rms"]);
 }
 
 TEST(CliGaSkyhook, BadGainsFilesExitWithStatus2NamingTheFileAndKeyAndWriteNothing) {

@@ -27,7 +27,7 @@ fs::path parameters_file(const std::string& name, const nlohmann::json& paramete
 
 // IM-SMC's hand parameters (controllers/im_smc_controller.h)
 nlohmann::json hand_parameters() {
-  return {{"lambda_x", 2.0}, {"lambda_theta", 2.0}, {"q", 20.0}, {"eta", 2e-3},
+  return {{"lambda_x", 2.0}, {"lambda_theta", 2.0}, {"q", 20.0},   {"eta", 2e-3},
           {"delta", 1e-4},   {"mu", 1e-3},          {"horizon", 2}};
 }
 
@@ -79,7 +79,8 @@ TEST(CliGaSmc, BadParameterFilesExitWithStatus2NamingTheFileAndKeyAndWriteNothin
                {not_params, "not an IM-SMC parameters file"}};
   for (const auto& c : cases) {
     const fs::path out = scratch("bad_run");
-    const Result r = run("run --controller ga-smc --smc-parameters " + c.file.string() + " " + kShortRun + "--out " + out.string());
+    const Result r =
+        run("run --controller ga-smc --smc-parameters " + c.file.string() + " " + kShortRun + "--out " + out.string());
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_NE(r.output.find(c.file.string() + ": " + c.says), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(out)) << c.file;

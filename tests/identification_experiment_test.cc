@@ -5,16 +5,14 @@
 #include "plugin/identification_experiment.h"
 
 #include <gtest/gtest.h>
-
-#include <functional>
-#include <unistd.h>
-
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <complex>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.h"
@@ -34,7 +32,8 @@ const std::vector<std::string> kMeasured = {"theta", "a_com", "theta_ddot"};
 // |G(j 2 pi f)| of the sum of the four forces (N) to a_com (m/s^2): analytic, continuous
 double analytic_gain(const StateSpace& ss, double f) {
   const std::complex<double> s(0, 2 * M_PI * f);
-  const Eigen::MatrixXcd G = ss.C * (s * Eigen::MatrixXcd::Identity(kStates, kStates) - ss.A).inverse() * ss.B_u + ss.D_u;
+  const Eigen::MatrixXcd G =
+      ss.C * (s * Eigen::MatrixXcd::Identity(kStates, kStates) - ss.A).inverse() * ss.B_u + ss.D_u;
   return std::abs(G.row(0).sum());
 }
 
@@ -58,7 +57,7 @@ ENGINE_TEST(IdentificationExperiment, ParkedActuatorPathHasTheHeavyCarsAnalyticM
   const auto rail = make_rail("white", rc);  // handed over, and not played: the car is parked
   const ExperimentData d = run_identification_experiment(heavy, *rail, e);
   ASSERT_EQ(d.input_names, (std::vector<std::string>{"u1", "u2", "u3", "u4"}));
-  ASSERT_EQ(d.output_names, kMeasured);  // no x_c
+  ASSERT_EQ(d.output_names, kMeasured);                     // no x_c
   EXPECT_EQ(d.rail_unmeasured.cwiseAbs().maxCoeff(), 0.0);  // the rail stood still
   EXPECT_GT(d.x_c_unmeasured.cwiseAbs().maxCoeff(), 1e-6);  // the car moved
 
@@ -138,8 +137,8 @@ fs::path scratch(const std::string& name) {
 
 ENGINE_TEST(IdentificationExperiment, IdentifyNamesTheExperimentAndWritesAModelImSmcTakes) {
   const fs::path out = scratch("parked");
-  const Result r = run("identify --experiment parked --duration 30 --validation-duration 20 --warmup 5 --out " +
-                       out.string());
+  const Result r =
+      run("identify --experiment parked --duration 30 --validation-duration 20 --warmup 5 --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   const auto j = nlohmann::json::parse(std::ifstream(out / "identification.json"));
   EXPECT_EQ(j["experiment"]["name"], "parked");
@@ -160,8 +159,8 @@ ENGINE_TEST(IdentificationExperiment, IdentifyNamesTheExperimentAndWritesAModelI
 
   // the same model drives im-smc (--identified), and the exact experiment stays the default
   const fs::path run_out = scratch("parked_run");
-  const Result rr = run("run --controller im-smc --duration 3 --warmup 1 --identified " + (out / "identified_model.json").string() +
-                        " --out " + run_out.string());
+  const Result rr = run("run --controller im-smc --duration 3 --warmup 1 --identified " +
+                        (out / "identified_model.json").string() + " --out " + run_out.string());
   EXPECT_EQ(rr.status, 0) << rr.output;
   fs::remove_all(out);
   fs::remove_all(run_out);
@@ -177,8 +176,10 @@ ENGINE_TEST(IdentificationExperiment, BadExperimentFlagsAreRefused) {
   };
   refused("identify --experiment standing", "--experiment: 'standing' is not an experiment (exact, parked or moving)");
   refused("identify --experiment moving --inputs u,xr", "the moving experiment's inputs are the forces u alone");
-  refused("run --controller passive --experiment parked --duration 3 --warmup 1", "--experiment is for lqg, ga-lqr, im-smc");
-  refused("run --controller passive --smc-model eq15 --duration 3 --warmup 1", "--smc-model is for lqg, ga-lqr, im-smc");
+  refused("run --controller passive --experiment parked --duration 3 --warmup 1",
+          "--experiment is for lqg, ga-lqr, im-smc");
+  refused("run --controller passive --smc-model eq15 --duration 3 --warmup 1",
+          "--smc-model is for lqg, ga-lqr, im-smc");
   refused("run --controller im-smc --smc-model lqr --duration 3 --warmup 1", "--smc-model");
 }
 

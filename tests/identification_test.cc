@@ -1,11 +1,10 @@
-#include "controllers/lifted_identification.h"
-
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "controllers/car_state_space.h"
 #include "controllers/discretization.h"
+#include "controllers/lifted_identification.h"
 #include "plugin/rail_profile.h"
 #include "tests/test_parameters.h"
 
@@ -105,7 +104,8 @@ TEST(Identification, PaperLeastSquaresIsExactWithoutNoiseAndDegradesWithIt) {
   const Eigen::VectorXd clean = fit_percent(valid.Y_clean, m.simulate(valid.F));
   for (int o = 0; o < 4; ++o) EXPECT_GT(clean(o), 99.0) << o;
   const Record noisy = analytic_record(dt, 40, 1, 1.0);
-  const Eigen::VectorXd fit = fit_percent(valid.Y_clean, identify_lifted_ls(noisy.F, noisy.Y, kNames, {2, 0.0}).simulate(valid.F));
+  const Eigen::VectorXd fit =
+      fit_percent(valid.Y_clean, identify_lifted_ls(noisy.F, noisy.Y, kNames, {2, 0.0}).simulate(valid.F));
   EXPECT_LT(fit.minCoeff(), clean.minCoeff());  // the equation-error bias
 }
 

@@ -3,24 +3,22 @@
 // multiple of it, or shorter, is refused. The record comes from the analytic
 // model (first-order-hold simulation), not from the engine.
 #include <gtest/gtest.h>
-
-#include "tests/cli_process.h"
-#include <unistd.h>
-
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "analysis/decimation.h"
 #include "common/input_error.h"
 #include "controllers/car_state_space.h"
 #include "controllers/linear_simulator.h"
 #include "controllers/modal_analysis.h"
+#include "tests/cli_process.h"
 #include "tests/test_parameters.h"
 
 namespace elevsim {
@@ -46,8 +44,7 @@ TEST(Decimation, BlockMeansRemoveWhatWouldAliasOntoZero) {
   // the mean over each block is zero; one at a tenth of it passes at sinc gain
   const int m = 10;
   Eigen::MatrixXd X(100 * m, 2);
-  for (int k = 0; k < X.rows(); ++k)
-    X.row(k) << std::sin(2 * M_PI * k / m + 0.3), std::sin(2 * M_PI * k / (10.0 * m));
+  for (int k = 0; k < X.rows(); ++k) X.row(k) << std::sin(2 * M_PI * k / m + 0.3), std::sin(2 * M_PI * k / (10.0 * m));
   const Eigen::MatrixXd Y = block_means(X, m);
   EXPECT_LT(Y.col(0).cwiseAbs().maxCoeff(), 1e-12);
   const double gain = std::sin(M_PI / 10) / (m * std::sin(M_PI / (10.0 * m)));  // |H| at 0.1 / dt
@@ -107,12 +104,12 @@ const fs::path& two_kilohertz_record() {
     std::normal_distribution<double> unit(0, 1);
     Eigen::MatrixXd inputs = Eigen::MatrixXd::Zero(n, kRailInputs + kForceInputs);  // rail at rest
     for (int i = 0; i < kForceInputs; ++i)
-      for (long k = 0; k < n; k += 40) inputs.block(k, kRailInputs + i, std::min(40L, n - k), 1).setConstant(flip(rng) ? 100 : -100);
+      for (long k = 0; k < n; k += 40)
+        inputs.block(k, kRailInputs + i, std::min(40L, n - k), 1).setConstant(flip(rng) ? 100 : -100);
     const Eigen::MatrixXd y = simulate_foh(ss, inputs, ts);
     const double noise[4] = {1e-6, 1e-6, 3e-3, 3e-3};  // x_c, theta, a_com, theta_ddot
     // one file per process: ctest runs the tests of this file in processes side by side
-    const fs::path f =
-        fs::temp_directory_path() / ("elevsim_time_base_2khz_" + std::to_string(getpid()) + ".csv");
+    const fs::path f = fs::temp_directory_path() / ("elevsim_time_base_2khz_" + std::to_string(getpid()) + ".csv");
     std::ofstream out(f);
     out.precision(12);
     out << "t,u1,u2,u3,u4,x_c,theta,a_com,theta_ddot\n";
@@ -139,7 +136,9 @@ TEST(IdentifyTimeBase, TwoKilohertzRecordAtFiveMillisecondsGivesTheAnalyticModes
                        " --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("100000 samples at 0.0005 s (time column 't'), block means of 10: 10000 samples at dt "
-                          "0.005 s"), std::string::npos) << r.output;
+                          "0.005 s"),
+            std::string::npos)
+      << r.output;
   const auto j = nlohmann::json::parse(std::ifstream(out / "identification.json"));
   EXPECT_DOUBLE_EQ(j["dt_s"].get<double>(), 0.005);
   EXPECT_EQ(j["samples"], 7000);  // 70% of 10 000
@@ -172,12 +171,16 @@ TEST(IdentifyTimeBase, DtThatIsNotAMultipleOrDoesNotDecimateIsRefused) {
   const std::string rec = " --data " + two_kilohertz_record().string() + kColumns;
   expect_refused("identify" + rec + " --time t --dt 0.0007",
                  "--dt 0.0007 s is not a whole multiple of the sample time of " + two_kilohertz_record().string() +
-                     ", 0.0005 s (time column 't'; nearest: 0.0005 or 0.001 s)", out);
+                     ", 0.0005 s (time column 't'; nearest: 0.0005 or 0.001 s)",
+                 out);
   expect_refused("identify" + rec + " --dt 0.0002",
                  "--dt 0.0002 s is shorter than the sample time of " + two_kilohertz_record().string() +
-                     ", 0.0005 s (time column 't'): --dt decimates, it does not set the sample time", out);
-  expect_refused("identify" + rec + " --time t --sample-time 0.005", "--sample-time is for a record without a time "
-                 "column", out);
+                     ", 0.0005 s (time column 't'): --dt decimates, it does not set the sample time",
+                 out);
+  expect_refused("identify" + rec + " --time t --sample-time 0.005",
+                 "--sample-time is for a record without a time "
+                 "column",
+                 out);
 }
 
 }  // namespace

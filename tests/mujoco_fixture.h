@@ -111,9 +111,8 @@ class MujocoTestWithParam : public MujocoTest, public ::testing::WithParamInterf
 
 // TEST on MujocoTest. Not TEST_F with an alias: a suite is often named after the
 // class it tests (EngineModel, ControllerHost), which an alias would hide.
-#define ENGINE_TEST(suite, name)                   \
-  GTEST_TEST_(suite, name, ::elevsim::test::MujocoTest, \
-              ::testing::internal::GetTypeId<::elevsim::test::MujocoTest>())
+#define ENGINE_TEST(suite, name) \
+  GTEST_TEST_(suite, name, ::elevsim::test::MujocoTest, ::testing::internal::GetTypeId<::elevsim::test::MujocoTest>())
 
 namespace elevsim::test {
 

@@ -54,7 +54,8 @@ ENGINE_TEST(OnlineIdentification, PredictsTheCarOneStepAheadInTheCallback) {
   const Experiment e = prbs_run(12, -1);
   EXPECT_EQ(e.updates, 12000 / 5 - 4);  // one update per 5 ms once the window of p = 4 is full
   // the one-step prediction error against the output itself, over 6-12 s
-  const double ex = std::sqrt(mean_square_between(e.table, "e_xdd", 6, 12)), x = std::sqrt(mean_square_between(e.table, "a_com", 6, 12));
+  const double ex = std::sqrt(mean_square_between(e.table, "e_xdd", 6, 12)),
+               x = std::sqrt(mean_square_between(e.table, "a_com", 6, 12));
   const double et = std::sqrt(mean_square_between(e.table, "e_thetadd", 6, 12)),
                th = std::sqrt(mean_square_between(e.table, "theta_ddot", 6, 12));
   std::printf("one-step error rms: x_c'' %.3g of %.3g m/s^2, theta'' %.3g of %.3g rad/s^2\n", ex, x, et, th);
@@ -64,7 +65,8 @@ ENGINE_TEST(OnlineIdentification, PredictsTheCarOneStepAheadInTheCallback) {
 
 ENGINE_TEST(OnlineIdentification, RecoversItsPredictionErrorAfterALightToHeavyLoadChange) {
   const Experiment e = prbs_run(20, 10);
-  const double before = mean_square_between(e.table, "e_xdd", 6, 10), just_after = mean_square_between(e.table, "e_xdd", 10, 10.5),
+  const double before = mean_square_between(e.table, "e_xdd", 6, 10),
+               just_after = mean_square_between(e.table, "e_xdd", 10, 10.5),
                later = mean_square_between(e.table, "e_xdd", 15, 20);
   std::printf("x_c'' one-step error rms: %.3g before, %.3g in the 0.5 s after, %.3g from 5 s after\n",
               std::sqrt(before), std::sqrt(just_after), std::sqrt(later));
@@ -83,9 +85,11 @@ ENGINE_TEST(OnlineIdentification, TheRailFromTheMapIsWhatMakesItPredict) {
   // of rail (0.1 s off, 0.4 m at 4 m/s) the rail is, in effect, unmeasured
   const Experiment good = watch(std::make_unique<PassiveController>(), 12, -1);
   const Experiment off = watch(std::make_unique<PassiveController>(), 12, -1, {}, {0.1, 0, 1});
-  const double eg = std::sqrt(mean_square_between(good.table, "e_xdd", 6, 12)), eo = std::sqrt(mean_square_between(off.table, "e_xdd", 6, 12));
+  const double eg = std::sqrt(mean_square_between(good.table, "e_xdd", 6, 12)),
+               eo = std::sqrt(mean_square_between(off.table, "e_xdd", 6, 12));
   const double x = std::sqrt(mean_square_between(good.table, "a_com", 6, 12));
-  std::printf("passive car, x_c'' %.3g m/s^2 rms: one-step error %.3g with the map, %.3g with it 0.1 s off\n", x, eg, eo);
+  std::printf("passive car, x_c'' %.3g m/s^2 rms: one-step error %.3g with the map, %.3g with it 0.1 s off\n", x, eg,
+              eo);
   EXPECT_LT(eg, 0.15 * x);
   EXPECT_LT(eg, 0.6 * eo);  // about half
 }
@@ -173,7 +177,8 @@ ENGINE_TEST(OnlineIdentification, StartedFromZeroItReachesTheBatchLeastSquaresOf
   EXPECT_LT(resid_rls, 1.001 * resid_batch);
 }
 
-ENGINE_TEST(OnlineIdentification, RefusesWhatItCannotUse) {  OnlineIdentifierOptions bad_p;
+ENGINE_TEST(OnlineIdentification, RefusesWhatItCannotUse) {
+  OnlineIdentifierOptions bad_p;
   bad_p.p = 0;
   EXPECT_THROW(OnlineIdentifier(prbs(), 1e-3, -1.2, bad_p), std::invalid_argument);
   OnlineIdentifierOptions short_memory;

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "common/input_error.h"
 #include "analysis/welch_psd.h"
+#include "common/input_error.h"
 
 namespace elevsim {
 namespace {
@@ -121,7 +121,7 @@ TEST(RailCsv, ReadsAMeasuredProfile) {
   const auto r = make_rail("csv:" + file.string(), c);
   RailSample s;
   r->at(0, s);
-  EXPECT_NEAR(s.x[1], 0.0, 1e-9);              // bottom-left roller starts at the first height
+  EXPECT_NEAR(s.x[1], 0.0, 1e-9);                   // bottom-left roller starts at the first height
   EXPECT_NEAR(s.x[0], 1e-4 * std::sin(3.5), 1e-7);  // top roller 3.5 m higher
   EXPECT_NEAR(s.x[2], -2e-4, 1e-12);
   std::filesystem::remove(file);

@@ -23,7 +23,8 @@ fs::path scratch(const std::string& name) {
 long differing_pixels(const RgbImage& a, const RgbImage& b, int threshold = 24) {
   long n = 0;
   for (size_t i = 0; i + 2 < a.rgb.size(); i += 3) {
-    const int d = std::abs(a.rgb[i] - b.rgb[i]) + std::abs(a.rgb[i + 1] - b.rgb[i + 1]) + std::abs(a.rgb[i + 2] - b.rgb[i + 2]);
+    const int d =
+        std::abs(a.rgb[i] - b.rgb[i]) + std::abs(a.rgb[i + 1] - b.rgb[i + 1]) + std::abs(a.rgb[i + 2] - b.rgb[i + 2]);
     if (d > threshold) ++n;
   }
   return n;

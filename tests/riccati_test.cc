@@ -5,7 +5,6 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
-
 #include <unsupported/Eigen/MatrixFunctions>
 
 namespace elevsim {
@@ -29,11 +28,11 @@ struct Plant {
   Eigen::MatrixXd A, B;
 };
 Plant mass_spring() {
-  const Eigen::Vector3d mass(1.0, 2.0, 1.5);            // kg
-  const Eigen::Vector4d k(100.0, 80.0, 120.0, 60.0);    // N/m: wall-m1, m1-m2, m2-m3, m3-wall
+  const Eigen::Vector3d mass(1.0, 2.0, 1.5);          // kg
+  const Eigen::Vector4d k(100.0, 80.0, 120.0, 60.0);  // N/m: wall-m1, m1-m2, m2-m3, m3-wall
   Eigen::Matrix3d K;
   K << k(0) + k(1), -k(1), 0, -k(1), k(1) + k(2), -k(2), 0, -k(2), k(2) + k(3);
-  const Eigen::Matrix3d D = 1e-3 * K;                  // N s/m
+  const Eigen::Matrix3d D = 1e-3 * K;  // N s/m
   const Eigen::Matrix3d Minv = mass.cwiseInverse().asDiagonal();
   Eigen::MatrixXd F = Eigen::MatrixXd::Zero(3, 2);
   F(0, 0) = 1;
@@ -151,8 +150,8 @@ TEST(RiccatiKalman, SteadyStateGainsSatisfyTheFilterRiccatiEquation) {
   Eigen::MatrixXd C = Eigen::MatrixXd::Zero(2, 6);
   C(0, 0) = 1;
   C(1, 2) = 1;
-  const Eigen::MatrixXd W = p.B * (4.0 * Eigen::MatrixXd::Identity(2, 2)) * p.B.transpose() +
-                            1e-10 * Eigen::MatrixXd::Identity(6, 6);
+  const Eigen::MatrixXd W =
+      p.B * (4.0 * Eigen::MatrixXd::Identity(2, 2)) * p.B.transpose() + 1e-10 * Eigen::MatrixXd::Identity(6, 6);
   const Eigen::MatrixXd V = mat(2, 2, {1e-8, 0, 0, 2e-8});  // (0.1 mm)^2
   const KalmanFilterGains g = steady_state_kalman(p.A, C, W, V);
 
@@ -179,48 +178,71 @@ TEST(RiccatiKalman, SteadyStateGainsSatisfyTheFilterRiccatiEquation) {
 TEST(RiccatiErrors, MismatchedDimensionsAreNamed) {
   const Eigen::MatrixXd A = Eigen::MatrixXd::Identity(2, 2) * 0.5, B = mat(2, 1, {0, 1});
   const Eigen::MatrixXd Q = Eigen::MatrixXd::Identity(2, 2), R = mat(1, 1, {1});
-  expect_throw_with<std::invalid_argument>([&] { solve_dare(A, mat(3, 1, {0, 1, 0}), Q, R); },
-                                           "B is 3x1, expected 2x1");
-  expect_throw_with<std::invalid_argument>([&] { solve_dare(mat(2, 3, {1, 0, 0, 0, 1, 0}), B, Q, R); },
-                                           "A is 2x3");
+  expect_throw_with<std::invalid_argument>(
+      [&] {
+        solve_dare(A, mat(3, 1, {0, 1, 0}), Q, R);
+      },
+      "B is 3x1, expected 2x1");
+  expect_throw_with<std::invalid_argument>([&] { solve_dare(mat(2, 3, {1, 0, 0, 0, 1, 0}), B, Q, R); }, "A is 2x3");
   expect_throw_with<std::invalid_argument>([&] { solve_dare(A, B, Eigen::MatrixXd::Identity(3, 3), R); },
                                            "Q is 3x3, expected 2x2");
   expect_throw_with<std::invalid_argument>([&] { solve_dare(A, B, Q, Eigen::MatrixXd::Identity(2, 2)); },
                                            "R is 2x2, expected 1x1");
-  expect_throw_with<std::invalid_argument>([&] { solve_dare(A, B, Q, R, mat(1, 2, {0, 0})); },
-                                           "S is 1x2, expected 2x1");
+  expect_throw_with<std::invalid_argument>(
+      [&] {
+        solve_dare(A, B, Q, R, mat(1, 2, {0, 0}));
+      },
+      "S is 1x2, expected 2x1");
   expect_throw_with<std::invalid_argument>([&] { solve_dare(Eigen::MatrixXd(), B, Q, R); }, "A is empty");
   expect_throw_with<std::invalid_argument>(
-      [&] { steady_state_kalman(A, mat(1, 3, {1, 0, 0}), Q, R); }, "C is 1x3, expected 1x2");
+      [&] {
+        steady_state_kalman(A, mat(1, 3, {1, 0, 0}), Q, R);
+      },
+      "C is 1x3, expected 1x2");
   expect_throw_with<std::invalid_argument>(
-      [&] { steady_state_kalman(A, mat(1, 2, {1, 0}), Q, Eigen::MatrixXd::Identity(2, 2)); },
+      [&] {
+        steady_state_kalman(A, mat(1, 2, {1, 0}), Q, Eigen::MatrixXd::Identity(2, 2));
+      },
       "V is 2x2, expected 1x1");
 }
 
 TEST(RiccatiErrors, WeightsMustBeSymmetricAndRPositiveDefinite) {
   const Eigen::MatrixXd A = mat(2, 2, {0.9, 0.1, 0, 0.8}), B = Eigen::MatrixXd::Identity(2, 2);
   const Eigen::MatrixXd Q = Eigen::MatrixXd::Identity(2, 2);
-  expect_throw_with<std::invalid_argument>([&] { solve_dare(A, B, Q, mat(2, 2, {1, 0, 0, -1})); },
-                                           "R is not positive definite");
+  expect_throw_with<std::invalid_argument>(
+      [&] {
+        solve_dare(A, B, Q, mat(2, 2, {1, 0, 0, -1}));
+      },
+      "R is not positive definite");
   expect_throw_with<std::invalid_argument>([&] { solve_dare(A, B, Q, Eigen::MatrixXd::Zero(2, 2)); },
                                            "R is not positive definite");
-  expect_throw_with<std::invalid_argument>([&] { solve_dare(A, B, mat(2, 2, {1, 0.5, 0, 1}), Q); },
-                                           "Q is not symmetric");
-  expect_throw_with<std::invalid_argument>([&] { solve_dare(A, B, Q, mat(2, 2, {1, NAN, NAN, 1})); },
-                                           "R has non-finite entries");
   expect_throw_with<std::invalid_argument>(
-      [&] { steady_state_kalman(A, Eigen::MatrixXd::Identity(2, 2), Q, mat(2, 2, {1, 2, 2, 1})); },
+      [&] {
+        solve_dare(A, B, mat(2, 2, {1, 0.5, 0, 1}), Q);
+      },
+      "Q is not symmetric");
+  expect_throw_with<std::invalid_argument>(
+      [&] {
+        solve_dare(A, B, Q, mat(2, 2, {1, NAN, NAN, 1}));
+      },
+      "R has non-finite entries");
+  expect_throw_with<std::invalid_argument>(
+      [&] {
+        steady_state_kalman(A, Eigen::MatrixXd::Identity(2, 2), Q, mat(2, 2, {1, 2, 2, 1}));
+      },
       "V is not positive definite");
 }
 
 TEST(RiccatiErrors, UnstabilisablePairThrows) {
   // the mode at 2 is not reached by the input
   const Eigen::MatrixXd A = mat(2, 2, {2, 0, 0, 0.5}), B = mat(2, 1, {0, 1});
-  expect_throw_with<std::runtime_error>(
-      [&] { solve_dare(A, B, Eigen::MatrixXd::Identity(2, 2), mat(1, 1, {1})); }, "not stabilisable");
+  expect_throw_with<std::runtime_error>([&] { solve_dare(A, B, Eigen::MatrixXd::Identity(2, 2), mat(1, 1, {1})); },
+                                        "not stabilisable");
   // dual: the mode at 2 is not seen by the measurement
   expect_throw_with<std::runtime_error>(
-      [&] { steady_state_kalman(A, mat(1, 2, {0, 1}), Eigen::MatrixXd::Identity(2, 2), mat(1, 1, {1})); },
+      [&] {
+        steady_state_kalman(A, mat(1, 2, {0, 1}), Eigen::MatrixXd::Identity(2, 2), mat(1, 1, {1}));
+      },
       "(A,C) not detectable");
 }
 

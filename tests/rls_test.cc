@@ -1,5 +1,3 @@
-#include "controllers/recursive_least_squares.h"
-
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -10,6 +8,7 @@
 
 #include "controllers/car_state_space.h"
 #include "controllers/discretization.h"
+#include "controllers/recursive_least_squares.h"
 #include "tests/test_parameters.h"
 
 // count heap allocations, to show that an RLS update (and a control step) makes
@@ -128,7 +127,7 @@ TEST(RecursiveLeastSquares, TracksALightToHeavyLoadChange) {
     for (long k = from; k < to; ++k) s += err[k];
     return std::sqrt(s / (to - from));
   };
-  const double before = mean_err(change - 2000, change);    // 10 s before the change
+  const double before = mean_err(change - 2000, change);     // 10 s before the change
   const double just_after = mean_err(change, change + 200);  // first second after
   const double recovered = mean_err(change + 2000, change + 4000);
   EXPECT_GT(just_after, 1.5 * before);

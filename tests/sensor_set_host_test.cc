@@ -2,9 +2,6 @@
 // the bandwidths and the inclinometer's coupling in closed form, the noise at
 // its density; and --sensors on the command line.
 #include <gtest/gtest.h>
-
-#include "tests/cli_process.h"
-
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,6 +14,7 @@
 
 #include "controllers/instrumentation.h"
 #include "plugin/controller_host.h"
+#include "tests/cli_process.h"
 #include "tests/mujoco_fixture.h"
 #include "tests/test_models.h"
 

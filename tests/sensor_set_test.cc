@@ -33,8 +33,8 @@ TEST(SensorSet, RealSetsAreNoQuieterThanIdealAndTheirInclinometerReadsAccelerati
     EXPECT_GT(s.density.rate, ideal.density.rate) << name;
     EXPECT_GT(s.density.gap, ideal.density.gap) << name;
     EXPECT_GT(s.density.force, ideal.density.force) << name;
-    for (double f : {s.response.accel_hz, s.response.tilt_hz, s.response.rate_hz, s.response.gap_hz,
-                     s.response.force_hz})
+    for (double f :
+         {s.response.accel_hz, s.response.tilt_hz, s.response.rate_hz, s.response.gap_hz, s.response.force_hz})
       EXPECT_GT(f, 0.0) << name;
     EXPECT_TRUE(s.response.tilt_reads_lateral_acceleration) << name;
   }
@@ -80,7 +80,7 @@ TEST(FirstOrderLowPass, NoCornerPassesTheSignalAndAResetIsAtRest) {
   EXPECT_FALSE(none.on());
   EXPECT_EQ(none.step(0.123456789), 0.123456789);
   FirstOrderLowPass wide(1e5, 1e-3);  // far above the sample rate: follows within a sample
-  wide.step(2.0);                       // (the first from rest sees the ramp up to it)
+  wide.step(2.0);                     // (the first from rest sees the ramp up to it)
   EXPECT_NEAR(wide.step(2.0), 2.0, 1e-9);
   FirstOrderLowPass f(10, 1e-3);
   for (int k = 0; k < 50; ++k) f.step(1.0);

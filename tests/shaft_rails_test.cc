@@ -76,7 +76,8 @@ TEST(ShaftRails, UpAndDownTripsOverTheSameShaftSeeTheSameRailAtTheSameHeight) {
 }
 
 TEST(ShaftRails, ShaftSeedAloneFixesTheRails) {
-  const auto one = shaft("psd+joints", 100, 5), again = shaft("psd+joints", 100, 5), other = shaft("psd+joints", 100, 6);
+  const auto one = shaft("psd+joints", 100, 5), again = shaft("psd+joints", 100, 5),
+             other = shaft("psd+joints", 100, 6);
   double x1, x2, x3, s;
   double diff = 0;
   for (double z = -1; z < 101; z += 0.1) {
@@ -123,7 +124,7 @@ TEST(ShaftRails, JointsAreEveryLengthAlongTheWholeShaft) {
   for (int r = 0; r < 2; ++r) {
     const auto& j = s->joints(r);
     ASSERT_GE(j.size(), 80u);
-    EXPECT_LT(j.front(), -1.5 + 5);  // reaches the bottom roller at the bottom landing
+    EXPECT_LT(j.front(), -1.5 + 5);      // reaches the bottom roller at the bottom landing
     EXPECT_GT(j.back(), 400 + 2.0 - 5);  // and the top roller at the top landing
     for (size_t k = 1; k < j.size(); ++k) EXPECT_NEAR(j[k] - j[k - 1], 5, 1e-9);
   }
@@ -145,8 +146,8 @@ TEST(ShaftRails, CsvMapPutsItsFirstHeightAtTheBottomRollerOfACarAtTheBottomLandi
   const HeightDrivenRail r(s, trip(10, TripDirection::up, 2));
   RailSample at0;
   r.at(0, at0);
-  EXPECT_NEAR(at0.x[1], 0, 1e-12);            // bottom roller at the first row
-  EXPECT_NEAR(at0.x[0], 1e-5 * 35, 1e-12);    // top roller 3.5 m higher: row 35
+  EXPECT_NEAR(at0.x[1], 0, 1e-12);          // bottom roller at the first row
+  EXPECT_NEAR(at0.x[0], 1e-5 * 35, 1e-12);  // top roller 3.5 m higher: row 35
   std::filesystem::remove(file);
 }
 

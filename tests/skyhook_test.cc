@@ -102,8 +102,8 @@ TEST(Skyhook, ForcesStayWithinTheRatingInTheirDirection) {
     largest = std::max(largest, std::abs(u[i]));
   }
   EXPECT_NEAR(largest, p.u_max[0], 1e-9);  // scaled until one shoe is at its rating
-  EXPECT_LT(total_force(u), 0);             // still against the motion
-  EXPECT_NEAR(moment(u, p), 0, 1e-9);       // and still a pure force: the direction of u kept
+  EXPECT_LT(total_force(u), 0);            // still against the motion
+  EXPECT_NEAR(moment(u, p), 0, 1e-9);      // and still a pure force: the direction of u kept
   c.reset();
   EXPECT_EQ(c.velocity_estimate(), 0);
 }
@@ -191,7 +191,7 @@ SineResponse sine_response(const SkyhookOptions& o, double f_hz) {
     if (k >= first) sum += c.velocity_estimate() * std::exp(C(0, -w * t));
   }
   const auto L = [&](double fc) { return 1.0 / (1.0 + C(0, w / (2 * std::numbers::pi * fc))); };
-  const C A = C(0, 1) * X * w * w;   // a = Re(A e^{jwt}) = -X w^2 sin(w t)
+  const C A = C(0, 1) * X * w * w;                  // a = Re(A e^{jwt}) = -X w^2 sin(w t)
   const C T = C(0, -1) * Th * std::exp(C(0, phi));  // theta = Re(T e^{jwt})
   const C theta_hat = o.tilt_tau_s > 0 ? (o.tilt_tau_s * C(0, w) * L(r.rate_hz) * T + L(r.tilt_hz) * (T - A / g)) /
                                              (1.0 + C(0, w * o.tilt_tau_s))

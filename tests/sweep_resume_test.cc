@@ -2,13 +2,10 @@
 // writes the table an uninterrupted run writes, byte for byte; a journal whose
 // last line was cut is read without it; a case the engine cannot integrate is a
 // failed row naming its cause, and the sweep goes on.
+#include <fcntl.h>
 #include <gtest/gtest.h>
-
-#include "tests/cli_process.h"
-
 #include <signal.h>
 #include <spawn.h>
-#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -22,6 +19,8 @@
 #include <thread>
 #include <vector>
 
+#include "tests/cli_process.h"
+
 extern char** environ;
 
 namespace {
@@ -30,8 +29,8 @@ namespace fs = std::filesystem;
 
 using elevsim::cli::Result;
 using elevsim::cli::run;
-using elevsim::cli::scratch_root;
 using elevsim::cli::scratch;
+using elevsim::cli::scratch_root;
 
 std::string slurp(const fs::path& p) { return elevsim::cli::read_file(p); }
 
@@ -54,9 +53,12 @@ std::vector<std::string> fields(const std::string& row) {
   std::vector<std::string> f(1);
   bool quoted = false;
   for (char c : row) {
-    if (c == '"') quoted = !quoted;
-    else if (c == ',' && !quoted) f.emplace_back();
-    else f.back() += c;
+    if (c == '"')
+      quoted = !quoted;
+    else if (c == ',' && !quoted)
+      f.emplace_back();
+    else
+      f.back() += c;
   }
   return f;
 }
@@ -186,7 +188,8 @@ TEST(SweepResume, AJournalCutMidLineIsReadWithoutTheCutLine) {
     const Result r = run("sweep " + spec.string() + " --jobs 2 --resume --out " + dir.string());
     ASSERT_EQ(r.status, 0) << "cut at " << cut << "\n" << r.output;
     EXPECT_NE(r.output.find("(" + std::to_string(kept) + " done before)"), std::string::npos)
-        << "cut at " << cut << "\n" << r.output;
+        << "cut at " << cut << "\n"
+        << r.output;
     EXPECT_EQ(slurp(dir / "results.csv"), table) << "cut at " << cut;
     // the cut piece is gone: the journal holds whole rows only, so a later kill
     // and resume read it the same way
@@ -206,9 +209,8 @@ TEST(SweepResume, AFailedRowCutInItsMessageIsComputedAgain) {
   ASSERT_EQ(r0.status, 101) << r0.output;
   const std::vector<std::string> lines = journal_lines(ref);
   ASSERT_EQ(lines.size(), 2u);
-  const auto failed = std::find_if(lines.begin(), lines.end(), [](const std::string& l) {
-    return l.find(",failed,") != std::string::npos;
-  });
+  const auto failed = std::find_if(lines.begin(), lines.end(),
+                                   [](const std::string& l) { return l.find(",failed,") != std::string::npos; });
   ASSERT_NE(failed, lines.end());
   const auto ok = failed == lines.begin() ? lines.begin() + 1 : lines.begin();
   fs::create_directories(dir);

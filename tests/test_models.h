@@ -3,6 +3,7 @@
 // of text replaced, written to a temporary file.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -10,8 +11,6 @@
 #include <functional>
 #include <memory>
 #include <string>
-
-#include <unistd.h>
 
 #include "analysis/csv_table.h"
 #include "plugin/engine_model.h"
@@ -25,9 +24,9 @@ inline std::string edited_car_model(const std::string& from, const std::string& 
   EXPECT_NE(pos, std::string::npos) << from;
   if (pos != std::string::npos) xml.replace(pos, from.size(), to);
   // one file per test process and edit: ctest runs tests side by side
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("elevsim_model_" + std::to_string(getpid()) + "_" +
-                     std::to_string(std::hash<std::string>{}(from + "\n" + to)) + ".xml");
+  const auto path =
+      std::filesystem::temp_directory_path() / ("elevsim_model_" + std::to_string(getpid()) + "_" +
+                                                std::to_string(std::hash<std::string>{}(from + "\n" + to)) + ".xml");
   std::ofstream(path) << xml;
   return path.string();
 }

@@ -73,9 +73,8 @@ ENGINE_TEST(Trip, TwentyMetreTripRunsEndToEndWithTheRailReadAtEachRollersHeight)
   with.add("v_z", v);
   with.add("a_z", a);
   const TripProfile& p = rail->trip();
-  const auto r = trip_ride_report(with, {p.motion_start_s(), p.motion_end_s(), p.cruise_start_s(), p.cruise_end_s(),
-                                         p.peak_speed_mps()},
-                                  {});
+  const auto r = trip_ride_report(
+      with, {p.motion_start_s(), p.motion_end_s(), p.cruise_start_s(), p.cruise_end_s(), p.peak_speed_mps()}, {});
   EXPECT_TRUE(r["whole_motion"]["measured"].get<bool>());
   EXPECT_GT(r["whole_motion"]["max_pk_pk"].get<double>(), 0);
   EXPECT_FALSE(r["constant_speed"]["measured"].get<bool>());
@@ -150,8 +149,10 @@ fs::path scratch(const std::string& name) {
 
 TEST(TripCli, ShortTripWritesTheRecordAndTheReport) {
   const fs::path out = scratch("short");
-  const Result r = run("trip --trip height=20,speed=10,acceleration=1,jerk=1.5,direction=down,dwell=1 --learn-map "
-                       "--out " + out.string());
+  const Result r =
+      run("trip --trip height=20,speed=10,acceleration=1,jerk=1.5,direction=down,dwell=1 --learn-map "
+          "--out " +
+          out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream csv(out / "timeseries.csv");
   std::string header;

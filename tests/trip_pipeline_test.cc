@@ -118,8 +118,8 @@ TEST(TripPipeline, CompareAndBenchmarkTakeTheTripsRecordAndWindow) {
   EXPECT_EQ(jc["window_s"], nlohmann::json({0.0, T}));
   EXPECT_EQ(jc["rail"], "psd+joints:kink_mean=2e-4");  // the shaft's default
   EXPECT_EQ(jc["trip"]["height_m"], 6);
-  const Result rb = run("benchmark --load light --controllers passive --seeds 1-2 --trip " + trip + " --out " +
-                        b.string());
+  const Result rb =
+      run("benchmark --load light --controllers passive --seeds 1-2 --trip " + trip + " --out " + b.string());
   ASSERT_EQ(rb.status, 0) << rb.output;
   const auto jb = nlohmann::json::parse(read_file(b / "benchmark.json"));
   EXPECT_NE(jb.dump().find("\"trip\""), std::string::npos);

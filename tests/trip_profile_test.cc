@@ -22,7 +22,7 @@ TripSpec spec(double H, double V, double A, double J, TripDirection dir = TripDi
 
 struct Extremes {
   double v = 0, a = 0, jerk_fd = 0;  // largest |v|, |a|, |da/dt| by finite differences
-  double travelled = 0;             // integral of |v| dt (trapezoid)
+  double travelled = 0;              // integral of |v| dt (trapezoid)
 };
 
 // sampled at dt, independently of the phase table

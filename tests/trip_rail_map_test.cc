@@ -114,7 +114,7 @@ ENGINE_TEST(TripRailMap, TheMapSourceIsReadAndAWrongMapChangesImSmcMapsCommand) 
   const double a_played = test::rms_between(played, "a_com", from, to);
   std::printf("a_com rms over the motion: %.5f right map, %.5f played rail, %.5f another shaft's map\n", a_right,
               a_played, a_wrong);
-  EXPECT_LT(a_right, a_wrong);  // another shaft's map is no help
+  EXPECT_LT(a_right, a_wrong);                      // another shaft's map is no help
   EXPECT_NEAR(a_right, a_played, 0.05 * a_played);  // a 1 cm map of the shaft is about the rail itself
 }
 

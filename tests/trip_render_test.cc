@@ -57,8 +57,8 @@ std::pair<long, long> differing(const RgbImage& a, const RgbImage& b, int x0, in
   for (int y = 0; y < a.height; ++y)
     for (int x = 0; x < a.width; ++x) {
       const size_t i = 3 * (static_cast<size_t>(y) * a.width + x);
-      const int d = std::abs(a.rgb[i] - b.rgb[i]) + std::abs(a.rgb[i + 1] - b.rgb[i + 1]) +
-                    std::abs(a.rgb[i + 2] - b.rgb[i + 2]);
+      const int d =
+          std::abs(a.rgb[i] - b.rgb[i]) + std::abs(a.rgb[i + 1] - b.rgb[i + 1]) + std::abs(a.rgb[i + 2] - b.rgb[i + 2]);
       if (d <= 24) continue;
       ++all;
       if (x >= x0 && x < x1) ++band;
@@ -82,7 +82,7 @@ ENGINE_TEST(TripFrames, OfACarMovingThroughTheShaftDifferWhereTheRailsAndJointsA
   EXPECT_EQ(differing(frames[0], again, 0, 320).first, 0);  // the same height draws the same frame
   // the side camera shows the rails at 0.4 and 0.6 of the width, the car between them
   const auto [all, centre] = differing(frames[0], frames[1], 144, 176);
-  EXPECT_GT(all, 50);     // the rails and the joint marks moved
+  EXPECT_GT(all, 50);    // the rails and the joint marks moved
   EXPECT_EQ(centre, 0);  // ... along the rails: the car's middle is the same
 }
 

@@ -1,5 +1,7 @@
 // The trip report's pieces on signals with known answers: ride values per
 // region, the joint-line search, the spectrogram's ridge.
+#include "analysis/trip_report.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +10,6 @@
 #include "analysis/band_rms.h"
 #include "analysis/ride_regions.h"
 #include "analysis/spectrogram.h"
-#include "analysis/trip_report.h"
 
 namespace elevsim {
 namespace {

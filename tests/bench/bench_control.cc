@@ -5,12 +5,12 @@
 
 #include <cmath>
 
+#include "controllers/car_state_space.h"
 #include "controllers/control_design_model.h"
 #include "controllers/controller_registry.h"
+#include "controllers/discretization.h"
 #include "controllers/im_smc_controller.h"
 #include "controllers/lqg_controller.h"
-#include "controllers/car_state_space.h"
-#include "controllers/discretization.h"
 #include "plugin/controller_host.h"
 #include "plugin/engine_model.h"
 
@@ -21,8 +21,8 @@ using elevsim::EngineModel;
 // the analytic car at 5 ms as an identified model with gap outputs
 elevsim::DiscreteStateSpace analytic_model(const elevsim::CarParameters& p) {
   using O = elevsim::Output;
-  auto c = elevsim::make_state_space(p, {O::CarDisplacement, O::Tilt, O::CarAcceleration, O::TiltAcceleration,
-                                         O::Shoe1, O::Shoe2, O::Shoe3, O::Shoe4});
+  auto c = elevsim::make_state_space(p, {O::CarDisplacement, O::Tilt, O::CarAcceleration, O::TiltAcceleration, O::Shoe1,
+                                         O::Shoe2, O::Shoe3, O::Shoe4});
   for (int i = 0; i < 4; ++i) c.C.row(4 + i) -= c.C.row(0) + p.h[i] * c.C.row(1);
   Eigen::MatrixXd B(12, 8), D(8, 8);
   B << c.B_u, c.B_rail.leftCols(4);

@@ -27,8 +27,8 @@ elevsim::RailContext rail_context(const EngineModel& engine) {
 void report_steps(benchmark::State& state, const EngineModel* engine = nullptr) {
   state.SetItemsProcessed(state.iterations());
   if (engine)  // simulated seconds per wall second
-    state.counters["realtime_x"] = benchmark::Counter(
-        static_cast<double>(state.iterations()) * engine->timestep(), benchmark::Counter::kIsRate);
+    state.counters["realtime_x"] =
+        benchmark::Counter(static_cast<double>(state.iterations()) * engine->timestep(), benchmark::Counter::kIsRate);
 }
 
 // mj_step of the built-in car with no controller bound: rail actuators at 0,

@@ -54,7 +54,12 @@ void BM_IdentifyEq15(benchmark::State& state) {
     benchmark::DoNotOptimize(elevsim::identify_lifted_ls(d.F, d.Y, kNames, {static_cast<int>(state.range(1)), 0.0}));
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
-BENCHMARK(BM_IdentifyEq15)->Args({6000, 2})->Args({12000, 2})->Args({12000, 6})->Args({24000, 6})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_IdentifyEq15)
+    ->Args({6000, 2})
+    ->Args({12000, 2})
+    ->Args({12000, 6})
+    ->Args({24000, 6})
+    ->Unit(benchmark::kMillisecond);
 
 // PO-MOESP + output-error refit: args = samples
 void BM_IdentifySubspace(benchmark::State& state) {

@@ -19,8 +19,7 @@ inline std::string write_input(const uint8_t* data, size_t size, const std::stri
       std::filesystem::remove(path, ec);
     }
   };
-  static const File file{std::filesystem::temp_directory_path() /
-                         ("elevsim-fuzz-" + std::to_string(getpid()) + ext)};
+  static const File file{std::filesystem::temp_directory_path() / ("elevsim-fuzz-" + std::to_string(getpid()) + ext)};
   std::ofstream(file.path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), size);
   return file.path.string();
 }

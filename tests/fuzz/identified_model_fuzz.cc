@@ -1,7 +1,7 @@
 // The identified model (--identified FILE): any file gives a state-space model
 // of consistent sizes, or an InputError; with and without --adapt on.
-#include "common/input_error.h"
 #include "cases/controller_files.h"
+#include "common/input_error.h"
 #include "tests/fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -1,6 +1,6 @@
 // The --smc KEY=VALUE,... list: any text gives IM-SMC options or an InputError.
-#include "common/input_error.h"
 #include "cases/case_options.h"
+#include "common/input_error.h"
 #include "tests/fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -1,6 +1,6 @@
 // The sweep file (elevsim sweep FILE): any file gives the cases, or an InputError.
-#include "common/input_error.h"
 #include "apps/sweep_spec.h"
+#include "common/input_error.h"
 #include "tests/fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
