@@ -70,6 +70,10 @@ bool plot_png(const std::vector<Panel>& panels, const fs::path& png, int width, 
       gp << "set xrange [" << p.xrange->first << ":" << p.xrange->second << "]\n";
     else
       gp << "set autoscale x\n";
+    if (p.yrange)
+      gp << "set yrange [" << p.yrange->first << ":" << p.yrange->second << "]\n";
+    else
+      gp << "set autoscale y\n";
     gp << "plot ";
     for (size_t s = 0; s < p.series.size(); ++s) {
       const fs::path data = dir / ("d" + std::to_string(file_no++) + ".dat");

@@ -20,6 +20,7 @@ struct Panel {
   bool logx = false, logy = false;
   std::optional<std::pair<double, double>> xrange;
   std::vector<Series> series;
+  std::optional<std::pair<double, double>> yrange = std::nullopt;  // none: gnuplot's autoscale
 };
 
 bool gnuplot_available();

@@ -1,8 +1,12 @@
 // The figures of elevsim benchmark: per load, the acceleration Max and RMS
 // reduction of each controller over the seeds (box plot, the seeds as points,
-// and the mean with its 95 % Student-t interval beside the box); with plant
-// mismatch, per load the RMS reduction of each perturbed run against the
-// factor of each perturbed parameter (one panel per parameter).
+// and the mean with its 95 % Student-t interval beside the box; the axis stops
+// at -100 %, and a controller with seeds below it says so in the axis label);
+// per load, the paired difference of the reference (IM-SMC) minus each
+// controller, mean and 95 % interval over the seeds; with plant mismatch, per
+// load the RMS reduction of each perturbed run against the factor of each
+// perturbed parameter (one panel per parameter).
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -14,6 +18,20 @@
 namespace elevsim {
 
 namespace {
+
+// the reduction axis's floor (%): a controller that makes the car shake more
+// than twice the passive car's would squash every other box
+constexpr double kReductionFloor = -100;
+
+// the reductions of one load and controller on the nominal plant (draw 0), seed by seed
+SeedValues nominal_reductions(const BenchmarkResults& r, const std::string& load, const std::string& name,
+                              const char* stat) {
+  SeedValues v;
+  for (const auto& c : r.cases)
+    if (c.load == load && c.controller == name && c.draw == 0 && c.reduction.contains("acceleration"))
+      v.emplace_back(c.seed, c.reduction["acceleration"][stat].get<double>());
+  return v;
+}
 
 Panel reduction_panel(const BenchmarkResults& r, const std::string& load, const char* stat) {
   std::string xlabel = "controller:";
@@ -29,19 +47,23 @@ Panel reduction_panel(const BenchmarkResults& r, const std::string& load, const 
   Series ci{"mean and 95 % CI", {}, {}, "linespoints pt 2 ps 1.2 lc rgb '#c00000'"};
   const double gap = std::numeric_limits<double>::quiet_NaN();  // breaks the line between controllers
   int x = 0;
+  double lowest = 0;
   for (const auto& name : r.controllers) {
     if (name == r.baseline) continue;
     ++x;
-    xlabel += " " + std::to_string(x) + " " + name;
     Series box{name, {}, {}, "boxplot"};
     std::vector<double> values;
-    for (const auto& c : r.cases)
-      if (c.load == load && c.controller == name) {
-        const double v = c.reduction["acceleration"][stat].get<double>();
-        values.push_back(v);
-        box.x.push_back(x), box.y.push_back(v);
-        seeds.x.push_back(x), seeds.y.push_back(v);
-      }
+    for (const auto& [seed, v] : nominal_reductions(r, load, name, stat)) {
+      values.push_back(v);
+      box.x.push_back(x), box.y.push_back(v);
+      seeds.x.push_back(x), seeds.y.push_back(v);
+    }
+    const int below =
+        static_cast<int>(std::count_if(values.begin(), values.end(), [](double v) { return v < kReductionFloor; }));
+    xlabel += " " + std::to_string(x) + " " + name;
+    if (below > 0)
+      xlabel += " (" + std::to_string(below) + " seeds below " + std::to_string(int(kReductionFloor)) + " %)";
+    for (double v : values) lowest = std::min(lowest, v);
     p.series.push_back(box);
     if (values.size() < 2) continue;
     const SampleSummary s = summarize(values);
@@ -50,8 +72,51 @@ Panel reduction_panel(const BenchmarkResults& r, const std::string& load, const 
   }
   p.xlabel = xlabel;
   p.xrange = std::make_pair(0.4, x + 2.2);  // room on the right for the key
+  if (lowest < kReductionFloor) p.yrange = std::make_pair(kReductionFloor, 100.0);
   p.series.push_back(seeds);
   p.series.push_back(ci);
+  return p;
+}
+
+// the reference minus each other controller, paired by seed: the mean as a
+// point, its 95 % interval as a vertical bar; controllers whose interval is
+// wider than the axis (a diverging variant) are named in the axis label
+Panel paired_panel(const BenchmarkResults& r, const std::string& load, const char* stat) {
+  Panel p{r.paired_reference + " minus each controller, acceleration " + stat + " reduction, " + load + " car, " +
+              std::to_string(r.seeds.size()) + " seeds, paired by seed (> 0: " + r.paired_reference + " reduces more)",
+          "",
+          std::string("difference of the ") + stat + " reductions (points of %)",
+          false,
+          false,
+          std::nullopt,
+          {}};
+  const SeedValues ref = nominal_reductions(r, load, r.paired_reference, stat);
+  Series bars{"95 % CI", {}, {}, "lines lc rgb '#c00000'"};
+  Series means{"mean", {}, {}, "points pt 7 ps 1.2 lc rgb '#000000'"};
+  Series zero{"", {}, {}, "lines lc rgb '#808080' dt 2"};
+  const double gap = std::numeric_limits<double>::quiet_NaN();
+  std::string xlabel = "controller:";
+  int x = 0;
+  for (const auto& name : r.controllers) {
+    if (name == r.baseline || name == r.paired_reference) continue;
+    const SeedValues v = nominal_reductions(r, load, name, stat);
+    if (v.size() < 2 || v.size() != ref.size()) continue;
+    const SampleSummary d = paired_difference(ref, v);
+    ++x;
+    xlabel += " " + std::to_string(x) + " " + name;
+    if (d.ci_hi - d.ci_lo > 200 || std::abs(d.mean) > 100) {
+      xlabel += " (" + std::to_string(static_cast<long>(std::lround(d.mean))) + " points, off the axis)";
+      continue;
+    }
+    bars.x.insert(bars.x.end(), {double(x), double(x), gap});
+    bars.y.insert(bars.y.end(), {d.ci_lo, d.ci_hi, gap});
+    means.x.push_back(x), means.y.push_back(d.mean);
+  }
+  if (x == 0) return p;
+  zero.x = {0.4, x + 1.6}, zero.y = {0, 0};
+  p.xlabel = xlabel;
+  p.xrange = std::make_pair(0.4, x + 1.6);
+  p.series = {zero, bars, means};
   return p;
 }
 
@@ -98,6 +163,14 @@ std::vector<std::string> plot_benchmark(const BenchmarkResults& r, OutputFolder&
       return written;  // no gnuplot
     written.push_back(name);
   }
+  const bool has_ref = std::find(r.controllers.begin(), r.controllers.end(), r.paired_reference) != r.controllers.end();
+  if (has_ref && r.seeds.size() >= 2 && r.controllers.size() >= 3)
+    for (const auto& load : r.loads) {
+      const std::string name = load + "_paired_vs_" + r.paired_reference + ".png";
+      if (!plot_png({paired_panel(r, load, "max"), paired_panel(r, load, "rms")}, out.staged(name), 900, 400))
+        return written;
+      written.push_back(name);
+    }
   if (r.draws == 0) return written;
   for (const auto& load : r.loads) {
     const std::vector<Panel> panels = mismatch_panels(r, load);

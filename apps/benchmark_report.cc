@@ -109,10 +109,14 @@ nlohmann::json benchmark_json(const BenchmarkResults& r) {
   }
   nlohmann::json j;
   j["design_model"] = r.design_model;
+  // the sensor set every sensor-based controller read (--sensors)
+  if (r.settings.contains("control") && r.settings["control"].contains("sensors"))
+    j["sensors"] = r.settings["control"]["sensors"];
   j["seeds"] = r.seeds;
   j["loads"] = r.loads;
   j["controllers"] = r.controllers;
   j["baseline"] = r.baseline;
+  j["paired_reference"] = r.paired_reference;
   j["preparation"] = r.preparation;
   j["settings"] = r.settings;
   j["cases"] = cases;

@@ -103,7 +103,11 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
     }
     for (const auto& f : figures)
       if (f.rfind(load + "_", 0) == 0 && !is_mismatch_figure(f))
-        md += "\n![" + load + " car: acceleration reduction over the seeds](" + f + ")\n";
+        md += "\n![" + load +
+              (f.find("_paired_vs_") != std::string::npos
+                   ? " car: paired differences against " + j.value("paired_reference", std::string("im-smc"))
+                   : std::string(" car: acceleration reduction over the seeds")) +
+              "](" + f + ")\n";
     if (!j.contains("mismatch_summary")) continue;
     const auto& mm = j["mismatch"];
     md += "\n### " + load +

@@ -285,10 +285,9 @@ int run(const BenchmarkArgs& a) {
   write_file_atomically(out.staged("report.md"), benchmark_markdown(j, figures));
   out.commit();
   print_benchmark_table(j);
-  std::printf("wrote %s/{benchmark.json, benchmark.csv, report.md%s}\n", a.out.c_str(),
-              figures.empty() ? ""
-                              : (a.draws > 0 ? ", <load>_acceleration_reduction.png, <load>_mismatch.png"
-                                             : ", <load>_acceleration_reduction.png"));
+  std::string written = "benchmark.json, benchmark.csv, report.md";
+  for (const auto& f : figures) written += ", " + f;
+  std::printf("wrote %s/{%s}\n", a.out.c_str(), written.c_str());
   return 0;
 }
 

@@ -26,7 +26,19 @@ Eigen::MatrixXd solve_ls(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, dou
   }
   // the lifted regressor is rank-deficient by construction when p ny > n (the
   // past outputs Y_p(k-p) are tied by the n states: M is not unique), so the
-  // minimum-norm solution of a complete orthogonal decomposition is used
+  // minimum-norm solution of a complete orthogonal decomposition is used.
+  // A tall regressor (N rows, n << N columns) is first reduced by a blocked
+  // Householder QR, A = Q R: min |A X - B| and min |R X - Q^T B| have the same
+  // minimisers (Q's columns are orthonormal), and R has A's singular values,
+  // so the minimum-norm solution is the n x n triangle's; the unblocked,
+  // column-pivoting decomposition then works on n rows instead of N.
+  if (A.rows() > 2 * A.cols()) {
+    const long n = A.cols();
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(A);
+    const Eigen::MatrixXd R = qr.matrixQR().topRows(n).triangularView<Eigen::Upper>();
+    const Eigen::MatrixXd QtB = (qr.householderQ().adjoint() * B).topRows(n);
+    return R.completeOrthogonalDecomposition().solve(QtB);
+  }
   return A.completeOrthogonalDecomposition().solve(B);
 }
 

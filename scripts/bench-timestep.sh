@@ -8,6 +8,8 @@
 # (RK4 at 50 us); the cost is the run's CPU time (user + system, one thread),
 # so a loaded machine changes it less than wall time would.
 #   scripts/bench-timestep.sh [CONTROLLERS] [RAILS]   (default: "passive lqg" "white")
+# ELEVSIM_ARGS adds flags to every run (for example "--design-model analytic",
+# so that a GA-tuned law's training does not change with the engine's timestep).
 # Needs a build (scripts/build.sh). Prints one Markdown table per controller and rail.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -34,7 +36,7 @@ run_case() {  # integrator timestep controller rail -> "rms cpu_s"
   rm -rf "$out"
   local t
   /usr/bin/time -o "$out.time" -f "%U %S" "$elevsim" run --mjcf "$(variant "$1" "$2")" --controller "$3" \
-    --rail "$4" --duration 20 --warmup 5 --noise off --out "$out" > /dev/null 2> "$out.err" ||
+    --rail "$4" --duration 20 --warmup 5 --noise off ${ELEVSIM_ARGS:-} --out "$out" > /dev/null 2> "$out.err" ||
     { echo "$1 $2 $3: elevsim failed: $(cat "$out.err")" >&2; echo "failed -"; return; }
   echo "$(acc_rms "$out/metrics.json") $(awk '{ print $1 + $2 }' "$out.time")"
 }

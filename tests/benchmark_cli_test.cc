@@ -119,6 +119,14 @@ TEST(BenchmarkCli, PairedDifferencesAgainstImSmcAreTakenSeedBySeed) {
   EXPECT_NEAR(d["ci95"][1].get<double>() - d["mean"].get<double>(), half, 1e-5 * (1 + half));
   EXPECT_FALSE(j["paired_vs_im_smc"]["light"].contains("im-smc"));
   EXPECT_TRUE(j["preparation"]["loads"]["light"]["im-smc"].contains("identified"));
+  EXPECT_EQ(j["paired_reference"], "im-smc");
+  EXPECT_EQ(j["sensors"]["set"], "typical");  // the benchmark's default set, at the top level
+  // the figures: the reductions over the seeds, and the paired differences, linked from the report
+  const std::string md = read(out / "report.md");
+  for (const char* png : {"light_acceleration_reduction.png", "light_paired_vs_im-smc.png"}) {
+    EXPECT_GT(fs::file_size(out / png), 1000u) << png;
+    EXPECT_NE(md.find(std::string("](") + png + ")"), std::string::npos) << png << "\n" << md;
+  }
 }
 
 }  // namespace

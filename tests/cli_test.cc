@@ -158,12 +158,12 @@ TEST(Cli, ACaseOptionsErrorReachesTheUserNamingTheFlag) {
 }
 
 TEST(CliRun, ACarTheIntegratorCannotHoldExitsWithStatus3AndWritesNothing) {
-  // a car of 1e-9 kg, or of 1e-6 kg m^2, has modes far beyond what RK4 holds at 0.5 ms
+  // a car of 1e-9 kg, or of 1e-6 kg m^2, has modes far beyond what RK4 holds at 1 ms
   for (const std::string& car : {std::string("--mass 1e-9"), std::string("--inertia 1e-6")}) {
     const fs::path out = scratch("unstable");
     const Result r = run("run " + car + " --duration 2 --warmup 1 --out " + out.string());
     EXPECT_EQ(r.status, 3) << car << "\n" << r.output;
-    EXPECT_NE(r.output.find("the timestep 0.0005 s is too long for the car's stiffest mode at"), std::string::npos)
+    EXPECT_NE(r.output.find("the timestep 0.001 s is too long for the car's stiffest mode at"), std::string::npos)
         << r.output;
     EXPECT_NE(r.output.find("Hz"), std::string::npos);
     EXPECT_FALSE(fs::exists(out / "metrics.json")) << car;

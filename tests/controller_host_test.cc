@@ -34,10 +34,11 @@ class CountingDamper final : public Controller {
   double gain_;
 };
 
+using test::half_millisecond_car_model;
 using test::rail_for;
 
 ENGINE_TEST(ControllerHost, TwoSimulationsOnTwoThreadsEqualTheirSerialRuns) {
-  const EngineModel light = EngineModel::load(""), heavy = EngineModel::load("", {"heavy"});
+  const EngineModel light = EngineModel::load(half_millisecond_car_model()), heavy = EngineModel::load("", {"heavy"});
   const auto rail_a = rail_for(light, 3, 1), rail_b = rail_for(heavy, 3, 2);
   SimulationOptions o;
   o.duration_s = 3;
@@ -58,7 +59,7 @@ ENGINE_TEST(ControllerHost, TwoSimulationsOnTwoThreadsEqualTheirSerialRuns) {
 }
 
 ENGINE_TEST(ControllerHost, TicksAtTheControlRateWithZeroOrderHold) {
-  const EngineModel e = EngineModel::load("");
+  const EngineModel e = EngineModel::load(half_millisecond_car_model());
   const auto rail = rail_for(e, 2, 1);
   DataPtr d = e.make_data();
   CountingDamper c(1e4);
@@ -100,7 +101,7 @@ ENGINE_TEST(ControllerHost, TicksStayOnTheControlGridOverLongRuns) {
   // MuJoCo's time and the tick schedule each gather rounding error step by step;
   // over minutes that error outgrows a tolerance tied to it, and a tick fired a
   // physics step late: an extra half-millisecond delay from then on
-  const EngineModel e = EngineModel::load("");
+  const EngineModel e = EngineModel::load(half_millisecond_car_model());
   const auto none = make_rail("none", RailContext{});
   DataPtr d = e.make_data();
   TickTimes c;
@@ -121,7 +122,7 @@ ENGINE_TEST(ControllerHost, TicksStayOnTheControlGridOverLongRuns) {
 }
 
 ENGINE_TEST(ControllerHost, TimeGoingBackRestartsTheSchedule) {
-  const EngineModel e = EngineModel::load("");
+  const EngineModel e = EngineModel::load(half_millisecond_car_model());
   const auto rail = rail_for(e, 2, 1);
   DataPtr d = e.make_data();
   CountingDamper c(1e4);
@@ -135,7 +136,7 @@ ENGINE_TEST(ControllerHost, TimeGoingBackRestartsTheSchedule) {
 
 ENGINE_TEST(ControllerHost, ARunAfterAResetRepeatsTheFirstExactly) {
   // sensor noise, the 5 ms lag and a delay: all of the host's state restarts
-  const EngineModel e = EngineModel::load("");
+  const EngineModel e = EngineModel::load(half_millisecond_car_model());
   const auto rail = rail_for(e, 2, 1);
   DataPtr d = e.make_data();
   CountingDamper c(1e4);
@@ -159,7 +160,7 @@ ENGINE_TEST(ControllerHost, ARunAfterAResetRepeatsTheFirstExactly) {
 }
 
 ENGINE_TEST(ControllerHost, UnboundDataIsLeftAlone) {
-  const EngineModel e = EngineModel::load("");
+  const EngineModel e = EngineModel::load(half_millisecond_car_model());
   const auto rail = rail_for(e, 2, 1);
   DataPtr bound = e.make_data(), other = e.make_data();
   PassiveController p;
@@ -175,7 +176,7 @@ ENGINE_TEST(ControllerHost, UnboundDataIsLeftAlone) {
 }
 
 ENGINE_TEST(ControllerHost, ControlPeriodMustBeAMultipleOfTheTimestep) {
-  const EngineModel e = EngineModel::load("");
+  const EngineModel e = EngineModel::load(half_millisecond_car_model());
   const auto rail = rail_for(e, 2, 1);
   DataPtr d = e.make_data();
   PassiveController p;
@@ -216,7 +217,7 @@ HostOptions quiet_host() {
 ENGINE_TEST(ControllerHost, ForceSensorsReadTheForceActingAtTheTick) {
   // a 100 N step through the 5 ms lag, f(t) = 100 (1 - exp(-t / T)): the tick at
   // t_k reads f(t_k), the force acting at that instant, before its own command
-  const EngineModel e = EngineModel::load("");
+  const EngineModel e = EngineModel::load(half_millisecond_car_model());
   const auto rail = rail_for(e, 1, 1);
   DataPtr d = e.make_data();
   Recorder c(100.0);
@@ -234,7 +235,7 @@ ENGINE_TEST(ControllerHost, ForceSensorsReadTheForceActingAtTheTick) {
 ENGINE_TEST(ControllerHost, ActuatorLagIsTheFirstOrderStepResponse) {
   // the force MuJoCo integrates is the lag's exact response at every RK4 stage;
   // after step s the last stage was at t = (s + 1) h
-  const EngineModel e = EngineModel::load("");
+  const EngineModel e = EngineModel::load(half_millisecond_car_model());
   const auto rail = rail_for(e, 1, 1);
   DataPtr d = e.make_data();
   Recorder c(100.0);  // a 100 N step at t = 0
@@ -255,7 +256,7 @@ ENGINE_TEST(ControllerHost, AccelerometersReadTheAccelerationAtTheTick) {
   // sample must still be the acceleration at the tick, not the step before's.
   // The recorder of a run (mj_step's own sensors at each step start) is the
   // independent reading: passive car, no force, no noise, so both see the same car.
-  const EngineModel e = EngineModel::load("");
+  const EngineModel e = EngineModel::load(half_millisecond_car_model());
   const auto rail = rail_for(e, 2, 1);
   DataPtr d = e.make_data();
   Recorder c(0.0);
@@ -293,7 +294,7 @@ ENGINE_TEST(ControllerHost, CommandsAreLimitedToTheActuatorRating) {
 }
 
 ENGINE_TEST(ControllerHost, MeasurementDelayIsWholeControlPeriods) {
-  const EngineModel e = EngineModel::load("");
+  const EngineModel e = EngineModel::load(half_millisecond_car_model());
   const auto rail = rail_for(e, 1, 1);
   DataPtr d = e.make_data();
   Recorder c(0.0, true);
@@ -313,7 +314,7 @@ ENGINE_TEST(ControllerHost, MeasurementDelayIsWholeControlPeriods) {
 }
 
 ENGINE_TEST(ControllerHost, TruthIsTheEngineStateOnlyForAReference) {
-  const EngineModel e = EngineModel::load("");
+  const EngineModel e = EngineModel::load(half_millisecond_car_model());
   const auto rail = rail_for(e, 1, 1);
   DataPtr d = e.make_data();
   Recorder oracle(0.0, true);
@@ -337,7 +338,7 @@ ENGINE_TEST(ControllerHost, TruthIsTheEngineStateOnlyForAReference) {
 }
 
 ENGINE_TEST(ControllerHost, RailMapIsTheRailShiftedWithItsOwnErrorAndOnlyForAMapUser) {
-  const EngineModel e = EngineModel::load("");
+  const EngineModel e = EngineModel::load(half_millisecond_car_model());
   const auto rail = rail_for(e, 2, 1);
   auto run = [&](bool map, double shift_s, double error_m, uint64_t seed, bool sensor_noise = false) {
     DataPtr d = e.make_data();
@@ -398,7 +399,7 @@ ENGINE_TEST(ControllerHost, RailMapIsTheRailShiftedWithItsOwnErrorAndOnlyForAMap
 }
 
 ENGINE_TEST(ControllerHost, SensorNoiseHasTheDocumentedDensityAndIsSeeded) {
-  const EngineModel e = EngineModel::load("");
+  const EngineModel e = EngineModel::load(half_millisecond_car_model());
   const auto none = make_rail("none", RailContext{});
   auto run = [&](uint64_t seed, bool on) {
     DataPtr d = e.make_data();

@@ -44,15 +44,26 @@ TEST_P(Crosscheck, CarAccelerationUnderTheSameRailAgreesWithinOnePercent) {
 
 INSTANTIATE_TEST_SUITE_P(Loads, Crosscheck, ::testing::Values("light", "heavy"));
 
-ENGINE_TEST(EngineLinearization, Rk4StepJacobianIsTheExactDiscretisationOfTheAnalyticModel) {
-  // the production integrator's one-step map against expm(A dt) of the analytic
-  // model: RK4's truncation error at dt = 0.5 ms is far below this bound
+ENGINE_TEST(EngineLinearization, Rk4StepJacobianIsTheTaylorPolynomialOfTheAnalyticModelsExponential) {
+  // the production integrator's one-step map against the analytic model: one
+  // RK4 step of x' = F x is exactly the degree-4 Taylor polynomial of
+  // expm(F h), to the finite difference's own error; and it is expm(F h) up to
+  // RK4's truncation error (2.3e-6 of the norm at h = 1 ms)
   const EngineModel e = EngineModel::load("");
   const Eigen::MatrixXd J = step_jacobian_fd(e);
   const auto P = paper_state_order();
   const Eigen::MatrixXd F = P.transpose() * make_state_space(e.parameters()).A * P;  // [q; q'] ordering
-  const Eigen::MatrixXd Ad = discretize_zoh(F, Eigen::MatrixXd::Zero(12, 1), e.timestep()).Ad;
-  EXPECT_LT((J - Ad).norm() / Ad.norm(), 1e-6);
+  const double h = e.timestep();
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(12, 12);
+  Eigen::MatrixXd T4 = I, term = I;
+  for (int k = 1; k <= 4; ++k) {
+    term = term * F * h / k;
+    T4 += term;
+  }
+  EXPECT_LT((J - T4).norm() / T4.norm(), 1e-7);
+  const Eigen::MatrixXd Ad = discretize_zoh(F, Eigen::MatrixXd::Zero(12, 1), h).Ad;
+  EXPECT_LT((J - Ad).norm() / Ad.norm(), 1e-5);
+  EXPECT_GT((J - Ad).norm() / Ad.norm(), 10 * (J - T4).norm() / T4.norm());  // the step is RK4's, not exact
 }
 
 ENGINE_TEST(EngineLinearization, MjdTransitionFdIsExactUnderEulerButNotUnderRk4) {

@@ -21,6 +21,8 @@
 namespace elevsim {
 namespace {
 
+using test::half_millisecond_car_model;
+
 // commands nothing and keeps every measurement, across resets too
 class Readings final : public Controller {
  public:
@@ -89,7 +91,7 @@ void expect_same(const Measurement& a, const Measurement& b, size_t k) {
 ENGINE_TEST(SensorSetHost, IdealLeavesTheMeasurementAsItWas) {
   // the ideal set against the host's defaults (the earlier code path, no sensor
   // set), noise on, on a white rail: bit for bit
-  const EngineModel e = EngineModel::load("");
+  const EngineModel e = EngineModel::load(half_millisecond_car_model());
   const auto rail = test::rail_for(e, 1, 3);
   HostOptions before;
   before.noise.seed = 11;
@@ -108,7 +110,7 @@ ENGINE_TEST(SensorSetHost, IdealLeavesTheMeasurementAsItWas) {
 ENGINE_TEST(SensorSetHost, BandwidthsAreTheFirstOrderStepResponse) {
   // a_com held at 0.2 m/s^2 from tick 0: the accelerometers follow 1 - c a^k at
   // their corner, and the tilt (coupling off) stays zero
-  const EngineModel e = EngineModel::load("");
+  const EngineModel e = EngineModel::load(half_millisecond_car_model());
   HostOptions o = with_set("typical", false);
   o.sensors.tilt_reads_lateral_acceleration = false;
   const auto y = held(e, o, 0.2, 0.0, 40);
@@ -126,7 +128,7 @@ ENGINE_TEST(SensorSetHost, InclinometerReadsTheLateralAccelerationOverGThroughIt
   // theta = 0 and a held lateral acceleration a: the accelerometer reads a, and
   // the inclinometer, which reads the direction of gravity, theta - a/g through
   // its low-pass: -(a/g)(1 - c a_f^k), -a/g once settled
-  const EngineModel e = EngineModel::load("");
+  const EngineModel e = EngineModel::load(half_millisecond_car_model());
   const double g = -e.model()->opt.gravity[2], acc = 0.05;
   for (const char* name : {"typical", "low-cost"}) {
     const HostOptions o = with_set(name, false);
@@ -146,7 +148,7 @@ ENGINE_TEST(SensorSetHost, InclinometerReadsTheLateralAccelerationOverGThroughIt
 ENGINE_TEST(SensorSetHost, NoiseRmsPerSampleIsTheDensityTimesRootOfHalfTheRate) {
   // the car at rest on straight rails: noise on minus noise off is the noise
   // alone, added after the bandwidths; 10000 samples: 1.4% standard error
-  const EngineModel e = EngineModel::load("");
+  const EngineModel e = EngineModel::load(half_millisecond_car_model());
   const auto none = make_rail("none", RailContext{});
   for (const char* name : {"typical", "low-cost"}) {
     const auto n = run(e, *none, with_set(name, true), 20000), q = run(e, *none, with_set(name, false), 20000);
@@ -174,7 +176,7 @@ ENGINE_TEST(SensorSetHost, NoiseRmsPerSampleIsTheDensityTimesRootOfHalfTheRate) 
 
 ENGINE_TEST(SensorSetHost, AResetStartsTheFiltersAtRest) {
   // a run, mj_resetData, the same run again: the same measurements, bit for bit
-  const EngineModel e = EngineModel::load("");
+  const EngineModel e = EngineModel::load(half_millisecond_car_model());
   const auto rail = test::rail_for(e, 1, 5);
   DataPtr d = e.make_data();
   Readings c;
@@ -187,7 +189,7 @@ ENGINE_TEST(SensorSetHost, AResetStartsTheFiltersAtRest) {
 }
 
 ENGINE_TEST(SensorSetHost, NegativeBandwidthIsRefused) {
-  const EngineModel e = EngineModel::load("");
+  const EngineModel e = EngineModel::load(half_millisecond_car_model());
   const auto none = make_rail("none", RailContext{});
   DataPtr d = e.make_data();
   Readings c;

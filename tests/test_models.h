@@ -31,6 +31,13 @@ inline std::string edited_car_model(const std::string& from, const std::string& 
   return path.string();
 }
 
+// models/car.xml at a 0.5 ms timestep: two physics steps per 1 kHz control
+// tick, which the host's tests of its hold between ticks, its step counts and
+// its sampling at the tick are written for (the model itself steps at 1 ms)
+inline std::string half_millisecond_car_model() {
+  return edited_car_model("<option timestep=\"0.001\"", "<option timestep=\"0.0005\"");
+}
+
 // a rail for the car's shoes: `spec` (default white noise), seeded
 inline std::unique_ptr<RailExcitation> rail_for(const EngineModel& e, double duration, uint64_t seed,
                                                 const std::string& spec = "white") {
