@@ -8,8 +8,8 @@
   <compiler angle="radian" inertiafromgeom="auto"/>
   <!-- RK4 sets d->time at each stage, so the rail actuators see the rail
        profile as a continuous input. 1 ms: the car's acceleration RMS is
-       within 0.01 % of RK4 at 50 us for every controller, at half the cost of
-       0.5 ms (scripts/bench-timestep.sh, README "Timestep and integrator");
+       within 0.1 % of RK4 at 50 us for every controller (0.005 % for those
+       that identify nothing), at half the cost of 0.5 ms (scripts/bench-timestep.sh, README "Timestep and integrator");
        the stiffest mode (the rollers on the rails, about 27 Hz) is far inside
        RK4's limit at 1 ms, 450 Hz. -->
   <option timestep="0.001" integrator="RK4">
