@@ -13,7 +13,6 @@
 #include <thread>
 
 #include "analysis/atomic_output.h"
-#include "analysis/input_error.h"
 #include "analysis/vibration_metrics.h"
 #include "apps/benchmark_mismatch.h"
 #include "apps/benchmark_report.h"
@@ -23,6 +22,7 @@
 #include "apps/progress_bar.h"
 #include "cases/case_pipeline.h"
 #include "cases/controller_files.h"
+#include "common/input_error.h"
 #include "plugin/plant_perturbation.h"
 #include "plugin/simulation_error.h"
 

@@ -9,7 +9,6 @@
 
 #include "analysis/atomic_output.h"
 #include "analysis/gnuplot.h"
-#include "analysis/input_error.h"
 #include "analysis/vibration_metrics.h"
 #include "analysis/welch_psd.h"
 #include "apps/commands.h"
@@ -17,6 +16,7 @@
 #include "apps/flag_checks.h"
 #include "apps/progress_bar.h"
 #include "cases/case_pipeline.h"
+#include "common/input_error.h"
 
 namespace elevsim {
 

@@ -5,11 +5,11 @@
 
 #include "analysis/atomic_output.h"
 #include "analysis/gnuplot.h"
-#include "analysis/input_error.h"
 #include "apps/commands.h"
 #include "apps/common_options.h"
 #include "apps/flag_checks.h"
 #include "apps/progress_bar.h"
+#include "common/input_error.h"
 #include "plugin/crosscheck.h"
 
 namespace elevsim {

@@ -6,12 +6,12 @@
 #include <sstream>
 
 #include "analysis/atomic_output.h"
-#include "analysis/input_error.h"
 #include "apps/commands.h"
 #include "apps/common_options.h"
 #include "apps/flag_checks.h"
 #include "apps/progress_bar.h"
 #include "cases/case_pipeline.h"
+#include "common/input_error.h"
 #include "render/car_renderer.h"
 #include "render/trip_view.h"
 

@@ -7,12 +7,12 @@
 #include "analysis/atomic_output.h"
 #include "analysis/csv_table.h"
 #include "analysis/gnuplot.h"
-#include "analysis/input_error.h"
 #include "analysis/ride_limits.h"
 #include "analysis/ride_quality.h"
 #include "analysis/welch_psd.h"
 #include "apps/commands.h"
 #include "apps/flag_checks.h"
+#include "common/input_error.h"
 
 namespace elevsim {
 

@@ -6,7 +6,6 @@
 
 #include "analysis/atomic_output.h"
 #include "analysis/gnuplot.h"
-#include "analysis/input_error.h"
 #include "analysis/vibration_metrics.h"
 #include "apps/commands.h"
 #include "apps/common_options.h"
@@ -14,6 +13,7 @@
 #include "apps/progress_bar.h"
 #include "cases/case_pipeline.h"
 #include "cases/controller_files.h"
+#include "common/input_error.h"
 #include "controllers/controller_registry.h"
 #include "controllers/online_identifier.h"
 

@@ -10,13 +10,13 @@
 
 #include "analysis/atomic_output.h"
 #include "analysis/gnuplot.h"
-#include "analysis/input_error.h"
 #include "apps/commands.h"
 #include "apps/flag_checks.h"
 #include "apps/sweep_mpi.h"
 #include "apps/sweep_results.h"
 #include "apps/sweep_runner.h"
 #include "apps/sweep_spec.h"
+#include "common/input_error.h"
 
 namespace elevsim {
 

@@ -5,7 +5,6 @@
 
 #include "analysis/atomic_output.h"
 #include "analysis/gnuplot.h"
-#include "analysis/input_error.h"
 #include "analysis/trip_report.h"
 #include "analysis/vibration_metrics.h"
 #include "apps/commands.h"
@@ -15,6 +14,7 @@
 #include "cases/case_pipeline.h"
 #include "cases/controller_files.h"
 #include "cases/controller_preparation.h"
+#include "common/input_error.h"
 #include "controllers/controller_registry.h"
 #include "plugin/engine_simulation.h"
 #include "plugin/learned_rail_map.h"

@@ -2,8 +2,8 @@
 
 #include <cstdio>
 
-#include "analysis/input_error.h"
 #include "apps/flag_checks.h"
+#include "common/input_error.h"
 #include "controllers/im_smc_parameters.h"
 #include "plugin/identification_experiment.h"
 

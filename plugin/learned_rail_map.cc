@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "analysis/band_rms.h"
-#include "analysis/input_error.h"
+#include "common/input_error.h"
 #include "plugin/rail_sources.h"
 
 namespace elevsim {

@@ -7,8 +7,8 @@
 
 #include <cmath>
 
-#include "analysis/input_error.h"
 #include "cases/controller_preparation.h"
+#include "common/input_error.h"
 #include "controllers/design_basis.h"
 #include "controllers/ga_lqr_tuning.h"
 #include "controllers/ga_smc_tuning.h"
