@@ -5,9 +5,33 @@
 namespace elevsim {
 
 std::string flag_of_field(const std::string& field) {
-  // {options field, its flag} (cases/case_options.h, cases/controller_preparation.h)
+  // {options field, its flag} (cases/case_options.h, cases/controller_preparation.h,
+  // plugin/: LoadCase, SimulationOptions, ExperimentOptions; the commands' own)
   static const std::map<std::string, std::string> flags = {
       {"controller", "--controller"},
+      // the car: CarOptions, LoadCase
+      {"mjcf", "--mjcf"},
+      {"load", "--load"},
+      {"mass_kg", "--mass"},
+      {"inertia_kgm2", "--inertia"},
+      {"force_limit_n", "--force-limit"},
+      // the rail: RailOptions
+      {"spec", "--rail"},
+      {"speed_mps", "--speed"},
+      {"trip", "--trip"},
+      // the run: CaseDescription, SimulationOptions
+      {"duration_s", "--duration"},
+      {"sample_rate_hz", "--sample-rate"},
+      {"load_change", "--load-change"},
+      {"design_model", "--design-model"},
+      // identify's experiment (ExperimentOptions) and data files
+      {"excite", "--excite"},
+      {"amplitude_n", "--amplitude"},
+      {"dt", "--dt"},
+      {"time_column", "--time"},
+      // the output folder of every command
+      {"out", "--out"},
+      // ControlOptions
       {"noise", "--noise"},
       {"noise_scale", "--noise-scale"},
       {"sensors", "--sensors"},
@@ -20,6 +44,7 @@ std::string flag_of_field(const std::string& field) {
       {"smc_model", "--smc-model"},
       {"rail_map_shift_s", "--rail-map-shift"},
       {"rail_map_error_m", "--rail-map-error"},
+      // PreparationOptions
       {"identified_file", "--identified"},
   };
   const auto it = flags.find(field);
@@ -31,6 +56,10 @@ std::string user_message(const InputError& e) {
   if (text.empty()) return e.what();
   std::string out;
   for (size_t i = 0; i < text.size(); ++i) {
+    if ((text[i] == '{' || text[i] == '}') && i + 1 < text.size() && text[i + 1] == text[i]) {
+      out += text[i++];  // "{{", "}}": a brace of the text (InputError::literal)
+      continue;
+    }
     const size_t close = text[i] == '{' ? text.find('}', i) : std::string::npos;
     if (close == std::string::npos) {
       if (text[i] != '}') out += text[i];
