@@ -12,17 +12,20 @@ namespace elevsim {
 namespace fs = std::filesystem;
 
 OutputFolder::OutputFolder(fs::path dir) : dir_(std::move(dir)) {
-  if (dir_.empty()) throw InputError("--out: the output folder name is empty");
+  if (dir_.empty()) throw InputError::about_fields("{out}: the output folder name is empty");
   if (fs::exists(dir_) && !fs::is_directory(dir_))
-    throw InputError("--out " + dir_.string() + ": exists and is not a folder");
+    throw InputError::about_fields("{out} " + InputError::literal(dir_.string()) + ": exists and is not a folder");
   fs::path parent = fs::absolute(dir_).parent_path();
   if (!fs::exists(parent))
-    throw InputError("--out " + dir_.string() + ": parent folder " + parent.string() + " does not exist");
+    throw InputError::about_fields("{out} " + InputError::literal(dir_.string()) + ": parent folder " +
+                                   InputError::literal(parent.string()) + " does not exist");
   staging_ = parent / ("." + fs::absolute(dir_).filename().string() + ".partial-" + std::to_string(::getpid()));
   std::error_code ec;
   fs::remove_all(staging_, ec);
   if (!fs::create_directory(staging_, ec) || ec)
-    throw InputError("--out " + dir_.string() + ": cannot write in " + parent.string() + " (" + ec.message() + ")");
+    throw InputError::about_fields("{out} " + InputError::literal(dir_.string()) + ": cannot write in " +
+                                   InputError::literal(parent.string()) + " (" + InputError::literal(ec.message()) +
+                                   ")");
 }
 
 OutputFolder::~OutputFolder() {
@@ -38,7 +41,9 @@ fs::path OutputFolder::staged(const std::string& name) {
 void OutputFolder::commit() {
   std::error_code ec;
   fs::create_directories(dir_, ec);
-  if (ec) throw InputError("--out " + dir_.string() + ": cannot create the folder (" + ec.message() + ")");
+  if (ec)
+    throw InputError::about_fields("{out} " + InputError::literal(dir_.string()) + ": cannot create the folder (" +
+                                   InputError::literal(ec.message()) + ")");
   for (const auto& f : files_)
     if (fs::exists(staging_ / f)) fs::rename(staging_ / f, dir_ / f);
   committed_ = true;

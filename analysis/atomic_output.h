@@ -11,6 +11,7 @@ namespace elevsim {
 
 class OutputFolder {
  public:
+  // dir: the command's {out} (common/input_error.h); a bad one is an InputError naming it
   explicit OutputFolder(std::filesystem::path dir);
   ~OutputFolder();  // removes the staging folder if commit() was not reached
   OutputFolder(const OutputFolder&) = delete;

@@ -118,15 +118,18 @@ Table read_csv(const std::filesystem::path& file, bool* header_found) {
 
 double uniform_sample_time(const Table& t, const std::string& file, const std::string& time_column) {
   const std::string tc = time_column.empty() ? t.names.at(0) : time_column;
-  if (!t.has(tc)) throw InputError("--time: " + file + " has no column '" + tc + "'");
+  if (!t.has(tc))
+    throw InputError::about_fields("{time_column}: " + InputError::literal(file) + " has no column '" +
+                                   InputError::literal(tc) + "'");
   const std::vector<double>& time = t.column(tc);
   if (time.size() < 3) throw InputError(file + ": fewer than 3 samples");
   const double dt = (time.back() - time.front()) / (time.size() - 1), first = time[1] - time[0];
   for (size_t i = 1; i < time.size(); ++i)
     if (std::abs(time[i] - time[i - 1] - first) > 1e-3 * std::abs(first))
-      throw InputError(file + ":" + std::to_string(t.lines.at(i)) + ": time column '" + tc + "' is not uniform" +
-                       " (step " + std::to_string(time[i] - time[i - 1]) + " s, first step " + std::to_string(first) +
-                       " s); resample, or give --dt");
+      throw InputError::about_fields(InputError::literal(file) + ":" + std::to_string(t.lines.at(i)) +
+                                     ": time column '" + InputError::literal(tc) + "' is not uniform" + " (step " +
+                                     std::to_string(time[i] - time[i - 1]) + " s, first step " + std::to_string(first) +
+                                     " s); resample, or give {dt}");
   if (!(first > 0)) throw InputError(file + ": time column '" + tc + "' does not increase");
   return dt;
 }

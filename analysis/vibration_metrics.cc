@@ -28,8 +28,8 @@ nlohmann::json vibration_metrics(const Table& ts, const MetricsOptions& opt) {
   size_t first = 0;
   while (first < t.size() && t[first] < t.front() + opt.warmup_s - 1e-9) ++first;
   if (t.size() - first < 16)
-    throw InputError("the run is too short: " + std::to_string(opt.warmup_s) +
-                     " s of warm-up leave fewer than 16 samples (lengthen --duration)");
+    throw InputError::about_fields("the run is too short: " + std::to_string(opt.warmup_s) +
+                                   " s of warm-up leave fewer than 16 samples (lengthen {duration_s})");
   nlohmann::json j;
   j["window_s"] = {t[first], t.back()};
   j["sample_rate_hz"] = fs;
@@ -50,7 +50,7 @@ nlohmann::json vibration_metrics(const Table& ts, const MetricsOptions& opt) {
 
   // ISO 18738-1 / ISO 2631-1 ride quality of the lateral acceleration (Wd),
   // weighted over the whole record, measured over the window
-  if (fs <= 250) throw InputError("--sample-rate must be above 250 Hz for the ISO 2631-1 weighting");
+  if (fs <= 250) throw InputError::about_fields("{sample_rate_hz} must be above 250 Hz for the ISO 2631-1 weighting");
   nlohmann::json rq;
   for (const auto& [key, column] : {std::pair{"floor", "a_floor"}, std::pair{"com", "a_com"}}) {
     const RideQuality r = ride_quality(ts.column(column), fs, Weighting::Wd, first);

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "apps/flag_checks.h"
+#include "apps/flag_names.h"
 #include "common/input_error.h"
 #include "controllers/im_smc_parameters.h"
 #include "plugin/identification_experiment.h"
@@ -138,8 +139,8 @@ void add_control_options(CLI::App& app, ControlOptions& o) {
         try {
           parse_experiment(v);
           return std::string();
-        } catch (const std::exception& e) {
-          return std::string(e.what());
+        } catch (const InputError& e) {
+          return user_message(e);
         }
       })
       ->capture_default_str();

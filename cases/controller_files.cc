@@ -85,7 +85,9 @@ ControllerSetup& load_identified_model_json(const nlohmann::json& j, const std::
   setup.smc.model_mass_kg = j.value("car_mass_kg", 0.0);
   setup.smc.model_inertia_kgm2 = j.value("car_inertia_kgm2", 0.0);
   if (setup.smc.adapt && !(setup.smc.model_mass_kg > 0 && setup.smc.model_inertia_kgm2 > 0))
-    throw InputError(file + ": --adapt on needs the model car's \"car_mass_kg\" and \"car_inertia_kgm2\" (positive)");
+    throw InputError::about_fields(
+        InputError::literal(file) +
+        ": {adapt} on needs the model car's \"car_mass_kg\" and \"car_inertia_kgm2\" (positive)");
   return setup;
 }
 

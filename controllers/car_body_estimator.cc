@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/input_error.h"
 #include "controllers/control_design_model.h"
 
 namespace elevsim {
@@ -29,7 +30,7 @@ CarBodyEstimator::CarBodyEstimator(const CarParameters& p, double m0, double I0,
       rls_f_(1, 1, rls_options(dt, opt.memory_s)),
       rls_m_(1, 1, rls_options(dt, opt.memory_s)) {
   if (!(m0 > 0 && I0 > 0)) throw std::invalid_argument("adaptation needs the model car's mass and inertia");
-  if (!(opt.memory_s > 10 * dt)) throw std::invalid_argument("--smc adapt_memory_s must exceed 10 control periods");
+  if (!(opt.memory_s > 10 * dt)) throw InputError::about_fields("{smc} adapt_memory_s must exceed 10 control periods");
   if (opt.passes < 0 || opt.passes > kMaxPasses) throw std::invalid_argument("adaptation: 0..3 smoothing passes");
   if (opt.window < 1 || opt.window >= kRing) throw std::invalid_argument("adaptation: the window must be 1..127 ticks");
   reset();

@@ -54,7 +54,7 @@ HankelToeplitzModel identify_lifted_ls(const Eigen::MatrixXd& F, const Eigen::Ma
                                        const std::vector<std::string>& names, const LiftedLsOptions& opt) {
   const int p = opt.p, nf = F.cols(), ny = Y.cols();
   const long N = F.rows();
-  if (p < 1) throw IdentificationError("--p must be at least 1");
+  if (p < 1) throw IdentificationError("LiftedLsOptions::p must be at least 1");
   if (Y.rows() != N) throw IdentificationError("inputs and outputs have different sample counts");
   const long samples = N - 2 * p + 1;  // windows k = p .. N - p
   const int max_reg = p * (nf + ny) + p * nf;

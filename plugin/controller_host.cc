@@ -51,12 +51,12 @@ ControllerHost::ControllerHost(const EngineModel& engine, mjData* d, Controller*
                                HostOptions opt)
     : engine_(engine), d_(d), controller_(controller), rail_(rail) {
   const double h = engine.timestep();
-  if (!(opt.control_rate_hz > 0)) throw InputError("--control-rate must be positive (Hz)");
+  if (!(opt.control_rate_hz > 0)) throw InputError::about_fields("{control_rate_hz} must be positive (Hz)");
   period_ = 1.0 / opt.control_rate_hz;
   const double ratio = period_ / h;
   if (ratio < 1 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6)
-    throw InputError("--control-rate: the control period 1/rate must be a multiple of the timestep " +
-                     std::to_string(h) + " s");
+    throw InputError::about_fields("{control_rate_hz}: the control period 1/rate must be a multiple of the timestep " +
+                                   std::to_string(h) + " s");
   rk4_ = engine.model()->opt.integrator == mjINT_RK4;
   t0_ = d->time;
   last_call_ = d->time;
@@ -88,21 +88,22 @@ ControllerHost::ControllerHost(const EngineModel& engine, mjData* d, Controller*
   if (r.tilt_reads_lateral_acceleration && !(gravity_ > 0))
     throw InputError("an inclinometer needs gravity along -z in the model");
   if (!(opt.rail_map.error_m >= 0) || !std::isfinite(opt.rail_map.error_m))
-    throw InputError("--rail-map-error must be a finite non-negative number (m)");
-  if (!std::isfinite(opt.rail_map.shift_s)) throw InputError("--rail-map-shift must be a finite number (s)");
+    throw InputError::about_fields("{rail_map_error_m} must be a finite non-negative number (m)");
+  if (!std::isfinite(opt.rail_map.shift_s))
+    throw InputError::about_fields("{rail_map_shift_s} must be a finite number (s)");
   const EngineIndices& x = engine.idx();
   truth_qpos_ = {x.qpos_x, x.qpos_tilt, x.qpos_shoe[0], x.qpos_shoe[1], x.qpos_shoe[2], x.qpos_shoe[3]};
   const mjModel* m = engine.model();
   for (int k = 0; k < 6; ++k)  // slide and hinge joints: one dof each
     for (int j = 0; j < m->njnt; ++j)
       if (m->jnt_qposadr[j] == truth_qpos_[k]) truth_dof_[k] = m->jnt_dofadr[j];
-  if (!(opt.delay_s >= 0)) throw InputError("--delay must be non-negative (s)");
+  if (!(opt.delay_s >= 0)) throw InputError::about_fields("{delay_s} must be non-negative (s)");
   const double ticks = opt.delay_s / period_;
   if (std::abs(ticks - std::round(ticks)) > 1e-6)
-    throw InputError("--delay " + std::to_string(opt.delay_s) + " s: use a whole number of control periods (" +
-                     std::to_string(period_) + " s)");
+    throw InputError::about_fields("{delay_s} " + std::to_string(opt.delay_s) +
+                                   " s: use a whole number of control periods (" + std::to_string(period_) + " s)");
   delayed_.resize(static_cast<size_t>(std::lround(ticks)) + 1);
-  if (!(opt.actuator_lag_s >= 0)) throw InputError("--actuator-lag must be non-negative (s)");
+  if (!(opt.actuator_lag_s >= 0)) throw InputError::about_fields("{actuator_lag_s} must be non-negative (s)");
   lag_a_ = opt.actuator_lag_s > 0 ? std::exp(-h / opt.actuator_lag_s) : 0.0;
   probe_ = engine.make_data();
   if (controller_) controller_->reset();

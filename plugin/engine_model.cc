@@ -27,7 +27,8 @@ ModelPtr compile(const std::string& file, std::string& source) {
     mj_deleteVFS(vfs.get());
   } else {
     source = file;
-    if (!std::filesystem::is_regular_file(file)) throw InputError("--mjcf " + file + ": no such file");
+    if (!std::filesystem::is_regular_file(file))
+      throw InputError::about_fields("{mjcf} " + InputError::literal(file) + ": no such file");
     m = mj_loadXML(file.c_str(), nullptr, err, sizeof err);
   }
   if (!m) {
@@ -87,10 +88,9 @@ DataPtr EngineModel::make_data() const {
 
 namespace {
 
-// --force-limit: the guide actuator's rating, for this run
+// LoadCase::force_limit_n (checked by LoadCase::validate): the guide actuator's rating, for this run
 void apply_force_limit(mjModel* m, int guide, double force_limit_n) {
   if (force_limit_n == 0) return;
-  if (!(force_limit_n > 0)) throw InputError("--force-limit must be positive (N)");
   m->actuator_forcerange[2 * guide] = -force_limit_n;
   m->actuator_forcerange[2 * guide + 1] = force_limit_n;
   if (m->actuator_ctrllimited[guide]) {
@@ -101,7 +101,17 @@ void apply_force_limit(mjModel* m, int guide, double force_limit_n) {
 
 }  // namespace
 
+void LoadCase::validate() const {
+  auto fail = [](const std::string& text) { throw InputError::about_fields(text); };
+  if (load != "light" && load != "heavy") fail("{load} " + InputError::literal(load) + ": use light or heavy");
+  // 0: the model's own value
+  if (mass_kg != 0 && !(mass_kg > 0)) fail("{mass_kg} must be positive (kg)");
+  if (inertia_kgm2 != 0 && !(inertia_kgm2 > 0)) fail("{inertia_kgm2} must be positive (kg m^2)");
+  if (force_limit_n != 0 && !(force_limit_n > 0)) fail("{force_limit_n} must be positive (N)");
+}
+
 EngineModel EngineModel::load(const std::string& mjcf_file, const LoadCase& load) {
+  load.validate();
   EngineModel e;
   e.m_ = compile(mjcf_file, e.source_);
   mjModel* m = e.m_.get();

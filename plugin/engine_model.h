@@ -22,6 +22,9 @@ struct LoadCase {
   double mass_kg = 0;          // > 0 overrides the car mass m_c
   double inertia_kgm2 = 0;     // > 0 overrides the tilt inertia I_c
   double force_limit_n = 0;    // > 0 overrides the guide actuators' force limit (N, each)
+
+  // throws an InputError naming the field and its unit ({mass_kg} must be positive (kg))
+  void validate() const;
 };
 
 // addresses in mjModel/mjData of everything elevsim reads or drives

@@ -55,7 +55,7 @@ void find_indices(const ModelChecker& L, EngineIndices& x) {
   x.s_tilt_acc = L.sensor("tilt_acc", mjSENS_FRAMEANGACC);
 }
 
-// the load case: the car's mass and inertia changed in the compiled model
+// the load case (checked by LoadCase::validate): the car's mass and inertia changed in the compiled model
 void apply_load_case(const ModelChecker& L, mjModel* m, int car, const LoadCase& load) {
   const int frame = mj_name2id(m, mjOBJ_BODY, "car_frame");
   if (frame >= 0 && m->body_mass[frame] > 0)
@@ -67,21 +67,15 @@ void apply_load_case(const ModelChecker& L, mjModel* m, int car, const LoadCase&
   double mass = m0, inertia = I0;
   if (load.load == "heavy") {
     const int num = mj_name2id(m, mjOBJ_NUMERIC, "rated_load_mass");
-    if (num < 0) L.fail("--load heavy needs <numeric name=\"rated_load_mass\"> (or give --mass)");
+    if (num < 0) L.fail_fields("{load} heavy needs <numeric name=\"rated_load_mass\"> (or give {mass_kg})");
     mass = m0 + m->numeric_data[m->numeric_adr[num]];
     inertia = I0 * mass / m0;  // the load keeps the car's radius of gyration
-  } else if (load.load != "light") {
-    throw InputError("--load " + load.load + ": use light or heavy");
   }
   if (load.mass_kg != 0) {
-    if (!(load.mass_kg > 0)) throw InputError("--mass must be positive (kg)");
     if (load.inertia_kgm2 == 0) inertia = I0 * load.mass_kg / m0;
     mass = load.mass_kg;
   }
-  if (load.inertia_kgm2 != 0) {
-    if (!(load.inertia_kgm2 > 0)) throw InputError("--inertia must be positive (kg m^2)");
-    inertia = load.inertia_kgm2;
-  }
+  if (load.inertia_kgm2 != 0) inertia = load.inertia_kgm2;
   m->body_mass[car] = mass;
   for (int k = 0; k < 3; ++k) m->body_inertia[3 * car + k] *= inertia / I0;
 }

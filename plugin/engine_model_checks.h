@@ -22,6 +22,11 @@ struct ModelChecker {
   [[noreturn]] void fail(const std::string& what) const {
     throw InputError(source + ": " + what + " (elevsim expects the structure of models/car.xml)");
   }
+  // what names options fields as {field} (common/input_error.h)
+  [[noreturn]] void fail_fields(const std::string& what) const {
+    throw InputError::about_fields(InputError::literal(source) + ": " + what +
+                                   " (elevsim expects the structure of models/car.xml)");
+  }
   int id(mjtObj type, const std::string& name, const char* kind) const {
     const int i = mj_name2id(m, type, name.c_str());
     if (i < 0) fail(std::string("no ") + kind + " named '" + name + "'");
@@ -49,7 +54,7 @@ void check_joints_and_integrator(const ModelChecker& L);
 // the named body, joints, actuators and sensors (gap_rest and gap_sign come
 // with the springs and the guide actuators)
 void find_indices(const ModelChecker& L, EngineIndices& x);
-// the load case: the car's mass and inertia changed in the compiled model
+// the load case (LoadCase::validate()d): the car's mass and inertia changed in the compiled model
 void apply_load_case(const ModelChecker& L, mjModel* m, int car, const LoadCase& load);
 // shoe i's spring, on the model after mj_forward: its mount's height h_i and
 // rest length; returns d(length)/d(x_c), +1 or -1

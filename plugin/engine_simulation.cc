@@ -106,16 +106,18 @@ Table simulate_engine(const EngineModel& engine, Controller* controller, const R
   long change_step = -1;
   if (opt.load_change.time_s >= 0) {
     if (!(opt.load_change.mass_kg > 0 && opt.load_change.inertia_kgm2 > 0))
-      throw InputError("--load-change: the new mass and inertia must be positive");
-    if (!(opt.load_change.time_s < opt.duration_s)) throw InputError("--load-change must be inside the run (s)");
+      throw InputError::about_fields("{load_change}: the new mass and inertia must be positive");
+    if (!(opt.load_change.time_s < opt.duration_s))
+      throw InputError::about_fields("{load_change} must be inside the run (s)");
     own.reset(mj_copyModel(nullptr, m));
     m = own.get();
     change_step = std::lround(opt.load_change.time_s / h);
   }
-  if (!(opt.duration_s > 0)) throw InputError("--duration must be positive (s)");
+  if (!(opt.duration_s > 0)) throw InputError::about_fields("{duration_s} must be positive (s)");
   const double ratio = 1.0 / (opt.sample_rate_hz * h);
   if (!(opt.sample_rate_hz > 0) || ratio < 1 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6)
-    throw InputError("--sample-rate: 1/rate must be a multiple of the timestep " + std::to_string(h) + " s");
+    throw InputError::about_fields("{sample_rate_hz}: 1/rate must be a multiple of the timestep " + std::to_string(h) +
+                                   " s");
   const long every = std::lround(ratio);
   const long steps = std::lround(opt.duration_s / h);
   if (opt.check_stability) check_timestep_stability(engine);

@@ -36,10 +36,11 @@ std::string experiment_names() {
   return s;
 }
 
-Experiment parse_experiment(const std::string& name, const std::string& flag) {
+Experiment parse_experiment(const std::string& name, const std::string& field) {
   for (const auto& x : experiment_entries())
     if (name == x.name) return x.experiment;
-  throw InputError(flag + ": '" + name + "' is not an experiment (" + experiment_names() + ")");
+  throw InputError::about_fields(field + ": '" + InputError::literal(name) + "' is not an experiment (" +
+                                 experiment_names() + ")");
 }
 
 namespace {
@@ -52,16 +53,19 @@ class StillRail final : public RailExcitation {
 
 ExperimentData run_identification_experiment(const EngineModel& engine, const RailExcitation& rail,
                                              const ExperimentOptions& opt) {
-  if (opt.excite != "prbs" && opt.excite != "multisine") throw InputError("--excite: use prbs or multisine");
+  if (opt.excite != "prbs" && opt.excite != "multisine")
+    throw InputError::about_fields("{excite}: use prbs or multisine");
   const double umax = engine.parameters().u_max[0];
   if (!(opt.amplitude_n > 0 && opt.amplitude_n <= umax))
-    throw InputError("--amplitude must be in (0, " + std::to_string(umax) + "] N (the actuators' force limit)");
+    throw InputError::about_fields("{amplitude_n} must be in (0, " + std::to_string(umax) +
+                                   "] N (the actuators' force limit)");
   if (!opt.forces && !opt.rail) throw InputError("--inputs: keep at least one of u, xr");
   const ExperimentEntry& ex = experiment_entry(opt.experiment);
   if (!ex.rail_measured && (opt.rail || !opt.forces))
     throw InputError(std::string("--inputs: the ") + ex.name + " experiment's inputs are the forces u alone");
   const long r = std::lround(opt.dt * 1000.0);
-  if (r < 1 || std::abs(r * 1e-3 - opt.dt) > 1e-12) throw InputError("--dt must be a multiple of 0.001 s");
+  if (r < 1 || std::abs(r * 1e-3 - opt.dt) > 1e-12)
+    throw InputError::about_fields("{dt} must be a multiple of 0.001 s");
 
   ExcitationController excite(
       opt.excite == "prbs" ? ExcitationController::Kind::Prbs : ExcitationController::Kind::Multisine, opt.amplitude_n,

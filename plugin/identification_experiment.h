@@ -40,8 +40,8 @@ struct ExperimentEntry {
 };
 const std::vector<ExperimentEntry>& experiment_entries();
 const ExperimentEntry& experiment_entry(Experiment e);
-// throws InputError naming `flag` and the choices
-Experiment parse_experiment(const std::string& name, const std::string& flag = "--experiment");
+// throws InputError naming `field` (a {field} text, common/input_error.h) and the choices
+Experiment parse_experiment(const std::string& name, const std::string& field = "{experiment}");
 std::string experiment_names();  // "exact, parked or moving"
 
 struct ExperimentOptions {

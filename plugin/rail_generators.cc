@@ -65,15 +65,16 @@ std::vector<double> grid(size_t n, double start, double d) {
 }
 
 void require(bool ok, const std::string& what) {
-  if (!ok) throw InputError("--rail: " + what);
+  if (!ok) throw InputError::about_fields("{spec}: " + InputError::literal(what));
 }
 
 // the generators keep their profiles in memory: bound the sample count
 size_t checked_samples(double count, const std::string& term) {
   constexpr double kMax = 5e7;  // 400 MB per profile
   if (!(count <= kMax))
-    throw InputError("--rail " + term + ": the profile would need " + std::to_string(count) +
-                     " samples (limit 5e7); shorten --duration or lower --speed");
+    throw InputError::about_fields("{spec} " + InputError::literal(term) + ": the profile would need " +
+                                   std::to_string(count) +
+                                   " samples (limit 5e7); shorten {duration_s} or lower {speed_mps}");
   return static_cast<size_t>(count);
 }
 

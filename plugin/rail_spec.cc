@@ -1,4 +1,5 @@
-// Parser of the --rail grammar (plugin/rail_profile.h).
+// Parser of the --rail grammar (plugin/rail_profile.h). Its messages name
+// RailOptions' fields ({spec}, {speed_mps}, common/input_error.h).
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -9,6 +10,8 @@
 namespace elevsim {
 
 namespace {
+
+std::string lit(const std::string& text) { return InputError::literal(text); }
 
 const std::map<std::string, std::set<std::string>>& known_keys() {
   static const std::map<std::string, std::set<std::string>> k = {
@@ -27,12 +30,14 @@ TermParams parse_params(const std::string& kind, const std::string& body, const 
   std::string kv;
   while (std::getline(ss, kv, ',')) {
     const auto eq = kv.find('=');
-    if (eq == std::string::npos) throw InputError("--rail " + term + ": '" + kv + "' is not KEY=VALUE");
+    if (eq == std::string::npos)
+      throw InputError::about_fields("{spec} " + lit(term) + ": '" + lit(kv) + "' is not KEY=VALUE");
     const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
     if (!known_keys().at(kind).count(key)) {
       std::string keys;
       for (const auto& k : known_keys().at(kind)) keys += (keys.empty() ? "" : ", ") + k;
-      throw InputError("--rail " + term + ": unknown key '" + key + "' for " + kind + " (keys: " + keys + ")");
+      throw InputError::about_fields("{spec} " + lit(term) + ": unknown key '" + lit(key) + "' for " + kind +
+                                     " (keys: " + keys + ")");
     }
     size_t used = 0;
     double v = 0;
@@ -42,7 +47,7 @@ TermParams parse_params(const std::string& kind, const std::string& body, const 
       used = 0;
     }
     if (used != value.size() || value.empty() || !std::isfinite(v))
-      throw InputError("--rail " + term + ": " + key + "=" + value + " is not a number");
+      throw InputError::about_fields("{spec} " + lit(term) + ": " + lit(key) + "=" + lit(value) + " is not a number");
     p[key] = v;
   }
   return p;
@@ -59,27 +64,28 @@ std::vector<std::string> rail_spec_terms(const std::string& spec) {
     std::string t;
     while (std::getline(ss, t, '+')) terms.push_back(t);
   }
-  if (terms.empty()) throw InputError("--rail: empty specification");
+  if (terms.empty()) throw InputError::about_fields("{spec}: empty specification");
   return terms;
 }
 
 std::unique_ptr<RailExcitation> make_rail(const std::string& spec, const RailContext& ctx) {
-  if (!(ctx.duration_s > 0)) throw InputError("--duration must be positive");
-  if (!(ctx.speed_mps > 0)) throw InputError("--speed must be positive (m/s)");
+  if (!(ctx.duration_s > 0)) throw InputError::about_fields("{duration_s} must be positive");
+  if (!(ctx.speed_mps > 0)) throw InputError::about_fields("{speed_mps} must be positive (m/s)");
   const std::vector<std::string> terms = rail_spec_terms(spec);
   std::vector<std::unique_ptr<RailExcitation>> parts;
   for (size_t k = 0; k < terms.size(); ++k) {
     const std::string& term = terms[k];
     const uint64_t seed = ctx.seed * 1000 + k;  // each term its own stream
     if (term.rfind("csv:", 0) == 0) {
-      if (term.size() == 4) throw InputError("--rail csv: needs a file name (csv:FILE)");
+      if (term.size() == 4) throw InputError::about_fields("{spec} csv: needs a file name (csv:FILE)");
       parts.push_back(make_csv_rail(term.substr(4), ctx));
       continue;
     }
     const auto colon = term.find(':');
     const std::string kind = term.substr(0, colon);
     if (!known_keys().count(kind))
-      throw InputError("--rail: unknown profile '" + kind + "' (use white, psd, joints, csv:FILE or none)");
+      throw InputError::about_fields("{spec}: unknown profile '" + lit(kind) +
+                                     "' (use white, psd, joints, csv:FILE or none)");
     const TermParams p = parse_params(kind, colon == std::string::npos ? "" : term.substr(colon + 1), term);
     if (kind == "white")
       parts.push_back(make_white(p, ctx, seed));

@@ -78,13 +78,13 @@ std::shared_ptr<const ShaftRails> make_shaft_rails(const std::string& spec, cons
     const std::string& term = terms[k];
     std::unique_ptr<SpatialRail> part;
     if (term.rfind("csv:", 0) == 0) {
-      if (term.size() == 4) throw InputError("--rail csv: needs a file name (csv:FILE)");
+      if (term.size() == 4) throw InputError::about_fields("{spec} csv: needs a file name (csv:FILE)");
       part = csv_map(term.substr(4), ctx);
     } else {
       if (term.rfind("white", 0) == 0)
-        throw InputError("--rail " + term +
-                         ": white noise is a signal in time at each roller, not a map of the "
-                         "shaft; a trip takes psd, joints, csv:FILE or none");
+        throw InputError::about_fields("{spec} " + InputError::literal(term) +
+                                       ": white noise is a signal in time at each roller, not a map of the "
+                                       "shaft; a trip takes psd, joints, csv:FILE or none");
       // the generators cover the rollers of a car from 0 to H when swept at 1 m/s for H s
       RailContext rc;
       rc.duration_s = ctx.height_m;
@@ -144,7 +144,7 @@ TripSpec parse_trip_flag(const std::string& text) {
   try {
     return parse_trip_spec(text);
   } catch (const std::invalid_argument& e) {
-    throw InputError("--trip: " + std::string(e.what()));
+    throw InputError::about_fields("{trip}: " + InputError::literal(e.what()));
   }
 }
 

@@ -84,7 +84,7 @@ class HeightDrivenRail final : public RailExcitation {
   TripProfile trip_;
 };
 
-// --trip TEXT as a TripSpec, errors as InputError("--trip: ...") naming the key and unit
+// RailOptions::trip's text (--trip) as a TripSpec, errors as InputError("{trip}: ...") naming the key and unit
 TripSpec parse_trip_flag(const std::string& text);
 
 // the drop-in RailExcitation of a trip: the shaft of the trip's height made

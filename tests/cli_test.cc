@@ -101,8 +101,9 @@ TEST(Cli, BadInputExitsWithStatus2AndWritesNothing) {
   expect_usage_error("run --frobnicate" + o, "--frobnicate", out);
   expect_usage_error("run --load medium" + o, "--load", out);
   expect_usage_error("run --mass -3" + o, "--mass", out);
-  expect_usage_error("run --rail pink" + o, "unknown profile 'pink'", out);
-  expect_usage_error("run --mjcf /nonexistent/car.xml" + o, "/nonexistent/car.xml", out);
+  expect_usage_error("run --rail pink" + o,
+                     "error: --rail: unknown profile 'pink' (use white, psd, joints, csv:FILE or none)", out);
+  expect_usage_error("run --mjcf /nonexistent/car.xml" + o, "error: --mjcf /nonexistent/car.xml: no such file", out);
   const fs::path bad_xml = scratch("bad.xml");
   std::ofstream(bad_xml) << "<mujoco><worldbody><body></mujoco>";
   expect_usage_error("run --mjcf " + bad_xml.string() + o, bad_xml.string(), out);
@@ -110,12 +111,14 @@ TEST(Cli, BadInputExitsWithStatus2AndWritesNothing) {
   std::ofstream(csv) << "height,left,right\n0,0,0\n1,NaN,0\n";
   expect_usage_error("run --rail csv:" + csv.string() + o, csv.string() + ":3", out);
   expect_usage_error("run --duration 5 --warmup 6" + o, "--warmup", out);
-  expect_usage_error("run --duration 1e7" + o, "limit 5e7", out);
+  expect_usage_error("run --duration 1e7" + o, "samples (limit 5e7); shorten --duration or lower --speed", out);
   expect_usage_error("run --seed -1" + o, "--seed", out);
   expect_usage_error("run --duration 12 --warmup 2 --sample-rate 200" + o, "250 Hz", out);
   expect_usage_error("crosscheck --json /nonexistent/dir/cc.json" + o, "--json", out);
   expect_usage_error("run --rail white:fmin=100.001,fmax=100.002" + o, "no frequency bin", out);
-  expect_usage_error("run --out /proc/elevsim-cannot-write", "cannot write", fs::path("/proc/elevsim-cannot-write"));
+  expect_usage_error("run --out /proc/elevsim-cannot-write",
+                     "error: --out /proc/elevsim-cannot-write: cannot write in /proc (",
+                     fs::path("/proc/elevsim-cannot-write"));
   const fs::path order = scratch("rail_order.csv");
   std::ofstream(order) << "height,left,right\n0,0,0\n# comment\n1,0,0\n1,0,0\n";
   expect_usage_error("run --rail csv:" + order.string() + o, order.string() + ":5", out);

@@ -169,7 +169,8 @@ TEST(ShaftRails, WhiteNoiseIsNotAMapAndIsRefused) {
     shaft("psd+white");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("--rail white"), std::string::npos) << e.what();
+    // the message names RailOptions' field; the command layer reads it as --rail
+    EXPECT_EQ(e.field_text().rfind("{spec} white: white noise is a signal in time", 0), 0u) << e.field_text();
   }
   EXPECT_THROW(shaft("joints:length=-1"), InputError);
 }
