@@ -161,7 +161,8 @@ nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel&
 DesignBasis design_basis(const ControlOptions& o) {
   for (const DesignBasis b : {DesignBasis::Identified, DesignBasis::Analytic})
     if (o.design_model == design_basis_name(b)) return b;
-  throw InputError("--design-model: '" + o.design_model + "' is not identified or analytic");
+  throw InputError::about_fields("{design_model}: '" + InputError::literal(o.design_model) +
+                                 "' is not identified or analytic");
 }
 
 ControllerSetup controller_setup(const ControlOptions& o) {
@@ -182,7 +183,14 @@ ControllerSetup controller_setup(const ControlOptions& o) {
 
 EngineModel load_engine(const CarOptions& o) { return EngineModel::load(o.mjcf, o.load); }
 
+void RailOptions::validate() const {
+  // a trip sets its own speed (preparation_rail)
+  if (!trip && !(speed_mps > 0)) throw InputError::about_fields("{speed_mps} must be positive (m/s)");
+  if (map && !trip) throw InputError::about_fields("a rail map over the shaft's height needs a trip ({trip})");
+}
+
 std::unique_ptr<RailExcitation> build_rail(const RailOptions& o, const EngineModel& engine, double duration_s) {
+  o.validate();
   if (o.trip) return make_trip_rail(o.spec, *o.trip, engine.parameters().h, o.seed);
   RailContext ctx;
   ctx.duration_s = duration_s;
@@ -194,7 +202,7 @@ std::unique_ptr<RailExcitation> build_rail(const RailOptions& o, const EngineMod
 
 std::unique_ptr<RailExcitation> build_rail_map(const RailOptions& o) {
   if (!o.map) return nullptr;
-  if (!o.trip) throw InputError("a rail map over the shaft's height needs a trip (--trip)");
+  o.validate();
   return std::make_unique<HeightDrivenRail>(o.map, TripProfile(*o.trip));
 }
 

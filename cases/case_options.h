@@ -35,6 +35,10 @@ struct RailOptions {
   // map learned on an earlier trip), with no error added; null: the rail it
   // plays back, shifted and with RailMapOptions' error (ControlOptions)
   std::shared_ptr<const ShaftRails> map;
+
+  // throws an InputError naming the field and its unit ({speed_mps} must be
+  // positive (m/s)); spec's grammar is checked where the rail is made (make_rail)
+  void validate() const;
 };
 
 // how the controller meets the car: rate, sensors and their noise, delay, actuator lag
@@ -68,7 +72,7 @@ HostOptions host_options(const ControlOptions& o, uint64_t seed);
 // caller's flag that names them
 void check_controller_flags(const std::vector<std::string>& names, const ControlOptions& o, const std::string& flag);
 ControllerSetup controller_setup(const ControlOptions& o);
-// o.design_model; throws InputError naming --design-model for another value
+// o.design_model; throws InputError naming {design_model} for another value
 DesignBasis design_basis(const ControlOptions& o);
 // the control settings of a run, for its JSON results (SI units in the keys)
 nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel& engine);
@@ -78,7 +82,7 @@ EngineModel load_engine(const CarOptions& o);
 // (duration_s is then the trip's own), else the rail at o.speed_mps
 std::unique_ptr<RailExcitation> build_rail(const RailOptions& o, const EngineModel& engine, double duration_s);
 // the map source of o.map along o.trip; null without a map. Throws InputError
-// for a map without a trip.
+// for a map without a trip (RailOptions::validate).
 std::unique_ptr<RailExcitation> build_rail_map(const RailOptions& o);
 // the rail a case's controller is prepared on (tuned, identified): a trip's
 // shaft swept at the trip's rated speed, as a rail in time

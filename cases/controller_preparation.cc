@@ -1,6 +1,7 @@
 #include "cases/controller_preparation.h"
 
 #include <cmath>
+#include <sstream>
 
 #include "cases/controller_files.h"
 #include "common/input_error.h"
@@ -13,6 +14,15 @@
 #include "controllers/lifted_realisation.h"
 
 namespace elevsim {
+
+void PreparationOptions::validate() const {
+  ga.validate();
+  if (!(training_duration_s > 0) || !std::isfinite(training_duration_s)) {
+    std::ostringstream v;
+    v << training_duration_s;
+    throw InputError::about_fields("{training_duration_s} " + v.str() + ": must be positive (s)");
+  }
+}
 
 namespace {
 
@@ -40,8 +50,8 @@ DesignModel design_model_of(const EngineModel& engine, const ControllerSetup& s,
     return basis_design_model(engine.parameters(), s);
   } catch (const std::exception& e) {
     const std::string from = prep.identified_file.empty() ? "the identified model" : prep.identified_file;
-    throw InputError(from + " as the design model (--design-model " + design_basis_name(s.design_basis) +
-                     "): " + e.what());
+    throw InputError::about_fields(InputError::literal(from) + " as the design model ({design_model} " +
+                                   design_basis_name(s.design_basis) + "): " + field_text_of(e));
   }
 }
 
@@ -72,6 +82,7 @@ void prepare_lqr_weights(const EngineModel& engine, const RailOptions& rail, con
     report["weights_from"] = prep.weights_file;
     return;
   }
+  prep.validate();  // the GA's budget and training record, before the training
   RailOptions train = rail;
   train.seed = rail.seed + kTrainingSeedOffset;
   // designed and tuned on one basis: the GA's closed loop is the model its LQG is designed on
@@ -164,6 +175,7 @@ void prepare_smc_parameters(const EngineModel& engine, const RailOptions& rail, 
     report["smc_parameters_from"] = prep.smc_parameters_file;
     return;
   }
+  prep.validate();  // the GA's budget and training record, before the training
   RailOptions train = rail;
   train.seed = rail.seed + kTrainingSeedOffset;
   const CarParameters& p = engine.parameters();
@@ -197,6 +209,7 @@ void prepare_skyhook_gains(const EngineModel& engine, const RailOptions& rail, c
     report["skyhook_gains_from"] = prep.skyhook_gains_file;
     return;
   }
+  prep.validate();  // the GA's budget and training record, before the training
   RailOptions train = rail;
   train.seed = rail.seed + kTrainingSeedOffset;
   const CarParameters& p = engine.parameters();

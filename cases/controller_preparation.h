@@ -45,6 +45,11 @@ struct PreparationOptions {
   GaOptions ga;                     // its seed is the rail's
   double training_duration_s = 20;  // GA training record (s)
   ExperimentOptions identification = im_smc_identification_experiment();
+
+  // throws an InputError naming the field, its value and its unit: ga's
+  // (GaOptions::validate) and {training_duration_s} positive (s); checked
+  // before a GA tuning (identification's options are checked by the experiment)
+  void validate() const;
 };
 
 struct PreparedController {

@@ -5,7 +5,10 @@
 #include <pagmo/algorithms/sga.hpp>
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
+#include <sstream>
 #include <stdexcept>
+
+#include "common/input_error.h"
 
 namespace elevsim {
 
@@ -24,15 +27,33 @@ struct BoxProblem {
   std::string get_name() const { return name; }
 };
 
+std::string number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 }  // namespace
+
+void GaOptions::validate() const {
+  auto fail = [](const std::string& text) { throw InputError::about_fields(text); };
+  if (population < 2) fail("{population} " + std::to_string(population) + ": must be at least 2");
+  if (generations < 0) fail("{generations} " + std::to_string(generations) + ": must be non-negative");
+  auto box = [&](double lo, double hi, const std::string& lo_field, const std::string& hi_field) {
+    if (!(std::isfinite(lo) && std::isfinite(hi) && lo <= hi))  // what pagmo refuses
+      fail("{" + lo_field + "} " + number(lo) + ", {" + hi_field + "} " + number(hi) +
+           ": must be finite, the minimum at most the maximum");
+  };
+  box(log10_q_min, log10_q_max, "log10_q_min", "log10_q_max");
+  box(log10_r_min, log10_r_max, "log10_r_min", "log10_r_max");
+}
 
 GaSearchResult ga_search(const std::function<double(const std::vector<double>&)>& cost, const std::vector<double>& lo,
                          const std::vector<double>& hi, const std::vector<double>& x0, const GaOptions& opt,
                          const std::string& problem_name) {
   if (lo.size() != hi.size() || x0.size() != lo.size())
     throw std::invalid_argument("ga_search: box and start differ in size");
-  if (opt.population < 2 || opt.generations < 0)
-    throw std::invalid_argument("ga_search: population >= 2, generations >= 0");
+  opt.validate();
   pagmo::problem prob{BoxProblem{cost, lo, hi, problem_name}};
   pagmo::algorithm algo{
       pagmo::sga(1, 0.9, 10.0, 0.1, 20.0, 2, "sbx", "polynomial", "tournament", static_cast<unsigned>(opt.seed))};

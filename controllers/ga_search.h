@@ -21,6 +21,11 @@ struct GaOptions {
   double log10_r_min = -5, log10_r_max = 1;  // GA-LQR: bounds of the force weight
   double warmup_s = 2;                       // start of the training record left out of the cost (s)
   std::function<void(double)> progress;      // 0..1, per generation
+
+  // throws an InputError (common/input_error.h) naming the field, its value and
+  // its range: {population} at least 2, {generations} non-negative, each log10
+  // box finite with min <= max (warmup_s: any; <= 0 leaves nothing out)
+  void validate() const;
 };
 
 struct GaSearchResult {
@@ -31,7 +36,7 @@ struct GaSearchResult {
 };
 
 // minimises cost over lo <= x <= hi from x0 (inside the box); a non-finite
-// cost counts as 1e6
+// cost counts as 1e6; opt.validate()s
 GaSearchResult ga_search(const std::function<double(const std::vector<double>&)>& cost, const std::vector<double>& lo,
                          const std::vector<double>& hi, const std::vector<double>& x0, const GaOptions& opt,
                          const std::string& problem_name);

@@ -68,10 +68,12 @@ add_executable(elevsim_engine_tests
   trip_pipeline_test.cc
   trip_rail_map_test.cc
   trip_render_test.cc
+  options_validate_test.cc
 )
 target_compile_definitions(elevsim_engine_tests PRIVATE
   ELEVSIM_BIN="$<TARGET_FILE:elevsim>" ELEVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(elevsim_engine_tests elevsim)
-target_link_libraries(elevsim_engine_tests PRIVATE elevsim_cases elevsim_render GTest::gtest_main)
+# elevsim_app_parsers: the field-to-flag table (apps/flag_names) the user's messages go through
+target_link_libraries(elevsim_engine_tests PRIVATE elevsim_cases elevsim_render elevsim_app_parsers GTest::gtest_main)
 gtest_discover_tests(elevsim_engine_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(fuzz)

@@ -125,14 +125,15 @@ ENGINE_TEST(DesignBasisPreparation, OnTheAnalyticBasisGaLqrIsTunedOnTheAnalyticC
   EXPECT_NEAR(lqr.report["training"]["cost_m_s2"].get<double>(), c, 1e-12 * c);
 }
 
-ENGINE_TEST(DesignBasisPreparation, ABadDesignModelValueIsRefusedNamingTheFlag) {
+ENGINE_TEST(DesignBasisPreparation, ABadDesignModelValueIsRefusedNamingTheField) {
   ControlOptions control;
   control.design_model = "exact";
   try {
     controller_setup(control);
     FAIL() << "accepted --design-model exact";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("--design-model"), std::string::npos) << e.what();
+    // the field, read as --design-model by the command layer (apps/flag_names)
+    EXPECT_EQ(e.field_text(), "{design_model}: 'exact' is not identified or analytic");
   }
 }
 
