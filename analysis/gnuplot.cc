@@ -42,6 +42,12 @@ bool run_gnuplot_script(const fs::path& script, const fs::path& dir, const fs::p
 
 namespace {
 std::string quoted(const std::string& s) { return gnuplot_quoted(s); }
+// a tic label is a format string to gnuplot: a literal % is %%
+std::string percent_escaped(const std::string& s) {
+  std::string out;
+  for (char c : s) out += c == '%' ? std::string("%%") : std::string(1, c);
+  return out;
+}
 }  // namespace
 
 bool plot_png(const std::vector<Panel>& panels, const fs::path& png, int width, int height_per_panel) {
@@ -70,6 +76,14 @@ bool plot_png(const std::vector<Panel>& panels, const fs::path& png, int width, 
       gp << "set xrange [" << p.xrange->first << ":" << p.xrange->second << "]\n";
     else
       gp << "set autoscale x\n";
+    if (p.xtics.empty()) {
+      gp << "set xtics autofreq norotate\n";
+    } else {
+      gp << "set xtics (";
+      for (size_t i = 0; i < p.xtics.size(); ++i)
+        gp << (i ? ", " : "") << quoted(percent_escaped(p.xtics[i].second)) << " " << p.xtics[i].first;
+      gp << ") rotate by 20 right\n";
+    }
     if (p.yrange)
       gp << "set yrange [" << p.yrange->first << ":" << p.yrange->second << "]\n";
     else

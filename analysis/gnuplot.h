@@ -21,6 +21,7 @@ struct Panel {
   std::optional<std::pair<double, double>> xrange;
   std::vector<Series> series;
   std::optional<std::pair<double, double>> yrange = std::nullopt;  // none: gnuplot's autoscale
+  std::vector<std::pair<double, std::string>> xtics = {};          // labelled x positions; none: numbers
 };
 
 bool gnuplot_available();

@@ -34,10 +34,9 @@ SeedValues nominal_reductions(const BenchmarkResults& r, const std::string& load
 }
 
 Panel reduction_panel(const BenchmarkResults& r, const std::string& load, const char* stat) {
-  std::string xlabel = "controller:";
   Panel p{std::string("acceleration ") + stat + " reduction against " + r.baseline + ", " + load + " car, " +
               std::to_string(r.seeds.size()) + " seeds",
-          "",
+          "controller",
           std::string("acceleration ") + stat + " reduction (%)",
           false,
           false,
@@ -47,32 +46,34 @@ Panel reduction_panel(const BenchmarkResults& r, const std::string& load, const 
   Series ci{"mean and 95 % CI", {}, {}, "linespoints pt 2 ps 1.2 lc rgb '#c00000'"};
   const double gap = std::numeric_limits<double>::quiet_NaN();  // breaks the line between controllers
   int x = 0;
-  double lowest = 0;
+  double lowest = 100;  // the lowest value above the floor
+  bool clipped = false;
   for (const auto& name : r.controllers) {
     if (name == r.baseline) continue;
     ++x;
-    Series box{name, {}, {}, "boxplot"};
+    Series box{"", {}, {}, "boxplot lc rgb '#3060a0'"};
     std::vector<double> values;
     for (const auto& [seed, v] : nominal_reductions(r, load, name, stat)) {
       values.push_back(v);
       box.x.push_back(x), box.y.push_back(v);
       seeds.x.push_back(x), seeds.y.push_back(v);
+      if (v >= kReductionFloor) lowest = std::min(lowest, v);
     }
-    const int below =
-        static_cast<int>(std::count_if(values.begin(), values.end(), [](double v) { return v < kReductionFloor; }));
-    xlabel += " " + std::to_string(x) + " " + name;
-    if (below > 0)
-      xlabel += " (" + std::to_string(below) + " seeds below " + std::to_string(int(kReductionFloor)) + " %)";
-    for (double v : values) lowest = std::min(lowest, v);
+    const long below = std::count_if(values.begin(), values.end(), [](double v) { return v < kReductionFloor; });
+    clipped = clipped || below > 0;
+    p.xtics.emplace_back(x, below > 0 ? name + " (" + std::to_string(below) + (below == 1 ? " seed" : " seeds") +
+                                            " below " + std::to_string(static_cast<int>(kReductionFloor)) + " %)"
+                                      : name);
     p.series.push_back(box);
     if (values.size() < 2) continue;
     const SampleSummary s = summarize(values);
     for (double y : {s.ci_lo, s.mean, s.ci_hi}) ci.x.push_back(x + 0.35), ci.y.push_back(y);
     ci.x.push_back(gap), ci.y.push_back(gap);
   }
-  p.xlabel = xlabel;
-  p.xrange = std::make_pair(0.4, x + 2.2);  // room on the right for the key
-  if (lowest < kReductionFloor) p.yrange = std::make_pair(kReductionFloor, 100.0);
+  p.xrange = std::make_pair(0.4, x + 0.8);
+  // the axis from 10 points below the lowest seed above the floor (the floor
+  // itself when a controller's seeds fall below it) to 100 %
+  if (clipped) p.yrange = std::make_pair(std::max(kReductionFloor, 10 * std::floor(lowest / 10) - 10), 100.0);
   p.series.push_back(seeds);
   p.series.push_back(ci);
   return p;
@@ -83,9 +84,9 @@ Panel reduction_panel(const BenchmarkResults& r, const std::string& load, const 
 // wider than the axis (a diverging variant) are named in the axis label
 Panel paired_panel(const BenchmarkResults& r, const std::string& load, const char* stat) {
   Panel p{r.paired_reference + " minus each controller, acceleration " + stat + " reduction, " + load + " car, " +
-              std::to_string(r.seeds.size()) + " seeds, paired by seed (> 0: " + r.paired_reference + " reduces more)",
+              std::to_string(r.seeds.size()) + " seeds (> 0: " + r.paired_reference + " reduces more)",
           "",
-          std::string("difference of the ") + stat + " reductions (points of %)",
+          "paired difference (points)",
           false,
           false,
           std::nullopt,
@@ -95,7 +96,6 @@ Panel paired_panel(const BenchmarkResults& r, const std::string& load, const cha
   Series means{"mean", {}, {}, "points pt 7 ps 1.2 lc rgb '#000000'"};
   Series zero{"", {}, {}, "lines lc rgb '#808080' dt 2"};
   const double gap = std::numeric_limits<double>::quiet_NaN();
-  std::string xlabel = "controller:";
   int x = 0;
   for (const auto& name : r.controllers) {
     if (name == r.baseline || name == r.paired_reference) continue;
@@ -103,19 +103,19 @@ Panel paired_panel(const BenchmarkResults& r, const std::string& load, const cha
     if (v.size() < 2 || v.size() != ref.size()) continue;
     const SampleSummary d = paired_difference(ref, v);
     ++x;
-    xlabel += " " + std::to_string(x) + " " + name;
     if (d.ci_hi - d.ci_lo > 200 || std::abs(d.mean) > 100) {
-      xlabel += " (" + std::to_string(static_cast<long>(std::lround(d.mean))) + " points, off the axis)";
+      p.xtics.emplace_back(x, name + " (" + std::to_string(std::lround(d.mean)) + " points, off the axis)");
       continue;
     }
+    p.xtics.emplace_back(x, name);
     bars.x.insert(bars.x.end(), {double(x), double(x), gap});
     bars.y.insert(bars.y.end(), {d.ci_lo, d.ci_hi, gap});
     means.x.push_back(x), means.y.push_back(d.mean);
   }
   if (x == 0) return p;
-  zero.x = {0.4, x + 1.6}, zero.y = {0, 0};
-  p.xlabel = xlabel;
-  p.xrange = std::make_pair(0.4, x + 1.6);
+  zero.x = {0.4, x + 0.6}, zero.y = {0, 0};
+  p.xlabel = "controller";
+  p.xrange = std::make_pair(0.4, x + 0.6);
   p.series = {zero, bars, means};
   return p;
 }
@@ -159,7 +159,7 @@ std::vector<std::string> plot_benchmark(const BenchmarkResults& r, OutputFolder&
   if (r.controllers.size() < 2) return written;
   for (const auto& load : r.loads) {
     const std::string name = load + "_acceleration_reduction.png";
-    if (!plot_png({reduction_panel(r, load, "max"), reduction_panel(r, load, "rms")}, out.staged(name), 900, 400))
+    if (!plot_png({reduction_panel(r, load, "max"), reduction_panel(r, load, "rms")}, out.staged(name), 900, 460))
       return written;  // no gnuplot
     written.push_back(name);
   }
@@ -167,7 +167,7 @@ std::vector<std::string> plot_benchmark(const BenchmarkResults& r, OutputFolder&
   if (has_ref && r.seeds.size() >= 2 && r.controllers.size() >= 3)
     for (const auto& load : r.loads) {
       const std::string name = load + "_paired_vs_" + r.paired_reference + ".png";
-      if (!plot_png({paired_panel(r, load, "max"), paired_panel(r, load, "rms")}, out.staged(name), 900, 400))
+      if (!plot_png({paired_panel(r, load, "max"), paired_panel(r, load, "rms")}, out.staged(name), 900, 460))
         return written;
       written.push_back(name);
     }
