@@ -60,7 +60,7 @@ bool plot_png(const std::vector<Panel>& panels, const fs::path& png, int width, 
   gp << "set terminal pngcairo size " << width << "," << height_per_panel * panels.size()
      << " font 'DejaVu Sans,10' noenhanced\n";
   gp << "set output " << quoted(png.string()) << "\n";
-  gp << "set datafile separator ' '\nset grid\nset key top right\n";
+  gp << "set datafile separator ' '\nset grid\n";
   if (panels.size() > 1) gp << "set multiplot layout " << panels.size() << ",1\n";
   int file_no = 0;
   for (const auto& p : panels) {
@@ -76,6 +76,7 @@ bool plot_png(const std::vector<Panel>& panels, const fs::path& png, int width, 
       gp << "set xrange [" << p.xrange->first << ":" << p.xrange->second << "]\n";
     else
       gp << "set autoscale x\n";
+    gp << "set key " << p.key << "\n";
     if (p.xtics.empty()) {
       gp << "set xtics autofreq norotate\n";
     } else {

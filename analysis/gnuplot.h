@@ -22,6 +22,7 @@ struct Panel {
   std::vector<Series> series;
   std::optional<std::pair<double, double>> yrange = std::nullopt;  // none: gnuplot's autoscale
   std::vector<std::pair<double, std::string>> xtics = {};          // labelled x positions; none: numbers
+  std::string key = "top right";                                   // where gnuplot puts the key
 };
 
 bool gnuplot_available();

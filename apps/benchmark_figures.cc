@@ -71,6 +71,7 @@ Panel reduction_panel(const BenchmarkResults& r, const std::string& load, const 
     ci.x.push_back(gap), ci.y.push_back(gap);
   }
   p.xrange = std::make_pair(0.4, x + 0.8);
+  p.key = "bottom right";  // the reductions are high: the boxes stand in the upper part
   // the axis from 10 points below the lowest seed above the floor (the floor
   // itself when a controller's seeds fall below it) to 100 %
   if (clipped) p.yrange = std::make_pair(std::max(kReductionFloor, 10 * std::floor(lowest / 10) - 10), 100.0);
@@ -121,7 +122,8 @@ Panel paired_panel(const BenchmarkResults& r, const std::string& load, const cha
 }
 
 // the perturbed runs of one load: RMS reduction against the factor of each
-// perturbed parameter, one series per controller (unstable runs not drawn)
+// perturbed parameter, one series per controller (unstable runs not drawn;
+// the axis stops at the floor, and a controller's key says how many runs fall below it)
 std::vector<Panel> mismatch_panels(const BenchmarkResults& r, const std::string& load) {
   std::vector<Panel> panels;
   const char* const styles[] = {"points pt 7 ps 0.8",  "points pt 5 ps 0.8",  "points pt 9 ps 0.9",
@@ -137,16 +139,27 @@ std::vector<Panel> mismatch_panels(const BenchmarkResults& r, const std::string&
             std::nullopt,
             {}};
     int k = 0;
+    double lowest = 100;  // the lowest run above the floor
+    bool clipped = false;
     for (const auto& name : r.controllers) {
       if (name == r.baseline) continue;
       Series s{name, {}, {}, styles[k++ % 6]};
+      int below = 0;
       for (const auto& c : r.cases)
         if (c.load == load && c.controller == name && c.draw > 0 && c.reduction.contains("acceleration")) {
+          const double v = c.reduction["acceleration"]["rms"].get<double>();
           s.x.push_back(c.plant_factors[info.key].get<double>());
-          s.y.push_back(c.reduction["acceleration"]["rms"].get<double>());
+          s.y.push_back(v);
+          if (v < kReductionFloor)
+            ++below;
+          else
+            lowest = std::min(lowest, v);
         }
+      if (below > 0) s.title += " (" + std::to_string(below) + " below " + std::to_string(int(kReductionFloor)) + " %)";
+      clipped = clipped || below > 0;
       p.series.push_back(s);
     }
+    if (clipped) p.yrange = std::make_pair(std::max(kReductionFloor, 10 * std::floor(lowest / 10) - 10), 100.0);
     panels.push_back(p);
   }
   return panels;

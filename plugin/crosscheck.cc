@@ -38,19 +38,29 @@ Response respond(const EngineModel& engine, const RailExcitation& rail, double d
   so.bounds = {1e9, 1e9, 1e9};
   const Table ts = simulate_engine(engine, nullptr, rail, so);
 
-  // the same rail samples into the analytic model, inputs linear between samples
+  // the same rail into the analytic model, read at kSubsteps points per physics
+  // step and linear between them: RK4 reads the rail itself at its stage
+  // times, so a reference that interpolated the rail between the engine's
+  // samples would carry an error of its own (at 1 ms, (2 pi 30 Hz h)^2 / 8 of
+  // the rail's top band: an NRMSE of 1.4e-3, four times the 0.5 ms one)
+  constexpr int kSubsteps = 10;
   const StateSpace ss = make_state_space(engine.parameters(), {Output::CarAcceleration});
   const size_t n = ts.rows();
-  Eigen::MatrixXd w = Eigen::MatrixXd::Zero(n, kRailInputs + kForceInputs);
-  for (int i = 0; i < 4; ++i) {
-    const auto& xr = ts.column("xr" + std::to_string(i + 1));
-    const auto& vr = ts.column("vr" + std::to_string(i + 1));
-    for (size_t k = 0; k < n; ++k) {
-      w(k, i) = xr[k];
-      w(k, 4 + i) = vr[k];
+  const double h = engine.timestep() / kSubsteps;
+  const auto& t_engine = ts.column("t");
+  const size_t fine = (n - 1) * kSubsteps + 1;
+  Eigen::MatrixXd w = Eigen::MatrixXd::Zero(fine, kRailInputs + kForceInputs);
+  RailSample sample;
+  for (size_t k = 0; k < fine; ++k) {
+    rail.at(t_engine[0] + h * static_cast<double>(k), sample);
+    for (int i = 0; i < 4; ++i) {
+      w(k, i) = sample.x[i];
+      w(k, 4 + i) = sample.v[i];
     }
   }
-  const Eigen::MatrixXd y = simulate_foh(ss, w, engine.timestep());
+  const Eigen::MatrixXd y_fine = simulate_foh(ss, w, h);
+  Eigen::VectorXd y(n);
+  for (size_t k = 0; k < n; ++k) y(k) = y_fine(k * kSubsteps, 0);
 
   Response r;
   r.t = ts.column("t");

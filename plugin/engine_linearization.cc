@@ -7,8 +7,10 @@ EngineLinearization linearize_engine(const EngineModel& engine, double eps) {
   std::string method = "mjd_transitionFD (centred, eps " + std::to_string(eps) + ")";
   if (m->opt.integrator == mjINT_RK4) {
     m->opt.integrator = mjINT_EULER;
-    m->opt.timestep /= 20;
-    method += " on the model switched to Euler at timestep/20";
+    // Euler's error is first order in its step: 1/40 of the model's 1 ms, 25 us,
+    // leaves 0.05 % on the roller modes
+    m->opt.timestep /= 40;
+    method += " on the model switched to Euler at timestep/40";
   }
   method += ", eigenvalues z mapped by s = ln(z)/dt";
   DataPtr d(mj_makeData(m.get()));  // not bound to a controller: ctrl stays 0

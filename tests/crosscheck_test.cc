@@ -36,7 +36,9 @@ TEST_P(Crosscheck, CarAccelerationUnderTheSameRailAgreesWithinOnePercent) {
   o.duration_s = 6;
   o.amplitude_scales = {1, 100, 400};
   const CrosscheckResult r = run_crosscheck(e, *rail, o);
-  EXPECT_LT(r.acceleration_nrmse, 0.01);
+  // 2.6e-4 light, 2.5e-4 heavy at the model's 1 ms step; a reference that read
+  // the rail at the engine's samples alone would give 1.4e-3
+  EXPECT_LT(r.acceleration_nrmse, 1e-3);
   // the linear model departs as the amplitude grows (small-angle approximation)
   EXPECT_GT(r.sweep[2].acceleration_nrmse, 10 * r.sweep[0].acceleration_nrmse);
   EXPECT_GT(r.sweep[2].theta_max_rad, 0.01);
