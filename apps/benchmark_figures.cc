@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "analysis/gnuplot.h"
 #include "analysis/seed_statistics.h"
@@ -81,8 +82,8 @@ Panel reduction_panel(const BenchmarkResults& r, const std::string& load, const 
 }
 
 // the reference minus each other controller, paired by seed: the mean as a
-// point, its 95 % interval as a vertical bar; controllers whose interval is
-// wider than the axis (a diverging variant) are named in the axis label
+// point, its 95 % interval as a vertical bar; a controller whose interval is
+// wider than the axis (a diverging variant) says so in its tic label
 Panel paired_panel(const BenchmarkResults& r, const std::string& load, const char* stat) {
   Panel p{r.paired_reference + " minus each controller, acceleration " + stat + " reduction, " + load + " car, " +
               std::to_string(r.seeds.size()) + " seeds (> 0: " + r.paired_reference + " reduces more)",
@@ -102,7 +103,12 @@ Panel paired_panel(const BenchmarkResults& r, const std::string& load, const cha
     if (name == r.baseline || name == r.paired_reference) continue;
     const SeedValues v = nominal_reductions(r, load, name, stat);
     if (v.size() < 2 || v.size() != ref.size()) continue;
-    const SampleSummary d = paired_difference(ref, v);
+    SampleSummary d;
+    try {
+      d = paired_difference(ref, v);
+    } catch (const std::invalid_argument&) {
+      continue;  // a nominal run without a reduction on one side: the seeds do not pair
+    }
     ++x;
     if (d.ci_hi - d.ci_lo > 200 || std::abs(d.mean) > 100) {
       p.xtics.emplace_back(x, name + " (" + std::to_string(std::lround(d.mean)) + " points, off the axis)");
