@@ -6,28 +6,17 @@ namespace elevsim {
 
 std::string output_name(Output o) {
   switch (o) {
-    case Output::CarDisplacement:
-      return "x_c";
-    case Output::Tilt:
-      return "theta";
-    case Output::CarAcceleration:
-      return "a_com";
-    case Output::TiltAcceleration:
-      return "theta_ddot";
-    case Output::FloorAcceleration:
-      return "a_floor";
-    case Output::CarVelocity:
-      return "v_c";
-    case Output::TiltRate:
-      return "theta_dot";
-    case Output::Shoe1:
-      return "x1";
-    case Output::Shoe2:
-      return "x2";
-    case Output::Shoe3:
-      return "x3";
-    case Output::Shoe4:
-      return "x4";
+    case Output::CarDisplacement: return "x_c";
+    case Output::Tilt: return "theta";
+    case Output::CarAcceleration: return "a_com";
+    case Output::TiltAcceleration: return "theta_ddot";
+    case Output::FloorAcceleration: return "a_floor";
+    case Output::CarVelocity: return "v_c";
+    case Output::TiltRate: return "theta_dot";
+    case Output::Shoe1: return "x1";
+    case Output::Shoe2: return "x2";
+    case Output::Shoe3: return "x3";
+    case Output::Shoe4: return "x4";
   }
   throw std::logic_error("unknown output");
 }
@@ -88,36 +77,16 @@ StateSpace make_state_space(const CarParameters& p, const std::vector<Output>& o
     Eigen::RowVectorXd c = Eigen::RowVectorXd::Zero(12), dr = Eigen::RowVectorXd::Zero(8),
                        du = Eigen::RowVectorXd::Zero(4);
     switch (outputs[k]) {
-      case Output::CarDisplacement:
-        c(0) = 1;
-        break;
-      case Output::Tilt:
-        c(1) = 1;
-        break;
-      case Output::CarVelocity:
-        c(6) = 1;
-        break;
-      case Output::TiltRate:
-        c(7) = 1;
-        break;
-      case Output::Shoe1:
-        c(2) = 1;
-        break;
-      case Output::Shoe2:
-        c(3) = 1;
-        break;
-      case Output::Shoe3:
-        c(4) = 1;
-        break;
-      case Output::Shoe4:
-        c(5) = 1;
-        break;
-      case Output::CarAcceleration:
-        acc_row(0, c, dr, du);
-        break;
-      case Output::TiltAcceleration:
-        acc_row(1, c, dr, du);
-        break;
+      case Output::CarDisplacement: c(0) = 1; break;
+      case Output::Tilt: c(1) = 1; break;
+      case Output::CarVelocity: c(6) = 1; break;
+      case Output::TiltRate: c(7) = 1; break;
+      case Output::Shoe1: c(2) = 1; break;
+      case Output::Shoe2: c(3) = 1; break;
+      case Output::Shoe3: c(4) = 1; break;
+      case Output::Shoe4: c(5) = 1; break;
+      case Output::CarAcceleration: acc_row(0, c, dr, du); break;
+      case Output::TiltAcceleration: acc_row(1, c, dr, du); break;
       case Output::FloorAcceleration: {
         // a point at height z on the car moves x_c + z theta (small angle)
         Eigen::RowVectorXd c1, dr1, du1;

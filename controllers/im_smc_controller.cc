@@ -264,21 +264,11 @@ void ImSmcController::compute(const Measurement& y, Forces& u) {
   // tilts with the car); theta'' from the two accelerometers
   for (int r = 0; r < static_cast<int>(measured_.size()); ++r) {
     switch (measured_[r].sensor) {
-      case Sensor::Tilt:
-        ym_(r) = y.theta;
-        break;
-      case Sensor::AccelCom:
-        ym_(r) = y.a_com + kGravity * y.theta;
-        break;
-      case Sensor::TiltAccel:
-        ym_(r) = (y.a_floor - y.a_com) / floor_height_;
-        break;
-      case Sensor::TiltRate:
-        ym_(r) = y.theta_dot;
-        break;
-      case Sensor::Gap:
-        ym_(r) = y.gap[measured_[r].shoe];
-        break;
+      case Sensor::Tilt: ym_(r) = y.theta; break;
+      case Sensor::AccelCom: ym_(r) = y.a_com + kGravity * y.theta; break;
+      case Sensor::TiltAccel: ym_(r) = (y.a_floor - y.a_com) / floor_height_; break;
+      case Sensor::TiltRate: ym_(r) = y.theta_dot; break;
+      case Sensor::Gap: ym_(r) = y.gap[measured_[r].shoe]; break;
     }
   }
   e_.noalias() = ym_ - law_.Cm * z_;

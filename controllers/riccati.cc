@@ -77,8 +77,7 @@ std::string sb02od_message(int info, const Names& nm) {
     case 1:
       return "the extended (2n+m) pencil is singular after compression: " + std::string(nm.R) + " (with " + nm.B +
              ", " + nm.S + ") numerically singular";
-    case 2:
-      return "the QZ algorithm failed to converge";
+    case 2: return "the QZ algorithm failed to converge";
     case 3:
       return "reordering of the generalised eigenvalues failed (eigenvalues too close to swap, "
              "close to the unit circle): " +
@@ -94,8 +93,7 @@ std::string sb02od_message(int info, const Names& nm) {
     case 6:
       return "U1 in X = U2 U1^{-1} is (nearly) singular: no stabilising solution exists, typically " +
              std::string(nm.not_stabilisable);
-    default:
-      return "illegal argument " + std::to_string(-info) + " (internal error of the wrapper)";
+    default: return "illegal argument " + std::to_string(-info) + " (internal error of the wrapper)";
   }
 }
 

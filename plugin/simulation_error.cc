@@ -10,24 +10,15 @@ namespace {
 
 const char* warning_name(int w) {
   switch (w) {
-    case mjWARN_INERTIA:
-      return "singular inertia matrix";
-    case mjWARN_CONTACTFULL:
-      return "contact list full";
-    case mjWARN_CNSTRFULL:
-      return "constraint list full";
-    case mjWARN_VGEOMFULL:
-      return "visual geom list full";
-    case mjWARN_BADQPOS:
-      return "bad position (qpos)";
-    case mjWARN_BADQVEL:
-      return "bad velocity (qvel)";
-    case mjWARN_BADQACC:
-      return "bad acceleration (qacc)";
-    case mjWARN_BADCTRL:
-      return "bad control (ctrl)";
-    default:
-      return "warning";
+    case mjWARN_INERTIA: return "singular inertia matrix";
+    case mjWARN_CONTACTFULL: return "contact list full";
+    case mjWARN_CNSTRFULL: return "constraint list full";
+    case mjWARN_VGEOMFULL: return "visual geom list full";
+    case mjWARN_BADQPOS: return "bad position (qpos)";
+    case mjWARN_BADQVEL: return "bad velocity (qvel)";
+    case mjWARN_BADQACC: return "bad acceleration (qacc)";
+    case mjWARN_BADCTRL: return "bad control (ctrl)";
+    default: return "warning";
   }
 }
 
