@@ -24,6 +24,12 @@ namespace {
 // than twice the passive car's would squash every other box
 constexpr double kReductionFloor = -100;
 
+// the reduction axis when some values fall below the floor: from 10 points
+// below the lowest value above it (rounded down to 10) to 100 %, not below the floor
+std::pair<double, double> clipped_reduction_axis(double lowest_above_floor) {
+  return {std::max(kReductionFloor, 10 * std::floor(lowest_above_floor / 10) - 10), 100.0};
+}
+
 // the reductions of one load and controller on the nominal plant (draw 0), seed by seed
 SeedValues nominal_reductions(const BenchmarkResults& r, const std::string& load, const std::string& name,
                               const char* stat) {
@@ -73,9 +79,7 @@ Panel reduction_panel(const BenchmarkResults& r, const std::string& load, const 
   }
   p.xrange = std::make_pair(0.4, x + 0.8);
   p.key = "bottom right";  // the reductions are high: the boxes stand in the upper part
-  // the axis from 10 points below the lowest seed above the floor (the floor
-  // itself when a controller's seeds fall below it) to 100 %
-  if (clipped) p.yrange = std::make_pair(std::max(kReductionFloor, 10 * std::floor(lowest / 10) - 10), 100.0);
+  if (clipped) p.yrange = clipped_reduction_axis(lowest);
   p.series.push_back(seeds);
   p.series.push_back(ci);
   return p;
@@ -165,7 +169,7 @@ std::vector<Panel> mismatch_panels(const BenchmarkResults& r, const std::string&
       clipped = clipped || below > 0;
       p.series.push_back(s);
     }
-    if (clipped) p.yrange = std::make_pair(std::max(kReductionFloor, 10 * std::floor(lowest / 10) - 10), 100.0);
+    if (clipped) p.yrange = clipped_reduction_axis(lowest);
     panels.push_back(p);
   }
   return panels;
