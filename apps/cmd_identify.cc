@@ -204,12 +204,16 @@ Records data_records(const IdentifyArgs& a) {
       for (size_t k = 0; k < c.size(); ++k) M(k, j) = c[k];
       names.push_back(cols[j]);
     }
-    M = block_means(M, tb.m);  // inputs and outputs alike
   };
   ExperimentData all;
   all.dt = dt;
   fill(names_list(a.inputs, "--inputs"), "--inputs", all.F, all.input_names);
   fill(names_list(a.data_outputs, "--outputs"), "--outputs", all.Y, all.output_names);
+  // as the engine's experiment reduces its record: the outputs' block means, the
+  // inputs' too or (--input-means interval) their means over each sample interval
+  all.F = a.exp.input_means == ExperimentOptions::InputMeans::Interval ? interval_means(all.F, tb.m)
+                                                                       : block_means(all.F, tb.m);
+  all.Y = block_means(all.Y, tb.m).topRows(all.F.rows());
   all.output_units.assign(all.output_names.size(), "as recorded");
   const long n = all.F.rows(), split = std::lround(n * (1 - a.holdout));
   if (split < 200 || n - split < 100)
@@ -339,6 +343,7 @@ int run(IdentifyArgs a) {
   j["experiment"] = {{"name", ex.name},
                      {"description", a.data.empty() ? ex.help : "a record (--data)"},
                      {"inputs", train.input_names},
+                     {"input_means", input_means_name(a.exp.input_means)},
                      {"outputs", train.output_names},
                      {"rail", !a.data.empty()    ? "as recorded"
                               : ex.rail_measured ? "measured input"
@@ -495,6 +500,13 @@ Command add_identify_command(CLI::App& app) {
                   "the record's own)")
       ->each([a](const std::string&) { a->dt_given = true; })
       ->capture_default_str();
+  sub->add_option_function<std::string>(
+         "--input-means", [a](const std::string& v) { a->exp.input_means = parse_input_means(v); },
+         "each sample's input: block (the mean of its record samples, as the outputs; the default) or interval "
+         "(the input's mean over the sample interval, what the model's hold assumes of a force or rail that is "
+         "not held: its force and rail columns come closer to the car, docs/identification.md)")
+      ->check(CLI::IsMember({"block", "interval"}))
+      ->default_str("block");
   sub->add_option("--p", a->p,
                   "horizon p of the Hankel-Toeplitz model (samples), or auto (best validation fit "
                   "of the Eq. 15 baseline)")

@@ -24,9 +24,6 @@ void PreparationOptions::validate() const {
   }
 }
 
-namespace {
-
-// the rail at the rollers, one row per control period: x_r1..4 (m), v_r1..4 (m/s)
 Eigen::MatrixXd training_rail(const RailOptions& rail, const EngineModel& engine, double duration_s, double dt) {
   const auto r = build_rail(rail, engine, duration_s);
   const long n = std::lround(duration_s / dt);
@@ -41,6 +38,8 @@ Eigen::MatrixXd training_rail(const RailOptions& rail, const EngineModel& engine
   }
   return R;
 }
+
+namespace {
 
 // the model of the setup's design basis; a model that cannot give it (a loaded
 // identified_model.json without an output the design needs) is an InputError

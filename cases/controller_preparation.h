@@ -16,6 +16,7 @@
 // (controllers/design_basis.h); on the analytic basis, with the analytic car.
 // The training and identification seeds are never the evaluation seed.
 
+#include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -74,6 +75,11 @@ class SharedPreparation {
  private:
   std::optional<PreparedController> identified_;
 };
+
+// the training record the GA's closed loop is driven by: the rail at the
+// rollers, one row per control period dt, [x_r1..4 (m), v_r1..4 (m/s)]; the
+// preparation plays it on the rail seed + kTrainingSeedOffset
+Eigen::MatrixXd training_rail(const RailOptions& rail, const EngineModel& engine, double duration_s, double dt);
 
 // make_controller with the errors of a bad setup (an identified model it cannot
 // use, weights that do not stabilise) as InputError naming the file

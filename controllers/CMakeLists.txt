@@ -30,6 +30,7 @@ add_library(elevsim_controllers STATIC
   ga_search.cc
   ga_lqr_tuning.cc
   training_loop.cc
+  realisation_coordinates.cc
   ga_smc_tuning.cc
   ga_skyhook_tuning.cc
   riccati.cc

@@ -4,6 +4,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "analysis/decimation.h"
 #include "common/input_error.h"
 #include "controllers/excitation_controller.h"
 #include "plugin/engine_simulation.h"
@@ -50,6 +51,16 @@ class StillRail final : public RailExcitation {
   std::string describe() const override { return "still (the car parked at a landing)"; }
 };
 }  // namespace
+
+const char* input_means_name(ExperimentOptions::InputMeans m) {
+  return m == ExperimentOptions::InputMeans::Interval ? "interval" : "block";
+}
+
+ExperimentOptions::InputMeans parse_input_means(const std::string& name) {
+  if (name == "block") return ExperimentOptions::InputMeans::Block;
+  if (name == "interval") return ExperimentOptions::InputMeans::Interval;
+  throw InputError::about_fields("{input_means}: '" + InputError::literal(name) + "' is not block or interval");
+}
 
 ExperimentData run_identification_experiment(const EngineModel& engine, const RailExcitation& rail,
                                              const ExperimentOptions& opt) {
@@ -104,44 +115,48 @@ ExperimentData run_identification_experiment(const EngineModel& engine, const Ra
   std::vector<const std::vector<double>*> out;
   for (const auto& n : d.output_names) out.push_back(&ts.column(n));
 
-  // noise on the 1 kHz record, then block means over dt
+  // noise on the 1 kHz record, then each sample time's means: the outputs'
+  // block means (the samples k r .. k r + r - 1, what a sensor averaging over
+  // the sample gives: with_point_sampled_outputs undoes it) and the inputs'
+  // block means too, or their interval means over [k dt, (k + 1) dt] (the
+  // forces through the actuator lag and the rail are not held between samples)
   std::mt19937_64 rng(opt.seed * 104729 + 17);
   std::normal_distribution<double> normal(0.0, 1.0);
-  const long N = static_cast<long>(ts.rows()) / r;
-  d.F.resize(N, in.size());
-  d.Y.resize(N, out.size());
-  d.Y_clean.resize(N, out.size());
-  auto mean = [&](const std::vector<double>& c, long k) {
-    double s = 0;
-    for (long q = 0; q < r; ++q) s += c[k * r + q];
-    return s / r;
+  const auto record = [&](const std::vector<const std::vector<double>*>& cols) {
+    Eigen::MatrixXd M(ts.rows(), cols.size());
+    for (size_t j = 0; j < cols.size(); ++j)
+      for (size_t k = 0; k < ts.rows(); ++k) M(k, j) = (*cols[j])[k];
+    return M;
   };
-  if (!ex.rail_measured) {
-    d.rail_unmeasured.resize(N, 4);
-    d.x_c_unmeasured.resize(N);
-    const std::vector<double>* xr[4] = {&ts.column("xr1"), &ts.column("xr2"), &ts.column("xr3"), &ts.column("xr4")};
-    const std::vector<double>& xc = ts.column("x_c");
-    for (long k = 0; k < N; ++k) {
-      for (int i = 0; i < 4; ++i) d.rail_unmeasured(k, i) = mean(*xr[i], k);
-      d.x_c_unmeasured(k) = mean(xc, k);
-    }
-  }
-  for (long k = 0; k < N; ++k) {
-    for (size_t j = 0; j < in.size(); ++j) {
-      double s = 0;
-      for (long q = 0; q < r; ++q) s += (*in[j])[k * r + q];
-      d.F(k, j) = s / r;
-    }
-    for (size_t j = 0; j < out.size(); ++j) {
-      double s = 0, c = 0;
-      for (long q = 0; q < r; ++q) {
-        const double v = (*out[j])[k * r + q];
-        c += v;
-        s += v + opt.noise_scale * noise_rms[j] * normal(rng);
+  // the first N blocks' means, summed in sample order
+  const auto block_means_of = [&](const Eigen::MatrixXd& M, long N) {
+    Eigen::MatrixXd B(N, M.cols());
+    for (long k = 0; k < N; ++k)
+      for (Eigen::Index j = 0; j < M.cols(); ++j) {
+        double sum = 0;
+        for (long q = 0; q < r; ++q) sum += M(k * r + q, j);
+        B(k, j) = sum / r;
       }
-      d.Y(k, j) = s / r;
-      d.Y_clean(k, j) = c / r;
-    }
+    return B;
+  };
+  const bool interval = opt.input_means == ExperimentOptions::InputMeans::Interval;
+  const long N = interval ? (static_cast<long>(ts.rows()) - 1) / r : static_cast<long>(ts.rows()) / r;
+  const auto input_means = [&](const Eigen::MatrixXd& M) {
+    return interval ? Eigen::MatrixXd(interval_means(M, r).topRows(N)) : block_means_of(M, N);
+  };
+  d.F = input_means(record(in));
+  const Eigen::MatrixXd clean = record(out);
+  Eigen::MatrixXd noisy = clean;
+  // drawn block by block, output by output, sample by sample
+  for (long k = 0; k < N; ++k)
+    for (Eigen::Index j = 0; j < noisy.cols(); ++j)
+      for (long q = 0; q < r; ++q) noisy(k * r + q, j) += opt.noise_scale * noise_rms[j] * normal(rng);
+  d.Y = block_means_of(noisy, N);
+  d.Y_clean = block_means_of(clean, N);
+  if (!ex.rail_measured) {
+    d.rail_unmeasured =
+        input_means(record({&ts.column("xr1"), &ts.column("xr2"), &ts.column("xr3"), &ts.column("xr4")}));
+    d.x_c_unmeasured = block_means_of(record({&ts.column("x_c")}), N).col(0);
   }
   return d;
 }

@@ -32,11 +32,8 @@ built=$SECONDS
 # a test that expects the command to fail would not notice its report otherwise
 logs=$root/build-sanitize/logs
 rm -rf "$logs" && mkdir -p "$logs"
-# the whole suite runs Open MPI under mpirun: its leak stacks need the slow
-# unwinder to reach the libraries tests/sanitizers/lsan.supp names
-unwind=""
-((${#binaries[@]})) || unwind="fast_unwind_on_malloc=0:"
-export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:${unwind}strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:log_path=$logs/asan"
+asan="halt_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:log_path=$logs/asan"
+export ASAN_OPTIONS=$asan
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:log_path=$logs/ubsan"
 # leaks inside third-party libraries only (tests/sanitizers/lsan.supp says which)
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
@@ -47,7 +44,26 @@ if ((${#binaries[@]})); then
     build-sanitize/bin/$t "$@" || status=$?
   done
 else
-  (cd build-sanitize && ctest -j"$(nproc)" --output-on-failure "$@") || status=$?
+  # The Open MPI test (sweep --mpi under mpirun) needs the slow unwinder: its
+  # leak stacks must reach the libraries tests/sanitizers/lsan.supp names. Every
+  # other test keeps the fast one: under the slow one a process that renders
+  # deadlocks (llvmpipe's JIT registers its frames with a malloc inside libgcc's
+  # unwinder, whose lock ASan's unwinding of that malloc then waits for).
+  slow_unwind='^CliSweep\.TwoMpiRanksGiveTheUnshardedTable$'
+  selected=$(cd build-sanitize && ctest -N "$@" | sed -n 's/^ *Test *#[0-9]*: //p')
+  # the names as one anchored alternation for ctest -R
+  alternation() { sed 's/[][\\.*^$()+?{}|]/\\&/g' | paste -sd'|' | sed 's/.*/^(&)$/'; }
+  fast=$(grep -vE "$slow_unwind" <<<"$selected" || true)
+  slow=$(grep -E "$slow_unwind" <<<"$selected" || true)
+  # a hung test fails at the timeout instead of stopping the run
+  if [[ -n $fast ]]; then
+    (cd build-sanitize && ctest -j"$(nproc)" --timeout 1800 --output-on-failure -R "$(alternation <<<"$fast")") ||
+      status=$?
+  fi
+  if [[ -n $slow ]]; then
+    (cd build-sanitize && ASAN_OPTIONS="fast_unwind_on_malloc=0:$asan" ctest --timeout 1800 --output-on-failure \
+      -R "$(alternation <<<"$slow")") || status=$?
+  fi
 fi
 if compgen -G "$logs/*" >/dev/null; then
   echo "sanitizer reports:" >&2

@@ -21,6 +21,7 @@ add_executable(elevsim_controller_tests
   trip_profile_test.cc
   actuator_model_completion_test.cc
   lifted_realisation_test.cc
+  realisation_coordinates_test.cc
 )
 target_link_libraries(elevsim_controller_tests PRIVATE elevsim_controllers GTest::gtest_main)
 gtest_discover_tests(elevsim_controller_tests DISCOVERY_TIMEOUT 60)
@@ -58,6 +59,7 @@ add_executable(elevsim_engine_tests
   identify_time_base_test.cc
   ga_smc_cli_test.cc
   ga_skyhook_cli_test.cc
+  training_loop_engine_test.cc
   identification_experiment_test.cc
   design_basis_preparation_test.cc
   design_basis_cli_test.cc

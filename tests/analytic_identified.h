@@ -34,4 +34,25 @@ inline DiscreteStateSpace analytic_as_identified(const CarParameters& p, double 
   return ss;
 }
 
+// The continuous analytic car as a model that takes the rail as x_r alone sees
+// it: the state x_car - B_v x_r, so the rail's rate folds into the x_r columns
+// (B_x + A B_v); inputs u1..4, xr1..4; outputs the ones without feedthrough,
+// kDisplacementOutputs. What an identified model is compared with, entry by
+// entry, in the car's coordinates (controllers/realisation_coordinates.h).
+inline const std::vector<std::string> kDisplacementOutputs = {"x_c", "theta", "gap1", "gap2", "gap3", "gap4"};
+struct ContinuousCar {
+  Eigen::MatrixXd A, B, C;
+};
+inline ContinuousCar analytic_car_taking_x_r(const CarParameters& p) {
+  using O = Output;
+  const StateSpace c = make_state_space(p, {O::CarDisplacement, O::Tilt, O::Shoe1, O::Shoe2, O::Shoe3, O::Shoe4});
+  ContinuousCar car;
+  car.A = c.A;
+  car.B.resize(kStates, 8);
+  car.B << c.B_u, c.B_rail.leftCols(4) + c.A * c.B_rail.rightCols(4);
+  car.C = c.C;
+  for (int i = 0; i < 4; ++i) car.C.row(2 + i) -= c.C.row(0) + p.h[i] * c.C.row(1);  // gap_i = x_i - x_c - h_i theta
+  return car;
+}
+
 }  // namespace elevsim::test

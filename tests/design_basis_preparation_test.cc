@@ -26,19 +26,10 @@ PreparationOptions small_budget() {
   return prep;
 }
 
-// the training rail at the rollers, sampled at the control period as the
-// preparation's GA reads it: [x_r1..4 (m), v_r1..4 (m/s)] on the rail seed + 1000
+// the training rail at the rollers as the preparation's GA reads it: on the rail seed + 1000
 Eigen::MatrixXd training_record(const EngineModel& engine, RailOptions rail, double duration_s, double dt) {
   rail.seed += kTrainingSeedOffset;
-  const auto r = build_rail(rail, engine, duration_s);
-  const long n = std::lround(duration_s / dt);
-  Eigen::MatrixXd R(n, 8);
-  RailSample s;
-  for (long k = 0; k < n; ++k) {
-    r->at(k * dt, s);
-    for (int i = 0; i < 4; ++i) R(k, i) = s.x[i], R(k, 4 + i) = s.v[i];
-  }
-  return R;
+  return training_rail(rail, engine, duration_s, dt);
 }
 
 ControllerSetup on_basis(ControllerSetup s, DesignBasis b) {

@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <complex>
 #include <cstdio>
 #include <filesystem>
@@ -15,11 +16,15 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 
+#include "cases/controller_preparation.h"
 #include "common/input_error.h"
 #include "controllers/actuator_model_completion.h"
 #include "controllers/car_state_space.h"
 #include "controllers/lifted_identification.h"
 #include "controllers/modal_analysis.h"
+#include "controllers/model_resampling.h"
+#include "controllers/realisation_coordinates.h"
+#include "tests/analytic_identified.h"
 #include "tests/mujoco_fixture.h"
 
 namespace elevsim {
@@ -133,6 +138,83 @@ fs::path scratch(const std::string& name) {
   const fs::path p = fs::temp_directory_path() / ("elevsim_experiment_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(p);
   return p;
+}
+
+// IM-SMC's identification (the exact experiment with the gaps at 2 ms, as
+// cases/controller_preparation runs it) against the engine's own car, entry by
+// entry in the car's coordinates (controllers/realisation_coordinates.h)
+RealisationComparison im_smc_model_against_the_car(ExperimentOptions::InputMeans means) {
+  const EngineModel light = EngineModel::load("");
+  ExperimentOptions e = im_smc_identification_experiment();
+  e.input_means = means;
+  RailContext rc;
+  rc.duration_s = e.duration_s + 1;
+  rc.seed = e.seed;
+  const auto rail = make_rail("white", rc);
+  const ExperimentData d = run_identification_experiment(light, *rail, e);
+  const Realisation real = identify_realisation(d.F, d.Y, d.dt, d.input_names, {});
+  EXPECT_EQ(real.model.A.rows(), kStates);
+  EXPECT_EQ(d.input_names, (std::vector<std::string>{"u1", "u2", "u3", "u4", "xr1", "xr2", "xr3", "xr4"}));
+  const ContinuousModel cm = with_point_sampled_outputs(to_continuous(real.model), d.dt, 0.001);
+  const test::ContinuousCar car = test::analytic_car_taking_x_r(light.parameters());
+  Eigen::MatrixXd C(test::kDisplacementOutputs.size(), cm.Ac.rows());
+  for (size_t r = 0; r < test::kDisplacementOutputs.size(); ++r) {
+    const auto it = std::find(d.output_names.begin(), d.output_names.end(), test::kDisplacementOutputs[r]);
+    EXPECT_NE(it, d.output_names.end());
+    C.row(r) = cm.C.row(it - d.output_names.begin());
+  }
+  return compare_realisations(car.A, car.B, car.C, cm.Ac, cm.Bc, C, 2 * M_PI * 20);
+}
+
+ENGINE_TEST(IdentificationExperiment, IntervalMeansOfTheInputsGiveTheCarsForceAndRailColumns) {
+  // the dynamics and the outputs come right either way; the input columns need
+  // each sample's input to be its mean over the interval the model holds it:
+  // within 3 % (forces) and 2.5 % (rail) with interval means (measured 2.0 and
+  // 1.4 %), where the block means (each interval's own first samples, the
+  // default, as the outputs) leave the model half a record step ahead of its
+  // inputs: 4 % and 7 % (docs/identification.md, "Inputs")
+  const RealisationComparison iv = im_smc_model_against_the_car(ExperimentOptions::InputMeans::Interval);
+  EXPECT_LT(iv.observability_fit, 2e-3);
+  EXPECT_LT(iv.dynamics, 2e-3);
+  EXPECT_LT(iv.outputs, 5e-3);
+  EXPECT_LT(iv.input_columns.head(4).maxCoeff(), 0.03);   // the forces u1..u4
+  EXPECT_LT(iv.input_columns.tail(4).maxCoeff(), 0.025);  // the rail x_r1..x_r4, its rate folded in
+  const RealisationComparison bl = im_smc_model_against_the_car(ExperimentOptions::InputMeans::Block);
+  EXPECT_LT(bl.dynamics, 2e-3);
+  EXPECT_LT(bl.outputs, 5e-3);
+  EXPECT_GT(bl.input_columns.head(4).minCoeff(), 1.5 * iv.input_columns.head(4).maxCoeff());
+  EXPECT_GT(bl.input_columns.tail(4).minCoeff(), 3 * iv.input_columns.tail(4).maxCoeff());
+}
+
+ENGINE_TEST(IdentificationExperiment, InputMeansOfOneBlockAreTheRecordsTrapezoidOverItsInterval) {
+  // the experiment's inputs against the engine's 1 kHz record of the same run:
+  // block means of samples k r .. k r + r - 1, or the trapezoid over k r .. (k + 1) r
+  const EngineModel light = EngineModel::load("");
+  ExperimentOptions e;
+  e.duration_s = 1;
+  e.dt = 0.005;
+  RailContext rc;
+  rc.duration_s = 2;
+  const auto rail = make_rail("white", rc);
+  ExperimentOptions one = e;
+  one.dt = 0.001;  // the record itself (r = 1: block means are the samples)
+  const ExperimentData at_1ms = run_identification_experiment(light, *rail, one);
+  const ExperimentData block = run_identification_experiment(light, *rail, e);
+  e.input_means = ExperimentOptions::InputMeans::Interval;
+  const ExperimentData interval = run_identification_experiment(light, *rail, e);
+  ASSERT_EQ(block.F.rows(), 200);     // 1000 samples / 5
+  ASSERT_EQ(interval.F.rows(), 199);  // the last interval needs sample 1000
+  for (long k : {0L, 57L, 198L})
+    for (int j = 0; j < 8; ++j) {
+      double b = 0, t = 0;
+      for (int q = 0; q < 5; ++q) {
+        b += at_1ms.F(5 * k + q, j) / 5;
+        t += 0.5 * (at_1ms.F(5 * k + q, j) + at_1ms.F(5 * k + q + 1, j)) / 5;
+      }
+      EXPECT_NEAR(block.F(k, j), b, 1e-12 * (1 + std::abs(b)));
+      EXPECT_NEAR(interval.F(k, j), t, 1e-12 * (1 + std::abs(t)));
+    }
+  EXPECT_TRUE((block.Y.topRows(199).array() == interval.Y.array()).all());  // the outputs: block means either way
 }
 
 ENGINE_TEST(IdentificationExperiment, IdentifyNamesTheExperimentAndWritesAModelImSmcTakes) {
