@@ -13,11 +13,11 @@
 namespace elevsim {
 
 struct RealisationComparison {
-  Eigen::MatrixXd T;               // x_ref = T x_other
-  double observability_fit = 0;    // |O_ref T - O_other| / |O_other|: how well one T maps the two
-  double dynamics = 0;             // |T A T^-1 - A_ref| / |A_ref|
-  double outputs = 0;              // the worst row of C: |c T^-1 - c_ref| / |c_ref|
-  Eigen::VectorXd input_columns;   // per column of B: |T b - b_ref| / |b_ref|
+  Eigen::MatrixXd T;              // x_ref = T x_other
+  double observability_fit = 0;   // |O_ref T - O_other| / |O_other|: how well one T maps the two
+  double dynamics = 0;            // |T A T^-1 - A_ref| / |A_ref|
+  double outputs = 0;             // the worst row of C: |c T^-1 - c_ref| / |c_ref|
+  Eigen::VectorXd input_columns;  // per column of B: |T b - b_ref| / |b_ref|
 };
 
 // A_ref, B_ref, C_ref and A, B, C continuous (or discrete at one sample time),

@@ -20,7 +20,8 @@ struct Car {
 };
 
 Car table2_car() {
-  const StateSpace s = make_state_space(test::table2(), {O::CarDisplacement, O::Tilt, O::Shoe1, O::Shoe2, O::Shoe3, O::Shoe4});
+  const StateSpace s =
+      make_state_space(test::table2(), {O::CarDisplacement, O::Tilt, O::Shoe1, O::Shoe2, O::Shoe3, O::Shoe4});
   return {s.A, s.B_u, s.C};
 }
 

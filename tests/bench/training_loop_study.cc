@@ -13,18 +13,17 @@
 // error of its dynamics A, of its output rows C, of its force columns B_u and
 // of its rail columns B_x (against the analytic car's x_r input with its rate,
 // B_x + A B_v, the rail's effect on a model that takes x_r alone).
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <string>
 
-#include <Eigen/Dense>
-
 #include "cases/case_pipeline.h"
+#include "controllers/design_basis.h"
 #include "controllers/model_resampling.h"
 #include "controllers/realisation_coordinates.h"
-#include "controllers/design_basis.h"
 #include "controllers/training_loop.h"
 #include "tests/analytic_identified.h"
 
@@ -56,9 +55,10 @@ void print_in_car_coordinates(const elevsim::ContinuousModel& cm, const std::vec
   }
   try {
     const RealisationComparison c = compare_realisations(car.A, car.B, car.C, cm.Ac, cm.Bc, Ci, 2 * M_PI * 20);
-    std::printf("  identified model in the car's coordinates (relative error, worst row or column): A %.2g, C %.2g, "
-                "B_u %.2g, B_x %.2g\n",
-                c.dynamics, c.outputs, c.input_columns.head(4).maxCoeff(), c.input_columns.tail(4).maxCoeff());
+    std::printf(
+        "  identified model in the car's coordinates (relative error, worst row or column): A %.2g, C %.2g, "
+        "B_u %.2g, B_x %.2g\n",
+        c.dynamics, c.outputs, c.input_columns.head(4).maxCoeff(), c.input_columns.tail(4).maxCoeff());
   } catch (const std::invalid_argument& e) {
     std::printf("  the identified model has no common coordinates with the car: %s\n", e.what());
   }
