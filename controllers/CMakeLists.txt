@@ -31,6 +31,7 @@ add_library(elevsim_controllers STATIC
   ga_lqr_tuning.cc
   training_loop.cc
   realisation_coordinates.cc
+  transmission_zeros.cc
   ga_smc_tuning.cc
   ga_skyhook_tuning.cc
   riccati.cc

@@ -105,6 +105,7 @@ class ImSmcController final : public Controller {
   const Eigen::MatrixXd& Bu() const { return law_.Bu; }
   const Eigen::MatrixXd& Br() const { return law_.Br; }
   const Eigen::MatrixXd& sliding() const { return law_.Sigma; }  // s = Sigma z
+  const Eigen::MatrixXd& allocation() const { return T_; }       // u = T v
   // the law from a known state z (no observer): u = T (Gi s_des(Sigma z) - Kz z), unlimited
   Eigen::Vector4d law(const Eigen::VectorXd& z) const;
   const ImSmcOptions& options() const { return opt_; }

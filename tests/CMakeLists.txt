@@ -22,6 +22,7 @@ add_executable(elevsim_controller_tests
   actuator_model_completion_test.cc
   lifted_realisation_test.cc
   realisation_coordinates_test.cc
+  transmission_zeros_test.cc
 )
 target_link_libraries(elevsim_controller_tests PRIVATE elevsim_controllers GTest::gtest_main)
 gtest_discover_tests(elevsim_controller_tests DISCOVERY_TIMEOUT 60)

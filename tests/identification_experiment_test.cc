@@ -20,10 +20,12 @@
 #include "common/input_error.h"
 #include "controllers/actuator_model_completion.h"
 #include "controllers/car_state_space.h"
+#include "controllers/im_smc_controller.h"
 #include "controllers/lifted_identification.h"
 #include "controllers/modal_analysis.h"
 #include "controllers/model_resampling.h"
 #include "controllers/realisation_coordinates.h"
+#include "controllers/transmission_zeros.h"
 #include "tests/analytic_identified.h"
 #include "tests/mujoco_fixture.h"
 
@@ -142,8 +144,13 @@ fs::path scratch(const std::string& name) {
 
 // IM-SMC's identification (the exact experiment with the gaps at 2 ms, as
 // cases/controller_preparation runs it) against the engine's own car, entry by
-// entry in the car's coordinates (controllers/realisation_coordinates.h)
-RealisationComparison im_smc_model_against_the_car(ExperimentOptions::InputMeans means) {
+// entry in the car's coordinates (controllers/realisation_coordinates.h), and
+// the zeros of the channel IM-SMC inverts on it (controllers/transmission_zeros.h)
+struct AgainstTheCar {
+  RealisationComparison entries;
+  std::vector<ContinuousZero> sliding_zeros;  // from v = [F; M] to s, 1-40 Hz
+};
+AgainstTheCar im_smc_model_against_the_car(ExperimentOptions::InputMeans means) {
   const EngineModel light = EngineModel::load("");
   ExperimentOptions e = im_smc_identification_experiment();
   e.input_means = means;
@@ -163,27 +170,48 @@ RealisationComparison im_smc_model_against_the_car(ExperimentOptions::InputMeans
     EXPECT_NE(it, d.output_names.end());
     C.row(r) = cm.C.row(it - d.output_names.begin());
   }
-  return compare_realisations(car.A, car.B, car.C, cm.Ac, cm.Bc, C, 2 * M_PI * 20);
+  AgainstTheCar out;
+  out.entries = compare_realisations(car.A, car.B, car.C, cm.Ac, cm.Bc, C, 2 * M_PI * 20);
+  const ImSmcController law(real.model, d.output_names, light.parameters(), 1e-3, kDefaultActuatorLag_s, NoiseModel{});
+  for (const ContinuousZero& z : transmission_zeros(law.A(), law.Bu() * law.allocation(), law.sliding(), 1e-3))
+    if (z.frequency_hz > 1 && z.frequency_hz < 40) out.sliding_zeros.push_back(z);
+  return out;
 }
 
-ENGINE_TEST(IdentificationExperiment, IntervalMeansOfTheInputsGiveTheCarsForceAndRailColumns) {
+ENGINE_TEST(IdentificationExperiment, IntervalMeansOfTheInputsGiveTheCarsForceAndRailColumnsAndSlidingZeros) {
   // the dynamics and the outputs come right either way; the input columns need
   // each sample's input to be its mean over the interval the model holds it:
   // within 3 % (forces) and 2.5 % (rail) with interval means (measured 2.0 and
   // 1.4 %), where the block means (each interval's own first samples, the
   // default, as the outputs) leave the model half a record step ahead of its
-  // inputs: 4 % and 7 % (docs/identification.md, "Inputs")
-  const RealisationComparison iv = im_smc_model_against_the_car(ExperimentOptions::InputMeans::Interval);
-  EXPECT_LT(iv.observability_fit, 2e-3);
-  EXPECT_LT(iv.dynamics, 2e-3);
-  EXPECT_LT(iv.outputs, 5e-3);
-  EXPECT_LT(iv.input_columns.head(4).maxCoeff(), 0.03);   // the forces u1..u4
-  EXPECT_LT(iv.input_columns.tail(4).maxCoeff(), 0.025);  // the rail x_r1..x_r4, its rate folded in
-  const RealisationComparison bl = im_smc_model_against_the_car(ExperimentOptions::InputMeans::Block);
-  EXPECT_LT(bl.dynamics, 2e-3);
-  EXPECT_LT(bl.outputs, 5e-3);
-  EXPECT_GT(bl.input_columns.head(4).minCoeff(), 1.5 * iv.input_columns.head(4).maxCoeff());
-  EXPECT_GT(bl.input_columns.tail(4).minCoeff(), 3 * iv.input_columns.tail(4).maxCoeff());
+  // inputs: 4 % and 7 % (docs/identification.md, "The inputs' means")
+  const AgainstTheCar iv = im_smc_model_against_the_car(ExperimentOptions::InputMeans::Interval);
+  EXPECT_LT(iv.entries.observability_fit, 2e-3);
+  EXPECT_LT(iv.entries.dynamics, 2e-3);
+  EXPECT_LT(iv.entries.outputs, 5e-3);
+  EXPECT_LT(iv.entries.input_columns.head(4).maxCoeff(), 0.03);   // the forces u1..u4
+  EXPECT_LT(iv.entries.input_columns.tail(4).maxCoeff(), 0.025);  // the rail x_r1..x_r4, its rate folded in
+  const AgainstTheCar bl = im_smc_model_against_the_car(ExperimentOptions::InputMeans::Block);
+  EXPECT_LT(bl.entries.dynamics, 2e-3);
+  EXPECT_LT(bl.entries.outputs, 5e-3);
+  EXPECT_GT(bl.entries.input_columns.head(4).minCoeff(), 1.5 * iv.entries.input_columns.head(4).maxCoeff());
+  EXPECT_GT(bl.entries.input_columns.tail(4).minCoeff(), 3 * iv.entries.input_columns.tail(4).maxCoeff());
+  // IM-SMC's sliding channel: the car's zero pair at 11.4 Hz has damping 0.072
+  // and the roller modes' pair 0.241 (docs/control.md 5e); the block means put the
+  // first on the unit circle or outside it (measured -0.048..0.003 over eight
+  // identifications), the interval means inside (0.060..0.138)
+  const auto pair_damping = [](const std::vector<ContinuousZero>& zs, double lo_hz, double hi_hz) {
+    std::vector<double> d;
+    for (const ContinuousZero& z : zs)
+      if (z.frequency_hz > lo_hz && z.frequency_hz < hi_hz) d.push_back(z.damping);
+    return d;
+  };
+  const std::vector<double> bl11 = pair_damping(bl.sliding_zeros, 10, 13),
+                            iv11 = pair_damping(iv.sliding_zeros, 10, 13);
+  ASSERT_EQ(bl11.size(), 2u);
+  ASSERT_EQ(iv11.size(), 2u);
+  for (double d : bl11) EXPECT_LT(d, 0.02);
+  for (double d : iv11) EXPECT_GT(d, 0.03);
 }
 
 ENGINE_TEST(IdentificationExperiment, InputMeansOfOneBlockAreTheRecordsTrapezoidOverItsInterval) {

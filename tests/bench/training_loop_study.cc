@@ -9,7 +9,8 @@
 // INPUT_MEANS: the identification's inputs (identify --input-means), block by default
 // prints, per seed and law: the engine's RMS x_c'' (m/s^2) over 2-20 s of the
 // training rail (seed + 1000) and each loop's cost over the engine's; and per
-// seed, the identified model in the analytic car's coordinates: the relative
+// seed, the zeros of IM-SMC's sliding channel on its model and on the car, and
+// the identified model in the analytic car's coordinates: the relative
 // error of its dynamics A, of its output rows C, of its force columns B_u and
 // of its rail columns B_x (against the analytic car's x_r input with its rate,
 // B_x + A B_v, the rail's effect on a model that takes x_r alone).
@@ -22,9 +23,11 @@
 
 #include "cases/case_pipeline.h"
 #include "controllers/design_basis.h"
+#include "controllers/im_smc_controller.h"
 #include "controllers/model_resampling.h"
 #include "controllers/realisation_coordinates.h"
 #include "controllers/training_loop.h"
+#include "controllers/transmission_zeros.h"
 #include "tests/analytic_identified.h"
 
 namespace {
@@ -62,6 +65,29 @@ void print_in_car_coordinates(const elevsim::ContinuousModel& cm, const std::vec
   } catch (const std::invalid_argument& e) {
     std::printf("  the identified model has no common coordinates with the car: %s\n", e.what());
   }
+}
+
+// the zeros of the channel IM-SMC's equivalent control inverts, from its
+// virtual force and moment v = [F; M] to its sliding function s (Eqs. 17-19),
+// on its own model and on the analytic car with the same sliding function;
+// the pair near 11 Hz is the one that decides the loop's IM-SMC
+void print_sliding_zeros(const elevsim::ControllerSetup& s, const elevsim::CarParameters& p) {
+  using namespace elevsim;
+  const double dt = s.control_period_s;
+  const ImSmcController law(*s.identified, s.identified_outputs, p, dt, s.actuator_lag_s, s.noise, s.smc);
+  const DesignModel car = analytic_design_model(p, dt, s.actuator_lag_s);
+  // s = [x_c' + lambda_x x_c; rho (theta' + lambda_theta theta)] on the car's performance rows
+  Eigen::MatrixXd sigma(2, car.states());
+  sigma.row(0) = car.Cp.row(1) + s.smc.lambda_x * car.Cp.row(2);
+  sigma.row(1) = s.smc.rho_m * (car.Cp.row(4) + s.smc.lambda_theta * car.Cp.row(5));
+  const auto print = [](const char* what, const std::vector<ContinuousZero>& zeros) {
+    std::printf("  zeros from v to s, %s (Hz/damping, 1-40 Hz):", what);
+    for (const ContinuousZero& z : zeros)
+      if (z.frequency_hz > 1 && z.frequency_hz < 40) std::printf(" %.2f/%.3f", z.frequency_hz, z.damping);
+    std::printf("\n");
+  };
+  print("im-smc's model", transmission_zeros(law.A(), law.Bu() * law.allocation(), law.sliding(), dt));
+  print("the analytic car", transmission_zeros(car.A, car.Bu * law.allocation(), sigma, dt));
 }
 
 }  // namespace
@@ -105,6 +131,7 @@ int main(int argc, char** argv) {
       ContinuousModel cm = to_continuous(*s.identified);
       if (s.smc.block_mean_outputs) cm = with_point_sampled_outputs(cm, s.identified->dt, s.smc.block_mean_subsample_s);
       print_in_car_coordinates(cm, s.identified_outputs, p);
+      print_sliding_zeros(s, p);
       for (const std::string name : {"passive", "lqg", "im-smc"}) {
         const PreparedController prepared = shared.prepare(name, engine, c.control, c.rail, c.preparation);
         const auto law = make_controller(name, p, prepared.setup);
