@@ -180,6 +180,24 @@ TEST(IdentifyTimeBase, TwoKilohertzRecordAtFiveMillisecondsGivesTheAnalyticModes
   EXPECT_DOUBLE_EQ(model["block_mean_subsample_s"].get<double>(), 0.0005);
 }
 
+TEST(IdentifyTimeBase, IntervalMeansOfARecordsInputsDropItsLastSampleAndKeepTheModes) {
+  // the same record with --input-means interval: each input sample is the
+  // trapezoid over its 5 ms interval, which needs the next interval's first
+  // record sample, so the last interval goes (9999 samples); the record's inputs
+  // are held 20 ms, so the car's modes come out as with block means
+  const fs::path out = scratch("interval_modes");
+  const Result r = run("identify --data " + two_kilohertz_record().string() + " --time t --dt 0.005" + kColumns +
+                       " --input-means interval --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto j = nlohmann::json::parse(std::ifstream(out / "identification.json"));
+  EXPECT_EQ(j["experiment"]["input_means"], "interval");
+  EXPECT_EQ(j["samples"], std::lround(9999 * 0.7));
+  const std::vector<Mode> analytic = continuous_modes(make_state_space(heavy_car()).A);
+  ASSERT_GE(j["modes"].size(), 2u);
+  for (int i = 0; i < 2; ++i)
+    EXPECT_NEAR(j["modes"][i]["frequency_hz"].get<double>() / analytic[i].frequency_hz, 1.0, 0.01) << "mode " << i;
+}
+
 void expect_refused(const std::string& args, const std::string& fragment, const fs::path& out) {
   const Result r = run(args + " --out " + out.string());
   EXPECT_EQ(r.status, 2) << args << "\n" << r.output;
