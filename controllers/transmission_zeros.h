@@ -4,10 +4,11 @@
 // function is from its virtual force and moment): the nonzero eigenvalues of
 //   (I - B (C B)^-1 C) A,
 // the dynamics left when the input holds s at zero (the zero dynamics). A law
-// that inverts the model to drive s, as IM-SMC's equivalent control does
-// (Eq. 19), leaves the closed loop with these poles, so a zero pair the model
-// puts on the wrong side of the unit circle is an oscillation the model's
-// closed loop has and the car's may not (docs/control.md 5e).
+// that inverts the model to drive s leaves the closed loop with these poles
+// (IM-SMC's equivalent control, Eq. 19, a regularised two-step inversion, with
+// poles near them), so a zero pair the model puts on the wrong side of the unit
+// circle is an oscillation the model's closed loop has and the car's may not
+// (docs/control.md 5e).
 
 #include <Eigen/Dense>
 #include <vector>
