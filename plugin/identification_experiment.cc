@@ -128,7 +128,9 @@ ExperimentData run_identification_experiment(const EngineModel& engine, const Ra
       for (size_t k = 0; k < ts.rows(); ++k) M(k, j) = (*cols[j])[k];
     return M;
   };
-  // the first N blocks' means, summed in sample order
+  // the first N blocks' means, summed in sample order (analysis/decimation's
+  // block_means sums in Eigen's order, which differs in the last bits for r >= 3:
+  // this keeps every block-mean identification as it was)
   const auto block_means_of = [&](const Eigen::MatrixXd& M, long N) {
     Eigen::MatrixXd B(N, M.cols());
     for (long k = 0; k < N; ++k)

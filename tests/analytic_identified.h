@@ -4,12 +4,17 @@
 // x_r: c2 v_r is folded into a ZOH of x_r alone, which is what an identified model
 // sees), outputs kOutputs, point samples.
 
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "controllers/car_state_space.h"
 #include "controllers/discretization.h"
 #include "controllers/hankel_toeplitz_model.h"
+#include "controllers/model_resampling.h"
+#include "controllers/realisation_coordinates.h"
 
 namespace elevsim::test {
 
@@ -53,6 +58,24 @@ inline ContinuousCar analytic_car_taking_x_r(const CarParameters& p) {
   car.C = c.C;
   for (int i = 0; i < 4; ++i) car.C.row(2 + i) -= c.C.row(0) + p.h[i] * c.C.row(1);  // gap_i = x_i - x_c - h_i theta
   return car;
+}
+
+// an identified continuous model (inputs u1..4, xr1..4; outputs named by
+// `outputs`, among them kDisplacementOutputs) against analytic_car_taking_x_r(p),
+// entry by entry in the car's coordinates; throws std::invalid_argument naming
+// a missing output, or compare_realisations' own
+inline RealisationComparison compare_with_analytic_car(const ContinuousModel& cm,
+                                                       const std::vector<std::string>& outputs,
+                                                       const CarParameters& p) {
+  const ContinuousCar car = analytic_car_taking_x_r(p);
+  Eigen::MatrixXd C(kDisplacementOutputs.size(), cm.Ac.rows());
+  for (size_t r = 0; r < kDisplacementOutputs.size(); ++r) {
+    const auto it = std::find(outputs.begin(), outputs.end(), kDisplacementOutputs[r]);
+    if (it == outputs.end())
+      throw std::invalid_argument("the identified model has no output " + kDisplacementOutputs[r]);
+    C.row(r) = cm.C.row(it - outputs.begin());
+  }
+  return compare_realisations(car.A, car.B, car.C, cm.Ac, cm.Bc, C, 2 * M_PI * 20);
 }
 
 }  // namespace elevsim::test

@@ -8,7 +8,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <complex>
 #include <cstdio>
 #include <filesystem>
@@ -163,15 +162,8 @@ AgainstTheCar im_smc_model_against_the_car(ExperimentOptions::InputMeans means) 
   EXPECT_EQ(real.model.A.rows(), kStates);
   EXPECT_EQ(d.input_names, (std::vector<std::string>{"u1", "u2", "u3", "u4", "xr1", "xr2", "xr3", "xr4"}));
   const ContinuousModel cm = with_point_sampled_outputs(to_continuous(real.model), d.dt, 0.001);
-  const test::ContinuousCar car = test::analytic_car_taking_x_r(light.parameters());
-  Eigen::MatrixXd C(test::kDisplacementOutputs.size(), cm.Ac.rows());
-  for (size_t r = 0; r < test::kDisplacementOutputs.size(); ++r) {
-    const auto it = std::find(d.output_names.begin(), d.output_names.end(), test::kDisplacementOutputs[r]);
-    EXPECT_NE(it, d.output_names.end());
-    C.row(r) = cm.C.row(it - d.output_names.begin());
-  }
   AgainstTheCar out;
-  out.entries = compare_realisations(car.A, car.B, car.C, cm.Ac, cm.Bc, C, 2 * M_PI * 20);
+  out.entries = test::compare_with_analytic_car(cm, d.output_names, light.parameters());
   const ImSmcController law(real.model, d.output_names, light.parameters(), 1e-3, kDefaultActuatorLag_s, NoiseModel{});
   for (const ContinuousZero& z : transmission_zeros(law.A(), law.Bu() * law.allocation(), law.sliding(), 1e-3))
     if (z.frequency_hz > 1 && z.frequency_hz < 40) out.sliding_zeros.push_back(z);

@@ -15,7 +15,6 @@
 // of its rail columns B_x (against the analytic car's x_r input with its rate,
 // B_x + A B_v, the rail's effect on a model that takes x_r alone).
 #include <Eigen/Dense>
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -44,26 +43,14 @@ int usage(const std::string& why) {
 // feedthrough both have: x_c, theta, gap_i = x_i - x_c - h_i theta
 void print_in_car_coordinates(const elevsim::ContinuousModel& cm, const std::vector<std::string>& outputs,
                               const elevsim::CarParameters& p) {
-  using namespace elevsim;
-  const test::ContinuousCar car = test::analytic_car_taking_x_r(p);
-  const std::vector<std::string>& names = test::kDisplacementOutputs;
-  Eigen::MatrixXd Ci(names.size(), cm.Ac.rows());
-  for (size_t r = 0; r < names.size(); ++r) {
-    const auto it = std::find(outputs.begin(), outputs.end(), names[r]);
-    if (it == outputs.end()) {
-      std::printf("  the identified model has no output %s: no common coordinates\n", names[r].c_str());
-      return;
-    }
-    Ci.row(r) = cm.C.row(it - outputs.begin());
-  }
   try {
-    const RealisationComparison c = compare_realisations(car.A, car.B, car.C, cm.Ac, cm.Bc, Ci, 2 * M_PI * 20);
+    const elevsim::RealisationComparison c = elevsim::test::compare_with_analytic_car(cm, outputs, p);
     std::printf(
         "  identified model in the car's coordinates (relative error, worst row or column): A %.2g, C %.2g, "
         "B_u %.2g, B_x %.2g\n",
         c.dynamics, c.outputs, c.input_columns.head(4).maxCoeff(), c.input_columns.tail(4).maxCoeff());
   } catch (const std::invalid_argument& e) {
-    std::printf("  the identified model has no common coordinates with the car: %s\n", e.what());
+    std::printf("  no common coordinates with the car: %s\n", e.what());
   }
 }
 
