@@ -283,6 +283,19 @@ ENGINE_TEST(IdentificationExperiment, BadExperimentFlagsAreRefused) {
   refused("run --controller passive --smc-model eq15 --duration 3 --warmup 1",
           "--smc-model is for lqg, ga-lqr, im-smc");
   refused("run --controller im-smc --smc-model lqr --duration 3 --warmup 1", "--smc-model");
+  refused("identify --input-means mean", "--input-means: mean not in {block,interval}");
+}
+
+ENGINE_TEST(IdentificationExperiment, InputMeansAreNamedBlockOrIntervalAndAnythingElseIsRefusedNamingTheField) {
+  for (const auto m : {ExperimentOptions::InputMeans::Block, ExperimentOptions::InputMeans::Interval})
+    EXPECT_EQ(parse_input_means(input_means_name(m)), m);
+  try {
+    parse_input_means("mean");
+    FAIL() << "accepted input means 'mean'";
+  } catch (const InputError& e) {
+    // the field, read as --input-means by the command layer (apps/flag_names)
+    EXPECT_EQ(e.field_text(), "{input_means}: 'mean' is not block or interval");
+  }
 }
 
 ENGINE_TEST(IdentificationExperiment, SweepFilesSweepTheExperimentForImSmcAlone) {
