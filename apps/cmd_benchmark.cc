@@ -117,6 +117,59 @@ struct PreparedLoad {
   std::vector<Plant> plants;  // by draw
 };
 
+// one load's controllers, prepared on the preparation rail (the GA on
+// `ga_threads` threads) and checked
+void prepare_controllers(const BenchmarkArgs& a, const std::vector<std::string>& names, const RailOptions& prep_rail,
+                         int ga_threads, PreparedLoad& p) {
+  SharedPreparation shared;     // im-smc and im-smc-map share one identification
+  PreparationOptions defaults;  // tuned and identified on the preparation seed, no files but --skyhook-gains
+  defaults.skyhook_gains_file = a.skyhook_gains;
+  defaults.ga.threads = ga_threads;
+  for (const auto& name : names) {
+    p.prepared[name] = shared.prepare(name, *p.engine, a.control, prep_rail, defaults, progress_bars());
+    build_controller(name, *p.engine, p.prepared[name].setup, defaults);  // a bad setup fails here, once
+  }
+}
+
+// one load's plants: the nominal one (draw 0) and the perturbed ones, each on a model of its own
+void make_plants(const std::string& load, const BenchmarkArgs& a, const MismatchSpec& spec, PreparedLoad& p) {
+  for (int draw = 0; draw <= a.draws; ++draw) {
+    Plant plant;
+    plant.perturbation = draw_perturbation(spec, draw, load);
+    if (draw > 0) plant.engine = std::make_unique<EngineModel>(perturbed_engine(*p.engine, plant.perturbation));
+    plant.actuator_lag_s = a.control.actuator_lag_s * plant.perturbation.factor[kPlantLag];
+    plant.json = plant_json(plant.engine ? *plant.engine : *p.engine, plant.actuator_lag_s);
+    plant.factors = plant_factors_json(plant.perturbation);
+    p.plants.push_back(std::move(plant));
+  }
+}
+
+// the loads' controllers at once, the jobs shared between them: each load's
+// preparation is deterministic on its own, so the order they finish in changes
+// nothing; the first load's error is thrown first, as when they ran in turn
+void prepare_loads(const std::vector<std::string>& order, const BenchmarkArgs& a, const std::vector<std::string>& names,
+                   const RailOptions& prep_rail, std::map<std::string, PreparedLoad>& loads) {
+  const int concurrent = std::min<int>(a.jobs, static_cast<int>(order.size()));
+  const int ga_threads = std::max(1, a.jobs / concurrent);
+  std::vector<std::exception_ptr> errors(order.size());
+  auto prepare = [&](size_t k) {
+    try {
+      prepare_controllers(a, names, prep_rail, ga_threads, loads.at(order[k]));
+    } catch (...) {
+      errors[k] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> others;
+  if (concurrent > 1)
+    for (size_t k = 1; k < order.size(); ++k) others.emplace_back(prepare, k);
+  prepare(0);
+  for (auto& t : others) t.join();
+  if (concurrent == 1)
+    for (size_t k = 1; k < order.size() && !errors[0]; ++k) prepare(k);
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
 // the controller designed on the nominal car, run on the case's plant; a
 // perturbed run the engine stops is recorded as unstable
 BenchmarkCase run_benchmark_case(const BenchmarkCase& c, const PreparedLoad& load, const BenchmarkArgs& a) {
@@ -222,33 +275,21 @@ int run(const BenchmarkArgs& a) {
                    {"im_smc_identification_seed", a.preparation_seed + kIdentificationSeedOffset},
                    {"loads", nlohmann::json::object()}};
   std::map<std::string, PreparedLoad> loads;
-  for (const auto& load : r.loads) {
+  for (const auto& load : r.loads) {  // the models one at a time (MuJoCo's XML compiler has one global model)
     CarOptions car = a.car;
     car.load.load = load;
-    PreparedLoad& p = loads[load];
-    p.engine = std::make_unique<EngineModel>(load_engine(car));
-    r.settings["control"] = control_settings_json(a.control, *p.engine);
+    loads[load].engine = std::make_unique<EngineModel>(load_engine(car));
     std::printf("elevsim benchmark: preparing the %s car (m_c %.0f kg) on seed %lu\n", load.c_str(),
-                p.engine->parameters().m_c, (unsigned long)a.preparation_seed);
-    std::fflush(stdout);
-    SharedPreparation shared;     // im-smc and im-smc-map share one identification
-    PreparationOptions defaults;  // tuned and identified on the preparation seed, no files but --skyhook-gains
-    defaults.skyhook_gains_file = a.skyhook_gains;
-    for (const auto& name : names) {
-      p.prepared[name] = shared.prepare(name, *p.engine, a.control, prep_rail, defaults, progress_bars());
-      build_controller(name, *p.engine, p.prepared[name].setup, defaults);  // a bad setup fails here, once
-      if (!p.prepared[name].report.empty()) r.preparation["loads"][load][name] = p.prepared[name].report;
-    }
-    // the plants: the nominal one (draw 0) and the perturbed ones, each on a model of its own
-    for (int draw = 0; draw <= a.draws; ++draw) {
-      Plant plant;
-      plant.perturbation = draw_perturbation(spec, draw, load);
-      if (draw > 0) plant.engine = std::make_unique<EngineModel>(perturbed_engine(*p.engine, plant.perturbation));
-      plant.actuator_lag_s = a.control.actuator_lag_s * plant.perturbation.factor[kPlantLag];
-      plant.json = plant_json(plant.engine ? *plant.engine : *p.engine, plant.actuator_lag_s);
-      plant.factors = plant_factors_json(plant.perturbation);
-      p.plants.push_back(std::move(plant));
-    }
+                loads[load].engine->parameters().m_c, (unsigned long)a.preparation_seed);
+  }
+  std::fflush(stdout);
+  prepare_loads(r.loads, a, names, prep_rail, loads);
+  for (const auto& load : r.loads) {
+    PreparedLoad& p = loads.at(load);
+    r.settings["control"] = control_settings_json(a.control, *p.engine);
+    for (const auto& name : names)
+      if (!p.prepared.at(name).report.empty()) r.preparation["loads"][load][name] = p.prepared.at(name).report;
+    make_plants(load, a, spec, p);
   }
   r.settings["rail"] = a.rail.spec;
   if (a.rail.trip)

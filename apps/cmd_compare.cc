@@ -4,8 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <iostream>
+#include <memory>
 #include <sstream>
+#include <thread>
 
 #include "analysis/atomic_output.h"
 #include "analysis/gnuplot.h"
@@ -110,6 +113,62 @@ void plot_indicators(const std::string& load, const std::vector<ComparedCase>& c
   }
 }
 
+// one load's car and its cases, run
+struct LoadCars {
+  std::string load;
+  std::unique_ptr<EngineModel> engine;
+  std::vector<ComparedCase> cases;
+  nlohmann::json preparation;  // by controller; null: nothing prepared
+};
+
+// every controller on one load's car, in turn (im-smc and im-smc-map share one identification)
+void run_load(const CompareArgs& a, const std::vector<std::string>& names, int ga_threads, LoadCars& car) {
+  CaseDescription d = a.description;
+  d.car.load.load = car.load;
+  d.preparation.ga.threads = ga_threads;  // the tunings' results do not depend on it
+  SharedPreparation shared;
+  for (const auto& name : names) {
+    d.controller = name;
+    const CaseResult r = run_case(*car.engine, d, progress_bar_hooks(car.load + " car, " + name), &shared);
+    ComparedCase c{name, r.timeseries, {}};
+    const nlohmann::json& m = r.indicators;
+    c.row = {
+        {"load", car.load}, {"controller", name}, {"sensors", r.sensors_used}, {"reference_only", r.reference_only}};
+    for (const char* k : kIndicators) c.row[k] = m[k];
+    c.row["floor_acceleration"] = m["floor_acceleration"];
+    c.row["ride_quality"] = m["ride_quality"];
+    c.row.update(r.actuator);
+    if (!r.prepared.report.empty()) car.preparation[name] = r.prepared.report;
+    car.cases.push_back(std::move(c));
+  }
+}
+
+// the loads at once, the machine's threads shared between them; each load's
+// cases are deterministic on their own, and the first load's error is thrown
+// first, as when they ran in turn
+void run_loads(const CompareArgs& a, const std::vector<std::string>& names, std::vector<LoadCars>& cars) {
+  const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const bool together = threads > 1 && cars.size() > 1;
+  const int ga_threads = together ? std::max(1, threads / static_cast<int>(cars.size())) : threads;
+  std::vector<std::exception_ptr> errors(cars.size());
+  auto one = [&](size_t k) {
+    try {
+      run_load(a, names, ga_threads, cars[k]);
+    } catch (...) {
+      errors[k] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> others;
+  if (together)
+    for (size_t k = 1; k < cars.size(); ++k) others.emplace_back(one, k);
+  one(0);
+  for (auto& t : others) t.join();
+  if (!together)
+    for (size_t k = 1; k < cars.size() && !errors[0]; ++k) one(k);
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
 int run(const CompareArgs& a) {
   const CaseDescription& base = a.description;  // what every case shares
   std::vector<std::string> loads;
@@ -141,30 +200,24 @@ int run(const CompareArgs& a) {
   mo.warmup_s = base.warmup_s;
 
   nlohmann::json rows = nlohmann::json::array(), reduction, preparation, control_settings;
-  bool warned = false;
-  for (const auto& load : loads) {
+  std::vector<LoadCars> cars;
+  for (const auto& load : loads) {  // the models one at a time (MuJoCo's XML compiler has one global model)
     CaseDescription d = a.description;
     d.car.load.load = load;
-    const EngineModel engine = load_engine(d.car);
-    control_settings = control_settings_json(d.control, engine);  // the same rating at every load
-    std::printf("elevsim compare: %s car (m_c %.0f kg), rail %s, seed %lu\n", load.c_str(), engine.parameters().m_c,
-                describe_case_rail(engine, d).c_str(), (unsigned long)base.rail.seed);
-    std::vector<ComparedCase> cases;
-    SharedPreparation shared;  // im-smc and im-smc-map share one identification
-    for (const auto& name : names) {
-      d.controller = name;
-      const CaseResult r = run_case(engine, d, progress_bar_hooks(load + " car, " + name), &shared);
-      ComparedCase c{name, r.timeseries, {}};
-      const nlohmann::json& m = r.indicators;
-      c.row = {{"load", load}, {"controller", name}, {"sensors", r.sensors_used}, {"reference_only", r.reference_only}};
-      for (const char* k : kIndicators) c.row[k] = m[k];
-      c.row["floor_acceleration"] = m["floor_acceleration"];
-      c.row["ride_quality"] = m["ride_quality"];
-      c.row.update(r.actuator);
-      if (!r.prepared.report.empty()) preparation[load][name] = r.prepared.report;
-      rows.push_back(c.row);
-      cases.push_back(std::move(c));
-    }
+    cars.push_back({load, std::make_unique<EngineModel>(load_engine(d.car)), {}, nlohmann::json()});
+    control_settings = control_settings_json(d.control, *cars.back().engine);  // the same rating at every load
+    std::printf("elevsim compare: %s car (m_c %.0f kg), rail %s, seed %lu\n", load.c_str(),
+                cars.back().engine->parameters().m_c, describe_case_rail(*cars.back().engine, d).c_str(),
+                (unsigned long)base.rail.seed);
+  }
+  std::fflush(stdout);
+  run_loads(a, names, cars);
+  bool warned = false;
+  for (LoadCars& car : cars) {
+    const std::string& load = car.load;
+    std::vector<ComparedCase>& cases = car.cases;
+    for (const auto& c : cases) rows.push_back(c.row);
+    if (!car.preparation.is_null()) preparation[load] = car.preparation;
     const nlohmann::json& passive = cases.front().row;
     for (const auto& c : cases) {
       if (controller_entry(c.controller).baseline) continue;

@@ -4,13 +4,22 @@
 
 #include <cstdio>
 #include <memory>
+#include <mutex>
 
 namespace elevsim {
+
+namespace {
+std::mutex& terminal() {  // bars of preparations that run at once take turns on the line
+  static std::mutex m;
+  return m;
+}
+}  // namespace
 
 ProgressBar::ProgressBar(std::string label)
     : label_(std::move(label)), start_(std::chrono::steady_clock::now()), tty_(::isatty(2)) {}
 
 ProgressBar::~ProgressBar() {
+  std::lock_guard lock(terminal());
   if (shown_) std::fprintf(stderr, "\n");
 }
 
@@ -19,6 +28,7 @@ void ProgressBar::update(double f) {
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   if (elapsed < 1.0 && !shown_) return;
   shown_ = true;
+  std::lock_guard lock(terminal());
   const int width = 30, fill = static_cast<int>(f * width + 0.5);
   const double eta = f > 0 ? elapsed * (1 - f) / f : 0;
   std::fprintf(stderr, "\r%-28s [%.*s%*s] %3.0f%%  %5.1f s left ", label_.c_str(), fill,

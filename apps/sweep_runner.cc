@@ -33,7 +33,7 @@ SweepModels load_sweep_models(const SweepSpec& spec) {
 }
 
 std::string sweep_row(const SweepCase& c, const SweepSpec& spec, const EngineModel& engine,
-                      const std::filesystem::path& keep_dir) {
+                      const std::filesystem::path& keep_dir, int jobs) {
   std::vector<std::string> out;
   try {
     CaseDescription d;
@@ -50,6 +50,7 @@ std::string sweep_row(const SweepCase& c, const SweepSpec& spec, const EngineMod
     d.duration_s = c.duration_s;
     d.warmup_s = spec.warmup_s;
     if (c.trip) set_trip(d, *c.trip);
+    if (jobs > 1) d.preparation.ga.threads = 1;  // the cases fill the cores
     const CaseResult r =
         run_case(engine, d, progress_bar_hooks());  // the preparation's bars; the simulations unreported
     const nlohmann::json &m = r.indicators, &act = r.actuator;
@@ -93,7 +94,7 @@ void run_sweep_cases(const std::vector<const SweepCase*>& todo, const SweepSpec&
   auto worker = [&] {
     for (size_t i = next++; i < todo.size(); i = next++) {
       const SweepCase& c = *todo[i];
-      const std::string row = sweep_row(c, spec, models.of(c), keep_dir);
+      const std::string row = sweep_row(c, spec, models.of(c), keep_dir, jobs);
       std::lock_guard lock(mutex);
       if (journal) {
         *journal << c.id << '\t' << row << '\n';

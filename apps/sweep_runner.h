@@ -24,9 +24,10 @@ struct SweepModels {
 SweepModels load_sweep_models(const SweepSpec& spec);
 
 // one case of the grid as its results row (a failed case: its error); with
-// keep_dir, its timeseries.csv and metrics.json in keep_dir/<id>/
+// keep_dir, its timeseries.csv and metrics.json in keep_dir/<id>/; `jobs`: the
+// cases running at once (more than one: each GA tuning on one thread)
 std::string sweep_row(const SweepCase& c, const SweepSpec& spec, const EngineModel& engine,
-                      const std::filesystem::path& keep_dir);
+                      const std::filesystem::path& keep_dir, int jobs = 1);
 
 // the cases `todo` on `jobs` threads: each row into `done` and, when journal is
 // not null, as "id<TAB>row" into it; a progress bar counts the cases and failures

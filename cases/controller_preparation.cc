@@ -1,7 +1,9 @@
 #include "cases/controller_preparation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <thread>
 
 #include "cases/controller_files.h"
 #include "common/input_error.h"
@@ -14,6 +16,12 @@
 #include "controllers/lifted_realisation.h"
 
 namespace elevsim {
+
+GaOptions training_ga_defaults() {
+  GaOptions g;
+  g.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return g;
+}
 
 void PreparationOptions::validate() const {
   ga.validate();

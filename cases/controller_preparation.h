@@ -37,14 +37,18 @@ constexpr uint64_t kIdentificationSeedOffset = 2000;  // IM-SMC's identification
 // in, docs/control.md); its seed comes from the rail's
 ExperimentOptions im_smc_identification_experiment();
 
+// the GA's budget (GaOptions' defaults) on the machine's hardware threads: a
+// tuning's result does not depend on its threads
+GaOptions training_ga_defaults();
+
 struct PreparationOptions {
   std::string identified_file;      // an identified_model.json for IM-SMC, and lqg, ga-lqr on the identified basis
                                     // (empty: identify the car first)
   std::string weights_file;         // a ga_lqr_weights.json for GA-LQR (empty: tune them first)
   std::string smc_parameters_file;  // a ga_smc_parameters.json for GA-SMC (empty: tune them first)
   std::string skyhook_gains_file;   // a ga_skyhook_gains.json for ga-skyhook (empty: tune them first)
-  GaOptions ga;                     // its seed is the rail's
-  double training_duration_s = 20;  // GA training record (s)
+  GaOptions ga = training_ga_defaults();  // its seed is the rail's
+  double training_duration_s = 20;        // GA training record (s)
   ExperimentOptions identification = im_smc_identification_experiment();
 
   // throws an InputError naming the field, its value and its unit: ga's

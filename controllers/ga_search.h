@@ -21,10 +21,14 @@ struct GaOptions {
   double log10_r_min = -5, log10_r_max = 1;  // GA-LQR: bounds of the force weight
   double warmup_s = 2;                       // start of the training record left out of the cost (s)
   std::function<void(double)> progress;      // 0..1, per generation
+  // threads the cost is evaluated on, a generation at a time; the result does
+  // not depend on it (the cost must be safe to call from several threads)
+  int threads = 1;
 
   // throws an InputError (common/input_error.h) naming the field, its value and
   // its range: {population} at least 2, {generations} non-negative, each log10
-  // box finite with min <= max (warmup_s: any; <= 0 leaves nothing out)
+  // box finite with min <= max, {threads} at least 1 (warmup_s: any; <= 0
+  // leaves nothing out)
   void validate() const;
 };
 
@@ -36,7 +40,11 @@ struct GaSearchResult {
 };
 
 // minimises cost over lo <= x <= hi from x0 (inside the box); a non-finite
-// cost counts as 1e6; opt.validate()s
+// cost counts as 1e6; opt.validate()s. With opt.threads > 1 each generation's
+// points are found first by a dry run of the generation on a copy of the
+// algorithm (sga draws them before it evaluates any), evaluated on the
+// threads, and handed to the real generation: the same points, costs and
+// random draws as on one thread, byte for byte
 GaSearchResult ga_search(const std::function<double(const std::vector<double>&)>& cost, const std::vector<double>& lo,
                          const std::vector<double>& hi, const std::vector<double>& x0, const GaOptions& opt,
                          const std::string& problem_name);

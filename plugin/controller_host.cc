@@ -105,7 +105,7 @@ ControllerHost::ControllerHost(const EngineModel& engine, mjData* d, Controller*
   delayed_.resize(static_cast<size_t>(std::lround(ticks)) + 1);
   if (!(opt.actuator_lag_s >= 0)) throw InputError::about_fields("{actuator_lag_s} must be non-negative (s)");
   lag_a_ = opt.actuator_lag_s > 0 ? std::exp(-h / opt.actuator_lag_s) : 0.0;
-  probe_ = engine.make_data();
+  warmstart_.resize(static_cast<size_t>(engine.model()->nv));
   if (controller_) controller_->reset();
   install_callback_once();
   std::unique_lock lock(registry_mutex());
@@ -224,22 +224,29 @@ Measurement ControllerHost::measure(const mjData* d) {
 // and velocity sensors are current: a controller reading them would see its
 // accelerometers one physics step late, a delay that grows with the timestep
 // (scripts/bench-timestep.sh: LQG's acceleration RMS was 18 % off at 0.5 ms against 50 us).
-// The sample at the tick is taken on a probe instead: the state at tau, the
-// rail at tau and the actuators' force acting at tau (the lag's state at the
-// step start, or the command held so far when there is no lag), one forward
-// pass.
-const mjData* ControllerHost::sample_sensors(const mjModel* m, const mjData* d) {
-  mjData* p = probe_.get();
-  p->time = d->time;
-  mju_copy(p->qpos, d->qpos, m->nq);
-  mju_copy(p->qvel, d->qvel, m->nv);
-  if (m->na) mju_copy(p->act, d->act, m->na);
-  mju_copy(p->qacc_warmstart, d->qacc_warmstart, m->nv);
-  mju_copy(p->ctrl, d->ctrl, m->nu);  // the rail actuators at tau (set above)
+// The sample at the tick is therefore taken on d itself, with only the stages
+// the callback comes before: the position and velocity sensors (current at a
+// step start, recomputed for a caller that skipped them), then actuation,
+// acceleration, constraint and the acceleration sensors with the actuators'
+// force acting at tau (the lag's state at the step start, or the command held
+// so far when there is no lag) and the rail at tau (set above). MuJoCo redoes
+// those stages with the new command once the callback returns, so they leave
+// nothing behind; the position and velocity stages are not repeated (a whole
+// forward pass on a copy cost a third of the engine's step).
+const mjData* ControllerHost::sample_sensors(const mjModel* m, mjData* d) {
   const EngineIndices& x = engine_.idx();
-  for (int i = 0; i < 4; ++i) p->ctrl[x.act_guide[i]] = lag_a_ > 0 ? lag_state_[i] : command_[i];
-  mj_forward(m, p);  // the callback returns at once: probe_ is not bound
-  return p;
+  for (int i = 0; i < 4; ++i) d->ctrl[x.act_guide[i]] = lag_a_ > 0 ? lag_state_[i] : command_[i];
+  // the constraint solver starts from, and leaves its result in, the warm start:
+  // the step's own solve must start where it would have
+  mju_copy(warmstart_.data(), d->qacc_warmstart, m->nv);
+  mj_sensorPos(m, d);
+  mj_sensorVel(m, d);
+  mj_fwdActuation(m, d);
+  mj_fwdAcceleration(m, d);
+  mj_fwdConstraint(m, d);
+  mj_sensorAcc(m, d);
+  mju_copy(d->qacc_warmstart, warmstart_.data(), m->nv);
+  return d;
 }
 
 void ControllerHost::on_control(const mjModel* m, mjData* d) {

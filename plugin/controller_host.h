@@ -106,8 +106,8 @@ class ControllerHost {
 
  private:
   Measurement measure(const mjData* d);
-  // the engine's sensors at the tick instant, on probe_ (see on_control)
-  const mjData* sample_sensors(const mjModel* m, const mjData* d);
+  // the engine's sensors at the tick instant, on d (see sample_sensors in the .cc)
+  const mjData* sample_sensors(const mjModel* m, mjData* d);
   void restart(double t);
 
   const EngineModel& engine_;
@@ -152,8 +152,7 @@ class ControllerHost {
   Forces applied_{};
   RailSample rail_truth_;
   std::array<int, 6> truth_qpos_{}, truth_dof_{};  // x_c, theta, x_1..x_4
-  // a scratch mjData, never bound: the sensors are evaluated on it at each tick
-  DataPtr probe_;
+  std::vector<mjtNum> warmstart_;                  // d->qacc_warmstart, kept across the tick's sample (nv)
 };
 
 }  // namespace elevsim

@@ -1,20 +1,50 @@
 #!/usr/bin/env bash
-# Sweep throughput: cases per second with --jobs 1 and --jobs 2 on the same
-# sweep (models/sweeps/speed_and_force_limit.toml, 32 cases of 30 s), and the
-# speed-up. Needs a build (scripts/build.sh).
+# Sweep throughput (docs/performance.md).
+#   scripts/bench-sweep.sh [SPEC]
+#       cases per second with --jobs 1 and --jobs 2 on the same sweep
+#       (default models/sweeps/smoke.toml), the speed-up, and that the two
+#       give the same results.csv
+#   scripts/bench-sweep.sh mpi [SPEC]
+#       --jobs 2 in one process against mpirun -n 2 with --jobs 1 each
+#       (default models/sweeps/thousand_short_cases.toml, 1,000 cases of 3 s)
+# Needs a build (scripts/build.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-spec="${1:-models/sweeps/speed_and_force_limit.toml}"
+mode=jobs
+if [[ ${1:-} == mpi ]]; then
+  mode=mpi
+  shift
+fi
+default=models/sweeps/smoke.toml
+[[ $mode == mpi ]] && default=models/sweeps/thousand_short_cases.toml
+spec="${1:-$default}"
+elevsim=${ELEVSIM:-$PWD/build/bin/elevsim}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-cases=$(build/bin/elevsim sweep "$spec" --dry-run | head -1 | cut -d' ' -f1)
+cases=$("$elevsim" sweep "$spec" --dry-run | head -1 | cut -d' ' -f1)
 declare -A secs
-for jobs in 1 2; do
+# timed NAME COMMAND...: the wall time of one sweep into secs[NAME]
+timed() {
+  local name=$1
+  shift
+  local start end
   start=$(date +%s.%N)
-  build/bin/elevsim sweep "$spec" --jobs "$jobs" --out "$tmp/j$jobs" > /dev/null
+  "$@" > /dev/null 2>&1
   end=$(date +%s.%N)
-  secs[$jobs]=$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')
-  awk -v j="$jobs" -v n="$cases" -v s="${secs[$jobs]}" 'BEGIN { printf "jobs %d: %d cases in %.2f s, %.2f cases/s\n", j, n, s, n / s }'
-done
-cmp -s "$tmp/j1/results.csv" "$tmp/j2/results.csv" && echo "results.csv identical"
-awk -v a="${secs[1]}" -v b="${secs[2]}" 'BEGIN { printf "speed-up with 2 jobs: %.2fx\n", a / b }'
+  secs[$name]=$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')
+  awk -v j="$name" -v n="$cases" -v s="${secs[$name]}" 'BEGIN { printf "%-22s %d cases in %.2f s, %.2f cases/s\n", j, n, s, n / s }'
+}
+if [[ $mode == jobs ]]; then
+  for jobs in 1 2; do timed "jobs $jobs" "$elevsim" sweep "$spec" --jobs "$jobs" --out "$tmp/j$jobs"; done
+  cmp -s "$tmp/j1/results.csv" "$tmp/j2/results.csv" && echo "results.csv identical" || echo "results.csv DIFFERS"
+  awk -v a="${secs[jobs 1]}" -v b="${secs[jobs 2]}" 'BEGIN { printf "speed-up with 2 jobs: %.2fx\n", a / b }'
+  exit 0
+fi
+command -v mpirun > /dev/null || { echo "bench-sweep.sh mpi: mpirun not installed" >&2; exit 2; }
+timed "jobs 2" "$elevsim" sweep "$spec" --jobs 2 --out "$tmp/j2"
+# root may run mpirun on these machines; two ranks on one machine
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+timed "mpirun -n 2, jobs 1" mpirun --oversubscribe -n 2 "$elevsim" sweep "$spec" --jobs 1 --out "$tmp/mpi"
+cmp -s "$tmp/j2/results.csv" "$tmp/mpi/results.csv" && echo "results.csv identical" || echo "results.csv DIFFERS"
+awk -v a="${secs[jobs 2]}" -v b="${secs[mpirun -n 2, jobs 1]}" \
+  'BEGIN { printf "mpirun -n 2 against --jobs 2: %.2fx the speed\n", a / b }'

@@ -301,6 +301,13 @@ TEST(GaLqr, SameSeedSameWeightsAndBetterThanTheHandWeights) {
   const GaResult c = tune_lqr_weights(dm, p.u_max, NoiseModel{}, R, other);
   EXPECT_NE(c.weights.q, a.weights.q);  // the seed matters
   EXPECT_DOUBLE_EQ(a.cost, lqg_training_cost(dm, p.u_max, a.weights, NoiseModel{}, R, o.seed + 101, o.warmup_s));
+  GaOptions threaded = o;  // the training loop's costs on two threads: the same tuning, bit for bit
+  threaded.threads = 2;
+  const GaResult t = tune_lqr_weights(dm, p.u_max, NoiseModel{}, R, threaded);
+  EXPECT_EQ(t.weights.q, a.weights.q);
+  EXPECT_EQ(t.weights.r, a.weights.r);
+  EXPECT_EQ(t.cost, a.cost);
+  EXPECT_EQ(t.evaluations, a.evaluations);
 }
 
 }  // namespace

@@ -4,10 +4,16 @@
 // and against the penalty's closed form.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <complex>
+#include <limits>
+#include <mutex>
 #include <random>
+#include <set>
+#include <stdexcept>
 
+#include "common/input_error.h"
 #include "controllers/ga_lqr_tuning.h"
 #include "controllers/ga_search.h"
 #include "controllers/ga_smc_tuning.h"
@@ -114,6 +120,60 @@ TEST(GaSearch, FindsTheMinimumOfAShiftedBowlAndKeepsTheStartWhenItIsBest) {
   const GaSearchResult start = ga_search(bowl, lo, hi, centre, o, "bowl");
   EXPECT_EQ(start.x, centre);  // nothing beats the optimum: the start is kept
   EXPECT_EQ(start.cost, 0.0);
+}
+
+TEST(GaSearch, ThreadsGiveTheResultOfOneThreadAndEvaluateEachPointOnce) {
+  // a bumpy cost with a non-finite region, so that the search moves every
+  // generation and the 1e6 substitute is exercised
+  const auto bumpy = [](const std::vector<double>& x) {
+    if (x[0] > 3.5) return std::numeric_limits<double>::quiet_NaN();
+    double s = 0;
+    for (size_t i = 0; i < x.size(); ++i) s += x[i] * x[i] - 2 * std::cos(3 * x[i] + static_cast<double>(i));
+    return s;
+  };
+  GaOptions o;
+  o.seed = 7;
+  const std::vector<double> lo(4, -4), hi(4, 4), x0 = {3.0, -3.0, 2.0, -1.0};
+  const GaSearchResult one = ga_search(bumpy, lo, hi, x0, o, "bumpy");
+  std::atomic<int> calls{0};
+  std::mutex m;
+  std::set<std::vector<double>> seen;
+  bool repeated = false;
+  const auto counted = [&](const std::vector<double>& x) {
+    ++calls;
+    std::lock_guard lock(m);
+    repeated = repeated || !seen.insert(x).second;
+    return bumpy(x);
+  };
+  for (int threads : {2, 3}) {
+    GaOptions t = o;
+    t.threads = threads;
+    calls = 0;
+    seen.clear();
+    const GaSearchResult many = ga_search(counted, lo, hi, x0, t, "bumpy");
+    EXPECT_EQ(many.x, one.x) << threads << " threads";  // exactly: the same points and costs
+    EXPECT_EQ(many.cost, one.cost);
+    EXPECT_EQ(many.initial_cost, one.initial_cost);
+    EXPECT_EQ(many.evaluations, one.evaluations);
+    EXPECT_FALSE(repeated);  // evaluated once each, ahead of the generation that asks for it
+    EXPECT_LE(calls.load(), one.evaluations);
+    EXPECT_GT(calls.load(), o.population * o.generations / 2);
+  }
+  GaOptions bad = o;
+  bad.threads = 0;
+  EXPECT_THROW(ga_search(bumpy, lo, hi, x0, bad, "bumpy"), InputError);
+}
+
+TEST(GaSearch, AnErrorInTheCostReachesTheCallerOnEveryThreadCount) {
+  const auto failing = [](const std::vector<double>& x) {
+    if (x[0] < -1) throw std::runtime_error("cost failed");
+    return x[0] * x[0];
+  };
+  for (int threads : {1, 2}) {
+    GaOptions o;
+    o.threads = threads;
+    EXPECT_THROW(ga_search(failing, {-4.0}, {4.0}, {0.5}, o, "failing"), std::runtime_error) << threads;
+  }
 }
 
 ImSmcOptions point_sampled() {  // the analytic model's outputs are point samples
