@@ -2,6 +2,7 @@
 # plots. MuJoCo-free.
 add_library(elevsim_analysis STATIC
   atomic_output.cc
+  interrupt_cleanup.cc
   csv_table.cc
   seed_statistics.cc
   decimation.cc

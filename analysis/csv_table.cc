@@ -83,6 +83,7 @@ Table read_csv(const std::filesystem::path& file, bool* header_found) {
   if (header_found) *header_found = false;
   while (std::getline(in, line)) {
     ++lineno;
+    if (lineno == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // a UTF-8 byte-order mark
     const std::string l = trim(line);
     if (l.empty() || l[0] == '#') continue;
     auto fields = split(l);

@@ -32,7 +32,8 @@ struct RideQuality {
 };
 
 double vibration_dose_value(const std::vector<double>& aw, double fs_hz);
-double mtvv(const std::vector<double>& aw, double fs_hz, double window_s = 1.0);
+inline constexpr double kMtvvWindow_s = 1.0;  // ISO 2631-1's running window (s)
+double mtvv(const std::vector<double>& aw, double fs_hz, double window_s = kMtvvWindow_s);
 
 // all measures of an already weighted acceleration aw (m/s^2)
 RideQuality measure_weighted(const std::vector<double>& aw, double fs_hz);

@@ -44,6 +44,7 @@ struct BenchmarkArgs {
   double warmup_s = 10;
   std::string trip;  // --trip: every case a whole trip through the shaft
   std::string out = "elevsim-benchmark";
+  bool overwrite = false;      // --overwrite: replace a results folder (file) that --out names
   std::string mismatch;        // --mismatch KEY=W,...
   int draws = 0;               // --draws N
   std::string mismatch_seeds;  // --mismatch-seeds A[-B]
@@ -246,7 +247,7 @@ int run(const BenchmarkArgs& a) {
   check_preparation_seed(a.preparation_seed, seeds);
   const std::vector<std::string> names = controller_list(a);
   if (!a.skyhook_gains.empty()) load_skyhook_gains(a.skyhook_gains, {});  // a bad file refused before any preparation
-  if (!(a.warmup_s >= 0 && a.warmup_s < a.duration_s)) throw InputError("--warmup must be in [0, --duration)");
+  check_steady_window(a.duration_s, a.warmup_s);
   if (a.draws > 0 && a.mismatch.empty())
     throw InputError("--draws needs --mismatch KEY=W,... (the relative half-widths of the perturbed plants)");
   if (!a.mismatch.empty() && a.draws == 0)
@@ -264,7 +265,7 @@ int run(const BenchmarkArgs& a) {
   r.baseline = names.front();
   r.seeds = seeds;
   r.design_model = design_basis_name(design_basis(a.control));
-  OutputFolder out(a.out);
+  OutputFolder out(a.out, a.overwrite);
 
   // preparation: once per load, on the preparation seed
   RailOptions prep_rail = preparation_rail(a.rail);
@@ -361,7 +362,7 @@ Command add_benchmark_command(CLI::App& app) {
   sub->add_option("--preparation-seed", a->preparation_seed,
                   "seed of the preparation, once per load: GA-LQR trains on seed + 1000 and IM-SMC identifies on "
                   "seed + 2000; none of the three may be an evaluation seed")
-      ->check(non_negative(""))
+      ->check(seed_value())
       ->capture_default_str();
   sub->add_option("--skyhook-gains", a->skyhook_gains,
                   "ga-skyhook: skyhook gains file for every load (ga_skyhook_gains.json, gains in N s/m, N m s/rad, "
@@ -390,6 +391,7 @@ Command add_benchmark_command(CLI::App& app) {
                   "evaluation seeds of each perturbed plant, A or A-B within --seeds (default: the first of "
                   "--seeds)");
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
+  sub->add_flag("--overwrite", a->overwrite, "replace the output if it exists (only a results folder of elevsim)");
   return {sub, [a, sub] {
             CaseDescription d;  // the trip's rail, duration and warm-up, as every command reads --trip
             d.rail = a->rail;

@@ -31,7 +31,8 @@ struct CompareArgs {
   std::string loads = "both";
   std::string controllers = "passive,ga-lqr,im-smc";
   std::string out = "elevsim-compare";
-  std::string trip;  // --trip: every case a whole trip through the shaft
+  bool overwrite = false;  // --overwrite: replace a results folder (file) that --out names
+  std::string trip;        // --trip: every case a whole trip through the shaft
 };
 
 const char* const kIndicators[] = {"acceleration", "displacement", "angle", "angular_acceleration"};
@@ -186,16 +187,17 @@ int run(const CompareArgs& a) {
     if (std::find(unique.begin(), unique.end(), n) == unique.end()) unique.push_back(n);
   names = unique;
   check_controller_flags(names, base.control, "--controllers");
+  check_preparation_files(names, base.control, base.preparation, "--controllers");
   // the baseline first (the reductions are against it), the references last
   const std::vector<std::string> baseline = controllers_where(&ControllerEntry::baseline);
   std::erase_if(names, [](const std::string& n) { return controller_entry(n).baseline; });
   names.insert(names.begin(), baseline.begin(), baseline.end());
   for (const auto& r : controllers_where(&ControllerEntry::reference_only))
     if (std::find(names.begin(), names.end(), r) == names.end()) names.push_back(r);
-  if (!(base.warmup_s >= 0 && base.warmup_s < base.duration_s)) throw InputError("--warmup must be in [0, --duration)");
+  check_steady_window(base.duration_s, base.warmup_s);
   if (loads.size() > 1 && !base.preparation.identified_file.empty())
     throw InputError("--identified holds one car's model: give it with --load light or --load heavy");
-  OutputFolder out(a.out);
+  OutputFolder out(a.out, a.overwrite);
   MetricsOptions mo;
   mo.warmup_s = base.warmup_s;
 
@@ -305,6 +307,7 @@ Command add_compare_command(CLI::App& app) {
                   "ga-skyhook: skyhook gains file (ga_skyhook_gains.json, gains in N s/m, N m s/rad, s)")
       ->check(CLI::ExistingFile);
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
+  sub->add_flag("--overwrite", a->overwrite, "replace the output if it exists (only a results folder of elevsim)");
   return {sub, [a, sub] {
             apply_trip_option(*sub, a->trip, a->description);
             return run(*a);

@@ -22,6 +22,7 @@ struct CrosscheckArgs {
   double duration_s = 10;
   std::string json;
   std::string out;
+  bool overwrite = false;  // --overwrite: replace a results folder (file) that --out names
 };
 
 void plot(const CrosscheckResult& r, OutputFolder& out) {
@@ -67,11 +68,8 @@ void plot(const CrosscheckResult& r, OutputFolder& out) {
 
 int run(const CrosscheckArgs& a) {
   std::unique_ptr<OutputFolder> out;
-  if (!a.out.empty()) out = std::make_unique<OutputFolder>(a.out);
-  if (!a.json.empty()) {
-    const auto parent = std::filesystem::absolute(a.json).parent_path();
-    if (!std::filesystem::is_directory(parent)) throw InputError("--json " + a.json + ": no folder " + parent.string());
-  }
+  if (!a.json.empty()) check_output_file(a.json, a.overwrite, "json");  // before the work, as --out
+  if (!a.out.empty()) out = std::make_unique<OutputFolder>(a.out, a.overwrite);
   const EngineModel engine = load_engine(a.car);
   const auto rail = build_rail(a.rail, engine, a.duration_s);
   CrosscheckOptions opt;
@@ -127,6 +125,8 @@ Command add_crosscheck_command(CLI::App& app) {
   sub->add_option("--duration", a->duration_s, "time response length (s)")->check(positive("s"))->capture_default_str();
   sub->add_option("--json", a->json, "write the result as JSON to this file");
   sub->add_option("--out", a->out, "folder for crosscheck.json, the response CSV and PNG figures");
+  sub->add_flag("--overwrite", a->overwrite,
+                "replace --out and --json if they exist (only a results folder of elevsim)");
   return {sub, [a] { return run(*a); }};
 }
 

@@ -1,5 +1,6 @@
 // elevsim identify: the Hankel-Toeplitz model of the car from an excitation
 // experiment on the engine model, validated on a fresh run.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -38,6 +39,7 @@ struct IdentifyArgs {
   double validation_duration_s = 30;
   double warmup_s = 10;
   std::string out = "elevsim-identify";
+  bool overwrite = false;  // --overwrite: replace a results folder (file) that --out names
   // recorded data instead of the engine
   std::string data, data_outputs, time_column;
   double sample_time_s = 0;   // --sample-time: a record without a time column (0: not given)
@@ -179,6 +181,24 @@ TimeBase time_base(const IdentifyArgs& a, const Table& t) {
   return b;
 }
 
+// a record's columns as identification can use them: finite values within
+// 1e12 of the units recorded, and no output that is constant (nothing to fit)
+void check_record_columns(const ExperimentData& d, const std::string& file) {
+  auto check = [&](const Eigen::MatrixXd& M, const std::vector<std::string>& names, const char* flag, bool outputs) {
+    for (long j = 0; j < M.cols(); ++j) {
+      const auto c = M.col(j);
+      if (!c.allFinite() || c.cwiseAbs().maxCoeff() > 1e12)
+        throw InputError(std::string(flag) + ": column '" + names[j] + "' of " + file +
+                         " holds values beyond 1e12 (in its own units): not a measurement");
+      if (outputs && c.maxCoeff() == c.minCoeff())
+        throw InputError(std::string(flag) + ": column '" + names[j] + "' of " + file +
+                         " is constant: an output with nothing to fit");
+    }
+  };
+  check(d.F, d.input_names, "--inputs", false);
+  check(d.Y, d.output_names, "--outputs", true);
+}
+
 // a recorded CSV: the first part trains, the last `holdout` validates; the
 // identified model runs free over the whole record and is scored on the holdout
 Records data_records(const IdentifyArgs& a) {
@@ -207,8 +227,14 @@ Records data_records(const IdentifyArgs& a) {
   };
   ExperimentData all;
   all.dt = dt;
-  fill(names_list(a.inputs, "--inputs"), "--inputs", all.F, all.input_names);
-  fill(names_list(a.data_outputs, "--outputs"), "--outputs", all.Y, all.output_names);
+  const std::vector<std::string> ins = names_list(a.inputs, "--inputs"), outs = names_list(a.data_outputs, "--outputs");
+  for (const auto& o : outs)
+    if (std::find(ins.begin(), ins.end(), o) != ins.end())
+      throw InputError("--outputs: column '" + o + "' of " + a.data +
+                       " is named in --inputs too: a column is one or the other");
+  fill(ins, "--inputs", all.F, all.input_names);
+  fill(outs, "--outputs", all.Y, all.output_names);
+  check_record_columns(all, a.data);
   // as the engine's experiment reduces its record: the outputs' block means, the
   // inputs' too or (--input-means interval) their means over each sample interval
   all.F = a.exp.input_means == ExperimentOptions::InputMeans::Interval ? interval_means(all.F, tb.m)
@@ -249,7 +275,7 @@ Records data_records(const IdentifyArgs& a) {
 Eigen::MatrixXd from_row(const Eigen::MatrixXd& M, long k) { return M.bottomRows(M.rows() - k); }
 
 int run(IdentifyArgs a) {
-  OutputFolder out(a.out);
+  OutputFolder out(a.out, a.overwrite);
   ProgressBar bar("identification");
   if (a.data.empty() && a.sample_time_s > 0) throw InputError("--sample-time is for a record (--data)");
   const Records rec = a.data.empty() ? engine_records(a, bar) : data_records(a);
@@ -511,7 +537,9 @@ Command add_identify_command(CLI::App& app) {
                   "horizon p of the Hankel-Toeplitz model (samples), or auto (best validation fit "
                   "of the Eq. 15 baseline)")
       ->capture_default_str();
-  sub->add_option("--order", a->order, "model order n (0: from the singular values)")->capture_default_str();
+  sub->add_option("--order", a->order, "model order n (0: from the singular values)")
+      ->check(whole_within(0, 200))
+      ->capture_default_str();
   sub->add_flag("--gap-outputs", a->exp.gap_outputs,
                 "also identify the roller gaps gap1..gap4 (m) as outputs, as im-smc's own identification does; "
                 "--adapt on needs them (and order 12)");
@@ -549,6 +577,7 @@ Command add_identify_command(CLI::App& app) {
   sub->add_option("--warmup", a->warmup_s, "start of the validation run left out of Table 1 (s)")
       ->capture_default_str();
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
+  sub->add_flag("--overwrite", a->overwrite, "replace the output if it exists (only a results folder of elevsim)");
   return {sub, [a] { return run(*a); }};
 }
 

@@ -39,7 +39,8 @@ struct RenderArgs {
   int png_every = 0;
   std::vector<double> snapshots;
   std::string out = "car.mp4";
-  std::string trip;  // --trip: the car through the shaft
+  bool overwrite = false;  // --overwrite: replace a results folder (file) that --out names
+  std::string trip;        // --trip: the car through the shaft
 };
 
 std::pair<int, int> parse_size(const std::string& s) {
@@ -82,6 +83,7 @@ int run(const RenderArgs& a) {
   for (const auto& n : names)
     if (!is_controller(n)) throw InputError("--compare: unknown controller '" + n + "'");
   check_controller_flags(names, d.control, a.compare.empty() ? "--controller" : "--compare");
+  check_preparation_files(names, d.control, d.preparation, a.compare.empty() ? "--controller" : "--compare");
   double k_fixed = 0;
   if (a.exaggerate != "auto") {
     try {
@@ -95,6 +97,13 @@ int run(const RenderArgs& a) {
   }
   const std::filesystem::path out(a.out);
   if (out.extension() != ".mp4") throw InputError("--out " + a.out + ": the video file must end in .mp4");
+  if (std::lround(std::floor(d.duration_s * a.fps + 1e-9)) < 2)
+    throw InputError::about_fields("{duration_s} " + std::to_string(d.duration_s) + " s at --fps " +
+                                   std::to_string(a.fps) + " gives fewer than two frames");
+  // before the work: a folder there, or a video (or its frames) without --overwrite; the parent is created
+  check_output_file(out, a.overwrite, "out", false);
+  const std::filesystem::path frames_dir = out.parent_path() / (out.stem().string() + "_frames");
+  if (a.png_every > 0 || !a.snapshots.empty()) check_output_folder_free(frames_dir, a.overwrite, "out");
 
   const EngineModel engine = load_engine(d.car);
   // a trip: the shaft's rails scroll past the rollers, its joints marked
@@ -123,8 +132,7 @@ int run(const RenderArgs& a) {
   if (!out.parent_path().empty()) std::filesystem::create_directories(out.parent_path());
   VideoWriter video(out, W, H, a.fps);
   std::unique_ptr<OutputFolder> frames;
-  if (a.png_every > 0 || !a.snapshots.empty())
-    frames = std::make_unique<OutputFolder>(out.parent_path() / (out.stem().string() + "_frames"));
+  if (a.png_every > 0 || !a.snapshots.empty()) frames = std::make_unique<OutputFolder>(frames_dir, a.overwrite);
   const long n_frames = std::lround(std::floor(d.duration_s * a.fps + 1e-9));
   const double rate = d.sample_rate_hz;  // the record's sample rate (Hz)
   const double trace_dt = 0.01;
@@ -224,6 +232,7 @@ Command add_render_command(CLI::App& app) {
   sub->add_option("--weights", a->description.preparation.weights_file, "ga-lqr: LQR weights file")
       ->check(CLI::ExistingFile);
   sub->add_option("--out", a->out, "the video file (.mp4)")->capture_default_str();
+  sub->add_flag("--overwrite", a->overwrite, "replace the video (and its _frames folder) if it exists");
   return {sub, [a, sub] {
             apply_trip_option(*sub, a->trip, a->description);
             return run(*a);

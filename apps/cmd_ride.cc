@@ -20,6 +20,7 @@ namespace {
 
 struct RideArgs {
   std::string data, column, time_column, out, weighting = "wd";
+  bool overwrite = false;  // --overwrite: replace a results folder that --out names
   double dt = 0, settle_s = 0;
   double from_s = -1, to_s = -1;  // constant-speed window (s), optional
   double lowpass_hz = 0;          // optional analysis low-pass (Hz)
@@ -41,7 +42,7 @@ void print_block(const char* title, const RideQuality& r, const nlohmann::json& 
 
 int run(const RideArgs& a) {
   std::unique_ptr<OutputFolder> out;
-  if (!a.out.empty()) out = std::make_unique<OutputFolder>(a.out);
+  if (!a.out.empty()) out = std::make_unique<OutputFolder>(a.out, a.overwrite);
   bool header = false;
   const Table t = read_csv(a.data, &header);
   if (!header) throw InputError(a.data + ": the first row must name the columns");
@@ -164,6 +165,7 @@ Command add_ride_command(CLI::App& app) {
       ->check(positive("m/s^2"));
   sub->add_option("--limit-a95", a->limit_a95, "limit on A95 (m/s^2)")->check(positive("m/s^2"));
   sub->add_option("--out", a->out, "folder for ride.json and ride.png");
+  sub->add_flag("--overwrite", a->overwrite, "replace the output if it exists (only a results folder of elevsim)");
   return {sub, [a] { return run(*a); }};
 }
 

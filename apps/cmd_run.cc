@@ -30,6 +30,7 @@ struct RunArgs {
   bool online_flags_given = false;  // --online-id-p, -dt or -memory on the command line
   std::string trip;                 // --trip: a whole trip through the shaft
   std::string out = "elevsim-run";
+  bool overwrite = false;  // --overwrite: replace a results folder (file) that --out names
 };
 
 void print_metrics(const nlohmann::json& m) {
@@ -145,12 +146,13 @@ void plot_run(const Table& ts, const MetricsOptions& mo, OutputFolder& out, cons
 
 int run(const RunArgs& a) {
   CaseDescription c = a.description;
-  OutputFolder out(a.out);
+  OutputFolder out(a.out, a.overwrite);
   const EngineModel engine = load_engine(c.car);
-  if (!(c.warmup_s >= 0 && c.warmup_s < c.duration_s)) throw InputError("--warmup must be in [0, --duration)");
+  check_steady_window(c.duration_s, c.warmup_s);
   // checked again by the indicators; here before any preparation or simulation
   if (!(c.sample_rate_hz > 250)) throw InputError("--sample-rate must be above 250 Hz for the ISO 2631-1 weighting");
   check_controller_flags({c.controller}, c.control, "--controller");
+  check_preparation_files({c.controller}, c.control, c.preparation, "--controller");
   const ControllerEntry& entry = controller_entry(c.controller);
   // --online-id: its settings checked before any preparation
   OnlineIdentifierOptions online_options = a.online;
@@ -345,6 +347,7 @@ Command add_run_command(CLI::App& app) {
       ->check(positive("s"))
       ->capture_default_str();
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
+  sub->add_flag("--overwrite", a->overwrite, "replace the output if it exists (only a results folder of elevsim)");
   return {sub, [a, sub] {
             apply_trip_option(*sub, a->trip, a->description);
             a->online_flags_given =

@@ -25,6 +25,7 @@ namespace {
 struct SweepArgs {
   std::string file;
   std::string out = "elevsim-sweep";
+  bool overwrite = false;  // --overwrite: replace a results folder that --out names (not with --resume)
   int jobs = 0;
   bool dry_run = false, resume = false, keep_timeseries = false;
   std::string plot;
@@ -35,6 +36,7 @@ struct MergeArgs {
   std::string file;
   std::vector<std::string> dirs;
   std::string out = "elevsim-sweep";
+  bool overwrite = false;
 };
 
 // sweep-merge: the shards' journals joined into the table an unsharded run writes
@@ -58,8 +60,9 @@ int merge(const MergeArgs& a) {
     throw InputError(std::to_string(missing.size()) + " of " + std::to_string(spec.cases.size()) +
                      " cases are in no shard (first: case " + std::to_string(missing.front()) + ")");
   if (done.size() != spec.cases.size()) throw InputError("the shards hold cases that " + a.file + " does not name");
-  std::filesystem::create_directories(a.out);
-  const long failed = write_results(a.out, done);
+  OutputFolder out(a.out, a.overwrite);
+  const long failed = write_results(out.staged("results.csv").parent_path(), done);
+  out.commit();
   std::printf("wrote %s/results.csv: %zu cases from %zu shards, %ld failed\n", a.out.c_str(), done.size(),
               a.dirs.size(), failed);
   return exit_status(failed);
@@ -128,7 +131,7 @@ void plot_results(const PlotRequest& plot, const std::map<long, std::string>& do
   }
   Panel p{plot.y + " against " + plot.x, plot.x, plot.y, false, false, std::nullopt, {}};
   for (auto& [k, s] : by_controller) p.series.push_back(s);
-  OutputFolder figs(dir / "figures");
+  OutputFolder figs(dir / "figures", true);  // a resumed sweep's figures replace the earlier ones
   if (plot_png({p}, figs.staged(plot.y + "_vs_" + plot.x + ".png"))) figs.commit();
 }
 
@@ -154,12 +157,23 @@ int run(const SweepArgs& a) {
     ~Finish() { mpi_finish(w); }
   } finish{world};
   const auto [shard_i, shard_n] = this_shard(a, shard, world);
-  const std::filesystem::path dir(a.out), journal = dir / "journal.tsv";
-  if (std::filesystem::exists(journal) && !a.resume)
+  const std::filesystem::path dir = checked_output_path(a.out, "out"), journal = dir / "journal.tsv";
+  if (a.resume && a.overwrite) throw InputError("--resume and --overwrite: finish the sweep, or replace it; not both");
+  if (std::filesystem::exists(journal) && !a.resume && !a.overwrite)
     throw InputError("--out " + a.out +
                      " holds a sweep already (journal.tsv): --resume to finish it, or another --out");
-  std::filesystem::create_directories(dir);
+  if (a.resume && !std::filesystem::exists(journal))
+    throw InputError("--resume: --out " + a.out + " holds no sweep (no journal.tsv)");
   std::map<long, std::string> done = a.resume ? read_journal(journal) : std::map<long, std::string>{};
+  if (a.resume) {
+    check_resume(dir, spec, done);  // before anything is computed or written
+  } else if (world.rank == 0) {     // the sweep's folder is its working folder: the journal grows in it
+    check_output_folder_free(dir, a.overwrite, "out");
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    write_file_atomically(dir / kResultsMarker, "elevsim results\n");
+    write_file_atomically(dir / kResolvedCasesFile, resolved_cases_text(spec));
+  }
 
   const SweepModels models = load_sweep_models(spec);
   std::vector<const SweepCase*> todo;
@@ -206,6 +220,7 @@ Command add_sweep_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   sub->add_option("--jobs", a->jobs, "parallel cases (default: the number of cores)")->check(non_negative(""));
+  sub->add_flag("--overwrite", a->overwrite, "replace --out if it holds an earlier sweep (not with --resume)");
   sub->add_flag("--dry-run", a->dry_run, "print the cases and stop");
   sub->add_flag("--keep-timeseries", a->keep_timeseries, "also write DIR/cases/<case>/timeseries.csv and metrics.json");
   sub->add_flag("--resume", a->resume, "finish a stopped sweep in --out (computes only the missing cases)");
@@ -226,6 +241,7 @@ Command add_sweep_merge_command(CLI::App& app) {
   sub->add_option("file", a->file, "the sweep file the shards ran")->required()->check(CLI::ExistingFile);
   sub->add_option("dirs", a->dirs, "the shards' output folders")->required();
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
+  sub->add_flag("--overwrite", a->overwrite, "replace --out if it holds earlier results");
   return {sub, [a] { return merge(*a); }};
 }
 

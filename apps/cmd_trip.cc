@@ -36,6 +36,7 @@ struct TripArgs {
   ControlOptions control;
   PreparationOptions prep;
   std::string out = "elevsim-trip";
+  bool overwrite = false;  // --overwrite: replace a results folder (file) that --out names
 };
 
 // sections of the joints terms (m): their spacing on the left rail; 0 without joints
@@ -101,7 +102,7 @@ nlohmann::json next_trip_on_learned_map(const EngineModel& engine, const CaseDes
 }
 
 int run(const TripArgs& a) {
-  OutputFolder out(a.out);
+  OutputFolder out(a.out, a.overwrite);
   CaseDescription c;
   c.car = a.car;
   c.controller = a.controller;
@@ -240,7 +241,7 @@ Command add_trip_command(CLI::App& app) {
   sub->add_option("--seed", a->seed,
                   "seed of the shaft's rails (the same shaft on every trip, up or down) and of "
                   "the sensor noise")
-      ->check(non_negative(""))
+      ->check(seed_value())
       ->capture_default_str();
   sub->add_option("--controller", a->controller, controller_help())
       ->check(CLI::IsMember(controller_names()))
@@ -266,6 +267,7 @@ Command add_trip_command(CLI::App& app) {
                 "per wavelength band in trip.json's learned_map; then the trip back the other way with im-smc-map "
                 "reading that map (registered by height, no error added), its ride report in learned_map.next_trip");
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
+  sub->add_flag("--overwrite", a->overwrite, "replace the output if it exists (only a results folder of elevsim)");
   return {sub, [a] { return run(*a); }};
 }
 

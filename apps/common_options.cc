@@ -46,7 +46,7 @@ void add_car_options(CLI::App& app, CarOptions& o) {
 void add_rail_options(CLI::App& app, RailOptions& o) {
   app.add_option("--rail", o.spec, kRailHelp)->capture_default_str();
   app.add_option("--seed", o.seed, "random seed of the rail profile, a non-negative integer (same seed, same result)")
-      ->check(non_negative(""))
+      ->check(seed_value())
       ->capture_default_str();
   app.add_option("--speed", o.speed_mps, "car speed along the rails (m/s)")
       ->check(positive("m/s"))

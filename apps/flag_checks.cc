@@ -59,4 +59,18 @@ CLI::Validator whole_within(long lo, long hi, const std::string& unit) {
                  "a whole number in " + std::to_string(lo) + ".." + std::to_string(hi) + in_unit(unit));
 }
 
+CLI::Validator seed_value() {
+  return CLI::Validator(
+      [](std::string& in) -> std::string {
+        const std::string max = "18446744073709551615";  // 2^64 - 1
+        const bool digits = !in.empty() && in.find_first_not_of("0123456789") == std::string::npos;
+        std::string v = in;
+        v.erase(0, std::min(v.find_first_not_of('0'), v.size() - 1));  // leading zeros
+        if (!digits || v.size() > max.size() || (v.size() == max.size() && v > max))
+          return "'" + in + "' is not allowed: must be a whole number in 0.." + max;
+        return {};
+      },
+      "a whole number in 0..2^64-1");
+}
+
 }  // namespace elevsim

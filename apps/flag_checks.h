@@ -15,5 +15,7 @@ CLI::Validator non_negative(const std::string& unit);
 CLI::Validator within(double lo, double hi, const std::string& unit);
 // a whole number lo..hi
 CLI::Validator whole_within(long lo, long hi, const std::string& unit = "");
+// a seed: the exact digits of an integer in 0..2^64-1 (never rounded or clamped)
+CLI::Validator seed_value();
 
 }  // namespace elevsim

@@ -21,6 +21,7 @@ std::string flag_of_field(const std::string& field) {
       {"trip", "--trip"},
       // the run: CaseDescription, SimulationOptions
       {"duration_s", "--duration"},
+      {"warmup_s", "--warmup"},
       {"sample_rate_hz", "--sample-rate"},
       {"load_change", "--load-change"},
       {"design_model", "--design-model"},
@@ -32,6 +33,8 @@ std::string flag_of_field(const std::string& field) {
       {"time_column", "--time"},
       // the output folder of every command
       {"out", "--out"},
+      {"json", "--json"},
+      {"overwrite", "--overwrite"},
       // ControlOptions
       {"noise", "--noise"},
       {"noise_scale", "--noise-scale"},
@@ -47,6 +50,9 @@ std::string flag_of_field(const std::string& field) {
       {"rail_map_error_m", "--rail-map-error"},
       // PreparationOptions
       {"identified_file", "--identified"},
+      {"weights_file", "--weights"},
+      {"smc_parameters_file", "--smc-parameters"},
+      {"skyhook_gains_file", "--skyhook-gains"},
   };
   const auto it = flags.find(field);
   return it == flags.end() ? "" : it->second;

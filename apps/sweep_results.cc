@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 
 #include "analysis/atomic_output.h"
 #include "apps/sweep_spec.h"
+#include "common/input_error.h"
 
 namespace elevsim {
 
@@ -94,6 +96,76 @@ void drop_cut_line(const std::filesystem::path& journal) {
   in.close();
   if (text.size() != (end == std::string::npos ? 0 : end + 1))
     std::filesystem::resize_file(journal, end == std::string::npos ? 0 : end + 1);
+}
+
+namespace {
+constexpr int kSweepResultsVersion = 2;  // the rows' columns and meaning; a journal of another version is not resumed
+
+std::vector<std::string> split_tabs(const std::string& line) {
+  std::vector<std::string> f;
+  size_t start = 0;
+  for (size_t tab; (tab = line.find('\t', start)) != std::string::npos; start = tab + 1)
+    f.push_back(line.substr(start, tab - start));
+  f.push_back(line.substr(start));
+  return f;
+}
+}  // namespace
+
+std::string resolved_cases_text(const SweepSpec& spec) {
+  std::string t = "# elevsim sweep, results version " + std::to_string(kSweepResultsVersion) + ", warmup_s " +
+                  csv_number(spec.warmup_s) + "\n";
+  const auto& cols = sweep_parameter_columns();
+  for (size_t i = 0; i < cols.size(); ++i) t += cols[i] + (i + 1 < cols.size() ? "\t" : "\n");
+  for (const auto& c : spec.cases) {
+    const auto v = sweep_parameter_values(c);
+    for (size_t i = 0; i < v.size(); ++i) t += v[i] + (i + 1 < v.size() ? "\t" : "\n");
+  }
+  return t;
+}
+
+void check_resume(const std::filesystem::path& dir, const SweepSpec& spec, const std::map<long, std::string>& done) {
+  const std::string where = "--resume " + dir.string() + ": ";
+  const auto& cols = sweep_parameter_columns();
+  std::map<long, const SweepCase*> by_id;
+  for (const auto& c : spec.cases) by_id[c.id] = &c;
+  // the resolved cases the sweep started with
+  if (std::ifstream in(dir / kResolvedCasesFile); in) {
+    std::vector<std::string> was;
+    for (std::string line; std::getline(in, line);) was.push_back(line);
+    std::istringstream now(resolved_cases_text(spec));
+    std::vector<std::string> is;
+    for (std::string line; std::getline(now, line);) is.push_back(line);
+    if (was.empty() || was[0] != is[0])
+      throw InputError(where + "the sweep began as \"" + (was.empty() ? "" : was[0]) + "\", the file now gives \"" +
+                       is[0] + "\" (another version or warm-up): resume only the sweep it began, or use another --out");
+    if (was.size() != is.size())
+      throw InputError(where + "the sweep began with " + std::to_string(was.size() > 2 ? was.size() - 2 : 0) +
+                       " cases, the file now gives " + std::to_string(is.size() - 2) +
+                       ": resume only the sweep it began, or use another --out");
+    for (size_t k = 2; k < is.size(); ++k) {
+      if (was[k] == is[k]) continue;
+      const auto a = split_tabs(was[k]), b = split_tabs(is[k]);
+      for (size_t i = 0; i < cols.size() && i < a.size() && i < b.size(); ++i)
+        if (a[i] != b[i])
+          throw InputError(where + "case " + std::to_string(k - 2) + " began with " + cols[i] + " " + a[i] +
+                           ", the file now gives " + b[i] + ": resume only the sweep it began, or use another --out");
+      throw InputError(where + "case " + std::to_string(k - 2) + " differs from the sweep it began");
+    }
+  }
+  // every journal row is its case's, parameter by parameter
+  for (const auto& [id, row] : done) {
+    const auto it = by_id.find(id);
+    if (it == by_id.end())
+      throw InputError(where + "the journal holds case " + std::to_string(id) + ", which the sweep file (" +
+                       std::to_string(spec.cases.size()) + " cases) does not name");
+    const auto f = split_row(row);
+    const auto v = sweep_parameter_values(*it->second);
+    for (size_t i = 0; i < v.size(); ++i)
+      if (i >= f.size() || f[i] != v[i])
+        throw InputError(where + "the journal's case " + std::to_string(id) + " has " + cols[i] + " " +
+                         (i < f.size() ? f[i] : std::string("(none)")) + ", the sweep file gives " + v[i] +
+                         ": resume only the sweep it began, or use another --out");
+  }
 }
 
 long write_results(const std::filesystem::path& dir, const std::map<long, std::string>& done) {

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "apps/sweep_spec.h"
+
 namespace elevsim {
 
 // indicator columns of results.csv, after the parameters (SI units in the names)
@@ -28,6 +30,17 @@ std::map<long, std::string> read_journal(const std::filesystem::path& p);
 // a last line cut by a kill dropped from the journal (not ended with a '\n',
 // which would make it a whole row for a later --resume)
 void drop_cut_line(const std::filesystem::path& journal);
+
+// the sweep's resolved cases as DIR/cases.tsv holds them: a first line naming
+// the results version and the warm-up, then the parameter columns and one row
+// per case, tab-separated
+inline constexpr const char* kResolvedCasesFile = "cases.tsv";
+std::string resolved_cases_text(const SweepSpec& spec);
+
+// what --resume checks before it computes anything: the resolved cases against
+// DIR/cases.tsv (when the sweep wrote one), and every journal row against its
+// case's full parameters; an InputError naming what changed
+void check_resume(const std::filesystem::path& dir, const SweepSpec& spec, const std::map<long, std::string>& done);
 // DIR/results.csv, in case order; returns the number of failed cases
 long write_results(const std::filesystem::path& dir, const std::map<long, std::string>& done);
 

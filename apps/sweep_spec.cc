@@ -3,11 +3,15 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
+#include "apps/flag_names.h"
+#include "cases/case_pipeline.h"
 #include "common/input_error.h"
 #include "controllers/controller_registry.h"
 #include "plugin/identification_experiment.h"
+#include "plugin/rail_sources.h"
 #include "plugin/shaft_rails.h"
 
 namespace elevsim {
@@ -144,14 +148,25 @@ SweepSpec read_sweep(const std::string& file) {
     if (!ok) throw InputError(where(file, *g->get(key)) + ": grid." + key + ": " + what);
   };
   for (const auto& l : loads) check(l == "light" || l == "heavy", "load", "'" + l + "' is not light or heavy");
+  // the ranges every command checks (ControlOptions::validate, LoadCase::validate), here with the file's line
   for (double m : masses)
-    check(m > 0 || (m == 0 && !g->contains("mass_kg")), "mass_kg", "masses must be positive (kg)");
-  for (double v : speeds) check(v > 0, "speed_mps", "speeds must be positive (m/s)");
+    check((m > 0 && std::isfinite(m)) || (m == 0 && !g->contains("mass_kg")), "mass_kg",
+          "masses must be positive and finite (kg)");
+  for (double v : speeds) check(v > 0 && std::isfinite(v), "speed_mps", "speeds must be positive and finite (m/s)");
   for (double f : limits)
-    check(f > 0 || (f == 0 && !g->contains("force_limit_n")), "force_limit_n", "limits must be positive (N)");
-  for (double t : lags) check(t >= 0, "actuator_lag_s", "lags must be non-negative (s)");
+    check((f >= 1 && f <= 1e6) || (f == 0 && !g->contains("force_limit_n")), "force_limit_n",
+          "limits must be within 1..1e6 (N)");
+  for (double t : lags) check(t >= 0 && t <= kMaxActuatorLag_s, "actuator_lag_s", "lags must be within 0..1 (s)");
   for (const auto& n : noises) check(n == "on" || n == "off", "noise", "'" + n + "' is not on or off");
-  for (double x : noise_scales) check(x > 0, "noise_scale", "scales must be positive");
+  for (double x : noise_scales)
+    check(x > 0 && x <= kMaxNoiseScale, "noise_scale", "scales must be within 0..1000, above 0");
+  for (const auto& r : spec.trip ? std::vector<std::string>{} : rails) {  // a trip's rails are the shaft's
+    try {
+      check_rail_spec(r);
+    } catch (const InputError& e) {
+      check(false, "rail", "'" + r + "': " + user_message(e));
+    }
+  }
   for (const auto& a : adapts) check(a == "on" || a == "off", "adapt", "'" + a + "' is not on or off");
   for (const auto& e : experiments)
     check(std::any_of(experiment_entries().begin(), experiment_entries().end(),
@@ -159,7 +174,14 @@ SweepSpec read_sweep(const std::string& file) {
           "experiment", "'" + e + "' is not " + experiment_names());
   for (const auto& b : design_models)
     check(b == "identified" || b == "analytic", "design_model", "'" + b + "' is not identified or analytic");
-  for (double d : durations) check(d > spec.warmup_s, "duration_s", "durations must exceed sweep.warmup_s (s)");
+  for (double d : durations) {
+    check(std::isfinite(d) && d <= kMaxSweepDuration_s, "duration_s", "durations must be finite, at most 1e5 s");
+    try {
+      check_steady_window(d, spec.warmup_s);
+    } catch (const InputError& e) {
+      check(false, "duration_s", "with sweep.warmup_s " + num(spec.warmup_s) + " s: " + user_message(e));
+    }
+  }
   for (const auto& c : controllers) check(is_controller(c), "controller", "unknown controller '" + c + "'");
   // each trip of the grid, checked as --trip checks it (the key in the message)
   std::vector<std::optional<TripSpec>> trips;
@@ -215,6 +237,10 @@ SweepSpec read_sweep(const std::string& file) {
                                                         ctrl, limit, lag, noise, ns,
                                                         trip ? TripProfile(*trip).duration_s() : dur, adapt, exp, trip,
                                                         basis});
+  if (spec.cases.empty())
+    throw InputError(file +
+                     ": the [grid] gives no case (each combination is one a controller does not take: adapt, "
+                     "experiment or design_model with a controller that has no use for it)");
   return spec;
 }
 

@@ -71,6 +71,9 @@ struct SweepSpec {
   std::vector<SweepCase> cases;
 };
 
+// the longest case a sweep takes (s)
+inline constexpr double kMaxSweepDuration_s = 1e5;
+
 // at most this many combinations of the [grid] lists (the cases are held in memory)
 inline constexpr double kMaxSweepCases = 1e6;
 

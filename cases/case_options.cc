@@ -92,11 +92,12 @@ void ControlOptions::validate() const {
   if (!(control_rate_hz > 0) || !std::isfinite(control_rate_hz))
     fail("{control_rate_hz} " + number(control_rate_hz) + ": must be positive (Hz)");
   if (noise != "on" && noise != "off") fail("{noise} " + noise + ": use on or off");
-  if (!(noise_scale > 0) || !std::isfinite(noise_scale))
-    fail("{noise_scale} " + number(noise_scale) + ": must be positive (a factor of the sensor densities)");
-  if (!(delay_s >= 0) || !std::isfinite(delay_s)) fail("{delay_s} " + number(delay_s) + ": must be non-negative (s)");
-  if (!(actuator_lag_s >= 0) || !std::isfinite(actuator_lag_s))
-    fail("{actuator_lag_s} " + number(actuator_lag_s) + ": must be non-negative (s)");
+  if (!(noise_scale > 0 && noise_scale <= kMaxNoiseScale))
+    fail("{noise_scale} " + number(noise_scale) +
+         ": must be within 0..1000, above 0 (a factor of the sensor densities)");
+  if (!(delay_s >= 0 && delay_s <= kMaxDelay_s)) fail("{delay_s} " + number(delay_s) + ": must be within 0..1 (s)");
+  if (!(actuator_lag_s >= 0 && actuator_lag_s <= kMaxActuatorLag_s))
+    fail("{actuator_lag_s} " + number(actuator_lag_s) + ": must be within 0..1 (s)");
   if (adapt != "on" && adapt != "off") fail("{adapt} " + adapt + ": use on or off");
   if (smc_model != "subspace" && smc_model != "eq15") fail("{smc_model} " + smc_model + ": use subspace or eq15");
   if (!(rail_map_shift_s >= -0.1 && rail_map_shift_s <= 0.1))

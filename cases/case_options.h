@@ -41,6 +41,11 @@ struct RailOptions {
   void validate() const;
 };
 
+// the ranges ControlOptions::validate allows beyond the signs
+inline constexpr double kMaxNoiseScale = 1000;  // times the sensor set's densities
+inline constexpr double kMaxDelay_s = 1;        // a measurement delay (s)
+inline constexpr double kMaxActuatorLag_s = 1;  // an actuator's time constant (s)
+
 // how the controller meets the car: rate, sensors and their noise, delay, actuator lag
 struct ControlOptions {
   double control_rate_hz = 1000;
@@ -60,7 +65,8 @@ struct ControlOptions {
   double rail_map_shift_s = RailMapOptions{}.shift_s;  // im-smc-map: the map's registration error, as a time (s)
   double rail_map_error_m = RailMapOptions{}.error_m;  // im-smc-map: the map's own error (m RMS per sample)
 
-  // throws an InputError naming the field, its unit and its allowed range
+  // throws an InputError naming the field, its unit and its allowed range:
+  // {noise_scale} in (0, 1000], {delay_s} and {actuator_lag_s} in [0, 1] s
   void validate() const;
 };
 

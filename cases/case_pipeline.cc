@@ -1,9 +1,13 @@
 #include "cases/case_pipeline.h"
 
 #include <chrono>
+#include <cmath>
 #include <ctime>
+#include <sstream>
 
+#include "analysis/ride_quality.h"
 #include "analysis/vibration_metrics.h"
+#include "common/input_error.h"
 
 namespace elevsim {
 
@@ -93,8 +97,34 @@ CaseResult run_case(const CaseDescription& c, const CaseHooks& hooks) {
   return run_case(engine, c, hooks);
 }
 
+void check_steady_window(double duration_s, double warmup_s) {
+  auto number = [](double v) {
+    std::ostringstream o;
+    o << v;
+    return o.str();
+  };
+  if (!(warmup_s >= 0 && warmup_s < duration_s))
+    throw InputError::about_fields("{warmup_s} " + number(warmup_s) + " s must be in [0, {duration_s} " +
+                                   number(duration_s) + " s)");
+  if (!(duration_s - warmup_s > kMtvvWindow_s))
+    throw InputError::about_fields("{warmup_s} " + number(warmup_s) + " s and {duration_s} " + number(duration_s) +
+                                   " s leave a steady window of " + number(duration_s - warmup_s) +
+                                   " s: the indicators need more than " + number(kMtvvWindow_s) +
+                                   " s (the MTVV's running window)");
+}
+
+void CaseDescription::validate() const {
+  const double d = record_duration_s(*this);
+  if (!(d > 0) || !std::isfinite(d)) throw InputError::about_fields("{duration_s} must be a positive number (s)");
+  if (with_metrics) check_steady_window(d, indicator_start_s(*this));
+  control.validate();
+  if (!(control.delay_s < d))
+    throw InputError::about_fields("{delay_s} must be shorter than the record ({duration_s})");
+}
+
 CaseResult run_case(const EngineModel& engine, const CaseDescription& c, const CaseHooks& hooks,
                     SharedPreparation* shared) {
+  c.validate();  // before the rail and the preparation
   // the rail first: a bad rail is refused before a long preparation
   const auto rail = build_rail(c.rail, engine, rail_duration_s(c));
   const RailOptions prep_rail = preparation_rail(c.rail);
@@ -106,6 +136,7 @@ CaseResult run_case(const EngineModel& engine, const CaseDescription& c, const C
 
 CaseResult run_prepared_case(const EngineModel& plant, const EngineModel& design, const CaseDescription& c,
                              const PreparedController& prepared, const CaseHooks& hooks) {
+  c.validate();
   const auto rail = build_rail(c.rail, design, rail_duration_s(c));
   return simulate_prepared(plant, design, c, prepared, *rail, hooks);
 }

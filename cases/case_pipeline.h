@@ -21,6 +21,11 @@
 
 namespace elevsim {
 
+// {warmup_s} non-negative and below {duration_s}, and the steady window
+// between them longer than the longest window of the indicators (the MTVV's
+// 1 s, analysis/ride_quality.h); an InputError naming both fields
+void check_steady_window(double duration_s, double warmup_s);
+
 struct CaseDescription {
   CarOptions car;                      // the car and its load case
   std::string controller = "passive";  // a controller of the registry
@@ -35,6 +40,11 @@ struct CaseDescription {
   double rail_margin_s = 0;      // the rail is generated this much beyond the run (s)
   LoadChange load_change;        // the car's load changing during the run (none by default)
   bool with_metrics = true;      // false: the record only (a video needs no indicators)
+
+  // throws an InputError naming the field: a finite positive {duration_s}, its
+  // steady window (check_steady_window) when the indicators are computed, and
+  // {delay_s} shorter than the record; the options' own validate()s
+  void validate() const;
 };
 
 struct CaseResult {

@@ -1,5 +1,7 @@
 #include "cases/controller_files.h"
 
+#include <Eigen/Eigenvalues>
+#include <cmath>
 #include <fstream>
 
 #include "common/input_error.h"
@@ -35,6 +37,9 @@ Eigen::MatrixXd matrix_from(const nlohmann::json& j, const std::string& file, co
     for (size_t c = 0; c < rows[r].size(); ++c) {
       if (!rows[r][c].is_number()) throw InputError(file + ": state_space." + key + " holds a non-number");
       M(r, c) = rows[r][c].get<double>();
+      if (!std::isfinite(M(r, c)) || std::abs(M(r, c)) > 1e12)
+        throw InputError(file + ": state_space." + key + " row " + std::to_string(r) +
+                         " holds a value that is not a finite number within 1e12");
     }
   }
   return M;
@@ -71,6 +76,13 @@ ControllerSetup& load_identified_model_json(const nlohmann::json& j, const std::
   if (ss.A.cols() != n || ss.B.rows() != n || ss.C.cols() != n || ss.D.rows() != ss.C.rows() ||
       ss.D.cols() != ss.B.cols() || ss.B.cols() != 8 || !(ss.dt > 0))
     throw InputError(file + ": state_space matrices of inconsistent sizes");
+  if (!(ss.dt >= 1e-4 && ss.dt <= 0.1)) throw InputError(file + ": dt_s must be within 1e-4..0.1 (s)");
+  // a car's model is stable: a spectral radius of 1 or more is a broken file, not a car
+  const double radius =
+      n > 0 ? Eigen::EigenSolver<Eigen::MatrixXd>(ss.A, false).eigenvalues().cwiseAbs().maxCoeff() : 0;
+  if (!(radius < 1))
+    throw InputError(file + ": state_space.A is unstable (spectral radius " + std::to_string(radius) +
+                     "): a car's identified model has every pole inside the unit circle");
   setup.identified_outputs = j["outputs"].get<std::vector<std::string>>();
   if (static_cast<long>(setup.identified_outputs.size()) != ss.C.rows())
     throw InputError(file + ": outputs do not match the rows of C");
@@ -81,6 +93,8 @@ ControllerSetup& load_identified_model_json(const nlohmann::json& j, const std::
     throw InputError(file + ": output_sampling must be \"block_mean\" or \"point\"");
   setup.smc.block_mean_outputs = sampling == "block_mean";
   setup.smc.block_mean_subsample_s = j.value("block_mean_subsample_s", 0.001);
+  if (!(setup.smc.block_mean_subsample_s > 0 && setup.smc.block_mean_subsample_s <= ss.dt * (1 + 1e-9)))
+    throw InputError(file + ": block_mean_subsample_s must be positive and at most dt_s (s)");
   // the car the model describes, for --adapt (a model from --data may not know it)
   setup.smc.model_mass_kg = j.value("car_mass_kg", 0.0);
   setup.smc.model_inertia_kgm2 = j.value("car_inertia_kgm2", 0.0);

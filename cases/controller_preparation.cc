@@ -278,6 +278,30 @@ PreparedController SharedPreparation::prepare(const std::string& name, const Eng
   return p;
 }
 
+void check_preparation_files(const std::vector<std::string>& names, const ControlOptions& control,
+                             const PreparationOptions& prep, const std::string& flag) {
+  const DesignBasis basis = design_basis(control);
+  auto check = [&](const std::string& file, const std::string& field, auto reads) {
+    if (file.empty()) return;
+    std::vector<std::string> readers;
+    for (const auto& n : controller_names())
+      if (reads(controller_entry(n))) readers.push_back(n);
+    for (const auto& n : names)
+      if (reads(controller_entry(n))) return;
+    std::string list;
+    for (const auto& r : readers) list += (list.empty() ? "" : ", ") + r;
+    throw InputError::about_fields("{" + field + "} is read by " + list + " only: name one with " + flag +
+                                   ", or leave the file out");
+  };
+  check(prep.identified_file, "identified_file",
+        [&](const ControllerEntry& e) { return needs_identified_model(e, basis); });
+  check(prep.weights_file, "weights_file", [](const ControllerEntry& e) { return e.needs_tuned_lqr_weights; });
+  check(prep.smc_parameters_file, "smc_parameters_file",
+        [](const ControllerEntry& e) { return e.needs_tuned_smc_parameters; });
+  check(prep.skyhook_gains_file, "skyhook_gains_file",
+        [](const ControllerEntry& e) { return e.needs_tuned_skyhook_gains; });
+}
+
 std::unique_ptr<Controller> build_controller(const std::string& name, const EngineModel& engine,
                                              const ControllerSetup& setup, const PreparationOptions& prep) {
   try {

@@ -85,6 +85,14 @@ class SharedPreparation {
 // preparation plays it on the rail seed + kTrainingSeedOffset
 Eigen::MatrixXd training_rail(const RailOptions& rail, const EngineModel& engine, double duration_s, double dt);
 
+// a preparation file that none of `names` reads is refused before any work
+// (an InputError naming the field and the controllers that read it): the
+// identified model for the controllers that identify the car on this design
+// basis, the weights for the GA-tuned LQR, the SMC parameters for GA-SMC, the
+// skyhook gains for GA-skyhook
+void check_preparation_files(const std::vector<std::string>& names, const ControlOptions& control,
+                             const PreparationOptions& prep, const std::string& flag);
+
 // make_controller with the errors of a bad setup (an identified model it cannot
 // use, weights that do not stabilise) as InputError naming the file
 std::unique_ptr<Controller> build_controller(const std::string& name, const EngineModel& engine,

@@ -55,15 +55,18 @@ std::string TripSpec::validate() const {
 
 TripSpec parse_trip_spec(const std::string& text) {
   TripSpec spec;
-  bool seen[5] = {};
+  bool seen[5] = {}, direction_seen = false;
+  if (!text.empty() && text.back() == ',') throw std::invalid_argument("an empty item (a comma at the end)");
   std::stringstream ss(text);
   std::string item;
   while (std::getline(ss, item, ',')) {
-    if (item.empty()) continue;
+    if (item.empty()) throw std::invalid_argument("an empty item (two commas, or a comma at an end)");
     const auto eq = item.find('=');
     if (eq == std::string::npos) throw std::invalid_argument("'" + item + "' is not KEY=VALUE");
     const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
     if (key == "direction") {
+      if (direction_seen) throw std::invalid_argument("direction is given twice");
+      direction_seen = true;
       if (value == "up")
         spec.direction = TripDirection::up;
       else if (value == "down")
@@ -79,6 +82,7 @@ TripSpec parse_trip_spec(const std::string& text) {
       throw std::invalid_argument("unknown key '" + key +
                                   "' (keys: height (m), speed (m/s), acceleration (m/s^2), jerk (m/s^3), "
                                   "direction (up|down), dwell (s))");
+    if (seen[found]) throw std::invalid_argument(key + " is given twice");
     double v = 0;
     size_t used = 0;
     try {

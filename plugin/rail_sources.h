@@ -16,6 +16,9 @@ using TermParams = std::map<std::string, double>;
 // a --rail spec's terms, split at '+' (a csv:FILE spec is one term, its name
 // may hold '+'); throws InputError for an empty spec
 std::vector<std::string> rail_spec_terms(const std::string& spec);
+// a rail specification read as make_rail reads it, without building the rail
+// (a csv: file only checked readable); an InputError naming {spec}
+void check_rail_spec(const std::string& spec);
 
 // four signals of time, one per roller
 class TimeSignalRail final : public RailExcitation {

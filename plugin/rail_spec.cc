@@ -1,6 +1,7 @@
 // Parser of the --rail grammar (plugin/rail_profile.h). Its messages name
 // RailOptions' fields ({spec}, {speed_mps}, common/input_error.h).
 #include <cmath>
+#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -63,9 +64,30 @@ std::vector<std::string> rail_spec_terms(const std::string& spec) {
     std::stringstream ss(spec);
     std::string t;
     while (std::getline(ss, t, '+')) terms.push_back(t);
+    if (!spec.empty() && spec.back() == '+') terms.push_back("");  // getline drops a last empty term
   }
   if (terms.empty()) throw InputError::about_fields("{spec}: empty specification");
+  for (const auto& t : terms)
+    if (t.empty())
+      throw InputError::about_fields("{spec} " + lit(spec) + ": an empty term (a '+' with nothing beside it)");
   return terms;
+}
+
+void check_rail_spec(const std::string& spec) {
+  for (const auto& term : rail_spec_terms(spec)) {
+    if (term.rfind("csv:", 0) == 0) {
+      if (term.size() == 4) throw InputError::about_fields("{spec} csv: needs a file name (csv:FILE)");
+      if (!std::ifstream(term.substr(4)))
+        throw InputError::about_fields("{spec} " + lit(term) + ": cannot read the file");
+      continue;
+    }
+    const auto colon = term.find(':');
+    const std::string kind = term.substr(0, colon);
+    if (!known_keys().count(kind))
+      throw InputError::about_fields("{spec}: unknown profile '" + lit(kind) +
+                                     "' (use white, psd, joints, csv:FILE or none)");
+    parse_params(kind, colon == std::string::npos ? "" : term.substr(colon + 1), term);
+  }
 }
 
 std::unique_ptr<RailExcitation> make_rail(const std::string& spec, const RailContext& ctx) {

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "analysis/atomic_output.h"
+#include "analysis/interrupt_cleanup.h"
 
 extern "C" {
 #include <libavcodec/avcodec.h>
@@ -68,6 +69,7 @@ struct VideoWriter::Impl {
     if (!finished && !temp.empty()) {
       std::error_code ec;
       std::filesystem::remove(temp, ec);
+      unregister_for_cleanup(temp);
     }
   }
 };
@@ -85,6 +87,7 @@ VideoWriter::VideoWriter(std::filesystem::path file, int width, int height, int 
     temp_name += std::to_string(getpid());
     temp_name += ".mp4";
     m.temp = file.parent_path() / temp_name;
+    register_for_cleanup(m.temp);  // an interrupted render leaves no partial video
     m.width = width;
     m.height = height;
     av_log_set_level(AV_LOG_ERROR);  // the encoder's statistics are not for the terminal
@@ -144,6 +147,7 @@ void VideoWriter::finish() {
   check(av_write_trailer(m.fmt), "MP4 trailer");
   avio_closep(&m.fmt->pb);
   std::filesystem::rename(m.temp, m.target);
+  unregister_for_cleanup(m.temp);
   m.finished = true;
 }
 

@@ -12,7 +12,7 @@ root=$PWD
 runs=${1:-100000}
 (($# > 0)) && shift
 harnesses=("$@")
-((${#harnesses[@]})) || harnesses=(rail_csv data_csv rail_spec smc_spec trip_spec sweep_toml identified_model lqr_weights mjcf)
+((${#harnesses[@]})) || harnesses=(rail_csv data_csv rail_spec smc_spec trip_spec sweep_toml identified_model lqr_weights smc_parameters skyhook_gains mjcf)
 
 # clang with libFuzzer's runtime (Debian 12: clang, libclang-rt-14-dev)
 if ! command -v clang++ >/dev/null || ! compgen -G "$(clang++ -print-resource-dir 2>/dev/null)/lib/linux/libclang_rt.fuzzer-x86_64.a" >/dev/null; then
@@ -32,9 +32,9 @@ cmake --build "$build" -j"$(nproc)" --target "${harnesses[@]/#/fuzz_}"
 
 # per harness: largest input (bytes) and dictionary
 declare -A max_len=([rail_csv]=2048 [data_csv]=4096 [rail_spec]=256 [smc_spec]=256 [trip_spec]=256 [sweep_toml]=2048
-                    [identified_model]=2048 [lqr_weights]=1024 [mjcf]=9000)
+                    [identified_model]=2048 [lqr_weights]=1024 [smc_parameters]=1024 [skyhook_gains]=1024 [mjcf]=9000)
 declare -A dict=([rail_csv]=csv [data_csv]=csv [rail_spec]=rail_spec [smc_spec]=smc_spec [trip_spec]=trip_spec [sweep_toml]=sweep_toml
-                 [identified_model]=json [lqr_weights]=json [mjcf]=mjcf)
+                 [identified_model]=json [lqr_weights]=json [smc_parameters]=json [skyhook_gains]=json [mjcf]=mjcf)
 export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 [[ -d /dev/shm ]] && export TMPDIR=/dev/shm  # the harnesses write each input to a file there

@@ -35,6 +35,7 @@ add_executable(elevsim_unit_tests
   shaft_rails_test.cc
   trip_report_test.cc
   csv_table_test.cc
+  atomic_output_test.cc
   seed_statistics_test.cc
   ride_quality_test.cc
   identification_test.cc
@@ -80,3 +81,8 @@ add_dependencies(elevsim_engine_tests elevsim)
 target_link_libraries(elevsim_engine_tests PRIVATE elevsim_cases elevsim_render elevsim_app_parsers GTest::gtest_main)
 gtest_discover_tests(elevsim_engine_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(fuzz)
+
+# bad input to every subcommand and file format: exit 2, the culprit named,
+# nothing written (tests/probe/bad_inputs.sh)
+add_test(NAME BadInputs.Probe
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/probe/bad_inputs.sh" "$<TARGET_FILE:elevsim>" "${PROJECT_SOURCE_DIR}")

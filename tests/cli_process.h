@@ -2,8 +2,8 @@
 // The elevsim command as a test starts it: one child process, its exit status
 // and everything it printed (stdout and stderr), and scratch folders of this
 // test process's own (ctest runs the tests of one file side by side, each in a
-// process of its own). The folders go when every test of the process passed
-// and are kept to look at otherwise.
+// process of its own), under tests/scratch.h's folder, removed when the
+// process ends.
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -14,6 +14,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include "tests/scratch.h"
 
 namespace elevsim::cli {
 
@@ -37,19 +39,12 @@ inline Result run(const std::string& args) {
 
 inline const std::filesystem::path& scratch_root() {
   static const std::filesystem::path root = [] {
-    const auto r = std::filesystem::temp_directory_path() / ("elevsim_test_" + std::to_string(getpid()));
+    const auto r = elevsim::test::scratch_root() / "cli";
     std::filesystem::create_directories(r);
     return r;
   }();
   return root;
 }
-
-struct RemoveScratchWhenPassed : ::testing::Environment {
-  void TearDown() override {
-    if (::testing::UnitTest::GetInstance()->Passed()) std::filesystem::remove_all(scratch_root());
-  }
-};
-inline ::testing::Environment* const kRemoveScratch = ::testing::AddGlobalTestEnvironment(new RemoveScratchWhenPassed);
 
 // an empty path NAME under this process's scratch folder (removed if it exists)
 inline std::filesystem::path scratch(const std::string& name) {

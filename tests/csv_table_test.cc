@@ -6,12 +6,13 @@
 #include <fstream>
 
 #include "common/input_error.h"
+#include "tests/scratch.h"
 
 namespace elevsim {
 namespace {
 
 std::filesystem::path write(const std::string& name, const std::string& text) {
-  const auto p = std::filesystem::temp_directory_path() / name;
+  const auto p = elevsim::test::scratch_root() / name;
   std::ofstream(p) << text;
   return p;
 }

@@ -27,6 +27,7 @@
 #include "controllers/transmission_zeros.h"
 #include "tests/analytic_identified.h"
 #include "tests/mujoco_fixture.h"
+#include "tests/scratch.h"
 
 namespace elevsim {
 namespace {
@@ -136,7 +137,7 @@ Result run(const std::string& args) {
 }
 
 fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("elevsim_experiment_" + std::to_string(getpid()) + "_" + name);
+  const fs::path p = elevsim::test::scratch_root() / ("elevsim_experiment_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(p);
   return p;
 }

@@ -19,6 +19,7 @@
 #include "controllers/linear_simulator.h"
 #include "controllers/modal_analysis.h"
 #include "tests/cli_process.h"
+#include "tests/scratch.h"
 #include "tests/test_parameters.h"
 
 namespace elevsim {
@@ -130,7 +131,7 @@ const fs::path& two_kilohertz_record() {
     const Eigen::MatrixXd y = simulate_foh(ss, inputs, ts);
     const double noise[4] = {1e-6, 1e-6, 3e-3, 3e-3};  // x_c, theta, a_com, theta_ddot
     // one file per process: ctest runs the tests of this file in processes side by side
-    const fs::path f = fs::temp_directory_path() / ("elevsim_time_base_2khz_" + std::to_string(getpid()) + ".csv");
+    const fs::path f = elevsim::test::scratch_root() / ("elevsim_time_base_2khz_" + std::to_string(getpid()) + ".csv");
     std::ofstream out(f);
     out.precision(12);
     out << "t,u1,u2,u3,u4,x_c,theta,a_com,theta_ddot\n";

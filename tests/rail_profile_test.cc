@@ -8,6 +8,7 @@
 
 #include "analysis/welch_psd.h"
 #include "common/input_error.h"
+#include "tests/scratch.h"
 
 namespace elevsim {
 namespace {
@@ -111,7 +112,7 @@ TEST(RailJoints, StepsSitAtTheSectionLength) {
 }
 
 TEST(RailCsv, ReadsAMeasuredProfile) {
-  const auto file = std::filesystem::temp_directory_path() / "elevsim_rail_ok.csv";
+  const auto file = elevsim::test::scratch_root() / "elevsim_rail_ok.csv";
   {
     std::ofstream f(file);
     f << "height_m,left_m,right_m\n";
@@ -145,7 +146,7 @@ TEST(RailSpec, BadSpecificationsNameTheProblem) {
 }
 
 TEST(RailSpec, BadCsvProfilesNameFileAndLine) {
-  const auto dir = std::filesystem::temp_directory_path();
+  const auto dir = elevsim::test::scratch_root();
   auto write = [&](const std::string& name, const std::string& text) {
     std::ofstream(dir / name) << text;
     return (dir / name).string();

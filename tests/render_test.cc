@@ -7,6 +7,7 @@
 #include "render/car_renderer.h"
 #include "render/video_writer.h"
 #include "tests/mujoco_fixture.h"
+#include "tests/scratch.h"
 
 namespace elevsim {
 namespace {
@@ -14,7 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("elevsim_render_" + name);
+  const fs::path p = elevsim::test::scratch_root() / ("elevsim_render_" + name);
   fs::remove_all(p);
   fs::create_directories(p);
   return p;

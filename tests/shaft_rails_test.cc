@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "common/input_error.h"
+#include "tests/scratch.h"
 
 namespace elevsim {
 namespace {
@@ -132,7 +133,7 @@ TEST(ShaftRails, JointsAreEveryLengthAlongTheWholeShaft) {
 }
 
 std::string write(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()) + ".csv");
+  const auto path = elevsim::test::scratch_root() / (name + "_" + std::to_string(::getpid()) + ".csv");
   std::ofstream(path) << text;
   return path.string();
 }

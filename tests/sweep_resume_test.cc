@@ -249,4 +249,86 @@ TEST(SweepDivergence, ACarTheIntegratorCannotHoldFailsWithItsCauseAndTheSweepGoe
   EXPECT_GT(std::stod(rows[1][acc]), 0.0);
 }
 
+TEST(SweepResume, AResumeOfAChangedSweepIsRefusedNamingWhatChanged) {
+  const fs::path spec = write_spec("small", kSmallSweep), dir = scratch("changed");
+  ASSERT_EQ(run("sweep " + spec.string() + " --jobs 2 --out " + dir.string()).status, 0);
+  const std::string table = slurp(dir / "results.csv");
+  // other seeds, fewer cases, another warm-up: each refused with exit 2, nothing computed or written
+  std::string other = kSmallSweep;
+  const size_t seed = other.find("seed = [");
+  ASSERT_NE(seed, std::string::npos);
+  other.replace(seed, 8, "seed = [7, ");
+  const fs::path changed = write_spec("small_changed", other);
+  const Result r = run("sweep " + changed.string() + " --jobs 2 --resume --out " + dir.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--resume"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("resume only the sweep it began"), std::string::npos) << r.output;
+  EXPECT_EQ(slurp(dir / "results.csv"), table);
+  // a journal row that is not its case's (written by hand, no cases.tsv) is refused too
+  fs::remove(dir / "cases.tsv");
+  const Result rows = run("sweep " + changed.string() + " --jobs 2 --resume --out " + dir.string());
+  EXPECT_EQ(rows.status, 2) << rows.output;
+  EXPECT_NE(rows.output.find("the journal's case"), std::string::npos) << rows.output;
+  // the unchanged sweep resumes (nothing left to compute) and writes the same table
+  const Result same = run("sweep " + spec.string() + " --jobs 2 --resume --out " + dir.string());
+  EXPECT_EQ(same.status, 0) << same.output;
+  EXPECT_EQ(slurp(dir / "results.csv"), table);
+}
+
+TEST(SweepResume, AFreshSweepIntoAFolderThatHoldsOneIsRefusedUnlessOverwritten) {
+  const fs::path spec = write_spec("small", kSmallSweep), dir = scratch("again");
+  ASSERT_EQ(run("sweep " + spec.string() + " --jobs 2 --out " + dir.string()).status, 0);
+  EXPECT_EQ(run("sweep " + spec.string() + " --jobs 2 --out " + dir.string()).status, 2);
+  const Result r = run("sweep " + spec.string() + " --jobs 2 --overwrite --out " + dir.string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(slurp(dir / "results.csv"), reference_table());
+}
+
+// a command started as a child process, its output thrown away
+pid_t spawn(const std::vector<std::string>& args) {
+  std::vector<std::string> words = {ELEVSIM_BIN};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, words[0].c_str(), &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  return rc == 0 ? pid : -1;
+}
+
+// the files in dir whose names hold `part`
+size_t entries_with(const fs::path& dir, const std::string& part) {
+  size_t n = 0;
+  for (const auto& e : fs::directory_iterator(dir)) n += e.path().filename().string().find(part) != std::string::npos;
+  return n;
+}
+
+TEST(Interrupt, ASignalledRunLeavesNoStagingAndExitsWithTheSignalsStatus) {
+  // SIGTERM and SIGINT while run works (its staging folder there): 143 and 130, nothing beside --out
+  for (int sig : {SIGTERM, SIGINT}) {
+    const fs::path parent = scratch("interrupted_" + std::to_string(sig));
+    fs::create_directories(parent);
+    const fs::path out = parent / "out";
+    const pid_t pid = spawn({"run", "--duration", "600", "--warmup", "2", "--out", out.string()});
+    ASSERT_GT(pid, 0);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (entries_with(parent, ".partial-") == 0 && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ASSERT_EQ(entries_with(parent, ".partial-"), 1u) << "no staging folder seen";
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));  // into the simulation
+    kill(pid, sig);
+    int st = 0;
+    waitpid(pid, &st, 0);
+    ASSERT_TRUE(WIFEXITED(st)) << "killed by the signal, not exited";
+    EXPECT_EQ(WEXITSTATUS(st), 128 + sig);
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_EQ(std::distance(fs::directory_iterator(parent), fs::directory_iterator()), 0) << "left beside --out";
+  }
+}
+
 }  // namespace

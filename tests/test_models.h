@@ -15,6 +15,7 @@
 #include "analysis/csv_table.h"
 #include "plugin/engine_model.h"
 #include "plugin/rail_profile.h"
+#include "tests/scratch.h"
 
 namespace elevsim::test {
 
@@ -25,8 +26,8 @@ inline std::string edited_car_model(const std::string& from, const std::string& 
   if (pos != std::string::npos) xml.replace(pos, from.size(), to);
   // one file per test process and edit: ctest runs tests side by side
   const auto path =
-      std::filesystem::temp_directory_path() / ("elevsim_model_" + std::to_string(getpid()) + "_" +
-                                                std::to_string(std::hash<std::string>{}(from + "\n" + to)) + ".xml");
+      elevsim::test::scratch_root() / ("elevsim_model_" + std::to_string(getpid()) + "_" +
+                                       std::to_string(std::hash<std::string>{}(from + "\n" + to)) + ".xml");
   std::ofstream(path) << xml;
   return path.string();
 }

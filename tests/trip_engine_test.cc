@@ -16,6 +16,7 @@
 #include "plugin/learned_rail_map.h"
 #include "plugin/shaft_rails.h"
 #include "tests/mujoco_fixture.h"
+#include "tests/scratch.h"
 
 namespace elevsim {
 namespace {
@@ -142,7 +143,7 @@ Result run(const std::string& args) {
 }
 
 fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("elevsim_trip_" + name + "_" + std::to_string(::getpid()));
+  const fs::path p = elevsim::test::scratch_root() / ("elevsim_trip_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(p);
   return p;
 }
