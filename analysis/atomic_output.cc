@@ -19,6 +19,17 @@ std::string named(const std::string& field, const fs::path& p) {
   return "{" + field + "} " + InputError::literal(p.string());
 }
 
+// the hidden sibling ".NAME<tag><pid>" of dir (built step by step: GCC 12 warns,
+// -Wrestrict, on the one-line concatenation)
+fs::path hidden_sibling(const fs::path& dir, const char* tag) {
+  const fs::path abs = fs::absolute(dir);
+  std::string name = ".";
+  name += abs.filename().string();
+  name += tag;
+  name += std::to_string(::getpid());
+  return abs.parent_path() / name;
+}
+
 // a and b the same folder, or a one of b's parents
 bool contains(const fs::path& a, const fs::path& b) {
   auto ia = a.begin(), ib = b.begin();
@@ -74,7 +85,7 @@ OutputFolder::OutputFolder(fs::path dir, bool overwrite) : overwrite_(overwrite)
   dir_ = checked_output_path(dir, "out");
   check_output_folder_free(dir_, overwrite, "out");
   const fs::path parent = fs::absolute(dir_).parent_path();
-  staging_ = parent / ("." + fs::absolute(dir_).filename().string() + ".partial-" + std::to_string(::getpid()));
+  staging_ = hidden_sibling(dir_, ".partial-");
   std::error_code ec;
   fs::remove_all(staging_, ec);
   register_for_cleanup(staging_);
@@ -104,8 +115,7 @@ void OutputFolder::commit() {
     if (fs::is_empty(dir_)) {
       fs::remove(dir_, ec);
     } else {  // --overwrite: the old folder aside, removed once the new one is in place
-      aside = fs::absolute(dir_).parent_path() /
-              ("." + fs::absolute(dir_).filename().string() + ".old-" + std::to_string(::getpid()));
+      aside = hidden_sibling(dir_, ".old-");
       fs::remove_all(aside, ec);
       fs::rename(dir_, aside, ec);
       if (ec)

@@ -280,6 +280,8 @@ int run(const BenchmarkArgs& a) {
     CarOptions car = a.car;
     car.load.load = load;
     loads[load].engine = std::make_unique<EngineModel>(load_engine(car));
+    check_control_rate(a.control, loads[load].engine->timestep());  // before any preparation
+    build_rail(a.rail, *loads[load].engine, a.duration_s);          // a bad rail refused before it too
     std::printf("elevsim benchmark: preparing the %s car (m_c %.0f kg) on seed %lu\n", load.c_str(),
                 loads[load].engine->parameters().m_c, (unsigned long)a.preparation_seed);
   }
@@ -349,8 +351,8 @@ Command add_benchmark_command(CLI::App& app) {
   sub->add_option("--force-limit", a->car.load.force_limit_n, "force limit of each guide-shoe actuator (N)")
       ->check(positive("N"));
   sub->add_option("--rail", a->rail.spec, kRailHelp)->capture_default_str();
-  sub->add_option("--speed", a->rail.speed_mps, "car speed along the rails (m/s)")
-      ->check(positive("m/s"))
+  sub->add_option("--speed", a->rail.speed_mps, "car speed along the rails (m/s, at most 30)")
+      ->check(within(1e-3, kMaxCarSpeed_mps, "m/s"))
       ->capture_default_str();
   add_trip_option(*sub, a->trip);
   a->control.sensors = "typical";  // the benchmark's sensors: datasheet classes (docs/control.md "Sensor sets")

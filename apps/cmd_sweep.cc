@@ -179,6 +179,10 @@ int run(const SweepArgs& a) {
   std::vector<const SweepCase*> todo;
   for (const auto& c : spec.cases)
     if (c.id % shard_n == shard_i && !done.count(c.id)) todo.push_back(&c);
+  // the cases with a preparation (an identification, a GA tuning) first, the
+  // longest work before the short cases that fill the cores at the end; the
+  // table is in case order whatever order they finish in
+  std::stable_partition(todo.begin(), todo.end(), [](const SweepCase* c) { return case_has_preparation(*c); });
   const int jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
   if (world.rank == 0)
     std::printf("elevsim sweep: %zu cases (%zu done before), %d jobs%s\n", spec.cases.size(), done.size(), jobs,

@@ -48,8 +48,8 @@ void add_rail_options(CLI::App& app, RailOptions& o) {
   app.add_option("--seed", o.seed, "random seed of the rail profile, a non-negative integer (same seed, same result)")
       ->check(seed_value())
       ->capture_default_str();
-  app.add_option("--speed", o.speed_mps, "car speed along the rails (m/s)")
-      ->check(positive("m/s"))
+  app.add_option("--speed", o.speed_mps, "car speed along the rails (m/s, at most 30)")
+      ->check(within(1e-3, kMaxCarSpeed_mps, "m/s"))
       ->capture_default_str();
 }
 

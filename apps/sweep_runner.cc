@@ -10,6 +10,7 @@
 #include "apps/progress_bar.h"
 #include "apps/sweep_results.h"
 #include "cases/case_pipeline.h"
+#include "controllers/controller_registry.h"
 
 namespace elevsim {
 
@@ -30,6 +31,13 @@ SweepModels load_sweep_models(const SweepSpec& spec) {
     }
   }
   return models;
+}
+
+bool case_has_preparation(const SweepCase& c) {
+  const ControllerEntry& e = controller_entry(c.controller);
+  const DesignBasis basis = c.design_model == "analytic" ? DesignBasis::Analytic : DesignBasis::Identified;
+  return needs_identified_model(e, basis) || e.needs_tuned_lqr_weights || e.needs_tuned_smc_parameters ||
+         e.needs_tuned_skyhook_gains;
 }
 
 std::string sweep_row(const SweepCase& c, const SweepSpec& spec, const EngineModel& engine,

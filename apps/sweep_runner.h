@@ -23,6 +23,9 @@ struct SweepModels {
 };
 SweepModels load_sweep_models(const SweepSpec& spec);
 
+// the case's controller is prepared first: an identification or a GA tuning
+bool case_has_preparation(const SweepCase& c);
+
 // one case of the grid as its results row (a failed case: its error); with
 // keep_dir, its timeseries.csv and metrics.json in keep_dir/<id>/; `jobs`: the
 // cases running at once (more than one: each GA tuning on one thread)

@@ -152,7 +152,8 @@ SweepSpec read_sweep(const std::string& file) {
   for (double m : masses)
     check((m > 0 && std::isfinite(m)) || (m == 0 && !g->contains("mass_kg")), "mass_kg",
           "masses must be positive and finite (kg)");
-  for (double v : speeds) check(v > 0 && std::isfinite(v), "speed_mps", "speeds must be positive and finite (m/s)");
+  for (double v : speeds)
+    check(v > 0 && v <= kMaxCarSpeed_mps, "speed_mps", "speeds must be within 0..30 (m/s), above 0");
   for (double f : limits)
     check((f >= 1 && f <= 1e6) || (f == 0 && !g->contains("force_limit_n")), "force_limit_n",
           "limits must be within 1..1e6 (N)");

@@ -106,6 +106,17 @@ void ControlOptions::validate() const {
     fail("{rail_map_error_m} " + number(rail_map_error_m) + ": must be within 0..0.01 (m)");
 }
 
+void check_control_rate(const ControlOptions& o, double timestep_s) {
+  o.validate();
+  const double ratio = 1.0 / o.control_rate_hz / timestep_s;
+  if (ratio < 1 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6) {
+    std::ostringstream m;
+    m << "{control_rate_hz} " << o.control_rate_hz << ": the control period 1/rate must be a whole number of the "
+      << "engine's timesteps (" << timestep_s << " s), e.g. " << 1.0 / timestep_s << " Hz";
+    throw InputError::about_fields(m.str());
+  }
+}
+
 HostOptions host_options(const ControlOptions& o, uint64_t seed) {
   HostOptions h;
   h.control_rate_hz = o.control_rate_hz;

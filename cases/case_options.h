@@ -70,6 +70,10 @@ struct ControlOptions {
   void validate() const;
 };
 
+// the control period 1/{control_rate_hz} a whole number (at least one) of the
+// engine's timesteps, as the host needs it: checked before any preparation
+void check_control_rate(const ControlOptions& o, double timestep_s);
+
 // the host's options (sensor noise seeded from the rail seed) and the matching
 // assumptions of the controller designs
 HostOptions host_options(const ControlOptions& o, uint64_t seed);

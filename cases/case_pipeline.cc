@@ -106,10 +106,10 @@ void check_steady_window(double duration_s, double warmup_s) {
   if (!(warmup_s >= 0 && warmup_s < duration_s))
     throw InputError::about_fields("{warmup_s} " + number(warmup_s) + " s must be in [0, {duration_s} " +
                                    number(duration_s) + " s)");
-  if (!(duration_s - warmup_s > kMtvvWindow_s))
+  if (!(duration_s - warmup_s >= kMtvvWindow_s - 1e-9))
     throw InputError::about_fields("{warmup_s} " + number(warmup_s) + " s and {duration_s} " + number(duration_s) +
                                    " s leave a steady window of " + number(duration_s - warmup_s) +
-                                   " s: the indicators need more than " + number(kMtvvWindow_s) +
+                                   " s: the indicators need at least " + number(kMtvvWindow_s) +
                                    " s (the MTVV's running window)");
 }
 
@@ -125,6 +125,7 @@ void CaseDescription::validate() const {
 CaseResult run_case(const EngineModel& engine, const CaseDescription& c, const CaseHooks& hooks,
                     SharedPreparation* shared) {
   c.validate();  // before the rail and the preparation
+  check_control_rate(c.control, engine.timestep());
   // the rail first: a bad rail is refused before a long preparation
   const auto rail = build_rail(c.rail, engine, rail_duration_s(c));
   const RailOptions prep_rail = preparation_rail(c.rail);

@@ -22,8 +22,8 @@
 namespace elevsim {
 
 // {warmup_s} non-negative and below {duration_s}, and the steady window
-// between them longer than the longest window of the indicators (the MTVV's
-// 1 s, analysis/ride_quality.h); an InputError naming both fields
+// between them at least the longest window of the indicators (the MTVV's 1 s,
+// analysis/ride_quality.h); an InputError naming both fields
 void check_steady_window(double duration_s, double warmup_s);
 
 struct CaseDescription {

@@ -47,6 +47,9 @@ class RailExcitation {
 inline constexpr double kDefaultWhiteRms = 1.9e-4;
 
 // Throws InputError with the offending term or file on a bad specification.
+// the fastest car a rail is played at (m/s): the fastest lifts run at about 21 m/s
+inline constexpr double kMaxCarSpeed_mps = 30;
+
 std::unique_ptr<RailExcitation> make_rail(const std::string& spec, const RailContext& ctx);
 
 // cubic Hermite interpolation on increasing knots, slopes by three-point

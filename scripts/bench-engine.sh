@@ -8,14 +8,14 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 reps=${1:-3}
 bench=${ELEVSIM_BENCH:-$PWD/build/bin/elevsim_bench}
-"$bench" --benchmark_filter='BM_BareEngine|BM_EnginePassiveCallback|BM_EngineWithController|BM_AnalyticDiscreteStep' \
-  --benchmark_repetitions="$reps" --benchmark_report_aggregates_only=true --benchmark_format=csv 2> /dev/null |
-  awk -F, '
-    # name,iterations,real_time,cpu_time,time_unit,...: the medians, CPU time per step
-    $1 ~ /_median"?$/ {
-      name = $1; gsub(/"/, "", name); sub(/_median$/, "", name)
-      unit = $5; gsub(/"/, "", unit)
-      scale = unit == "ns" ? 1e-9 : unit == "us" ? 1e-6 : unit == "ms" ? 1e-3 : 1
+"$bench" --benchmark_filter='^(BM_BareEngine|BM_EnginePassiveCallback|BM_EngineWithController/(passive|lqg|im_smc|im_smc_adaptive)|BM_AnalyticDiscreteStep)$' \
+  --benchmark_repetitions="$reps" --benchmark_enable_random_interleaving=true --benchmark_min_time=0.3 \
+  --benchmark_report_aggregates_only=true --benchmark_color=false 2> /dev/null |
+  awk '
+    # NAME_median  REAL UNIT  CPU UNIT  ...: the medians, CPU time per step
+    $1 ~ /_median$/ {
+      name = $1; sub(/_median$/, "", name)
+      scale = $5 == "ns" ? 1e-9 : $5 == "us" ? 1e-6 : $5 == "ms" ? 1e-3 : 1
       rate[name] = 1 / ($4 * scale); order[++n] = name
     }
     END {

@@ -15,12 +15,13 @@ cd "$(dirname "$0")/.."
 out="${1:-results}"
 bash scripts/build.sh
 mkdir -p "$out"
-build/bin/elevsim benchmark --load both --seeds 1-20 --out "$out/benchmark"
-build/bin/elevsim compare --load both --out "$out/compare"
-build/bin/elevsim render --compare passive,im-smc --duration 6 --out "$out/passive-vs-im-smc.mp4"
+# --overwrite: a second run of the main job replaces its own earlier results
+build/bin/elevsim benchmark --load both --seeds 1-20 --overwrite --out "$out/benchmark"
+build/bin/elevsim compare --load both --overwrite --out "$out/compare"
+build/bin/elevsim render --compare passive,im-smc --duration 6 --overwrite --out "$out/passive-vs-im-smc.mp4"
 for load in light heavy; do
   echo "== $load load =="
-  build/bin/elevsim crosscheck --load "$load" --out "$out/crosscheck-$load"
-  build/bin/elevsim identify --load "$load" --out "$out/identify-$load"
+  build/bin/elevsim crosscheck --load "$load" --overwrite --out "$out/crosscheck-$load"
+  build/bin/elevsim identify --load "$load" --overwrite --out "$out/identify-$load"
 done
 echo "results in $out/"

@@ -98,5 +98,9 @@ BENCHMARK_CAPTURE(BM_EngineWithController, passive, std::string("passive"));
 BENCHMARK_CAPTURE(BM_EngineWithController, lqg, std::string("lqg"));
 BENCHMARK_CAPTURE(BM_EngineWithController, im_smc, std::string("im-smc"));
 BENCHMARK_CAPTURE(BM_EngineWithController, im_smc_adaptive, std::string("im-smc-adaptive"));
+// a fixed number of steps, for instruction counts under callgrind (scripts/bench-engine.sh --instructions)
+BENCHMARK_CAPTURE(BM_EngineWithController, passive_fixed, std::string("passive"))->Iterations(4000);
+BENCHMARK_CAPTURE(BM_EngineWithController, lqg_fixed, std::string("lqg"))->Iterations(4000);
+BENCHMARK_CAPTURE(BM_EngineWithController, im_smc_fixed, std::string("im-smc"))->Iterations(4000);
 
 }  // namespace

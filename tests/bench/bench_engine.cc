@@ -41,6 +41,8 @@ void BM_BareEngine(benchmark::State& state) {
   report_steps(state, &engine);
 }
 BENCHMARK(BM_BareEngine);
+// a fixed number of steps, for instruction counts under callgrind (scripts/bench-engine.sh --instructions)
+BENCHMARK(BM_BareEngine)->Name("BM_BareEngine/fixed")->Iterations(4000);
 
 // mj_step with a passive controller and the "white" rail hosted in the
 // MuJoCo control callback (rail played back at each RK4 stage, 1 kHz ticks).

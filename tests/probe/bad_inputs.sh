@@ -45,9 +45,10 @@ probe() {
   local have_out=0
   for a in "${args[@]}"; do [[ $a == --out ]] && have_out=1; done
   ((have_out)) || args+=(--out "$out")
-  local text status
+  local text status start=$SECONDS
   text=$(cd "$dir" && timeout 120 "$elevsim" "${args[@]//@OUT@/$out}" 2>&1 < /dev/null)
   status=$?
+  (( SECONDS - start > 10 )) && echo "slow ($((SECONDS - start)) s): ${args[*]}"
   local left
   left=$(ls -A "$dir")
   local why=""
@@ -86,13 +87,13 @@ for cmd in run compare benchmark; do
   probe "--rail" "$cmd" --rail pink
   probe "--rail" "$cmd" --rail white+
   probe "--rail" "$cmd" --rail "white:fmin=abc"
-  probe "--rail" "$cmd" --rail "csv:$inputs/rail_nan.csv"
+  probe "rail_nan.csv:3" "$cmd" --rail "csv:$inputs/rail_nan.csv"
   probe "rail_short_row.csv" "$cmd" --rail "csv:$inputs/rail_short_row.csv"
-  probe "--rail" "$cmd" --rail "csv:$inputs/nosuch.csv"
+  probe "nosuch.csv" "$cmd" --rail "csv:$inputs/nosuch.csv"
   probe "--seed" "$cmd" --seed 18446744073709551616
   probe "--seed" "$cmd" --seed -3
   probe "--seed" "$cmd" --seed 1.5
-  probe "--mjcf" "$cmd" --mjcf "$inputs/bad.xml"
+  probe "bad.xml" "$cmd" --mjcf "$inputs/bad.xml"
   probe "--mjcf" "$cmd" --mjcf "$inputs/nosuch.xml"
   probe "--adapt" "$cmd" --adapt maybe
   probe "--experiment" "$cmd" --experiment sideways
@@ -126,9 +127,9 @@ probe "--smc" run --controller im-smc --smc "lambda=abc"
 probe "--smc" run --controller im-smc --smc "colour=1"
 
 # trips
-for t in "height=2" "height=2,height=3,speed=1,acceleration=1,jerk=1" "height=20,speed=2,acceleration=1,jerk=1,"
-         "height=-20,speed=2,acceleration=1,jerk=1" "height=20,speed=abc,acceleration=1,jerk=1"
-         "height=20,speed=2,acceleration=1,jerk=1,colour=red" "height=20,,speed=2,acceleration=1,jerk=1"
+for t in "height=2" "height=2,height=3,speed=1,acceleration=1,jerk=1" "height=20,speed=2,acceleration=1,jerk=1," \
+         "height=-20,speed=2,acceleration=1,jerk=1" "height=20,speed=abc,acceleration=1,jerk=1" \
+         "height=20,speed=2,acceleration=1,jerk=1,colour=red" "height=20,,speed=2,acceleration=1,jerk=1" \
          "height=20,speed=2,acceleration=1,jerk=1,direction=sideways"; do
   probe "--trip" trip --trip "$t"
   probe "--trip" run --trip "$t"
