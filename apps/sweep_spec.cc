@@ -175,13 +175,20 @@ SweepSpec read_sweep(const std::string& file) {
           "experiment", "'" + e + "' is not " + experiment_names());
   for (const auto& b : design_models)
     check(b == "identified" || b == "analytic", "design_model", "'" + b + "' is not identified or analytic");
-  for (double d : durations) {
-    check(std::isfinite(d) && d <= kMaxSweepDuration_s, "duration_s", "durations must be finite, at most 1e5 s");
-    try {
-      check_steady_window(d, spec.warmup_s);
-    } catch (const InputError& e) {
-      check(false, "duration_s", "with sweep.warmup_s " + num(spec.warmup_s) + " s: " + user_message(e));
+  for (double d : spec.trip ? std::vector<double>{} : durations) {  // a trip's record is the trip
+    std::string why;
+    if (!(std::isfinite(d) && d <= kMaxSweepDuration_s)) {
+      why = "durations must be finite, at most 1e5 s";
+    } else {
+      try {
+        check_steady_window(d, spec.warmup_s);
+      } catch (const InputError& e) {
+        why = "with sweep.warmup_s " + num(spec.warmup_s) + " s: " + user_message(e);
+      }
     }
+    if (why.empty()) continue;
+    check(!g->contains("duration_s"), "duration_s", why);  // the grid's list, with its line
+    throw InputError(file + ": sweep.duration_s " + num(d) + ": " + why);
   }
   for (const auto& c : controllers) check(is_controller(c), "controller", "unknown controller '" + c + "'");
   // each trip of the grid, checked as --trip checks it (the key in the message)

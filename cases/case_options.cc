@@ -115,6 +115,12 @@ void check_control_rate(const ControlOptions& o, double timestep_s) {
       << "engine's timesteps (" << timestep_s << " s), e.g. " << 1.0 / timestep_s << " Hz";
     throw InputError::about_fields(m.str());
   }
+  const double period = 1.0 / o.control_rate_hz, ticks = o.delay_s / period;
+  if (std::abs(ticks - std::round(ticks)) > 1e-6) {
+    std::ostringstream m;
+    m << "{delay_s} " << o.delay_s << " s: use a whole number of control periods (" << period << " s)";
+    throw InputError::about_fields(m.str());
+  }
 }
 
 HostOptions host_options(const ControlOptions& o, uint64_t seed) {

@@ -71,7 +71,8 @@ struct ControlOptions {
 };
 
 // the control period 1/{control_rate_hz} a whole number (at least one) of the
-// engine's timesteps, as the host needs it: checked before any preparation
+// engine's timesteps, and {delay_s} a whole number of control periods, as the
+// host needs them: checked before any preparation
 void check_control_rate(const ControlOptions& o, double timestep_s);
 
 // the host's options (sensor noise seeded from the rail seed) and the matching

@@ -231,6 +231,16 @@ void prepare_skyhook_gains(const EngineModel& engine, const RailOptions& rail, c
       training_report(train.seed, prep, ga, g.evaluations, g.cost, "hand_gains_cost_m_s2", g.initial_cost);
 }
 
+// the files a controller reads, read once before a long identification so
+// that a bad one is refused at once (they are read again where they are used)
+void refuse_bad_files_early(const ControllerEntry& entry, const PreparationOptions& prep, const ControllerSetup& s) {
+  if (entry.needs_tuned_smc_parameters && !prep.smc_parameters_file.empty())
+    load_smc_parameters(prep.smc_parameters_file, s.smc);
+  if (entry.needs_tuned_lqr_weights && !prep.weights_file.empty()) load_lqr_weights(prep.weights_file);
+  if (entry.needs_tuned_skyhook_gains && !prep.skyhook_gains_file.empty())
+    load_skyhook_gains(prep.skyhook_gains_file, s.skyhook);
+}
+
 }  // namespace
 
 ExperimentOptions im_smc_identification_experiment() {
@@ -246,9 +256,8 @@ PreparedController prepare_controller(const std::string& name, const EngineModel
   PreparedController p{controller_setup(control), nlohmann::json()};
   p.setup.seed = rail.seed;
   const ControllerEntry& entry = controller_entry(name);
-  // a bad parameters file is refused before the identification
-  if (entry.needs_tuned_smc_parameters && !prep.smc_parameters_file.empty())
-    load_smc_parameters(prep.smc_parameters_file, p.setup.smc);
+  // a bad parameters, weights or gains file is refused before the identification
+  refuse_bad_files_early(entry, prep, p.setup);
   // the identification first: ga-lqr on the identified basis is tuned on its model
   if (needs_identified_model(entry, p.setup.design_basis)) {
     prepare_identified_model(name, engine, control, rail, prep, progress, p.setup, p.report);
@@ -266,8 +275,7 @@ PreparedController SharedPreparation::prepare(const std::string& name, const Eng
   const ControllerEntry& entry = controller_entry(name);
   if (!needs_identified_model(entry, design_basis(control)))
     return prepare_controller(name, engine, control, rail, prep, progress);
-  if (entry.needs_tuned_smc_parameters && !prep.smc_parameters_file.empty())  // refused before the identification
-    load_smc_parameters(prep.smc_parameters_file, controller_setup(control).smc);
+  refuse_bad_files_early(entry, prep, controller_setup(control));  // before the identification
   // every controller that needs the car identified shares im-smc's identification;
   // ga-lqr and ga-smc tune on it
   if (!identified_) identified_ = prepare_controller("im-smc", engine, control, rail, prep, progress);

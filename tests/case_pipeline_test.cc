@@ -114,10 +114,17 @@ TEST(ControlOptionsValidate, NamesTheFieldTheValueAndTheUnit) {
   };
   ControlOptions o;
   o.noise_scale = -1;
-  EXPECT_EQ(message(o), "{noise_scale} -1: must be positive (a factor of the sensor densities)");
+  EXPECT_EQ(message(o), "{noise_scale} -1: must be within 0..1000, above 0 (a factor of the sensor densities)");
+  o.noise_scale = 1e308;  // finite and positive, yet no sensor set: refused, not a silent passive run
+  EXPECT_EQ(message(o), "{noise_scale} 1e+308: must be within 0..1000, above 0 (a factor of the sensor densities)");
   o = {};
   o.actuator_lag_s = -0.005;
-  EXPECT_EQ(message(o), "{actuator_lag_s} -0.005: must be non-negative (s)");
+  EXPECT_EQ(message(o), "{actuator_lag_s} -0.005: must be within 0..1 (s)");
+  o.actuator_lag_s = 1e308;
+  EXPECT_EQ(message(o), "{actuator_lag_s} 1e+308: must be within 0..1 (s)");
+  o = {};
+  o.delay_s = 1e4;
+  EXPECT_EQ(message(o), "{delay_s} 10000: must be within 0..1 (s)");
   o = {};
   o.rail_map_shift_s = 0.2;
   EXPECT_EQ(message(o), "{rail_map_shift_s} 0.2: must be within -0.1..0.1 (s)");

@@ -403,7 +403,8 @@ TEST(CliRun, OnlineIdentificationWatchesTheRunInTheCallback) {
   expect_usage_error("run --online-id on --online-id-p 0 --out " + bad, "--online-id-p", bad);
   expect_usage_error("run --online-id on --online-id-dt 3e6 --online-id-memory 1e7 --out " + bad, "--online-id-dt",
                      bad);
-  expect_usage_error("run --online-id on --duration 0.02 --warmup 0 --out " + bad, "--online-id-dt", bad);
+  // a record too short for the indicators' window is refused before the online identification looks at it
+  expect_usage_error("run --online-id on --duration 0.02 --warmup 0 --out " + bad, "--duration 0.02 s leave", bad);
   expect_usage_error("run --online-id-p 3 --out " + bad, "need --online-id on", bad);
 }
 
@@ -577,7 +578,8 @@ TEST(CliSweep, AdaptOnIsSweptForImSmcAlone) {
 
 TEST(CliSweep, FailedCasesAreRecordedAndCounted) {
   const fs::path dir = scratch("sweep_fail"), spec = scratch("sweep_fail.toml");
-  std::ofstream(spec) << "[sweep]\nduration_s = 3\nwarmup_s = 1\n[grid]\nrail = [\"white\", \"nosuch\"]\n";
+  // the second car too light for the timestep: it fails when it runs (an unknown rail is refused on reading)
+  std::ofstream(spec) << "[sweep]\nduration_s = 3\nwarmup_s = 1\n[grid]\nmass_kg = [2000.0, 1e-9]\n";
   const Result r = run("sweep " + spec.string() + " --keep-timeseries --out " + dir.string());
   EXPECT_EQ(r.status, 101) << r.output;                             // 100 + one failed case
   EXPECT_TRUE(fs::exists(dir / "cases" / "0" / "timeseries.csv"));  // the case that ran keeps its files
@@ -586,7 +588,7 @@ TEST(CliSweep, FailedCasesAreRecordedAndCounted) {
   const std::string table = slurp(dir / "results.csv");
   EXPECT_NE(table.find(",ok,"), std::string::npos);
   EXPECT_NE(table.find(",failed,"), std::string::npos);
-  EXPECT_NE(table.find("nosuch"), std::string::npos);
+  EXPECT_NE(table.find("timestep"), std::string::npos);  // the failure's cause
 }
 
 TEST(CliSweep, BadSweepFilesNameTheKeyAndLine) {
@@ -605,6 +607,12 @@ TEST(CliSweep, BadSweepFilesNameTheKeyAndLine) {
   bad("[sweep]\nduration = 3\n[grid]\n", ":2: unknown key sweep.duration");
   bad("[grid\n", ":1:");
   bad("[sweep]\n", "no [grid] table");
+  // every case checked when the file is read, not when it runs
+  bad("[grid]\nrail = [\"white\", \"nosuch\"]\n", ":2: grid.rail: 'nosuch'");
+  bad("[grid]\nrail = [\"white+\"]\n", "an empty term");
+  bad("[grid]\nmass_kg = [inf]\n", ":2: grid.mass_kg: masses must be positive and finite");
+  bad("[sweep]\nduration_s = 1.5\nwarmup_s = 1\n[grid]\n", "the indicators need at least 1 s");
+  bad("[grid]\ncontroller = [\"passive\"]\nadapt = [\"on\"]\n", "gives no case");
 }
 
 TEST(CliSweep, TwoShardsMergedEqualTheUnshardedTable) {

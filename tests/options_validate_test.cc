@@ -12,6 +12,7 @@
 #include "analysis/atomic_output.h"
 #include "apps/flag_names.h"
 #include "cases/case_options.h"
+#include "cases/case_pipeline.h"
 #include "cases/controller_preparation.h"
 #include "common/input_error.h"
 #include "controllers/ga_search.h"
@@ -59,8 +60,11 @@ TEST(OptionsValidate, LoadCaseNamesTheFieldAndTheUserReadsTheFlag) {
   l = {};
   l.force_limit_n = -5;
   s = said([&] { l.validate(); });
-  EXPECT_EQ(s.fields, "{force_limit_n} must be positive (N)");
-  EXPECT_EQ(s.user, "--force-limit must be positive (N)");
+  EXPECT_EQ(s.fields, "{force_limit_n} must be within 1..1e6 (N): a guide-shoe actuator's rating");
+  EXPECT_EQ(s.user, "--force-limit must be within 1..1e6 (N): a guide-shoe actuator's rating");
+  l.force_limit_n = 1e-300;  // positive, yet no actuator: refused here, not in a later stage under another name
+  EXPECT_EQ(said([&] { l.validate(); }).user,
+            "--force-limit must be within 1..1e6 (N): a guide-shoe actuator's rating");
   l = {};
   l.load = "medium";
   s = said([&] { l.validate(); });
@@ -74,7 +78,8 @@ TEST(OptionsValidate, LoadCaseNamesTheFieldAndTheUserReadsTheFlag) {
 ENGINE_TEST(EngineOptionsValidate, LoadingACarChecksItsLoadCaseFirst) {
   LoadCase l;
   l.force_limit_n = -1;
-  EXPECT_EQ(said([&] { EngineModel::load("", l); }).user, "--force-limit must be positive (N)");
+  EXPECT_EQ(said([&] { EngineModel::load("", l); }).user,
+            "--force-limit must be within 1..1e6 (N): a guide-shoe actuator's rating");
   l = {};
   l.mass_kg = -2;
   EXPECT_EQ(said([&] { EngineModel::load("", l); }).fields, "{mass_kg} must be positive (kg)");
@@ -152,8 +157,15 @@ TEST(FlagNames, LibraryMessagesReadAsTheFlags) {
   EXPECT_EQ(s.user, "--rail: unknown profile 'pink' (use white, psd, joints, csv:FILE or none)");
   EXPECT_EQ(said([&] { make_rail("white:rms=x", c); }).user, "--rail white:rms=x: rms=x is not a number");
   c.speed_mps = -1;
-  EXPECT_EQ(said([&] { make_rail("white", c); }).user, "--speed must be positive (m/s)");
-  EXPECT_EQ(said([] { OutputFolder(""); }).user, "--out: the output folder name is empty");
+  EXPECT_EQ(said([&] { make_rail("white", c); }).user, "--speed must be within 0..30 (m/s), above 0");
+  c.speed_mps = 1e308;
+  EXPECT_EQ(said([&] { make_rail("white", c); }).user, "--speed must be within 0..30 (m/s), above 0");
+  c.speed_mps = 4;
+  EXPECT_EQ(said([&] { make_rail("white+", c); }).user, "--rail white+: an empty term (a '+' with nothing beside it)");
+  EXPECT_EQ(said([] { OutputFolder(""); }).user, "--out: the output name is empty");
+  EXPECT_EQ(said([] { check_steady_window(1, 0.5); }).user,
+            "--warmup 0.5 s and --duration 1 s leave a steady window of 0.5 s: the indicators need at least 1 s (the "
+            "MTVV's running window)");
   EXPECT_EQ(said([] { parse_experiment("lab"); }).user,
             "--experiment: 'lab' is not an experiment (exact, parked or moving)");
   ControlOptions o;

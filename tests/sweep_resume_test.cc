@@ -202,8 +202,9 @@ TEST(SweepResume, AJournalCutMidLineIsReadWithoutTheCutLine) {
 
 TEST(SweepResume, AFailedRowCutInItsMessageIsComputedAgain) {
   // a failed row ends with its message: a cut there leaves every field in place
-  const fs::path spec = write_spec("failing",
-                                   "[sweep]\nduration_s = 2\nwarmup_s = 1\n[grid]\nrail = [\"white\", \"nosuch\"]\n"),
+  // the second car too light for the timestep: its case fails when it runs
+  const fs::path spec =
+                     write_spec("failing", "[sweep]\nduration_s = 2\nwarmup_s = 1\n[grid]\nmass_kg = [2000.0, 1e-9]\n"),
                  ref = scratch("failing_ref"), dir = scratch("failing_cut");
   const Result r0 = run("sweep " + spec.string() + " --jobs 1 --out " + ref.string());
   ASSERT_EQ(r0.status, 101) << r0.output;

@@ -142,7 +142,7 @@ probe "--dt" identify --dt -0.001
 probe "--dt" identify --dt abc
 probe "--excite" identify --excite chirp
 probe "--input-means" identify --input-means median
-probe "--data" identify --data "$inputs/nosuch.csv" --inputs u1 --outputs y1
+probe "nosuch.csv" identify --data "$inputs/nosuch.csv" --inputs u1 --outputs y1
 probe "--inputs" identify --data "$inputs/few_rows.csv" --outputs y1
 probe "few_rows.csv" identify --data "$inputs/few_rows.csv" --inputs u1 --outputs y1 --time t
 probe "--outputs" identify --data "$inputs/few_rows.csv" --inputs u1 --outputs u1 --time t
@@ -163,7 +163,7 @@ probe "--compare" render --compare passive,nosuch --out "@OUT@.mp4"
 probe "--duration" crosscheck --duration -1
 probe "--load" crosscheck --load medium
 probe "--json" crosscheck --json "/nonexistent/dir/cc.json"
-probe "--data" ride --data "$inputs/nosuch.csv" --column a
+probe "nosuch.csv" ride --data "$inputs/nosuch.csv" --column a
 probe "rail_nan.csv" ride --data "$inputs/rail_nan.csv" --column left
 probe "--column" ride --data "$inputs/few_rows.csv" --column nosuch
 probe "--weighting" ride --data "$inputs/few_rows.csv" --column y1 --weighting wz
