@@ -145,13 +145,15 @@ void make_plants(const std::string& load, const BenchmarkArgs& a, const Mismatch
   }
 }
 
-// the loads' controllers at once, the jobs shared between them: each load's
+// the loads' controllers at once, on the jobs: each load's
 // preparation is deterministic on its own, so the order they finish in changes
 // nothing; the first load's error is thrown first, as when they ran in turn
 void prepare_loads(const std::vector<std::string>& order, const BenchmarkArgs& a, const std::vector<std::string>& names,
                    const RailOptions& prep_rail, std::map<std::string, PreparedLoad>& loads) {
   const int concurrent = std::min<int>(a.jobs, static_cast<int>(order.size()));
-  const int ga_threads = std::max(1, a.jobs / concurrent);
+  // each GA on every job: while one load identifies its car (one thread), the
+  // other's GA takes the idle core too
+  const int ga_threads = a.jobs;
   std::vector<std::exception_ptr> errors(order.size());
   auto prepare = [&](size_t k) {
     try {

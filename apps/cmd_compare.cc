@@ -144,13 +144,13 @@ void run_load(const CompareArgs& a, const std::vector<std::string>& names, int g
   }
 }
 
-// the loads at once, the machine's threads shared between them; each load's
+// the loads at once, each GA on the machine's threads; each load's
 // cases are deterministic on their own, and the first load's error is thrown
 // first, as when they ran in turn
 void run_loads(const CompareArgs& a, const std::vector<std::string>& names, std::vector<LoadCars>& cars) {
   const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const bool together = threads > 1 && cars.size() > 1;
-  const int ga_threads = together ? std::max(1, threads / static_cast<int>(cars.size())) : threads;
+  const int ga_threads = threads;  // while one load simulates (one thread), the other's GA takes the idle core too
   std::vector<std::exception_ptr> errors(cars.size());
   auto one = [&](size_t k) {
     try {

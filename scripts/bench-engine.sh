@@ -23,7 +23,7 @@ if [[ ${1:-} == --instructions ]]; then
   for b in BM_BareEngine/fixed BM_EngineWithController/passive_fixed BM_EngineWithController/lqg_fixed \
     BM_EngineWithController/im_smc_fixed; do
     valgrind --tool=callgrind --toggle-collect=mj_step --callgrind-out-file="$tmp/cg" \
-      "$bench" --benchmark_filter="^$b\$" > /dev/null 2>&1
+      "$bench" --benchmark_filter="^$b/" > /dev/null 2>&1
     ir=$(callgrind_annotate "$tmp/cg" 2> /dev/null | awk '/PROGRAM TOTALS/ { gsub(",", "", $1); print $1; exit }')
     per=$(awk -v i="$ir" 'BEGIN { printf "%.0f", i / 4000 }')
     [[ -z $bare ]] && bare=$per

@@ -21,7 +21,7 @@ spec="${1:-$default}"
 elevsim=${ELEVSIM:-$PWD/build/bin/elevsim}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-cases=$("$elevsim" sweep "$spec" --dry-run | head -1 | cut -d' ' -f1)
+cases=$("$elevsim" sweep "$spec" --dry-run | awk 'NR == 1 { print $1 }')  # awk reads it all: no SIGPIPE
 declare -A secs
 # timed NAME COMMAND...: the wall time of one sweep into secs[NAME]
 timed() {
