@@ -65,6 +65,25 @@ void BM_EnginePassiveCallback(benchmark::State& state) {
 }
 BENCHMARK(BM_EnginePassiveCallback);
 
+// mj_step with the rail played back through the callback and no controller
+// bound (rail playback only, no ticks): what a controlled run costs beyond the
+// bare engine before any controller, for instruction counts (fixed steps)
+void BM_EngineRailOnly(benchmark::State& state) {
+  auto engine = EngineModel::load("");
+  elevsim::DataPtr d = engine.make_data();
+  elevsim::RailContext ctx;
+  ctx.duration_s = 30;
+  ctx.h = engine.parameters().h;
+  auto rail = elevsim::make_rail("white", ctx);
+  {
+    elevsim::ControllerHost host(engine, d.get(), nullptr, *rail);
+    for (auto _ : state) mj_step(engine.model(), d.get());
+  }
+  benchmark::DoNotOptimize(d->qpos[0]);
+  report_steps(state, &engine);
+}
+BENCHMARK(BM_EngineRailOnly)->Name("BM_EngineRailOnly/fixed")->Iterations(4000);
+
 // One step x <- Ad x + Bd w of the analytic model, discretised by zero-order
 // hold at the engine timestep; fixed-size 12x12 matrices, fixed random input.
 void BM_AnalyticDiscreteStep(benchmark::State& state) {
