@@ -18,14 +18,17 @@ if [[ ${1:-} == --instructions ]]; then
   command -v valgrind > /dev/null || { echo "bench-engine.sh: valgrind is not installed" >&2; exit 2; }
   tmp=$(mktemp -d)
   trap 'rm -rf "$tmp"' EXIT
-  printf '%-44s %16s %12s\n' "benchmark (4000 steps)" "instructions/step" "bare / this"
+  printf '%-44s %16s %12s\n' "benchmark (about 4000 steps)" "instructions/step" "bare / this"
   bare=""
   for b in BM_BareEngine/fixed BM_EngineRailOnly/fixed BM_EngineWithController/passive_fixed \
     BM_EngineWithController/lqg_fixed BM_EngineWithController/im_smc_fixed; do
     valgrind --tool=callgrind --toggle-collect=mj_step --callgrind-out-file="$tmp/cg" \
       "$bench" --benchmark_filter="^$b/" > /dev/null 2>&1
     ir=$(callgrind_annotate "$tmp/cg" 2> /dev/null | awk '/PROGRAM TOTALS/ { gsub(",", "", $1); print $1 }')
-    per=$(awk -v i="$ir" 'BEGIN { printf "%.0f", i / 4000 }')
+    # the steps: mj_step's calls to mj_RungeKutta (Google Benchmark may run a fixed benchmark's body once more)
+    steps=$(callgrind_annotate --tree=caller "$tmp/cg" 2> /dev/null | grep -B1 '\* .*:mj_RungeKutta ' |
+      grep -o 'mj_step ([0-9,]*x)' | grep -o '[0-9,]*x' | tr -d ',x')
+    per=$(awk -v i="$ir" -v s="$steps" 'BEGIN { printf "%.0f", i / s }')
     [[ -z $bare ]] && bare=$per
     awk -v n="$b" -v p="$per" -v b="$bare" 'BEGIN { printf "%-44s %16d %12.3f\n", n, p, b / p }'
   done

@@ -128,6 +128,15 @@ TEST(OutputFolder, ACommitThatFailsHalfWayLeavesTheOldFolderAndNoNewOne) {
   }
   EXPECT_EQ(slurp(out / "old.json"), "old\n");  // put back
   EXPECT_EQ(listing(s.dir), std::vector<std::string>{"results"});
+  {  // a new folder whose commit fails: no --out at all
+    OutputFolder f(s.dir / "fresh");
+    write_file_atomically(f.staged("new.json"), "new\n");
+    for (const auto& name : listing(s.dir))
+      if (name.find(".partial-") != std::string::npos) fs::remove_all(s.dir / name);
+    EXPECT_THROW(f.commit(), InputError);
+  }
+  EXPECT_FALSE(fs::exists(s.dir / "fresh"));
+  EXPECT_EQ(listing(s.dir), std::vector<std::string>{"results"});
 }
 
 TEST(OutputFolder, PathsThatCannotBeAnOutputAreRefusedBeforeAnyWork) {

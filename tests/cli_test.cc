@@ -338,6 +338,20 @@ TEST(CliRun, AdaptiveImSmcFollowsALoadChange) {
   const fs::path file = scratch("no_mass_model.json");
   std::ofstream(file) << no_mass.dump();
   expect_usage_error("run --controller im-smc --adapt on --identified " + file.string() + o, "car_mass_kg", bad_out);
+  // a model no car has: every pole of A three times as far out (unstable), or subsample settings beyond dt
+  auto unstable = model;
+  for (auto& row : unstable["state_space"]["A"])
+    for (auto& v : row) v = 3 * v.get<double>();
+  const fs::path unstable_file = scratch("unstable_model.json");
+  std::ofstream(unstable_file) << unstable.dump();
+  expect_usage_error("run --controller im-smc --identified " + unstable_file.string() + o,
+                     "state_space.A is unstable (spectral radius", bad_out);
+  auto no_subsample = model;
+  no_subsample["block_mean_subsample_s"] = 0;
+  const fs::path subsample_file = scratch("subsample_model.json");
+  std::ofstream(subsample_file) << no_subsample.dump();
+  expect_usage_error("run --controller im-smc --identified " + subsample_file.string() + o, "block_mean_subsample_s",
+                     bad_out);
   expect_usage_error("run --load-change 20 --duration 12" + o, "--load-change", bad_out);
   expect_usage_error("run --load-change 5 --mass 2500" + o, "--load-change", bad_out);
   expect_usage_error("run --adapt maybe" + o, "--adapt", bad_out);
