@@ -54,6 +54,16 @@ TermParams parse_params(const std::string& kind, const std::string& body, const 
   return p;
 }
 
+// a generated profile's term KIND[:KEY=VALUE,...]: its kind and its parameters
+TermParams parse_term(const std::string& term, std::string& kind) {
+  const auto colon = term.find(':');
+  kind = term.substr(0, colon);
+  if (!known_keys().count(kind))
+    throw InputError::about_fields("{spec}: unknown profile '" + lit(kind) +
+                                   "' (use white, psd, joints, csv:FILE or none)");
+  return parse_params(kind, colon == std::string::npos ? "" : term.substr(colon + 1), term);
+}
+
 }  // namespace
 
 std::vector<std::string> rail_spec_terms(const std::string& spec) {
@@ -81,12 +91,8 @@ void check_rail_spec(const std::string& spec) {
         throw InputError::about_fields("{spec} " + lit(term) + ": cannot read the file");
       continue;
     }
-    const auto colon = term.find(':');
-    const std::string kind = term.substr(0, colon);
-    if (!known_keys().count(kind))
-      throw InputError::about_fields("{spec}: unknown profile '" + lit(kind) +
-                                     "' (use white, psd, joints, csv:FILE or none)");
-    parse_params(kind, colon == std::string::npos ? "" : term.substr(colon + 1), term);
+    std::string kind;
+    parse_term(term, kind);
   }
 }
 
@@ -104,12 +110,8 @@ std::unique_ptr<RailExcitation> make_rail(const std::string& spec, const RailCon
       parts.push_back(make_csv_rail(term.substr(4), ctx));
       continue;
     }
-    const auto colon = term.find(':');
-    const std::string kind = term.substr(0, colon);
-    if (!known_keys().count(kind))
-      throw InputError::about_fields("{spec}: unknown profile '" + lit(kind) +
-                                     "' (use white, psd, joints, csv:FILE or none)");
-    const TermParams p = parse_params(kind, colon == std::string::npos ? "" : term.substr(colon + 1), term);
+    std::string kind;
+    const TermParams p = parse_term(term, kind);
     if (kind == "white")
       parts.push_back(make_white(p, ctx, seed));
     else if (kind == "psd")
