@@ -23,6 +23,7 @@
 #include "cases/case_pipeline.h"
 #include "cases/controller_files.h"
 #include "common/input_error.h"
+#include "common/run_each.h"
 #include "plugin/plant_perturbation.h"
 #include "plugin/simulation_error.h"
 
@@ -150,27 +151,10 @@ void make_plants(const std::string& load, const BenchmarkArgs& a, const Mismatch
 // nothing; the first load's error is thrown first, as when they ran in turn
 void prepare_loads(const std::vector<std::string>& order, const BenchmarkArgs& a, const std::vector<std::string>& names,
                    const RailOptions& prep_rail, std::map<std::string, PreparedLoad>& loads) {
-  const int concurrent = std::min<int>(a.jobs, static_cast<int>(order.size()));
   // each GA on every job: while one load identifies its car (one thread), the
   // other's GA takes the idle core too
-  const int ga_threads = a.jobs;
-  std::vector<std::exception_ptr> errors(order.size());
-  auto prepare = [&](size_t k) {
-    try {
-      prepare_controllers(a, names, prep_rail, ga_threads, loads.at(order[k]));
-    } catch (...) {
-      errors[k] = std::current_exception();
-    }
-  };
-  std::vector<std::thread> others;
-  if (concurrent > 1)
-    for (size_t k = 1; k < order.size(); ++k) others.emplace_back(prepare, k);
-  prepare(0);
-  for (auto& t : others) t.join();
-  if (concurrent == 1)
-    for (size_t k = 1; k < order.size() && !errors[0]; ++k) prepare(k);
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  run_each(order.size(), a.jobs > 1,
+           [&](size_t k) { prepare_controllers(a, names, prep_rail, a.jobs, loads.at(order[k])); });
 }
 
 // the controller designed on the nominal car, run on the case's plant; a

@@ -20,6 +20,7 @@
 #include "apps/progress_bar.h"
 #include "cases/case_pipeline.h"
 #include "common/input_error.h"
+#include "common/run_each.h"
 
 namespace elevsim {
 
@@ -149,25 +150,8 @@ void run_load(const CompareArgs& a, const std::vector<std::string>& names, int g
 // first, as when they ran in turn
 void run_loads(const CompareArgs& a, const std::vector<std::string>& names, std::vector<LoadCars>& cars) {
   const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const bool together = threads > 1 && cars.size() > 1;
-  const int ga_threads = threads;  // while one load simulates (one thread), the other's GA takes the idle core too
-  std::vector<std::exception_ptr> errors(cars.size());
-  auto one = [&](size_t k) {
-    try {
-      run_load(a, names, ga_threads, cars[k]);
-    } catch (...) {
-      errors[k] = std::current_exception();
-    }
-  };
-  std::vector<std::thread> others;
-  if (together)
-    for (size_t k = 1; k < cars.size(); ++k) others.emplace_back(one, k);
-  one(0);
-  for (auto& t : others) t.join();
-  if (!together)
-    for (size_t k = 1; k < cars.size() && !errors[0]; ++k) one(k);
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  // while one load simulates (one thread), the other's GA takes the idle core too
+  run_each(cars.size(), threads > 1, [&](size_t k) { run_load(a, names, threads, cars[k]); });
 }
 
 int run(const CompareArgs& a) {
