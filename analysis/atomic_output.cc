@@ -59,6 +59,8 @@ fs::path checked_output_path(const fs::path& path, const std::string& field, boo
   return p;
 }
 
+void mark_results_folder(const fs::path& dir) { write_file_atomically(dir / kResultsMarker, "elevsim results\n"); }
+
 void check_output_file(const fs::path& file, bool overwrite, const std::string& field, bool parent_must_exist) {
   const fs::path p = checked_output_path(file, field, parent_must_exist);
   std::error_code ec;
@@ -94,7 +96,7 @@ OutputFolder::OutputFolder(fs::path dir, bool overwrite) : overwrite_(overwrite)
     throw InputError::about_fields(named("out", dir_) + ": cannot write in " + InputError::literal(parent.string()) +
                                    " (" + InputError::literal(ec.message()) + ")");
   }
-  std::ofstream(staging_ / kResultsMarker) << "elevsim results\n";
+  mark_results_folder(staging_);
 }
 
 OutputFolder::~OutputFolder() {

@@ -16,6 +16,8 @@ namespace elevsim {
 
 // the file every output folder holds, so that --overwrite only ever replaces a results folder
 inline constexpr const char* kResultsMarker = ".elevsim-results";
+// writes kResultsMarker into dir (a staging folder, or a sweep's working folder)
+void mark_results_folder(const std::filesystem::path& dir);
 
 // {field} (a field of common/input_error.h, e.g. "out") named `path`, checked
 // before any work: not empty, not the file system's root, the home folder, the

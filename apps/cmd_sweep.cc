@@ -171,7 +171,7 @@ int run(const SweepArgs& a) {
     check_output_folder_free(dir, a.overwrite, "out");
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
-    write_file_atomically(dir / kResultsMarker, "elevsim results\n");
+    mark_results_folder(dir);
     write_file_atomically(dir / kResolvedCasesFile, resolved_cases_text(spec));
   }
 
