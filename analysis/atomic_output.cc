@@ -21,15 +21,6 @@ std::string named(const std::string& field, const fs::path& p) {
 
 // the hidden sibling ".NAME<tag><pid>" of dir (built step by step: GCC 12 warns,
 // -Wrestrict, on the one-line concatenation)
-fs::path hidden_sibling(const fs::path& dir, const char* tag) {
-  const fs::path abs = fs::absolute(dir);
-  std::string name = ".";
-  name += abs.filename().string();
-  name += tag;
-  name += std::to_string(::getpid());
-  return abs.parent_path() / name;
-}
-
 // a and b the same folder, or a one of b's parents
 bool contains(const fs::path& a, const fs::path& b) {
   auto ia = a.begin(), ib = b.begin();
@@ -144,25 +135,36 @@ void OutputFolder::commit() {
   }
 }
 
+fs::path hidden_sibling(const fs::path& target, const std::string& tag, const std::string& extension) {
+  const fs::path abs = fs::absolute(target);
+  std::string name = ".";  // built step by step: GCC 12 warns (-Wrestrict) on the one-line concatenation
+  name += abs.filename().string();
+  name += tag;
+  name += std::to_string(::getpid());
+  name += extension;
+  return abs.parent_path() / name;
+}
+
 void write_file_atomically(const fs::path& path, const std::string& text) {
   const fs::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
-  register_for_cleanup(tmp);
+  const CleanupRegistration registered(tmp);  // an interrupt removes it; unregistered however this ends
+  std::error_code ec;
   {
     std::ofstream out(tmp, std::ios::binary);
-    if (!out) {
-      unregister_for_cleanup(tmp);
-      throw InputError(path.string() + ": cannot write");
-    }
+    if (!out) throw InputError(path.string() + ": cannot write");
     out << text;
     if (!out.flush()) {
-      unregister_for_cleanup(tmp);
-      std::error_code ec;
+      out.close();
       fs::remove(tmp, ec);
       throw InputError(path.string() + ": write failed");
     }
   }
-  fs::rename(tmp, path);
-  unregister_for_cleanup(tmp);
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw fs::filesystem_error("cannot move the written file into place", tmp, path, ec);
+  }
 }
 
 }  // namespace elevsim

@@ -19,6 +19,11 @@ inline constexpr const char* kResultsMarker = ".elevsim-results";
 // writes kResultsMarker into dir (a staging folder, or a sweep's working folder)
 void mark_results_folder(const std::filesystem::path& dir);
 
+// the hidden name beside `target` that this process stages it under:
+// .NAME<tag><pid><extension> in target's folder (absolute), e.g. ".out.partial-42"
+std::filesystem::path hidden_sibling(const std::filesystem::path& target, const std::string& tag,
+                                     const std::string& extension = "");
+
 // {field} (a field of common/input_error.h, e.g. "out") named `path`, checked
 // before any work: not empty, not the file system's root, the home folder, the
 // working folder or one of its parents, its parent folder existing (unless

@@ -20,6 +20,18 @@ void install_interrupt_cleanup();
 void register_for_cleanup(const std::filesystem::path& path);
 void unregister_for_cleanup(const std::filesystem::path& path);
 
+// register_for_cleanup for the guard's lifetime: unregistered however the scope ends
+class CleanupRegistration {
+ public:
+  explicit CleanupRegistration(std::filesystem::path path) : path_(std::move(path)) { register_for_cleanup(path_); }
+  ~CleanupRegistration() { unregister_for_cleanup(path_); }
+  CleanupRegistration(const CleanupRegistration&) = delete;
+  CleanupRegistration& operator=(const CleanupRegistration&) = delete;
+
+ private:
+  std::filesystem::path path_;
+};
+
 class CleanupLock {
  public:
   CleanupLock();

@@ -9,8 +9,13 @@
 
 namespace elevsim {
 
+// the start of a record left out of the indicators, by default (s): the car's
+// modes (zeta ~ 1 %) take about 10 s to reach their steady state; every
+// command's and a sweep's --warmup default
+inline constexpr double kDefaultWarmup_s = 10;
+
 struct MetricsOptions {
-  double warmup_s = 10;  // discarded start: the car modes (zeta ~ 1%) take ~10 s to reach steady state
+  double warmup_s = kDefaultWarmup_s;  // discarded start (s)
   WelchOptions welch;
 };
 

@@ -33,7 +33,7 @@ struct BenchmarkCase {
 struct BenchmarkResults {
   std::vector<std::string> loads, controllers;  // controllers: the baseline first
   std::string baseline = "passive";             // the reductions are against it
-  std::string paired_reference = "im-smc";      // the paired differences are against it
+  std::string paired_reference;                 // the paired differences are against it (the paper's law)
   std::vector<uint64_t> seeds;                  // evaluation seeds, ascending
   std::string design_model = "identified";      // what lqg, ga-lqr (and ga-smc's GA) were designed on
   nlohmann::json preparation;                   // preparation seed and what each load prepared

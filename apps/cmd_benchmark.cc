@@ -36,20 +36,19 @@ struct BenchmarkArgs {
   std::string loads = "both";
   RailOptions rail;
   ControlOptions control;
-  std::string controllers =
-      "passive,skyhook,ga-skyhook,lqg,ga-lqr,im-smc,ga-smc,im-smc-no-switching,im-smc-no-reaching,lqr-oracle";
+  std::string controllers = controller_list_where(&ControllerEntry::in_benchmark);
   std::string seeds = "1-20";
   uint64_t preparation_seed = 1000000;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   double duration_s = 30;
-  double warmup_s = 10;
+  double warmup_s = kDefaultWarmup_s;
   std::string trip;  // --trip: every case a whole trip through the shaft
   std::string out = "elevsim-benchmark";
-  bool overwrite = false;      // --overwrite: replace a results folder (file) that --out names
-  std::string mismatch;        // --mismatch KEY=W,...
-  int draws = 0;               // --draws N
-  std::string mismatch_seeds;  // --mismatch-seeds A[-B]
-  std::string skyhook_gains;   // --skyhook-gains FILE, for every load
+  bool overwrite = false;          // --overwrite: replace a results folder (file) that --out names
+  std::string mismatch;            // --mismatch KEY=W,...
+  int draws = 0;                   // --draws N
+  std::string mismatch_seeds;      // --mismatch-seeds A[-B]
+  PreparationOptions preparation;  // --identified (one load) and the tuned parts' files, for every load
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -123,9 +122,8 @@ struct PreparedLoad {
 // `ga_threads` threads) and checked
 void prepare_controllers(const BenchmarkArgs& a, const std::vector<std::string>& names, const RailOptions& prep_rail,
                          int ga_threads, PreparedLoad& p) {
-  SharedPreparation shared;     // im-smc and im-smc-map share one identification
-  PreparationOptions defaults;  // tuned and identified on the preparation seed, no files but --skyhook-gains
-  defaults.skyhook_gains_file = a.skyhook_gains;
+  SharedPreparation shared;                     // im-smc and im-smc-map share one identification
+  PreparationOptions defaults = a.preparation;  // tuned and identified on the preparation seed but for the files
   defaults.ga.threads = ga_threads;
   for (const auto& name : names) {
     p.prepared[name] = shared.prepare(name, *p.engine, a.control, prep_rail, defaults, progress_bars());
@@ -232,7 +230,7 @@ int run(const BenchmarkArgs& a) {
   const std::vector<uint64_t> seeds = parse_seeds(a.seeds);
   check_preparation_seed(a.preparation_seed, seeds);
   const std::vector<std::string> names = controller_list(a);
-  if (!a.skyhook_gains.empty()) load_skyhook_gains(a.skyhook_gains, {});  // a bad file refused before any preparation
+  check_preparation_files(names, a.control, a.preparation, "--controllers");  // a bad file refused before any work
   check_steady_window(a.duration_s, a.warmup_s);
   if (a.draws > 0 && a.mismatch.empty())
     throw InputError("--draws needs --mismatch KEY=W,... (the relative half-widths of the perturbed plants)");
@@ -249,6 +247,9 @@ int run(const BenchmarkArgs& a) {
   r.loads = a.loads == "both" ? std::vector<std::string>{"light", "heavy"} : std::vector<std::string>{a.loads};
   r.controllers = names;
   r.baseline = names.front();
+  r.paired_reference = the_controller_where(&ControllerEntry::paper_method).name;
+  if (r.loads.size() > 1 && !a.preparation.identified_file.empty())
+    throw InputError("--identified holds one car's model: give it with --load light or --load heavy");
   r.seeds = seeds;
   r.design_model = design_basis_name(design_basis(a.control));
   OutputFolder out(a.out, a.overwrite);
@@ -352,10 +353,8 @@ Command add_benchmark_command(CLI::App& app) {
                   "seed + 2000; none of the three may be an evaluation seed")
       ->check(seed_value())
       ->capture_default_str();
-  sub->add_option("--skyhook-gains", a->skyhook_gains,
-                  "ga-skyhook: skyhook gains file for every load (ga_skyhook_gains.json, gains in N s/m, N m s/rad, "
-                  "s; default: tuned per load on the preparation seed)")
-      ->check(CLI::ExistingFile);
+  add_preparation_file_options(*sub, a->preparation, ", one load's model with --load light or heavy",
+                               ", for every load");
   sub->add_option("--jobs", a->jobs, "parallel cases (default: the number of hardware threads)")
       ->check(whole_within(1, 4096))
       ->capture_default_str();

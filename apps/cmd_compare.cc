@@ -30,7 +30,7 @@ struct CompareArgs {
   CaseDescription
       description;  // every case's car, rail, control, preparation and duration; the load and controller vary
   std::string loads = "both";
-  std::string controllers = "passive,ga-lqr,im-smc";
+  std::string controllers = controller_list_where(&ControllerEntry::in_compare);
   std::string out = "elevsim-compare";
   bool overwrite = false;  // --overwrite: replace a results folder (file) that --out names
   std::string trip;        // --trip: every case a whole trip through the shaft
@@ -280,16 +280,7 @@ Command add_compare_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--warmup", a->description.warmup_s, "start of each record left out of the indicators (s)")
       ->capture_default_str();
-  sub->add_option("--identified", a->description.preparation.identified_file,
-                  "im-smc and the controllers on --design-model identified: identified_model.json (one load)")
-      ->check(CLI::ExistingFile);
-  sub->add_option("--weights", a->description.preparation.weights_file, "ga-lqr: LQR weights file")
-      ->check(CLI::ExistingFile);
-  sub->add_option("--smc-parameters", a->description.preparation.smc_parameters_file, "ga-smc: IM-SMC parameters file")
-      ->check(CLI::ExistingFile);
-  sub->add_option("--skyhook-gains", a->description.preparation.skyhook_gains_file,
-                  "ga-skyhook: skyhook gains file (ga_skyhook_gains.json, gains in N s/m, N m s/rad, s)")
-      ->check(CLI::ExistingFile);
+  add_preparation_file_options(*sub, a->description.preparation, ", one load's model with --load light or heavy");
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   sub->add_flag("--overwrite", a->overwrite, "replace the output if it exists (only a results folder of elevsim)");
   return {sub, [a, sub] {

@@ -37,7 +37,7 @@ struct IdentifyArgs {
   int block_rows = 20;
   uint64_t validation_seed = 0;  // 0: seed + 1
   double validation_duration_s = 30;
-  double warmup_s = 10;
+  double warmup_s = kDefaultWarmup_s;
   std::string out = "elevsim-identify";
   bool overwrite = false;  // --overwrite: replace a results folder (file) that --out names
   // recorded data instead of the engine

@@ -226,11 +226,7 @@ Command add_render_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--png-every", a->png_every, "also write every N-th frame as PNG into OUT_frames/");
   sub->add_option("--snapshot", a->snapshots, "also write the frame at T seconds as PNG into OUT_frames/ (repeatable)");
-  sub->add_option("--identified", a->description.preparation.identified_file,
-                  "im-smc and the controllers on --design-model identified: identified_model.json")
-      ->check(CLI::ExistingFile);
-  sub->add_option("--weights", a->description.preparation.weights_file, "ga-lqr: LQR weights file")
-      ->check(CLI::ExistingFile);
+  add_preparation_file_options(*sub, a->description.preparation);
   sub->add_option("--out", a->out, "the video file (.mp4)")->capture_default_str();
   sub->add_flag("--overwrite", a->overwrite, "replace the video (and its _frames folder) if it exists");
   return {sub, [a, sub] {

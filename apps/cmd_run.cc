@@ -153,7 +153,6 @@ int run(const RunArgs& a) {
   if (!(c.sample_rate_hz > 250)) throw InputError("--sample-rate must be above 250 Hz for the ISO 2631-1 weighting");
   check_controller_flags({c.controller}, c.control, "--controller");
   check_preparation_files({c.controller}, c.control, c.preparation, "--controller");
-  const ControllerEntry& entry = controller_entry(c.controller);
   // --online-id: its settings checked before any preparation
   OnlineIdentifierOptions online_options = a.online;
   if (a.online_id != "on" && a.online_flags_given)
@@ -269,15 +268,8 @@ int run(const RunArgs& a) {
 
   write_file_atomically(out.staged("timeseries.csv"), to_csv(ts));
   write_file_atomically(out.staged("metrics.json"), metrics.dump(2) + "\n");
-  if (needs_identified_model(entry, design_basis(c.control)) && c.preparation.identified_file.empty())  // for reuse
-    write_file_atomically(out.staged("identified_model.json"),
-                          identified_model_json(r.prepared.setup, c.car.load.load).dump() + "\n");
-  if (entry.needs_tuned_lqr_weights && c.preparation.weights_file.empty())
-    write_file_atomically(out.staged("ga_lqr_weights.json"), r.prepared.report["weights"].dump(2) + "\n");
-  if (entry.needs_tuned_smc_parameters && c.preparation.smc_parameters_file.empty())
-    write_file_atomically(out.staged("ga_smc_parameters.json"), r.prepared.report["smc_parameters"].dump(2) + "\n");
-  if (entry.needs_tuned_skyhook_gains && c.preparation.skyhook_gains_file.empty())
-    write_file_atomically(out.staged("ga_skyhook_gains.json"), r.prepared.report["skyhook_gains"].dump(2) + "\n");
+  for (const auto& [name, text] : prepared_files(c.controller, c.control, c.preparation, r.prepared, c.car.load.load))
+    write_file_atomically(out.staged(name), text);  // for reuse
   MetricsOptions mo;
   mo.warmup_s = c.warmup_s;
   plot_run(ts, mo, out, c.car.load.load + " load, " + r.controller);
@@ -312,20 +304,7 @@ Command add_run_command(CLI::App& app) {
       ->check(positive("Hz"))
       ->capture_default_str();
   add_control_options(*sub, a->description.control);
-  sub->add_option("--identified", a->description.preparation.identified_file,
-                  "im-smc and the controllers on --design-model identified: identified_model.json written by elevsim "
-                  "identify (default: identify the car first)")
-      ->check(CLI::ExistingFile);
-  sub->add_option("--weights", a->description.preparation.weights_file,
-                  "ga-lqr: LQR weights file (ga_lqr_weights.json; default: tune them first)")
-      ->check(CLI::ExistingFile);
-  sub->add_option("--smc-parameters", a->description.preparation.smc_parameters_file,
-                  "ga-smc: IM-SMC parameters file (ga_smc_parameters.json; default: tune them first)")
-      ->check(CLI::ExistingFile);
-  sub->add_option("--skyhook-gains", a->description.preparation.skyhook_gains_file,
-                  "ga-skyhook: skyhook gains file (ga_skyhook_gains.json: c_x N s/m, c_theta N m s/rad, tau_s s, "
-                  "tilt_tau_s s; default: tune them first)")
-      ->check(CLI::ExistingFile);
+  add_preparation_file_options(*sub, a->description.preparation);
   sub->add_option("--load-change", a->load_change_s,
                   "time (s) at which the rated load is added (--load light) or taken off (--load heavy)")
       ->check(non_negative("s"));

@@ -84,7 +84,7 @@ nlohmann::json next_trip_on_learned_map(const EngineModel& engine, const CaseDes
                                         const HeightDrivenRail& rail, const RailMapEstimate& learned,
                                         const TripReportOptions& ro, SharedPreparation& shared) {
   CaseDescription down = up;
-  down.controller = "im-smc-map";
+  down.controller = the_controller_where(&ControllerEntry::uses_rail_map).name;
   TripSpec spec = *up.rail.trip;
   spec.direction = spec.direction == TripDirection::up ? TripDirection::down : TripDirection::up;
   set_trip(down, spec);
@@ -119,9 +119,9 @@ int run(const TripArgs& a) {
   if (a.lowpass_hz > 0 && !(a.lowpass_hz < a.sample_rate_hz / 2))
     throw InputError("--lowpass must be below half of --sample-rate (Hz)");
   check_controller_flags(
-      a.learn_map ? std::vector<std::string>{a.controller, "im-smc-map"} : std::vector<std::string>{a.controller},
+      a.learn_map ? std::vector<std::string>{a.controller, the_controller_where(&ControllerEntry::uses_rail_map).name}
+                  : std::vector<std::string>{a.controller},
       a.control, "--controller");
-  const ControllerEntry& entry = controller_entry(a.controller);
   const auto rail = make_trip_rail(a.rail, spec, engine.parameters().h, a.seed);  // the rails the case plays back
   const TripProfile& trip = rail->trip();
 
@@ -185,16 +185,8 @@ int run(const TripArgs& a) {
   write_file_atomically(out.staged("timeseries.csv"), to_csv(ts));
   write_file_atomically(out.staged("trip.json"), report.dump(2) + "\n");
   write_file_atomically(out.staged("metrics.json"), metrics.dump(2) + "\n");
-  const ControllerSetup& setup = r.prepared.setup;
-  if (needs_identified_model(entry, design_basis(a.control)) && a.prep.identified_file.empty())
-    write_file_atomically(out.staged("identified_model.json"),
-                          identified_model_json(setup, a.car.load.load).dump() + "\n");
-  if (entry.needs_tuned_lqr_weights && a.prep.weights_file.empty())
-    write_file_atomically(out.staged("ga_lqr_weights.json"), prepared["weights"].dump(2) + "\n");
-  if (entry.needs_tuned_smc_parameters && a.prep.smc_parameters_file.empty())
-    write_file_atomically(out.staged("ga_smc_parameters.json"), prepared["smc_parameters"].dump(2) + "\n");
-  if (entry.needs_tuned_skyhook_gains && a.prep.skyhook_gains_file.empty())
-    write_file_atomically(out.staged("ga_skyhook_gains.json"), prepared["skyhook_gains"].dump(2) + "\n");
+  for (const auto& [name, text] : prepared_files(a.controller, a.control, a.prep, r.prepared, a.car.load.load))
+    write_file_atomically(out.staged(name), text);  // for reuse
   const std::string title = a.car.load.load + " load, " + r.controller + ", seed " + std::to_string(a.seed);
   const bool figures = plot_trip_figures(ts, times, {rail->rails().joints(0), rail->rails().joints(1)}, ro, title,
                                          [&](const std::string& name) { return out.staged(name); });
@@ -254,13 +246,7 @@ Command add_trip_command(CLI::App& app) {
                   "acceleration before the peak-to-peak analysis (Hz; default none)")
       ->check(positive("Hz"));
   add_control_options(*sub, a->control);
-  sub->add_option("--identified", a->prep.identified_file,
-                  "im-smc and the controllers on --design-model identified: identified_model.json written by elevsim "
-                  "identify (default: identify the car first)")
-      ->check(CLI::ExistingFile);
-  sub->add_option("--weights", a->prep.weights_file,
-                  "ga-lqr: LQR weights file (ga_lqr_weights.json; default: tune them first)")
-      ->check(CLI::ExistingFile);
+  add_preparation_file_options(*sub, a->prep);
   sub->add_flag("--learn-map", a->learn_map,
                 "also learn the rail map from the car's measurements (gaps, tilt, accelerometer, forces, through the "
                 "analytic car): DIR/rail_map_learned.csv (height_m, left_m, right_m) and its error against the shaft "

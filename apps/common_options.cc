@@ -100,6 +100,19 @@ std::string sensors_help() {
 }
 }  // namespace
 
+void add_preparation_file_options(CLI::App& app, PreparationOptions& prep, const std::string& identified_scope,
+                                  const std::string& tuned_scope) {
+  app.add_option("--identified", prep.identified_file,
+                 "im-smc and the controllers on --design-model identified: identified_model.json written by elevsim "
+                 "identify or run" +
+                     identified_scope + " (default: identify the car first)")
+      ->check(CLI::ExistingFile);
+  for (const TunedPart* part : tuned_parts())
+    app.add_option(part->flag, prep.tuned_files[part->key],
+                   part->file_help + ", written by elevsim run" + tuned_scope + " (default: the GA tunes it first)")
+        ->check(CLI::ExistingFile);
+}
+
 void add_control_options(CLI::App& app, ControlOptions& o) {
   app.add_option("--control-rate", o.control_rate_hz, "controller tick rate (Hz), zero-order hold")
       ->check(positive("Hz"))

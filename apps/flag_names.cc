@@ -2,6 +2,8 @@
 
 #include <map>
 
+#include "controllers/controller_registry.h"
+
 namespace elevsim {
 
 std::string flag_of_field(const std::string& field) {
@@ -50,10 +52,9 @@ std::string flag_of_field(const std::string& field) {
       {"rail_map_error_m", "--rail-map-error"},
       // PreparationOptions
       {"identified_file", "--identified"},
-      {"weights_file", "--weights"},
-      {"smc_parameters_file", "--smc-parameters"},
-      {"skyhook_gains_file", "--skyhook-gains"},
   };
+  for (const TunedPart* part : tuned_parts())  // the tuned parts' files: their own flags
+    if (part->file_field() == field) return part->flag;
   const auto it = flags.find(field);
   return it == flags.end() ? "" : it->second;
 }

@@ -36,8 +36,7 @@ SweepModels load_sweep_models(const SweepSpec& spec) {
 bool case_has_preparation(const SweepCase& c) {
   const ControllerEntry& e = controller_entry(c.controller);
   const DesignBasis basis = c.design_model == "analytic" ? DesignBasis::Analytic : DesignBasis::Identified;
-  return needs_identified_model(e, basis) || e.needs_tuned_lqr_weights || e.needs_tuned_smc_parameters ||
-         e.needs_tuned_skyhook_gains;
+  return needs_preparation(e, basis);
 }
 
 std::string sweep_row(const SweepCase& c, const SweepSpec& spec, const EngineModel& engine,

@@ -41,6 +41,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/vibration_metrics.h"
 #include "controllers/instrumentation.h"
 #include "controllers/trip_profile.h"
 
@@ -66,8 +67,8 @@ struct SweepCase {
 };
 
 struct SweepSpec {
-  double duration_s = 30, warmup_s = 10;  // defaults of the cases; warmup for all
-  std::optional<TripSpec> trip;           // [sweep] trip: every case a trip
+  double duration_s = 30, warmup_s = kDefaultWarmup_s;  // defaults of the cases; warmup for all
+  std::optional<TripSpec> trip;                         // [sweep] trip: every case a trip
   std::vector<SweepCase> cases;
 };
 

@@ -108,19 +108,7 @@ void ControlOptions::validate() const {
 
 void check_control_rate(const ControlOptions& o, double timestep_s) {
   o.validate();
-  const double ratio = 1.0 / o.control_rate_hz / timestep_s;
-  if (ratio < 1 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6) {
-    std::ostringstream m;
-    m << "{control_rate_hz} " << o.control_rate_hz << ": the control period 1/rate must be a whole number of the "
-      << "engine's timesteps (" << timestep_s << " s), e.g. " << 1.0 / timestep_s << " Hz";
-    throw InputError::about_fields(m.str());
-  }
-  const double period = 1.0 / o.control_rate_hz, ticks = o.delay_s / period;
-  if (std::abs(ticks - std::round(ticks)) > 1e-6) {
-    std::ostringstream m;
-    m << "{delay_s} " << o.delay_s << " s: use a whole number of control periods (" << period << " s)";
-    throw InputError::about_fields(m.str());
-  }
+  check_host_timing(o.control_rate_hz, o.delay_s, timestep_s);
 }
 
 HostOptions host_options(const ControlOptions& o, uint64_t seed) {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "analysis/csv_table.h"
+#include "analysis/vibration_metrics.h"
 #include "cases/case_options.h"
 #include "cases/controller_preparation.h"
 #include "cases/progress.h"
@@ -34,12 +35,12 @@ struct CaseDescription {
   PreparationOptions preparation;
   // with rail.trip, these two follow the trip (set_trip): the record is the
   // trip's duration and the indicators start with its motion
-  double duration_s = 30;        // simulated time (s)
-  double warmup_s = 10;          // start of the record left out of the indicators (s)
-  double sample_rate_hz = 1000;  // recording rate of the timeseries (Hz)
-  double rail_margin_s = 0;      // the rail is generated this much beyond the run (s)
-  LoadChange load_change;        // the car's load changing during the run (none by default)
-  bool with_metrics = true;      // false: the record only (a video needs no indicators)
+  double duration_s = 30;              // simulated time (s)
+  double warmup_s = kDefaultWarmup_s;  // start of the record left out of the indicators (s)
+  double sample_rate_hz = 1000;        // recording rate of the timeseries (Hz)
+  double rail_margin_s = 0;            // the rail is generated this much beyond the run (s)
+  LoadChange load_change;              // the car's load changing during the run (none by default)
+  bool with_metrics = true;            // false: the record only (a video needs no indicators)
 
   // throws an InputError naming the field: a finite positive {duration_s}, its
   // steady window (check_steady_window) when the indicators are computed, and

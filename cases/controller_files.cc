@@ -2,29 +2,13 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
-#include <fstream>
 
 #include "common/input_error.h"
-#include "controllers/ga_smc_tuning.h"
-#include "controllers/im_smc_parameters.h"
-#include "controllers/skyhook_gains.h"
+#include "controllers/json_file.h"
 
 namespace elevsim {
 
 namespace {
-
-const char* const kPerfKeys[kPerformance] = {"acceleration",         "velocity",         "displacement",
-                                             "angular_acceleration", "angular_velocity", "angle"};
-
-nlohmann::json read_json(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file + ": cannot open");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {  // parse_error, out_of_range (a number beyond double)
-    throw InputError(file + ": not JSON (" + e.what() + ")");
-  }
-}
 
 Eigen::MatrixXd matrix_from(const nlohmann::json& j, const std::string& file, const std::string& key) {
   if (!j.contains(key) || !j[key].is_array() || j[key].empty() || !j[key][0].is_array())
@@ -49,7 +33,7 @@ Eigen::MatrixXd matrix_from(const nlohmann::json& j, const std::string& file, co
 
 ControllerSetup& load_identified_model(const std::string& file, ControllerSetup& setup) {
   try {
-    return load_identified_model_json(read_json(file), file, setup);
+    return load_identified_model_json(read_json_file(file), file, setup);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file + ": a key of the wrong type (" + std::string(e.what()) + ")");
   }
@@ -120,32 +104,6 @@ nlohmann::json identified_model_json(const ControllerSetup& s, const std::string
            {{"A", matrix_json(ss.A)}, {"B", matrix_json(ss.B)}, {"C", matrix_json(ss.C)}, {"D", matrix_json(ss.D)}}}};
 }
 
-nlohmann::json lqr_weights_json(const LqrWeights& w) {
-  nlohmann::json q;
-  for (int i = 0; i < kPerformance; ++i) q[kPerfKeys[i]] = w.q[i];
-  return {{"format", "elevsim-lqr-weights-1"},
-          {"q", q},
-          {"r", w.r},
-          {"units", "q: per (0.03 m/s^2, 1e-3 m/s, 1e-4 m, 0.01 rad/s^2, 1e-4 rad/s, 1e-5 rad)^2; r: per (100 N)^2"}};
-}
-
-LqrWeights load_lqr_weights(const std::string& file) {
-  const nlohmann::json j = read_json(file);
-  if (!j.is_object() || !j.contains("format") || !j["format"].is_string())
-    throw InputError(file + ": not an LQR weights file (\"format\": \"elevsim-lqr-weights-1\", \"q\", \"r\")");
-  if (j.value("format", "") != "elevsim-lqr-weights-1" || !j.contains("q") || !j.contains("r") || !j["r"].is_number())
-    throw InputError(file + ": not an LQR weights file (\"format\": \"elevsim-lqr-weights-1\", \"q\", \"r\")");
-  LqrWeights w;
-  for (int i = 0; i < kPerformance; ++i) {
-    if (!j["q"].contains(kPerfKeys[i]) || !j["q"][kPerfKeys[i]].is_number() || j["q"][kPerfKeys[i]].get<double>() < 0)
-      throw InputError(file + ": q." + kPerfKeys[i] + " must be a non-negative number");
-    w.q[i] = j["q"][kPerfKeys[i]].get<double>();
-  }
-  w.r = j["r"].get<double>();
-  if (!(w.r > 0)) throw InputError(file + ": r must be positive");
-  return w;
-}
-
 nlohmann::json matrix_json(const Eigen::MatrixXd& M) {
   nlohmann::json j = nlohmann::json::array();
   for (int r = 0; r < M.rows(); ++r) {
@@ -154,63 +112,6 @@ nlohmann::json matrix_json(const Eigen::MatrixXd& M) {
     j.push_back(row);
   }
   return j;
-}
-
-nlohmann::json smc_parameters_json(const ImSmcOptions& o) {
-  nlohmann::json p, units;
-  for (const auto& t : smc_tuned_parameters()) {
-    const ImSmcParameter& q = im_smc_parameter(t.key);
-    if (q.whole)
-      p[t.key] = static_cast<long>(q.get(o));
-    else
-      p[t.key] = q.get(o);
-    units[t.key] = q.unit.empty() ? "1" : q.unit;
-  }
-  return {{"format", "elevsim-smc-parameters-1"}, {"parameters", p}, {"units", units}};
-}
-
-ImSmcOptions load_smc_parameters(const std::string& file, ImSmcOptions hand) {
-  const nlohmann::json j = read_json(file);
-  const std::string what = ": not an IM-SMC parameters file (\"format\": \"elevsim-smc-parameters-1\", \"parameters\")";
-  if (!j.is_object() || !j.contains("format") || !j["format"].is_string() ||
-      j["format"].get<std::string>() != "elevsim-smc-parameters-1" || !j.contains("parameters") ||
-      !j["parameters"].is_object())
-    throw InputError(file + what);
-  for (const auto& t : smc_tuned_parameters()) {
-    const ImSmcParameter& q = im_smc_parameter(t.key);
-    if (!j["parameters"].contains(t.key) || !j["parameters"][t.key].is_number())
-      throw InputError(file + ": parameters." + t.key + " must be a number");
-    const double v = j["parameters"][t.key].get<double>();
-    const std::string bad = q.check(v);
-    if (!bad.empty()) throw InputError(file + ": parameters." + t.key + " " + bad);
-    q.set(hand, v);
-  }
-  return hand;
-}
-
-nlohmann::json skyhook_gains_json(const SkyhookOptions& o) {
-  nlohmann::json k, units;
-  for (const SkyhookGain& g : skyhook_gains()) {
-    k[g.key] = o.*g.member;
-    units[g.key] = g.unit;
-  }
-  return {{"format", "elevsim-skyhook-gains-1"}, {"gains", k}, {"units", units}};
-}
-
-SkyhookOptions load_skyhook_gains(const std::string& file, SkyhookOptions hand) {
-  const nlohmann::json j = read_json(file);
-  if (!j.is_object() || !j.contains("format") || !j["format"].is_string() ||
-      j["format"].get<std::string>() != "elevsim-skyhook-gains-1" || !j.contains("gains") || !j["gains"].is_object())
-    throw InputError(file + ": not a skyhook gains file (\"format\": \"elevsim-skyhook-gains-1\", \"gains\")");
-  for (const SkyhookGain& g : skyhook_gains()) {
-    if (!j["gains"].contains(g.key) || !j["gains"][g.key].is_number())
-      throw InputError(file + ": gains." + g.key + " must be a number (" + g.unit + ")");
-    const double v = j["gains"][g.key].get<double>();
-    const std::string bad = g.check(v);
-    if (!bad.empty()) throw InputError(file + ": gains." + g.key + " " + bad);
-    hand.*g.member = v;
-  }
-  return hand;
 }
 
 }  // namespace elevsim

@@ -10,8 +10,6 @@
 #include "controllers/actuator_model_completion.h"
 #include "controllers/control_design_model.h"
 #include "controllers/design_basis.h"
-#include "controllers/ga_skyhook_tuning.h"
-#include "controllers/ga_smc_tuning.h"
 #include "controllers/lifted_identification.h"
 #include "controllers/lifted_realisation.h"
 
@@ -21,6 +19,11 @@ GaOptions training_ga_defaults() {
   GaOptions g;
   g.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   return g;
+}
+
+std::string PreparationOptions::tuned_file(const TunedPart& part) const {
+  const auto it = tuned_files.find(part.key);
+  return it == tuned_files.end() ? std::string() : it->second;
 }
 
 void PreparationOptions::validate() const {
@@ -80,31 +83,6 @@ nlohmann::json training_report(uint64_t rail_seed, const PreparationOptions& pre
           {"evaluations", evaluations},  {"cost_m_s2", cost},
           {hand_cost_key, hand_cost}};
 }
-// GA-LQR: the weights from prep.weights_file, or tuned on the training rail
-void prepare_lqr_weights(const EngineModel& engine, const RailOptions& rail, const PreparationOptions& prep,
-                         const ProgressReports& progress, ControllerSetup& s, nlohmann::json& report) {
-  if (!prep.weights_file.empty()) {
-    s.lqr = load_lqr_weights(prep.weights_file);
-    report["weights"] = lqr_weights_json(s.lqr);
-    report["weights_from"] = prep.weights_file;
-    return;
-  }
-  prep.validate();  // the GA's budget and training record, before the training
-  RailOptions train = rail;
-  train.seed = rail.seed + kTrainingSeedOffset;
-  // designed and tuned on one basis: the GA's closed loop is the model its LQG is designed on
-  const DesignModel dm = design_model_of(engine, s, prep);
-  const Eigen::MatrixXd R = training_rail(train, engine, prep.training_duration_s, s.control_period_s);
-  const ProgressReport bar = open_progress(progress, "GA-LQR tuning (" + engine.load_name() + ")");
-  const GaOptions ga = training_ga(prep, rail, bar);
-  const GaResult g = tune_lqr_weights(dm, engine.parameters().u_max, s.noise, R, ga);
-  s.lqr = g.weights;
-  report["weights"] = lqr_weights_json(g.weights);
-  report["training"] =
-      training_report(train.seed, prep, ga, g.evaluations, g.cost, "hand_weights_cost_m_s2", g.initial_cost);
-  report["training"]["design_model"] = design_basis_name(s.design_basis);
-}
-
 // IM-SMC (and lqg, ga-lqr on the identified basis, `name`): the model from
 // prep.identified_file, or identified on the engine
 void prepare_identified_model(const std::string& name, const EngineModel& engine, const ControlOptions& control,
@@ -172,73 +150,40 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
   if (!completion.is_null()) report["identified"]["completed_for_im_smc"] = completion;
 }
 
-// GA-SMC: IM-SMC's parameters from prep.smc_parameters_file, or tuned by the GA
-// with GA-LQR's budget, training rail, design model and noise seed
-void prepare_smc_parameters(const EngineModel& engine, const RailOptions& rail, const PreparationOptions& prep,
-                            const ProgressReports& progress, ControllerSetup& s, nlohmann::json& report) {
-  if (!prep.smc_parameters_file.empty()) {
-    s.tuned_smc = load_smc_parameters(prep.smc_parameters_file, s.smc);
-    report["smc_parameters"] = smc_parameters_json(*s.tuned_smc);
-    report["smc_parameters_from"] = prep.smc_parameters_file;
+// the entry's tuned part: from its file in prep.tuned_files, or tuned by the GA
+// with the preparation's budget on the training rail (seed + kTrainingSeedOffset),
+// in closed loop with the design basis's model or the analytic car (the part says)
+void prepare_tuned_part(const TunedPart& part, const EngineModel& engine, const RailOptions& rail,
+                        const PreparationOptions& prep, const ProgressReports& progress, ControllerSetup& s,
+                        nlohmann::json& report) {
+  const std::string file = prep.tuned_file(part);
+  if (!file.empty()) {
+    part.load(file, s);
+    report[part.key] = part.json(s);
+    report[part.key + "_from"] = file;
     return;
   }
   prep.validate();  // the GA's budget and training record, before the training
   RailOptions train = rail;
   train.seed = rail.seed + kTrainingSeedOffset;
   const CarParameters& p = engine.parameters();
-  // the closed loop of the design basis: the identified model IM-SMC is designed on, or the analytic car
-  const DesignModel dm = design_model_of(engine, s, prep);
+  // designed and tuned on one basis: the GA's closed loop is the model the law is designed on
+  const DesignModel dm = part.on_design_basis ? design_model_of(engine, s, prep)
+                                              : analytic_design_model(p, s.control_period_s, s.actuator_lag_s);
   const Eigen::MatrixXd R = training_rail(train, engine, prep.training_duration_s, s.control_period_s);
-  const SmcFactory make = [&](const ImSmcOptions& o) {
-    ControllerSetup t = s;
-    t.smc = o;
-    t.smc.adapt = false;  // the law tuned for the car it is identified on; --adapt moves it later
-    return make_controller("im-smc", p, t);
-  };
-  const ProgressReport bar = open_progress(progress, "GA-SMC tuning (" + engine.load_name() + ")");
+  const ProgressReport bar = open_progress(progress, part.label + " tuning (" + engine.load_name() + ")");
   const GaOptions ga = training_ga(prep, rail, bar);
-  const SmcTuningResult g = tune_smc_parameters(make, s.smc, dm, p.u_max, s.noise, R, ga);
-  s.tuned_smc = g.options;
-  report["smc_parameters"] = smc_parameters_json(g.options);
-  report["smc_training"] =
-      training_report(train.seed, prep, ga, g.evaluations, g.cost, "hand_parameters_cost_m_s2", g.initial_cost);
-  report["smc_training"]["design_model"] = design_basis_name(s.design_basis);
+  const TuningOutcome g = part.tune({p, dm, R, ga}, s);
+  report[part.key] = part.json(s);
+  report[part.training_key] =
+      training_report(train.seed, prep, ga, g.evaluations, g.cost, part.hand_cost_key, g.hand_cost);
+  if (part.on_design_basis) report[part.training_key]["design_model"] = design_basis_name(s.design_basis);
 }
 
-// ga-skyhook: skyhook's gains from prep.skyhook_gains_file, or tuned by the GA
-// with GA-LQR's budget, training rail and noise seed, on the analytic car
-// whatever the design basis
-void prepare_skyhook_gains(const EngineModel& engine, const RailOptions& rail, const PreparationOptions& prep,
-                           const ProgressReports& progress, ControllerSetup& s, nlohmann::json& report) {
-  if (!prep.skyhook_gains_file.empty()) {
-    s.tuned_skyhook = load_skyhook_gains(prep.skyhook_gains_file, s.skyhook);
-    report["skyhook_gains"] = skyhook_gains_json(*s.tuned_skyhook);
-    report["skyhook_gains_from"] = prep.skyhook_gains_file;
-    return;
-  }
-  prep.validate();  // the GA's budget and training record, before the training
-  RailOptions train = rail;
-  train.seed = rail.seed + kTrainingSeedOffset;
-  const CarParameters& p = engine.parameters();
-  const DesignModel dm = analytic_design_model(p, s.control_period_s, s.actuator_lag_s);
-  const Eigen::MatrixXd R = training_rail(train, engine, prep.training_duration_s, s.control_period_s);
-  const ProgressReport bar = open_progress(progress, "GA-skyhook tuning (" + engine.load_name() + ")");
-  const GaOptions ga = training_ga(prep, rail, bar);
-  const SkyhookTuningResult g = tune_skyhook_gains(s.skyhook, p, dm, s.noise, R, ga);
-  s.tuned_skyhook = g.options;
-  report["skyhook_gains"] = skyhook_gains_json(g.options);
-  report["skyhook_training"] =
-      training_report(train.seed, prep, ga, g.evaluations, g.cost, "hand_gains_cost_m_s2", g.initial_cost);
-}
-
-// the files a controller reads, read once before a long identification so
-// that a bad one is refused at once (they are read again where they are used)
-void refuse_bad_files_early(const ControllerEntry& entry, const PreparationOptions& prep, const ControllerSetup& s) {
-  if (entry.needs_tuned_smc_parameters && !prep.smc_parameters_file.empty())
-    load_smc_parameters(prep.smc_parameters_file, s.smc);
-  if (entry.needs_tuned_lqr_weights && !prep.weights_file.empty()) load_lqr_weights(prep.weights_file);
-  if (entry.needs_tuned_skyhook_gains && !prep.skyhook_gains_file.empty())
-    load_skyhook_gains(prep.skyhook_gains_file, s.skyhook);
+// the entry's tuned part's file, read once before a long identification so
+// that a bad one is refused at once (it is read again where it is used)
+void refuse_bad_files_early(const ControllerEntry& entry, const PreparationOptions& prep, ControllerSetup s) {
+  if (entry.tuned && !prep.tuned_file(*entry.tuned).empty()) entry.tuned->load(prep.tuned_file(*entry.tuned), s);
 }
 
 }  // namespace
@@ -263,9 +208,7 @@ PreparedController prepare_controller(const std::string& name, const EngineModel
     prepare_identified_model(name, engine, control, rail, prep, progress, p.setup, p.report);
     if (entry.uses_design_basis) design_model_of(engine, p.setup, prep);  // a model the design cannot use, refused now
   }
-  if (entry.needs_tuned_lqr_weights) prepare_lqr_weights(engine, rail, prep, progress, p.setup, p.report);
-  if (entry.needs_tuned_smc_parameters) prepare_smc_parameters(engine, rail, prep, progress, p.setup, p.report);
-  if (entry.needs_tuned_skyhook_gains) prepare_skyhook_gains(engine, rail, prep, progress, p.setup, p.report);
+  if (entry.tuned) prepare_tuned_part(*entry.tuned, engine, rail, prep, progress, p.setup, p.report);
   return p;
 }
 
@@ -281,8 +224,7 @@ PreparedController SharedPreparation::prepare(const std::string& name, const Eng
   if (!identified_) identified_ = prepare_controller("im-smc", engine, control, rail, prep, progress);
   PreparedController p = *identified_;
   if (entry.uses_design_basis) design_model_of(engine, p.setup, prep);  // a model the design cannot use, refused now
-  if (entry.needs_tuned_lqr_weights) prepare_lqr_weights(engine, rail, prep, progress, p.setup, p.report);
-  if (entry.needs_tuned_smc_parameters) prepare_smc_parameters(engine, rail, prep, progress, p.setup, p.report);
+  if (entry.tuned) prepare_tuned_part(*entry.tuned, engine, rail, prep, progress, p.setup, p.report);
   return p;
 }
 
@@ -291,23 +233,36 @@ void check_preparation_files(const std::vector<std::string>& names, const Contro
   const DesignBasis basis = design_basis(control);
   auto check = [&](const std::string& file, const std::string& field, auto reads) {
     if (file.empty()) return;
-    std::vector<std::string> readers;
-    for (const auto& n : controller_names())
-      if (reads(controller_entry(n))) readers.push_back(n);
     for (const auto& n : names)
       if (reads(controller_entry(n))) return;
     std::string list;
-    for (const auto& r : readers) list += (list.empty() ? "" : ", ") + r;
+    for (const auto& e : controller_entries())
+      if (reads(e)) list += (list.empty() ? "" : ", ") + e.name;
     throw InputError::about_fields("{" + field + "} is read by " + list + " only: name one with " + flag +
                                    ", or leave the file out");
   };
   check(prep.identified_file, "identified_file",
         [&](const ControllerEntry& e) { return needs_identified_model(e, basis); });
-  check(prep.weights_file, "weights_file", [](const ControllerEntry& e) { return e.needs_tuned_lqr_weights; });
-  check(prep.smc_parameters_file, "smc_parameters_file",
-        [](const ControllerEntry& e) { return e.needs_tuned_smc_parameters; });
-  check(prep.skyhook_gains_file, "skyhook_gains_file",
-        [](const ControllerEntry& e) { return e.needs_tuned_skyhook_gains; });
+  for (const TunedPart* part : tuned_parts())
+    check(prep.tuned_file(*part), part->file_field(), [part](const ControllerEntry& e) { return e.tuned == part; });
+  for (const auto& [key, file] : prep.tuned_files) {
+    bool known = false;
+    for (const TunedPart* part : tuned_parts()) known = known || part->key == key;
+    if (!known) throw std::logic_error("PreparationOptions::tuned_files: no tuned part '" + key + "'");
+  }
+}
+
+std::vector<std::pair<std::string, std::string>> prepared_files(const std::string& name, const ControlOptions& control,
+                                                                const PreparationOptions& prep,
+                                                                const PreparedController& prepared,
+                                                                const std::string& load) {
+  const ControllerEntry& entry = controller_entry(name);
+  std::vector<std::pair<std::string, std::string>> files;
+  if (needs_identified_model(entry, design_basis(control)) && prep.identified_file.empty())
+    files.emplace_back("identified_model.json", identified_model_json(prepared.setup, load).dump() + "\n");
+  if (entry.tuned && prep.tuned_file(*entry.tuned).empty())
+    files.emplace_back(entry.tuned->file_name, prepared.report[entry.tuned->key].dump(2) + "\n");
+  return files;
 }
 
 std::unique_ptr<Controller> build_controller(const std::string& name, const EngineModel& engine,
@@ -319,11 +274,8 @@ std::unique_ptr<Controller> build_controller(const std::string& name, const Engi
     const ControllerEntry& entry = controller_entry(name);
     if (needs_identified_model(entry, setup.design_basis) && !prep.identified_file.empty())
       from = " (model " + prep.identified_file + ")";
-    if (entry.needs_tuned_lqr_weights && !prep.weights_file.empty()) from = " (weights " + prep.weights_file + ")";
-    if (entry.needs_tuned_smc_parameters && !prep.smc_parameters_file.empty())
-      from = " (parameters " + prep.smc_parameters_file + ")";
-    if (entry.needs_tuned_skyhook_gains && !prep.skyhook_gains_file.empty())
-      from = " (gains " + prep.skyhook_gains_file + ")";
+    if (entry.tuned && !prep.tuned_file(*entry.tuned).empty())
+      from = " (" + entry.tuned->file_noun + " " + prep.tuned_file(*entry.tuned) + ")";
     throw InputError::about_fields("{controller} " + name + from + ": " + field_text_of(e));
   }
 }

@@ -17,6 +17,7 @@
 // The training and identification seeds are never the evaluation seed.
 
 #include <Eigen/Dense>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -42,11 +43,11 @@ ExperimentOptions im_smc_identification_experiment();
 GaOptions training_ga_defaults();
 
 struct PreparationOptions {
-  std::string identified_file;      // an identified_model.json for IM-SMC, and lqg, ga-lqr on the identified basis
-                                    // (empty: identify the car first)
-  std::string weights_file;         // a ga_lqr_weights.json for GA-LQR (empty: tune them first)
-  std::string smc_parameters_file;  // a ga_smc_parameters.json for GA-SMC (empty: tune them first)
-  std::string skyhook_gains_file;   // a ga_skyhook_gains.json for ga-skyhook (empty: tune them first)
+  std::string identified_file;  // an identified_model.json for IM-SMC, and lqg, ga-lqr on the identified basis
+                                // (empty: identify the car first)
+  // by TunedPart::key ("weights", "smc_parameters", "skyhook_gains"): the file
+  // a tuned part is read from instead of tuned (absent or empty: tune it first)
+  std::map<std::string, std::string> tuned_files;
   GaOptions ga = training_ga_defaults();  // its seed is the rail's
   double training_duration_s = 20;        // GA training record (s)
   ExperimentOptions identification = im_smc_identification_experiment();
@@ -55,6 +56,8 @@ struct PreparationOptions {
   // (GaOptions::validate) and {training_duration_s} positive (s); checked
   // before a GA tuning (identification's options are checked by the experiment)
   void validate() const;
+  // tuned_files' file for the part, or empty
+  std::string tuned_file(const TunedPart& part) const;
 };
 
 struct PreparedController {
@@ -88,10 +91,18 @@ Eigen::MatrixXd training_rail(const RailOptions& rail, const EngineModel& engine
 // a preparation file that none of `names` reads is refused before any work
 // (an InputError naming the field and the controllers that read it): the
 // identified model for the controllers that identify the car on this design
-// basis, the weights for the GA-tuned LQR, the SMC parameters for GA-SMC, the
-// skyhook gains for GA-skyhook
+// basis, a tuned part's file for the controllers with that part
 void check_preparation_files(const std::vector<std::string>& names, const ControlOptions& control,
                              const PreparationOptions& prep, const std::string& flag);
+
+// the files a run writes so that the next one can read them instead of
+// preparing again ({file name, text}): the identified model when the controller
+// identified the car, its tuned part when the GA tuned it; `load` names the car
+// in the identified model
+std::vector<std::pair<std::string, std::string>> prepared_files(const std::string& name, const ControlOptions& control,
+                                                                const PreparationOptions& prep,
+                                                                const PreparedController& prepared,
+                                                                const std::string& load);
 
 // make_controller with the errors of a bad setup (an identified model it cannot
 // use, weights that do not stabilise) as InputError naming the file

@@ -37,6 +37,7 @@ add_library(elevsim_controllers STATIC
   riccati.cc
   trip_profile.cc
   rail_map_estimator.cc
+  json_file.cc
 )
 target_include_directories(elevsim_controllers PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(elevsim_controllers PUBLIC elevsim_common Eigen3::Eigen ${SLICOT_LIBRARY} Pagmo::pagmo)
+target_link_libraries(elevsim_controllers PUBLIC elevsim_common Eigen3::Eigen ${SLICOT_LIBRARY} Pagmo::pagmo nlohmann_json::nlohmann_json)

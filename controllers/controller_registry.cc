@@ -6,6 +6,9 @@
 #include "controllers/control_design_model.h"
 #include "controllers/design_basis.h"
 #include "controllers/excitation_controller.h"
+#include "controllers/ga_lqr_tuning.h"
+#include "controllers/ga_skyhook_tuning.h"
+#include "controllers/ga_smc_tuning.h"
 #include "controllers/im_smc_controller.h"
 #include "controllers/passive_controller.h"
 #include "controllers/skyhook_controller.h"
@@ -50,32 +53,56 @@ std::vector<ControllerEntry> make_entries() {
   auto add = [&e](ControllerEntry entry) { e.push_back(std::move(entry)); };
   {
     ControllerEntry c = entry("passive", "no active force (the paper's passive car)");
-    c.baseline = true;
+    c.baseline = c.in_benchmark = c.in_compare = true;
     c.make = [](const CarParameters&, const ControllerSetup&) { return std::make_unique<PassiveController>(); };
     add(c);
   }
   {
+    ControllerEntry c = entry(
+        "skyhook",
+        "skyhook damping of the car's absolute velocity and tilt rate from its accelerometers "
+        "(the industry's active roller guides), their gravity reading corrected with a gyro-based tilt; hand gains");
+    c.in_benchmark = true;
+    c.make = [](const CarParameters& p, const ControllerSetup& s) {
+      return std::make_unique<SkyhookController>(p, s.control_period_s, s.skyhook);
+    };
+    add(c);
+  }
+  {
+    ControllerEntry c =
+        entry("ga-skyhook", "skyhook with its gains tuned by the GA, with GA-LQR's budget and training rail");
+    c.in_benchmark = true;
+    c.tuned = &ga_skyhook_gains_part();
+    c.make = [](const CarParameters& p, const ControllerSetup& s) {
+      if (!s.tuned_skyhook) throw std::invalid_argument("ga-skyhook needs its tuned gains");
+      return std::make_unique<SkyhookController>(p, s.control_period_s, *s.tuned_skyhook, "ga-skyhook");
+    };
+    add(c);
+  }
+  {
     ControllerEntry c = entry("lqg", "LQR with a Kalman filter from the car's sensors, hand weights");
-    c.uses_design_basis = true;
+    c.uses_design_basis = c.in_benchmark = true;
     c.make = [](const CarParameters& p, const ControllerSetup& s) { return lqg("lqg", false, p, s); };
     add(c);
   }
   {
     ControllerEntry c = entry("ga-lqr", "the same with weights tuned by a genetic algorithm (paper section 7)");
-    c.needs_tuned_lqr_weights = c.uses_design_basis = true;
+    c.uses_design_basis = c.in_benchmark = c.in_compare = true;
+    c.tuned = &ga_lqr_weights_part();
     c.make = [](const CarParameters& p, const ControllerSetup& s) { return lqg("ga-lqr", false, p, s); };
     add(c);
   }
   {
     ControllerEntry c = entry("im-smc", "sliding-mode control on an identified model (paper section 4)");
-    c.needs_identified_model = c.supports_adaptation = true;
+    c.needs_identified_model = c.supports_adaptation = c.paper_method = c.in_benchmark = c.in_compare = true;
     c.make = [](const CarParameters& p, const ControllerSetup& s) { return im_smc("im-smc", false, s, p); };
     add(c);
   }
   {
     ControllerEntry c =
         entry("ga-smc", "im-smc with its parameters tuned by the GA, with GA-LQR's budget and training rail");
-    c.needs_identified_model = c.needs_tuned_smc_parameters = c.supports_adaptation = c.uses_design_basis = true;
+    c.needs_identified_model = c.supports_adaptation = c.uses_design_basis = c.in_benchmark = true;
+    c.tuned = &ga_smc_parameters_part();
     c.make = [](const CarParameters& p, const ControllerSetup& s) {
       if (!s.tuned_smc) throw std::invalid_argument("ga-smc needs its tuned parameters");
       ControllerSetup tuned = s;
@@ -87,7 +114,7 @@ std::vector<ControllerEntry> make_entries() {
   {
     ControllerEntry c = entry("im-smc-no-switching",
                               "im-smc with its switching term off (eta = 0): what the sliding mode's switching adds");
-    c.needs_identified_model = c.supports_adaptation = true;
+    c.needs_identified_model = c.supports_adaptation = c.in_benchmark = true;
     c.make = [](const CarParameters& p, const ControllerSetup& s) {
       return im_smc("im-smc-no-switching", false, s, p, SmcPart::NoSwitching);
     };
@@ -96,7 +123,7 @@ std::vector<ControllerEntry> make_entries() {
   {
     ControllerEntry c = entry("im-smc-no-reaching",
                               "im-smc with its linear reaching term off (q = 0), the switching term alone (Eq. 19)");
-    c.needs_identified_model = c.supports_adaptation = true;
+    c.needs_identified_model = c.supports_adaptation = c.in_benchmark = true;
     c.make = [](const CarParameters& p, const ControllerSetup& s) {
       return im_smc("im-smc-no-reaching", false, s, p, SmcPart::NoReaching);
     };
@@ -112,29 +139,9 @@ std::vector<ControllerEntry> make_entries() {
     add(c);
   }
   {
-    ControllerEntry c = entry(
-        "skyhook",
-        "skyhook damping of the car's absolute velocity and tilt rate from its accelerometers "
-        "(the industry's active roller guides), their gravity reading corrected with a gyro-based tilt; hand gains");
-    c.make = [](const CarParameters& p, const ControllerSetup& s) {
-      return std::make_unique<SkyhookController>(p, s.control_period_s, s.skyhook);
-    };
-    add(c);
-  }
-  {
-    ControllerEntry c =
-        entry("ga-skyhook", "skyhook with its gains tuned by the GA, with GA-LQR's budget and training rail");
-    c.needs_tuned_skyhook_gains = true;
-    c.make = [](const CarParameters& p, const ControllerSetup& s) {
-      if (!s.tuned_skyhook) throw std::invalid_argument("ga-skyhook needs its tuned gains");
-      return std::make_unique<SkyhookController>(p, s.control_period_s, *s.tuned_skyhook, "ga-skyhook");
-    };
-    add(c);
-  }
-  {
     ControllerEntry c =
         entry("lqr-oracle", "full-state LQR reading the engine's true state: a reference, not a real controller");
-    c.reference_only = true;
+    c.reference_only = c.in_benchmark = true;
     c.make = [](const CarParameters& p, const ControllerSetup& s) { return lqg("lqr-oracle", true, p, s); };
     add(c);
   }
@@ -175,6 +182,29 @@ const ControllerEntry& controller_entry(const std::string& name) {
 
 bool needs_identified_model(const ControllerEntry& e, DesignBasis basis) {
   return e.needs_identified_model || (e.uses_design_basis && basis == DesignBasis::Identified);
+}
+
+bool needs_preparation(const ControllerEntry& e, DesignBasis basis) {
+  return needs_identified_model(e, basis) || e.tuned != nullptr;
+}
+
+std::vector<const TunedPart*> tuned_parts() {
+  std::vector<const TunedPart*> parts;
+  for (const auto& e : controller_entries())
+    if (e.tuned && std::find(parts.begin(), parts.end(), e.tuned) == parts.end()) parts.push_back(e.tuned);
+  return parts;
+}
+
+std::string controller_list_where(bool ControllerEntry::*property) {
+  std::string list;
+  for (const auto& n : controllers_where(property)) list += (list.empty() ? "" : ",") + n;
+  return list;
+}
+
+const ControllerEntry& the_controller_where(bool ControllerEntry::*property) {
+  const std::vector<std::string> n = controllers_where(property);
+  if (n.size() != 1) throw std::logic_error("the controller registry must have exactly one entry with the property");
+  return controller_entry(n.front());
 }
 
 std::vector<std::string> controller_names() {

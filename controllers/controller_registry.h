@@ -3,8 +3,10 @@
 // what the controller is, what it needs before it can be built (tuned LQR
 // weights, an identified model), what it takes (a rail map, adaptation) and how
 // to build it. Commands read these properties; they never compare names.
+// A part the GA tunes (weights, parameters, gains) is a TunedPart the entry
+// points at (controllers/tuned_part.h): its file, flag and report keys with it.
 // Adding a controller is its own file plus one entry in controller_registry.cc
-// (the model: MJPC's planner and task lists).
+// (the model: MJPC's planner and task lists); docs/architecture.md has the recipe.
 
 #include <functional>
 #include <memory>
@@ -19,6 +21,7 @@
 #include "controllers/instrumentation.h"
 #include "controllers/lqg_controller.h"
 #include "controllers/skyhook_controller.h"
+#include "controllers/tuned_part.h"
 
 namespace elevsim {
 
@@ -46,17 +49,18 @@ struct ControllerSetup {
 
 struct ControllerEntry {
   std::string name;
-  std::string help;                         // one line: what it is
-  bool baseline = false;                    // the passive car the reductions are taken against
-  bool reference_only = false;              // reads the engine's true state: a labelled reference
-  bool excitation = false;                  // open-loop actuator excitation, for identification records
-  bool needs_tuned_lqr_weights = false;     // LQR weights tuned by the GA (or a --weights file)
-  bool needs_identified_model = false;      // a model identified on the car (or an identified_model.json)
-  bool needs_tuned_smc_parameters = false;  // IM-SMC's parameters tuned by the GA (or a --smc-parameters file)
-  bool needs_tuned_skyhook_gains = false;   // skyhook's gains tuned by the GA (or a --skyhook-gains file)
-  bool uses_design_basis = false;    // designed (lqg, ga-lqr) or GA-tuned (ga-smc) on ControllerSetup::design_basis
-  bool uses_rail_map = false;        // takes the rail at the rollers from a rail map
-  bool supports_adaptation = false;  // can estimate the car's mass and inertia online (--adapt)
+  std::string help;                     // one line: what it is
+  bool baseline = false;                // the passive car the reductions are taken against
+  bool reference_only = false;          // reads the engine's true state: a labelled reference
+  bool excitation = false;              // open-loop actuator excitation, for identification records
+  bool needs_identified_model = false;  // a model identified on the car (or an identified_model.json)
+  const TunedPart* tuned = nullptr;     // a part the GA tunes first (or its file gives); null: none
+  bool uses_design_basis = false;       // designed (lqg, ga-lqr) or GA-tuned (ga-smc) on ControllerSetup::design_basis
+  bool uses_rail_map = false;           // takes the rail at the rollers from a rail map
+  bool supports_adaptation = false;     // can estimate the car's mass and inertia online (--adapt)
+  bool paper_method = false;            // the paper's own law: the benchmark's paired differences are against it
+  bool in_benchmark = false;            // in benchmark's default --controllers
+  bool in_compare = false;              // in compare's default --controllers
   // throws std::invalid_argument for a setup it cannot use
   std::function<std::unique_ptr<Controller>(const CarParameters&, const ControllerSetup&)> make;
 };
@@ -72,6 +76,14 @@ std::vector<std::string> controllers_where(bool ControllerEntry::*property);
 // the entry needs a model identified on the car: its own (IM-SMC), or its
 // design basis's (lqg, ga-lqr on DesignBasis::Identified)
 bool needs_identified_model(const ControllerEntry& e, DesignBasis basis);
+// needs_identified_model, or a tuned part: work (or a file) before the run
+bool needs_preparation(const ControllerEntry& e, DesignBasis basis);
+// every entry's tuned part, once each, in the entries' order
+std::vector<const TunedPart*> tuned_parts();
+// the names whose entry has the property, comma-separated (a default list of a command)
+std::string controller_list_where(bool ControllerEntry::*property);
+// the one entry with the property (paper_method, baseline); throws std::logic_error unless exactly one has it
+const ControllerEntry& the_controller_where(bool ControllerEntry::*property);
 // the entries' help lines, aligned
 std::string controller_help();
 // controller_entry(name).make(p, setup)

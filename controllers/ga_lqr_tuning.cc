@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "common/input_error.h"
+#include "controllers/controller_registry.h"
+#include "controllers/json_file.h"
 #include "controllers/training_loop.h"
 
 namespace elevsim {
@@ -90,6 +93,62 @@ GaResult tune_lqr_weights(const DesignModel& dm, const std::array<double, kShoes
   res.initial_cost = g.initial_cost;
   res.evaluations = g.evaluations;
   return res;
+}
+
+namespace {
+
+const char* const kPerfKeys[kPerformance] = {"acceleration",         "velocity",         "displacement",
+                                             "angular_acceleration", "angular_velocity", "angle"};
+
+}  // namespace
+
+nlohmann::json lqr_weights_json(const LqrWeights& w) {
+  nlohmann::json q;
+  for (int i = 0; i < kPerformance; ++i) q[kPerfKeys[i]] = w.q[i];
+  return {{"format", "elevsim-lqr-weights-1"},
+          {"q", q},
+          {"r", w.r},
+          {"units", "q: per (0.03 m/s^2, 1e-3 m/s, 1e-4 m, 0.01 rad/s^2, 1e-4 rad/s, 1e-5 rad)^2; r: per (100 N)^2"}};
+}
+
+LqrWeights load_lqr_weights(const std::string& file) {
+  const nlohmann::json j = read_json_file(file);
+  if (!j.is_object() || !j.contains("format") || !j["format"].is_string())
+    throw InputError(file + ": not an LQR weights file (\"format\": \"elevsim-lqr-weights-1\", \"q\", \"r\")");
+  if (j.value("format", "") != "elevsim-lqr-weights-1" || !j.contains("q") || !j.contains("r") || !j["r"].is_number())
+    throw InputError(file + ": not an LQR weights file (\"format\": \"elevsim-lqr-weights-1\", \"q\", \"r\")");
+  LqrWeights w;
+  for (int i = 0; i < kPerformance; ++i) {
+    if (!j["q"].contains(kPerfKeys[i]) || !j["q"][kPerfKeys[i]].is_number() || j["q"][kPerfKeys[i]].get<double>() < 0)
+      throw InputError(file + ": q." + kPerfKeys[i] + " must be a non-negative number");
+    w.q[i] = j["q"][kPerfKeys[i]].get<double>();
+  }
+  w.r = j["r"].get<double>();
+  if (!(w.r > 0)) throw InputError(file + ": r must be positive");
+  return w;
+}
+
+const TunedPart& ga_lqr_weights_part() {
+  static const TunedPart part = [] {
+    TunedPart t;
+    t.key = "weights";
+    t.label = "GA-LQR";
+    t.flag = "--weights";
+    t.file_name = "ga_lqr_weights.json";
+    t.file_help = "ga-lqr: LQR weights file (ga_lqr_weights.json)";
+    t.file_noun = "weights";
+    t.training_key = "training";
+    t.hand_cost_key = "hand_weights_cost_m_s2";
+    t.tune = [](const TuningInputs& in, ControllerSetup& s) {
+      const GaResult g = tune_lqr_weights(in.model, in.car.u_max, s.noise, in.rail, in.ga);
+      s.lqr = g.weights;
+      return TuningOutcome{g.evaluations, g.cost, g.initial_cost};
+    };
+    t.json = [](const ControllerSetup& s) { return lqr_weights_json(s.lqr); };
+    t.load = [](const std::string& file, ControllerSetup& s) { s.lqr = load_lqr_weights(file); };
+    return t;
+  }();
+  return part;
 }
 
 }  // namespace elevsim

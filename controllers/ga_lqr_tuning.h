@@ -16,6 +16,7 @@
 #include "controllers/control_design_model.h"
 #include "controllers/ga_search.h"
 #include "controllers/lqg_controller.h"
+#include "controllers/tuned_part.h"
 
 namespace elevsim {
 
@@ -33,5 +34,13 @@ double lqg_training_cost(const DesignModel& dm, const std::array<double, kShoes>
 
 GaResult tune_lqr_weights(const DesignModel& dm, const std::array<double, kShoes>& u_max, const NoiseModel& noise,
                           const Eigen::MatrixXd& R, const GaOptions& opt);
+
+// ga-lqr's tuned part: the weights tuned on the design basis, or read from a
+// ga_lqr_weights.json ("format": "elevsim-lqr-weights-1", "q" per performance
+// output, "r"; "units" names their scales)
+const TunedPart& ga_lqr_weights_part();
+nlohmann::json lqr_weights_json(const LqrWeights& w);
+// an InputError naming the file and the key for a bad file
+LqrWeights load_lqr_weights(const std::string& file);
 
 }  // namespace elevsim

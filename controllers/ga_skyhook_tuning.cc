@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "common/input_error.h"
+#include "controllers/controller_registry.h"
+#include "controllers/json_file.h"
 #include "controllers/skyhook_gains.h"
 #include "controllers/training_loop.h"
 
@@ -62,6 +65,56 @@ SkyhookTuningResult tune_skyhook_gains(const SkyhookOptions& hand, const CarPara
   res.initial_cost = g.initial_cost;
   res.evaluations = g.evaluations;
   return res;
+}
+
+nlohmann::json skyhook_gains_json(const SkyhookOptions& o) {
+  nlohmann::json k, units;
+  for (const SkyhookGain& g : skyhook_gains()) {
+    k[g.key] = o.*g.member;
+    units[g.key] = g.unit;
+  }
+  return {{"format", "elevsim-skyhook-gains-1"}, {"gains", k}, {"units", units}};
+}
+
+SkyhookOptions load_skyhook_gains(const std::string& file, SkyhookOptions hand) {
+  const nlohmann::json j = read_json_file(file);
+  if (!j.is_object() || !j.contains("format") || !j["format"].is_string() ||
+      j["format"].get<std::string>() != "elevsim-skyhook-gains-1" || !j.contains("gains") || !j["gains"].is_object())
+    throw InputError(file + ": not a skyhook gains file (\"format\": \"elevsim-skyhook-gains-1\", \"gains\")");
+  for (const SkyhookGain& g : skyhook_gains()) {
+    if (!j["gains"].contains(g.key) || !j["gains"][g.key].is_number())
+      throw InputError(file + ": gains." + g.key + " must be a number (" + g.unit + ")");
+    const double v = j["gains"][g.key].get<double>();
+    const std::string bad = g.check(v);
+    if (!bad.empty()) throw InputError(file + ": gains." + g.key + " " + bad);
+    hand.*g.member = v;
+  }
+  return hand;
+}
+
+const TunedPart& ga_skyhook_gains_part() {
+  static const TunedPart part = [] {
+    TunedPart t;
+    t.key = "skyhook_gains";
+    t.label = "GA-skyhook";
+    t.flag = "--skyhook-gains";
+    t.file_name = "ga_skyhook_gains.json";
+    t.file_help =
+        "ga-skyhook: skyhook gains file (ga_skyhook_gains.json: c_x N s/m, c_theta N m s/rad, tau_s s, tilt_tau_s s)";
+    t.file_noun = "gains";
+    t.training_key = "skyhook_training";
+    t.hand_cost_key = "hand_gains_cost_m_s2";
+    t.on_design_basis = false;  // the analytic car: skyhook has no model to be designed on
+    t.tune = [](const TuningInputs& in, ControllerSetup& s) {
+      const SkyhookTuningResult g = tune_skyhook_gains(s.skyhook, in.car, in.model, s.noise, in.rail, in.ga);
+      s.tuned_skyhook = g.options;
+      return TuningOutcome{g.evaluations, g.cost, g.initial_cost};
+    };
+    t.json = [](const ControllerSetup& s) { return skyhook_gains_json(*s.tuned_skyhook); };
+    t.load = [](const std::string& file, ControllerSetup& s) { s.tuned_skyhook = load_skyhook_gains(file, s.skyhook); };
+    return t;
+  }();
+  return part;
 }
 
 }  // namespace elevsim

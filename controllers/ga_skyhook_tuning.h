@@ -15,6 +15,7 @@
 #include "controllers/ga_search.h"
 #include "controllers/lqg_controller.h"
 #include "controllers/skyhook_controller.h"
+#include "controllers/tuned_part.h"
 
 namespace elevsim {
 
@@ -33,5 +34,14 @@ double skyhook_training_cost(const SkyhookOptions& o, const CarParameters& p, co
 // the GA from `hand` (in its first generation); the noise seed is GA-LQR's, opt.seed + 101
 SkyhookTuningResult tune_skyhook_gains(const SkyhookOptions& hand, const CarParameters& p, const DesignModel& dm,
                                        const NoiseModel& noise, const Eigen::MatrixXd& R, const GaOptions& opt);
+
+// ga-skyhook's tuned part: skyhook's gains tuned on the analytic car whatever
+// the design basis, or read from a ga_skyhook_gains.json
+// ("format": "elevsim-skyhook-gains-1", every key of skyhook_gains() in its
+// unit, "units" names them)
+const TunedPart& ga_skyhook_gains_part();
+nlohmann::json skyhook_gains_json(const SkyhookOptions& o);
+// the file's gains set on `hand`; the other options stay
+SkyhookOptions load_skyhook_gains(const std::string& file, SkyhookOptions hand);
 
 }  // namespace elevsim

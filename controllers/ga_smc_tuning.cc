@@ -4,7 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "common/input_error.h"
+#include "controllers/controller_registry.h"
 #include "controllers/im_smc_parameters.h"
+#include "controllers/json_file.h"
 #include "controllers/training_loop.h"
 
 namespace elevsim {
@@ -74,6 +77,67 @@ SmcTuningResult tune_smc_parameters(const SmcFactory& make, const ImSmcOptions& 
   res.initial_cost = g.initial_cost;
   res.evaluations = g.evaluations;
   return res;
+}
+
+nlohmann::json smc_parameters_json(const ImSmcOptions& o) {
+  nlohmann::json p, units;
+  for (const auto& t : smc_tuned_parameters()) {
+    const ImSmcParameter& q = im_smc_parameter(t.key);
+    if (q.whole)
+      p[t.key] = static_cast<long>(q.get(o));
+    else
+      p[t.key] = q.get(o);
+    units[t.key] = q.unit.empty() ? "1" : q.unit;
+  }
+  return {{"format", "elevsim-smc-parameters-1"}, {"parameters", p}, {"units", units}};
+}
+
+ImSmcOptions load_smc_parameters(const std::string& file, ImSmcOptions hand) {
+  const nlohmann::json j = read_json_file(file);
+  const std::string what = ": not an IM-SMC parameters file (\"format\": \"elevsim-smc-parameters-1\", \"parameters\")";
+  if (!j.is_object() || !j.contains("format") || !j["format"].is_string() ||
+      j["format"].get<std::string>() != "elevsim-smc-parameters-1" || !j.contains("parameters") ||
+      !j["parameters"].is_object())
+    throw InputError(file + what);
+  for (const auto& t : smc_tuned_parameters()) {
+    const ImSmcParameter& q = im_smc_parameter(t.key);
+    if (!j["parameters"].contains(t.key) || !j["parameters"][t.key].is_number())
+      throw InputError(file + ": parameters." + t.key + " must be a number");
+    const double v = j["parameters"][t.key].get<double>();
+    const std::string bad = q.check(v);
+    if (!bad.empty()) throw InputError(file + ": parameters." + t.key + " " + bad);
+    q.set(hand, v);
+  }
+  return hand;
+}
+
+const TunedPart& ga_smc_parameters_part() {
+  static const TunedPart part = [] {
+    TunedPart t;
+    t.key = "smc_parameters";
+    t.label = "GA-SMC";
+    t.flag = "--smc-parameters";
+    t.file_name = "ga_smc_parameters.json";
+    t.file_help = "ga-smc: IM-SMC parameters file (ga_smc_parameters.json, in the units of --smc)";
+    t.file_noun = "parameters";
+    t.training_key = "smc_training";
+    t.hand_cost_key = "hand_parameters_cost_m_s2";
+    t.tune = [](const TuningInputs& in, ControllerSetup& s) {
+      const SmcFactory make = [&](const ImSmcOptions& o) {
+        ControllerSetup trial = s;
+        trial.smc = o;
+        trial.smc.adapt = false;  // the law tuned for the car it is identified on; --adapt moves it later
+        return make_controller("im-smc", in.car, trial);
+      };
+      const SmcTuningResult g = tune_smc_parameters(make, s.smc, in.model, in.car.u_max, s.noise, in.rail, in.ga);
+      s.tuned_smc = g.options;
+      return TuningOutcome{g.evaluations, g.cost, g.initial_cost};
+    };
+    t.json = [](const ControllerSetup& s) { return smc_parameters_json(*s.tuned_smc); };
+    t.load = [](const std::string& file, ControllerSetup& s) { s.tuned_smc = load_smc_parameters(file, s.smc); };
+    return t;
+  }();
+  return part;
 }
 
 }  // namespace elevsim

@@ -20,6 +20,7 @@
 #include "controllers/ga_search.h"
 #include "controllers/im_smc_controller.h"
 #include "controllers/lqg_controller.h"
+#include "controllers/tuned_part.h"
 
 namespace elevsim {
 
@@ -50,5 +51,15 @@ double smc_training_cost(const SmcFactory& make, const ImSmcOptions& o, const De
 SmcTuningResult tune_smc_parameters(const SmcFactory& make, const ImSmcOptions& hand, const DesignModel& dm,
                                     const std::array<double, kShoes>& u_max, const NoiseModel& noise,
                                     const Eigen::MatrixXd& R, const GaOptions& opt);
+
+// ga-smc's tuned part: IM-SMC's parameters tuned on the design basis with its
+// law on the setup's identified model (adaptation off: the law tuned for the
+// car it is identified on), or read from a ga_smc_parameters.json
+// ("format": "elevsim-smc-parameters-1", the keys of smc_tuned_parameters()
+// in the units of --smc; the setup's hand options fill the rest)
+const TunedPart& ga_smc_parameters_part();
+nlohmann::json smc_parameters_json(const ImSmcOptions& o);
+// the file's parameters set on `hand`; the other options stay
+ImSmcOptions load_smc_parameters(const std::string& file, ImSmcOptions hand);
 
 }  // namespace elevsim

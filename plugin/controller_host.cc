@@ -4,6 +4,7 @@
 #include <cmath>
 #include <mutex>
 #include <shared_mutex>
+#include <sstream>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -47,16 +48,31 @@ void install_callback_once() {
 
 }  // namespace
 
+void check_host_timing(double control_rate_hz, double delay_s, double timestep_s) {
+  if (!(control_rate_hz > 0) || !std::isfinite(control_rate_hz))
+    throw InputError::about_fields("{control_rate_hz} must be positive (Hz)");
+  const double period = 1.0 / control_rate_hz, ratio = period / timestep_s;
+  if (ratio < 1 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6) {
+    std::ostringstream m;
+    m << "{control_rate_hz} " << control_rate_hz << ": the control period 1/rate must be a whole number of the "
+      << "engine's timesteps (" << timestep_s << " s), e.g. " << 1.0 / timestep_s << " Hz";
+    throw InputError::about_fields(m.str());
+  }
+  if (!(delay_s >= 0)) throw InputError::about_fields("{delay_s} must be non-negative (s)");
+  const double ticks = delay_s / period;
+  if (std::abs(ticks - std::round(ticks)) > 1e-6) {
+    std::ostringstream m;
+    m << "{delay_s} " << delay_s << " s: use a whole number of control periods (" << period << " s)";
+    throw InputError::about_fields(m.str());
+  }
+}
+
 ControllerHost::ControllerHost(const EngineModel& engine, mjData* d, Controller* controller, const RailExcitation& rail,
                                HostOptions opt)
     : engine_(engine), d_(d), controller_(controller), rail_(rail) {
   const double h = engine.timestep();
-  if (!(opt.control_rate_hz > 0)) throw InputError::about_fields("{control_rate_hz} must be positive (Hz)");
+  check_host_timing(opt.control_rate_hz, opt.delay_s, h);
   period_ = 1.0 / opt.control_rate_hz;
-  const double ratio = period_ / h;
-  if (ratio < 1 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6)
-    throw InputError::about_fields("{control_rate_hz}: the control period 1/rate must be a multiple of the timestep " +
-                                   std::to_string(h) + " s");
   rk4_ = engine.model()->opt.integrator == mjINT_RK4;
   t0_ = d->time;
   last_call_ = d->time;
@@ -97,12 +113,7 @@ ControllerHost::ControllerHost(const EngineModel& engine, mjData* d, Controller*
   for (int k = 0; k < 6; ++k)  // slide and hinge joints: one dof each
     for (int j = 0; j < m->njnt; ++j)
       if (m->jnt_qposadr[j] == truth_qpos_[k]) truth_dof_[k] = m->jnt_dofadr[j];
-  if (!(opt.delay_s >= 0)) throw InputError::about_fields("{delay_s} must be non-negative (s)");
-  const double ticks = opt.delay_s / period_;
-  if (std::abs(ticks - std::round(ticks)) > 1e-6)
-    throw InputError::about_fields("{delay_s} " + std::to_string(opt.delay_s) +
-                                   " s: use a whole number of control periods (" + std::to_string(period_) + " s)");
-  delayed_.resize(static_cast<size_t>(std::lround(ticks)) + 1);
+  delayed_.resize(static_cast<size_t>(std::lround(opt.delay_s / period_)) + 1);
   if (!(opt.actuator_lag_s >= 0)) throw InputError::about_fields("{actuator_lag_s} must be non-negative (s)");
   lag_a_ = opt.actuator_lag_s > 0 ? std::exp(-h / opt.actuator_lag_s) : 0.0;
   warmstart_.resize(static_cast<size_t>(engine.model()->nv));

@@ -86,6 +86,12 @@ struct HostOptions {
   bool sample_at_tick = true;
 };
 
+// the host's timing, checked before any work (cases/case_options'
+// check_control_rate) and again by the host: a positive rate whose period is a
+// whole number of engine timesteps, a non-negative delay of whole periods; an
+// InputError naming the field otherwise
+void check_host_timing(double control_rate_hz, double delay_s, double timestep_s);
+
 class ControllerHost {
  public:
   // controller may be null (rail playback only). Binds d; throws if d is bound.

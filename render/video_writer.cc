@@ -1,7 +1,5 @@
 #include "render/video_writer.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
@@ -81,12 +79,7 @@ VideoWriter::VideoWriter(std::filesystem::path file, int width, int height, int 
       throw std::runtime_error("video size " + std::to_string(width) + "x" + std::to_string(height) +
                                ": width and height must be positive and even");
     m.target = file;
-    std::string temp_name = ".";  // built step by step: GCC 12 warns (-Wrestrict) on the one-line concatenation
-    temp_name += file.filename().string();
-    temp_name += ".partial-";
-    temp_name += std::to_string(getpid());
-    temp_name += ".mp4";
-    m.temp = file.parent_path() / temp_name;
+    m.temp = hidden_sibling(file, ".partial-", ".mp4");
     register_for_cleanup(m.temp);  // an interrupted render leaves no partial video
     m.width = width;
     m.height = height;

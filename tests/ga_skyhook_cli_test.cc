@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "cases/controller_files.h"
 #include "common/input_error.h"
+#include "controllers/ga_skyhook_tuning.h"
 #include "tests/cli_process.h"
 
 namespace {

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "controllers/controller_registry.h"
+#include "controllers/ga_skyhook_tuning.h"
 #include "controllers/instrumentation.h"
 #include "controllers/skyhook_controller.h"
 #include "controllers/skyhook_gains.h"
@@ -110,8 +111,8 @@ TEST(Skyhook, ForcesStayWithinTheRatingInTheirDirection) {
 
 TEST(Skyhook, IsOneRegistryEntryThatReadsTheAccelerometersTiltAndGyroButNoGaps) {
   const ControllerEntry& e = controller_entry("skyhook");
-  EXPECT_FALSE(e.needs_identified_model || e.needs_tuned_lqr_weights || e.uses_rail_map || e.reference_only ||
-               e.needs_tuned_skyhook_gains);
+  EXPECT_FALSE(e.needs_identified_model || e.uses_rail_map || e.reference_only);
+  EXPECT_EQ(e.tuned, nullptr);
   auto c = make_controller("skyhook", test::table2());
   EXPECT_EQ(c->name(), "skyhook");
   EXPECT_EQ(c->sensors_used().find("gap"), std::string::npos);
@@ -134,8 +135,9 @@ TEST(Skyhook, IsOneRegistryEntryThatReadsTheAccelerometersTiltAndGyroButNoGaps) 
 
 TEST(Skyhook, GaSkyhookIsAnEntryThatNeedsTunedGainsAndIsBuiltFromThem) {
   const ControllerEntry& e = controller_entry("ga-skyhook");
-  EXPECT_TRUE(e.needs_tuned_skyhook_gains);
-  EXPECT_FALSE(e.needs_identified_model || e.needs_tuned_lqr_weights || e.needs_tuned_smc_parameters);
+  EXPECT_EQ(e.tuned, &ga_skyhook_gains_part());
+  EXPECT_FALSE(e.tuned->on_design_basis);  // skyhook has no model: its GA runs on the analytic car
+  EXPECT_FALSE(e.needs_identified_model);
   EXPECT_THROW(make_controller("ga-skyhook", test::table2()), std::invalid_argument);  // no gains, no controller
   ControllerSetup s;
   SkyhookOptions tuned;
