@@ -14,7 +14,7 @@ option(ELEVSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ELEVSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(ELEVSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(ELEVSIM_SANITIZE)
-  # every UBSan finding aborts; scripts/test-sanitizers.sh sets the run-time options
+  # every UBSan finding aborts; scripts/dev/test-sanitizers.sh sets the run-time options
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
@@ -61,4 +61,5 @@ endif()
 if(ELEVSIM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(tests/bench)
+  add_subdirectory(studies)
 endif()

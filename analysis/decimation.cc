@@ -5,18 +5,9 @@
 #include <stdexcept>
 
 #include "common/input_error.h"
+#include "common/number_text.h"
 
 namespace elevsim {
-
-namespace {
-
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
-
-}  // namespace
 
 double record_sample_time(const std::vector<double>& time, const std::vector<int>& lines, const std::string& file,
                           const std::string& column) {
@@ -29,11 +20,12 @@ double record_sample_time(const std::vector<double>& time, const std::vector<int
   for (size_t i = 1; i < time.size(); ++i) {
     const double step = time[i] - time[i - 1];
     if (!(step > 0))
-      throw InputError(where(i) + " does not increase strictly (" + number(time[i]) + " s after " +
-                       number(time[i - 1]) + " s)");
+      throw InputError(where(i) + " does not increase strictly (" + number_text(time[i], 9) + " s after " +
+                       number_text(time[i - 1], 9) + " s)");
     if (std::abs(step - first) > kUniformStepTolerance * first)
-      throw InputError(where(i) + " is not uniform: step " + number(step) + " s, first step " + number(first) +
-                       " s (allowed: within " + number(100 * kUniformStepTolerance) + "% of the first)");
+      throw InputError(where(i) + " is not uniform: step " + number_text(step, 9) + " s, first step " +
+                       number_text(first, 9) + " s (allowed: within " + number_text(100 * kUniformStepTolerance, 9) +
+                       "% of the first)");
   }
   return (time.back() - time.front()) / static_cast<double>(time.size() - 1);
 }

@@ -11,13 +11,26 @@ namespace elevsim {
 
 const std::vector<MetricSource>& metric_sources() {
   static const std::vector<MetricSource> s = {
-      {"acceleration", "a_com", "m/s^2"},
-      {"displacement", "x_c", "m"},
-      {"angle", "theta", "rad"},
-      {"angular_acceleration", "theta_ddot", "rad/s^2"},
-      {"floor_acceleration", "a_floor", "m/s^2"},
+      {"acceleration", "a_com", "m/s^2", "m_s2", "m2_s4_per_hz", true},
+      {"displacement", "x_c", "m", "m", "m2_per_hz", true},
+      {"angle", "theta", "rad", "rad", "rad2_per_hz", true},
+      {"angular_acceleration", "theta_ddot", "rad/s^2", "rad_s2", "rad2_s4_per_hz", true},
+      {"floor_acceleration", "a_floor", "m/s^2", "m_s2", "m2_s4_per_hz", false},
   };
   return s;
+}
+
+nlohmann::json indicator_units_json() {
+  nlohmann::json u = nlohmann::json::object();
+  for (const MetricSource* m : centre_of_mass_metrics()) u[m->key] = m->unit;
+  return u;
+}
+
+std::vector<const MetricSource*> centre_of_mass_metrics() {
+  std::vector<const MetricSource*> v;
+  for (const auto& m : metric_sources())
+    if (m.at_centre_of_mass) v.push_back(&m);
+  return v;
 }
 
 nlohmann::json vibration_metrics(const Table& ts, const MetricsOptions& opt) {

@@ -19,13 +19,22 @@ struct MetricsOptions {
   WelchOptions welch;
 };
 
-// which time-series column each indicator of metrics.json is computed from
+// the indicators of metrics.json, the one list of them: which time-series
+// column each is computed from and its units, as JSON names them and as CSV
+// headers spell them
 struct MetricSource {
-  const char* key;     // JSON key
-  const char* column;  // time-series column
-  const char* unit;    // unit of max and rms (fp is unit^2/Hz)
+  const char* key;          // JSON key
+  const char* column;       // time-series column
+  const char* unit;         // unit of max and rms (fp is unit^2/Hz)
+  const char* csv_unit;     // the same in a CSV header ("m_s2")
+  const char* csv_fp_unit;  // fp's unit in a CSV header ("m2_s4_per_hz")
+  bool at_centre_of_mass;   // one of the paper's indicators of the car body (Tables 3-5)
 };
 const std::vector<MetricSource>& metric_sources();
+// the paper's four at the centre of mass: acceleration, displacement, angle, angular acceleration
+std::vector<const MetricSource*> centre_of_mass_metrics();
+// {key: unit} of those four, for a results file's "units"
+nlohmann::json indicator_units_json();
 
 // window [t0, t1] and the indicators; the table needs columns t and those of metric_sources()
 nlohmann::json vibration_metrics(const Table& ts, const MetricsOptions& opt = {});

@@ -17,7 +17,7 @@ add_executable(elevsim
   cmd_ride.cc
   cmd_identify.cc
   cmd_compare.cc
-  cmd_benchmark.cc benchmark_report.cc benchmark_tables.cc benchmark_figures.cc benchmark_mismatch.cc
+  cmd_benchmark.cc benchmark_tables.cc benchmark_figures.cc
   cmd_render.cc
   cmd_sweep.cc sweep_results.cc sweep_runner.cc
   sweep_mpi.cc

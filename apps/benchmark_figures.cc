@@ -13,7 +13,7 @@
 
 #include "analysis/gnuplot.h"
 #include "analysis/seed_statistics.h"
-#include "apps/benchmark_report.h"
+#include "apps/benchmark_output.h"
 #include "plugin/plant_perturbation.h"
 
 namespace elevsim {

@@ -2,7 +2,8 @@
 #include <cstdio>
 #include <string>
 
-#include "apps/benchmark_report.h"
+#include "apps/benchmark_output.h"
+#include "common/number_text.h"
 
 namespace elevsim {
 
@@ -25,12 +26,6 @@ std::string cell(const nlohmann::json& j, const std::string& a, const std::strin
                  bool sign = false) {
   if (!j.contains(a) || !j[a].contains(b)) return "—";
   return pm(j[a][b]["acceleration"][stat], digits, false, sign);
-}
-
-std::string num_text(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", v);
-  return b;
 }
 
 bool is_mismatch_figure(const std::string& f) {
@@ -70,8 +65,8 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
   const size_t n = j["seeds"].size();
   std::string md = "# elevsim benchmark\n\n";
   md += std::to_string(n) + " evaluation seeds (" + seed_range(j) + "), rail `" + set["rail"].get<std::string>() +
-        "`, " + num_text(set["duration_s"].get<double>()) + " s per case, indicators over " +
-        num_text(set["window_s"][0].get<double>()) + "–" + num_text(set["window_s"][1].get<double>()) + " s. ";
+        "`, " + number_text(set["duration_s"].get<double>()) + " s per case, indicators over " +
+        number_text(set["window_s"][0].get<double>()) + "–" + number_text(set["window_s"][1].get<double>()) + " s. ";
   md +=
       "On each seed every controller meets the same rail and sensor noise, and its reduction is against the "
       "passive car on that seed.\n\n";

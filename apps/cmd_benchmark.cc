@@ -3,29 +3,25 @@
 // the seeds. The controllers are prepared (GA-LQR tuning, IM-SMC
 // identification) once per load, on a preparation seed that is never an
 // evaluation seed. With --mismatch and --draws, the same controllers also run
-// on perturbed plants (apps/benchmark_mismatch.h).
+// on perturbed plants (cases/benchmark_mismatch.h).
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
 #include <map>
-#include <mutex>
 #include <sstream>
 #include <thread>
 
 #include "analysis/atomic_output.h"
 #include "analysis/vibration_metrics.h"
-#include "apps/benchmark_mismatch.h"
-#include "apps/benchmark_report.h"
+#include "apps/benchmark_output.h"
 #include "apps/commands.h"
 #include "apps/common_options.h"
 #include "apps/flag_checks.h"
 #include "apps/progress_bar.h"
+#include "cases/benchmark_mismatch.h"
+#include "cases/benchmark_runner.h"
 #include "cases/case_pipeline.h"
-#include "cases/controller_files.h"
 #include "common/input_error.h"
-#include "common/run_each.h"
 #include "plugin/plant_perturbation.h"
-#include "plugin/simulation_error.h"
 
 namespace elevsim {
 
@@ -34,21 +30,15 @@ namespace {
 struct BenchmarkArgs {
   CarOptions car;
   std::string loads = "both";
-  RailOptions rail;
-  ControlOptions control;
+  BenchmarkSettings settings;  // the control, rail, preparation files, record, jobs and draws of every case
   std::string controllers = controller_list_where(&ControllerEntry::in_benchmark);
   std::string seeds = "1-20";
   uint64_t preparation_seed = 1000000;
-  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  double duration_s = 30;
-  double warmup_s = kDefaultWarmup_s;
   std::string trip;  // --trip: every case a whole trip through the shaft
   std::string out = "elevsim-benchmark";
-  bool overwrite = false;          // --overwrite: replace a results folder (file) that --out names
-  std::string mismatch;            // --mismatch KEY=W,...
-  int draws = 0;                   // --draws N
-  std::string mismatch_seeds;      // --mismatch-seeds A[-B]
-  PreparationOptions preparation;  // --identified (one load) and the tuned parts' files, for every load
+  bool overwrite = false;      // --overwrite: replace a results folder (file) that --out names
+  std::string mismatch;        // --mismatch KEY=W,...
+  std::string mismatch_seeds;  // --mismatch-seeds A[-B]
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -87,7 +77,7 @@ std::vector<std::string> controller_list(const BenchmarkArgs& a) {
     if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
   }
   if (names.empty()) throw InputError("--controllers: name at least one controller");
-  check_controller_flags(names, a.control, "--controllers");
+  check_controller_flags(names, a.settings.control, "--controllers");
   const std::vector<std::string> baseline = controllers_where(&ControllerEntry::baseline);
   std::erase_if(names, [](const std::string& n) { return controller_entry(n).baseline; });
   names.insert(names.begin(), baseline.begin(), baseline.end());
@@ -104,158 +94,38 @@ void check_preparation_seed(uint64_t p, const std::vector<uint64_t>& seeds) {
                        std::to_string(seeds.front()) + "-" + std::to_string(seeds.back()));
 }
 
-// a plant of the study: draw 0 the nominal one, 1..N perturbed
-struct Plant {
-  PlantPerturbation perturbation;
-  std::unique_ptr<EngineModel> engine;  // null for draw 0: the load's own
-  double actuator_lag_s = 0;            // the host's lag (the designs keep the nominal one)
-  nlohmann::json json, factors;
-};
-
-struct PreparedLoad {
-  std::unique_ptr<EngineModel> engine;  // one shared mjModel per load, and per perturbed plant
-  std::map<std::string, PreparedController> prepared;
-  std::vector<Plant> plants;  // by draw
-};
-
-// one load's controllers, prepared on the preparation rail (the GA on
-// `ga_threads` threads) and checked
-void prepare_controllers(const BenchmarkArgs& a, const std::vector<std::string>& names, const RailOptions& prep_rail,
-                         int ga_threads, PreparedLoad& p) {
-  SharedPreparation shared;                     // im-smc and im-smc-map share one identification
-  PreparationOptions defaults = a.preparation;  // tuned and identified on the preparation seed but for the files
-  defaults.ga.threads = ga_threads;
-  for (const auto& name : names) {
-    p.prepared[name] = shared.prepare(name, *p.engine, a.control, prep_rail, defaults, progress_bars());
-    build_controller(name, *p.engine, p.prepared[name].setup, defaults);  // a bad setup fails here, once
-  }
-}
-
-// one load's plants: the nominal one (draw 0) and the perturbed ones, each on a model of its own
-void make_plants(const std::string& load, const BenchmarkArgs& a, const MismatchSpec& spec, PreparedLoad& p) {
-  for (int draw = 0; draw <= a.draws; ++draw) {
-    Plant plant;
-    plant.perturbation = draw_perturbation(spec, draw, load);
-    if (draw > 0) plant.engine = std::make_unique<EngineModel>(perturbed_engine(*p.engine, plant.perturbation));
-    plant.actuator_lag_s = a.control.actuator_lag_s * plant.perturbation.factor[kPlantLag];
-    plant.json = plant_json(plant.engine ? *plant.engine : *p.engine, plant.actuator_lag_s);
-    plant.factors = plant_factors_json(plant.perturbation);
-    p.plants.push_back(std::move(plant));
-  }
-}
-
-// the loads' controllers at once, on the jobs: each load's
-// preparation is deterministic on its own, so the order they finish in changes
-// nothing; the first load's error is thrown first, as when they ran in turn
-void prepare_loads(const std::vector<std::string>& order, const BenchmarkArgs& a, const std::vector<std::string>& names,
-                   const RailOptions& prep_rail, std::map<std::string, PreparedLoad>& loads) {
-  // each GA on every job: while one load identifies its car (one thread), the
-  // other's GA takes the idle core too
-  run_each(order.size(), a.jobs > 1,
-           [&](size_t k) { prepare_controllers(a, names, prep_rail, a.jobs, loads.at(order[k])); });
-}
-
-// the controller designed on the nominal car, run on the case's plant; a
-// perturbed run the engine stops is recorded as unstable
-BenchmarkCase run_benchmark_case(const BenchmarkCase& c, const PreparedLoad& load, const BenchmarkArgs& a) {
-  BenchmarkCase r = c;
-  const Plant& plant = load.plants.at(c.draw);
-  CaseDescription d;
-  d.controller = c.controller;
-  d.control = a.control;
-  d.control.actuator_lag_s = plant.actuator_lag_s;  // the host's; the design keeps the nominal lag
-  d.rail = a.rail;
-  d.rail.seed = c.seed;
-  d.duration_s = a.duration_s;
-  d.warmup_s = a.warmup_s;
-  const SaturationCounter* counted = nullptr;
-  CaseHooks hooks;
-  hooks.watch = [&](std::unique_ptr<Controller> law) {
-    auto counter = std::make_unique<SaturationCounter>(std::move(law), load.engine->parameters().u_max, a.warmup_s);
-    counted = counter.get();
-    return std::unique_ptr<Controller>(std::move(counter));
-  };
-  r.plant = plant.json;
-  r.plant_factors = plant.factors;
-  CaseResult result;
-  try {
-    result = run_prepared_case(plant.engine ? *plant.engine : *load.engine, *load.engine, d,
-                               load.prepared.at(c.controller), hooks);
-  } catch (const SimulationError& e) {
-    if (c.draw == 0) throw;  // on the nominal plant a failure stops the benchmark, as before
-    r.unstable = true;
-    r.failure = e.what();
-    r.indicators = nlohmann::json::object();
-    return r;
-  }
-  r.saturated_tick_share = counted->saturated_share();
-  r.indicators = result.indicators;
-  r.indicators.update(result.actuator);
-  return r;
-}
-
-// the cases on `jobs` threads, each with its own mjData and controller; the
-// first failure stops the others and is thrown here
-void run_cases(std::vector<BenchmarkCase>& cases, const std::map<std::string, PreparedLoad>& loads,
-               const BenchmarkArgs& a) {
-  std::mutex mutex;
-  std::atomic<size_t> next{0};
-  std::atomic<bool> stop{false};
-  std::exception_ptr error;
-  size_t finished = 0;
-  ProgressBar bar("benchmark cases");
-  auto worker = [&] {
-    for (size_t i = next++; i < cases.size() && !stop; i = next++) {
-      try {
-        BenchmarkCase done = run_benchmark_case(cases[i], loads.at(cases[i].load), a);
-        std::lock_guard lock(mutex);
-        cases[i] = std::move(done);
-        ++finished;
-        bar.set_label("benchmark cases " + std::to_string(finished) + "/" + std::to_string(cases.size()));
-        bar.update(static_cast<double>(finished) / cases.size());
-      } catch (...) {
-        std::lock_guard lock(mutex);
-        if (!error) error = std::current_exception();
-        stop = true;
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int j = 0; j < std::min<int>(a.jobs, static_cast<int>(cases.size())); ++j) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
-}
-
 int run(const BenchmarkArgs& a) {
   const std::vector<uint64_t> seeds = parse_seeds(a.seeds);
   check_preparation_seed(a.preparation_seed, seeds);
   const std::vector<std::string> names = controller_list(a);
-  check_preparation_files(names, a.control, a.preparation, "--controllers");  // a bad file refused before any work
-  check_steady_window(a.duration_s, a.warmup_s);
-  if (a.draws > 0 && a.mismatch.empty())
+  check_preparation_files(names, a.settings.control, a.settings.preparation,
+                          "--controllers");  // a bad file refused before any work
+  check_steady_window(a.settings.duration_s, a.settings.warmup_s);
+  if (a.settings.draws > 0 && a.mismatch.empty())
     throw InputError("--draws needs --mismatch KEY=W,... (the relative half-widths of the perturbed plants)");
-  if (!a.mismatch.empty() && a.draws == 0)
+  if (!a.mismatch.empty() && a.settings.draws == 0)
     throw InputError("--mismatch needs --draws N (the number of perturbed plants)");
-  if (!a.mismatch_seeds.empty() && a.draws == 0) throw InputError("--mismatch-seeds needs --mismatch and --draws");
-  const MismatchSpec spec = a.draws > 0 ? parse_mismatch(a.mismatch) : MismatchSpec{};
+  if (!a.mismatch_seeds.empty() && a.settings.draws == 0)
+    throw InputError("--mismatch-seeds needs --mismatch and --draws");
+  const MismatchSpec spec = a.settings.draws > 0 ? parse_mismatch(a.mismatch) : MismatchSpec{};
   const std::vector<uint64_t> mismatch_seeds =
-      a.draws > 0 ? parse_mismatch_seeds(a.mismatch_seeds, seeds) : std::vector<uint64_t>{};
+      a.settings.draws > 0 ? parse_mismatch_seeds(a.mismatch_seeds, seeds) : std::vector<uint64_t>{};
   BenchmarkResults r;
-  r.draws = a.draws;
+  r.draws = a.settings.draws;
   r.mismatch_seeds = mismatch_seeds;
-  if (a.draws > 0) r.mismatch = mismatch_json(a.mismatch, spec, a.draws, mismatch_seeds);
+  if (a.settings.draws > 0) r.mismatch = mismatch_json(a.mismatch, spec, a.settings.draws, mismatch_seeds);
   r.loads = a.loads == "both" ? std::vector<std::string>{"light", "heavy"} : std::vector<std::string>{a.loads};
   r.controllers = names;
   r.baseline = names.front();
   r.paired_reference = the_controller_where(&ControllerEntry::paper_method).name;
-  if (r.loads.size() > 1 && !a.preparation.identified_file.empty())
+  if (r.loads.size() > 1 && !a.settings.preparation.identified_file.empty())
     throw InputError("--identified holds one car's model: give it with --load light or --load heavy");
   r.seeds = seeds;
-  r.design_model = design_basis_name(design_basis(a.control));
+  r.design_model = design_basis_name(design_basis(a.settings.control));
   OutputFolder out(a.out, a.overwrite);
 
   // preparation: once per load, on the preparation seed
-  RailOptions prep_rail = preparation_rail(a.rail);
+  RailOptions prep_rail = preparation_rail(a.settings.rail);
   prep_rail.seed = a.preparation_seed;
   r.preparation = {{"seed", a.preparation_seed},
                    {"ga_lqr_training_rail_seed", a.preparation_seed + kTrainingSeedOffset},
@@ -267,31 +137,31 @@ int run(const BenchmarkArgs& a) {
     CarOptions car = a.car;
     car.load.load = load;
     loads[load].engine = std::make_unique<EngineModel>(load_engine(car));
-    check_control_rate(a.control, loads[load].engine->timestep());  // before any preparation
-    build_rail(a.rail, *loads[load].engine, a.duration_s);          // a bad rail refused before it too
+    check_control_rate(a.settings.control, loads[load].engine->timestep());   // before any preparation
+    build_rail(a.settings.rail, *loads[load].engine, a.settings.duration_s);  // a bad rail refused before it too
     std::printf("elevsim benchmark: preparing the %s car (m_c %.0f kg) on seed %lu\n", load.c_str(),
                 loads[load].engine->parameters().m_c, (unsigned long)a.preparation_seed);
   }
   std::fflush(stdout);
-  prepare_loads(r.loads, a, names, prep_rail, loads);
+  prepare_loads(r.loads, a.settings, names, prep_rail, loads, progress_bars());
   for (const auto& load : r.loads) {
     PreparedLoad& p = loads.at(load);
-    r.settings["control"] = control_settings_json(a.control, *p.engine);
+    r.settings["control"] = control_settings_json(a.settings.control, *p.engine);
     for (const auto& name : names)
       if (!p.prepared.at(name).report.empty()) r.preparation["loads"][load][name] = p.prepared.at(name).report;
-    make_plants(load, a, spec, p);
+    make_plants(load, a.settings, spec, p);
   }
-  r.settings["rail"] = a.rail.spec;
-  if (a.rail.trip)
-    r.settings["trip"] = trip_settings_json(*a.rail.trip);
+  r.settings["rail"] = a.settings.rail.spec;
+  if (a.settings.rail.trip)
+    r.settings["trip"] = trip_settings_json(*a.settings.rail.trip);
   else
-    r.settings["speed_mps"] = a.rail.speed_mps;
-  r.settings["duration_s"] = a.duration_s;
-  r.settings["window_s"] = {a.warmup_s, a.duration_s};
+    r.settings["speed_mps"] = a.settings.rail.speed_mps;
+  r.settings["duration_s"] = a.settings.duration_s;
+  r.settings["window_s"] = {a.settings.warmup_s, a.settings.duration_s};
 
   for (const auto& load : r.loads)
     for (const auto& name : names)
-      for (int draw = 0; draw <= a.draws; ++draw)
+      for (int draw = 0; draw <= a.settings.draws; ++draw)
         for (uint64_t s : draw == 0 ? seeds : mismatch_seeds) {
           BenchmarkCase c;
           c.id = static_cast<long>(r.cases.size());
@@ -302,9 +172,13 @@ int run(const BenchmarkArgs& a) {
       "elevsim benchmark: %zu cases (%zu loads x %zu controllers x (%zu seeds %lu-%lu + %d perturbed "
       "plants x %zu seeds)), %d jobs\n",
       r.cases.size(), r.loads.size(), names.size(), seeds.size(), (unsigned long)seeds.front(),
-      (unsigned long)seeds.back(), a.draws, mismatch_seeds.size(), a.jobs);
+      (unsigned long)seeds.back(), a.settings.draws, mismatch_seeds.size(), a.settings.jobs);
   std::fflush(stdout);
-  run_cases(r.cases, loads, a);
+  ProgressBar bar("benchmark cases");
+  run_cases(r.cases, loads, a.settings, [&](size_t finished, size_t total) {
+    bar.set_label("benchmark cases " + std::to_string(finished) + "/" + std::to_string(total));
+    bar.update(static_cast<double>(finished) / total);
+  });
   std::sort(r.cases.begin(), r.cases.end(), [](const auto& x, const auto& y) { return x.id < y.id; });
   compute_reductions(r);
 
@@ -337,13 +211,14 @@ Command add_benchmark_command(CLI::App& app) {
   sub->add_option("--mjcf", a->car.mjcf, "MJCF file of a car with the structure of models/car.xml");
   sub->add_option("--force-limit", a->car.load.force_limit_n, "force limit of each guide-shoe actuator (N)")
       ->check(positive("N"));
-  sub->add_option("--rail", a->rail.spec, kRailHelp)->capture_default_str();
-  sub->add_option("--speed", a->rail.speed_mps, "car speed along the rails (m/s, at most 30)")
+  sub->add_option("--rail", a->settings.rail.spec, kRailHelp)->capture_default_str();
+  sub->add_option("--speed", a->settings.rail.speed_mps, "car speed along the rails (m/s, at most 30)")
       ->check(within(1e-3, kMaxCarSpeed_mps, "m/s"))
       ->capture_default_str();
   add_trip_option(*sub, a->trip);
-  a->control.sensors = "typical";  // the benchmark's sensors: datasheet classes (docs/control.md "Sensor sets")
-  add_control_options(*sub, a->control);
+  a->settings.control.sensors =
+      "typical";  // the benchmark's sensors: datasheet classes (docs/control.md "Sensor sets")
+  add_control_options(*sub, a->settings.control);
   sub->add_option("--controllers", a->controllers,
                   "comma-separated controllers (passive is always in); " + controller_help())
       ->capture_default_str();
@@ -353,15 +228,15 @@ Command add_benchmark_command(CLI::App& app) {
                   "seed + 2000; none of the three may be an evaluation seed")
       ->check(seed_value())
       ->capture_default_str();
-  add_preparation_file_options(*sub, a->preparation, ", one load's model with --load light or heavy",
+  add_preparation_file_options(*sub, a->settings.preparation, ", one load's model with --load light or heavy",
                                ", for every load");
-  sub->add_option("--jobs", a->jobs, "parallel cases (default: the number of hardware threads)")
+  sub->add_option("--jobs", a->settings.jobs, "parallel cases (default: the number of hardware threads)")
       ->check(whole_within(1, 4096))
       ->capture_default_str();
-  sub->add_option("--duration", a->duration_s, "simulated time per case (s)")
+  sub->add_option("--duration", a->settings.duration_s, "simulated time per case (s)")
       ->check(positive("s"))
       ->capture_default_str();
-  sub->add_option("--warmup", a->warmup_s, "start of each record left out of the indicators (s)")
+  sub->add_option("--warmup", a->settings.warmup_s, "start of each record left out of the indicators (s)")
       ->check(non_negative("s"))
       ->capture_default_str();
   sub->add_option("--mismatch", a->mismatch,
@@ -370,7 +245,7 @@ Command add_benchmark_command(CLI::App& app) {
                   "(N s/m), actuator lag (s): keys mass, inertia, k1, k2, c1, c2, lag, e.g. "
                   "mass=0.3,inertia=0.3,k1=0.2,k2=0.3,c1=0.5,c2=0.5,lag=0.5; the designs keep the nominal plant; "
                   "needs --draws");
-  sub->add_option("--draws", a->draws,
+  sub->add_option("--draws", a->settings.draws,
                   "number of perturbed plants per load (the same for every controller, drawn from a fixed rule of "
                   "the draw and the load); default: none")
       ->check(whole_within(1, 10000));
@@ -381,13 +256,13 @@ Command add_benchmark_command(CLI::App& app) {
   sub->add_flag("--overwrite", a->overwrite, "replace the output if it exists (only a results folder of elevsim)");
   return {sub, [a, sub] {
             CaseDescription d;  // the trip's rail, duration and warm-up, as every command reads --trip
-            d.rail = a->rail;
-            d.duration_s = a->duration_s;
-            d.warmup_s = a->warmup_s;
+            d.rail = a->settings.rail;
+            d.duration_s = a->settings.duration_s;
+            d.warmup_s = a->settings.warmup_s;
             apply_trip_option(*sub, a->trip, d);
-            a->rail = d.rail;
-            a->duration_s = d.duration_s;
-            a->warmup_s = d.warmup_s;
+            a->settings.rail = d.rail;
+            a->settings.duration_s = d.duration_s;
+            a->settings.warmup_s = d.warmup_s;
             return run(*a);
           }};
 }

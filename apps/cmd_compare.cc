@@ -36,8 +36,6 @@ struct CompareArgs {
   std::string trip;        // --trip: every case a whole trip through the shaft
 };
 
-const char* const kIndicators[] = {"acceleration", "displacement", "angle", "angular_acceleration"};
-
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> v;
   std::stringstream ss(s);
@@ -60,16 +58,15 @@ void print_table(const std::string& load, const std::vector<ComparedCase>& cases
   std::printf("  %-32s %-5s", "indicator", "");
   for (const auto& c : cases) std::printf(" %20s", c.controller.c_str());
   std::printf("\n");
-  const char* units[] = {"m/s^2", "m", "rad", "rad/s^2"};
-  for (int k = 0; k < 4; ++k) {
+  for (const MetricSource* m : centre_of_mass_metrics()) {
     for (const char* stat : {"max", "rms", "fp"}) {
-      std::printf("  %-32s %-5s", (std::string(kIndicators[k]) + " (" + units[k] + ")").c_str(), stat);
+      std::printf("  %-32s %-5s", (std::string(m->key) + " (" + m->unit + ")").c_str(), stat);
       for (const auto& c : cases) {
-        const double v = c.row[kIndicators[k]][stat].get<double>();
+        const double v = c.row[m->key][stat].get<double>();
         if (controller_entry(c.controller).baseline)
           std::printf(" %20.4g", v);
         else
-          std::printf(" %11.4g (%5.1f%%)", v, red[c.controller][kIndicators[k]][stat].get<double>());
+          std::printf(" %11.4g (%5.1f%%)", v, red[c.controller][m->key][stat].get<double>());
       }
       std::printf("\n");
     }
@@ -136,8 +133,7 @@ void run_load(const CompareArgs& a, const std::vector<std::string>& names, int g
     const nlohmann::json& m = r.indicators;
     c.row = {
         {"load", car.load}, {"controller", name}, {"sensors", r.sensors_used}, {"reference_only", r.reference_only}};
-    for (const char* k : kIndicators) c.row[k] = m[k];
-    c.row["floor_acceleration"] = m["floor_acceleration"];
+    for (const MetricSource& k : metric_sources()) c.row[k.key] = m[k.key];
     c.row["ride_quality"] = m["ride_quality"];
     c.row.update(r.actuator);
     if (!r.prepared.report.empty()) car.preparation[name] = r.prepared.report;
@@ -207,8 +203,9 @@ int run(const CompareArgs& a) {
     const nlohmann::json& passive = cases.front().row;
     for (const auto& c : cases) {
       if (controller_entry(c.controller).baseline) continue;
-      for (const char* k : kIndicators)
+      for (const MetricSource* ind : centre_of_mass_metrics())
         for (const char* stat : {"max", "rms", "fp"}) {
+          const char* k = ind->key;
           const double p = passive[k][stat].get<double>(), v = c.row[k][stat].get<double>();
           reduction[load][c.controller][k][stat] = p > 0 ? 100.0 * (1 - v / p) : 0.0;
         }
@@ -242,13 +239,9 @@ int run(const CompareArgs& a) {
   if (base.rail.trip) j["trip"] = trip_settings_json(*base.rail.trip);
   j["window_s"] = {base.warmup_s, base.duration_s};
   j["control"] = control_settings;
-  j["units"] = {{"acceleration", "m/s^2"},
-                {"displacement", "m"},
-                {"angle", "rad"},
-                {"angular_acceleration", "rad/s^2"},
-                {"fp", "unit^2/Hz (PSD peak)"},
-                {"force", "N"},
-                {"power_w", "W, mean of sum |u_i v_i| over the window"}};
+  j["units"] = indicator_units_json();
+  j["units"].update(
+      {{"fp", "unit^2/Hz (PSD peak)"}, {"force", "N"}, {"power_w", "W, mean of sum |u_i v_i| over the window"}});
   write_file_atomically(out.staged("comparison.json"), j.dump(2) + "\n");
   out.commit();
   std::printf("wrote %s/{comparison.json, <load>_<indicator>.png}\n", a.out.c_str());

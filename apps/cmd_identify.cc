@@ -15,11 +15,11 @@
 #include "apps/common_options.h"
 #include "apps/flag_checks.h"
 #include "apps/progress_bar.h"
-#include "cases/controller_files.h"
+#include "cases/identify_study.h"
 #include "common/input_error.h"
-#include "controllers/actuator_model_completion.h"
-#include "controllers/lifted_identification.h"
-#include "controllers/modal_analysis.h"
+#include "controllers/identification/actuator_model_completion.h"
+#include "controllers/identification/lifted_identification.h"
+#include "controllers/model/modal_analysis.h"
 #include "plugin/identification_experiment.h"
 
 namespace elevsim {
@@ -48,32 +48,7 @@ struct IdentifyArgs {
   double holdout = 0.3;
 };
 
-// the training and validation records, and where validation starts in `valid`
-struct Records {
-  ExperimentData train, valid;
-  long eval_from = 0;    // first validation row that counts for the fit
-  long table1_from = 0;  // first validation row of Table 1
-  nlohmann::json validation;
-  std::string describe;
-  double car_mass_kg = 0, car_inertia_kgm2 = 0;  // the engine car's (0 for recorded data)
-  std::optional<CarParameters> car;              // the engine car's (the analytic structure for parked and moving)
-  double record_sample_time_s = 0.001;           // the samples each identification sample averages (s)
-  int decimation = 1;                            // how many of them (1: point samples of a record)
-};
-
-nlohmann::json fits(const Eigen::VectorXd& f, const std::vector<std::string>& names) {
-  nlohmann::json j;
-  for (size_t i = 0; i < names.size(); ++i) j[names[i]] = f(i);
-  return j;
-}
-
-std::vector<double> col(const Eigen::MatrixXd& M, int c, long from = 0) {
-  std::vector<double> v(M.rows() - from);
-  for (long k = from; k < M.rows(); ++k) v[k - from] = M(k, c);
-  return v;
-}
-
-Records engine_records(IdentifyArgs& a, ProgressBar& bar) {
+IdentifyRecords engine_records(IdentifyArgs& a, ProgressBar& bar) {
   const EngineModel engine = load_engine(a.car);
   a.exp.experiment = parse_experiment(a.experiment);
   const ExperimentEntry& ex = experiment_entry(a.exp.experiment);
@@ -99,7 +74,7 @@ Records engine_records(IdentifyArgs& a, ProgressBar& bar) {
       "noise x%g\n",
       a.car.load.load.c_str(), ex.name, a.exp.excite.c_str(), a.exp.amplitude_n, a.exp.duration_s, a.exp.dt,
       a.inputs.c_str(), a.exp.noise_scale);
-  Records r;
+  IdentifyRecords r;
   r.car = engine.parameters();
   r.car_mass_kg = engine.parameters().m_c;
   r.car_inertia_kgm2 = engine.parameters().I_c;
@@ -201,7 +176,7 @@ void check_record_columns(const ExperimentData& d, const std::string& file) {
 
 // a recorded CSV: the first part trains, the last `holdout` validates; the
 // identified model runs free over the whole record and is scored on the holdout
-Records data_records(const IdentifyArgs& a) {
+IdentifyRecords data_records(const IdentifyArgs& a) {
   if (a.experiment != IdentifyArgs{}.experiment)
     throw InputError(
         "--experiment is for the engine experiment; a record's inputs and outputs are its columns "
@@ -214,7 +189,7 @@ Records data_records(const IdentifyArgs& a) {
   if (!header) throw InputError(a.data + ": the first row must name the columns");
   const TimeBase tb = time_base(a, t);
   const double dt = tb.m * tb.ts;
-  Records r;
+  IdentifyRecords r;
   auto fill = [&](const std::vector<std::string>& cols, const char* flag, Eigen::MatrixXd& M,
                   std::vector<std::string>& names) {
     M.resize(t.rows(), cols.size());
@@ -272,223 +247,85 @@ Records data_records(const IdentifyArgs& a) {
   return r;
 }
 
-Eigen::MatrixXd from_row(const Eigen::MatrixXd& M, long k) { return M.bottomRows(M.rows() - k); }
+// fig4_acceleration.png: the car acceleration of the validation record and the
+// identified model's free run, in time and frequency (the paper's Fig. 4)
+void plot_fig4(const IdentifyStudy& st, const IdentifyRecords& rec, OutputFolder& out) {
+  const ExperimentData& valid = rec.valid;
+  const int ia = st.table1_column;
+  const long first = rec.table1_from;
+  const std::string& name = rec.train.output_names[ia];
+  std::vector<double> t(valid.F.rows());
+  for (size_t k = 0; k < t.size(); ++k) t[k] = k * valid.dt;
+  const Spectrum sm = welch_psd(column_values(valid.Y, ia, first), 1 / valid.dt, st.welch);
+  const Spectrum si = welch_psd(column_values(st.y_sub, ia, first), 1 / valid.dt, st.welch);
+  const bool drawn = plot_png(
+      {{name + " on " + rec.describe + ": measured and identified model, free run",
+        "t (s)",
+        name,
+        false,
+        false,
+        std::make_pair(first * valid.dt, first * valid.dt + 5.0),
+        {{"measured", t, column_values(valid.Y, ia)}, {"identified", t, column_values(st.y_sub, ia), "lines dt 2"}}},
+       {"frequency domain (Welch PSD)",
+        "f (Hz)",
+        "PSD of " + name + " (unit^2/Hz)",
+        false,
+        true,
+        std::make_pair(0.0, 40.0),
+        {{"measured", sm.f_hz, sm.psd}, {"identified", si.f_hz, si.psd, "lines dt 2"}}}},
+      out.staged("fig4_acceleration.png"));
+  if (!drawn) std::cerr << "elevsim: gnuplot not found: PNG figure skipped\n";
+}
+
+void print_study(const IdentifyStudy& st, const IdentifyRecords& rec) {
+  const int n = static_cast<int>(st.real.model.A.rows());
+  const Eigen::VectorXd& sv = st.real.singular_values;
+  const std::vector<std::string>& outputs = rec.train.output_names;
+  std::printf("  model order %d (singular values %.3g %.3g ... %.3g | %.3g), p = %d\n", n, sv(0), sv(1), sv(n - 1),
+              sv(n), st.p);
+  std::printf("  modes (Hz, damping):");
+  for (const Mode& m : st.modes) std::printf(" %.4g (%.3g)", m.frequency_hz, m.zeta);
+  std::printf("\n");
+  std::printf("  free-run fit on %s, %%:\n  %-12s %12s %14s\n", rec.describe.c_str(), "output", "identified",
+              "Eq.15 baseline");
+  for (size_t o = 0; o < outputs.size(); ++o)
+    std::printf("  %-12s %12.2f %14.2f\n", outputs[o].c_str(), st.fit_sub(o), st.fit_ls(o));
+  if (st.completed) {
+    std::printf(
+        "  completed for im-smc (x_c and the rail columns from the analytic structure; T's residual %.3g), "
+        "fit with the true rail and x_c, %%:",
+        st.completed->rail_map_residual);
+    for (size_t o = 0; o < st.completed->outputs.size(); ++o)
+      std::printf(" %s %.2f", st.completed->outputs[o].c_str(), st.fit_completed(o));
+    std::printf("\n");
+  }
+  std::printf("  Table 1, %s (FP per Hz):\n  %-14s %10s %10s %12s %10s %14s\n", outputs[st.table1_column].c_str(), "",
+              "Max", "Rms", "FB (Hz)", "FP", "FP at (Hz)");
+  for (const auto& [name, ind] : {std::pair{"measured", st.measured}, std::pair{"identified", st.identified}})
+    std::printf("  %-14s %10.4g %10.4g %5.2f-%5.2f %10.4g %14.2f\n", name, ind.max, ind.rms, ind.band_lo_hz,
+                ind.band_hi_hz, ind.fp, ind.fp_hz);
+}
 
 int run(IdentifyArgs a) {
   OutputFolder out(a.out, a.overwrite);
   ProgressBar bar("identification");
   if (a.data.empty() && a.sample_time_s > 0) throw InputError("--sample-time is for a record (--data)");
-  const Records rec = a.data.empty() ? engine_records(a, bar) : data_records(a);
-  const ExperimentData& train = rec.train;
-  const ExperimentData& valid = rec.valid;
+  const IdentifyRecords rec = a.data.empty() ? engine_records(a, bar) : data_records(a);
   bar.update(0.7);
-
-  // anti-bias estimator: PO-MOESP + output-error refit
-  RealisationOptions ro;
-  ro.order = a.order;
-  ro.hankel_blocks = a.block_rows;
-  Realisation real;
-  try {
-    real = identify_realisation(train.F, train.Y, train.dt, train.input_names, ro);
-  } catch (const IdentificationError& e) {
-    throw InputError(e.what());
-  }
-  const int n = real.model.A.rows(), ny = train.Y.cols();
-  const int p_min = (n + ny - 1) / ny;
-
-  // the paper's Eq. (15) at p (auto: best validation fit of the baseline)
-  auto baseline = [&](int p) {
-    try {
-      return identify_lifted_ls(train.F, train.Y, train.input_names, {p, 0.0});
-    } catch (const IdentificationError& e) {
-      throw InputError(e.what());
-    }
-  };
-  int p = 0;
-  if (a.p == "auto") {
-    double best = -1e300;
-    for (int q = p_min; q <= std::max(p_min, 10); ++q) {
-      const Eigen::VectorXd f =
-          fit_percent(from_row(valid.Y, rec.eval_from), from_row(baseline(q).simulate(valid.F), rec.eval_from));
-      const double score = f.allFinite() ? f.mean() : -1e300;
-      if (score > best) {
-        best = score;
-        p = q;
-      }
-    }
-  } else {
-    try {
-      p = std::stoi(a.p);
-    } catch (...) {
-      throw InputError("--p: an integer or auto");
-    }
-    if (p < p_min)
-      throw InputError("--p must be at least " + std::to_string(p_min) + " (p * outputs >= model order " +
-                       std::to_string(n) + ")");
-  }
-  const HankelToeplitzModel ls = baseline(p);
-  const HankelToeplitzModel lifted = HankelToeplitzModel::from_state_space(real.model, p);
-  bar.update(0.9);
-
-  const Eigen::MatrixXd y_sub = lifted.simulate(valid.F), y_ls = ls.simulate(valid.F);
-  const Eigen::VectorXd fit_sub = fit_percent(from_row(valid.Y, rec.eval_from), from_row(y_sub, rec.eval_from));
-  const Eigen::VectorXd fit_ls = fit_percent(from_row(valid.Y, rec.eval_from), from_row(y_ls, rec.eval_from));
-
-  // parked, moving: the model IM-SMC takes (x_c and the rail's columns added), checked on what the
-  // simulation knows and the car does not (the true rail and x_c of the validation run)
-  std::optional<CompletedModel> completed;
-  Eigen::VectorXd fit_completed;
-  const ExperimentEntry& ex = experiment_entry(a.data.empty() ? a.exp.experiment : Experiment::Exact);
-  if (!ex.rail_measured) {
-    try {
-      completed = complete_for_im_smc(real.model, train.output_names, *rec.car);
-    } catch (const std::exception& e) {
-      throw InputError(std::string("--experiment ") + ex.name +
-                       ": the identified model cannot be completed for "
-                       "im-smc: " +
-                       e.what());
-    }
-    Eigen::MatrixXd Fc(valid.F.rows(), 8), Yc(valid.Y.rows(), ny + 1);
-    Fc << valid.F, valid.rail_unmeasured;
-    Yc << valid.x_c_unmeasured, valid.Y;
-    fit_completed = fit_percent(from_row(Yc, rec.eval_from), from_row(completed->model.simulate(Fc), rec.eval_from));
-  }
-
-  // Table 1 of the paper: indicators of the car acceleration, measured and identified
-  int ia = 0;  // the car acceleration: a_com when there is one, else the first output
-  for (size_t o = 0; o < train.output_names.size(); ++o)
-    if (train.output_names[o] == "a_com") ia = static_cast<int>(o);
-  const long first = rec.table1_from;
-  WelchOptions wo;
-  wo.segment = static_cast<int>(std::lround(4.096 / valid.dt));  // the 4.096 s segments of elevsim run
-  const Indicator measured = compute_indicator(col(valid.Y, ia, first), 1 / valid.dt, wo);
-  const Indicator identified = compute_indicator(col(y_sub, ia, first), 1 / valid.dt, wo);
-  bar.update(1.0);
-
-  nlohmann::json j;
-  j["experiment"] = {{"name", ex.name},
-                     {"description", a.data.empty() ? ex.help : "a record (--data)"},
-                     {"inputs", train.input_names},
-                     {"input_means", input_means_name(a.exp.input_means)},
-                     {"outputs", train.output_names},
-                     {"rail", !a.data.empty()    ? "as recorded"
-                              : ex.rail_measured ? "measured input"
-                              : ex.rail_moves    ? "unmeasured input"
-                                                 : "still"}};
-  j["p"] = p;
-  j["inputs"] = train.input_names;
-  j["outputs"] = train.output_names;
-  j["output_units"] = train.output_units;
-  j["samples"] = train.F.rows();
-  j["dt_s"] = train.dt;
-  j["model_order"] = n;
-  j["singular_values"] = std::vector<double>(
-      real.singular_values.data(), real.singular_values.data() + std::min<long>(20, real.singular_values.size()));
-  j["reflected_poles"] = real.reflected_poles;
-  const std::vector<Mode> modes = discrete_modes(real.model.A, train.dt);
-  for (const Mode& m : modes) j["modes"].push_back({{"frequency_hz", m.frequency_hz}, {"zeta", m.zeta}});
-  j["fit_percent"] = fits(fit_sub, train.output_names);
-  j["fit_percent_eq15_baseline"] = fits(fit_ls, train.output_names);
-  j["eq15_free_run_spectral_radius"] = ls.free_run_radius();
-  j["method"] =
-      "PO-MOESP subspace (A, C) + output-error least squares (B, D, x0), lifted to the Hankel-Toeplitz "
-      "model at p; baseline: Eq. (15) least squares of the lifted model";
-  j["validation"] = rec.validation;
-  j["table1_column"] = train.output_names[ia];
-  j["table1"] = {{"measured", to_json(measured)}, {"identified", to_json(identified)}};
-  if (completed)
-    j["completed_for_im_smc"] = {
-        {"outputs", completed->outputs},
-        {"inputs", {"u1", "u2", "u3", "u4", "xr1", "xr2", "xr3", "xr4"}},
-        {"x_c", "the analytic model's x_c row mapped by T (C_x T = e_xc, least squares)"},
-        {"rail_columns",
-         "the analytic model's rail path mapped by the T that takes its actuator path onto the "
-         "identified one (B_r = T Ba_r)"},
-        {"rail_map_residual", completed->rail_map_residual},
-        {"x_c_direct_residual", completed->x_c_direct_residual},
-        {"fit_percent_with_true_rail", fits(fit_completed, completed->outputs)}};
-
-  nlohmann::json model;
-  model["format"] = "elevsim-identified-model-1";
-  model["dt_s"] = train.dt;
-  model["p"] = p;
-  // parked, moving: state_space is the completed model (what --identified gives im-smc); the identified
-  // actuator path alone is identified_state_space
-  const DiscreteStateSpace& written = completed ? completed->model : real.model;
-  model["experiment"] = ex.name;
-  model["inputs"] = completed ? j["completed_for_im_smc"]["inputs"] : nlohmann::json(train.input_names);
-  model["outputs"] = completed ? completed->outputs : train.output_names;
-  model["load"] = a.data.empty() ? a.car.load.load : "recorded: " + a.data;
-  // the engine experiment averages 1 ms samples over each dt, a record decimated by --dt its own samples; a
-  // record at its own sample time is taken as point samples
-  const bool block_mean = a.data.empty() || rec.decimation > 1;
-  model["output_sampling"] = block_mean ? "block_mean" : "point";
-  if (block_mean) model["block_mean_subsample_s"] = rec.record_sample_time_s;
-  if (a.data.empty()) {
-    model["car_mass_kg"] = rec.car_mass_kg;  // the car the model describes (for --adapt)
-    model["car_inertia_kgm2"] = rec.car_inertia_kgm2;
-  }
-  model["state_space"] = {{"A", matrix_json(written.A)},
-                          {"B", matrix_json(written.B)},
-                          {"C", matrix_json(written.C)},
-                          {"D", matrix_json(written.D)}};
-  if (completed)
-    model["identified_state_space"] = {{"inputs", train.input_names},    {"outputs", train.output_names},
-                                       {"A", matrix_json(real.model.A)}, {"B", matrix_json(real.model.B)},
-                                       {"C", matrix_json(real.model.C)}, {"D", matrix_json(real.model.D)}};
-  const HankelToeplitzModel written_lifted = completed ? HankelToeplitzModel::from_state_space(written, p) : lifted;
-  model["hankel_toeplitz"] = {{"Theta", matrix_json(written_lifted.Theta())},
-                              {"Xi", matrix_json(written_lifted.Xi())},
-                              {"Dp", matrix_json(written_lifted.Dp())}};
-
-  write_file_atomically(out.staged("identification.json"), j.dump(2) + "\n");
-  write_file_atomically(out.staged("identified_model.json"), model.dump() + "\n");
-  std::vector<double> t(valid.F.rows());
-  for (size_t k = 0; k < t.size(); ++k) t[k] = k * valid.dt;
-  const Spectrum sm = welch_psd(col(valid.Y, ia, first), 1 / valid.dt, wo);
-  const Spectrum si = welch_psd(col(y_sub, ia, first), 1 / valid.dt, wo);
-  const bool drawn =
-      plot_png({{train.output_names[ia] + " on " + rec.describe + ": measured and identified model, free run",
-                 "t (s)",
-                 train.output_names[ia],
-                 false,
-                 false,
-                 std::make_pair(first * valid.dt, first * valid.dt + 5.0),
-                 {{"measured", t, col(valid.Y, ia)}, {"identified", t, col(y_sub, ia), "lines dt 2"}}},
-                {"frequency domain (Welch PSD)",
-                 "f (Hz)",
-                 "PSD of " + train.output_names[ia] + " (unit^2/Hz)",
-                 false,
-                 true,
-                 std::make_pair(0.0, 40.0),
-                 {{"measured", sm.f_hz, sm.psd}, {"identified", si.f_hz, si.psd, "lines dt 2"}}}},
-               out.staged("fig4_acceleration.png"));
-  if (!drawn) std::cerr << "elevsim: gnuplot not found: PNG figure skipped\n";
+  IdentifySettings s;
+  s.realisation.order = a.order;
+  s.realisation.hankel_blocks = a.block_rows;
+  s.p = a.p;
+  s.recorded = !a.data.empty();
+  s.experiment = a.exp.experiment;
+  s.input_means = a.exp.input_means;
+  s.load = a.data.empty() ? a.car.load.load : "recorded: " + a.data;
+  const IdentifyStudy st = identify_records(rec, s, [&](double f) { bar.update(f); });
+  write_file_atomically(out.staged("identification.json"), identification_json(st, rec, s).dump(2) + "\n");
+  write_file_atomically(out.staged("identified_model.json"), identified_model_file_json(st, rec, s).dump() + "\n");
+  plot_fig4(st, rec, out);
   out.commit();
-
-  std::printf("  model order %d (singular values %.3g %.3g ... %.3g | %.3g), p = %d\n", n, real.singular_values(0),
-              real.singular_values(1), real.singular_values(n - 1), real.singular_values(n), p);
-  std::printf("  modes (Hz, damping):");
-  for (const Mode& m : modes) std::printf(" %.4g (%.3g)", m.frequency_hz, m.zeta);
-  std::printf("\n");
-  std::printf("  free-run fit on %s, %%:\n  %-12s %12s %14s\n", rec.describe.c_str(), "output", "identified",
-              "Eq.15 baseline");
-  for (int o = 0; o < ny; ++o)
-    std::printf("  %-12s %12.2f %14.2f\n", train.output_names[o].c_str(), fit_sub(o), fit_ls(o));
-  if (completed) {
-    std::printf(
-        "  completed for im-smc (x_c and the rail columns from the analytic structure; T's residual %.3g), "
-        "fit with the true rail and x_c, %%:",
-        completed->rail_map_residual);
-    for (size_t o = 0; o < completed->outputs.size(); ++o)
-      std::printf(" %s %.2f", completed->outputs[o].c_str(), fit_completed(o));
-    std::printf("\n");
-  }
-  std::printf("  Table 1, %s (FP per Hz):\n  %-14s %10s %10s %12s %10s %14s\n", train.output_names[ia].c_str(), "",
-              "Max", "Rms", "FB (Hz)", "FP", "FP at (Hz)");
-  for (const auto& [name, ind] : {std::pair{"measured", measured}, std::pair{"identified", identified}})
-    std::printf("  %-14s %10.4g %10.4g %5.2f-%5.2f %10.4g %14.2f\n", name, ind.max, ind.rms, ind.band_lo_hz,
-                ind.band_hi_hz, ind.fp, ind.fp_hz);
+  print_study(st, rec);
   std::printf("wrote %s/{identification.json, identified_model.json, fig4_acceleration.png}\n", a.out.c_str());
   return 0;
 }

@@ -15,7 +15,7 @@
 #include "cases/controller_files.h"
 #include "common/input_error.h"
 #include "controllers/controller_registry.h"
-#include "controllers/online_identifier.h"
+#include "controllers/identification/online_identifier.h"
 
 namespace elevsim {
 

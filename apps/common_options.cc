@@ -5,7 +5,7 @@
 #include "apps/flag_checks.h"
 #include "apps/flag_names.h"
 #include "common/input_error.h"
-#include "controllers/im_smc_parameters.h"
+#include "controllers/laws/im_smc_parameters.h"
 #include "plugin/identification_experiment.h"
 
 namespace elevsim {

@@ -20,7 +20,7 @@ void add_trip_option(CLI::App& app, std::string& text);
 // indicators' start follow the trip), errors naming the key; --duration,
 // --warmup and --speed refused beside it; the shaft's default rail
 // (kDefaultShaftRail) when --rail is not given. Nothing without --trip.
-// --identified and every tuned part's file flag (controllers/tuned_part.h:
+// --identified and every tuned part's file flag (controllers/tuning/tuned_part.h:
 // --weights, --smc-parameters, --skyhook-gains), into prep; the scopes end
 // the helps (", for every load")
 void add_preparation_file_options(CLI::App& app, PreparationOptions& prep, const std::string& identified_scope = "",

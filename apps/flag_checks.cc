@@ -4,15 +4,11 @@
 #include <cstdio>
 #include <functional>
 
+#include "common/number_text.h"
+
 namespace elevsim {
 
 namespace {
-
-std::string number(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", v);
-  return b;
-}
 
 std::string in_unit(const std::string& unit) { return unit.empty() ? "" : " (" + unit + ")"; }
 
@@ -51,7 +47,7 @@ CLI::Validator non_negative(const std::string& unit) {
 
 CLI::Validator within(double lo, double hi, const std::string& unit) {
   return numeric([lo, hi](double v) { return v >= lo && v <= hi; },
-                 "in [" + number(lo) + ", " + number(hi) + "]" + in_unit(unit));
+                 "in [" + number_text(lo) + ", " + number_text(hi) + "]" + in_unit(unit));
 }
 
 CLI::Validator whole_within(long lo, long hi, const std::string& unit) {

@@ -6,8 +6,10 @@
 #include <sstream>
 
 #include "analysis/atomic_output.h"
+#include "analysis/vibration_metrics.h"
 #include "apps/sweep_spec.h"
 #include "common/input_error.h"
+#include "common/number_text.h"
 
 namespace elevsim {
 
@@ -37,16 +39,10 @@ int exit_status(long failed) { return failed == 0 ? 0 : 100 + static_cast<int>(s
 const std::vector<std::string>& indicator_columns() {
   static const std::vector<std::string> c = [] {
     std::vector<std::string> v;
-    // indicator, unit of max and rms, unit of the PSD peak fp
-    const char* ind[][3] = {{"acceleration", "m_s2", "m2_s4_per_hz"},
-                            {"displacement", "m", "m2_per_hz"},
-                            {"angle", "rad", "rad2_per_hz"},
-                            {"angular_acceleration", "rad_s2", "rad2_s4_per_hz"},
-                            {"floor_acceleration", "m_s2", "m2_s4_per_hz"}};
-    for (const auto& i : ind) {
-      v.push_back(std::string(i[0]) + "_max_" + i[1]);
-      v.push_back(std::string(i[0]) + "_rms_" + i[1]);
-      v.push_back(std::string(i[0]) + "_fp_" + i[2]);
+    for (const MetricSource& m : metric_sources()) {
+      v.push_back(std::string(m.key) + "_max_" + m.csv_unit);
+      v.push_back(std::string(m.key) + "_rms_" + m.csv_unit);
+      v.push_back(std::string(m.key) + "_fp_" + m.csv_fp_unit);
     }
     for (const char* k : {"floor_max_pk_pk_m_s2", "floor_a95_pk_pk_m_s2", "floor_wd_rms_m_s2", "force_max_n",
                           "force_rms_n", "power_w", "status", "error"})
@@ -63,11 +59,7 @@ std::string csv_field(const std::string& s) {
   return q + "\"";
 }
 
-std::string csv_number(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.8g", v);
-  return b;
-}
+std::string csv_number(double v) { return number_text(v, 8); }
 
 std::map<long, std::string> read_journal(const std::filesystem::path& p) {
   const size_t fields = sweep_parameter_columns().size() + indicator_columns().size();

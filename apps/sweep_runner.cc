@@ -7,6 +7,7 @@
 
 #include "analysis/atomic_output.h"
 #include "analysis/csv_table.h"
+#include "analysis/vibration_metrics.h"
 #include "apps/progress_bar.h"
 #include "apps/sweep_results.h"
 #include "cases/case_pipeline.h"
@@ -69,8 +70,8 @@ std::string sweep_row(const SweepCase& c, const SweepSpec& spec, const EngineMod
       mm.update(act);
       write_file_atomically(dir / "metrics.json", mm.dump(2) + "\n");
     }
-    for (const char* k : {"acceleration", "displacement", "angle", "angular_acceleration", "floor_acceleration"})
-      for (const char* s : {"max", "rms", "fp"}) out.push_back(csv_number(m[k][s].get<double>()));
+    for (const MetricSource& k : metric_sources())
+      for (const char* s : {"max", "rms", "fp"}) out.push_back(csv_number(m[k.key][s].get<double>()));
     const auto& f = m["ride_quality"]["floor"];
     out.push_back(csv_number(f["max_pk_pk"].get<double>()));
     out.push_back(csv_number(f["a95_pk_pk"].get<double>()));

@@ -9,6 +9,7 @@
 #include "apps/flag_names.h"
 #include "cases/case_pipeline.h"
 #include "common/input_error.h"
+#include "common/number_text.h"
 #include "controllers/controller_registry.h"
 #include "plugin/identification_experiment.h"
 #include "plugin/rail_sources.h"
@@ -44,13 +45,6 @@ std::vector<T> list(const toml::table& grid, const std::string& file, const char
     }
   }
   return out;
-}
-
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(12);
-  s << v;
-  return s.str();
 }
 
 }  // namespace
@@ -183,12 +177,12 @@ SweepSpec read_sweep(const std::string& file) {
       try {
         check_steady_window(d, spec.warmup_s);
       } catch (const InputError& e) {
-        why = "with sweep.warmup_s " + num(spec.warmup_s) + " s: " + user_message(e);
+        why = "with sweep.warmup_s " + number_text(spec.warmup_s, 12) + " s: " + user_message(e);
       }
     }
     if (why.empty()) continue;
     check(!g->contains("duration_s"), "duration_s", why);  // the grid's list, with its line
-    throw InputError(file + ": sweep.duration_s " + num(d) + ": " + why);
+    throw InputError(file + ": sweep.duration_s " + number_text(d, 12) + ": " + why);
   }
   for (const auto& c : controllers) check(is_controller(c), "controller", "unknown controller '" + c + "'");
   // each trip of the grid, checked as --trip checks it (the key in the message)
@@ -204,10 +198,11 @@ SweepSpec read_sweep(const std::string& file) {
           TripSpec t = base;
           t.height_m = h, t.speed_mps = v, t.acceleration_mps2 = acc, t.jerk_mps3 = j;
           if (const std::string e = t.validate(); !e.empty())
-            throw InputError(file + ": the grid's trip (height " + num(h) + " m, speed " + num(v) +
+            throw InputError(file + ": the grid's trip (height " + number_text(h, 12) + " m, speed " +
+                             number_text(v, 12) +
                              " m/s, "
                              "acceleration " +
-                             num(acc) + " m/s^2, jerk " + num(j) + " m/s^3): " + e);
+                             number_text(acc, 12) + " m/s^2, jerk " + number_text(j, 12) + " m/s^3): " + e);
           trips.push_back(t);
         }
 
@@ -218,8 +213,8 @@ SweepSpec read_sweep(const std::string& file) {
                    experiments.size(), trips.size(), design_models.size()})
     combinations *= n;
   if (combinations > kMaxSweepCases)
-    throw InputError(file + ": the [grid] lists give " + num(combinations) + " combinations (at most " +
-                     num(kMaxSweepCases) + "); split the sweep into several files");
+    throw InputError(file + ": the [grid] lists give " + number_text(combinations, 12) + " combinations (at most " +
+                     number_text(kMaxSweepCases, 12) + "); split the sweep into several files");
 
   long id = 0;
   for (const auto& load : loads)
@@ -278,22 +273,22 @@ const std::vector<std::string>& sweep_parameter_columns() {
 std::vector<std::string> sweep_parameter_values(const SweepCase& c) {
   return {std::to_string(c.id),
           c.load,
-          num(c.mass_kg),
-          num(c.speed_mps),
+          number_text(c.mass_kg, 12),
+          number_text(c.speed_mps, 12),
           c.rail,
           std::to_string(c.seed),
           c.controller,
-          num(c.force_limit_n),
-          num(c.actuator_lag_s),
+          number_text(c.force_limit_n, 12),
+          number_text(c.actuator_lag_s, 12),
           c.noise,
-          num(c.noise_scale),
-          num(c.duration_s),
+          number_text(c.noise_scale, 12),
+          number_text(c.duration_s, 12),
           c.adapt,
           c.experiment,
-          c.trip ? num(c.trip->height_m) : "",
-          c.trip ? num(c.trip->speed_mps) : "",
-          c.trip ? num(c.trip->acceleration_mps2) : "",
-          c.trip ? num(c.trip->jerk_mps3) : "",
+          c.trip ? number_text(c.trip->height_m, 12) : "",
+          c.trip ? number_text(c.trip->speed_mps, 12) : "",
+          c.trip ? number_text(c.trip->acceleration_mps2, 12) : "",
+          c.trip ? number_text(c.trip->jerk_mps3, 12) : "",
           c.design_model};
 }
 

@@ -43,7 +43,7 @@
 
 #include "analysis/vibration_metrics.h"
 #include "controllers/instrumentation.h"
-#include "controllers/trip_profile.h"
+#include "plugin/trip_profile.h"
 
 namespace elevsim {
 

@@ -1,11 +1,17 @@
 # the case pipeline: what a run of one controller on one car is (the car, the
-# rail, the host, the preparation), the preparation itself (GA-LQR tuning,
-# IM-SMC identification), the model and weight files, and prepare -> build ->
-# rail -> simulate -> metrics as one call. No flags, no printing.
+# rail, the host, the preparation), the preparation itself (the tuned parts'
+# GA tunings, IM-SMC's identification), the identified model's file, and
+# prepare -> build -> rail -> simulate -> metrics as one call; identify's study
+# (identify_study) and the benchmark's results and perturbed plants
+# (benchmark_report, benchmark_mismatch). No flags, no printing.
 add_library(elevsim_cases STATIC
   case_options.cc
   controller_files.cc
   controller_preparation.cc
+  identify_study.cc
+  benchmark_mismatch.cc
+  benchmark_report.cc
+  benchmark_runner.cc
   case_pipeline.cc
 )
 target_include_directories(elevsim_cases PUBLIC ${PROJECT_SOURCE_DIR})

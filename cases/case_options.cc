@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "common/input_error.h"
-#include "controllers/im_smc_parameters.h"
+#include "controllers/laws/im_smc_parameters.h"
 
 namespace elevsim {
 

@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "controllers/controller_registry.h"
-#include "controllers/trip_profile.h"
 #include "plugin/controller_host.h"
 #include "plugin/engine_model.h"
 #include "plugin/rail_profile.h"
 #include "plugin/shaft_rails.h"
+#include "plugin/trip_profile.h"
 
 namespace elevsim {
 

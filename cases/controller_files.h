@@ -5,7 +5,7 @@
 //     sample time dt_s (s) and the car it describes (car_mass_kg, car_inertia_kgm2).
 // A bad file is an InputError naming the file and the key. The tuned parts'
 // files (weights, parameters, gains) are their kinds' own
-// (controllers/tuned_part.h, beside each tuning).
+// (controllers/tuning/tuned_part.h, beside each tuning).
 
 #include <nlohmann/json.hpp>
 #include <string>

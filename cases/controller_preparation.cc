@@ -7,11 +7,11 @@
 
 #include "cases/controller_files.h"
 #include "common/input_error.h"
-#include "controllers/actuator_model_completion.h"
-#include "controllers/control_design_model.h"
-#include "controllers/design_basis.h"
-#include "controllers/lifted_identification.h"
-#include "controllers/lifted_realisation.h"
+#include "controllers/identification/actuator_model_completion.h"
+#include "controllers/identification/lifted_identification.h"
+#include "controllers/identification/lifted_realisation.h"
+#include "controllers/model/control_design_model.h"
+#include "controllers/model/design_basis.h"
 
 namespace elevsim {
 
@@ -131,7 +131,7 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
   s.identified = real.model;
   s.identified_outputs = d.output_names;
   nlohmann::json completion;
-  if (!e.rail) {  // x_c and the rail's columns added (controllers/actuator_model_completion.h)
+  if (!e.rail) {  // x_c and the rail's columns added (controllers/identification/actuator_model_completion.h)
     const CompletedModel c = complete_for_im_smc(real.model, d.output_names, engine.parameters());
     s.identified = c.model;
     s.identified_outputs = c.outputs;

@@ -13,7 +13,7 @@
 // On the identified design basis (--design-model identified, the default) lqg
 // and ga-lqr take IM-SMC's identified model too (the same experiment and seed),
 // and the GA tunes ga-lqr and ga-smc in closed loop with that model
-// (controllers/design_basis.h); on the analytic basis, with the analytic car.
+// (controllers/model/design_basis.h); on the analytic basis, with the analytic car.
 // The training and identification seeds are never the evaluation seed.
 
 #include <Eigen/Dense>
@@ -24,7 +24,7 @@
 
 #include "cases/case_options.h"
 #include "cases/progress.h"
-#include "controllers/ga_lqr_tuning.h"
+#include "controllers/tuning/ga_lqr_tuning.h"
 #include "plugin/identification_experiment.h"
 
 namespace elevsim {

@@ -1,43 +1,51 @@
-# pure C++/Eigen: the analytic car model, its discretisation and the control laws.
-# Never includes a MuJoCo header.
+# pure C++/Eigen: the analytic car model, identification, estimators, the
+# control laws and their tuning, and the controller registry. Never includes a
+# MuJoCo header (elevsim_controller_tests links this library alone to check it).
 add_library(elevsim_controllers STATIC
-  car_parameters.cc
-  car_dynamics.cc
-  car_state_space.cc
-  discretization.cc
-  modal_analysis.cc
-  integrator_stability.cc
-  linear_simulator.cc
-  passive_controller.cc
-  skyhook_controller.cc
-  skyhook_gains.cc
+  # the entrance: the registry of controllers, and the JSON files they read
   controller_registry.cc
-  hankel_toeplitz_model.cc
-  lifted_identification.cc
-  excitation_controller.cc
-  recursive_least_squares.cc
-  control_design_model.cc
-  design_basis.cc
-  lqg_controller.cc
-  model_resampling.cc
-  car_body_estimator.cc
-  load_correction.cc
-  actuator_model_completion.cc
-  lifted_realisation.cc
-  im_smc_controller.cc
-  im_smc_parameters.cc
-  online_identifier.cc
-  ga_search.cc
-  ga_lqr_tuning.cc
-  training_loop.cc
-  realisation_coordinates.cc
-  transmission_zeros.cc
-  ga_smc_tuning.cc
-  ga_skyhook_tuning.cc
-  riccati.cc
-  trip_profile.cc
-  rail_map_estimator.cc
   json_file.cc
+  # model/: the analytic car, its state space, discretisation, modes, and the
+  # models the laws are designed on
+  model/car_parameters.cc
+  model/car_dynamics.cc
+  model/car_state_space.cc
+  model/discretization.cc
+  model/modal_analysis.cc
+  model/integrator_stability.cc
+  model/linear_simulator.cc
+  model/transmission_zeros.cc
+  model/control_design_model.cc
+  model/design_basis.cc
+  # identification/: Hankel-Toeplitz least squares, subspace realisation,
+  # resampling, completion for IM-SMC, online identification, excitations
+  identification/hankel_toeplitz_model.cc
+  identification/lifted_identification.cc
+  identification/lifted_realisation.cc
+  identification/realisation_coordinates.cc
+  identification/model_resampling.cc
+  identification/actuator_model_completion.cc
+  identification/recursive_least_squares.cc
+  identification/online_identifier.cc
+  identification/excitation_controller.cc
+  # estimators/: the car body's state, its load, the rail map
+  estimators/car_body_estimator.cc
+  estimators/load_correction.cc
+  estimators/rail_map_estimator.cc
+  # laws/: the control laws
+  laws/passive_controller.cc
+  laws/skyhook_controller.cc
+  laws/skyhook_gains.cc
+  laws/riccati.cc
+  laws/lqg_controller.cc
+  laws/im_smc_controller.cc
+  laws/im_smc_parameters.cc
+  # tuning/: the genetic algorithm, its training loop and the tuned parts
+  tuning/ga_search.cc
+  tuning/training_loop.cc
+  tuning/ga_lqr_tuning.cc
+  tuning/ga_smc_tuning.cc
+  tuning/ga_skyhook_tuning.cc
 )
 target_include_directories(elevsim_controllers PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(elevsim_controllers PUBLIC elevsim_common Eigen3::Eigen ${SLICOT_LIBRARY} Pagmo::pagmo nlohmann_json::nlohmann_json)

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "controllers/car_parameters.h"
+#include "controllers/model/car_parameters.h"
 
 namespace elevsim {
 

@@ -3,15 +3,15 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "controllers/control_design_model.h"
-#include "controllers/design_basis.h"
-#include "controllers/excitation_controller.h"
-#include "controllers/ga_lqr_tuning.h"
-#include "controllers/ga_skyhook_tuning.h"
-#include "controllers/ga_smc_tuning.h"
-#include "controllers/im_smc_controller.h"
-#include "controllers/passive_controller.h"
-#include "controllers/skyhook_controller.h"
+#include "controllers/identification/excitation_controller.h"
+#include "controllers/laws/im_smc_controller.h"
+#include "controllers/laws/passive_controller.h"
+#include "controllers/laws/skyhook_controller.h"
+#include "controllers/model/control_design_model.h"
+#include "controllers/model/design_basis.h"
+#include "controllers/tuning/ga_lqr_tuning.h"
+#include "controllers/tuning/ga_skyhook_tuning.h"
+#include "controllers/tuning/ga_smc_tuning.h"
 
 namespace elevsim {
 

@@ -4,7 +4,7 @@
 // weights, an identified model), what it takes (a rail map, adaptation) and how
 // to build it. Commands read these properties; they never compare names.
 // A part the GA tunes (weights, parameters, gains) is a TunedPart the entry
-// points at (controllers/tuned_part.h): its file, flag and report keys with it.
+// points at (controllers/tuning/tuned_part.h): its file, flag and report keys with it.
 // Adding a controller is its own file plus one entry in controller_registry.cc
 // (the model: MJPC's planner and task lists); docs/architecture.md has the recipe.
 
@@ -14,14 +14,14 @@
 #include <string>
 #include <vector>
 
-#include "controllers/control_design_model.h"
 #include "controllers/controller.h"
-#include "controllers/hankel_toeplitz_model.h"
-#include "controllers/im_smc_controller.h"
+#include "controllers/identification/hankel_toeplitz_model.h"
 #include "controllers/instrumentation.h"
-#include "controllers/lqg_controller.h"
-#include "controllers/skyhook_controller.h"
-#include "controllers/tuned_part.h"
+#include "controllers/laws/im_smc_controller.h"
+#include "controllers/laws/lqg_controller.h"
+#include "controllers/laws/skyhook_controller.h"
+#include "controllers/model/control_design_model.h"
+#include "controllers/tuning/tuned_part.h"
 
 namespace elevsim {
 
@@ -36,10 +36,10 @@ struct ControllerSetup {
   std::vector<std::string> identified_outputs;
   uint64_t seed = 1;  // excitations: their seed
   ImSmcOptions smc;   // the sliding-mode law's parameters (hand-set, or --smc)
-  // ga-smc: the law's parameters tuned by the GA (controllers/ga_smc_tuning) or loaded
+  // ga-smc: the law's parameters tuned by the GA (controllers/tuning/ga_smc_tuning) or loaded
   std::optional<ImSmcOptions> tuned_smc;
   SkyhookOptions skyhook;  // skyhook's hand gains
-  // ga-skyhook: skyhook's gains tuned by the GA (controllers/ga_skyhook_tuning) or loaded
+  // ga-skyhook: skyhook's gains tuned by the GA (controllers/tuning/ga_skyhook_tuning) or loaded
   std::optional<SkyhookOptions> tuned_skyhook;
   // what lqg and ga-lqr are designed on, and what the GA's training loop
   // simulates (--design-model): Identified takes `identified` (the model

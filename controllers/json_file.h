@@ -1,5 +1,5 @@
 #pragma once
-// A JSON file read whole: the tuned parts' files (controllers/tuned_part.h) and
+// A JSON file read whole: the tuned parts' files (controllers/tuning/tuned_part.h) and
 // the identified model (cases/controller_files) are read through it.
 
 #include <nlohmann/json.hpp>

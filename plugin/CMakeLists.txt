@@ -14,6 +14,7 @@ add_library(elevsim_plugin STATIC
   rail_csv.cc
   rail_spec.cc
   shaft_rails.cc
+  trip_profile.cc
   learned_rail_map.cc
   engine_model.cc
   engine_model_checks.cc

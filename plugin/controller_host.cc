@@ -234,7 +234,7 @@ Measurement ControllerHost::measure(const mjData* d) {
 // sensors are therefore those of the previous step, h late, while its position
 // and velocity sensors are current: a controller reading them would see its
 // accelerometers one physics step late, a delay that grows with the timestep
-// (scripts/bench-timestep.sh: LQG's acceleration RMS was 18 % off at 0.5 ms against 50 us).
+// (scripts/dev/bench-timestep.sh: LQG's acceleration RMS was 18 % off at 0.5 ms against 50 us).
 // The sample at the tick is therefore taken on d itself, with only the stages
 // the callback comes before: the position and velocity sensors (current at a
 // step start, recomputed for a caller that skipped them), then actuation,

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "controllers/car_state_space.h"
-#include "controllers/linear_simulator.h"
+#include "controllers/model/car_state_space.h"
+#include "controllers/model/linear_simulator.h"
 #include "plugin/engine_linearization.h"
 #include "plugin/engine_simulation.h"
 #include "plugin/rail_sources.h"

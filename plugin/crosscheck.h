@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "analysis/csv_table.h"
-#include "controllers/modal_analysis.h"
+#include "controllers/model/modal_analysis.h"
 #include "plugin/engine_model.h"
 #include "plugin/rail_profile.h"
 

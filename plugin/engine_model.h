@@ -11,7 +11,7 @@
 #include <memory>
 #include <string>
 
-#include "controllers/car_parameters.h"
+#include "controllers/model/car_parameters.h"
 
 namespace elevsim {
 

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "common/input_error.h"
-#include "controllers/car_parameters.h"
+#include "controllers/model/car_parameters.h"
 #include "plugin/engine_model.h"
 
 namespace elevsim {

@@ -5,8 +5,8 @@
 #include <stdexcept>
 
 #include "common/input_error.h"
-#include "controllers/car_state_space.h"
-#include "controllers/integrator_stability.h"
+#include "controllers/model/car_state_space.h"
+#include "controllers/model/integrator_stability.h"
 
 namespace elevsim {
 

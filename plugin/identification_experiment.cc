@@ -6,7 +6,7 @@
 
 #include "analysis/decimation.h"
 #include "common/input_error.h"
-#include "controllers/excitation_controller.h"
+#include "controllers/identification/excitation_controller.h"
 #include "plugin/engine_simulation.h"
 
 namespace elevsim {

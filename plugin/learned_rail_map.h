@@ -1,12 +1,12 @@
 #pragma once
-// The rail map a car learns on a trip (controllers/rail_map_estimator) from
+// The rail map a car learns on a trip (controllers/estimators/rail_map_estimator) from
 // its recorded measurements, and how good it is against the shaft's true
 // rails, per wavelength band. The truth enters only the comparison.
 
 #include <nlohmann/json.hpp>
 
 #include "analysis/csv_table.h"
-#include "controllers/rail_map_estimator.h"
+#include "controllers/estimators/rail_map_estimator.h"
 #include "plugin/shaft_rails.h"
 
 namespace elevsim {

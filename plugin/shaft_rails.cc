@@ -7,17 +7,12 @@
 #include <stdexcept>
 
 #include "common/input_error.h"
+#include "common/number_text.h"
 #include "plugin/rail_sources.h"
 
 namespace elevsim {
 
 namespace {
-
-std::string fmt(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
 
 // the generators name the sweep speed; a map of the shaft has none
 std::string without_speed(std::string what) {
@@ -39,10 +34,11 @@ std::unique_ptr<SpatialRail> csv_map(const std::string& file, const ShaftContext
   const double first = map->profile(0).front(), last = map->profile(0).back();
   const double need = map->start_height() + ctx.height_m + hmax;
   if (need > last)
-    throw InputError(file + ": the rail map covers heights " + fmt(first) + " to " + fmt(last) + " m (" +
-                     fmt(last - first) + " m of rail), but a shaft of " + fmt(ctx.height_m) + " m needs " +
-                     fmt(ctx.height_m + hmax - hmin) + " m (from the bottom roller at the bottom landing to the top " +
-                     "roller at the top landing): up to " + fmt(need) + " m");
+    throw InputError(file + ": the rail map covers heights " + number_text(first) + " to " + number_text(last) +
+                     " m (" + number_text(last - first) + " m of rail), but a shaft of " + number_text(ctx.height_m) +
+                     " m needs " + number_text(ctx.height_m + hmax - hmin) +
+                     " m (from the bottom roller at the bottom landing to the top " +
+                     "roller at the top landing): up to " + number_text(need) + " m");
   return map;
 }
 
@@ -104,14 +100,15 @@ std::shared_ptr<const ShaftRails> make_shaft_rails(const std::string& spec, cons
     parts.push_back(std::move(part));
   }
   return std::make_shared<ShaftRails>(
-      std::move(parts), ctx, "shaft of " + fmt(ctx.height_m) + " m (seed " + std::to_string(ctx.seed) + "): " + what);
+      std::move(parts), ctx,
+      "shaft of " + number_text(ctx.height_m) + " m (seed " + std::to_string(ctx.seed) + "): " + what);
 }
 
 HeightDrivenRail::HeightDrivenRail(std::shared_ptr<const ShaftRails> rails, TripProfile trip)
     : rails_(std::move(rails)), trip_(std::move(trip)) {
   if (trip_.spec().height_m > rails_->height_m() * (1 + 1e-12))
-    throw std::invalid_argument("a trip of " + fmt(trip_.spec().height_m) + " m does not fit in a shaft of " +
-                                fmt(rails_->height_m()) + " m");
+    throw std::invalid_argument("a trip of " + number_text(trip_.spec().height_m) + " m does not fit in a shaft of " +
+                                number_text(rails_->height_m()) + " m");
 }
 
 void HeightDrivenRail::at(double t, RailSample& out) const {
@@ -135,9 +132,9 @@ void HeightDrivenRail::at(double t, RailSample& out) const {
 
 std::string HeightDrivenRail::describe() const {
   const TripSpec& s = trip_.spec();
-  return rails_->describe() + "; trip " + (s.direction == TripDirection::up ? "up " : "down ") + fmt(s.height_m) +
-         " m, V " + fmt(s.speed_mps) + " m/s, A " + fmt(s.acceleration_mps2) + " m/s^2, J " + fmt(s.jerk_mps3) +
-         " m/s^3";
+  return rails_->describe() + "; trip " + (s.direction == TripDirection::up ? "up " : "down ") +
+         number_text(s.height_m) + " m, V " + number_text(s.speed_mps) + " m/s, A " + number_text(s.acceleration_mps2) +
+         " m/s^2, J " + number_text(s.jerk_mps3) + " m/s^3";
 }
 
 TripSpec parse_trip_flag(const std::string& text) {

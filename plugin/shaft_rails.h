@@ -30,8 +30,8 @@
 #include <string>
 #include <vector>
 
-#include "controllers/trip_profile.h"
 #include "plugin/rail_profile.h"
+#include "plugin/trip_profile.h"
 
 namespace elevsim {
 

@@ -4,6 +4,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
-bash scripts/check-format.sh
+bash scripts/dev/check-format.sh
 cd build
 ctest -j"$(nproc)" --output-on-failure

@@ -18,7 +18,6 @@ add_executable(elevsim_controller_tests
   ga_skyhook_test.cc
   design_basis_test.cc
   design_basis_registry_test.cc
-  trip_profile_test.cc
   actuator_model_completion_test.cc
   lifted_realisation_test.cc
   realisation_coordinates_test.cc
@@ -33,6 +32,7 @@ add_executable(elevsim_unit_tests
   indicators_test.cc
   rail_profile_test.cc
   shaft_rails_test.cc
+  trip_profile_test.cc
   trip_report_test.cc
   csv_table_test.cc
   atomic_output_test.cc

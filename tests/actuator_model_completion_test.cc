@@ -1,14 +1,14 @@
 // The model IM-SMC takes from a parked or moving experiment: x_c and the rail
 // columns added to an identified actuator path. On the analytic car, seen in
 // other state coordinates, both must come back as the analytic model's own.
-#include "controllers/actuator_model_completion.h"
+#include "controllers/identification/actuator_model_completion.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "controllers/car_state_space.h"
-#include "controllers/discretization.h"
+#include "controllers/model/car_state_space.h"
+#include "controllers/model/discretization.h"
 #include "tests/test_parameters.h"
 
 namespace elevsim {

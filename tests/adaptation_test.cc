@@ -8,7 +8,7 @@
 #include <numeric>
 
 #include "common/input_error.h"
-#include "controllers/im_smc_controller.h"
+#include "controllers/laws/im_smc_controller.h"
 #include "plugin/engine_simulation.h"
 #include "tests/analytic_identified.h"
 #include "tests/mujoco_fixture.h"

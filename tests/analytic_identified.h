@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "controllers/car_state_space.h"
-#include "controllers/discretization.h"
-#include "controllers/hankel_toeplitz_model.h"
-#include "controllers/model_resampling.h"
-#include "controllers/realisation_coordinates.h"
+#include "controllers/identification/hankel_toeplitz_model.h"
+#include "controllers/identification/model_resampling.h"
+#include "controllers/identification/realisation_coordinates.h"
+#include "controllers/model/car_state_space.h"
+#include "controllers/model/discretization.h"
 
 namespace elevsim::test {
 
@@ -43,7 +43,7 @@ inline DiscreteStateSpace analytic_as_identified(const CarParameters& p, double 
 // it: the state x_car - B_v x_r, so the rail's rate folds into the x_r columns
 // (B_x + A B_v); inputs u1..4, xr1..4; outputs the ones without feedthrough,
 // kDisplacementOutputs. What an identified model is compared with, entry by
-// entry, in the car's coordinates (controllers/realisation_coordinates.h).
+// entry, in the car's coordinates (controllers/identification/realisation_coordinates.h).
 inline const std::vector<std::string> kDisplacementOutputs = {"x_c", "theta", "gap1", "gap2", "gap3", "gap4"};
 struct ContinuousCar {
   Eigen::MatrixXd A, B, C;

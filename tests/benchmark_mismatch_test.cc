@@ -12,9 +12,9 @@
 #include <sstream>
 #include <string>
 
-#include "controllers/car_state_space.h"
 #include "controllers/instrumentation.h"
-#include "controllers/modal_analysis.h"
+#include "controllers/model/car_state_space.h"
+#include "controllers/model/modal_analysis.h"
 #include "plugin/engine_simulation.h"
 #include "plugin/plant_perturbation.h"
 #include "plugin/rail_profile.h"

@@ -1,12 +1,12 @@
-#include "controllers/car_dynamics.h"
+#include "controllers/model/car_dynamics.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "controllers/car_state_space.h"
-#include "controllers/modal_analysis.h"
+#include "controllers/model/car_state_space.h"
+#include "controllers/model/modal_analysis.h"
 #include "tests/test_parameters.h"
 
 namespace elevsim {

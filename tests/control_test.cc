@@ -6,16 +6,16 @@
 #include <memory>
 #include <random>
 
-#include "controllers/car_state_space.h"
-#include "controllers/control_design_model.h"
-#include "controllers/discretization.h"
-#include "controllers/ga_lqr_tuning.h"
-#include "controllers/im_smc_controller.h"
-#include "controllers/load_correction.h"
-#include "controllers/lqg_controller.h"
-#include "controllers/model_resampling.h"
-#include "controllers/online_identifier.h"
-#include "controllers/passive_controller.h"
+#include "controllers/estimators/load_correction.h"
+#include "controllers/identification/model_resampling.h"
+#include "controllers/identification/online_identifier.h"
+#include "controllers/laws/im_smc_controller.h"
+#include "controllers/laws/lqg_controller.h"
+#include "controllers/laws/passive_controller.h"
+#include "controllers/model/car_state_space.h"
+#include "controllers/model/control_design_model.h"
+#include "controllers/model/discretization.h"
+#include "controllers/tuning/ga_lqr_tuning.h"
 #include "tests/analytic_identified.h"
 #include "tests/test_parameters.h"
 
@@ -290,8 +290,8 @@ TEST(GaLqr, SameSeedSameWeightsAndBetterThanTheHandWeights) {
   o.warmup_s = 1;
   const GaResult a = tune_lqr_weights(dm, p.u_max, NoiseModel{}, R, o),
                  b = tune_lqr_weights(dm, p.u_max, NoiseModel{}, R, o);
-  EXPECT_EQ(a.weights.q, b.weights.q);
-  EXPECT_EQ(a.weights.r, b.weights.r);
+  EXPECT_EQ(a.tuned.q, b.tuned.q);
+  EXPECT_EQ(a.tuned.r, b.tuned.r);
   // the GA finds better weights than the hand ones on this record (not only as good:
   // the hand weights are in the first generation, so "no worse" would hold by construction)
   EXPECT_LT(a.cost, 0.97 * a.initial_cost);
@@ -299,13 +299,13 @@ TEST(GaLqr, SameSeedSameWeightsAndBetterThanTheHandWeights) {
   GaOptions other = o;
   other.seed = 2;
   const GaResult c = tune_lqr_weights(dm, p.u_max, NoiseModel{}, R, other);
-  EXPECT_NE(c.weights.q, a.weights.q);  // the seed matters
-  EXPECT_DOUBLE_EQ(a.cost, lqg_training_cost(dm, p.u_max, a.weights, NoiseModel{}, R, o.seed + 101, o.warmup_s));
+  EXPECT_NE(c.tuned.q, a.tuned.q);  // the seed matters
+  EXPECT_DOUBLE_EQ(a.cost, lqg_training_cost(dm, p.u_max, a.tuned, NoiseModel{}, R, o.seed + 101, o.warmup_s));
   GaOptions threaded = o;  // the training loop's costs on two threads: the same tuning, bit for bit
   threaded.threads = 2;
   const GaResult t = tune_lqr_weights(dm, p.u_max, NoiseModel{}, R, threaded);
-  EXPECT_EQ(t.weights.q, a.weights.q);
-  EXPECT_EQ(t.weights.r, a.weights.r);
+  EXPECT_EQ(t.tuned.q, a.tuned.q);
+  EXPECT_EQ(t.tuned.r, a.tuned.r);
   EXPECT_EQ(t.cost, a.cost);
   EXPECT_EQ(t.evaluations, a.evaluations);
 }

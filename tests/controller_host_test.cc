@@ -5,7 +5,7 @@
 #include <cmath>
 #include <thread>
 
-#include "controllers/passive_controller.h"
+#include "controllers/laws/passive_controller.h"
 #include "plugin/engine_simulation.h"
 #include "tests/mujoco_fixture.h"
 #include "tests/test_models.h"

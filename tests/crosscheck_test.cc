@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "controllers/car_state_space.h"
-#include "controllers/discretization.h"
+#include "controllers/model/car_state_space.h"
+#include "controllers/model/discretization.h"
 #include "plugin/engine_linearization.h"
 #include "tests/mujoco_fixture.h"
 #include "tests/test_models.h"

@@ -9,9 +9,9 @@
 
 #include "cases/controller_preparation.h"
 #include "common/input_error.h"
-#include "controllers/design_basis.h"
-#include "controllers/ga_lqr_tuning.h"
-#include "controllers/ga_smc_tuning.h"
+#include "controllers/model/design_basis.h"
+#include "controllers/tuning/ga_lqr_tuning.h"
+#include "controllers/tuning/ga_smc_tuning.h"
 #include "tests/mujoco_fixture.h"
 
 namespace elevsim {

@@ -8,9 +8,9 @@
 #include <random>
 
 #include "controllers/controller_registry.h"
-#include "controllers/design_basis.h"
-#include "controllers/lqg_controller.h"
-#include "controllers/model_resampling.h"
+#include "controllers/identification/model_resampling.h"
+#include "controllers/laws/lqg_controller.h"
+#include "controllers/model/design_basis.h"
 #include "tests/analytic_identified.h"
 #include "tests/test_parameters.h"
 

@@ -6,10 +6,10 @@
 
 #include <random>
 
-#include "controllers/control_design_model.h"
-#include "controllers/lqg_controller.h"
-#include "controllers/model_resampling.h"
-#include "controllers/training_loop.h"
+#include "controllers/identification/model_resampling.h"
+#include "controllers/laws/lqg_controller.h"
+#include "controllers/model/control_design_model.h"
+#include "controllers/tuning/training_loop.h"
 #include "tests/analytic_identified.h"
 #include "tests/test_parameters.h"
 

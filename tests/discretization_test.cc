@@ -1,13 +1,13 @@
-#include "controllers/discretization.h"
+#include "controllers/model/discretization.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "controllers/car_state_space.h"
-#include "controllers/linear_simulator.h"
-#include "controllers/modal_analysis.h"
+#include "controllers/model/car_state_space.h"
+#include "controllers/model/linear_simulator.h"
+#include "controllers/model/modal_analysis.h"
 #include "tests/test_parameters.h"
 
 namespace elevsim {

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "controllers/car_state_space.h"
-#include "controllers/integrator_stability.h"
-#include "controllers/passive_controller.h"
+#include "controllers/laws/passive_controller.h"
+#include "controllers/model/car_state_space.h"
+#include "controllers/model/integrator_stability.h"
 #include "plugin/engine_simulation.h"
 #include "tests/mujoco_fixture.h"
 #include "tests/test_models.h"

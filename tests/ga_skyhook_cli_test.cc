@@ -11,15 +11,13 @@
 #include <string>
 
 #include "common/input_error.h"
-#include "controllers/ga_skyhook_tuning.h"
+#include "controllers/tuning/ga_skyhook_tuning.h"
 #include "tests/cli_process.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-using elevsim::cli::Result;
-using elevsim::cli::run;
-using elevsim::cli::scratch;
+using namespace elevsim::cli;  // Result, run, scratch
 
 const std::string kShortRun = "--duration 4 --warmup 1 --seed 3 ";
 
@@ -31,7 +29,7 @@ fs::path gains_file(const std::string& name, const nlohmann::json& gains) {
   return f;
 }
 
-// skyhook's hand gains (controllers/skyhook_controller.h)
+// skyhook's hand gains (controllers/laws/skyhook_controller.h)
 nlohmann::json hand_gains() { return {{"c_x", 1.2e4}, {"c_theta", 2.4e4}, {"tau_s", 1.0}, {"tilt_tau_s", 1.0}}; }
 
 void expect_same_indicators(const nlohmann::json& a, const nlohmann::json& b) {

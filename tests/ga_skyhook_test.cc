@@ -6,10 +6,10 @@
 #include <cmath>
 #include <random>
 
-#include "controllers/ga_skyhook_tuning.h"
-#include "controllers/passive_controller.h"
-#include "controllers/skyhook_gains.h"
-#include "controllers/training_loop.h"
+#include "controllers/laws/passive_controller.h"
+#include "controllers/laws/skyhook_gains.h"
+#include "controllers/tuning/ga_skyhook_tuning.h"
+#include "controllers/tuning/training_loop.h"
 #include "tests/test_parameters.h"
 
 namespace elevsim {
@@ -44,7 +44,7 @@ TEST(GaSkyhook, TunedGainsBeatTheHandGainsOnTheTrainingCostEvaluatedAgain) {
   const SkyhookOptions hand;
   const SkyhookTuningResult a = tune_skyhook_gains(hand, p, dm, noise, R, o);
   // evaluated again, outside the GA, with the GA's noise seed
-  const double tuned = skyhook_training_cost(a.options, p, dm, noise, R, o.seed + 101, o.warmup_s);
+  const double tuned = skyhook_training_cost(a.tuned, p, dm, noise, R, o.seed + 101, o.warmup_s);
   const double by_hand = skyhook_training_cost(hand, p, dm, noise, R, o.seed + 101, o.warmup_s);
   EXPECT_DOUBLE_EQ(tuned, a.cost);
   EXPECT_NEAR(by_hand, a.initial_cost, 1e-9 * by_hand);  // the hand point, through log10 and back
@@ -56,7 +56,7 @@ TEST(GaSkyhook, TunedGainsBeatTheHandGainsOnTheTrainingCostEvaluatedAgain) {
   EXPECT_GE(a.evaluations, o.population * (o.generations + 1) / 2);
   // the tuned gains within their search ranges; the untuned ones are the hand ones
   for (const SkyhookGain& k : skyhook_gains()) {
-    const double v = a.options.*k.member;
+    const double v = a.tuned.*k.member;
     if (k.tuned) {
       EXPECT_GE(std::log10(v), k.log10_lo - 1e-12) << k.key;
       EXPECT_LE(std::log10(v), k.log10_hi + 1e-12) << k.key;
@@ -64,14 +64,14 @@ TEST(GaSkyhook, TunedGainsBeatTheHandGainsOnTheTrainingCostEvaluatedAgain) {
       EXPECT_EQ(v, hand.*k.member) << k.key;
     }
   }
-  EXPECT_EQ(a.options.g, hand.g);
+  EXPECT_EQ(a.tuned.g, hand.g);
   // the same seed, the same gains
   GaOptions small = o;
   small.population = 6;
   small.generations = 2;
   const SkyhookTuningResult b = tune_skyhook_gains(hand, p, dm, noise, R, small);
   const SkyhookTuningResult c = tune_skyhook_gains(hand, p, dm, noise, R, small);
-  for (const SkyhookGain& k : skyhook_gains()) EXPECT_EQ(b.options.*k.member, c.options.*k.member) << k.key;
+  for (const SkyhookGain& k : skyhook_gains()) EXPECT_EQ(b.tuned.*k.member, c.tuned.*k.member) << k.key;
 }
 
 TEST(GaSkyhook, GainsItCannotBuildCostInfinity) {

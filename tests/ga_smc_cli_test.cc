@@ -13,9 +13,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-using elevsim::cli::Result;
-using elevsim::cli::run;
-using elevsim::cli::scratch;
+using namespace elevsim::cli;  // Result, run, scratch
 
 const std::string kShortRun = "--duration 4 --warmup 1 --seed 3 ";
 
@@ -25,7 +23,7 @@ fs::path parameters_file(const std::string& name, const nlohmann::json& paramete
   return f;
 }
 
-// IM-SMC's hand parameters (controllers/im_smc_controller.h)
+// IM-SMC's hand parameters (controllers/laws/im_smc_controller.h)
 nlohmann::json hand_parameters() {
   return {{"lambda_x", 2.0}, {"lambda_theta", 2.0}, {"q", 20.0},   {"eta", 2e-3},
           {"delta", 1e-4},   {"mu", 1e-3},          {"horizon", 2}};

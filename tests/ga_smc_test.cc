@@ -14,12 +14,12 @@
 #include <stdexcept>
 
 #include "common/input_error.h"
-#include "controllers/ga_lqr_tuning.h"
-#include "controllers/ga_search.h"
-#include "controllers/ga_smc_tuning.h"
-#include "controllers/im_smc_parameters.h"
-#include "controllers/passive_controller.h"
-#include "controllers/training_loop.h"
+#include "controllers/laws/im_smc_parameters.h"
+#include "controllers/laws/passive_controller.h"
+#include "controllers/tuning/ga_lqr_tuning.h"
+#include "controllers/tuning/ga_search.h"
+#include "controllers/tuning/ga_smc_tuning.h"
+#include "controllers/tuning/training_loop.h"
 #include "tests/analytic_identified.h"
 #include "tests/test_parameters.h"
 
@@ -199,13 +199,13 @@ TEST(GaSmc, SameSeedSameParametersNoWorseThanTheHandOnesAndWithinTheirRanges) {
   const SmcTuningResult a = tune_smc_parameters(make, hand, dm, p.u_max, noise, R, o);
   const SmcTuningResult b = tune_smc_parameters(make, hand, dm, p.u_max, noise, R, o);
   for (const auto& t : smc_tuned_parameters())
-    EXPECT_EQ(im_smc_parameter(t.key).get(a.options), im_smc_parameter(t.key).get(b.options)) << t.key;
+    EXPECT_EQ(im_smc_parameter(t.key).get(a.tuned), im_smc_parameter(t.key).get(b.tuned)) << t.key;
   EXPECT_TRUE(std::isfinite(a.initial_cost));
   EXPECT_LE(a.cost, a.initial_cost);
-  EXPECT_NO_THROW(validate_im_smc_options(a.options));
-  EXPECT_EQ(a.options.block_mean_outputs, false);  // untuned options are the hand ones
+  EXPECT_NO_THROW(validate_im_smc_options(a.tuned));
+  EXPECT_EQ(a.tuned.block_mean_outputs, false);  // untuned options are the hand ones
   // the reported cost is the tuned law's own
-  EXPECT_DOUBLE_EQ(a.cost, smc_training_cost(make, a.options, dm, p.u_max, noise, R, o.seed + 101, o.warmup_s));
+  EXPECT_DOUBLE_EQ(a.cost, smc_training_cost(make, a.tuned, dm, p.u_max, noise, R, o.seed + 101, o.warmup_s));
   EXPECT_DOUBLE_EQ(a.initial_cost, smc_training_cost(make, hand, dm, p.u_max, noise, R, o.seed + 101, o.warmup_s));
 }
 

@@ -17,15 +17,16 @@
 
 #include "cases/controller_preparation.h"
 #include "common/input_error.h"
-#include "controllers/actuator_model_completion.h"
-#include "controllers/car_state_space.h"
-#include "controllers/im_smc_controller.h"
-#include "controllers/lifted_identification.h"
-#include "controllers/modal_analysis.h"
-#include "controllers/model_resampling.h"
-#include "controllers/realisation_coordinates.h"
-#include "controllers/transmission_zeros.h"
+#include "controllers/identification/actuator_model_completion.h"
+#include "controllers/identification/lifted_identification.h"
+#include "controllers/identification/model_resampling.h"
+#include "controllers/identification/realisation_coordinates.h"
+#include "controllers/laws/im_smc_controller.h"
+#include "controllers/model/car_state_space.h"
+#include "controllers/model/modal_analysis.h"
+#include "controllers/model/transmission_zeros.h"
 #include "tests/analytic_identified.h"
+#include "tests/cli_process.h"
 #include "tests/mujoco_fixture.h"
 #include "tests/scratch.h"
 
@@ -120,32 +121,14 @@ ENGINE_TEST(IdentificationExperiment, MovingCarKeepsTheRailAsAnUnmeasuredInput) 
   EXPECT_THROW(run_identification_experiment(light, *rail, e), InputError);
 }
 
-struct Result {
-  int status;
-  std::string output;
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = std::string(ELEVSIM_BIN) + " " + args + " 2>&1";
-  Result r{0, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (size_t k = fread(buf, 1, sizeof buf, p)) r.output.append(buf, k);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path p = elevsim::test::scratch_root() / ("elevsim_experiment_" + std::to_string(getpid()) + "_" + name);
-  fs::remove_all(p);
-  return p;
-}
+using cli::Result;
+using cli::run;
+using cli::scratch;
 
 // IM-SMC's identification (the exact experiment with the gaps at 2 ms, as
 // cases/controller_preparation runs it) against the engine's own car, entry by
-// entry in the car's coordinates (controllers/realisation_coordinates.h), and
-// the zeros of the channel IM-SMC inverts on it (controllers/transmission_zeros.h)
+// entry in the car's coordinates (controllers/identification/realisation_coordinates.h), and
+// the zeros of the channel IM-SMC inverts on it (controllers/model/transmission_zeros.h)
 struct AgainstTheCar {
   RealisationComparison entries;
   std::vector<ContinuousZero> sliding_zeros;  // from v = [F; M] to s, 1-40 Hz

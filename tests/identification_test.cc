@@ -2,9 +2,9 @@
 
 #include <random>
 
-#include "controllers/car_state_space.h"
-#include "controllers/discretization.h"
-#include "controllers/lifted_identification.h"
+#include "controllers/identification/lifted_identification.h"
+#include "controllers/model/car_state_space.h"
+#include "controllers/model/discretization.h"
 #include "plugin/rail_profile.h"
 #include "tests/test_parameters.h"
 

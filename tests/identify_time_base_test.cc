@@ -15,9 +15,9 @@
 
 #include "analysis/decimation.h"
 #include "common/input_error.h"
-#include "controllers/car_state_space.h"
-#include "controllers/linear_simulator.h"
-#include "controllers/modal_analysis.h"
+#include "controllers/model/car_state_space.h"
+#include "controllers/model/linear_simulator.h"
+#include "controllers/model/modal_analysis.h"
 #include "tests/cli_process.h"
 #include "tests/scratch.h"
 #include "tests/test_parameters.h"

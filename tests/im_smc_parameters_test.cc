@@ -1,6 +1,6 @@
 // The IM-SMC parameter table: every key sets the member it names, the ranges
 // refuse what the law cannot use, and the defaults are inside them.
-#include "controllers/im_smc_parameters.h"
+#include "controllers/laws/im_smc_parameters.h"
 
 #include <gtest/gtest.h>
 

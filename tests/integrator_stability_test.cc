@@ -1,7 +1,7 @@
 // The integrator stability check against closed forms: an undamped oscillator
 // x'' = -w^2 x is stable under RK4 exactly while w h <= 2 sqrt(2), and under
 // symplectic Euler while w h < 2.
-#include "controllers/integrator_stability.h"
+#include "controllers/model/integrator_stability.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The state-space realisation of a lifted (Eq. 15) model, which IM-SMC takes
 // with --smc-model eq15: on the exact lifted model of a known state-space
 // model, it must give back that model's impulse response.
-#include "controllers/lifted_realisation.h"
+#include "controllers/identification/lifted_realisation.h"
 
 #include <gtest/gtest.h>
 

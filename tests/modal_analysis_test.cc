@@ -1,4 +1,4 @@
-#include "controllers/modal_analysis.h"
+#include "controllers/model/modal_analysis.h"
 
 #include <gtest/gtest.h>
 

@@ -6,10 +6,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "controllers/control_design_model.h"  // kGravity
-#include "controllers/excitation_controller.h"
-#include "controllers/online_identifier.h"
-#include "controllers/passive_controller.h"
+#include "controllers/identification/excitation_controller.h"
+#include "controllers/identification/online_identifier.h"
+#include "controllers/laws/passive_controller.h"
+#include "controllers/model/control_design_model.h"  // kGravity
 #include "plugin/engine_simulation.h"
 #include "tests/mujoco_fixture.h"
 #include "tests/test_models.h"

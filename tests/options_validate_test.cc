@@ -15,12 +15,12 @@
 #include "cases/case_pipeline.h"
 #include "cases/controller_preparation.h"
 #include "common/input_error.h"
-#include "controllers/ga_search.h"
-#include "controllers/trip_profile.h"
+#include "controllers/tuning/ga_search.h"
 #include "plugin/engine_model.h"
 #include "plugin/identification_experiment.h"
 #include "plugin/rail_profile.h"
 #include "plugin/shaft_rails.h"
+#include "plugin/trip_profile.h"
 #include "tests/mujoco_fixture.h"
 
 namespace elevsim {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "controllers/im_smc_controller.h"
+#include "controllers/laws/im_smc_controller.h"
 #include "plugin/engine_simulation.h"
 #include "tests/analytic_identified.h"
 #include "tests/mujoco_fixture.h"

@@ -1,13 +1,13 @@
 // compare_realisations: a model in other state coordinates is the same model
 // (T found, nothing differs), and an error put into one entry shows in that
 // entry's figure alone.
-#include "controllers/realisation_coordinates.h"
+#include "controllers/identification/realisation_coordinates.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "controllers/car_state_space.h"
+#include "controllers/model/car_state_space.h"
 #include "tests/test_parameters.h"
 
 namespace elevsim {

@@ -1,4 +1,4 @@
-#include "controllers/riccati.h"
+#include "controllers/laws/riccati.h"
 
 #include <gtest/gtest.h>
 

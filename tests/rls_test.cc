@@ -6,9 +6,9 @@
 #include <random>
 #include <vector>
 
-#include "controllers/car_state_space.h"
-#include "controllers/discretization.h"
-#include "controllers/recursive_least_squares.h"
+#include "controllers/identification/recursive_least_squares.h"
+#include "controllers/model/car_state_space.h"
+#include "controllers/model/discretization.h"
 #include "tests/test_parameters.h"
 
 // count heap allocations, to show that an RLS update (and a control step) makes

@@ -10,6 +10,7 @@
 
 #include "common/input_error.h"
 #include "tests/scratch.h"
+#include "tests/test_trips.h"
 
 namespace elevsim {
 namespace {
@@ -25,14 +26,7 @@ std::shared_ptr<const ShaftRails> shaft(const std::string& spec, double H = 400,
 }
 
 TripProfile trip(double H, TripDirection dir, double V = 10, double dwell = 0) {
-  TripSpec s;
-  s.dwell_s = dwell;
-  s.height_m = H;
-  s.speed_mps = V;
-  s.acceleration_mps2 = 1;
-  s.jerk_mps3 = 1.5;
-  s.direction = dir;
-  return TripProfile(s);
+  return TripProfile(test::trip_spec(H, V, dir, dwell));
 }
 
 // the time at which a monotonic trip puts its centre at height z (bisection)

@@ -8,8 +8,8 @@
 
 #include "controllers/controller_registry.h"
 #include "controllers/instrumentation.h"
-#include "controllers/passive_controller.h"
-#include "controllers/skyhook_controller.h"
+#include "controllers/laws/passive_controller.h"
+#include "controllers/laws/skyhook_controller.h"
 #include "plugin/engine_simulation.h"
 #include "tests/mujoco_fixture.h"
 #include "tests/test_models.h"

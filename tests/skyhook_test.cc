@@ -9,10 +9,10 @@
 #include <numbers>
 
 #include "controllers/controller_registry.h"
-#include "controllers/ga_skyhook_tuning.h"
 #include "controllers/instrumentation.h"
-#include "controllers/skyhook_controller.h"
-#include "controllers/skyhook_gains.h"
+#include "controllers/laws/skyhook_controller.h"
+#include "controllers/laws/skyhook_gains.h"
+#include "controllers/tuning/ga_skyhook_tuning.h"
 #include "tests/test_parameters.h"
 
 namespace elevsim {

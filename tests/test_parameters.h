@@ -2,7 +2,7 @@
 // Table 2 of the paper, written out independently of models/car.xml so that the
 // tests can check the model against it.
 
-#include "controllers/car_parameters.h"
+#include "controllers/model/car_parameters.h"
 
 namespace elevsim::test {
 

@@ -1,4 +1,4 @@
-// The GA's training loop (controllers/training_loop) against the engine: the
+// The GA's training loop (controllers/tuning/training_loop) against the engine: the
 // loop closed around the analytic car's design model, with ideal sensors,
 // gives each law the cost the engine gives it on the same rail record. This
 // is what lets the GA tune on the analytic basis; on the identified basis the
@@ -9,8 +9,8 @@
 #include <cmath>
 
 #include "cases/case_pipeline.h"
-#include "controllers/control_design_model.h"
-#include "controllers/training_loop.h"
+#include "controllers/model/control_design_model.h"
+#include "controllers/tuning/training_loop.h"
 #include "tests/mujoco_fixture.h"
 
 namespace elevsim {

@@ -1,5 +1,5 @@
 // transmission_zeros against systems whose zeros are known in closed form.
-#include "controllers/transmission_zeros.h"
+#include "controllers/model/transmission_zeros.h"
 
 #include <gtest/gtest.h>
 

@@ -11,27 +11,21 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/trip_report.h"
-#include "controllers/passive_controller.h"
+#include "controllers/laws/passive_controller.h"
 #include "plugin/engine_simulation.h"
 #include "plugin/learned_rail_map.h"
 #include "plugin/shaft_rails.h"
+#include "tests/cli_process.h"
 #include "tests/mujoco_fixture.h"
 #include "tests/scratch.h"
+#include "tests/test_trips.h"
 
 namespace elevsim {
 namespace {
 
 namespace fs = std::filesystem;
 
-TripSpec trip_spec(double H, double V, double dwell = 0) {
-  TripSpec s;
-  s.dwell_s = dwell;
-  s.height_m = H;
-  s.speed_mps = V;
-  s.acceleration_mps2 = 1;
-  s.jerk_mps3 = 1.5;
-  return s;
-}
+TripSpec trip_spec(double H, double V, double dwell = 0) { return test::trip_spec(H, V, TripDirection::up, dwell); }
 
 Table simulate_trip(const EngineModel& e, const HeightDrivenRail& rail) {
   PassiveController passive;
@@ -126,27 +120,9 @@ ENGINE_TEST(Trip, RailMapLearnedFromTheCarsMeasurementsMatchesTheShaftWithinAFew
   }
 }
 
-struct Result {
-  int status;
-  std::string output;
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = std::string(ELEVSIM_BIN) + " " + args + " 2>&1";
-  Result r{0, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path p = elevsim::test::scratch_root() / ("elevsim_trip_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(p);
-  return p;
-}
+using cli::Result;
+using cli::run;
+using cli::scratch;
 
 TEST(TripCli, ShortTripWritesTheRecordAndTheReport) {
   const fs::path out = scratch("short");

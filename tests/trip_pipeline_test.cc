@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "analysis/csv_table.h"
-#include "controllers/trip_profile.h"
+#include "plugin/trip_profile.h"
 #include "tests/cli_process.h"
 
 namespace elevsim {

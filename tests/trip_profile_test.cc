@@ -1,23 +1,18 @@
 // The jerk-limited trip profile against its closed forms, and its parser.
-#include "controllers/trip_profile.h"
+#include "plugin/trip_profile.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
+#include "tests/test_trips.h"
+
 namespace elevsim {
 namespace {
 
 TripSpec spec(double H, double V, double A, double J, TripDirection dir = TripDirection::up, double dwell = 0) {
-  TripSpec s;
-  s.height_m = H;
-  s.speed_mps = V;
-  s.acceleration_mps2 = A;
-  s.jerk_mps3 = J;
-  s.direction = dir;
-  s.dwell_s = dwell;
-  return s;
+  return test::trip_spec(H, V, dir, dwell, A, J);
 }
 
 struct Extremes {

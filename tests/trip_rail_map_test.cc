@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "controllers/im_smc_controller.h"
+#include "controllers/laws/im_smc_controller.h"
 #include "plugin/controller_host.h"
 #include "plugin/engine_simulation.h"
 #include "plugin/learned_rail_map.h"
@@ -12,20 +12,12 @@
 #include "tests/analytic_identified.h"
 #include "tests/mujoco_fixture.h"
 #include "tests/test_models.h"
+#include "tests/test_trips.h"
 
 namespace elevsim {
 namespace {
 
-TripSpec down_trip(double H) {
-  TripSpec s;
-  s.height_m = H;
-  s.speed_mps = 4;
-  s.acceleration_mps2 = 1;
-  s.jerk_mps3 = 1.5;
-  s.direction = TripDirection::down;
-  s.dwell_s = 1;
-  return s;
-}
+TripSpec down_trip(double H) { return test::trip_spec(H, 4, TripDirection::down, 1); }
 
 // the shaft's true rails sampled on a grid of ds over every roller height, as
 // if a trip had learned them without error

@@ -7,18 +7,12 @@
 #include "render/car_renderer.h"
 #include "render/trip_view.h"
 #include "tests/mujoco_fixture.h"
+#include "tests/test_trips.h"
 
 namespace elevsim {
 namespace {
 
-TripSpec up_trip() {
-  TripSpec s;
-  s.height_m = 40;
-  s.speed_mps = 4;
-  s.acceleration_mps2 = 1;
-  s.jerk_mps3 = 1.5;
-  return s;
-}
+TripSpec up_trip() { return test::trip_spec(40, 4); }
 
 TEST(TripView, TheRailsScrollByTheCarsTravelAndTheJointsInViewAreItsOwn) {
   const auto rail = make_trip_rail("psd+joints:length=5", up_trip(), {2.0, -1.5, 2.0, -1.5}, 2);

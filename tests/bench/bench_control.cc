@@ -5,12 +5,12 @@
 
 #include <cmath>
 
-#include "controllers/car_state_space.h"
-#include "controllers/control_design_model.h"
 #include "controllers/controller_registry.h"
-#include "controllers/discretization.h"
-#include "controllers/im_smc_controller.h"
-#include "controllers/lqg_controller.h"
+#include "controllers/laws/im_smc_controller.h"
+#include "controllers/laws/lqg_controller.h"
+#include "controllers/model/car_state_space.h"
+#include "controllers/model/control_design_model.h"
+#include "controllers/model/discretization.h"
 #include "plugin/controller_host.h"
 #include "plugin/engine_model.h"
 
@@ -98,7 +98,7 @@ BENCHMARK_CAPTURE(BM_EngineWithController, passive, std::string("passive"));
 BENCHMARK_CAPTURE(BM_EngineWithController, lqg, std::string("lqg"));
 BENCHMARK_CAPTURE(BM_EngineWithController, im_smc, std::string("im-smc"));
 BENCHMARK_CAPTURE(BM_EngineWithController, im_smc_adaptive, std::string("im-smc-adaptive"));
-// a fixed number of steps, for instruction counts under callgrind (scripts/bench-engine.sh --instructions)
+// a fixed number of steps, for instruction counts under callgrind (scripts/dev/bench-engine.sh --instructions)
 BENCHMARK_CAPTURE(BM_EngineWithController, passive_fixed, std::string("passive"))->Iterations(4000);
 BENCHMARK_CAPTURE(BM_EngineWithController, lqg_fixed, std::string("lqg"))->Iterations(4000);
 BENCHMARK_CAPTURE(BM_EngineWithController, im_smc_fixed, std::string("im-smc"))->Iterations(4000);

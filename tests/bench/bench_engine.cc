@@ -5,9 +5,9 @@
 
 #include <Eigen/Dense>
 
-#include "controllers/car_state_space.h"
-#include "controllers/discretization.h"
-#include "controllers/passive_controller.h"
+#include "controllers/laws/passive_controller.h"
+#include "controllers/model/car_state_space.h"
+#include "controllers/model/discretization.h"
 #include "plugin/controller_host.h"
 #include "plugin/engine_model.h"
 #include "plugin/rail_profile.h"
@@ -41,7 +41,7 @@ void BM_BareEngine(benchmark::State& state) {
   report_steps(state, &engine);
 }
 BENCHMARK(BM_BareEngine);
-// a fixed number of steps, for instruction counts under callgrind (scripts/bench-engine.sh --instructions)
+// a fixed number of steps, for instruction counts under callgrind (scripts/dev/bench-engine.sh --instructions)
 BENCHMARK(BM_BareEngine)->Name("BM_BareEngine/fixed")->Iterations(4000);
 
 // mj_step with a passive controller and the "white" rail hosted in the

@@ -6,12 +6,12 @@
 #include <memory>
 #include <random>
 
-#include "controllers/car_state_space.h"
-#include "controllers/discretization.h"
-#include "controllers/lifted_identification.h"
-#include "controllers/online_identifier.h"
-#include "controllers/passive_controller.h"
-#include "controllers/recursive_least_squares.h"
+#include "controllers/identification/lifted_identification.h"
+#include "controllers/identification/online_identifier.h"
+#include "controllers/identification/recursive_least_squares.h"
+#include "controllers/laws/passive_controller.h"
+#include "controllers/model/car_state_space.h"
+#include "controllers/model/discretization.h"
 #include "plugin/engine_model.h"
 
 namespace {

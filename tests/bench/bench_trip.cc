@@ -4,7 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "controllers/passive_controller.h"
+#include "controllers/laws/passive_controller.h"
 #include "plugin/engine_simulation.h"
 #include "plugin/shaft_rails.h"
 #include "render/car_renderer.h"

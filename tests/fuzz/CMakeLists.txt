@@ -2,7 +2,7 @@
 # is linked with replay_main.cc, which runs it on its corpus (corpus/NAME) and
 # regression inputs (regressions/NAME), and ctest runs that as FuzzName. With
 # -DELEVSIM_FUZZ=ON (clang) they are libFuzzer targets, with ASan and UBSan;
-# scripts/fuzz.sh runs each for a bounded number of executions.
+# scripts/dev/fuzz.sh runs each for a bounded number of executions.
 option(ELEVSIM_FUZZ "Build the fuzz harnesses as libFuzzer targets (clang)" OFF)
 
 set(fuzz_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)

@@ -1,0 +1,24 @@
+#pragma once
+// What elevsim benchmark shows of its results (cases/benchmark_report.h):
+// report.md, the table on the terminal and the figures.
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "analysis/atomic_output.h"
+#include "cases/benchmark_report.h"
+
+namespace elevsim {
+
+// report.md: per load, acceleration Max / RMS reduction mean ± CI half width
+// and the paired differences; links to the figures
+std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::string>& figures);
+// the same table on the terminal
+void print_benchmark_table(const nlohmann::json& j);
+// per load, box plots of the acceleration Max and RMS reduction per controller
+// over the seeds; with draws, per load the RMS reduction against each perturbed
+// parameter; the names of the PNGs written (none without gnuplot)
+std::vector<std::string> plot_benchmark(const BenchmarkResults& r, OutputFolder& out);
+
+}  // namespace elevsim

@@ -1,0 +1,185 @@
+#include "cases/benchmark_report.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <stdexcept>
+#include <tuple>
+
+#include "analysis/seed_statistics.h"
+#include "analysis/vibration_metrics.h"
+#include "cases/benchmark_mismatch.h"
+#include "common/number_text.h"
+#include "plugin/plant_perturbation.h"
+
+namespace elevsim {
+
+namespace {
+
+const char* const kStats[] = {"max", "rms"};
+
+nlohmann::json summary_json(const SampleSummary& s, bool with_std) {
+  nlohmann::json j = {{"mean", s.mean}, {"ci95", {s.ci_lo, s.ci_hi}}, {"n", s.n}};
+  if (with_std) j["std"] = s.std;
+  return j;
+}
+
+// the nominal-plant cases of one load and controller, in seed order
+std::vector<const BenchmarkCase*> cases_of(const BenchmarkResults& r, const std::string& load,
+                                           const std::string& controller) {
+  std::vector<const BenchmarkCase*> v;
+  for (const auto& c : r.cases)
+    if (c.load == load && c.controller == controller && c.draw == 0) v.push_back(&c);
+  return v;
+}
+
+SeedValues reductions(const std::vector<const BenchmarkCase*>& cases, const char* indicator, const char* stat) {
+  SeedValues v;
+  for (const auto* c : cases) v.emplace_back(c->seed, c->reduction[indicator][stat].get<double>());
+  return v;
+}
+
+}  // namespace
+
+void compute_reductions(BenchmarkResults& r) {
+  std::map<std::tuple<std::string, int, uint64_t>, const BenchmarkCase*> passive;
+  for (const auto& c : r.cases)
+    if (c.controller == r.baseline) passive[{c.load, c.draw, c.seed}] = &c;
+  for (auto& c : r.cases) {
+    c.reduction = nlohmann::json::object();
+    if (c.controller == r.baseline || c.unstable) continue;
+    const auto it = passive.find({c.load, c.draw, c.seed});
+    if (it == passive.end())
+      throw std::logic_error("benchmark: no " + r.baseline + " case for " + c.load + " draw " + std::to_string(c.draw) +
+                             " seed " + std::to_string(c.seed));
+    if (it->second->unstable) continue;  // no reference on this plant
+    for (const MetricSource* m : centre_of_mass_metrics())
+      for (const char* s : kStats) {
+        const char* k = m->key;
+        const double p = it->second->indicators[k][s].get<double>(), v = c.indicators[k][s].get<double>();
+        c.reduction[k][s] = p > 0 ? 100.0 * (1 - v / p) : 0.0;
+      }
+  }
+}
+
+nlohmann::json benchmark_json(const BenchmarkResults& r) {
+  nlohmann::json cases = nlohmann::json::array(), summary, values, paired = nlohmann::json::object();
+  for (const auto& c : r.cases) {
+    nlohmann::json e = {{"load", c.load},
+                        {"controller", c.controller},
+                        {"seed", c.seed},
+                        {"draw", c.draw},
+                        {"plant", c.plant},
+                        {"plant_factors", c.plant_factors},
+                        {"unstable", c.unstable},
+                        {"saturated_tick_share", c.saturated_tick_share},
+                        {"indicators", c.indicators},
+                        {"reduction_percent", c.reduction}};
+    if (c.unstable) e["failure"] = c.failure;
+    cases.push_back(std::move(e));
+  }
+  const std::string& ref = r.paired_reference;
+  const bool has_ref = std::find(r.controllers.begin(), r.controllers.end(), ref) != r.controllers.end();
+  for (const auto& load : r.loads) {
+    const auto ref_cases = has_ref ? cases_of(r, load, ref) : std::vector<const BenchmarkCase*>{};
+    for (const auto& name : r.controllers) {
+      const auto cs = cases_of(r, load, name);
+      for (const MetricSource* m : centre_of_mass_metrics()) {
+        const char* ind = m->key;
+        for (const char* s : kStats) {
+          std::vector<double> v;
+          for (const auto* c : cs) v.push_back(c->indicators[ind][s].get<double>());
+          values[load][name][ind][s] = summary_json(summarize(v), true);
+          if (name == r.baseline) continue;
+          v.clear();
+          for (const auto& [seed, x] : reductions(cs, ind, s)) v.push_back(x);
+          summary[load][name][ind][s] = summary_json(summarize(v), true);
+          if (has_ref && name != ref)  // the reference minus the controller, seed by seed
+            paired[load][name][ind][s] =
+                summary_json(paired_difference(reductions(ref_cases, ind, s), reductions(cs, ind, s)), false);
+        }
+      }
+    }
+  }
+  nlohmann::json j;
+  j["design_model"] = r.design_model;
+  // the sensor set every sensor-based controller read (--sensors)
+  if (r.settings.contains("control") && r.settings["control"].contains("sensors"))
+    j["sensors"] = r.settings["control"]["sensors"];
+  j["seeds"] = r.seeds;
+  j["loads"] = r.loads;
+  j["controllers"] = r.controllers;
+  j["baseline"] = r.baseline;
+  j["paired_reference"] = r.paired_reference;
+  j["preparation"] = r.preparation;
+  j["settings"] = r.settings;
+  j["cases"] = cases;
+  j["summary"] = summary;
+  j["summary_values"] = values;
+  j["paired_vs_im_smc"] = paired;
+  if (r.draws > 0) {
+    j["mismatch"] = r.mismatch;
+    j["mismatch_summary"] = mismatch_summary(r);
+  }
+  j["units"] = indicator_units_json();
+  j["units"].update(
+      {{"fp", "unit^2/Hz (PSD peak)"},
+       {"force", "N"},
+       {"power_w", "W, mean of sum |u_i v_i| over the window"},
+       {"reduction_percent", "%, 100 (1 - controller / passive), passive on the same load, plant (draw) and seed"},
+       {"draw", "0: the nominal plant, on every seed; 1..N: a perturbed plant (--mismatch), on the mismatch seeds"},
+       {"plant",
+        "the plant simulated, SI: mass_kg, inertia_kgm2, per shoe k1_n_m, k2_n_m, c1_n_s_m, c2_n_s_m, "
+        "and actuator_lag_s; the controllers' designs keep the nominal plant (draw 0)"},
+       {"plant_factors", "the draw's factors on the nominal values (1: nominal)"},
+       {"saturated_tick_share",
+        "share (0..1) of the control ticks in the indicator window with a command "
+        "|u_i| >= 0.999 u_max on any shoe, before the host's limit"},
+       {"mismatch_summary", kMismatchSummaryUnits},
+       {"summary",
+        "of reduction_percent over the seeds (%): mean, sample std (n - 1), ci95 of the mean by "
+        "Student's t with n - 1 degrees of freedom"},
+       {"summary_values", "of the indicators over the seeds, in their units; as summary"},
+       {"paired_vs_im_smc",
+        "reduction_percent of im-smc minus that of CONTROLLER on the same seed (percentage "
+        "points; positive: im-smc reduces more); mean and ci95 over the seeds"}});
+  return j;
+}
+
+std::string benchmark_csv(const BenchmarkResults& r) {
+  std::string csv = "case,load,controller,seed";
+  for (const MetricSource* m : centre_of_mass_metrics())
+    for (const char* s : kStats) csv += std::string(",") + m->key + "_" + s + "_" + m->csv_unit;
+  for (const MetricSource* m : centre_of_mass_metrics())
+    for (const char* s : kStats) csv += std::string(",") + m->key + "_" + s + "_reduction_percent";
+  csv += ",force_max_n,force_rms_n,power_w,draw,unstable,saturated_tick_share";
+  for (const auto& p : kPlantParameterInfo) csv += std::string(",") + p.key + "_factor";
+  csv += "\n";
+  for (const auto& c : r.cases) {
+    csv += std::to_string(c.id) + "," + c.load + "," + c.controller + "," + std::to_string(c.seed);
+    const bool has = !c.unstable;  // an unstable run has no indicators: empty fields
+    for (const MetricSource* m : centre_of_mass_metrics())
+      for (const char* s : kStats)
+        csv += "," + (has ? number_text(c.indicators[m->key][s].get<double>(), 10) : std::string());
+    for (const MetricSource* m : centre_of_mass_metrics())
+      for (const char* s : kStats)
+        csv += "," +
+               (c.reduction.contains(m->key) ? number_text(c.reduction[m->key][s].get<double>(), 10) : std::string());
+    if (has) {
+      const auto& f = c.indicators["force"];
+      csv += "," + number_text(f["max"].get<double>(), 10) + "," + number_text(f["rms"].get<double>(), 10) + "," +
+             number_text(c.indicators["power_w"].get<double>(), 10);
+    } else {
+      csv += ",,,";
+    }
+    csv +=
+        "," + std::to_string(c.draw) + "," + (c.unstable ? "1" : "0") + "," + number_text(c.saturated_tick_share, 10);
+    for (const auto& p : kPlantParameterInfo)
+      csv += "," +
+             (c.plant_factors.contains(p.key) ? number_text(c.plant_factors[p.key].get<double>(), 10) : std::string());
+    csv += "\n";
+  }
+  return csv;
+}
+
+}  // namespace elevsim

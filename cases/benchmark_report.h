@@ -1,0 +1,55 @@
+#pragma once
+// The files of elevsim benchmark: every case (load, controller, evaluation
+// seed), and over the seeds the mean, sample std and 95 % Student-t interval
+// of each reduction against passive, and the paired differences against
+// im-smc (seed by seed).
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace elevsim {
+
+struct BenchmarkCase {
+  long id = 0;  // position in (load, controller, draw, seed) order
+  std::string load, controller;
+  uint64_t seed = 0;
+  int draw = 0;                     // 0: the nominal plant; 1..N: a perturbed plant (--mismatch)
+  nlohmann::json plant;             // the plant simulated: plant_json, SI
+  nlohmann::json plant_factors;     // the draw's factors on the nominal values
+  bool unstable = false;            // a perturbed run the engine stopped (SimulationError): no indicators
+  std::string failure;              // its message
+  double saturated_tick_share = 0;  // control ticks in the window with a command |u_i| >= 0.999 u_max
+  nlohmann::json indicators;        // as metrics.json: vibration and actuator metrics
+  nlohmann::json reduction;         // INDICATOR: {max, rms}: 100 (1 - case / passive on the draw and seed) (%)
+};
+
+struct BenchmarkResults {
+  std::vector<std::string> loads, controllers;  // controllers: the baseline first
+  std::string baseline = "passive";             // the reductions are against it
+  std::string paired_reference;                 // the paired differences are against it (the paper's law)
+  std::vector<uint64_t> seeds;                  // evaluation seeds, ascending
+  std::string design_model = "identified";      // what lqg, ga-lqr (and ga-smc's GA) were designed on
+  nlohmann::json preparation;                   // preparation seed and what each load prepared
+  nlohmann::json settings;                      // rail, duration, window, control
+  std::vector<BenchmarkCase> cases;             // sorted by id
+  // plant mismatch (--mismatch, --draws): the spec ({} without), the draws
+  // 1..draws and the seeds each draw runs on
+  nlohmann::json mismatch = nlohmann::json::object();
+  int draws = 0;
+  std::vector<uint64_t> mismatch_seeds;
+};
+
+// fills every case's reduction from the passive case of its load, draw and
+// seed (none for an unstable case, or when that passive case was unstable)
+void compute_reductions(BenchmarkResults& r);
+
+// benchmark.json: design_model, seeds, preparation, cases, summary, summary_values,
+// paired_vs_im_smc (against paired_reference), settings and units; the
+// summaries are of the nominal plant (draw 0); with draws, mismatch and
+// mismatch_summary (cases/benchmark_mismatch.h)
+nlohmann::json benchmark_json(const BenchmarkResults& r);
+// benchmark.csv: one row per case, SI units and % in the headers
+std::string benchmark_csv(const BenchmarkResults& r);
+}  // namespace elevsim

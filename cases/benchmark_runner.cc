@@ -1,0 +1,124 @@
+#include "cases/benchmark_runner.h"
+
+#include <algorithm>
+#include <atomic>
+#include <mutex>
+
+#include "common/run_each.h"
+#include "plugin/simulation_error.h"
+
+namespace elevsim {
+
+namespace {
+
+// one load's controllers, prepared on the preparation rail (the GA on
+// `ga_threads` threads) and checked
+void prepare_controllers(const BenchmarkSettings& s, const std::vector<std::string>& names,
+                         const RailOptions& prep_rail, int ga_threads, PreparedLoad& p,
+                         const ProgressReports& progress) {
+  SharedPreparation shared;                     // im-smc and im-smc-map share one identification
+  PreparationOptions defaults = s.preparation;  // tuned and identified on the preparation seed but for the files
+  defaults.ga.threads = ga_threads;
+  for (const auto& name : names) {
+    p.prepared[name] = shared.prepare(name, *p.engine, s.control, prep_rail, defaults, progress);
+    build_controller(name, *p.engine, p.prepared[name].setup, defaults);  // a bad setup fails here, once
+  }
+}
+
+// the controller designed on the nominal car, run on the case's plant; a
+// perturbed run the engine stops is recorded as unstable
+BenchmarkCase run_benchmark_case(const BenchmarkCase& c, const PreparedLoad& load, const BenchmarkSettings& s) {
+  BenchmarkCase r = c;
+  const Plant& plant = load.plants.at(c.draw);
+  CaseDescription d;
+  d.controller = c.controller;
+  d.control = s.control;
+  d.control.actuator_lag_s = plant.actuator_lag_s;  // the host's; the design keeps the nominal lag
+  d.rail = s.rail;
+  d.rail.seed = c.seed;
+  d.duration_s = s.duration_s;
+  d.warmup_s = s.warmup_s;
+  const SaturationCounter* counted = nullptr;
+  CaseHooks hooks;
+  hooks.watch = [&](std::unique_ptr<Controller> law) {
+    auto counter = std::make_unique<SaturationCounter>(std::move(law), load.engine->parameters().u_max, s.warmup_s);
+    counted = counter.get();
+    return std::unique_ptr<Controller>(std::move(counter));
+  };
+  r.plant = plant.json;
+  r.plant_factors = plant.factors;
+  CaseResult result;
+  try {
+    result = run_prepared_case(plant.engine ? *plant.engine : *load.engine, *load.engine, d,
+                               load.prepared.at(c.controller), hooks);
+  } catch (const SimulationError& e) {
+    if (c.draw == 0) throw;  // on the nominal plant a failure stops the benchmark, as before
+    r.unstable = true;
+    r.failure = e.what();
+    r.indicators = nlohmann::json::object();
+    return r;
+  }
+  r.saturated_tick_share = counted->saturated_share();
+  r.indicators = result.indicators;
+  r.indicators.update(result.actuator);
+  return r;
+}
+
+}  // namespace
+
+// one load's plants: the nominal one (draw 0) and the perturbed ones, each on a model of its own
+void make_plants(const std::string& load, const BenchmarkSettings& s, const MismatchSpec& spec, PreparedLoad& p) {
+  for (int draw = 0; draw <= s.draws; ++draw) {
+    Plant plant;
+    plant.perturbation = draw_perturbation(spec, draw, load);
+    if (draw > 0) plant.engine = std::make_unique<EngineModel>(perturbed_engine(*p.engine, plant.perturbation));
+    plant.actuator_lag_s = s.control.actuator_lag_s * plant.perturbation.factor[kPlantLag];
+    plant.json = plant_json(plant.engine ? *plant.engine : *p.engine, plant.actuator_lag_s);
+    plant.factors = plant_factors_json(plant.perturbation);
+    p.plants.push_back(std::move(plant));
+  }
+}
+
+// the loads' controllers at once, on the jobs: each load's
+// preparation is deterministic on its own, so the order they finish in changes
+// nothing; the first load's error is thrown first, as when they ran in turn
+void prepare_loads(const std::vector<std::string>& order, const BenchmarkSettings& s,
+                   const std::vector<std::string>& names, const RailOptions& prep_rail,
+                   std::map<std::string, PreparedLoad>& loads, const ProgressReports& progress) {
+  // each GA on every job: while one load identifies its car (one thread), the
+  // other's GA takes the idle core too
+  run_each(order.size(), s.jobs > 1,
+           [&](size_t k) { prepare_controllers(s, names, prep_rail, s.jobs, loads.at(order[k]), progress); });
+}
+
+// the cases on s.jobs threads, each with its own mjData and controller; the
+// first failure stops the others and is thrown here
+void run_cases(std::vector<BenchmarkCase>& cases, const std::map<std::string, PreparedLoad>& loads,
+               const BenchmarkSettings& s, const CasesDone& progress) {
+  std::mutex mutex;
+  std::atomic<size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::exception_ptr error;
+  size_t finished = 0;
+  auto worker = [&] {
+    for (size_t i = next++; i < cases.size() && !stop; i = next++) {
+      try {
+        BenchmarkCase done = run_benchmark_case(cases[i], loads.at(cases[i].load), s);
+        std::lock_guard lock(mutex);
+        cases[i] = std::move(done);
+        ++finished;
+        if (progress) progress(finished, cases.size());
+      } catch (...) {
+        std::lock_guard lock(mutex);
+        if (!error) error = std::current_exception();
+        stop = true;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < std::min<int>(s.jobs, static_cast<int>(cases.size())); ++j) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace elevsim

@@ -1,0 +1,64 @@
+#pragma once
+// elevsim benchmark's cases, run: each load's controllers prepared once on the
+// preparation rail (the loads at once), its plants (the nominal one and the
+// perturbed ones of --mismatch, each on a model of its own), and every case
+// (load, controller, plant, seed) on a pool of threads, each with its own
+// mjData and controller. No flags, no printing.
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "analysis/vibration_metrics.h"
+#include "cases/benchmark_mismatch.h"
+#include "cases/benchmark_report.h"
+#include "cases/case_pipeline.h"
+#include "plugin/plant_perturbation.h"
+
+namespace elevsim {
+
+// what every case of a benchmark shares
+struct BenchmarkSettings {
+  ControlOptions control;
+  RailOptions rail;                // each case's seed is its own
+  PreparationOptions preparation;  // --identified (one load) and the tuned parts' files, for every load
+  double duration_s = 30;          // each case's record (s)
+  double warmup_s = kDefaultWarmup_s;
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));  // parallel cases
+  int draws = 0;                                                                   // perturbed plants (--mismatch)
+};
+
+// a plant of the study: draw 0 the nominal one, 1..N perturbed
+struct Plant {
+  PlantPerturbation perturbation;
+  std::unique_ptr<EngineModel> engine;  // null for draw 0: the load's own
+  double actuator_lag_s = 0;            // the host's lag (the designs keep the nominal one)
+  nlohmann::json json, factors;
+};
+
+struct PreparedLoad {
+  std::unique_ptr<EngineModel> engine;  // one shared mjModel per load, and per perturbed plant
+  std::map<std::string, PreparedController> prepared;
+  std::vector<Plant> plants;  // by draw
+};
+
+// told the cases finished and their number, after each case
+using CasesDone = std::function<void(size_t finished, size_t total)>;
+
+// the loads' controllers at once, on s.jobs: each load's preparation is
+// deterministic on its own, so the order they finish in changes nothing; the
+// first load's error is thrown first, as when they ran in turn
+void prepare_loads(const std::vector<std::string>& order, const BenchmarkSettings& s,
+                   const std::vector<std::string>& names, const RailOptions& prep_rail,
+                   std::map<std::string, PreparedLoad>& loads, const ProgressReports& progress);
+// one load's plants: the nominal one (draw 0) and the perturbed ones, each on a model of its own
+void make_plants(const std::string& load, const BenchmarkSettings& s, const MismatchSpec& spec, PreparedLoad& p);
+// the cases on s.jobs threads; the first failure stops the others and is thrown here
+void run_cases(std::vector<BenchmarkCase>& cases, const std::map<std::string, PreparedLoad>& loads,
+               const BenchmarkSettings& s, const CasesDone& progress = {});
+
+}  // namespace elevsim

@@ -1,0 +1,104 @@
+#include "controllers/identification/online_identifier.h"
+
+#include <stdexcept>
+
+#include "controllers/model/control_design_model.h"  // kGravity
+
+namespace elevsim {
+
+namespace {
+
+RlsOptions rls_options(const OnlineIdentifierOptions& o, double dt) {
+  if (o.p < 1 || o.decimation < 1) throw std::invalid_argument("online identification: p and decimation must be >= 1");
+  if (!(o.memory_s > dt)) throw std::invalid_argument("online identification: the memory must exceed the sample time");
+  RlsOptions r;
+  r.lambda = 1 - dt / o.memory_s;
+  r.initial_p = o.initial_p;
+  r.max_trace = o.max_trace;
+  return r;
+}
+}  // namespace
+
+OnlineIdentifier::OnlineIdentifier(std::unique_ptr<Controller> inner, double control_period_s, double floor_height_m,
+                                   const OnlineIdentifierOptions& opt)
+    : inner_(std::move(inner)),
+      opt_(opt),
+      dt_(control_period_s * opt.decimation),
+      floor_height_(floor_height_m),
+      rls_(regressors(), kOutputs, rls_options(opt, dt_)),
+      f_hist_(kInputs, opt.p),
+      y_hist_(kOutputs, opt.p),
+      phi_(regressors()) {
+  if (!inner_) throw std::invalid_argument("online identification needs a controller to watch");
+  if (!(floor_height_m != 0))
+    throw std::invalid_argument("online identification: the floor accelerometer's height is 0");
+  reset();
+}
+
+std::string OnlineIdentifier::sensors_used() const {
+  return inner_->sensors_used() +
+         "; online identification: actuator force sensors, tilt sensor, accelerometers at the centre of mass and the "
+         "floor, and the rail at the rollers from a rail map (a known input)";
+}
+
+void OnlineIdentifier::reset() {
+  inner_->reset();
+  rls_.reset();
+  f_sum_.setZero();
+  y_sum_.setZero();
+  in_block_ = 0;
+  f_hist_.setZero();
+  y_hist_.setZero();
+  samples_ = updates_ = 0;
+  phi_.setZero();
+  y_now_.setZero();
+  error_si_.setZero();
+}
+
+void OnlineIdentifier::compute(const Measurement& y, Forces& u) {
+  inner_->compute(y, u);
+  // this tick's inputs (the forces as applied, the mapped rail) and outputs, scaled
+  for (int i = 0; i < 4; ++i) {
+    f_sum_(i) += y.force[i] / kForceScale;
+    f_sum_(4 + i) += y.rail_map[i] / kRailScale;
+  }
+  y_sum_(0) += y.theta / kOutputScale[0];
+  y_sum_(1) += (y.a_com + kGravity * y.theta) / kOutputScale[1];
+  y_sum_(2) += (y.a_floor - y.a_com) / floor_height_ / kOutputScale[2];
+  if (++in_block_ < opt_.decimation) return;
+  const double w = 1.0 / opt_.decimation;
+  const int p = opt_.p, nf = kInputs, ny = kOutputs;
+  y_now_ = y_sum_ * w;
+  // phi(k) = [f(k-p) .. f(k-1); y(k-p) .. y(k-1); f(k)]
+  for (int j = 0; j < p; ++j) {
+    phi_.segment(j * nf, nf) = f_hist_.col(j);
+    phi_.segment(p * nf + j * ny, ny) = y_hist_.col(j);
+  }
+  phi_.tail(nf) = f_sum_ * w;
+  if (samples_ >= p) {  // a full window of the past
+    rls_.update(phi_, y_now_);
+    for (int o = 0; o < ny; ++o) error_si_(o) = rls_.error()(o) * kOutputScale[o];
+    ++updates_;
+  }
+  // shift the window: oldest out, this sample in (p is small: columns copied in place)
+  for (int j = 0; j + 1 < p; ++j) {
+    f_hist_.col(j) = f_hist_.col(j + 1);
+    y_hist_.col(j) = y_hist_.col(j + 1);
+  }
+  f_hist_.col(p - 1) = f_sum_ * w;
+  y_hist_.col(p - 1) = y_now_;
+  ++samples_;
+  f_sum_.setZero();
+  y_sum_.setZero();
+  in_block_ = 0;
+}
+
+std::vector<DiagnosticColumn> OnlineIdentifier::diagnostic_columns() const {
+  std::vector<DiagnosticColumn> c = inner_->diagnostic_columns();
+  c.push_back({"rls_error_theta", [this] { return error_si_(0); }});
+  c.push_back({"rls_error_xddot_c", [this] { return error_si_(1); }});
+  c.push_back({"rls_error_theta_ddot", [this] { return error_si_(2); }});
+  return c;
+}
+
+}  // namespace elevsim

@@ -1,0 +1,128 @@
+#include "controllers/laws/lqg_controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "controllers/laws/riccati.h"
+#include "controllers/model/car_state_space.h"
+
+namespace elevsim {
+
+namespace {
+
+// typical magnitudes of the design state z = [X; f] (SI): both Riccati equations
+// are solved in these units, since metres, radians and newtons differ by 1e7
+Eigen::VectorXd state_scale(const DesignModel& dm) {
+  Eigen::VectorXd t(dm.states());
+  const double typical[kStates] = {1e-4, 1e-2, 1e-5, 1e-3, 1e-4, 1e-2, 1e-4, 1e-2, 1e-4, 1e-2, 1e-4, 1e-2};
+  for (int i = 0; i < dm.states(); ++i) t(i) = i < kStates ? typical[i] : kForceScale;
+  return t;
+}
+
+}  // namespace
+
+Eigen::MatrixXd design_lqr(const DesignModel& dm, const LqrWeights& w) {
+  const int m = static_cast<int>(dm.Bu.cols());
+  const Eigen::VectorXd t = state_scale(dm);
+  const Eigen::MatrixXd T = t.asDiagonal(), Ti = t.cwiseInverse().asDiagonal();
+  // scaled variables z = T zs, u = kForceScale us
+  const Eigen::MatrixXd As = Ti * dm.A * T, Bs = Ti * dm.Bu * kForceScale;
+  const Eigen::MatrixXd Cps = dm.Cp * T, Dps = dm.Dp * kForceScale;
+  // J = sum perf' Wy perf + r |u / u_ref|^2, perf = Cp z + Dp u
+  //   =>  Q = Cp'WyCp, S = Cp'WyDp, R = Dp'WyDp + r I (in scaled variables)
+  Eigen::VectorXd wy(kPerformance);
+  for (int i = 0; i < kPerformance; ++i) wy(i) = w.q[i] / (kPerfScale[i] * kPerfScale[i]);
+  const Eigen::MatrixXd Wy = wy.asDiagonal();
+  Eigen::MatrixXd Q = Cps.transpose() * Wy * Cps;
+  Q = 0.5 * (Q + Q.transpose()).eval();
+  const Eigen::MatrixXd S = Cps.transpose() * Wy * Dps;
+  Eigen::MatrixXd R = Dps.transpose() * Wy * Dps + w.r * Eigen::MatrixXd::Identity(m, m);
+  R = 0.5 * (R + R.transpose()).eval();
+  return kForceScale * solve_dare(As, Bs, Q, R, S).K * Ti;  // u = -K z
+}
+
+Eigen::MatrixXd design_kalman(const DesignModel& dm, const NoiseModel& noise) {
+  const int nz = dm.states();
+  const Eigen::VectorXd t = state_scale(dm);
+  const Eigen::MatrixXd T = t.asDiagonal(), Ti = t.cwiseInverse().asDiagonal();
+  const Eigen::MatrixXd As = Ti * dm.A * T;
+
+  // process noise: the rail at the rollers, white at the control rate
+  Eigen::VectorXd sr(8);
+  for (int i = 0; i < 4; ++i) {
+    sr(i) = noise.rail_rms_m * noise.rail_rms_m;
+    sr(4 + i) = noise.rail_rate_rms_mps * noise.rail_rate_rms_mps;
+  }
+  Eigen::MatrixXd W = Ti * dm.Br * sr.asDiagonal() * dm.Br.transpose() * Ti;
+  W += 1e-8 * Eigen::MatrixXd::Identity(nz, nz);  // keeps every state's filter error bounded
+  W = 0.5 * (W + W.transpose()).eval();
+  // sensor noise: one sample's variance = density^2 fc / 2; outputs scaled by their noise
+  const double half_fc = 0.5 / dm.dt;
+  Eigen::VectorXd v(kSensors);
+  v << noise.accel, noise.accel, noise.tilt, noise.rate, noise.gap, noise.gap, noise.gap, noise.gap;
+  v *= std::sqrt(half_fc);
+  const Eigen::MatrixXd Syi = v.cwiseInverse().asDiagonal();
+  const Eigen::MatrixXd Cs = Syi * dm.C * T;
+  const Eigen::MatrixXd V = Eigen::MatrixXd::Identity(kSensors, kSensors);
+  return T * steady_state_kalman(As, Cs, W, V).L * Syi;
+}
+
+LqgGains design_lqg(const DesignModel& dm, const LqrWeights& w, const NoiseModel& noise) {
+  return {design_lqr(dm, w), design_kalman(dm, noise)};
+}
+
+double limit_forces(Eigen::Ref<Eigen::VectorXd> u, const std::array<double, kShoes>& u_max) {
+  double over = 1;
+  for (int i = 0; i < kShoes; ++i) over = std::max(over, std::abs(u(i)) / u_max[i]);
+  u /= over;
+  return 1 / over;
+}
+
+LqgController::LqgController(const DesignModel& dm, const CarParameters& p, const LqrWeights& w,
+                             const NoiseModel& noise, bool oracle, std::string name)
+    : dm_(dm), g_(design_lqg(dm, w, noise)), oracle_(oracle), name_(std::move(name)), u_max_(p.u_max) {
+  lag_a_ = dm.lag_s > 0 ? std::exp(-dm.dt / dm.lag_s) : 0.0;
+  const int nz = dm.states();
+  z_.setZero(nz);
+  zpost_.setZero(nz);
+  y_.setZero(kSensors);
+  e_.setZero(kSensors);
+  u_.setZero(kShoes);
+  f_.setZero(kShoes);
+}
+
+std::string LqgController::sensors_used() const {
+  return oracle_ ? "none: the engine's true state (reference only)"
+                 : "accelerometers at the centre of mass and the floor, tilt sensor, rate gyro, four gap sensors";
+}
+
+void LqgController::reset() {
+  z_.setZero();
+  zpost_.setZero();
+  u_.setZero();
+  f_.setZero();
+}
+
+void LqgController::compute(const Measurement& y, Forces& u) {
+  const int np = dm_.plant_states, nz = dm_.states();
+  if (oracle_) {
+    for (int i = 0; i < np; ++i) zpost_(i) = y.truth_state[i];
+    if (nz > np) zpost_.tail(nz - np) = f_;  // the lag states: its own commands through the known lag
+  } else {
+    y_ << y.a_com, y.a_floor, y.theta, y.theta_dot, y.gap[0], y.gap[1], y.gap[2], y.gap[3];
+    // measurement update x_{k|k} = x_{k|k-1} + L (y_k - C x_{k|k-1} - Du u_{k-1})
+    e_.noalias() = y_ - dm_.C * z_;
+    e_.noalias() -= dm_.Du * u_;
+    zpost_ = z_;
+    zpost_.noalias() += g_.L * e_;
+  }
+  u_.noalias() = -g_.K * zpost_;
+  limit_forces(u_, u_max_);
+  for (int i = 0; i < kShoes; ++i) u[i] = u_(i);
+  // time update x_{k+1|k} = A x_{k|k} + Bu u_k, and the lag model of the commands
+  z_.noalias() = dm_.A * zpost_;
+  z_.noalias() += dm_.Bu * u_;
+  f_ = lag_a_ * f_ + (1 - lag_a_) * u_;
+}
+
+}  // namespace elevsim

@@ -1,0 +1,76 @@
+#pragma once
+// LQR on a design model discretised at the control rate (paper section 7; the
+// analytic car or the identified one, controllers/model/design_basis.h),
+// with the actuator lag in the design model, and the two ways of getting its
+// state:
+//   - LQG (name "lqg"): a steady-state Kalman filter from the car's sensors
+//     (accelerometers, tilt, rate gyro, gap sensors), the rail treated as
+//     process noise, since a real car does not measure it;
+//   - oracle ("lqr-oracle"): the engine's true state, a labelled reference that
+//     shows what the actuators allow at best. Its lag states are its own
+//     commands passed through the known lag.
+// The cost is sum_k perf' W perf + rho |u / u_ref|^2 over the performance
+// outputs [x_c'', x_c', x_c, theta'', theta', theta] in units of kPerfScale.
+
+#include <Eigen/Dense>
+#include <array>
+#include <string>
+
+#include "controllers/controller.h"
+#include "controllers/instrumentation.h"
+#include "controllers/model/control_design_model.h"
+
+namespace elevsim {
+
+// one unit of each performance output (SI): the weights are per unit
+inline constexpr std::array<double, kPerformance> kPerfScale = {0.03, 1e-3, 1e-4, 0.01, 1e-4, 1e-5};
+inline constexpr double kForceScale = 100.0;  // N
+
+struct LqrWeights {
+  std::array<double, kPerformance> q = {1.0, 0.0, 0.0, 0.1, 0.0, 0.0};  // a, v, x, theta'', theta', theta
+  double r = 0.01;                                                      // on (u / 100 N)^2
+};
+
+// what the Kalman filter assumes of the noise: the sensors' densities (by default
+// the ones the host adds) and the rail it cannot measure
+struct NoiseModel : SensorDensities {
+  double rail_rms_m = 1.9e-4;         // rail displacement at a roller (m)
+  double rail_rate_rms_mps = 2.1e-2;  // its rate (m/s)
+};
+
+// The gains, for tests and for the GA: K (4 x nz), and the Kalman gain L.
+struct LqgGains {
+  Eigen::MatrixXd K, L;
+};
+LqgGains design_lqg(const DesignModel& dm, const LqrWeights& w, const NoiseModel& noise);
+Eigen::MatrixXd design_lqr(const DesignModel& dm, const LqrWeights& w);         // K
+Eigen::MatrixXd design_kalman(const DesignModel& dm, const NoiseModel& noise);  // L
+
+// The force limit applied to a command vector: all four scaled by the same
+// factor, so that the direction (the force and moment it asks for) is kept.
+// Returns that factor (1 inside the limit).
+double limit_forces(Eigen::Ref<Eigen::VectorXd> u, const std::array<double, kShoes>& u_max);
+
+class LqgController final : public Controller {
+ public:
+  LqgController(const DesignModel& dm, const CarParameters& p, const LqrWeights& w, const NoiseModel& noise,
+                bool oracle, std::string name);
+  std::string name() const override { return name_; }
+  std::string sensors_used() const override;
+  bool uses_truth() const override { return oracle_; }
+  void reset() override;
+  void compute(const Measurement& y, Forces& u) override;
+  const LqgGains& gains() const { return g_; }
+
+ private:
+  DesignModel dm_;
+  LqgGains g_;
+  bool oracle_;
+  std::string name_;
+  std::array<double, kShoes> u_max_{};
+  double lag_a_ = 0;
+  // preallocated (compute() does not allocate)
+  Eigen::VectorXd z_, zpost_, y_, e_, u_, f_;
+};
+
+}  // namespace elevsim

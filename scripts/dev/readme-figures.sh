@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# Re-runs the closed-loop figures of the README into OUT/NAME/ (one folder per
+# figure, with its command in OUT/NAME/command, its terminal output in
+# OUT/NAME/log and its wall time in OUT/NAME/seconds), so that every table can
+# be checked against the run that made it.
+#   scripts/dev/readme-figures.sh OUT [NAME...]   (default: every figure, about 20 minutes on 2 cores)
+# The learned-map study of the trips has its own script (scripts/dev/trip-learned-map.sh),
+# the timestep study too (scripts/dev/bench-timestep.sh); the adaptive law on the wrong car
+# needs a model from a first run (docs/control.md, "Adaptation").
+# Needs a build (scripts/build.sh); ELEVSIM=BINARY runs another binary.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+out=${1:?usage: scripts/dev/readme-figures.sh OUT [NAME...]}
+shift
+elevsim=${ELEVSIM:-$PWD/build/bin/elevsim}
+mkdir -p "$out"
+mismatch=mass=0.3,inertia=0.3,k1=0.2,k2=0.3,c1=0.5,c2=0.5,lag=0.5
+trip=height=400,speed=10,acceleration=1,jerk=1.5,dwell=5
+declare -A figures=(
+  [table5]="benchmark --load both --seeds 1-20"
+  [table5-analytic]="benchmark --load both --seeds 1-20 --design-model analytic"
+  [table5-ideal]="benchmark --load both --seeds 1-20 --sensors ideal"
+  [table5-low-cost]="benchmark --load both --seeds 1-20 --sensors low-cost --controllers passive,skyhook,lqg,ga-lqr,im-smc,lqr-oracle"
+  [parked]="benchmark --load both --seeds 1-20 --experiment parked --controllers passive,lqg,ga-lqr,im-smc,lqr-oracle"
+  [mismatch]="benchmark --load both --seeds 1-2 --mismatch $mismatch --draws 40"
+  [compare]="compare --load both"
+  [experiments-parked]="compare --load both --controllers im-smc --seed 1 --experiment parked"
+  [experiments-moving]="compare --load both --controllers im-smc --seed 1 --experiment moving"
+  [eq15]="compare --load both --controllers im-smc --seed 1 --smc-model eq15"
+  [rail-map]="compare --load both --controllers im-smc,im-smc-map"
+  [rail-map-seed2]="compare --load both --controllers im-smc,im-smc-map --seed 2"
+  [adaptation]="run --controller im-smc --load light --adapt on --load-change 15"
+  [online-id]="run --controller prbs --online-id on --load-change 15"
+  [crosscheck-light]="crosscheck --load light"
+  [crosscheck-heavy]="crosscheck --load heavy"
+  [identify-exact-light]="identify --experiment exact --load light"
+  [identify-exact-heavy]="identify --experiment exact --load heavy"
+  [identify-parked-light]="identify --experiment parked --load light"
+  [identify-parked-heavy]="identify --experiment parked --load heavy"
+  [identify-moving-light]="identify --experiment moving --load light"
+  [identify-moving-heavy]="identify --experiment moving --load heavy"
+  [trip-passive]="trip --trip $trip --load light --controller passive --seed 1"
+  [trip-ga-lqr]="trip --trip $trip --load light --controller ga-lqr --seed 1"
+  [trip-im-smc]="trip --trip $trip --load light --controller im-smc --seed 1"
+  [trip-heavy-passive]="trip --trip $trip --load heavy --controller passive --seed 1"
+  [trip-heavy-ga-lqr]="trip --trip $trip --load heavy --controller ga-lqr --seed 1"
+  [trip-heavy-im-smc]="trip --trip $trip --load heavy --controller im-smc --seed 1"
+)
+order=(table5 table5-analytic table5-ideal table5-low-cost parked mismatch compare experiments-parked
+  experiments-moving eq15 rail-map rail-map-seed2 adaptation online-id crosscheck-light crosscheck-heavy
+  identify-exact-light identify-exact-heavy identify-parked-light identify-parked-heavy identify-moving-light
+  identify-moving-heavy trip-passive trip-ga-lqr trip-im-smc trip-heavy-passive trip-heavy-ga-lqr trip-heavy-im-smc)
+(($#)) && order=("$@")
+for name in "${order[@]}"; do
+  [[ -n ${figures[$name]:-} ]] || { echo "readme-figures: no figure '$name' (figures: ${!figures[*]})" >&2; exit 2; }
+done
+for name in "${order[@]}"; do
+  dir=$out/$name
+  rm -rf "$dir" && mkdir -p "$dir"
+  read -ra args <<< "${figures[$name]}"
+  echo "elevsim ${args[*]} --out $dir/result" > "$dir/command"
+  echo "== $name: $(cat "$dir/command")"
+  start=$(date +%s)
+  status=0
+  "$elevsim" "${args[@]}" --out "$dir/result" > "$dir/log" 2>&1 || status=$?
+  echo $(($(date +%s) - start)) > "$dir/seconds"
+  echo "   status $status, $(cat "$dir/seconds") s"
+done
