@@ -76,6 +76,9 @@ void check_controller_flags(const std::vector<std::string>& names, const Control
     throw InputError::about_fields("{smc_model} is for " + one_of(identifying) + ": name one with " + flag);
   if (o.experiment != ControlOptions{}.experiment && !any_identifies)
     throw InputError::about_fields("{experiment} is for " + one_of(identifying) + ": name one with " + flag);
+  if (!o.smc.empty() && !any(&ControllerEntry::uses_smc_parameters))
+    throw InputError::about_fields("{smc} is for " + one_of(controllers_where(&ControllerEntry::uses_smc_parameters)) +
+                                   ": name one with " + flag);
   if (o.smc.find("map_feedforward") != std::string::npos && !any(&ControllerEntry::uses_rail_map))
     throw InputError::about_fields("{smc} map_feedforward is for " +
                                    one_of(controllers_where(&ControllerEntry::uses_rail_map)) + ": name one with " +

@@ -83,6 +83,18 @@ nlohmann::json training_report(uint64_t rail_seed, const PreparationOptions& pre
           {"evaluations", evaluations},  {"cost_m_s2", cost},
           {hand_cost_key, hand_cost}};
 }
+// a model identified at another sample time than the control period is taken
+// to continuous time (its matrix logarithm) and held again over the control
+// period by the laws designed on it: the report says so
+void note_resampling(const ControllerSetup& s, nlohmann::json& report) {
+  const double dt = s.identified->dt;
+  if (std::abs(dt - s.control_period_s) <= 1e-9 * s.control_period_s) return;
+  report["identified_resampled"] = {
+      {"model_dt_s", dt},
+      {"control_period_s", s.control_period_s},
+      {"method", "the model's matrix logarithm (continuous time), held again over the control period"}};
+}
+
 // IM-SMC (and lqg, ga-lqr on the identified basis, `name`): the model from
 // prep.identified_file, or identified on the engine
 void prepare_identified_model(const std::string& name, const EngineModel& engine, const ControlOptions& control,
@@ -96,6 +108,7 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
           "experiment)");
     load_identified_model(prep.identified_file, s);
     report["identified_from"] = prep.identified_file;
+    note_resampling(s, report);
     return;
   }
   ExperimentOptions e = prep.identification;
@@ -148,6 +161,7 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
                           {"dt_s", d.dt},
                           {"order", real.model.A.rows()}};
   if (!completion.is_null()) report["identified"]["completed_for_im_smc"] = completion;
+  note_resampling(s, report);
 }
 
 // the entry's tuned part: from its file in prep.tuned_files, or tuned by the GA

@@ -94,14 +94,16 @@ std::vector<ControllerEntry> make_entries() {
   }
   {
     ControllerEntry c = entry("im-smc", "sliding-mode control on an identified model (paper section 4)");
-    c.needs_identified_model = c.supports_adaptation = c.paper_method = c.in_benchmark = c.in_compare = true;
+    c.needs_identified_model = c.supports_adaptation = c.uses_smc_parameters = c.paper_method = c.in_benchmark =
+        c.in_compare = true;
     c.make = [](const CarParameters& p, const ControllerSetup& s) { return im_smc("im-smc", false, s, p); };
     add(c);
   }
   {
     ControllerEntry c =
         entry("ga-smc", "im-smc with its parameters tuned by the GA, with GA-LQR's budget and training rail");
-    c.needs_identified_model = c.supports_adaptation = c.uses_design_basis = c.in_benchmark = true;
+    c.needs_identified_model = c.supports_adaptation = c.uses_smc_parameters = c.uses_design_basis = c.in_benchmark =
+        true;
     c.tuned = &ga_smc_parameters_part();
     c.make = [](const CarParameters& p, const ControllerSetup& s) {
       if (!s.tuned_smc) throw std::invalid_argument("ga-smc needs its tuned parameters");
@@ -114,7 +116,7 @@ std::vector<ControllerEntry> make_entries() {
   {
     ControllerEntry c = entry("im-smc-no-switching",
                               "im-smc with its switching term off (eta = 0): what the sliding mode's switching adds");
-    c.needs_identified_model = c.supports_adaptation = c.in_benchmark = true;
+    c.needs_identified_model = c.supports_adaptation = c.uses_smc_parameters = c.in_benchmark = true;
     c.make = [](const CarParameters& p, const ControllerSetup& s) {
       return im_smc("im-smc-no-switching", false, s, p, SmcPart::NoSwitching);
     };
@@ -123,7 +125,7 @@ std::vector<ControllerEntry> make_entries() {
   {
     ControllerEntry c = entry("im-smc-no-reaching",
                               "im-smc with its linear reaching term off (q = 0), the switching term alone (Eq. 19)");
-    c.needs_identified_model = c.supports_adaptation = c.in_benchmark = true;
+    c.needs_identified_model = c.supports_adaptation = c.uses_smc_parameters = c.in_benchmark = true;
     c.make = [](const CarParameters& p, const ControllerSetup& s) {
       return im_smc("im-smc-no-reaching", false, s, p, SmcPart::NoReaching);
     };
@@ -134,7 +136,7 @@ std::vector<ControllerEntry> make_entries() {
         entry("im-smc-map",
               "the same with the rail at the rollers from a rail map recorded on an earlier run, as a known "
               "input (--rail-map-shift, --rail-map-error)");
-    c.needs_identified_model = c.supports_adaptation = c.uses_rail_map = true;
+    c.needs_identified_model = c.supports_adaptation = c.uses_smc_parameters = c.uses_rail_map = true;
     c.make = [](const CarParameters& p, const ControllerSetup& s) { return im_smc("im-smc-map", true, s, p); };
     add(c);
   }

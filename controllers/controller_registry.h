@@ -58,6 +58,7 @@ struct ControllerEntry {
   bool uses_design_basis = false;       // designed (lqg, ga-lqr) or GA-tuned (ga-smc) on ControllerSetup::design_basis
   bool uses_rail_map = false;           // takes the rail at the rollers from a rail map
   bool supports_adaptation = false;     // can estimate the car's mass and inertia online (--adapt)
+  bool uses_smc_parameters = false;     // takes the sliding-mode law's parameters (--smc; ga-smc: its GA's start)
   bool paper_method = false;            // the paper's own law: the benchmark's paired differences are against it
   bool in_benchmark = false;            // in benchmark's default --controllers
   bool in_compare = false;              // in compare's default --controllers

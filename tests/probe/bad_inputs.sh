@@ -118,6 +118,10 @@ probe "--skyhook-gains" benchmark --skyhook-gains "$inputs/nosuch.json"
 # files given to a controller that does not read them, and broken files
 probe "--identified" run --controller passive --identified "$inputs/model_no_keys.json"
 probe "--weights" run --controller passive --weights "$inputs/weights_negative.json"
+probe "--smc" run --controller passive --smc eta=0.1
+probe "--smc" run --controller lqg --smc q=5
+probe "--smc" compare --controllers passive,ga-lqr --smc eta=0.1
+probe "--smc" trip --trip height=20,speed=4,acceleration=1,jerk=1.5 --controller skyhook --smc eta=0.1
 probe "--skyhook-gains" run --controller lqg --skyhook-gains "$inputs/not.json"
 probe "model_no_keys.json" run --controller im-smc --identified "$inputs/model_no_keys.json"
 probe "model_other.json" run --controller im-smc --identified "$inputs/model_other.json"
