@@ -25,6 +25,7 @@ set(mjcf_lib elevsim_plugin)
 set(mjcf_sanitizers ${fuzz_sanitizers})
 if(ELEVSIM_FUZZ)
   add_library(fuzz_engine_model STATIC ${PROJECT_SOURCE_DIR}/plugin/engine_model.cc
+                                       ${PROJECT_SOURCE_DIR}/plugin/engine_model_checks.cc
                                        ${PROJECT_BINARY_DIR}/plugin/embedded_car_model.cc)
   target_link_libraries(fuzz_engine_model PUBLIC elevsim_controllers elevsim_mujoco)
   set(mjcf_sanitizers -fsanitize=undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
