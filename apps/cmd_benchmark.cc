@@ -98,8 +98,12 @@ int run(const BenchmarkArgs& a) {
   const std::vector<uint64_t> seeds = parse_seeds(a.seeds);
   check_preparation_seed(a.preparation_seed, seeds);
   const std::vector<std::string> names = controller_list(a);
-  check_preparation_files(names, a.settings.control, a.settings.preparation,
-                          "--controllers");  // a bad file refused before any work
+  check_preparation_files(names, a.settings.control, a.settings.preparation, "--controllers");
+  for (const TunedPart* part : tuned_parts()) {  // a bad tuned part's file refused before any preparation
+    ControllerSetup hand = controller_setup(a.settings.control);
+    const std::string file = a.settings.preparation.tuned_file(*part);
+    if (!file.empty()) part->load(file, hand);
+  }
   check_steady_window(a.settings.duration_s, a.settings.warmup_s);
   if (a.settings.draws > 0 && a.mismatch.empty())
     throw InputError("--draws needs --mismatch KEY=W,... (the relative half-widths of the perturbed plants)");
