@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <map>
 #include <sstream>
-#include <thread>
 
 #include "analysis/atomic_output.h"
 #include "analysis/vibration_metrics.h"
@@ -99,8 +98,8 @@ int run(const BenchmarkArgs& a) {
   check_preparation_seed(a.preparation_seed, seeds);
   const std::vector<std::string> names = controller_list(a);
   check_preparation_files(names, a.settings.control, a.settings.preparation, "--controllers");
+  ControllerSetup hand = controller_setup(a.settings.control);  // what the files' parts are set on
   for (const TunedPart* part : tuned_parts()) {  // a bad tuned part's file refused before any preparation
-    ControllerSetup hand = controller_setup(a.settings.control);
     const std::string file = a.settings.preparation.tuned_file(*part);
     if (!file.empty()) part->load(file, hand);
   }

@@ -197,7 +197,9 @@ void prepare_tuned_part(const TunedPart& part, const EngineModel& engine, const 
 // the entry's tuned part's file, read once before a long identification so
 // that a bad one is refused at once (it is read again where it is used)
 void refuse_bad_files_early(const ControllerEntry& entry, const PreparationOptions& prep, ControllerSetup s) {
-  if (entry.tuned && !prep.tuned_file(*entry.tuned).empty()) entry.tuned->load(prep.tuned_file(*entry.tuned), s);
+  if (!entry.tuned) return;
+  const std::string file = prep.tuned_file(*entry.tuned);
+  if (!file.empty()) entry.tuned->load(file, s);
 }
 
 }  // namespace
