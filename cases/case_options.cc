@@ -187,6 +187,8 @@ ControllerSetup controller_setup(const ControlOptions& o) {
   const SensorDensities assumed =
       host.on ? SensorDensities(host) : chosen_sensor_set(o).density.scaled(kNoiseOffFilterFraction);
   static_cast<SensorDensities&>(s.noise) = assumed;
+  // and the sensors as the host delivers them: the set's low-passes and coupling
+  s.noise.response = chosen_sensor_set(o).response;
   return s;
 }
 

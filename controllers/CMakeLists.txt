@@ -32,6 +32,7 @@ add_library(elevsim_controllers STATIC
   estimators/car_body_estimator.cc
   estimators/load_correction.cc
   estimators/rail_map_estimator.cc
+  estimators/sensor_observer.cc
   # laws/: the control laws
   laws/passive_controller.cc
   laws/skyhook_controller.cc

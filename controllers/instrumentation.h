@@ -107,6 +107,10 @@ class FirstOrderLowPass {
   }
   void reset() { y_ = x_prev_ = 0; }
   bool on() const { return on_; }
+  // the recursion's weights, for an observer that models the filter: a, c - a, 1 - c
+  double decay() const { return a_; }
+  double weight_previous() const { return b_prev_; }
+  double weight_now() const { return b_now_; }
 
  private:
   bool on_ = false;

@@ -94,15 +94,10 @@ ControllerHost::ControllerHost(const EngineModel& engine, mjData* d, Controller*
   const SensorResponse& r = opt.sensors;
   for (double f : {r.accel_hz, r.tilt_hz, r.rate_hz, r.gap_hz, r.force_hz})
     if (!(f >= 0) || !std::isfinite(f)) throw InputError("sensor bandwidths must be finite and non-negative (Hz)");
-  sensor_response_ = r.any();
-  filters_.a_com = filters_.a_floor = FirstOrderLowPass(r.accel_hz, period_);
-  filters_.tilt = FirstOrderLowPass(r.tilt_hz, period_);
-  filters_.rate = FirstOrderLowPass(r.rate_hz, period_);
-  filters_.gap.fill(FirstOrderLowPass(r.gap_hz, period_));
-  filters_.force.fill(FirstOrderLowPass(r.force_hz, period_));
-  gravity_ = -engine.model()->opt.gravity[2];
-  if (r.tilt_reads_lateral_acceleration && !(gravity_ > 0))
+  const double gravity = -engine.model()->opt.gravity[2];
+  if (r.tilt_reads_lateral_acceleration && !(gravity > 0))
     throw InputError("an inclinometer needs gravity along -z in the model");
+  sensor_chain_ = SensorChain(r, period_, gravity);
   if (!(opt.rail_map.error_m >= 0) || !std::isfinite(opt.rail_map.error_m))
     throw InputError::about_fields("{rail_map_error_m} must be a finite non-negative number (m)");
   if (!std::isfinite(opt.rail_map.shift_s))
@@ -140,8 +135,7 @@ void ControllerHost::restart(double t) {
   normal_.reset();
   normal_force_.reset();
   normal_map_.reset();
-  for (FirstOrderLowPass* f : {&filters_.a_com, &filters_.a_floor, &filters_.tilt, &filters_.rate}) f->reset();
-  for (int i = 0; i < kShoes; ++i) filters_.gap[i].reset(), filters_.force[i].reset();
+  sensor_chain_.reset();
   if (controller_) controller_->reset();
 }
 
@@ -166,21 +160,7 @@ Measurement ControllerHost::measure(const mjData* d) {
   y.theta_dot = s[x.s_tilt_rate + 1];
   for (int i = 0; i < 4; ++i) y.gap[i] = x.gap_sign[i] * (s[x.s_gap[i]] - x.gap_rest[i]);
   for (int i = 0; i < 4; ++i) y.force[i] = s[x.s_force[i]];
-  if (sensor_response_) {
-    // what each sensor sees, through its bandwidth, before its noise
-    if (opt_.sensors.tilt_reads_lateral_acceleration) {
-      // an inclinometer reads the direction of gravity, -a_com / g: theta - a_lat / g,
-      // with a_lat = x_c'' = a_com + g theta the lateral acceleration at the centre of mass
-      const double a_lat = y.a_com + gravity_ * y.theta;
-      y.theta -= a_lat / gravity_;
-    }
-    y.a_com = filters_.a_com.step(y.a_com);
-    y.a_floor = filters_.a_floor.step(y.a_floor);
-    y.theta = filters_.tilt.step(y.theta);
-    y.theta_dot = filters_.rate.step(y.theta_dot);
-    for (int i = 0; i < 4; ++i) y.gap[i] = filters_.gap[i].step(y.gap[i]);
-    for (int i = 0; i < 4; ++i) y.force[i] = filters_.force[i].step(y.force[i]);
-  }
+  sensor_chain_.apply(y);  // what each sensor sees, through its bandwidth, before its noise
   y.a_com_2 = y.a_com;
   y.a_floor_2 = y.a_floor;
   if (opt_.noise.on) {

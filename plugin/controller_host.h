@@ -48,6 +48,7 @@
 
 #include "controllers/controller.h"
 #include "controllers/instrumentation.h"
+#include "controllers/sensor_chain.h"
 #include "plugin/engine_model.h"
 #include "plugin/rail_profile.h"
 
@@ -139,14 +140,9 @@ class ControllerHost {
   std::normal_distribution<double> normal_map_{0.0, 1.0};
   RailSample rail_map_;
   double sd_accel_ = 0, sd_tilt_ = 0, sd_rate_ = 0, sd_gap_ = 0, sd_force_ = 0;  // per-sample noise (SI)
-  // the sensors' low-passes, one per sensor (the second accelerometers read the
-  // first ones' filtered signal, with noise of their own)
-  struct SensorFilters {
-    FirstOrderLowPass a_com, a_floor, tilt, rate;
-    std::array<FirstOrderLowPass, kShoes> gap, force;
-  } filters_;
-  bool sensor_response_ = false;      // any low-pass or the coupling
-  double gravity_ = 0;                // g (m/s^2), from the model
+  // the inclinometer's coupling and the sensors' low-passes (the second
+  // accelerometers read the first ones' filtered signal, with noise of their own)
+  SensorChain sensor_chain_;
   std::vector<Measurement> delayed_;  // ring buffer, delay_ticks + 1 entries
   size_t ring_ = 0;
   bool ring_filled_ = false;

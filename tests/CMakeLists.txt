@@ -14,6 +14,7 @@ add_executable(elevsim_controller_tests
   skyhook_test.cc
   control_test.cc
   sensor_set_test.cc
+  sensor_observer_test.cc
   ga_smc_test.cc
   ga_skyhook_test.cc
   design_basis_test.cc

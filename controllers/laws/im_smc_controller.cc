@@ -6,6 +6,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "controllers/estimators/load_correction.h"
+#include "controllers/estimators/sensor_observer.h"
 #include "controllers/identification/model_resampling.h"
 #include "controllers/laws/im_smc_parameters.h"
 #include "controllers/laws/riccati.h"
@@ -30,6 +31,9 @@ ImSmcController::ImSmcController(const DiscreteStateSpace& identified, const std
   G << 1, 1, 1, 1, p.h[0], p.h[1], p.h[2], p.h[3];
   T_ = G.transpose() * (G * G.transpose()).inverse();
 
+  tilt_reads_acceleration_ = noise.response.tilt_reads_lateral_acceleration;
+  if (tilt_reads_acceleration_ && name_index(output_names, "a_com") < 0)
+    throw std::invalid_argument("im-smc: an inclinometer reads x_c'', and the identified model has no output a_com");
   measured_ = im_smc_measured_sensors(output_names, opt, noise, p.floor_height, dt);
   law_ = design(cm, output_names, lag_s, noise);
   if (opt.adapt) {
@@ -41,12 +45,14 @@ ImSmcController::ImSmcController(const DiscreteStateSpace& identified, const std
       for (double inertia : adaptation_grid())
         grid_.push_back(design(correct_for_load(cm, output_names, p.h, {mass, inertia}), output_names, lag_s, noise));
   }
-  const int nz = static_cast<int>(law_.A.rows());
-  z_.setZero(nz);
-  zpost_.setZero(nz);
+  const int na = static_cast<int>(law_.Ao.rows());
+  filtered_ = (na - static_cast<int>(law_.A.rows())) / 2;
+  z_.setZero(na);
+  zpost_.setZero(na);
   ym_.setZero(law_.Cm.rows());
   e_.setZero(law_.Cm.rows());
   u_.setZero(4);
+  u_prev_.setZero(4);
 }
 
 std::vector<ImSmcController::MeasuredSensor> im_smc_measured_sensors(const std::vector<std::string>& output_names,
@@ -56,16 +62,20 @@ std::vector<ImSmcController::MeasuredSensor> im_smc_measured_sensors(const std::
   const int it = name_index(output_names, "theta"), ia = name_index(output_names, "a_com"),
             itt = name_index(output_names, "theta_ddot");
   const double k = std::sqrt(0.5 / dt);  // density -> std of one sample
+  const SensorResponse& f = noise.response;
   std::vector<ImSmcController::MeasuredSensor> m;
-  m.push_back({Sensor::Tilt, -1, it, noise.tilt * k});
-  // x_c'' = a_com + g theta (the accelerometer tilts with the car)
-  if (ia >= 0) m.push_back({Sensor::AccelCom, -1, ia, noise.accel * k * 1.05});
+  // the tilt sensor (an inclinometer reads theta - x_c''/g)
+  m.push_back({Sensor::Tilt, -1, it, noise.tilt * k, f.tilt_hz});
+  // the body-fixed accelerometer at the centre of mass: x_c'' - g theta
+  if (ia >= 0) m.push_back({Sensor::AccelCom, -1, ia, noise.accel * k, f.accel_hz});
   // theta'' = (a_floor - a_com) / h_floor, the difference of two accelerometers
-  if (itt >= 0) m.push_back({Sensor::TiltAccel, -1, itt, noise.accel * k * std::sqrt(2.0) / std::abs(floor_height)});
-  if (opt.rate_gyro) m.push_back({Sensor::TiltRate, -1, -1, noise.rate * k});
+  // (their gravity readings cancel; both through the same low-pass)
+  if (itt >= 0)
+    m.push_back({Sensor::TiltAccel, -1, itt, noise.accel * k * std::sqrt(2.0) / std::abs(floor_height), f.accel_hz});
+  if (opt.rate_gyro) m.push_back({Sensor::TiltRate, -1, -1, noise.rate * k, f.rate_hz});
   for (int i = 0; i < 4; ++i) {
     const int ig = name_index(output_names, "gap" + std::to_string(i + 1));
-    if (ig >= 0) m.push_back({Sensor::Gap, i, ig, noise.gap * k});
+    if (ig >= 0) m.push_back({Sensor::Gap, i, ig, noise.gap * k, f.gap_hz});
   }
   return m;
 }
@@ -139,45 +149,68 @@ ImSmcLaw ImSmcController::design(const ContinuousModel& cm, const std::vector<st
   law.Kz = Wls * Psi;   // v from z (the equivalent control)
   law.Kr = Wls * Phir;  // v from the mapped rail r (im-smc-map)
 
-  // observer from the sensors the car carries (measured_, one row each)
+  // observer from the sensors the car carries (measured_, one row each), as the
+  // host delivers them: the identified a_com is the kinematic x_c'', so the
+  // body-fixed accelerometer is the row a_com - g theta, and an inclinometer
+  // theta - a_com / g (controllers/sensor_chain.h)
   const int nm = static_cast<int>(measured_.size());
-  law.Cm.resize(nm, nz);
-  law.Dm.resize(nm, 4);
+  const int ia = name_index(output_names, "a_com");
+  Eigen::MatrixXd Cm(nm, nz), Dm(nm, 4);
   Eigen::VectorXd v(nm);
+  std::vector<double> corner(nm);
   for (int r = 0; r < nm; ++r) {
-    const int row = measured_[r].model_output;
+    const MeasuredSensor& ms = measured_[r];
+    const int row = ms.model_output;
     if (row >= 0) {
-      law.Cm.row(r) = C.row(row);
-      law.Dm.row(r) = Du.row(row);  // zero when the lag is modelled (y sees f, a state)
+      Cm.row(r) = C.row(row);
+      Dm.row(r) = Du.row(row);  // zero when the lag is modelled (y sees f, a state)
     } else {
       // the rate gyro: theta' = d/dt (C_theta x) = C_theta (Ac x + Bu f), point samples; the
       // rail's direct part C_theta Br r is left to the filter's noise
-      law.Cm.row(r).setZero();
-      law.Cm.row(r).head(n) = cm.C.row(it) * cm.Ac;
+      Cm.row(r).setZero();
+      Cm.row(r).head(n) = cm.C.row(it) * cm.Ac;
       const Eigen::RowVectorXd through = cm.C.row(it) * cm.Bc.leftCols(4);
       if (nz > n) {  // the lag modelled: the applied force f is a state
-        law.Cm.row(r).segment(n, 4) = through;
-        law.Dm.row(r).setZero();
+        Cm.row(r).segment(n, 4) = through;
+        Dm.row(r).setZero();
       } else {
-        law.Dm.row(r) = through;
+        Dm.row(r) = through;
       }
     }
-    v(r) = measured_[r].noise_sd;
+    if (ms.sensor == Sensor::AccelCom) {
+      Cm.row(r) -= kGravity * C.row(it);
+      Dm.row(r) -= kGravity * Du.row(it);
+    } else if (ms.sensor == Sensor::Tilt && tilt_reads_acceleration_) {
+      Cm.row(r) -= C.row(ia) / kGravity;
+      Dm.row(r) -= Du.row(ia) / kGravity;
+    }
+    v(r) = ms.noise_sd;
+    corner[r] = ms.corner_hz;
   }
+  const SensorObserverModel om = with_sensor_lowpasses(A, Bu, Br, Cm, Dm, corner, dt);
+  law.Ao = om.A;
+  law.Buo = om.Bu;
+  law.Euo = om.Eu;
+  law.Bro = om.Br;
+  law.Cm = om.C;
+  law.Dm = om.D;
+  const int na = om.states();
   // process noise: the rail at the rollers (identified B_r), white at the control rate
   const double sx = noise.rail_rms_m;
-  Eigen::MatrixXd W = sx * sx * Br * Br.transpose();
-  // scale the filter's states by their open-loop spread under that noise, outputs by their noise
-  Eigen::VectorXd tz = W.diagonal().cwiseSqrt();
-  const double floor_t = 1e-6 * tz.maxCoeff();
-  for (int i = 0; i < nz; ++i) tz(i) = std::max(tz(i), floor_t);
-  if (nz > n) tz.tail(nz - n).setConstant(1.0);
+  Eigen::MatrixXd W = sx * sx * om.Br * om.Br.transpose();
+  // scale the filter's states by their open-loop spread under that noise (the
+  // lag states by 1 N, the sensors' states by their rows' size), outputs by their noise
+  Eigen::VectorXd tz0 = W.diagonal().head(nz).cwiseSqrt();
+  const double floor_t = 1e-6 * tz0.maxCoeff();
+  for (int i = 0; i < nz; ++i) tz0(i) = std::max(tz0(i), floor_t);
+  if (nz > n) tz0.tail(nz - n).setConstant(1.0);
+  const Eigen::VectorXd tz = observer_state_scale(om, tz0);
   const Eigen::MatrixXd Tz = tz.asDiagonal(), Tzi = tz.cwiseInverse().asDiagonal();
-  Eigen::MatrixXd Ws = Tzi * W * Tzi + 1e-6 * Eigen::MatrixXd::Identity(nz, nz);
+  Eigen::MatrixXd Ws = Tzi * W * Tzi + 1e-6 * Eigen::MatrixXd::Identity(na, na);
   Ws = 0.5 * (Ws + Ws.transpose()).eval();
   const Eigen::MatrixXd Syi = v.cwiseInverse().asDiagonal();
   const KalmanFilterGains kf =
-      steady_state_kalman(Tzi * A * Tz, Syi * law.Cm * Tz, Ws, Eigen::MatrixXd::Identity(nm, nm));
+      steady_state_kalman(Tzi * om.A * Tz, Syi * law.Cm * Tz, Ws, Eigen::MatrixXd::Identity(nm, nm));
   law.L = Tz * kf.L * Syi;
   return law;
 }
@@ -211,6 +244,10 @@ void ImSmcController::interpolate(const LoadOverModel& load) {
   blend(&ImSmcLaw::A);
   blend(&ImSmcLaw::Bu);
   blend(&ImSmcLaw::Br);
+  blend(&ImSmcLaw::Ao);
+  blend(&ImSmcLaw::Buo);
+  blend(&ImSmcLaw::Euo);
+  blend(&ImSmcLaw::Bro);
   blend(&ImSmcLaw::Cm);
   blend(&ImSmcLaw::Dm);
   blend(&ImSmcLaw::Sigma);
@@ -235,6 +272,7 @@ void ImSmcController::reset() {
   z_.setZero();
   zpost_.setZero();
   u_.setZero();
+  u_prev_.setZero();
   tick_ = 0;
   r_.setZero();
   if (estimator_) {
@@ -245,7 +283,7 @@ void ImSmcController::reset() {
 
 // Eq. 19 along the horizon: s(k+j) = (1 - q j dt) s - eta j dt s / (|s| + delta),
 // in least squares: v = Gi s - eta Ge s / (|s| + delta) - Kz z (allocates nothing)
-Eigen::Vector2d ImSmcController::virtual_input(const Eigen::Vector2d& s, const Eigen::VectorXd& z) const {
+Eigen::Vector2d ImSmcController::virtual_input(const Eigen::Vector2d& s, Eigen::Ref<const Eigen::VectorXd> z) const {
   Eigen::Vector2d v;
   v.noalias() = law_.Gi * s;
   v.noalias() -= (opt_.eta / (s.norm() + opt_.delta)) * (law_.Ge * s);
@@ -260,33 +298,38 @@ Eigen::Vector4d ImSmcController::law(const Eigen::VectorXd& z) const {
 
 void ImSmcController::compute(const Measurement& y, Forces& u) {
   if (estimator_) estimator_->update(y);
-  // measured outputs of the model: theta; x_c'' = a_com + g theta (the accelerometer
-  // tilts with the car); theta'' from the two accelerometers
+  // the sensors as they read (the observer's rows model each one as the host delivers it)
   for (int r = 0; r < static_cast<int>(measured_.size()); ++r) {
     switch (measured_[r].sensor) {
       case Sensor::Tilt: ym_(r) = y.theta; break;
-      case Sensor::AccelCom: ym_(r) = y.a_com + kGravity * y.theta; break;
+      case Sensor::AccelCom: ym_(r) = y.a_com; break;
       case Sensor::TiltAccel: ym_(r) = (y.a_floor - y.a_com) / floor_height_; break;
       case Sensor::TiltRate: ym_(r) = y.theta_dot; break;
       case Sensor::Gap: ym_(r) = y.gap[measured_[r].shoe]; break;
     }
   }
+  // zeta_{k|k} = zeta_{k|k-1} + L (y_k - C_m zeta_{k|k-1} - D_m u_{k-1})
   e_.noalias() = ym_ - law_.Cm * z_;
   e_.noalias() -= law_.Dm * u_;
   zpost_ = z_;
   zpost_.noalias() += law_.L * e_;
-  s_.noalias() = law_.Sigma * zpost_;
-  v_ = virtual_input(s_, zpost_);
+  const int nz = static_cast<int>(law_.A.rows());
+  const auto zk = zpost_.head(nz);  // the design model's state; the sensors' states follow
+  s_.noalias() = law_.Sigma * zk;
+  v_ = virtual_input(s_, zk);
   if (opt_.rail_map) {  // the mapped rail, held over the horizon: a part of its predicted effect on s is cancelled
     for (int i = 0; i < 4; ++i) r_(i) = y.rail_map[i];
     v_.noalias() -= opt_.map_feedforward * (law_.Kr * r_);
   }
+  if (filtered_ > 0) u_prev_ = u_;
   u_.noalias() = T_ * v_;
   limit_forces(u_, u_max_);
   for (int i = 0; i < kShoes; ++i) u[i] = u_(i);
-  z_.noalias() = law_.A * zpost_;
-  z_.noalias() += law_.Bu * u_;
-  if (opt_.rail_map) z_.noalias() += law_.Br * r_;  // the rail as a known input (ZOH of the map's sample)
+  // zeta_{k+1|k} = Ao zeta_{k|k} + Buo u_k + Euo u_{k-1} (+ Bro r_k)
+  z_.noalias() = law_.Ao * zpost_;
+  z_.noalias() += law_.Buo * u_;
+  if (filtered_ > 0) z_.noalias() += law_.Euo * u_prev_;
+  if (opt_.rail_map) z_.noalias() += law_.Bro * r_;  // the rail as a known input (ZOH of the map's sample)
   if (estimator_) {
     // adaptation: estimate the load from this tick, and now and then move the law
     // (and the observer's model, for the next tick) to the estimated load

@@ -9,7 +9,12 @@
 // State: a steady-state Kalman filter on that model from the sensors the car
 // carries (tilt sensor, accelerometers at the centre of mass and the floor, the
 // gap sensors when the model has them as outputs; the
-// identified x_c is never measured), the rail taken as process noise.
+// identified x_c is never measured), the rail taken as process noise. Each
+// sensor is modelled as the host delivers it: the body-fixed accelerometer reads
+// x_c'' - g theta, an inclinometer theta - x_c''/g (NoiseModel::response), each
+// through its low-pass (controllers/estimators/sensor_observer.h), each with
+// its own density. No two sensors are combined before the filter: a sum such as
+// a_com + g theta_measured, which an inclinometer's coupling cancels, is not formed.
 // Sliding function (Eqs. 17-18): s = [x_c' + lambda_x x_c; rho (theta' + lambda_t theta)],
 // velocities from the identified model's continuous form (d/dt C x = C Ac x),
 // rho a length that puts both rows in m/s.
@@ -75,11 +80,14 @@ struct ImSmcOptions {
 // the matrices of one design of the law (a model, its observer and its gains)
 struct ImSmcLaw {
   Eigen::MatrixXd A, Bu, Br;  // the design model z(k+1) = A z + B_u u + B_r r (lag appended)
-  Eigen::MatrixXd Cm, Dm;     // its measured outputs y_m = C_m z + D_m u, one row per MeasuredSensor
-  Eigen::MatrixXd Sigma;      // the sliding function s = Sigma z (Eqs. 17-18), 2 x nz
-  Eigen::MatrixXd L;          // the steady-state Kalman gain (nz x rows of C_m)
-  Eigen::MatrixXd Kz, Kr;     // v from z (the equivalent control, Eq. 19) and from the mapped rail r (2 x nz, 2 x 4)
-  Eigen::Matrix2d Gi, Ge;     // v from s (the linear reaching part) and from eta s / (|s| + delta)
+  // the observer's model: z with the sensors' low-pass states appended,
+  // zeta(k+1) = Ao zeta + Buo u_k + Euo u_{k-1} + Bro r (SensorObserverModel)
+  Eigen::MatrixXd Ao, Buo, Euo, Bro;
+  Eigen::MatrixXd Cm, Dm;  // the measured outputs y_m = C_m zeta + D_m u_{k-1}, one row per MeasuredSensor
+  Eigen::MatrixXd Sigma;   // the sliding function s = Sigma z (Eqs. 17-18), 2 x nz
+  Eigen::MatrixXd L;       // the steady-state Kalman gain (rows of zeta x rows of C_m)
+  Eigen::MatrixXd Kz, Kr;  // v from z (the equivalent control, Eq. 19) and from the mapped rail r (2 x nz, 2 x 4)
+  Eigen::Matrix2d Gi, Ge;  // v from s (the linear reaching part) and from eta s / (|s| + delta)
 };
 
 class ImSmcController final : public Controller {
@@ -124,11 +132,12 @@ class ImSmcController final : public Controller {
     int shoe = -1;          // Sensor::Gap: the gap sensor of shoe 0..3
     int model_output = -1;  // the identified model's output; -1: the rate gyro, a derivative of theta
     double noise_sd = 0;    // one sample's noise (m, rad, m/s^2, rad/s^2, rad/s)
+    double corner_hz = 0;   // the sensor's low-pass (0: none)
   };
 
  private:
   // v = [F; M] of Eq. (19) from the sliding function's value s and the state z
-  Eigen::Vector2d virtual_input(const Eigen::Vector2d& s, const Eigen::VectorXd& z) const;
+  Eigen::Vector2d virtual_input(const Eigen::Vector2d& s, Eigen::Ref<const Eigen::VectorXd> z) const;
   ImSmcLaw design(const ContinuousModel& cm, const std::vector<std::string>& output_names, double lag_s,
                   const NoiseModel& noise) const;
   void interpolate(const LoadOverModel& load);  // bilinear in log ratio
@@ -144,8 +153,10 @@ class ImSmcController final : public Controller {
   std::vector<ImSmcLaw> grid_;  // adaptation: row-major over (mass ratio, inertia ratio)
   LoadOverModel design_load_;
   long tick_ = 0;
+  bool tilt_reads_acceleration_ = false;  // the tilt sensor is an inclinometer (NoiseModel::response)
+  int filtered_ = 0;                      // the observer's rows with a low-pass
   // preallocated
-  Eigen::VectorXd z_, zpost_, ym_, e_, u_;
+  Eigen::VectorXd z_, zpost_, ym_, e_, u_, u_prev_;
   Eigen::Vector2d v_, s_;
   Eigen::Vector4d r_ = Eigen::Vector4d::Zero();  // im-smc-map: the rail at the rollers from the map (m)
 };
@@ -153,7 +164,8 @@ class ImSmcController final : public Controller {
 // the sensors the observer reads, in the order of C_m's rows: the tilt, the
 // accelerometers (when the model has a_com, theta_ddot as outputs), the rate gyro
 // (opt.rate_gyro), the gaps (when the model has them); noise as one sample's
-// standard deviation at the control period dt
+// standard deviation at the control period dt, each sensor's own density, and
+// each one's low-pass corner (noise.response)
 std::vector<ImSmcController::MeasuredSensor> im_smc_measured_sensors(const std::vector<std::string>& output_names,
                                                                      const ImSmcOptions& opt, const NoiseModel& noise,
                                                                      double floor_height, double dt);

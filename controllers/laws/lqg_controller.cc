@@ -41,11 +41,23 @@ Eigen::MatrixXd design_lqr(const DesignModel& dm, const LqrWeights& w) {
   return kForceScale * solve_dare(As, Bs, Q, R, S).K * Ti;  // u = -K z
 }
 
-Eigen::MatrixXd design_kalman(const DesignModel& dm, const NoiseModel& noise) {
-  const int nz = dm.states();
-  const Eigen::VectorXd t = state_scale(dm);
+SensorObserverModel delivered_sensor_model(const DesignModel& dm, const SensorResponse& r) {
+  Eigen::MatrixXd C = dm.C, D = dm.Du;
+  if (r.tilt_reads_lateral_acceleration) {  // rows: a_com, a_floor, theta, theta', gaps
+    C.row(2) = -dm.C.row(0) / kGravity;
+    D.row(2) = -dm.Du.row(0) / kGravity;
+  }
+  const std::vector<double> corner = {r.accel_hz, r.accel_hz, r.tilt_hz, r.rate_hz,
+                                      r.gap_hz,   r.gap_hz,   r.gap_hz,  r.gap_hz};
+  return with_sensor_lowpasses(dm.A, dm.Bu, dm.Br, C, D, corner, dm.dt);
+}
+
+SensorObserver design_kalman(const DesignModel& dm, const NoiseModel& noise) {
+  SensorObserverModel m = delivered_sensor_model(dm, noise.response);
+  const int na = m.states();
+  const Eigen::VectorXd t = observer_state_scale(m, state_scale(dm));
   const Eigen::MatrixXd T = t.asDiagonal(), Ti = t.cwiseInverse().asDiagonal();
-  const Eigen::MatrixXd As = Ti * dm.A * T;
+  const Eigen::MatrixXd As = Ti * m.A * T;
 
   // process noise: the rail at the rollers, white at the control rate
   Eigen::VectorXd sr(8);
@@ -53,22 +65,24 @@ Eigen::MatrixXd design_kalman(const DesignModel& dm, const NoiseModel& noise) {
     sr(i) = noise.rail_rms_m * noise.rail_rms_m;
     sr(4 + i) = noise.rail_rate_rms_mps * noise.rail_rate_rms_mps;
   }
-  Eigen::MatrixXd W = Ti * dm.Br * sr.asDiagonal() * dm.Br.transpose() * Ti;
-  W += 1e-8 * Eigen::MatrixXd::Identity(nz, nz);  // keeps every state's filter error bounded
+  Eigen::MatrixXd W = Ti * m.Br * sr.asDiagonal() * m.Br.transpose() * Ti;
+  W += 1e-8 * Eigen::MatrixXd::Identity(na, na);  // keeps every state's filter error bounded
   W = 0.5 * (W + W.transpose()).eval();
-  // sensor noise: one sample's variance = density^2 fc / 2; outputs scaled by their noise
+  // sensor noise, added after each sensor's low-pass: one sample's variance =
+  // density^2 fc / 2; outputs scaled by their noise
   const double half_fc = 0.5 / dm.dt;
   Eigen::VectorXd v(kSensors);
   v << noise.accel, noise.accel, noise.tilt, noise.rate, noise.gap, noise.gap, noise.gap, noise.gap;
   v *= std::sqrt(half_fc);
   const Eigen::MatrixXd Syi = v.cwiseInverse().asDiagonal();
-  const Eigen::MatrixXd Cs = Syi * dm.C * T;
+  const Eigen::MatrixXd Cs = Syi * m.C * T;
   const Eigen::MatrixXd V = Eigen::MatrixXd::Identity(kSensors, kSensors);
-  return T * steady_state_kalman(As, Cs, W, V).L * Syi;
+  Eigen::MatrixXd L = T * steady_state_kalman(As, Cs, W, V).L * Syi;
+  return SensorObserver(std::move(m), std::move(L));
 }
 
 LqgGains design_lqg(const DesignModel& dm, const LqrWeights& w, const NoiseModel& noise) {
-  return {design_lqr(dm, w), design_kalman(dm, noise)};
+  return {design_lqr(dm, w), design_kalman(dm, noise).gain()};
 }
 
 double limit_forces(Eigen::Ref<Eigen::VectorXd> u, const std::array<double, kShoes>& u_max) {
@@ -80,13 +94,13 @@ double limit_forces(Eigen::Ref<Eigen::VectorXd> u, const std::array<double, kSho
 
 LqgController::LqgController(const DesignModel& dm, const CarParameters& p, const LqrWeights& w,
                              const NoiseModel& noise, bool oracle, std::string name)
-    : dm_(dm), g_(design_lqg(dm, w, noise)), oracle_(oracle), name_(std::move(name)), u_max_(p.u_max) {
+    : dm_(dm), oracle_(oracle), name_(std::move(name)), u_max_(p.u_max) {
+  observer_ = design_kalman(dm, noise);
+  g_ = {design_lqr(dm, w), observer_.gain()};
   lag_a_ = dm.lag_s > 0 ? std::exp(-dm.dt / dm.lag_s) : 0.0;
   const int nz = dm.states();
-  z_.setZero(nz);
   zpost_.setZero(nz);
   y_.setZero(kSensors);
-  e_.setZero(kSensors);
   u_.setZero(kShoes);
   f_.setZero(kShoes);
 }
@@ -97,7 +111,7 @@ std::string LqgController::sensors_used() const {
 }
 
 void LqgController::reset() {
-  z_.setZero();
+  observer_.reset();
   zpost_.setZero();
   u_.setZero();
   f_.setZero();
@@ -108,20 +122,16 @@ void LqgController::compute(const Measurement& y, Forces& u) {
   if (oracle_) {
     for (int i = 0; i < np; ++i) zpost_(i) = y.truth_state[i];
     if (nz > np) zpost_.tail(nz - np) = f_;  // the lag states: its own commands through the known lag
+    u_.noalias() = -g_.K * zpost_;
   } else {
     y_ << y.a_com, y.a_floor, y.theta, y.theta_dot, y.gap[0], y.gap[1], y.gap[2], y.gap[3];
-    // measurement update x_{k|k} = x_{k|k-1} + L (y_k - C x_{k|k-1} - Du u_{k-1})
-    e_.noalias() = y_ - dm_.C * z_;
-    e_.noalias() -= dm_.Du * u_;
-    zpost_ = z_;
-    zpost_.noalias() += g_.L * e_;
+    // measurement update z_{k|k} = z_{k|k-1} + L (y_k - C z_{k|k-1} - Du u_{k-1})
+    u_.noalias() = -g_.K * observer_.correct(y_).head(nz);
   }
-  u_.noalias() = -g_.K * zpost_;
   limit_forces(u_, u_max_);
   for (int i = 0; i < kShoes; ++i) u[i] = u_(i);
-  // time update x_{k+1|k} = A x_{k|k} + Bu u_k, and the lag model of the commands
-  z_.noalias() = dm_.A * zpost_;
-  z_.noalias() += dm_.Bu * u_;
+  // time update z_{k+1|k} = A z_{k|k} + Bu u_k, and the lag model of the commands
+  if (!oracle_) observer_.predict(u_);
   f_ = lag_a_ * f_ + (1 - lag_a_) * u_;
 }
 

@@ -4,8 +4,10 @@
 // with the actuator lag in the design model, and the two ways of getting its
 // state:
 //   - LQG (name "lqg"): a steady-state Kalman filter from the car's sensors
-//     (accelerometers, tilt, rate gyro, gap sensors), the rail treated as
-//     process noise, since a real car does not measure it;
+//     (accelerometers, tilt, rate gyro, gap sensors) as the host delivers them
+//     (the inclinometer's coupling, each sensor's low-pass:
+//     controllers/estimators/sensor_observer.h), the rail treated as process
+//     noise, since a real car does not measure it;
 //   - oracle ("lqr-oracle"): the engine's true state, a labelled reference that
 //     shows what the actuators allow at best. Its lag states are its own
 //     commands passed through the known lag.
@@ -17,6 +19,7 @@
 #include <string>
 
 #include "controllers/controller.h"
+#include "controllers/estimators/sensor_observer.h"
 #include "controllers/instrumentation.h"
 #include "controllers/model/control_design_model.h"
 
@@ -31,20 +34,30 @@ struct LqrWeights {
   double r = 0.01;                                                      // on (u / 100 N)^2
 };
 
-// what the Kalman filter assumes of the noise: the sensors' densities (by default
-// the ones the host adds) and the rail it cannot measure
+// what the Kalman filters assume of the sensors: their densities (by default
+// the ones the host adds), how they follow their signals (the sensor set's
+// bandwidths and inclinometer coupling, as the host applies them), and the rail
+// they cannot measure
 struct NoiseModel : SensorDensities {
   double rail_rms_m = 1.9e-4;         // rail displacement at a roller (m)
   double rail_rate_rms_mps = 2.1e-2;  // its rate (m/s)
+  SensorResponse response;            // {}: the `ideal` set's, no low-pass, no coupling
 };
 
-// The gains, for tests and for the GA: K (4 x nz), and the Kalman gain L.
+// The gains, for tests and for the GA: K (4 x nz), and the Kalman gain L (of
+// the filter's state, z with the sensors' low-pass states appended).
 struct LqgGains {
   Eigen::MatrixXd K, L;
 };
 LqgGains design_lqg(const DesignModel& dm, const LqrWeights& w, const NoiseModel& noise);
-Eigen::MatrixXd design_lqr(const DesignModel& dm, const LqrWeights& w);         // K
-Eigen::MatrixXd design_kalman(const DesignModel& dm, const NoiseModel& noise);  // L
+Eigen::MatrixXd design_lqr(const DesignModel& dm, const LqrWeights& w);  // K
+// the design model's measured rows (sensor_names()) as the host delivers them:
+// with the coupling, the inclinometer row is -a_com / g (it reads theta - x_c''/g,
+// and the body-fixed a_com row is x_c'' - g theta); each row through its
+// sensor's low-pass (corners from noise.response)
+SensorObserverModel delivered_sensor_model(const DesignModel& dm, const SensorResponse& r);
+// the steady-state Kalman filter on it: the rail as process noise, each sensor's own density
+SensorObserver design_kalman(const DesignModel& dm, const NoiseModel& noise);
 
 // The force limit applied to a command vector: all four scaled by the same
 // factor, so that the direction (the force and moment it asks for) is kept.
@@ -65,12 +78,13 @@ class LqgController final : public Controller {
  private:
   DesignModel dm_;
   LqgGains g_;
+  SensorObserver observer_;
   bool oracle_;
   std::string name_;
   std::array<double, kShoes> u_max_{};
   double lag_a_ = 0;
   // preallocated (compute() does not allocate)
-  Eigen::VectorXd z_, zpost_, y_, e_, u_, f_;
+  Eigen::VectorXd zpost_, y_, u_, f_;  // zpost_: the oracle's state
 };
 
 }  // namespace elevsim

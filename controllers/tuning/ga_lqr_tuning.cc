@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "common/input_error.h"
 #include "controllers/controller_registry.h"
@@ -18,48 +19,59 @@ namespace {
 // penalty sees how far beyond the limit the weights ask for
 class TrainingLqg final : public Controller {
  public:
-  TrainingLqg(const DesignModel& dm, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+  TrainingLqg(const DesignModel& dm, const Eigen::MatrixXd& K, const SensorObserver& observer,
               const std::array<double, kShoes>& u_max)
-      : dm_(dm), K_(K), L_(L), u_max_(u_max) {
+      : nz_(dm.states()), K_(K), observer_(observer), u_max_(u_max) {
+    y_.resize(kSensors);
     reset();
   }
   std::string name() const override { return "lqg (training)"; }
   std::string sensors_used() const override { return "accelerometers, tilt, rate gyro, gaps"; }
   void reset() override {
-    zh_ = Eigen::VectorXd::Zero(dm_.states());
-    zp_.resize(dm_.states());
-    y_.resize(kSensors);
+    observer_.reset();
     u_ = Eigen::VectorXd::Zero(kShoes);
   }
   void compute(const Measurement& m, Forces& f) override {
     y_ << m.a_com, m.a_floor, m.theta, m.theta_dot, m.gap[0], m.gap[1], m.gap[2], m.gap[3];
-    zp_ = zh_ + L_ * (y_ - dm_.C * zh_ - dm_.Du * u_);
-    u_ = -K_ * zp_;
+    u_ = -K_ * observer_.correct(y_).head(nz_);
     for (int i = 0; i < kShoes; ++i) f[i] = u_(i);
     limit_forces(u_, u_max_);
-    zh_ = dm_.A * zp_ + dm_.Bu * u_;
+    observer_.predict(u_);
   }
 
  private:
-  const DesignModel& dm_;
-  Eigen::MatrixXd K_, L_;
+  int nz_;
+  Eigen::MatrixXd K_;
+  SensorObserver observer_;
   std::array<double, kShoes> u_max_;
-  Eigen::VectorXd zh_, zp_, y_, u_;
+  Eigen::VectorXd y_, u_;
 };
+
+// the cost of LQR weights with a Kalman filter designed once (it does not depend on them)
+double lqg_training_cost_with(const DesignModel& dm, const std::array<double, kShoes>& u_max, const LqrWeights& w,
+                              const SensorObserver& observer, const NoiseModel& noise, const Eigen::MatrixXd& R,
+                              uint64_t noise_seed, double warmup_s) {
+  Eigen::MatrixXd K;
+  try {
+    K = design_lqr(dm, w);
+  } catch (const std::exception&) {
+    return std::numeric_limits<double>::infinity();
+  }
+  TrainingLqg c(dm, K, observer, u_max);
+  return controller_training_cost(dm, u_max, c, noise, R, noise_seed, warmup_s);
+}
 
 }  // namespace
 
 double lqg_training_cost(const DesignModel& dm, const std::array<double, kShoes>& u_max, const LqrWeights& w,
                          const NoiseModel& noise, const Eigen::MatrixXd& R, uint64_t noise_seed, double warmup_s) {
-  Eigen::MatrixXd K, L;
+  SensorObserver observer;
   try {
-    K = design_lqr(dm, w);
-    L = design_kalman(dm, noise);
+    observer = design_kalman(dm, noise);
   } catch (const std::exception&) {
     return std::numeric_limits<double>::infinity();
   }
-  TrainingLqg c(dm, K, L, u_max);
-  return controller_training_cost(dm, u_max, c, noise, R, noise_seed, warmup_s);
+  return lqg_training_cost_with(dm, u_max, w, observer, noise, R, noise_seed, warmup_s);
 }
 
 namespace {
@@ -83,8 +95,14 @@ GaResult tune_lqr_weights(const DesignModel& dm, const std::array<double, kShoes
   std::vector<double> x0(kPerformance + 1);
   for (int i = 0; i < kPerformance; ++i) x0[i] = std::log10(std::max(hand.q[i], std::pow(10.0, opt.log10_q_min)));
   x0[kPerformance] = std::log10(hand.r);
+  std::optional<SensorObserver> observer;
+  try {
+    observer = design_kalman(dm, noise);
+  } catch (const std::exception&) {  // every candidate's cost is then infinite
+  }
   const auto cost = [&](const std::vector<double>& x) {
-    return lqg_training_cost(dm, u_max, weights_from(x), noise, R, opt.seed + 101, opt.warmup_s);
+    if (!observer) return std::numeric_limits<double>::infinity();
+    return lqg_training_cost_with(dm, u_max, weights_from(x), *observer, noise, R, opt.seed + 101, opt.warmup_s);
   };
   return tuned_from<LqrWeights>(ga_search(cost, lo, hi, x0, opt, "elevsim LQR weights"), weights_from);
 }

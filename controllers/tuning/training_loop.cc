@@ -5,6 +5,8 @@
 #include <limits>
 #include <random>
 
+#include "controllers/sensor_chain.h"
+
 namespace elevsim {
 
 double controller_training_cost(const DesignModel& dm, const std::array<double, kShoes>& u_max, Controller& c,
@@ -26,18 +28,27 @@ double controller_training_cost(const DesignModel& dm, const std::array<double, 
   const long first = std::lround(warmup_s / dm.dt);
   double sum_a2 = 0, excess = 0;
   long count = 0;
+  // the sensors as the host delivers them: the coupling and the low-passes, then the noise
+  SensorChain chain(noise.response, dm.dt, kGravity);
   for (long s = 0; s < R.rows(); ++s) {
     y = dm.C * z + dm.Du * u;
-    for (int i = 0; i < kSensors; ++i) y(i) += sd(i) * normal(rng);
     m.t = s * dm.dt;
-    m.a_com = m.a_com_2 = y(0);
-    m.a_floor = m.a_floor_2 = y(1);
+    m.a_com = y(0);
+    m.a_floor = y(1);
     m.theta = y(2);
     m.theta_dot = y(3);
     for (int i = 0; i < kShoes; ++i) {
       m.gap[i] = y(4 + i);
       m.force[i] = lag ? z(dm.plant_states + i) : u(i);
     }
+    chain.apply(m);
+    m.a_com += sd(0) * normal(rng);
+    m.a_floor += sd(1) * normal(rng);
+    m.theta += sd(2) * normal(rng);
+    m.theta_dot += sd(3) * normal(rng);
+    for (int i = 0; i < kShoes; ++i) m.gap[i] += sd(4 + i) * normal(rng);
+    m.a_com_2 = m.a_com;
+    m.a_floor_2 = m.a_floor;
     if (dm.analytic_states)  // the true state in the analytic coordinates (an identified model has its own)
       for (int i = 0; i < 12; ++i) m.truth_state[i] = z(i);
     for (int i = 0; i < 8; ++i) m.truth_rail[i] = m.rail_map[i] = R(s, i);

@@ -4,8 +4,9 @@
 // GA-SMC). The plant is DesignModel z(k+1) = A z + Bu u + Br r
 // at the control period: the design basis's car (controllers/model/design_basis.h,
 // the identified model or the analytic one) with the actuator lag; its sensors
-// y = C z + Du u are read with white noise of the NoiseModel's densities
-// (RMS = density * sqrt(1 / (2 dt)) per sample), the force sensors read the
+// y = C z + Du u are read as the host delivers them (controllers/sensor_chain.h:
+// the NoiseModel's inclinometer coupling and low-passes), with white noise of
+// its densities (RMS = density * sqrt(1 / (2 dt)) per sample), the force sensors read the
 // applied forces (the lag states), and the commands are held in the force limit.
 // Cost, as GA-LQR's:  J = rms(x_c'') * (1 + 10 * sum_k sum_i ((|u_i| - u_max,i)_+ / u_max,i)^2 / N)
 // over the record after warmup_s.

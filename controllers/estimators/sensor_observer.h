@@ -1,0 +1,63 @@
+#pragma once
+// A steady-state Kalman filter's model of the car with its sensors as the host
+// delivers them (controllers/sensor_chain.h): each measured row through its
+// sensor's first-order low-pass. LQG's and GA-LQR's filter (SensorObserver)
+// and IM-SMC's and GA-SMC's are built on it.
+//
+// The model: z(k+1) = A z_k + Bu u_k + Br r_k, and what the sensors see at tick
+// k, x_k = C z_k + D u_{k-1} (the command of the tick before acts at the tick).
+// A row with a low-pass of corner f_c > 0 delivers (FirstOrderLowPass)
+//   y_k = a y_{k-1} + (c - a) x_{k-1} + (1 - c) x_k,
+// so the filter's state appends, for each filtered row j, its sensor's output
+// and input of the tick before, p_j = y_{k-1} and q_j = x_{k-1}:
+//   zeta_k = [z_k; p; q],
+//   zeta(k+1) = Ao zeta_k + Bo u_k + Eo u_{k-1} + Bro r_k,  y_k = Co zeta_k + Do u_{k-1}.
+// Rows without a low-pass are the model's. No low-pass at all: zeta = z, the
+// matrices are the model's and Eo = 0.
+
+#include <Eigen/Dense>
+#include <vector>
+
+namespace elevsim {
+
+struct SensorObserverModel {
+  Eigen::MatrixXd A, Bu, Eu, Br, C, D;  // Ao, Bo, Eo, Bro, Co, Do above
+  int model_states = 0;                 // z's size; the state has 2 * filtered more
+  int filtered = 0;                     // rows with a low-pass
+  int states() const { return static_cast<int>(A.rows()); }
+};
+
+// the model with each row r's sensor low-pass of corner corner_hz[r] (0: none)
+// at the sample period dt; throws std::invalid_argument for sizes that differ
+SensorObserverModel with_sensor_lowpasses(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Bu,
+                                          const Eigen::MatrixXd& Br, const Eigen::MatrixXd& C, const Eigen::MatrixXd& D,
+                                          const std::vector<double>& corner_hz, double dt);
+
+// a filter solved in scaled units needs the appended states' scale too: each
+// filtered row's typical size |C_r diag(t)| from the scale t of z
+Eigen::VectorXd observer_state_scale(const SensorObserverModel& m, const Eigen::VectorXd& model_scale);
+
+// The filter at run time, in the predictor-corrector form
+//   zeta_{k|k} = zeta_{k|k-1} + L (y_k - C zeta_{k|k-1} - D u_{k-1}),
+//   zeta_{k+1|k} = A zeta_{k|k} + Bu u_k + Eu u_{k-1}.
+// Allocates nothing after construction.
+class SensorObserver {
+ public:
+  SensorObserver() = default;
+  SensorObserver(SensorObserverModel m, Eigen::MatrixXd L);
+  void reset();
+  // the estimate at this tick from its measurements y (rows of C)
+  const Eigen::VectorXd& correct(const Eigen::VectorXd& y);
+  // to the next tick, with this tick's command u
+  void predict(const Eigen::VectorXd& u);
+  const Eigen::VectorXd& estimate() const { return post_; }
+  const SensorObserverModel& model() const { return m_; }
+  const Eigen::MatrixXd& gain() const { return L_; }
+
+ private:
+  SensorObserverModel m_;
+  Eigen::MatrixXd L_;
+  Eigen::VectorXd prior_, post_, e_, u_prev_;
+};
+
+}  // namespace elevsim

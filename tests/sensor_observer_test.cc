@@ -1,0 +1,209 @@
+// The observers' model of the sensors as the host delivers them: each sensor's
+// low-pass appended to the filter's state (controllers/estimators/sensor_observer.h),
+// the inclinometer's coupling and the body-fixed accelerometer's tilt term in
+// the rows of LQG and IM-SMC. Checked against the sensors themselves
+// (SensorChain, FirstOrderLowPass) and in closed loop on the linear car.
+#include "controllers/estimators/sensor_observer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "controllers/laws/im_smc_controller.h"
+#include "controllers/laws/lqg_controller.h"
+#include "controllers/laws/riccati.h"
+#include "controllers/sensor_chain.h"
+#include "controllers/tuning/training_loop.h"
+#include "tests/analytic_identified.h"
+#include "tests/test_parameters.h"
+
+namespace elevsim {
+namespace {
+
+Eigen::MatrixXd mat(int r, int c, std::initializer_list<double> v) {
+  Eigen::MatrixXd m(r, c);
+  auto it = v.begin();
+  for (int i = 0; i < r; ++i)
+    for (int j = 0; j < c; ++j) m(i, j) = *it++;
+  return m;
+}
+
+// a damped oscillator sampled at 1 ms, one input, two outputs (position, and
+// velocity with a feedthrough of the input)
+struct Oscillator {
+  Eigen::MatrixXd A = mat(2, 2, {0.9995, 0.001, -0.4, 0.998});
+  Eigen::MatrixXd B = mat(2, 1, {0, 0.001});
+  Eigen::MatrixXd Br = mat(2, 1, {0, 0.002});
+  Eigen::MatrixXd C = mat(2, 2, {1, 0, 0, 1});
+  Eigen::MatrixXd D = mat(2, 1, {0, 0.3});
+  double dt = 1e-3;
+};
+
+TEST(SensorObserverModel, PredictsEachSensorsLowPassExactly) {
+  // the model's own recursion, driven by a known input, gives what the sensors
+  // (FirstOrderLowPass on C z_k + D u_{k-1}) deliver, sample by sample
+  const Oscillator o;
+  const SensorObserverModel m = with_sensor_lowpasses(o.A, o.B, o.Br, o.C, o.D, {10.0, 0.0}, o.dt);
+  ASSERT_EQ(m.filtered, 1);
+  ASSERT_EQ(m.states(), 4);
+  FirstOrderLowPass lp(10.0, o.dt);
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(2), zeta = Eigen::VectorXd::Zero(4), u(1),
+                  u_prev = Eigen::VectorXd::Zero(1);
+  double worst = 0, size = 0;
+  for (int k = 0; k < 3000; ++k) {
+    u(0) = std::sin(0.013 * k) + (k % 97 < 40 ? 1.0 : -0.5);
+    const Eigen::VectorXd x = o.C * z + o.D * u_prev;  // what the sensors see at tick k
+    const double y0 = lp.step(x(0)), y1 = x(1);
+    const Eigen::VectorXd y = m.C * zeta + m.D * u_prev;
+    worst = std::max({worst, std::abs(y(0) - y0), std::abs(y(1) - y1)});
+    size = std::max(size, std::abs(y0));
+    z = o.A * z + o.B * u;
+    zeta = m.A * zeta + m.Bu * u + m.Eu * u_prev;
+    u_prev = u;
+  }
+  EXPECT_GT(size, 1e-4);
+  EXPECT_LT(worst, 1e-12 * std::max(1.0, size));
+}
+
+TEST(SensorObserverModel, WithoutALowPassItIsTheModel) {
+  const Oscillator o;
+  const SensorObserverModel m = with_sensor_lowpasses(o.A, o.B, o.Br, o.C, o.D, {0.0, 0.0}, o.dt);
+  EXPECT_EQ(m.filtered, 0);
+  EXPECT_EQ(m.A, o.A);
+  EXPECT_EQ(m.C, o.C);
+  EXPECT_EQ(m.D, o.D);
+  EXPECT_TRUE(m.Eu.isZero());
+  EXPECT_THROW(with_sensor_lowpasses(o.A, o.B, o.Br, o.C, o.D, {1.0}, o.dt), std::invalid_argument);
+}
+
+TEST(SensorObserver, EstimatesTheStateThroughSlowSensors) {
+  // a 3 Hz sensor on the position, a 20 Hz one on the velocity: the filter on
+  // the appended model finds the state from an unknown start; the same filter
+  // that takes the sensors as unfiltered does not
+  const Oscillator o;
+  const std::vector<double> corner = {3.0, 20.0};
+  const SensorObserverModel m = with_sensor_lowpasses(o.A, o.B, o.Br, o.C, o.D, corner, o.dt);
+  const Eigen::MatrixXd W = m.Br * m.Br.transpose() + 1e-6 * Eigen::MatrixXd::Identity(m.states(), m.states());
+  SensorObserver obs(m, steady_state_kalman(m.A, m.C, W, 1e-4 * Eigen::MatrixXd::Identity(2, 2)).L);
+  const SensorObserverModel plain = with_sensor_lowpasses(o.A, o.B, o.Br, o.C, o.D, {0.0, 0.0}, o.dt);
+  const Eigen::MatrixXd Wp = o.Br * o.Br.transpose() + 1e-6 * Eigen::MatrixXd::Identity(2, 2);
+  SensorObserver wrong(plain, steady_state_kalman(plain.A, plain.C, Wp, 1e-4 * Eigen::MatrixXd::Identity(2, 2)).L);
+  FirstOrderLowPass f0(corner[0], o.dt), f1(corner[1], o.dt);
+  Eigen::VectorXd z(2), u(1), u_prev = Eigen::VectorXd::Zero(1), y(2);
+  z << 0.02, -0.1;  // the filters start at zero
+  double err = 0, err_wrong = 0, size = 0;
+  const int n = 8000;
+  for (int k = 0; k < n; ++k) {
+    u(0) = 0.5 * std::sin(0.02 * k);
+    const Eigen::VectorXd x = o.C * z + o.D * u_prev;
+    y << f0.step(x(0)), f1.step(x(1));
+    const Eigen::VectorXd& est = obs.correct(y);
+    const Eigen::VectorXd& est_wrong = wrong.correct(y);
+    if (k > n / 2) {
+      err = std::max(err, (est.head(2) - z).norm());
+      err_wrong = std::max(err_wrong, (est_wrong.head(2) - z).norm());
+      size = std::max(size, z.norm());
+    }
+    obs.predict(u);
+    wrong.predict(u);
+    z = o.A * z + o.B * u;
+    u_prev = u;
+  }
+  ASSERT_GT(size, 1e-3);
+  EXPECT_LT(err, 1e-6 * size);       // the estimate is the state
+  EXPECT_GT(err_wrong, 0.1 * size);  // lags that are not modelled are an error of 10 % and more
+}
+
+// the analytic car in closed loop with a controller on the linear car whose
+// sensors read through `response` (the GA's training loop, with the host's
+// sensor chain), nearly noise-free: the RMS of x_c'' after the warm-up
+double closed_loop_rms(Controller& c, const SensorResponse& response) {
+  const CarParameters p = test::table2();
+  const DesignModel dm = analytic_design_model(p, 1e-3, 0.005);
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> n(0, 1);
+  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(6000, 8);
+  for (long k = 0; k < R.rows(); ++k)
+    for (int i = 0; i < 4; ++i) R(k, i) = 2e-5 * n(rng);
+  NoiseModel quiet;
+  static_cast<SensorDensities&>(quiet) = SensorDensities{}.scaled(1e-3);
+  quiet.response = response;
+  return controller_training_cost(dm, p.u_max, c, quiet, R, 9, 1.0);
+}
+
+// the filter's assumption of the sensors: the `ideal` densities, and `response`
+NoiseModel assumed(const SensorResponse& response) {
+  NoiseModel m;
+  m.response = response;
+  return m;
+}
+
+SensorResponse inclinometer_only() {
+  SensorResponse r;
+  r.tilt_reads_lateral_acceleration = true;
+  return r;
+}
+
+TEST(ImSmcSensors, AnInclinometerModelledCostsTheLawNothingAgainstATiltSensor) {
+  // IM-SMC with an inclinometer that reads theta - x_c''/g, modelled, controls
+  // the car at least as well as with a true tilt sensor of the same density (it
+  // is then a second, quiet accelerometer, and the gyro, the accelerometer pair
+  // and the gaps give the tilt); taking its reading for the tilt does not
+  const CarParameters p = test::table2();
+  const DiscreteStateSpace id = test::analytic_as_identified(p, 1e-3);
+  ImSmcOptions opt;
+  opt.block_mean_outputs = false;  // point samples, as analytic_as_identified gives
+  ImSmcController tilt_sensor(id, test::kOutputs, p, 1e-3, 0.005, assumed({}), opt);
+  ImSmcController inclinometer(id, test::kOutputs, p, 1e-3, 0.005, assumed(inclinometer_only()), opt);
+  ImSmcController misread(id, test::kOutputs, p, 1e-3, 0.005, assumed({}), opt);
+  const double a_tilt = closed_loop_rms(tilt_sensor, {});
+  const double a_incl = closed_loop_rms(inclinometer, inclinometer_only());
+  const double a_misread = closed_loop_rms(misread, inclinometer_only());
+  ASSERT_TRUE(std::isfinite(a_tilt) && a_tilt > 0);
+  EXPECT_LT(a_incl, 1.05 * a_tilt);
+  EXPECT_GT(a_misread, 10 * a_incl);
+}
+
+TEST(ImSmcSensors, SensorBandwidthsModelledCostTheLawLittle) {
+  // the typical set's low-passes and inclinometer, modelled by the observer
+  const CarParameters p = test::table2();
+  const DiscreteStateSpace id = test::analytic_as_identified(p, 1e-3);
+  ImSmcOptions opt;
+  opt.block_mean_outputs = false;
+  const SensorResponse typical = sensor_set("typical").response;
+  ImSmcController ideal(id, test::kOutputs, p, 1e-3, 0.005, assumed({}), opt);
+  ImSmcController modelled(id, test::kOutputs, p, 1e-3, 0.005, assumed(typical), opt);
+  const double a_ideal = closed_loop_rms(ideal, {});
+  const double a_modelled = closed_loop_rms(modelled, typical);
+  ASSERT_TRUE(std::isfinite(a_ideal) && a_ideal > 0);
+  EXPECT_LT(a_modelled, 1.1 * a_ideal);
+}
+
+TEST(LqgSensors, TheInclinometerRowIsTheAccelerometerRowOverMinusG) {
+  const CarParameters p = test::table2();
+  const DesignModel dm = analytic_design_model(p, 1e-3, 0.005);
+  const SensorObserverModel m = delivered_sensor_model(dm, inclinometer_only());
+  EXPECT_EQ(m.filtered, 0);
+  EXPECT_TRUE(m.C.row(2).isApprox(-dm.C.row(0) / kGravity, 1e-15));
+  for (int r : {0, 1, 3, 4, 5, 6, 7}) EXPECT_EQ(m.C.row(r), dm.C.row(r)) << r;
+  // with the typical set every row is filtered: two states each
+  EXPECT_EQ(delivered_sensor_model(dm, sensor_set("typical").response).states(), dm.states() + 2 * kSensors);
+}
+
+TEST(LqgSensors, AnInclinometerModelledCostsLqgNothingAgainstATiltSensor) {
+  const CarParameters p = test::table2();
+  const DesignModel dm = analytic_design_model(p, 1e-3, 0.005);
+  LqgController tilt_sensor(dm, p, LqrWeights{}, assumed({}), false, "lqg");
+  LqgController inclinometer(dm, p, LqrWeights{}, assumed(inclinometer_only()), false, "lqg");
+  LqgController misread(dm, p, LqrWeights{}, assumed({}), false, "lqg");
+  const double a_tilt = closed_loop_rms(tilt_sensor, {});
+  const double a_incl = closed_loop_rms(inclinometer, inclinometer_only());
+  const double a_misread = closed_loop_rms(misread, inclinometer_only());
+  ASSERT_TRUE(std::isfinite(a_tilt) && a_tilt > 0);
+  EXPECT_LT(a_incl, 1.05 * a_tilt);
+  EXPECT_GT(a_misread, 1.2 * a_incl);
+}
+
+}  // namespace
+}  // namespace elevsim
