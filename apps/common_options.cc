@@ -98,6 +98,24 @@ std::string sensors_help() {
   }
   return h;
 }
+
+// --sensor-bias: each set's offsets, from the table
+std::string sensor_bias_help() {
+  std::string h =
+      "sensor offsets: on adds each set's zero offsets, drawn per seed from a normal distribution of these standard "
+      "deviations, and the observers estimate them (docs/control.md \"Sensor offsets\"); off: none:";
+  for (const SensorSet& s : sensor_sets()) {
+    const SensorBias& b = s.bias;
+    char line[256];
+    if (b.any())
+      std::snprintf(line, sizeof line, "\n  %s: accelerometers %g m/s^2, tilt %g rad, gyro %g rad/s", s.name,
+                    b.accel_mps2, b.tilt_rad, b.rate_radps);
+    else
+      std::snprintf(line, sizeof line, "\n  %s: none", s.name);
+    h += line;
+  }
+  return h;
+}
 }  // namespace
 
 void add_preparation_file_options(CLI::App& app, PreparationOptions& prep, const std::string& identified_scope,
@@ -134,6 +152,9 @@ void add_control_options(CLI::App& app, ControlOptions& o) {
       ->capture_default_str();
   app.add_option("--noise-scale", o.noise_scale, "the sensor noise densities times this factor")
       ->check(positive(""))
+      ->capture_default_str();
+  app.add_option("--sensor-bias", o.sensor_bias, sensor_bias_help())
+      ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
   app.add_option("--delay", o.delay_s, "measurement delay (s), a whole number of control periods")
       ->check(non_negative("s"))

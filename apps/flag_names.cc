@@ -40,6 +40,7 @@ std::string flag_of_field(const std::string& field) {
       // ControlOptions
       {"noise", "--noise"},
       {"noise_scale", "--noise-scale"},
+      {"sensor_bias", "--sensor-bias"},
       {"sensors", "--sensors"},
       {"control_rate_hz", "--control-rate"},
       {"delay_s", "--delay"},

@@ -95,6 +95,7 @@ void ControlOptions::validate() const {
   if (!(control_rate_hz > 0) || !std::isfinite(control_rate_hz))
     fail("{control_rate_hz} " + number(control_rate_hz) + ": must be positive (Hz)");
   if (noise != "on" && noise != "off") fail("{noise} " + noise + ": use on or off");
+  if (sensor_bias != "on" && sensor_bias != "off") fail("{sensor_bias} " + sensor_bias + ": use on or off");
   if (!(noise_scale > 0 && noise_scale <= kMaxNoiseScale))
     fail("{noise_scale} " + number(noise_scale) +
          ": must be within 0..1000, above 0 (a factor of the sensor densities)");
@@ -122,6 +123,7 @@ HostOptions host_options(const ControlOptions& o, uint64_t seed) {
   const SensorSet& set = chosen_sensor_set(o);
   static_cast<SensorDensities&>(h.noise) = set.density.scaled(o.noise_scale);
   h.sensors = set.response;
+  h.noise.bias = o.sensor_bias == "on" ? set.bias : SensorBias{};
   h.noise.seed = seed * 7919 + 17;  // not the rail's own stream
   h.delay_s = o.delay_s;
   h.actuator_lag_s = o.actuator_lag_s;
@@ -147,7 +149,9 @@ nlohmann::json sensors_json(const ControlOptions& o) {
             {"force_n_per_sqrt_hz", d.force}}},
           {"bandwidth_hz",
            {{"accel", r.accel_hz}, {"tilt", r.tilt_hz}, {"rate", r.rate_hz}, {"gap", r.gap_hz}, {"force", r.force_hz}}},
-          {"tilt_reads_lateral_acceleration", r.tilt_reads_lateral_acceleration}};
+          {"tilt_reads_lateral_acceleration", r.tilt_reads_lateral_acceleration},
+          {"offset_sd",
+           {{"accel_mps2", s.bias.accel_mps2}, {"tilt_rad", s.bias.tilt_rad}, {"rate_radps", s.bias.rate_radps}}}};
 }
 }  // namespace
 
@@ -156,6 +160,7 @@ nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel&
           {"sensor_noise", o.noise},
           {"sensor_noise_scale", o.noise_scale},
           {"sensors", sensors_json(o)},
+          {"sensor_bias", o.sensor_bias},
           {"delay_s", o.delay_s},
           {"actuator_lag_s", o.actuator_lag_s},
           {"adapt", o.adapt},
@@ -189,6 +194,7 @@ ControllerSetup controller_setup(const ControlOptions& o) {
   static_cast<SensorDensities&>(s.noise) = assumed;
   // and the sensors as the host delivers them: the set's low-passes and coupling
   s.noise.response = chosen_sensor_set(o).response;
+  s.noise.bias = host_options(o, 0).noise.bias;  // the offsets' spread: the observers' offset states
   return s;
 }
 

@@ -52,6 +52,9 @@ struct ControlOptions {
   std::string noise = "on";
   double noise_scale = 1;         // the densities times this (when on)
   std::string sensors = "ideal";  // --sensors: a named sensor set (controllers/instrumentation.h)
+  // --sensor-bias: on adds the set's sensor offsets, drawn per seed, and the
+  // observers estimate them; off: none (the `ideal` set has none)
+  std::string sensor_bias = "on";
   double delay_s = 0;
   double actuator_lag_s = kDefaultActuatorLag_s;
   std::string smc;            // --smc KEY=VALUE,...: the IM-SMC law's parameters

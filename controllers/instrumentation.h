@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -41,24 +42,40 @@ struct SensorResponse {
   }
 };
 
+// The sensors' offsets: a zero offset and its drift, constant over a run and
+// drawn per run (seed) from a normal distribution of these standard deviations;
+// the host adds them after each sensor's low-pass, with its noise
+// (--sensor-bias, docs/control.md "Sensor offsets"). The second accelerometer
+// pair shares the first pair's offsets. 0: none.
+struct SensorBias {
+  double accel_mps2 = 0;  // each accelerometer's offset (m/s^2)
+  double tilt_rad = 0;    // the tilt sensor's (rad)
+  double rate_radps = 0;  // the rate gyro's (rad/s)
+
+  bool any() const { return accel_mps2 > 0 || tilt_rad > 0 || rate_radps > 0; }
+};
+
 // a named set of sensors: representative values of datasheet classes, not of
 // one product (the classes and the sources: docs/control.md "Sensor sets")
 struct SensorSet {
   const char* name;
   SensorDensities density;
   SensorResponse response;
+  SensorBias bias;
 };
 
 inline const std::array<SensorSet, 3>& sensor_sets() {
   static const std::array<SensorSet, 3> sets = {{
       // the earlier results' sensors: near-ideal tilt and gaps, no bandwidth limit
-      {"ideal", SensorDensities{}, SensorResponse{}},
+      {"ideal", SensorDensities{}, SensorResponse{}, SensorBias{}},
       // servo accelerometers, MEMS inclinometer, industrial MEMS gyro,
       // eddy-current probes, load cells
-      {"typical", {1e-4, 2e-5, 1e-4, 3e-7, 0.05}, {300, 10, 100, 10000, 1000, true}},
+      // offsets: 1 mg, 0.06 degree, 10 degree/h
+      {"typical", {1e-4, 2e-5, 1e-4, 3e-7, 0.05}, {300, 10, 100, 10000, 1000, true}, {9.81e-3, 1e-3, 5e-5}},
       // MEMS accelerometers, low-cost inclinometer and gyro, lower-grade gap and
       // force sensors
-      {"low-cost", {1e-3, 1e-4, 3e-4, 1e-6, 0.1}, {200, 5, 50, 1000, 200, true}},
+      // offsets: 5 mg, 0.2 degree, 100 degree/h
+      {"low-cost", {1e-3, 1e-4, 3e-4, 1e-6, 0.1}, {200, 5, 50, 1000, 200, true}, {4.9e-2, 3.5e-3, 5e-4}},
   }};
   return sets;
 }
@@ -121,6 +138,13 @@ class FirstOrderLowPass {
 // the first-order time constant of the guide-shoe actuators (s): the host's lag
 // and what the designs assume, unless a flag says otherwise
 inline constexpr double kDefaultActuatorLag_s = 0.005;
+
+// an observer's offset states wander as a random walk that moves them by their
+// own standard deviation in this time (s): slow against the car's modes
+inline constexpr double kBiasWalk_s = 20;
+
+// the offsets are drawn from the noise seed xor this: a stream of their own
+inline constexpr uint64_t kSensorOffsetStream = 0x165667b19e3779f9ULL;
 
 // with the sensor noise off, the filters still assume this fraction of the
 // sensor set's densities, to stay well posed

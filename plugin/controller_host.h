@@ -33,6 +33,9 @@
 //    car's lateral acceleration at the centre of mass (from the accelerometer's
 //    true reading). None of it for a
 //    SensorResponse{} (the `ideal` set): the measurement is then as before;
+//  - sensor offsets (SensorNoise::bias): each accelerometer's, the tilt
+//    sensor's and the gyro's zero offset, constant over a run, drawn at each
+//    restart from the noise seed's own stream and added with the noise;
 //  - a measurement delay of whole control periods (a ring buffer);
 //  - the force limit (the model's forcerange) on the command, then a first-order
 //    actuator lag tau, f' = (u - f) / tau, by its exact solution: at each stage
@@ -58,7 +61,8 @@ namespace elevsim {
 // controllers/instrumentation.h (the force sensors on a random stream of their own)
 struct SensorNoise : SensorDensities {
   bool on = true;
-  uint64_t seed = 1;  // same seed, same noise
+  uint64_t seed = 1;  // same seed, same noise (and the same offsets)
+  SensorBias bias;    // the offsets' standard deviations, drawn once per run; {}: none
 };
 
 // a rail map, for a controller that uses one: the rail recorded on an earlier run
@@ -116,6 +120,7 @@ class ControllerHost {
   // the engine's sensors at the tick instant, on d (see sample_sensors in the .cc)
   const mjData* sample_sensors(const mjModel* m, mjData* d);
   void restart(double t);
+  void draw_sensor_offsets();  // this run's offsets, from the noise seed's own stream
 
   const EngineModel& engine_;
   mjData* d_;
@@ -143,6 +148,8 @@ class ControllerHost {
   // the inclinometer's coupling and the sensors' low-passes (the second
   // accelerometers read the first ones' filtered signal, with noise of their own)
   SensorChain sensor_chain_;
+  // this run's sensor offsets (drawn at reset from the seed's own stream)
+  double bias_a_com_ = 0, bias_a_floor_ = 0, bias_tilt_ = 0, bias_rate_ = 0;
   std::vector<Measurement> delayed_;  // ring buffer, delay_ticks + 1 entries
   size_t ring_ = 0;
   bool ring_filled_ = false;

@@ -13,6 +13,7 @@
 #include "controllers/laws/im_smc_controller.h"
 #include "controllers/laws/lqg_controller.h"
 #include "controllers/laws/riccati.h"
+#include "controllers/laws/skyhook_controller.h"
 #include "controllers/sensor_chain.h"
 #include "controllers/tuning/training_loop.h"
 #include "tests/analytic_identified.h"
@@ -203,6 +204,84 @@ TEST(LqgSensors, AnInclinometerModelledCostsLqgNothingAgainstATiltSensor) {
   ASSERT_TRUE(std::isfinite(a_tilt) && a_tilt > 0);
   EXPECT_LT(a_incl, 1.05 * a_tilt);
   EXPECT_GT(a_misread, 1.2 * a_incl);
+}
+
+// A controller on the linear car at rest (no rail), its sensors quiet but with
+// fixed offsets: 1 mg on both accelerometers, 1e-3 rad on the tilt sensor,
+// 5e-5 rad/s on the gyro (the typical set's standard deviations). The mean
+// |force| per shoe over the last 10 s of a 40 s record (N).
+double mean_force_under_offsets(Controller& c, const SensorResponse& response) {
+  const CarParameters p = test::table2();
+  const DesignModel dm = analytic_design_model(p, 1e-3, 0.005);
+  SensorChain chain(response, dm.dt, kGravity);
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(dm.states()), u = Eigen::VectorXd::Zero(kShoes), y(kSensors);
+  Measurement m;
+  Forces f{};
+  c.reset();
+  const long n = 40000, from = 30000;
+  Eigen::Vector4d sum = Eigen::Vector4d::Zero();
+  for (long k = 0; k < n; ++k) {
+    y = dm.C * z + dm.Du * u;
+    m.t = k * dm.dt;
+    m.a_com = y(0);
+    m.a_floor = y(1);
+    m.theta = y(2);
+    m.theta_dot = y(3);
+    for (int i = 0; i < kShoes; ++i) m.gap[i] = y(4 + i), m.force[i] = z(dm.plant_states + i);
+    chain.apply(m);
+    m.a_com += 9.81e-3;
+    m.a_floor += 9.81e-3;
+    m.theta += 1e-3;
+    m.theta_dot += 5e-5;
+    m.a_com_2 = m.a_com, m.a_floor_2 = m.a_floor;
+    c.compute(m, f);
+    for (int i = 0; i < kShoes; ++i) u(i) = f[i];
+    limit_forces(u, p.u_max);
+    if (k >= from) sum += u.cwiseAbs();
+    z = dm.A * z + dm.Bu * u;
+  }
+  return sum.maxCoeff() / (n - from);
+}
+
+NoiseModel with_offsets(const SensorResponse& response, bool offsets) {
+  NoiseModel m = assumed(response);
+  static_cast<SensorDensities&>(m) = sensor_set("typical").density;
+  if (offsets) m.bias = sensor_set("typical").bias;
+  return m;
+}
+
+TEST(SensorOffsets, TheObserversKeepAnOffsetOutOfTheForce) {
+  // an offset of 1 mg on every accelerometer (with the tilt sensor's and the
+  // gyro's): the laws whose observers have offset states push less than 3 N
+  // per shoe on average; the same laws without them push against it
+  const CarParameters p = test::table2();
+  const SensorResponse typical = sensor_set("typical").response;
+  const DesignModel dm = analytic_design_model(p, 1e-3, 0.005);
+  const DiscreteStateSpace id = test::analytic_as_identified(p, 1e-3);
+  ImSmcOptions opt;
+  opt.block_mean_outputs = false;
+  for (bool offsets : {true, false}) {
+    LqgController lqg(dm, p, LqrWeights{}, with_offsets(typical, offsets), false, "lqg");
+    ImSmcController smc(id, test::kOutputs, p, 1e-3, 0.005, with_offsets(typical, offsets), opt);
+    const double f_lqg = mean_force_under_offsets(lqg, typical), f_smc = mean_force_under_offsets(smc, typical);
+    if (offsets) {
+      EXPECT_LT(f_lqg, 3.0);
+      EXPECT_LT(f_smc, 3.0);
+    } else {
+      EXPECT_GT(std::max(f_lqg, f_smc), 10.0);
+    }
+  }
+}
+
+TEST(SensorOffsets, SkyhooksWashoutKeepsAnOffsetOutOfTheForce) {
+  const CarParameters p = test::table2();
+  const SensorResponse typical = sensor_set("typical").response;
+  SkyhookOptions washout, none;
+  none.washout_s = 0;
+  SkyhookController with(p, 1e-3, washout, "skyhook"), without(p, 1e-3, none, "skyhook");
+  EXPECT_LT(mean_force_under_offsets(with, typical), 3.0);
+  // without it: c_x tau (b_a + g b_tilt + g tau_c b_rate) split over four shoes, about 60 N
+  EXPECT_GT(mean_force_under_offsets(without, typical), 30.0);
 }
 
 }  // namespace

@@ -107,6 +107,42 @@ ENGINE_TEST(SensorSetHost, IdealLeavesTheMeasurementAsItWas) {
   }
 }
 
+ENGINE_TEST(SensorSetHost, OffsetsAreDrawnPerSeedHeldOverTheRunAndAdded) {
+  // noise off, no bandwidths: each reading is the sensor's value plus its
+  // offset, the same at every tick, the same again for the same
+  // seed, another for another seed; the offsets' spread is the set's
+  const EngineModel e = EngineModel::load(half_millisecond_car_model());
+  HostOptions o = with_set("ideal", false);
+  o.noise.bias = sensor_set("typical").bias;
+  const auto a = held(e, o, 0.3, 1e-4, 4), again = held(e, o, 0.3, 1e-4, 4);
+  ASSERT_EQ(a.size(), 4u);
+  const double b_com = a[0].a_com - 0.3, b_tilt = a[0].theta - 1e-4;
+  EXPECT_NE(b_com, 0.0);
+  EXPECT_NE(b_tilt, 0.0);
+  for (size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].a_com, a[0].a_com) << k;
+    EXPECT_EQ(a[k].theta, a[0].theta) << k;
+    EXPECT_EQ(again[k].a_com, a[k].a_com) << k;
+    EXPECT_NE(a[k].a_floor, 0.0) << k;         // its own offset, on a reading of zero
+    EXPECT_EQ(a[k].a_com_2, a[k].a_com) << k;  // the second pair shares the first pair's
+  }
+  // over 400 seeds the offsets' standard deviation is the set's, within 15 %
+  double s_com = 0, s_tilt = 0, s_rate = 0;
+  const int seeds = 400;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    o.noise.seed = seed;
+    const Measurement y = held(e, o, 0, 0, 1).front();
+    s_com += y.a_com * y.a_com, s_tilt += y.theta * y.theta, s_rate += y.theta_dot * y.theta_dot;
+  }
+  const SensorBias& want = sensor_set("typical").bias;
+  EXPECT_NEAR(std::sqrt(s_com / seeds), want.accel_mps2, 0.15 * want.accel_mps2);
+  EXPECT_NEAR(std::sqrt(s_tilt / seeds), want.tilt_rad, 0.15 * want.tilt_rad);
+  EXPECT_NEAR(std::sqrt(s_rate / seeds), want.rate_radps, 0.15 * want.rate_radps);
+  // none: the reading itself
+  o.noise.bias = {};
+  EXPECT_EQ(held(e, o, 0.3, 1e-4, 1).front().a_com, 0.3);
+}
+
 ENGINE_TEST(SensorSetHost, BandwidthsAreTheFirstOrderStepResponse) {
   // a_com held at 0.2 m/s^2 from tick 0: the accelerometers follow 1 - c a^k at
   // their corner, and the tilt (coupling off) stays zero

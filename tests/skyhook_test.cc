@@ -27,9 +27,16 @@ double moment(const Forces& u, const CarParameters& p) {
   return m;
 }
 
+// the leaky integrators alone: no washout
+SkyhookOptions integrators_alone() {
+  SkyhookOptions o;
+  o.washout_s = 0;
+  return o;
+}
+
 TEST(Skyhook, AHeldAccelerationIntegratesToTauTimesItWithTheLeak) {
   const CarParameters p = test::table2();
-  SkyhookOptions o;
+  const SkyhookOptions o = integrators_alone();
   SkyhookController c(p, kDt, o);
   Measurement y;
   y.a_com = y.a_floor = 1e-3;  // a translation, no tilt
@@ -57,7 +64,7 @@ TEST(Skyhook, ATiltedCarAtRestReadsNoVelocity) {
 
 TEST(Skyhook, TheAccelerometerPairGivesTheTiltRateAndAPureMoment) {
   const CarParameters p = test::table2();
-  SkyhookOptions o;
+  const SkyhookOptions o = integrators_alone();
   SkyhookController c(p, kDt, o);
   Measurement y;
   const double alpha = 2e-3;  // rad/s^2
@@ -75,7 +82,7 @@ TEST(Skyhook, TheAccelerometerPairGivesTheTiltRateAndAPureMoment) {
 TEST(Skyhook, ASinusoidIsEstimatedWithTheLeakyIntegratorsGain) {
   // steady state of v' = a - v / tau for a = A sin(w t): |v| = A tau / sqrt(1 + (w tau)^2)
   const CarParameters p = test::table2();
-  SkyhookOptions o;
+  const SkyhookOptions o = integrators_alone();
   SkyhookController c(p, kDt, o);
   const double A = 0.02, w = 2 * std::numbers::pi * 1.5;
   Measurement y;
@@ -90,9 +97,30 @@ TEST(Skyhook, ASinusoidIsEstimatedWithTheLeakyIntegratorsGain) {
   EXPECT_NEAR(peak, expected, 0.005 * expected);
 }
 
+TEST(Skyhook, AnOffsetFromTheFirstReadingOnNeverReachesTheForceAndALaterOneWashesOut) {
+  const CarParameters p = test::table2();
+  SkyhookController c(p, kDt);  // washout_s = 10 s
+  Measurement y;
+  y.a_com = y.a_floor = 9.81e-3;  // 1 mg on both accelerometers from the start
+  Forces u{};
+  for (int k = 0; k < 5000; ++k) c.compute(y, u);
+  EXPECT_EQ(c.velocity_estimate(), 0.0);
+  EXPECT_EQ(total_force(u), 0.0);
+  // a further 1 mg from 5 s on: the washed acceleration A e^{-t/T_w} integrates
+  // through the leak to A tau T_w (e^{-t/T_w} - e^{-t/tau}) / (T_w - tau)
+  const SkyhookOptions o;
+  y.a_com = y.a_floor = 2 * 9.81e-3;
+  const int n = 30000;
+  for (int k = 0; k < n; ++k) c.compute(y, u);
+  const double A = 9.81e-3, t = n * kDt, Tw = o.washout_s, tau = o.tau_s;
+  const double v = A * tau * Tw * (std::exp(-t / Tw) - std::exp(-t / tau)) / (Tw - tau);
+  EXPECT_NEAR(c.velocity_estimate(), v, 0.01 * v);
+  EXPECT_LT(c.velocity_estimate(), 0.06 * A * tau);  // against A tau without the washout
+}
+
 TEST(Skyhook, ForcesStayWithinTheRatingInTheirDirection) {
   const CarParameters p = test::table2();
-  SkyhookController c(p, kDt);
+  SkyhookController c(p, kDt, integrators_alone());
   Measurement y;
   y.a_com = y.a_floor = 50;  // far beyond what 300 N per shoe can answer
   Forces u{};
@@ -176,7 +204,7 @@ SineResponse sine_response(const SkyhookOptions& o, double f_hz) {
   SkyhookController c(p, kDt, o);
   Measurement y;
   Forces u{};
-  const double periods = 30, settle_s = 20;
+  const double periods = 30, settle_s = 60;  // the washout (10 s) settled
   const long first = std::lround(settle_s / kDt), n = std::lround((settle_s + periods / f_hz) / kDt);
   C sum = 0;
   for (long k = 0; k < n; ++k) {
@@ -198,7 +226,9 @@ SineResponse sine_response(const SkyhookOptions& o, double f_hz) {
   const C theta_hat = o.tilt_tau_s > 0 ? (o.tilt_tau_s * C(0, w) * L(r.rate_hz) * T + L(r.tilt_hz) * (T - A / g)) /
                                              (1.0 + C(0, w * o.tilt_tau_s))
                                        : L(r.tilt_hz) * (T - A / g);
-  const C a_x = L(r.accel_hz) * (A - g * T) + g * theta_hat;
+  // the washout of the offsets, a first-order high-pass at 1/(2 pi T_w)
+  const C washout = o.washout_s > 0 ? C(0, w * o.washout_s) / (1.0 + C(0, w * o.washout_s)) : C(1, 0);
+  const C a_x = washout * (L(r.accel_hz) * (A - g * T) + g * theta_hat);
   return {2.0 * sum / static_cast<double>(n - first), o.tau_s / (1.0 + C(0, w * o.tau_s)) * a_x / (X * w)};
 }
 
@@ -214,7 +244,8 @@ TEST(Skyhook, TheGyroBasedTiltGivesTheVelocityBackThroughAnInclinometerThatReads
     EXPECT_NEAR(std::arg(measured), std::arg(r.closed_form), 0.5 * std::numbers::pi / 180) << f << " Hz";
     // the velocity back: amplitude within 2 %, the phase lead of the two high-passes within 1 degree
     const double w = 2 * std::numbers::pi * f;
-    const double lead = std::atan(1 / (w * o.tau_s)) + std::atan(1 / (w * o.tilt_tau_s));
+    const double lead =
+        std::atan(1 / (w * o.tau_s)) + std::atan(1 / (w * o.tilt_tau_s)) + std::atan(1 / (w * o.washout_s));
     EXPECT_NEAR(std::abs(measured), 1.0, 0.02) << f << " Hz";
     EXPECT_NEAR(std::arg(measured), lead, 1.0 * std::numbers::pi / 180) << f << " Hz";
   }

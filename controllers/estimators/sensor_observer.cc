@@ -50,11 +50,46 @@ SensorObserverModel with_sensor_lowpasses(const Eigen::MatrixXd& A, const Eigen:
   return m;
 }
 
+SensorObserverModel with_sensor_offsets(SensorObserverModel m, const std::vector<double>& offset_sd) {
+  const int ny = static_cast<int>(m.C.rows());
+  if (static_cast<int>(offset_sd.size()) != ny)
+    throw std::invalid_argument("with_sensor_offsets: one offset per measured row");
+  if (!m.offset_sd.empty()) throw std::invalid_argument("with_sensor_offsets: the model has its offsets");
+  std::vector<int> rows;
+  for (int r = 0; r < ny; ++r)
+    if (offset_sd[r] > 0) rows.push_back(r);
+  if (rows.empty()) return m;
+  const int n0 = m.states(), nb = static_cast<int>(rows.size()), na = n0 + nb;
+  auto grow = [&](Eigen::MatrixXd& M, int rows_, int cols_) {
+    Eigen::MatrixXd G = Eigen::MatrixXd::Zero(rows_, cols_);
+    G.topLeftCorner(M.rows(), M.cols()) = M;
+    M = std::move(G);
+  };
+  grow(m.A, na, na);
+  grow(m.Bu, na, m.Bu.cols());
+  grow(m.Eu, na, m.Eu.cols());
+  grow(m.Br, na, m.Br.cols());
+  grow(m.C, ny, na);
+  for (int j = 0; j < nb; ++j) {
+    m.A(n0 + j, n0 + j) = 1;   // constant over a run
+    m.C(rows[j], n0 + j) = 1;  // added to its row
+    m.offset_sd.push_back(offset_sd[rows[j]]);
+  }
+  return m;
+}
+
+void add_offset_walk(const SensorObserverModel& m, double dt, Eigen::MatrixXd& scaled_W) {
+  const int nb = static_cast<int>(m.offset_sd.size()), n0 = m.states() - nb;
+  for (int j = 0; j < nb; ++j) scaled_W(n0 + j, n0 + j) += dt / kBiasWalk_s;
+}
+
 Eigen::VectorXd observer_state_scale(const SensorObserverModel& m, const Eigen::VectorXd& model_scale) {
   const int nz = m.model_states, nf = m.filtered;
   if (model_scale.size() != nz) throw std::invalid_argument("observer_state_scale: one scale per model state");
   Eigen::VectorXd t(m.states());
   t.head(nz) = model_scale;
+  const int nb = static_cast<int>(m.offset_sd.size());
+  for (int j = 0; j < nb; ++j) t(nz + 2 * nf + j) = m.offset_sd[j];
   for (int j = 0; j < nf; ++j) {
     // the row this state copies: the q state's row of A is C_r
     const double s = m.A.row(nz + nf + j).head(nz).cwiseProduct(model_scale.transpose()).norm();

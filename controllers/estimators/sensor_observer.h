@@ -14,6 +14,10 @@
 //   zeta(k+1) = Ao zeta_k + Bo u_k + Eo u_{k-1} + Bro r_k,  y_k = Co zeta_k + Do u_{k-1}.
 // Rows without a low-pass are the model's. No low-pass at all: zeta = z, the
 // matrices are the model's and Eo = 0.
+// A sensor's offset (SensorBias) is one more state per row that has one, b_r,
+// constant in the model (a slow random walk in the filter's process noise) and
+// added to the row: y_r += b_r (with_sensor_offsets). The control laws read
+// z alone, so an offset the filter has found does not reach the force.
 
 #include <Eigen/Dense>
 #include <vector>
@@ -22,8 +26,9 @@ namespace elevsim {
 
 struct SensorObserverModel {
   Eigen::MatrixXd A, Bu, Eu, Br, C, D;  // Ao, Bo, Eo, Bro, Co, Do above
-  int model_states = 0;                 // z's size; the state has 2 * filtered more
+  int model_states = 0;                 // z's size; the state has 2 * filtered more, then the offsets
   int filtered = 0;                     // rows with a low-pass
+  std::vector<double> offset_sd;        // the offset states' standard deviations (the last states)
   int states() const { return static_cast<int>(A.rows()); }
 };
 
@@ -33,9 +38,19 @@ SensorObserverModel with_sensor_lowpasses(const Eigen::MatrixXd& A, const Eigen:
                                           const Eigen::MatrixXd& Br, const Eigen::MatrixXd& C, const Eigen::MatrixXd& D,
                                           const std::vector<double>& corner_hz, double dt);
 
+// the model with an offset state for each row r with offset_sd[r] > 0 (the row's
+// sensor offset's standard deviation, in its unit), appended after the others
+SensorObserverModel with_sensor_offsets(SensorObserverModel m, const std::vector<double>& offset_sd);
+
 // a filter solved in scaled units needs the appended states' scale too: each
-// filtered row's typical size |C_r diag(t)| from the scale t of z
+// filtered row's typical size |C_r diag(t)| from the scale t of z, each offset's
+// standard deviation
 Eigen::VectorXd observer_state_scale(const SensorObserverModel& m, const Eigen::VectorXd& model_scale);
+
+// the offset states' process noise in those units: a random walk that moves an
+// offset by its standard deviation in kBiasWalk_s, per sample of period dt
+// (the variance, added to the scaled W's diagonal)
+void add_offset_walk(const SensorObserverModel& m, double dt, Eigen::MatrixXd& scaled_W);
 
 // The filter at run time, in the predictor-corrector form
 //   zeta_{k|k} = zeta_{k|k-1} + L (y_k - C zeta_{k|k-1} - D u_{k-1}),

@@ -46,7 +46,7 @@ ImSmcController::ImSmcController(const DiscreteStateSpace& identified, const std
         grid_.push_back(design(correct_for_load(cm, output_names, p.h, {mass, inertia}), output_names, lag_s, noise));
   }
   const int na = static_cast<int>(law_.Ao.rows());
-  filtered_ = (na - static_cast<int>(law_.A.rows())) / 2;
+  filtered_ = law_.Euo.isZero() ? 0 : 1;  // the sensors' low-pass states see the command of the tick before
   z_.setZero(na);
   zpost_.setZero(na);
   ym_.setZero(law_.Cm.rows());
@@ -63,19 +63,20 @@ std::vector<ImSmcController::MeasuredSensor> im_smc_measured_sensors(const std::
             itt = name_index(output_names, "theta_ddot");
   const double k = std::sqrt(0.5 / dt);  // density -> std of one sample
   const SensorResponse& f = noise.response;
+  const SensorBias& b = noise.bias;
+  const double pair = std::sqrt(2.0) / std::abs(floor_height);  // the difference of two accelerometers, over h_floor
   std::vector<ImSmcController::MeasuredSensor> m;
   // the tilt sensor (an inclinometer reads theta - x_c''/g)
-  m.push_back({Sensor::Tilt, -1, it, noise.tilt * k, f.tilt_hz});
+  m.push_back({Sensor::Tilt, -1, it, noise.tilt * k, f.tilt_hz, b.tilt_rad});
   // the body-fixed accelerometer at the centre of mass: x_c'' - g theta
-  if (ia >= 0) m.push_back({Sensor::AccelCom, -1, ia, noise.accel * k, f.accel_hz});
+  if (ia >= 0) m.push_back({Sensor::AccelCom, -1, ia, noise.accel * k, f.accel_hz, b.accel_mps2});
   // theta'' = (a_floor - a_com) / h_floor, the difference of two accelerometers
   // (their gravity readings cancel; both through the same low-pass)
-  if (itt >= 0)
-    m.push_back({Sensor::TiltAccel, -1, itt, noise.accel * k * std::sqrt(2.0) / std::abs(floor_height), f.accel_hz});
-  if (opt.rate_gyro) m.push_back({Sensor::TiltRate, -1, -1, noise.rate * k, f.rate_hz});
+  if (itt >= 0) m.push_back({Sensor::TiltAccel, -1, itt, noise.accel * k * pair, f.accel_hz, b.accel_mps2 * pair});
+  if (opt.rate_gyro) m.push_back({Sensor::TiltRate, -1, -1, noise.rate * k, f.rate_hz, b.rate_radps});
   for (int i = 0; i < 4; ++i) {
     const int ig = name_index(output_names, "gap" + std::to_string(i + 1));
-    if (ig >= 0) m.push_back({Sensor::Gap, i, ig, noise.gap * k, f.gap_hz});
+    if (ig >= 0) m.push_back({Sensor::Gap, i, ig, noise.gap * k, f.gap_hz, 0.0});
   }
   return m;
 }
@@ -157,7 +158,7 @@ ImSmcLaw ImSmcController::design(const ContinuousModel& cm, const std::vector<st
   const int ia = name_index(output_names, "a_com");
   Eigen::MatrixXd Cm(nm, nz), Dm(nm, 4);
   Eigen::VectorXd v(nm);
-  std::vector<double> corner(nm);
+  std::vector<double> corner(nm), offset(nm);
   for (int r = 0; r < nm; ++r) {
     const MeasuredSensor& ms = measured_[r];
     const int row = ms.model_output;
@@ -186,8 +187,9 @@ ImSmcLaw ImSmcController::design(const ContinuousModel& cm, const std::vector<st
     }
     v(r) = ms.noise_sd;
     corner[r] = ms.corner_hz;
+    offset[r] = ms.offset_sd;
   }
-  const SensorObserverModel om = with_sensor_lowpasses(A, Bu, Br, Cm, Dm, corner, dt);
+  const SensorObserverModel om = with_sensor_offsets(with_sensor_lowpasses(A, Bu, Br, Cm, Dm, corner, dt), offset);
   law.Ao = om.A;
   law.Buo = om.Bu;
   law.Euo = om.Eu;
@@ -207,6 +209,7 @@ ImSmcLaw ImSmcController::design(const ContinuousModel& cm, const std::vector<st
   const Eigen::VectorXd tz = observer_state_scale(om, tz0);
   const Eigen::MatrixXd Tz = tz.asDiagonal(), Tzi = tz.cwiseInverse().asDiagonal();
   Eigen::MatrixXd Ws = Tzi * W * Tzi + 1e-6 * Eigen::MatrixXd::Identity(na, na);
+  add_offset_walk(om, dt, Ws);
   Ws = 0.5 * (Ws + Ws.transpose()).eval();
   const Eigen::MatrixXd Syi = v.cwiseInverse().asDiagonal();
   const KalmanFilterGains kf =

@@ -133,6 +133,7 @@ class ImSmcController final : public Controller {
     int model_output = -1;  // the identified model's output; -1: the rate gyro, a derivative of theta
     double noise_sd = 0;    // one sample's noise (m, rad, m/s^2, rad/s^2, rad/s)
     double corner_hz = 0;   // the sensor's low-pass (0: none)
+    double offset_sd = 0;   // its offset's standard deviation (0: none; else a state of the observer)
   };
 
  private:
@@ -154,7 +155,7 @@ class ImSmcController final : public Controller {
   LoadOverModel design_load_;
   long tick_ = 0;
   bool tilt_reads_acceleration_ = false;  // the tilt sensor is an inclinometer (NoiseModel::response)
-  int filtered_ = 0;                      // the observer's rows with a low-pass
+  int filtered_ = 0;                      // 1: the observer's model reads u_{k-1} (Euo != 0)
   // preallocated
   Eigen::VectorXd z_, zpost_, ym_, e_, u_, u_prev_;
   Eigen::Vector2d v_, s_;

@@ -53,7 +53,10 @@ SensorObserverModel delivered_sensor_model(const DesignModel& dm, const SensorRe
 }
 
 SensorObserver design_kalman(const DesignModel& dm, const NoiseModel& noise) {
-  SensorObserverModel m = delivered_sensor_model(dm, noise.response);
+  // the offsets of the accelerometers, the tilt sensor and the gyro as states
+  const SensorBias& b = noise.bias;
+  SensorObserverModel m = with_sensor_offsets(delivered_sensor_model(dm, noise.response),
+                                              {b.accel_mps2, b.accel_mps2, b.tilt_rad, b.rate_radps, 0, 0, 0, 0});
   const int na = m.states();
   const Eigen::VectorXd t = observer_state_scale(m, state_scale(dm));
   const Eigen::MatrixXd T = t.asDiagonal(), Ti = t.cwiseInverse().asDiagonal();
@@ -67,6 +70,7 @@ SensorObserver design_kalman(const DesignModel& dm, const NoiseModel& noise) {
   }
   Eigen::MatrixXd W = Ti * m.Br * sr.asDiagonal() * m.Br.transpose() * Ti;
   W += 1e-8 * Eigen::MatrixXd::Identity(na, na);  // keeps every state's filter error bounded
+  add_offset_walk(m, dm.dt, W);
   W = 0.5 * (W + W.transpose()).eval();
   // sensor noise, added after each sensor's low-pass: one sample's variance =
   // density^2 fc / 2; outputs scaled by their noise

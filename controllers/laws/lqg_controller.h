@@ -42,6 +42,7 @@ struct NoiseModel : SensorDensities {
   double rail_rms_m = 1.9e-4;         // rail displacement at a roller (m)
   double rail_rate_rms_mps = 2.1e-2;  // its rate (m/s)
   SensorResponse response;            // {}: the `ideal` set's, no low-pass, no coupling
+  SensorBias bias;                    // the offsets' spread; each one > 0 is a state of the filters
 };
 
 // The gains, for tests and for the GA: K (4 x nz), and the Kalman gain L (of

@@ -14,6 +14,8 @@ void SkyhookOptions::validate() const {
     if (!bad.empty()) throw std::invalid_argument("skyhook: " + k.key + " " + bad);
   }
   if (!(std::isfinite(g) && g >= 0)) throw std::invalid_argument("skyhook: g must be zero or positive (m/s^2)");
+  if (!(std::isfinite(washout_s) && washout_s >= 0))
+    throw std::invalid_argument("skyhook: washout_s must be zero or positive (s)");
 }
 
 SkyhookController::SkyhookController(const CarParameters& p, double dt, const SkyhookOptions& opt, std::string name)
@@ -31,6 +33,7 @@ SkyhookController::SkyhookController(const CarParameters& p, double dt, const Sk
     tilt_decay_ = std::exp(-dt / opt.tilt_tau_s);
     tilt_gain_ = 1 - tilt_decay_;
   }
+  if (opt.washout_s > 0) washout_decay_ = std::exp(-dt / opt.washout_s);
   Eigen::Matrix<double, 2, 4> G;
   G << 1, 1, 1, 1, p.h[0], p.h[1], p.h[2], p.h[3];
   T_ = G.transpose() * (G * G.transpose()).inverse();
@@ -45,18 +48,26 @@ std::string SkyhookController::sensors_used() const {
 
 void SkyhookController::reset() {
   v_ = w_ = theta_ = 0;
+  mean_a_ = mean_alpha_ = 0;
   started_ = false;
   u_.setZero();
 }
 
 void SkyhookController::compute(const Measurement& y, Forces& u) {
+  const bool first = !started_;
   if (opt_.tilt_tau_s > 0 && started_)
     theta_ = tilt_decay_ * theta_ + tilt_gain_ * (opt_.tilt_tau_s * y.theta_dot + y.theta);
   else
     theta_ = y.theta;  // tau_c = 0, or the first tick
   started_ = true;
-  const double a_x = y.a_com + opt_.g * theta_;                // lateral acceleration at the centre of mass
-  const double alpha = (y.a_floor - y.a_com) / floor_height_;  // tilt acceleration (the gravity reading cancels)
+  double a_x = y.a_com + opt_.g * theta_;                // lateral acceleration at the centre of mass
+  double alpha = (y.a_floor - y.a_com) / floor_height_;  // tilt acceleration (the gravity reading cancels)
+  if (opt_.washout_s > 0) {                              // less their slow means, which start at the first reading
+    mean_a_ = first ? a_x : washout_decay_ * mean_a_ + (1 - washout_decay_) * a_x;
+    mean_alpha_ = first ? alpha : washout_decay_ * mean_alpha_ + (1 - washout_decay_) * alpha;
+    a_x -= mean_a_;
+    alpha -= mean_alpha_;
+  }
   v_ = decay_ * v_ + gain_ * a_x;
   w_ = decay_ * w_ + gain_ * alpha;
   u_ = T_ * Eigen::Vector2d(-opt_.c_x * v_, -opt_.c_theta * w_);

@@ -7,6 +7,8 @@
 //                                              the inclinometer theta_i below 1/(2 pi tau_c))
 //   a_x = a_com + g theta^                    (the accelerometer reads -g sin(theta))
 //   alpha = (a_floor - a_com) / h_f           (the accelerometer pair, h_f the floor height)
+//   a_x, alpha less their means over washout_s (a first-order washout, started
+//                                              at the first reading: the sensors' offsets)
 //   v' = a_x - v / tau,  w' = alpha - w / tau (leaky integrators)
 //   F = -c_x v,  M = -c_theta w,  u = T [F; M],  T = G'(G G')^{-1}, G = [1 1 1 1; h_1 .. h_4]
 // and each u_i limited to its rating, the direction of u kept. The leak
@@ -34,6 +36,10 @@ struct SkyhookOptions {
   double tau_s = 1.0;       // leaky integrator time constant tau (s)
   double tilt_tau_s = 1.0;  // complementary tilt's time constant tau_c (s), corner 0.16 Hz; 0: the inclinometer alone
   double g = 9.81;          // gravity, for the accelerometers' tilt reading (m/s^2)
+  // the washout that keeps the sensors' offsets (a constant a_x or alpha) out of
+  // the integrators, whose leak alone would turn an offset b into a steady force
+  // c_x tau b (s; 0: none)
+  double washout_s = 10;
 
   // throws std::invalid_argument naming the field and its unit
   void validate() const;
@@ -65,6 +71,7 @@ class SkyhookController final : public Controller {
   Eigen::Matrix<double, 4, 2> T_;
   bool started_ = false;  // the tilt estimate starts at the first inclinometer reading
   double v_ = 0, w_ = 0, theta_ = 0;
+  double mean_a_ = 0, mean_alpha_ = 0, washout_decay_ = 1;  // the washout's means of a_x and alpha
   Eigen::Vector4d u_ = Eigen::Vector4d::Zero();
 };
 
