@@ -11,10 +11,12 @@
 
 namespace elevsim {
 
-// report.md: per load, acceleration Max / RMS reduction mean ± CI half width
-// and the paired differences; links to the figures
+// report.md: first the answer (per load, the law a car can run that reduces
+// the acceleration's RMS most, its lead over the runner-up paired by seed, and
+// the conditions), then per load the acceleration Max / RMS reduction mean ±
+// CI half width and the paired differences; links to the figures
 std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::string>& figures);
-// the same table on the terminal
+// the same answer and table on the terminal
 void print_benchmark_table(const nlohmann::json& j);
 // per load, box plots of the acceleration Max and RMS reduction per controller
 // over the seeds; with draws, per load the RMS reduction against each perturbed

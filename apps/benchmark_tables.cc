@@ -1,9 +1,12 @@
 // report.md and the terminal table of elevsim benchmark, from benchmark.json
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
+#include "analysis/seed_statistics.h"
 #include "apps/benchmark_output.h"
 #include "common/number_text.h"
+#include "controllers/controller_registry.h"
 
 namespace elevsim {
 
@@ -60,16 +63,71 @@ std::string seed_range(const nlohmann::json& j) {
 
 }  // namespace
 
+namespace {
+
+// the RMS reduction of the centre-of-mass acceleration of one controller, per
+// seed, on the nominal plant (%)
+SeedValues rms_reductions(const nlohmann::json& j, const std::string& load, const std::string& controller) {
+  SeedValues v;
+  for (const auto& c : j["cases"])
+    if (c["load"] == load && c["controller"] == controller && c["draw"] == 0 &&
+        c["reduction_percent"].contains("acceleration"))
+      v.emplace_back(c["seed"].get<uint64_t>(), c["reduction_percent"]["acceleration"]["rms"].get<double>());
+  return v;
+}
+
+// The answer first: among the laws a car can run (not a reference that reads
+// the true state, not an ablation), the one with the highest mean RMS
+// reduction, its reduction, and its lead over the runner-up paired by seed.
+std::string leading_law(const nlohmann::json& j, const std::string& load) {
+  std::vector<std::pair<double, std::string>> laws;
+  for (const auto& c : j["controllers"]) {
+    const std::string name = c.get<std::string>();
+    if (name == j["baseline"] || !is_controller(name)) continue;
+    const ControllerEntry& e = controller_entry(name);
+    if (e.reference_only || e.ablation) continue;
+    const auto& s = j["summary"][load];
+    if (!s.contains(name)) continue;
+    laws.emplace_back(s[name]["acceleration"]["rms"]["mean"].get<double>(), name);
+  }
+  if (laws.empty()) return "";
+  std::sort(laws.rbegin(), laws.rend());
+  const auto& best = j["summary"][load][laws[0].second]["acceleration"]["rms"];
+  std::string md = "**" + load + " car: `" + laws[0].second +
+                   "` reduces the RMS of the centre-of-mass acceleration most**, " + pm(best, 1) + " % against passive";
+  if (laws.size() > 1 && j["seeds"].size() > 1) {
+    try {
+      const SampleSummary d =
+          paired_difference(rms_reductions(j, load, laws[0].second), rms_reductions(j, load, laws[1].second));
+      char lead[64];
+      std::snprintf(lead, sizeof lead, "%.1f ± %.1f", d.mean, d.half_width());
+      md += std::string(", ") + lead + " points ahead of `" + laws[1].second + "` (paired by seed, 95 % CI" +
+            (d.ci_lo > 0 ? "" : ": the interval holds zero, the two are not told apart on these seeds") + ")";
+    } catch (const std::invalid_argument&) {  // seeds that do not pair: the means alone
+    }
+  }
+  return md + ".\n\n";
+}
+
+}  // namespace
+
 std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::string>& figures) {
   const auto& set = j["settings"];
   const size_t n = j["seeds"].size();
   std::string md = "# elevsim benchmark\n\n";
+  for (const auto& load_j : j["loads"]) md += leading_law(j, load_j.get<std::string>());
   md += std::to_string(n) + " evaluation seeds (" + seed_range(j) + "), rail `" + set["rail"].get<std::string>() +
         "`, " + number_text(set["duration_s"].get<double>()) + " s per case, indicators over " +
         number_text(set["window_s"][0].get<double>()) + "–" + number_text(set["window_s"][1].get<double>()) + " s. ";
   md +=
       "On each seed every controller meets the same rail and sensor noise, and its reduction is against the "
       "passive car on that seed.\n\n";
+  const auto& ctl = set["control"];
+  md += "Conditions: sensor set `" + ctl["sensors"]["set"].get<std::string>() + "` (sensor noise " +
+        ctl["sensor_noise"].get<std::string>() + ", sensor offsets " + ctl["sensor_bias"].get<std::string>() +
+        "), design basis `" + j["design_model"].get<std::string>() + "`, IM-SMC's identification experiment `" +
+        ctl["identification_experiment"].get<std::string>() + "` (docs/identification.md), control at " +
+        number_text(ctl["rate_hz"].get<double>()) + " Hz.\n\n";
   const auto& prep = j["preparation"];
   md += "Preparation once per load on seed " + std::to_string(prep["seed"].get<uint64_t>()) +
         " (GA-LQR training rail " + std::to_string(prep["ga_lqr_training_rail_seed"].get<uint64_t>()) +
@@ -92,7 +150,10 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
     for (const auto& c : j["controllers"]) {
       const std::string name = c.get<std::string>();
       if (name == j["baseline"]) continue;
-      md += "| " + name + " | " + cell(j["summary"], load, name, "max", 1) + " | " +
+      std::string label = name;  // a bound and an ablation say what they are
+      if (is_controller(name) && controller_entry(name).reference_only) label += " (a bound: reads the true state)";
+      if (is_controller(name) && controller_entry(name).ablation) label += " (an ablation)";
+      md += "| " + label + " | " + cell(j["summary"], load, name, "max", 1) + " | " +
             cell(j["summary"], load, name, "rms", 1) + " | " + cell(j["paired_vs_im_smc"], load, name, "max", 1, true) +
             " | " + cell(j["paired_vs_im_smc"], load, name, "rms", 1, true) + " |\n";
     }
@@ -141,6 +202,10 @@ void print_benchmark_table(const nlohmann::json& j) {
       j["seeds"].size(), seed_range(j).c_str());
   for (const auto& load_j : j["loads"]) {
     const std::string load = load_j.get<std::string>();
+    std::string lead = leading_law(j, load);  // the answer first, without its markdown
+    for (const char* mark : {"**", "`", "\n"})
+      for (size_t at; (at = lead.find(mark)) != std::string::npos;) lead.erase(at, std::string(mark).size());
+    if (!lead.empty()) std::printf("  %s\n", lead.c_str());
     std::printf("  %s car\n  %-12s %16s %16s %22s %22s\n", load.c_str(), "controller", "Max (%)", "RMS (%)",
                 "im-smc - it, Max (pp)", "im-smc - it, RMS (pp)");
     for (const auto& c : j["controllers"]) {

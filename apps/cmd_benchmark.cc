@@ -219,8 +219,6 @@ Command add_benchmark_command(CLI::App& app) {
       ->check(within(1e-3, kMaxCarSpeed_mps, "m/s"))
       ->capture_default_str();
   add_trip_option(*sub, a->trip);
-  a->settings.control.sensors =
-      "typical";  // the benchmark's sensors: datasheet classes (docs/control.md "Sensor sets")
   add_control_options(*sub, a->settings.control);
   sub->add_option("--controllers", a->controllers,
                   "comma-separated controllers (passive is always in); " + controller_help())

@@ -50,8 +50,10 @@ inline constexpr double kMaxActuatorLag_s = 1;  // an actuator's time constant (
 struct ControlOptions {
   double control_rate_hz = 1000;
   std::string noise = "on";
-  double noise_scale = 1;         // the densities times this (when on)
-  std::string sensors = "ideal";  // --sensors: a named sensor set (controllers/instrumentation.h)
+  double noise_scale = 1;  // the densities times this (when on)
+  // --sensors: a named sensor set (controllers/instrumentation.h), the same
+  // default for every command that simulates a controlled car
+  std::string sensors = "typical";
   // --sensor-bias: on adds the set's sensor offsets, drawn per seed, and the
   // observers estimate them; off: none (the `ideal` set has none)
   std::string sensor_bias = "on";

@@ -116,7 +116,7 @@ std::vector<ControllerEntry> make_entries() {
   {
     ControllerEntry c = entry("im-smc-no-switching",
                               "im-smc with its switching term off (eta = 0): what the sliding mode's switching adds");
-    c.needs_identified_model = c.supports_adaptation = c.uses_smc_parameters = c.in_benchmark = true;
+    c.needs_identified_model = c.supports_adaptation = c.uses_smc_parameters = c.in_benchmark = c.ablation = true;
     c.make = [](const CarParameters& p, const ControllerSetup& s) {
       return im_smc("im-smc-no-switching", false, s, p, SmcPart::NoSwitching);
     };
@@ -125,7 +125,7 @@ std::vector<ControllerEntry> make_entries() {
   {
     ControllerEntry c = entry("im-smc-no-reaching",
                               "im-smc with its linear reaching term off (q = 0), the switching term alone (Eq. 19)");
-    c.needs_identified_model = c.supports_adaptation = c.uses_smc_parameters = c.in_benchmark = true;
+    c.needs_identified_model = c.supports_adaptation = c.uses_smc_parameters = c.in_benchmark = c.ablation = true;
     c.make = [](const CarParameters& p, const ControllerSetup& s) {
       return im_smc("im-smc-no-reaching", false, s, p, SmcPart::NoReaching);
     };

@@ -52,6 +52,7 @@ struct ControllerEntry {
   std::string help;                     // one line: what it is
   bool baseline = false;                // the passive car the reductions are taken against
   bool reference_only = false;          // reads the engine's true state: a labelled reference
+  bool ablation = false;                // a law with a part switched off: what that part adds, not a law to run
   bool excitation = false;              // open-loop actuator excitation, for identification records
   bool needs_identified_model = false;  // a model identified on the car (or an identified_model.json)
   const TunedPart* tuned = nullptr;     // a part the GA tunes first (or its file gives); null: none

@@ -127,6 +127,19 @@ TEST(BenchmarkCli, PairedDifferencesAgainstImSmcAreTakenSeedBySeed) {
     EXPECT_GT(fs::file_size(out / png), 1000u) << png;
     EXPECT_NE(md.find(std::string("](") + png + ")"), std::string::npos) << png << "\n" << md;
   }
+  // the answer first: the law with the highest mean RMS reduction, ahead of the
+  // other by their paired difference; then the conditions
+  const auto mean = [&](const char* c) {
+    return j["summary"]["light"][c]["acceleration"]["rms"]["mean"].get<double>();
+  };
+  const std::string best = mean("im-smc") > mean("lqg") ? "im-smc" : "lqg", other = best == "im-smc" ? "lqg" : "im-smc";
+  const std::string first = md.substr(0, md.find("\n\n", md.find("\n\n") + 2));
+  EXPECT_NE(first.find("light car: `" + best + "` reduces the RMS"), std::string::npos) << md;
+  EXPECT_NE(first.find("ahead of `" + other + "`"), std::string::npos) << md;
+  EXPECT_LT(md.find("reduces the RMS"),
+            md.find("Conditions: sensor set `typical` (sensor noise on, sensor offsets on)"))
+      << md;
+  EXPECT_NE(md.find("design basis `identified`"), std::string::npos) << md;
 }
 
 }  // namespace

@@ -316,7 +316,10 @@ TEST(CliCompare, EveryControllerOnTheSameRailWithTheOracleAlwaysIn) {
 TEST(CliRun, AdaptiveImSmcFollowsALoadChange) {
   const fs::path out = scratch("adapt");
   const Result r =
-      run("run --controller im-smc --adapt on --load-change 6 --duration 14 --warmup 2 --out " + out.string());
+      // ideal sensors: the load estimator reads x_c'' as a_com + g theta, which an
+      // inclinometer cancels (docs/control.md, "Adaptation")
+      run("run --controller im-smc --adapt on --sensors ideal --load-change 6 --duration 14 --warmup 2 --out " +
+          out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream csv(out / "timeseries.csv");
   std::string header;
@@ -396,7 +399,9 @@ TEST(CliCompare, RailMapVariantBesideImSmcOnOneIdentifiedModel) {
 TEST(CliRun, OnlineIdentificationWatchesTheRunInTheCallback) {
   const fs::path out = scratch("online_id");
   const Result r =
-      run("run --controller prbs --online-id on --load-change 6 --duration 12 --warmup 2 --out " + out.string());
+      // ideal sensors: the online identifier reads x_c'' as a_com + g theta, which an inclinometer cancels
+      run("run --controller prbs --online-id on --sensors ideal --load-change 6 --duration 12 --warmup 2 --out " +
+          out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("online identification: p 4"), std::string::npos) << r.output;
   const auto m = nlohmann::json::parse(std::ifstream(out / "metrics.json"));

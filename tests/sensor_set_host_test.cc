@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "cases/case_options.h"
 #include "controllers/instrumentation.h"
 #include "plugin/controller_host.h"
 #include "tests/cli_process.h"
@@ -259,7 +260,19 @@ TEST(CliSensors, TheSetIsRecordedInTheResults) {
   EXPECT_EQ(s["density"]["tilt_rad_per_sqrt_hz"].get<double>(), sensor_set("low-cost").density.tilt);
   EXPECT_EQ(s["bandwidth_hz"]["tilt"].get<double>(), sensor_set("low-cost").response.tilt_hz);
   EXPECT_TRUE(s["tilt_reads_lateral_acceleration"].get<bool>());
+  EXPECT_EQ(m["control"]["sensor_bias"], "on");
+  EXPECT_EQ(s["offset_sd"]["accel_mps2"].get<double>(), sensor_set("low-cost").bias.accel_mps2);
   std::filesystem::remove_all(out);
+}
+
+TEST(CliSensors, EveryCommandThatSimulatesAControlledCarDefaultsToTheSameSetWithOffsets) {
+  for (const char* command : {"run", "compare", "render", "trip", "benchmark"}) {
+    const Result r = elevsim(std::string(command) + " --help");
+    ASSERT_EQ(r.status, 0) << command << ": " << r.output;
+    EXPECT_NE(r.output.find("--sensors TEXT:SET=typical"), std::string::npos) << command << ": " << r.output;
+    EXPECT_NE(r.output.find("--sensor-bias TEXT:{on,off}=on"), std::string::npos) << command << ": " << r.output;
+  }
+  EXPECT_EQ(ControlOptions{}.sensors, "typical");  // a sweep's cases start from these
 }
 
 }  // namespace

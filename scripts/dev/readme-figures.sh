@@ -6,7 +6,9 @@
 #   scripts/dev/readme-figures.sh OUT [NAME...]   (default: every figure, about 20 minutes on 2 cores)
 # The learned-map study of the trips has its own script (scripts/dev/trip-learned-map.sh),
 # the timestep study too (scripts/dev/bench-timestep.sh); the adaptive law on the wrong car
-# needs a model from a first run (docs/control.md, "Adaptation").
+# needs a model from a first run (docs/control.md, "Adaptation"). The adaptation and
+# the online identification read x_c'' as a_com + g theta, which an inclinometer's
+# coupling cancels: their figures are on `ideal` sensors, and say so.
 # Needs a build (scripts/build.sh); ELEVSIM=BINARY runs another binary.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -20,7 +22,8 @@ declare -A figures=(
   [table5]="benchmark --load both --seeds 1-20"
   [table5-analytic]="benchmark --load both --seeds 1-20 --design-model analytic"
   [table5-ideal]="benchmark --load both --seeds 1-20 --sensors ideal"
-  [table5-low-cost]="benchmark --load both --seeds 1-20 --sensors low-cost --controllers passive,skyhook,lqg,ga-lqr,im-smc,lqr-oracle"
+  [table5-low-cost]="benchmark --load both --seeds 1-20 --sensors low-cost"
+  [table5-no-offsets]="benchmark --load both --seeds 1-20 --sensor-bias off"
   [parked]="benchmark --load both --seeds 1-20 --experiment parked --controllers passive,lqg,ga-lqr,im-smc,lqr-oracle"
   [mismatch]="benchmark --load both --seeds 1-2 --mismatch $mismatch --draws 40"
   [compare]="compare --load both"
@@ -29,8 +32,8 @@ declare -A figures=(
   [eq15]="compare --load both --controllers im-smc --seed 1 --smc-model eq15"
   [rail-map]="compare --load both --controllers im-smc,im-smc-map"
   [rail-map-seed2]="compare --load both --controllers im-smc,im-smc-map --seed 2"
-  [adaptation]="run --controller im-smc --load light --adapt on --load-change 15"
-  [online-id]="run --controller prbs --online-id on --load-change 15"
+  [adaptation]="run --controller im-smc --load light --adapt on --load-change 15 --sensors ideal"
+  [online-id]="run --controller prbs --online-id on --load-change 15 --sensors ideal"
   [crosscheck-light]="crosscheck --load light"
   [crosscheck-heavy]="crosscheck --load heavy"
   [identify-exact-light]="identify --experiment exact --load light"
@@ -46,7 +49,7 @@ declare -A figures=(
   [trip-heavy-ga-lqr]="trip --trip $trip --load heavy --controller ga-lqr --seed 1"
   [trip-heavy-im-smc]="trip --trip $trip --load heavy --controller im-smc --seed 1"
 )
-order=(table5 table5-analytic table5-ideal table5-low-cost parked mismatch compare experiments-parked
+order=(table5 table5-analytic table5-ideal table5-low-cost table5-no-offsets parked mismatch compare experiments-parked
   experiments-moving eq15 rail-map rail-map-seed2 adaptation online-id crosscheck-light crosscheck-heavy
   identify-exact-light identify-exact-heavy identify-parked-light identify-parked-heavy identify-moving-light
   identify-moving-heavy trip-passive trip-ga-lqr trip-im-smc trip-heavy-passive trip-heavy-ga-lqr trip-heavy-im-smc)
@@ -66,3 +69,10 @@ for name in "${order[@]}"; do
   echo $(($(date +%s) - start)) > "$dir/seconds"
   echo "   status $status, $(cat "$dir/seconds") s"
 done
+# each law's loss from ideal to typical to low-cost sensors (docs/control.md 1b)
+if [[ -f $out/table5/result/benchmark.json && -f $out/table5-ideal/result/benchmark.json &&
+  -f $out/table5-low-cost/result/benchmark.json ]]; then
+  python3 scripts/dev/sensor-loss-table.py "$out/table5-ideal/result/benchmark.json" \
+    "$out/table5/result/benchmark.json" "$out/table5-low-cost/result/benchmark.json" > "$out/sensor-loss.md"
+  echo "== sensor-loss: $out/sensor-loss.md"
+fi
