@@ -36,6 +36,6 @@ for c in controllers:
         vals.append(pair)
         row.append(" / ".join("—" if v is None else f"{v['mean']:.1f} ± {(v['ci95'][1] - v['ci95'][0]) / 2:.1f}" for v in pair))
     for v in vals[1:]:
-        row.append(" / ".join("—" if (a is None or b is None) else f"{b['mean'] - a['mean']:+.1f}"
+        row.append(" / ".join("—" if (a is None or b is None) else f"{b['mean'] - a['mean']:+.1f}".replace("-", "−")
                               for a, b in zip(vals[0], v)))
     print("| " + " | ".join(row) + " |")
