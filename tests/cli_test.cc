@@ -316,10 +316,7 @@ TEST(CliCompare, EveryControllerOnTheSameRailWithTheOracleAlwaysIn) {
 TEST(CliRun, AdaptiveImSmcFollowsALoadChange) {
   const fs::path out = scratch("adapt");
   const Result r =
-      // ideal sensors: the load estimator reads x_c'' as a_com + g theta, which an
-      // inclinometer cancels (docs/control.md, "Adaptation")
-      run("run --controller im-smc --adapt on --sensors ideal --load-change 6 --duration 14 --warmup 2 --out " +
-          out.string());
+      run("run --controller im-smc --adapt on --load-change 6 --duration 14 --warmup 2 --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream csv(out / "timeseries.csv");
   std::string header;

@@ -66,11 +66,17 @@ void CarBodyEstimator::update(const Measurement& y) {
     t.cm += p_.c1[i] * p_.h[i] * y.gap[i];
   }
   const double a_com = mean(y.a_com_2, a_com_prev_), a_floor = mean(y.a_floor_2, a_floor_prev_);
-  t.dv = (a_com + kGravity * mean(y.theta, theta_prev_)) * dt_;  // x_c'' T
-  t.dw = (a_floor - a_com) / p_.floor_height * dt_;              // theta'' T
+  // the tilt for the accelerometer's gravity reading: the rate gyro, blended with
+  // the tilt sensor below 1/(2 pi tau_c) (skyhook's complementary tilt,
+  // docs/control.md 5b): an inclinometer reads theta - x_c''/g, and a_com + g theta_i
+  // would cancel the acceleration it is there to measure
+  const double theta =
+      have_prev_ ? tilt_decay_ * theta_prev_ + (1 - tilt_decay_) * (kTiltTau_s * y.theta_dot + y.theta) : y.theta;
+  t.dv = (a_com + kGravity * mean(theta, theta_prev_)) * dt_;  // x_c'' T
+  t.dw = (a_floor - a_com) / p_.floor_height * dt_;            // theta'' T
   gap_prev_ = y.gap;
   force_prev_ = y.force;
-  theta_prev_ = y.theta;
+  theta_prev_ = theta;
   a_com_prev_ = y.a_com_2;
   a_floor_prev_ = y.a_floor_2;
   const bool first = !have_prev_;

@@ -7,7 +7,9 @@
 //   m_c x_c''   = F = sum_i (k1_i gap_i + c1_i gap_i' + u_i)
 //   I_c theta'' = M = sum_i h_i (k1_i gap_i + c1_i gap_i' + u_i)
 // The roller rows, k1, c1 and h_i do not depend on the load. Measured: x_c'' =
-// a_com + g theta (the accelerometer tilts with the car), theta'' = (a_floor -
+// a_com + g theta (the accelerometer tilts with the car; theta from the rate
+// gyro blended with the tilt sensor below 0.16 Hz, since an inclinometer reads
+// theta - x_c''/g and would cancel x_c''), theta'' = (a_floor -
 // a_com) / h_floor, the gaps, and the actuator forces u_i from their force
 // sensors, sampled with the accelerometers. (The command through the lag model
 // is not enough: the net force on a well-controlled car is a few newtons, the
@@ -43,6 +45,7 @@
 
 #include <Eigen/Dense>
 #include <array>
+#include <cmath>
 
 #include "controllers/controller.h"
 #include "controllers/estimators/load_over_model.h"
@@ -84,7 +87,9 @@ class CarBodyEstimator {
   // state (fixed size)
   // the previous tick's samples (the trapezoid's other end)
   std::array<double, kShoes> gap_prev_{}, force_prev_{};
-  double theta_prev_ = 0, a_com_prev_ = 0, a_floor_prev_ = 0;
+  double theta_prev_ = 0, a_com_prev_ = 0, a_floor_prev_ = 0;  // theta_prev_: the blended tilt
+  static constexpr double kTiltTau_s = 1.0;                    // the complementary tilt's tau_c (s)
+  double tilt_decay_ = std::exp(-dt_ / kTiltTau_s);
   bool have_prev_ = false;
   // per tick, the last kRing ticks: impulses of the force and moment without the
   // damper (k1 gap + u) T, the damper's gap sums sum_i c1_i gap_i and sum_i c1_i h_i gap_i,

@@ -6,9 +6,9 @@
 #   scripts/dev/readme-figures.sh OUT [NAME...]   (default: every figure, about 20 minutes on 2 cores)
 # The learned-map study of the trips has its own script (scripts/dev/trip-learned-map.sh),
 # the timestep study too (scripts/dev/bench-timestep.sh); the adaptive law on the wrong car
-# needs a model from a first run (docs/control.md, "Adaptation"). The adaptation and
-# the online identification read x_c'' as a_com + g theta, which an inclinometer's
-# coupling cancels: their figures are on `ideal` sensors, and say so.
+# needs a model from a first run (docs/control.md, "Adaptation"). The online
+# identification reads x_c'' as a_com + g theta, which an inclinometer's
+# coupling cancels: its figure is on `ideal` sensors, and says so.
 # Needs a build (scripts/build.sh); ELEVSIM=BINARY runs another binary.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -32,7 +32,7 @@ declare -A figures=(
   [eq15]="compare --load both --controllers im-smc --seed 1 --smc-model eq15"
   [rail-map]="compare --load both --controllers im-smc,im-smc-map"
   [rail-map-seed2]="compare --load both --controllers im-smc,im-smc-map --seed 2"
-  [adaptation]="run --controller im-smc --load light --adapt on --load-change 15 --sensors ideal"
+  [adaptation]="run --controller im-smc --load light --adapt on --load-change 15"
   [online-id]="run --controller prbs --online-id on --load-change 15 --sensors ideal"
   [crosscheck-light]="crosscheck --load light"
   [crosscheck-heavy]="crosscheck --load heavy"
