@@ -316,7 +316,10 @@ TEST(CliCompare, EveryControllerOnTheSameRailWithTheOracleAlwaysIn) {
 TEST(CliRun, AdaptiveImSmcFollowsALoadChange) {
   const fs::path out = scratch("adapt");
   const Result r =
-      run("run --controller im-smc --adapt on --load-change 6 --duration 14 --warmup 2 --out " + out.string());
+      // ideal sensors: with the typical set's noise the mass estimate spreads by
+      // about 20 % (docs/control.md, "Adaptation")
+      run("run --controller im-smc --adapt on --sensors ideal --load-change 6 --duration 14 --warmup 2 --out " +
+          out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream csv(out / "timeseries.csv");
   std::string header;

@@ -8,7 +8,8 @@
 # the timestep study too (scripts/dev/bench-timestep.sh); the adaptive law on the wrong car
 # needs a model from a first run (docs/control.md, "Adaptation"). The online
 # identification reads x_c'' as a_com + g theta, which an inclinometer's
-# coupling cancels: its figure is on `ideal` sensors, and says so.
+# coupling cancels, and the load estimate spreads by about 20 % with the typical
+# set's noise: their figures are on `ideal` sensors, and say so.
 # Needs a build (scripts/build.sh); ELEVSIM=BINARY runs another binary.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -32,7 +33,8 @@ declare -A figures=(
   [eq15]="compare --load both --controllers im-smc --seed 1 --smc-model eq15"
   [rail-map]="compare --load both --controllers im-smc,im-smc-map"
   [rail-map-seed2]="compare --load both --controllers im-smc,im-smc-map --seed 2"
-  [adaptation]="run --controller im-smc --load light --adapt on --load-change 15"
+  [adaptation]="run --controller im-smc --load light --adapt on --load-change 15 --sensors ideal"
+  [adaptation-typical]="run --controller im-smc --load light --adapt on --load-change 15"
   [online-id]="run --controller prbs --online-id on --load-change 15 --sensors ideal"
   [crosscheck-light]="crosscheck --load light"
   [crosscheck-heavy]="crosscheck --load heavy"
@@ -50,7 +52,7 @@ declare -A figures=(
   [trip-heavy-im-smc]="trip --trip $trip --load heavy --controller im-smc --seed 1"
 )
 order=(table5 table5-analytic table5-ideal table5-low-cost table5-no-offsets parked mismatch compare experiments-parked
-  experiments-moving eq15 rail-map rail-map-seed2 adaptation online-id crosscheck-light crosscheck-heavy
+  experiments-moving eq15 rail-map rail-map-seed2 adaptation adaptation-typical online-id crosscheck-light crosscheck-heavy
   identify-exact-light identify-exact-heavy identify-parked-light identify-parked-heavy identify-moving-light
   identify-moving-heavy trip-passive trip-ga-lqr trip-im-smc trip-heavy-passive trip-heavy-ga-lqr trip-heavy-im-smc)
 (($#)) && order=("$@")
