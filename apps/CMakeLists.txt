@@ -25,6 +25,14 @@ add_executable(elevsim
 )
 target_link_libraries(elevsim PRIVATE elevsim_app_parsers elevsim_render)
 
+# elevsim --version: the project's version and the commit of the sources, at every build
+add_custom_target(elevsim_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/version.h
+          -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/version.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/version.h)
+add_dependencies(elevsim elevsim_version)
+target_include_directories(elevsim PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+
 # MPI for sweeps across machines, when found (Debian: libopenmpi-dev)
 if(ELEVSIM_WITH_MPI AND MPI_CXX_FOUND)
   target_compile_definitions(elevsim PRIVATE ELEVSIM_HAVE_MPI=1)

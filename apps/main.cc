@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <iostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "analysis/interrupt_cleanup.h"
@@ -9,6 +10,7 @@
 #include "apps/flag_names.h"
 #include "common/input_error.h"
 #include "plugin/simulation_error.h"
+#include "version.h"  // written at build time (apps/version.cmake)
 
 namespace {
 
@@ -38,6 +40,24 @@ std::string unknown_subcommand_message(const CLI::App& app, const std::string& w
          (closest.empty() ? "" : " (the closest is '" + closest + "')") + "\n(elevsim --help lists the subcommands)\n";
 }
 
+// one example per subcommand, at the end of its --help
+const char* example_of(const std::string& sub) {
+  static const std::pair<const char*, const char*> examples[] = {
+      {"crosscheck", "elevsim crosscheck --load light --out crosscheck-light"},
+      {"run", "elevsim run --controller im-smc --load heavy --duration 30 --seed 2 --out run-heavy"},
+      {"ride", "elevsim ride --data run-heavy/timeseries.csv --column a_floor --time t"},
+      {"identify", "elevsim identify --load light --experiment parked --out identify-light"},
+      {"compare", "elevsim compare --load both --controllers passive,ga-lqr,im-smc --seed 1 --out compare"},
+      {"benchmark", "elevsim benchmark --load both --seeds 1-20 --sensors typical --out benchmark"},
+      {"render", "elevsim render --compare passive,im-smc --duration 6 --out passive-vs-im-smc.mp4"},
+      {"sweep", "elevsim sweep models/sweeps/smoke.toml --jobs 2 --out sweep"},
+      {"sweep-merge", "elevsim sweep-merge models/sweeps/smoke.toml shard-1 shard-2 --out sweep"},
+      {"trip", "elevsim trip --trip height=400,speed=10,acceleration=1,jerk=1.5 --controller im-smc --out trip"}};
+  for (const auto& [name, example] : examples)
+    if (sub == name) return example;
+  return nullptr;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -45,6 +65,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "elevsim: simulator of the lateral vibration of a high-speed elevator car (6-DOF car on four "
       "guide-shoe rollers, MuJoCo engine) and of its active control.\nUnits are SI throughout."};
+  app.set_version_flag("--version", std::string("elevsim ") + ELEVSIM_VERSION + " (commit " + ELEVSIM_COMMIT + ")");
   app.require_subcommand(1, 1);
   // one line naming the flag and what it allows, and where the flags are listed
   app.failure_message([](const CLI::App*, const CLI::Error& e) {
@@ -56,6 +77,8 @@ int main(int argc, char** argv) {
       elevsim::add_identify_command(app),   elevsim::add_compare_command(app), elevsim::add_benchmark_command(app),
       elevsim::add_render_command(app),     elevsim::add_sweep_command(app),   elevsim::add_sweep_merge_command(app),
       elevsim::add_trip_command(app)};
+  for (const auto& c : commands)
+    if (const char* example = example_of(c.sub->get_name())) c.sub->footer(std::string("\nExample:\n  ") + example);
   if (argc > 1 && argv[1][0] != '-') {
     const std::string word = argv[1];
     bool known = false;

@@ -21,6 +21,13 @@ using elevsim::cli::Result;
 using elevsim::cli::run;
 using elevsim::cli::scratch;
 
+TEST(Cli, VersionNamesTheVersionAndTheCommit) {
+  const Result r = run("--version");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.rfind("elevsim 0.", 0), 0u) << r.output;
+  EXPECT_NE(r.output.find("(commit "), std::string::npos) << r.output;
+}
+
 TEST(Cli, RunWritesTimeseriesAndMetrics) {
   const fs::path out = scratch("run");
   const Result r = run("run --duration 12 --warmup 2 --seed 4 --out " + out.string());
