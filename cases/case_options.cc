@@ -188,13 +188,14 @@ ControllerSetup controller_setup(const ControlOptions& o) {
   s.smc.adapt = o.adapt == "on";
   // the filters assume the noise the host adds: the sensor set's densities (one
   // source of the densities, one set for every controller)
-  const SensorNoise host = host_options(o, 0).noise;
+  const HostOptions host = host_options(o, 0);
   const SensorDensities assumed =
-      host.on ? SensorDensities(host) : chosen_sensor_set(o).density.scaled(kNoiseOffFilterFraction);
+      host.noise.on ? SensorDensities(host.noise) : chosen_sensor_set(o).density.scaled(kNoiseOffFilterFraction);
   static_cast<SensorDensities&>(s.noise) = assumed;
-  // and the sensors as the host delivers them: the set's low-passes and coupling
-  s.noise.response = chosen_sensor_set(o).response;
-  s.noise.bias = host_options(o, 0).noise.bias;  // the offsets' spread: the observers' offset states
+  // and the sensors as the host delivers them: the set's low-passes and coupling,
+  // and the offsets' spread (the observers' offset states)
+  s.noise.response = host.sensors;
+  s.noise.bias = host.noise.bias;
   return s;
 }
 

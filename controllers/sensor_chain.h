@@ -6,6 +6,8 @@
 // and the observers model it (controllers/estimators/sensor_observer.h).
 
 #include <array>
+#include <cstdint>
+#include <random>
 #include <stdexcept>
 
 #include "controllers/controller.h"
@@ -57,6 +59,35 @@ class SensorChain {
   bool on_ = false;
   FirstOrderLowPass a_com_, a_floor_, tilt_, rate_;
   std::array<FirstOrderLowPass, kShoes> gap_, force_;
+};
+
+// One run's sensor offsets (SensorBias): each accelerometer's, the tilt
+// sensor's and the gyro's, drawn in that order from the noise seed's own stream
+// (kSensorOffsetStream, so the noise's is unchanged), held over the run, added
+// after the low-passes with the noise. None for a SensorBias{}. The host and
+// the GA's training loops draw and add them alike.
+struct SensorOffsets {
+  double a_com = 0, a_floor = 0, tilt = 0, rate = 0;  // m/s^2, m/s^2, rad, rad/s
+
+  static SensorOffsets draw(const SensorBias& b, uint64_t noise_seed) {
+    SensorOffsets o;
+    if (!b.any()) return o;
+    std::mt19937_64 rng(noise_seed ^ kSensorOffsetStream);
+    std::normal_distribution<double> n(0.0, 1.0);
+    o.a_com = b.accel_mps2 * n(rng);
+    o.a_floor = b.accel_mps2 * n(rng);
+    o.tilt = b.tilt_rad * n(rng);
+    o.rate = b.rate_radps * n(rng);
+    return o;
+  }
+  // y's sensors with their offsets (the second accelerometer pair, copied from
+  // the first after this, shares them)
+  void add_to(Measurement& y) const {
+    y.a_com += a_com;
+    y.a_floor += a_floor;
+    y.theta += tilt;
+    y.theta_dot += rate;
+  }
 };
 
 }  // namespace elevsim

@@ -114,7 +114,7 @@ ControllerHost::ControllerHost(const EngineModel& engine, mjData* d, Controller*
   warmstart_.resize(static_cast<size_t>(engine.model()->nv));
   for (double b : {opt.noise.bias.accel_mps2, opt.noise.bias.tilt_rad, opt.noise.bias.rate_radps})
     if (!(b >= 0) || !std::isfinite(b)) throw InputError("sensor offsets must be finite and non-negative");
-  draw_sensor_offsets();
+  offsets_ = SensorOffsets::draw(opt.noise.bias, opt.noise.seed);
   if (controller_) controller_->reset();
   install_callback_once();
   std::unique_lock lock(registry_mutex());
@@ -139,20 +139,8 @@ void ControllerHost::restart(double t) {
   normal_force_.reset();
   normal_map_.reset();
   sensor_chain_.reset();
-  draw_sensor_offsets();
+  offsets_ = SensorOffsets::draw(opt_.noise.bias, opt_.noise.seed);
   if (controller_) controller_->reset();
-}
-
-void ControllerHost::draw_sensor_offsets() {
-  const SensorBias& b = opt_.noise.bias;
-  bias_a_com_ = bias_a_floor_ = bias_tilt_ = bias_rate_ = 0;
-  if (!b.any()) return;
-  std::mt19937_64 rng(opt_.noise.seed ^ kSensorOffsetStream);
-  std::normal_distribution<double> n(0.0, 1.0);
-  bias_a_com_ = b.accel_mps2 * n(rng);
-  bias_a_floor_ = b.accel_mps2 * n(rng);
-  bias_tilt_ = b.tilt_rad * n(rng);
-  bias_rate_ = b.rate_radps * n(rng);
 }
 
 ControllerHost::~ControllerHost() {
@@ -177,11 +165,7 @@ Measurement ControllerHost::measure(const mjData* d) {
   for (int i = 0; i < 4; ++i) y.gap[i] = x.gap_sign[i] * (s[x.s_gap[i]] - x.gap_rest[i]);
   for (int i = 0; i < 4; ++i) y.force[i] = s[x.s_force[i]];
   sensor_chain_.apply(y);  // what each sensor sees, through its bandwidth, before its noise
-  // each sensor's offset (the second accelerometer pair shares the first pair's)
-  y.a_com += bias_a_com_;
-  y.a_floor += bias_a_floor_;
-  y.theta += bias_tilt_;
-  y.theta_dot += bias_rate_;
+  offsets_.add_to(y);      // each sensor's offset (the second accelerometer pair shares the first pair's)
   y.a_com_2 = y.a_com;
   y.a_floor_2 = y.a_floor;
   if (opt_.noise.on) {

@@ -120,7 +120,6 @@ class ControllerHost {
   // the engine's sensors at the tick instant, on d (see sample_sensors in the .cc)
   const mjData* sample_sensors(const mjModel* m, mjData* d);
   void restart(double t);
-  void draw_sensor_offsets();  // this run's offsets, from the noise seed's own stream
 
   const EngineModel& engine_;
   mjData* d_;
@@ -148,8 +147,7 @@ class ControllerHost {
   // the inclinometer's coupling and the sensors' low-passes (the second
   // accelerometers read the first ones' filtered signal, with noise of their own)
   SensorChain sensor_chain_;
-  // this run's sensor offsets (drawn at reset from the seed's own stream)
-  double bias_a_com_ = 0, bias_a_floor_ = 0, bias_tilt_ = 0, bias_rate_ = 0;
+  SensorOffsets offsets_;             // this run's sensor offsets, drawn again at each restart
   std::vector<Measurement> delayed_;  // ring buffer, delay_ticks + 1 entries
   size_t ring_ = 0;
   bool ring_filled_ = false;

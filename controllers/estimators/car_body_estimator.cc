@@ -28,7 +28,8 @@ CarBodyEstimator::CarBodyEstimator(const CarParameters& p, double m0, double I0,
       I0_(I0),
       dt_(dt),
       rls_f_(1, 1, rls_options(dt, opt.memory_s)),
-      rls_m_(1, 1, rls_options(dt, opt.memory_s)) {
+      rls_m_(1, 1, rls_options(dt, opt.memory_s)),
+      tilt_(kTiltTau_s, dt) {
   if (!(m0 > 0 && I0 > 0)) throw std::invalid_argument("adaptation needs the model car's mass and inertia");
   if (!(opt.memory_s > 10 * dt)) throw InputError::about_fields("{smc} adapt_memory_s must exceed 10 control periods");
   if (opt.passes < 0 || opt.passes > kMaxPasses) throw std::invalid_argument("adaptation: 0..3 smoothing passes");
@@ -41,7 +42,8 @@ void CarBodyEstimator::reset() {
   rls_m_.reset();
   gap_prev_.fill(0);
   force_prev_.fill(0);
-  theta_prev_ = a_com_prev_ = a_floor_prev_ = 0;
+  tilt_.reset();
+  a_com_prev_ = a_floor_prev_ = 0;
   have_prev_ = false;
   ring_.fill(Tick{});
   head_ = 0;
@@ -67,16 +69,12 @@ void CarBodyEstimator::update(const Measurement& y) {
   }
   const double a_com = mean(y.a_com_2, a_com_prev_), a_floor = mean(y.a_floor_2, a_floor_prev_);
   // the tilt for the accelerometer's gravity reading: the rate gyro, blended with
-  // the tilt sensor below 1/(2 pi tau_c) (skyhook's complementary tilt,
-  // docs/control.md 5b): an inclinometer reads theta - x_c''/g, and a_com + g theta_i
-  // would cancel the acceleration it is there to measure
-  const double theta =
-      have_prev_ ? tilt_decay_ * theta_prev_ + (1 - tilt_decay_) * (kTiltTau_s * y.theta_dot + y.theta) : y.theta;
-  t.dv = (a_com + kGravity * mean(theta, theta_prev_)) * dt_;  // x_c'' T
-  t.dw = (a_floor - a_com) / p_.floor_height * dt_;            // theta'' T
+  // the tilt sensor (an inclinometer's reading alone would cancel x_c'')
+  const double theta_before = tilt_.estimate(), theta = tilt_.update(y.theta, y.theta_dot);
+  t.dv = (a_com + kGravity * mean(theta, theta_before)) * dt_;  // x_c'' T
+  t.dw = (a_floor - a_com) / p_.floor_height * dt_;             // theta'' T
   gap_prev_ = y.gap;
   force_prev_ = y.force;
-  theta_prev_ = theta;
   a_com_prev_ = y.a_com_2;
   a_floor_prev_ = y.a_floor_2;
   const bool first = !have_prev_;

@@ -45,9 +45,9 @@
 
 #include <Eigen/Dense>
 #include <array>
-#include <cmath>
 
 #include "controllers/controller.h"
+#include "controllers/estimators/complementary_tilt.h"
 #include "controllers/estimators/load_over_model.h"
 #include "controllers/identification/recursive_least_squares.h"
 #include "controllers/model/car_parameters.h"
@@ -87,9 +87,9 @@ class CarBodyEstimator {
   // state (fixed size)
   // the previous tick's samples (the trapezoid's other end)
   std::array<double, kShoes> gap_prev_{}, force_prev_{};
-  double theta_prev_ = 0, a_com_prev_ = 0, a_floor_prev_ = 0;  // theta_prev_: the blended tilt
-  static constexpr double kTiltTau_s = 1.0;                    // the complementary tilt's tau_c (s)
-  double tilt_decay_ = std::exp(-dt_ / kTiltTau_s);
+  double a_com_prev_ = 0, a_floor_prev_ = 0;
+  static constexpr double kTiltTau_s = 1.0;  // the complementary tilt's tau_c (s), skyhook's
+  ComplementaryTilt tilt_;                   // the tilt of x_c'' = a_com + g theta; its estimate is the last tick's
   bool have_prev_ = false;
   // per tick, the last kRing ticks: impulses of the force and moment without the
   // damper (k1 gap + u) T, the damper's gap sums sum_i c1_i gap_i and sum_i c1_i h_i gap_i,

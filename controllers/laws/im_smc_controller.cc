@@ -46,7 +46,7 @@ ImSmcController::ImSmcController(const DiscreteStateSpace& identified, const std
         grid_.push_back(design(correct_for_load(cm, output_names, p.h, {mass, inertia}), output_names, lag_s, noise));
   }
   const int na = static_cast<int>(law_.Ao.rows());
-  filtered_ = law_.Euo.isZero() ? 0 : 1;  // the sensors' low-pass states see the command of the tick before
+  reads_previous_command_ = !law_.Euo.isZero();  // the sensors' low-pass states see the command of the tick before
   z_.setZero(na);
   zpost_.setZero(na);
   ym_.setZero(law_.Cm.rows());
@@ -324,14 +324,14 @@ void ImSmcController::compute(const Measurement& y, Forces& u) {
     for (int i = 0; i < 4; ++i) r_(i) = y.rail_map[i];
     v_.noalias() -= opt_.map_feedforward * (law_.Kr * r_);
   }
-  if (filtered_ > 0) u_prev_ = u_;
+  if (reads_previous_command_) u_prev_ = u_;
   u_.noalias() = T_ * v_;
   limit_forces(u_, u_max_);
   for (int i = 0; i < kShoes; ++i) u[i] = u_(i);
   // zeta_{k+1|k} = Ao zeta_{k|k} + Buo u_k + Euo u_{k-1} (+ Bro r_k)
   z_.noalias() = law_.Ao * zpost_;
   z_.noalias() += law_.Buo * u_;
-  if (filtered_ > 0) z_.noalias() += law_.Euo * u_prev_;
+  if (reads_previous_command_) z_.noalias() += law_.Euo * u_prev_;
   if (opt_.rail_map) z_.noalias() += law_.Bro * r_;  // the rail as a known input (ZOH of the map's sample)
   if (estimator_) {
     // adaptation: estimate the load from this tick, and now and then move the law

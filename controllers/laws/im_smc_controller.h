@@ -155,7 +155,7 @@ class ImSmcController final : public Controller {
   LoadOverModel design_load_;
   long tick_ = 0;
   bool tilt_reads_acceleration_ = false;  // the tilt sensor is an inclinometer (NoiseModel::response)
-  int filtered_ = 0;                      // 1: the observer's model reads u_{k-1} (Euo != 0)
+  bool reads_previous_command_ = false;   // the observer's model reads u_{k-1} (Euo != 0)
   // preallocated
   Eigen::VectorXd z_, zpost_, ym_, e_, u_, u_prev_;
   Eigen::Vector2d v_, s_;

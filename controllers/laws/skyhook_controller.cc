@@ -27,12 +27,7 @@ SkyhookController::SkyhookController(const CarParameters& p, double dt, const Sk
   // the leaky integrator x' = input - x / tau, exact over one period for an input held
   decay_ = std::exp(-dt / opt.tau_s);
   gain_ = opt.tau_s * (1 - decay_);
-  // the complementary tilt theta^' = omega + (theta_i - theta^) / tau_c is the same
-  // integrator with the input omega + theta_i / tau_c: theta^ <- d theta^ + (1 - d)(tau_c omega + theta_i)
-  if (opt.tilt_tau_s > 0) {
-    tilt_decay_ = std::exp(-dt / opt.tilt_tau_s);
-    tilt_gain_ = 1 - tilt_decay_;
-  }
+  tilt_ = ComplementaryTilt(opt.tilt_tau_s, dt);
   if (opt.washout_s > 0) washout_decay_ = std::exp(-dt / opt.washout_s);
   Eigen::Matrix<double, 2, 4> G;
   G << 1, 1, 1, 1, p.h[0], p.h[1], p.h[2], p.h[3];
@@ -47,20 +42,16 @@ std::string SkyhookController::sensors_used() const {
 }
 
 void SkyhookController::reset() {
-  v_ = w_ = theta_ = 0;
+  v_ = w_ = 0;
   mean_a_ = mean_alpha_ = 0;
-  started_ = false;
+  tilt_.reset();
   u_.setZero();
 }
 
 void SkyhookController::compute(const Measurement& y, Forces& u) {
-  const bool first = !started_;
-  if (opt_.tilt_tau_s > 0 && started_)
-    theta_ = tilt_decay_ * theta_ + tilt_gain_ * (opt_.tilt_tau_s * y.theta_dot + y.theta);
-  else
-    theta_ = y.theta;  // tau_c = 0, or the first tick
-  started_ = true;
-  double a_x = y.a_com + opt_.g * theta_;                // lateral acceleration at the centre of mass
+  const bool first = !tilt_.started();
+  const double theta = tilt_.update(y.theta, y.theta_dot);
+  double a_x = y.a_com + opt_.g * theta;                 // lateral acceleration at the centre of mass
   double alpha = (y.a_floor - y.a_com) / floor_height_;  // tilt acceleration (the gravity reading cancels)
   if (opt_.washout_s > 0) {                              // less their slow means, which start at the first reading
     mean_a_ = first ? a_x : washout_decay_ * mean_a_ + (1 - washout_decay_) * a_x;

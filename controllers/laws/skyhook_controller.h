@@ -26,6 +26,7 @@
 #include <Eigen/Dense>
 
 #include "controllers/controller.h"
+#include "controllers/estimators/complementary_tilt.h"
 #include "controllers/model/car_parameters.h"
 
 namespace elevsim {
@@ -58,7 +59,7 @@ class SkyhookController final : public Controller {
   // tilt the gravity correction uses (rad)
   double velocity_estimate() const { return v_; }
   double tilt_rate_estimate() const { return w_; }
-  double tilt_estimate() const { return theta_; }
+  double tilt_estimate() const { return tilt_.estimate(); }
   const SkyhookOptions& options() const { return opt_; }
 
  private:
@@ -66,11 +67,10 @@ class SkyhookController final : public Controller {
   std::string name_;
   double floor_height_;
   std::array<double, kShoes> u_max_{};
-  double decay_, gain_;                    // one step of the leaky integrator: x <- decay x + gain input
-  double tilt_decay_ = 0, tilt_gain_ = 1;  // one step of the complementary tilt
+  double decay_, gain_;     // one step of the leaky integrator: x <- decay x + gain input
+  ComplementaryTilt tilt_;  // the gravity correction's tilt, from its first reading on
   Eigen::Matrix<double, 4, 2> T_;
-  bool started_ = false;  // the tilt estimate starts at the first inclinometer reading
-  double v_ = 0, w_ = 0, theta_ = 0;
+  double v_ = 0, w_ = 0;
   double mean_a_ = 0, mean_alpha_ = 0, washout_decay_ = 1;  // the washout's means of a_x and alpha
   Eigen::Vector4d u_ = Eigen::Vector4d::Zero();
 };

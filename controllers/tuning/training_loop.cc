@@ -30,12 +30,8 @@ double controller_training_cost(const DesignModel& dm, const std::array<double, 
   long count = 0;
   // the sensors as the host delivers them: the coupling and the low-passes, then the noise
   SensorChain chain(noise.response, dm.dt, kGravity);
-  // and each sensor's offset, drawn once from a stream of its own (the noise's is unchanged)
-  std::mt19937_64 offsets(noise_seed ^ kSensorOffsetStream);
-  const SensorBias& b = noise.bias;
-  const double b_com = b.accel_mps2 * normal(offsets), b_floor = b.accel_mps2 * normal(offsets),
-               b_tilt = b.tilt_rad * normal(offsets), b_rate = b.rate_radps * normal(offsets);
-  normal.reset();
+  // and each sensor's offset, drawn once, as the host draws them
+  const SensorOffsets offsets = SensorOffsets::draw(noise.bias, noise_seed);
   for (long s = 0; s < R.rows(); ++s) {
     y = dm.C * z + dm.Du * u;
     m.t = s * dm.dt;
@@ -48,10 +44,7 @@ double controller_training_cost(const DesignModel& dm, const std::array<double, 
       m.force[i] = lag ? z(dm.plant_states + i) : u(i);
     }
     chain.apply(m);
-    m.a_com += b_com;
-    m.a_floor += b_floor;
-    m.theta += b_tilt;
-    m.theta_dot += b_rate;
+    offsets.add_to(m);
     m.a_com += sd(0) * normal(rng);
     m.a_floor += sd(1) * normal(rng);
     m.theta += sd(2) * normal(rng);
