@@ -46,6 +46,9 @@ struct IdentifyArgs {
   bool dt_given = false;      // --dt on the command line (with --data: decimate to it)
   bool inputs_given = false;  // --inputs on the command line
   double holdout = 0.3;
+  // installation: the sensor set it reads through, and their offsets
+  std::string sensors = "typical", sensor_bias = "on";
+  bool sensors_given = false;
 };
 
 IdentifyRecords engine_records(IdentifyArgs& a, ProgressBar& bar) {
@@ -62,6 +65,17 @@ IdentifyRecords engine_records(IdentifyArgs& a, ProgressBar& bar) {
   }
   if (a.inputs != "u,xr" && a.inputs != "xr,u" && a.inputs != "u" && a.inputs != "xr")
     throw InputError("--inputs: use u,xr (forces and rail, default), u or xr");
+  if (a.sensors_given && !ex.through_sensors)
+    throw InputError("--sensors and --sensor-bias are for --experiment installation (the " + std::string(ex.name) +
+                     " experiment records the signals of its own, documented in --noise-scale)");
+  if (ex.through_sensors) {
+    const SensorSet& set = sensor_set(a.sensors);
+    a.exp.sensors.set = set.name;
+    static_cast<SensorDensities&>(a.exp.sensors.noise) = set.density.scaled(a.exp.noise_scale);
+    a.exp.sensors.noise.on = a.exp.noise_scale > 0;
+    a.exp.sensors.noise.bias = a.sensor_bias == "on" ? set.bias : SensorBias{};
+    a.exp.sensors.response = set.response;
+  }
   a.exp.forces = a.inputs.find('u') != std::string::npos;
   a.exp.rail = a.inputs.find("xr") != std::string::npos;
   const uint64_t vseed = a.validation_seed ? a.validation_seed : a.rail.seed + 1;
@@ -70,10 +84,11 @@ IdentifyRecords engine_records(IdentifyArgs& a, ProgressBar& bar) {
     throw InputError("--validation-duration must exceed --warmup by at least 5 s");
 
   std::printf(
-      "elevsim identify: %s car, %s experiment, %s excitation %.0f N, %g s at dt %g s, inputs %s, sensor "
+      "elevsim identify: %s car, %s experiment%s, %s excitation %.0f N, %g s at dt %g s, inputs %s, sensor "
       "noise x%g\n",
-      a.car.load.load.c_str(), ex.name, a.exp.excite.c_str(), a.exp.amplitude_n, a.exp.duration_s, a.exp.dt,
-      a.inputs.c_str(), a.exp.noise_scale);
+      a.car.load.load.c_str(), ex.name,
+      ex.through_sensors ? (" through the " + a.exp.sensors.set + " sensors").c_str() : "", a.exp.excite.c_str(),
+      a.exp.amplitude_n, a.exp.duration_s, a.exp.dt, a.inputs.c_str(), a.exp.noise_scale);
   IdentifyRecords r;
   r.car = engine.parameters();
   r.car_mass_kg = engine.parameters().m_c;
@@ -92,10 +107,15 @@ IdentifyRecords engine_records(IdentifyArgs& a, ProgressBar& bar) {
   r.table1_from = std::lround(a.warmup_s / r.valid.dt);
   r.validation = {{"seed", vseed}, {"duration_s", a.validation_duration_s}, {"warmup_s", a.warmup_s}};
   r.describe = "the validation run (seed " + std::to_string(vseed) + ")";
-  r.validation["sensor_noise_rms"] = {{"x_c_m", kSensorNoiseRms[0] * a.exp.noise_scale},
-                                      {"theta_rad", kSensorNoiseRms[1] * a.exp.noise_scale},
-                                      {"a_com_m_s2", kSensorNoiseRms[2] * a.exp.noise_scale},
-                                      {"theta_ddot_rad_s2", kSensorNoiseRms[3] * a.exp.noise_scale}};
+  if (ex.through_sensors) {
+    r.sensors = a.exp.sensors.set;
+    r.validation["sensors"] = {{"set", r.sensors}, {"noise_scale", a.exp.noise_scale}, {"offsets", a.sensor_bias}};
+  } else {
+    r.validation["sensor_noise_rms"] = {{"x_c_m", kSensorNoiseRms[0] * a.exp.noise_scale},
+                                        {"theta_rad", kSensorNoiseRms[1] * a.exp.noise_scale},
+                                        {"a_com_m_s2", kSensorNoiseRms[2] * a.exp.noise_scale},
+                                        {"theta_ddot_rad_s2", kSensorNoiseRms[3] * a.exp.noise_scale}};
+  }
   return r;
 }
 
@@ -352,7 +372,21 @@ Command add_identify_command(CLI::App& app) {
          "the experiment: " + experiment_names() +
              ". exact: inputs u and "
              "the exact rail xr, outputs with x_c; parked: the car at a landing, inputs u, outputs theta, a_com, "
-             "theta_ddot (what a car measures); moving: the same while the car travels, the rail unmeasured")
+             "theta_ddot (what a car measures); moving: the same while the car travels, the rail unmeasured; "
+             "installation: the parked car read only through --sensors, zeroed at rest (inputs the force sensors, "
+             "outputs the accelerometers, the rate gyro, the gaps; theta and a_com derived from the model)")
+      ->capture_default_str();
+  sub->add_option("--sensors", a->sensors,
+                  "installation: the sensor set it reads through: " + sensor_set_names() +
+                      " (their noise times --noise-scale; docs/control.md \"Sensor sets\")")
+      ->check(CLI::IsMember({"ideal", "typical", "low-cost"}))
+      ->each([a](const std::string&) { a->sensors_given = true; })
+      ->capture_default_str();
+  sub->add_option("--sensor-bias", a->sensor_bias,
+                  "installation: on adds the set's sensor offsets (drawn from the seed), which the experiment zeroes "
+                  "at rest; off: none")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->each([a](const std::string&) { a->sensors_given = true; })
       ->capture_default_str();
   sub->add_option("--excite", a->exp.excite,
                   "actuator excitation: prbs (+-amplitude, 20 ms holds) or multisine "
@@ -412,7 +446,8 @@ Command add_identify_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--noise-scale", a->exp.noise_scale,
                   "sensor noise, times the documented RMS (x_c 1e-6 m, "
-                  "theta 1e-6 rad, a_com 3e-3 m/s^2, theta_ddot 3e-3 rad/s^2)")
+                  "theta 1e-6 rad, a_com 3e-3 m/s^2, theta_ddot 3e-3 rad/s^2); installation: times the "
+                  "--sensors set's densities")
       ->check(non_negative(""))
       ->capture_default_str();
   sub->add_option("--validation-seed", a->validation_seed, "seed of the validation run (default --seed + 1)");

@@ -178,6 +178,12 @@ void add_control_options(CLI::App& app, ControlOptions& o) {
         }
       })
       ->capture_default_str();
+  app.add_option("--commissioning", o.commissioning,
+                 "how the car is identified for im-smc (and lqg, ga-lqr on the identified basis): paper (the paper's "
+                 "setting, --experiment, reading states no car measures) or installation (the parked car through the "
+                 "run's --sensors, zeroed at rest; docs/identification.md)")
+      ->check(CLI::IsMember({"paper", "installation"}))
+      ->capture_default_str();
   app.add_option("--smc-model", o.smc_model,
                  "im-smc: the identified model its law and observer are designed on: "
                  "subspace (PO-MOESP) or eq15 (the paper's Eq. 15 least squares, realised "

@@ -48,6 +48,7 @@ std::string flag_of_field(const std::string& field) {
       {"smc", "--smc"},
       {"adapt", "--adapt"},
       {"experiment", "--experiment"},
+      {"commissioning", "--commissioning"},
       {"smc_model", "--smc-model"},
       {"rail_map_shift_s", "--rail-map-shift"},
       {"rail_map_error_m", "--rail-map-error"},

@@ -76,6 +76,8 @@ void check_controller_flags(const std::vector<std::string>& names, const Control
     throw InputError::about_fields("{smc_model} is for " + one_of(identifying) + ": name one with " + flag);
   if (o.experiment != ControlOptions{}.experiment && !any_identifies)
     throw InputError::about_fields("{experiment} is for " + one_of(identifying) + ": name one with " + flag);
+  if (o.commissioning != ControlOptions{}.commissioning && !any_identifies)
+    throw InputError::about_fields("{commissioning} is for " + one_of(identifying) + ": name one with " + flag);
   if (!o.smc.empty() && !any(&ControllerEntry::uses_smc_parameters))
     throw InputError::about_fields("{smc} is for " + one_of(controllers_where(&ControllerEntry::uses_smc_parameters)) +
                                    ": name one with " + flag);
@@ -104,6 +106,14 @@ void ControlOptions::validate() const {
     fail("{actuator_lag_s} " + number(actuator_lag_s) + ": must be within 0..1 (s)");
   if (adapt != "on" && adapt != "off") fail("{adapt} " + adapt + ": use on or off");
   if (smc_model != "subspace" && smc_model != "eq15") fail("{smc_model} " + smc_model + ": use subspace or eq15");
+  if (commissioning != "paper" && commissioning != "installation")
+    fail("{commissioning} " + commissioning + ": use paper or installation");
+  if (commissioning == "installation" && experiment != ControlOptions{}.experiment && experiment != "installation")
+    fail("{experiment} " + experiment +
+         " is one of the paper's settings: {commissioning} installation identifies the parked car through its "
+         "sensors");
+  if (commissioning == "paper" && experiment == "installation")
+    fail("{experiment} installation is {commissioning} installation: name that");
   if (!(rail_map_shift_s >= -0.1 && rail_map_shift_s <= 0.1))
     fail("{rail_map_shift_s} " + number(rail_map_shift_s) + ": must be within -0.1..0.1 (s)");
   if (!(rail_map_error_m >= 0 && rail_map_error_m <= 0.01))
@@ -164,12 +174,22 @@ nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel&
           {"delay_s", o.delay_s},
           {"actuator_lag_s", o.actuator_lag_s},
           {"adapt", o.adapt},
-          {"identification_experiment", o.experiment},
+          {"commissioning", o.commissioning},
+          {"identification_experiment", identification_experiment(o)},
           {"smc_model", o.smc_model},
           {"design_model", o.design_model},
           {"rail_map_shift_s", o.rail_map_shift_s},
           {"rail_map_error_m", o.rail_map_error_m},
           {"force_limit_n", engine.parameters().u_max[0]}};
+}
+
+std::string identification_experiment(const ControlOptions& o) {
+  return o.commissioning == "installation" ? std::string("installation") : o.experiment;
+}
+
+ExperimentSensors experiment_sensors(const ControlOptions& o) {
+  const HostOptions h = host_options(o, 0);
+  return {chosen_sensor_set(o).name, h.noise, h.sensors};
 }
 
 DesignBasis design_basis(const ControlOptions& o) {

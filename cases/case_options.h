@@ -12,6 +12,7 @@
 #include "controllers/controller_registry.h"
 #include "plugin/controller_host.h"
 #include "plugin/engine_model.h"
+#include "plugin/identification_experiment.h"
 #include "plugin/rail_profile.h"
 #include "plugin/shaft_rails.h"
 #include "plugin/trip_profile.h"
@@ -63,6 +64,11 @@ struct ControlOptions {
   std::string adapt = "off";  // --adapt: IM-SMC estimates the car's mass and inertia online
   std::string experiment =
       "exact";  // --experiment: IM-SMC's identification experiment (plugin/identification_experiment.h)
+  // --commissioning: how the car is identified for the laws designed on it:
+  // paper, the paper's idealised setting (`experiment`, exact by default, reads
+  // states no car measures); installation, the parked car through the run's
+  // sensor set, the sensors zeroed at rest (plugin/identification_experiment.h)
+  std::string commissioning = "paper";
   std::string smc_model = "subspace";  // --smc-model: IM-SMC on the subspace model or on the Eq. (15) model realised
   // --design-model: lqg and ga-lqr designed, and the GA's training loops run, on the
   // model identified on the car (IM-SMC's, the paper's setting) or on the analytic one
@@ -88,6 +94,12 @@ HostOptions host_options(const ControlOptions& o, uint64_t seed);
 // caller's flag that names them
 void check_controller_flags(const std::vector<std::string>& names, const ControlOptions& o, const std::string& flag);
 ControllerSetup controller_setup(const ControlOptions& o);
+// the identification experiment the options name: installation for
+// {commissioning} installation, else {experiment}
+std::string identification_experiment(const ControlOptions& o);
+// the sensors an installation identification reads through: the run's set,
+// its bandwidths, noise and offsets (the noise seed is the experiment's own)
+ExperimentSensors experiment_sensors(const ControlOptions& o);
 // o.design_model; throws InputError naming {design_model} for another value
 DesignBasis design_basis(const ControlOptions& o);
 // the control settings of a run, for its JSON results (SI units in the keys)

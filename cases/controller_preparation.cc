@@ -10,6 +10,7 @@
 #include "controllers/identification/actuator_model_completion.h"
 #include "controllers/identification/lifted_identification.h"
 #include "controllers/identification/lifted_realisation.h"
+#include "controllers/identification/sensor_outputs.h"
 #include "controllers/model/control_design_model.h"
 #include "controllers/model/design_basis.h"
 
@@ -101,9 +102,10 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
                               const RailOptions& rail, const PreparationOptions& prep, const ProgressReports& progress,
                               ControllerSetup& s, nlohmann::json& report) {
   if (!prep.identified_file.empty()) {
-    if (control.experiment != ControlOptions{}.experiment || control.smc_model != ControlOptions{}.smc_model)
+    if (control.experiment != ControlOptions{}.experiment || control.smc_model != ControlOptions{}.smc_model ||
+        control.commissioning != ControlOptions{}.commissioning)
       throw InputError::about_fields(
-          "{experiment} and {smc_model} are for the identification im-smc runs itself; "
+          "{experiment}, {commissioning} and {smc_model} are for the identification im-smc runs itself; "
           "{identified_file} gives the model (its identified_model.json names its "
           "experiment)");
     load_identified_model(prep.identified_file, s);
@@ -112,8 +114,13 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
     return;
   }
   ExperimentOptions e = prep.identification;
-  e.experiment = parse_experiment(control.experiment);  // parked, moving: the actuator path alone
-  e.rail = experiment_entry(e.experiment).rail_measured;
+  e.experiment = parse_experiment(identification_experiment(control));  // not exact: the actuator path alone
+  const ExperimentEntry& ex = experiment_entry(e.experiment);
+  e.rail = ex.rail_measured;
+  if (ex.through_sensors) {
+    e.sensors = experiment_sensors(control);
+    e.amplitude_n = kInstallationAmplitude_n;
+  }
   e.seed = rail.seed + kIdentificationSeedOffset;
   RailOptions ir = rail;
   ir.seed = e.seed;
@@ -141,26 +148,42 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
     throw InputError("identification for " + name + " failed: " + err.what());
   }
   bar(1.0);
+  std::vector<std::string> outputs = d.output_names;
+  nlohmann::json from_sensors;
+  if (ex.through_sensors) {  // theta and x_c'' as rows of the model (controllers/identification/sensor_outputs.h)
+    const CarOutputs co = car_outputs_from_sensors(real.model, d.output_names, kGravity);
+    real.model = co.model;
+    outputs = co.outputs;
+    from_sensors = {{"sensors", e.sensors.set},
+                    {"zeroed_at_rest_s", kZeroingMean_s},
+                    {"recorded_inputs", d.input_names},
+                    {"recorded_outputs", d.output_names},
+                    {"derived_outputs", {"theta", "a_com"}},
+                    {"tilt_direct_residual", co.tilt_direct_residual}};
+  }
   s.identified = real.model;
-  s.identified_outputs = d.output_names;
+  s.identified_outputs = outputs;
   nlohmann::json completion;
   if (!e.rail) {  // x_c and the rail's columns added (controllers/identification/actuator_model_completion.h)
-    const CompletedModel c = complete_for_im_smc(real.model, d.output_names, engine.parameters());
+    const CompletedModel c = complete_for_im_smc(real.model, outputs, engine.parameters());
     s.identified = c.model;
     s.identified_outputs = c.outputs;
     completion = {{"rail_map_residual", c.rail_map_residual}, {"x_c_direct_residual", c.x_c_direct_residual}};
   }
   s.smc.model_mass_kg = engine.parameters().m_c;
   s.smc.model_inertia_kgm2 = engine.parameters().I_c;
-  report["identified"] = {{"experiment", experiment_entry(e.experiment).name},
+  report["identified"] = {{"commissioning", control.commissioning},
+                          {"experiment", ex.name},
                           {"model", control.smc_model},
                           {"inputs", d.input_names},
-                          {"outputs", d.output_names},
+                          {"outputs", outputs},
                           {"experiment_seed", e.seed},
+                          {"amplitude_n", e.amplitude_n},
                           {"duration_s", e.duration_s},
                           {"dt_s", d.dt},
                           {"order", real.model.A.rows()}};
   if (!completion.is_null()) report["identified"]["completed_for_im_smc"] = completion;
+  if (!from_sensors.is_null()) report["identified"]["through_sensors"] = from_sensors;
   note_resampling(s, report);
 }
 

@@ -5,6 +5,9 @@
 
 #include "cases/controller_files.h"
 #include "common/input_error.h"
+#include "controllers/estimators/load_correction.h"
+#include "controllers/identification/sensor_outputs.h"
+#include "controllers/model/control_design_model.h"
 
 namespace elevsim {
 
@@ -68,8 +71,16 @@ int lifting_depth(const IdentifyRecords& rec, const std::string& given, int n) {
 // parked, moving: the model IM-SMC takes (x_c and the rail's columns added), checked on what the
 // simulation knows and the car does not (the true rail and x_c of the validation run)
 void complete(const IdentifyRecords& rec, const ExperimentEntry& ex, IdentifyStudy& st) {
+  DiscreteStateSpace path = st.real.model;
+  std::vector<std::string> names = rec.train.output_names;
   try {
-    st.completed = complete_for_im_smc(st.real.model, rec.train.output_names, *rec.car);
+    if (ex.through_sensors) {  // theta and x_c'' as rows of the model (controllers/identification/sensor_outputs.h)
+      const CarOutputs co = car_outputs_from_sensors(path, names, kGravity);
+      path = co.model;
+      names = co.outputs;
+      st.tilt_direct_residual = co.tilt_direct_residual;
+    }
+    st.completed = complete_for_im_smc(path, names, *rec.car);
   } catch (const std::exception& e) {
     throw InputError(std::string("--experiment ") + ex.name +
                      ": the identified model cannot be completed for "
@@ -77,9 +88,19 @@ void complete(const IdentifyRecords& rec, const ExperimentEntry& ex, IdentifyStu
                      e.what());
   }
   const auto& valid = rec.valid;
-  Eigen::MatrixXd Fc(valid.F.rows(), 8), Yc(valid.Y.rows(), valid.Y.cols() + 1);
+  Eigen::MatrixXd Fc(valid.F.rows(), 8), Yc(valid.Y.rows(), static_cast<Eigen::Index>(names.size()) + 1);
   Fc << valid.F, valid.rail_unmeasured;
-  Yc << valid.x_c_unmeasured, valid.Y;
+  Yc.col(0) = valid.x_c_unmeasured;
+  // each output of the completed model from the record, or (theta, a_com of the
+  // installation) from what the simulation knows and the car does not
+  for (size_t o = 0; o < names.size(); ++o) {
+    const auto col = static_cast<Eigen::Index>(o) + 1;
+    const int recorded = name_index(valid.output_names, names[o]);
+    if (recorded >= 0)
+      Yc.col(col) = valid.Y.col(recorded);
+    else
+      Yc.col(col) = valid.car_unmeasured.col(names[o] == "theta" ? 0 : 1);
+  }
   st.fit_completed =
       fit_percent(from_row(Yc, rec.eval_from), from_row(st.completed->model.simulate(Fc), rec.eval_from));
 }
@@ -169,6 +190,11 @@ nlohmann::json identification_json(const IdentifyStudy& st, const IdentifyRecord
         {"rail_map_residual", st.completed->rail_map_residual},
         {"x_c_direct_residual", st.completed->x_c_direct_residual},
         {"fit_percent_with_true_rail", fits(st.fit_completed, st.completed->outputs)}};
+  if (st.completed && ex.through_sensors) {
+    j["completed_for_im_smc"]["derived_outputs"] = {"theta", "a_com"};
+    j["completed_for_im_smc"]["tilt_direct_residual"] = st.tilt_direct_residual;
+    j["experiment"]["sensors"] = rec.sensors;
+  }
   return j;
 }
 
@@ -183,6 +209,7 @@ nlohmann::json identified_model_file_json(const IdentifyStudy& st, const Identif
   // actuator path alone is identified_state_space
   const DiscreteStateSpace& written = st.completed ? st.completed->model : st.real.model;
   model["experiment"] = entry_of(s).name;
+  if (!rec.sensors.empty()) model["sensors"] = rec.sensors;  // installation: what it read through
   model["inputs"] = st.completed ? nlohmann::json({"u1", "u2", "u3", "u4", "xr1", "xr2", "xr3", "xr4"})
                                  : nlohmann::json(train.input_names);
   model["outputs"] = st.completed ? st.completed->outputs : train.output_names;

@@ -36,6 +36,7 @@ struct IdentifyRecords {
   std::optional<CarParameters> car;              // the engine car's (the analytic structure for parked and moving)
   double record_sample_time_s = 0.001;           // the samples each identification sample averages (s)
   int decimation = 1;                            // how many of them (1: point samples of a record)
+  std::string sensors;                           // installation: the sensor set it read through
 };
 
 struct IdentifySettings {
@@ -55,7 +56,8 @@ struct IdentifyStudy {
   HankelToeplitzModel lifted;               // the subspace model lifted to p
   Eigen::MatrixXd y_sub;                    // the subspace model's free run on the validation record
   Eigen::VectorXd fit_sub, fit_ls;          // free-run fits on the validation record (%)
-  std::optional<CompletedModel> completed;  // parked, moving: the model IM-SMC takes
+  std::optional<CompletedModel> completed;  // parked, moving, installation: the model IM-SMC takes
+  double tilt_direct_residual = 0;          // installation: CarOutputs::tilt_direct_residual
   Eigen::VectorXd fit_completed;            // its fit with the true rail and x_c (%)
   int table1_column = 0;                    // a_com when there is one, else the first output
   WelchOptions welch;                       // Table 1's PSD: elevsim run's 4.096 s segments

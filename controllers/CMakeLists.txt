@@ -21,6 +21,7 @@ add_library(elevsim_controllers STATIC
   # resampling, completion for IM-SMC, online identification, excitations
   identification/hankel_toeplitz_model.cc
   identification/lifted_identification.cc
+  identification/sensor_outputs.cc
   identification/lifted_realisation.cc
   identification/realisation_coordinates.cc
   identification/model_resampling.cc

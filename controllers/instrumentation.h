@@ -135,6 +135,31 @@ class FirstOrderLowPass {
   double y_ = 0, x_prev_ = 0;
 };
 
+// A FirstOrderLowPass undone: given its outputs y_k, its inputs
+//   x_k = (y_k - a y_{k-1} - (c - a) x_{k-1}) / (1 - c),
+// exact for a filter started at rest on the same samples (the installation's
+// identification undoes each sensor's datasheet response with it). Its pole
+// -(c - a) / (1 - c) is inside the unit circle for every corner > 0; noise is
+// raised towards the sample rate's Nyquist frequency, where the filter lowered it.
+class FirstOrderLowPassInverse {
+ public:
+  FirstOrderLowPassInverse() = default;
+  explicit FirstOrderLowPassInverse(const FirstOrderLowPass& f)
+      : on_(f.on()), a_(f.decay()), b_prev_(f.weight_previous()), b_now_(f.weight_now()) {}
+  double step(double y) {
+    if (!on_) return y;
+    const double x = (y - a_ * y_prev_ - b_prev_ * x_prev_) / b_now_;
+    y_prev_ = y;
+    x_prev_ = x;
+    return x;
+  }
+
+ private:
+  bool on_ = false;
+  double a_ = 0, b_prev_ = 0, b_now_ = 1;
+  double y_prev_ = 0, x_prev_ = 0;
+};
+
 // the first-order time constant of the guide-shoe actuators (s): the host's lag
 // and what the designs assume, unless a flag says otherwise
 inline constexpr double kDefaultActuatorLag_s = 0.005;

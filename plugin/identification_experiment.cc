@@ -1,5 +1,6 @@
 #include "plugin/identification_experiment.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -7,6 +8,7 @@
 #include "analysis/decimation.h"
 #include "common/input_error.h"
 #include "controllers/identification/excitation_controller.h"
+#include "controllers/sensor_chain.h"
 #include "plugin/engine_simulation.h"
 
 namespace elevsim {
@@ -20,7 +22,11 @@ const std::vector<ExperimentEntry>& experiment_entries() {
        false, false},
       {Experiment::Moving, "moving",
        "the car travelling, the rail an unmeasured input: inputs u1..u4, outputs theta, a_com, theta_ddot", true,
-       false}};
+       false},
+      {Experiment::Installation, "installation",
+       "the parked experiment through the run's sensor set, the sensors zeroed at rest first: inputs the force "
+       "sensors u1..u4, outputs the accelerometers (a_com_sensor, theta_ddot from the pair), the rate gyro theta_dot",
+       false, false, true}};
   return list;
 }
 
@@ -50,6 +56,163 @@ class StillRail final : public RailExcitation {
   void at(double, RailSample& out) const override { out = RailSample{}; }
   std::string describe() const override { return "still (the car parked at a landing)"; }
 };
+
+// the installation's channels, as the host delivers them to a controller
+enum Channel { kAccelCom, kAccelFloor, kRate, kGap1, kForce1 = kGap1 + kShoes, kChannels = kForce1 + kShoes };
+
+// Records each tick's Measurement (only what the sensor set gives) and holds
+// the actuators still for `rest_s`, then plays the excitation on its own clock.
+class InstallationRecorder final : public Controller {
+ public:
+  InstallationRecorder(Controller& excitation, double rest_s, long ticks)
+      : excitation_(excitation), rest_s_(rest_s), ticks_(ticks) {
+    rows_.reserve(static_cast<size_t>(ticks_ * kChannels));
+  }
+  std::string name() const override { return "installation-recorder"; }
+  std::string sensors_used() const override { return "accelerometers, rate gyro, gaps, force sensors"; }
+  void reset() override {
+    excitation_.reset();
+    rows_.clear();
+  }
+  void compute(const Measurement& y, Forces& u) override {
+    if (static_cast<long>(rows_.size()) < ticks_ * kChannels) {
+      rows_.push_back(y.a_com);
+      rows_.push_back(y.a_floor);
+      rows_.push_back(y.theta_dot);
+      for (int i = 0; i < kShoes; ++i) rows_.push_back(y.gap[i]);
+      for (int i = 0; i < kShoes; ++i) rows_.push_back(y.force[i]);
+    }
+    if (y.t < rest_s_ - 1e-9) {
+      u.fill(0.0);
+      return;
+    }
+    Measurement e = y;
+    e.t -= rest_s_;
+    excitation_.compute(e, u);
+  }
+  // ticks x kChannels
+  Eigen::MatrixXd record() const {
+    const long n = static_cast<long>(rows_.size()) / kChannels;
+    Eigen::MatrixXd M(n, kChannels);
+    for (long k = 0; k < n; ++k)
+      for (int j = 0; j < kChannels; ++j) M(k, j) = rows_[static_cast<size_t>(k * kChannels + j)];
+    return M;
+  }
+
+ private:
+  Controller& excitation_;
+  double rest_s_;
+  long ticks_;
+  std::vector<double> rows_;
+};
+
+// the first N blocks of r rows from row `from`, their means summed in sample order
+Eigen::MatrixXd block_means_from(const Eigen::MatrixXd& M, long from, long r, long N) {
+  Eigen::MatrixXd B(N, M.cols());
+  for (long k = 0; k < N; ++k)
+    for (Eigen::Index j = 0; j < M.cols(); ++j) {
+      double sum = 0;
+      for (long q = 0; q < r; ++q) sum += M(from + k * r + q, j);
+      B(k, j) = sum / r;
+    }
+  return B;
+}
+
+// installation: the parked car read through the sensor set (the header's comment)
+ExperimentData run_installation(const EngineModel& engine, ExcitationController& excite, const ExperimentOptions& opt,
+                                long r) {
+  const double period = 1e-3;  // the host's tick and the record's row: 1 kHz
+  const long rest = std::lround(kZeroing_s / period);
+  const long ticks = rest + std::lround(opt.duration_s / period);
+  InstallationRecorder rec(excite, kZeroing_s, ticks);
+  SimulationOptions so;
+  so.duration_s = kZeroing_s + opt.duration_s;
+  so.sample_rate_hz = 1000;
+  so.host.control_rate_hz = 1.0 / period;
+  so.host.noise = opt.sensors.noise;
+  so.host.noise.seed = opt.seed * 7919 + 31;  // the experiment's own noise and offsets
+  so.host.sensors = opt.sensors.response;
+  const StillRail still;
+  const Table ts = simulate_engine(engine, &rec, still, so);
+  Eigen::MatrixXd M = rec.record();
+  if (M.rows() < ticks) throw std::logic_error("the installation record is short");
+  // every channel brought to one response: its own datasheet low-pass undone
+  // and one common low-pass applied, from the first tick on (the host's filters
+  // start there too). The same filter on the inputs and the outputs leaves the
+  // car's map between them as it is; as the prefilter of a prediction-error fit
+  // it weighs the fit towards the band below its corner (kInstallationPrefilter_hz,
+  // or the slowest sensor's corner if lower) and keeps the noise above it out.
+  const SensorResponse& f = opt.sensors.response;
+  const auto corner_of = [&](int j) {
+    return j <= kAccelFloor ? f.accel_hz : j == kRate ? f.rate_hz : j < kForce1 ? f.gap_hz : f.force_hz;
+  };
+  double common_hz = kInstallationPrefilter_hz;
+  for (int j = 0; j < kChannels; ++j)
+    if (corner_of(j) > 0) common_hz = std::min(common_hz, corner_of(j));
+  for (int j = 0; j < kChannels; ++j) {
+    if (corner_of(j) == common_hz) continue;
+    FirstOrderLowPassInverse own(FirstOrderLowPass(corner_of(j), period));
+    FirstOrderLowPass common(common_hz, period);
+    for (long k = 0; k < M.rows(); ++k) M(k, j) = common.step(own.step(M(k, j)));
+  }
+  // zeroed at rest: each sensor's mean over the rest's last kZeroingMean_s
+  const long z0 = rest - std::lround(kZeroingMean_s / period);
+  const Eigen::RowVectorXd zero = M.middleRows(z0, rest - z0).colwise().mean();
+  M.rowwise() -= zero;
+
+  const CarParameters& p = engine.parameters();
+  const long N = (ticks - rest) / r;
+  // the signals the model is identified between (1 kHz, from the excitation's start)
+  const auto signals = [&](const Eigen::MatrixXd& S, int com, int floor, int rate, int gap, int force) {
+    Eigen::MatrixXd X(S.rows(), 4 + 3 + (opt.gap_outputs ? kShoes : 0));
+    for (int i = 0; i < kShoes; ++i) X.col(i) = S.col(force + i);
+    X.col(4) = S.col(com);
+    X.col(5) = (S.col(floor) - S.col(com)) / p.floor_height;
+    X.col(6) = S.col(rate);
+    for (int i = 0; i < kShoes && opt.gap_outputs; ++i) X.col(7 + i) = S.col(gap + i);
+    return X;
+  };
+  const Eigen::MatrixXd X = block_means_from(signals(M, kAccelCom, kAccelFloor, kRate, kGap1, kForce1), rest, r, N);
+  // the same signals noise-free and without offsets, from the engine's own
+  // columns at the same instants (Y - Y_clean is the sensors' noise alone)
+  std::vector<const std::vector<double>*> cols = {&ts.column("a_com_sensor"), &ts.column("a_floor_sensor"),
+                                                  &ts.column("theta_dot")};
+  for (int i = 1; i <= kShoes; ++i) cols.push_back(&ts.column("gap" + std::to_string(i)));
+  for (int i = 1; i <= kShoes; ++i) cols.push_back(&ts.column("u" + std::to_string(i)));
+  Eigen::MatrixXd T(static_cast<Eigen::Index>(ts.rows()), kChannels);
+  for (int j = 0; j < kChannels; ++j) {
+    FirstOrderLowPass common(common_hz, period);  // through the same common response
+    for (size_t k = 0; k < ts.rows(); ++k) T(static_cast<Eigen::Index>(k), j) = common.step((*cols[j])[k]);
+  }
+  const Eigen::MatrixXd Xc = block_means_from(signals(T, 0, 1, 2, 3, 3 + kShoes), rest, r, N);
+
+  ExperimentData d;
+  d.dt = opt.dt;
+  d.experiment = opt.experiment;
+  for (int i = 1; i <= kShoes; ++i) d.input_names.push_back("u" + std::to_string(i));
+  d.output_names = {"a_com_sensor", "theta_ddot", "theta_dot"};
+  d.output_units = {"m/s^2", "rad/s^2", "rad/s"};
+  for (int i = 1; i <= kShoes && opt.gap_outputs; ++i) {
+    d.output_names.push_back("gap" + std::to_string(i));
+    d.output_units.push_back("m");
+  }
+  const Eigen::Index ny = static_cast<Eigen::Index>(d.output_names.size());
+  d.F = X.leftCols(kShoes);
+  d.Y = X.middleCols(kShoes, ny);
+  d.Y_clean = Xc.middleCols(kShoes, ny);
+  d.rail_unmeasured = Eigen::MatrixXd::Zero(N, kShoes);
+  // what no sensor gives, through the prefilter too: x_c, theta, x_c''
+  Eigen::MatrixXd hidden(static_cast<Eigen::Index>(ts.rows()), 3);
+  const std::vector<double>* hidden_cols[3] = {&ts.column("x_c"), &ts.column("theta"), &ts.column("a_com")};
+  for (int j = 0; j < 3; ++j) {
+    FirstOrderLowPass common(common_hz, period);
+    for (size_t k = 0; k < ts.rows(); ++k) hidden(static_cast<Eigen::Index>(k), j) = common.step((*hidden_cols[j])[k]);
+  }
+  const Eigen::MatrixXd H = block_means_from(hidden, rest, r, N);
+  d.x_c_unmeasured = H.col(0);
+  d.car_unmeasured = H.rightCols(2);
+  return d;
+}
 }  // namespace
 
 const char* input_means_name(ExperimentOptions::InputMeans m) {
@@ -81,6 +244,7 @@ ExperimentData run_identification_experiment(const EngineModel& engine, const Ra
   ExcitationController excite(
       opt.excite == "prbs" ? ExcitationController::Kind::Prbs : ExcitationController::Kind::Multisine, opt.amplitude_n,
       opt.seed, std::max(0.02, opt.dt));
+  if (ex.through_sensors) return run_installation(engine, excite, opt, r);
   SimulationOptions so;
   so.duration_s = opt.duration_s;
   so.sample_rate_hz = 1000;

@@ -15,7 +15,23 @@
 //           actuators excite it; inputs u1..u4, outputs only what a car
 //           measures: [theta, a_com, theta_ddot] (no x_c);
 //   moving: the car travels on the rail while the actuators excite it; the
-//           rail is an unmeasured input; inputs u1..u4, the same outputs.
+//           rail is an unmeasured input; inputs u1..u4, the same outputs;
+//   installation: the parked experiment as a service engineer runs it, read
+//           only through the run's sensor set (ExperimentOptions::sensors):
+//           every signal what the host delivers to a controller, with the
+//           set's noise, bandwidths, inclinometer coupling and offsets. The
+//           car stands still for kZeroing_s first and each sensor is zeroed
+//           on that rest (its mean subtracted), then the excitation plays;
+//           each sensor's datasheet low-pass is undone (its exact inverse,
+//           FirstOrderLowPassInverse) and every signal, inputs and outputs
+//           alike, goes through one prefilter (kInstallationPrefilter_hz).
+//           Inputs the force sensors u1..u4;
+//           outputs the body-fixed accelerometer a_com_sensor (x_c'' - g theta),
+//           the accelerometer pair's theta_ddot = (a_floor - a_com) / h_floor,
+//           the rate gyro theta_dot and the gaps. Neither the inclinometer
+//           (with the coupling it reads -a_com_sensor / g) nor x_c, x_c'' or the rail;
+//           theta and x_c'' are derived from the identified model
+//           (controllers/identification/sensor_outputs.h).
 // a_com is x_c'' at the centre of mass: the accelerometer's reading with the
 // tilt's gravity term removed (a_com_sensor + g theta, as IM-SMC's observer forms it).
 // Sensor noise (white, RMS at the 1 kHz record, times --noise-scale):
@@ -25,26 +41,51 @@
 #include <string>
 #include <vector>
 
+#include "plugin/controller_host.h"
 #include "plugin/engine_model.h"
 #include "plugin/rail_profile.h"
 
 namespace elevsim {
 
-enum class Experiment { Exact, Parked, Moving };
+enum class Experiment { Exact, Parked, Moving, Installation };
 
 // the one list of experiments: name and help line
 struct ExperimentEntry {
   Experiment experiment;
   const char* name;
   const char* help;
-  bool rail_moves;     // the car travels on the rail
-  bool rail_measured;  // the rail at the rollers is an input of the model
+  bool rail_moves;               // the car travels on the rail
+  bool rail_measured;            // the rail at the rollers is an input of the model
+  bool through_sensors = false;  // read only through the run's sensor set (installation)
 };
 const std::vector<ExperimentEntry>& experiment_entries();
 const ExperimentEntry& experiment_entry(Experiment e);
 // throws InputError naming `field` (a {field} text, common/input_error.h) and the choices
 Experiment parse_experiment(const std::string& name, const std::string& field = "{experiment}");
-std::string experiment_names();  // "exact, parked or moving"
+std::string experiment_names();  // "exact, parked, moving or installation"
+
+// installation: the car at rest before the excitation, the sensors zeroed on
+// its last kZeroingMean_s (s)
+inline constexpr double kZeroing_s = 2.0, kZeroingMean_s = 1.5;
+// the installation's excitation amplitude for a controller's commissioning (N):
+// most of the actuators' 300 N, the signal-to-noise the typical sensors need
+// (at 100 N the heavy car's identified model is off by 5 % in its rail map;
+// docs/identification.md "Installation")
+inline constexpr double kInstallationAmplitude_n = 250;
+// the installation's prefilter (Hz): every input and output through one
+// first-order low-pass of this corner before the fit, just above the rollers'
+// modes (about 27 Hz): the fit weighs the car's band (body modes, the 11.4 Hz
+// zero pair, the rollers) and not the sensors' noise towards 250 Hz; the car's
+// map between the filtered signals is the car's own (docs/identification.md)
+inline constexpr double kInstallationPrefilter_hz = 30;
+
+// the sensors the installation experiment reads them through: the run's set
+// (cases/case_options' host_options), its noise seeded from the experiment's
+struct ExperimentSensors {
+  std::string set = "ideal";  // the set's name, for the record
+  SensorNoise noise;          // densities, on/off, offsets; its seed is replaced by the experiment's
+  SensorResponse response;    // bandwidths and coupling
+};
 
 struct ExperimentOptions {
   Experiment experiment = Experiment::Exact;
@@ -56,6 +97,7 @@ struct ExperimentOptions {
   double noise_scale = 1;           // 0: no sensor noise
   bool forces = true, rail = true;  // exact: which input groups (parked and moving: u alone)
   bool gap_outputs = false;         // also record the four gap sensors (outputs gap1..gap4)
+  ExperimentSensors sensors;        // installation: the sensor set it reads through
   // each identification sample's input: Block, the block mean of its 1 kHz
   // samples k r .. k r + r - 1, the outputs' own reduction; Interval, the
   // input's mean over [k dt, (k + 1) dt], what the zero-order hold the model
@@ -76,6 +118,9 @@ struct ExperimentData {
   // and x_c (m), noise-free
   Eigen::MatrixXd rail_unmeasured;
   Eigen::VectorXd x_c_unmeasured;
+  // installation: the car's theta (rad) and x_c'' (m/s^2), noise-free through
+  // the same prefilter, the outputs the identified model derives (for checks)
+  Eigen::MatrixXd car_unmeasured;  // samples x 2: theta, a_com
 };
 
 // sensor noise of one 1 kHz sample: x_c (m), theta (rad), a_com (m/s^2), theta'' (rad/s^2), gaps (m)

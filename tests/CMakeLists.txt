@@ -15,6 +15,7 @@ add_executable(elevsim_controller_tests
   control_test.cc
   sensor_set_test.cc
   sensor_observer_test.cc
+  sensor_outputs_test.cc
   ga_smc_test.cc
   ga_skyhook_test.cc
   design_basis_test.cc

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "cases/controller_preparation.h"
 #include "common/input_error.h"
@@ -21,8 +22,10 @@
 #include "controllers/identification/lifted_identification.h"
 #include "controllers/identification/model_resampling.h"
 #include "controllers/identification/realisation_coordinates.h"
+#include "controllers/identification/sensor_outputs.h"
 #include "controllers/laws/im_smc_controller.h"
 #include "controllers/model/car_state_space.h"
+#include "controllers/model/control_design_model.h"
 #include "controllers/model/modal_analysis.h"
 #include "controllers/model/transmission_zeros.h"
 #include "tests/analytic_identified.h"
@@ -101,6 +104,126 @@ ENGINE_TEST(IdentificationExperiment, ParkedActuatorPathHasTheHeavyCarsAnalyticM
   // completed for im-smc with the engine car's own analytic structure: T maps it closely
   const CompletedModel c = complete_for_im_smc(r.model, d.output_names, heavy.parameters());
   EXPECT_LT(c.rail_map_residual, 0.05);
+}
+
+// the installation experiment through a sensor set, 20 s
+ExperimentData installation(const EngineModel& car, const SensorSet& set, bool noise, bool offsets,
+                            double amplitude_n = kInstallationAmplitude_n, double duration_s = 20) {
+  ExperimentOptions e;
+  e.experiment = Experiment::Installation;
+  e.rail = false;
+  e.gap_outputs = true;
+  e.dt = 0.002;
+  e.duration_s = duration_s;
+  e.amplitude_n = amplitude_n;
+  e.seed = 5;
+  e.sensors.set = set.name;
+  static_cast<SensorDensities&>(e.sensors.noise) = set.density;
+  e.sensors.noise.on = noise;
+  e.sensors.noise.bias = offsets ? set.bias : SensorBias{};
+  e.sensors.response = set.response;
+  RailContext rc;
+  rc.duration_s = duration_s + 5;
+  const auto rail = make_rail("white", rc);  // not played: the car is parked
+  return run_identification_experiment(car, *rail, e);
+}
+
+const std::vector<std::string> kThroughSensors = {"a_com_sensor", "theta_ddot", "theta_dot", "gap1",
+                                                  "gap2",         "gap3",       "gap4"};
+
+ENGINE_TEST(IdentificationExperiment,
+            InstallationRecordsTheSensorsAsDeliveredWithTheirOffsetsZeroedAndLowPassesUndone) {
+  const EngineModel light = EngineModel::load("", {"light"});
+  // typical sensors without noise: their low-passes, coupling and offsets, and
+  // nothing else, stand between the car and the record
+  const ExperimentData d = installation(light, sensor_set("typical"), false, true);
+  ASSERT_EQ(d.input_names, (std::vector<std::string>{"u1", "u2", "u3", "u4"}));
+  ASSERT_EQ(d.output_names, kThroughSensors);  // no x_c, no theta, no x_c''
+  ASSERT_EQ(d.Y.rows(), 10000);
+  // the record is the engine's own signals through the one prefilter, the
+  // same on both sides: each sensor's own low-pass undone and its offset
+  // zeroed at rest. An offset left in (1 mg, 1e-3 rad, 5e-5 rad/s) or a
+  // low-pass not undone (300 Hz on the accelerometers, 1 kHz on the force
+  // sensors) would be orders of magnitude above this
+  for (Eigen::Index j = 0; j < d.Y.cols(); ++j) {
+    const double rms = std::sqrt(d.Y_clean.col(j).squaredNorm() / d.Y.rows());
+    EXPECT_GT(rms, 0) << d.output_names[j];
+    EXPECT_LT((d.Y.col(j) - d.Y_clean.col(j)).cwiseAbs().maxCoeff(), 1e-6 * rms) << d.output_names[j];
+  }
+  // the inputs are the force sensors, which read the force acting (|u| up to the amplitude)
+  EXPECT_GT(d.F.cwiseAbs().maxCoeff(), 0.9 * kInstallationAmplitude_n);
+  EXPECT_LT(d.F.cwiseAbs().maxCoeff(), 1.01 * kInstallationAmplitude_n);
+}
+
+ENGINE_TEST(IdentificationExperiment, InstallationNeverReadsTheInclinometerOrWhatNoSensorSees) {
+  const EngineModel light = EngineModel::load("", {"light"});
+  const SensorSet& typical = sensor_set("typical");
+  const ExperimentData d = installation(light, typical, true, true);
+  // the tilt sensor's coupling, noise and offset changed: not one bit of the record moves
+  SensorSet other = typical;
+  other.response.tilt_reads_lateral_acceleration = false;
+  other.response.tilt_hz = 1;
+  other.density.tilt = 100 * typical.density.tilt;
+  other.bias.tilt_rad = 0.1;
+  const ExperimentData e = installation(light, other, true, true);
+  EXPECT_EQ((d.Y - e.Y).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ((d.F - e.F).cwiseAbs().maxCoeff(), 0.0);
+  // the noise is the set's: the gyro's (its density at 1 kHz, added after its
+  // 100 Hz low-pass) through the record's chain, that low-pass undone, the
+  // prefilter and the 2 ms means, worked out here on white noise of its own
+  const double per_sample = typical.density.rate * std::sqrt(500.0);
+  std::mt19937_64 rng(1);
+  std::normal_distribution<double> white(0.0, per_sample);
+  FirstOrderLowPassInverse undo(FirstOrderLowPass(typical.response.rate_hz, 1e-3));
+  FirstOrderLowPass prefilter(kInstallationPrefilter_hz, 1e-3);
+  double sum2 = 0;
+  const int blocks = 200000;
+  for (int k = 0; k < blocks; ++k) {
+    const double a = prefilter.step(undo.step(white(rng))), b = prefilter.step(undo.step(white(rng)));
+    sum2 += 0.25 * (a + b) * (a + b);
+  }
+  const double expected = std::sqrt(sum2 / blocks);
+  const Eigen::VectorXd n = d.Y.col(2) - d.Y_clean.col(2);
+  const double sd = std::sqrt(n.squaredNorm() / n.size());
+  EXPECT_NEAR(sd / expected, 1.0, 0.05) << "gyro noise " << sd << " rad/s against " << expected;
+}
+
+ENGINE_TEST(IdentificationExperiment, InstallationThroughTypicalSensorsGivesTheHeavyCarsModesTiltAndAcceleration) {
+  const EngineModel heavy = EngineModel::load("", {"heavy"});
+  const ExperimentData d = installation(heavy, sensor_set("typical"), true, true, kInstallationAmplitude_n, 60);
+  RealisationOptions ro;
+  ro.order = 12;
+  const Realisation r = identify_realisation(d.F, d.Y, d.dt, d.input_names, ro);
+  const CarOutputs co = car_outputs_from_sensors(r.model, d.output_names, kGravity);
+  ASSERT_EQ(co.outputs, (std::vector<std::string>{"theta", "a_com", "theta_ddot", "gap1", "gap2", "gap3", "gap4"}));
+  // the body modes (analytic heavy car: 1.318 and 1.703 Hz) within 1 %
+  const StateSpace an = make_state_space(heavy.parameters(), {Output::CarAcceleration, Output::Tilt});
+  const std::vector<Mode> am = continuous_modes(an.A), im = discrete_modes(co.model.A, d.dt);
+  ASSERT_GE(im.size(), 2u);
+  for (int i = 0; i < 2; ++i) EXPECT_NEAR(im[i].frequency_hz / am[i].frequency_hz, 1.0, 0.01) << "mode " << i;
+  // the derived rows against the analytic car's, summed force to output, between
+  // the body modes and the rollers' band (measured: x_c'' within 0.8 %, theta
+  // within 2.5 %; with the prefilter at the gyro's 100 Hz instead, theta was off
+  // by 5 to 11 %, the gyro's noise up to 250 Hz weighing in the fit)
+  const auto gain = [&](int row_an, int row_id, double f) {
+    const std::complex<double> s(0, 2 * M_PI * f);
+    const Eigen::MatrixXcd G =
+        an.C.row(row_an) * (s * Eigen::MatrixXcd::Identity(kStates, kStates) - an.A).inverse() * an.B_u +
+        an.D_u.row(row_an);
+    const std::complex<double> z = std::exp(s * d.dt);
+    const long n = co.model.A.rows();
+    const Eigen::MatrixXcd H =
+        co.model.C.row(row_id) * (z * Eigen::MatrixXcd::Identity(n, n) - co.model.A).inverse() * co.model.B +
+        co.model.D.row(row_id);
+    return std::abs(H.sum()) / std::abs(G.sum());
+  };
+  for (double f : {2.5, 3.0, 5.0}) {
+    EXPECT_NEAR(gain(0, 1, f), 1.0, 0.02) << "x_c'' at " << f << " Hz";
+    EXPECT_NEAR(gain(1, 0, f), 1.0, 0.04) << "theta at " << f << " Hz";
+  }
+  // completed for im-smc: the analytic structure maps onto it closely
+  const CompletedModel c = complete_for_im_smc(co.model, co.outputs, heavy.parameters());
+  EXPECT_LT(c.rail_map_residual, 0.02);
 }
 
 ENGINE_TEST(IdentificationExperiment, MovingCarKeepsTheRailAsAnUnmeasuredInput) {
@@ -260,7 +383,8 @@ ENGINE_TEST(IdentificationExperiment, BadExperimentFlagsAreRefused) {
     EXPECT_NE(r.output.find(fragment), std::string::npos) << args << "\n" << r.output;
     EXPECT_FALSE(fs::exists(out)) << args;
   };
-  refused("identify --experiment standing", "--experiment: 'standing' is not an experiment (exact, parked or moving)");
+  refused("identify --experiment standing",
+          "--experiment: 'standing' is not an experiment (exact, parked, moving or installation)");
   refused("identify --experiment moving --inputs u,xr", "the moving experiment's inputs are the forces u alone");
   refused("run --controller passive --experiment parked --duration 3 --warmup 1",
           "--experiment is for lqg, ga-lqr, im-smc");
@@ -268,6 +392,64 @@ ENGINE_TEST(IdentificationExperiment, BadExperimentFlagsAreRefused) {
           "--smc-model is for lqg, ga-lqr, im-smc");
   refused("run --controller im-smc --smc-model lqr --duration 3 --warmup 1", "--smc-model");
   refused("identify --input-means mean", "--input-means: mean not in {block,interval}");
+}
+
+ENGINE_TEST(IdentificationExperiment, CommissioningInstallationIsRecordedAndReadsOnlyTheSensors) {
+  const fs::path out = scratch("installation_run");
+  const Result r =
+      run("run --controller im-smc --commissioning installation --duration 3 --warmup 1 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto j = nlohmann::json::parse(std::ifstream(out / "metrics.json"));
+  EXPECT_EQ(j["control"]["commissioning"], "installation");
+  EXPECT_EQ(j["control"]["identification_experiment"], "installation");
+  const auto& id = j["controller_preparation"]["identified"];
+  EXPECT_EQ(id["commissioning"], "installation");
+  EXPECT_EQ(id["amplitude_n"].get<double>(), kInstallationAmplitude_n);
+  EXPECT_EQ(id["through_sensors"]["sensors"], "typical");  // the run's set, the default
+  EXPECT_EQ(id["through_sensors"]["recorded_inputs"], (std::vector<std::string>{"u1", "u2", "u3", "u4"}));
+  EXPECT_EQ(id["through_sensors"]["recorded_outputs"], kThroughSensors);
+  // the model the law takes has theta and x_c'' as derived rows, x_c from the completion
+  EXPECT_EQ(id["outputs"][0], "theta");
+  EXPECT_EQ(id["outputs"][1], "a_com");
+  EXPECT_LT(id["completed_for_im_smc"]["rail_map_residual"].get<double>(), 0.02);
+  fs::remove_all(out);
+
+  // identify through the low-cost set: named, and its derived rows against the car's own
+  const fs::path idout = scratch("installation_identify");
+  const Result ri =
+      run("identify --load light --experiment installation --sensors low-cost --gap-outputs --order 12 "
+          "--amplitude 250 --dt 0.002 --duration 40 --validation-duration 20 --warmup 5 --out " +
+          idout.string());
+  ASSERT_EQ(ri.status, 0) << ri.output;
+  const auto ij = nlohmann::json::parse(std::ifstream(idout / "identification.json"));
+  EXPECT_EQ(ij["experiment"]["name"], "installation");
+  EXPECT_EQ(ij["experiment"]["sensors"], "low-cost");
+  EXPECT_EQ(ij["outputs"], kThroughSensors);
+  // against the car's own theta and x_c'' of the validation run (measured: 85 % and 81 % on
+  // the low-cost set, 97 % and 99 % on the typical set, the same run)
+  EXPECT_GT(ij["completed_for_im_smc"]["fit_percent_with_true_rail"]["theta"].get<double>(), 80);
+  EXPECT_GT(ij["completed_for_im_smc"]["fit_percent_with_true_rail"]["a_com"].get<double>(), 75);
+  const auto m = nlohmann::json::parse(std::ifstream(idout / "identified_model.json"));
+  EXPECT_EQ(m["sensors"], "low-cost");
+  fs::remove_all(idout);
+}
+
+ENGINE_TEST(IdentificationExperiment, CommissioningFlagsThatDisagreeAreRefused) {
+  const fs::path out = scratch("commissioning_refused");
+  auto refused = [&](const std::string& args, const std::string& fragment) {
+    const Result r = run(args + " --out " + out.string());
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(fragment), std::string::npos) << args << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  };
+  refused("run --controller passive --commissioning installation --duration 3 --warmup 1",
+          "--commissioning is for lqg, ga-lqr, im-smc");
+  refused("run --controller im-smc --commissioning installation --experiment parked --duration 3 --warmup 1",
+          "--experiment parked is one of the paper's settings");
+  refused("run --controller im-smc --experiment installation --duration 3 --warmup 1",
+          "--experiment installation is --commissioning installation");
+  refused("run --controller im-smc --commissioning factory --duration 3 --warmup 1", "--commissioning");
+  refused("identify --sensors low-cost", "--sensors and --sensor-bias are for --experiment installation");
 }
 
 ENGINE_TEST(IdentificationExperiment, InputMeansAreNamedBlockOrIntervalAndAnythingElseIsRefusedNamingTheField) {
@@ -294,7 +476,8 @@ ENGINE_TEST(IdentificationExperiment, SweepFilesSweepTheExperimentForImSmcAlone)
   std::ofstream(spec) << "[grid]\nexperiment = [\"standing\"]\n";
   const Result bad = run("sweep " + spec.string() + " --dry-run --out " + out.string());
   EXPECT_EQ(bad.status, 2) << bad.output;
-  EXPECT_NE(bad.output.find("grid.experiment: 'standing' is not exact, parked or moving"), std::string::npos)
+  EXPECT_NE(bad.output.find("grid.experiment: 'standing' is not exact, parked, moving or installation"),
+            std::string::npos)
       << bad.output;
   fs::remove(spec);
 }

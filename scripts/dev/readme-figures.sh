@@ -25,6 +25,9 @@ declare -A figures=(
   [table5-ideal]="benchmark --load both --seeds 1-20 --sensors ideal"
   [table5-low-cost]="benchmark --load both --seeds 1-20 --sensors low-cost"
   [table5-no-offsets]="benchmark --load both --seeds 1-20 --sensor-bias off"
+  [table5-installation]="benchmark --load both --seeds 1-20 --commissioning installation"
+  [table5-installation-ideal]="benchmark --load both --seeds 1-20 --commissioning installation --sensors ideal"
+  [table5-installation-low-cost]="benchmark --load both --seeds 1-20 --commissioning installation --sensors low-cost"
   [parked]="benchmark --load both --seeds 1-20 --experiment parked --controllers passive,lqg,ga-lqr,im-smc,lqr-oracle"
   [mismatch]="benchmark --load both --seeds 1-2 --mismatch $mismatch --draws 40"
   [compare]="compare --load both"
@@ -51,7 +54,8 @@ declare -A figures=(
   [trip-heavy-ga-lqr]="trip --trip $trip --load heavy --controller ga-lqr --seed 1"
   [trip-heavy-im-smc]="trip --trip $trip --load heavy --controller im-smc --seed 1"
 )
-order=(table5 table5-analytic table5-ideal table5-low-cost table5-no-offsets parked mismatch compare experiments-parked
+order=(table5 table5-analytic table5-ideal table5-low-cost table5-no-offsets table5-installation
+  table5-installation-ideal table5-installation-low-cost parked mismatch compare experiments-parked
   experiments-moving eq15 rail-map rail-map-seed2 adaptation adaptation-typical online-id crosscheck-light crosscheck-heavy
   identify-exact-light identify-exact-heavy identify-parked-light identify-parked-heavy identify-moving-light
   identify-moving-heavy trip-passive trip-ga-lqr trip-im-smc trip-heavy-passive trip-heavy-ga-lqr trip-heavy-im-smc)
