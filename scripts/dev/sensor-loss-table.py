@@ -1,15 +1,23 @@
 #!/usr/bin/env python3
 """Each law's RMS reduction of the centre-of-mass acceleration with each sensor
-set, and its change from the first set, as a markdown table (docs/control.md 1b).
+set (and commissioning), and its change from the first run, as a markdown table
+(docs/control.md 1b, docs/identification.md "Commissioning").
    scripts/dev/sensor-loss-table.py IDEAL.json TYPICAL.json LOW_COST.json
-Each file a benchmark.json of `elevsim benchmark` on the same seeds."""
+   scripts/dev/sensor-loss-table.py PAPER_TYPICAL.json INSTALLATION_TYPICAL.json ...
+Each file a benchmark.json of `elevsim benchmark` on the same seeds. A run is
+named by its sensor set, and by `installation` when it was commissioned so."""
 import json
 import sys
 
 runs = [json.load(open(f)) for f in sys.argv[1:]]
 if len(runs) < 2:
     sys.exit("usage: sensor-loss-table.py FIRST.json SECOND.json [MORE.json...]")
-names = [r["settings"]["control"]["sensors"]["set"] for r in runs]
+def run_name(r):
+    c = r["settings"]["control"]
+    return c["sensors"]["set"] + (", installation" if c.get("commissioning", "paper") == "installation" else "")
+
+
+names = [run_name(r) for r in runs]
 seeds = runs[0]["seeds"]
 for r in runs:
     if r["seeds"] != seeds:
