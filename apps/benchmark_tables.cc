@@ -125,8 +125,9 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
   const auto& ctl = set["control"];
   md += "Conditions: sensor set `" + ctl["sensors"]["set"].get<std::string>() + "` (sensor noise " +
         ctl["sensor_noise"].get<std::string>() + ", sensor offsets " + ctl["sensor_bias"].get<std::string>() +
-        "), design basis `" + j["design_model"].get<std::string>() + "`, IM-SMC's identification experiment `" +
-        ctl["identification_experiment"].get<std::string>() + "` (docs/identification.md), control at " +
+        "), design basis `" + j["design_model"].get<std::string>() + "`, commissioning `" +
+        ctl.value("commissioning", std::string("paper")) + "` (identification experiment `" +
+        ctl["identification_experiment"].get<std::string>() + "`, docs/identification.md), control at " +
         number_text(ctl["rate_hz"].get<double>()) + " Hz.\n\n";
   const auto& prep = j["preparation"];
   md += "Preparation once per load on seed " + std::to_string(prep["seed"].get<uint64_t>()) +
@@ -134,6 +135,8 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
         ", IM-SMC identification " + std::to_string(prep["im_smc_identification_seed"].get<uint64_t>()) +
         "), none of them an evaluation seed. LQG and GA-LQR designed, and GA-LQR and GA-SMC tuned, on the " +
         j["design_model"].get<std::string>() + " model (`--design-model`).\n\n";
+  if (prep.contains("notes"))
+    for (const auto& note : prep["notes"]) md += "**Note.** " + note.get<std::string>() + ".\n\n";
   md += "Each entry: mean ± half width of the 95 % confidence interval of the mean (Student's t, n − 1 = " +
         std::to_string(n - 1) +
         " degrees of freedom). The paired column is the reduction of im-smc minus that of "

@@ -147,6 +147,11 @@ int run(const BenchmarkArgs& a) {
   }
   std::fflush(stdout);
   prepare_loads(r.loads, a.settings, names, prep_rail, loads, progress_bars());
+  std::vector<std::string> notes;
+  for (const auto& load : r.loads)
+    for (const auto& name : names)
+      for (const auto& n : loads.at(load).prepared.at(name).notes) notes.push_back(n);
+  if (!notes.empty()) r.preparation["notes"] = print_notes(notes);
   for (const auto& load : r.loads) {
     PreparedLoad& p = loads.at(load);
     r.settings["control"] = control_settings_json(a.settings.control, *p.engine);

@@ -117,7 +117,8 @@ struct LoadCars {
   std::string load;
   std::unique_ptr<EngineModel> engine;
   std::vector<ComparedCase> cases;
-  nlohmann::json preparation;  // by controller; null: nothing prepared
+  nlohmann::json preparation;      // by controller; null: nothing prepared
+  std::vector<std::string> notes;  // the preparations' (PreparedController::notes)
 };
 
 // every controller on one load's car, in turn (im-smc and im-smc-map share one identification)
@@ -137,8 +138,10 @@ void run_load(const CompareArgs& a, const std::vector<std::string>& names, int g
     c.row["ride_quality"] = m["ride_quality"];
     c.row.update(r.actuator);
     if (!r.prepared.report.empty()) car.preparation[name] = r.prepared.report;
+    car.notes.insert(car.notes.end(), r.prepared.notes.begin(), r.prepared.notes.end());
     car.cases.push_back(std::move(c));
   }
+  car.notes = print_notes(car.notes);
 }
 
 // the loads at once, each GA on the machine's threads; each load's

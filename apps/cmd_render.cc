@@ -112,10 +112,14 @@ int run(const RenderArgs& a) {
   // simulate each controller first (same rail), then draw
   std::vector<Record> recs;
   SharedPreparation preparation;  // im-smc and im-smc-map share one identification
+  std::vector<std::string> notes;
   for (const auto& name : names) {
     d.controller = name;
-    recs.push_back({name, run_case(engine, d, progress_bar_hooks("simulating " + name), &preparation).timeseries});
+    CaseResult r = run_case(engine, d, progress_bar_hooks("simulating " + name), &preparation);
+    notes.insert(notes.end(), r.prepared.notes.begin(), r.prepared.notes.end());
+    recs.push_back({name, std::move(r.timeseries)});
   }
+  print_notes(notes);
   double k = k_fixed;
   if (k == 0) {  // auto: the largest motion shows as 0.1 m, or the largest tilt as 0.04 rad
     double xm = 1e-12, tm = 1e-12;

@@ -208,6 +208,7 @@ int run(const RunArgs& a) {
   metrics["controller"] = r.controller;
   metrics["controller_sensors"] = r.sensors_used;
   if (!r.prepared.report.empty()) metrics["controller_preparation"] = r.prepared.report;
+  if (!r.prepared.notes.empty()) metrics["notes"] = print_notes(r.prepared.notes);
   metrics["load"] = c.car.load.load;
   metrics["car_mass_kg"] = engine.parameters().m_c;
   metrics["car_inertia_kgm2"] = engine.parameters().I_c;

@@ -163,6 +163,7 @@ int run(const TripArgs& a) {
   report["simulation_cpu_s"] = r.simulation_cpu_s;
   report["engine_warnings"] = engine_warnings;
   if (!prepared.empty()) report["controller_preparation"] = prepared;
+  if (!r.prepared.notes.empty()) report["notes"] = print_notes(r.prepared.notes);
   report["control"] = control_settings_json(a.control, engine);
   for (const auto& w : engine_warnings) std::fprintf(stderr, "elevsim: MuJoCo warning in the trip: %s\n", w.c_str());
 

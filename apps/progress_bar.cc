@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <mutex>
@@ -14,6 +15,15 @@ std::mutex& terminal() {  // bars of preparations that run at once take turns on
   return m;
 }
 }  // namespace
+
+std::vector<std::string> print_notes(const std::vector<std::string>& notes) {
+  std::vector<std::string> once;
+  for (const auto& n : notes)
+    if (std::find(once.begin(), once.end(), n) == once.end()) once.push_back(n);
+  std::lock_guard lock(terminal());
+  for (const auto& n : once) std::fprintf(stderr, "elevsim: note: %s\n", n.c_str());
+  return once;
+}
 
 ProgressBar::ProgressBar(std::string label)
     : label_(std::move(label)), start_(std::chrono::steady_clock::now()), tty_(::isatty(2)) {}

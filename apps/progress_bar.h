@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <string>
+#include <vector>
 
 #include "cases/case_pipeline.h"
 #include "cases/progress.h"
@@ -22,6 +23,10 @@ class ProgressBar {
   std::chrono::steady_clock::time_point start_;
   bool tty_, shown_ = false;
 };
+
+// a preparation's notes (PreparedController::notes) on stderr, each once, as
+// "elevsim: note: ..."; returns them in order, each once
+std::vector<std::string> print_notes(const std::vector<std::string>& notes);
 
 // the case pipeline's progress reports (cases/progress.h) as bars on stderr
 ProgressReports progress_bars();

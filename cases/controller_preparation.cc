@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <thread>
 
@@ -98,9 +99,49 @@ void note_resampling(const ControllerSetup& s, nlohmann::json& report) {
 
 // IM-SMC (and lqg, ga-lqr on the identified basis, `name`): the model from
 // prep.identified_file, or identified on the engine
+// the acceptance check of the header's comment on `model`, identified by the
+// experiment `e`: its JSON, and a note when it fails
+nlohmann::json acceptance_check(const DiscreteStateSpace& model, const ExperimentOptions& e, const EngineModel& engine,
+                                const RailOptions& rail, std::vector<std::string>& notes) {
+  ExperimentOptions v = e;
+  v.seed = e.seed + 1;
+  v.duration_s = kAcceptanceRun_s;
+  RailOptions vr = rail;
+  vr.seed = v.seed;
+  const auto r = build_rail(vr, engine, v.duration_s);
+  const ExperimentData d = run_identification_experiment(engine, *r, v);
+  const long from = std::lround(1.0 / d.dt);
+  const Eigen::VectorXd fit =
+      fit_percent(d.Y.bottomRows(d.Y.rows() - from), model.simulate(d.F).bottomRows(d.Y.rows() - from));
+  const bool sensors = experiment_entry(e.experiment).through_sensors;
+  const std::string output = sensors ? "a_com_sensor" : "a_com";
+  int io = -1;
+  for (size_t i = 0; i < d.output_names.size(); ++i)
+    if (d.output_names[i] == output) io = static_cast<int>(i);
+  if (io < 0) throw std::logic_error("the acceptance check's output is not recorded");
+  const bool passed = fit(io) >= kAcceptanceFit_percent;
+  nlohmann::json fits;
+  for (size_t i = 0; i < d.output_names.size(); ++i) fits[d.output_names[i]] = fit(static_cast<Eigen::Index>(i));
+  if (!passed) {
+    char text[400];
+    std::snprintf(text, sizeof text,
+                  "the %s car's identified model (%s experiment) fits its %s at %.1f %% on the acceptance run "
+                  "(seed %llu; accepted from %.0f %%): the laws designed on it may amplify the vibration",
+                  engine.load_name().c_str(), experiment_entry(e.experiment).name, output.c_str(), fit(io),
+                  static_cast<unsigned long long>(v.seed), kAcceptanceFit_percent);
+    notes.emplace_back(text);
+  }
+  return {{"seed", v.seed},
+          {"duration_s", v.duration_s},
+          {"output", output},
+          {"fit_percent", fits},
+          {"accepted_from_percent", kAcceptanceFit_percent},
+          {"passed", passed}};
+}
+
 void prepare_identified_model(const std::string& name, const EngineModel& engine, const ControlOptions& control,
                               const RailOptions& rail, const PreparationOptions& prep, const ProgressReports& progress,
-                              ControllerSetup& s, nlohmann::json& report) {
+                              ControllerSetup& s, nlohmann::json& report, std::vector<std::string>& notes) {
   if (!prep.identified_file.empty()) {
     if (control.experiment != ControlOptions{}.experiment || control.smc_model != ControlOptions{}.smc_model ||
         control.commissioning != ControlOptions{}.commissioning)
@@ -147,11 +188,17 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
   } catch (const std::invalid_argument& err) {
     throw InputError("identification for " + name + " failed: " + err.what());
   }
+  const nlohmann::json acceptance = acceptance_check(real.model, e, engine, rail, notes);
   bar(1.0);
   std::vector<std::string> outputs = d.output_names;
   nlohmann::json from_sensors;
   if (ex.through_sensors) {  // theta and x_c'' as rows of the model (controllers/identification/sensor_outputs.h)
-    const CarOutputs co = car_outputs_from_sensors(real.model, d.output_names, kGravity);
+    CarOutputs co;
+    try {
+      co = car_outputs_from_sensors(real.model, d.output_names, kGravity);
+    } catch (const std::exception& err) {
+      throw InputError("identification for " + name + " failed: " + err.what());
+    }
     real.model = co.model;
     outputs = co.outputs;
     from_sensors = {{"sensors", e.sensors.set},
@@ -184,6 +231,7 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
                           {"order", real.model.A.rows()}};
   if (!completion.is_null()) report["identified"]["completed_for_im_smc"] = completion;
   if (!from_sensors.is_null()) report["identified"]["through_sensors"] = from_sensors;
+  report["identified"]["acceptance"] = acceptance;
   note_resampling(s, report);
 }
 
@@ -244,7 +292,7 @@ PreparedController prepare_controller(const std::string& name, const EngineModel
   refuse_bad_files_early(entry, prep, p.setup);
   // the identification first: ga-lqr on the identified basis is tuned on its model
   if (needs_identified_model(entry, p.setup.design_basis)) {
-    prepare_identified_model(name, engine, control, rail, prep, progress, p.setup, p.report);
+    prepare_identified_model(name, engine, control, rail, prep, progress, p.setup, p.report, p.notes);
     if (entry.uses_design_basis) design_model_of(engine, p.setup, prep);  // a model the design cannot use, refused now
   }
   if (entry.tuned) prepare_tuned_part(*entry.tuned, engine, rail, prep, progress, p.setup, p.report);

@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "cases/case_options.h"
 #include "cases/progress.h"
@@ -64,7 +65,20 @@ struct PreparedController {
   ControllerSetup setup;
   // what was done (tuned weights, identification fit), for the results JSON; empty: nothing
   nlohmann::json report;
+  // what a user should read before trusting a result on this setup (an
+  // identified model that failed its acceptance check), one sentence each
+  std::vector<std::string> notes;
 };
+
+// The acceptance check of every identification a law is designed on, as a
+// commissioning engineer makes it: the identified model, driven by the inputs
+// of a second experiment on its own seed (the identification's + 1,
+// kAcceptanceRun_s long), against that run's recorded acceleration output
+// (a_com_sensor, or a_com in the paper's setting), after its first second:
+// a free-run fit (100 (1 - |y - y_model| / |y - mean y|), %) below
+// kAcceptanceFit_percent fails it. A failed check is a note, not an error.
+inline constexpr double kAcceptanceRun_s = 20;
+inline constexpr double kAcceptanceFit_percent = 80;
 
 PreparedController prepare_controller(const std::string& name, const EngineModel& engine, const ControlOptions& control,
                                       const RailOptions& rail, const PreparationOptions& prep,

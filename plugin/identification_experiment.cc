@@ -118,6 +118,42 @@ Eigen::MatrixXd block_means_from(const Eigen::MatrixXd& M, long from, long r, lo
   return B;
 }
 
+// the record's columns brought to one response: each channel's own datasheet
+// low-pass undone and one prefilter applied, from the first tick on (the host's
+// filters start there too). The same filter on the inputs and the outputs leaves
+// the car's map between them as it is; as the prefilter of a prediction-error
+// fit it weighs the fit towards the band below its corner and keeps the noise
+// above it out. Returns the prefilter's corner: kInstallationPrefilter_hz, or
+// the slowest sensor's corner if lower.
+double prefilter_record(Eigen::MatrixXd& M, const SensorResponse& f, double period) {
+  const auto corner_of = [&](int j) {
+    return j <= kAccelFloor ? f.accel_hz : j == kRate ? f.rate_hz : j < kForce1 ? f.gap_hz : f.force_hz;
+  };
+  double common_hz = kInstallationPrefilter_hz;
+  for (int j = 0; j < kChannels; ++j)
+    if (corner_of(j) > 0) common_hz = std::min(common_hz, corner_of(j));
+  for (int j = 0; j < kChannels; ++j) {
+    if (corner_of(j) == common_hz) continue;
+    FirstOrderLowPassInverse own(FirstOrderLowPass(corner_of(j), period));
+    FirstOrderLowPass common(common_hz, period);
+    for (long k = 0; k < M.rows(); ++k) M(k, j) = common.step(own.step(M(k, j)));
+  }
+  return common_hz;
+}
+
+// the engine's own columns, noise-free, through the same prefilter (rows x names)
+Eigen::MatrixXd prefiltered_columns(const Table& ts, const std::vector<std::string>& names, double common_hz,
+                                    double period) {
+  Eigen::MatrixXd T(static_cast<Eigen::Index>(ts.rows()), static_cast<Eigen::Index>(names.size()));
+  for (size_t j = 0; j < names.size(); ++j) {
+    const std::vector<double>& c = ts.column(names[j]);
+    FirstOrderLowPass common(common_hz, period);
+    for (size_t k = 0; k < ts.rows(); ++k)
+      T(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(j)) = common.step(c[k]);
+  }
+  return T;
+}
+
 // installation: the parked car read through the sensor set (the header's comment)
 ExperimentData run_installation(const EngineModel& engine, ExcitationController& excite, const ExperimentOptions& opt,
                                 long r) {
@@ -136,25 +172,7 @@ ExperimentData run_installation(const EngineModel& engine, ExcitationController&
   const Table ts = simulate_engine(engine, &rec, still, so);
   Eigen::MatrixXd M = rec.record();
   if (M.rows() < ticks) throw std::logic_error("the installation record is short");
-  // every channel brought to one response: its own datasheet low-pass undone
-  // and one common low-pass applied, from the first tick on (the host's filters
-  // start there too). The same filter on the inputs and the outputs leaves the
-  // car's map between them as it is; as the prefilter of a prediction-error fit
-  // it weighs the fit towards the band below its corner (kInstallationPrefilter_hz,
-  // or the slowest sensor's corner if lower) and keeps the noise above it out.
-  const SensorResponse& f = opt.sensors.response;
-  const auto corner_of = [&](int j) {
-    return j <= kAccelFloor ? f.accel_hz : j == kRate ? f.rate_hz : j < kForce1 ? f.gap_hz : f.force_hz;
-  };
-  double common_hz = kInstallationPrefilter_hz;
-  for (int j = 0; j < kChannels; ++j)
-    if (corner_of(j) > 0) common_hz = std::min(common_hz, corner_of(j));
-  for (int j = 0; j < kChannels; ++j) {
-    if (corner_of(j) == common_hz) continue;
-    FirstOrderLowPassInverse own(FirstOrderLowPass(corner_of(j), period));
-    FirstOrderLowPass common(common_hz, period);
-    for (long k = 0; k < M.rows(); ++k) M(k, j) = common.step(own.step(M(k, j)));
-  }
+  const double common_hz = prefilter_record(M, opt.sensors.response, period);
   // zeroed at rest: each sensor's mean over the rest's last kZeroingMean_s
   const long z0 = rest - std::lround(kZeroingMean_s / period);
   const Eigen::RowVectorXd zero = M.middleRows(z0, rest - z0).colwise().mean();
@@ -163,28 +181,23 @@ ExperimentData run_installation(const EngineModel& engine, ExcitationController&
   const CarParameters& p = engine.parameters();
   const long N = (ticks - rest) / r;
   // the signals the model is identified between (1 kHz, from the excitation's start)
-  const auto signals = [&](const Eigen::MatrixXd& S, int com, int floor, int rate, int gap, int force) {
+  const auto signals = [&](const Eigen::MatrixXd& S) {
     Eigen::MatrixXd X(S.rows(), 4 + 3 + (opt.gap_outputs ? kShoes : 0));
-    for (int i = 0; i < kShoes; ++i) X.col(i) = S.col(force + i);
-    X.col(4) = S.col(com);
-    X.col(5) = (S.col(floor) - S.col(com)) / p.floor_height;
-    X.col(6) = S.col(rate);
-    for (int i = 0; i < kShoes && opt.gap_outputs; ++i) X.col(7 + i) = S.col(gap + i);
+    for (int i = 0; i < kShoes; ++i) X.col(i) = S.col(kForce1 + i);
+    X.col(4) = S.col(kAccelCom);
+    X.col(5) = (S.col(kAccelFloor) - S.col(kAccelCom)) / p.floor_height;
+    X.col(6) = S.col(kRate);
+    for (int i = 0; i < kShoes && opt.gap_outputs; ++i) X.col(7 + i) = S.col(kGap1 + i);
     return X;
   };
-  const Eigen::MatrixXd X = block_means_from(signals(M, kAccelCom, kAccelFloor, kRate, kGap1, kForce1), rest, r, N);
+  const Eigen::MatrixXd X = block_means_from(signals(M), rest, r, N);
   // the same signals noise-free and without offsets, from the engine's own
-  // columns at the same instants (Y - Y_clean is the sensors' noise alone)
-  std::vector<const std::vector<double>*> cols = {&ts.column("a_com_sensor"), &ts.column("a_floor_sensor"),
-                                                  &ts.column("theta_dot")};
-  for (int i = 1; i <= kShoes; ++i) cols.push_back(&ts.column("gap" + std::to_string(i)));
-  for (int i = 1; i <= kShoes; ++i) cols.push_back(&ts.column("u" + std::to_string(i)));
-  Eigen::MatrixXd T(static_cast<Eigen::Index>(ts.rows()), kChannels);
-  for (int j = 0; j < kChannels; ++j) {
-    FirstOrderLowPass common(common_hz, period);  // through the same common response
-    for (size_t k = 0; k < ts.rows(); ++k) T(static_cast<Eigen::Index>(k), j) = common.step((*cols[j])[k]);
-  }
-  const Eigen::MatrixXd Xc = block_means_from(signals(T, 0, 1, 2, 3, 3 + kShoes), rest, r, N);
+  // columns at the same instants (Y - Y_clean is the sensors' noise alone), in the channels' order
+  std::vector<std::string> engine_columns = {"a_com_sensor", "a_floor_sensor", "theta_dot"};
+  for (int i = 1; i <= kShoes; ++i) engine_columns.push_back("gap" + std::to_string(i));
+  for (int i = 1; i <= kShoes; ++i) engine_columns.push_back("u" + std::to_string(i));
+  const Eigen::MatrixXd Xc =
+      block_means_from(signals(prefiltered_columns(ts, engine_columns, common_hz, period)), rest, r, N);
 
   ExperimentData d;
   d.dt = opt.dt;
@@ -202,13 +215,8 @@ ExperimentData run_installation(const EngineModel& engine, ExcitationController&
   d.Y_clean = Xc.middleCols(kShoes, ny);
   d.rail_unmeasured = Eigen::MatrixXd::Zero(N, kShoes);
   // what no sensor gives, through the prefilter too: x_c, theta, x_c''
-  Eigen::MatrixXd hidden(static_cast<Eigen::Index>(ts.rows()), 3);
-  const std::vector<double>* hidden_cols[3] = {&ts.column("x_c"), &ts.column("theta"), &ts.column("a_com")};
-  for (int j = 0; j < 3; ++j) {
-    FirstOrderLowPass common(common_hz, period);
-    for (size_t k = 0; k < ts.rows(); ++k) hidden(static_cast<Eigen::Index>(k), j) = common.step((*hidden_cols[j])[k]);
-  }
-  const Eigen::MatrixXd H = block_means_from(hidden, rest, r, N);
+  const Eigen::MatrixXd H =
+      block_means_from(prefiltered_columns(ts, {"x_c", "theta", "a_com"}, common_hz, period), rest, r, N);
   d.x_c_unmeasured = H.col(0);
   d.car_unmeasured = H.rightCols(2);
   return d;

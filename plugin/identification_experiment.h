@@ -69,8 +69,8 @@ std::string experiment_names();  // "exact, parked, moving or installation"
 inline constexpr double kZeroing_s = 2.0, kZeroingMean_s = 1.5;
 // the installation's excitation amplitude for a controller's commissioning (N):
 // most of the actuators' 300 N, the signal-to-noise the typical sensors need
-// (at 100 N the heavy car's identified model is off by 5 % in its rail map;
-// docs/identification.md "Installation")
+// (at 100 N the heavy car's completed model fits its x_c at -196 % and the
+// map of its analytic structure leaves 3.7 %; docs/identification.md "Commissioning")
 inline constexpr double kInstallationAmplitude_n = 250;
 // the installation's prefilter (Hz): every input and output through one
 // first-order low-pass of this corner before the fit, just above the rollers'
@@ -79,7 +79,7 @@ inline constexpr double kInstallationAmplitude_n = 250;
 // map between the filtered signals is the car's own (docs/identification.md)
 inline constexpr double kInstallationPrefilter_hz = 30;
 
-// the sensors the installation experiment reads them through: the run's set
+// the sensors the installation experiment reads through: the run's set
 // (cases/case_options' host_options), its noise seeded from the experiment's
 struct ExperimentSensors {
   std::string set = "ideal";  // the set's name, for the record

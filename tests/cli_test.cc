@@ -159,7 +159,7 @@ TEST(Cli, ACaseOptionsErrorReachesTheUserNamingTheFlag) {
   // any existing file: the experiment is refused before the model is read
   const std::string file = std::string(ELEVSIM_SOURCE_DIR) + "/models/sweeps/smoke.toml";
   expect_usage_error("run --controller im-smc --experiment parked --identified " + file + o,
-                     "error: --experiment and --smc-model are for the identification im-smc runs itself; "
+                     "error: --experiment, --commissioning and --smc-model are for the identification im-smc runs itself; "
                      "--identified gives the model",
                      out);
   const Result r = run("run --controller im-smc --smc lambda_x" + o);

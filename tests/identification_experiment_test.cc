@@ -412,6 +412,31 @@ ENGINE_TEST(IdentificationExperiment, CommissioningInstallationIsRecordedAndRead
   EXPECT_EQ(id["outputs"][0], "theta");
   EXPECT_EQ(id["outputs"][1], "a_com");
   EXPECT_LT(id["completed_for_im_smc"]["rail_map_residual"].get<double>(), 0.02);
+  // accepted: its acceleration fits a second run of its own closely, and the run has no note
+  EXPECT_TRUE(id["acceptance"]["passed"].get<bool>());
+  EXPECT_EQ(id["acceptance"]["output"], "a_com_sensor");
+  EXPECT_GT(id["acceptance"]["fit_percent"]["a_com_sensor"].get<double>(), 90);
+  EXPECT_FALSE(j.contains("notes"));
+  EXPECT_EQ(r.output.find("note:"), std::string::npos) << r.output;
+  fs::remove_all(out);
+
+  // the heavy car through low-cost sensors: its model fails the acceptance
+  // check (measured: 59.6 % on the identify command's validation run), the
+  // run says so on the terminal and in metrics.json, and still runs
+  const Result low =
+      run("run --controller im-smc --load heavy --commissioning installation --sensors low-cost "
+          "--duration 3 --warmup 1 --out " +
+          out.string());
+  ASSERT_EQ(low.status, 0) << low.output;
+  EXPECT_NE(low.output.find("elevsim: note: the heavy car's identified model (installation experiment) fits its "
+                            "a_com_sensor at"),
+            std::string::npos)
+      << low.output;
+  const auto lj = nlohmann::json::parse(std::ifstream(out / "metrics.json"));
+  EXPECT_FALSE(lj["controller_preparation"]["identified"]["acceptance"]["passed"].get<bool>());
+  EXPECT_LT(lj["controller_preparation"]["identified"]["acceptance"]["fit_percent"]["a_com_sensor"].get<double>(),
+            kAcceptanceFit_percent);
+  ASSERT_EQ(lj["notes"].size(), 1u);
   fs::remove_all(out);
 
   // identify through the low-cost set: named, and its derived rows against the car's own

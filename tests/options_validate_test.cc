@@ -167,7 +167,7 @@ TEST(FlagNames, LibraryMessagesReadAsTheFlags) {
             "--warmup 0.5 s and --duration 1 s leave a steady window of 0.5 s: the indicators need at least 1 s (the "
             "MTVV's running window)");
   EXPECT_EQ(said([] { parse_experiment("lab"); }).user,
-            "--experiment: 'lab' is not an experiment (exact, parked or moving)");
+            "--experiment: 'lab' is not an experiment (exact, parked, moving or installation)");
   ControlOptions o;
   o.design_model = "exact";
   s = said([&] { design_basis(o); });
