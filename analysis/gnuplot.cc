@@ -9,6 +9,13 @@
 
 namespace elevsim {
 
+const char* series_colour(size_t i) {
+  // Okabe and Ito's palette, told apart with every common colour-vision deficiency
+  static const char* const palette[] = {"#000000", "#E69F00", "#0072B2", "#D55E00",
+                                        "#009E73", "#CC79A7", "#56B4E9", "#F0E442"};
+  return palette[i % (sizeof palette / sizeof palette[0])];
+}
+
 namespace fs = std::filesystem;
 
 bool gnuplot_available() {
@@ -99,8 +106,8 @@ bool plot_png(const std::vector<Panel>& panels, const fs::path& png, int width, 
         if (logy && !(se.y[i] > 0)) continue;
         d << se.x[i] << ' ' << se.y[i] << '\n';
       }
-      gp << (s ? ", " : "") << quoted(data.string()) << " using 1:2 with " << se.style << " lw 1.5 title "
-         << quoted(se.title);
+      gp << (s ? ", " : "") << quoted(data.string()) << " using 1:2 with " << se.style << " lw 1.5 lc rgb '"
+         << series_colour(s) << "' title " << quoted(se.title);
     }
     gp << "\n";
   }

@@ -26,6 +26,9 @@ struct Panel {
 };
 
 bool gnuplot_available();
+// the colour of a panel's i-th series ("#rrggbb"): a palette of 8 colours that
+// stay apart for readers with a colour-vision deficiency, then again from the first
+const char* series_colour(size_t i);
 // s in double quotes, '"' and '\\' escaped, as gnuplot reads a string
 std::string gnuplot_quoted(const std::string& s);
 // runs gnuplot on `script` (its stderr to dir/err.txt), then removes the work

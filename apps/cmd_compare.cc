@@ -78,17 +78,20 @@ void print_table(const std::string& load, const std::vector<ComparedCase>& cases
   std::printf("\n");
 }
 
+// each indicator's time trace over the steady window and its PSD, one PNG per
+// indicator; `conditions` closes the title (sensors, commissioning, basis, rail, seed)
 void plot_indicators(const std::string& load, const std::vector<ComparedCase>& cases, const MetricsOptions& mo,
-                     OutputFolder& out, bool& warned) {
+                     const std::string& conditions, OutputFolder& out, bool& warned) {
   for (const auto& src : metric_sources()) {
     if (std::string(src.key) == "floor_acceleration") continue;
-    Panel time{std::string(src.key) + ", " + load + " car",
+    Panel time{std::string(src.key) + ", " + load + " car; " + conditions,
                "t (s)",
                std::string(src.column) + " (" + src.unit + ")",
                false,
                false,
-               std::make_pair(mo.warmup_s, mo.warmup_s + 5.0),
+               std::nullopt,
                {}};
+    time.key = "outside right top";
     Panel freq{std::string(src.key) + " PSD (Welch, steady window)",
                "f (Hz)",
                "PSD ((" + std::string(src.unit) + ")^2/Hz)",
@@ -96,6 +99,8 @@ void plot_indicators(const std::string& load, const std::vector<ComparedCase>& c
                true,
                std::make_pair(0.0, 40.0),
                {}};
+    freq.key = "outside right top";
+    double peak = 0;  // the PSDs' largest value up to 40 Hz: the axis spans 6 decades below it
     for (const auto& c : cases) {
       const auto& t = c.ts.column("t");
       const auto& y = c.ts.column(src.column);
@@ -103,8 +108,12 @@ void plot_indicators(const std::string& load, const std::vector<ComparedCase>& c
       size_t first = 0;
       while (first < t.size() && t[first] < mo.warmup_s) ++first;
       const Spectrum s = welch_psd(std::vector<double>(y.begin() + first, y.end()), 1.0 / (t[1] - t[0]), mo.welch);
+      for (size_t i = 0; i < s.f_hz.size() && s.f_hz[i] <= 40.0; ++i) peak = std::max(peak, s.psd[i]);
       freq.series.push_back({c.controller, s.f_hz, s.psd});
     }
+    if (peak > 0) freq.yrange = std::make_pair(peak * 1e-6, peak * 2);
+    // the whole steady window, from the warm-up to the end
+    time.xrange = std::make_pair(mo.warmup_s, cases.empty() ? mo.warmup_s + 1 : cases.front().ts.column("t").back());
     if (!plot_png({time, freq}, out.staged(load + "_" + src.key + ".png"), 1100, 380) && !warned) {
       std::cerr << "elevsim: gnuplot not found: PNG figures skipped\n";
       warned = true;
@@ -189,7 +198,7 @@ int run(const CompareArgs& a) {
   for (const auto& load : loads) {  // the models one at a time (MuJoCo's XML compiler has one global model)
     CaseDescription d = a.description;
     d.car.load.load = load;
-    cars.push_back({load, std::make_unique<EngineModel>(load_engine(d.car)), {}, nlohmann::json()});
+    cars.push_back({load, std::make_unique<EngineModel>(load_engine(d.car)), {}, nlohmann::json(), {}});
     control_settings = control_settings_json(d.control, *cars.back().engine);  // the same rating at every load
     std::printf("elevsim compare: %s car (m_c %.0f kg), rail %s, seed %lu\n", load.c_str(),
                 cars.back().engine->parameters().m_c, describe_case_rail(*cars.back().engine, d).c_str(),
@@ -214,7 +223,11 @@ int run(const CompareArgs& a) {
         }
     }
     print_table(load, cases, reduction[load], load == "light" ? 3 : 4);
-    plot_indicators(load, cases, mo, out, warned);
+    const ControlOptions& ctl = a.description.control;
+    const std::string conditions = "sensors " + ctl.sensors + ", commissioning " + ctl.commissioning + " (" +
+                                   identification_experiment(ctl) + "), design basis " + ctl.design_model + ", rail " +
+                                   a.description.rail.spec + ", seed " + std::to_string(a.description.rail.seed);
+    plot_indicators(load, cases, mo, conditions, out, warned);
   }
 
   // Table 5: the reductions side by side, every load

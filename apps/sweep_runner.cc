@@ -54,6 +54,8 @@ std::string sweep_row(const SweepCase& c, const SweepSpec& spec, const EngineMod
     d.control.actuator_lag_s = c.actuator_lag_s;
     d.control.adapt = c.adapt;
     d.control.experiment = c.experiment;
+    // the installation is a commissioning of its own (cases/case_options.h)
+    if (c.experiment == "installation") d.control.commissioning = "installation";
     d.control.design_model = c.design_model;
     d.duration_s = c.duration_s;
     d.warmup_s = spec.warmup_s;

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <random>
 
@@ -492,12 +493,23 @@ ENGINE_TEST(IdentificationExperiment, InputMeansAreNamedBlockOrIntervalAndAnythi
 ENGINE_TEST(IdentificationExperiment, SweepFilesSweepTheExperimentForImSmcAlone) {
   const fs::path spec = scratch("experiment.toml"), out = scratch("sweep_experiment");
   std::ofstream(spec) << "[sweep]\nduration_s = 12\n[grid]\ncontroller = [\"passive\", \"im-smc\"]\n"
-                         "experiment = [\"exact\", \"parked\"]\n";
+                         "experiment = [\"exact\", \"parked\", \"installation\"]\n";
   const Result r = run("sweep " + spec.string() + " --dry-run --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("3 cases"), std::string::npos) << r.output;  // passive: exact only
+  EXPECT_NE(r.output.find("4 cases"), std::string::npos) << r.output;  // passive: exact only
   EXPECT_NE(r.output.find(" im-smc 0 0.005 on 1 12 off parked"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(" im-smc 0 0.005 on 1 12 off installation"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find(" passive 0 0.005 on 1 12 off parked"), std::string::npos) << r.output;
+  // the installation runs as the commissioning it is (its own flag on the other commands)
+  const fs::path ran = scratch("sweep_installation");
+  std::ofstream(spec) << "[sweep]\nduration_s = 4\nwarmup_s = 1\n[grid]\ncontroller = [\"im-smc\"]\n"
+                         "experiment = [\"installation\"]\n";
+  const Result ri = run("sweep " + spec.string() + " --jobs 1 --out " + ran.string());
+  ASSERT_EQ(ri.status, 0) << ri.output;
+  std::ifstream csv(ran / "results.csv");
+  const std::string table((std::istreambuf_iterator<char>(csv)), std::istreambuf_iterator<char>());
+  EXPECT_NE(table.find("installation"), std::string::npos) << table;
+  fs::remove_all(ran);
   std::ofstream(spec) << "[grid]\nexperiment = [\"standing\"]\n";
   const Result bad = run("sweep " + spec.string() + " --dry-run --out " + out.string());
   EXPECT_EQ(bad.status, 2) << bad.output;
