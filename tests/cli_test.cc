@@ -158,10 +158,11 @@ TEST(Cli, ACaseOptionsErrorReachesTheUserNamingTheFlag) {
   const std::string o = " --duration 2 --warmup 1 --out " + out.string();
   // any existing file: the experiment is refused before the model is read
   const std::string file = std::string(ELEVSIM_SOURCE_DIR) + "/models/sweeps/smoke.toml";
-  expect_usage_error("run --controller im-smc --experiment parked --identified " + file + o,
-                     "error: --experiment, --commissioning and --smc-model are for the identification im-smc runs itself; "
-                     "--identified gives the model",
-                     out);
+  expect_usage_error(
+      "run --controller im-smc --experiment parked --identified " + file + o,
+      "error: --experiment, --commissioning and --smc-model are for the identification im-smc runs itself; "
+      "--identified gives the model",
+      out);
   const Result r = run("run --controller im-smc --smc lambda_x" + o);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("error: --smc: 'lambda_x' is not KEY=NUMBER"), std::string::npos) << r.output;
