@@ -106,8 +106,12 @@ bool plot_png(const std::vector<Panel>& panels, const fs::path& png, int width, 
         if (logy && !(se.y[i] > 0)) continue;
         d << se.x[i] << ' ' << se.y[i] << '\n';
       }
-      gp << (s ? ", " : "") << quoted(data.string()) << " using 1:2 with " << se.style << " lw 1.5 lc rgb '"
-         << series_colour(s) << "' title " << quoted(se.title);
+      // the palette's colour, unless the series' style names its own
+      const bool own_colour =
+          se.style.find(" lc ") != std::string::npos || se.style.find("linecolor") != std::string::npos;
+      gp << (s ? ", " : "") << quoted(data.string()) << " using 1:2 with " << se.style << " lw 1.5";
+      if (!own_colour) gp << " lc rgb '" << series_colour(s) << "'";
+      gp << " title " << quoted(se.title);
     }
     gp << "\n";
   }
