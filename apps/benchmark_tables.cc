@@ -140,7 +140,8 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
   md += "Each entry: mean ± half width of the 95 % confidence interval of the mean (Student's t, n − 1 = " +
         std::to_string(n - 1) +
         " degrees of freedom). The paired column is the reduction of im-smc minus that of "
-        "the controller, seed by seed (percentage points; positive: im-smc reduces more).\n";
+        "the controller, seed by seed (percentage points; positive: im-smc reduces more). The words: "
+        "docs/glossary.md.\n";
   for (const auto& load_j : j["loads"]) {
     const std::string load = load_j.get<std::string>();
     md += "\n## " + load + " car: reduction of the centre-of-mass acceleration against passive\n\n";

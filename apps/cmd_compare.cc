@@ -249,6 +249,9 @@ int run(const CompareArgs& a) {
   j["rows"] = rows;
   j["reduction_percent"] = reduction;
   j["preparation"] = preparation;
+  std::vector<std::string> notes;  // every load's, in load order
+  for (const LoadCars& car : cars) notes.insert(notes.end(), car.notes.begin(), car.notes.end());
+  if (!notes.empty()) j["notes"] = notes;
   j["rail"] = base.rail.spec;
   j["seed"] = base.rail.seed;
   j["duration_s"] = base.duration_s;

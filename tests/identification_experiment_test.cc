@@ -439,6 +439,16 @@ ENGINE_TEST(IdentificationExperiment, CommissioningInstallationIsRecordedAndRead
             kAcceptanceFit_percent);
   ASSERT_EQ(lj["notes"].size(), 1u);
   fs::remove_all(out);
+  // compare keeps the note too, once for the controllers that share the model
+  const Result cmp =
+      run("compare --load heavy --controllers passive,lqg,im-smc --commissioning installation "
+          "--sensors low-cost --duration 3 --warmup 1 --out " +
+          out.string());
+  ASSERT_EQ(cmp.status, 0) << cmp.output;
+  const auto cj = nlohmann::json::parse(std::ifstream(out / "comparison.json"));
+  ASSERT_EQ(cj["notes"].size(), 1u);
+  EXPECT_EQ(cj["notes"][0], lj["notes"][0]);
+  fs::remove_all(out);
 
   // identify through the low-cost set: named, and its derived rows against the car's own
   const fs::path idout = scratch("installation_identify");
