@@ -97,8 +97,6 @@ void note_resampling(const ControllerSetup& s, nlohmann::json& report) {
       {"method", "the model's matrix logarithm (continuous time), held again over the control period"}};
 }
 
-// IM-SMC (and lqg, ga-lqr on the identified basis, `name`): the model from
-// prep.identified_file, or identified on the engine
 // the acceptance check of the header's comment on `model`, identified by the
 // experiment `e`: its JSON, and a note when it fails
 nlohmann::json acceptance_check(const DiscreteStateSpace& model, const ExperimentOptions& e, const EngineModel& engine,
@@ -139,6 +137,9 @@ nlohmann::json acceptance_check(const DiscreteStateSpace& model, const Experimen
           {"passed", passed}};
 }
 
+// IM-SMC (and lqg, ga-lqr on the identified basis, `name`): the model from
+// prep.identified_file, or identified on the engine and checked (notes: a
+// failed acceptance check)
 void prepare_identified_model(const std::string& name, const EngineModel& engine, const ControlOptions& control,
                               const RailOptions& rail, const PreparationOptions& prep, const ProgressReports& progress,
                               ControllerSetup& s, nlohmann::json& report, std::vector<std::string>& notes) {
