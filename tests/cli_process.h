@@ -53,6 +53,18 @@ inline std::filesystem::path scratch(const std::string& name) {
   return p;
 }
 
+// `elevsim ARGS` refused as a usage or input error: exit status 2, a message
+// holding `fragment`, and nothing at `out` nor a staging folder of it beside it
+inline void expect_usage_error(const std::string& args, const std::string& fragment, const std::filesystem::path& out) {
+  const Result r = run(args);
+  EXPECT_EQ(r.status, 2) << args << "\n" << r.output;
+  EXPECT_NE(r.output.find(fragment), std::string::npos) << args << "\n" << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out)) << "partial output for " << args;
+  for (const auto& entry : std::filesystem::directory_iterator(out.parent_path()))  // no staging folder left behind
+    EXPECT_EQ(entry.path().filename().string().find("." + out.filename().string() + ".partial-"), std::string::npos)
+        << entry.path();
+}
+
 // a whole file as bytes ("" when it cannot be read)
 inline std::string read_file(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -17,6 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using elevsim::cli::expect_usage_error;
 using elevsim::cli::Result;
 using elevsim::cli::run;
 using elevsim::cli::scratch;
@@ -90,16 +91,6 @@ std::vector<std::string> controllers_in(const nlohmann::json& comparison) {
   std::vector<std::string> names;
   for (const auto& row : comparison["rows"]) names.push_back(row["controller"]);
   return names;
-}
-
-void expect_usage_error(const std::string& args, const std::string& fragment, const fs::path& out) {
-  const Result r = run(args);
-  EXPECT_EQ(r.status, 2) << args << "\n" << r.output;
-  EXPECT_NE(r.output.find(fragment), std::string::npos) << args << "\n" << r.output;
-  EXPECT_FALSE(fs::exists(out)) << "partial output for " << args;
-  for (const auto& entry : fs::directory_iterator(out.parent_path()))  // no staging folder left behind
-    EXPECT_EQ(entry.path().filename().string().find("." + out.filename().string() + ".partial-"), std::string::npos)
-        << entry.path();
 }
 
 TEST(Cli, BadInputExitsWithStatus2AndWritesNothing) {

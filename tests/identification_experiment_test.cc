@@ -379,10 +379,7 @@ ENGINE_TEST(IdentificationExperiment, IdentifyNamesTheExperimentAndWritesAModelI
 ENGINE_TEST(IdentificationExperiment, BadExperimentFlagsAreRefused) {
   const fs::path out = scratch("refused");
   auto refused = [&](const std::string& args, const std::string& fragment) {
-    const Result r = run(args + " --out " + out.string());
-    EXPECT_EQ(r.status, 2) << args << "\n" << r.output;
-    EXPECT_NE(r.output.find(fragment), std::string::npos) << args << "\n" << r.output;
-    EXPECT_FALSE(fs::exists(out)) << args;
+    cli::expect_usage_error(args + " --out " + out.string(), fragment, out);
   };
   refused("identify --experiment standing",
           "--experiment: 'standing' is not an experiment (exact, parked, moving or installation)");
@@ -473,10 +470,7 @@ ENGINE_TEST(IdentificationExperiment, CommissioningInstallationIsRecordedAndRead
 ENGINE_TEST(IdentificationExperiment, CommissioningFlagsThatDisagreeAreRefused) {
   const fs::path out = scratch("commissioning_refused");
   auto refused = [&](const std::string& args, const std::string& fragment) {
-    const Result r = run(args + " --out " + out.string());
-    EXPECT_EQ(r.status, 2) << args << "\n" << r.output;
-    EXPECT_NE(r.output.find(fragment), std::string::npos) << args << "\n" << r.output;
-    EXPECT_FALSE(fs::exists(out)) << args;
+    cli::expect_usage_error(args + " --out " + out.string(), fragment, out);
   };
   refused("run --controller passive --commissioning installation --duration 3 --warmup 1",
           "--commissioning is for lqg, ga-lqr, im-smc");
