@@ -8,6 +8,7 @@
 
 #include "cases/controller_files.h"
 #include "common/input_error.h"
+#include "controllers/estimators/load_correction.h"
 #include "controllers/identification/actuator_model_completion.h"
 #include "controllers/identification/lifted_identification.h"
 #include "controllers/identification/lifted_realisation.h"
@@ -113,9 +114,7 @@ nlohmann::json acceptance_check(const DiscreteStateSpace& model, const Experimen
       fit_percent(d.Y.bottomRows(d.Y.rows() - from), model.simulate(d.F).bottomRows(d.Y.rows() - from));
   const bool sensors = experiment_entry(e.experiment).through_sensors;
   const std::string output = sensors ? "a_com_sensor" : "a_com";
-  int io = -1;
-  for (size_t i = 0; i < d.output_names.size(); ++i)
-    if (d.output_names[i] == output) io = static_cast<int>(i);
+  const int io = name_index(d.output_names, output);
   if (io < 0) throw std::logic_error("the acceptance check's output is not recorded");
   const bool passed = fit(io) >= kAcceptanceFit_percent;
   nlohmann::json fits;

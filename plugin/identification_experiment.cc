@@ -106,7 +106,9 @@ class InstallationRecorder final : public Controller {
   std::vector<double> rows_;
 };
 
-// the first N blocks of r rows from row `from`, their means summed in sample order
+// the first N blocks of r rows from row `from`, their means summed in sample
+// order (analysis/decimation's block_means sums in Eigen's order, which differs
+// in the last bits for r >= 3: this keeps every block-mean identification as it was)
 Eigen::MatrixXd block_means_from(const Eigen::MatrixXd& M, long from, long r, long N) {
   Eigen::MatrixXd B(N, M.cols());
   for (long k = 0; k < N; ++k)
@@ -300,19 +302,7 @@ ExperimentData run_identification_experiment(const EngineModel& engine, const Ra
       for (size_t k = 0; k < ts.rows(); ++k) M(k, j) = (*cols[j])[k];
     return M;
   };
-  // the first N blocks' means, summed in sample order (analysis/decimation's
-  // block_means sums in Eigen's order, which differs in the last bits for r >= 3:
-  // this keeps every block-mean identification as it was)
-  const auto block_means_of = [&](const Eigen::MatrixXd& M, long N) {
-    Eigen::MatrixXd B(N, M.cols());
-    for (long k = 0; k < N; ++k)
-      for (Eigen::Index j = 0; j < M.cols(); ++j) {
-        double sum = 0;
-        for (long q = 0; q < r; ++q) sum += M(k * r + q, j);
-        B(k, j) = sum / r;
-      }
-    return B;
-  };
+  const auto block_means_of = [&](const Eigen::MatrixXd& M, long N) { return block_means_from(M, 0, r, N); };
   const bool interval = opt.input_means == ExperimentOptions::InputMeans::Interval;
   const long N = interval ? (static_cast<long>(ts.rows()) - 1) / r : static_cast<long>(ts.rows()) / r;
   const auto input_means = [&](const Eigen::MatrixXd& M) {
