@@ -44,13 +44,4 @@ Eigen::MatrixXd block_means(const Eigen::MatrixXd& X, int m) {
   return out;
 }
 
-Eigen::MatrixXd interval_means(const Eigen::MatrixXd& X, int m) {
-  if (m < 1) throw std::invalid_argument("interval_means: m = " + std::to_string(m) + " must be at least 1");
-  const long n = X.rows() > 0 ? (X.rows() - 1) / m : 0;
-  Eigen::MatrixXd out(n, X.cols());
-  for (long k = 0; k < n; ++k)  // trapezoid: the m inner steps, each the mean of its two ends
-    out.row(k) = (X.middleRows(k * m, m + 1).colwise().sum() - 0.5 * (X.row(k * m) + X.row((k + 1) * m))) / m;
-  return out;
-}
-
 }  // namespace elevsim

@@ -36,13 +36,4 @@ int whole_multiple(double dt_s, double ts_s);
 // block is dropped); m = 1 returns X
 Eigen::MatrixXd block_means(const Eigen::MatrixXd& X, int m);
 
-// The interval means of a continuous signal sampled in the rows of X: row k is
-// its mean over [k m ts, (k + 1) m ts], by the trapezoid rule on the samples
-// k m .. (k + 1) m ((rows - 1) / m rows; a partial last interval is dropped).
-// What a discrete model that holds its input over a sample (zero-order hold)
-// needs of an input that is not held: x(k+1) = A x(k) + B mean(u) to second
-// order in the step, where the sample at the interval's start leaves the model
-// half a record step ahead of its input (docs/identification.md, "Inputs").
-Eigen::MatrixXd interval_means(const Eigen::MatrixXd& X, int m);
-
 }  // namespace elevsim

@@ -230,11 +230,9 @@ IdentifyRecords data_records(const IdentifyArgs& a) {
   fill(ins, "--inputs", all.F, all.input_names);
   fill(outs, "--outputs", all.Y, all.output_names);
   check_record_columns(all, a.data);
-  // as the engine's experiment reduces its record: the outputs' block means, the
-  // inputs' too or (--input-means interval) their means over each sample interval
-  all.F = a.exp.input_means == ExperimentOptions::InputMeans::Interval ? interval_means(all.F, tb.m)
-                                                                       : block_means(all.F, tb.m);
-  all.Y = block_means(all.Y, tb.m).topRows(all.F.rows());
+  // as the engine's experiment reduces its record: inputs and outputs alike by block means
+  all.F = block_means(all.F, tb.m);
+  all.Y = block_means(all.Y, tb.m);
   all.output_units.assign(all.output_names.size(), "as recorded");
   const long n = all.F.rows(), split = std::lround(n * (1 - a.holdout));
   if (split < 200 || n - split < 100)
@@ -345,7 +343,6 @@ int run(IdentifyArgs a) {
   s.p = a.p;
   s.recorded = !a.data.empty();
   s.experiment = a.exp.experiment;
-  s.input_means = a.exp.input_means;
   s.load = a.data.empty() ? a.car.load.load : "recorded: " + a.data;
   const IdentifyStudy st = identify_records(rec, s, [&](double f) { bar.update(f); });
   write_file_atomically(out.staged("identification.json"), identification_json(st, rec, s).dump(2) + "\n");
@@ -404,13 +401,6 @@ Command add_identify_command(CLI::App& app) {
                   "the record's own)")
       ->each([a](const std::string&) { a->dt_given = true; })
       ->capture_default_str();
-  sub->add_option_function<std::string>(
-         "--input-means", [a](const std::string& v) { a->exp.input_means = parse_input_means(v); },
-         "each sample's input: block (the mean of its record samples, as the outputs; the default) or interval "
-         "(the input's mean over the sample interval, what the model's hold assumes of a force or rail that is "
-         "not held: its force and rail columns come closer to the car, docs/identification.md)")
-      ->check(CLI::IsMember({"block", "interval"}))
-      ->default_str("block");
   sub->add_option("--p", a->p,
                   "horizon p of the Hankel-Toeplitz model (samples), or auto (best validation fit "
                   "of the Eq. 15 baseline)")

@@ -31,7 +31,6 @@ std::string flag_of_field(const std::string& field) {
       {"excite", "--excite"},
       {"amplitude_n", "--amplitude"},
       {"dt", "--dt"},
-      {"input_means", "--input-means"},
       {"time_column", "--time"},
       // the output folder of every command
       {"out", "--out"},

@@ -153,7 +153,6 @@ nlohmann::json identification_json(const IdentifyStudy& st, const IdentifyRecord
   j["experiment"] = {{"name", ex.name},
                      {"description", s.recorded ? "a record (--data)" : ex.help},
                      {"inputs", train.input_names},
-                     {"input_means", input_means_name(s.input_means)},
                      {"outputs", train.output_names},
                      {"rail", s.recorded         ? "as recorded"
                               : ex.rail_measured ? "measured input"

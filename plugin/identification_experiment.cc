@@ -5,7 +5,6 @@
 #include <random>
 #include <stdexcept>
 
-#include "analysis/decimation.h"
 #include "common/input_error.h"
 #include "controllers/identification/excitation_controller.h"
 #include "controllers/sensor_chain.h"
@@ -225,16 +224,6 @@ ExperimentData run_installation(const EngineModel& engine, ExcitationController&
 }
 }  // namespace
 
-const char* input_means_name(ExperimentOptions::InputMeans m) {
-  return m == ExperimentOptions::InputMeans::Interval ? "interval" : "block";
-}
-
-ExperimentOptions::InputMeans parse_input_means(const std::string& name) {
-  if (name == "block") return ExperimentOptions::InputMeans::Block;
-  if (name == "interval") return ExperimentOptions::InputMeans::Interval;
-  throw InputError::about_fields("{input_means}: '" + InputError::literal(name) + "' is not block or interval");
-}
-
 ExperimentData run_identification_experiment(const EngineModel& engine, const RailExcitation& rail,
                                              const ExperimentOptions& opt) {
   if (opt.excite != "prbs" && opt.excite != "multisine")
@@ -289,11 +278,11 @@ ExperimentData run_identification_experiment(const EngineModel& engine, const Ra
   std::vector<const std::vector<double>*> out;
   for (const auto& n : d.output_names) out.push_back(&ts.column(n));
 
-  // noise on the 1 kHz record, then each sample time's means: the outputs'
-  // block means (the samples k r .. k r + r - 1, what a sensor averaging over
-  // the sample gives: with_point_sampled_outputs undoes it) and the inputs'
-  // block means too, or their interval means over [k dt, (k + 1) dt] (the
-  // forces through the actuator lag and the rail are not held between samples)
+  // noise on the 1 kHz record, then each sample time's block means of the
+  // samples k r .. k r + r - 1, inputs and outputs alike: the midpoint rule of
+  // each signal's mean over one interval, half a record step before the block,
+  // which is what the model's zero-order hold needs of a force through the
+  // actuator lag and a rail that are not held (with_point_sampled_outputs)
   std::mt19937_64 rng(opt.seed * 104729 + 17);
   std::normal_distribution<double> normal(0.0, 1.0);
   const auto record = [&](const std::vector<const std::vector<double>*>& cols) {
@@ -303,12 +292,8 @@ ExperimentData run_identification_experiment(const EngineModel& engine, const Ra
     return M;
   };
   const auto block_means_of = [&](const Eigen::MatrixXd& M, long N) { return block_means_from(M, 0, r, N); };
-  const bool interval = opt.input_means == ExperimentOptions::InputMeans::Interval;
-  const long N = interval ? (static_cast<long>(ts.rows()) - 1) / r : static_cast<long>(ts.rows()) / r;
-  const auto input_means = [&](const Eigen::MatrixXd& M) {
-    return interval ? Eigen::MatrixXd(interval_means(M, r).topRows(N)) : block_means_of(M, N);
-  };
-  d.F = input_means(record(in));
+  const long N = static_cast<long>(ts.rows()) / r;
+  d.F = block_means_of(record(in), N);
   const Eigen::MatrixXd clean = record(out);
   Eigen::MatrixXd noisy = clean;
   // drawn block by block, output by output, sample by sample
@@ -319,7 +304,7 @@ ExperimentData run_identification_experiment(const EngineModel& engine, const Ra
   d.Y_clean = block_means_of(clean, N);
   if (!ex.rail_measured) {
     d.rail_unmeasured =
-        input_means(record({&ts.column("xr1"), &ts.column("xr2"), &ts.column("xr3"), &ts.column("xr4")}));
+        block_means_of(record({&ts.column("xr1"), &ts.column("xr2"), &ts.column("xr3"), &ts.column("xr4")}), N);
     d.x_c_unmeasured = block_means_of(record({&ts.column("x_c")}), N).col(0);
   }
   return d;

@@ -2,9 +2,9 @@
 // The identification experiment on the engine model (elevsim identify): the
 // guide-shoe actuators play an excitation while the rail runs, the model's
 // sensors record the outputs, sensor noise is added, and the record is reduced
-// to the identification sample time by block averaging (the inputs, with
-// InputMeans::Interval, by their means over each sample interval instead;
-// analysis/decimation.h).
+// to the identification sample time by block averaging, inputs and outputs
+// alike (the model's state is then at half a record step before each block:
+// controllers/identification/model_resampling.h).
 //
 // Three experiments (docs/identification.md, "Experiments"):
 //   exact:  inputs the actuator forces u1..u4 (N) and the rail displacements at
@@ -98,15 +98,7 @@ struct ExperimentOptions {
   bool forces = true, rail = true;  // exact: which input groups (parked and moving: u alone)
   bool gap_outputs = false;         // also record the four gap sensors (outputs gap1..gap4)
   ExperimentSensors sensors;        // installation: the sensor set it reads through
-  // each identification sample's input: Block, the block mean of its 1 kHz
-  // samples k r .. k r + r - 1, the outputs' own reduction; Interval, the
-  // input's mean over [k dt, (k + 1) dt], what the zero-order hold the model
-  // assumes needs of an input that is not held (docs/identification.md, "Inputs")
-  enum class InputMeans { Block, Interval } input_means = InputMeans::Block;
 };
-// "block" or "interval"; parse_input_means throws InputError naming {input_means}
-const char* input_means_name(ExperimentOptions::InputMeans m);
-ExperimentOptions::InputMeans parse_input_means(const std::string& name);
 
 struct ExperimentData {
   Eigen::MatrixXd F, Y, Y_clean;  // samples x inputs, samples x outputs (noisy and noise-free)

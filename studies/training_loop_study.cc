@@ -3,18 +3,20 @@
 // laws, each prepared as the benchmark prepares it (one identification per car),
 // costed in the loop closed around the identified model (the identified design
 // basis) and around the analytic car, and simulated on the engine.
-//   elevsim_training_loop_study LOAD SEEDS SENSORS [INPUT_MEANS]
+//   elevsim_training_loop_study LOAD SEEDS SENSORS [COMMISSIONING]
 //   elevsim_training_loop_study light 1-4 typical
-//   elevsim_training_loop_study light 1-4 typical interval
-// INPUT_MEANS: the identification's inputs (identify --input-means), block by default
+//   elevsim_training_loop_study light 1-4 typical installation
+// COMMISSIONING: paper (the default) or installation (--commissioning)
 // prints, per seed and law: the engine's RMS x_c'' (m/s^2) over 2-20 s of the
 // training rail (seed + 1000) and each loop's cost over the engine's; and per
 // seed, the zeros of IM-SMC's sliding channel on its model and on the car, and
 // the identified model in the analytic car's coordinates: the relative
 // error of its dynamics A, of its output rows C, of its force columns B_u and
 // of its rail columns B_x (against the analytic car's x_r input with its rate,
-// B_x + A B_v, the rail's effect on a model that takes x_r alone).
+// B_x + A B_v, the rail's effect on a model that takes x_r alone), and of the
+// forces' feedthrough into a_com and theta_ddot (D_u).
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -24,6 +26,7 @@
 #include "controllers/identification/model_resampling.h"
 #include "controllers/identification/realisation_coordinates.h"
 #include "controllers/laws/im_smc_controller.h"
+#include "controllers/model/car_state_space.h"
 #include "controllers/model/design_basis.h"
 #include "controllers/model/transmission_zeros.h"
 #include "controllers/tuning/training_loop.h"
@@ -33,8 +36,8 @@ namespace {
 
 int usage(const std::string& why) {
   std::cerr << "elevsim_training_loop_study: " << why
-            << "\nusage: elevsim_training_loop_study LOAD SEEDS SENSORS [INPUT_MEANS]   (light|heavy, FIRST-LAST, a "
-               "sensor set, block|interval)\n";
+            << "\nusage: elevsim_training_loop_study LOAD SEEDS SENSORS [COMMISSIONING]   (light|heavy, FIRST-LAST, a "
+               "sensor set, paper|installation)\n";
   return 2;
 }
 
@@ -49,6 +52,15 @@ void print_in_car_coordinates(const elevsim::ContinuousModel& cm, const std::vec
         "  identified model in the car's coordinates (relative error, worst row or column): A %.2g, C %.2g, "
         "B_u %.2g, B_x %.2g\n",
         c.dynamics, c.outputs, c.input_columns.head(4).maxCoeff(), c.input_columns.tail(4).maxCoeff());
+    using O = elevsim::Output;
+    const elevsim::StateSpace a = elevsim::make_state_space(p, {O::CarAcceleration, O::TiltAcceleration});
+    for (int r = 0; r < 2; ++r) {
+      const auto it = std::find(outputs.begin(), outputs.end(), r == 0 ? "a_com" : "theta_ddot");
+      if (it == outputs.end()) continue;
+      const Eigen::RowVectorXd d = cm.D.row(it - outputs.begin()).head(4);
+      std::printf("  feedthrough of the forces into %s: relative error %.2g\n", r == 0 ? "a_com" : "theta_ddot",
+                  (d - a.D_u.row(r)).norm() / a.D_u.row(r).norm());
+    }
   } catch (const std::invalid_argument& e) {
     std::printf("  no common coordinates with the car: %s\n", e.what());
   }
@@ -82,8 +94,9 @@ void print_sliding_zeros(const elevsim::ControllerSetup& s, const elevsim::CarPa
 int main(int argc, char** argv) {
   using namespace elevsim;
   if (argc != 4 && argc != 5) return usage("three or four arguments expected");
-  const std::string load = argv[1], seeds = argv[2], sensors = argv[3], means = argc == 5 ? argv[4] : "block";
-  if (means != "block" && means != "interval") return usage("INPUT_MEANS '" + means + "' is not block or interval");
+  const std::string load = argv[1], seeds = argv[2], sensors = argv[3], commissioning = argc == 5 ? argv[4] : "paper";
+  if (commissioning != "paper" && commissioning != "installation")
+    return usage("COMMISSIONING '" + commissioning + "' is not paper or installation");
   if (load != "light" && load != "heavy") return usage("LOAD '" + load + "' is not light or heavy");
   unsigned long first = 0, last = 0;
   try {
@@ -96,7 +109,7 @@ int main(int argc, char** argv) {
   if (last < first) return usage("SEEDS '" + seeds + "': LAST is below FIRST");
   const double duration_s = 20, warmup_s = 2;  // the preparation's training record and the GA's warm-up
   try {
-    std::printf("# im-smc's identification: the inputs' %s means (identify --input-means)\n", means.c_str());
+    std::printf("# im-smc's identification: commissioning %s\n", commissioning.c_str());
     std::printf("%-5s %-8s %4s %-8s %14s %18s %16s\n", "load", "sensors", "seed", "law", "engine_rms_m_s2",
                 "identified_loop/engine", "analytic_loop/engine");
     for (unsigned long seed = first; seed <= last; ++seed) {
@@ -104,7 +117,7 @@ int main(int argc, char** argv) {
       c.car.load.load = load;
       c.control.sensors = sensors;
       c.rail.seed = seed;
-      c.preparation.identification.input_means = parse_input_means(means);
+      c.control.commissioning = commissioning;
       const EngineModel engine = load_engine(c.car);
       const CarParameters& p = engine.parameters();
       SharedPreparation shared;

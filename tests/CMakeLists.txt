@@ -16,6 +16,7 @@ add_executable(elevsim_controller_tests
   sensor_set_test.cc
   sensor_observer_test.cc
   sensor_outputs_test.cc
+  model_resampling_test.cc
   ga_smc_test.cc
   ga_skyhook_test.cc
   design_basis_test.cc

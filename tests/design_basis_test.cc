@@ -4,10 +4,12 @@
 // the analytic model.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "controllers/identification/model_resampling.h"
 #include "controllers/laws/lqg_controller.h"
+#include "controllers/model/car_state_space.h"
 #include "controllers/model/control_design_model.h"
 #include "controllers/tuning/training_loop.h"
 #include "tests/analytic_identified.h"
@@ -81,6 +83,64 @@ TEST(DesignBasis, LqgOnTheIdentifiedBasisOfTheAnalyticCarCostsWhatTheAnalyticLqg
   const double c_id = controller_training_cost(an, p.u_max, on_id, noise, R, 5, 1.0);
   ASSERT_TRUE(std::isfinite(c_an));
   EXPECT_NEAR(c_id, c_an, 1e-4 * c_an);
+}
+
+// The car in the coordinates an identified model has: the state x - B_v x_r,
+// which folds the rail's rate into the x_r columns (B_x + A B_v) and gives the
+// outputs a feedthrough of x_r (D_x + C B_v). The design model built from it
+// keeps that feedthrough (Dr, Dpr), and the training loop closed around it costs
+// a law what the loop around the analytic car costs; without the feedthrough
+// the loop sees the rail's direct share of the acceleration go missing.
+TEST(DesignBasis, TheRailsFeedthroughInAnIdentifiedModelsCoordinatesKeepsTheLoopsCost) {
+  using O = Output;
+  const CarParameters p = test::table2();
+  StateSpace c = make_state_space(p, {O::CarDisplacement, O::Tilt, O::CarAcceleration, O::TiltAcceleration, O::Shoe1,
+                                      O::Shoe2, O::Shoe3, O::Shoe4});
+  for (int i = 0; i < 4; ++i) c.C.row(4 + i) -= c.C.row(0) + p.h[i] * c.C.row(1);
+  const Eigen::MatrixXd Bv = c.B_rail.rightCols(4), Dv = c.D_rail.rightCols(4);
+  ASSERT_GT(Bv.norm(), 0);
+  ASSERT_EQ(Dv.norm(), 0);  // the rail acts on the rollers alone
+  ContinuousModel cm;
+  cm.Ac = c.A;
+  cm.Bc.resize(kStates, 8);
+  cm.Bc << c.B_u, c.B_rail.leftCols(4) + c.A * Bv;
+  cm.C = c.C;
+  cm.D.resize(8, 8);
+  cm.D << c.D_u, c.D_rail.leftCols(4) + c.C * Bv;
+  ASSERT_GT(cm.D.rightCols(4).norm(), 0);  // a_com and theta'' see x_r directly in these coordinates
+  const DesignModel an = analytic_design_model(p, 1e-3, 0.005);
+  const DesignModel id = identified_design_model(cm, test::kOutputs, p, 1e-3, 0.005);
+  EXPECT_EQ(an.Dr.size(), 0);
+  // a rail (white noise through two first-order 30 Hz filters) and its rate
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> n(0, 1);
+  const long N = 6000;
+  const double dt = 1e-3, a = std::exp(-2 * M_PI * 30 * dt);
+  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(N, 8);
+  Eigen::Vector4d w1 = Eigen::Vector4d::Zero(), w2 = Eigen::Vector4d::Zero(), prev = Eigen::Vector4d::Zero();
+  for (long k = 0; k < N; ++k) {
+    for (int i = 0; i < 4; ++i) {
+      w1(i) = a * w1(i) + (1 - a) * 2e-4 * n(rng);
+      w2(i) = a * w2(i) + (1 - a) * w1(i);
+    }
+    R.row(k).head(4) = w2.transpose();
+    R.row(k).tail(4) = ((w2 - prev) / dt).transpose();
+    prev = w2;
+  }
+  const NoiseModel quiet;  // the same noise draws in every loop (seed 5)
+  LqgController on_an(an, p, LqrWeights{}, quiet, false, "lqg");
+  LqgController on_an_again(an, p, LqrWeights{}, quiet, false, "lqg");
+  const double c_an = controller_training_cost(an, p.u_max, on_an, quiet, R, 5, 1.0);
+  const double c_id = controller_training_cost(id, p.u_max, on_an_again, quiet, R, 5, 1.0);
+  ASSERT_TRUE(std::isfinite(c_an));
+  EXPECT_NEAR(c_id, c_an, 0.01 * c_an);  // measured 0.7 %: the rail's rate held, or its position
+
+  DesignModel without = id;
+  without.Dr.resize(0, 0);
+  without.Dpr.resize(0, 0);
+  LqgController third(an, p, LqrWeights{}, quiet, false, "lqg");
+  const double c_without = controller_training_cost(without, p.u_max, third, quiet, R, 5, 1.0);
+  EXPECT_GT(std::abs(c_without - c_an), 5 * std::abs(c_id - c_an));  // measured 9.4 % low
 }
 
 }  // namespace

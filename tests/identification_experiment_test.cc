@@ -8,6 +8,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <complex>
 #include <cstdio>
 #include <filesystem>
@@ -16,6 +18,7 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <unsupported/Eigen/MatrixFunctions>
 
 #include "cases/controller_preparation.h"
 #include "common/input_error.h"
@@ -255,12 +258,35 @@ using cli::scratch;
 // the zeros of the channel IM-SMC inverts on it (controllers/model/transmission_zeros.h)
 struct AgainstTheCar {
   RealisationComparison entries;
+  double feedthrough = 0;  // the forces' feedthrough into a_com and theta_ddot: |D_u - D_car| / |D_car|
   std::vector<ContinuousZero> sliding_zeros;  // from v = [F; M] to s, 1-40 Hz
 };
-AgainstTheCar im_smc_model_against_the_car(ExperimentOptions::InputMeans means) {
+// the point-sampled model read with the state at the first sample of each block
+// instead of half a record step before it: C_mean M0^-1, M0 = (1/r) sum_{q<r}
+// exp(Ac q delta), D as identified (what the product did before)
+ContinuousModel read_at_the_first_sample(ContinuousModel cm, double dt, double delta) {
+  const int r = static_cast<int>(std::lround(dt / delta));
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(cm.Ac.rows(), cm.Ac.cols());
+  for (int q = 0; q < r; ++q) M += (cm.Ac * (q * delta)).exp();
+  cm.C = cm.C * (M / r).inverse();
+  return cm;
+}
+AgainstTheCar against_the_car(const ContinuousModel& cm, const std::vector<std::string>& outputs,
+                              const CarParameters& p) {
+  AgainstTheCar out;
+  out.entries = test::compare_with_analytic_car(cm, outputs, p);
+  using O = Output;
+  const StateSpace car = make_state_space(p, {O::CarAcceleration, O::TiltAcceleration});
+  Eigen::MatrixXd D(2, 4);
+  for (int r = 0; r < 2; ++r)
+    D.row(r) =
+        cm.D.row(std::find(outputs.begin(), outputs.end(), r == 0 ? "a_com" : "theta_ddot") - outputs.begin()).head(4);
+  out.feedthrough = (D - car.D_u).norm() / car.D_u.norm();
+  return out;
+}
+AgainstTheCar im_smc_model_against_the_car(bool at_the_first_sample) {
   const EngineModel light = EngineModel::load("");
-  ExperimentOptions e = im_smc_identification_experiment();
-  e.input_means = means;
+  const ExperimentOptions e = im_smc_identification_experiment();
   RailContext rc;
   rc.duration_s = e.duration_s + 1;
   rc.seed = e.seed;
@@ -269,80 +295,48 @@ AgainstTheCar im_smc_model_against_the_car(ExperimentOptions::InputMeans means) 
   const Realisation real = identify_realisation(d.F, d.Y, d.dt, d.input_names, {});
   EXPECT_EQ(real.model.A.rows(), kStates);
   EXPECT_EQ(d.input_names, (std::vector<std::string>{"u1", "u2", "u3", "u4", "xr1", "xr2", "xr3", "xr4"}));
-  const ContinuousModel cm = with_point_sampled_outputs(to_continuous(real.model), d.dt, 0.001);
-  AgainstTheCar out;
-  out.entries = test::compare_with_analytic_car(cm, d.output_names, light.parameters());
-  const ImSmcController law(real.model, d.output_names, light.parameters(), 1e-3, kDefaultActuatorLag_s, NoiseModel{});
-  for (const ContinuousZero& z : transmission_zeros(law.A(), law.Bu() * law.allocation(), law.sliding(), 1e-3))
-    if (z.frequency_hz > 1 && z.frequency_hz < 40) out.sliding_zeros.push_back(z);
+  const ContinuousModel cm = at_the_first_sample ? read_at_the_first_sample(to_continuous(real.model), d.dt, 0.001)
+                                                 : with_point_sampled_outputs(to_continuous(real.model), d.dt, 0.001);
+  AgainstTheCar out = against_the_car(cm, d.output_names, light.parameters());
+  if (!at_the_first_sample) {
+    ImSmcOptions smc;  // the law built from the identified model, which it converts itself
+    const ImSmcController law(real.model, d.output_names, light.parameters(), 1e-3, kDefaultActuatorLag_s, NoiseModel{},
+                              smc);
+    for (const ContinuousZero& z : transmission_zeros(law.A(), law.Bu() * law.allocation(), law.sliding(), 1e-3))
+      if (z.frequency_hz > 1 && z.frequency_hz < 40) out.sliding_zeros.push_back(z);
+  }
   return out;
 }
 
-ENGINE_TEST(IdentificationExperiment, IntervalMeansOfTheInputsGiveTheCarsForceAndRailColumnsAndSlidingZeros) {
-  // the dynamics and the outputs come right either way; the input columns need
-  // each sample's input to be its mean over the interval the model holds it:
-  // within 3 % (forces) and 2.5 % (rail) with interval means (measured 2.0 and
-  // 1.4 %), where the block means (each interval's own first samples, the
-  // default, as the outputs) leave the model half a record step ahead of its
-  // inputs: 4 % and 7 % (docs/identification.md, "The inputs' means")
-  const AgainstTheCar iv = im_smc_model_against_the_car(ExperimentOptions::InputMeans::Interval);
-  EXPECT_LT(iv.entries.observability_fit, 2e-3);
-  EXPECT_LT(iv.entries.dynamics, 2e-3);
-  EXPECT_LT(iv.entries.outputs, 5e-3);
-  EXPECT_LT(iv.entries.input_columns.head(4).maxCoeff(), 0.03);   // the forces u1..u4
-  EXPECT_LT(iv.entries.input_columns.tail(4).maxCoeff(), 0.025);  // the rail x_r1..x_r4, its rate folded in
-  const AgainstTheCar bl = im_smc_model_against_the_car(ExperimentOptions::InputMeans::Block);
-  EXPECT_LT(bl.entries.dynamics, 2e-3);
-  EXPECT_LT(bl.entries.outputs, 5e-3);
-  EXPECT_GT(bl.entries.input_columns.head(4).minCoeff(), 1.5 * iv.entries.input_columns.head(4).maxCoeff());
-  EXPECT_GT(bl.entries.input_columns.tail(4).minCoeff(), 3 * iv.entries.input_columns.tail(4).maxCoeff());
-  // IM-SMC's sliding channel: the car's zero pair at 11.4 Hz has damping 0.072
-  // and the roller modes' pair 0.241 (docs/control.md 5e); the block means put the
-  // first on the unit circle or outside it (measured -0.048..0.003 over eight
-  // identifications), the interval means inside (0.060..0.138)
-  const auto pair_damping = [](const std::vector<ContinuousZero>& zs, double lo_hz, double hi_hz) {
-    std::vector<double> d;
-    for (const ContinuousZero& z : zs)
-      if (z.frequency_hz > lo_hz && z.frequency_hz < hi_hz) d.push_back(z.damping);
-    return d;
-  };
-  const std::vector<double> bl11 = pair_damping(bl.sliding_zeros, 10, 13),
-                            iv11 = pair_damping(iv.sliding_zeros, 10, 13);
-  ASSERT_EQ(bl11.size(), 2u);
-  ASSERT_EQ(iv11.size(), 2u);
-  for (double d : bl11) EXPECT_LT(d, 0.02);
-  for (double d : iv11) EXPECT_GT(d, 0.03);
-}
-
-ENGINE_TEST(IdentificationExperiment, InputMeansOfOneBlockAreTheRecordsTrapezoidOverItsInterval) {
-  // the experiment's inputs against the engine's 1 kHz record of the same run:
-  // block means of samples k r .. k r + r - 1, or the trapezoid over k r .. (k + 1) r
-  const EngineModel light = EngineModel::load("");
-  ExperimentOptions e;
-  e.duration_s = 1;
-  e.dt = 0.005;
-  RailContext rc;
-  rc.duration_s = 2;
-  const auto rail = make_rail("white", rc);
-  ExperimentOptions one = e;
-  one.dt = 0.001;  // the record itself (r = 1: block means are the samples)
-  const ExperimentData at_1ms = run_identification_experiment(light, *rail, one);
-  const ExperimentData block = run_identification_experiment(light, *rail, e);
-  e.input_means = ExperimentOptions::InputMeans::Interval;
-  const ExperimentData interval = run_identification_experiment(light, *rail, e);
-  ASSERT_EQ(block.F.rows(), 200);     // 1000 samples / 5
-  ASSERT_EQ(interval.F.rows(), 199);  // the last interval needs sample 1000
-  for (long k : {0L, 57L, 198L})
-    for (int j = 0; j < 8; ++j) {
-      double b = 0, t = 0;
-      for (int q = 0; q < 5; ++q) {
-        b += at_1ms.F(5 * k + q, j) / 5;
-        t += 0.5 * (at_1ms.F(5 * k + q, j) + at_1ms.F(5 * k + q + 1, j)) / 5;
-      }
-      EXPECT_NEAR(block.F(k, j), b, 1e-12 * (1 + std::abs(b)));
-      EXPECT_NEAR(interval.F(k, j), t, 1e-12 * (1 + std::abs(t)));
-    }
-  EXPECT_TRUE((block.Y.topRows(199).array() == interval.Y.array()).all());  // the outputs: block means either way
+ENGINE_TEST(IdentificationExperiment, BlockMeansReadAtTheirMidpointsGiveTheCarsColumnsFeedthroughAndSlidingZeros) {
+  // inputs and outputs are block means of the same record samples: the model's
+  // state is half a record step before each block (with_point_sampled_outputs).
+  // Read so, every force and rail column is within 1 % of the car's (measured
+  // 0.44 and 0.74 %) and the forces' feedthrough within 1 % (0.35 %); read
+  // with the state at the block's first sample and the feedthrough as
+  // identified, the columns are 4 and 7 % off and the feedthrough 8 %
+  // (docs/identification.md, "A model in step with the car")
+  const AgainstTheCar mid = im_smc_model_against_the_car(false);
+  EXPECT_LT(mid.entries.observability_fit, 2e-3);
+  EXPECT_LT(mid.entries.dynamics, 2e-3);
+  EXPECT_LT(mid.entries.outputs, 5e-3);
+  EXPECT_LT(mid.entries.input_columns.head(4).maxCoeff(), 0.01);  // the forces u1..u4
+  EXPECT_LT(mid.entries.input_columns.tail(4).maxCoeff(), 0.01);  // the rail x_r1..x_r4, its rate folded in
+  EXPECT_LT(mid.feedthrough, 0.01);
+  const AgainstTheCar first = im_smc_model_against_the_car(true);
+  EXPECT_LT(first.entries.dynamics, 2e-3);
+  EXPECT_GT(first.entries.input_columns.head(4).minCoeff(), 5 * mid.entries.input_columns.head(4).maxCoeff());
+  EXPECT_GT(first.entries.input_columns.tail(4).minCoeff(), 5 * mid.entries.input_columns.tail(4).maxCoeff());
+  EXPECT_GT(first.feedthrough, 0.05);
+  // IM-SMC's sliding channel: the car's zero pair at 11.43 Hz has damping 0.072
+  // and the roller modes' pair 0.241 (docs/control.md 5e); read at the first
+  // sample the identified pair sat on the unit circle or outside it (-0.048..0.003
+  // over eight identifications), read at the midpoints it is inside
+  std::vector<double> d11;
+  for (const ContinuousZero& z : mid.sliding_zeros)
+    if (z.frequency_hz > 10 && z.frequency_hz < 13) d11.push_back(z.damping);
+  ASSERT_EQ(d11.size(), 2u);
+  for (double d : d11) EXPECT_GT(d, 0.03);
 }
 
 ENGINE_TEST(IdentificationExperiment, IdentifyNamesTheExperimentAndWritesAModelImSmcTakes) {
@@ -389,7 +383,7 @@ ENGINE_TEST(IdentificationExperiment, BadExperimentFlagsAreRefused) {
   refused("run --controller passive --smc-model eq15 --duration 3 --warmup 1",
           "--smc-model is for lqg, ga-lqr, im-smc");
   refused("run --controller im-smc --smc-model lqr --duration 3 --warmup 1", "--smc-model");
-  refused("identify --input-means mean", "--input-means: mean not in {block,interval}");
+  refused("identify --input-means block", "--input-means");
 }
 
 ENGINE_TEST(IdentificationExperiment, CommissioningInstallationIsRecordedAndReadsOnlyTheSensors) {
@@ -480,18 +474,6 @@ ENGINE_TEST(IdentificationExperiment, CommissioningFlagsThatDisagreeAreRefused) 
           "--experiment installation is --commissioning installation");
   refused("run --controller im-smc --commissioning factory --duration 3 --warmup 1", "--commissioning");
   refused("identify --sensors low-cost", "--sensors and --sensor-bias are for --experiment installation");
-}
-
-ENGINE_TEST(IdentificationExperiment, InputMeansAreNamedBlockOrIntervalAndAnythingElseIsRefusedNamingTheField) {
-  for (const auto m : {ExperimentOptions::InputMeans::Block, ExperimentOptions::InputMeans::Interval})
-    EXPECT_EQ(parse_input_means(input_means_name(m)), m);
-  try {
-    parse_input_means("mean");
-    FAIL() << "accepted input means 'mean'";
-  } catch (const InputError& e) {
-    // the field, read as --input-means by the command layer (apps/flag_names)
-    EXPECT_EQ(e.field_text(), "{input_means}: 'mean' is not block or interval");
-  }
 }
 
 ENGINE_TEST(IdentificationExperiment, SweepFilesSweepTheExperimentForImSmcAlone) {

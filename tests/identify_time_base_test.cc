@@ -40,27 +40,6 @@ TEST(Decimation, BlockMeansOfARampAreTheBlockMidpoints) {
   EXPECT_THROW(block_means(X, 0), std::invalid_argument);
 }
 
-TEST(Decimation, IntervalMeansAreTheSignalsMeansOverEachInterval) {
-  // samples of t (a ramp) and t^2 at ts = 1: over [5k, 5k + 5] the means are
-  // 5k + 2.5 and ((5k + 5)^3 - (5k)^3) / 15, the trapezoid exact on the ramp and
-  // 1/6 too high on the parabola (the trapezoid's error, ts^2 f'' / 12)
-  Eigen::MatrixXd X(23, 2);
-  for (int k = 0; k < 23; ++k) X.row(k) << k, double(k) * k;
-  const Eigen::MatrixXd Y = interval_means(X, 5);
-  ASSERT_EQ(Y.rows(), 4);  // (23 - 1) / 5: the last interval would need row 25
-  for (int k = 0; k < 4; ++k) {
-    const double a = 5.0 * k, b = a + 5;
-    EXPECT_DOUBLE_EQ(Y(k, 0), a + 2.5);
-    EXPECT_NEAR(Y(k, 1), (b * b * b - a * a * a) / 15 + 1.0 / 6, 1e-12 * b * b);
-  }
-  // m = 1: the mean of each sample and the next; the block means lead it by half a sample
-  const Eigen::MatrixXd Z = interval_means(X, 1);
-  ASSERT_EQ(Z.rows(), 22);
-  for (int k = 0; k < 22; ++k) EXPECT_DOUBLE_EQ(Z(k, 0) - block_means(X, 1)(k, 0), 0.5);
-  EXPECT_THROW(interval_means(X, 0), std::invalid_argument);
-  EXPECT_EQ(interval_means(X.topRows(1), 1).rows(), 0);
-}
-
 TEST(Decimation, BlockMeansRemoveWhatWouldAliasOntoZero) {
   // a sine at the new sample rate (m samples a period) would alias onto 0 Hz:
   // the mean over each block is zero; one at a tenth of it passes at sinc gain
@@ -181,23 +160,6 @@ TEST(IdentifyTimeBase, TwoKilohertzRecordAtFiveMillisecondsGivesTheAnalyticModes
   EXPECT_DOUBLE_EQ(model["block_mean_subsample_s"].get<double>(), 0.0005);
 }
 
-TEST(IdentifyTimeBase, IntervalMeansOfARecordsInputsDropItsLastSampleAndKeepTheModes) {
-  // the same record with --input-means interval: each input sample is the
-  // trapezoid over its 5 ms interval, which needs the next interval's first
-  // record sample, so the last interval goes (9999 samples); the record's inputs
-  // are held 20 ms, so the car's modes come out as with block means
-  const fs::path out = scratch("interval_modes");
-  const Result r = run("identify --data " + two_kilohertz_record().string() + " --time t --dt 0.005" + kColumns +
-                       " --input-means interval --out " + out.string());
-  ASSERT_EQ(r.status, 0) << r.output;
-  const auto j = nlohmann::json::parse(std::ifstream(out / "identification.json"));
-  EXPECT_EQ(j["experiment"]["input_means"], "interval");
-  EXPECT_EQ(j["samples"], std::lround(9999 * 0.7));
-  const std::vector<Mode> analytic = continuous_modes(make_state_space(heavy_car()).A);
-  ASSERT_GE(j["modes"].size(), 2u);
-  for (int i = 0; i < 2; ++i)
-    EXPECT_NEAR(j["modes"][i]["frequency_hz"].get<double>() / analytic[i].frequency_hz, 1.0, 0.01) << "mode " << i;
-}
 
 void expect_refused(const std::string& args, const std::string& fragment, const fs::path& out) {
   const Result r = run(args + " --out " + out.string());

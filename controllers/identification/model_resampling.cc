@@ -42,15 +42,23 @@ DiscreteStateSpace resample(const DiscreteStateSpace& ss, double dt) {
 }
 
 ContinuousModel with_point_sampled_outputs(ContinuousModel cm, double sample_time_s, double subsample_s) {
-  const int nn = static_cast<int>(cm.Ac.rows());
+  const int nn = static_cast<int>(cm.Ac.rows()), m = static_cast<int>(cm.Bc.cols());
   const int r = std::max(1, static_cast<int>(std::lround(sample_time_s / subsample_s)));
-  const Eigen::MatrixXd step = (cm.Ac * (sample_time_s / r)).exp();
-  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(nn, nn), P = Eigen::MatrixXd::Identity(nn, nn);
+  const double delta = sample_time_s / r;
+  // exp([Ac Bc; 0 0] tau) = [exp(Ac tau) Gamma(tau) Bc; 0 I]
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(nn + m, nn + m);
+  G.topLeftCorner(nn, nn) = cm.Ac;
+  G.topRightCorner(nn, m) = cm.Bc;
+  const Eigen::MatrixXd step = (G * delta).exp();
+  Eigen::MatrixXd P = (G * (delta / 2)).exp();  // at tau_0 = delta / 2
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(nn, nn), S = Eigen::MatrixXd::Zero(nn, m);
   for (int q = 0; q < r; ++q) {
-    M += P;
-    P = step * P;
+    M += P.topLeftCorner(nn, nn);
+    S += P.topRightCorner(nn, m);
+    P = step * P;  // tau_{q+1} = tau_q + delta
   }
   cm.C = cm.C * (M / r).inverse();
+  cm.D = cm.D - cm.C * (S / r);
   return cm;
 }
 

@@ -18,10 +18,18 @@ struct ContinuousModel {
 ContinuousModel to_continuous(const DiscreteStateSpace& ss);
 DiscreteStateSpace resample(const DiscreteStateSpace& ss, double dt);
 
-// An identification whose outputs are block means of r samples, delta apart,
-// over each sample time T = r delta (elevsim identify): y_mean(k) = C M x(k),
-// M = (1/r) sum_{q<r} exp(Ac q delta), so the point-sampled output matrix is
-// C M^{-1} (docs/control.md). Returns cm with that C; r = round(T / subsample_s).
+// An identification whose inputs and outputs are both block means of the same
+// r samples, delta apart, over each sample time T = r delta (elevsim identify).
+// Each block mean is the midpoint rule of the signal's mean over the interval
+// [t_k, t_k + T], t_k half a subsample before the block's first sample, so the
+// model's zero-order hold x(k+1) = A x(k) + B u_mean(k) is right with x(k) the
+// state at t_k, and its samples lie at tau_q = (q + 1/2) delta after it:
+//   y_mean(k) = C M x(k) + (D + C S) u_mean(k),
+//   M = (1/r) sum_{q<r} exp(Ac tau_q),   S = (1/r) sum_{q<r} Gamma(tau_q) Bc,
+//   Gamma(tau) = integral_0^tau exp(Ac s) ds,
+// the within-interval response to the held input adding to the feedthrough.
+// The point-sampled model is C = C_mean M^{-1}, D = D_mean - C S (docs/identification.md,
+// "A model in step with the car"). Returns cm with that C and D; r = round(T / subsample_s).
 ContinuousModel with_point_sampled_outputs(ContinuousModel cm, double sample_time_s, double subsample_s);
 
 }  // namespace elevsim

@@ -116,42 +116,63 @@ DesignModel identified_design_model(const ContinuousModel& cm, const std::vector
   const Eigen::MatrixXd Bu = cm.Bc.leftCols(kForceInputs);
   Eigen::MatrixXd Br = Eigen::MatrixXd::Zero(n, kRailInputs);
   Br.leftCols(kShoes) = cm.Bc.rightCols(kShoes);
-  const Eigen::MatrixXd Du = cm.D.leftCols(kForceInputs);
-  // a derivative row: d/dt (c x + d u) = c (Ac x + Bu u) for an output without feedthrough
-  const auto rate = [&](int r, Eigen::RowVectorXd& c, Eigen::RowVectorXd& d) {
+  const Eigen::MatrixXd Du = cm.D.leftCols(kForceInputs), Dx = cm.D.rightCols(kShoes);
+  // a derivative row: d/dt (c x + d u + d_x x_r) = c (Ac x + Bu u + Br x_r) + d_x v_r
+  // for an output without force feedthrough
+  const auto rate = [&](int r, Eigen::RowVectorXd& c, Eigen::RowVectorXd& d, Eigen::RowVectorXd& dr) {
     c = cm.C.row(r) * cm.Ac;
     d = cm.C.row(r) * Bu;
+    dr.resize(kRailInputs);
+    dr << cm.C.row(r) * Br.leftCols(kShoes), Dx.row(r);
   };
-  Eigen::MatrixXd Cy(kSensors, n), Dy(kSensors, kForceInputs);
+  // a row's rail feedthrough: x_r as identified, none from v_r
+  const auto rail = [&](const Eigen::RowVectorXd& dx) {
+    Eigen::RowVectorXd dr = Eigen::RowVectorXd::Zero(kRailInputs);
+    dr.head(kShoes) = dx;
+    return dr;
+  };
+  Eigen::MatrixXd Cy(kSensors, n), Dy(kSensors, kForceInputs), Dyr(kSensors, kRailInputs);
   Cy.row(0) = cm.C.row(ia) - kGravity * cm.C.row(it);
   Dy.row(0) = Du.row(ia);
+  Dyr.row(0) = rail(Dx.row(ia) - kGravity * Dx.row(it));
   Cy.row(1) = cm.C.row(ia) + p.floor_height * cm.C.row(itt) - kGravity * cm.C.row(it);
   Dy.row(1) = Du.row(ia) + p.floor_height * Du.row(itt);
+  Dyr.row(1) = rail(Dx.row(ia) + p.floor_height * Dx.row(itt) - kGravity * Dx.row(it));
   Cy.row(2) = cm.C.row(it);
   Dy.row(2).setZero();
-  Eigen::RowVectorXd c, d;
-  rate(it, c, d);
+  Dyr.row(2) = rail(Dx.row(it));
+  Eigen::RowVectorXd c, d, dr;
+  rate(it, c, d, dr);
   Cy.row(3) = c;
   Dy.row(3) = d;
+  Dyr.row(3) = dr;
   for (int i = 0; i < kShoes; ++i) {
-    Cy.row(4 + i) = cm.C.row(row("gap" + std::to_string(i + 1)));
+    const int ig = row("gap" + std::to_string(i + 1));
+    Cy.row(4 + i) = cm.C.row(ig);
     Dy.row(4 + i).setZero();
+    Dyr.row(4 + i) = rail(Dx.row(ig));
   }
-  Eigen::MatrixXd Cp(kPerformance, n), Dp(kPerformance, kForceInputs);
+  Eigen::MatrixXd Cp(kPerformance, n), Dp(kPerformance, kForceInputs), Dpr(kPerformance, kRailInputs);
   Cp.row(0) = cm.C.row(ia);
   Dp.row(0) = Du.row(ia);
-  rate(ix, c, d);
+  Dpr.row(0) = rail(Dx.row(ia));
+  rate(ix, c, d, dr);
   Cp.row(1) = c;
   Dp.row(1) = d;
+  Dpr.row(1) = dr;
   Cp.row(2) = cm.C.row(ix);
   Dp.row(2).setZero();
+  Dpr.row(2) = rail(Dx.row(ix));
   Cp.row(3) = cm.C.row(itt);
   Dp.row(3) = Du.row(itt);
-  rate(it, c, d);
+  Dpr.row(3) = rail(Dx.row(itt));
+  rate(it, c, d, dr);
   Cp.row(4) = c;
   Dp.row(4) = d;
+  Dpr.row(4) = dr;
   Cp.row(5) = cm.C.row(it);
   Dp.row(5).setZero();
+  Dpr.row(5) = rail(Dx.row(it));
 
   DesignModel dm;
   dm.dt = dt;
@@ -159,6 +180,8 @@ DesignModel identified_design_model(const ContinuousModel& cm, const std::vector
   dm.plant_states = n;
   dm.analytic_states = false;
   set_discretized(dm, cm.Ac, Bu, Br, Cy, Dy, Cp, Dp);
+  dm.Dr = Dyr;  // the rail is not lagged: its feedthrough is the same at every sample
+  dm.Dpr = Dpr;
   return dm;
 }
 

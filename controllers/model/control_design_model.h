@@ -28,9 +28,14 @@ inline constexpr int kSensors = 8;
 inline constexpr int kPerformance = 6;
 
 struct DesignModel {
-  Eigen::MatrixXd A, Bu, Br;    // nz x nz, nz x 4, nz x 8
-  Eigen::MatrixXd C, Du;        // measured outputs
-  Eigen::MatrixXd Cp, Dp;       // performance outputs
+  Eigen::MatrixXd A, Bu, Br;  // nz x nz, nz x 4, nz x 8
+  Eigen::MatrixXd C, Du;      // measured outputs
+  Eigen::MatrixXd Cp, Dp;     // performance outputs
+  // the rail's feedthrough into the measured and the performance outputs (rows
+  // x 8, [x_r; v_r]): none on the analytic car, whose rail acts on the rollers
+  // alone (left empty); an identified model's own state folds the rail's rate
+  // in, so its outputs see x_r directly and its rate rows v_r
+  Eigen::MatrixXd Dr, Dpr;
   int plant_states = 12;        // X; states beyond are the lag states f
   bool analytic_states = true;  // X is the analytic car's state (paper order); false: an identified model's own
   double dt = 0;                // control period (s)
@@ -56,8 +61,8 @@ const char* design_basis_name(DesignBasis b);  // "analytic", "identified"
 //   theta' (rate gyro) and x_c': d/dt (C x) = C Ac x (+ C Bu u, the applied force);
 //   performance: [x_c'', x_c', x_c, theta'', theta', theta].
 // The identified model takes the rail as x_r alone (its rate is in the
-// dynamics), so Br's v_r columns are zero; a rail feedthrough D_r of the
-// identified outputs is left out (the analytic sensors have none).
+// dynamics), so Br's v_r columns are zero, and its outputs' rail feedthrough
+// D_x is kept in Dr and Dpr: d/dt (C x + D_x x_r) = C Ac x + C Bu u + C Br x_r + D_x v_r.
 // Throws std::invalid_argument naming a missing output.
 DesignModel identified_design_model(const ContinuousModel& cm, const std::vector<std::string>& outputs,
                                     const CarParameters& p, double dt, double lag_s);

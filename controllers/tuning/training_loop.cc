@@ -34,6 +34,7 @@ double controller_training_cost(const DesignModel& dm, const std::array<double, 
   const SensorOffsets offsets = SensorOffsets::draw(noise.bias, noise_seed);
   for (long s = 0; s < R.rows(); ++s) {
     y = dm.C * z + dm.Du * u;
+    if (dm.Dr.size()) y += dm.Dr * R.row(s).transpose();
     m.t = s * dm.dt;
     m.a_com = y(0);
     m.a_floor = y(1);
@@ -62,7 +63,8 @@ double controller_training_cost(const DesignModel& dm, const std::array<double, 
     }
     limit_forces(u, u_max);
     if (s >= first) {
-      const double a = dm.Cp.row(0).dot(z) + dm.Dp.row(0).dot(u);  // x_c''
+      double a = dm.Cp.row(0).dot(z) + dm.Dp.row(0).dot(u);  // x_c''
+      if (dm.Dpr.size()) a += dm.Dpr.row(0).dot(R.row(s));
       sum_a2 += a * a;
       ++count;
     }

@@ -145,7 +145,6 @@ probe "--order" identify --order 2.5
 probe "--dt" identify --dt -0.001
 probe "--dt" identify --dt abc
 probe "--excite" identify --excite chirp
-probe "--input-means" identify --input-means median
 probe "nosuch.csv" identify --data "$inputs/nosuch.csv" --inputs u1 --outputs y1
 probe "--inputs" identify --data "$inputs/few_rows.csv" --outputs y1
 probe "few_rows.csv" identify --data "$inputs/few_rows.csv" --inputs u1 --outputs y1 --time t
