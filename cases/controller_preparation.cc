@@ -212,7 +212,9 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
   s.identified_outputs = outputs;
   nlohmann::json completion;
   if (!e.rail) {  // x_c and the rail's columns added (controllers/identification/actuator_model_completion.h)
-    const CompletedModel c = complete_for_im_smc(real.model, outputs, engine.parameters());
+    ModelCompletionOptions co;
+    if (s.smc.block_mean_outputs) co.block_mean_subsample_s = s.smc.block_mean_subsample_s;
+    const CompletedModel c = complete_for_im_smc(real.model, outputs, engine.parameters(), co);
     s.identified = c.model;
     s.identified_outputs = c.outputs;
     completion = {{"rail_map_residual", c.rail_map_residual}, {"x_c_direct_residual", c.x_c_direct_residual}};

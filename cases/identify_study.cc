@@ -80,7 +80,9 @@ void complete(const IdentifyRecords& rec, const ExperimentEntry& ex, IdentifyStu
       names = co.outputs;
       st.tilt_direct_residual = co.tilt_direct_residual;
     }
-    st.completed = complete_for_im_smc(path, names, *rec.car);
+    ModelCompletionOptions co;
+    co.block_mean_subsample_s = rec.record_sample_time_s;  // the engine's experiment: block means of its record
+    st.completed = complete_for_im_smc(path, names, *rec.car, co);
   } catch (const std::exception& e) {
     throw InputError(std::string("--experiment ") + ex.name +
                      ": the identified model cannot be completed for "

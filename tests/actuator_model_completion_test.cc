@@ -7,6 +7,7 @@
 
 #include <random>
 
+#include "controllers/identification/model_resampling.h"
 #include "controllers/model/car_state_space.h"
 #include "controllers/model/discretization.h"
 #include "tests/test_parameters.h"
@@ -86,6 +87,41 @@ TEST(ActuatorModelCompletion, AnalyticActuatorPathInOtherCoordinatesGivesTheAnal
       EXPECT_LT(markov_error(c.model, a.full, o, o, 4, 4), 1e-6) << "x_r -> " << c.outputs[o];
     }
   }
+}
+
+TEST(ActuatorModelCompletion, BlockMeansGetTheirXcRowAndRailFeedthroughAsBlockMeans) {
+  // the identification's inputs and outputs are block means of 1 ms samples
+  // (model_resampling.h): the analytic car read so has rows C M and
+  // feedthrough D + C S. Completed from its force path in such a model, x_c's
+  // row and the rail's feedthrough must come in the same form, so the whole
+  // model is the analytic car's block-mean model; taken in point form, they are
+  // half a record step and the within-block response off.
+  const StateSpace c = make_state_space(test::table2(), kWithXc);
+  const Eigen::MatrixXd Gv = c.B_rail.rightCols(4);
+  ContinuousModel point;
+  point.Ac = c.A;
+  point.Bc.resize(kStates, 8);
+  point.Bc << c.B_u, c.A * Gv + c.B_rail.leftCols(4);
+  point.C = c.C;
+  point.D.resize(4, 8);
+  point.D << c.D_u, c.C * Gv + c.D_rail.leftCols(4);
+  const BlockMeanReading b = block_mean_reading(point, kDt, 1e-3);
+  const ZohSystem z = discretize_zoh(point.Ac, point.Bc, kDt);
+  const DiscreteStateSpace full{z.Ad, z.Bd, point.C * b.M, point.D + point.C * b.S, kDt};
+  DiscreteStateSpace id = transformed({full.A, full.B.leftCols(4), full.C, full.D.leftCols(4), kDt}, 7);
+  id.C = id.C.bottomRows(3).eval();
+  id.D = id.D.bottomRows(3).eval();
+  ModelCompletionOptions o;
+  o.block_mean_subsample_s = 1e-3;
+  const CompletedModel done = complete_for_im_smc(id, kMeasured, test::table2(), o);
+  o.block_mean_subsample_s = 0;
+  const CompletedModel as_points = complete_for_im_smc(id, kMeasured, test::table2(), o);
+  for (int r = 0; r < 4; ++r) {
+    EXPECT_LT(markov_error(done.model, full, r, r, 0, 4), 1e-6) << "u -> " << done.outputs[r];
+    EXPECT_LT(markov_error(done.model, full, r, r, 4, 4), 1e-6) << "x_r -> " << done.outputs[r];
+  }
+  EXPECT_GT(markov_error(as_points.model, full, 0, 0, 0, 4), 1e-3);  // x_c's row half a record step off
+  EXPECT_GT(markov_error(as_points.model, full, 2, 2, 4, 4), 1e-3);  // a_com's rail feedthrough
 }
 
 TEST(ActuatorModelCompletion, ObservablePartOfOrderEightGivesTheAnalyticRailPath) {

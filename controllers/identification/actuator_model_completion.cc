@@ -88,6 +88,20 @@ CompletedModel complete_for_im_smc(const DiscreteStateSpace& id, const std::vect
   const int it = name_index(outputs, "theta_ddot");
   m.D.block(1 + ia, 4, 1, 4) = an.C.row(0) * Gv;
   if (it >= 0) m.D.block(1 + it, 4, 1, 4) = an.C.row(1) * Gv;
+  if (opt.block_mean_subsample_s > 0) {
+    // in the block means' form, as the identified rows are: x_c's row c M and
+    // feedthrough c S (the double integral of a block-mean a_com is the first
+    // already), and every row's rail feedthrough d + c S, c the row read as a
+    // point sample (model_resampling.h)
+    const BlockMeanReading b = block_mean_reading(to_continuous(m), m.dt, opt.block_mean_subsample_s);
+    const bool x_c_in_points = opt.x_c_from == ModelCompletionOptions::XcFrom::AnalyticStructure;
+    Eigen::MatrixXd Cp = m.C * b.M.inverse();
+    if (x_c_in_points) Cp.row(0) = m.C.row(0);
+    const Eigen::MatrixXd CS = Cp * b.S;
+    m.D.row(0).head(4) = CS.row(0).head(4);
+    m.D.rightCols(4) += CS.rightCols(4);
+    if (x_c_in_points) m.C.row(0) = m.C.row(0) * b.M;
+  }
   out.outputs = {"x_c"};
   out.outputs.insert(out.outputs.end(), outputs.begin(), outputs.end());
   return out;

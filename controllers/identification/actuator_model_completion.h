@@ -40,6 +40,11 @@ struct ModelCompletionOptions {
   // x_c: the analytic model's x_c carried by T (C_x T = e_xc in least squares),
   // or the double integral of a_com (C_a Ac^-2); see the header comment
   enum class XcFrom { AnalyticStructure, AccelerationIntegral } x_c_from = XcFrom::AnalyticStructure;
+  // the identified model's inputs and outputs are block means of record samples
+  // this far apart (s; elevsim identify's 1 ms), or 0 for point samples: the
+  // rows and the rail feedthrough the completion adds in point form are turned
+  // into the block means' (model_resampling.h, block_mean_reading)
+  double block_mean_subsample_s = 0;
 };
 
 struct CompletedModel {

@@ -41,7 +41,7 @@ DiscreteStateSpace resample(const DiscreteStateSpace& ss, double dt) {
   return out;
 }
 
-ContinuousModel with_point_sampled_outputs(ContinuousModel cm, double sample_time_s, double subsample_s) {
+BlockMeanReading block_mean_reading(const ContinuousModel& cm, double sample_time_s, double subsample_s) {
   const int nn = static_cast<int>(cm.Ac.rows()), m = static_cast<int>(cm.Bc.cols());
   const int r = std::max(1, static_cast<int>(std::lround(sample_time_s / subsample_s)));
   const double delta = sample_time_s / r;
@@ -51,14 +51,21 @@ ContinuousModel with_point_sampled_outputs(ContinuousModel cm, double sample_tim
   G.topRightCorner(nn, m) = cm.Bc;
   const Eigen::MatrixXd step = (G * delta).exp();
   Eigen::MatrixXd P = (G * (delta / 2)).exp();  // at tau_0 = delta / 2
-  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(nn, nn), S = Eigen::MatrixXd::Zero(nn, m);
+  BlockMeanReading b{Eigen::MatrixXd::Zero(nn, nn), Eigen::MatrixXd::Zero(nn, m)};
   for (int q = 0; q < r; ++q) {
-    M += P.topLeftCorner(nn, nn);
-    S += P.topRightCorner(nn, m);
+    b.M += P.topLeftCorner(nn, nn);
+    b.S += P.topRightCorner(nn, m);
     P = step * P;  // tau_{q+1} = tau_q + delta
   }
-  cm.C = cm.C * (M / r).inverse();
-  cm.D = cm.D - cm.C * (S / r);
+  b.M /= r;
+  b.S /= r;
+  return b;
+}
+
+ContinuousModel with_point_sampled_outputs(ContinuousModel cm, double sample_time_s, double subsample_s) {
+  const BlockMeanReading b = block_mean_reading(cm, sample_time_s, subsample_s);
+  cm.C = cm.C * b.M.inverse();
+  cm.D = cm.D - cm.C * b.S;
   return cm;
 }
 

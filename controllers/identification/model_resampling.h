@@ -32,4 +32,12 @@ DiscreteStateSpace resample(const DiscreteStateSpace& ss, double dt);
 // "A model in step with the car"). Returns cm with that C and D; r = round(T / subsample_s).
 ContinuousModel with_point_sampled_outputs(ContinuousModel cm, double sample_time_s, double subsample_s);
 
+// M and S above for cm's Ac and Bc: what turns a point-sampled row c and
+// feedthrough d into the block means' c M and d + c S (a row or a column
+// known in point form, added to a block-mean model: actuator_model_completion)
+struct BlockMeanReading {
+  Eigen::MatrixXd M, S;
+};
+BlockMeanReading block_mean_reading(const ContinuousModel& cm, double sample_time_s, double subsample_s);
+
 }  // namespace elevsim
