@@ -179,9 +179,9 @@ void add_control_options(CLI::App& app, ControlOptions& o) {
       })
       ->capture_default_str();
   app.add_option("--commissioning", o.commissioning,
-                 "how the car is identified for im-smc (and lqg, ga-lqr on the identified basis): paper (the paper's "
-                 "setting, --experiment, reading states no car measures) or installation (the parked car through the "
-                 "run's --sensors, zeroed at rest; docs/identification.md)")
+                 "how the car is identified for im-smc (and lqg, ga-lqr on the identified basis): installation (the "
+                 "parked car through the run's --sensors, zeroed at rest; docs/identification.md) or paper (the "
+                 "paper's setting, --experiment, reading states no car measures)")
       ->check(CLI::IsMember({"paper", "installation"}))
       ->capture_default_str();
   app.add_option("--smc-model", o.smc_model,

@@ -53,9 +53,12 @@ std::string sweep_row(const SweepCase& c, const SweepSpec& spec, const EngineMod
     d.control.noise_scale = c.noise_scale;
     d.control.actuator_lag_s = c.actuator_lag_s;
     d.control.adapt = c.adapt;
-    d.control.experiment = c.experiment;
-    // the installation is a commissioning of its own (cases/case_options.h)
-    if (c.experiment == "installation") d.control.commissioning = "installation";
+    // the installation is a commissioning of its own, the default; the other
+    // experiments are the paper's (cases/case_options.h)
+    if (c.experiment != "installation") {
+      d.control.commissioning = "paper";
+      d.control.experiment = c.experiment;
+    }
     d.control.design_model = c.design_model;
     d.duration_s = c.duration_s;
     d.warmup_s = spec.warmup_s;

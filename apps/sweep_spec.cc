@@ -136,7 +136,7 @@ SweepSpec read_sweep(const std::string& file) {
   const auto noise_scales = list<double>(*g, file, "noise_scale", {1.0});
   const auto durations = list<double>(*g, file, "duration_s", {spec.duration_s});
   const auto adapts = list<std::string>(*g, file, "adapt", {"off"});
-  const auto experiments = list<std::string>(*g, file, "experiment", {"exact"});
+  const auto experiments = list<std::string>(*g, file, "experiment", {"installation"});
   const auto design_models = list<std::string>(*g, file, "design_model", {"identified"});
   auto check = [&](bool ok, const char* key, const std::string& what) {
     if (!ok) throw InputError(where(file, *g->get(key)) + ": grid." + key + ": " + what);
@@ -233,7 +233,7 @@ SweepSpec read_sweep(const std::string& file) {
                             for (const auto& trip : trips)
                               for (const auto& basis : design_models)
                                 if ((adapt == "off" || controller_entry(ctrl).supports_adaptation) &&
-                                    (exp == "exact" || controller_entry(ctrl).needs_identified_model ||
+                                    (exp == "installation" || controller_entry(ctrl).needs_identified_model ||
                                      (controller_entry(ctrl).uses_design_basis && basis == "identified")) &&
                                     (basis == "identified" || controller_entry(ctrl).uses_design_basis))
                                   spec.cases.push_back({id++, load, mass, trip ? trip->speed_mps : speed, rail, seed,

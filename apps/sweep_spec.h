@@ -21,8 +21,10 @@
 //   duration_s = [30.0]           # per-case simulated time (s) ([sweep] duration_s)
 //   adapt = ["off"]               # im-smc's online load estimate, on/off (["off"]); other
 //                                 # controllers get the "off" cases only
-//   experiment = ["exact"]        # im-smc's identification experiment: exact, parked or
-//                                 # moving (["exact"]); other controllers get "exact" only
+//   experiment = ["installation"] # im-smc's identification: installation (the commissioning
+//                                 # through the sensors, the default) or one of the paper's
+//                                 # experiments exact, parked, moving (--commissioning paper);
+//                                 # other controllers get "installation" only
 //   design_model = ["identified"] # what lqg, ga-lqr (and ga-smc's GA) are designed on:
 //                                 # identified or analytic (["identified"]); other
 //                                 # controllers get the "identified" cases only
@@ -61,7 +63,7 @@ struct SweepCase {
   double noise_scale = 1;
   double duration_s = 30;                   // simulated time (s)
   std::string adapt = "off";                // im-smc: --adapt
-  std::string experiment = "exact";         // im-smc: --experiment
+  std::string experiment = "installation";  // im-smc: --experiment (installation: --commissioning installation)
   std::optional<TripSpec> trip;             // a whole trip (then duration_s and speed_mps are the trip's)
   std::string design_model = "identified";  // lqg, ga-lqr, ga-smc: --design-model
 };

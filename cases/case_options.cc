@@ -110,8 +110,8 @@ void ControlOptions::validate() const {
     fail("{commissioning} " + commissioning + ": use paper or installation");
   if (commissioning == "installation" && experiment != ControlOptions{}.experiment && experiment != "installation")
     fail("{experiment} " + experiment +
-         " is one of the paper's settings: {commissioning} installation identifies the parked car through its "
-         "sensors");
+         " is one of the paper's settings: name {commissioning} paper with it (installation, the default, "
+         "identifies the parked car through its sensors)");
   if (commissioning == "paper" && experiment == "installation")
     fail("{experiment} installation is {commissioning} installation: name that");
   if (!(rail_map_shift_s >= -0.1 && rail_map_shift_s <= 0.1))

@@ -65,10 +65,11 @@ struct ControlOptions {
   std::string experiment =
       "exact";  // --experiment: IM-SMC's identification experiment (plugin/identification_experiment.h)
   // --commissioning: how the car is identified for the laws designed on it:
-  // paper, the paper's idealised setting (`experiment`, exact by default, reads
-  // states no car measures); installation, the parked car through the run's
-  // sensor set, the sensors zeroed at rest (plugin/identification_experiment.h)
-  std::string commissioning = "paper";
+  // installation (the default), the parked car through the run's sensor set, the
+  // sensors zeroed at rest (plugin/identification_experiment.h); paper, the
+  // paper's idealised setting (`experiment`, exact by default, reads states no
+  // car measures)
+  std::string commissioning = "installation";
   std::string smc_model = "subspace";  // --smc-model: IM-SMC on the subspace model or on the Eq. (15) model realised
   // --design-model: lqg and ga-lqr designed, and the GA's training loops run, on the
   // model identified on the car (IM-SMC's, the paper's setting) or on the analytic one

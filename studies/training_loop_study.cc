@@ -6,7 +6,8 @@
 //   elevsim_training_loop_study LOAD SEEDS SENSORS [COMMISSIONING]
 //   elevsim_training_loop_study light 1-4 typical
 //   elevsim_training_loop_study light 1-4 typical installation
-// COMMISSIONING: paper (the default) or installation (--commissioning)
+// COMMISSIONING: paper (the default), installation (--commissioning), or parked or
+// moving (--commissioning paper --experiment E)
 // prints, per seed and law: the engine's RMS x_c'' (m/s^2) over 2-20 s of the
 // training rail (seed + 1000) and each loop's cost over the engine's; and per
 // seed, the zeros of IM-SMC's sliding channel on its model and on the car, and
@@ -37,7 +38,7 @@ namespace {
 int usage(const std::string& why) {
   std::cerr << "elevsim_training_loop_study: " << why
             << "\nusage: elevsim_training_loop_study LOAD SEEDS SENSORS [COMMISSIONING]   (light|heavy, FIRST-LAST, a "
-               "sensor set, paper|installation)\n";
+               "sensor set, paper|installation|parked|moving)\n";
   return 2;
 }
 
@@ -95,8 +96,9 @@ int main(int argc, char** argv) {
   using namespace elevsim;
   if (argc != 4 && argc != 5) return usage("three or four arguments expected");
   const std::string load = argv[1], seeds = argv[2], sensors = argv[3], commissioning = argc == 5 ? argv[4] : "paper";
-  if (commissioning != "paper" && commissioning != "installation")
-    return usage("COMMISSIONING '" + commissioning + "' is not paper or installation");
+  if (commissioning != "paper" && commissioning != "installation" && commissioning != "parked" &&
+      commissioning != "moving")
+    return usage("COMMISSIONING '" + commissioning + "' is not paper, installation, parked or moving");
   if (load != "light" && load != "heavy") return usage("LOAD '" + load + "' is not light or heavy");
   unsigned long first = 0, last = 0;
   try {
@@ -117,7 +119,8 @@ int main(int argc, char** argv) {
       c.car.load.load = load;
       c.control.sensors = sensors;
       c.rail.seed = seed;
-      c.control.commissioning = commissioning;
+      c.control.commissioning = commissioning == "installation" ? "installation" : "paper";
+      if (commissioning == "parked" || commissioning == "moving") c.control.experiment = commissioning;
       const EngineModel engine = load_engine(c.car);
       const CarParameters& p = engine.parameters();
       SharedPreparation shared;

@@ -20,24 +20,25 @@ mkdir -p "$out"
 mismatch=mass=0.3,inertia=0.3,k1=0.2,k2=0.3,c1=0.5,c2=0.5,lag=0.5
 trip=height=400,speed=10,acceleration=1,jerk=1.5,dwell=5
 declare -A figures=(
-  [table5]="benchmark --load both --seeds 1-20"
-  [table5-analytic]="benchmark --load both --seeds 1-20 --design-model analytic"
-  [table5-ideal]="benchmark --load both --seeds 1-20 --sensors ideal"
-  [table5-low-cost]="benchmark --load both --seeds 1-20 --sensors low-cost"
-  [table5-no-offsets]="benchmark --load both --seeds 1-20 --sensor-bias off"
+  [table5]="benchmark --load both --seeds 1-20 --commissioning paper"
+  [table5-analytic]="benchmark --load both --seeds 1-20 --design-model analytic --commissioning paper"
+  [table5-ideal]="benchmark --load both --seeds 1-20 --sensors ideal --commissioning paper"
+  [table5-low-cost]="benchmark --load both --seeds 1-20 --sensors low-cost --commissioning paper"
+  [table5-no-offsets]="benchmark --load both --seeds 1-20 --sensor-bias off --commissioning paper"
   [table5-installation]="benchmark --load both --seeds 1-20 --commissioning installation"
   [table5-installation-ideal]="benchmark --load both --seeds 1-20 --commissioning installation --sensors ideal"
   [table5-installation-low-cost]="benchmark --load both --seeds 1-20 --commissioning installation --sensors low-cost"
-  [parked]="benchmark --load both --seeds 1-20 --experiment parked --controllers passive,lqg,ga-lqr,im-smc,lqr-oracle"
-  [mismatch]="benchmark --load both --seeds 1-2 --mismatch $mismatch --draws 40"
-  [compare]="compare --load both"
-  [experiments-parked]="compare --load both --controllers im-smc --seed 1 --experiment parked"
-  [experiments-moving]="compare --load both --controllers im-smc --seed 1 --experiment moving"
-  [eq15]="compare --load both --controllers im-smc --seed 1 --smc-model eq15"
-  [rail-map]="compare --load both --controllers im-smc,im-smc-map"
-  [rail-map-seed2]="compare --load both --controllers im-smc,im-smc-map --seed 2"
-  [adaptation]="run --controller im-smc --load light --adapt on --load-change 15 --sensors ideal"
-  [adaptation-typical]="run --controller im-smc --load light --adapt on --load-change 15"
+  [parked]="benchmark --load both --seeds 1-20 --experiment parked --controllers passive,lqg,ga-lqr,im-smc,lqr-oracle --commissioning paper"
+  [mismatch]="benchmark --load both --seeds 1-2 --mismatch $mismatch --draws 40 --commissioning paper"
+  [compare]="compare --load both --commissioning paper"
+  [compare-installation]="compare --load both"
+  [experiments-parked]="compare --load both --controllers im-smc --seed 1 --experiment parked --commissioning paper"
+  [experiments-moving]="compare --load both --controllers im-smc --seed 1 --experiment moving --commissioning paper"
+  [eq15]="compare --load both --controllers im-smc --seed 1 --smc-model eq15 --commissioning paper"
+  [rail-map]="compare --load both --controllers im-smc,im-smc-map --commissioning paper"
+  [rail-map-seed2]="compare --load both --controllers im-smc,im-smc-map --seed 2 --commissioning paper"
+  [adaptation]="run --controller im-smc --load light --adapt on --load-change 15 --sensors ideal --commissioning paper"
+  [adaptation-typical]="run --controller im-smc --load light --adapt on --load-change 15 --commissioning paper"
   [online-id]="run --controller prbs --online-id on --load-change 15 --sensors ideal"
   [crosscheck-light]="crosscheck --load light"
   [crosscheck-heavy]="crosscheck --load heavy"
@@ -48,14 +49,14 @@ declare -A figures=(
   [identify-moving-light]="identify --experiment moving --load light"
   [identify-moving-heavy]="identify --experiment moving --load heavy"
   [trip-passive]="trip --trip $trip --load light --controller passive --seed 1"
-  [trip-ga-lqr]="trip --trip $trip --load light --controller ga-lqr --seed 1"
-  [trip-im-smc]="trip --trip $trip --load light --controller im-smc --seed 1"
+  [trip-ga-lqr]="trip --trip $trip --load light --controller ga-lqr --seed 1 --commissioning paper"
+  [trip-im-smc]="trip --trip $trip --load light --controller im-smc --seed 1 --commissioning paper"
   [trip-heavy-passive]="trip --trip $trip --load heavy --controller passive --seed 1"
-  [trip-heavy-ga-lqr]="trip --trip $trip --load heavy --controller ga-lqr --seed 1"
-  [trip-heavy-im-smc]="trip --trip $trip --load heavy --controller im-smc --seed 1"
+  [trip-heavy-ga-lqr]="trip --trip $trip --load heavy --controller ga-lqr --seed 1 --commissioning paper"
+  [trip-heavy-im-smc]="trip --trip $trip --load heavy --controller im-smc --seed 1 --commissioning paper"
 )
 order=(table5 table5-analytic table5-ideal table5-low-cost table5-no-offsets table5-installation
-  table5-installation-ideal table5-installation-low-cost parked mismatch compare experiments-parked
+  table5-installation-ideal table5-installation-low-cost parked mismatch compare compare-installation experiments-parked
   experiments-moving eq15 rail-map rail-map-seed2 adaptation adaptation-typical online-id crosscheck-light crosscheck-heavy
   identify-exact-light identify-exact-heavy identify-parked-light identify-parked-heavy identify-moving-light
   identify-moving-heavy trip-passive trip-ga-lqr trip-im-smc trip-heavy-passive trip-heavy-ga-lqr trip-heavy-im-smc)
@@ -81,4 +82,11 @@ if [[ -f $out/table5/result/benchmark.json && -f $out/table5-ideal/result/benchm
   python3 scripts/dev/sensor-loss-table.py "$out/table5-ideal/result/benchmark.json" \
     "$out/table5/result/benchmark.json" "$out/table5-low-cost/result/benchmark.json" > "$out/sensor-loss.md"
   echo "== sensor-loss: $out/sensor-loss.md"
+fi
+if [[ -f $out/table5-installation/result/benchmark.json && -f $out/table5-installation-ideal/result/benchmark.json &&
+  -f $out/table5-installation-low-cost/result/benchmark.json ]]; then
+  python3 scripts/dev/sensor-loss-table.py "$out/table5-installation-ideal/result/benchmark.json" \
+    "$out/table5-installation/result/benchmark.json" "$out/table5-installation-low-cost/result/benchmark.json" \
+    > "$out/sensor-loss-installation.md"
+  echo "== sensor-loss-installation: $out/sensor-loss-installation.md"
 fi
