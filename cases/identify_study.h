@@ -44,7 +44,7 @@ struct IdentifySettings {
   std::string p = "auto";          // the lifting depth: an integer, or auto (the baseline's best validation fit)
   Experiment experiment = Experiment::Exact;  // the records' experiment (Exact for a recorded file)
   bool recorded = false;                      // the records are a file's (--data), not the engine's
-  std::string load;  // what the model describes: the engine's load, or "recorded: FILE"
+  std::string load;                           // what the model describes: the engine's load, or "recorded: FILE"
 };
 
 struct IdentifyStudy {

@@ -150,7 +150,7 @@ TEST(Cli, ACaseOptionsErrorReachesTheUserNamingTheFlag) {
   // any existing file: the experiment is refused before the model is read
   const std::string file = std::string(ELEVSIM_SOURCE_DIR) + "/models/sweeps/smoke.toml";
   expect_usage_error(
-      "run --controller im-smc --experiment parked --identified " + file + o,
+      "run --controller im-smc --commissioning paper --experiment parked --identified " + file + o,
       "error: --experiment, --commissioning and --smc-model are for the identification im-smc runs itself; "
       "--identified gives the model",
       out);

@@ -86,7 +86,7 @@ TEST(CliDesignBasis, ASweepVariesTheBasisOfTheControllersThatHaveOne) {
   EXPECT_NE(r.output.find("4 cases"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(" design_model "), std::string::npos) << r.output;
   // the four trip columns between the experiment and the basis are empty without a trip
-  EXPECT_NE(r.output.find(" lqg 0 0.005 on 1 30 off exact     analytic "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(" lqg 0 0.005 on 1 30 off installation     analytic "), std::string::npos) << r.output;
 }
 
 }  // namespace

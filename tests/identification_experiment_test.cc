@@ -466,11 +466,14 @@ ENGINE_TEST(IdentificationExperiment, CommissioningFlagsThatDisagreeAreRefused) 
   auto refused = [&](const std::string& args, const std::string& fragment) {
     cli::expect_usage_error(args + " --out " + out.string(), fragment, out);
   };
-  refused("run --controller passive --commissioning installation --duration 3 --warmup 1",
+  refused("run --controller passive --commissioning paper --duration 3 --warmup 1",
           "--commissioning is for lqg, ga-lqr, im-smc");
+  // the installation is the default: a paper experiment names the paper's commissioning
+  refused("run --controller im-smc --experiment parked --duration 3 --warmup 1",
+          "--experiment parked is one of the paper's settings: name --commissioning paper with it");
   refused("run --controller im-smc --commissioning installation --experiment parked --duration 3 --warmup 1",
           "--experiment parked is one of the paper's settings");
-  refused("run --controller im-smc --experiment installation --duration 3 --warmup 1",
+  refused("run --controller im-smc --commissioning paper --experiment installation --duration 3 --warmup 1",
           "--experiment installation is --commissioning installation");
   refused("run --controller im-smc --commissioning factory --duration 3 --warmup 1", "--commissioning");
   refused("identify --sensors low-cost", "--sensors and --sensor-bias are for --experiment installation");
@@ -482,7 +485,7 @@ ENGINE_TEST(IdentificationExperiment, SweepFilesSweepTheExperimentForImSmcAlone)
                          "experiment = [\"exact\", \"parked\", \"installation\"]\n";
   const Result r = run("sweep " + spec.string() + " --dry-run --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("4 cases"), std::string::npos) << r.output;  // passive: exact only
+  EXPECT_NE(r.output.find("4 cases"), std::string::npos) << r.output;  // passive: the installation only
   EXPECT_NE(r.output.find(" im-smc 0 0.005 on 1 12 off parked"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(" im-smc 0 0.005 on 1 12 off installation"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find(" passive 0 0.005 on 1 12 off parked"), std::string::npos) << r.output;

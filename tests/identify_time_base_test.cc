@@ -160,7 +160,6 @@ TEST(IdentifyTimeBase, TwoKilohertzRecordAtFiveMillisecondsGivesTheAnalyticModes
   EXPECT_DOUBLE_EQ(model["block_mean_subsample_s"].get<double>(), 0.0005);
 }
 
-
 void expect_refused(const std::string& args, const std::string& fragment, const fs::path& out) {
   const Result r = run(args + " --out " + out.string());
   EXPECT_EQ(r.status, 2) << args << "\n" << r.output;

@@ -3,7 +3,8 @@
 # figure, with its command in OUT/NAME/command, its terminal output in
 # OUT/NAME/log and its wall time in OUT/NAME/seconds), so that every table can
 # be checked against the run that made it.
-#   scripts/dev/readme-figures.sh OUT [NAME...]   (default: every figure, about 20 minutes on 2 cores)
+#   scripts/dev/readme-figures.sh OUT [NAME...]   (default: every figure, about 40 minutes on 2 cores)
+# The figures the docs show are copied into docs/img at the end.
 # The learned-map study of the trips has its own script (scripts/dev/trip-learned-map.sh),
 # the timestep study too (scripts/dev/bench-timestep.sh); the adaptive law on the wrong car
 # needs a model from a first run (docs/control.md, "Adaptation"). The online
@@ -90,3 +91,15 @@ if [[ -f $out/table5-installation/result/benchmark.json && -f $out/table5-instal
     > "$out/sensor-loss-installation.md"
   echo "== sensor-loss-installation: $out/sensor-loss-installation.md"
 fi
+# the figures the docs show, from the runs above, into docs/img (a run not made here leaves its figure as it is)
+copy_figure() {
+  if [[ -f $out/$1 ]]; then
+    cp "$out/$1" "docs/img/$2"
+    echo "== docs/img/$2 from $out/$1"
+  fi
+}
+copy_figure table5-installation/result/light_acceleration_reduction.png benchmark_light_acceleration_reduction.png
+copy_figure table5-installation/result/light_paired_vs_im-smc.png benchmark_light_paired_vs_im-smc.png
+copy_figure compare-installation/result/light_acceleration.png compare_light_acceleration.png
+copy_figure rail-map/result/heavy_acceleration.png compare_map_heavy_acceleration.png
+copy_figure adaptation/result/adaptation.png adapt_load_change.png
