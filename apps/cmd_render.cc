@@ -38,6 +38,7 @@ struct RenderArgs {
   std::string quality = "fast";
   int png_every = 0;
   std::vector<double> snapshots;
+  double start_s = 0;  // --start: the run's time at the first frame (s); the run before it is simulated, not drawn
   std::string out = "car.mp4";
   bool overwrite = false;  // --overwrite: replace a results folder (file) that --out names
   std::string trip;        // --trip: the car through the shaft
@@ -70,8 +71,11 @@ int run(const RenderArgs& a) {
   const auto [W, H] = parse_size(a.size);
   if (a.fps < 1 || a.fps > 240) throw InputError("--fps must be in 1..240");
   if (a.png_every < 0) throw InputError("--png-every must be a non-negative frame count");
+  if (!(a.start_s >= 0 && a.start_s < d.duration_s))
+    throw InputError("--start " + std::to_string(a.start_s) + " s must be within 0..--duration (s), below it");
   for (double t : a.snapshots)
-    if (!(t >= 0 && t <= d.duration_s)) throw InputError("--snapshot " + std::to_string(t) + " s is outside the run");
+    if (!(t >= a.start_s && t <= d.duration_s))
+      throw InputError("--snapshot " + std::to_string(t) + " s is outside the video (--start to --duration, s)");
   std::vector<std::string> names;
   if (a.compare.empty()) {
     names = {a.controller};
@@ -97,7 +101,7 @@ int run(const RenderArgs& a) {
   }
   const std::filesystem::path out(a.out);
   if (out.extension() != ".mp4") throw InputError("--out " + a.out + ": the video file must end in .mp4");
-  if (std::lround(std::floor(d.duration_s * a.fps + 1e-9)) < 2)
+  if (std::lround(std::floor((d.duration_s - a.start_s) * a.fps + 1e-9)) < 2)
     throw InputError::about_fields("{duration_s} " + std::to_string(d.duration_s) + " s at --fps " +
                                    std::to_string(a.fps) + " gives fewer than two frames");
   // before the work: a folder there, or a video (or its frames) without --overwrite; the parent is created
@@ -120,12 +124,15 @@ int run(const RenderArgs& a) {
     recs.push_back({name, std::move(r.timeseries)});
   }
   print_notes(notes);
+  const double rate = d.sample_rate_hz;  // the record's sample rate (Hz)
   double k = k_fixed;
-  if (k == 0) {  // auto: the largest motion shows as 0.1 m, or the largest tilt as 0.04 rad
+  if (k == 0) {  // auto: the largest motion the video shows as 0.1 m, or the largest tilt as 0.04 rad
     double xm = 1e-12, tm = 1e-12;
+    const size_t first = static_cast<size_t>(std::lround(a.start_s * rate));
     for (const auto& r : recs) {
-      for (double v : r.ts.column("x_c")) xm = std::max(xm, std::abs(v));
-      for (double v : r.ts.column("theta")) tm = std::max(tm, std::abs(v));
+      const std::vector<double>&x = r.ts.column("x_c"), &th = r.ts.column("theta");
+      for (size_t i = std::min(first, x.size() - 1); i < x.size(); ++i) xm = std::max(xm, std::abs(x[i]));
+      for (size_t i = std::min(first, th.size() - 1); i < th.size(); ++i) tm = std::max(tm, std::abs(th[i]));
     }
     k = std::max(1.0, nice_floor(std::min(0.1 / xm, 0.04 / tm)));
   }
@@ -137,15 +144,14 @@ int run(const RenderArgs& a) {
   VideoWriter video(out, W, H, a.fps);
   std::unique_ptr<OutputFolder> frames;
   if (a.png_every > 0 || !a.snapshots.empty()) frames = std::make_unique<OutputFolder>(frames_dir, a.overwrite);
-  const long n_frames = std::lround(std::floor(d.duration_s * a.fps + 1e-9));
-  const double rate = d.sample_rate_hz;  // the record's sample rate (Hz)
+  const long n_frames = std::lround(std::floor((d.duration_s - a.start_s) * a.fps + 1e-9));
   const double trace_dt = 0.01;
   const int trace_n = 60;
   std::vector<long> snapshot_frames;
-  for (double t : a.snapshots) snapshot_frames.push_back(std::min(n_frames - 1, std::lround(t * a.fps)));
+  for (double t : a.snapshots) snapshot_frames.push_back(std::min(n_frames - 1, std::lround((t - a.start_s) * a.fps)));
   ProgressBar bar("rendering " + std::to_string(n_frames) + " frames");
   for (long f = 0; f < n_frames; ++f) {
-    const double t = static_cast<double>(f) / a.fps;
+    const double t = a.start_s + static_cast<double>(f) / a.fps;  // the run's time
     std::vector<CarView> views;
     for (const auto& r : recs) {
       const long row = std::min<long>(static_cast<long>(r.ts.rows()) - 1, std::lround(t * rate));
@@ -216,7 +222,7 @@ Command add_render_command(CLI::App& app) {
       ->check(CLI::IsMember(controller_names()))
       ->capture_default_str();
   sub->add_option("--compare", a->compare, "two controllers side by side on the same rail, e.g. passive,im-smc");
-  sub->add_option("--duration", a->description.duration_s, "simulated and rendered time (s)")
+  sub->add_option("--duration", a->description.duration_s, "simulated time (s); the video shows --start to --duration")
       ->check(positive("s"))
       ->capture_default_str();
   sub->add_option("--fps", a->fps, "frames per second of the video")->capture_default_str();
@@ -229,6 +235,10 @@ Command add_render_command(CLI::App& app) {
       ->check(CLI::IsMember({"fast", "full"}))
       ->capture_default_str();
   sub->add_option("--png-every", a->png_every, "also write every N-th frame as PNG into OUT_frames/");
+  sub->add_option("--start", a->start_s,
+                  "the run's time at the video's first frame (s), below --duration: the run before it (the "
+                  "controllers' start-up) is simulated, not shown")
+      ->capture_default_str();
   sub->add_option("--snapshot", a->snapshots, "also write the frame at T seconds as PNG into OUT_frames/ (repeatable)");
   add_preparation_file_options(*sub, a->description.preparation);
   sub->add_option("--out", a->out, "the video file (.mp4)")->capture_default_str();

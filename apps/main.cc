@@ -49,7 +49,7 @@ const char* example_of(const std::string& sub) {
       {"identify", "elevsim identify --load light --experiment parked --out identify-light"},
       {"compare", "elevsim compare --load both --controllers passive,ga-lqr,im-smc --seed 1 --out compare"},
       {"benchmark", "elevsim benchmark --load both --seeds 1-20 --sensors typical --out benchmark"},
-      {"render", "elevsim render --compare passive,im-smc --duration 6 --out passive-vs-im-smc.mp4"},
+      {"render", "elevsim render --compare passive,im-smc --duration 16 --start 10 --out passive-vs-im-smc.mp4"},
       {"sweep", "elevsim sweep models/sweeps/smoke.toml --jobs 2 --out sweep"},
       {"sweep-merge", "elevsim sweep-merge models/sweeps/smoke.toml shard-1 shard-2 --out sweep"},
       {"trip", "elevsim trip --trip height=400,speed=10,acceleration=1,jerk=1.5 --controller im-smc --out trip"}};

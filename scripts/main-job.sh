@@ -18,7 +18,7 @@ mkdir -p "$out"
 # --overwrite: a second run of the main job replaces its own earlier results
 build/bin/elevsim benchmark --load both --seeds 1-20 --overwrite --out "$out/benchmark"
 build/bin/elevsim compare --load both --overwrite --out "$out/compare"
-build/bin/elevsim render --compare passive,im-smc --duration 6 --overwrite --out "$out/passive-vs-im-smc.mp4"
+build/bin/elevsim render --compare passive,im-smc --duration 16 --start 10 --overwrite --out "$out/passive-vs-im-smc.mp4"
 for load in light heavy; do
   echo "== $load load =="
   build/bin/elevsim crosscheck --load "$load" --overwrite --out "$out/crosscheck-$load"

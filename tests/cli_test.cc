@@ -538,6 +538,26 @@ TEST(CliRender, OneSecondClipAndSnapshot) {
   EXPECT_EQ(s.height, 240);
 }
 
+TEST(CliRender, AStartLaterInTheRunShowsTheSameCarFromThere) {
+  // --start 1: the run is simulated from 0, the video shows 1..2 s; a frame of
+  // it is the frame of the whole video at the same time of the run
+  const fs::path dir = scratch("render_start");
+  fs::create_directories(dir);
+  const std::string common = " --duration 2 --fps 30 --size 320x240 --exaggerate 200 --snapshot 1.5";
+  const Result whole = run("render" + common + " --out " + (dir / "whole.mp4").string());
+  ASSERT_EQ(whole.status, 0) << whole.output;
+  const Result later = run("render" + common + " --start 1 --out " + (dir / "later.mp4").string());
+  ASSERT_EQ(later.status, 0) << later.output;
+  EXPECT_EQ(elevsim::probe_video(dir / "whole.mp4", {}).frames, 60);
+  EXPECT_EQ(elevsim::probe_video(dir / "later.mp4", {}).frames, 30);
+  const elevsim::RgbImage a = elevsim::read_png(dir / "whole_frames" / "snapshot_1.500s.png");
+  const elevsim::RgbImage b = elevsim::read_png(dir / "later_frames" / "snapshot_1.500s.png");
+  EXPECT_EQ(a.rgb, b.rgb);
+  const std::string o = " --out " + (dir / "bad.mp4").string();
+  expect_usage_error("render --duration 2 --start 2" + o, "--start", dir / "bad.mp4");
+  expect_usage_error("render --duration 2 --start 1 --snapshot 0.5" + o, "--snapshot", dir / "bad.mp4");
+}
+
 TEST(CliRender, BadFlagsExitWithStatus2AndWriteNothing) {
   const fs::path dir = scratch("render_bad");
   fs::create_directories(dir);
