@@ -152,7 +152,10 @@ std::string benchmark_csv(const BenchmarkResults& r) {
     for (const char* s : kStats) csv += std::string(",") + m->key + "_" + s + "_" + m->csv_unit;
   for (const MetricSource* m : centre_of_mass_metrics())
     for (const char* s : kStats) csv += std::string(",") + m->key + "_" + s + "_reduction_percent";
-  csv += ",force_max_n,force_rms_n,power_w,draw,unstable,saturated_tick_share";
+  csv += ",force_max_n,force_rms_n,power_w";
+  // the floor, where passengers stand: its acceleration and its ride (ISO 18738-1: Wd, A95, max peak-to-peak)
+  csv += ",floor_acceleration_max_m_s2,floor_acceleration_rms_m_s2,floor_wd_rms_m_s2,floor_a95_pk_pk_m_s2";
+  csv += ",floor_max_pk_pk_m_s2,draw,unstable,saturated_tick_share";
   for (const auto& p : kPlantParameterInfo) csv += std::string(",") + p.key + "_factor";
   csv += "\n";
   for (const auto& c : r.cases) {
@@ -169,8 +172,13 @@ std::string benchmark_csv(const BenchmarkResults& r) {
       const auto& f = c.indicators["force"];
       csv += "," + number_text(f["max"].get<double>(), 10) + "," + number_text(f["rms"].get<double>(), 10) + "," +
              number_text(c.indicators["power_w"].get<double>(), 10);
+      const auto& a = c.indicators["floor_acceleration"];
+      const auto& ride = c.indicators["ride_quality"]["floor"];
+      for (const double v : {a["max"].get<double>(), a["rms"].get<double>(), ride["wd_rms"].get<double>(),
+                             ride["a95_pk_pk"].get<double>(), ride["max_pk_pk"].get<double>()})
+        csv += "," + number_text(v, 10);
     } else {
-      csv += ",,,";
+      csv += ",,,,,,,,";
     }
     csv +=
         "," + std::to_string(c.draw) + "," + (c.unstable ? "1" : "0") + "," + number_text(c.saturated_tick_share, 10);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "tests/cli_process.h"
 
@@ -91,8 +93,27 @@ TEST(BenchmarkCli, TwoSeedsGiveStatisticsOfTheCaseRowsAndTheSameBytesWithOneOrTw
   std::getline(csv, header);
   EXPECT_EQ(header.rfind("case,load,controller,seed,acceleration_max_m_s2,acceleration_rms_m_s2", 0), 0u) << header;
   EXPECT_NE(header.find("acceleration_rms_reduction_percent"), std::string::npos);
+  // the floor's ride in its columns, each the case's value in benchmark.json
+  std::vector<std::string> names;
+  for (std::istringstream h(header); std::getline(h, line, ',');) names.push_back(line);
+  const auto column = [&](const std::string& name) {
+    const auto it = std::find(names.begin(), names.end(), name);
+    EXPECT_NE(it, names.end()) << name;
+    return it - names.begin();
+  };
+  const long a95 = column("floor_a95_pk_pk_m_s2"), wd = column("floor_wd_rms_m_s2"),
+             floor_rms = column("floor_acceleration_rms_m_s2");
   int rows = 0;
-  while (std::getline(csv, line)) ++rows;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    for (std::istringstream l(line); std::getline(l, line, ',');) f.push_back(line);
+    const auto& c = j["cases"][rows];
+    ASSERT_GT(static_cast<long>(f.size()), a95);
+    EXPECT_NEAR(std::stod(f[a95]), c["indicators"]["ride_quality"]["floor"]["a95_pk_pk"].get<double>(), 1e-9);
+    EXPECT_NEAR(std::stod(f[wd]), c["indicators"]["ride_quality"]["floor"]["wd_rms"].get<double>(), 1e-9);
+    EXPECT_NEAR(std::stod(f[floor_rms]), c["indicators"]["floor_acceleration"]["rms"].get<double>(), 1e-9);
+    ++rows;
+  }
   EXPECT_EQ(rows, 4);
   const std::string md = read(one / "report.md");
   EXPECT_NE(md.find("| lqg |"), std::string::npos) << md;
