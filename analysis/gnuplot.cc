@@ -26,6 +26,10 @@ bool gnuplot_available() {
 std::string gnuplot_quoted(const std::string& s) {
   std::string q = "\"";
   for (char c : s) {
+    if (c == '\n') {  // a line break: gnuplot's own escape in a double-quoted string
+      q += "\\n";
+      continue;
+    }
     if (c == '"' || c == '\\') q += '\\';
     q += c;
   }

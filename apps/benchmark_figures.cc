@@ -40,9 +40,16 @@ SeedValues nominal_reductions(const BenchmarkResults& r, const std::string& load
   return v;
 }
 
+// the run's conditions for a title: "typical sensors, installation, identified basis"
+std::string conditions(const BenchmarkResults& r) {
+  const nlohmann::json& c = r.settings.contains("control") ? r.settings["control"] : nlohmann::json::object();
+  const std::string sensors = c.contains("sensors") ? c["sensors"].value("set", std::string("?")) : "?";
+  return sensors + " sensors, " + c.value("commissioning", std::string("?")) + ", " + r.design_model + " basis";
+}
+
 Panel reduction_panel(const BenchmarkResults& r, const std::string& load, const char* stat) {
   Panel p{std::string("acceleration ") + stat + " reduction against " + r.baseline + ", " + load + " car, " +
-              std::to_string(r.seeds.size()) + " seeds",
+              std::to_string(r.seeds.size()) + " seeds\n" + conditions(r),
           "controller",
           std::string("acceleration ") + stat + " reduction (%)",
           false,
@@ -90,7 +97,8 @@ Panel reduction_panel(const BenchmarkResults& r, const std::string& load, const 
 // wider than the axis (a diverging variant) says so in its tic label
 Panel paired_panel(const BenchmarkResults& r, const std::string& load, const char* stat) {
   Panel p{r.paired_reference + " minus each controller, acceleration " + stat + " reduction, " + load + " car, " +
-              std::to_string(r.seeds.size()) + " seeds (> 0: " + r.paired_reference + " reduces more)",
+              std::to_string(r.seeds.size()) + " seeds (> 0: " + r.paired_reference + " reduces more)\n" +
+              conditions(r),
           "",
           "paired difference (points)",
           false,
