@@ -17,7 +17,6 @@
 // B_x + A B_v, the rail's effect on a model that takes x_r alone), and of the
 // forces' feedthrough into a_com and theta_ddot (D_u).
 #include <Eigen/Dense>
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -27,7 +26,6 @@
 #include "controllers/identification/model_resampling.h"
 #include "controllers/identification/realisation_coordinates.h"
 #include "controllers/laws/im_smc_controller.h"
-#include "controllers/model/car_state_space.h"
 #include "controllers/model/design_basis.h"
 #include "controllers/model/transmission_zeros.h"
 #include "controllers/tuning/training_loop.h"
@@ -53,15 +51,10 @@ void print_in_car_coordinates(const elevsim::ContinuousModel& cm, const std::vec
         "  identified model in the car's coordinates (relative error, worst row or column): A %.2g, C %.2g, "
         "B_u %.2g, B_x %.2g\n",
         c.dynamics, c.outputs, c.input_columns.head(4).maxCoeff(), c.input_columns.tail(4).maxCoeff());
-    using O = elevsim::Output;
-    const elevsim::StateSpace a = elevsim::make_state_space(p, {O::CarAcceleration, O::TiltAcceleration});
-    for (int r = 0; r < 2; ++r) {
-      const auto it = std::find(outputs.begin(), outputs.end(), r == 0 ? "a_com" : "theta_ddot");
-      if (it == outputs.end()) continue;
-      const Eigen::RowVectorXd d = cm.D.row(it - outputs.begin()).head(4);
+    const elevsim::test::ForceFeedthrough f = elevsim::test::force_feedthrough(cm, outputs, p);
+    for (int r = 0; r < 2; ++r)
       std::printf("  feedthrough of the forces into %s: relative error %.2g\n", r == 0 ? "a_com" : "theta_ddot",
-                  (d - a.D_u.row(r)).norm() / a.D_u.row(r).norm());
-    }
+                  (f.identified.row(r) - f.car.row(r)).norm() / f.car.row(r).norm());
   } catch (const std::invalid_argument& e) {
     std::printf("  no common coordinates with the car: %s\n", e.what());
   }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "controllers/estimators/load_correction.h"
 #include "controllers/identification/hankel_toeplitz_model.h"
 #include "controllers/identification/model_resampling.h"
 #include "controllers/identification/realisation_coordinates.h"
@@ -76,6 +77,25 @@ inline RealisationComparison compare_with_analytic_car(const ContinuousModel& cm
     C.row(r) = cm.C.row(it - outputs.begin());
   }
   return compare_realisations(car.A, car.B, car.C, cm.Ac, cm.Bc, C, 2 * M_PI * 20);
+}
+
+// the forces' feedthrough into a_com and theta_ddot (rows, 2 x 4) of an
+// identified continuous model and of the analytic car; throws
+// std::invalid_argument naming an output the model lacks
+struct ForceFeedthrough {
+  Eigen::MatrixXd identified, car;
+};
+inline ForceFeedthrough force_feedthrough(const ContinuousModel& cm, const std::vector<std::string>& outputs,
+                                          const CarParameters& p) {
+  ForceFeedthrough f{Eigen::MatrixXd(2, 4),
+                     make_state_space(p, {Output::CarAcceleration, Output::TiltAcceleration}).D_u};
+  const char* names[2] = {"a_com", "theta_ddot"};
+  for (int r = 0; r < 2; ++r) {
+    const int i = name_index(outputs, names[r]);
+    if (i < 0) throw std::invalid_argument(std::string("the identified model has no output ") + names[r]);
+    f.identified.row(r) = cm.D.row(i).head(4);
+  }
+  return f;
 }
 
 }  // namespace elevsim::test

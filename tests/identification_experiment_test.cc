@@ -275,13 +275,8 @@ AgainstTheCar against_the_car(const ContinuousModel& cm, const std::vector<std::
                               const CarParameters& p) {
   AgainstTheCar out;
   out.entries = test::compare_with_analytic_car(cm, outputs, p);
-  using O = Output;
-  const StateSpace car = make_state_space(p, {O::CarAcceleration, O::TiltAcceleration});
-  Eigen::MatrixXd D(2, 4);
-  for (int r = 0; r < 2; ++r)
-    D.row(r) =
-        cm.D.row(std::find(outputs.begin(), outputs.end(), r == 0 ? "a_com" : "theta_ddot") - outputs.begin()).head(4);
-  out.feedthrough = (D - car.D_u).norm() / car.D_u.norm();
+  const test::ForceFeedthrough f = test::force_feedthrough(cm, outputs, p);
+  out.feedthrough = (f.identified - f.car).norm() / f.car.norm();
   return out;
 }
 AgainstTheCar im_smc_model_against_the_car(bool at_the_first_sample) {
