@@ -102,8 +102,9 @@ int run(const RenderArgs& a) {
   const std::filesystem::path out(a.out);
   if (out.extension() != ".mp4") throw InputError("--out " + a.out + ": the video file must end in .mp4");
   if (std::lround(std::floor((d.duration_s - a.start_s) * a.fps + 1e-9)) < 2)
-    throw InputError::about_fields("{duration_s} " + std::to_string(d.duration_s) + " s at --fps " +
-                                   std::to_string(a.fps) + " gives fewer than two frames");
+    throw InputError::about_fields("{duration_s} " + std::to_string(d.duration_s) + " s" +
+                                   (a.start_s > 0 ? " from --start " + std::to_string(a.start_s) + " s" : "") +
+                                   " at --fps " + std::to_string(a.fps) + " gives fewer than two frames");
   // before the work: a folder there, or a video (or its frames) without --overwrite; the parent is created
   check_output_file(out, a.overwrite, "out", false);
   const std::filesystem::path frames_dir = out.parent_path() / (out.stem().string() + "_frames");

@@ -555,6 +555,8 @@ TEST(CliRender, AStartLaterInTheRunShowsTheSameCarFromThere) {
   EXPECT_EQ(a.rgb, b.rgb);
   const std::string o = " --out " + (dir / "bad.mp4").string();
   expect_usage_error("render --duration 2 --start 2" + o, "--start", dir / "bad.mp4");
+  expect_usage_error("render --duration 2 --start 1.95 --fps 30" + o, "from --start 1.950000 s at --fps 30 gives fewer",
+                     dir / "bad.mp4");
   expect_usage_error("render --duration 2 --start 1 --snapshot 0.5" + o, "--snapshot", dir / "bad.mp4");
 }
 
