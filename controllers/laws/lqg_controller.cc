@@ -8,22 +8,16 @@
 
 namespace elevsim {
 
-namespace {
-
-// typical magnitudes of the design state z = [X; f] (SI): both Riccati equations
-// are solved in these units, since metres, radians and newtons differ by 1e7
-Eigen::VectorXd state_scale(const DesignModel& dm) {
+Eigen::VectorXd design_state_scale(const DesignModel& dm) {
   Eigen::VectorXd t(dm.states());
   const double typical[kStates] = {1e-4, 1e-2, 1e-5, 1e-3, 1e-4, 1e-2, 1e-4, 1e-2, 1e-4, 1e-2, 1e-4, 1e-2};
   for (int i = 0; i < dm.states(); ++i) t(i) = i < kStates ? typical[i] : kForceScale;
   return t;
 }
 
-}  // namespace
-
 Eigen::MatrixXd design_lqr(const DesignModel& dm, const LqrWeights& w) {
   const int m = static_cast<int>(dm.Bu.cols());
-  const Eigen::VectorXd t = state_scale(dm);
+  const Eigen::VectorXd t = design_state_scale(dm);
   const Eigen::MatrixXd T = t.asDiagonal(), Ti = t.cwiseInverse().asDiagonal();
   // scaled variables z = T zs, u = kForceScale us
   const Eigen::MatrixXd As = Ti * dm.A * T, Bs = Ti * dm.Bu * kForceScale;
@@ -58,7 +52,7 @@ SensorObserver design_kalman(const DesignModel& dm, const NoiseModel& noise) {
   SensorObserverModel m = with_sensor_offsets(delivered_sensor_model(dm, noise.response),
                                               {b.accel_mps2, b.accel_mps2, b.tilt_rad, b.rate_radps, 0, 0, 0, 0});
   const int na = m.states();
-  const Eigen::VectorXd t = observer_state_scale(m, state_scale(dm));
+  const Eigen::VectorXd t = observer_state_scale(m, design_state_scale(dm));
   const Eigen::MatrixXd T = t.asDiagonal(), Ti = t.cwiseInverse().asDiagonal();
   const Eigen::MatrixXd As = Ti * m.A * T;
 

@@ -29,6 +29,11 @@ namespace elevsim {
 inline constexpr std::array<double, kPerformance> kPerfScale = {0.03, 1e-3, 1e-4, 0.01, 1e-4, 1e-5};
 inline constexpr double kForceScale = 100.0;  // N
 
+// typical magnitudes of the design state z = [X; f] (SI): the Riccati equations
+// (and the H-infinity synthesis) are solved in these units, since metres,
+// radians and newtons differ by 1e7
+Eigen::VectorXd design_state_scale(const DesignModel& dm);
+
 struct LqrWeights {
   std::array<double, kPerformance> q = {1.0, 0.0, 0.0, 0.1, 0.0, 0.0};  // a, v, x, theta'', theta', theta
   double r = 0.01;                                                      // on (u / 100 N)^2
