@@ -40,6 +40,8 @@ add_library(elevsim_controllers STATIC
   laws/skyhook_gains.cc
   laws/riccati.cc
   laws/lqg_controller.cc
+  laws/hinf_synthesis.cc
+  laws/hinf_controller.cc
   laws/im_smc_controller.cc
   laws/im_smc_parameters.cc
   # tuning/: the genetic algorithm, its training loop and the tuned parts

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "controllers/identification/excitation_controller.h"
+#include "controllers/laws/hinf_controller.h"
 #include "controllers/laws/im_smc_controller.h"
 #include "controllers/laws/passive_controller.h"
 #include "controllers/laws/skyhook_controller.h"
@@ -90,6 +91,16 @@ std::vector<ControllerEntry> make_entries() {
     c.uses_design_basis = c.in_benchmark = c.in_compare = true;
     c.tuned = &ga_lqr_weights_part();
     c.make = [](const CarParameters& p, const ControllerSetup& s) { return lqg("ga-lqr", false, p, s); };
+    add(c);
+  }
+  {
+    ControllerEntry c = entry("hinf",
+                              "H-infinity output feedback from the car's sensors (SLICOT SB10DD), LQG's weights, "
+                              "a 25 % input uncertainty and a washout of the offset sensors");
+    c.uses_design_basis = c.in_benchmark = true;
+    c.make = [](const CarParameters& p, const ControllerSetup& s) {
+      return std::make_unique<HinfController>(basis_design_model(p, s), p, s.noise, HinfOptions{});
+    };
     add(c);
   }
   {

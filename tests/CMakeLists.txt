@@ -13,6 +13,7 @@ add_executable(elevsim_controller_tests
   im_smc_parameters_test.cc
   skyhook_test.cc
   control_test.cc
+  hinf_test.cc
   sensor_set_test.cc
   sensor_observer_test.cc
   sensor_outputs_test.cc
