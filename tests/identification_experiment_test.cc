@@ -373,10 +373,12 @@ ENGINE_TEST(IdentificationExperiment, BadExperimentFlagsAreRefused) {
   refused("identify --experiment standing",
           "--experiment: 'standing' is not an experiment (exact, parked, moving or installation)");
   refused("identify --experiment moving --inputs u,xr", "the moving experiment's inputs are the forces u alone");
-  refused("run --controller passive --experiment parked --duration 3 --warmup 1",
-          "--experiment is for lqg, ga-lqr, im-smc");
-  refused("run --controller passive --smc-model eq15 --duration 3 --warmup 1",
-          "--smc-model is for lqg, ga-lqr, im-smc");
+  // the lists are the registry's (every law that needs the car identified): their first and the paper's own
+  for (const std::string flag : {"--experiment", "--smc-model"}) {
+    const std::string run = "run --controller passive " + flag + (flag == "--experiment" ? " parked" : " eq15");
+    refused(run + " --duration 3 --warmup 1", flag + " is for lqg, ");
+    refused(run + " --duration 3 --warmup 1", ", im-smc, ");
+  }
   refused("run --controller im-smc --smc-model lqr --duration 3 --warmup 1", "--smc-model");
   refused("identify --input-means block", "--input-means");
 }
@@ -461,8 +463,9 @@ ENGINE_TEST(IdentificationExperiment, CommissioningFlagsThatDisagreeAreRefused) 
   auto refused = [&](const std::string& args, const std::string& fragment) {
     cli::expect_usage_error(args + " --out " + out.string(), fragment, out);
   };
-  refused("run --controller passive --commissioning paper --duration 3 --warmup 1",
-          "--commissioning is for lqg, ga-lqr, im-smc");
+  // the list is the registry's (every law with a model to commission): its first and the paper's own
+  refused("run --controller passive --commissioning paper --duration 3 --warmup 1", "--commissioning is for lqg, ");
+  refused("run --controller passive --commissioning paper --duration 3 --warmup 1", ", im-smc, ");
   // the installation is the default: a paper experiment names the paper's commissioning
   refused("run --controller im-smc --experiment parked --duration 3 --warmup 1",
           "--experiment parked is one of the paper's settings: name --commissioning paper with it");
