@@ -14,6 +14,7 @@
 #include "analysis/gnuplot.h"
 #include "analysis/seed_statistics.h"
 #include "apps/benchmark_output.h"
+#include "controllers/controller_registry.h"
 #include "plugin/plant_perturbation.h"
 
 namespace elevsim {
@@ -92,13 +93,23 @@ Panel reduction_panel(const BenchmarkResults& r, const std::string& load, const 
   return p;
 }
 
-// the reference minus each other controller, paired by seed: the mean as a
+// true for the bound (a reference that reads the true state) and the ablations:
+// the paired figure shows them on a panel of their own, so that their scale
+// does not hide the differences between the laws a car can run
+bool bound_or_ablation(const std::string& name) {
+  if (!is_controller(name)) return false;
+  const ControllerEntry& e = controller_entry(name);
+  return e.reference_only || e.ablation;
+}
+
+// each other controller minus the reference, paired by seed: the mean as a
 // point, its 95 % interval as a vertical bar; a controller whose interval is
-// wider than the axis (a diverging variant) says so in its tic label
-Panel paired_panel(const BenchmarkResults& r, const std::string& load, const char* stat) {
-  Panel p{r.paired_reference + " minus each controller, acceleration " + stat + " reduction, " + load + " car, " +
-              std::to_string(r.seeds.size()) + " seeds (> 0: " + r.paired_reference + " reduces more)\n" +
-              conditions(r),
+// wider than the axis (a diverging variant) says so in its tic label. `laws`:
+// the laws a car can run; otherwise the bound and the ablations
+Panel paired_panel(const BenchmarkResults& r, const std::string& load, const char* stat, bool laws = true) {
+  Panel p{std::string(laws ? "each controller" : "the bound and the ablations") + " minus " + r.paired_reference +
+              ", acceleration " + stat + " reduction, " + load + " car, " + std::to_string(r.seeds.size()) +
+              " seeds (> 0: it reduces more)\n" + conditions(r),
           "",
           "paired difference (points)",
           false,
@@ -112,12 +123,12 @@ Panel paired_panel(const BenchmarkResults& r, const std::string& load, const cha
   const double gap = std::numeric_limits<double>::quiet_NaN();
   int x = 0;
   for (const auto& name : r.controllers) {
-    if (name == r.baseline || name == r.paired_reference) continue;
+    if (name == r.baseline || name == r.paired_reference || bound_or_ablation(name) == laws) continue;
     const SeedValues v = nominal_reductions(r, load, name, stat);
     if (v.size() < 2 || v.size() != ref.size()) continue;
     SampleSummary d;
     try {
-      d = paired_difference(ref, v);
+      d = paired_difference(v, ref);
     } catch (const std::invalid_argument&) {
       continue;  // a nominal run without a reduction on one side: the seeds do not pair
     }
@@ -198,8 +209,11 @@ std::vector<std::string> plot_benchmark(const BenchmarkResults& r, OutputFolder&
   if (has_ref && r.seeds.size() >= 2 && r.controllers.size() >= 3)
     for (const auto& load : r.loads) {
       const std::string name = load + "_paired_vs_" + r.paired_reference + ".png";
-      if (!plot_png({paired_panel(r, load, "max"), paired_panel(r, load, "rms")}, out.staged(name), 900, 460))
-        return written;
+      std::vector<Panel> panels;
+      for (Panel p : {paired_panel(r, load, "max"), paired_panel(r, load, "rms"), paired_panel(r, load, "rms", false)})
+        if (!p.series.empty()) panels.push_back(std::move(p));
+      if (panels.empty()) continue;
+      if (!plot_png(panels, out.staged(name), 900, 420)) return written;
       written.push_back(name);
     }
   if (r.draws == 0) return written;

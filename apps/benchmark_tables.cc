@@ -114,6 +114,7 @@ std::string leading_law(const nlohmann::json& j, const std::string& load) {
 std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::string>& figures) {
   const auto& set = j["settings"];
   const size_t n = j["seeds"].size();
+  const std::string ref = j["paired_reference"].get<std::string>();
   std::string md = "# elevsim benchmark\n\n";
   for (const auto& load_j : j["loads"]) md += leading_law(j, load_j.get<std::string>());
   md += std::to_string(n) + " evaluation seeds (" + seed_range(j) + "), rail `" + set["rail"].get<std::string>() +
@@ -139,14 +140,14 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
     for (const auto& note : prep["notes"]) md += "**Note.** " + note.get<std::string>() + ".\n\n";
   md += "Each entry: mean ± half width of the 95 % confidence interval of the mean (Student's t, n − 1 = " +
         std::to_string(n - 1) +
-        " degrees of freedom). The paired column is the reduction of im-smc minus that of "
-        "the controller, seed by seed (percentage points; positive: im-smc reduces more). The words: "
+        " degrees of freedom). The paired column is the reduction of the controller minus that of `" + ref +
+        "` (`--reference`), seed by seed (percentage points; positive: the controller reduces more). The words: "
         "docs/glossary.md.\n";
   for (const auto& load_j : j["loads"]) {
     const std::string load = load_j.get<std::string>();
     md += "\n## " + load + " car: reduction of the centre-of-mass acceleration against passive\n\n";
-    md +=
-        "| controller | Max (%) | RMS (%) | im-smc − controller, Max (points) | im-smc − controller, RMS (points) |\n";
+    md += "| controller | Max (%) | RMS (%) | controller − " + ref + ", Max (points) | controller − " + ref +
+          ", RMS (points) |\n";
     md += "|---|---|---|---|---|\n";
     const std::string baseline = j["baseline"].get<std::string>();
     const auto& v = j["summary_values"][load][baseline]["acceleration"];
@@ -158,16 +159,17 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
       if (is_controller(name) && controller_entry(name).reference_only) label += " (a bound: reads the true state)";
       if (is_controller(name) && controller_entry(name).ablation) label += " (an ablation)";
       md += "| " + label + " | " + cell(j["summary"], load, name, "max", 1) + " | " +
-            cell(j["summary"], load, name, "rms", 1) + " | " + cell(j["paired_vs_im_smc"], load, name, "max", 1, true) +
-            " | " + cell(j["paired_vs_im_smc"], load, name, "rms", 1, true) + " |\n";
+            cell(j["summary"], load, name, "rms", 1) + " | " +
+            cell(j["paired_vs_reference"], load, name, "max", 1, true) + " | " +
+            cell(j["paired_vs_reference"], load, name, "rms", 1, true) + " |\n";
     }
     for (const auto& f : figures)
       if (f.rfind(load + "_", 0) == 0 && !is_mismatch_figure(f))
-        md += "\n![" + load +
-              (f.find("_paired_vs_") != std::string::npos
-                   ? " car: paired differences against " + j.value("paired_reference", std::string("im-smc"))
-                   : std::string(" car: acceleration reduction over the seeds")) +
-              "](" + f + ")\n";
+        md +=
+            "\n![" + load +
+            (f.find("_paired_vs_") != std::string::npos ? " car: paired differences against " + ref
+                                                        : std::string(" car: acceleration reduction over the seeds")) +
+            "](" + f + ")\n";
     if (!j.contains("mismatch_summary")) continue;
     const auto& mm = j["mismatch"];
     md += "\n### " + load +
@@ -195,7 +197,7 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
   }
   md +=
       "\nEvery case: `benchmark.csv` and `benchmark.json` (`cases`); the other indicators' statistics: "
-      "`benchmark.json` (`summary`, `summary_values`, `paired_vs_im_smc`).\n";
+      "`benchmark.json` (`summary`, `summary_values`, `paired_vs_reference`).\n";
   return md;
 }
 
@@ -210,15 +212,16 @@ void print_benchmark_table(const nlohmann::json& j) {
     for (const char* mark : {"**", "`", "\n"})
       for (size_t at; (at = lead.find(mark)) != std::string::npos;) lead.erase(at, std::string(mark).size());
     if (!lead.empty()) std::printf("  %s\n", lead.c_str());
+    const std::string ref = j["paired_reference"].get<std::string>();
     std::printf("  %s car\n  %-12s %16s %16s %22s %22s\n", load.c_str(), "controller", "Max (%)", "RMS (%)",
-                "im-smc - it, Max (pp)", "im-smc - it, RMS (pp)");
+                ("it - " + ref + ", Max (pp)").c_str(), ("it - " + ref + ", RMS (pp)").c_str());
     for (const auto& c : j["controllers"]) {
       const std::string name = c.get<std::string>();
       if (name == j["baseline"]) continue;
       std::printf("  %-12s %16s %16s %22s %22s\n", name.c_str(), cell(j["summary"], load, name, "max", 1).c_str(),
                   cell(j["summary"], load, name, "rms", 1).c_str(),
-                  cell(j["paired_vs_im_smc"], load, name, "max", 1, true).c_str(),
-                  cell(j["paired_vs_im_smc"], load, name, "rms", 1, true).c_str());
+                  cell(j["paired_vs_reference"], load, name, "max", 1, true).c_str(),
+                  cell(j["paired_vs_reference"], load, name, "rms", 1, true).c_str());
     }
   }
   if (!j.contains("mismatch_summary")) return;

@@ -32,6 +32,8 @@ struct BenchmarkArgs {
   BenchmarkSettings settings;  // the control, rail, preparation files, record, jobs and draws of every case
   std::string controllers = controller_list_where(&ControllerEntry::in_benchmark);
   std::string seeds = "1-20";
+  // --reference: the paired differences are each controller minus it; empty: the paper's law, when it runs
+  std::string reference;
   uint64_t preparation_seed = 1000000;
   std::string trip;  // --trip: every case a whole trip through the shaft
   std::string out = "elevsim-benchmark";
@@ -83,6 +85,13 @@ std::vector<std::string> controller_list(const BenchmarkArgs& a) {
   return names;
 }
 
+// names[from..] as "a, b, c"
+std::string list_of(const std::vector<std::string>& names, size_t from) {
+  std::string t;
+  for (size_t i = from; i < names.size(); ++i) t += (t.empty() ? "" : ", ") + names[i];
+  return t;
+}
+
 // the seeds preparation uses must not be evaluation seeds
 void check_preparation_seed(uint64_t p, const std::vector<uint64_t>& seeds) {
   for (uint64_t s : {p, p + kTrainingSeedOffset, p + kIdentificationSeedOffset})
@@ -97,6 +106,9 @@ int run(const BenchmarkArgs& a) {
   const std::vector<uint64_t> seeds = parse_seeds(a.seeds);
   check_preparation_seed(a.preparation_seed, seeds);
   const std::vector<std::string> names = controller_list(a);
+  if (!a.reference.empty() && std::find(names.begin() + 1, names.end(), a.reference) == names.end())
+    throw InputError("--reference " + a.reference + ": not one of the controllers this benchmark compares (" +
+                     (names.size() > 1 ? list_of(names, 1) : std::string("none but the baseline")) + ")");
   check_preparation_files(names, a.settings.control, a.settings.preparation, "--controllers");
   ControllerSetup hand = controller_setup(a.settings.control);  // what the files' parts are set on
   for (const TunedPart* part : tuned_parts()) {  // a bad tuned part's file refused before any preparation
@@ -120,7 +132,7 @@ int run(const BenchmarkArgs& a) {
   r.loads = a.loads == "both" ? std::vector<std::string>{"light", "heavy"} : std::vector<std::string>{a.loads};
   r.controllers = names;
   r.baseline = names.front();
-  r.paired_reference = the_controller_where(&ControllerEntry::paper_method).name;
+  r.paired_reference = a.reference.empty() ? the_controller_where(&ControllerEntry::paper_method).name : a.reference;
   if (r.loads.size() > 1 && !a.settings.preparation.identified_file.empty())
     throw InputError("--identified holds one car's model: give it with --load light or --load heavy");
   r.seeds = seeds;
@@ -211,7 +223,7 @@ Command add_benchmark_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "benchmark",
       "every controller on the same evaluation seeds, light and heavy car; mean, std and 95 % CI over "
-      "the seeds of each reduction against passive, and paired differences against im-smc; writes "
+      "the seeds of each reduction against passive, and paired differences against a reference (--reference); writes "
       "DIR/benchmark.json, benchmark.csv, report.md and PNG figures");
   sub->add_option("--load", a->loads, "light, heavy or both")
       ->check(CLI::IsMember({"light", "heavy", "both"}))
@@ -229,6 +241,11 @@ Command add_benchmark_command(CLI::App& app) {
                   "comma-separated controllers (passive is always in); " + controller_help())
       ->capture_default_str();
   sub->add_option("--seeds", a->seeds, "evaluation seeds A-B (rail and sensor noise), A < B")->capture_default_str();
+  sub->add_option("--reference", a->reference,
+                  "the controller the paired differences are against: each controller's reduction minus its, "
+                  "seed by seed (percentage points, > 0: the controller reduces more); one of --controllers "
+                  "(default: " +
+                      the_controller_where(&ControllerEntry::paper_method).name + ", the paper's law, when it runs)");
   sub->add_option("--preparation-seed", a->preparation_seed,
                   "seed of the preparation, once per load: GA-LQR trains on seed + 1000 and IM-SMC identifies on "
                   "seed + 2000; none of the three may be an evaluation seed")

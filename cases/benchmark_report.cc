@@ -94,9 +94,9 @@ nlohmann::json benchmark_json(const BenchmarkResults& r) {
           v.clear();
           for (const auto& [seed, x] : reductions(cs, ind, s)) v.push_back(x);
           summary[load][name][ind][s] = summary_json(summarize(v), true);
-          if (has_ref && name != ref)  // the reference minus the controller, seed by seed
+          if (has_ref && name != ref)  // the controller minus the reference, seed by seed
             paired[load][name][ind][s] =
-                summary_json(paired_difference(reductions(ref_cases, ind, s), reductions(cs, ind, s)), false);
+                summary_json(paired_difference(reductions(cs, ind, s), reductions(ref_cases, ind, s)), false);
         }
       }
     }
@@ -116,7 +116,7 @@ nlohmann::json benchmark_json(const BenchmarkResults& r) {
   j["cases"] = cases;
   j["summary"] = summary;
   j["summary_values"] = values;
-  j["paired_vs_im_smc"] = paired;
+  j["paired_vs_reference"] = paired;
   if (r.draws > 0) {
     j["mismatch"] = r.mismatch;
     j["mismatch_summary"] = mismatch_summary(r);
@@ -140,9 +140,9 @@ nlohmann::json benchmark_json(const BenchmarkResults& r) {
         "of reduction_percent over the seeds (%): mean, sample std (n - 1), ci95 of the mean by "
         "Student's t with n - 1 degrees of freedom"},
        {"summary_values", "of the indicators over the seeds, in their units; as summary"},
-       {"paired_vs_im_smc",
-        "reduction_percent of im-smc minus that of CONTROLLER on the same seed (percentage "
-        "points; positive: im-smc reduces more); mean and ci95 over the seeds"}});
+       {"paired_vs_reference",
+        "reduction_percent of CONTROLLER minus that of paired_reference (--reference) on the same seed "
+        "(percentage points; positive: the controller reduces more); mean and ci95 over the seeds"}});
   return j;
 }
 

@@ -28,7 +28,7 @@ struct BenchmarkCase {
 struct BenchmarkResults {
   std::vector<std::string> loads, controllers;  // controllers: the baseline first
   std::string baseline = "passive";             // the reductions are against it
-  std::string paired_reference;                 // the paired differences are against it (the paper's law)
+  std::string paired_reference;                 // the paired differences are against it (--reference; the paper's law)
   std::vector<uint64_t> seeds;                  // evaluation seeds, ascending
   std::string design_model = "identified";      // what lqg, ga-lqr (and ga-smc's GA) were designed on
   nlohmann::json preparation;                   // preparation seed and what each load prepared
@@ -46,7 +46,7 @@ struct BenchmarkResults {
 void compute_reductions(BenchmarkResults& r);
 
 // benchmark.json: design_model, seeds, preparation, cases, summary, summary_values,
-// paired_vs_im_smc (against paired_reference), settings and units; the
+// paired_vs_reference (each controller minus paired_reference), settings and units; the
 // summaries are of the nominal plant (draw 0); with draws, mismatch and
 // mismatch_summary (cases/benchmark_mismatch.h)
 nlohmann::json benchmark_json(const BenchmarkResults& r);

@@ -35,7 +35,8 @@ TEST(BenchmarkCli, BadFlagsExitWithStatusTwoAndWriteNothing) {
   for (const std::string bad :
        {"--seeds 5-2", "--seeds 3-3", "--seeds 1-x", "--seeds 7", "--jobs 0", "--controllers passive,nope",
         "--preparation-seed 3 --seeds 1-5", "--seeds 999990-1000010", "--seeds 1001000-1001001", "--load medium",
-        "--duration 4 --warmup 4"}) {
+        "--duration 4 --warmup 4", "--controllers lqg --reference im-smc", "--reference passive",
+        "--reference nosuch"}) {
     const Result r = run(bad + " --out " + out.string());
     EXPECT_EQ(r.status, 2) << bad << "\n" << r.output;
     EXPECT_FALSE(fs::exists(out)) << bad;
@@ -85,7 +86,7 @@ TEST(BenchmarkCli, TwoSeedsGiveStatisticsOfTheCaseRowsAndTheSameBytesWithOneOrTw
   }
   EXPECT_FALSE(j["summary"]["light"].contains("passive"));  // the baseline's reduction is zero by definition
   EXPECT_EQ(j["summary_values"]["light"]["passive"]["acceleration"]["rms"]["n"].get<int>(), 2);
-  EXPECT_TRUE(j["paired_vs_im_smc"].empty());  // no im-smc in the run
+  EXPECT_TRUE(j["paired_vs_reference"].empty());  // no im-smc in the run
   EXPECT_TRUE(j["units"].contains("reduction_percent"));
 
   std::ifstream csv(one / "benchmark.csv");
@@ -120,7 +121,7 @@ TEST(BenchmarkCli, TwoSeedsGiveStatisticsOfTheCaseRowsAndTheSameBytesWithOneOrTw
   EXPECT_NE(md.find("1000000"), std::string::npos);
 }
 
-TEST(BenchmarkCli, PairedDifferencesAgainstImSmcAreTakenSeedBySeed) {
+TEST(BenchmarkCli, PairedDifferencesAgainstImSmcAreTakenSeedBySeedAsControllerMinusReference) {
   const fs::path out = scratch("paired");
   const Result r = run(kSmallRun + "--controllers passive,lqg,im-smc --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
@@ -132,13 +133,13 @@ TEST(BenchmarkCli, PairedDifferencesAgainstImSmcAreTakenSeedBySeed) {
         c["reduction_percent"]["acceleration"]["rms"].get<double>();
   }
   ASSERT_EQ(smc.size(), 2u);
-  const auto& d = j["paired_vs_im_smc"]["light"]["lqg"]["acceleration"]["rms"];
+  const auto& d = j["paired_vs_reference"]["light"]["lqg"]["acceleration"]["rms"];
   EXPECT_EQ(d["n"].get<int>(), 2);
-  EXPECT_NEAR(d["mean"].get<double>(), 0.5 * ((smc[1] - lqg[1]) + (smc[2] - lqg[2])), 1e-9);
+  EXPECT_NEAR(d["mean"].get<double>(), 0.5 * ((lqg[1] - smc[1]) + (lqg[2] - smc[2])), 1e-9);  // lqg - im-smc
   // n = 2: half width t_{0.975,1} |d1 - d2| / 2
   const double half = 12.7062047 * std::abs((smc[1] - lqg[1]) - (smc[2] - lqg[2])) / 2;
   EXPECT_NEAR(d["ci95"][1].get<double>() - d["mean"].get<double>(), half, 1e-5 * (1 + half));
-  EXPECT_FALSE(j["paired_vs_im_smc"]["light"].contains("im-smc"));
+  EXPECT_FALSE(j["paired_vs_reference"]["light"].contains("im-smc"));
   EXPECT_TRUE(j["preparation"]["loads"]["light"]["im-smc"].contains("identified"));
   EXPECT_EQ(j["paired_reference"], "im-smc");
   EXPECT_EQ(j["sensors"]["set"], "typical");  // the benchmark's default set, at the top level
@@ -161,6 +162,27 @@ TEST(BenchmarkCli, PairedDifferencesAgainstImSmcAreTakenSeedBySeed) {
             md.find("Conditions: sensor set `typical` (sensor noise on, sensor offsets on)"))
       << md;
   EXPECT_NE(md.find("design basis `identified`"), std::string::npos) << md;
+  EXPECT_NE(md.find("| controller − im-smc, RMS (points) |"), std::string::npos) << md;
+}
+
+TEST(BenchmarkCli, AReferenceOfTheUsersChoiceTurnsThePairedColumnToIt) {
+  // --reference lqg: each controller minus lqg; the same cases as with the
+  // default reference, so skyhook - lqg is read from the cases themselves
+  const fs::path out = scratch("reference");
+  const Result r = run(kSmallRun + "--controllers passive,skyhook,lqg --reference lqg --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto j = nlohmann::json::parse(read(out / "benchmark.json"));
+  EXPECT_EQ(j["paired_reference"], "lqg");
+  std::map<uint64_t, double> sky, lqg;
+  for (const auto& c : j["cases"])
+    if (c["controller"] != "passive")
+      (c["controller"] == "lqg" ? lqg : sky)[c["seed"].get<uint64_t>()] =
+          c["reduction_percent"]["acceleration"]["rms"].get<double>();
+  const auto& d = j["paired_vs_reference"]["light"]["skyhook"]["acceleration"]["rms"];
+  EXPECT_NEAR(d["mean"].get<double>(), 0.5 * ((sky[1] - lqg[1]) + (sky[2] - lqg[2])), 1e-9);
+  EXPECT_FALSE(j["paired_vs_reference"]["light"].contains("lqg"));
+  EXPECT_GT(fs::file_size(out / "light_paired_vs_lqg.png"), 1000u);
+  EXPECT_NE(read(out / "report.md").find("| controller − lqg, RMS (points) |"), std::string::npos);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The README's form of a benchmark table from a benchmark.json: per controller
 the Max and RMS reduction of the centre-of-mass acceleration (mean ± 95 % CI
-half width over the seeds) on both cars, and the paired difference IM-SMC − it.
+half width over the seeds) on both cars, and the paired difference of each
+against the benchmark's reference (paired_reference, --reference): it − reference.
    scripts/dev/benchmark-table.py BENCHMARK.json"""
 import json
 import sys
@@ -13,6 +14,7 @@ LABELS = {
     "im-smc-no-switching": "im-smc-no-switching (η = 0, an ablation)",
     "im-smc-no-reaching": "im-smc-no-reaching (q = 0, an ablation)",
     "lqr-oracle": "lqr-oracle (a bound: reads the true state)",
+    "hinf": "hinf (H∞, LQG's weights)",
 }
 
 
@@ -34,7 +36,7 @@ def sig(stat):  # the passive car's values, to three significant digits
 j = json.load(open(sys.argv[1]))
 loads = j["loads"]
 print("| controller | " + " | ".join(f"{l} Max | {l} RMS" for l in loads) + " | " +
-      " | ".join(f"IM-SMC − it, {l} RMS" for l in loads) + " |")
+      " | ".join(f"it − {j['paired_reference']}, {l} RMS" for l in loads) + " |")
 print("|---" * (1 + 3 * len(loads)) + "|")
 base = j["baseline"]
 row = [f"{base} (value, m/s²)"]
@@ -50,6 +52,6 @@ for c in j["controllers"]:
         s = j["summary"][l][c]["acceleration"]
         row += [pm(s["max"]), pm(s["rms"])]
     for l in loads:
-        d = j["paired_vs_im_smc"].get(l, {}).get(c)
+        d = j["paired_vs_reference"].get(l, {}).get(c)
         row.append("—" if d is None else pm(d["acceleration"]["rms"], sign=True))
     print("| " + " | ".join(row) + " |")
