@@ -33,6 +33,8 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+# matio (libmatio-dev): results as MATLAB MAT-files (--format mat)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 # SLICOT (libslicot-dev): the discrete Riccati equation (SB02OD)
 find_library(SLICOT_LIBRARY slicot REQUIRED)
 # pagmo2 (libpagmo-dev): the genetic algorithm that tunes the LQR weights

@@ -4,6 +4,7 @@ add_library(elevsim_analysis STATIC
   atomic_output.cc
   interrupt_cleanup.cc
   csv_table.cc
+  mat_file.cc
   seed_statistics.cc
   decimation.cc
   welch_psd.cc
@@ -20,4 +21,4 @@ add_library(elevsim_analysis STATIC
   band_rms.cc
 )
 target_include_directories(elevsim_analysis PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(elevsim_analysis PUBLIC elevsim_common Eigen3::Eigen PkgConfig::FFTW3 nlohmann_json::nlohmann_json)
+target_link_libraries(elevsim_analysis PUBLIC elevsim_common Eigen3::Eigen PkgConfig::FFTW3 PkgConfig::MATIO nlohmann_json::nlohmann_json)

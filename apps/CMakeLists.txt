@@ -5,6 +5,7 @@ add_library(elevsim_app_parsers STATIC
   flag_checks.cc
   flag_names.cc
   progress_bar.cc
+  table_output.cc
   sweep_spec.cc
 )
 target_link_libraries(elevsim_app_parsers PUBLIC elevsim_cases CLI11::CLI11 PkgConfig::TOMLPP)

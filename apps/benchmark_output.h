@@ -15,7 +15,8 @@ namespace elevsim {
 // the acceleration's RMS most, its lead over the runner-up paired by seed, and
 // the conditions), then per load the acceleration Max / RMS reduction mean ±
 // CI half width and the paired differences; links to the figures
-std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::string>& figures);
+std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::string>& figures,
+                               const std::string& table = "benchmark.csv");  // the cases' table written
 // the same answer and table on the terminal
 void print_benchmark_table(const nlohmann::json& j);
 // per load, box plots of the acceleration Max and RMS reduction per controller

@@ -111,7 +111,8 @@ std::string leading_law(const nlohmann::json& j, const std::string& load) {
 
 }  // namespace
 
-std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::string>& figures) {
+std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::string>& figures,
+                               const std::string& table) {
   const auto& set = j["settings"];
   const size_t n = j["seeds"].size();
   const std::string ref = j["paired_reference"].get<std::string>();
@@ -177,8 +178,11 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
           "plant\n\n";
     md += std::to_string(mm["draws"].get<int>()) + " perturbed plants (`--mismatch " + mm["spec"].get<std::string>() +
           "`) on seed " + list_text(mm["seeds"]) +
-          "; every controller designed on the nominal plant. Median, 5th percentile and worst over the runs; an "
-          "unstable run ranks below every stable one, and a statistic that falls on one reads *unstable*. "
+          "; every controller designed on the nominal plant. Median, 5th percentile and worst over the runs. "
+          "Unstable: the engine stopped the run (it ranks below every other, and a statistic that falls on it reads "
+          "*unstable*), or it settled into a sustained oscillation (over the last third of the window more "
+          "acceleration than the passive car, or the force limit on more than half the ticks; it keeps its "
+          "reduction in the ranking). "
           "Saturated: more than 1 % of the control ticks with a command within 0.1 % of the force limit.\n\n";
     md +=
         "| controller | median (%) | 5th percentile (%) | worst (%) | unstable (% of runs) | saturated (% of runs) "
@@ -195,9 +199,9 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
       if (f.rfind(load + "_", 0) == 0 && is_mismatch_figure(f))
         md += "\n![" + load + " car: acceleration RMS reduction against each perturbed parameter](" + f + ")\n";
   }
-  md +=
-      "\nEvery case: `benchmark.csv` and `benchmark.json` (`cases`); the other indicators' statistics: "
-      "`benchmark.json` (`summary`, `summary_values`, `paired_vs_reference`).\n";
+  md += "\nEvery case: `" + table +
+        "` and `benchmark.json` (`cases`); the other indicators' statistics: "
+        "`benchmark.json` (`summary`, `summary_values`, `paired_vs_reference`).\n";
   return md;
 }
 

@@ -16,6 +16,7 @@
 #include "apps/common_options.h"
 #include "apps/flag_checks.h"
 #include "apps/progress_bar.h"
+#include "apps/table_output.h"
 #include "cases/benchmark_mismatch.h"
 #include "cases/benchmark_runner.h"
 #include "cases/case_pipeline.h"
@@ -40,6 +41,7 @@ struct BenchmarkArgs {
   bool overwrite = false;      // --overwrite: replace a results folder (file) that --out names
   std::string mismatch;        // --mismatch KEY=W,...
   std::string mismatch_seeds;  // --mismatch-seeds A[-B]
+  std::string format = "csv";  // --format: benchmark.csv or benchmark.mat
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -206,11 +208,11 @@ int run(const BenchmarkArgs& a) {
   const std::vector<std::string> figures = plot_benchmark(r, out);
   if (figures.empty() && names.size() > 1) std::fprintf(stderr, "elevsim: gnuplot not found: PNG figures skipped\n");
   write_file_atomically(out.staged("benchmark.json"), j.dump(2) + "\n");
-  write_file_atomically(out.staged("benchmark.csv"), benchmark_csv(r));
-  write_file_atomically(out.staged("report.md"), benchmark_markdown(j, figures));
+  const std::string table = write_csv_table(a.format, out, "benchmark", benchmark_csv(r), benchmark_csv_unit);
+  write_file_atomically(out.staged("report.md"), benchmark_markdown(j, figures, table));
   out.commit();
   print_benchmark_table(j);
-  std::string written = "benchmark.json, benchmark.csv, report.md";
+  std::string written = "benchmark.json, " + table + ", report.md";
   for (const auto& f : figures) written += ", " + f;
   std::printf("wrote %s/{%s}\n", a.out.c_str(), written.c_str());
   return 0;
@@ -275,6 +277,7 @@ Command add_benchmark_command(CLI::App& app) {
   sub->add_option("--mismatch-seeds", a->mismatch_seeds,
                   "evaluation seeds of each perturbed plant, A or A-B within --seeds (default: the first of "
                   "--seeds)");
+  add_format_option(*sub, a->format, "the table of every case (benchmark.csv or benchmark.mat)");
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   sub->add_flag("--overwrite", a->overwrite, "replace the output if it exists (only a results folder of elevsim)");
   return {sub, [a, sub] {

@@ -11,6 +11,7 @@
 #include "apps/common_options.h"
 #include "apps/flag_checks.h"
 #include "apps/progress_bar.h"
+#include "apps/table_output.h"
 #include "cases/case_pipeline.h"
 #include "cases/controller_files.h"
 #include "common/input_error.h"
@@ -30,7 +31,8 @@ struct RunArgs {
   bool online_flags_given = false;  // --online-id-p, -dt or -memory on the command line
   std::string trip;                 // --trip: a whole trip through the shaft
   std::string out = "elevsim-run";
-  bool overwrite = false;  // --overwrite: replace a results folder (file) that --out names
+  std::string format = "csv";  // --format: timeseries.csv or timeseries.mat
+  bool overwrite = false;      // --overwrite: replace a results folder (file) that --out names
 };
 
 void print_metrics(const nlohmann::json& m) {
@@ -267,7 +269,7 @@ int run(const RunArgs& a) {
   for (const auto& name : ts.names) cols[name] = timeseries_unit(name);
   metrics["timeseries_units"] = cols;
 
-  write_file_atomically(out.staged("timeseries.csv"), to_csv(ts));
+  const std::string table = write_table(a.format, out, "timeseries", ts, timeseries_unit);
   write_file_atomically(out.staged("metrics.json"), metrics.dump(2) + "\n");
   for (const auto& [name, text] : prepared_files(c.controller, c.control, c.preparation, r.prepared, c.car.load.load))
     write_file_atomically(out.staged(name), text);  // for reuse
@@ -278,7 +280,7 @@ int run(const RunArgs& a) {
   if (online && gnuplot_available()) plot_online_identification(ts, change, out);
   out.commit();
   print_metrics(metrics);
-  std::printf("wrote %s/{timeseries.csv, metrics.json, timeseries.png, spectrum.png%s%s}\n", a.out.c_str(),
+  std::printf("wrote %s/{%s, metrics.json, timeseries.png, spectrum.png%s%s}\n", a.out.c_str(), table.c_str(),
               adapted ? ", adaptation.png" : "", online ? ", online_identification.png" : "");
   return 0;
 }
@@ -326,6 +328,7 @@ Command add_run_command(CLI::App& app) {
                   "online identification: memory of the forgetting factor (s), lambda = 1 - dt/memory")
       ->check(positive("s"))
       ->capture_default_str();
+  add_format_option(*sub, a->format, "the time series (timeseries.csv or timeseries.mat)");
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   sub->add_flag("--overwrite", a->overwrite, "replace the output if it exists (only a results folder of elevsim)");
   return {sub, [a, sub] {

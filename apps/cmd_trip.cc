@@ -11,6 +11,7 @@
 #include "apps/common_options.h"
 #include "apps/flag_checks.h"
 #include "apps/progress_bar.h"
+#include "apps/table_output.h"
 #include "cases/case_pipeline.h"
 #include "cases/controller_files.h"
 #include "cases/controller_preparation.h"
@@ -36,7 +37,8 @@ struct TripArgs {
   ControlOptions control;
   PreparationOptions prep;
   std::string out = "elevsim-trip";
-  bool overwrite = false;  // --overwrite: replace a results folder (file) that --out names
+  std::string format = "csv";  // --format: timeseries.csv or timeseries.mat
+  bool overwrite = false;      // --overwrite: replace a results folder (file) that --out names
 };
 
 // sections of the joints terms (m): their spacing on the left rail; 0 without joints
@@ -183,7 +185,7 @@ int run(const TripArgs& a) {
     report["learned_map"]["next_trip"] = next_trip_on_learned_map(engine, c, *rail, learned, ro, shared);
     write_file_atomically(out.staged("rail_map_learned.csv"), to_csv(rail_map_table(learned)));
   }
-  write_file_atomically(out.staged("timeseries.csv"), to_csv(ts));
+  const std::string table = write_table(a.format, out, "timeseries", ts, timeseries_unit);
   write_file_atomically(out.staged("trip.json"), report.dump(2) + "\n");
   write_file_atomically(out.staged("metrics.json"), metrics.dump(2) + "\n");
   for (const auto& [name, text] : prepared_files(a.controller, a.control, a.prep, r.prepared, a.car.load.load))
@@ -210,7 +212,7 @@ int run(const TripArgs& a) {
   }
   std::printf("simulated %.2f s of trip in %.2f s wall (%.2f s CPU)\n", trip.duration_s(), r.simulation_wall_s,
               r.simulation_cpu_s);
-  std::printf("wrote %s/{timeseries.csv, trip.json, metrics.json%s}\n", a.out.c_str(),
+  std::printf("wrote %s/{%s, trip.json, metrics.json%s}\n", a.out.c_str(), table.c_str(),
               figures ? ", trip_profile.png, floor_vs_height.png, constant_speed_spectrum.png, spectrogram.png" : "");
   return 0;
 }
@@ -253,6 +255,7 @@ Command add_trip_command(CLI::App& app) {
                 "analytic car): DIR/rail_map_learned.csv (height_m, left_m, right_m) and its error against the shaft "
                 "per wavelength band in trip.json's learned_map; then the trip back the other way with im-smc-map "
                 "reading that map (registered by height, no error added), its ride report in learned_map.next_trip");
+  add_format_option(*sub, a->format, "the time series (timeseries.csv or timeseries.mat)");
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   sub->add_flag("--overwrite", a->overwrite, "replace the output if it exists (only a results folder of elevsim)");
   return {sub, [a] { return run(*a); }};

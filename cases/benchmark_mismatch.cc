@@ -17,7 +17,9 @@ const char* const kMismatchSummaryUnits =
     "percentile) and worst (minimum), linear interpolation between order statistics; an unstable run "
     "(the engine stopped it: MuJoCo reset, a non-finite value, the car beyond its bounds) has no reduction "
     "and ranks below every stable one, and a statistic that falls on or next to one is null (worst is null "
-    "whenever a run went unstable); unstable_share: unstable runs / n; saturated_share: stable runs whose "
+    "whenever a run went unstable); unstable_share: unstable runs / n, counting the runs that settled into a "
+    "sustained oscillation (sustained_oscillation; n_oscillating of them, ranked by their reduction); "
+    "saturated_share: stable runs whose "
     "saturated_tick_share exceeds 0.01 / n; n: the runs with a stable passive run on their plant and seed "
     "(n_no_reference: those without, left out)";
 
@@ -132,7 +134,7 @@ nlohmann::json mismatch_summary(const BenchmarkResults& r) {
     for (const auto& name : r.controllers) {
       if (name == r.baseline) continue;
       std::vector<double> v;
-      int n = 0, unstable = 0, saturated = 0, no_reference = 0;
+      int n = 0, unstable = 0, oscillating = 0, saturated = 0, no_reference = 0;
       for (const auto& c : r.cases) {
         if (c.load != load || c.controller != name || c.draw == 0) continue;
         const auto it = reference.find({c.load, c.draw, c.seed});
@@ -141,9 +143,11 @@ nlohmann::json mismatch_summary(const BenchmarkResults& r) {
           continue;
         }
         ++n;
-        if (c.unstable) {
+        if (c.unstable || c.oscillating) {  // diverged, or settled into an oscillation
           ++unstable;
-          v.push_back(-std::numeric_limits<double>::infinity());
+          if (c.oscillating) ++oscillating;
+          v.push_back(c.unstable ? -std::numeric_limits<double>::infinity()
+                                 : c.reduction["acceleration"]["rms"].get<double>());
           continue;
         }
         if (c.saturated_tick_share > kSaturatedRunShare) ++saturated;
@@ -157,6 +161,7 @@ nlohmann::json mismatch_summary(const BenchmarkResults& r) {
                          {"saturated_share", n > 0 ? static_cast<double>(saturated) / n : 0.0},
                          {"n", n},
                          {"n_unstable", unstable},
+                         {"n_oscillating", oscillating},
                          {"n_saturated", saturated},
                          {"n_no_reference", no_reference}};
     }

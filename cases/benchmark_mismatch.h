@@ -55,6 +55,7 @@ class SaturationCounter final : public Controller {
   std::vector<DiagnosticColumn> diagnostic_columns() const override { return inner_->diagnostic_columns(); }
   std::string diagnostics_key() const override { return inner_->diagnostics_key(); }
   std::vector<DiagnosticValue> diagnostic_values() const override { return inner_->diagnostic_values(); }
+  double design_loop_spectral_radius() const override { return inner_->design_loop_spectral_radius(); }
   double saturated_share() const { return ticks_ > 0 ? static_cast<double>(saturated_) / ticks_ : 0.0; }
 
  private:

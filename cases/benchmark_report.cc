@@ -41,6 +41,10 @@ SeedValues reductions(const std::vector<const BenchmarkCase*>& cases, const char
 
 }  // namespace
 
+bool sustained_oscillation(double late_rms, double passive_late_rms, double saturated_tick_share) {
+  return late_rms > passive_late_rms || saturated_tick_share > kOscillationSaturatedShare;
+}
+
 void compute_reductions(BenchmarkResults& r) {
   std::map<std::tuple<std::string, int, uint64_t>, const BenchmarkCase*> passive;
   for (const auto& c : r.cases)
@@ -53,6 +57,7 @@ void compute_reductions(BenchmarkResults& r) {
       throw std::logic_error("benchmark: no " + r.baseline + " case for " + c.load + " draw " + std::to_string(c.draw) +
                              " seed " + std::to_string(c.seed));
     if (it->second->unstable) continue;  // no reference on this plant
+    c.oscillating = sustained_oscillation(c.late_rms, it->second->late_rms, c.saturated_tick_share);
     for (const MetricSource* m : centre_of_mass_metrics())
       for (const char* s : kStats) {
         const char* k = m->key;
@@ -65,16 +70,21 @@ void compute_reductions(BenchmarkResults& r) {
 nlohmann::json benchmark_json(const BenchmarkResults& r) {
   nlohmann::json cases = nlohmann::json::array(), summary, values, paired = nlohmann::json::object();
   for (const auto& c : r.cases) {
-    nlohmann::json e = {{"load", c.load},
-                        {"controller", c.controller},
-                        {"seed", c.seed},
-                        {"draw", c.draw},
-                        {"plant", c.plant},
-                        {"plant_factors", c.plant_factors},
-                        {"unstable", c.unstable},
-                        {"saturated_tick_share", c.saturated_tick_share},
-                        {"indicators", c.indicators},
-                        {"reduction_percent", c.reduction}};
+    nlohmann::json e = {
+        {"load", c.load},
+        {"controller", c.controller},
+        {"seed", c.seed},
+        {"draw", c.draw},
+        {"plant", c.plant},
+        {"plant_factors", c.plant_factors},
+        {"unstable", c.unstable},
+        {"saturated_tick_share", c.saturated_tick_share},
+        {"design_spectral_radius",
+         std::isfinite(c.design_spectral_radius) ? nlohmann::json(c.design_spectral_radius) : nlohmann::json(nullptr)},
+        {"late_acceleration_rms_m_s2", c.late_rms},
+        {"sustained_oscillation", c.oscillating},
+        {"indicators", c.indicators},
+        {"reduction_percent", c.reduction}};
     if (c.unstable) e["failure"] = c.failure;
     cases.push_back(std::move(e));
   }
@@ -135,6 +145,14 @@ nlohmann::json benchmark_json(const BenchmarkResults& r) {
        {"saturated_tick_share",
         "share (0..1) of the control ticks in the indicator window with a command "
         "|u_i| >= 0.999 u_max on any shoe, before the host's limit"},
+       {"design_spectral_radius",
+        "spectral radius of the law's loop on its own design model (below 1: stable there; a law above 1 "
+        "is refused before it runs); null for a law without a linear design loop"},
+       {"late_acceleration_rms_m_s2",
+        "m/s^2, RMS of the centre-of-mass acceleration over the last third of the window"},
+       {"sustained_oscillation",
+        "true when the run did not diverge but its late_acceleration_rms_m_s2 is above the passive car's on the same "
+        "plant and seed, or saturated_tick_share is above 0.5; counted as unstable in mismatch_summary"},
        {"mismatch_summary", kMismatchSummaryUnits},
        {"summary",
         "of reduction_percent over the seeds (%): mean, sample std (n - 1), ci95 of the mean by "
@@ -144,6 +162,20 @@ nlohmann::json benchmark_json(const BenchmarkResults& r) {
         "reduction_percent of CONTROLLER minus that of paired_reference (--reference) on the same seed "
         "(percentage points; positive: the controller reduces more); mean and ci95 over the seeds"}});
   return j;
+}
+
+std::string benchmark_csv_unit(const std::string& column) {
+  const auto ends = [&](const std::string& tail) {
+    return column.size() >= tail.size() && column.compare(column.size() - tail.size(), tail.size(), tail) == 0;
+  };
+  if (column == "load" || column == "controller") return "text";
+  if (ends("_reduction_percent")) return "%";
+  for (const MetricSource* m : centre_of_mass_metrics())
+    if (column.rfind(std::string(m->key) + "_", 0) == 0 && ends(std::string("_") + m->csv_unit)) return m->unit;
+  if (ends("_m_s2")) return "m/s^2";
+  if (ends("_n")) return "N";
+  if (ends("_w")) return "W";
+  return "1";  // case, seed, draw, unstable (0/1), saturated_tick_share, the plant factors
 }
 
 std::string benchmark_csv(const BenchmarkResults& r) {
@@ -156,6 +188,7 @@ std::string benchmark_csv(const BenchmarkResults& r) {
   // the floor, where passengers stand: its acceleration and its ride (ISO 18738-1: Wd, A95, max peak-to-peak)
   csv += ",floor_acceleration_max_m_s2,floor_acceleration_rms_m_s2,floor_wd_rms_m_s2,floor_a95_pk_pk_m_s2";
   csv += ",floor_max_pk_pk_m_s2,draw,unstable,saturated_tick_share";
+  csv += ",design_spectral_radius,late_acceleration_rms_m_s2,sustained_oscillation";
   for (const auto& p : kPlantParameterInfo) csv += std::string(",") + p.key + "_factor";
   csv += "\n";
   for (const auto& c : r.cases) {
@@ -182,6 +215,8 @@ std::string benchmark_csv(const BenchmarkResults& r) {
     }
     csv +=
         "," + std::to_string(c.draw) + "," + (c.unstable ? "1" : "0") + "," + number_text(c.saturated_tick_share, 10);
+    csv += "," + (std::isfinite(c.design_spectral_radius) ? number_text(c.design_spectral_radius, 10) : std::string()) +
+           "," + (c.unstable ? std::string() : number_text(c.late_rms, 10)) + "," + (c.oscillating ? "1" : "0");
     for (const auto& p : kPlantParameterInfo)
       csv += "," +
              (c.plant_factors.contains(p.key) ? number_text(c.plant_factors[p.key].get<double>(), 10) : std::string());

@@ -5,6 +5,7 @@
 // im-smc (seed by seed).
 
 #include <cstdint>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -21,9 +22,20 @@ struct BenchmarkCase {
   bool unstable = false;            // a perturbed run the engine stopped (SimulationError): no indicators
   std::string failure;              // its message
   double saturated_tick_share = 0;  // control ticks in the window with a command |u_i| >= 0.999 u_max
-  nlohmann::json indicators;        // as metrics.json: vibration and actuator metrics
-  nlohmann::json reduction;         // INDICATOR: {max, rms}: 100 (1 - case / passive on the draw and seed) (%)
+  // the law's loop on its own design model (Controller::design_loop_spectral_radius); NaN: none
+  double design_spectral_radius = std::numeric_limits<double>::quiet_NaN();
+  double late_rms = 0;        // RMS of x_c'' over the last third of the window (m/s^2)
+  bool oscillating = false;   // a sustained oscillation (sustained_oscillation), set by compute_reductions
+  nlohmann::json indicators;  // as metrics.json: vibration and actuator metrics
+  nlohmann::json reduction;   // INDICATOR: {max, rms}: 100 (1 - case / passive on the draw and seed) (%)
 };
+
+// a run that did not diverge but settled into an oscillation: over the last
+// third of the window its acceleration RMS is above the passive car's on the
+// same plant and seed, or its command is at the force limit on more than
+// kOscillationSaturatedShare of the window's ticks
+inline constexpr double kOscillationSaturatedShare = 0.5;
+bool sustained_oscillation(double late_rms, double passive_late_rms, double saturated_tick_share);
 
 struct BenchmarkResults {
   std::vector<std::string> loads, controllers;  // controllers: the baseline first
@@ -50,6 +62,8 @@ void compute_reductions(BenchmarkResults& r);
 // summaries are of the nominal plant (draw 0); with draws, mismatch and
 // mismatch_summary (cases/benchmark_mismatch.h)
 nlohmann::json benchmark_json(const BenchmarkResults& r);
+// the SI unit of a benchmark.csv column, by its name ("1" for a count, an index or a share)
+std::string benchmark_csv_unit(const std::string& column);
 // benchmark.csv: one row per case, SI units and % in the headers
 std::string benchmark_csv(const BenchmarkResults& r);
 }  // namespace elevsim

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <mutex>
 
 #include "common/run_each.h"
@@ -23,6 +24,19 @@ void prepare_controllers(const BenchmarkSettings& s, const std::vector<std::stri
     p.prepared[name] = shared.prepare(name, *p.engine, s.control, prep_rail, defaults, progress);
     build_controller(name, *p.engine, p.prepared[name].setup, defaults);  // a bad setup fails here, once
   }
+}
+
+// RMS of x_c'' (column a_com) over the last third of the window, from warmup_s to the record's end
+double late_acceleration_rms(const Table& ts, double warmup_s) {
+  const std::vector<double>& t = ts.column("t");
+  if (t.empty()) return 0.0;
+  const double from = warmup_s + 2.0 / 3.0 * (t.back() - warmup_s);
+  const std::vector<double>& a = ts.column("a_com");
+  double ss = 0;
+  long n = 0;
+  for (size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= from - 1e-9) ss += a[i] * a[i], ++n;
+  return n > 0 ? std::sqrt(ss / n) : 0.0;
 }
 
 // the controller designed on the nominal car, run on the case's plant; a
@@ -59,6 +73,8 @@ BenchmarkCase run_benchmark_case(const BenchmarkCase& c, const PreparedLoad& loa
     return r;
   }
   r.saturated_tick_share = counted->saturated_share();
+  r.design_spectral_radius = counted->design_loop_spectral_radius();
+  r.late_rms = late_acceleration_rms(result.timeseries, d.warmup_s);
   r.indicators = result.indicators;
   r.indicators.update(result.actuator);
   return r;

@@ -15,6 +15,7 @@
 #include "controllers/identification/sensor_outputs.h"
 #include "controllers/model/control_design_model.h"
 #include "controllers/model/design_basis.h"
+#include "plugin/simulation_error.h"
 
 namespace elevsim {
 
@@ -354,10 +355,18 @@ std::vector<std::pair<std::string, std::string>> prepared_files(const std::strin
   return files;
 }
 
+void refuse_unstable_design_loop(const Controller& c) {
+  const double rho = c.design_loop_spectral_radius();
+  if (std::isfinite(rho) && rho > 1 + kMarginalRadius)
+    throw SimulationError(c.name() + ": its loop on its own design model is unstable (spectral radius " +
+                          std::to_string(rho) + " > 1); refused before the run");
+}
+
 std::unique_ptr<Controller> build_controller(const std::string& name, const EngineModel& engine,
                                              const ControllerSetup& setup, const PreparationOptions& prep) {
+  std::unique_ptr<Controller> c;
   try {
-    return make_controller(name, engine.parameters(), setup);
+    c = make_controller(name, engine.parameters(), setup);
   } catch (const std::exception& e) {
     std::string from;
     const ControllerEntry& entry = controller_entry(name);
@@ -367,6 +376,8 @@ std::unique_ptr<Controller> build_controller(const std::string& name, const Engi
       from = " (" + entry.tuned->file_noun + " " + prep.tuned_file(*entry.tuned) + ")";
     throw InputError::about_fields("{controller} " + name + from + ": " + field_text_of(e));
   }
+  refuse_unstable_design_loop(*c);
+  return c;
 }
 
 }  // namespace elevsim

@@ -118,8 +118,15 @@ std::vector<std::pair<std::string, std::string>> prepared_files(const std::strin
                                                                 const PreparedController& prepared,
                                                                 const std::string& load);
 
+// a SimulationError (exit 3) for a law whose loop on its own design model is
+// unstable (Controller::design_loop_spectral_radius above 1 + kMarginalRadius),
+// naming it; a mode on the unit circle to rounding (an integrator) passes
+inline constexpr double kMarginalRadius = 1e-9;
+void refuse_unstable_design_loop(const Controller& c);
+
 // make_controller with the errors of a bad setup (an identified model it cannot
-// use, weights that do not stabilise) as InputError naming the file
+// use, weights that do not stabilise) as InputError naming the file; a law
+// unstable on its own design model refused (refuse_unstable_design_loop)
 std::unique_ptr<Controller> build_controller(const std::string& name, const EngineModel& engine,
                                              const ControllerSetup& setup, const PreparationOptions& prep);
 

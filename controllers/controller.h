@@ -4,6 +4,7 @@
 // a control tick) and returns the four actuator forces.
 
 #include <array>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -69,6 +70,11 @@ class Controller {
   virtual void reset() = 0;
   // one control tick; must not allocate
   virtual void compute(const Measurement& y, Forces& u) = 0;
+  // the spectral radius of the loop the law closes around its own design model
+  // (below 1: stable on the model it was designed on; a law above 1 is refused
+  // before it runs); NaN for a law without a linear design loop (passive,
+  // skyhook, IM-SMC's sliding mode)
+  virtual double design_loop_spectral_radius() const;
 
   // Diagnostics, none by default: columns recorded with a run, and numbers for
   // its metrics under diagnostics_key(). A controller that wraps another
@@ -77,5 +83,7 @@ class Controller {
   virtual std::string diagnostics_key() const { return {}; }
   virtual std::vector<DiagnosticValue> diagnostic_values() const { return {}; }
 };
+
+inline double Controller::design_loop_spectral_radius() const { return std::nan(""); }
 
 }  // namespace elevsim

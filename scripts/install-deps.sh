@@ -7,6 +7,7 @@ packages=(
   libmujoco-dev          # MuJoCo 2.2.2, the physics engine
   libeigen3-dev          # linear algebra, matrix exponential
   libfftw3-dev           # spectra and rail-profile synthesis
+  libmatio-dev           # results as MATLAB MAT-files (--format mat)
   libslicot-dev          # Riccati equations (LQR, Kalman filter)
   libpagmo-dev           # genetic algorithm (GA-LQR)
   libboost1.74-dev       # Boost.Math: Student-t quantiles of the benchmark's intervals

@@ -39,6 +39,7 @@ add_executable(elevsim_unit_tests
   trip_profile_test.cc
   trip_report_test.cc
   csv_table_test.cc
+  mat_file_test.cc
   atomic_output_test.cc
   seed_statistics_test.cc
   ride_quality_test.cc
@@ -60,7 +61,9 @@ add_executable(elevsim_engine_tests
   online_identification_test.cc
   cli_test.cc
   benchmark_cli_test.cc
+  mat_output_test.cc
   benchmark_mismatch_test.cc
+  design_loop_test.cc
   sweep_resume_test.cc
   identify_time_base_test.cc
   ga_smc_cli_test.cc

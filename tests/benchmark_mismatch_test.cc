@@ -218,7 +218,10 @@ TEST(BenchmarkMismatchCli, TwoDrawsGiveTheSummaryAndThePlantsOfTheDrawsOnOneJobA
   for (const auto& c : j["cases"])
     if (c["controller"] == "lqg" && c["draw"].get<int>() > 0 && !c["unstable"].get<bool>())
       v.push_back(c["reduction_percent"]["acceleration"]["rms"].get<double>());
-  if (s["n_unstable"].get<int>() == 0) {
+  // a run that settled into an oscillation counts as unstable but keeps its reduction in the ranking;
+  // one the engine stopped has none and ranks below every other
+  EXPECT_LE(s["n_oscillating"].get<int>(), s["n_unstable"].get<int>());
+  if (s["n_unstable"].get<int>() == s["n_oscillating"].get<int>()) {
     ASSERT_EQ(v.size(), 2u);
     EXPECT_NEAR(s["median"].get<double>(), 0.5 * (v[0] + v[1]), 1e-9);
     EXPECT_DOUBLE_EQ(s["worst"].get<double>(), std::min(v[0], v[1]));

@@ -218,6 +218,23 @@ TEST(Hinf, ForALargeGammaItIsLqgsH2DesignAndItsOptimumIsBelowLqgsNorm) {
   EXPECT_LE(hinf_norm_on_grid(close_loop(P, optimal.controller), dm.dt, 0.01, 1500), optimal.gamma * (1 + 1e-6));
 }
 
+TEST(DesignLoop, LqgsSpectralRadiusIsThatOfItsWholeLoopOnTheDesignModel) {
+  // by the separation principle (Controller::design_loop_spectral_radius),
+  // against the whole loop of plant and filter built as one output feedback
+  const DesignModel dm = car_model();
+  const NoiseModel noise;
+  HinfOptions o;
+  o.input_uncertainty = 0;
+  const GeneralizedPlant P = hinf_generalized_plant(dm, noise, o);
+  const ClosedLoop whole = close_loop(P, lqg_as_output_feedback(dm, noise));
+  const LqgController lqg(dm, test::table2(), LqrWeights{}, noise, false, "lqg");
+  const double rho = whole.A.eigenvalues().cwiseAbs().maxCoeff();
+  EXPECT_NEAR(lqg.design_loop_spectral_radius(), rho, 1e-9);
+  EXPECT_LT(rho, 1.0);
+  const HinfController hinf(dm, test::table2(), noise, HinfOptions{});
+  EXPECT_LT(hinf.design_loop_spectral_radius(), 1.0);
+}
+
 TEST(Hinf, TheWashoutKeepsAnOffsetOutOfTheForce) {
   // with the typical set's offsets in the design, a constant 1 mg on both
   // accelerometers gives no lasting force: the same RMS as without it

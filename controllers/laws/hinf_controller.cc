@@ -142,6 +142,7 @@ HinfController::HinfController(const DesignModel& dm, const CarParameters& p, co
     : plant_(hinf_generalized_plant(dm, noise, o)), name_(std::move(name)), u_max_(p.u_max) {
   if (!(o.gamma_factor >= 1)) throw std::invalid_argument("hinf: gamma factor must be >= 1");
   syn_ = synthesise_hinf(plant_, o.gamma_factor);
+  design_rho_ = close_loop(plant_, syn_.controller).A.eigenvalues().cwiseAbs().maxCoeff();
   // the input uncertainty's loop w_D -> z_D: below 1, the loop stays stable
   // for every force error within delta (the small-gain theorem)
   if (o.input_uncertainty > 0) {

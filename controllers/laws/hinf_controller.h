@@ -65,6 +65,8 @@ class HinfController final : public Controller {
   void compute(const Measurement& y, Forces& u) override;
   std::string diagnostics_key() const override { return "hinf"; }
   std::vector<DiagnosticValue> diagnostic_values() const override;
+  // the closed loop of the generalized plant and the controller
+  double design_loop_spectral_radius() const override { return design_rho_; }
 
   const HinfSynthesis& synthesis() const { return syn_; }
   // the H-infinity norm of the loop the input uncertainty closes (w_D -> z_D,
@@ -81,6 +83,7 @@ class HinfController final : public Controller {
   std::vector<int> washed_;  // sensor rows through the washout
   double washout_a_ = 0;     // its low-pass decay per tick
   double uncertainty_loop_gain_ = 0;
+  double design_rho_ = 0;
   Eigen::VectorXd y_scale_inv_;  // 1 / one sample's noise sd, per sensor
   // preallocated (compute() does not allocate)
   Eigen::VectorXd x_, x_next_, l_, y_, us_;

@@ -103,6 +103,15 @@ LqgController::LqgController(const DesignModel& dm, const CarParameters& p, cons
   f_.setZero(kShoes);
 }
 
+double LqgController::design_loop_spectral_radius() const {
+  double rho = (dm_.A - dm_.Bu * g_.K).eigenvalues().cwiseAbs().maxCoeff();
+  if (!oracle_) {
+    const SensorObserverModel& m = observer_.model();
+    rho = std::max(rho, (m.A - m.A * g_.L * m.C).eigenvalues().cwiseAbs().maxCoeff());
+  }
+  return rho;
+}
+
 std::string LqgController::sensors_used() const {
   return oracle_ ? "none: the engine's true state (reference only)"
                  : "accelerometers at the centre of mass and the floor, tilt sensor, rate gyro, four gap sensors";

@@ -80,6 +80,9 @@ class LqgController final : public Controller {
   void reset() override;
   void compute(const Measurement& y, Forces& u) override;
   const LqgGains& gains() const { return g_; }
+  // by the separation principle: the largest of |eig(A - Bu K)| and, for LQG,
+  // |eig(Ao - Ao L Co)| (the filter's prior error); the oracle's is the first
+  double design_loop_spectral_radius() const override;
 
  private:
   DesignModel dm_;

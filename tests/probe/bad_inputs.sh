@@ -106,6 +106,7 @@ probe "--controllers" compare --controllers passive,nosuch
 probe "--controllers" benchmark --controllers nosuch
 probe "--seeds" benchmark --seeds 5-1
 probe "--reference" benchmark --controllers lqg --reference im-smc
+probe "--format" run --format xls
 probe "--seeds" benchmark --seeds abc
 probe "--seeds" benchmark --seeds 1
 probe "--preparation-seed" benchmark --seeds 1-20 --preparation-seed 5
