@@ -116,6 +116,7 @@ Panel paired_panel(const BenchmarkResults& r, const std::string& load, const cha
           false,
           std::nullopt,
           {}};
+  p.key = "outside right top";  // beside the data, never over a point
   const SeedValues ref = nominal_reductions(r, load, r.paired_reference, stat);
   Series bars{"95 % CI", {}, {}, "lines lc rgb '#c00000'"};
   Series means{"mean", {}, {}, "points pt 7 ps 1.2 lc rgb '#000000'"};
