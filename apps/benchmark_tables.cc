@@ -1,7 +1,9 @@
 // report.md and the terminal table of elevsim benchmark, from benchmark.json
 #include <algorithm>
 #include <cstdio>
+#include <iterator>
 #include <string>
+#include <vector>
 
 #include "analysis/seed_statistics.h"
 #include "apps/benchmark_output.h"
@@ -109,6 +111,61 @@ std::string leading_law(const nlohmann::json& j, const std::string& load) {
   return md + ".\n\n";
 }
 
+// the floor, where passengers stand (ISO 18738-1): per controller on the nominal
+// plant, the mean ± CI half width over the seeds of its acceleration RMS, Wd
+// RMS, A95 and max peak-to-peak (m/s^2); lower is better; the law with the
+// lowest Wd RMS named
+std::string floor_table(const nlohmann::json& j, const std::string& load) {
+  struct Column {
+    const char* head;
+    const char* indicator;  // in the case's indicators: floor_acceleration.rms, or ride_quality.floor.KEY
+    const char* key;
+  };
+  const Column cols[] = {{"acceleration RMS", "floor_acceleration", "rms"},
+                         {"Wd RMS", "ride_quality", "wd_rms"},
+                         {"A95 pk-pk", "ride_quality", "a95_pk_pk"},
+                         {"max pk-pk", "ride_quality", "max_pk_pk"}};
+  const auto value = [](const nlohmann::json& ind, const Column& c) {
+    return std::string(c.indicator) == "floor_acceleration" ? ind["floor_acceleration"][c.key].get<double>()
+                                                            : ind["ride_quality"]["floor"][c.key].get<double>();
+  };
+  std::string md = "\n### " + load +
+                   " car: the floor, where passengers stand (ISO 18738-1, m/s², mean ± 95 % CI half width; lower is "
+                   "better)\n\n| controller |";
+  for (const auto& c : cols) md += std::string(" ") + c.head + " |";
+  md += "\n|---|---|---|---|---|\n";
+  std::string best;
+  double best_wd = 0;
+  for (const auto& name_j : j["controllers"]) {
+    const std::string name = name_j.get<std::string>();
+    std::vector<std::vector<double>> v(std::size(cols));
+    for (const auto& cs : j["cases"])
+      if (cs["load"] == load && cs["controller"] == name && cs["draw"] == 0 && !cs["unstable"].get<bool>() &&
+          cs["indicators"].contains("ride_quality"))
+        for (size_t k = 0; k < std::size(cols); ++k) v[k].push_back(value(cs["indicators"], cols[k]));
+    if (v[0].empty()) continue;
+    md += "| " + name + " |";
+    for (size_t k = 0; k < std::size(cols); ++k) {
+      char b[64];
+      if (v[k].size() >= 2) {
+        const SampleSummary s = summarize(v[k]);
+        std::snprintf(b, sizeof b, " %.3g ± %.2g |", s.mean, s.half_width());
+      } else {
+        std::snprintf(b, sizeof b, " %.3g |", v[k][0]);
+      }
+      md += b;
+    }
+    md += "\n";
+    const bool runnable = name != j["baseline"] && is_controller(name) && !controller_entry(name).reference_only &&
+                          !controller_entry(name).ablation;
+    double wd = 0;
+    for (double x : v[1]) wd += x / v[1].size();
+    if (runnable && (best.empty() || wd < best_wd)) best = name, best_wd = wd;
+  }
+  if (!best.empty()) md += "\nLowest floor Wd RMS among the laws a car can run: `" + best + "`.\n";
+  return md;
+}
+
 }  // namespace
 
 std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::string>& figures,
@@ -164,6 +221,7 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
             cell(j["paired_vs_reference"], load, name, "max", 1, true) + " | " +
             cell(j["paired_vs_reference"], load, name, "rms", 1, true) + " |\n";
     }
+    md += floor_table(j, load);
     for (const auto& f : figures)
       if (f.rfind(load + "_", 0) == 0 && !is_mismatch_figure(f))
         md +=

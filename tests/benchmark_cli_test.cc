@@ -163,6 +163,19 @@ TEST(BenchmarkCli, PairedDifferencesAgainstImSmcAreTakenSeedBySeedAsControllerMi
       << md;
   EXPECT_NE(md.find("design basis `identified`"), std::string::npos) << md;
   EXPECT_NE(md.find("| controller − im-smc, RMS (points) |"), std::string::npos) << md;
+  // the floor's table: lqg's Wd RMS is the mean of its cases'
+  EXPECT_NE(md.find("### light car: the floor, where passengers stand"), std::string::npos) << md;
+  double wd = 0;
+  int n = 0;
+  for (const auto& c : j["cases"])
+    if (c["controller"] == "lqg") wd += c["indicators"]["ride_quality"]["floor"]["wd_rms"].get<double>(), ++n;
+  const size_t row = md.find("| lqg | ", md.find("### light car: the floor"));
+  ASSERT_NE(row, std::string::npos) << md;
+  const std::string line = md.substr(row, md.find('\n', row) - row);
+  char expect[32];
+  std::snprintf(expect, sizeof expect, " %.3g ± ", wd / n);
+  EXPECT_NE(line.find(expect), std::string::npos) << line << " (expected the Wd column to hold" << expect << ")";
+  EXPECT_NE(md.find("Lowest floor Wd RMS among the laws a car can run: `"), std::string::npos) << md;
 }
 
 TEST(BenchmarkCli, AReferenceOfTheUsersChoiceTurnsThePairedColumnToIt) {

@@ -1,7 +1,10 @@
 #include "controllers/laws/hinf_controller.h"
 
 #include <cmath>
+#include <list>
+#include <mutex>
 #include <stdexcept>
+#include <string>
 
 #include "controllers/estimators/sensor_observer.h"
 
@@ -28,6 +31,40 @@ Eigen::VectorXd sample_noise_sd(const NoiseModel& noise, double dt) {
 }
 
 double washout_decay(const HinfOptions& o, double dt) { return std::exp(-2 * M_PI * o.washout_hz * dt); }
+
+// the plant's matrices and the factor as bytes: the synthesis is a function of them alone
+std::string synthesis_key(const GeneralizedPlant& P, double factor) {
+  std::string key(reinterpret_cast<const char*>(&factor), sizeof factor);
+  for (const Eigen::MatrixXd* M : {&P.A, &P.B1, &P.B2, &P.C1, &P.C2, &P.D11, &P.D12, &P.D21}) {
+    const Eigen::Index dims[2] = {M->rows(), M->cols()};
+    key.append(reinterpret_cast<const char*>(dims), sizeof dims);
+    key.append(reinterpret_cast<const char*>(M->data()), sizeof(double) * M->size());
+  }
+  return key;
+}
+
+// synthesise_hinf, remembered: a benchmark builds the same law for every case
+// of a load, and the bisection costs seconds; the same plant gives the same
+// bytes either way. The last few plants are kept (a sweep's variants differ).
+HinfSynthesis remembered_synthesis(const GeneralizedPlant& P, double factor) {
+  static std::mutex mutex;
+  static std::list<std::pair<std::string, HinfSynthesis>> kept;  // most recent first
+  constexpr size_t kKept = 8;
+  std::string key = synthesis_key(P, factor);
+  {
+    std::lock_guard lock(mutex);
+    for (auto it = kept.begin(); it != kept.end(); ++it)
+      if (it->first == key) {
+        kept.splice(kept.begin(), kept, it);
+        return kept.front().second;
+      }
+  }
+  HinfSynthesis s = synthesise_hinf(P, factor);  // outside the lock: two threads may both compute it
+  std::lock_guard lock(mutex);
+  kept.emplace_front(std::move(key), s);
+  if (kept.size() > kKept) kept.pop_back();
+  return s;
+}
 
 }  // namespace
 
@@ -141,7 +178,7 @@ HinfController::HinfController(const DesignModel& dm, const CarParameters& p, co
                                const HinfOptions& o, std::string name)
     : plant_(hinf_generalized_plant(dm, noise, o)), name_(std::move(name)), u_max_(p.u_max) {
   if (!(o.gamma_factor >= 1)) throw std::invalid_argument("hinf: gamma factor must be >= 1");
-  syn_ = synthesise_hinf(plant_, o.gamma_factor);
+  syn_ = remembered_synthesis(plant_, o.gamma_factor);
   design_rho_ = close_loop(plant_, syn_.controller).A.eigenvalues().cwiseAbs().maxCoeff();
   // the input uncertainty's loop w_D -> z_D: below 1, the loop stays stable
   // for every force error within delta (the small-gain theorem)
