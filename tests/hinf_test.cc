@@ -177,9 +177,7 @@ OutputFeedback lqg_as_output_feedback(const DesignModel& dm, const NoiseModel& n
   const int nz = m.states();
   Eigen::MatrixXd G = Eigen::MatrixXd::Zero(kShoes, nz);
   G.leftCols(dm.states()) = -design_lqr(dm, LqrWeights{});
-  Eigen::VectorXd v(kSensors);
-  v << noise.accel, noise.accel, noise.tilt, noise.rate, noise.gap, noise.gap, noise.gap, noise.gap;
-  const Eigen::MatrixXd Sy = (v * std::sqrt(0.5 / dm.dt)).asDiagonal();
+  const Eigen::MatrixXd Sy = sample_noise_sd(noise, dm.dt).asDiagonal();
   // zeta_{k|k} = Zx zeta_{k|k-1} + Zu u_{k-1} + Zy y_s
   const Eigen::MatrixXd Zx = Eigen::MatrixXd::Identity(nz, nz) - obs.gain() * m.C, Zu = -obs.gain() * m.D,
                         Zy = obs.gain() * Sy, ABG = m.A + m.Bu * G;

@@ -23,13 +23,6 @@ std::vector<int> washed_rows(const NoiseModel& noise) {
   return rows;
 }
 
-// one sample's noise sd per sensor (a density^2 fc / 2 variance, as LQG's filter)
-Eigen::VectorXd sample_noise_sd(const NoiseModel& noise, double dt) {
-  Eigen::VectorXd v(kSensors);
-  v << noise.accel, noise.accel, noise.tilt, noise.rate, noise.gap, noise.gap, noise.gap, noise.gap;
-  return v * std::sqrt(0.5 / dt);
-}
-
 double washout_decay(const HinfOptions& o, double dt) { return std::exp(-2 * M_PI * o.washout_hz * dt); }
 
 // the plant's matrices and the factor as bytes: the synthesis is a function of them alone

@@ -68,10 +68,7 @@ SensorObserver design_kalman(const DesignModel& dm, const NoiseModel& noise) {
   W = 0.5 * (W + W.transpose()).eval();
   // sensor noise, added after each sensor's low-pass: one sample's variance =
   // density^2 fc / 2; outputs scaled by their noise
-  const double half_fc = 0.5 / dm.dt;
-  Eigen::VectorXd v(kSensors);
-  v << noise.accel, noise.accel, noise.tilt, noise.rate, noise.gap, noise.gap, noise.gap, noise.gap;
-  v *= std::sqrt(half_fc);
+  const Eigen::VectorXd v = sample_noise_sd(noise, dm.dt);
   const Eigen::MatrixXd Syi = v.cwiseInverse().asDiagonal();
   const Eigen::MatrixXd Cs = Syi * m.C * T;
   const Eigen::MatrixXd V = Eigen::MatrixXd::Identity(kSensors, kSensors);

@@ -28,6 +28,12 @@ void set_discretized(DesignModel& dm, const Eigen::MatrixXd& A, const Eigen::Mat
 
 }  // namespace
 
+Eigen::VectorXd sample_noise_sd(const SensorDensities& d, double dt) {
+  Eigen::VectorXd v(kSensors);
+  v << d.accel, d.accel, d.tilt, d.rate, d.gap, d.gap, d.gap, d.gap;
+  return v * std::sqrt(0.5 / dt);
+}
+
 const std::vector<std::string>& sensor_names() {
   static const std::vector<std::string> n = {"a_com", "a_floor", "theta", "theta_dot", "gap1", "gap2", "gap3", "gap4"};
   return n;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "controllers/identification/model_resampling.h"
+#include "controllers/instrumentation.h"
 #include "controllers/model/car_parameters.h"
 #include "controllers/model/discretization.h"
 
@@ -23,6 +24,10 @@ inline constexpr double kGravity = 9.81;  // m/s^2, as the engine model's <optio
 //      theta (rad), theta' (rad/s), gap_1..gap_4 (m, x_i - x_c - h_i theta)]
 const std::vector<std::string>& sensor_names();
 inline constexpr int kSensors = 8;
+// one sample's noise standard deviation of each of those rows at the sample
+// period dt: density * sqrt(fc / 2) with fc = 1 / dt (white noise of the
+// density, band-limited to Nyquist), as the host adds it
+Eigen::VectorXd sample_noise_sd(const SensorDensities& d, double dt);
 
 // performance outputs weighted by the LQR: [x_c'', x_c', x_c, theta'', theta', theta]
 inline constexpr int kPerformance = 6;

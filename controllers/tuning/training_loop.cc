@@ -15,10 +15,7 @@ double controller_training_cost(const DesignModel& dm, const std::array<double, 
   const int nz = dm.states();
   const bool lag = nz > dm.plant_states;
   // y = [a_com, a_floor, theta, theta', gap_1..4] (control_design_model.h)
-  const double k = std::sqrt(0.5 / dm.dt);
-  Eigen::VectorXd sd(kSensors);
-  sd << noise.accel, noise.accel, noise.tilt, noise.rate, noise.gap, noise.gap, noise.gap, noise.gap;
-  sd *= k;
+  const Eigen::VectorXd sd = sample_noise_sd(noise, dm.dt);
   std::mt19937_64 rng(noise_seed);
   std::normal_distribution<double> normal(0.0, 1.0);
   Eigen::VectorXd z = Eigen::VectorXd::Zero(nz), y(kSensors), u = Eigen::VectorXd::Zero(kShoes);
