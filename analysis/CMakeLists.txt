@@ -6,6 +6,7 @@ add_library(elevsim_analysis STATIC
   csv_table.cc
   mat_file.cc
   seed_statistics.cc
+  bootstrap.cc
   decimation.cc
   welch_psd.cc
   indicators.cc

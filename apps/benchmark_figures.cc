@@ -5,7 +5,9 @@
 // per load, the paired difference of the reference (IM-SMC) minus each
 // controller, mean and 95 % interval over the seeds; with plant mismatch, per
 // load the RMS reduction of each perturbed run against the factor of each
-// perturbed parameter (one panel per parameter).
+// perturbed parameter (one panel per parameter); with a population, per load
+// each row's median and 5th percentile with their bootstrap intervals, and its
+// paired difference against the reference.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -14,6 +16,7 @@
 #include "analysis/gnuplot.h"
 #include "analysis/seed_statistics.h"
 #include "apps/benchmark_output.h"
+#include "cases/benchmark_population.h"
 #include "controllers/controller_registry.h"
 #include "plugin/plant_perturbation.h"
 
@@ -195,6 +198,74 @@ std::vector<Panel> mismatch_panels(const BenchmarkResults& r, const std::string&
   return panels;
 }
 
+// a population (--population): per row the median and the 5th percentile of
+// the acceleration RMS reduction over cars x seeds, each with its bootstrap
+// interval over cars; and each row minus the reference, car and seed paired
+std::vector<Panel> population_panels(const BenchmarkResults& r, const nlohmann::json& summary,
+                                     const std::string& load) {
+  const std::string runs = std::to_string(r.draws) + " cars x " + std::to_string(r.mismatch_seeds.size()) + " seeds";
+  Panel q{"acceleration RMS reduction against " + r.baseline + ", " + load + " car, " + runs + "\n" + conditions(r) +
+              "\nbars: 95 % bootstrap intervals over cars; NAME@nominal: designed once on the nominal car",
+          "",
+          "acceleration RMS reduction (%)",
+          false,
+          false,
+          std::nullopt,
+          {}};
+  Panel d{"each row minus " + r.paired_reference + ", car and seed paired (> 0: it reduces more)",
+          "",
+          "paired difference (points)",
+          false,
+          false,
+          std::nullopt,
+          {}};
+  q.key = d.key = "outside right top";
+  const double gap = std::numeric_limits<double>::quiet_NaN();
+  Series median{"median", {}, {}, "points pt 7 ps 1.2 lc rgb '#000000'"};
+  Series median_ci{"median, 95 % CI", {}, {}, "lines lc rgb '#404040'"};
+  Series p5{"5th percentile", {}, {}, "points pt 5 ps 1.0 lc rgb '#c00000'"};
+  Series p5_ci{"5th percentile, 95 % CI", {}, {}, "lines lc rgb '#c00000'"};
+  Series diff{"mean", {}, {}, "points pt 7 ps 1.2 lc rgb '#000000'"};
+  Series diff_ci{"95 % CI", {}, {}, "lines lc rgb '#c00000'"};
+  Series zero{"", {}, {}, "lines lc rgb '#808080' dt 2"};
+  auto add = [&](Series& point, Series& bar, double x, const nlohmann::json& v, const nlohmann::json& ci) {
+    if (v.is_null()) return;
+    point.x.push_back(x), point.y.push_back(v.get<double>());
+    if (ci[0].is_null() || ci[1].is_null()) return;
+    bar.x.insert(bar.x.end(), {x, x, gap});
+    bar.y.insert(bar.y.end(), {ci[0].get<double>(), ci[1].get<double>(), gap});
+  };
+  int x = 0, xd = 0;
+  double lowest = 100;
+  for (const auto& name : r.controllers) {
+    if (!summary.contains(load) || !summary[load].contains(name)) continue;
+    const auto& s = summary[load][name];
+    ++x;
+    q.xtics.emplace_back(x, name);
+    add(median, median_ci, x - 0.12, s["median"], s["median_ci95"]);
+    add(p5, p5_ci, x + 0.12, s["p5"], s["p5_ci95"]);
+    for (const auto& v : {s["p5"], s["p5_ci95"][0]})
+      if (!v.is_null()) lowest = std::min(lowest, v.get<double>());
+    if (!s.contains("paired_vs_reference")) continue;
+    ++xd;
+    d.xtics.emplace_back(xd, name);
+    add(diff, diff_ci, xd, s["paired_vs_reference"]["mean"], s["paired_vs_reference"]["ci95"]);
+  }
+  std::vector<Panel> panels;
+  if (x == 0) return panels;
+  q.xrange = std::make_pair(0.4, x + 0.6);
+  if (lowest < kReductionFloor) q.yrange = clipped_reduction_axis(kReductionFloor);
+  q.series = {median_ci, median, p5_ci, p5};
+  panels.push_back(q);
+  if (xd > 0) {
+    zero.x = {0.4, xd + 0.6}, zero.y = {0, 0};
+    d.xrange = std::make_pair(0.4, xd + 0.6);
+    d.series = {zero, diff_ci, diff};
+    panels.push_back(d);
+  }
+  return panels;
+}
+
 }  // namespace
 
 std::vector<std::string> plot_benchmark(const BenchmarkResults& r, OutputFolder& out) {
@@ -218,6 +289,17 @@ std::vector<std::string> plot_benchmark(const BenchmarkResults& r, OutputFolder&
       written.push_back(name);
     }
   if (r.draws == 0) return written;
+  if (r.population) {
+    const nlohmann::json summary = population_summary(r);
+    for (const auto& load : r.loads) {
+      const std::vector<Panel> panels = population_panels(r, summary, load);
+      if (panels.empty()) continue;
+      const std::string name = load + "_population.png";
+      if (!plot_png(panels, out.staged(name), 1000, 420)) return written;
+      written.push_back(name);
+    }
+    return written;
+  }
   for (const auto& load : r.loads) {
     const std::vector<Panel> panels = mismatch_panels(r, load);
     if (panels.empty()) continue;

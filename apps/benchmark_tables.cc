@@ -7,6 +7,7 @@
 
 #include "analysis/seed_statistics.h"
 #include "apps/benchmark_output.h"
+#include "cases/benchmark_population.h"
 #include "common/number_text.h"
 #include "controllers/controller_registry.h"
 
@@ -166,6 +167,78 @@ std::string floor_table(const nlohmann::json& j, const std::string& load) {
   return md;
 }
 
+// "12.3 [10.1, 14.0]" of a population statistic and its interval; "unstable" for a null
+std::string with_interval(const nlohmann::json& v, const nlohmann::json& ci) {
+  std::string t = stat_text(v);
+  if (v.is_null()) return t;
+  return t + " [" + stat_text(ci[0]) + ", " + stat_text(ci[1]) + "]";
+}
+
+// a row of a population's table: "lqg@nominal (designed once on the nominal car's analytic model)"
+std::string population_label(const std::string& row) {
+  std::string label = row;
+  const std::string note = row_note(row);
+  if (!note.empty()) label += " (" + note + ")";
+  if (is_controller(row) && controller_entry(row).reference_only) label += " (a bound: each car's true model)";
+  return label;
+}
+
+// a population's answer: the law a car can run with the highest median over
+// cars x seeds, with its interval, and its 5th percentile
+std::string population_lead(const nlohmann::json& j, const std::string& load) {
+  const auto& ps = j["population_summary"][load];
+  std::string best;
+  double best_median = -1e300;
+  for (const auto& [name, s] : ps.items()) {
+    const std::string base = registry_name(name);
+    if (!is_controller(base) || controller_entry(base).reference_only || controller_entry(base).ablation) continue;
+    if (!s["median"].is_null() && s["median"].get<double>() > best_median) best = name, best_median = s["median"];
+  }
+  if (best.empty()) return "";
+  const auto& b = ps[best];
+  return "**" + load + " car, over the population: `" + best +
+         "` has the highest median RMS reduction of the centre-of-mass acceleration**, " +
+         with_interval(b["median"], b["median_ci95"]) + " % (95 % bootstrap interval over cars); its 5th percentile " +
+         with_interval(b["p5"], b["p5_ci95"]) + " %.\n\n";
+}
+
+// a population's table of one load (--population)
+std::string population_section(const nlohmann::json& j, const std::string& load,
+                               const std::vector<std::string>& figures) {
+  const auto& pop = j["population"];
+  const std::string ref = j["paired_reference"].get<std::string>();
+  std::string md = "\n### " + load + " car, a population of " + std::to_string(pop["cars"].get<int>()) +
+                   " cars, each commissioned (`--population " + pop["spec"].get<std::string>() + "`), on seeds " +
+                   seed_range(j) + "\n\n";
+  md += population_lead(j, load);
+  md +=
+      "Each car identified through the sensors on its own seed and every identified-basis law designed on it; "
+      "`NAME@nominal` is the law designed once on the nominal car and fitted unchanged. Over cars × seeds, of "
+      "the acceleration RMS reduction against passive on the same car and seed (%): mean, median and 5th "
+      "percentile with 95 % bootstrap intervals over cars, worst; the paired column is the row minus `" +
+      ref +
+      "` on the same car and seed (points, mean and its interval). Unstable: stopped by the engine or in a "
+      "sustained oscillation.\n\n";
+  md += "| row | mean (%) | median (%) | 5th percentile (%) | worst (%) | row − " + ref +
+        " (points) | unstable (% of runs) | runs |\n|---|---|---|---|---|---|---|---|\n";
+  for (const auto& c : j["controllers"]) {
+    const std::string name = c.get<std::string>();
+    if (!j["population_summary"][load].contains(name)) continue;
+    const auto& s = j["population_summary"][load][name];
+    const std::string paired = s.contains("paired_vs_reference")
+                                   ? with_interval(s["paired_vs_reference"]["mean"], s["paired_vs_reference"]["ci95"])
+                                   : "—";
+    md += "| " + population_label(name) + " | " + stat_text(s["mean"]) + " | " +
+          with_interval(s["median"], s["median_ci95"]) + " | " + with_interval(s["p5"], s["p5_ci95"]) + " | " +
+          stat_text(s["worst"]) + " | " + paired + " | " + share_text(s["unstable_share"].get<double>()) + " | " +
+          std::to_string(s["n"].get<int>()) + " |\n";
+  }
+  for (const auto& f : figures)
+    if (f == load + "_population.png")
+      md += "\n![" + load + " car: the population's median and 5th percentile per law](" + f + ")\n";
+  return md;
+}
+
 }  // namespace
 
 std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::string>& figures,
@@ -223,12 +296,13 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
     }
     md += floor_table(j, load);
     for (const auto& f : figures)
-      if (f.rfind(load + "_", 0) == 0 && !is_mismatch_figure(f))
+      if (f.rfind(load + "_", 0) == 0 && !is_mismatch_figure(f) && f != load + "_population.png")
         md +=
             "\n![" + load +
             (f.find("_paired_vs_") != std::string::npos ? " car: paired differences against " + ref
                                                         : std::string(" car: acceleration reduction over the seeds")) +
             "](" + f + ")\n";
+    if (j.contains("population_summary")) md += population_section(j, load, figures);
     if (!j.contains("mismatch_summary")) continue;
     const auto& mm = j["mismatch"];
     md += "\n### " + load +
@@ -284,6 +358,30 @@ void print_benchmark_table(const nlohmann::json& j) {
                   cell(j["summary"], load, name, "rms", 1).c_str(),
                   cell(j["paired_vs_reference"], load, name, "max", 1, true).c_str(),
                   cell(j["paired_vs_reference"], load, name, "rms", 1, true).c_str());
+    }
+  }
+  if (j.contains("population_summary")) {
+    const auto& pop = j["population"];
+    std::printf(
+        "\npopulation: acceleration RMS reduction against passive over %d cars x %zu seeds, each car "
+        "commissioned; [95 %% bootstrap interval over cars]\n",
+        pop["cars"].get<int>(), pop["seeds"].size());
+    for (const auto& load_j : j["loads"]) {
+      const std::string load = load_j.get<std::string>();
+      std::string lead = population_lead(j, load);
+      for (const char* mark : {"**", "`", "\n"})
+        for (size_t at; (at = lead.find(mark)) != std::string::npos;) lead.erase(at, std::string(mark).size());
+      if (!lead.empty()) std::printf("  %s\n", lead.c_str());
+      std::printf("  %s car\n  %-16s %26s %26s %10s %13s\n", load.c_str(), "row", "median (%)", "p5 (%)", "worst (%)",
+                  "unstable (%)");
+      for (const auto& c : j["controllers"]) {
+        const std::string name = c.get<std::string>();
+        if (!j["population_summary"][load].contains(name)) continue;
+        const auto& s = j["population_summary"][load][name];
+        std::printf("  %-16s %26s %26s %10s %13s\n", name.c_str(), with_interval(s["median"], s["median_ci95"]).c_str(),
+                    with_interval(s["p5"], s["p5_ci95"]).c_str(), stat_text(s["worst"]).c_str(),
+                    share_text(s["unstable_share"].get<double>()).c_str());
+      }
     }
   }
   if (!j.contains("mismatch_summary")) return;

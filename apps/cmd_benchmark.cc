@@ -18,6 +18,7 @@
 #include "apps/progress_bar.h"
 #include "apps/table_output.h"
 #include "cases/benchmark_mismatch.h"
+#include "cases/benchmark_population.h"
 #include "cases/benchmark_runner.h"
 #include "cases/case_pipeline.h"
 #include "common/input_error.h"
@@ -42,7 +43,18 @@ struct BenchmarkArgs {
   std::string mismatch;        // --mismatch KEY=W,...
   std::string mismatch_seeds;  // --mismatch-seeds A[-B]
   std::string format = "csv";  // --format: benchmark.csv or benchmark.mat
+  std::string population;      // --population KEY=W,...: a commissioned population of cars
+  int cars = 0;                // --cars N
+  bool controllers_given = false;
 };
+
+// a population's default laws: the benchmark's, without the ablations
+std::string population_controllers() {
+  std::string list;
+  for (const auto& e : controller_entries())
+    if (e.in_benchmark && !e.ablation) list += (list.empty() ? "" : ",") + e.name;
+  return list;
+}
 
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> v;
@@ -104,19 +116,48 @@ void check_preparation_seed(uint64_t p, const std::vector<uint64_t>& seeds) {
                        std::to_string(seeds.front()) + "-" + std::to_string(seeds.back()));
 }
 
+// a population's flags: one study at a time, every car identified, its seeds outside the evaluation seeds
+void check_population(const BenchmarkArgs& a, const std::vector<uint64_t>& seeds) {
+  if (a.cars > 0 && a.population.empty())
+    throw InputError("--cars needs --population KEY=W,... (the relative half-widths of the cars' tolerances)");
+  if (a.population.empty()) return;
+  if (a.cars == 0) throw InputError("--population needs --cars N (the number of cars)");
+  if (!a.mismatch.empty() || a.settings.draws > 0 || !a.mismatch_seeds.empty())
+    throw InputError(
+        "--population: a population's cars are each commissioned; leave out --mismatch, --draws and "
+        "--mismatch-seeds (designs kept on the nominal car are the population's NAME@nominal rows)");
+  if (design_basis(a.settings.control) != DesignBasis::Identified)
+    throw InputError("--population: each car is designed on its own identification; leave out --design-model " +
+                     a.settings.control.design_model + " (the analytic nominal designs are the NAME@nominal rows)");
+  if (!a.settings.preparation.identified_file.empty())
+    throw InputError("--population: --identified holds one car's model; each car of a population is identified");
+  const uint64_t last =
+      a.preparation_seed + kCarSeedStride * static_cast<uint64_t>(a.cars) + kIdentificationSeedOffset + 1;
+  if (a.preparation_seed <= seeds.back() && last >= seeds.front())
+    throw InputError("--preparation-seed " + std::to_string(a.preparation_seed) + ": with --cars " +
+                     std::to_string(a.cars) + " the cars' seeds run to " + std::to_string(last) +
+                     " and must lie outside --seeds " + std::to_string(seeds.front()) + "-" +
+                     std::to_string(seeds.back()));
+}
+
 int run(const BenchmarkArgs& a) {
   const std::vector<uint64_t> seeds = parse_seeds(a.seeds);
   check_preparation_seed(a.preparation_seed, seeds);
-  const std::vector<std::string> names = controller_list(a);
-  if (!a.reference.empty() && std::find(names.begin() + 1, names.end(), a.reference) == names.end())
-    throw InputError("--reference " + a.reference + ": not one of the controllers this benchmark compares (" +
-                     (names.size() > 1 ? list_of(names, 1) : std::string("none but the baseline")) + ")");
+  check_population(a, seeds);
+  const bool population = !a.population.empty();
+  std::vector<std::string> names = controller_list(a);
   check_preparation_files(names, a.settings.control, a.settings.preparation, "--controllers");
   ControllerSetup hand = controller_setup(a.settings.control);  // what the files' parts are set on
   for (const TunedPart* part : tuned_parts()) {  // a bad tuned part's file refused before any preparation
     const std::string file = a.settings.preparation.tuned_file(*part);
     if (!file.empty()) part->load(file, hand);
   }
+  if (population)  // each commissioned law's twin designed once on the nominal car, beside it
+    for (const auto& twin : nominal_design_twins(names))
+      names.insert(std::find(names.begin(), names.end(), registry_name(twin)) + 1, twin);
+  if (!a.reference.empty() && std::find(names.begin() + 1, names.end(), a.reference) == names.end())
+    throw InputError("--reference " + a.reference + ": not one of the controllers this benchmark compares (" +
+                     (names.size() > 1 ? list_of(names, 1) : std::string("none but the baseline")) + ")");
   check_steady_window(a.settings.duration_s, a.settings.warmup_s);
   if (a.settings.draws > 0 && a.mismatch.empty())
     throw InputError("--draws needs --mismatch KEY=W,... (the relative half-widths of the perturbed plants)");
@@ -124,25 +165,34 @@ int run(const BenchmarkArgs& a) {
     throw InputError("--mismatch needs --draws N (the number of perturbed plants)");
   if (!a.mismatch_seeds.empty() && a.settings.draws == 0)
     throw InputError("--mismatch-seeds needs --mismatch and --draws");
-  const MismatchSpec spec = a.settings.draws > 0 ? parse_mismatch(a.mismatch) : MismatchSpec{};
-  const std::vector<uint64_t> mismatch_seeds =
-      a.settings.draws > 0 ? parse_mismatch_seeds(a.mismatch_seeds, seeds) : std::vector<uint64_t>{};
+  BenchmarkSettings settings = a.settings;
+  if (population) settings.draws = a.cars, settings.commission = true;
+  const MismatchSpec spec = population           ? parse_mismatch(a.population, "--population")
+                            : settings.draws > 0 ? parse_mismatch(a.mismatch)
+                                                 : MismatchSpec{};
+  const std::vector<uint64_t> mismatch_seeds = population           ? seeds
+                                               : settings.draws > 0 ? parse_mismatch_seeds(a.mismatch_seeds, seeds)
+                                                                    : std::vector<uint64_t>{};
   BenchmarkResults r;
-  r.draws = a.settings.draws;
+  r.draws = settings.draws;
   r.mismatch_seeds = mismatch_seeds;
-  if (a.settings.draws > 0) r.mismatch = mismatch_json(a.mismatch, spec, a.settings.draws, mismatch_seeds);
+  r.population = population;
+  if (population)
+    r.population_spec = population_json(a.population, spec, a.cars, seeds, a.preparation_seed);
+  else if (settings.draws > 0)
+    r.mismatch = mismatch_json(a.mismatch, spec, settings.draws, mismatch_seeds);
   r.loads = a.loads == "both" ? std::vector<std::string>{"light", "heavy"} : std::vector<std::string>{a.loads};
   r.controllers = names;
   r.baseline = names.front();
   r.paired_reference = a.reference.empty() ? the_controller_where(&ControllerEntry::paper_method).name : a.reference;
-  if (r.loads.size() > 1 && !a.settings.preparation.identified_file.empty())
+  if (r.loads.size() > 1 && !settings.preparation.identified_file.empty())
     throw InputError("--identified holds one car's model: give it with --load light or --load heavy");
   r.seeds = seeds;
-  r.design_model = design_basis_name(design_basis(a.settings.control));
+  r.design_model = design_basis_name(design_basis(settings.control));
   OutputFolder out(a.out, a.overwrite);
 
   // preparation: once per load, on the preparation seed
-  RailOptions prep_rail = preparation_rail(a.settings.rail);
+  RailOptions prep_rail = preparation_rail(settings.rail);
   prep_rail.seed = a.preparation_seed;
   r.preparation = {{"seed", a.preparation_seed},
                    {"ga_lqr_training_rail_seed", a.preparation_seed + kTrainingSeedOffset},
@@ -154,13 +204,13 @@ int run(const BenchmarkArgs& a) {
     CarOptions car = a.car;
     car.load.load = load;
     loads[load].engine = std::make_unique<EngineModel>(load_engine(car));
-    check_control_rate(a.settings.control, loads[load].engine->timestep());   // before any preparation
-    build_rail(a.settings.rail, *loads[load].engine, a.settings.duration_s);  // a bad rail refused before it too
+    check_control_rate(settings.control, loads[load].engine->timestep());  // before any preparation
+    build_rail(settings.rail, *loads[load].engine, settings.duration_s);   // a bad rail refused before it too
     std::printf("elevsim benchmark: preparing the %s car (m_c %.0f kg) on seed %lu\n", load.c_str(),
                 loads[load].engine->parameters().m_c, (unsigned long)a.preparation_seed);
   }
   std::fflush(stdout);
-  prepare_loads(r.loads, a.settings, names, prep_rail, loads, progress_bars());
+  prepare_loads(r.loads, settings, names, prep_rail, loads, progress_bars());
   std::vector<std::string> notes;
   for (const auto& load : r.loads)
     for (const auto& name : names)
@@ -168,22 +218,41 @@ int run(const BenchmarkArgs& a) {
   if (!notes.empty()) r.preparation["notes"] = print_notes(notes);
   for (const auto& load : r.loads) {
     PreparedLoad& p = loads.at(load);
-    r.settings["control"] = control_settings_json(a.settings.control, *p.engine);
+    r.settings["control"] = control_settings_json(settings.control, *p.engine);
     for (const auto& name : names)
       if (!p.prepared.at(name).report.empty()) r.preparation["loads"][load][name] = p.prepared.at(name).report;
-    make_plants(load, a.settings, spec, p);
+    make_plants(load, settings, spec, p);
   }
-  r.settings["rail"] = a.settings.rail.spec;
-  if (a.settings.rail.trip)
-    r.settings["trip"] = trip_settings_json(*a.settings.rail.trip);
+  if (population) {
+    std::printf("elevsim benchmark: commissioning %d cars per load (an identification each, %d jobs)\n", a.cars,
+                settings.jobs);
+    std::fflush(stdout);
+    ProgressBar cars("commissioning cars");
+    commission_cars(r.loads, settings, names, prep_rail, loads, [&](size_t finished, size_t total) {
+      cars.set_label("commissioning cars " + std::to_string(finished) + "/" + std::to_string(total));
+      cars.update(static_cast<double>(finished) / total);
+    });
+    for (const auto& load : r.loads) {
+      r.population_cars[load] = nlohmann::json::array();
+      const auto& plants = loads.at(load).plants;
+      for (size_t k = 1; k < plants.size(); ++k)
+        r.population_cars[load].push_back({{"car", k},
+                                           {"plant", plants[k].json},
+                                           {"plant_factors", plants[k].factors},
+                                           {"commissioning", plants[k].commissioning}});
+    }
+  }
+  r.settings["rail"] = settings.rail.spec;
+  if (settings.rail.trip)
+    r.settings["trip"] = trip_settings_json(*settings.rail.trip);
   else
-    r.settings["speed_mps"] = a.settings.rail.speed_mps;
-  r.settings["duration_s"] = a.settings.duration_s;
-  r.settings["window_s"] = {a.settings.warmup_s, a.settings.duration_s};
+    r.settings["speed_mps"] = settings.rail.speed_mps;
+  r.settings["duration_s"] = settings.duration_s;
+  r.settings["window_s"] = {settings.warmup_s, settings.duration_s};
 
   for (const auto& load : r.loads)
     for (const auto& name : names)
-      for (int draw = 0; draw <= a.settings.draws; ++draw)
+      for (int draw = 0; draw <= settings.draws; ++draw)
         for (uint64_t s : draw == 0 ? seeds : mismatch_seeds) {
           BenchmarkCase c;
           c.id = static_cast<long>(r.cases.size());
@@ -191,13 +260,14 @@ int run(const BenchmarkArgs& a) {
           r.cases.push_back(c);
         }
   std::printf(
-      "elevsim benchmark: %zu cases (%zu loads x %zu controllers x (%zu seeds %lu-%lu + %d perturbed "
-      "plants x %zu seeds)), %d jobs\n",
+      "elevsim benchmark: %zu cases (%zu loads x %zu controllers x (%zu seeds %lu-%lu + %d %s x %zu seeds)), "
+      "%d jobs\n",
       r.cases.size(), r.loads.size(), names.size(), seeds.size(), (unsigned long)seeds.front(),
-      (unsigned long)seeds.back(), a.settings.draws, mismatch_seeds.size(), a.settings.jobs);
+      (unsigned long)seeds.back(), settings.draws, population ? "cars" : "perturbed plants", mismatch_seeds.size(),
+      settings.jobs);
   std::fflush(stdout);
   ProgressBar bar("benchmark cases");
-  run_cases(r.cases, loads, a.settings, [&](size_t finished, size_t total) {
+  run_cases(r.cases, loads, settings, [&](size_t finished, size_t total) {
     bar.set_label("benchmark cases " + std::to_string(finished) + "/" + std::to_string(total));
     bar.update(static_cast<double>(finished) / total);
   });
@@ -277,10 +347,19 @@ Command add_benchmark_command(CLI::App& app) {
   sub->add_option("--mismatch-seeds", a->mismatch_seeds,
                   "evaluation seeds of each perturbed plant, A or A-B within --seeds (default: the first of "
                   "--seeds)");
+  sub->add_option("--population", a->population,
+                  "a population of cars, each commissioned: KEY=W,... relative half-widths W in [0, 1) of the cars' "
+                  "tolerances, keys as --mismatch, e.g. mass=0.15,inertia=0.15,k1=0.15,k2=0.2,c1=0.3,c2=0.3,lag=0.2; "
+                  "each car identified through the sensors on its own seed and every identified-basis law designed "
+                  "on it, beside each such law designed once on the nominal car (NAME@nominal); every law on every "
+                  "car over --seeds; needs --cars; default --controllers: the benchmark's without the ablations");
+  sub->add_option("--cars", a->cars, "number of cars of --population per load")->check(whole_within(1, kMaxCars));
   add_format_option(*sub, a->format, "the table of every case (benchmark.csv or benchmark.mat)");
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   sub->add_flag("--overwrite", a->overwrite, "replace the output if it exists (only a results folder of elevsim)");
   return {sub, [a, sub] {
+            a->controllers_given = sub->count("--controllers") > 0;
+            if (!a->population.empty() && !a->controllers_given) a->controllers = population_controllers();
             CaseDescription d;  // the trip's rail, duration and warm-up, as every command reads --trip
             d.rail = a->settings.rail;
             d.duration_s = a->settings.duration_s;

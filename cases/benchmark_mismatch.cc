@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "analysis/bootstrap.h"
 #include "common/input_error.h"
 
 namespace elevsim {
@@ -41,40 +42,36 @@ bool whole(const std::string& s) {
   return !s.empty() && s.size() <= 15 && s.find_first_not_of("0123456789") == std::string::npos;
 }
 
-// the q-quantile (linear between order statistics) of values sorted ascending,
-// -inf standing for an unstable run; null when it falls on or next to one
+// the q-quantile of values sorted ascending, -inf standing for an unstable
+// run; null when it falls on or next to one
 nlohmann::json quantile(const std::vector<double>& v, double q) {
   if (v.empty()) return nullptr;
-  const double h = (v.size() - 1) * q;
-  const size_t lo = static_cast<size_t>(std::floor(h));
-  const size_t hi = std::min(v.size() - 1, lo + 1);
-  const double f = h - lo;
-  if (!std::isfinite(v[lo]) || (f > 0 && !std::isfinite(v[hi]))) return nullptr;
-  return f > 0 ? v[lo] + f * (v[hi] - v[lo]) : v[lo];
+  const double x = sorted_quantile(v, q);
+  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
 }
 
 }  // namespace
 
-MismatchSpec parse_mismatch(const std::string& text) {
+MismatchSpec parse_mismatch(const std::string& text, const std::string& flag) {
   const std::string usage = "KEY=W,... with KEY in " + keys() +
                             " and W a relative half-width in [0, 1), e.g. "
                             "mass=0.3,k2=0.3";
   MismatchSpec spec;
   std::array<bool, kPlantParameters> seen{};
   size_t start = 0;
-  if (trim(text).empty()) throw InputError("--mismatch: empty; " + usage);
+  if (trim(text).empty()) throw InputError(flag + ": empty; " + usage);
   while (start <= text.size()) {
     const size_t comma = std::min(text.find(',', start), text.size());
     const std::string item = trim(text.substr(start, comma - start));
     start = comma + 1;
     const size_t eq = item.find('=');
-    if (eq == std::string::npos) throw InputError("--mismatch " + text + ": '" + item + "' is not KEY=W; " + usage);
+    if (eq == std::string::npos) throw InputError(flag + " " + text + ": '" + item + "' is not KEY=W; " + usage);
     const std::string key = trim(item.substr(0, eq)), value = trim(item.substr(eq + 1));
     int j = 0;
     while (j < kPlantParameters && key != kPlantParameterInfo[j].key) ++j;
     if (j == kPlantParameters)
-      throw InputError("--mismatch " + text + ": unknown parameter '" + key + "' (use " + keys() + ")");
-    if (seen[j]) throw InputError("--mismatch " + text + ": '" + key + "' given twice");
+      throw InputError(flag + " " + text + ": unknown parameter '" + key + "' (use " + keys() + ")");
+    if (seen[j]) throw InputError(flag + " " + text + ": '" + key + "' given twice");
     seen[j] = true;
     double w = 0;
     size_t end = 0;
@@ -84,12 +81,12 @@ MismatchSpec parse_mismatch(const std::string& text) {
       end = 0;
     }
     if (value.empty() || end != value.size())
-      throw InputError("--mismatch " + text + ": '" + value + "' for " + key + " is not a number");
+      throw InputError(flag + " " + text + ": '" + value + "' for " + key + " is not a number");
     spec.half_width[j] = w;
     try {
       spec.validate();
     } catch (const std::invalid_argument& e) {
-      throw InputError("--mismatch " + text + ": " + e.what());
+      throw InputError(flag + " " + text + ": " + e.what());
     }
   }
   return spec;

@@ -24,9 +24,9 @@ namespace elevsim {
 inline constexpr double kSaturationFraction = 0.999;
 inline constexpr double kSaturatedRunShare = 0.01;
 
-// --mismatch KEY=W,...: keys of kPlantParameterInfo, W the relative half-width
-// in [0, 1); throws InputError naming --mismatch
-MismatchSpec parse_mismatch(const std::string& text);
+// --mismatch KEY=W,... (or --population, `flag`): keys of kPlantParameterInfo,
+// W the relative half-width in [0, 1); throws InputError naming the flag
+MismatchSpec parse_mismatch(const std::string& text, const std::string& flag = "--mismatch");
 // --mismatch-seeds A or A-B (A <= B), within the evaluation seeds; empty text:
 // the first evaluation seed. Throws InputError naming --mismatch-seeds
 std::vector<uint64_t> parse_mismatch_seeds(const std::string& text, const std::vector<uint64_t>& seeds);

@@ -9,6 +9,7 @@
 #include "analysis/seed_statistics.h"
 #include "analysis/vibration_metrics.h"
 #include "cases/benchmark_mismatch.h"
+#include "cases/benchmark_population.h"
 #include "common/number_text.h"
 #include "plugin/plant_perturbation.h"
 
@@ -127,7 +128,11 @@ nlohmann::json benchmark_json(const BenchmarkResults& r) {
   j["summary"] = summary;
   j["summary_values"] = values;
   j["paired_vs_reference"] = paired;
-  if (r.draws > 0) {
+  if (r.population) {
+    j["population"] = r.population_spec;
+    j["population_summary"] = population_summary(r);
+    j["population_cars"] = r.population_cars;
+  } else if (r.draws > 0) {
     j["mismatch"] = r.mismatch;
     j["mismatch_summary"] = mismatch_summary(r);
   }
@@ -137,7 +142,14 @@ nlohmann::json benchmark_json(const BenchmarkResults& r) {
        {"force", "N"},
        {"power_w", "W, mean of sum |u_i v_i| over the window"},
        {"reduction_percent", "%, 100 (1 - controller / passive), passive on the same load, plant (draw) and seed"},
-       {"draw", "0: the nominal plant, on every seed; 1..N: a perturbed plant (--mismatch), on the mismatch seeds"},
+       {"draw",
+        "0: the nominal plant, on every seed; 1..N: a perturbed plant (--mismatch), on the mismatch seeds, or car "
+        "1..N of a population (--population), on every seed"},
+       {"population_summary", kPopulationSummaryUnits},
+       {"population_cars",
+        "LOAD: per car its draw, plant (SI), plant_factors and commissioning: the identification's seed, order and "
+        "acceptance fit (%), and the modes (frequency_hz, Hz; zeta, 1) of the identified model and of the drawn "
+        "car's analytic model"},
        {"plant",
         "the plant simulated, SI: mass_kg, inertia_kgm2, per shoe k1_n_m, k2_n_m, c1_n_s_m, c2_n_s_m, "
         "and actuator_lag_s; the controllers' designs keep the nominal plant (draw 0)"},

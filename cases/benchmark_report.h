@@ -51,6 +51,11 @@ struct BenchmarkResults {
   nlohmann::json mismatch = nlohmann::json::object();
   int draws = 0;
   std::vector<uint64_t> mismatch_seeds;
+  // a commissioned population (--population, --cars: cases/benchmark_population.h):
+  // the draws are its cars, each commissioned, on mismatch_seeds (every evaluation seed)
+  bool population = false;
+  nlohmann::json population_spec = nlohmann::json::object();  // population_json
+  nlohmann::json population_cars = nlohmann::json::object();  // LOAD: [each car's draw, plant and commissioning]
 };
 
 // fills every case's reduction from the passive case of its load, draw and

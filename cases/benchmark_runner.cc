@@ -5,7 +5,12 @@
 #include <cmath>
 #include <mutex>
 
+#include "cases/benchmark_population.h"
 #include "common/run_each.h"
+#include "controllers/controller_registry.h"
+#include "controllers/model/control_design_model.h"
+#include "controllers/model/design_basis.h"
+#include "controllers/model/modal_analysis.h"
 #include "plugin/simulation_error.h"
 
 namespace elevsim {
@@ -18,12 +23,36 @@ void prepare_controllers(const BenchmarkSettings& s, const std::vector<std::stri
                          const RailOptions& prep_rail, int ga_threads, PreparedLoad& p,
                          const ProgressReports& progress) {
   SharedPreparation shared;                     // im-smc and im-smc-map share one identification
+  SharedPreparation nominal;                    // the NAME@nominal rows' (a population's)
   PreparationOptions defaults = s.preparation;  // tuned and identified on the preparation seed but for the files
   defaults.ga.threads = ga_threads;
-  for (const auto& name : names) {
-    p.prepared[name] = shared.prepare(name, *p.engine, s.control, prep_rail, defaults, progress);
-    build_controller(name, *p.engine, p.prepared[name].setup, defaults);  // a bad setup fails here, once
+  for (const auto& row : names) {
+    const std::string name = registry_name(row);
+    const ControlOptions control = is_nominal_design(row) ? nominal_design_control(row, s.control) : s.control;
+    if (is_nominal_design(row) && p.prepared.count(name) && !controller_entry(name).uses_design_basis)
+      p.prepared[row] = p.prepared.at(name);  // on the nominal car's identification: the plain law's preparation
+    else
+      p.prepared[row] =
+          (is_nominal_design(row) ? nominal : shared).prepare(name, *p.engine, control, prep_rail, defaults, progress);
+    build_controller(name, *p.engine, p.prepared[row].setup, defaults);  // a bad setup fails here, once
   }
+}
+
+// a car's commissioning for benchmark.json: its identification and the modes
+// of its identified model beside those of the drawn car's analytic model
+nlohmann::json commissioning_json(const PreparedController& identified, const EngineModel& car) {
+  auto modes = [](const std::vector<Mode>& m) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const auto& x : m) a.push_back({{"frequency_hz", x.frequency_hz}, {"zeta", x.zeta}});
+    return a;
+  };
+  const auto& id = *identified.setup.identified;
+  const DesignModel truth = analytic_design_model(car.parameters(), id.dt, 0);
+  nlohmann::json j = identified.report.value("identified", nlohmann::json::object());
+  j["modes_identified"] = modes(discrete_modes(id.A, id.dt));
+  j["modes_true"] = modes(discrete_modes(truth.A.topLeftCorner(truth.plant_states, truth.plant_states), id.dt));
+  if (!identified.notes.empty()) j["notes"] = identified.notes;
+  return j;
 }
 
 // RMS of x_c'' (column a_com) over the last third of the window, from warmup_s to the record's end
@@ -45,9 +74,16 @@ BenchmarkCase run_benchmark_case(const BenchmarkCase& c, const PreparedLoad& loa
   BenchmarkCase r = c;
   const Plant& plant = load.plants.at(c.draw);
   CaseDescription d;
-  d.controller = c.controller;
+  d.controller = registry_name(c.controller);
   d.control = s.control;
   d.control.actuator_lag_s = plant.actuator_lag_s;  // the host's; the design keeps the nominal lag
+  const auto commissioned = plant.commissioned.find(c.controller);
+  PreparedController prepared =
+      commissioned != plant.commissioned.end() ? commissioned->second : load.prepared.at(c.controller);
+  // a population's bound reads its car's truth: designed on the car and its lag
+  const bool on_truth = s.commission && plant.engine && controller_entry(d.controller).reference_only;
+  if (on_truth) prepared.setup.actuator_lag_s = plant.actuator_lag_s;
+  const EngineModel& design = on_truth ? *plant.engine : *load.engine;
   d.rail = s.rail;
   d.rail.seed = c.seed;
   d.duration_s = s.duration_s;
@@ -63,8 +99,7 @@ BenchmarkCase run_benchmark_case(const BenchmarkCase& c, const PreparedLoad& loa
   r.plant_factors = plant.factors;
   CaseResult result;
   try {
-    result = run_prepared_case(plant.engine ? *plant.engine : *load.engine, *load.engine, d,
-                               load.prepared.at(c.controller), hooks);
+    result = run_prepared_case(plant.engine ? *plant.engine : *load.engine, design, d, prepared, hooks);
   } catch (const SimulationError& e) {
     if (c.draw == 0) throw;  // on the nominal plant a failure stops the benchmark, as before
     r.unstable = true;
@@ -93,6 +128,42 @@ void make_plants(const std::string& load, const BenchmarkSettings& s, const Mism
     plant.factors = plant_factors_json(plant.perturbation);
     p.plants.push_back(std::move(plant));
   }
+}
+
+void commission_cars(const std::vector<std::string>& order, const BenchmarkSettings& s,
+                     const std::vector<std::string>& names, const RailOptions& prep_rail,
+                     std::map<std::string, PreparedLoad>& loads, const CasesDone& progress) {
+  std::vector<std::pair<PreparedLoad*, int>> cars;  // (load, draw), the loads in order
+  for (const auto& load : order)
+    for (int k = 1; k < static_cast<int>(loads.at(load).plants.size()); ++k) cars.emplace_back(&loads.at(load), k);
+  std::mutex mutex;
+  size_t finished = 0;
+  PreparationOptions prep = s.preparation;
+  prep.ga.threads = 1;        // nothing is tuned: the tuned parts are the factory's
+  prep.fit_datasheet = true;  // the car's drawing fitted to its identification
+  run_pooled(cars.size(), s.jobs, [&](size_t i) {
+    PreparedLoad& p = *cars[i].first;
+    Plant& plant = p.plants[cars[i].second];
+    RailOptions rail = prep_rail;
+    rail.seed = prep_rail.seed + kCarSeedStride * static_cast<uint64_t>(cars[i].second);
+    CarCommissioning car;
+    const PreparedController* identified = nullptr;
+    for (const auto& row : names) {
+      if (is_nominal_design(row)) continue;  // the factory's, on every car
+      const ControllerEntry& e = controller_entry(row);
+      if (!needs_identified_model(e, design_basis(s.control))) continue;
+      plant.commissioned[row] =
+          car.commission(row, p.prepared.at(row), *p.engine, *plant.engine, s.control, rail, prep);
+      identified = &plant.commissioned[row];
+    }
+    if (identified) {
+      plant.commissioning = commissioning_json(*identified, *plant.engine);
+      plant.commissioning["rail_seed"] = rail.seed;
+    }
+    std::lock_guard lock(mutex);
+    ++finished;
+    if (progress) progress(finished, cars.size());
+  });
 }
 
 // the loads' controllers at once, on the jobs: each load's

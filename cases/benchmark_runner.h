@@ -30,6 +30,9 @@ struct BenchmarkSettings {
   double warmup_s = kDefaultWarmup_s;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));  // parallel cases
   int draws = 0;                                                                   // perturbed plants (--mismatch)
+  // the draws are a population's cars (--population): each commissioned
+  // (commission_cars), the bound designed on each car's truth
+  bool commission = false;
 };
 
 // a plant of the study: draw 0 the nominal one, 1..N perturbed
@@ -38,6 +41,10 @@ struct Plant {
   std::unique_ptr<EngineModel> engine;  // null for draw 0: the load's own
   double actuator_lag_s = 0;            // the host's lag (the designs keep the nominal one)
   nlohmann::json json, factors;
+  // a population's car: its laws as commissioned on it (by row), and what its
+  // commissioning identified; empty: the load's preparations
+  std::map<std::string, PreparedController> commissioned;
+  nlohmann::json commissioning;
 };
 
 struct PreparedLoad {
@@ -57,6 +64,12 @@ void prepare_loads(const std::vector<std::string>& order, const BenchmarkSetting
                    std::map<std::string, PreparedLoad>& loads, const ProgressReports& progress);
 // one load's plants: the nominal one (draw 0) and the perturbed ones, each on a model of its own
 void make_plants(const std::string& load, const BenchmarkSettings& s, const MismatchSpec& spec, PreparedLoad& p);
+// every car of every load commissioned (s.commission): the laws of `names` that
+// need an identified model on car k's own identification (its rail seed
+// prep_rail.seed + k kCarSeedStride), on s.jobs threads; told each car done
+void commission_cars(const std::vector<std::string>& order, const BenchmarkSettings& s,
+                     const std::vector<std::string>& names, const RailOptions& prep_rail,
+                     std::map<std::string, PreparedLoad>& loads, const CasesDone& progress = {});
 // the cases on s.jobs threads; the first failure stops the others and is thrown here
 void run_cases(std::vector<BenchmarkCase>& cases, const std::map<std::string, PreparedLoad>& loads,
                const BenchmarkSettings& s, const CasesDone& progress = {});

@@ -10,6 +10,7 @@
 #include "common/input_error.h"
 #include "controllers/estimators/load_correction.h"
 #include "controllers/identification/actuator_model_completion.h"
+#include "controllers/identification/datasheet_fit.h"
 #include "controllers/identification/lifted_identification.h"
 #include "controllers/identification/lifted_realisation.h"
 #include "controllers/identification/sensor_outputs.h"
@@ -138,11 +139,15 @@ nlohmann::json acceptance_check(const DiscreteStateSpace& model, const Experimen
 }
 
 // IM-SMC (and lqg, ga-lqr on the identified basis, `name`): the model from
-// prep.identified_file, or identified on the engine and checked (notes: a
-// failed acceptance check)
-void prepare_identified_model(const std::string& name, const EngineModel& engine, const ControlOptions& control,
-                              const RailOptions& rail, const PreparationOptions& prep, const ProgressReports& progress,
-                              ControllerSetup& s, nlohmann::json& report, std::vector<std::string>& notes) {
+// prep.identified_file, or identified on `physical` and checked (notes: a
+// failed acceptance check). The experiments run on `physical`, the car
+// itself; what the model's completion and the law read of the car's numbers
+// (its mass, inertia, analytic structure) is `engine`'s, the car's datasheet:
+// the same car but for a car of a population (CarCommissioning)
+void prepare_identified_model(const std::string& name, const EngineModel& engine, const EngineModel& physical,
+                              const ControlOptions& control, const RailOptions& rail, const PreparationOptions& prep,
+                              const ProgressReports& progress, ControllerSetup& s, nlohmann::json& report,
+                              std::vector<std::string>& notes) {
   if (!prep.identified_file.empty()) {
     if (control.experiment != ControlOptions{}.experiment || control.smc_model != ControlOptions{}.smc_model ||
         control.commissioning != ControlOptions{}.commissioning)
@@ -166,9 +171,9 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
   e.seed = rail.seed + kIdentificationSeedOffset;
   RailOptions ir = rail;
   ir.seed = e.seed;
-  const auto r = build_rail(ir, engine, e.duration_s);
+  const auto r = build_rail(ir, physical, e.duration_s);
   const ProgressReport bar = open_progress(progress, "identifying the " + engine.load_name() + " car for " + name);
-  const ExperimentData d = run_identification_experiment(engine, *r, e);
+  const ExperimentData d = run_identification_experiment(physical, *r, e);
   bar(0.6);
   Realisation real;
   try {
@@ -189,7 +194,7 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
   } catch (const std::invalid_argument& err) {
     throw InputError("identification for " + name + " failed: " + err.what());
   }
-  const nlohmann::json acceptance = acceptance_check(real.model, e, engine, rail, notes);
+  const nlohmann::json acceptance = acceptance_check(real.model, e, physical, rail, notes);
   bar(1.0);
   std::vector<std::string> outputs = d.output_names;
   nlohmann::json from_sensors;
@@ -211,17 +216,36 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
   }
   s.identified = real.model;
   s.identified_outputs = outputs;
-  nlohmann::json completion;
+  nlohmann::json completion, fitted;
+  CarParameters car = engine.parameters();  // the drawing, or its fit to the identified model
   if (!e.rail) {  // x_c and the rail's columns added (controllers/identification/actuator_model_completion.h)
     ModelCompletionOptions co;
     if (s.smc.block_mean_outputs) co.block_mean_subsample_s = s.smc.block_mean_subsample_s;
-    const CompletedModel c = complete_for_im_smc(real.model, outputs, engine.parameters(), co);
+    if (prep.fit_datasheet) {  // the drawing fitted to what the car's sensors measured
+      DatasheetFitOptions fo;
+      fo.completion = co;
+      const DatasheetFit fit = fit_datasheet(real.model, outputs, engine.parameters(), fo);
+      car = fit.fitted;
+      nlohmann::json factors;
+      for (int j = 0; j < kFittedParameters; ++j) factors[kFittedParameterKeys[j]] = fit.factor[j];
+      nlohmann::json errors;
+      for (size_t k = 0; k < fit.outputs.size(); ++k)
+        errors[fit.outputs[k]] = {{"datasheet", fit.output_error_datasheet[k]}, {"fitted", fit.output_error_fitted[k]}};
+      fitted = {{"factors", factors},
+                {"output_error", errors},
+                {"error_datasheet", fit.error_datasheet},
+                {"error_fitted", fit.error_fitted},
+                {"residual_datasheet", fit.residual_datasheet},
+                {"residual_fitted", fit.residual_fitted},
+                {"evaluations", fit.evaluations}};
+    }
+    const CompletedModel c = complete_for_im_smc(real.model, outputs, car, co);
     s.identified = c.model;
     s.identified_outputs = c.outputs;
     completion = {{"rail_map_residual", c.rail_map_residual}, {"x_c_direct_residual", c.x_c_direct_residual}};
   }
-  s.smc.model_mass_kg = engine.parameters().m_c;
-  s.smc.model_inertia_kgm2 = engine.parameters().I_c;
+  s.smc.model_mass_kg = car.m_c;
+  s.smc.model_inertia_kgm2 = car.I_c;
   report["identified"] = {{"commissioning", control.commissioning},
                           {"experiment", ex.name},
                           {"model", control.smc_model},
@@ -233,6 +257,7 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
                           {"dt_s", d.dt},
                           {"order", real.model.A.rows()}};
   if (!completion.is_null()) report["identified"]["completed_for_im_smc"] = completion;
+  if (!fitted.is_null()) report["identified"]["datasheet_fit"] = fitted;
   if (!from_sensors.is_null()) report["identified"]["through_sensors"] = from_sensors;
   report["identified"]["acceptance"] = acceptance;
   note_resampling(s, report);
@@ -288,14 +313,14 @@ ExperimentOptions im_smc_identification_experiment() {
 PreparedController prepare_controller(const std::string& name, const EngineModel& engine, const ControlOptions& control,
                                       const RailOptions& rail, const PreparationOptions& prep,
                                       const ProgressReports& progress) {
-  PreparedController p{controller_setup(control), nlohmann::json()};
+  PreparedController p{controller_setup(control), nlohmann::json(), {}};
   p.setup.seed = rail.seed;
   const ControllerEntry& entry = controller_entry(name);
   // a bad parameters, weights or gains file is refused before the identification
   refuse_bad_files_early(entry, prep, p.setup);
   // the identification first: ga-lqr on the identified basis is tuned on its model
   if (needs_identified_model(entry, p.setup.design_basis)) {
-    prepare_identified_model(name, engine, control, rail, prep, progress, p.setup, p.report, p.notes);
+    prepare_identified_model(name, engine, engine, control, rail, prep, progress, p.setup, p.report, p.notes);
     if (entry.uses_design_basis) design_model_of(engine, p.setup, prep);  // a model the design cannot use, refused now
   }
   if (entry.tuned) prepare_tuned_part(*entry.tuned, engine, rail, prep, progress, p.setup, p.report);
@@ -315,6 +340,31 @@ PreparedController SharedPreparation::prepare(const std::string& name, const Eng
   PreparedController p = *identified_;
   if (entry.uses_design_basis) design_model_of(engine, p.setup, prep);  // a model the design cannot use, refused now
   if (entry.tuned) prepare_tuned_part(*entry.tuned, engine, rail, prep, progress, p.setup, p.report);
+  return p;
+}
+
+PreparedController CarCommissioning::commission(const std::string& name, const PreparedController& factory,
+                                                const EngineModel& datasheet, const EngineModel& physical,
+                                                const ControlOptions& control, const RailOptions& rail,
+                                                const PreparationOptions& prep, const ProgressReports& progress) {
+  const ControllerEntry& entry = controller_entry(name);
+  if (!needs_identified_model(entry, design_basis(control))) return factory;
+  if (!prep.identified_file.empty())
+    throw InputError::about_fields("{identified_file} holds one car's model: a population's cars are each identified");
+  if (!identified_) {  // one identification per car, shared by every law that needs it
+    PreparedController id{controller_setup(control), nlohmann::json(), {}};
+    id.setup.seed = rail.seed;
+    prepare_identified_model(name, datasheet, physical, control, rail, prep, progress, id.setup, id.report, id.notes);
+    identified_ = std::move(id);
+  }
+  PreparedController p = factory;  // the tuned parts as the factory tuned them
+  p.setup.identified = identified_->setup.identified;
+  p.setup.identified_outputs = identified_->setup.identified_outputs;
+  p.report.erase("identified_from");
+  p.report.erase("identified_resampled");
+  for (const auto& [key, value] : identified_->report.items()) p.report[key] = value;
+  p.notes = identified_->notes;
+  if (entry.uses_design_basis) design_model_of(datasheet, p.setup, prep);  // a model the design cannot use, refused
   return p;
 }
 

@@ -52,6 +52,11 @@ struct PreparationOptions {
   GaOptions ga = training_ga_defaults();  // its seed is the rail's
   double training_duration_s = 20;        // GA training record (s)
   ExperimentOptions identification = im_smc_identification_experiment();
+  // an identification without the rail (parked, installation): fit the
+  // drawing's mass, inertia, springs and dampers to the identified actuator
+  // path before its completion (controllers/identification/datasheet_fit.h),
+  // as a population's car is commissioned; off: the drawing as it is
+  bool fit_datasheet = false;
 
   // throws an InputError naming the field, its value and its unit: ga's
   // (GaOptions::validate) and {training_duration_s} positive (s); checked
@@ -92,6 +97,27 @@ class SharedPreparation {
   PreparedController prepare(const std::string& name, const EngineModel& engine, const ControlOptions& control,
                              const RailOptions& rail, const PreparationOptions& prep,
                              const ProgressReports& progress = {});
+
+ private:
+  std::optional<PreparedController> identified_;
+};
+
+// A car of a population commissioned (elevsim benchmark --population): the
+// factory's preparation of the law (on the nominal car, its tuned parts GA-tuned
+// there once, as a maker ships them) with the model identified on `physical`,
+// the car itself, through the run's sensor set on `rail`'s identification seed
+// (rail.seed + kIdentificationSeedOffset), and checked on it. What the designs
+// read of the car's numbers (mass, inertia, the analytic structure that
+// completes an unmeasured rail's columns) stays `datasheet`'s, the nominal
+// car's: an installation knows its car's drawing, not the car as built. A law
+// that needs no identified model is the factory's. Every law of one car shares
+// one identification.
+class CarCommissioning {
+ public:
+  PreparedController commission(const std::string& name, const PreparedController& factory,
+                                const EngineModel& datasheet, const EngineModel& physical,
+                                const ControlOptions& control, const RailOptions& rail, const PreparationOptions& prep,
+                                const ProgressReports& progress = {});
 
  private:
   std::optional<PreparedController> identified_;

@@ -26,6 +26,7 @@ add_library(elevsim_controllers STATIC
   identification/realisation_coordinates.cc
   identification/model_resampling.cc
   identification/actuator_model_completion.cc
+  identification/datasheet_fit.cc
   identification/recursive_least_squares.cc
   identification/online_identifier.cc
   identification/excitation_controller.cc

@@ -23,6 +23,7 @@ add_executable(elevsim_controller_tests
   design_basis_test.cc
   design_basis_registry_test.cc
   actuator_model_completion_test.cc
+  datasheet_fit_test.cc
   lifted_realisation_test.cc
   realisation_coordinates_test.cc
   transmission_zeros_test.cc
@@ -42,6 +43,7 @@ add_executable(elevsim_unit_tests
   mat_file_test.cc
   atomic_output_test.cc
   seed_statistics_test.cc
+  bootstrap_test.cc
   ride_quality_test.cc
   identification_test.cc
 )
@@ -63,6 +65,7 @@ add_executable(elevsim_engine_tests
   benchmark_cli_test.cc
   mat_output_test.cc
   benchmark_mismatch_test.cc
+  benchmark_population_test.cc
   design_loop_test.cc
   sweep_resume_test.cc
   identify_time_base_test.cc

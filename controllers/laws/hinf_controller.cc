@@ -1,6 +1,7 @@
 #include "controllers/laws/hinf_controller.h"
 
 #include <cmath>
+#include <functional>
 #include <list>
 #include <mutex>
 #include <stdexcept>
@@ -36,14 +37,22 @@ std::string synthesis_key(const GeneralizedPlant& P, double factor) {
   return key;
 }
 
-// synthesise_hinf, remembered: a benchmark builds the same law for every case
-// of a load, and the bisection costs seconds; the same plant gives the same
-// bytes either way. The last few plants are kept (a sweep's variants differ).
-HinfSynthesis remembered_synthesis(const GeneralizedPlant& P, double factor) {
+// a law's synthesis and what is measured on its loop, computed once per plant
+struct HinfDesign {
+  HinfSynthesis synthesis;
+  double design_rho = 0;        // the loop's spectral radius on the design plant
+  double uncertainty_gain = 0;  // the input uncertainty's loop gain (0 without the channel)
+};
+
+// the design, remembered: a benchmark builds the same law for every case of a
+// load, and the bisection and the loop's norm cost seconds; the same plant
+// gives the same bytes either way. The last few plants are kept (a sweep's
+// variants, a population's cars differ). `key` holds everything `design`
+// depends on.
+HinfDesign remembered_design(std::string key, const std::function<HinfDesign()>& design) {
   static std::mutex mutex;
-  static std::list<std::pair<std::string, HinfSynthesis>> kept;  // most recent first
+  static std::list<std::pair<std::string, HinfDesign>> kept;  // most recent first
   constexpr size_t kKept = 8;
-  std::string key = synthesis_key(P, factor);
   {
     std::lock_guard lock(mutex);
     for (auto it = kept.begin(); it != kept.end(); ++it)
@@ -52,11 +61,11 @@ HinfSynthesis remembered_synthesis(const GeneralizedPlant& P, double factor) {
         return kept.front().second;
       }
   }
-  HinfSynthesis s = synthesise_hinf(P, factor);  // outside the lock: two threads may both compute it
+  HinfDesign d = design();  // outside the lock: two threads may both compute it
   std::lock_guard lock(mutex);
-  kept.emplace_front(std::move(key), s);
+  kept.emplace_front(std::move(key), d);
   if (kept.size() > kKept) kept.pop_back();
-  return s;
+  return d;
 }
 
 }  // namespace
@@ -171,18 +180,27 @@ HinfController::HinfController(const DesignModel& dm, const CarParameters& p, co
                                const HinfOptions& o, std::string name)
     : plant_(hinf_generalized_plant(dm, noise, o)), name_(std::move(name)), u_max_(p.u_max) {
   if (!(o.gamma_factor >= 1)) throw std::invalid_argument("hinf: gamma factor must be >= 1");
-  syn_ = remembered_synthesis(plant_, o.gamma_factor);
-  design_rho_ = close_loop(plant_, syn_.controller).A.eigenvalues().cwiseAbs().maxCoeff();
-  // the input uncertainty's loop w_D -> z_D: below 1, the loop stays stable
-  // for every force error within delta (the small-gain theorem)
-  if (o.input_uncertainty > 0) {
-    const HinfChannels ch = hinf_channels(dm, noise);
-    ClosedLoop T = close_loop(plant_, syn_.controller);
-    T.B = T.B.middleCols(ch.uncertainty, kShoes).eval();
-    T.C = T.C.middleRows(ch.uncertainty_out, kShoes).eval();
-    T.D = T.D.block(ch.uncertainty_out, ch.uncertainty, kShoes, kShoes).eval();
-    uncertainty_loop_gain_ = hinf_norm_on_grid(T, dm.dt);
-  }
+  std::string key = synthesis_key(plant_, o.gamma_factor);
+  key.append(reinterpret_cast<const char*>(&o.input_uncertainty), sizeof o.input_uncertainty);
+  const HinfDesign d = remembered_design(std::move(key), [&] {
+    HinfDesign r;
+    r.synthesis = synthesise_hinf(plant_, o.gamma_factor);
+    r.design_rho = close_loop(plant_, r.synthesis.controller).A.eigenvalues().cwiseAbs().maxCoeff();
+    // the input uncertainty's loop w_D -> z_D: below 1, the loop stays stable
+    // for every force error within delta (the small-gain theorem)
+    if (o.input_uncertainty > 0) {
+      const HinfChannels ch = hinf_channels(dm, noise);
+      ClosedLoop T = close_loop(plant_, r.synthesis.controller);
+      T.B = T.B.middleCols(ch.uncertainty, kShoes).eval();
+      T.C = T.C.middleRows(ch.uncertainty_out, kShoes).eval();
+      T.D = T.D.block(ch.uncertainty_out, ch.uncertainty, kShoes, kShoes).eval();
+      r.uncertainty_gain = hinf_norm_on_grid(T, dm.dt);
+    }
+    return r;
+  });
+  syn_ = d.synthesis;
+  design_rho_ = d.design_rho;
+  uncertainty_loop_gain_ = d.uncertainty_gain;
   washed_ = washed_rows(noise);
   washout_a_ = washout_decay(o, dm.dt);
   y_scale_inv_ = sample_noise_sd(noise, dm.dt).cwiseInverse();

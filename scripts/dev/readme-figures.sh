@@ -19,6 +19,7 @@ shift
 elevsim=${ELEVSIM:-$PWD/build/bin/elevsim}
 mkdir -p "$out"
 mismatch=mass=0.3,inertia=0.3,k1=0.2,k2=0.3,c1=0.5,c2=0.5,lag=0.5
+population=mass=0.15,inertia=0.15,k1=0.15,k2=0.2,c1=0.3,c2=0.3,lag=0.2
 trip=height=400,speed=10,acceleration=1,jerk=1.5,dwell=5
 declare -A figures=(
   [table5]="benchmark --load both --seeds 1-20 --commissioning paper"
@@ -31,6 +32,7 @@ declare -A figures=(
   [table5-installation-low-cost]="benchmark --load both --seeds 1-20 --commissioning installation --sensors low-cost"
   [parked]="benchmark --load both --seeds 1-20 --experiment parked --controllers passive,lqg,ga-lqr,im-smc,lqr-oracle --commissioning paper"
   [mismatch]="benchmark --load both --seeds 1-2 --mismatch $mismatch --draws 40 --commissioning paper"
+  [population]="benchmark --load both --seeds 1-5 --population $population --cars 20"
   [compare]="compare --load both --commissioning paper"
   [compare-installation]="compare --load both"
   [experiments-parked]="compare --load both --controllers im-smc --seed 1 --experiment parked --commissioning paper"
@@ -57,7 +59,7 @@ declare -A figures=(
   [trip-heavy-im-smc]="trip --trip $trip --load heavy --controller im-smc --seed 1 --commissioning paper"
 )
 order=(table5 table5-analytic table5-ideal table5-low-cost table5-no-offsets table5-installation
-  table5-installation-ideal table5-installation-low-cost parked mismatch compare compare-installation experiments-parked
+  table5-installation-ideal table5-installation-low-cost parked mismatch population compare compare-installation experiments-parked
   experiments-moving eq15 rail-map rail-map-seed2 adaptation adaptation-typical online-id crosscheck-light crosscheck-heavy
   identify-exact-light identify-exact-heavy identify-parked-light identify-parked-heavy identify-moving-light
   identify-moving-heavy trip-passive trip-ga-lqr trip-im-smc trip-heavy-passive trip-heavy-ga-lqr trip-heavy-im-smc)
@@ -103,3 +105,5 @@ copy_figure table5-installation/result/light_paired_vs_im-smc.png benchmark_ligh
 copy_figure compare-installation/result/light_acceleration.png compare_light_acceleration.png
 copy_figure rail-map/result/heavy_acceleration.png compare_map_heavy_acceleration.png
 copy_figure adaptation/result/adaptation.png adapt_load_change.png
+copy_figure population/result/light_population.png benchmark_light_population.png
+copy_figure population/result/heavy_population.png benchmark_heavy_population.png
