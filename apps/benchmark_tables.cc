@@ -211,14 +211,17 @@ std::string population_section(const nlohmann::json& j, const std::string& load,
                    " cars, each commissioned (`--population " + pop["spec"].get<std::string>() + "`), on seeds " +
                    seed_range(j) + "\n\n";
   md += population_lead(j, load);
+  if (pop.contains("drift"))
+    md += "**After its commissioning every car drifted** (`--drift " + pop["drift"]["spec"].get<std::string>() +
+          "`): its identification and its designs saw the car before, every run below the car after.\n\n";
   md +=
       "Each car identified through the sensors on its own seed and every identified-basis law designed on it; "
       "`NAME@nominal` is the law designed once on the nominal car and fitted unchanged. Over cars × seeds, of "
       "the acceleration RMS reduction against passive on the same car and seed (%): mean, median and 5th "
       "percentile with 95 % bootstrap intervals over cars, worst; the paired column is the row minus `" +
       ref +
-      "` on the same car and seed (points, mean and its interval). Unstable: stopped by the engine or in a "
-      "sustained oscillation.\n\n";
+      "` on the same car and seed (points, mean and its interval). Unstable: stopped by the engine, not to be "
+      "designed on the car's commissioned model (design failed), or in a sustained oscillation.\n\n";
   md += "| row | mean (%) | median (%) | 5th percentile (%) | worst (%) | row − " + ref +
         " (points) | unstable (% of runs) | runs |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : j["controllers"]) {
@@ -364,8 +367,9 @@ void print_benchmark_table(const nlohmann::json& j) {
     const auto& pop = j["population"];
     std::printf(
         "\npopulation: acceleration RMS reduction against passive over %d cars x %zu seeds, each car "
-        "commissioned; [95 %% bootstrap interval over cars]\n",
-        pop["cars"].get<int>(), pop["seeds"].size());
+        "commissioned%s; [95 %% bootstrap interval over cars]\n",
+        pop["cars"].get<int>(), pop["seeds"].size(),
+        pop.contains("drift") ? (", then drifted (" + pop["drift"]["spec"].get<std::string>() + ")").c_str() : "");
     for (const auto& load_j : j["loads"]) {
       const std::string load = load_j.get<std::string>();
       std::string lead = population_lead(j, load);

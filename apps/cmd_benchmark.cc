@@ -45,6 +45,7 @@ struct BenchmarkArgs {
   std::string format = "csv";  // --format: benchmark.csv or benchmark.mat
   std::string population;      // --population KEY=W,...: a commissioned population of cars
   int cars = 0;                // --cars N
+  std::string drift;           // --drift KEY=F,...: every car after its commissioning
   bool controllers_given = false;
 };
 
@@ -118,6 +119,8 @@ void check_preparation_seed(uint64_t p, const std::vector<uint64_t>& seeds) {
 
 // a population's flags: one study at a time, every car identified, its seeds outside the evaluation seeds
 void check_population(const BenchmarkArgs& a, const std::vector<uint64_t>& seeds) {
+  if (!a.drift.empty() && a.population.empty())
+    throw InputError("--drift needs --population and --cars (it drifts each car after its commissioning)");
   if (a.cars > 0 && a.population.empty())
     throw InputError("--cars needs --population KEY=W,... (the relative half-widths of the cars' tolerances)");
   if (a.population.empty()) return;
@@ -167,6 +170,7 @@ int run(const BenchmarkArgs& a) {
     throw InputError("--mismatch-seeds needs --mismatch and --draws");
   BenchmarkSettings settings = a.settings;
   if (population) settings.draws = a.cars, settings.commission = true;
+  if (!a.drift.empty()) settings.drift = parse_drift(a.drift);
   const MismatchSpec spec = population           ? parse_mismatch(a.population, "--population")
                             : settings.draws > 0 ? parse_mismatch(a.mismatch)
                                                  : MismatchSpec{};
@@ -177,9 +181,10 @@ int run(const BenchmarkArgs& a) {
   r.draws = settings.draws;
   r.mismatch_seeds = mismatch_seeds;
   r.population = population;
-  if (population)
+  if (population) {
     r.population_spec = population_json(a.population, spec, a.cars, seeds, a.preparation_seed);
-  else if (settings.draws > 0)
+    if (!a.drift.empty()) r.population_spec["drift"] = drift_json(a.drift, settings.drift);
+  } else if (settings.draws > 0)
     r.mismatch = mismatch_json(a.mismatch, spec, settings.draws, mismatch_seeds);
   r.loads = a.loads == "both" ? std::vector<std::string>{"light", "heavy"} : std::vector<std::string>{a.loads};
   r.controllers = names;
@@ -240,6 +245,11 @@ int run(const BenchmarkArgs& a) {
                                            {"plant", plants[k].json},
                                            {"plant_factors", plants[k].factors},
                                            {"commissioning", plants[k].commissioning}});
+      if (!a.drift.empty())  // the plant the cases simulate is the drifted car; the commissioning saw this one
+        for (size_t k = 1; k < plants.size(); ++k) {
+          r.population_cars[load][k - 1]["plant"] = plants[k].commissioned_json;
+          r.population_cars[load][k - 1]["drifted_plant"] = plants[k].json;
+        }
     }
   }
   r.settings["rail"] = settings.rail.spec;
@@ -354,6 +364,11 @@ Command add_benchmark_command(CLI::App& app) {
                   "on it, beside each such law designed once on the nominal car (NAME@nominal); every law on every "
                   "car over --seeds; needs --cars; default --controllers: the benchmark's without the ablations");
   sub->add_option("--cars", a->cars, "number of cars of --population per load")->check(whole_within(1, kMaxCars));
+  sub->add_option("--drift", a->drift,
+                  "in-service drift of every car of --population after its commissioning, without a new "
+                  "identification: KEY=F,... factors F > 0 on the keys of --mismatch, e.g. mass=1.5,inertia=1.5 "
+                  "(the light car loaded to the heavy car's 3000 kg), k2=0.7,c2=0.7 (worn rollers), lag=1.2 (an "
+                  "aged actuator)");
   add_format_option(*sub, a->format, "the table of every case (benchmark.csv or benchmark.mat)");
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   sub->add_flag("--overwrite", a->overwrite, "replace the output if it exists (only a results folder of elevsim)");

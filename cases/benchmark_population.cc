@@ -4,9 +4,11 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <stdexcept>
 #include <tuple>
 
 #include "analysis/bootstrap.h"
+#include "common/input_error.h"
 #include "controllers/controller_registry.h"
 #include "controllers/model/design_basis.h"
 
@@ -20,7 +22,8 @@ const char* const kPopulationSummaryUnits =
     "p5_ci95: 95 % percentile bootstrap intervals that resample whole cars (2000 resamples, a fixed stream); "
     "paired_vs_reference: the row's reduction minus paired_reference's on the same car and seed (percentage "
     "points, positive: the row reduces more), mean over the pairs where neither run was stopped, with its "
-    "bootstrap interval over cars; unstable_share: runs stopped or in a sustained oscillation / n; n: runs with a "
+    "bootstrap interval over cars; unstable_share: runs stopped (n_design_failed of them because the law could not "
+    "be designed on the car's commissioned model), or in a sustained oscillation (n_oscillating) / n; n: runs with a "
     "stable passive run on their car and seed; n_cars: cars";
 
 bool is_nominal_design(const std::string& row) {
@@ -52,6 +55,51 @@ std::string row_note(const std::string& row) {
   if (!is_nominal_design(row)) return "";
   return controller_entry(registry_name(row)).uses_design_basis ? "designed once on the nominal car's analytic model"
                                                                 : "designed once on the nominal car's identification";
+}
+
+PlantPerturbation parse_drift(const std::string& text) {
+  std::string keys;
+  for (const auto& i : kPlantParameterInfo) keys += std::string(keys.empty() ? "" : ", ") + i.key;
+  const std::string usage = "KEY=F,... with KEY in " + keys + " and F a positive factor, e.g. mass=1.5,inertia=1.5";
+  PlantPerturbation d;
+  std::array<bool, kPlantParameters> seen{};
+  size_t start = 0;
+  if (text.empty()) throw InputError("--drift: empty; " + usage);
+  while (start <= text.size()) {
+    const size_t comma = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, comma - start);
+    start = comma + 1;
+    const size_t eq = item.find('=');
+    if (eq == std::string::npos) throw InputError("--drift " + text + ": '" + item + "' is not KEY=F; " + usage);
+    const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
+    int j = 0;
+    while (j < kPlantParameters && key != kPlantParameterInfo[j].key) ++j;
+    if (j == kPlantParameters) throw InputError("--drift " + text + ": unknown parameter '" + key + "'; " + usage);
+    if (seen[j]) throw InputError("--drift " + text + ": '" + key + "' given twice");
+    seen[j] = true;
+    size_t end = 0;
+    double f = 0;
+    try {
+      f = std::stod(value, &end);
+    } catch (const std::exception&) {
+      end = 0;
+    }
+    if (value.empty() || end != value.size() || !(f > 0) || !std::isfinite(f) || f > 10)
+      throw InputError("--drift " + text + ": '" + value + "' for " + key + " is not a factor in (0, 10]");
+    d.factor[j] = f;
+  }
+  return d;
+}
+
+nlohmann::json drift_json(const std::string& text, const PlantPerturbation& drift) {
+  nlohmann::json f;
+  for (int j = 0; j < kPlantParameters; ++j) f[kPlantParameterInfo[j].key] = drift.factor[j];
+  return {{"spec", text},
+          {"factors", f},
+          {"applied",
+           "to every car of the population after its commissioning, on top of its drawn factors: the identification "
+           "and the designs saw the car before the drift; the cases simulate it after (their plant); the bound "
+           "(lqr-oracle) is designed on the car after it"}};
 }
 
 nlohmann::json population_json(const std::string& text, const MismatchSpec& spec, int cars,
@@ -120,7 +168,7 @@ nlohmann::json population_summary(const BenchmarkResults& r) {
       if (name == r.baseline) continue;
       std::map<int, std::vector<double>> by_car, diffs_by_car;
       std::vector<double> all, stable;
-      int n = 0, unstable = 0, oscillating = 0, pairs = 0;
+      int n = 0, unstable = 0, oscillating = 0, design_failed = 0, pairs = 0;
       for (const auto& c : r.cases) {
         if (c.load != load || c.controller != name || c.draw == 0) continue;
         const auto it = reference.find({c.load, c.draw, c.seed});
@@ -128,6 +176,7 @@ nlohmann::json population_summary(const BenchmarkResults& r) {
         ++n;
         if (c.unstable || c.oscillating) ++unstable;
         if (c.oscillating) ++oscillating;
+        if (c.design_failed) ++design_failed;
         const double v = value(c);
         by_car[c.draw].push_back(v);
         all.push_back(v);
@@ -152,6 +201,7 @@ nlohmann::json population_summary(const BenchmarkResults& r) {
                           {"n", n},
                           {"n_unstable", unstable},
                           {"n_oscillating", oscillating},
+                          {"n_design_failed", design_failed},
                           {"n_cars", static_cast<int>(cars.size())}};
       if (!diffs.empty()) {
         std::vector<double> pooled;

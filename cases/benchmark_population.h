@@ -51,6 +51,13 @@ ControlOptions nominal_design_control(const std::string& row, const ControlOptio
 // what a row is, for the tables: "designed once on the nominal car (analytic model)", ...; empty for a plain law
 std::string row_note(const std::string& row);
 
+// --drift KEY=F,...: in-service drift, the factor F > 0 on each named
+// parameter of every car after its commissioning (keys of kPlantParameterInfo;
+// e.g. mass=1.5,inertia=1.5 the light car loaded to the heavy car's mass,
+// k2=0.7,c2=0.7 worn rollers, lag=1.2 an aged actuator); throws InputError naming --drift
+PlantPerturbation parse_drift(const std::string& text);
+nlohmann::json drift_json(const std::string& text, const PlantPerturbation& drift);
+
 // benchmark.json "population": the spec, half-widths, cars, seeds and how each car is commissioned
 nlohmann::json population_json(const std::string& text, const MismatchSpec& spec, int cars,
                                const std::vector<uint64_t>& seeds, uint64_t preparation_seed);

@@ -87,6 +87,7 @@ nlohmann::json benchmark_json(const BenchmarkResults& r) {
         {"indicators", c.indicators},
         {"reduction_percent", c.reduction}};
     if (c.unstable) e["failure"] = c.failure;
+    if (c.design_failed) e["design_failed"] = true;
     cases.push_back(std::move(e));
   }
   const std::string& ref = r.paired_reference;
@@ -147,9 +148,10 @@ nlohmann::json benchmark_json(const BenchmarkResults& r) {
         "1..N of a population (--population), on every seed"},
        {"population_summary", kPopulationSummaryUnits},
        {"population_cars",
-        "LOAD: per car its draw, plant (SI), plant_factors and commissioning: the identification's seed, order and "
-        "acceptance fit (%), and the modes (frequency_hz, Hz; zeta, 1) of the identified model and of the drawn "
-        "car's analytic model"},
+        "LOAD: per car its draw, plant (SI, as commissioned), drifted_plant (after --drift, what the cases "
+        "simulate), plant_factors and commissioning: the identification's seed, order and acceptance fit (%), the "
+        "datasheet fit (factors on the drawing, residuals), and the modes (frequency_hz, Hz; zeta, 1) of the "
+        "identified model and of the car's analytic model as commissioned"},
        {"plant",
         "the plant simulated, SI: mass_kg, inertia_kgm2, per shoe k1_n_m, k2_n_m, c1_n_s_m, c2_n_s_m, "
         "and actuator_lag_s; the controllers' designs keep the nominal plant (draw 0)"},

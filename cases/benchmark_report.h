@@ -21,6 +21,7 @@ struct BenchmarkCase {
   nlohmann::json plant_factors;     // the draw's factors on the nominal values
   bool unstable = false;            // a perturbed run the engine stopped (SimulationError): no indicators
   std::string failure;              // its message
+  bool design_failed = false;       // unstable because the law could not be designed on a car's commissioned model
   double saturated_tick_share = 0;  // control ticks in the window with a command |u_i| >= 0.999 u_max
   // the law's loop on its own design model (Controller::design_loop_spectral_radius); NaN: none
   double design_spectral_radius = std::numeric_limits<double>::quiet_NaN();

@@ -6,6 +6,7 @@
 #include <mutex>
 
 #include "cases/benchmark_population.h"
+#include "common/input_error.h"
 #include "common/run_each.h"
 #include "controllers/controller_registry.h"
 #include "controllers/model/control_design_model.h"
@@ -81,9 +82,10 @@ BenchmarkCase run_benchmark_case(const BenchmarkCase& c, const PreparedLoad& loa
   PreparedController prepared =
       commissioned != plant.commissioned.end() ? commissioned->second : load.prepared.at(c.controller);
   // a population's bound reads its car's truth: designed on the car and its lag
+  const EngineModel& simulated = plant.drifted ? *plant.drifted : plant.engine ? *plant.engine : *load.engine;
   const bool on_truth = s.commission && plant.engine && controller_entry(d.controller).reference_only;
   if (on_truth) prepared.setup.actuator_lag_s = plant.actuator_lag_s;
-  const EngineModel& design = on_truth ? *plant.engine : *load.engine;
+  const EngineModel& design = on_truth ? simulated : *load.engine;
   d.rail = s.rail;
   d.rail.seed = c.seed;
   d.duration_s = s.duration_s;
@@ -99,11 +101,19 @@ BenchmarkCase run_benchmark_case(const BenchmarkCase& c, const PreparedLoad& loa
   r.plant_factors = plant.factors;
   CaseResult result;
   try {
-    result = run_prepared_case(plant.engine ? *plant.engine : *load.engine, design, d, prepared, hooks);
+    result = run_prepared_case(simulated, design, d, prepared, hooks);
   } catch (const SimulationError& e) {
     if (c.draw == 0) throw;  // on the nominal plant a failure stops the benchmark, as before
     r.unstable = true;
     r.failure = e.what();
+    r.indicators = nlohmann::json::object();
+    return r;
+  } catch (const InputError& e) {
+    if (commissioned == plant.commissioned.end()) throw;  // a setup of the user's: refused
+    // a law that cannot be designed on a car's commissioned model: that car's
+    // commissioning failed for it, and the study goes on
+    r.unstable = r.design_failed = true;
+    r.failure = std::string("the design on this car's commissioned model failed: ") + e.what();
     r.indicators = nlohmann::json::object();
     return r;
   }
@@ -124,7 +134,21 @@ void make_plants(const std::string& load, const BenchmarkSettings& s, const Mism
     plant.perturbation = draw_perturbation(spec, draw, load);
     if (draw > 0) plant.engine = std::make_unique<EngineModel>(perturbed_engine(*p.engine, plant.perturbation));
     plant.actuator_lag_s = s.control.actuator_lag_s * plant.perturbation.factor[kPlantLag];
-    plant.json = plant_json(plant.engine ? *plant.engine : *p.engine, plant.actuator_lag_s);
+    PlantPerturbation drifted = plant.perturbation;  // the car after its drift, on top of its draw
+    bool drifts = false;
+    for (int j = 0; j < kPlantParameters; ++j) {
+      drifted.factor[j] *= s.drift.factor[j];
+      drifts = drifts || s.drift.factor[j] != 1;
+    }
+    if (draw > 0 && s.commission && drifts) {
+      plant.commissioned_json = plant_json(*plant.engine, plant.actuator_lag_s);
+      plant.drifted = std::make_unique<EngineModel>(perturbed_engine(*p.engine, drifted));
+      plant.actuator_lag_s = s.control.actuator_lag_s * drifted.factor[kPlantLag];
+    }
+    plant.json = plant_json(plant.drifted  ? *plant.drifted
+                            : plant.engine ? *plant.engine
+                                           : *p.engine,
+                            plant.actuator_lag_s);
     plant.factors = plant_factors_json(plant.perturbation);
     p.plants.push_back(std::move(plant));
   }

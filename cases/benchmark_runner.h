@@ -33,14 +33,20 @@ struct BenchmarkSettings {
   // the draws are a population's cars (--population): each commissioned
   // (commission_cars), the bound designed on each car's truth
   bool commission = false;
+  // --drift: every car of the population after its commissioning (factors; 1: none)
+  PlantPerturbation drift;
 };
 
 // a plant of the study: draw 0 the nominal one, 1..N perturbed
 struct Plant {
   PlantPerturbation perturbation;
   std::unique_ptr<EngineModel> engine;  // null for draw 0: the load's own
-  double actuator_lag_s = 0;            // the host's lag (the designs keep the nominal one)
-  nlohmann::json json, factors;
+  // a population's car after its in-service drift (--drift): what the cases
+  // simulate; null: `engine` itself (the car as commissioned)
+  std::unique_ptr<EngineModel> drifted;
+  double actuator_lag_s = 0;         // the host's lag (the designs keep the nominal one), after any drift
+  nlohmann::json json, factors;      // the plant simulated (after any drift); the draw's factors
+  nlohmann::json commissioned_json;  // a drifted car's plant as it was commissioned
   // a population's car: its laws as commissioned on it (by row), and what its
   // commissioning identified; empty: the load's preparations
   std::map<std::string, PreparedController> commissioned;

@@ -360,6 +360,8 @@ PreparedController CarCommissioning::commission(const std::string& name, const P
   PreparedController p = factory;  // the tuned parts as the factory tuned them
   p.setup.identified = identified_->setup.identified;
   p.setup.identified_outputs = identified_->setup.identified_outputs;
+  p.setup.smc.model_mass_kg = identified_->setup.smc.model_mass_kg;  // the drawing's, or its fit's
+  p.setup.smc.model_inertia_kgm2 = identified_->setup.smc.model_inertia_kgm2;
   p.report.erase("identified_from");
   p.report.erase("identified_resampled");
   for (const auto& [key, value] : identified_->report.items()) p.report[key] = value;

@@ -122,7 +122,11 @@ TEST(BenchmarkPopulationCli, BadFlagsExitWithStatusTwoNamingTheFlagAndWriteNothi
       {"--population mass=0.1 --cars 1001", "--cars"},
       {"--population mass=0.1 --cars 2 --mismatch mass=0.1 --draws 2", "--mismatch"},
       {"--population mass=0.1 --cars 2 --design-model analytic", "--design-model"},
-      {"--seeds 12000-12001 --population mass=0.1 --cars 1 --preparation-seed 1", "--preparation-seed"}};
+      {"--seeds 12000-12001 --population mass=0.1 --cars 1 --preparation-seed 1", "--preparation-seed"},
+      {"--drift mass=1.5", "--drift"},
+      {"--population mass=0.1 --cars 1 --drift mass=0", "--drift"},
+      {"--population mass=0.1 --cars 1 --drift foo=1.2", "--drift"},
+      {"--population mass=0.1 --cars 1 --drift mass=1.5,mass=1.2", "--drift"}};
   for (const auto& [flags, flag] : bad) {
     const std::string seeds = flags.find("--seeds") == std::string::npos ? "--seeds 1-2 " : "";
     const Result r = benchmark(small + seeds + flags + " --out " + out.string());
@@ -206,6 +210,38 @@ TEST(BenchmarkPopulationCli, EachCarIsCommissionedAndTheSummaryIsOfCarsTimesSeed
   ASSERT_EQ(benchmark("--jobs 1 " + args + one.string()).status, 0);
   EXPECT_EQ(elevsim::cli::read_file(one / "benchmark.json"), elevsim::cli::read_file(out / "benchmark.json"));
   EXPECT_EQ(elevsim::cli::read_file(one / "benchmark.csv"), elevsim::cli::read_file(out / "benchmark.csv"));
+}
+
+TEST(BenchmarkPopulationCli, ADriftComesAfterTheCommissioningWhichDoesNotSeeIt) {
+  const fs::path out = scratch("drift");
+  const Result r = benchmark(
+      "--load light --seeds 1-2 --duration 4 --warmup 1 --controllers passive,lqg,lqr-oracle --reference lqg "
+      "--population mass=0.1 --cars 1 --drift mass=1.5,inertia=1.5,lag=1.2 --out " +
+      out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto j = nlohmann::json::parse(elevsim::cli::read_file(out / "benchmark.json"));
+  EXPECT_DOUBLE_EQ(j["population"]["drift"]["factors"]["mass"].get<double>(), 1.5);
+  const auto& car = j["population_cars"]["light"][0];
+  const double m = car["plant"]["mass_kg"].get<double>();  // the car as commissioned
+  EXPECT_NEAR(car["drifted_plant"]["mass_kg"].get<double>(), 1.5 * m, 1e-9 * m);
+  EXPECT_NEAR(car["drifted_plant"]["actuator_lag_s"].get<double>(), 1.2 * car["plant"]["actuator_lag_s"].get<double>(),
+              1e-15);
+  // the identification saw the car before the drift: its translation mode is that car's, not the loaded one's
+  const EngineModel nominal = EngineModel::load("", {"light"});
+  PlantPerturbation before, after;
+  before.factor[kPlantMass] = car["plant_factors"]["mass"].get<double>();
+  after = before;
+  after.factor[kPlantMass] *= 1.5;
+  after.factor[kPlantInertia] *= 1.5;
+  const auto f_before =
+      body_modes(continuous_modes(make_state_space(perturbed_engine(nominal, before).parameters()).A));
+  const auto f_after = body_modes(continuous_modes(make_state_space(perturbed_engine(nominal, after).parameters()).A));
+  const double identified = car["commissioning"]["modes_identified"][0]["frequency_hz"].get<double>();
+  EXPECT_NEAR(identified, f_before[0].frequency_hz, 0.02 * f_before[0].frequency_hz);
+  EXPECT_GT(std::abs(identified - f_after[0].frequency_hz), 0.1 * f_after[0].frequency_hz);
+  // every perturbed case simulates the drifted car
+  for (const auto& c : j["cases"])
+    if (c["draw"].get<int>() == 1) EXPECT_NEAR(c["plant"]["mass_kg"].get<double>(), 1.5 * m, 1e-9 * m);
 }
 
 }  // namespace
