@@ -360,8 +360,8 @@ Command add_benchmark_command(CLI::App& app) {
   sub->add_option("--population", a->population,
                   "a population of cars, each commissioned: KEY=W,... relative half-widths W in [0, 1) of the cars' "
                   "tolerances, keys as --mismatch, e.g. mass=0.15,inertia=0.15,k1=0.15,k2=0.2,c1=0.3,c2=0.3,lag=0.2; "
-                  "each car identified through the sensors on its own seed and every identified-basis law designed "
-                  "on it, beside each such law designed once on the nominal car (NAME@nominal); every law on every "
+                  "each car identified through the sensors on its own seed, its drawing's masses, springs and "
+                  "dampers fitted to that identification, and every identified-basis law designed on it, beside each such law designed once on the nominal car (NAME@nominal); every law on every "
                   "car over --seeds; needs --cars; default --controllers: the benchmark's without the ablations");
   sub->add_option("--cars", a->cars, "number of cars of --population per load")->check(whole_within(1, kMaxCars));
   sub->add_option("--drift", a->drift,
