@@ -10,8 +10,6 @@
 
 namespace elevsim {
 
-namespace {
-// [B, A B, ..., A^(H-1) B]
 Eigen::MatrixXd state_impulses(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, int H) {
   Eigen::MatrixXd K(A.rows(), B.cols() * H);
   Eigen::MatrixXd AkB = B;
@@ -21,7 +19,16 @@ Eigen::MatrixXd state_impulses(const Eigen::MatrixXd& A, const Eigen::MatrixXd& 
   }
   return K;
 }
-}  // namespace
+
+StateMap fit_state_map(const Eigen::MatrixXd& Ki, const Eigen::MatrixXd& Ka) {
+  const Eigen::VectorXd scale = Ka.rowwise().norm().cwiseMax(1e-300);
+  const Eigen::MatrixXd Kas = scale.cwiseInverse().asDiagonal() * Ka;
+  const Eigen::MatrixXd Ts = Kas.transpose().completeOrthogonalDecomposition().solve(Ki.transpose()).transpose();
+  StateMap m;
+  m.T = Ts * scale.cwiseInverse().asDiagonal();
+  m.residual = Ki - m.T * Ka;
+  return m;
+}
 
 CompletedModel complete_for_im_smc(const DiscreteStateSpace& id, const std::vector<std::string>& outputs,
                                    const CarParameters& p, const ModelCompletionOptions& opt) {
@@ -55,12 +62,9 @@ CompletedModel complete_for_im_smc(const DiscreteStateSpace& id, const std::vect
   const ZohSystem zu = discretize_zoh(an.A, an.B_u, id.dt), zr = discretize_zoh(an.A, Bra, id.dt);
   const int H = std::max(2 * kStates, static_cast<int>(std::lround(opt.horizon_s / id.dt)));
   const Eigen::MatrixXd Ka = state_impulses(zu.Ad, zu.Bd, H), Ki = state_impulses(id.A, id.B, H);
-  // T Ka = Ki in least squares: Ka^T T^T = Ki^T, the analytic states scaled to unit rows
-  const Eigen::VectorXd scale = Ka.rowwise().norm().cwiseMax(1e-300);
-  const Eigen::MatrixXd Kas = scale.cwiseInverse().asDiagonal() * Ka;
-  const Eigen::MatrixXd Ts = Kas.transpose().completeOrthogonalDecomposition().solve(Ki.transpose()).transpose();
-  const Eigen::MatrixXd T = Ts * scale.cwiseInverse().asDiagonal();
-  out.rail_map_residual = (Ki - T * Ka).norm() / Ki.norm();
+  const StateMap map = fit_state_map(Ki, Ka);
+  const Eigen::MatrixXd& T = map.T;
+  out.rail_map_residual = map.residual.norm() / Ki.norm();
 
   // the completed model: [u, x_r] in, [x_c; identified outputs] out
   const long ny = id.C.rows();

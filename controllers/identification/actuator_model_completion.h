@@ -56,6 +56,17 @@ struct CompletedModel {
   double x_c_direct_residual = 0;
 };
 
+// [B, A B, ..., A^(H-1) B]: the state impulse responses K of the map T above
+Eigen::MatrixXd state_impulses(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, int H);
+
+// T = argmin |Ki - T Ka| in least squares (Ka's rows scaled to unit norm for
+// the solve: Ka^T T^T = Ki^T by a complete orthogonal decomposition) and the
+// residual Ki - T Ka
+struct StateMap {
+  Eigen::MatrixXd T, residual;
+};
+StateMap fit_state_map(const Eigen::MatrixXd& Ki, const Eigen::MatrixXd& Ka);
+
 // identified: inputs u1..u4 only; outputs named by `outputs`, among them
 // "a_com" (the car acceleration x_c'', m/s^2) and "theta", never "x_c".
 // p: the car the analytic structure is taken from. Throws std::invalid_argument

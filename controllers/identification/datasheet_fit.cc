@@ -65,31 +65,6 @@ const std::vector<Output> kAnalyticOutputs = {Output::CarDisplacement,
                                               Output::Shoe3,
                                               Output::Shoe4};
 
-// [B, A B, ..., A^(H-1) B]
-Eigen::MatrixXd state_impulses(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, int H) {
-  Eigen::MatrixXd K(A.rows(), B.cols() * H);
-  Eigen::MatrixXd AkB = B;
-  for (int k = 0; k < H; ++k) {
-    K.middleCols(k * B.cols(), B.cols()) = AkB;
-    AkB = A * AkB;
-  }
-  return K;
-}
-
-// the Markov parameters D, C B, C A B, ... of u -> the matched outputs over `count` samples
-std::vector<Eigen::MatrixXd> markov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C,
-                                    const Eigen::MatrixXd& D, int count) {
-  std::vector<Eigen::MatrixXd> h;
-  h.reserve(count);
-  h.push_back(D);
-  Eigen::MatrixXd x = B;
-  for (int k = 1; k < count; ++k) {
-    h.push_back(C * x);
-    x = A * x;
-  }
-  return h;
-}
-
 // the output error of the analytic car at the factors exp(x) against the
 // identified model's force responses, as residuals: per matched output, its
 // entries h_an - h_id weighted by 1 / (|h_id| sqrt(outputs)), so that their
@@ -131,7 +106,7 @@ struct OutputError {
         C.row(i) += w * c.C.row(at);
         D.row(i) += w * c.D_u.row(at);
       }
-    const auto h = markov(z.Ad, z.Bd, C, D, static_cast<int>(identified->size()));
+    const auto h = DiscreteStateSpace{z.Ad, z.Bd, C, D, dt}.markov(static_cast<int>(identified->size()));
     r.resize(values());
     Eigen::Index at = 0;
     const double sw = std::sqrt(output_weight);
@@ -140,12 +115,9 @@ struct OutputError {
       for (Eigen::Index i = 0; i < e.rows(); ++i)
         for (Eigen::Index j = 0; j < e.cols(); ++j) r[at++] = e(i, j);
     }
-    // the map's residual (Ki - T Ka) / |Ki|, T = Ki Ka^+ (as actuator_model_completion.cc fits it)
+    // the map's residual (Ki - T Ka) / |Ki| (as the completion fits T)
     const Eigen::MatrixXd Ka = state_impulses(z.Ad, z.Bd, static_cast<int>(Ki->cols() / kShoes));
-    const Eigen::VectorXd scale = Ka.rowwise().norm().cwiseMax(1e-300);
-    const Eigen::MatrixXd Kas = scale.cwiseInverse().asDiagonal() * Ka;
-    const Eigen::MatrixXd Ts = Kas.transpose().completeOrthogonalDecomposition().solve(Ki->transpose()).transpose();
-    const Eigen::MatrixXd E = (*Ki - Ts * Kas) / Ki->norm();
+    const Eigen::MatrixXd E = fit_state_map(*Ki, Ka).residual / Ki->norm();
     r.segment(at, E.size()) = Eigen::Map<const Eigen::VectorXd>(E.data(), E.size());
   }
   // the output error alone (J), of the residuals r
@@ -174,7 +146,7 @@ DatasheetFit fit_datasheet(const DiscreteStateSpace& identified, const std::vect
     D.row(r) = identified.D.row(matched[r].row).leftCols(kShoes);
   }
   const int count = std::max(2, static_cast<int>(std::lround(opt.horizon_s / identified.dt)));
-  const auto h = markov(identified.A, identified.B.leftCols(kShoes), C, D, count);
+  const auto h = DiscreteStateSpace{identified.A, identified.B.leftCols(kShoes), C, D, identified.dt}.markov(count);
   Eigen::VectorXd norm2 = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(matched.size()));
   for (const auto& m : h) norm2 += m.rowwise().squaredNorm();
   const Eigen::MatrixXd Ki = state_impulses(identified.A, identified.B.leftCols(kShoes), count);
