@@ -46,7 +46,6 @@ struct BenchmarkArgs {
   std::string population;      // --population KEY=W,...: a commissioned population of cars
   int cars = 0;                // --cars N
   std::string drift;           // --drift KEY=F,...: every car after its commissioning
-  bool controllers_given = false;
 };
 
 // a population's default laws: the benchmark's, without the ablations
@@ -237,20 +236,7 @@ int run(const BenchmarkArgs& a) {
       cars.set_label("commissioning cars " + std::to_string(finished) + "/" + std::to_string(total));
       cars.update(static_cast<double>(finished) / total);
     });
-    for (const auto& load : r.loads) {
-      r.population_cars[load] = nlohmann::json::array();
-      const auto& plants = loads.at(load).plants;
-      for (size_t k = 1; k < plants.size(); ++k)
-        r.population_cars[load].push_back({{"car", k},
-                                           {"plant", plants[k].json},
-                                           {"plant_factors", plants[k].factors},
-                                           {"commissioning", plants[k].commissioning}});
-      if (!a.drift.empty())  // the plant the cases simulate is the drifted car; the commissioning saw this one
-        for (size_t k = 1; k < plants.size(); ++k) {
-          r.population_cars[load][k - 1]["plant"] = plants[k].commissioned_json;
-          r.population_cars[load][k - 1]["drifted_plant"] = plants[k].json;
-        }
-    }
+    for (const auto& load : r.loads) r.population_cars[load] = population_cars_json(loads.at(load));
   }
   r.settings["rail"] = settings.rail.spec;
   if (settings.rail.trip)
@@ -361,7 +347,8 @@ Command add_benchmark_command(CLI::App& app) {
                   "a population of cars, each commissioned: KEY=W,... relative half-widths W in [0, 1) of the cars' "
                   "tolerances, keys as --mismatch, e.g. mass=0.15,inertia=0.15,k1=0.15,k2=0.2,c1=0.3,c2=0.3,lag=0.2; "
                   "each car identified through the sensors on its own seed, its drawing's masses, springs and "
-                  "dampers fitted to that identification, and every identified-basis law designed on it, beside each such law designed once on the nominal car (NAME@nominal); every law on every "
+                  "dampers fitted to that identification, and every identified-basis law designed on it, beside each "
+                  "such law designed once on the nominal car (NAME@nominal); every law on every "
                   "car over --seeds; needs --cars; default --controllers: the benchmark's without the ablations");
   sub->add_option("--cars", a->cars, "number of cars of --population per load")->check(whole_within(1, kMaxCars));
   sub->add_option("--drift", a->drift,
@@ -373,8 +360,7 @@ Command add_benchmark_command(CLI::App& app) {
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   sub->add_flag("--overwrite", a->overwrite, "replace the output if it exists (only a results folder of elevsim)");
   return {sub, [a, sub] {
-            a->controllers_given = sub->count("--controllers") > 0;
-            if (!a->population.empty() && !a->controllers_given) a->controllers = population_controllers();
+            if (!a->population.empty() && sub->count("--controllers") == 0) a->controllers = population_controllers();
             CaseDescription d;  // the trip's rail, duration and warm-up, as every command reads --trip
             d.rail = a->settings.rail;
             d.duration_s = a->settings.duration_s;

@@ -117,9 +117,10 @@ nlohmann::json population_json(const std::string& text, const MismatchSpec& spec
            "each car identified through the run's sensor set by the run's identification experiment on its own "
            "seed (car k: preparation seed + " +
                std::to_string(kCarSeedStride) +
-               " k + 2000, its acceptance run + 1); every identified-basis law designed on that car's model, with "
-               "the tuned parts (GA) tuned once on the nominal car; the designs read the nominal car's mass, inertia "
-               "and actuator lag (the datasheet), not the drawn ones"},
+               " k + 2000, its acceptance run + 1); the drawing's mass, inertia, springs and dampers fitted to that "
+               "identification (datasheet_fit) before its model is completed; every identified-basis law designed on "
+               "that car's model, with the tuned parts (GA) tuned once on the nominal car; the actuator lag and the "
+               "geometry stay the drawing's"},
           {"first_car_seed", preparation_seed + kCarSeedStride},
           {"nominal_design_rows",
            "NAME@nominal: NAME designed once on the nominal car (its analytic model for a law with a design basis, "

@@ -5,8 +5,10 @@
 // and installation tolerances of cars built to one drawing. Each car is
 // commissioned as an installation is (cases/controller_preparation.h,
 // CarCommissioning): the identification experiment through the run's sensor
-// set, on its own seed, and every identified-basis law designed on that
-// car's model with the tuned parts the maker GA-tuned once on the nominal car.
+// set, on its own seed, the drawing fitted to it
+// (controllers/identification/datasheet_fit.h), and every identified-basis
+// law designed on that car's model with the tuned parts the maker GA-tuned
+// once on the nominal car.
 // Beside them, each such law's twin NAME@nominal: designed once on the nominal
 // car (on the analytic model when the law has a design basis, on the nominal
 // car's identification otherwise) and fitted unchanged to every car, so the

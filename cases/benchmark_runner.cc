@@ -190,6 +190,20 @@ void commission_cars(const std::vector<std::string>& order, const BenchmarkSetti
   });
 }
 
+nlohmann::json population_cars_json(const PreparedLoad& p) {
+  nlohmann::json cars = nlohmann::json::array();
+  for (size_t k = 1; k < p.plants.size(); ++k) {
+    const Plant& plant = p.plants[k];
+    nlohmann::json car = {{"car", k},
+                          {"plant", plant.drifted ? plant.commissioned_json : plant.json},
+                          {"plant_factors", plant.factors},
+                          {"commissioning", plant.commissioning}};
+    if (plant.drifted) car["drifted_plant"] = plant.json;  // what the cases simulate
+    cars.push_back(std::move(car));
+  }
+  return cars;
+}
+
 // the loads' controllers at once, on the jobs: each load's
 // preparation is deterministic on its own, so the order they finish in changes
 // nothing; the first load's error is thrown first, as when they ran in turn

@@ -76,6 +76,10 @@ void make_plants(const std::string& load, const BenchmarkSettings& s, const Mism
 void commission_cars(const std::vector<std::string>& order, const BenchmarkSettings& s,
                      const std::vector<std::string>& names, const RailOptions& prep_rail,
                      std::map<std::string, PreparedLoad>& loads, const CasesDone& progress = {});
+// benchmark.json's population_cars of one load: per car (draw 1..N) its
+// draw's factors, its plant as commissioned, its drifted plant when it
+// drifted, and its commissioning
+nlohmann::json population_cars_json(const PreparedLoad& p);
 // the cases on s.jobs threads; the first failure stops the others and is thrown here
 void run_cases(std::vector<BenchmarkCase>& cases, const std::map<std::string, PreparedLoad>& loads,
                const BenchmarkSettings& s, const CasesDone& progress = {});

@@ -142,8 +142,9 @@ nlohmann::json acceptance_check(const DiscreteStateSpace& model, const Experimen
 // prep.identified_file, or identified on `physical` and checked (notes: a
 // failed acceptance check). The experiments run on `physical`, the car
 // itself; what the model's completion and the law read of the car's numbers
-// (its mass, inertia, analytic structure) is `engine`'s, the car's datasheet:
-// the same car but for a car of a population (CarCommissioning)
+// (its mass, inertia, analytic structure) is `engine`'s, the car's drawing
+// (the same car but for a car of a population, CarCommissioning), or with
+// prep.fit_datasheet the drawing fitted to the identified model
 void prepare_identified_model(const std::string& name, const EngineModel& engine, const EngineModel& physical,
                               const ControlOptions& control, const RailOptions& rail, const PreparationOptions& prep,
                               const ProgressReports& progress, ControllerSetup& s, nlohmann::json& report,

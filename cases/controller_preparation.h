@@ -108,10 +108,11 @@ class SharedPreparation {
 // the car itself, through the run's sensor set on `rail`'s identification seed
 // (rail.seed + kIdentificationSeedOffset), and checked on it. What the designs
 // read of the car's numbers (mass, inertia, the analytic structure that
-// completes an unmeasured rail's columns) stays `datasheet`'s, the nominal
-// car's: an installation knows its car's drawing, not the car as built. A law
-// that needs no identified model is the factory's. Every law of one car shares
-// one identification.
+// completes an unmeasured rail's columns) is `datasheet`'s, the nominal car's
+// drawing (an installation knows its car's drawing, not the car as built), or
+// with prep.fit_datasheet that drawing fitted to the car's identification. A
+// law that needs no identified model is the factory's. Every law of one car
+// shares one identification.
 class CarCommissioning {
  public:
   PreparedController commission(const std::string& name, const PreparedController& factory,

@@ -10,6 +10,7 @@
 #include "controllers/identification/model_resampling.h"
 #include "controllers/model/car_state_space.h"
 #include "controllers/model/discretization.h"
+#include "tests/analytic_identified.h"
 #include "tests/test_parameters.h"
 
 namespace elevsim {
@@ -17,33 +18,19 @@ namespace {
 
 constexpr double kDt = 0.002;  // IM-SMC's identification sample time (s)
 
-// the analytic car with the rail input x_r alone: z' = z - G_v x_r turns
-// [x_r; v_r] into B_r = A G_v + G_x, D_r = C G_v (exact, not an approximation)
+// the analytic car with the rail input x_r alone (test::analytic_taking_x_r)
 struct Analytic {
   DiscreteStateSpace u_path, full;  // inputs u; inputs [u, x_r]
 };
 Analytic analytic(const CarParameters& p, const std::vector<Output>& outputs) {
-  const StateSpace c = make_state_space(p, outputs);
-  const Eigen::MatrixXd Gv = c.B_rail.rightCols(4);
-  Eigen::MatrixXd B(kStates, 8), D(outputs.size(), 8);
-  B << c.B_u, c.A * Gv + c.B_rail.leftCols(4);
-  D << c.D_u, c.C * Gv + c.D_rail.leftCols(4);
-  const ZohSystem z = discretize_zoh(c.A, B, kDt);
   Analytic a;
-  a.full = {z.Ad, z.Bd, c.C, D, kDt};
-  a.u_path = {z.Ad, z.Bd.leftCols(4), c.C, D.leftCols(4), kDt};
+  a.full = test::analytic_taking_x_r(p, outputs, kDt);
+  a.u_path = {a.full.A, a.full.B.leftCols(4), a.full.C, a.full.D.leftCols(4), kDt};
   return a;
 }
 
-// the same model in other coordinates x' = S x
 DiscreteStateSpace transformed(const DiscreteStateSpace& m, uint64_t seed) {
-  std::mt19937_64 g(seed);
-  std::normal_distribution<double> nd(0, 1);
-  Eigen::MatrixXd S = Eigen::MatrixXd::Identity(m.A.rows(), m.A.rows());
-  for (int i = 0; i < S.rows(); ++i)
-    for (int j = 0; j < S.cols(); ++j) S(i, j) += 0.3 * nd(g);
-  const Eigen::MatrixXd Si = S.inverse();
-  return {S * m.A * Si, S * m.B, m.C * Si, m.D, m.dt};
+  return test::in_random_coordinates(m, seed);
 }
 
 // the largest Markov-parameter error of `got` against `want` over 2 s, relative to the largest of `want`

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -38,6 +39,30 @@ inline DiscreteStateSpace analytic_as_identified(const CarParameters& p, double 
   ss.D << c.D_u, c.D_rail.leftCols(4);
   ss.dt = dt;
   return ss;
+}
+
+// the discrete analytic car with the rail as x_r alone: inputs u1..4, xr1..4
+// (the state shift z' = z - G_v x_r folds [x_r; v_r] into B_r = A G_v + G_x,
+// D_r = C G_v; exact), outputs `outputs`, zero-order hold at dt
+inline DiscreteStateSpace analytic_taking_x_r(const CarParameters& p, const std::vector<Output>& outputs, double dt) {
+  const StateSpace c = make_state_space(p, outputs);
+  const Eigen::MatrixXd Gv = c.B_rail.rightCols(4);
+  Eigen::MatrixXd B(kStates, 8), D(outputs.size(), 8);
+  B << c.B_u, c.A * Gv + c.B_rail.leftCols(4);
+  D << c.D_u, c.C * Gv + c.D_rail.leftCols(4);
+  const ZohSystem z = discretize_zoh(c.A, B, dt);
+  return {z.Ad, z.Bd, c.C, D, dt};
+}
+
+// the same model in other coordinates x' = S x, S = I + 0.3 N(0, 1) entries from `seed`
+inline DiscreteStateSpace in_random_coordinates(const DiscreteStateSpace& m, uint64_t seed) {
+  std::mt19937_64 g(seed);
+  std::normal_distribution<double> nd(0, 1);
+  Eigen::MatrixXd S = Eigen::MatrixXd::Identity(m.A.rows(), m.A.rows());
+  for (int i = 0; i < S.rows(); ++i)
+    for (int j = 0; j < S.cols(); ++j) S(i, j) += 0.3 * nd(g);
+  const Eigen::MatrixXd Si = S.inverse();
+  return {S * m.A * Si, S * m.B, m.C * Si, m.D, m.dt};
 }
 
 // The continuous analytic car as a model that takes the rail as x_r alone sees

@@ -11,6 +11,7 @@
 
 #include "controllers/model/car_state_space.h"
 #include "controllers/model/discretization.h"
+#include "tests/analytic_identified.h"
 #include "tests/test_parameters.h"
 
 namespace elevsim {
@@ -22,26 +23,13 @@ const std::vector<Output> kWithXc = {Output::CarDisplacement, Output::Tilt, Outp
 const std::vector<std::string> kMeasured = {"theta", "a_com", "theta_ddot"};
 
 // the car's model with the rail as x_r alone (inputs u, x_r; outputs kWithXc), discrete
-DiscreteStateSpace full_model(const CarParameters& p) {
-  const StateSpace c = make_state_space(p, kWithXc);
-  const Eigen::MatrixXd Gv = c.B_rail.rightCols(4);
-  Eigen::MatrixXd B(kStates, 8), D(kWithXc.size(), 8);
-  B << c.B_u, c.A * Gv + c.B_rail.leftCols(4);
-  D << c.D_u, c.C * Gv + c.D_rail.leftCols(4);
-  const ZohSystem z = discretize_zoh(c.A, B, kDt);
-  return {z.Ad, z.Bd, c.C, D, kDt};
-}
+DiscreteStateSpace full_model(const CarParameters& p) { return test::analytic_taking_x_r(p, kWithXc, kDt); }
 
-// what an installation identifies of that car: u -> theta, a_com, theta_ddot, in coordinates x' = S x of its own
+// what an installation identifies of that car: u -> theta, a_com, theta_ddot, in coordinates of its own
 DiscreteStateSpace identified_of(const CarParameters& p, uint64_t seed) {
   const DiscreteStateSpace m = full_model(p);
-  std::mt19937_64 g(seed);
-  std::normal_distribution<double> nd(0, 1);
-  Eigen::MatrixXd S = Eigen::MatrixXd::Identity(kStates, kStates);
-  for (int i = 0; i < kStates; ++i)
-    for (int j = 0; j < kStates; ++j) S(i, j) += 0.3 * nd(g);
-  const Eigen::MatrixXd Si = S.inverse();
-  return {S * m.A * Si, S * m.B.leftCols(4), m.C.bottomRows(3) * Si, m.D.bottomRows(3).leftCols(4), kDt};
+  return test::in_random_coordinates({m.A, m.B.leftCols(4), m.C.bottomRows(3), m.D.bottomRows(3).leftCols(4), kDt},
+                                     seed);
 }
 
 // the largest error of the x_r -> (x_c, theta, a_com, theta_ddot) Markov parameters over 2 s, relative to the truth's
