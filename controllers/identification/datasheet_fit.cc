@@ -135,6 +135,7 @@ struct OutputError {
 
 DatasheetFit fit_datasheet(const DiscreteStateSpace& identified, const std::vector<std::string>& outputs,
                            const CarParameters& drawing, const DatasheetFitOptions& opt) {
+  if (!(opt.output_weight > 0)) throw std::invalid_argument("the datasheet fit's output weight must be positive");
   DatasheetFit fit;
   // the drawing's own residual (and the errors of a model the completion cannot take, at once)
   fit.residual_datasheet = complete_for_im_smc(identified, outputs, drawing, opt.completion).rail_map_residual;

@@ -8,21 +8,26 @@
 //   rho = |K - T Ka| / |K|   (K, Ka: the identified and analytic state impulse responses to u)
 // grows from about 0.004 on the nominal car to 0.05-0.2 on cars drawn within
 // +-15-30 %, and the rail columns and x_c it gives are wrong, which a law that
-// inverts the model (IM-SMC) pays for. That residual cannot find the car: the
-// map T absorbs a common scale of the masses, springs and dampers. So the fit
-// compares what is free of coordinates, the force responses (Markov
-// parameters D, C B, C A B, ... over kHorizon_s) of the identified model and
-// of the analytic car, on every output both have (theta, theta_dot, a_com,
-// theta_ddot, the gaps gap_i = x_i - x_c - h_i theta), each output's error
+// inverts the model (IM-SMC) pays for. The fit scales the drawing's m_c,
+// I_c, k_1, k_2, c_1, c_2 (one factor each, the four shoes alike) to the least
+//   cost = rho^2 + w J,
+// rho being sharp on the car's structure but blind to a common scale of the
+// masses, springs and dampers (the map T absorbs it), and J pinning that
+// scale: the error of what is free of coordinates, the force responses
+// (Markov parameters D, C B, C A B, ... over horizon_s) of the identified
+// model against the analytic car's, on every output both have (theta,
+// theta_dot, a_com, theta_ddot, the gaps gap_i = x_i - x_c - h_i theta), each
 // relative to its own response:
-//   J = mean over outputs of  sum_k |h_an,k - h_id,k|^2 / sum_k |h_id,k|^2,
-// and scales the drawing's m_c, I_c, k_1, k_2, c_1, c_2 (one factor each, the
-// four shoes alike) to the least J: Levenberg-Marquardt (Eigen's port of
-// MINPACK, a forward-difference Jacobian) from the drawing, on the logarithms
-// of the factors, held within [1/kMaxFactor, kMaxFactor]. It
-// reads the identified model alone: what the car's own sensors measured. The
-// geometry (h_i, the floor's height), the rollers' masses and the force
-// limits stay the drawing's.
+//   J = mean over outputs of  sum_k |h_an,k - h_id,k|^2 / sum_k |h_id,k|^2.
+// Levenberg-Marquardt (Eigen's port of MINPACK, a forward-difference
+// Jacobian) from the drawing, on the logarithms of the factors, held within
+// [1/kMaxFactor, kMaxFactor]; the drawing is kept when the fit does not lower
+// the cost. It reads the identified model alone: what the car's own sensors
+// measured. The geometry (h_i, the floor's height), the rollers' masses and
+// the force limits stay the drawing's. Measured on a population's cars
+// (docs/identification.md): k_1 within 2 %, m_c, I_c and k_2 biased by +7 %
+// (J spends the installation model's own 1-3 % response error on that common
+// scale), c_2 poorly determined.
 
 #include <array>
 #include <string>
@@ -40,25 +45,25 @@ extern const std::array<const char*, kFittedParameters> kFittedParameterKeys;
 struct DatasheetFit {
   CarParameters fitted;                            // the drawing with the fitted factors
   std::array<double, kFittedParameters> factor{};  // fitted / drawing
-  double error_datasheet = 0, error_fitted = 0;    // J of the drawing and of the fit (<= J of the drawing)
+  double error_datasheet = 0, error_fitted = 0;    // J of the drawing and of the fit
   double residual_datasheet = 0;                   // the completion's rho with the drawing
   double residual_fitted = 0;                      // and with the fit
   int evaluations = 0;
-  // per output the fit compares: its name, and its relative error |h_an - h_id|^2 / |h_id|^2 with the drawing and the
-  // fit
+  // per output the fit compares: its name, and its relative error
+  // |h_an - h_id|^2 / |h_id|^2 with the drawing and with the fit
   std::vector<std::string> outputs;
   std::vector<double> output_error_datasheet, output_error_fitted;
 };
 
 struct DatasheetFitOptions {
-  unsigned max_evaluations = 400;  // of J, the Jacobian's included
+  unsigned max_evaluations = 400;  // of the cost, the Jacobian's included
   double horizon_s = 2.0;          // the force responses compared (s)
-  double output_weight = 0.01;     // w: the cost is rho^2 + w J
+  double output_weight = 0.01;     // w of the cost rho^2 + w J; must be positive
   ModelCompletionOptions completion;
 };
 
 // identified and outputs as complete_for_im_smc takes them; throws
-// std::invalid_argument as it does
+// std::invalid_argument as it does, and for a non-positive output_weight
 DatasheetFit fit_datasheet(const DiscreteStateSpace& identified, const std::vector<std::string>& outputs,
                            const CarParameters& drawing, const DatasheetFitOptions& opt = {});
 
