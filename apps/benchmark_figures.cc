@@ -16,7 +16,6 @@
 #include "analysis/gnuplot.h"
 #include "analysis/seed_statistics.h"
 #include "apps/benchmark_output.h"
-#include "cases/benchmark_population.h"
 #include "controllers/controller_registry.h"
 #include "plugin/plant_perturbation.h"
 
@@ -268,7 +267,7 @@ std::vector<Panel> population_panels(const BenchmarkResults& r, const nlohmann::
 
 }  // namespace
 
-std::vector<std::string> plot_benchmark(const BenchmarkResults& r, OutputFolder& out) {
+std::vector<std::string> plot_benchmark(const BenchmarkResults& r, const nlohmann::json& j, OutputFolder& out) {
   std::vector<std::string> written;
   if (r.controllers.size() < 2) return written;
   for (const auto& load : r.loads) {
@@ -290,7 +289,7 @@ std::vector<std::string> plot_benchmark(const BenchmarkResults& r, OutputFolder&
     }
   if (r.draws == 0) return written;
   if (r.population) {
-    const nlohmann::json summary = population_summary(r);
+    const nlohmann::json& summary = j.at("population_summary");
     for (const auto& load : r.loads) {
       const std::vector<Panel> panels = population_panels(r, summary, load);
       if (panels.empty()) continue;

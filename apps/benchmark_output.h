@@ -21,7 +21,9 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
 void print_benchmark_table(const nlohmann::json& j);
 // per load, box plots of the acceleration Max and RMS reduction per controller
 // over the seeds; with draws, per load the RMS reduction against each perturbed
-// parameter; the names of the PNGs written (none without gnuplot)
-std::vector<std::string> plot_benchmark(const BenchmarkResults& r, OutputFolder& out);
+// parameter; with a population, per load its rows' statistics from `j`
+// (benchmark_json(r): its population_summary); the names of the PNGs written
+// (none without gnuplot)
+std::vector<std::string> plot_benchmark(const BenchmarkResults& r, const nlohmann::json& j, OutputFolder& out);
 
 }  // namespace elevsim

@@ -271,7 +271,7 @@ int run(const BenchmarkArgs& a) {
   compute_reductions(r);
 
   const nlohmann::json j = benchmark_json(r);
-  const std::vector<std::string> figures = plot_benchmark(r, out);
+  const std::vector<std::string> figures = plot_benchmark(r, j, out);
   if (figures.empty() && names.size() > 1) std::fprintf(stderr, "elevsim: gnuplot not found: PNG figures skipped\n");
   write_file_atomically(out.staged("benchmark.json"), j.dump(2) + "\n");
   const std::string table = write_csv_table(a.format, out, "benchmark", benchmark_csv(r), benchmark_csv_unit);

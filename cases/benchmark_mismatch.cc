@@ -52,11 +52,10 @@ nlohmann::json quantile(const std::vector<double>& v, double q) {
 
 }  // namespace
 
-MismatchSpec parse_mismatch(const std::string& text, const std::string& flag) {
-  const std::string usage = "KEY=W,... with KEY in " + keys() +
-                            " and W a relative half-width in [0, 1), e.g. "
-                            "mass=0.3,k2=0.3";
-  MismatchSpec spec;
+std::array<double, kPlantParameters> parse_plant_values(
+    const std::string& text, const std::string& flag, const std::string& usage, const char* value_name,
+    const std::function<void(int j, double v, const std::string& item)>& check) {
+  std::array<double, kPlantParameters> values{};
   std::array<bool, kPlantParameters> seen{};
   size_t start = 0;
   if (trim(text).empty()) throw InputError(flag + ": empty; " + usage);
@@ -65,7 +64,8 @@ MismatchSpec parse_mismatch(const std::string& text, const std::string& flag) {
     const std::string item = trim(text.substr(start, comma - start));
     start = comma + 1;
     const size_t eq = item.find('=');
-    if (eq == std::string::npos) throw InputError(flag + " " + text + ": '" + item + "' is not KEY=W; " + usage);
+    if (eq == std::string::npos)
+      throw InputError(flag + " " + text + ": '" + item + "' is not KEY=" + value_name + "; " + usage);
     const std::string key = trim(item.substr(0, eq)), value = trim(item.substr(eq + 1));
     int j = 0;
     while (j < kPlantParameters && key != kPlantParameterInfo[j].key) ++j;
@@ -73,22 +73,34 @@ MismatchSpec parse_mismatch(const std::string& text, const std::string& flag) {
       throw InputError(flag + " " + text + ": unknown parameter '" + key + "' (use " + keys() + ")");
     if (seen[j]) throw InputError(flag + " " + text + ": '" + key + "' given twice");
     seen[j] = true;
-    double w = 0;
+    double v = 0;
     size_t end = 0;
     try {
-      w = std::stod(value, &end);
+      v = std::stod(value, &end);
     } catch (const std::exception&) {
       end = 0;
     }
     if (value.empty() || end != value.size())
       throw InputError(flag + " " + text + ": '" + value + "' for " + key + " is not a number");
+    values[j] = v;
+    check(j, v, value);
+  }
+  return values;
+}
+
+MismatchSpec parse_mismatch(const std::string& text, const std::string& flag) {
+  const std::string usage = "KEY=W,... with KEY in " + keys() +
+                            " and W a relative half-width in [0, 1), e.g. "
+                            "mass=0.3,k2=0.3";
+  MismatchSpec spec;
+  parse_plant_values(text, flag, usage, "W", [&](int j, double w, const std::string&) {
     spec.half_width[j] = w;
     try {
       spec.validate();
     } catch (const std::invalid_argument& e) {
       throw InputError(flag + " " + text + ": " + e.what());
     }
-  }
+  });
   return spec;
 }
 

@@ -7,7 +7,9 @@
 // seed: median, 5th percentile and worst, and the shares of the runs that go
 // unstable or saturate.
 
+#include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -23,6 +25,17 @@ namespace elevsim {
 // saturates on more than kSaturatedRunShare of its ticks counts as saturated
 inline constexpr double kSaturationFraction = 0.999;
 inline constexpr double kSaturatedRunShare = 0.01;
+
+// KEY=V,... over the keys of kPlantParameterInfo, each key at most once,
+// spaces around each part ignored: `check(j, v, item)` is called for each
+// value v of parameter j as it is read (it throws its own InputError for a
+// value out of its range); returns the values by PlantParameter (0 where not
+// given). Throws InputError "FLAG TEXT: ..." for an empty text, an item
+// without '=', an unknown or repeated key and a value that is not a number;
+// `usage` ends the first two, `value_name` ("W", "F") is the V of their KEY=V
+std::array<double, kPlantParameters> parse_plant_values(
+    const std::string& text, const std::string& flag, const std::string& usage, const char* value_name,
+    const std::function<void(int j, double v, const std::string& item)>& check);
 
 // --mismatch KEY=W,... (or --population, `flag`): keys of kPlantParameterInfo,
 // W the relative half-width in [0, 1); throws InputError naming the flag

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <stdexcept>
 #include <tuple>
 
 #include "analysis/bootstrap.h"
+#include "cases/benchmark_mismatch.h"
 #include "common/input_error.h"
 #include "controllers/controller_registry.h"
 #include "controllers/model/design_basis.h"
@@ -62,32 +62,12 @@ PlantPerturbation parse_drift(const std::string& text) {
   for (const auto& i : kPlantParameterInfo) keys += std::string(keys.empty() ? "" : ", ") + i.key;
   const std::string usage = "KEY=F,... with KEY in " + keys + " and F a positive factor, e.g. mass=1.5,inertia=1.5";
   PlantPerturbation d;
-  std::array<bool, kPlantParameters> seen{};
-  size_t start = 0;
-  if (text.empty()) throw InputError("--drift: empty; " + usage);
-  while (start <= text.size()) {
-    const size_t comma = std::min(text.find(',', start), text.size());
-    const std::string item = text.substr(start, comma - start);
-    start = comma + 1;
-    const size_t eq = item.find('=');
-    if (eq == std::string::npos) throw InputError("--drift " + text + ": '" + item + "' is not KEY=F; " + usage);
-    const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
-    int j = 0;
-    while (j < kPlantParameters && key != kPlantParameterInfo[j].key) ++j;
-    if (j == kPlantParameters) throw InputError("--drift " + text + ": unknown parameter '" + key + "'; " + usage);
-    if (seen[j]) throw InputError("--drift " + text + ": '" + key + "' given twice");
-    seen[j] = true;
-    size_t end = 0;
-    double f = 0;
-    try {
-      f = std::stod(value, &end);
-    } catch (const std::exception&) {
-      end = 0;
-    }
-    if (value.empty() || end != value.size() || !(f > 0) || !std::isfinite(f) || f > 10)
-      throw InputError("--drift " + text + ": '" + value + "' for " + key + " is not a factor in (0, 10]");
+  parse_plant_values(text, "--drift", usage, "F", [&](int j, double f, const std::string& value) {
+    if (!(f > 0) || !std::isfinite(f) || f > 10)
+      throw InputError("--drift " + text + ": '" + value + "' for " + kPlantParameterInfo[j].key +
+                       " is not a factor in (0, 10]");
     d.factor[j] = f;
-  }
+  });
   return d;
 }
 
