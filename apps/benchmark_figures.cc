@@ -287,6 +287,14 @@ std::vector<std::string> plot_benchmark(const BenchmarkResults& r, const nlohman
       if (!plot_png(panels, out.staged(name), 900, 420)) return written;
       written.push_back(name);
     }
+  if (j.contains("effort"))
+    for (const auto& load : r.loads) {
+      const std::vector<Panel> panels = effort_panels(j, load, conditions(r));
+      if (panels.empty()) continue;
+      const std::string name = load + "_effort.png";
+      if (!plot_png(panels, out.staged(name), 1000, 420)) return written;
+      written.push_back(name);
+    }
   if (r.draws == 0) return written;
   if (r.population) {
     const nlohmann::json& summary = j.at("population_summary");

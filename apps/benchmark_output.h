@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "analysis/atomic_output.h"
+#include "analysis/gnuplot.h"
 #include "cases/benchmark_report.h"
 
 namespace elevsim {
@@ -25,5 +26,15 @@ void print_benchmark_table(const nlohmann::json& j);
 // (benchmark_json(r): its population_summary); the names of the PNGs written
 // (none without gnuplot)
 std::vector<std::string> plot_benchmark(const BenchmarkResults& r, const nlohmann::json& j, OutputFolder& out);
+
+// an effort sweep (`j`'s "effort", apps/benchmark_effort_output.cc); each
+// empty without one: the answer at the matched force (one markdown
+// sentence), one load's section of report.md (the ranking at the matched
+// force and the curves), the terminal table, and one load's figure's panels
+// (the reduction against the RMS force per shoe and against the mean power)
+std::string effort_lead(const nlohmann::json& j, const std::string& load);
+std::string effort_section(const nlohmann::json& j, const std::string& load, const std::vector<std::string>& figures);
+void print_effort_table(const nlohmann::json& j);
+std::vector<Panel> effort_panels(const nlohmann::json& j, const std::string& load, const std::string& conditions);
 
 }  // namespace elevsim

@@ -251,6 +251,7 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
   const std::string ref = j["paired_reference"].get<std::string>();
   std::string md = "# elevsim benchmark\n\n";
   for (const auto& load_j : j["loads"]) md += leading_law(j, load_j.get<std::string>());
+  for (const auto& load_j : j["loads"]) md += effort_lead(j, load_j.get<std::string>());
   md += std::to_string(n) + " evaluation seeds (" + seed_range(j) + "), rail `" + set["rail"].get<std::string>() +
         "`, " + number_text(set["duration_s"].get<double>()) + " s per case, indicators over " +
         number_text(set["window_s"][0].get<double>()) + "–" + number_text(set["window_s"][1].get<double>()) + " s. ";
@@ -298,8 +299,10 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
             cell(j["paired_vs_reference"], load, name, "rms", 1, true) + " |\n";
     }
     md += floor_table(j, load);
+    md += effort_section(j, load, figures);
     for (const auto& f : figures)
-      if (f.rfind(load + "_", 0) == 0 && !is_mismatch_figure(f) && f != load + "_population.png")
+      if (f.rfind(load + "_", 0) == 0 && !is_mismatch_figure(f) && f != load + "_population.png" &&
+          f != load + "_effort.png")
         md +=
             "\n![" + load +
             (f.find("_paired_vs_") != std::string::npos ? " car: paired differences against " + ref
@@ -363,6 +366,7 @@ void print_benchmark_table(const nlohmann::json& j) {
                   cell(j["paired_vs_reference"], load, name, "rms", 1, true).c_str());
     }
   }
+  print_effort_table(j);
   if (j.contains("population_summary")) {
     const auto& pop = j["population"];
     std::printf(

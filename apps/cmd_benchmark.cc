@@ -17,11 +17,13 @@
 #include "apps/flag_checks.h"
 #include "apps/progress_bar.h"
 #include "apps/table_output.h"
+#include "cases/benchmark_effort.h"
 #include "cases/benchmark_mismatch.h"
 #include "cases/benchmark_population.h"
 #include "cases/benchmark_runner.h"
 #include "cases/case_pipeline.h"
 #include "common/input_error.h"
+#include "common/number_text.h"
 #include "plugin/plant_perturbation.h"
 
 namespace elevsim {
@@ -39,13 +41,15 @@ struct BenchmarkArgs {
   uint64_t preparation_seed = 1000000;
   std::string trip;  // --trip: every case a whole trip through the shaft
   std::string out = "elevsim-benchmark";
-  bool overwrite = false;      // --overwrite: replace a results folder (file) that --out names
-  std::string mismatch;        // --mismatch KEY=W,...
-  std::string mismatch_seeds;  // --mismatch-seeds A[-B]
-  std::string format = "csv";  // --format: benchmark.csv or benchmark.mat
-  std::string population;      // --population KEY=W,...: a commissioned population of cars
-  int cars = 0;                // --cars N
-  std::string drift;           // --drift KEY=F,...: every car after its commissioning
+  bool overwrite = false;                           // --overwrite: replace a results folder (file) that --out names
+  std::string mismatch;                             // --mismatch KEY=W,...
+  std::string mismatch_seeds;                       // --mismatch-seeds A[-B]
+  std::string format = "csv";                       // --format: benchmark.csv or benchmark.mat
+  std::string population;                           // --population KEY=W,...: a commissioned population of cars
+  int cars = 0;                                     // --cars N
+  std::string drift;                                // --drift KEY=F,...: every car after its commissioning
+  int effort_sweep = 0;                             // --effort-sweep N: each law's effort knob over N scales
+  double matched_force_n = kDefaultMatchedForce_n;  // --matched-force F (N RMS per shoe)
 };
 
 // a population's default laws: the benchmark's, without the ablations
@@ -142,10 +146,19 @@ void check_population(const BenchmarkArgs& a, const std::vector<uint64_t>& seeds
                      std::to_string(seeds.back()));
 }
 
+// an effort sweep runs on the nominal car: one study at a time
+void check_effort_sweep(const BenchmarkArgs& a) {
+  if (a.effort_sweep == 0) return;
+  if (!a.population.empty() || !a.mismatch.empty() || a.settings.draws > 0)
+    throw InputError(
+        "--effort-sweep: the curves are of the nominal car; leave out --population, --mismatch and --draws");
+}
+
 int run(const BenchmarkArgs& a) {
   const std::vector<uint64_t> seeds = parse_seeds(a.seeds);
   check_preparation_seed(a.preparation_seed, seeds);
   check_population(a, seeds);
+  check_effort_sweep(a);
   const bool population = !a.population.empty();
   std::vector<std::string> names = controller_list(a);
   check_preparation_files(names, a.settings.control, a.settings.preparation, "--controllers");
@@ -161,6 +174,14 @@ int run(const BenchmarkArgs& a) {
     throw InputError("--reference " + a.reference + ": not one of the controllers this benchmark compares (" +
                      (names.size() > 1 ? list_of(names, 1) : std::string("none but the baseline")) + ")");
   check_steady_window(a.settings.duration_s, a.settings.warmup_s);
+  BenchmarkResults r;
+  if (a.effort_sweep > 0) {
+    r.effort_scales = effort_scales(a.effort_sweep);
+    r.effort_rows = effort_rows(names, r.effort_scales);
+    r.matched_force_n = a.matched_force_n;
+    if (r.effort_rows.empty())
+      throw InputError("--effort-sweep: none of --controllers has an effort knob (" + list_of(names, 1) + ")");
+  }
   if (a.settings.draws > 0 && a.mismatch.empty())
     throw InputError("--draws needs --mismatch KEY=W,... (the relative half-widths of the perturbed plants)");
   if (!a.mismatch.empty() && a.settings.draws == 0)
@@ -176,7 +197,6 @@ int run(const BenchmarkArgs& a) {
   const std::vector<uint64_t> mismatch_seeds = population           ? seeds
                                                : settings.draws > 0 ? parse_mismatch_seeds(a.mismatch_seeds, seeds)
                                                                     : std::vector<uint64_t>{};
-  BenchmarkResults r;
   r.draws = settings.draws;
   r.mismatch_seeds = mismatch_seeds;
   r.population = population;
@@ -214,7 +234,9 @@ int run(const BenchmarkArgs& a) {
                 loads[load].engine->parameters().m_c, (unsigned long)a.preparation_seed);
   }
   std::fflush(stdout);
-  prepare_loads(r.loads, settings, names, prep_rail, loads, progress_bars());
+  std::vector<std::string> rows = names;  // the controllers' rows, then an effort sweep's
+  rows.insert(rows.end(), r.effort_rows.begin(), r.effort_rows.end());
+  prepare_loads(r.loads, settings, rows, prep_rail, loads, progress_bars());
   std::vector<std::string> notes;
   for (const auto& load : r.loads)
     for (const auto& name : names)
@@ -247,7 +269,7 @@ int run(const BenchmarkArgs& a) {
   r.settings["window_s"] = {settings.warmup_s, settings.duration_s};
 
   for (const auto& load : r.loads)
-    for (const auto& name : names)
+    for (const auto& name : rows)
       for (int draw = 0; draw <= settings.draws; ++draw)
         for (uint64_t s : draw == 0 ? seeds : mismatch_seeds) {
           BenchmarkCase c;
@@ -258,9 +280,13 @@ int run(const BenchmarkArgs& a) {
   std::printf(
       "elevsim benchmark: %zu cases (%zu loads x %zu controllers x (%zu seeds %lu-%lu + %d %s x %zu seeds)), "
       "%d jobs\n",
-      r.cases.size(), r.loads.size(), names.size(), seeds.size(), (unsigned long)seeds.front(),
+      r.cases.size(), r.loads.size(), rows.size(), seeds.size(), (unsigned long)seeds.front(),
       (unsigned long)seeds.back(), settings.draws, population ? "cars" : "perturbed plants", mismatch_seeds.size(),
       settings.jobs);
+  if (!r.effort_rows.empty())
+    std::printf("elevsim benchmark: of them %zu of the effort sweep (%zu rows: %zu laws x %zu scales of %s)\n",
+                r.loads.size() * r.effort_rows.size() * seeds.size(), r.effort_rows.size(), effort_laws(names).size(),
+                r.effort_scales.size(), list_of(effort_laws(names), 0).c_str());
   std::fflush(stdout);
   ProgressBar bar("benchmark cases");
   run_cases(r.cases, loads, settings, [&](size_t finished, size_t total) {
@@ -356,11 +382,26 @@ Command add_benchmark_command(CLI::App& app) {
                   "identification: KEY=F,... factors F > 0 on the keys of --mismatch, e.g. mass=1.5,inertia=1.5 "
                   "(the light car loaded to the heavy car's 3000 kg), k2=0.7,c2=0.7 (worn rollers), lag=1.2 (an "
                   "aged actuator)");
+  sub->add_option("--effort-sweep", a->effort_sweep,
+                  "equal effort: each law with an effort knob also runs with it scaled by N factors k from " +
+                      number_text(kEffortScaleMin) + " to " + number_text(kEffortScaleMax) +
+                      ", geometric (rows NAME@effort=K; LQR-based laws: the control weight r / k^2; im-smc, ga-smc: "
+                      "the force weight mu / k^4; skyhook: its gains x k), on the nominal car and every seed; per law "
+                      "the curve of the acceleration RMS reduction against the RMS force per shoe and the mean "
+                      "actuator power, and its reduction at --matched-force; default: none")
+      ->check(whole_within(2, kMaxEffortScales));
+  sub->add_option("--matched-force", a->matched_force_n,
+                  "the RMS force per shoe (N) at which --effort-sweep compares the laws, interpolated on each "
+                  "seed's curve")
+      ->check(positive("N"))
+      ->capture_default_str();
   add_format_option(*sub, a->format, "the table of every case (benchmark.csv or benchmark.mat)");
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   sub->add_flag("--overwrite", a->overwrite, "replace the output if it exists (only a results folder of elevsim)");
   return {sub, [a, sub] {
             if (!a->population.empty() && sub->count("--controllers") == 0) a->controllers = population_controllers();
+            if (sub->count("--matched-force") > 0 && a->effort_sweep == 0)
+              throw InputError("--matched-force needs --effort-sweep N (the curves it interpolates on)");
             CaseDescription d;  // the trip's rail, duration and warm-up, as every command reads --trip
             d.rail = a->settings.rail;
             d.duration_s = a->settings.duration_s;

@@ -3,12 +3,13 @@
 # GA tunings, IM-SMC's identification), the identified model's file, and
 # prepare -> build -> rail -> simulate -> metrics as one call; identify's study
 # (identify_study) and the benchmark's results and perturbed plants
-# (benchmark_report, benchmark_mismatch). No flags, no printing.
+# (benchmark_report, benchmark_mismatch, benchmark_population, benchmark_effort). No flags, no printing.
 add_library(elevsim_cases STATIC
   case_options.cc
   controller_files.cc
   controller_preparation.cc
   identify_study.cc
+  benchmark_effort.cc
   benchmark_mismatch.cc
   benchmark_population.cc
   benchmark_report.cc

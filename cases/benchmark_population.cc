@@ -31,9 +31,7 @@ bool is_nominal_design(const std::string& row) {
   return row.size() > tail.size() && row.compare(row.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-std::string registry_name(const std::string& row) {
-  return is_nominal_design(row) ? row.substr(0, row.size() - std::string(kNominalDesignSuffix).size()) : row;
-}
+std::string registry_name(const std::string& row) { return row.substr(0, row.find('@')); }
 
 std::vector<std::string> nominal_design_twins(const std::vector<std::string>& names) {
   std::vector<std::string> twins;

@@ -42,7 +42,8 @@ inline constexpr int kMaxCars = 1000;
 // "lqg@nominal": lqg designed once on the nominal car
 inline constexpr const char* kNominalDesignSuffix = "@nominal";
 bool is_nominal_design(const std::string& row);
-// the registry's name of a row of the benchmark ("lqg@nominal" -> "lqg")
+// the registry's name of a row of the benchmark, NAME or NAME@VARIANT ("lqg@nominal",
+// "lqg@effort=0.5" -> "lqg"; no registry name holds an '@')
 std::string registry_name(const std::string& row);
 // the laws of `names` a population commissions (needs an identified model on
 // the identified basis; not an ablation, not a bound), each as NAME@nominal

@@ -8,6 +8,7 @@
 
 #include "analysis/seed_statistics.h"
 #include "analysis/vibration_metrics.h"
+#include "cases/benchmark_effort.h"
 #include "cases/benchmark_mismatch.h"
 #include "cases/benchmark_population.h"
 #include "common/number_text.h"
@@ -137,6 +138,10 @@ nlohmann::json benchmark_json(const BenchmarkResults& r) {
     j["mismatch"] = r.mismatch;
     j["mismatch_summary"] = mismatch_summary(r);
   }
+  if (!r.effort_rows.empty()) {
+    j["effort_rows"] = r.effort_rows;
+    j["effort"] = effort_json(r);
+  }
   j["units"] = indicator_units_json();
   j["units"].update(
       {{"fp", "unit^2/Hz (PSD peak)"},
@@ -175,6 +180,12 @@ nlohmann::json benchmark_json(const BenchmarkResults& r) {
        {"paired_vs_reference",
         "reduction_percent of CONTROLLER minus that of paired_reference (--reference) on the same seed "
         "(percentage points; positive: the controller reduces more); mean and ci95 over the seeds"}});
+  if (!r.effort_rows.empty())
+    j["units"].update(
+        {{"effort_rows",
+          "an effort sweep's rows NAME@effort=K (--effort-sweep): NAME with its effort knob scaled by K, on the "
+          "nominal plant and every seed; in cases, not in summary"},
+         {"effort", kEffortUnits}});
   return j;
 }
 

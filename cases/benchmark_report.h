@@ -57,6 +57,12 @@ struct BenchmarkResults {
   bool population = false;
   nlohmann::json population_spec = nlohmann::json::object();  // population_json
   nlohmann::json population_cars = nlohmann::json::object();  // LOAD: [each car's draw, plant and commissioning]
+  // an effort sweep (--effort-sweep, cases/benchmark_effort.h): its rows, run
+  // beside those of `controllers` on the nominal plant and every seed; its
+  // scales and its matched RMS force per shoe (N); no rows: no sweep
+  std::vector<std::string> effort_rows;
+  std::vector<double> effort_scales;
+  double matched_force_n = 0;
 };
 
 // fills every case's reduction from the passive case of its load, draw and

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <mutex>
 
+#include "cases/benchmark_effort.h"
 #include "cases/benchmark_population.h"
 #include "common/input_error.h"
 #include "common/run_each.h"
@@ -29,6 +30,12 @@ void prepare_controllers(const BenchmarkSettings& s, const std::vector<std::stri
   defaults.ga.threads = ga_threads;
   for (const auto& row : names) {
     const std::string name = registry_name(row);
+    if (is_effort_row(row)) {  // the law as prepared, its effort knob scaled (cases/benchmark_effort.h)
+      p.prepared[row] = p.prepared.at(name);
+      p.prepared[row].setup.effort_scale = effort_scale_of(row);
+      build_controller(name, *p.engine, p.prepared[row].setup, defaults);
+      continue;
+    }
     const ControlOptions control = is_nominal_design(row) ? nominal_design_control(row, s.control) : s.control;
     if (is_nominal_design(row) && p.prepared.count(name) && !controller_entry(name).uses_design_basis)
       p.prepared[row] = p.prepared.at(name);  // on the nominal car's identification: the plain law's preparation

@@ -1,6 +1,7 @@
 #include "controllers/controller_registry.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "controllers/identification/excitation_controller.h"
@@ -18,13 +19,38 @@ namespace elevsim {
 
 namespace {
 
+// the effort knobs (ControllerEntry::effort_knob): the setup's effort_scale k
+constexpr const char* kLqrKnob = "the control weight r / k^2";
+constexpr const char* kSmcKnob = "the weight mu on the force in the equivalent control's least squares / k^4";
+constexpr const char* kSkyhookKnob = "the skyhook gains c_x, c_theta x k";
+
+double checked_effort_scale(const ControllerSetup& s) {
+  if (!(s.effort_scale > 0) || !std::isfinite(s.effort_scale))
+    throw std::invalid_argument("the effort scale must be a positive number");
+  return s.effort_scale;
+}
+
+// the LQR weights with the control weight r / k^2: cheaper force, more of it
+LqrWeights scaled_weights(LqrWeights w, const ControllerSetup& s) {
+  const double k = checked_effort_scale(s);
+  w.r /= k * k;
+  return w;
+}
+
+SkyhookOptions scaled_gains(SkyhookOptions o, const ControllerSetup& s) {
+  const double k = checked_effort_scale(s);
+  o.c_x *= k;
+  o.c_theta *= k;
+  return o;
+}
+
 // lqg, ga-lqr: on the setup's design basis; the oracle reads the engine's true
 // state, so it stays on the analytic model, whose coordinates that state is in
 std::unique_ptr<Controller> lqg(const std::string& name, bool oracle, const CarParameters& p,
                                 const ControllerSetup& s) {
   const DesignModel dm =
       oracle ? analytic_design_model(p, s.control_period_s, s.actuator_lag_s) : basis_design_model(p, s);
-  return std::make_unique<LqgController>(dm, p, s.lqr, s.noise, oracle, name);
+  return std::make_unique<LqgController>(dm, p, scaled_weights(s.lqr, s), s.noise, oracle, name);
 }
 
 // `part`: an IM-SMC with one term of its law switched off, to show what that term does
@@ -36,6 +62,12 @@ std::unique_ptr<Controller> im_smc(const std::string& name, bool rail_map, const
   ImSmcOptions o = s.smc;
   o.rail_map = rail_map;
   o.name = name;
+  const double k = checked_effort_scale(s);
+  // the weight on the force in the equivalent control's least squares: the
+  // law as designed (mu 1e-3) is close to a pure inversion, whose force the
+  // rail sets, so only a softer law spends less; mu / k^4 spans about 15 to
+  // 58 N RMS per shoe over k = 1/8..1 on the light car (docs/control.md)
+  o.mu /= k * k * k * k;
   if (part == SmcPart::NoSwitching) o.eta = 0;  // Eq. 19 without eta s / (|s| + delta)
   if (part == SmcPart::NoReaching) o.q = 0;     // without the linear reaching term q s
   return std::make_unique<ImSmcController>(*s.identified, s.identified_outputs, p, s.control_period_s, s.actuator_lag_s,
@@ -64,8 +96,9 @@ std::vector<ControllerEntry> make_entries() {
         "skyhook damping of the car's absolute velocity and tilt rate from its accelerometers "
         "(the industry's active roller guides), their gravity reading corrected with a gyro-based tilt; hand gains");
     c.in_benchmark = true;
+    c.effort_knob = kSkyhookKnob;
     c.make = [](const CarParameters& p, const ControllerSetup& s) {
-      return std::make_unique<SkyhookController>(p, s.control_period_s, s.skyhook);
+      return std::make_unique<SkyhookController>(p, s.control_period_s, scaled_gains(s.skyhook, s));
     };
     add(c);
   }
@@ -74,15 +107,18 @@ std::vector<ControllerEntry> make_entries() {
         entry("ga-skyhook", "skyhook with its gains tuned by the GA, with GA-LQR's budget and training rail");
     c.in_benchmark = true;
     c.tuned = &ga_skyhook_gains_part();
+    c.effort_knob = kSkyhookKnob;
     c.make = [](const CarParameters& p, const ControllerSetup& s) {
       if (!s.tuned_skyhook) throw std::invalid_argument("ga-skyhook needs its tuned gains");
-      return std::make_unique<SkyhookController>(p, s.control_period_s, *s.tuned_skyhook, "ga-skyhook");
+      return std::make_unique<SkyhookController>(p, s.control_period_s, scaled_gains(*s.tuned_skyhook, s),
+                                                 "ga-skyhook");
     };
     add(c);
   }
   {
     ControllerEntry c = entry("lqg", "LQR with a Kalman filter from the car's sensors, hand weights");
     c.uses_design_basis = c.in_benchmark = true;
+    c.effort_knob = kLqrKnob;
     c.make = [](const CarParameters& p, const ControllerSetup& s) { return lqg("lqg", false, p, s); };
     add(c);
   }
@@ -90,6 +126,7 @@ std::vector<ControllerEntry> make_entries() {
     ControllerEntry c = entry("ga-lqr", "the same with weights tuned by a genetic algorithm (paper section 7)");
     c.uses_design_basis = c.in_benchmark = c.in_compare = true;
     c.tuned = &ga_lqr_weights_part();
+    c.effort_knob = kLqrKnob;
     c.make = [](const CarParameters& p, const ControllerSetup& s) { return lqg("ga-lqr", false, p, s); };
     add(c);
   }
@@ -98,8 +135,11 @@ std::vector<ControllerEntry> make_entries() {
                               "H-infinity output feedback from the car's sensors (SLICOT SB10DD), LQG's weights, "
                               "a 25 % input uncertainty and a washout of the offset sensors");
     c.uses_design_basis = c.in_benchmark = true;
+    c.effort_knob = kLqrKnob;
     c.make = [](const CarParameters& p, const ControllerSetup& s) {
-      return std::make_unique<HinfController>(basis_design_model(p, s), p, s.noise, HinfOptions{});
+      HinfOptions o;
+      o.weights = scaled_weights(o.weights, s);
+      return std::make_unique<HinfController>(basis_design_model(p, s), p, s.noise, o);
     };
     add(c);
   }
@@ -107,6 +147,7 @@ std::vector<ControllerEntry> make_entries() {
     ControllerEntry c = entry("im-smc", "sliding-mode control on an identified model (paper section 4)");
     c.needs_identified_model = c.supports_adaptation = c.uses_smc_parameters = c.paper_method = c.in_benchmark =
         c.in_compare = true;
+    c.effort_knob = kSmcKnob;
     c.make = [](const CarParameters& p, const ControllerSetup& s) { return im_smc("im-smc", false, s, p); };
     add(c);
   }
@@ -116,6 +157,7 @@ std::vector<ControllerEntry> make_entries() {
     c.needs_identified_model = c.supports_adaptation = c.uses_smc_parameters = c.uses_design_basis = c.in_benchmark =
         true;
     c.tuned = &ga_smc_parameters_part();
+    c.effort_knob = kSmcKnob;
     c.make = [](const CarParameters& p, const ControllerSetup& s) {
       if (!s.tuned_smc) throw std::invalid_argument("ga-smc needs its tuned parameters");
       ControllerSetup tuned = s;
@@ -128,6 +170,7 @@ std::vector<ControllerEntry> make_entries() {
     ControllerEntry c = entry("im-smc-no-switching",
                               "im-smc with its switching term off (eta = 0): what the sliding mode's switching adds");
     c.needs_identified_model = c.supports_adaptation = c.uses_smc_parameters = c.in_benchmark = c.ablation = true;
+    c.effort_knob = kSmcKnob;
     c.make = [](const CarParameters& p, const ControllerSetup& s) {
       return im_smc("im-smc-no-switching", false, s, p, SmcPart::NoSwitching);
     };
@@ -137,6 +180,7 @@ std::vector<ControllerEntry> make_entries() {
     ControllerEntry c = entry("im-smc-no-reaching",
                               "im-smc with its linear reaching term off (q = 0), the switching term alone (Eq. 19)");
     c.needs_identified_model = c.supports_adaptation = c.uses_smc_parameters = c.in_benchmark = c.ablation = true;
+    c.effort_knob = kSmcKnob;
     c.make = [](const CarParameters& p, const ControllerSetup& s) {
       return im_smc("im-smc-no-reaching", false, s, p, SmcPart::NoReaching);
     };
@@ -148,6 +192,7 @@ std::vector<ControllerEntry> make_entries() {
               "the same with the rail at the rollers from a rail map recorded on an earlier run, as a known "
               "input (--rail-map-shift, --rail-map-error)");
     c.needs_identified_model = c.supports_adaptation = c.uses_smc_parameters = c.uses_rail_map = true;
+    c.effort_knob = kSmcKnob;
     c.make = [](const CarParameters& p, const ControllerSetup& s) { return im_smc("im-smc-map", true, s, p); };
     add(c);
   }
@@ -155,6 +200,7 @@ std::vector<ControllerEntry> make_entries() {
     ControllerEntry c =
         entry("lqr-oracle", "full-state LQR reading the engine's true state: a reference, not a real controller");
     c.reference_only = c.in_benchmark = true;
+    c.effort_knob = kLqrKnob;
     c.make = [](const CarParameters& p, const ControllerSetup& s) { return lqg("lqr-oracle", true, p, s); };
     add(c);
   }
@@ -178,6 +224,8 @@ const std::vector<ControllerEntry>& controller_entries() {
   static const std::vector<ControllerEntry> entries = make_entries();
   return entries;
 }
+
+bool has_effort_knob(const ControllerEntry& e) { return !e.effort_knob.empty(); }
 
 bool is_controller(const std::string& name) {
   for (const auto& e : controller_entries())

@@ -45,6 +45,9 @@ struct ControllerSetup {
   // simulates (--design-model): Identified takes `identified` (the model
   // IM-SMC is designed on); a setup without one is on the analytic model
   DesignBasis design_basis = DesignBasis::Analytic;
+  // the law's effort knob (ControllerEntry::effort_knob) scaled by this: above
+  // 1 the law pushes harder, below 1 softer; 1: the law as designed or tuned
+  double effort_scale = 1;
 };
 
 struct ControllerEntry {
@@ -63,6 +66,9 @@ struct ControllerEntry {
   bool paper_method = false;            // the paper's own law: the benchmark's paired differences are against it
   bool in_benchmark = false;            // in benchmark's default --controllers
   bool in_compare = false;              // in compare's default --controllers
+  // what ControllerSetup::effort_scale k scales ("the control weight r / k^2");
+  // empty: the law has no effort knob (passive, the excitations)
+  std::string effort_knob;
   // throws std::invalid_argument for a setup it cannot use
   std::function<std::unique_ptr<Controller>(const CarParameters&, const ControllerSetup&)> make;
 };
@@ -75,6 +81,8 @@ bool is_controller(const std::string& name);
 std::vector<std::string> controller_names();
 // the names whose entry has the property, e.g. controllers_where(&ControllerEntry::uses_rail_map)
 std::vector<std::string> controllers_where(bool ControllerEntry::*property);
+// the entry has an effort knob (a non-empty effort_knob)
+bool has_effort_knob(const ControllerEntry& e);
 // the entry needs a model identified on the car: its own (IM-SMC), or its
 // design basis's (lqg, ga-lqr on DesignBasis::Identified)
 bool needs_identified_model(const ControllerEntry& e, DesignBasis basis);
