@@ -126,8 +126,10 @@ std::string effort_section(const nlohmann::json& j, const std::string& load, con
       char sat[32] = "—";
       if (!p["saturated_tick_share"].is_null())
         std::snprintf(sat, sizeof sat, "%.1f", 100 * p["saturated_tick_share"].get<double>());
-      md += "| " + law + " | " + number_text(p["scale"].get<double>(), 3) + " | " + mean_pm(p["force_rms_n"], 1) +
-            " | " + mean_pm(p["power_w"], 1) + " | " + mean_pm(p["rms_reduction_percent"], 1) + " | " + sat + " |\n";
+      const std::string k =
+          number_text(p["scale"].get<double>(), 3) + (p.contains("design_failed") ? " (cannot be designed)" : "");
+      md += "| " + law + " | " + k + " | " + mean_pm(p["force_rms_n"], 1) + " | " + mean_pm(p["power_w"], 1) + " | " +
+            mean_pm(p["rms_reduction_percent"], 1) + " | " + sat + " |\n";
     }
   for (const auto& fig : figures)
     if (fig == load + "_effort.png")

@@ -17,7 +17,9 @@ const char* const kEffortUnits =
     "curves: LOAD: LAW: one point per scale, ascending: row, scale (1), force_rms_n (N, RMS over the four shoes and "
     "the window), power_w (W, mean of sum |u_i v_i|), rms_reduction_percent (%, of the acceleration RMS against "
     "passive on the same seed), each {mean, ci95} over the seeds (Student's t), saturated_tick_share (mean over the "
-    "seeds, 0..1), n (stable seeds); matched: LOAD: LAW: rms_reduction_percent at matched_force_n, interpolated "
+    "seeds, 0..1), n (stable seeds), n_stopped (runs the engine stopped), design_failed (the reason, when the law "
+    "cannot be designed at that scale; the curve goes without the point); matched: LOAD: LAW: rms_reduction_percent at "
+    "matched_force_n, interpolated "
     "linearly seed by seed on the first segment of that seed's curve (scales ascending) whose forces bracket it, "
     "{mean, ci95, n}, and paired_vs_reference (the law minus paired_reference at the same force and seed, "
     "percentage points, > 0: the law reduces more, {mean, ci95, n}); null with a reason when a seed's curve does not "
@@ -91,12 +93,18 @@ struct Point {
   double force = 0, power = 0, reduction = 0, saturated = 0;
 };
 
-// the (load, row) cases on the nominal plant, by seed; unstable ones or those without a reduction left out
+// the (load, row) cases on the nominal plant, by seed; unstable ones or those
+// without a reduction left out and counted in `stopped`, those of a row that
+// could not be designed in `failed` (with the reason)
 std::map<uint64_t, Point> points_by_seed(const BenchmarkResults& r, const std::string& load, const std::string& row,
-                                         size_t& stopped) {
+                                         size_t& stopped, std::string* failed = nullptr) {
   std::map<uint64_t, Point> p;
   for (const auto& c : r.cases) {
     if (c.load != load || c.controller != row || c.draw != 0) continue;
+    if (c.design_failed) {
+      if (failed) *failed = c.failure;
+      continue;
+    }
     if (c.unstable || !c.reduction.contains("acceleration")) {
       ++stopped;
       continue;
@@ -112,7 +120,11 @@ SeedValues matched_by_seed(const BenchmarkResults& r, const std::string& load, c
                            std::string& why) {
   std::vector<std::map<uint64_t, Point>> curve;
   size_t stopped = 0;
-  for (const auto& [k, row] : curve_rows(r, law)) curve.push_back(points_by_seed(r, load, row, stopped));
+  for (const auto& [k, row] : curve_rows(r, law)) {
+    std::string failed;  // a scale the law cannot be designed at: the curve goes without it
+    auto points = points_by_seed(r, load, row, stopped, &failed);
+    if (failed.empty()) curve.push_back(std::move(points));
+  }
   if (stopped > 0) {
     why = "a run on its curve was stopped";
     return {};
@@ -149,8 +161,9 @@ nlohmann::json effort_json(const BenchmarkResults& r) {
       nlohmann::json curve = nlohmann::json::array();
       for (const auto& [k, row] : curve_rows(r, law)) {
         size_t stopped = 0;
+        std::string failed;
         std::vector<double> f, p, red, sat;
-        for (const auto& [seed, x] : points_by_seed(r, load, row, stopped))
+        for (const auto& [seed, x] : points_by_seed(r, load, row, stopped, &failed))
           f.push_back(x.force), p.push_back(x.power), red.push_back(x.reduction), sat.push_back(x.saturated);
         double sat_mean = 0;
         for (double s : sat) sat_mean += s / static_cast<double>(sat.size());
@@ -162,6 +175,7 @@ nlohmann::json effort_json(const BenchmarkResults& r) {
                          {"saturated_tick_share", sat.empty() ? nlohmann::json(nullptr) : nlohmann::json(sat_mean)},
                          {"n", red.size()},
                          {"n_stopped", stopped}});
+        if (!failed.empty()) curve.back()["design_failed"] = failed;
       }
       j["curves"][load][law] = curve;
     }

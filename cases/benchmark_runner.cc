@@ -33,7 +33,11 @@ void prepare_controllers(const BenchmarkSettings& s, const std::vector<std::stri
     if (is_effort_row(row)) {  // the law as prepared, its effort knob scaled (cases/benchmark_effort.h)
       p.prepared[row] = p.prepared.at(name);
       p.prepared[row].setup.effort_scale = effort_scale_of(row);
-      build_controller(name, *p.engine, p.prepared[row].setup, defaults);
+      try {
+        build_controller(name, *p.engine, p.prepared[row].setup, defaults);
+      } catch (const InputError& e) {
+        p.design_failures[row] = e.what();
+      }
       continue;
     }
     const ControlOptions control = is_nominal_design(row) ? nominal_design_control(row, s.control) : s.control;
@@ -80,6 +84,12 @@ double late_acceleration_rms(const Table& ts, double warmup_s) {
 // perturbed run the engine stops is recorded as unstable
 BenchmarkCase run_benchmark_case(const BenchmarkCase& c, const PreparedLoad& load, const BenchmarkSettings& s) {
   BenchmarkCase r = c;
+  if (const auto failed = load.design_failures.find(c.controller); failed != load.design_failures.end()) {
+    r.unstable = r.design_failed = true;
+    r.failure = "the law cannot be designed at this effort scale: " + failed->second;
+    r.indicators = nlohmann::json::object();
+    return r;
+  }
   const Plant& plant = load.plants.at(c.draw);
   CaseDescription d;
   d.controller = registry_name(c.controller);

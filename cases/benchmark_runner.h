@@ -57,6 +57,10 @@ struct PreparedLoad {
   std::unique_ptr<EngineModel> engine;  // one shared mjModel per load, and per perturbed plant
   std::map<std::string, PreparedController> prepared;
   std::vector<Plant> plants;  // by draw
+  // an effort sweep's rows whose law cannot be designed at their scale (the
+  // Riccati equation unsolvable there, say): the reason, by row; their cases
+  // are recorded as design_failed, and the curve goes without the point
+  std::map<std::string, std::string> design_failures;
 };
 
 // told the cases finished and their number, after each case

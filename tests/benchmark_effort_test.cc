@@ -179,6 +179,16 @@ TEST(EffortSweep, TheSummaryInterpolatesEachSeedsCurveAndPairsThemByForce) {
   const nlohmann::json far = effort_json(r);
   EXPECT_TRUE(far["matched"]["light"]["im-smc"]["rms_reduction_percent"].is_null());
   EXPECT_NE(far["matched"]["light"]["im-smc"]["reason"].get<std::string>().find("spans 10 to 40"), std::string::npos);
+  // a scale lqg cannot be designed at: its curve goes without the point, and
+  // the matched value comes from the rest (force 5 + s and 10 + s at k = 0.5
+  // and 1: at 8 N the reduction 55 + 3 - s: 57, 56, 55)
+  for (auto& c : r.cases)
+    if (c.controller == "lqg@effort=2") c.unstable = c.design_failed = true, c.failure = "no DARE solution";
+  r.matched_force_n = 8;
+  const nlohmann::json cut = effort_json(r);
+  EXPECT_EQ(cut["curves"]["light"]["lqg"][2]["design_failed"], "no DARE solution");
+  EXPECT_EQ(cut["curves"]["light"]["lqg"][2]["n"], 0);
+  EXPECT_NEAR(cut["matched"]["light"]["lqg"]["rms_reduction_percent"]["mean"].get<double>(), 56, 1e-12);
 }
 
 using elevsim::cli::Result;
