@@ -18,7 +18,7 @@ add_executable(elevsim
   cmd_ride.cc
   cmd_identify.cc
   cmd_compare.cc
-  cmd_benchmark.cc benchmark_tables.cc benchmark_figures.cc benchmark_effort_output.cc
+  cmd_benchmark.cc benchmark_tables.cc benchmark_figures.cc benchmark_effort_output.cc benchmark_load_change_output.cc
   cmd_render.cc
   cmd_sweep.cc sweep_results.cc sweep_runner.cc
   sweep_mpi.cc

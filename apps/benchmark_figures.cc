@@ -287,6 +287,13 @@ std::vector<std::string> plot_benchmark(const BenchmarkResults& r, const nlohman
       if (!plot_png(panels, out.staged(name), 900, 420)) return written;
       written.push_back(name);
     }
+  for (const auto& load : r.loads) {
+    const std::vector<Panel> panels = load_change_panels(r, load, conditions(r));
+    if (panels.empty()) continue;
+    const std::string name = load + "_load_change.png";
+    if (!plot_png(panels, out.staged(name), 1000, 420)) return written;
+    written.push_back(name);
+  }
   if (j.contains("effort"))
     for (const auto& load : r.loads) {
       const std::vector<Panel> panels = effort_panels(j, load, conditions(r));

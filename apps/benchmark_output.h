@@ -35,6 +35,14 @@ std::vector<std::string> plot_benchmark(const BenchmarkResults& r, const nlohman
 std::string effort_lead(const nlohmann::json& j, const std::string& load);
 std::string effort_section(const nlohmann::json& j, const std::string& load, const std::vector<std::string>& figures);
 void print_effort_table(const nlohmann::json& j);
+// a load change (`j`'s "load_change_summary", apps/benchmark_load_change_output.cc);
+// each empty without one: one load's section of report.md, the terminal table,
+// and one load's figure's panel (each law's mean reduction in the windows after the change)
+std::string load_change_section(const nlohmann::json& j, const std::string& load,
+                                const std::vector<std::string>& figures);
+void print_load_change_table(const nlohmann::json& j);
+std::vector<Panel> load_change_panels(const BenchmarkResults& r, const std::string& load,
+                                      const std::string& conditions);
 std::vector<Panel> effort_panels(const nlohmann::json& j, const std::string& load, const std::string& conditions);
 
 }  // namespace elevsim

@@ -300,9 +300,10 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
     }
     md += floor_table(j, load);
     md += effort_section(j, load, figures);
+    md += load_change_section(j, load, figures);
     for (const auto& f : figures)
       if (f.rfind(load + "_", 0) == 0 && !is_mismatch_figure(f) && f != load + "_population.png" &&
-          f != load + "_effort.png")
+          f != load + "_effort.png" && f != load + "_load_change.png")
         md +=
             "\n![" + load +
             (f.find("_paired_vs_") != std::string::npos ? " car: paired differences against " + ref
@@ -367,6 +368,7 @@ void print_benchmark_table(const nlohmann::json& j) {
     }
   }
   print_effort_table(j);
+  print_load_change_table(j);
   if (j.contains("population_summary")) {
     const auto& pop = j["population"];
     std::printf(

@@ -18,6 +18,7 @@
 #include "apps/progress_bar.h"
 #include "apps/table_output.h"
 #include "cases/benchmark_effort.h"
+#include "cases/benchmark_load_change.h"
 #include "cases/benchmark_mismatch.h"
 #include "cases/benchmark_population.h"
 #include "cases/benchmark_runner.h"
@@ -50,6 +51,7 @@ struct BenchmarkArgs {
   std::string drift;                                // --drift KEY=F,...: every car after its commissioning
   int effort_sweep = 0;                             // --effort-sweep N: each law's effort knob over N scales
   double matched_force_n = kDefaultMatchedForce_n;  // --matched-force F (N RMS per shoe)
+  double load_change_s = -1;                        // --load-change T (s): the other load from T on; < 0: none
 };
 
 // a population's default laws: the benchmark's, without the ablations
@@ -146,6 +148,21 @@ void check_population(const BenchmarkArgs& a, const std::vector<uint64_t>& seeds
                      std::to_string(seeds.back()));
 }
 
+// a load change on the nominal car, with a span after it for its windows and steady state
+void check_load_change(const BenchmarkArgs& a) {
+  if (a.load_change_s < 0) return;
+  if (!a.population.empty() || !a.mismatch.empty() || a.settings.draws > 0)
+    throw InputError(
+        "--load-change: every law meets the change on the nominal car; leave out --population, "
+        "--mismatch and --draws");
+  const double last = a.settings.duration_s - 3 * kChangeWindow_s;
+  if (!(a.load_change_s >= a.settings.warmup_s && a.load_change_s <= last))
+    throw InputError("--load-change " + number_text(a.load_change_s) +
+                     ": must lie in [--warmup, --duration - 3 s] = [" + number_text(a.settings.warmup_s) + ", " +
+                     number_text(last) +
+                     "] s (the indicators' window, and at least 3 s after the change for its windows)");
+}
+
 // an effort sweep runs on the nominal car: one study at a time
 void check_effort_sweep(const BenchmarkArgs& a) {
   if (a.effort_sweep == 0) return;
@@ -159,6 +176,7 @@ int run(const BenchmarkArgs& a) {
   check_preparation_seed(a.preparation_seed, seeds);
   check_population(a, seeds);
   check_effort_sweep(a);
+  check_load_change(a);
   const bool population = !a.population.empty();
   std::vector<std::string> names = controller_list(a);
   check_preparation_files(names, a.settings.control, a.settings.preparation, "--controllers");
@@ -228,6 +246,16 @@ int run(const BenchmarkArgs& a) {
     CarOptions car = a.car;
     car.load.load = load;
     loads[load].engine = std::make_unique<EngineModel>(load_engine(car));
+    if (a.load_change_s >= 0) {  // from then on the other load's car body
+      CarOptions other = car;
+      other.load.load = load == "light" ? "heavy" : "light";
+      const EngineModel to = load_engine(other);
+      loads[load].load_change = {a.load_change_s, to.parameters().m_c, to.parameters().I_c};
+      r.load_change[load] = {{"time_s", a.load_change_s},
+                             {"car_mass_kg", to.parameters().m_c},
+                             {"car_inertia_kgm2", to.parameters().I_c},
+                             {"to", other.load.load}};
+    }
     check_control_rate(settings.control, loads[load].engine->timestep());  // before any preparation
     build_rail(settings.rail, *loads[load].engine, settings.duration_s);   // a bad rail refused before it too
     std::printf("elevsim benchmark: preparing the %s car (m_c %.0f kg) on seed %lu\n", load.c_str(),
@@ -395,6 +423,12 @@ Command add_benchmark_command(CLI::App& app) {
                   "seed's curve")
       ->check(positive("N"))
       ->capture_default_str();
+  sub->add_option("--load-change", a->load_change_s,
+                  "time (s) at which every run's car takes on the rated load (--load light: the heavy car's mass and "
+                  "inertia) or loses it (heavy), every law keeping its design; per law the acceleration RMS "
+                  "reduction after the change, over its first 2 s and in the steady state after it, and the time "
+                  "to recover to within 10 % of that steady state (s); in [--warmup, --duration - 3 s]")
+      ->check(non_negative("s"));
   add_format_option(*sub, a->format, "the table of every case (benchmark.csv or benchmark.mat)");
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   sub->add_flag("--overwrite", a->overwrite, "replace the output if it exists (only a results folder of elevsim)");

@@ -10,6 +10,7 @@ add_library(elevsim_cases STATIC
   controller_preparation.cc
   identify_study.cc
   benchmark_effort.cc
+  benchmark_load_change.cc
   benchmark_mismatch.cc
   benchmark_population.cc
   benchmark_report.cc

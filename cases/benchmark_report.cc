@@ -9,6 +9,7 @@
 #include "analysis/seed_statistics.h"
 #include "analysis/vibration_metrics.h"
 #include "cases/benchmark_effort.h"
+#include "cases/benchmark_load_change.h"
 #include "cases/benchmark_mismatch.h"
 #include "cases/benchmark_population.h"
 #include "common/number_text.h"
@@ -53,6 +54,8 @@ void compute_reductions(BenchmarkResults& r) {
     if (c.controller == r.baseline) passive[{c.load, c.draw, c.seed}] = &c;
   for (auto& c : r.cases) {
     c.reduction = nlohmann::json::object();
+    if (c.controller == r.baseline && !c.unstable && !c.change.window_rms.empty())  // its own RMS after a load change
+      c.load_change = {{"after_rms_m_s2", c.change.after_rms}, {"first_2s_rms_m_s2", c.change.just_after_rms}};
     if (c.controller == r.baseline || c.unstable) continue;
     const auto it = passive.find({c.load, c.draw, c.seed});
     if (it == passive.end())
@@ -66,6 +69,7 @@ void compute_reductions(BenchmarkResults& r) {
         const double p = it->second->indicators[k][s].get<double>(), v = c.indicators[k][s].get<double>();
         c.reduction[k][s] = p > 0 ? 100.0 * (1 - v / p) : 0.0;
       }
+    if (!c.change.window_rms.empty()) c.load_change = load_change_result(c.change, it->second->change);
   }
 }
 
@@ -89,6 +93,7 @@ nlohmann::json benchmark_json(const BenchmarkResults& r) {
         {"reduction_percent", c.reduction}};
     if (c.unstable) e["failure"] = c.failure;
     if (c.design_failed) e["design_failed"] = true;
+    if (!c.load_change.empty()) e["load_change"] = c.load_change;
     cases.push_back(std::move(e));
   }
   const std::string& ref = r.paired_reference;
@@ -138,6 +143,10 @@ nlohmann::json benchmark_json(const BenchmarkResults& r) {
     j["mismatch"] = r.mismatch;
     j["mismatch_summary"] = mismatch_summary(r);
   }
+  if (!r.load_change.empty()) {
+    j["load_change"] = r.load_change;
+    j["load_change_summary"] = load_change_summary(r);
+  }
   if (!r.effort_rows.empty()) {
     j["effort_rows"] = r.effort_rows;
     j["effort"] = effort_json(r);
@@ -180,6 +189,13 @@ nlohmann::json benchmark_json(const BenchmarkResults& r) {
        {"paired_vs_reference",
         "reduction_percent of CONTROLLER minus that of paired_reference (--reference) on the same seed "
         "(percentage points; positive: the controller reduces more); mean and ci95 over the seeds"}});
+  if (!r.load_change.empty())
+    j["units"].update(
+        {{"load_change",
+          "LOAD: the car from time_s (s) on: car_mass_kg (kg), car_inertia_kgm2 (kg m^2), to (the load it "
+          "becomes); every law keeps its design; in a case: its reductions after the change and recovery time, as "
+          "load_change_summary"},
+         {"load_change_summary", kLoadChangeUnits}});
   if (!r.effort_rows.empty())
     j["units"].update(
         {{"effort_rows",

@@ -12,6 +12,19 @@
 
 namespace elevsim {
 
+// the centre-of-mass acceleration of a run after a load change (--load-change T,
+// cases/benchmark_load_change.h): its RMS over [T, end], over the first
+// seconds after T and over the last third of [T, end] (m/s^2), and over
+// windows from T on (m/s^2)
+struct ChangeRecord {
+  double after_rms = 0, just_after_rms = 0, steady_rms = 0;
+  std::vector<double> window_rms;
+  // the same law and design on the changed car from the start, same seed: its
+  // windows and its RMS over the first seconds after T (the recovery's reference)
+  std::vector<double> reference_window_rms;
+  double reference_just_after_rms = 0;
+};
+
 struct BenchmarkCase {
   long id = 0;  // position in (load, controller, draw, seed) order
   std::string load, controller;
@@ -29,6 +42,11 @@ struct BenchmarkCase {
   bool oscillating = false;   // a sustained oscillation (sustained_oscillation), set by compute_reductions
   nlohmann::json indicators;  // as metrics.json: vibration and actuator metrics
   nlohmann::json reduction;   // INDICATOR: {max, rms}: 100 (1 - case / passive on the draw and seed) (%)
+  // a load change during the run (--load-change, cases/benchmark_load_change.h):
+  // the record after it, and (set by compute_reductions) the reductions after
+  // it and the recovery time against the passive case; empty without one
+  ChangeRecord change;
+  nlohmann::json load_change;
 };
 
 // a run that did not diverge but settled into an oscillation: over the last
@@ -63,6 +81,8 @@ struct BenchmarkResults {
   std::vector<std::string> effort_rows;
   std::vector<double> effort_scales;
   double matched_force_n = 0;
+  // --load-change: LOAD: {time_s, car_mass_kg, car_inertia_kgm2, to} (the car from T on); empty: none
+  nlohmann::json load_change = nlohmann::json::object();
 };
 
 // fills every case's reduction from the passive case of its load, draw and

@@ -6,6 +6,7 @@
 #include <mutex>
 
 #include "cases/benchmark_effort.h"
+#include "cases/benchmark_load_change.h"
 #include "cases/benchmark_population.h"
 #include "common/input_error.h"
 #include "common/run_each.h"
@@ -107,6 +108,7 @@ BenchmarkCase run_benchmark_case(const BenchmarkCase& c, const PreparedLoad& loa
   d.rail.seed = c.seed;
   d.duration_s = s.duration_s;
   d.warmup_s = s.warmup_s;
+  d.load_change = load.load_change;
   const SaturationCounter* counted = nullptr;
   CaseHooks hooks;
   hooks.watch = [&](std::unique_ptr<Controller> law) {
@@ -137,6 +139,17 @@ BenchmarkCase run_benchmark_case(const BenchmarkCase& c, const PreparedLoad& loa
   r.saturated_tick_share = counted->saturated_share();
   r.design_spectral_radius = counted->design_loop_spectral_radius();
   r.late_rms = late_acceleration_rms(result.timeseries, d.warmup_s);
+  if (d.load_change.time_s >= 0) {
+    r.change = change_record(result.timeseries, d.load_change.time_s);
+    // the recovery's reference: the same law and design on the changed car from
+    // the start, on the same seed; after the change's transient the two runs are one
+    CaseDescription from_start = d;
+    from_start.load_change.time_s = 0;
+    const CaseResult reference = run_prepared_case(simulated, design, from_start, prepared, CaseHooks{});
+    const ChangeRecord ref = change_record(reference.timeseries, d.load_change.time_s);
+    r.change.reference_window_rms = ref.window_rms;
+    r.change.reference_just_after_rms = ref.just_after_rms;
+  }
   r.indicators = result.indicators;
   r.indicators.update(result.actuator);
   return r;

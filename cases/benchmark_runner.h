@@ -61,6 +61,7 @@ struct PreparedLoad {
   // Riccati equation unsolvable there, say): the reason, by row; their cases
   // are recorded as design_failed, and the curve goes without the point
   std::map<std::string, std::string> design_failures;
+  LoadChange load_change;  // --load-change: the car from its time on (every case of the load); none by default
 };
 
 // told the cases finished and their number, after each case

@@ -67,6 +67,7 @@ add_executable(elevsim_engine_tests
   benchmark_mismatch_test.cc
   benchmark_population_test.cc
   benchmark_effort_test.cc
+  benchmark_load_change_test.cc
   design_loop_test.cc
   sweep_resume_test.cc
   identify_time_base_test.cc
