@@ -22,12 +22,22 @@ bool is_keyword(const std::string& s) {
   return std::find(std::begin(kw), std::end(kw), s) != std::end(kw);
 }
 
+// the fields of a CSV line; a field in double quotes may hold commas, and ""
+// inside it is one quote (RFC 4180)
 std::vector<std::string> split_line(const std::string& line) {
-  std::vector<std::string> v;
-  std::stringstream ss(line);
-  std::string f;
-  while (std::getline(ss, f, ',')) v.push_back(f);
-  if (!line.empty() && line.back() == ',') v.emplace_back();
+  std::vector<std::string> v(1);
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+      v.back() += '"', ++i;
+    else if (c == '"')
+      quoted = !quoted;
+    else if (c == ',' && !quoted)
+      v.emplace_back();
+    else
+      v.back() += c;
+  }
   return v;
 }
 

@@ -37,7 +37,8 @@ std::string matlab_field_name(const std::string& column);
 MatTable mat_table(const std::string& name, const Table& t,
                    const std::function<std::string(const std::string&)>& unit_of);
 // a CSV text with a header row: a column whose every field is a number (or
-// empty: NaN) is numeric, any other is text
+// empty: NaN) is numeric, any other is text; a field in double quotes may hold
+// commas ("" in it: one quote)
 MatTable mat_table_from_csv(const std::string& name, const std::string& csv,
                             const std::function<std::string(const std::string&)>& unit_of);
 

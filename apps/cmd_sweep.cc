@@ -16,6 +16,7 @@
 #include "apps/sweep_results.h"
 #include "apps/sweep_runner.h"
 #include "apps/sweep_spec.h"
+#include "apps/table_output.h"
 #include "common/input_error.h"
 
 namespace elevsim {
@@ -30,6 +31,7 @@ struct SweepArgs {
   bool dry_run = false, resume = false, keep_timeseries = false;
   std::string plot;
   std::string shard;
+  std::string format = "csv";  // --format: results.csv or results.mat
 };
 
 struct MergeArgs {
@@ -37,6 +39,7 @@ struct MergeArgs {
   std::vector<std::string> dirs;
   std::string out = "elevsim-sweep";
   bool overwrite = false;
+  std::string format = "csv";
 };
 
 // sweep-merge: the shards' journals joined into the table an unsharded run writes
@@ -61,9 +64,10 @@ int merge(const MergeArgs& a) {
                      " cases are in no shard (first: case " + std::to_string(missing.front()) + ")");
   if (done.size() != spec.cases.size()) throw InputError("the shards hold cases that " + a.file + " does not name");
   OutputFolder out(a.out, a.overwrite);
-  const long failed = write_results(out.staged("results.csv").parent_path(), done);
+  std::string written;
+  const long failed = write_results(out.staged("results.csv").parent_path(), done, a.format, &written);
   out.commit();
-  std::printf("wrote %s/results.csv: %zu cases from %zu shards, %ld failed\n", a.out.c_str(), done.size(),
+  std::printf("wrote %s/%s: %zu cases from %zu shards, %ld failed\n", a.out.c_str(), written.c_str(), done.size(),
               a.dirs.size(), failed);
   return exit_status(failed);
 }
@@ -205,9 +209,10 @@ int run(const SweepArgs& a) {
   }
   log.close();
 
-  const long failed = write_results(dir, done);
+  std::string written;
+  const long failed = write_results(dir, done, a.format, &written);
   if (!plot.y.empty()) plot_results(plot, done, dir);
-  std::printf("wrote %s/results.csv: %zu cases, %ld failed\n", a.out.c_str(), done.size(), failed);
+  std::printf("wrote %s/%s: %zu cases, %ld failed\n", a.out.c_str(), written.c_str(), done.size(), failed);
   return exit_status(failed);
 }
 
@@ -234,6 +239,7 @@ Command add_sweep_command(CLI::App& app) {
   sub->add_option("--plot", a->plot,
                   "INDICATOR:PARAMETER, a PNG of a results.csv column against a parameter, "
                   "e.g. acceleration_rms_m_s2:speed_mps");
+  add_format_option(*sub, a->format, "the table of every case (results.csv or results.mat, written when all are done)");
   return {sub, [a] { return run(*a); }};
 }
 
@@ -246,6 +252,7 @@ Command add_sweep_merge_command(CLI::App& app) {
   sub->add_option("dirs", a->dirs, "the shards' output folders")->required();
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   sub->add_flag("--overwrite", a->overwrite, "replace --out if it holds earlier results");
+  add_format_option(*sub, a->format, "the joined table (results.csv or results.mat)");
   return {sub, [a] { return merge(*a); }};
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "analysis/atomic_output.h"
+#include "analysis/mat_file.h"
 #include "analysis/vibration_metrics.h"
 #include "apps/sweep_spec.h"
 #include "common/input_error.h"
@@ -160,7 +161,31 @@ void check_resume(const std::filesystem::path& dir, const SweepSpec& spec, const
   }
 }
 
-long write_results(const std::filesystem::path& dir, const std::map<long, std::string>& done) {
+std::string sweep_csv_unit(const std::string& column) {
+  const auto ends = [&](const std::string& tail) {
+    return column.size() >= tail.size() && column.compare(column.size() - tail.size(), tail.size(), tail) == 0;
+  };
+  for (const char* t :
+       {"load", "rail", "controller", "noise", "adapt", "experiment", "design_model", "status", "error"})
+    if (column == t) return "text";
+  for (const MetricSource& m : metric_sources()) {
+    const std::string k = m.key;
+    if (column == k + "_max_" + m.csv_unit || column == k + "_rms_" + m.csv_unit) return m.unit;
+    if (column == k + "_fp_" + m.csv_fp_unit) return "(" + std::string(m.unit) + ")^2/Hz";
+  }
+  if (ends("_m_s2") || ends("_mps2")) return "m/s^2";
+  if (ends("_mps3")) return "m/s^3";
+  if (ends("_mps")) return "m/s";
+  if (ends("_kg")) return "kg";
+  if (ends("_n")) return "N";
+  if (ends("_w")) return "W";
+  if (ends("_s")) return "s";
+  if (ends("_m")) return "m";
+  return "1";  // case, seed, noise_scale
+}
+
+long write_results(const std::filesystem::path& dir, const std::map<long, std::string>& done, const std::string& format,
+                   std::string* written) {
   std::string csv;
   for (const auto& n : sweep_parameter_columns()) csv += n + ",";
   const auto& ic = indicator_columns();
@@ -170,7 +195,15 @@ long write_results(const std::filesystem::path& dir, const std::map<long, std::s
     csv += row + "\n";
     if (row_failed(row)) ++failed;
   }
-  write_file_atomically(dir / "results.csv", csv);
+  const std::string name = format == "mat" ? "results.mat" : "results.csv";
+  if (written) *written = name;
+  if (format != "mat") {
+    write_file_atomically(dir / name, csv);
+    return failed;
+  }
+  const std::filesystem::path staged = dir / ".results.mat.partial";  // then renamed: atomic
+  write_mat(staged, {mat_table_from_csv("results", csv, sweep_csv_unit)});
+  std::filesystem::rename(staged, dir / name);
   return failed;
 }
 

@@ -41,7 +41,13 @@ std::string resolved_cases_text(const SweepSpec& spec);
 // DIR/cases.tsv (when the sweep wrote one), and every journal row against its
 // case's full parameters; an InputError naming what changed
 void check_resume(const std::filesystem::path& dir, const SweepSpec& spec, const std::map<long, std::string>& done);
-// DIR/results.csv, in case order; returns the number of failed cases
-long write_results(const std::filesystem::path& dir, const std::map<long, std::string>& done);
+// DIR/results.csv, in case order, or with format "mat" DIR/results.mat (a
+// MATLAB struct `results`, a field per column with its unit, sweep_csv_unit),
+// each written atomically; returns the number of failed cases, and the file's
+// name in `written`
+long write_results(const std::filesystem::path& dir, const std::map<long, std::string>& done,
+                   const std::string& format = "csv", std::string* written = nullptr);
+// the unit of a results.csv column ("text" for a text column, "1" for a count or a factor)
+std::string sweep_csv_unit(const std::string& column);
 
 }  // namespace elevsim

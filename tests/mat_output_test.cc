@@ -77,5 +77,47 @@ TEST(MatOutput, ABenchmarksTableAsAMatFileIsItsCsv) {
   EXPECT_EQ(unit("controller"), "text");
 }
 
+TEST(MatOutput, AQuotedCsvFieldKeepsItsCommasAndQuotes) {
+  const MatTable t = mat_table_from_csv("t", "rail,x\n\"iso:class=B,speed=4\",1.5\n\"say \"\"hi\"\"\",2\n",
+                                        [](const std::string&) { return std::string("u"); });
+  ASSERT_EQ(t.columns.size(), 2u);
+  EXPECT_EQ(t.columns[0].text, (std::vector<std::string>{"iso:class=B,speed=4", "say \"hi\""}));
+  EXPECT_EQ(t.columns[1].values, (std::vector<double>{1.5, 2}));
+}
+
+TEST(MatOutput, ASweepsTableAsAMatFileIsItsCsv) {
+  const std::string args = "sweep " + std::string(ELEVSIM_SOURCE_DIR) + "/models/sweeps/smoke.toml --jobs 2";
+  const auto csv_dir = scratch("mat_sweep_csv"), mat_dir = scratch("mat_sweep_mat");
+  const Result a = cli::run(args + " --out " + csv_dir.string());
+  const Result b = cli::run(args + " --format mat --out " + mat_dir.string());
+  ASSERT_EQ(a.status, 0) << a.output;
+  ASSERT_EQ(b.status, 0) << b.output;
+  EXPECT_FALSE(std::filesystem::exists(mat_dir / "results.csv"));  // the one table asked for
+  const MatTable mat = read_mat(mat_dir / "results.mat", "results");
+  const MatTable csv =
+      mat_table_from_csv("results", cli::read_file(csv_dir / "results.csv"), [](const std::string&) { return ""; });
+  ASSERT_EQ(mat.columns.size(), csv.columns.size());
+  for (size_t j = 0; j < csv.columns.size(); ++j) {
+    const MatColumn &m = mat.columns[j], &c = csv.columns[j];
+    EXPECT_EQ(m.name, c.name == "case" ? "case_" : c.name);
+    if (c.is_text())
+      EXPECT_EQ(m.text, c.text) << c.name;
+    else
+      expect_same_column(m.values, c.values, c.name);
+  }
+  const auto unit = [&](const std::string& n) {
+    for (const auto& c : mat.columns)
+      if (c.name == n) return c.unit;
+    return std::string("none");
+  };
+  EXPECT_EQ(unit("acceleration_rms_m_s2"), "m/s^2");
+  EXPECT_EQ(unit("acceleration_fp_m2_s4_per_hz"), "(m/s^2)^2/Hz");
+  EXPECT_EQ(unit("duration_s"), "s");
+  EXPECT_EQ(unit("mass_kg"), "kg");
+  EXPECT_EQ(unit("force_rms_n"), "N");
+  EXPECT_EQ(unit("controller"), "text");
+  EXPECT_EQ(unit("seed"), "1");
+}
+
 }  // namespace
 }  // namespace elevsim

@@ -3,7 +3,7 @@
 # figure, with its command in OUT/NAME/command, its terminal output in
 # OUT/NAME/log and its wall time in OUT/NAME/seconds), so that every table can
 # be checked against the run that made it.
-#   scripts/dev/readme-figures.sh OUT [NAME...]   (default: every figure; the population and drift runs take about 27 of its minutes on 2 cores)
+#   scripts/dev/readme-figures.sh OUT [NAME...]   (default: every figure; the population and drift runs take about 27 of its minutes on 2 cores, the effort sweep about 10)
 # The figures the docs show are copied into docs/img at the end.
 # The learned-map study of the trips has its own script (scripts/dev/trip-learned-map.sh),
 # the timestep study too (scripts/dev/bench-timestep.sh); the adaptive law on the wrong car
@@ -21,6 +21,7 @@ mkdir -p "$out"
 mismatch=mass=0.3,inertia=0.3,k1=0.2,k2=0.3,c1=0.5,c2=0.5,lag=0.5
 population=mass=0.15,inertia=0.15,k1=0.15,k2=0.2,c1=0.3,c2=0.3,lag=0.2
 drift=mass=1.5,inertia=1.5,k2=0.7,c2=0.7,lag=1.2
+laws=passive,skyhook,ga-skyhook,lqg,ga-lqr,hinf,im-smc,ga-smc,lqr-oracle
 trip=height=400,speed=10,acceleration=1,jerk=1.5,dwell=5
 declare -A figures=(
   [table5]="benchmark --load both --seeds 1-20 --commissioning paper"
@@ -36,6 +37,8 @@ declare -A figures=(
   [population]="benchmark --load both --seeds 1-5 --population $population --cars 20"
   [drift]="benchmark --load light --seeds 1-5 --population $population --cars 20 --drift $drift"
   [drift-adapt]="benchmark --load light --seeds 1-5 --population $population --cars 20 --drift $drift --adapt on"
+  [effort]="benchmark --load both --seeds 1-20 --effort-sweep 7 --controllers $laws"
+  [load-change]="benchmark --load both --seeds 1-20 --load-change 15 --controllers $laws"
   [compare]="compare --load both --commissioning paper"
   [compare-installation]="compare --load both"
   [experiments-parked]="compare --load both --controllers im-smc --seed 1 --experiment parked --commissioning paper"
@@ -62,7 +65,7 @@ declare -A figures=(
   [trip-heavy-im-smc]="trip --trip $trip --load heavy --controller im-smc --seed 1 --commissioning paper"
 )
 order=(table5 table5-analytic table5-ideal table5-low-cost table5-no-offsets table5-installation
-  table5-installation-ideal table5-installation-low-cost parked mismatch population drift drift-adapt compare compare-installation experiments-parked
+  table5-installation-ideal table5-installation-low-cost parked mismatch population drift drift-adapt effort load-change compare compare-installation experiments-parked
   experiments-moving eq15 rail-map rail-map-seed2 adaptation adaptation-typical online-id crosscheck-light crosscheck-heavy
   identify-exact-light identify-exact-heavy identify-parked-light identify-parked-heavy identify-moving-light
   identify-moving-heavy trip-passive trip-ga-lqr trip-im-smc trip-heavy-passive trip-heavy-ga-lqr trip-heavy-im-smc)
@@ -109,4 +112,7 @@ copy_figure compare-installation/result/light_acceleration.png compare_light_acc
 copy_figure rail-map/result/heavy_acceleration.png compare_map_heavy_acceleration.png
 copy_figure adaptation/result/adaptation.png adapt_load_change.png
 copy_figure population/result/light_population.png benchmark_light_population.png
+copy_figure effort/result/light_effort.png benchmark_light_effort.png
+copy_figure effort/result/heavy_effort.png benchmark_heavy_effort.png
+copy_figure load-change/result/light_load_change.png benchmark_light_load_change.png
 copy_figure population/result/heavy_population.png benchmark_heavy_population.png
