@@ -21,7 +21,10 @@ namespace {
 
 // the effort knobs (ControllerEntry::effort_knob): the setup's effort_scale k
 constexpr const char* kLqrKnob = "the control weight r / k^2";
-constexpr const char* kSmcKnob = "the weight mu on the force in the equivalent control's least squares / k^4";
+constexpr const char* kSmcKnob =
+    "the weight mu on the force in the equivalent control's least squares / k^4 (below k = 1 from at least the hand "
+    "value 1e-3)";
+const double kSmcHandMu = ImSmcOptions{}.mu;  // the hand value
 constexpr const char* kSkyhookKnob = "the skyhook gains c_x, c_theta x k";
 
 double checked_effort_scale(const ControllerSetup& s) {
@@ -65,9 +68,12 @@ std::unique_ptr<Controller> im_smc(const std::string& name, bool rail_map, const
   const double k = checked_effort_scale(s);
   // the weight on the force in the equivalent control's least squares: the
   // law as designed (mu 1e-3) is close to a pure inversion, whose force the
-  // rail sets, so only a softer law spends less; mu / k^4 spans about 15 to
-  // 58 N RMS per shoe over k = 1/8..1 on the light car (docs/control.md)
-  o.mu /= k * k * k * k;
+  // rail sets, so only a softer law spends less; mu / k^4 spans about 12 to
+  // 59 N RMS per shoe over k = 1/8..1 on the light car (docs/control.md). A
+  // softer law starts from the hand value at least: ga-smc's GA tunes mu to a
+  // few 1e-6, which k^-4 alone would leave a pure inversion
+  const double from = k < 1 ? std::max(o.mu, kSmcHandMu) : o.mu;
+  o.mu = from / (k * k * k * k);
   if (part == SmcPart::NoSwitching) o.eta = 0;  // Eq. 19 without eta s / (|s| + delta)
   if (part == SmcPart::NoReaching) o.q = 0;     // without the linear reaching term q s
   return std::make_unique<ImSmcController>(*s.identified, s.identified_outputs, p, s.control_period_s, s.actuator_lag_s,

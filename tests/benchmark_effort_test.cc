@@ -106,6 +106,13 @@ TEST(EffortSweep, EachKnobIsTheLawDesignedWithItsScaledWeightOrGains) {
   smc_by_hand.smc.mu = smc.smc.mu / 16;
   auto s1 = make_controller("im-smc", p, smc), s2 = make_controller("im-smc", p, smc_by_hand);
   EXPECT_EQ(forces(*s1), forces(*s2));
+  // softer than designed: from the hand value 1e-3 at least (a GA's mu of a few 1e-6 would stay an inversion)
+  ControllerSetup soft = smc, soft_by_hand = smc_by_hand;
+  soft.effort_scale = 0.5;
+  soft.smc.mu = 4e-6;
+  soft_by_hand.smc.mu = 1e-3 * 16;
+  auto s3 = make_controller("im-smc", p, soft), s4 = make_controller("im-smc", p, soft_by_hand);
+  EXPECT_EQ(forces(*s3), forces(*s4));
   ControllerSetup bad;
   bad.effort_scale = 0;
   EXPECT_THROW(make_controller("lqg", p, bad), std::invalid_argument);
