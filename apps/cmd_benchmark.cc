@@ -414,7 +414,8 @@ Command add_benchmark_command(CLI::App& app) {
                   "equal effort: each law with an effort knob also runs with it scaled by N factors k from " +
                       number_text(kEffortScaleMin) + " to " + number_text(kEffortScaleMax) +
                       ", geometric (rows NAME@effort=K; LQR-based laws: the control weight r / k^2; im-smc, ga-smc: "
-                      "the force weight mu / k^4; skyhook: its gains x k), on the nominal car and every seed; per law "
+                      "the force weight mu / k^4, below k = 1 from at least 1e-3; skyhook: its gains x k), on the "
+                      "nominal car and every seed; per law "
                       "the curve of the acceleration RMS reduction against the RMS force per shoe and the mean "
                       "actuator power, and its reduction at --matched-force; default: none")
       ->check(whole_within(2, kMaxEffortScales));
