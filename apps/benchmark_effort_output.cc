@@ -10,22 +10,13 @@
 
 #include "analysis/gnuplot.h"
 #include "apps/benchmark_output.h"
+#include "apps/summary_text.h"
 #include "common/number_text.h"
 #include "controllers/controller_registry.h"
 
 namespace elevsim {
 
 namespace {
-
-// "80.1 ± 0.6" of a {mean, ci95} entry; "—" for a null
-std::string mean_pm(const nlohmann::json& s, int digits, bool sign = false) {
-  if (s.is_null()) return "—";
-  const double mean = s["mean"].get<double>();
-  const double half = 0.5 * (s["ci95"][1].get<double>() - s["ci95"][0].get<double>());
-  char b[64];
-  std::snprintf(b, sizeof b, sign ? "%+.*f ± %.*f" : "%.*f ± %.*f", digits, mean, digits, half);
-  return b;
-}
 
 bool is_bound(const std::string& law) { return is_controller(law) && controller_entry(law).reference_only; }
 

@@ -10,6 +10,7 @@
 // paired difference against the reference.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 
@@ -287,40 +288,32 @@ std::vector<std::string> plot_benchmark(const BenchmarkResults& r, const nlohman
       if (!plot_png(panels, out.staged(name), 900, 420)) return written;
       written.push_back(name);
     }
-  for (const auto& load : r.loads) {
-    const std::vector<Panel> panels = load_change_panels(r, load, conditions(r));
-    if (panels.empty()) continue;
-    const std::string name = load + "_load_change.png";
-    if (!plot_png(panels, out.staged(name), 1000, 420)) return written;
-    written.push_back(name);
-  }
-  if (j.contains("effort"))
+  // one figure per load of the panels `make` draws for it (none: no figure);
+  // false when gnuplot is missing
+  const auto per_load = [&](const std::string& suffix, int width, int height,
+                            const std::function<std::vector<Panel>(const std::string&)>& make) {
     for (const auto& load : r.loads) {
-      const std::vector<Panel> panels = effort_panels(j, load, conditions(r));
+      const std::vector<Panel> panels = make(load);
       if (panels.empty()) continue;
-      const std::string name = load + "_effort.png";
-      if (!plot_png(panels, out.staged(name), 1000, 420)) return written;
+      const std::string name = load + suffix;
+      if (!plot_png(panels, out.staged(name), width, height)) return false;
       written.push_back(name);
     }
+    return true;
+  };
+  if (!per_load("_load_change.png", 1000, 420,
+                [&](const std::string& load) { return load_change_panels(r, load, conditions(r)); }))
+    return written;
+  if (j.contains("effort") && !per_load("_effort.png", 1000, 420,
+                                        [&](const std::string& load) { return effort_panels(j, load, conditions(r)); }))
+    return written;
   if (r.draws == 0) return written;
   if (r.population) {
-    const nlohmann::json& summary = j.at("population_summary");
-    for (const auto& load : r.loads) {
-      const std::vector<Panel> panels = population_panels(r, summary, load);
-      if (panels.empty()) continue;
-      const std::string name = load + "_population.png";
-      if (!plot_png(panels, out.staged(name), 1000, 420)) return written;
-      written.push_back(name);
-    }
+    per_load("_population.png", 1000, 420,
+             [&](const std::string& load) { return population_panels(r, j.at("population_summary"), load); });
     return written;
   }
-  for (const auto& load : r.loads) {
-    const std::vector<Panel> panels = mismatch_panels(r, load);
-    if (panels.empty()) continue;
-    const std::string name = load + "_mismatch.png";
-    if (!plot_png(panels, out.staged(name), 900, 300)) return written;
-    written.push_back(name);
-  }
+  per_load("_mismatch.png", 900, 300, [&](const std::string& load) { return mismatch_panels(r, load); });
   return written;
 }
 

@@ -13,6 +13,7 @@
 
 #include "analysis/gnuplot.h"
 #include "apps/benchmark_output.h"
+#include "apps/summary_text.h"
 #include "cases/benchmark_load_change.h"
 #include "common/number_text.h"
 
@@ -20,13 +21,9 @@ namespace elevsim {
 
 namespace {
 
-std::string mean_pm(const nlohmann::json& s, const std::string& key, int digits) {
-  if (!s.contains(key)) return "—";
-  const double mean = s[key]["mean"].get<double>();
-  const double half = 0.5 * (s[key]["ci95"][1].get<double>() - s[key]["ci95"][0].get<double>());
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f ± %.*f", digits, mean, digits, half);
-  return b;
+// the entry `key` of a summary, "—" when it has none
+std::string entry_pm(const nlohmann::json& s, const std::string& key, int digits) {
+  return s.contains(key) ? mean_pm(s[key], digits) : "—";
 }
 
 }  // namespace
@@ -54,9 +51,9 @@ std::string load_change_section(const nlohmann::json& j, const std::string& load
     const std::string name = name_j.get<std::string>();
     if (!j["load_change_summary"][load].contains(name)) continue;
     const auto& s = j["load_change_summary"][load][name];
-    md += "| " + name + " | " + mean_pm(s, "reduction_after_percent", 1) + " | " +
-          mean_pm(s, "reduction_first_2s_percent", 1) + " | " + mean_pm(s, "reduction_steady_percent", 1) + " | " +
-          mean_pm(s, "first_2s_excess_percent", 1) + " | " + mean_pm(s, "recovery_time_s", 2) + " |\n";
+    md += "| " + name + " | " + entry_pm(s, "reduction_after_percent", 1) + " | " +
+          entry_pm(s, "reduction_first_2s_percent", 1) + " | " + entry_pm(s, "reduction_steady_percent", 1) + " | " +
+          entry_pm(s, "first_2s_excess_percent", 1) + " | " + entry_pm(s, "recovery_time_s", 2) + " |\n";
   }
   for (const auto& f : figures)
     if (f == load + "_load_change.png")
@@ -80,10 +77,10 @@ void print_load_change_table(const nlohmann::json& j) {
       const std::string name = name_j.get<std::string>();
       if (!j["load_change_summary"][load].contains(name)) continue;
       const auto& s = j["load_change_summary"][load][name];
-      std::printf("  %-12s %16s %16s %16s %18s %16s\n", name.c_str(), mean_pm(s, "reduction_after_percent", 1).c_str(),
-                  mean_pm(s, "reduction_first_2s_percent", 1).c_str(),
-                  mean_pm(s, "reduction_steady_percent", 1).c_str(), mean_pm(s, "first_2s_excess_percent", 1).c_str(),
-                  mean_pm(s, "recovery_time_s", 2).c_str());
+      std::printf("  %-12s %16s %16s %16s %18s %16s\n", name.c_str(), entry_pm(s, "reduction_after_percent", 1).c_str(),
+                  entry_pm(s, "reduction_first_2s_percent", 1).c_str(),
+                  entry_pm(s, "reduction_steady_percent", 1).c_str(), entry_pm(s, "first_2s_excess_percent", 1).c_str(),
+                  entry_pm(s, "recovery_time_s", 2).c_str());
     }
   }
 }

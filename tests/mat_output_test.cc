@@ -27,6 +27,25 @@ void expect_same_column(const std::vector<double>& mat, const std::vector<double
   }
 }
 
+// a table's columns, name by name (case: case_, a MATLAB keyword), its text or its numbers
+void expect_same_table(const MatTable& mat, const MatTable& csv) {
+  ASSERT_EQ(mat.columns.size(), csv.columns.size());
+  for (size_t j = 0; j < csv.columns.size(); ++j) {
+    const MatColumn &m = mat.columns[j], &c = csv.columns[j];
+    EXPECT_EQ(m.name, c.name == "case" ? "case_" : c.name);
+    if (c.is_text())
+      EXPECT_EQ(m.text, c.text) << c.name;
+    else
+      expect_same_column(m.values, c.values, c.name);
+  }
+}
+
+std::string unit_of(const MatTable& mat, const std::string& name) {
+  for (const auto& c : mat.columns)
+    if (c.name == name) return c.unit;
+  return "none";
+}
+
 TEST(MatOutput, ARunsTimeSeriesAsAMatFileIsItsCsvWithItsUnits) {
   const std::string args = "run --controller skyhook --duration 2 --warmup 1 --seed 3";
   const auto csv_dir = scratch("mat_run_csv"), mat_dir = scratch("mat_run_mat");
@@ -57,20 +76,8 @@ TEST(MatOutput, ABenchmarksTableAsAMatFileIsItsCsv) {
   const MatTable mat = read_mat(mat_dir / "benchmark.mat", "benchmark");
   const std::string text = cli::read_file(csv_dir / "benchmark.csv");
   const MatTable csv = mat_table_from_csv("benchmark", text, [](const std::string&) { return std::string(); });
-  ASSERT_EQ(mat.columns.size(), csv.columns.size());
-  for (size_t j = 0; j < csv.columns.size(); ++j) {
-    const MatColumn &m = mat.columns[j], &c = csv.columns[j];
-    EXPECT_EQ(m.name, c.name == "case" ? "case_" : c.name);
-    if (c.is_text())
-      EXPECT_EQ(m.text, c.text) << c.name;
-    else
-      expect_same_column(m.values, c.values, c.name);
-  }
-  const auto unit = [&](const std::string& n) {
-    for (const auto& c : mat.columns)
-      if (c.name == n) return c.unit;
-    return std::string("none");
-  };
+  expect_same_table(mat, csv);
+  const auto unit = [&](const std::string& n) { return unit_of(mat, n); };
   EXPECT_EQ(unit("acceleration_rms_m_s2"), "m/s^2");
   EXPECT_EQ(unit("acceleration_rms_reduction_percent"), "%");
   EXPECT_EQ(unit("force_rms_n"), "N");
@@ -96,20 +103,8 @@ TEST(MatOutput, ASweepsTableAsAMatFileIsItsCsv) {
   const MatTable mat = read_mat(mat_dir / "results.mat", "results");
   const MatTable csv =
       mat_table_from_csv("results", cli::read_file(csv_dir / "results.csv"), [](const std::string&) { return ""; });
-  ASSERT_EQ(mat.columns.size(), csv.columns.size());
-  for (size_t j = 0; j < csv.columns.size(); ++j) {
-    const MatColumn &m = mat.columns[j], &c = csv.columns[j];
-    EXPECT_EQ(m.name, c.name == "case" ? "case_" : c.name);
-    if (c.is_text())
-      EXPECT_EQ(m.text, c.text) << c.name;
-    else
-      expect_same_column(m.values, c.values, c.name);
-  }
-  const auto unit = [&](const std::string& n) {
-    for (const auto& c : mat.columns)
-      if (c.name == n) return c.unit;
-    return std::string("none");
-  };
+  expect_same_table(mat, csv);
+  const auto unit = [&](const std::string& n) { return unit_of(mat, n); };
   EXPECT_EQ(unit("acceleration_rms_m_s2"), "m/s^2");
   EXPECT_EQ(unit("acceleration_fp_m2_s4_per_hz"), "(m/s^2)^2/Hz");
   EXPECT_EQ(unit("duration_s"), "s");
