@@ -38,6 +38,7 @@ declare -A figures=(
   [drift]="benchmark --load light --seeds 1-5 --population $population --cars 20 --drift $drift"
   [drift-adapt]="benchmark --load light --seeds 1-5 --population $population --cars 20 --drift $drift --adapt on"
   [effort]="benchmark --load both --seeds 1-20 --effort-sweep 7 --controllers $laws"
+  [effort-fine]="benchmark --load both --seeds 1-20 --effort-sweep 13 --controllers passive,lqg,ga-lqr,im-smc,ga-smc"
   [load-change]="benchmark --load both --seeds 1-20 --load-change 15 --controllers $laws"
   [compare]="compare --load both --commissioning paper"
   [compare-installation]="compare --load both"
@@ -65,7 +66,7 @@ declare -A figures=(
   [trip-heavy-im-smc]="trip --trip $trip --load heavy --controller im-smc --seed 1 --commissioning paper"
 )
 order=(table5 table5-analytic table5-ideal table5-low-cost table5-no-offsets table5-installation
-  table5-installation-ideal table5-installation-low-cost parked mismatch population drift drift-adapt effort load-change compare compare-installation experiments-parked
+  table5-installation-ideal table5-installation-low-cost parked mismatch population drift drift-adapt effort effort-fine load-change compare compare-installation experiments-parked
   experiments-moving eq15 rail-map rail-map-seed2 adaptation adaptation-typical online-id crosscheck-light crosscheck-heavy
   identify-exact-light identify-exact-heavy identify-parked-light identify-parked-heavy identify-moving-light
   identify-moving-heavy trip-passive trip-ga-lqr trip-im-smc trip-heavy-passive trip-heavy-ga-lqr trip-heavy-im-smc)
