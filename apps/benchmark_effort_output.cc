@@ -11,6 +11,7 @@
 #include "analysis/gnuplot.h"
 #include "apps/benchmark_output.h"
 #include "apps/summary_text.h"
+#include "cases/benchmark_effort.h"
 #include "common/number_text.h"
 #include "controllers/controller_registry.h"
 
@@ -101,9 +102,14 @@ std::string effort_section(const nlohmann::json& j, const std::string& load, con
     const auto& curve = e["curves"][load][law];
     const auto& d = default_point(curve);
     std::string label = law + (is_bound(law) ? " (a bound: reads the true state)" : "");
+    const bool coarse = m.value("bracket_span_points", 0.0) > kCoarseBracket_points;
     md += "| " + label + " | " +
-          (m["rms_reduction_percent"].is_null() ? "not reached: " + m["reason"].get<std::string>()
-                                                : mean_pm(m["rms_reduction_percent"], 1)) +
+          (m["rms_reduction_percent"].is_null()
+               ? "not reached: " + m["reason"].get<std::string>()
+               : mean_pm(m["rms_reduction_percent"], 1) +
+                     (coarse ? " (read across " + number_text(m["bracket_span_points"].get<double>(), 2) +
+                                   " points between two scales: a finer sweep reads it better)"
+                             : "")) +
           " | " + (m.contains("paired_vs_reference") ? mean_pm(m["paired_vs_reference"], 1, true) : "—") + " | " +
           mean_pm(d["force_rms_n"], 1) + " | " + mean_pm(d["rms_reduction_percent"], 1) + " | " + force_range(curve) +
           " |\n";

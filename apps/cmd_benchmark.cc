@@ -428,7 +428,8 @@ Command add_benchmark_command(CLI::App& app) {
                   "time (s) at which every run's car takes on the rated load (--load light: the heavy car's mass and "
                   "inertia) or loses it (heavy), every law keeping its design; per law the acceleration RMS "
                   "reduction after the change, over its first 2 s and in the steady state after it, and the time "
-                  "to recover to within 10 % of that steady state (s); in [--warmup, --duration - 3 s]")
+                  "(s) to come within 10 % of the same law run on the changed car from the start (every case runs "
+                  "twice); in [--warmup, --duration - 3 s]")
       ->check(non_negative("s"));
   add_format_option(*sub, a->format, "the table of every case (benchmark.csv or benchmark.mat)");
   sub->add_option("--out", a->out, "output folder")->capture_default_str();

@@ -22,7 +22,9 @@ const char* const kEffortUnits =
     "matched_force_n, interpolated "
     "linearly seed by seed on the first segment of that seed's curve (scales ascending) whose forces bracket it, "
     "{mean, ci95, n}, and paired_vs_reference (the law minus paired_reference at the same force and seed, "
-    "percentage points, > 0: the law reduces more, {mean, ci95, n}); null with a reason when a seed's curve does not "
+    "percentage points, > 0: the law reduces more, {mean, ci95, n}), bracket_span_points (the mean over the seeds "
+    "of the reductions' difference across the segment the value was read on, points: above about 10 the curve bends "
+    "between two scales and a finer sweep reads it better); null with a reason when a seed's curve does not "
     "reach the force or a run on it was stopped";
 
 std::vector<double> effort_scales(int n) {
@@ -61,15 +63,23 @@ std::vector<std::string> effort_rows(const std::vector<std::string>& names, cons
   return rows;
 }
 
-std::optional<double> value_at(const std::vector<std::pair<double, double>>& points, double at) {
+std::optional<std::pair<size_t, size_t>> bracket_of(const std::vector<std::pair<double, double>>& points, double at) {
   for (size_t i = 0; i < points.size(); ++i) {
-    if (points[i].first == at) return points[i].second;
+    if (points[i].first == at) return std::make_pair(i, i);
     if (i + 1 == points.size()) break;
-    const auto [x0, y0] = points[i];
-    const auto [x1, y1] = points[i + 1];
-    if ((x0 < at && at < x1) || (x1 < at && at < x0)) return y0 + (y1 - y0) * (at - x0) / (x1 - x0);
+    const double x0 = points[i].first, x1 = points[i + 1].first;
+    if ((x0 < at && at < x1) || (x1 < at && at < x0)) return std::make_pair(i, i + 1);
   }
   return std::nullopt;
+}
+
+std::optional<double> value_at(const std::vector<std::pair<double, double>>& points, double at) {
+  const auto b = bracket_of(points, at);
+  if (!b) return std::nullopt;
+  const auto [x0, y0] = points[b->first];
+  if (b->first == b->second) return y0;
+  const auto [x1, y1] = points[b->second];
+  return y0 + (y1 - y0) * (at - x0) / (x1 - x0);
 }
 
 namespace {
@@ -115,9 +125,11 @@ std::map<uint64_t, Point> points_by_seed(const BenchmarkResults& r, const std::s
   return p;
 }
 
-// the law's reduction at force f on each seed (seed order); empty with `why` set when a seed has none
+// the law's reduction at force f on each seed (seed order); empty with `why`
+// set when a seed has none; `span`: the mean over the seeds of the reductions'
+// difference across the segment each was read on (points)
 SeedValues matched_by_seed(const BenchmarkResults& r, const std::string& load, const std::string& law, double f,
-                           std::string& why) {
+                           std::string& why, double& span) {
   std::vector<std::map<uint64_t, Point>> curve;
   size_t stopped = 0;
   for (const auto& [k, row] : curve_rows(r, law)) {
@@ -134,6 +146,8 @@ SeedValues matched_by_seed(const BenchmarkResults& r, const std::string& load, c
     std::vector<std::pair<double, double>> pts;
     for (const auto& by_seed : curve) pts.emplace_back(by_seed.at(seed).force, by_seed.at(seed).reduction);
     const std::optional<double> y = value_at(pts, f);
+    if (const auto b = bracket_of(pts, f))
+      span += std::abs(pts[b->second].second - pts[b->first].second) / static_cast<double>(r.seeds.size());
     if (!y) {
       double lo = pts.front().first, hi = lo;
       for (const auto& [x, _] : pts) lo = std::min(lo, x), hi = std::max(hi, x);
@@ -181,18 +195,20 @@ nlohmann::json effort_json(const BenchmarkResults& r) {
     }
     const bool has_ref = std::find(laws.begin(), laws.end(), r.paired_reference) != laws.end();
     std::string ref_why;
+    double ref_span = 0;
     const SeedValues ref =
-        has_ref ? matched_by_seed(r, load, r.paired_reference, r.matched_force_n, ref_why) : SeedValues{};
+        has_ref ? matched_by_seed(r, load, r.paired_reference, r.matched_force_n, ref_why, ref_span) : SeedValues{};
     for (const auto& law : laws) {
       std::string why;
-      const SeedValues v = matched_by_seed(r, load, law, r.matched_force_n, why);
+      double span = 0;
+      const SeedValues v = matched_by_seed(r, load, law, r.matched_force_n, why, span);
       if (v.empty()) {
         j["matched"][load][law] = {{"rms_reduction_percent", nullptr}, {"reason", why}};
         continue;
       }
       std::vector<double> x;
       for (const auto& [seed, y] : v) x.push_back(y);
-      nlohmann::json m = {{"rms_reduction_percent", mean_ci(x)}};
+      nlohmann::json m = {{"rms_reduction_percent", mean_ci(x)}, {"bracket_span_points", span}};
       if (law != r.paired_reference && !ref.empty()) {
         const SampleSummary d = paired_difference(v, ref);
         m["paired_vs_reference"] = {{"mean", d.mean}, {"ci95", {d.ci_lo, d.ci_hi}}, {"n", d.n}};

@@ -45,6 +45,10 @@ std::vector<std::string> effort_laws(const std::vector<std::string>& names);
 // x's bracket `at` (a point at exactly `at` gives its y); nullopt when no
 // segment does (`at` beyond the curve's force range)
 std::optional<double> value_at(const std::vector<std::pair<double, double>>& points, double at);
+// the segment value_at reads on: (i, i + 1), or (i, i) for a point at exactly `at`
+std::optional<std::pair<size_t, size_t>> bracket_of(const std::vector<std::pair<double, double>>& points, double at);
+// a matched value read across reductions this far apart (points) is flagged in the report
+inline constexpr double kCoarseBracket_points = 10;
 
 // benchmark.json "effort": the scales, the matched force, each law's knob;
 // per load and law its curve (one point per scale: force, power and reduction

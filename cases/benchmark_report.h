@@ -43,8 +43,9 @@ struct BenchmarkCase {
   nlohmann::json indicators;  // as metrics.json: vibration and actuator metrics
   nlohmann::json reduction;   // INDICATOR: {max, rms}: 100 (1 - case / passive on the draw and seed) (%)
   // a load change during the run (--load-change, cases/benchmark_load_change.h):
-  // the record after it, and (set by compute_reductions) the reductions after
-  // it and the recovery time against the passive case; empty without one
+  // the record after it (and its reference run's), and, set by
+  // compute_reductions, the reductions after it against the passive case and
+  // the recovery time against the reference; empty without one
   ChangeRecord change;
   nlohmann::json load_change;
 };

@@ -96,5 +96,9 @@ add_subdirectory(fuzz)
 
 # bad input to every subcommand and file format: exit 2, the culprit named,
 # nothing written (tests/probe/bad_inputs.sh)
+# every figure the docs show is made by a run of scripts/dev/readme-figures.sh
+# (tests/probe/docs_figures.sh)
+add_test(NAME DocsFigures.Probe COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/probe/docs_figures.sh" "${PROJECT_SOURCE_DIR}")
+
 add_test(NAME BadInputs.Probe
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/probe/bad_inputs.sh" "$<TARGET_FILE:elevsim>" "${PROJECT_SOURCE_DIR}")

@@ -136,6 +136,8 @@ TEST(EffortSweep, TheMatchedValueIsInterpolatedOnTheFirstBracketingSegment) {
   // a force that falls with the knob reads the same
   EXPECT_DOUBLE_EQ(*value_at({{40, 80}, {20, 40}}, 30), 60);
   EXPECT_FALSE(value_at({}, 1));
+  EXPECT_EQ(*bracket_of(line, 15), std::make_pair(size_t{0}, size_t{1}));
+  EXPECT_EQ(*bracket_of(line, 20), std::make_pair(size_t{1}, size_t{1}));
 }
 
 // a synthetic sweep: law "lqg" at force 10 k + seed, reduction 50 + 10 k; the
@@ -181,6 +183,8 @@ TEST(EffortSweep, TheSummaryInterpolatesEachSeedsCurveAndPairsThemByForce) {
   // im-smc: force 20 k, reduction 40 + 10 k -> at 15 N, k = 0.75: 47.5 on every seed
   EXPECT_NEAR(e["matched"]["light"]["im-smc"]["rms_reduction_percent"]["mean"].get<double>(), 47.5, 1e-12);
   EXPECT_NEAR(m["paired_vs_reference"]["mean"].get<double>(), 63 - 47.5, 1e-12);
+  // read between k = 1 and 2 on every seed: reductions 60 and 70, 10 points apart
+  EXPECT_NEAR(m["bracket_span_points"].get<double>(), 10, 1e-12);
   // a force neither curve reaches on every seed: none, with the reason
   r.matched_force_n = 41;
   const nlohmann::json far = effort_json(r);

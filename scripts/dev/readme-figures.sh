@@ -50,6 +50,9 @@ declare -A figures=(
   [adaptation]="run --controller im-smc --load light --adapt on --load-change 15 --sensors ideal --commissioning paper"
   [adaptation-typical]="run --controller im-smc --load light --adapt on --load-change 15 --commissioning paper"
   [online-id]="run --controller prbs --online-id on --load-change 15 --sensors ideal"
+  [passive-light]="run --load light --seed 1"
+  [render-compare]="render --compare passive,im-smc --duration 12 --size 960x540 --snapshot 11"
+  [sweep-speed]="sweep models/sweeps/speed_and_force_limit.toml --plot acceleration_rms_m_s2:speed_mps"
   [crosscheck-light]="crosscheck --load light"
   [crosscheck-heavy]="crosscheck --load heavy"
   [identify-exact-light]="identify --experiment exact --load light"
@@ -61,15 +64,16 @@ declare -A figures=(
   [trip-passive]="trip --trip $trip --load light --controller passive --seed 1"
   [trip-ga-lqr]="trip --trip $trip --load light --controller ga-lqr --seed 1 --commissioning paper"
   [trip-im-smc]="trip --trip $trip --load light --controller im-smc --seed 1 --commissioning paper"
+  [trip-pure-joints]="trip --trip $trip --load light --controller passive --seed 1 --rail joints:length=5,kink_mean=2e-4,kink=0,step=0"
   [trip-heavy-passive]="trip --trip $trip --load heavy --controller passive --seed 1"
   [trip-heavy-ga-lqr]="trip --trip $trip --load heavy --controller ga-lqr --seed 1 --commissioning paper"
   [trip-heavy-im-smc]="trip --trip $trip --load heavy --controller im-smc --seed 1 --commissioning paper"
 )
 order=(table5 table5-analytic table5-ideal table5-low-cost table5-no-offsets table5-installation
   table5-installation-ideal table5-installation-low-cost parked mismatch population drift drift-adapt effort effort-fine load-change compare compare-installation experiments-parked
-  experiments-moving eq15 rail-map rail-map-seed2 adaptation adaptation-typical online-id crosscheck-light crosscheck-heavy
+  experiments-moving eq15 rail-map rail-map-seed2 adaptation adaptation-typical online-id passive-light render-compare sweep-speed crosscheck-light crosscheck-heavy
   identify-exact-light identify-exact-heavy identify-parked-light identify-parked-heavy identify-moving-light
-  identify-moving-heavy trip-passive trip-ga-lqr trip-im-smc trip-heavy-passive trip-heavy-ga-lqr trip-heavy-im-smc)
+  identify-moving-heavy trip-passive trip-pure-joints trip-ga-lqr trip-im-smc trip-heavy-passive trip-heavy-ga-lqr trip-heavy-im-smc)
 (($#)) && order=("$@")
 for name in "${order[@]}"; do
   [[ -n ${figures[$name]:-} ]] || { echo "readme-figures: no figure '$name' (figures: ${!figures[*]})" >&2; exit 2; }
@@ -78,11 +82,13 @@ for name in "${order[@]}"; do
   dir=$out/$name
   rm -rf "$dir" && mkdir -p "$dir"
   read -ra args <<< "${figures[$name]}"
-  echo "elevsim ${args[*]} --out $dir/result" > "$dir/command"
+  result=$dir/result
+  [[ ${args[0]} == render ]] && result=$dir/result.mp4  # a video is a file; its frames go to result_frames/
+  echo "elevsim ${args[*]} --out $result" > "$dir/command"
   echo "== $name: $(cat "$dir/command")"
   start=$(date +%s)
   status=0
-  "$elevsim" "${args[@]}" --out "$dir/result" > "$dir/log" 2>&1 || status=$?
+  "$elevsim" "${args[@]}" --out "$result" > "$dir/log" 2>&1 || status=$?
   echo $(($(date +%s) - start)) > "$dir/seconds"
   echo "   status $status, $(cat "$dir/seconds") s"
 done
@@ -117,3 +123,13 @@ copy_figure effort/result/light_effort.png benchmark_light_effort.png
 copy_figure effort/result/heavy_effort.png benchmark_heavy_effort.png
 copy_figure load-change/result/light_load_change.png benchmark_light_load_change.png
 copy_figure population/result/heavy_population.png benchmark_heavy_population.png
+copy_figure online-id/result/online_identification.png online_identification.png
+copy_figure passive-light/result/spectrum.png passive_light_spectrum.png
+copy_figure render-compare/result_frames/snapshot_11.000s.png render_compare.png
+copy_figure sweep-speed/result/figures/acceleration_rms_m_s2_vs_speed_mps.png sweep_speed.png
+copy_figure crosscheck-light/result/crosscheck_amplitude.png crosscheck_amplitude.png
+copy_figure trip-passive/result/constant_speed_spectrum.png trip_light_passive_constant_speed_spectrum.png
+copy_figure trip-passive/result/floor_vs_height.png trip_light_passive_floor_vs_height.png
+copy_figure trip-passive/result/spectrogram.png trip_light_passive_spectrogram.png
+copy_figure trip-passive/result/trip_profile.png trip_light_passive_trip_profile.png
+copy_figure trip-pure-joints/result/spectrogram.png trip_light_passive_pure_joints_spectrogram.png
