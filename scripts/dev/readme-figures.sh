@@ -3,7 +3,7 @@
 # figure, with its command in OUT/NAME/command, its terminal output in
 # OUT/NAME/log and its wall time in OUT/NAME/seconds), so that every table can
 # be checked against the run that made it.
-#   scripts/dev/readme-figures.sh OUT [NAME...]   (default: every figure; the population and drift runs take about 27 of its minutes on 2 cores, the effort sweep about 10)
+#   scripts/dev/readme-figures.sh OUT [NAME...]   (default: every figure; the population and drift runs take about 50 of its minutes on 2 cores, the effort sweeps about 25)
 # The figures the docs show are copied into docs/img at the end.
 # The learned-map study of the trips has its own script (scripts/dev/trip-learned-map.sh),
 # the timestep study too (scripts/dev/bench-timestep.sh); the adaptive law on the wrong car
@@ -37,6 +37,9 @@ declare -A figures=(
   [population]="benchmark --load both --seeds 1-5 --population $population --cars 20"
   [drift]="benchmark --load light --seeds 1-5 --population $population --cars 20 --drift $drift"
   [drift-adapt]="benchmark --load light --seeds 1-5 --population $population --cars 20 --drift $drift --adapt on"
+  [drift-load]="benchmark --load light --seeds 1-5 --population $population --cars 20 --drift mass=1.5,inertia=1.5"
+  [drift-rollers]="benchmark --load light --seeds 1-5 --population $population --cars 20 --drift k2=0.7,c2=0.7"
+  [drift-lag]="benchmark --load light --seeds 1-5 --population $population --cars 20 --drift lag=1.2"
   [effort]="benchmark --load both --seeds 1-20 --effort-sweep 7 --controllers $laws"
   [effort-fine]="benchmark --load both --seeds 1-20 --effort-sweep 13 --controllers passive,lqg,ga-lqr,im-smc,ga-smc"
   [load-change]="benchmark --load both --seeds 1-20 --load-change 15 --controllers $laws"
@@ -70,7 +73,7 @@ declare -A figures=(
   [trip-heavy-im-smc]="trip --trip $trip --load heavy --controller im-smc --seed 1 --commissioning paper"
 )
 order=(table5 table5-analytic table5-ideal table5-low-cost table5-no-offsets table5-installation
-  table5-installation-ideal table5-installation-low-cost parked mismatch population drift drift-adapt effort effort-fine load-change compare compare-installation experiments-parked
+  table5-installation-ideal table5-installation-low-cost parked mismatch population drift drift-adapt drift-load drift-rollers drift-lag effort effort-fine load-change compare compare-installation experiments-parked
   experiments-moving eq15 rail-map rail-map-seed2 adaptation adaptation-typical online-id passive-light render-compare sweep-speed crosscheck-light crosscheck-heavy
   identify-exact-light identify-exact-heavy identify-parked-light identify-parked-heavy identify-moving-light
   identify-moving-heavy trip-passive trip-pure-joints trip-ga-lqr trip-im-smc trip-heavy-passive trip-heavy-ga-lqr trip-heavy-im-smc)
