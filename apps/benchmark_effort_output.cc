@@ -171,7 +171,11 @@ std::vector<Panel> effort_panels(const nlohmann::json& j, const std::string& loa
   power.title = "the same against the mean actuator power, " + load + " car\n" + conditions;
   power.xlabel = "mean actuator power, sum over the shoes of |u_i v_i| (W)";
   force.key = power.key = "outside right top";
-  double lo = 100, hi = -100, fmin = 1e300, fmax = 0;
+  // the axis from just below the lowest reduction at or above 0 %: a point
+  // worse than the passive car (a law pushed into saturation) is left off, and
+  // the title says how many
+  double lo = 100, fmin = 1e300, fmax = 0;
+  int below = 0;
   for (const auto& [law, curve] : e["curves"][load].items()) {
     Series sf{law, {}, {}, "linespoints pt 7 ps 0.8"}, sp = sf;
     for (const auto& p : curve) {
@@ -179,15 +183,20 @@ std::vector<Panel> effort_panels(const nlohmann::json& j, const std::string& loa
       const double y = p["rms_reduction_percent"]["mean"].get<double>(), x = p["force_rms_n"]["mean"].get<double>();
       sf.x.push_back(x), sf.y.push_back(y);
       sp.x.push_back(p["power_w"]["mean"].get<double>()), sp.y.push_back(y);
-      lo = std::min(lo, y), hi = std::max(hi, y), fmin = std::min(fmin, x), fmax = std::max(fmax, x);
+      if (y >= 0) lo = std::min(lo, y);
+      below += y < 0;
+      fmin = std::min(fmin, x), fmax = std::max(fmax, x);
     }
     if (sf.x.empty()) continue;
     force.series.push_back(sf);
     power.series.push_back(sp);
   }
   if (force.series.empty()) return {};
-  lo = std::max(lo, -100.0);
-  force.yrange = power.yrange = std::make_pair(10 * std::floor(lo / 10) - 5, 100.0);
+  force.yrange = power.yrange = std::make_pair(std::max(0.0, 10 * std::floor(lo / 10) - 5), 100.0);
+  if (below > 0)
+    for (Panel* p : {&force, &power})
+      p->title += "; " + std::to_string(below) + (below == 1 ? " point" : " points") +
+                  " below 0 % (worse than passive) off the axis";
   Series matched{
       number_text(f) + " N (--matched-force)", {f, f}, {force.yrange->first, 100.0}, "lines lc rgb '#808080' dt 2"};
   force.series.push_back(matched);
