@@ -167,7 +167,7 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
   e.rail = ex.rail_measured;
   if (ex.through_sensors) {
     e.sensors = experiment_sensors(control);
-    e.amplitude_n = kInstallationAmplitude_n;
+    e.amplitude_n = installation_amplitude_n(physical.parameters().u_max[0]);
   }
   e.seed = rail.seed + kIdentificationSeedOffset;
   RailOptions ir = rail;

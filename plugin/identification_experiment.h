@@ -38,6 +38,7 @@
 //   x_c 1e-6 m, theta 1e-6 rad, a_com 3e-3 m/s^2, theta_ddot 3e-3 rad/s^2.
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -72,6 +73,11 @@ inline constexpr double kZeroing_s = 2.0, kZeroingMean_s = 1.5;
 // (at 100 N the heavy car's completed model fits its x_c at -196 % and the
 // map of its analytic structure leaves 3.7 %; docs/identification.md "Commissioning")
 inline constexpr double kInstallationAmplitude_n = 250;
+// the amplitude on actuators rated u_max (N): kInstallationAmplitude_n, or
+// the same share of a smaller limit (5/6 of it: 125 N on 150 N actuators)
+inline double installation_amplitude_n(double u_max_n) {
+  return std::min(kInstallationAmplitude_n, u_max_n * 5.0 / 6.0);
+}
 // the installation's prefilter (Hz): every input and output through one
 // first-order low-pass of this corner before the fit, just above the rollers'
 // modes (about 27 Hz): the fit weighs the car's band (body modes, the 11.4 Hz

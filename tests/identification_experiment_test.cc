@@ -458,6 +458,20 @@ ENGINE_TEST(IdentificationExperiment, CommissioningInstallationIsRecordedAndRead
   fs::remove_all(idout);
 }
 
+// smaller actuators: the installation's excitation takes the same share of
+// their limit (it refused 250 N on 150 N actuators before)
+ENGINE_TEST(IdentificationExperiment, TheInstallationExcitesSmallerActuatorsWithinTheirLimit) {
+  EXPECT_DOUBLE_EQ(installation_amplitude_n(300), kInstallationAmplitude_n);
+  EXPECT_DOUBLE_EQ(installation_amplitude_n(150), 125);
+  EXPECT_DOUBLE_EQ(installation_amplitude_n(1000), kInstallationAmplitude_n);
+  const fs::path out = scratch("installation_150");
+  const Result r = run("run --controller lqg --force-limit 150 --duration 3 --warmup 1 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto j = nlohmann::json::parse(std::ifstream(out / "metrics.json"));
+  EXPECT_DOUBLE_EQ(j["controller_preparation"]["identified"]["amplitude_n"].get<double>(), 125);
+  fs::remove_all(out);
+}
+
 ENGINE_TEST(IdentificationExperiment, CommissioningFlagsThatDisagreeAreRefused) {
   const fs::path out = scratch("commissioning_refused");
   auto refused = [&](const std::string& args, const std::string& fragment) {

@@ -37,6 +37,7 @@ declare -A figures=(
   [population]="benchmark --load both --seeds 1-5 --population $population --cars 20"
   [drift]="benchmark --load light --seeds 1-5 --population $population --cars 20 --drift $drift"
   [drift-adapt]="benchmark --load light --seeds 1-5 --population $population --cars 20 --drift $drift --adapt on"
+  [drift-none]="benchmark --load light --seeds 1-5 --population $population --cars 20"
   [drift-load]="benchmark --load light --seeds 1-5 --population $population --cars 20 --drift mass=1.5,inertia=1.5"
   [drift-rollers]="benchmark --load light --seeds 1-5 --population $population --cars 20 --drift k2=0.7,c2=0.7"
   [drift-lag]="benchmark --load light --seeds 1-5 --population $population --cars 20 --drift lag=1.2"
@@ -73,7 +74,7 @@ declare -A figures=(
   [trip-heavy-im-smc]="trip --trip $trip --load heavy --controller im-smc --seed 1 --commissioning paper"
 )
 order=(table5 table5-analytic table5-ideal table5-low-cost table5-no-offsets table5-installation
-  table5-installation-ideal table5-installation-low-cost parked mismatch population drift drift-adapt drift-load drift-rollers drift-lag effort effort-fine load-change compare compare-installation experiments-parked
+  table5-installation-ideal table5-installation-low-cost parked mismatch population drift drift-adapt drift-none drift-load drift-rollers drift-lag effort effort-fine load-change compare compare-installation experiments-parked
   experiments-moving eq15 rail-map rail-map-seed2 adaptation adaptation-typical online-id passive-light render-compare sweep-speed crosscheck-light crosscheck-heavy
   identify-exact-light identify-exact-heavy identify-parked-light identify-parked-heavy identify-moving-light
   identify-moving-heavy trip-passive trip-pure-joints trip-ga-lqr trip-im-smc trip-heavy-passive trip-heavy-ga-lqr trip-heavy-im-smc)
