@@ -3,7 +3,7 @@
 # figure, with its command in OUT/NAME/command, its terminal output in
 # OUT/NAME/log and its wall time in OUT/NAME/seconds), so that every table can
 # be checked against the run that made it.
-#   scripts/dev/readme-figures.sh OUT [NAME...]   (default: every figure; the population and drift runs take about 50 of its minutes on 2 cores, the effort sweeps about 25)
+#   scripts/dev/readme-figures.sh OUT [NAME...]   (default: every figure; the population and drift runs take about an hour of it on 2 cores, the effort sweeps about 25 minutes)
 # The figures the docs show are copied into docs/img at the end.
 # The learned-map study of the trips has its own script (scripts/dev/trip-learned-map.sh),
 # the timestep study too (scripts/dev/bench-timestep.sh); the adaptive law on the wrong car
