@@ -7,6 +7,7 @@
 
 #include "analysis/seed_statistics.h"
 #include "apps/benchmark_output.h"
+#include "apps/summary_text.h"
 #include "cases/benchmark_population.h"
 #include "common/number_text.h"
 #include "controllers/controller_registry.h"
@@ -18,13 +19,11 @@ namespace {
 // "mean ± half width" of a {mean, ci95} entry, with `digits` after the point
 // (significant digits when `general`)
 std::string pm(const nlohmann::json& s, int digits, bool general = false, bool sign = false) {
+  if (!general) return mean_pm(s, digits, sign);
   const double mean = s["mean"].get<double>();
   const double half = 0.5 * (s["ci95"][1].get<double>() - s["ci95"][0].get<double>());
   char b[96];
-  if (general)
-    std::snprintf(b, sizeof b, "%.*g ± %.*g", digits, mean, 2, half);
-  else
-    std::snprintf(b, sizeof b, sign ? "%+.*f ± %.*f" : "%.*f ± %.*f", digits, mean, digits, half);
+  std::snprintf(b, sizeof b, "%.*g ± %.*g", digits, mean, 2, half);
   return b;
 }
 

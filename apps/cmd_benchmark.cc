@@ -148,10 +148,15 @@ void check_population(const BenchmarkArgs& a, const std::vector<uint64_t>& seeds
                      std::to_string(seeds.back()));
 }
 
+// the run has plants other than the nominal car (--population, --mismatch, --draws)
+bool has_other_plants(const BenchmarkArgs& a) {
+  return !a.population.empty() || !a.mismatch.empty() || a.settings.draws > 0;
+}
+
 // a load change on the nominal car, with a span after it for its windows and steady state
 void check_load_change(const BenchmarkArgs& a) {
   if (a.load_change_s < 0) return;
-  if (!a.population.empty() || !a.mismatch.empty() || a.settings.draws > 0)
+  if (has_other_plants(a))
     throw InputError(
         "--load-change: every law meets the change on the nominal car; leave out --population, "
         "--mismatch and --draws");
@@ -166,7 +171,7 @@ void check_load_change(const BenchmarkArgs& a) {
 // an effort sweep runs on the nominal car: one study at a time
 void check_effort_sweep(const BenchmarkArgs& a) {
   if (a.effort_sweep == 0) return;
-  if (!a.population.empty() || !a.mismatch.empty() || a.settings.draws > 0)
+  if (has_other_plants(a))
     throw InputError(
         "--effort-sweep: the curves are of the nominal car; leave out --population, --mismatch and --draws");
 }

@@ -17,27 +17,28 @@ const char* const kLoadChangeUnits =
     "RMS is within 10 % of the reference's); a case's after_rms_m_s2 and first_2s_rms_m_s2: its own RMS over "
     "[T, end] and [T, T + 2 s] (m/s^2)";
 
-ChangeRecord change_record(const Table& ts, double change_s) {
+double acceleration_rms(const Table& ts, double from_s, double to_s) {
   const std::vector<double>& t = ts.column("t");
   const std::vector<double>& a = ts.column("a_com");
+  double ss = 0;
+  long n = 0;
+  for (size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= from_s - 1e-9 && t[i] < to_s - 1e-9) ss += a[i] * a[i], ++n;
+  return n > 0 ? std::sqrt(ss / n) : 0.0;
+}
+
+ChangeRecord change_record(const Table& ts, double change_s) {
+  const std::vector<double>& t = ts.column("t");
   ChangeRecord r;
   if (t.empty()) return r;
   const double end = t.back(), steady_from = change_s + 2.0 / 3.0 * (end - change_s);
-  // the sums over [from, to) of a^2, and their counts
-  auto rms = [&](double from, double to) {
-    double ss = 0;
-    long n = 0;
-    for (size_t i = 0; i < t.size(); ++i)
-      if (t[i] >= from - 1e-9 && t[i] < to - 1e-9) ss += a[i] * a[i], ++n;
-    return n > 0 ? std::sqrt(ss / n) : 0.0;
-  };
-  r.after_rms = rms(change_s, end + 1);
-  r.just_after_rms = rms(change_s, change_s + kJustAfter_s);
-  r.steady_rms = rms(steady_from, end + 1);
+  r.after_rms = acceleration_rms(ts, change_s, end + 1);
+  r.just_after_rms = acceleration_rms(ts, change_s, change_s + kJustAfter_s);
+  r.steady_rms = acceleration_rms(ts, steady_from, end + 1);
   for (int k = 0;; ++k) {
     const double from = change_s + k * kChangeStep_s;
     if (from + kChangeWindow_s > end + 1e-9) break;
-    r.window_rms.push_back(rms(from, from + kChangeWindow_s));
+    r.window_rms.push_back(acceleration_rms(ts, from, from + kChangeWindow_s));
   }
   return r;
 }

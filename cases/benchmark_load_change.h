@@ -28,6 +28,10 @@ namespace elevsim {
 inline constexpr double kChangeWindow_s = 1.0, kChangeStep_s = 0.1, kJustAfter_s = 2.0;
 inline constexpr double kRecoveryTolerance = 0.10;
 
+// the RMS of a record's centre-of-mass acceleration (column a_com) over its
+// samples with from_s <= t < to_s (m/s^2; 0 when there are none)
+double acceleration_rms(const Table& ts, double from_s, double to_s);
+
 // the change's record of one run (table columns t and a_com): the windows
 // kChangeStep_s apart, the first at T, the last ending by the record's end
 ChangeRecord change_record(const Table& ts, double change_s);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <mutex>
 
 #include "cases/benchmark_effort.h"
@@ -31,14 +32,10 @@ void prepare_controllers(const BenchmarkSettings& s, const std::vector<std::stri
   defaults.ga.threads = ga_threads;
   for (const auto& row : names) {
     const std::string name = registry_name(row);
-    if (is_effort_row(row)) {  // the law as prepared, its effort knob scaled (cases/benchmark_effort.h)
+    if (is_effort_row(row)) {  // the law as prepared, its effort knob scaled (cases/benchmark_effort.h);
+      // a scale it cannot be designed at is each case's design failure (run_benchmark_case)
       p.prepared[row] = p.prepared.at(name);
       p.prepared[row].setup.effort_scale = effort_scale_of(row);
-      try {
-        build_controller(name, *p.engine, p.prepared[row].setup, defaults);
-      } catch (const InputError& e) {
-        p.design_failures[row] = e.what();
-      }
       continue;
     }
     const ControlOptions control = is_nominal_design(row) ? nominal_design_control(row, s.control) : s.control;
@@ -72,25 +69,13 @@ nlohmann::json commissioning_json(const PreparedController& identified, const En
 double late_acceleration_rms(const Table& ts, double warmup_s) {
   const std::vector<double>& t = ts.column("t");
   if (t.empty()) return 0.0;
-  const double from = warmup_s + 2.0 / 3.0 * (t.back() - warmup_s);
-  const std::vector<double>& a = ts.column("a_com");
-  double ss = 0;
-  long n = 0;
-  for (size_t i = 0; i < t.size(); ++i)
-    if (t[i] >= from - 1e-9) ss += a[i] * a[i], ++n;
-  return n > 0 ? std::sqrt(ss / n) : 0.0;
+  return acceleration_rms(ts, warmup_s + 2.0 / 3.0 * (t.back() - warmup_s), std::numeric_limits<double>::infinity());
 }
 
 // the controller designed on the nominal car, run on the case's plant; a
 // perturbed run the engine stops is recorded as unstable
 BenchmarkCase run_benchmark_case(const BenchmarkCase& c, const PreparedLoad& load, const BenchmarkSettings& s) {
   BenchmarkCase r = c;
-  if (const auto failed = load.design_failures.find(c.controller); failed != load.design_failures.end()) {
-    r.unstable = r.design_failed = true;
-    r.failure = "the law cannot be designed at this effort scale: " + failed->second;
-    r.indicators = nlohmann::json::object();
-    return r;
-  }
   const Plant& plant = load.plants.at(c.draw);
   CaseDescription d;
   d.controller = registry_name(c.controller);
@@ -128,11 +113,15 @@ BenchmarkCase run_benchmark_case(const BenchmarkCase& c, const PreparedLoad& loa
     r.indicators = nlohmann::json::object();
     return r;
   } catch (const InputError& e) {
-    if (commissioned == plant.commissioned.end()) throw;  // a setup of the user's: refused
-    // a law that cannot be designed on a car's commissioned model: that car's
-    // commissioning failed for it, and the study goes on
+    const bool on_car = commissioned != plant.commissioned.end();
+    if (!on_car && !is_effort_row(c.controller)) throw;  // a setup of the user's: refused
+    // a law that cannot be designed on a car's commissioned model (that car's
+    // commissioning failed for it), or at an effort sweep's scale (its curve
+    // goes without the point): the study goes on
     r.unstable = r.design_failed = true;
-    r.failure = std::string("the design on this car's commissioned model failed: ") + e.what();
+    r.failure = std::string(on_car ? "the design on this car's commissioned model failed: "
+                                   : "the law cannot be designed at this effort scale: ") +
+                e.what();
     r.indicators = nlohmann::json::object();
     return r;
   }

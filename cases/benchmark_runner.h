@@ -57,11 +57,7 @@ struct PreparedLoad {
   std::unique_ptr<EngineModel> engine;  // one shared mjModel per load, and per perturbed plant
   std::map<std::string, PreparedController> prepared;
   std::vector<Plant> plants;  // by draw
-  // an effort sweep's rows whose law cannot be designed at their scale (the
-  // Riccati equation unsolvable there, say): the reason, by row; their cases
-  // are recorded as design_failed, and the curve goes without the point
-  std::map<std::string, std::string> design_failures;
-  LoadChange load_change;  // --load-change: the car from its time on (every case of the load); none by default
+  LoadChange load_change;     // --load-change: the car from its time on (every case of the load); none by default
 };
 
 // told the cases finished and their number, after each case
