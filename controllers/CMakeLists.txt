@@ -33,6 +33,7 @@ add_library(elevsim_controllers STATIC
   # estimators/: the car body's state, its load, the rail map
   estimators/car_body_estimator.cc
   estimators/load_correction.cc
+  estimators/lifted_load_estimator.cc
   estimators/rail_map_estimator.cc
   estimators/sensor_observer.cc
   # laws/: the control laws
@@ -45,6 +46,7 @@ add_library(elevsim_controllers STATIC
   laws/hinf_controller.cc
   laws/im_smc_controller.cc
   laws/im_smc_parameters.cc
+  laws/im_smc_adaptive.cc
   # tuning/: the genetic algorithm, its training loop and the tuned parts
   tuning/ga_search.cc
   tuning/training_loop.cc

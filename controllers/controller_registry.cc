@@ -6,6 +6,7 @@
 
 #include "controllers/identification/excitation_controller.h"
 #include "controllers/laws/hinf_controller.h"
+#include "controllers/laws/im_smc_adaptive.h"
 #include "controllers/laws/im_smc_controller.h"
 #include "controllers/laws/passive_controller.h"
 #include "controllers/laws/skyhook_controller.h"
@@ -56,6 +57,17 @@ std::unique_ptr<Controller> lqg(const std::string& name, bool oracle, const CarP
   return std::make_unique<LqgController>(dm, p, scaled_weights(s.lqr, s), s.noise, oracle, name);
 }
 
+// the weight on the force in the equivalent control's least squares: the
+// law as designed (mu 1e-3) is close to a pure inversion, whose force the
+// rail sets, so only a softer law spends less; mu / k^4 spans about 12 to
+// 59 N RMS per shoe over k = 1/8..1 on the light car (docs/control.md). A
+// softer law starts from the hand value at least: ga-smc's GA tunes mu to a
+// few 1e-6, which k^-4 alone would leave a pure inversion
+double effort_scaled_mu(double mu, double k) {
+  const double from = k < 1 ? std::max(mu, kSmcHandMu) : mu;
+  return from / (k * k * k * k);
+}
+
 // `part`: an IM-SMC with one term of its law switched off, to show what that term does
 enum class SmcPart { Whole, NoSwitching, NoReaching };
 
@@ -65,15 +77,7 @@ std::unique_ptr<Controller> im_smc(const std::string& name, bool rail_map, const
   ImSmcOptions o = s.smc;
   o.rail_map = rail_map;
   o.name = name;
-  const double k = checked_effort_scale(s);
-  // the weight on the force in the equivalent control's least squares: the
-  // law as designed (mu 1e-3) is close to a pure inversion, whose force the
-  // rail sets, so only a softer law spends less; mu / k^4 spans about 12 to
-  // 59 N RMS per shoe over k = 1/8..1 on the light car (docs/control.md). A
-  // softer law starts from the hand value at least: ga-smc's GA tunes mu to a
-  // few 1e-6, which k^-4 alone would leave a pure inversion
-  const double from = k < 1 ? std::max(o.mu, kSmcHandMu) : o.mu;
-  o.mu = from / (k * k * k * k);
+  o.mu = effort_scaled_mu(o.mu, checked_effort_scale(s));
   if (part == SmcPart::NoSwitching) o.eta = 0;  // Eq. 19 without eta s / (|s| + delta)
   if (part == SmcPart::NoReaching) o.q = 0;     // without the linear reaching term q s
   return std::make_unique<ImSmcController>(*s.identified, s.identified_outputs, p, s.control_period_s, s.actuator_lag_s,
@@ -169,6 +173,21 @@ std::vector<ControllerEntry> make_entries() {
       ControllerSetup tuned = s;
       tuned.smc = *s.tuned_smc;
       return im_smc("ga-smc", false, tuned, p);
+    };
+    add(c);
+  }
+  {
+    ControllerEntry c = entry("im-smc-adaptive",
+                              "im-smc whose model follows the car's load, read off a model identified online "
+                              "(the paper's adaptive law; docs/control.md)");
+    c.needs_identified_model = c.uses_smc_parameters = true;
+    c.effort_knob = kSmcKnob;
+    c.make = [](const CarParameters& p, const ControllerSetup& s) {
+      if (!s.identified) throw std::invalid_argument("im-smc-adaptive needs an identified model");
+      ImSmcOptions o = s.smc;
+      o.mu = effort_scaled_mu(o.mu, checked_effort_scale(s));
+      return std::make_unique<ImSmcAdaptiveController>(*s.identified, s.identified_outputs, p, s.control_period_s,
+                                                       s.actuator_lag_s, s.noise, o);
     };
     add(c);
   }

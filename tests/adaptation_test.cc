@@ -1,4 +1,4 @@
-// Adaptive IM-SMC on the engine: the car's mass and inertia estimated inside the
+// Adaptive IM-SMC on the engine (--adapt on, and im-smc-adaptive): the car's mass and inertia estimated inside the
 // control callback (CarBodyEstimator), and the law moved to the estimated load.
 // The law's model is the analytic light car, used as an identified one.
 #include <gtest/gtest.h>
@@ -8,6 +8,9 @@
 #include <numeric>
 
 #include "common/input_error.h"
+#include "controllers/estimators/lifted_load_estimator.h"
+#include "controllers/identification/excitation_controller.h"
+#include "controllers/laws/im_smc_adaptive.h"
 #include "controllers/laws/im_smc_controller.h"
 #include "plugin/engine_simulation.h"
 #include "tests/analytic_identified.h"
@@ -28,11 +31,23 @@ ImSmcController smc_for(const CarParameters& design, const CarParameters& plant,
   return ImSmcController(test::analytic_as_identified(design, 0.002), test::kOutputs, p, 1e-3, 0.005, NoiseModel{}, o);
 }
 
+// im-smc-adaptive on the analytic model of `design` (its body rows identified
+// online, or with `lifted` the whole lifted model)
+ImSmcAdaptiveController adaptive_for(const CarParameters& design, const CarParameters& plant, bool lifted = false) {
+  ImSmcOptions o;
+  o.block_mean_outputs = false;
+  o.model_mass_kg = design.m_c;
+  o.model_inertia_kgm2 = design.I_c;
+  o.adaptive_lifted = lifted;
+  return ImSmcAdaptiveController(test::analytic_as_identified(design, 0.002), test::kOutputs, plant, 1e-3, 0.005,
+                                 NoiseModel{}, o);
+}
+
 using test::mean_between;
 using test::rms_between;
 
 // the adaptation's estimates recorded with the run (the controller's diagnostics)
-SimulationOptions with_estimates(const ImSmcController& c, double duration) {
+SimulationOptions with_estimates(const Controller& c, double duration) {
   SimulationOptions o;  // host defaults: sensor noise on, 5 ms lag, 1 kHz
   o.duration_s = duration;
   for (const DiagnosticColumn& d : c.diagnostic_columns()) o.extra.push_back({d.name, d.value});
@@ -95,6 +110,94 @@ ENGINE_TEST(Adaptation, TracksALightToHeavyLoadChangeWithinFiveSeconds) {
   std::printf("estimates: %.0f kg %.0f kg m^2 before, %.0f kg %.0f kg m^2 from 5 s after\n",
               mean_between(t, "m_c_estimate", 4, 8), mean_between(t, "I_c_estimate", 4, 8),
               mean_between(t, "m_c_estimate", 13, 16), mean_between(t, "I_c_estimate", 13, 16));
+}
+
+// the paper's adaptive law after a change of load: its identification sees the
+// change, its law follows in bounded steps, and the car is then controlled as
+// well as by the law designed on the loaded car
+ENGINE_TEST(AdaptiveImSmc, FollowsALightToHeavyLoadChangeInBoundedStepsAndControlsAsTheHeavyDesign) {
+  const EngineModel light = EngineModel::load(""), heavy = EngineModel::load("", {"heavy"});
+  const CarParameters &pl = light.parameters(), &ph = heavy.parameters();
+  const auto rail = test::rail_for(light, 36, 6);
+  ImSmcAdaptiveController c = adaptive_for(pl, pl);
+  ImSmcController fixed = smc_for(pl, pl, false), own = smc_for(ph, ph, false);
+  SimulationOptions o = with_estimates(c, 36);
+  o.load_change = {8.0, ph.m_c, ph.I_c};
+  const Table t = simulate_engine(light, &c, *rail, o);
+  const Table tf = simulate_engine(light, &fixed, *rail, o);
+  // the heavy car's own design over the same rail, from the start
+  SimulationOptions oh = with_estimates(own, 36);
+  const Table th = simulate_engine(heavy, &own, *rail, oh);
+  // before the change the law stays near the model car; 20 s after, the estimate
+  // (8 s of memory) and the law are within 5 % of the heavy car
+  EXPECT_NEAR(mean_between(t, "design_mass_ratio", 6, 8), 1.0, 0.05);
+  EXPECT_NEAR(mean_between(t, "m_c_estimate", 28, 36), ph.m_c, 0.05 * ph.m_c);
+  EXPECT_NEAR(mean_between(t, "I_c_estimate", 28, 36), ph.I_c, 0.05 * ph.I_c);
+  EXPECT_NEAR(c.design_load().mass, ph.m_c / pl.m_c, 0.05 * ph.m_c / pl.m_c);
+  EXPECT_GT(c.moves(), 0);
+  // bounded steps: the design load moves by at most the step per update (50 ms)
+  const std::vector<double>& r = t.column("design_mass_ratio");
+  double largest = 0;
+  for (size_t k = 50; k < r.size(); k += 50) largest = std::max(largest, std::abs(std::log(r[k] / r[k - 50])));
+  EXPECT_LE(largest, std::log(1 + c.options().adaptive_max_step) + 1e-12);
+  EXPECT_GT(largest, 0.5 * std::log(1 + c.options().adaptive_max_step));  // it did move at its bound
+  // after the change: the car's acceleration within 5 % of the heavy car's own design
+  const double ra = rms_between(t, "a_com", 20, 36), rf = rms_between(tf, "a_com", 20, 36),
+               rh = rms_between(th, "a_com", 20, 36);
+  EXPECT_LT(ra, 1.05 * rh) << ra << " against " << rh;
+  std::printf("a_com rms 20-36 s: adaptive %.5f, fixed light design %.5f, heavy design %.5f; estimate %.0f kg\n", ra,
+              rf, rh, mean_between(t, "m_c_estimate", 28, 36));
+}
+
+// safeguards: a car that is not excited (straight rails) moves nothing and the
+// law falls back to the commissioned model
+ENGINE_TEST(AdaptiveImSmc, WithoutExcitationTheLawStaysOnTheCommissionedModel) {
+  const EngineModel light = EngineModel::load("");
+  const CarParameters& p = light.parameters();
+  const auto straight = test::rail_for(light, 8, 1, "none");
+  ImSmcAdaptiveController c = adaptive_for(p, p);
+  const Table t = simulate_engine(light, &c, *straight, with_estimates(c, 8));
+  EXPECT_EQ(c.moves(), 0);
+  EXPECT_GT(c.fallbacks(), 0);
+  EXPECT_EQ(c.design_load().mass, 1.0);
+  EXPECT_EQ(c.design_load().inertia, 1.0);
+  EXPECT_EQ(mean_between(t, "adaptation_excited", 1, 8), 0.0);
+  EXPECT_LT(c.excitation()[0], 0.5 * c.options().adaptive_min_excitation);
+}
+
+// the lifted model's first block row, identified online from an open-loop
+// excitation (no feedback): its force columns are the car's inverse mass and
+// inertia, within 2 %
+ENGINE_TEST(AdaptiveImSmc, TheLiftedModelOfAnOpenLoopExperimentGivesTheCarsMassAndInertia) {
+  for (const char* load : {"light", "heavy"}) {
+    const EngineModel e = EngineModel::load("", {load});
+    const CarParameters& p = e.parameters();
+    const auto rail = test::rail_for(e, 20, 3);
+    struct Watch final : Controller {
+      ExcitationController prbs{ExcitationController::Kind::Prbs, 100.0, 5};
+      LiftedLoadEstimator id;
+      explicit Watch(const CarParameters& p) : id(p, 2000, 4048, 1e-3) {}
+      std::string name() const override { return "prbs"; }
+      std::string sensors_used() const override { return "force sensors, gaps, second accelerometer pair"; }
+      void reset() override {
+        prbs.reset();
+        id.reset();
+      }
+      void compute(const Measurement& y, Forces& u) override {
+        prbs.compute(y, u);
+        id.update(y);
+      }
+    } w(p);
+    SimulationOptions o;
+    o.duration_s = 20;
+    simulate_engine(e, &w, *rail, o);
+    const LoadOverModel l = w.id.load_over_model();
+    EXPECT_GT(w.id.excitation()[0], ImSmcOptions{}.adaptive_min_excitation);
+    EXPECT_GT(w.id.excitation()[1], ImSmcOptions{}.adaptive_min_excitation);
+    EXPECT_NEAR(2000 * l.mass, p.m_c, 0.02 * p.m_c) << load;
+    EXPECT_NEAR(4048 * l.inertia, p.I_c, 0.02 * p.I_c) << load;
+    std::printf("%s car: %.0f kg (%.0f), %.0f kg m^2 (%.0f)\n", load, 2000 * l.mass, p.m_c, 4048 * l.inertia, p.I_c);
+  }
 }
 
 ENGINE_TEST(Adaptation, ALoadChangeNeedsAPositiveMassAndLeavesTheSharedModelAlone) {

@@ -127,6 +127,13 @@ void CarBodyEstimator::update(const Measurement& y) {
   if (rls_m_.covariance_trace() < 0.01 * kInitialP) rho_(1) = 1 + rls_m_.theta()(0, 0);
 }
 
+std::array<double, 2> CarBodyEstimator::excitation() const {
+  const double one_minus_lambda = dt_ / opt_.memory_s;
+  // the regressors are in units of 1 mm/s^2 (1 mrad/s^2)
+  return {1e-3 * std::sqrt(one_minus_lambda / rls_f_.covariance_trace()),
+          1e-3 * std::sqrt(one_minus_lambda / rls_m_.covariance_trace())};
+}
+
 bool CarBodyEstimator::has_usable_estimate() const {
   return std::isfinite(rho_(0)) && std::isfinite(rho_(1)) && rho_(0) > 0 && rho_(1) > 0;
 }

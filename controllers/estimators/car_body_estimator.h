@@ -75,6 +75,12 @@ class CarBodyEstimator {
   // rho_F and rho_M are positive numbers: an estimate a law can be moved to (not
   // so without excitation)
   bool has_usable_estimate() const;
+  // how much the regressions are excited: the RMS over the memory of their
+  // regressors, the net force over m0 (m/s^2) and the net moment over I0
+  // (rad/s^2), from the RLS covariance: P^-1 = sum lambda^i phi_i^2 + prior, so
+  // RMS = sqrt((1 - lambda) / P). Under forgetting it falls when the net force
+  // and moment fall away (a car at rest)
+  std::array<double, 2> excitation() const;
   double mass_kg() const { return m0_ / rho_(0); }
   double inertia_kgm2() const { return I0_ / rho_(1); }
   long samples() const { return samples_; }

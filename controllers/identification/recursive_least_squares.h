@@ -29,6 +29,7 @@ class RecursiveLeastSquares {
   const Eigen::MatrixXd& theta() const { return theta_; }  // regressors x outputs
   const Eigen::VectorXd& error() const { return e_; }      // a-priori prediction error of the last update
   double covariance_trace() const { return P_.trace(); }
+  const Eigen::MatrixXd& covariance() const { return P_; }  // P (regressors x regressors)
   void reset();
 
  private:

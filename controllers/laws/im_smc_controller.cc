@@ -38,9 +38,11 @@ ImSmcController::ImSmcController(const DiscreteStateSpace& identified, const std
   law_ = design(cm, output_names, lag_s, noise);
   if (opt.adapt) {
     // designs for the loads the car may carry, made now: the control tick only interpolates
-    CarBodyEstimatorOptions eo = opt.estimator;
-    eo.memory_s = opt.adapt_memory_s;
-    estimator_.emplace(p, opt.model_mass_kg, opt.model_inertia_kgm2, dt, eo);
+    if (!opt.adapt_external) {
+      CarBodyEstimatorOptions eo = opt.estimator;
+      eo.memory_s = opt.adapt_memory_s;
+      estimator_.emplace(p, opt.model_mass_kg, opt.model_inertia_kgm2, dt, eo);
+    }
     for (double mass : adaptation_grid())
       for (double inertia : adaptation_grid())
         grid_.push_back(design(correct_for_load(cm, output_names, p.h, {mass, inertia}), output_names, lag_s, noise));
@@ -278,10 +280,13 @@ void ImSmcController::reset() {
   u_prev_.setZero();
   tick_ = 0;
   r_.setZero();
-  if (estimator_) {
-    estimator_->reset();
-    interpolate({1, 1});
-  }
+  if (estimator_) estimator_->reset();
+  if (!grid_.empty()) interpolate({1, 1});
+}
+
+void ImSmcController::use_load(const LoadOverModel& load) {
+  if (grid_.empty()) throw std::logic_error("im-smc: use_load needs the grid of designs (adapt)");
+  interpolate(load);
 }
 
 // Eq. 19 along the horizon: s(k+j) = (1 - q j dt) s - eta j dt s / (|s| + delta),

@@ -66,6 +66,15 @@ struct ImSmcOptions {
   CarBodyEstimatorOptions estimator;  // its instrument (memory_s is set from adapt_memory_s)
   double adapt_warmup_s = 2;          // estimates are used from this time of the run on (s)
   double adapt_update_s = 0.05;       // the law is re-interpolated this often (s)
+  // the grid of designs is made, but the load comes from outside (use_load:
+  // im-smc-adaptive, controllers/laws/im_smc_adaptive.h), not from this law's CarBodyEstimator
+  bool adapt_external = false;
+  // im-smc-adaptive's identification and its safeguards
+  double adaptive_memory_s = 8;           // the identification's memory (s)
+  double adaptive_min_excitation = 1e-3;  // less excitation moves nothing (m/s^2 and rad/s^2, RMS)
+  double adaptive_max_step = 0.02;        // the design load's largest relative step per update
+  double adaptive_fallback_s = 2;         // not excited this long (s): back toward the commissioned model
+  bool adaptive_lifted = false;           // identify the whole lifted model (Eq. 11), not the car body's rows
   // im-smc-map: the rail at the rollers from a rail map (Measurement::rail_map) as
   // a known input of the observer and of the equivalent control
   bool rail_map = false;
@@ -124,6 +133,9 @@ class ImSmcController final : public Controller {
   const LoadOverModel& design_load() const { return design_load_; }
   // the loads over the model car (m_c/m0, and I_c/I0) the adaptive law interpolates between
   static const std::vector<double>& adaptation_grid();
+  // adapt_external: the law (and its observer's model, from the next tick on)
+  // interpolated to this load, each ratio held in the grid's range; allocates nothing
+  void use_load(const LoadOverModel& load);
 
   // the sensor that feeds a row of the observer's outputs C_m
   enum class Sensor { Tilt, AccelCom, TiltAccel, TiltRate, Gap };

@@ -80,6 +80,18 @@ std::vector<ImSmcParameter> make_table() {
       {"adapt_passes", "", "adapt on: further moving averages of the estimator", 0, 3, false, true,
        [](ImSmcOptions& o, double v) { o.estimator.passes = static_cast<int>(v); },
        [](const ImSmcOptions& o) { return static_cast<double>(o.estimator.passes); }},
+      real("adaptive_memory_s", "s", "im-smc-adaptive: the online identification's memory", 0, kInf, true,
+           &ImSmcOptions::adaptive_memory_s),
+      real("adaptive_min_excitation", "m/s^2",
+           "im-smc-adaptive: a window less excited (the net force over the model car's mass, RMS; the moment "
+           "likewise in rad/s^2) moves nothing",
+           0, kInf, false, &ImSmcOptions::adaptive_min_excitation),
+      real("adaptive_max_step", "", "im-smc-adaptive: the design load's largest relative step per update", 0, 1, true,
+           &ImSmcOptions::adaptive_max_step),
+      real("adaptive_fallback_s", "s", "im-smc-adaptive: not excited this long, back toward the commissioned model", 0,
+           kInf, true, &ImSmcOptions::adaptive_fallback_s),
+      flag("adaptive_lifted", "im-smc-adaptive: identify the whole lifted model (Eq. 11) instead of the body's rows",
+           &ImSmcOptions::adaptive_lifted),
       real("map_feedforward", "", "im-smc-map: the part of the mapped rail's effect the law cancels", 0, 1, false,
            &ImSmcOptions::map_feedforward),
   };

@@ -1,0 +1,108 @@
+#include "controllers/estimators/lifted_load_estimator.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace elevsim {
+
+namespace {
+RlsOptions rls_options(const LiftedLoadOptions& o, double dt) {
+  if (o.p < 1 || o.decimation < 1) throw std::invalid_argument("im-smc-adaptive: p and decimation must be >= 1");
+  if (!(o.memory_s > 10 * dt)) throw std::invalid_argument("im-smc-adaptive: the memory must exceed 10 blocks");
+  RlsOptions r;
+  r.lambda = 1 - dt / o.memory_s;
+  r.initial_p = o.initial_p;
+  r.max_trace = 1e6;
+  return r;
+}
+}  // namespace
+
+LiftedLoadEstimator::LiftedLoadEstimator(const CarParameters& p, double m0, double I0, double control_period_s,
+                                         const LiftedLoadOptions& opt)
+    : opt_(opt),
+      h_(p.h),
+      floor_height_(p.floor_height),
+      m0_(m0),
+      I0_(I0),
+      dt_(control_period_s * opt.decimation),
+      rls_(regressors(), kOutputs, rls_options(opt, dt_)),
+      f_hist_(kInputs, opt.p),
+      y_hist_(kOutputs, opt.p),
+      phi_(regressors()) {
+  if (!(m0 > 0 && I0 > 0)) throw std::invalid_argument("im-smc-adaptive needs the model car's mass and inertia");
+  if (!(floor_height_ != 0)) throw std::invalid_argument("im-smc-adaptive: the floor accelerometer's height is 0");
+  reset();
+}
+
+void LiftedLoadEstimator::reset() {
+  rls_.reset();
+  f_sum_.setZero();
+  y_sum_.setZero();
+  in_block_ = 0;
+  f_hist_.setZero();
+  y_hist_.setZero();
+  samples_ = updates_ = 0;
+  phi_.setZero();
+}
+
+bool LiftedLoadEstimator::update(const Measurement& y) {
+  double F = 0, M = 0, GF = 0, GM = 0;
+  for (int i = 0; i < kShoes; ++i) {
+    F += y.force[i];
+    M += h_[i] * y.force[i];
+    GF += y.gap[i];
+    GM += h_[i] * y.gap[i];
+  }
+  f_sum_.head<4>() += Eigen::Vector4d(F / kForceScale, M / kForceScale, GF / kGapScale, GM / kGapScale);
+  y_sum_ += Eigen::Vector2d(y.a_com_2 / kAccelScale, (y.a_floor_2 - y.a_com_2) / floor_height_ / kAccelScale);
+  if (++in_block_ < opt_.decimation) return false;
+  const double w = 1.0 / opt_.decimation;
+  const int p = opt_.p, nf = kInputs, ny = kOutputs;
+  const Eigen::Vector2d y_now = y_sum_ * w;
+  // the gaps at the block's end, point samples: with the last block's, their
+  // difference is the block's mean gap rate exactly (the dampers' term)
+  f_sum_(4) = GF / kGapScale / w;
+  f_sum_(5) = GM / kGapScale / w;
+  // phi(k) = [f(k-p) .. f(k-1); y(k-p) .. y(k-1); f(k)]
+  for (int j = 0; j < p; ++j) {
+    phi_.segment(j * nf, nf) = f_hist_.col(j);
+    phi_.segment(p * nf + j * ny, ny) = y_hist_.col(j);
+  }
+  phi_.tail(nf) = f_sum_ * w;
+  bool updated = false;
+  if (samples_ >= p) {  // a full window of the past
+    rls_.update(phi_, y_now);
+    ++updates_;
+    updated = true;
+  }
+  for (int j = 0; j + 1 < p; ++j) {
+    f_hist_.col(j) = f_hist_.col(j + 1);
+    y_hist_.col(j) = y_hist_.col(j + 1);
+  }
+  f_hist_.col(p - 1) = f_sum_ * w;
+  y_hist_.col(p - 1) = y_now;
+  ++samples_;
+  f_sum_.setZero();
+  y_sum_.setZero();
+  in_block_ = 0;
+  return updated;
+}
+
+LoadOverModel LiftedLoadEstimator::load_over_model() const {
+  // D's force columns in SI: the scaled entry times accel scale / force scale
+  const int d = regressors() - kInputs;  // the first row of f(k)
+  const double unit = kAccelScale / kForceScale;
+  const double inv_m = rls_.theta()(d, 0) * unit, inv_i = rls_.theta()(d + 1, 1) * unit;
+  if (!(inv_m > 0 && inv_i > 0)) return {0, 0};
+  return {1 / (m0_ * inv_m), 1 / (I0_ * inv_i)};
+}
+
+std::array<double, 2> LiftedLoadEstimator::excitation() const {
+  const int d = regressors() - kInputs;
+  const Eigen::MatrixXd& P = rls_.covariance();
+  const double one_minus_lambda = 1 - forgetting_factor();
+  return {kForceScale / m0_ * std::sqrt(one_minus_lambda / P(d, d)),
+          kForceScale / I0_ * std::sqrt(one_minus_lambda / P(d + 1, d + 1))};
+}
+
+}  // namespace elevsim
