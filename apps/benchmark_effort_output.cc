@@ -143,11 +143,11 @@ void print_effort_table(const nlohmann::json& j) {
               f.c_str());
   for (const auto& load_j : j["loads"]) {
     const std::string load = load_j.get<std::string>();
-    std::printf("  %s car\n  %-12s %22s %22s %22s\n", load.c_str(), "law", ("at " + f + " N (%)").c_str(),
+    std::printf("  %s car\n  %-16s %22s %22s %22s\n", load.c_str(), "law", ("at " + f + " N (%)").c_str(),
                 ("it - " + ref + " (pp)").c_str(), "default force (N RMS)");
     for (const auto& law : ranked_at_matched_force(e, load)) {
       const auto& m = e["matched"][load][law];
-      std::printf("  %-12s %22s %22s %22s\n", law.c_str(),
+      std::printf("  %-16s %22s %22s %22s\n", law.c_str(),
                   m["rms_reduction_percent"].is_null() ? "not reached" : mean_pm(m["rms_reduction_percent"], 1).c_str(),
                   m.contains("paired_vs_reference") ? mean_pm(m["paired_vs_reference"], 1, true).c_str() : "—",
                   mean_pm(default_point(e["curves"][load][law])["force_rms_n"], 1).c_str());

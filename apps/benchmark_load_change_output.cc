@@ -69,7 +69,7 @@ void print_load_change_table(const nlohmann::json& j) {
   for (const auto& load_j : j["loads"]) {
     const std::string load = load_j.get<std::string>();
     if (!j["load_change"].contains(load)) continue;
-    std::printf("  %s car, at %s s to %s kg\n  %-12s %16s %16s %16s %18s %16s\n", load.c_str(),
+    std::printf("  %s car, at %s s to %s kg\n  %-16s %16s %16s %16s %18s %16s\n", load.c_str(),
                 number_text(j["load_change"][load]["time_s"].get<double>()).c_str(),
                 number_text(j["load_change"][load]["car_mass_kg"].get<double>()).c_str(), "controller", "after (%)",
                 "first 2 s (%)", "steady (%)", "2 s over ref (%)", "recovery (s)");
@@ -77,7 +77,7 @@ void print_load_change_table(const nlohmann::json& j) {
       const std::string name = name_j.get<std::string>();
       if (!j["load_change_summary"][load].contains(name)) continue;
       const auto& s = j["load_change_summary"][load][name];
-      std::printf("  %-12s %16s %16s %16s %18s %16s\n", name.c_str(), entry_pm(s, "reduction_after_percent", 1).c_str(),
+      std::printf("  %-16s %16s %16s %16s %18s %16s\n", name.c_str(), entry_pm(s, "reduction_after_percent", 1).c_str(),
                   entry_pm(s, "reduction_first_2s_percent", 1).c_str(),
                   entry_pm(s, "reduction_steady_percent", 1).c_str(), entry_pm(s, "first_2s_excess_percent", 1).c_str(),
                   entry_pm(s, "recovery_time_s", 2).c_str());

@@ -355,12 +355,12 @@ void print_benchmark_table(const nlohmann::json& j) {
       for (size_t at; (at = lead.find(mark)) != std::string::npos;) lead.erase(at, std::string(mark).size());
     if (!lead.empty()) std::printf("  %s\n", lead.c_str());
     const std::string ref = j["paired_reference"].get<std::string>();
-    std::printf("  %s car\n  %-12s %16s %16s %22s %22s\n", load.c_str(), "controller", "Max (%)", "RMS (%)",
+    std::printf("  %s car\n  %-16s %16s %16s %22s %22s\n", load.c_str(), "controller", "Max (%)", "RMS (%)",
                 ("it - " + ref + ", Max (pp)").c_str(), ("it - " + ref + ", RMS (pp)").c_str());
     for (const auto& c : j["controllers"]) {
       const std::string name = c.get<std::string>();
       if (name == j["baseline"]) continue;
-      std::printf("  %-12s %16s %16s %22s %22s\n", name.c_str(), cell(j["summary"], load, name, "max", 1).c_str(),
+      std::printf("  %-16s %16s %16s %22s %22s\n", name.c_str(), cell(j["summary"], load, name, "max", 1).c_str(),
                   cell(j["summary"], load, name, "rms", 1).c_str(),
                   cell(j["paired_vs_reference"], load, name, "max", 1, true).c_str(),
                   cell(j["paired_vs_reference"], load, name, "rms", 1, true).c_str());
@@ -399,13 +399,13 @@ void print_benchmark_table(const nlohmann::json& j) {
               mm["draws"].get<int>(), list_text(mm["seeds"]).c_str());
   for (const auto& load_j : j["loads"]) {
     const std::string load = load_j.get<std::string>();
-    std::printf("  %s car\n  %-12s %10s %10s %10s %14s %15s %6s\n", load.c_str(), "controller", "median (%)", "p5 (%)",
+    std::printf("  %s car\n  %-16s %10s %10s %10s %14s %15s %6s\n", load.c_str(), "controller", "median (%)", "p5 (%)",
                 "worst (%)", "unstable (%)", "saturated (%)", "runs");
     for (const auto& c : j["controllers"]) {
       const std::string name = c.get<std::string>();
       if (!j["mismatch_summary"][load].contains(name)) continue;
       const auto& s = j["mismatch_summary"][load][name];
-      std::printf("  %-12s %10s %10s %10s %14s %15s %6d\n", name.c_str(), stat_text(s["median"]).c_str(),
+      std::printf("  %-16s %10s %10s %10s %14s %15s %6d\n", name.c_str(), stat_text(s["median"]).c_str(),
                   stat_text(s["p5"]).c_str(), stat_text(s["worst"]).c_str(),
                   share_text(s["unstable_share"].get<double>()).c_str(),
                   share_text(s["saturated_share"].get<double>()).c_str(), s["n"].get<int>());

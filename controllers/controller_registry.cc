@@ -308,9 +308,11 @@ std::vector<std::string> controllers_where(bool ControllerEntry::*property) {
 
 std::string controller_help() {
   std::string h = "guide-shoe controller:";
+  size_t width = 0;  // the names in one column
+  for (const auto& e : controller_entries()) width = std::max(width, e.name.size() + 1);
   for (const auto& e : controller_entries()) {
     std::string name = e.name;
-    name.resize(std::max<size_t>(name.size() + 1, 12), ' ');
+    name.resize(width, ' ');
     h += "\n  " + name + e.help;
   }
   return h;

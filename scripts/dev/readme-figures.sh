@@ -44,6 +44,10 @@ declare -A figures=(
   [effort]="benchmark --load both --seeds 1-20 --effort-sweep 7 --controllers $laws"
   [effort-fine]="benchmark --load both --seeds 1-20 --effort-sweep 13 --controllers passive,lqg,ga-lqr,im-smc,ga-smc"
   [load-change]="benchmark --load both --seeds 1-20 --load-change 15 --controllers $laws"
+  [adaptive-load-change]="benchmark --load both --seeds 1-20 --load-change 15 --controllers passive,im-smc,im-smc-adaptive"
+  [adaptive-lifted-load-change]="benchmark --load light --seeds 1-20 --load-change 15 --controllers passive,im-smc,im-smc-adaptive --smc adaptive_lifted=1"
+  [adaptive-drift-load]="benchmark --load light --seeds 1-5 --population $population --cars 20 --drift mass=1.5,inertia=1.5 --controllers passive,im-smc,im-smc-adaptive"
+  [adaptive-drift]="benchmark --load light --seeds 1-5 --population $population --cars 20 --drift $drift --controllers passive,im-smc,im-smc-adaptive"
   [compare]="compare --load both --commissioning paper"
   [compare-installation]="compare --load both"
   [experiments-parked]="compare --load both --controllers im-smc --seed 1 --experiment parked --commissioning paper"
@@ -74,7 +78,7 @@ declare -A figures=(
   [trip-heavy-im-smc]="trip --trip $trip --load heavy --controller im-smc --seed 1 --commissioning paper"
 )
 order=(table5 table5-analytic table5-ideal table5-low-cost table5-no-offsets table5-installation
-  table5-installation-ideal table5-installation-low-cost parked mismatch population drift drift-adapt drift-none drift-load drift-rollers drift-lag effort effort-fine load-change compare compare-installation experiments-parked
+  table5-installation-ideal table5-installation-low-cost parked mismatch population drift drift-adapt drift-none drift-load drift-rollers drift-lag effort effort-fine load-change adaptive-load-change adaptive-lifted-load-change adaptive-drift-load adaptive-drift compare compare-installation experiments-parked
   experiments-moving eq15 rail-map rail-map-seed2 adaptation adaptation-typical online-id passive-light render-compare sweep-speed crosscheck-light crosscheck-heavy
   identify-exact-light identify-exact-heavy identify-parked-light identify-parked-heavy identify-moving-light
   identify-moving-heavy trip-passive trip-pure-joints trip-ga-lqr trip-im-smc trip-heavy-passive trip-heavy-ga-lqr trip-heavy-im-smc)
