@@ -57,8 +57,8 @@ class LiftedLoadEstimator {
   // 100 N m, gaps 1e-4 m (summed, and moments 1e-4 m m); accelerations 1e-2 m/s^2, rad/s^2
   static constexpr double kForceScale = 100, kGapScale = 1e-4, kAccelScale = 1e-2;
   // p: h_i and the floor accelerometer's height; model_mass_kg, model_inertia_kgm2: m0, I0
-  LiftedLoadEstimator(const CarParameters& p, double model_mass_kg, double model_inertia_kgm2,
-                      double control_period_s, const LiftedLoadOptions& opt = {});
+  LiftedLoadEstimator(const CarParameters& p, double model_mass_kg, double model_inertia_kgm2, double control_period_s,
+                      const LiftedLoadOptions& opt = {});
   void reset();
   // one control tick; true when a block closed and the regression was updated
   bool update(const Measurement& y);

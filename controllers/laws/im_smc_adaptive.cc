@@ -15,9 +15,7 @@ ImSmcOptions with_external_adaptation(ImSmcOptions o) {
 }
 
 // one bounded step from `from` toward `to`: at most a factor (1 + step) either way
-double step_toward(double from, double to, double step) {
-  return std::clamp(to, from / (1 + step), from * (1 + step));
-}
+double step_toward(double from, double to, double step) { return std::clamp(to, from / (1 + step), from * (1 + step)); }
 }  // namespace
 
 ImSmcAdaptiveController::ImSmcAdaptiveController(const DiscreteStateSpace& identified,

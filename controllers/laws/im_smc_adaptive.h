@@ -80,7 +80,7 @@ class ImSmcAdaptiveController final : public Controller {
 
  private:
   std::unique_ptr<ImSmcController> law_;
-  std::optional<CarBodyEstimator> body_;        // adaptive_lifted 0
+  std::optional<CarBodyEstimator> body_;       // adaptive_lifted 0
   std::optional<LiftedLoadEstimator> lifted_;  // adaptive_lifted 1
   double dt_, m0_, I0_;
   long tick_ = 0, moves_ = 0, fallbacks_ = 0;
