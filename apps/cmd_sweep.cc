@@ -133,7 +133,19 @@ void plot_results(const PlotRequest& plot, const std::map<long, std::string>& do
     }
     s.y.push_back(std::stod(f[yi]));
   }
-  Panel p{plot.y + " against " + plot.x, plot.x, plot.y, false, false, std::nullopt, {}};
+  // each axis: the column and its unit (a text parameter is laid out by case)
+  const auto axis = [](const std::string& column) {
+    const std::string unit = sweep_csv_unit(column);
+    return column + (unit == "text" ? " (by case)" : unit == "1" ? "" : " (" + unit + ")");
+  };
+  Panel p{plot.y + " against " + plot.x + ", one point per case",
+          axis(plot.x),
+          axis(plot.y),
+          false,
+          false,
+          std::nullopt,
+          {}};
+  p.key = "outside right top";  // the legend beside the data, not over it
   for (auto& [k, s] : by_controller) p.series.push_back(s);
   OutputFolder figs(dir / "figures", true);  // a resumed sweep's figures replace the earlier ones
   if (plot_png({p}, figs.staged(plot.y + "_vs_" + plot.x + ".png"))) figs.commit();

@@ -3,7 +3,7 @@
 # GA tunings, IM-SMC's identification), the identified model's file, and
 # prepare -> build -> rail -> simulate -> metrics as one call; identify's study
 # (identify_study) and the benchmark's results and perturbed plants
-# (benchmark_report, benchmark_mismatch, benchmark_population, benchmark_effort). No flags, no printing.
+# (benchmark_report, benchmark_rows, benchmark_mismatch, benchmark_population, benchmark_effort). No flags, no printing.
 add_library(elevsim_cases STATIC
   case_options.cc
   controller_files.cc
@@ -13,6 +13,7 @@ add_library(elevsim_cases STATIC
   benchmark_load_change.cc
   benchmark_mismatch.cc
   benchmark_population.cc
+  benchmark_rows.cc
   benchmark_report.cc
   benchmark_runner.cc
   case_pipeline.cc

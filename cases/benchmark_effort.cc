@@ -36,15 +36,6 @@ std::vector<double> effort_scales(int n) {
   return k;
 }
 
-std::string effort_row(const std::string& name, double scale) { return name + kEffortInfix + number_text(scale, 3); }
-
-bool is_effort_row(const std::string& row) { return row.find(kEffortInfix) != std::string::npos; }
-
-double effort_scale_of(const std::string& row) {
-  const auto at = row.find(kEffortInfix);
-  return at == std::string::npos ? 1.0 : std::strtod(row.c_str() + at + std::string(kEffortInfix).size(), nullptr);
-}
-
 std::vector<std::string> effort_laws(const std::vector<std::string>& names) {
   std::vector<std::string> laws;
   for (const auto& n : names) {

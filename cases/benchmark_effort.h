@@ -18,10 +18,10 @@
 #include <vector>
 
 #include "cases/benchmark_report.h"
+#include "cases/benchmark_rows.h"
 
 namespace elevsim {
 
-inline constexpr const char* kEffortInfix = "@effort=";
 inline constexpr double kEffortScaleMin = 0.125, kEffortScaleMax = 8;
 inline constexpr int kMaxEffortScales = 15;
 inline constexpr double kDefaultMatchedForce_n = 40;  // N RMS per shoe
@@ -29,11 +29,6 @@ inline constexpr double kDefaultMatchedForce_n = 40;  // N RMS per shoe
 // n >= 2 scales k from kEffortScaleMin to kEffortScaleMax, geometric, each
 // rounded to the three significant digits its row's name shows
 std::vector<double> effort_scales(int n);
-// "lqg@effort=0.5": lqg with its effort knob x 0.5
-std::string effort_row(const std::string& name, double scale);
-bool is_effort_row(const std::string& row);
-// the scale a row runs its law's knob at: K of NAME@effort=K, 1 for any other row
-double effort_scale_of(const std::string& row);
 // the rows a sweep adds, law by law in the order of `names`: each law with an
 // effort knob that is neither the baseline nor an ablation, at every scale but 1
 std::vector<std::string> effort_rows(const std::vector<std::string>& names, const std::vector<double>& scales);

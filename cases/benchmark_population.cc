@@ -26,13 +26,6 @@ const char* const kPopulationSummaryUnits =
     "be designed on the car's commissioned model), or in a sustained oscillation (n_oscillating) / n; n: runs with a "
     "stable passive run on their car and seed; n_cars: cars";
 
-bool is_nominal_design(const std::string& row) {
-  const std::string tail = kNominalDesignSuffix;
-  return row.size() > tail.size() && row.compare(row.size() - tail.size(), tail.size(), tail) == 0;
-}
-
-std::string registry_name(const std::string& row) { return row.substr(0, row.find('@')); }
-
 std::vector<std::string> nominal_design_twins(const std::vector<std::string>& names) {
   std::vector<std::string> twins;
   for (const auto& n : names) {

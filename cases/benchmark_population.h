@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "cases/benchmark_report.h"
+#include "cases/benchmark_rows.h"
 #include "cases/case_options.h"
 #include "plugin/plant_perturbation.h"
 
@@ -39,12 +40,6 @@ namespace elevsim {
 inline constexpr uint64_t kCarSeedStride = 10000;
 inline constexpr int kMaxCars = 1000;
 
-// "lqg@nominal": lqg designed once on the nominal car
-inline constexpr const char* kNominalDesignSuffix = "@nominal";
-bool is_nominal_design(const std::string& row);
-// the registry's name of a row of the benchmark, NAME or NAME@VARIANT ("lqg@nominal",
-// "lqg@effort=0.5" -> "lqg"; no registry name holds an '@')
-std::string registry_name(const std::string& row);
 // the laws of `names` a population commissions (needs an identified model on
 // the identified basis; not an ablation, not a bound), each as NAME@nominal
 std::vector<std::string> nominal_design_twins(const std::vector<std::string>& names);

@@ -28,6 +28,7 @@ add_library(elevsim_controllers STATIC
   identification/actuator_model_completion.cc
   identification/datasheet_fit.cc
   identification/recursive_least_squares.cc
+  identification/lifted_regressor.cc
   identification/online_identifier.cc
   identification/excitation_controller.cc
   # estimators/: the car body's state, its load, the rail map

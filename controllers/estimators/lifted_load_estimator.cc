@@ -26,9 +26,7 @@ LiftedLoadEstimator::LiftedLoadEstimator(const CarParameters& p, double m0, doub
       I0_(I0),
       dt_(control_period_s * opt.decimation),
       rls_(regressors(), kOutputs, rls_options(opt, dt_)),
-      f_hist_(kInputs, opt.p),
-      y_hist_(kOutputs, opt.p),
-      phi_(regressors()) {
+      window_(kInputs, kOutputs, opt.p) {
   if (!(m0 > 0 && I0 > 0)) throw std::invalid_argument("im-smc-adaptive needs the model car's mass and inertia");
   if (!(floor_height_ != 0)) throw std::invalid_argument("im-smc-adaptive: the floor accelerometer's height is 0");
   reset();
@@ -39,10 +37,8 @@ void LiftedLoadEstimator::reset() {
   f_sum_.setZero();
   y_sum_.setZero();
   in_block_ = 0;
-  f_hist_.setZero();
-  y_hist_.setZero();
-  samples_ = updates_ = 0;
-  phi_.setZero();
+  window_.reset();
+  updates_ = 0;
 }
 
 bool LiftedLoadEstimator::update(const Measurement& y) {
@@ -57,31 +53,20 @@ bool LiftedLoadEstimator::update(const Measurement& y) {
   y_sum_ += Eigen::Vector2d(y.a_com_2 / kAccelScale, (y.a_floor_2 - y.a_com_2) / floor_height_ / kAccelScale);
   if (++in_block_ < opt_.decimation) return false;
   const double w = 1.0 / opt_.decimation;
-  const int p = opt_.p, nf = kInputs, ny = kOutputs;
   const Eigen::Vector2d y_now = y_sum_ * w;
   // the gaps at the block's end, point samples: with the last block's, their
   // difference is the block's mean gap rate exactly (the dampers' term)
   f_sum_(4) = GF / kGapScale / w;
   f_sum_(5) = GM / kGapScale / w;
-  // phi(k) = [f(k-p) .. f(k-1); y(k-p) .. y(k-1); f(k)]
-  for (int j = 0; j < p; ++j) {
-    phi_.segment(j * nf, nf) = f_hist_.col(j);
-    phi_.segment(p * nf + j * ny, ny) = y_hist_.col(j);
-  }
-  phi_.tail(nf) = f_sum_ * w;
+  const Eigen::Matrix<double, kInputs, 1> f_now = f_sum_ * w;
+  const Eigen::VectorXd& phi = window_.regressor(f_now);
   bool updated = false;
-  if (samples_ >= p) {  // a full window of the past
-    rls_.update(phi_, y_now);
+  if (window_.full()) {  // a full window of the past
+    rls_.update(phi, y_now);
     ++updates_;
     updated = true;
   }
-  for (int j = 0; j + 1 < p; ++j) {
-    f_hist_.col(j) = f_hist_.col(j + 1);
-    y_hist_.col(j) = y_hist_.col(j + 1);
-  }
-  f_hist_.col(p - 1) = f_sum_ * w;
-  y_hist_.col(p - 1) = y_now;
-  ++samples_;
+  window_.push(f_now, y_now);
   f_sum_.setZero();
   y_sum_.setZero();
   in_block_ = 0;

@@ -38,6 +38,7 @@
 
 #include "controllers/controller.h"
 #include "controllers/estimators/load_over_model.h"
+#include "controllers/identification/lifted_regressor.h"
 #include "controllers/identification/recursive_least_squares.h"
 #include "controllers/model/car_parameters.h"
 
@@ -84,9 +85,8 @@ class LiftedLoadEstimator {
   Eigen::Matrix<double, kInputs, 1> f_sum_;
   Eigen::Matrix<double, kOutputs, 1> y_sum_;
   int in_block_ = 0;
-  Eigen::MatrixXd f_hist_, y_hist_;  // kInputs x p, kOutputs x p, newest last
-  long samples_ = 0, updates_ = 0;
-  Eigen::VectorXd phi_;
+  LiftedRegressor window_;  // the last p samples, newest last
+  long updates_ = 0;
 };
 
 }  // namespace elevsim

@@ -26,9 +26,7 @@ OnlineIdentifier::OnlineIdentifier(std::unique_ptr<Controller> inner, double con
       dt_(control_period_s * opt.decimation),
       floor_height_(floor_height_m),
       rls_(regressors(), kOutputs, rls_options(opt, dt_)),
-      f_hist_(kInputs, opt.p),
-      y_hist_(kOutputs, opt.p),
-      phi_(regressors()) {
+      window_(kInputs, kOutputs, opt.p) {
   if (!inner_) throw std::invalid_argument("online identification needs a controller to watch");
   if (!(floor_height_m != 0))
     throw std::invalid_argument("online identification: the floor accelerometer's height is 0");
@@ -47,10 +45,8 @@ void OnlineIdentifier::reset() {
   f_sum_.setZero();
   y_sum_.setZero();
   in_block_ = 0;
-  f_hist_.setZero();
-  y_hist_.setZero();
-  samples_ = updates_ = 0;
-  phi_.setZero();
+  window_.reset();
+  updates_ = 0;
   y_now_.setZero();
   error_si_.setZero();
 }
@@ -67,27 +63,15 @@ void OnlineIdentifier::compute(const Measurement& y, Forces& u) {
   y_sum_(2) += (y.a_floor - y.a_com) / floor_height_ / kOutputScale[2];
   if (++in_block_ < opt_.decimation) return;
   const double w = 1.0 / opt_.decimation;
-  const int p = opt_.p, nf = kInputs, ny = kOutputs;
   y_now_ = y_sum_ * w;
-  // phi(k) = [f(k-p) .. f(k-1); y(k-p) .. y(k-1); f(k)]
-  for (int j = 0; j < p; ++j) {
-    phi_.segment(j * nf, nf) = f_hist_.col(j);
-    phi_.segment(p * nf + j * ny, ny) = y_hist_.col(j);
-  }
-  phi_.tail(nf) = f_sum_ * w;
-  if (samples_ >= p) {  // a full window of the past
-    rls_.update(phi_, y_now_);
-    for (int o = 0; o < ny; ++o) error_si_(o) = rls_.error()(o) * kOutputScale[o];
+  const Eigen::Matrix<double, kInputs, 1> f_now = f_sum_ * w;
+  const Eigen::VectorXd& phi = window_.regressor(f_now);
+  if (window_.full()) {  // a full window of the past
+    rls_.update(phi, y_now_);
+    for (int o = 0; o < kOutputs; ++o) error_si_(o) = rls_.error()(o) * kOutputScale[o];
     ++updates_;
   }
-  // shift the window: oldest out, this sample in (p is small: columns copied in place)
-  for (int j = 0; j + 1 < p; ++j) {
-    f_hist_.col(j) = f_hist_.col(j + 1);
-    y_hist_.col(j) = y_hist_.col(j + 1);
-  }
-  f_hist_.col(p - 1) = f_sum_ * w;
-  y_hist_.col(p - 1) = y_now_;
-  ++samples_;
+  window_.push(f_now, y_now_);
   f_sum_.setZero();
   y_sum_.setZero();
   in_block_ = 0;

@@ -22,6 +22,7 @@
 #include <memory>
 
 #include "controllers/controller.h"
+#include "controllers/identification/lifted_regressor.h"
 #include "controllers/identification/recursive_least_squares.h"
 
 namespace elevsim {
@@ -79,9 +80,8 @@ class OnlineIdentifier final : public Controller {
   Eigen::Matrix<double, kInputs, 1> f_sum_;
   Eigen::Matrix<double, kOutputs, 1> y_sum_;
   int in_block_ = 0;
-  Eigen::MatrixXd f_hist_, y_hist_;  // kInputs x p, kOutputs x p
-  long samples_ = 0, updates_ = 0;
-  Eigen::VectorXd phi_;
+  LiftedRegressor window_;  // the last p samples, newest last
+  long updates_ = 0;
   Eigen::Vector3d y_now_, error_si_;
 };
 
