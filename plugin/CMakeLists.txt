@@ -19,6 +19,7 @@ add_library(elevsim_plugin STATIC
   engine_model.cc
   engine_model_checks.cc
   plant_perturbation.cc
+  tick_sensors.cc
   controller_host.cc
   engine_simulation.cc
   simulation_error.cc

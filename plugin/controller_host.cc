@@ -1,6 +1,7 @@
 #include "plugin/controller_host.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <mutex>
 #include <shared_mutex>
@@ -25,16 +26,27 @@ std::unordered_map<const mjData*, ControllerHost*>& registry() {
   static std::unordered_map<const mjData*, ControllerHost*> r;
   return r;
 }
+// counts the registry's changes (a bind, an unbind), under its lock
+std::atomic<uint64_t>& registry_version() {
+  static std::atomic<uint64_t> v{0};
+  return v;
+}
 
 void route_control(const mjModel* m, mjData* d) {
-  ControllerHost* host = nullptr;
-  {
+  // a thread steps one mjData at a time, four calls a step: the host found for
+  // the last one is kept while the registry has not changed since
+  thread_local const mjData* last_d = nullptr;
+  thread_local ControllerHost* last_host = nullptr;
+  thread_local uint64_t last_version = ~uint64_t{0};
+  const uint64_t version = registry_version().load(std::memory_order_acquire);
+  if (d != last_d || version != last_version) {
     std::shared_lock lock(registry_mutex());
     auto it = registry().find(d);
-    if (it == registry().end()) return;  // not ours
-    host = it->second;
+    last_host = it == registry().end() ? nullptr : it->second;  // null: not ours
+    last_d = d;
+    last_version = version;  // read before the look-up: a change since then looks again
   }
-  host->on_control(m, d);
+  if (last_host) last_host->on_control(m, d);
 }
 
 void install_callback_once() {
@@ -69,7 +81,7 @@ void check_host_timing(double control_rate_hz, double delay_s, double timestep_s
 
 ControllerHost::ControllerHost(const EngineModel& engine, mjData* d, Controller* controller, const RailExcitation& rail,
                                HostOptions opt)
-    : engine_(engine), d_(d), controller_(controller), rail_(rail) {
+    : engine_(engine), d_(d), controller_(controller), rail_(rail), tick_sensors_(engine.model(), engine.idx()) {
   const double h = engine.timestep();
   check_host_timing(opt.control_rate_hz, opt.delay_s, h);
   period_ = 1.0 / opt.control_rate_hz;
@@ -111,7 +123,6 @@ ControllerHost::ControllerHost(const EngineModel& engine, mjData* d, Controller*
   delayed_.resize(static_cast<size_t>(std::lround(opt.delay_s / period_)) + 1);
   if (!(opt.actuator_lag_s >= 0)) throw InputError::about_fields("{actuator_lag_s} must be non-negative (s)");
   lag_a_ = opt.actuator_lag_s > 0 ? std::exp(-h / opt.actuator_lag_s) : 0.0;
-  warmstart_.resize(static_cast<size_t>(engine.model()->nv));
   for (double b : {opt.noise.bias.accel_mps2, opt.noise.bias.tilt_rad, opt.noise.bias.rate_radps})
     if (!(b >= 0) || !std::isfinite(b)) throw InputError("sensor offsets must be finite and non-negative");
   offsets_ = SensorOffsets::draw(opt.noise.bias, opt.noise.seed);
@@ -119,6 +130,7 @@ ControllerHost::ControllerHost(const EngineModel& engine, mjData* d, Controller*
   install_callback_once();
   std::unique_lock lock(registry_mutex());
   if (!registry().emplace(d, this).second) throw std::logic_error("this mjData already has a controller bound");
+  registry_version().fetch_add(1, std::memory_order_release);
 }
 
 void ControllerHost::restart(double t) {
@@ -146,6 +158,7 @@ void ControllerHost::restart(double t) {
 ControllerHost::~ControllerHost() {
   std::unique_lock lock(registry_mutex());
   registry().erase(d_);
+  registry_version().fetch_add(1, std::memory_order_release);
 }
 
 int ControllerHost::bound_count() {
@@ -184,10 +197,9 @@ Measurement ControllerHost::measure(const mjData* d) {
       y.truth_state[2 * k] = d->qpos[truth_qpos_[k]];
       y.truth_state[2 * k + 1] = d->qvel[truth_dof_[k]];
     }
-    rail_.at(d->time, rail_truth_);
-    for (int i = 0; i < 4; ++i) {
-      y.truth_rail[i] = rail_truth_.x[i];
-      y.truth_rail[4 + i] = rail_truth_.v[i];
+    for (int i = 0; i < 4; ++i) {  // the rail at the tick, played back just before
+      y.truth_rail[i] = rail_now_.x[i];
+      y.truth_rail[4 + i] = rail_now_.v[i];
     }
   }
   if (controller_->uses_rail_map()) {
@@ -221,27 +233,19 @@ Measurement ControllerHost::measure(const mjData* d) {
 // accelerometers one physics step late, a delay that grows with the timestep
 // (scripts/dev/bench-timestep.sh: LQG's acceleration RMS was 18 % off at 0.5 ms against 50 us).
 // The sample at the tick is therefore taken on d itself, with only the stages
-// the callback comes before: the position and velocity sensors (current at a
-// step start, recomputed for a caller that skipped them), then actuation,
-// acceleration, constraint and the acceleration sensors with the actuators'
-// force acting at tau (the lag's state at the step start, or the command held
-// so far when there is no lag) and the rail at tau (set above). MuJoCo redoes
-// those stages with the new command once the callback returns, so they leave
-// nothing behind; the position and velocity stages are not repeated (a whole
-// forward pass on a copy cost a third of the engine's step).
+// the callback comes before: the measured position and velocity sensors
+// (recomputed, for a caller that skipped them), then actuation, acceleration,
+// constraint and the measured acceleration sensors with the actuators' force
+// acting at tau (the lag's state at the step start, or the command held so far
+// when there is no lag) and the rail at tau (set above). MuJoCo redoes those
+// stages with the new command once the callback returns, so they leave nothing
+// behind; the position and velocity stages are not repeated (a whole forward
+// pass on a copy cost a third of the engine's step), and only the sensors a tick
+// reads are computed (plugin/tick_sensors.h).
 const mjData* ControllerHost::sample_sensors(const mjModel* m, mjData* d) {
   const EngineIndices& x = engine_.idx();
   for (int i = 0; i < 4; ++i) d->ctrl[x.act_guide[i]] = lag_a_ > 0 ? lag_state_[i] : command_[i];
-  // the constraint solver starts from, and leaves its result in, the warm start:
-  // the step's own solve must start where it would have
-  mju_copy(warmstart_.data(), d->qacc_warmstart, m->nv);
-  mj_sensorPos(m, d);
-  mj_sensorVel(m, d);
-  mj_fwdActuation(m, d);
-  mj_fwdAcceleration(m, d);
-  mj_fwdConstraint(m, d);
-  mj_sensorAcc(m, d);
-  mju_copy(d->qacc_warmstart, warmstart_.data(), m->nv);
+  tick_sensors_.sample(m, d);
   return d;
 }
 
@@ -251,7 +255,10 @@ void ControllerHost::on_control(const mjModel* m, mjData* d) {
   const double tol = 1e-9 * engine_.timestep();
 
   // rail playback at the stage time (a pure function of time: idempotent)
-  rail_.at(tau, rail_now_);
+  if (tau != rail_time_) {
+    rail_.at(tau, rail_now_);
+    rail_time_ = tau;
+  }
   for (int i = 0; i < 4; ++i) {
     d->ctrl[x.act_rail_x[i]] = rail_now_.x[i];
     d->ctrl[x.act_rail_v[i]] = rail_now_.v[i];
@@ -290,7 +297,14 @@ void ControllerHost::on_control(const mjModel* m, mjData* d) {
     const CarParameters& p = engine_.parameters();
     for (int i = 0; i < 4; ++i) command_[i] = std::clamp(held_[i], -p.u_max[i], p.u_max[i]);
   }
-  const double relax = lag_a_ > 0 ? std::exp(-(tau - step_start_time_) / opt_.actuator_lag_s) : 0.0;
+  // the factor exp(-(tau - t_s) / T), kept for the repeated stage time; with the
+  // lag settled on its command (f_s = u at every shoe, as on a passive car) the
+  // force is u + (+-0) whatever the (positive) factor, so none is computed
+  if (lag_a_ > 0 && tau - step_start_time_ != relax_dt_ && lag_state_ != command_) {
+    relax_dt_ = tau - step_start_time_;
+    relax_ = relax_dt_ == 0 ? 1.0 : std::exp(-relax_dt_ / opt_.actuator_lag_s);  // exp(-0) is 1
+  }
+  const double relax = lag_a_ > 0 ? relax_ : 0.0;
   for (int i = 0; i < 4; ++i) applied_[i] = command_[i] + (lag_state_[i] - command_[i]) * relax;
   for (int i = 0; i < 4; ++i) d->ctrl[x.act_guide[i]] = applied_[i];
 }

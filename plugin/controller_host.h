@@ -19,9 +19,9 @@
 // Acceleration sensors (and the actuator force sensors) are computed by MuJoCo
 // after the control callback, and RK4's inner stages skip the sensors, so
 // d->sensordata holds the previous step's values of those at a tick. A tick
-// therefore reads every sensor from one forward pass on a probe mjData of the
-// host's own (never bound) at the tick's state, rail and acting force: what the
-// car's sensors read at that instant, whatever the timestep.
+// therefore computes the sensors it reads on d itself, at the tick's state, rail
+// and acting force (plugin/tick_sensors.h): what the car's sensors read at that
+// instant, whatever the timestep.
 //
 // What a real car adds, all per mjData (no shared state):
 //  - sensor noise: white Gaussian, given as a one-sided density; the standard
@@ -46,6 +46,7 @@
 #include <mujoco/mujoco.h>
 
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -54,6 +55,7 @@
 #include "controllers/sensor_chain.h"
 #include "plugin/engine_model.h"
 #include "plugin/rail_profile.h"
+#include "plugin/tick_sensors.h"
 
 namespace elevsim {
 
@@ -157,9 +159,14 @@ class ControllerHost {
   double step_start_time_ = 0;  // the step's start (s)
   long step_k_ = 0;             // the next physics-step start is at t0_ + step_k_ h
   Forces applied_{};
-  RailSample rail_truth_;
   std::array<int, 6> truth_qpos_{}, truth_dof_{};  // x_c, theta, x_1..x_4
-  std::vector<mjtNum> warmstart_;                  // d->qacc_warmstart, kept across the tick's sample (nv)
+  // RK4 calls twice at each of two times a step (the two middle stages, and the
+  // last stage and the next step's start): the rail and the lag's relaxation of
+  // the last call's time are kept, pure functions of it
+  double rail_time_ = std::numeric_limits<double>::quiet_NaN();  // the time rail_now_ was played at (s)
+  double relax_dt_ = std::numeric_limits<double>::quiet_NaN();   // tau - step start of relax_ (s)
+  double relax_ = 1;                                             // exp(-relax_dt_ / lag)
+  TickSensors tick_sensors_;
 };
 
 }  // namespace elevsim

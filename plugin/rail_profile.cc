@@ -21,26 +21,48 @@ HermiteSpline::HermiteSpline(std::vector<double> knots, std::vector<double> valu
       d_[i] = (h0 * h0 * (y_[i + 1] - y_[i]) + h1 * h1 * (y_[i] - y_[i - 1])) / (h0 * h1 * (h0 + h1));
     }
   }
+  per_knot_ = static_cast<double>(n - 1) / (s_.back() - s_.front());
 }
 
-void HermiteSpline::eval(double s, double& value, double& slope) const {
+// The generated rails have evenly spaced knots, so the segment is guessed from
+// s and then checked against the knots (a rounded guess is one off at most);
+// knots spaced otherwise fall back to a binary search. Either way the segment is
+// the one std::upper_bound finds.
+size_t HermiteSpline::segment(double s) const {
+  const size_t last = s_.size() - 2;
+  const double guess = (s - s_.front()) * per_knot_;
+  size_t i = guess < static_cast<double>(last) ? static_cast<size_t>(guess) : last;
+  if (s < s_[i])
+    --i;  // i > 0: s >= front
+  else if (s >= s_[i + 1])
+    ++i;  // i + 1 <= last: s < back
+  if (s < s_[i] || s >= s_[i + 1]) i = std::upper_bound(s_.begin(), s_.end(), s) - s_.begin() - 1;
+  return i;
+}
+
+HermiteSpline::Weights HermiteSpline::weights(double s) const {
+  Weights w;
   if (s < s_.front()) {
-    value = y_.front();
-    slope = 0;
-    return;
+    w.outside = -1;
+    return w;
   }
   if (s >= s_.back()) {
-    value = y_.back();
-    slope = 0;
-    return;
+    w.outside = 1;
+    return w;
   }
-  const size_t i = std::upper_bound(s_.begin(), s_.end(), s) - s_.begin() - 1;
-  const double h = s_[i + 1] - s_[i], u = (s - s_[i]) / h;
+  w.i = segment(s);
+  w.h = s_[w.i + 1] - s_[w.i];
+  const double u = (s - s_[w.i]) / w.h;
   const double u2 = u * u, u3 = u2 * u;
-  const double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
-  value = h00 * y_[i] + h10 * h * d_[i] + h01 * y_[i + 1] + h11 * h * d_[i + 1];
-  const double dh00 = 6 * u2 - 6 * u, dh10 = 3 * u2 - 4 * u + 1, dh01 = -6 * u2 + 6 * u, dh11 = 3 * u2 - 2 * u;
-  slope = (dh00 * y_[i] + dh01 * y_[i + 1]) / h + dh10 * d_[i] + dh11 * d_[i + 1];
+  w.h00 = 2 * u3 - 3 * u2 + 1;
+  w.h10 = u3 - 2 * u2 + u;
+  w.h01 = -2 * u3 + 3 * u2;
+  w.h11 = u3 - u2;
+  w.dh00 = 6 * u2 - 6 * u;  // the weights' derivatives in u
+  w.dh10 = 3 * u2 - 4 * u + 1;
+  w.dh01 = -6 * u2 + 6 * u;
+  w.dh11 = 3 * u2 - 2 * u;
+  return w;
 }
 
 }  // namespace elevsim

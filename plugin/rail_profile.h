@@ -58,12 +58,36 @@ class HermiteSpline {
  public:
   HermiteSpline() = default;
   HermiteSpline(std::vector<double> knots, std::vector<double> values);
-  void eval(double s, double& value, double& slope) const;
+  void eval(double s, double& value, double& slope) const { eval(weights(s), value, slope); }
   double front() const { return s_.front(); }
   double back() const { return s_.back(); }
 
+  // the cubic's segment and basis weights at s, the same for every spline on
+  // the same knots: computed once, they evaluate each (TimeSignalRail's rollers)
+  struct Weights {
+    int outside = 0;  // -1: before the first knot, 1: from the last on (the end value, slope 0)
+    size_t i = 0;     // the segment
+    double h = 0, h00 = 0, h10 = 0, h01 = 0, h11 = 0, dh00 = 0, dh10 = 0, dh01 = 0, dh11 = 0;
+  };
+  Weights weights(double s) const;
+  void eval(const Weights& w, double& value, double& slope) const {
+    if (w.outside) {
+      value = w.outside < 0 ? y_.front() : y_.back();
+      slope = 0;
+      return;
+    }
+    const size_t i = w.i;
+    value = w.h00 * y_[i] + w.h10 * w.h * d_[i] + w.h01 * y_[i + 1] + w.h11 * w.h * d_[i + 1];
+    slope = (w.dh00 * y_[i] + w.dh01 * y_[i + 1]) / w.h + w.dh10 * d_[i] + w.dh11 * d_[i + 1];
+  }
+  bool same_knots(const HermiteSpline& other) const { return s_ == other.s_; }
+
  private:
+  // the segment i with s_[i] <= s < s_[i+1], for s in [front, back)
+  size_t segment(double s) const;
+
   std::vector<double> s_, y_, d_;
+  double per_knot_ = 0;  // (n - 1) / (back - front): the segment of s on evenly spaced knots (1/m or 1/s)
 };
 
 }  // namespace elevsim

@@ -6,8 +6,18 @@
 
 namespace elevsim {
 
+TimeSignalRail::TimeSignalRail(std::array<HermiteSpline, 4> x, std::string what)
+    : x_(std::move(x)), what_(std::move(what)) {
+  same_knots_ = x_[1].same_knots(x_[0]) && x_[2].same_knots(x_[0]) && x_[3].same_knots(x_[0]);
+}
+
 void TimeSignalRail::at(double t, RailSample& out) const {
-  for (int i = 0; i < 4; ++i) x_[i].eval(t, out.x[i], out.v[i]);
+  if (same_knots_) {
+    const HermiteSpline::Weights w = x_[0].weights(t);
+    for (int i = 0; i < 4; ++i) x_[i].eval(w, out.x[i], out.v[i]);
+  } else {
+    for (int i = 0; i < 4; ++i) x_[i].eval(t, out.x[i], out.v[i]);
+  }
 }
 
 void SpatialRail::at(double t, RailSample& out) const {

@@ -23,13 +23,14 @@ void check_rail_spec(const std::string& spec);
 // four signals of time, one per roller
 class TimeSignalRail final : public RailExcitation {
  public:
-  TimeSignalRail(std::array<HermiteSpline, 4> x, std::string what) : x_(std::move(x)), what_(std::move(what)) {}
+  TimeSignalRail(std::array<HermiteSpline, 4> x, std::string what);
   void at(double t, RailSample& out) const override;
   std::string describe() const override { return what_; }
 
  private:
   std::array<HermiteSpline, 4> x_;
   std::string what_;
+  bool same_knots_;  // the four signals sampled at the same times: one segment and basis for all
 };
 
 // one spatial profile per rail (left carries rollers 1, 2; right carries 3, 4),

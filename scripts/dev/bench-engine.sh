@@ -18,11 +18,13 @@ if [[ ${1:-} == --instructions ]]; then
   command -v valgrind > /dev/null || { echo "bench-engine.sh: valgrind is not installed" >&2; exit 2; }
   tmp=$(mktemp -d)
   trap 'rm -rf "$tmp"' EXIT
+  # libhwy's timer calibration uses rdtscp, which valgrind does not decode on some CPUs: a stand-in, preloaded
+  g++ -shared -fPIC -O1 -o "$tmp/hwy-stub.so" scripts/dev/valgrind-hwy-stub.cc
   printf '%-44s %16s %12s\n' "benchmark (about 4000 steps)" "instructions/step" "bare / this"
   bare=""
   for b in BM_BareEngine/fixed BM_EngineRailOnly/fixed BM_EngineWithController/passive_fixed \
     BM_EngineWithController/lqg_fixed BM_EngineWithController/im_smc_fixed; do
-    valgrind --tool=callgrind --toggle-collect=mj_step --callgrind-out-file="$tmp/cg" \
+    LD_PRELOAD=$tmp/hwy-stub.so valgrind --tool=callgrind --toggle-collect=mj_step --callgrind-out-file="$tmp/cg" \
       "$bench" --benchmark_filter="^$b/" > /dev/null 2>&1
     ir=$(callgrind_annotate "$tmp/cg" 2> /dev/null | awk '/PROGRAM TOTALS/ { gsub(",", "", $1); print $1 }')
     # the steps: mj_step's calls to mj_RungeKutta (Google Benchmark may run a fixed benchmark's body once more)
