@@ -232,35 +232,44 @@ std::string benchmark_csv(const BenchmarkResults& r) {
   csv += ",design_spectral_radius,late_acceleration_rms_m_s2,sustained_oscillation";
   for (const auto& p : kPlantParameterInfo) csv += std::string(",") + p.key + "_factor";
   csv += "\n";
+  // a comma, then the field (appended apart: GCC 12 misreads "," + a temporary string as an overlap)
+  const auto field = [&csv](const std::string& value) {
+    csv += ',';
+    csv += value;
+  };
+  const auto number = [](double v) { return number_text(v, 10); };
   for (const auto& c : r.cases) {
-    csv += std::to_string(c.id) + "," + c.load + "," + c.controller + "," + std::to_string(c.seed);
+    csv += std::to_string(c.id);
+    field(c.load);
+    field(c.controller);
+    field(std::to_string(c.seed));
     const bool has = !c.unstable;  // an unstable run has no indicators: empty fields
     for (const MetricSource* m : centre_of_mass_metrics())
-      for (const char* s : kStats)
-        csv += "," + (has ? number_text(c.indicators[m->key][s].get<double>(), 10) : std::string());
+      for (const char* s : kStats) field(has ? number(c.indicators[m->key][s].get<double>()) : std::string());
     for (const MetricSource* m : centre_of_mass_metrics())
       for (const char* s : kStats)
-        csv += "," +
-               (c.reduction.contains(m->key) ? number_text(c.reduction[m->key][s].get<double>(), 10) : std::string());
+        field(c.reduction.contains(m->key) ? number(c.reduction[m->key][s].get<double>()) : std::string());
     if (has) {
       const auto& f = c.indicators["force"];
-      csv += "," + number_text(f["max"].get<double>(), 10) + "," + number_text(f["rms"].get<double>(), 10) + "," +
-             number_text(c.indicators["power_w"].get<double>(), 10);
+      field(number(f["max"].get<double>()));
+      field(number(f["rms"].get<double>()));
+      field(number(c.indicators["power_w"].get<double>()));
       const auto& a = c.indicators["floor_acceleration"];
       const auto& ride = c.indicators["ride_quality"]["floor"];
       for (const double v : {a["max"].get<double>(), a["rms"].get<double>(), ride["wd_rms"].get<double>(),
                              ride["a95_pk_pk"].get<double>(), ride["max_pk_pk"].get<double>()})
-        csv += "," + number_text(v, 10);
+        field(number(v));
     } else {
       csv += ",,,,,,,,";
     }
-    csv +=
-        "," + std::to_string(c.draw) + "," + (c.unstable ? "1" : "0") + "," + number_text(c.saturated_tick_share, 10);
-    csv += "," + (std::isfinite(c.design_spectral_radius) ? number_text(c.design_spectral_radius, 10) : std::string()) +
-           "," + (c.unstable ? std::string() : number_text(c.late_rms, 10)) + "," + (c.oscillating ? "1" : "0");
+    field(std::to_string(c.draw));
+    field(c.unstable ? "1" : "0");
+    field(number(c.saturated_tick_share));
+    field(std::isfinite(c.design_spectral_radius) ? number(c.design_spectral_radius) : std::string());
+    field(c.unstable ? std::string() : number(c.late_rms));
+    field(c.oscillating ? "1" : "0");
     for (const auto& p : kPlantParameterInfo)
-      csv += "," +
-             (c.plant_factors.contains(p.key) ? number_text(c.plant_factors[p.key].get<double>(), 10) : std::string());
+      field(c.plant_factors.contains(p.key) ? number(c.plant_factors[p.key].get<double>()) : std::string());
     csv += "\n";
   }
   return csv;
