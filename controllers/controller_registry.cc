@@ -71,13 +71,20 @@ double effort_scaled_mu(double mu, double k) {
 // `part`: an IM-SMC with one term of its law switched off, to show what that term does
 enum class SmcPart { Whole, NoSwitching, NoReaching };
 
-std::unique_ptr<Controller> im_smc(const std::string& name, bool rail_map, const ControllerSetup& s,
-                                   const CarParameters& p, SmcPart part = SmcPart::Whole) {
+// the sliding-mode law's options for the law `name`: the setup's, its effort
+// knob applied; throws std::invalid_argument without an identified model
+ImSmcOptions smc_options(const std::string& name, const ControllerSetup& s) {
   if (!s.identified) throw std::invalid_argument(name + " needs an identified model");
   ImSmcOptions o = s.smc;
-  o.rail_map = rail_map;
   o.name = name;
   o.mu = effort_scaled_mu(o.mu, checked_effort_scale(s));
+  return o;
+}
+
+std::unique_ptr<Controller> im_smc(const std::string& name, bool rail_map, const ControllerSetup& s,
+                                   const CarParameters& p, SmcPart part = SmcPart::Whole) {
+  ImSmcOptions o = smc_options(name, s);
+  o.rail_map = rail_map;
   if (part == SmcPart::NoSwitching) o.eta = 0;  // Eq. 19 without eta s / (|s| + delta)
   if (part == SmcPart::NoReaching) o.q = 0;     // without the linear reaching term q s
   return std::make_unique<ImSmcController>(*s.identified, s.identified_outputs, p, s.control_period_s, s.actuator_lag_s,
@@ -183,9 +190,7 @@ std::vector<ControllerEntry> make_entries() {
     c.needs_identified_model = c.uses_smc_parameters = true;
     c.effort_knob = kSmcKnob;
     c.make = [](const CarParameters& p, const ControllerSetup& s) {
-      if (!s.identified) throw std::invalid_argument("im-smc-adaptive needs an identified model");
-      ImSmcOptions o = s.smc;
-      o.mu = effort_scaled_mu(o.mu, checked_effort_scale(s));
+      const ImSmcOptions o = smc_options("im-smc-adaptive", s);  // first: it checks the identified model
       return std::make_unique<ImSmcAdaptiveController>(*s.identified, s.identified_outputs, p, s.control_period_s,
                                                        s.actuator_lag_s, s.noise, o);
     };

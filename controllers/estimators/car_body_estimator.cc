@@ -11,13 +11,6 @@ namespace elevsim {
 namespace {
 constexpr double kInitialP =
     10;  // regressors in units of 1 mm/s^2 over the window: the prior weighs as a few ms of data
-RlsOptions rls_options(double dt, double memory_s) {
-  RlsOptions o;
-  o.lambda = 1 - dt / memory_s;
-  o.initial_p = kInitialP;
-  o.max_trace = 1e6;
-  return o;
-}
 }  // namespace
 
 CarBodyEstimator::CarBodyEstimator(const CarParameters& p, double m0, double I0, double dt,
@@ -27,8 +20,8 @@ CarBodyEstimator::CarBodyEstimator(const CarParameters& p, double m0, double I0,
       m0_(m0),
       I0_(I0),
       dt_(dt),
-      rls_f_(1, 1, rls_options(dt, opt.memory_s)),
-      rls_m_(1, 1, rls_options(dt, opt.memory_s)),
+      rls_f_(1, 1, forgetting_rls(dt, opt.memory_s, kInitialP)),
+      rls_m_(1, 1, forgetting_rls(dt, opt.memory_s, kInitialP)),
       tilt_(kTiltTau_s, dt) {
   if (!(m0 > 0 && I0 > 0)) throw std::invalid_argument("adaptation needs the model car's mass and inertia");
   if (!(opt.memory_s > 10 * dt)) throw InputError::about_fields("{smc} adapt_memory_s must exceed 10 control periods");

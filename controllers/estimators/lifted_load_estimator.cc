@@ -9,11 +9,7 @@ namespace {
 RlsOptions rls_options(const LiftedLoadOptions& o, double dt) {
   if (o.p < 1 || o.decimation < 1) throw std::invalid_argument("im-smc-adaptive: p and decimation must be >= 1");
   if (!(o.memory_s > 10 * dt)) throw std::invalid_argument("im-smc-adaptive: the memory must exceed 10 blocks");
-  RlsOptions r;
-  r.lambda = 1 - dt / o.memory_s;
-  r.initial_p = o.initial_p;
-  r.max_trace = 1e6;
-  return r;
+  return forgetting_rls(dt, o.memory_s, o.initial_p);
 }
 }  // namespace
 
@@ -38,10 +34,9 @@ void LiftedLoadEstimator::reset() {
   y_sum_.setZero();
   in_block_ = 0;
   window_.reset();
-  updates_ = 0;
 }
 
-bool LiftedLoadEstimator::update(const Measurement& y) {
+void LiftedLoadEstimator::update(const Measurement& y) {
   double F = 0, M = 0, GF = 0, GM = 0;
   for (int i = 0; i < kShoes; ++i) {
     F += y.force[i];
@@ -51,7 +46,7 @@ bool LiftedLoadEstimator::update(const Measurement& y) {
   }
   f_sum_.head<4>() += Eigen::Vector4d(F / kForceScale, M / kForceScale, GF / kGapScale, GM / kGapScale);
   y_sum_ += Eigen::Vector2d(y.a_com_2 / kAccelScale, (y.a_floor_2 - y.a_com_2) / floor_height_ / kAccelScale);
-  if (++in_block_ < opt_.decimation) return false;
+  if (++in_block_ < opt_.decimation) return;
   const double w = 1.0 / opt_.decimation;
   const Eigen::Vector2d y_now = y_sum_ * w;
   // the gaps at the block's end, point samples: with the last block's, their
@@ -60,17 +55,11 @@ bool LiftedLoadEstimator::update(const Measurement& y) {
   f_sum_(5) = GM / kGapScale / w;
   const Eigen::Matrix<double, kInputs, 1> f_now = f_sum_ * w;
   const Eigen::VectorXd& phi = window_.regressor(f_now);
-  bool updated = false;
-  if (window_.full()) {  // a full window of the past
-    rls_.update(phi, y_now);
-    ++updates_;
-    updated = true;
-  }
+  if (window_.full()) rls_.update(phi, y_now);  // a full window of the past
   window_.push(f_now, y_now);
   f_sum_.setZero();
   y_sum_.setZero();
   in_block_ = 0;
-  return updated;
 }
 
 LoadOverModel LiftedLoadEstimator::load_over_model() const {

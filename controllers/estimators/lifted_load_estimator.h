@@ -61,8 +61,7 @@ class LiftedLoadEstimator {
   LiftedLoadEstimator(const CarParameters& p, double model_mass_kg, double model_inertia_kgm2, double control_period_s,
                       const LiftedLoadOptions& opt = {});
   void reset();
-  // one control tick; true when a block closed and the regression was updated
-  bool update(const Measurement& y);
+  void update(const Measurement& y);  // one control tick
 
   // the load over the model car from D's force columns; {0, 0} while an entry is not positive
   LoadOverModel load_over_model() const;
@@ -70,12 +69,9 @@ class LiftedLoadEstimator {
   // part of F (over m0, m/s^2) and of M (over I0, rad/s^2) the other regressors
   // do not explain, sqrt((1 - lambda) / P_DD); it falls when the forces fall away
   std::array<double, 2> excitation() const;
-  long updates() const { return updates_; }
-  double block_time_s() const { return dt_; }
   double forgetting_factor() const { return 1 - dt_ / opt_.memory_s; }  // lambda
   // the regressor's layout: [f(k-p) .. f(k-1), y(k-p) .. y(k-1), f(k)]
   int regressors() const { return opt_.p * (kInputs + kOutputs) + kInputs; }
-  const Eigen::MatrixXd& theta() const { return rls_.theta(); }  // regressors x outputs, scaled channels
 
  private:
   LiftedLoadOptions opt_;
@@ -86,7 +82,6 @@ class LiftedLoadEstimator {
   Eigen::Matrix<double, kOutputs, 1> y_sum_;
   int in_block_ = 0;
   LiftedRegressor window_;  // the last p samples, newest last
-  long updates_ = 0;
 };
 
 }  // namespace elevsim

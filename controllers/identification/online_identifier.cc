@@ -11,11 +11,7 @@ namespace {
 RlsOptions rls_options(const OnlineIdentifierOptions& o, double dt) {
   if (o.p < 1 || o.decimation < 1) throw std::invalid_argument("online identification: p and decimation must be >= 1");
   if (!(o.memory_s > dt)) throw std::invalid_argument("online identification: the memory must exceed the sample time");
-  RlsOptions r;
-  r.lambda = 1 - dt / o.memory_s;
-  r.initial_p = o.initial_p;
-  r.max_trace = o.max_trace;
-  return r;
+  return forgetting_rls(dt, o.memory_s, o.initial_p, o.max_trace);
 }
 }  // namespace
 

@@ -4,6 +4,14 @@
 
 namespace elevsim {
 
+RlsOptions forgetting_rls(double sample_time_s, double memory_s, double initial_p, double max_trace) {
+  RlsOptions r;
+  r.lambda = 1 - sample_time_s / memory_s;
+  r.initial_p = initial_p;
+  r.max_trace = max_trace;
+  return r;
+}
+
 RecursiveLeastSquares::RecursiveLeastSquares(int regressors, int outputs, RlsOptions opt)
     : opt_(opt),
       theta_(regressors, outputs),

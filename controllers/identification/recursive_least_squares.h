@@ -21,6 +21,10 @@ struct RlsOptions {
   double max_trace = 1e6;  // bound on trace(P)
 };
 
+// the options for samples every sample_time_s with a memory of memory_s:
+// lambda = 1 - sample time / memory (the data's weight falls by e over the memory)
+RlsOptions forgetting_rls(double sample_time_s, double memory_s, double initial_p, double max_trace = 1e6);
+
 class RecursiveLeastSquares {
  public:
   RecursiveLeastSquares(int regressors, int outputs, RlsOptions opt = {});

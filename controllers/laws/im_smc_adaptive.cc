@@ -26,7 +26,8 @@ ImSmcAdaptiveController::ImSmcAdaptiveController(const DiscreteStateSpace& ident
                                              with_external_adaptation(smc))),
       dt_(dt),
       m0_(smc.model_mass_kg),
-      I0_(smc.model_inertia_kgm2) {
+      I0_(smc.model_inertia_kgm2),
+      update_every_(std::max(1L, std::lround(smc.adapt_update_s / dt))) {
   if (smc.adaptive_lifted) {
     LiftedLoadOptions lo;
     lo.memory_s = smc.adaptive_memory_s;
@@ -79,9 +80,8 @@ void ImSmcAdaptiveController::compute(const Measurement& y, Forces& u) {
   if (lifted_) lifted_->update(y);
   ++tick_;
   const ImSmcOptions& o = options();
-  const long every = std::max(1L, std::lround(o.adapt_update_s / dt_));
   const double t = tick_ * dt_;
-  if (t < o.adapt_warmup_s || tick_ % every != 0) return;
+  if (t < o.adapt_warmup_s || tick_ % update_every_ != 0) return;
   const std::vector<double>& grid = ImSmcController::adaptation_grid();
   const LoadOverModel est = estimate();
   const bool ex = excited();

@@ -83,6 +83,7 @@ class ImSmcAdaptiveController final : public Controller {
   std::optional<CarBodyEstimator> body_;       // adaptive_lifted 0
   std::optional<LiftedLoadEstimator> lifted_;  // adaptive_lifted 1
   double dt_, m0_, I0_;
+  long update_every_;  // ticks between updates (adapt_update_s)
   long tick_ = 0, moves_ = 0, fallbacks_ = 0;
   double unexcited_since_s_ = -1;  // when the window stopped exciting the regression; -1: it excites it
 };
