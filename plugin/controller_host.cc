@@ -135,6 +135,7 @@ ControllerHost::ControllerHost(const EngineModel& engine, mjData* d, Controller*
 
 void ControllerHost::restart(double t) {
   t0_ = t;
+  tick_deferred_ = false;
   tick_k_ = 0;
   step_k_ = 0;
   held_.fill(0);
@@ -166,11 +167,23 @@ int ControllerHost::bound_count() {
   return static_cast<int>(registry().size());
 }
 
-Measurement ControllerHost::measure(const mjData* d) {
+void ControllerHost::capture_tick(const mjData* d) {
+  tick_time_ = d->time;
+  if (!controller_->uses_truth()) return;
+  for (int k = 0; k < 6; ++k) {
+    tick_truth_[2 * k] = d->qpos[truth_qpos_[k]];
+    tick_truth_[2 * k + 1] = d->qvel[truth_dof_[k]];
+  }
+  for (int i = 0; i < 4; ++i) {  // the rail at the tick, played back just before
+    tick_truth_[12 + i] = rail_now_.x[i];
+    tick_truth_[16 + i] = rail_now_.v[i];
+  }
+}
+
+Measurement ControllerHost::measure(const mjtNum* s) {
   const EngineIndices& x = engine_.idx();
-  const mjtNum* s = d->sensordata;
   Measurement y;
-  y.t = d->time;
+  y.t = tick_time_;
   y.a_com = s[x.s_acc_com];  // body-frame x: also reads -g sin(theta)
   y.a_floor = s[x.s_acc_floor];
   y.theta = s[x.s_tilt];
@@ -193,20 +206,14 @@ Measurement ControllerHost::measure(const mjData* d) {
     y.a_floor_2 += sd_accel_ * normal_force_(rng_force_);
   }
   if (controller_->uses_truth()) {
-    for (int k = 0; k < 6; ++k) {
-      y.truth_state[2 * k] = d->qpos[truth_qpos_[k]];
-      y.truth_state[2 * k + 1] = d->qvel[truth_dof_[k]];
-    }
-    for (int i = 0; i < 4; ++i) {  // the rail at the tick, played back just before
-      y.truth_rail[i] = rail_now_.x[i];
-      y.truth_rail[4 + i] = rail_now_.v[i];
-    }
+    for (int k = 0; k < 12; ++k) y.truth_state[k] = tick_truth_[k];
+    for (int k = 0; k < 8; ++k) y.truth_rail[k] = tick_truth_[12 + k];
   }
   if (controller_->uses_rail_map()) {
     // the map at the position the car believes it is at: the rail (or the map's own
     // source) shifted, and the map's own error
     const RailExcitation& map = opt_.rail_map.source ? *opt_.rail_map.source : rail_;
-    map.at(d->time + opt_.rail_map.shift_s, rail_map_);
+    map.at(tick_time_ + opt_.rail_map.shift_s, rail_map_);
     const double e = opt_.rail_map.error_m, ev = e * 2 * M_PI * 30;  // the rate's error over the rail's 30 Hz band
     for (int i = 0; i < 4; ++i) {
       y.rail_map[i] = rail_map_.x[i] + e * normal_map_(rng_map_);
@@ -242,6 +249,20 @@ Measurement ControllerHost::measure(const mjData* d) {
 // behind; the position and velocity stages are not repeated (a whole forward
 // pass on a copy cost a third of the engine's step), and only the sensors a tick
 // reads are computed (plugin/tick_sensors.h).
+// With RK4 and an actuator lag the tick at a step's start need not sample the
+// sensors itself. The force acting at the step's start is the lag's state
+// f_s, which no new command moves (the lag is continuous), so MuJoCo's own
+// actuation, acceleration and sensor stages after this call compute exactly
+// the sample: the car's sensors at the tick, with the force acting there. The
+// controller then runs at the step's next call (its second RK4 stage, where
+// the sensors are skipped and sensordata still holds the step start's), and
+// its command acts from that stage on, as it would have from the start: the
+// force of the first stage is f_s either way. The sample's cost (MuJoCo's
+// actuation and acceleration stages twice, the sites' kinematics) is saved.
+bool ControllerHost::defer_tick(const mjModel* m, bool new_step) const {
+  return rk4_ && lag_a_ > 0 && opt_.sample_at_tick && new_step && !(m->opt.disableflags & mjDSBL_SENSOR);
+}
+
 const mjData* ControllerHost::sample_sensors(const mjModel* m, mjData* d) {
   const EngineIndices& x = engine_.idx();
   for (int i = 0; i < 4; ++i) d->ctrl[x.act_guide[i]] = lag_a_ > 0 ? lag_state_[i] : command_[i];
@@ -288,15 +309,29 @@ void ControllerHost::on_control(const mjModel* m, mjData* d) {
     step_start_time_ = tau;
     while (t0_ + static_cast<double>(step_k_) * h <= tau + slack) ++step_k_;
   }
-  if (controller_ && step_start && tau >= t0_ + static_cast<double>(tick_k_) * period_ - slack) {
-    controller_->compute(measure(opt_.sample_at_tick ? sample_sensors(m, d) : d), held_);
+  const CarParameters& p = engine_.parameters();
+  if (tick_deferred_) {
+    // the tick at the step's start, computed now on the sensors MuJoCo computed
+    // there (see defer_tick); its command is the step's from this stage on
+    tick_deferred_ = false;
+    controller_->compute(measure(d->sensordata), held_);
     ++ticks_;
-    while (t0_ + static_cast<double>(tick_k_) * period_ <= tau + slack) ++tick_k_;
-  }
-  if (new_step) {
-    const CarParameters& p = engine_.parameters();
     for (int i = 0; i < 4; ++i) command_[i] = std::clamp(held_[i], -p.u_max[i], p.u_max[i]);
   }
+  bool at_tick_force = false;  // this call's force is the lag's at the step start, whatever the command
+  if (controller_ && step_start && tau >= t0_ + static_cast<double>(tick_k_) * period_ - slack) {
+    capture_tick(d);
+    if (defer_tick(m, new_step)) {
+      tick_deferred_ = true;
+      at_tick_force = true;
+    } else {
+      controller_->compute(measure(opt_.sample_at_tick ? sample_sensors(m, d)->sensordata : d->sensordata), held_);
+      ++ticks_;
+    }
+    while (t0_ + static_cast<double>(tick_k_) * period_ <= tau + slack) ++tick_k_;
+  }
+  if (new_step)
+    for (int i = 0; i < 4; ++i) command_[i] = std::clamp(held_[i], -p.u_max[i], p.u_max[i]);
   // the factor exp(-(tau - t_s) / T), kept for the repeated stage time; with the
   // lag settled on its command (f_s = u at every shoe, as on a passive car) the
   // force is u + (+-0) whatever the (positive) factor, so none is computed
@@ -305,7 +340,10 @@ void ControllerHost::on_control(const mjModel* m, mjData* d) {
     relax_ = relax_dt_ == 0 ? 1.0 : std::exp(-relax_dt_ / opt_.actuator_lag_s);  // exp(-0) is 1
   }
   const double relax = lag_a_ > 0 ? relax_ : 0.0;
-  for (int i = 0; i < 4; ++i) applied_[i] = command_[i] + (lag_state_[i] - command_[i]) * relax;
+  if (at_tick_force)
+    applied_ = lag_state_;
+  else
+    for (int i = 0; i < 4; ++i) applied_[i] = command_[i] + (lag_state_[i] - command_[i]) * relax;
   for (int i = 0; i < 4; ++i) d->ctrl[x.act_guide[i]] = applied_[i];
 }
 

@@ -118,7 +118,13 @@ class ControllerHost {
   void on_control(const mjModel* m, mjData* d);  // called through the router
 
  private:
-  Measurement measure(const mjData* d);
+  // the tick's time, and the truth a controller that uses it reads, at the tick
+  void capture_tick(const mjData* d);
+  // the measurement of the tick captured last, from the sensors in sensordata
+  Measurement measure(const mjtNum* sensordata);
+  // true: the tick at this step start is computed at the step's next call, on
+  // the sensors MuJoCo computes after this one (see the .cc)
+  bool defer_tick(const mjModel* m, bool new_step) const;
   // the engine's sensors at the tick instant, on d (see sample_sensors in the .cc)
   const mjData* sample_sensors(const mjModel* m, mjData* d);
   void restart(double t);
@@ -167,6 +173,9 @@ class ControllerHost {
   double relax_dt_ = std::numeric_limits<double>::quiet_NaN();   // tau - step start of relax_ (s)
   double relax_ = 1;                                             // exp(-relax_dt_ / lag)
   TickSensors tick_sensors_;
+  bool tick_deferred_ = false;           // a tick waits for the step's next call (defer_tick)
+  double tick_time_ = 0;                 // the last tick's time (s)
+  std::array<double, 20> tick_truth_{};  // at it, for a controller that uses the truth: state, rail x, rail v
 };
 
 }  // namespace elevsim
