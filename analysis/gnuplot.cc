@@ -46,6 +46,13 @@ bool run_gnuplot_script(const fs::path& script, const fs::path& dir, const fs::p
     err.assign(std::istreambuf_iterator<char>(e), {});
   }
   std::error_code ec;
+  // ELEVSIM_PLOT_SCRIPTS set: the script beside the figure (FIGURE.png.gp), for
+  // a test to read what the figure's titles and axes say (its data files go)
+  if (const char* keep = std::getenv("ELEVSIM_PLOT_SCRIPTS"); keep && *keep && rc == 0) {
+    std::string kept = png.string();
+    kept += ".gp";
+    fs::copy_file(script, kept, fs::copy_options::overwrite_existing, ec);
+  }
   fs::remove_all(dir, ec);
   if (rc != 0) throw std::runtime_error("gnuplot failed drawing " + png.string() + ": " + err);
   return true;
@@ -102,7 +109,10 @@ bool plot_png(const std::vector<Panel>& panels, const fs::path& png, int width, 
       gp << "set autoscale y\n";
     gp << "plot ";
     for (size_t s = 0; s < p.series.size(); ++s) {
-      const fs::path data = dir / ("d" + std::to_string(file_no++) + ".dat");
+      std::string file = "d";  // d0.dat, d1.dat, ... (appended: GCC 12 warns falsely on "d" + ... + ".dat")
+      file += std::to_string(file_no++);
+      file += ".dat";
+      const fs::path data = dir / file;
       std::ofstream d(data);
       d.precision(10);
       const auto& se = p.series[s];
@@ -114,7 +124,7 @@ bool plot_png(const std::vector<Panel>& panels, const fs::path& png, int width, 
       const bool own_colour =
           se.style.find(" lc ") != std::string::npos || se.style.find("linecolor") != std::string::npos;
       gp << (s ? ", " : "") << quoted(data.string()) << " using 1:2 with " << se.style << " lw 1.5";
-      if (!own_colour) gp << " lc rgb '" << series_colour(s) << "'";
+      if (!own_colour) gp << " lc rgb '" << (se.colour.empty() ? series_colour(s) : se.colour.c_str()) << "'";
       gp << " title " << quoted(se.title);
     }
     gp << "\n";

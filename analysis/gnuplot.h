@@ -13,6 +13,9 @@ struct Series {
   std::string title;
   std::vector<double> x, y;
   std::string style = "lines";  // gnuplot style: lines, points, linespoints
+  // "#rrggbb" (a controller's own, ControllerEntry::colour); empty: the
+  // palette's by the series' place, unless the style names a colour
+  std::string colour = "";
 };
 
 struct Panel {
@@ -22,7 +25,7 @@ struct Panel {
   std::vector<Series> series;
   std::optional<std::pair<double, double>> yrange = std::nullopt;  // none: gnuplot's autoscale
   std::vector<std::pair<double, std::string>> xtics = {};          // labelled x positions; none: numbers
-  std::string key = "top right";                                   // where gnuplot puts the key
+  std::string key = "outside right top";                           // where gnuplot puts the key: beside the data
 };
 
 bool gnuplot_available();
@@ -32,7 +35,9 @@ const char* series_colour(size_t i);
 // s in double quotes, '"' and '\\' escaped, as gnuplot reads a string
 std::string gnuplot_quoted(const std::string& s);
 // runs gnuplot on `script` (its stderr to dir/err.txt), then removes the work
-// folder `dir`; throws std::runtime_error naming png with gnuplot's message
+// folder `dir`; throws std::runtime_error naming png with gnuplot's message.
+// With the environment variable ELEVSIM_PLOT_SCRIPTS set, the script is kept
+// beside the figure as PNG.gp (what the tests read a figure's labels from)
 bool run_gnuplot_script(const std::filesystem::path& script, const std::filesystem::path& dir,
                         const std::filesystem::path& png);
 

@@ -177,7 +177,7 @@ std::vector<Panel> effort_panels(const nlohmann::json& j, const std::string& loa
   double lo = 100, fmin = 1e300, fmax = 0;
   int below = 0;
   for (const auto& [law, curve] : e["curves"][load].items()) {
-    Series sf{law, {}, {}, "linespoints pt 7 ps 0.8"}, sp = sf;
+    Series sf{law, {}, {}, "linespoints pt 7 ps 0.8", row_colour(law)}, sp = sf;
     for (const auto& p : curve) {
       if (p["rms_reduction_percent"].is_null()) continue;
       const double y = p["rms_reduction_percent"]["mean"].get<double>(), x = p["force_rms_n"]["mean"].get<double>();

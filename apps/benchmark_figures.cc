@@ -2,8 +2,9 @@
 // reduction of each controller over the seeds (box plot, the seeds as points,
 // and the mean with its 95 % Student-t interval beside the box; the axis stops
 // at -100 %, and a controller with seeds below it says so in the axis label);
-// per load, the paired difference of the reference (IM-SMC) minus each
-// controller, mean and 95 % interval over the seeds; with plant mismatch, per
+// per load, the paired difference of each controller minus the reference
+// (IM-SMC), mean and 95 % interval over the seeds, the laws a car can run on
+// one panel and the bound and the ablations on another; with plant mismatch, per
 // load the RMS reduction of each perturbed run against the factor of each
 // perturbed parameter (one panel per parameter); with a population, per load
 // each row's median and 5th percentile with their bootstrap intervals, and its
@@ -17,6 +18,7 @@
 #include "analysis/gnuplot.h"
 #include "analysis/seed_statistics.h"
 #include "apps/benchmark_output.h"
+#include "cases/benchmark_rows.h"
 #include "controllers/controller_registry.h"
 #include "plugin/plant_perturbation.h"
 
@@ -27,6 +29,9 @@ namespace {
 // the reduction axis's floor (%): a controller that makes the car shake more
 // than twice the passive car's would squash every other box
 constexpr double kReductionFloor = -100;
+// the paired figure's reach (points either side of the reference): the laws
+// within it set its axis, one farther off is named with its mean instead
+constexpr double kPairedWindow = 15;
 
 // the reduction axis when some values fall below the floor: from 10 points
 // below the lowest value above it (rounded down to 10) to 100 %, not below the floor
@@ -44,11 +49,13 @@ SeedValues nominal_reductions(const BenchmarkResults& r, const std::string& load
   return v;
 }
 
-// the run's conditions for a title: "typical sensors, installation, identified basis"
+// the run's conditions for a title: "typical sensors, installation, identified basis, rail white"
 std::string conditions(const BenchmarkResults& r) {
   const nlohmann::json& c = r.settings.contains("control") ? r.settings["control"] : nlohmann::json::object();
   const std::string sensors = c.contains("sensors") ? c["sensors"].value("set", std::string("?")) : "?";
-  return sensors + " sensors, " + c.value("commissioning", std::string("?")) + ", " + r.design_model + " basis";
+  const std::string rail = r.settings.value("rail", std::string("?"));
+  return sensors + " sensors, " + c.value("commissioning", std::string("?")) + ", " + r.design_model + " basis, rail " +
+         rail + (r.settings.contains("trip") ? " (a trip)" : "");
 }
 
 Panel reduction_panel(const BenchmarkResults& r, const std::string& load, const char* stat) {
@@ -89,7 +96,6 @@ Panel reduction_panel(const BenchmarkResults& r, const std::string& load, const 
     ci.x.push_back(gap), ci.y.push_back(gap);
   }
   p.xrange = std::make_pair(0.4, x + 0.8);
-  p.key = "bottom right";  // the reductions are high: the boxes stand in the upper part
   if (clipped) p.yrange = clipped_reduction_axis(lowest);
   p.series.push_back(seeds);
   p.series.push_back(ci);
@@ -105,10 +111,20 @@ bool bound_or_ablation(const std::string& name) {
   return e.reference_only || e.ablation;
 }
 
+// a row's tic label: the bound and the ablations marked as such
+std::string marked(const std::string& row) {
+  const std::string name = registry_name(row);
+  if (!is_controller(name)) return row;
+  const ControllerEntry& e = controller_entry(name);
+  return e.reference_only ? row + " (bound)" : e.ablation ? row + " (ablation)" : row;
+}
+
 // each other controller minus the reference, paired by seed: the mean as a
-// point, its 95 % interval as a vertical bar; a controller whose interval is
-// wider than the axis (a diverging variant) says so in its tic label. `laws`:
-// the laws a car can run; otherwise the bound and the ablations
+// point, its 95 % interval as a vertical bar. The axis spans the intervals
+// within kPairedWindow points of the reference, where the choice between the
+// leading laws is made; a controller beyond them (a law far behind, a
+// diverging variant) says its mean in its tic label instead. `laws`: the laws
+// a car can run; otherwise the bound and the ablations
 Panel paired_panel(const BenchmarkResults& r, const std::string& load, const char* stat, bool laws = true) {
   Panel p{std::string(laws ? "each controller" : "the bound and the ablations") + " minus " + r.paired_reference +
               ", acceleration " + stat + " reduction, " + load + " car, " + std::to_string(r.seeds.size()) +
@@ -126,6 +142,7 @@ Panel paired_panel(const BenchmarkResults& r, const std::string& load, const cha
   Series zero{"", {}, {}, "lines lc rgb '#808080' dt 2"};
   const double gap = std::numeric_limits<double>::quiet_NaN();
   int x = 0;
+  double lo = 0, hi = 0;  // the axis: zero and the intervals drawn
   for (const auto& name : r.controllers) {
     if (name == r.baseline || name == r.paired_reference || bound_or_ablation(name) == laws) continue;
     const SeedValues v = nominal_reductions(r, load, name, stat);
@@ -137,11 +154,12 @@ Panel paired_panel(const BenchmarkResults& r, const std::string& load, const cha
       continue;  // a nominal run without a reduction on one side: the seeds do not pair
     }
     ++x;
-    if (d.ci_hi - d.ci_lo > 200 || std::abs(d.mean) > 100) {
-      p.xtics.emplace_back(x, name + " (" + std::to_string(std::lround(d.mean)) + " points, off the axis)");
+    if (d.ci_lo < -kPairedWindow || d.ci_hi > kPairedWindow) {
+      p.xtics.emplace_back(x, name + "\n(" + std::to_string(std::lround(d.mean)) + " points,\noff the axis)");
       continue;
     }
     p.xtics.emplace_back(x, name);
+    lo = std::min(lo, d.ci_lo), hi = std::max(hi, d.ci_hi);
     bars.x.insert(bars.x.end(), {double(x), double(x), gap});
     bars.y.insert(bars.y.end(), {d.ci_lo, d.ci_hi, gap});
     means.x.push_back(x), means.y.push_back(d.mean);
@@ -150,6 +168,8 @@ Panel paired_panel(const BenchmarkResults& r, const std::string& load, const cha
   zero.x = {0.4, x + 0.6}, zero.y = {0, 0};
   p.xlabel = "controller";
   p.xrange = std::make_pair(0.4, x + 0.6);
+  const double margin = std::max(0.5, 0.1 * (hi - lo));
+  p.yrange = std::make_pair(lo - margin, hi + margin);
   p.series = {zero, bars, means};
   return p;
 }
@@ -176,7 +196,7 @@ std::vector<Panel> mismatch_panels(const BenchmarkResults& r, const std::string&
     bool clipped = false;
     for (const auto& name : r.controllers) {
       if (name == r.baseline) continue;
-      Series s{name, {}, {}, styles[k++ % 6]};
+      Series s{name, {}, {}, styles[k++ % 6], row_colour(name)};
       int below = 0;
       for (const auto& c : r.cases)
         if (c.load == load && c.controller == name && c.draw > 0 && c.reduction.contains("acceleration")) {
@@ -212,7 +232,8 @@ std::vector<Panel> population_panels(const BenchmarkResults& r, const nlohmann::
           false,
           std::nullopt,
           {}};
-  Panel d{"each row minus " + r.paired_reference + ", car and seed paired (> 0: it reduces more)",
+  Panel d{"each row minus " + r.paired_reference + ", acceleration RMS reduction, " + load + " car, " + runs +
+              ", car and seed paired (> 0: it reduces more)\n" + conditions(r),
           "",
           "paired difference (points)",
           false,
@@ -241,20 +262,23 @@ std::vector<Panel> population_panels(const BenchmarkResults& r, const nlohmann::
     if (!summary.contains(load) || !summary[load].contains(name)) continue;
     const auto& s = summary[load][name];
     ++x;
-    q.xtics.emplace_back(x, name);
+    q.xtics.emplace_back(x, marked(name));
     add(median, median_ci, x - 0.12, s["median"], s["median_ci95"]);
     add(p5, p5_ci, x + 0.12, s["p5"], s["p5_ci95"]);
     for (const auto& v : {s["p5"], s["p5_ci95"][0]})
       if (!v.is_null()) lowest = std::min(lowest, v.get<double>());
     if (!s.contains("paired_vs_reference")) continue;
     ++xd;
-    d.xtics.emplace_back(xd, name);
+    d.xtics.emplace_back(xd, marked(name));
     add(diff, diff_ci, xd, s["paired_vs_reference"]["mean"], s["paired_vs_reference"]["ci95"]);
   }
   std::vector<Panel> panels;
   if (x == 0) return panels;
   q.xrange = std::make_pair(0.4, x + 0.6);
-  if (lowest < kReductionFloor) q.yrange = clipped_reduction_axis(kReductionFloor);
+  if (lowest < kReductionFloor) {
+    q.yrange = clipped_reduction_axis(kReductionFloor);
+    q.ylabel += " (axis cut at " + std::to_string(static_cast<int>(kReductionFloor)) + " %)";
+  }
   q.series = {median_ci, median, p5_ci, p5};
   panels.push_back(q);
   if (xd > 0) {

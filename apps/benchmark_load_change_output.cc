@@ -16,6 +16,7 @@
 #include "apps/summary_text.h"
 #include "cases/benchmark_load_change.h"
 #include "common/number_text.h"
+#include "controllers/controller_registry.h"
 
 namespace elevsim {
 
@@ -116,7 +117,7 @@ std::vector<Panel> load_change_panels(const BenchmarkResults& r, const std::stri
       ++n;
     }
     if (n == 0) continue;
-    Series s{name, {}, {}, "lines"};
+    Series s{name, {}, {}, "lines", row_colour(name)};
     for (size_t k = 0; k < sum.size(); ++k) {
       s.x.push_back(static_cast<double>(k) * kChangeStep_s);
       s.y.push_back(sum[k] / n);

@@ -280,23 +280,37 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
   for (const auto& load_j : j["loads"]) {
     const std::string load = load_j.get<std::string>();
     md += "\n## " + load + " car: reduction of the centre-of-mass acceleration against passive\n\n";
-    md += "| controller | Max (%) | RMS (%) | controller − " + ref + ", Max (points) | controller − " + ref +
-          ", RMS (points) |\n";
-    md += "|---|---|---|---|---|\n";
+    const std::string header = "| controller | Max (%) | RMS (%) | controller − " + ref +
+                               ", Max (points) | controller − " + ref + ", RMS (points) |\n|---|---|---|---|---|\n";
+    md += header;
     const std::string baseline = j["baseline"].get<std::string>();
     const auto& v = j["summary_values"][load][baseline]["acceleration"];
     md += "| " + baseline + " (value, m/s²) | " + pm(v["max"], 3, true) + " | " + pm(v["rms"], 3, true) + " | | |\n";
+    const auto ablation = [](const std::string& name) {
+      return is_controller(name) && controller_entry(name).ablation;
+    };
+    const auto row = [&](const std::string& name, const std::string& label) {
+      return "| " + label + " | " + cell(j["summary"], load, name, "max", 1) + " | " +
+             cell(j["summary"], load, name, "rms", 1) + " | " +
+             cell(j["paired_vs_reference"], load, name, "max", 1, true) + " | " +
+             cell(j["paired_vs_reference"], load, name, "rms", 1, true) + " |\n";
+    };
+    std::string ablations;  // their own table, after the laws
     for (const auto& c : j["controllers"]) {
       const std::string name = c.get<std::string>();
       if (name == j["baseline"]) continue;
-      std::string label = name;  // a bound and an ablation say what they are
-      if (is_controller(name) && controller_entry(name).reference_only) label += " (a bound: reads the true state)";
-      if (is_controller(name) && controller_entry(name).ablation) label += " (an ablation)";
-      md += "| " + label + " | " + cell(j["summary"], load, name, "max", 1) + " | " +
-            cell(j["summary"], load, name, "rms", 1) + " | " +
-            cell(j["paired_vs_reference"], load, name, "max", 1, true) + " | " +
-            cell(j["paired_vs_reference"], load, name, "rms", 1, true) + " |\n";
+      if (ablation(name)) {
+        ablations += row(name, name);
+        continue;
+      }
+      const bool bound = is_controller(name) && controller_entry(name).reference_only;
+      md += row(name, bound ? name + " (a bound: reads the true state)" : name);
     }
+    if (!ablations.empty())
+      md += "\n### " + load +
+            " car: ablations\n\nThe paper's law with one of its terms switched off: what that term adds, not a "
+            "law to run.\n\n" +
+            header + ablations;
     md += floor_table(j, load);
     md += effort_section(j, load, figures);
     md += load_change_section(j, load, figures);

@@ -21,6 +21,7 @@
 #include "cases/case_pipeline.h"
 #include "common/input_error.h"
 #include "common/run_each.h"
+#include "controllers/controller_registry.h"
 
 namespace elevsim {
 
@@ -104,12 +105,12 @@ void plot_indicators(const std::string& load, const std::vector<ComparedCase>& c
     for (const auto& c : cases) {
       const auto& t = c.ts.column("t");
       const auto& y = c.ts.column(src.column);
-      time.series.push_back({c.controller, t, y});
+      time.series.push_back({c.controller, t, y, "lines", row_colour(c.controller)});
       size_t first = 0;
       while (first < t.size() && t[first] < mo.warmup_s) ++first;
       const Spectrum s = welch_psd(std::vector<double>(y.begin() + first, y.end()), 1.0 / (t[1] - t[0]), mo.welch);
       for (size_t i = 0; i < s.f_hz.size() && s.f_hz[i] <= 40.0; ++i) peak = std::max(peak, s.psd[i]);
-      freq.series.push_back({c.controller, s.f_hz, s.psd});
+      freq.series.push_back({c.controller, s.f_hz, s.psd, "lines", row_colour(c.controller)});
     }
     if (peak > 0) freq.yrange = std::make_pair(peak * 1e-6, peak * 2);
     // the whole steady window, from the warm-up to the end
@@ -224,9 +225,7 @@ int run(const CompareArgs& a) {
     }
     print_table(load, cases, reduction[load], load == "light" ? 3 : 4);
     const ControlOptions& ctl = a.description.control;
-    const std::string conditions = "sensors " + ctl.sensors + ", commissioning " + ctl.commissioning + " (" +
-                                   identification_experiment(ctl) + "), design basis " + ctl.design_model + ", rail " +
-                                   a.description.rail.spec + ", seed " + std::to_string(a.description.rail.seed);
+    const std::string conditions = conditions_text(ctl, a.description.rail);
     plot_indicators(load, cases, mo, conditions, out, warned);
   }
 

@@ -25,12 +25,13 @@ struct CrosscheckArgs {
   bool overwrite = false;  // --overwrite: replace a results folder (file) that --out names
 };
 
-void plot(const CrosscheckResult& r, OutputFolder& out) {
+// conditions: the load, the rail and its seed, for the titles
+void plot(const CrosscheckResult& r, const std::string& conditions, OutputFolder& out) {
   const auto& t = r.response.column("t");
   std::vector<double> diff(t.size());
   for (size_t k = 0; k < t.size(); ++k) diff[k] = r.response.columns[1][k] - r.response.columns[2][k];
   const bool drawn = plot_png(
-      {{"car acceleration at the COM: engine (MuJoCo) and analytic model, same rail",
+      {{"car acceleration at the COM: engine (MuJoCo) and analytic model, same rail\n" + conditions,
         "t (s)",
         "a_com (m/s^2)",
         false,
@@ -49,21 +50,22 @@ void plot(const CrosscheckResult& r, OutputFolder& out) {
     e.push_back(p.acceleration_nrmse);
   }
   const auto& tl = r.large.column("t");
-  plot_png({{"where the linear model departs from the engine (small-angle and spring-geometry nonlinearity)",
-             "max |theta| (rad)",
-             "acceleration NRMSE",
-             true,
-             true,
-             std::nullopt,
-             {{"NRMSE", th, e, "linespoints"}}},
-            {"largest amplitude: car acceleration, first 3 s",
-             "t (s)",
-             "a_com (m/s^2)",
-             false,
-             false,
-             std::make_pair(0.0, 3.0),
-             {{"engine", tl, r.large.column("a_engine")}, {"analytic", tl, r.large.column("a_analytic")}}}},
-           out.staged("crosscheck_amplitude.png"));
+  plot_png(
+      {{"where the linear model departs from the engine (small-angle and spring-geometry nonlinearity)\n" + conditions,
+        "max |theta| (rad)",
+        "acceleration NRMSE",
+        true,
+        true,
+        std::nullopt,
+        {{"NRMSE", th, e, "linespoints"}}},
+       {"largest amplitude: car acceleration, first 3 s\n" + conditions,
+        "t (s)",
+        "a_com (m/s^2)",
+        false,
+        false,
+        std::make_pair(0.0, 3.0),
+        {{"engine", tl, r.large.column("a_engine")}, {"analytic", tl, r.large.column("a_analytic")}}}},
+      out.staged("crosscheck_amplitude.png"));
 }
 
 int run(const CrosscheckArgs& a) {
@@ -100,7 +102,7 @@ int run(const CrosscheckArgs& a) {
   if (out) {
     write_file_atomically(out->staged("crosscheck.json"), j.dump(2) + "\n");
     write_file_atomically(out->staged("crosscheck_response.csv"), to_csv(r.response));
-    plot(r, *out);
+    plot(r, a.car.load.load + " car, passive, " + conditions_text({}, a.rail, false), *out);
     out->commit();
     std::printf(
         "wrote %s/{crosscheck.json, crosscheck_response.csv, crosscheck_response.png, "

@@ -106,7 +106,9 @@ IdentifyRecords engine_records(IdentifyArgs& a, ProgressBar& bar) {
   r.valid = run_identification_experiment(engine, *rail_valid, ve);
   r.table1_from = std::lround(a.warmup_s / r.valid.dt);
   r.validation = {{"seed", vseed}, {"duration_s", a.validation_duration_s}, {"warmup_s", a.warmup_s}};
-  r.describe = "the validation run (seed " + std::to_string(vseed) + ")";
+  r.describe = "the " + a.car.load.load + " car's validation run (experiment " + ex.name + ", rail " + a.rail.spec +
+               ", seed " + std::to_string(vseed) +
+               (ex.through_sensors ? ", sensors " + a.exp.sensors.set : std::string(", its own signals")) + ")";
   if (ex.through_sensors) {
     r.sensors = a.exp.sensors.set;
     r.validation["sensors"] = {{"set", r.sensors}, {"noise_scale", a.exp.noise_scale}, {"offsets", a.sensor_bias}};

@@ -19,10 +19,10 @@ namespace elevsim {
 
 namespace {
 
-// a video's case: 10 s, the rail a second longer, no indicators
+// a video's case: 16 s, shown from the warm-up on, the rail a second longer, no indicators
 CaseDescription video_case() {
   CaseDescription d;
-  d.duration_s = 10;
+  d.duration_s = kDefaultWarmup_s + 6;
   d.rail_margin_s = 1;
   d.with_metrics = false;
   return d;
@@ -38,7 +38,9 @@ struct RenderArgs {
   std::string quality = "fast";
   int png_every = 0;
   std::vector<double> snapshots;
-  double start_s = 0;  // --start: the run's time at the first frame (s); the run before it is simulated, not drawn
+  // --start: the run's time at the first frame (s); the run before it (the
+  // warm-up: the controllers' start-up) is simulated, not drawn
+  double start_s = kDefaultWarmup_s;
   std::string out = "car.mp4";
   bool overwrite = false;  // --overwrite: replace a results folder (file) that --out names
   std::string trip;        // --trip: the car through the shaft
@@ -148,6 +150,15 @@ int run(const RenderArgs& a) {
   const long n_frames = std::lround(std::floor((d.duration_s - a.start_s) * a.fps + 1e-9));
   const double trace_dt = 0.01;
   const int trace_n = 60;
+  // the strip chart: the car's acceleration over the last 5 s, every 10 ms, on
+  // one axis for the whole video (the largest value it shows, with a margin)
+  const double strip_s = 5, strip_dt = 0.01;
+  double strip_range = 1e-6;
+  for (const auto& r : recs) {
+    const std::vector<double>& acc = r.ts.column("a_com");
+    for (size_t i = static_cast<size_t>(std::max(0.0, (a.start_s - strip_s) * rate)); i < acc.size(); ++i)
+      strip_range = std::max(strip_range, 1.1 * std::abs(acc[i]));
+  }
   std::vector<long> snapshot_frames;
   for (double t : a.snapshots) snapshot_frames.push_back(std::min(n_frames - 1, std::lround((t - a.start_s) * a.fps)));
   ProgressBar bar("rendering " + std::to_string(n_frames) + " frames");
@@ -170,6 +181,14 @@ int run(const RenderArgs& a) {
         }
       }
       v.trace_step_m = d.rail.speed_mps * trace_dt;
+      for (long j = std::lround(strip_s / strip_dt); j >= 0; --j) {
+        const long rj = row - std::lround(j * strip_dt * rate);
+        if (rj < 0) continue;
+        v.strip_t_s.push_back(-j * strip_dt);
+        v.strip_y.push_back(r.ts.column("a_com")[rj]);
+      }
+      v.strip_title = "a_com (m/s^2)";
+      v.strip_range = strip_range;
       if (shaft) show_shaft(shaft->rails(), r.ts.column("z")[row], ShaftWindow{}, v);
       v.title = r.controller + ", " + d.car.load.load + " car";
       char values[200];
@@ -238,7 +257,7 @@ Command add_render_command(CLI::App& app) {
   sub->add_option("--png-every", a->png_every, "also write every N-th frame as PNG into OUT_frames/");
   sub->add_option("--start", a->start_s,
                   "the run's time at the video's first frame (s), below --duration: the run before it (the "
-                  "controllers' start-up) is simulated, not shown")
+                  "warm-up, the controllers' start-up) is simulated, not shown; 0 shows the whole run")
       ->capture_default_str();
   sub->add_option("--snapshot", a->snapshots, "also write the frame at T seconds as PNG into OUT_frames/ (repeatable)");
   add_preparation_file_options(*sub, a->description.preparation);

@@ -1,4 +1,5 @@
 // elevsim run: headless simulation of the car under rail excitation.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -59,24 +60,26 @@ void print_metrics(const nlohmann::json& m) {
 }
 
 // --online-id on: the one-step prediction errors of the online identification
-void plot_online_identification(const Table& ts, const LoadChange& change, OutputFolder& out) {
+void plot_online_identification(const Table& ts, const LoadChange& change, const std::string& title,
+                                OutputFolder& out) {
   const auto& t = ts.column("t");
   char note[64] = "";
   if (change.time_s >= 0) std::snprintf(note, sizeof note, " (load change at %.2f s)", change.time_s);
-  const std::vector<Panel> panels = {{std::string("online identification: one-step prediction error of x_c''") + note,
-                                      "t (s)",
-                                      "error (m/s^2)",
-                                      false,
-                                      false,
-                                      std::nullopt,
-                                      {{"rls_error_xddot_c", t, ts.column("rls_error_xddot_c")}}},
-                                     {"online identification: one-step prediction error of theta''",
-                                      "t (s)",
-                                      "error (rad/s^2)",
-                                      false,
-                                      false,
-                                      std::nullopt,
-                                      {{"rls_error_theta_ddot", t, ts.column("rls_error_theta_ddot")}}}};
+  const std::vector<Panel> panels = {
+      {std::string("online identification: one-step prediction error of x_c''") + note + "\n" + title,
+       "t (s)",
+       "error (m/s^2)",
+       false,
+       false,
+       std::nullopt,
+       {{"rls_error_xddot_c", t, ts.column("rls_error_xddot_c")}}},
+      {"online identification: one-step prediction error of theta''",
+       "t (s)",
+       "error (rad/s^2)",
+       false,
+       false,
+       std::nullopt,
+       {{"rls_error_theta_ddot", t, ts.column("rls_error_theta_ddot")}}}};
   plot_png(panels, out.staged("online_identification.png"), 1100, 300);
 }
 
@@ -92,7 +95,8 @@ double rms_from(const Table& ts, const std::string& c, double from) {
 }
 
 // --adapt on: the estimates against the car's true mass and inertia
-void plot_adaptation(const Table& ts, const EngineModel& engine, const LoadChange& change, OutputFolder& out) {
+void plot_adaptation(const Table& ts, const EngineModel& engine, const LoadChange& change, const std::string& title,
+                     OutputFolder& out) {
   const auto& t = ts.column("t");
   std::vector<double> m(t.size()), I(t.size());
   for (size_t k = 0; k < t.size(); ++k) {
@@ -100,7 +104,7 @@ void plot_adaptation(const Table& ts, const EngineModel& engine, const LoadChang
     m[k] = after ? change.mass_kg : engine.parameters().m_c;
     I[k] = after ? change.inertia_kgm2 : engine.parameters().I_c;
   }
-  const std::vector<Panel> panels = {{"car mass: online estimate (adaptation) and the engine car's",
+  const std::vector<Panel> panels = {{"car mass: online estimate (adaptation) and the engine car's\n" + title,
                                       "t (s)",
                                       "m_c (kg)",
                                       false,
@@ -132,13 +136,16 @@ void plot_run(const Table& ts, const MetricsOptions& mo, OutputFolder& out, cons
     size_t first = 0;
     while (first < t.size() && t[first] < mo.warmup_s) ++first;
     const Spectrum s = welch_psd(std::vector<double>(c.begin() + first, c.end()), 1.0 / (t[1] - t[0]), mo.welch);
-    freq_panels.push_back({std::string(src.key) + " PSD (Welch, steady window)",
+    freq_panels.push_back({std::string(src.key) + " PSD (Welch, steady window) - " + title,
                            "f (Hz)",
                            "PSD ((" + std::string(src.unit) + ")^2/Hz)",
                            false,
                            true,
                            std::make_pair(0.0, 40.0),
                            {{src.column, s.f_hz, s.psd}}});
+    double peak = 0;  // the largest value up to 40 Hz: the axis spans 6 decades below it, as compare's
+    for (size_t i = 0; i < s.f_hz.size() && s.f_hz[i] <= 40.0; ++i) peak = std::max(peak, s.psd[i]);
+    if (peak > 0) freq_panels.back().yrange = std::make_pair(peak * 1e-6, peak * 2);
   }
   if (!plot_png(time_panels, out.staged("timeseries.png"), 1100, 260))
     std::cerr << "elevsim: gnuplot not found: PNG figures skipped\n";
@@ -275,9 +282,12 @@ int run(const RunArgs& a) {
     write_file_atomically(out.staged(name), text);  // for reuse
   MetricsOptions mo;
   mo.warmup_s = c.warmup_s;
-  plot_run(ts, mo, out, c.car.load.load + " load, " + r.controller);
-  if (adapted && gnuplot_available()) plot_adaptation(ts, engine, change, out);
-  if (online && gnuplot_available()) plot_online_identification(ts, change, out);
+  const bool controlled = !controller_entry(c.controller).baseline;
+  const std::string title =
+      c.car.load.load + " load, " + r.controller + "\n" + conditions_text(c.control, c.rail, controlled);
+  plot_run(ts, mo, out, title);
+  if (adapted && gnuplot_available()) plot_adaptation(ts, engine, change, title, out);
+  if (online && gnuplot_available()) plot_online_identification(ts, change, title, out);
   out.commit();
   print_metrics(metrics);
   std::printf("wrote %s/{%s, metrics.json, timeseries.png, spectrum.png%s%s}\n", a.out.c_str(), table.c_str(),

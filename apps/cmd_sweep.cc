@@ -18,6 +18,7 @@
 #include "apps/sweep_spec.h"
 #include "apps/table_output.h"
 #include "common/input_error.h"
+#include "controllers/controller_registry.h"
 
 namespace elevsim {
 
@@ -126,6 +127,7 @@ void plot_results(const PlotRequest& plot, const std::map<long, std::string>& do
     Series& s = by_controller[f[ci]];
     s.title = f[ci];
     s.style = "points";
+    s.colour = row_colour(f[ci]);
     try {
       s.x.push_back(std::stod(f[xi]));
     } catch (...) {

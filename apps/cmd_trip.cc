@@ -190,7 +190,11 @@ int run(const TripArgs& a) {
   write_file_atomically(out.staged("metrics.json"), metrics.dump(2) + "\n");
   for (const auto& [name, text] : prepared_files(a.controller, a.control, a.prep, r.prepared, a.car.load.load))
     write_file_atomically(out.staged(name), text);  // for reuse
-  const std::string title = a.car.load.load + " load, " + r.controller + ", seed " + std::to_string(a.seed);
+  RailOptions shown;                                // the shaft's rails, by the seed of this trip
+  shown.spec = a.rail;
+  shown.seed = a.seed;
+  const std::string title = a.car.load.load + " load, " + r.controller + "\n" +
+                            conditions_text(a.control, shown, !controller_entry(a.controller).baseline);
   const bool figures = plot_trip_figures(ts, times, {rail->rails().joints(0), rail->rails().joints(1)}, ro, title,
                                          [&](const std::string& name) { return out.staged(name); });
   if (!figures) std::cerr << "elevsim: gnuplot not found: PNG figures skipped\n";

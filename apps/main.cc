@@ -40,6 +40,26 @@ std::string unknown_subcommand_message(const CLI::App& app, const std::string& w
          (closest.empty() ? "" : " (the closest is '" + closest + "')") + "\n(elevsim --help lists the subcommands)\n";
 }
 
+// the first --flag of args that sub does not know, with the closest flag it
+// knows; empty when every flag is known
+std::string unknown_flag_message(const CLI::App& sub, const std::vector<std::string>& args) {
+  for (const std::string& arg : args) {
+    if (arg == "--") break;  // what follows is not a flag
+    if (arg.size() < 3 || arg.compare(0, 2, "--") != 0) continue;
+    const std::string flag = arg.substr(0, arg.find('='));
+    if (flag == "--help" || flag == "--version" || sub.get_option_no_throw(flag) != nullptr) continue;
+    std::string closest;
+    size_t best = std::string::npos;
+    for (const CLI::Option* o : sub.get_options())
+      for (const std::string& name : o->get_lnames())
+        if (const size_t d = edit_distance(flag, "--" + name); d < best) best = d, closest = "--" + name;
+    return "elevsim: error: " + sub.get_name() + ": unknown flag '" + flag + "'" +
+           (closest.empty() ? "" : " (the closest is '" + closest + "')") + "\n(elevsim " + sub.get_name() +
+           " --help lists the flags)\n";
+  }
+  return "";
+}
+
 // one example per subcommand, at the end of its --help
 const char* example_of(const std::string& sub) {
   static const std::pair<const char*, const char*> examples[] = {
@@ -87,6 +107,14 @@ int main(int argc, char** argv) {
       std::cerr << unknown_subcommand_message(app, word);
       return 2;
     }
+    for (const auto& c : commands)
+      if (c.sub->get_name() == word) {
+        const std::string message = unknown_flag_message(*c.sub, std::vector<std::string>(argv + 2, argv + argc));
+        if (!message.empty()) {
+          std::cerr << message;
+          return 2;
+        }
+      }
   }
   try {
     app.parse(argc, argv);

@@ -165,6 +165,16 @@ nlohmann::json sensors_json(const ControlOptions& o) {
 }
 }  // namespace
 
+std::string conditions_text(const ControlOptions& o, const RailOptions& rail, bool controlled) {
+  const std::string on_rail =
+      "rail " + rail.spec + (rail.trip ? " (along the trip)" : "") + ", seed " + std::to_string(rail.seed);
+  if (!controlled) return on_rail;
+  const std::string experiment = identification_experiment(o);
+  return "sensors " + o.sensors + ", commissioning " + o.commissioning +
+         (experiment == o.commissioning ? "" : " (experiment " + experiment + ")") + ", design basis " +
+         o.design_model + ", " + on_rail;
+}
+
 nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel& engine) {
   return {{"rate_hz", o.control_rate_hz},
           {"sensor_noise", o.noise},

@@ -105,6 +105,11 @@ ExperimentSensors experiment_sensors(const ControlOptions& o);
 DesignBasis design_basis(const ControlOptions& o);
 // the control settings of a run, for its JSON results (SI units in the keys)
 nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel& engine);
+// a figure's conditions, one line: "sensors typical, commissioning installation,
+// design basis identified, rail white, seed 1" (the identification experiment
+// named when it is not the commissioning's own name); without
+// `controlled` (the passive car) only the rail and the seed
+std::string conditions_text(const ControlOptions& o, const RailOptions& rail, bool controlled = true);
 
 EngineModel load_engine(const CarOptions& o);
 // the rail a case runs on: with o.trip the shaft's rails along the trip

@@ -105,6 +105,7 @@ std::vector<ControllerEntry> make_entries() {
     ControllerEntry c = entry("passive", "no active force (the paper's passive car)");
     c.baseline = c.in_benchmark = c.in_compare = true;
     c.make = [](const CarParameters&, const ControllerSetup&) { return std::make_unique<PassiveController>(); };
+    c.colour = "#000000";
     add(c);
   }
   {
@@ -117,6 +118,7 @@ std::vector<ControllerEntry> make_entries() {
     c.make = [](const CarParameters& p, const ControllerSetup& s) {
       return std::make_unique<SkyhookController>(p, s.control_period_s, scaled_gains(s.skyhook, s));
     };
+    c.colour = "#E69F00";
     add(c);
   }
   {
@@ -130,6 +132,7 @@ std::vector<ControllerEntry> make_entries() {
       return std::make_unique<SkyhookController>(p, s.control_period_s, scaled_gains(*s.tuned_skyhook, s),
                                                  "ga-skyhook");
     };
+    c.colour = "#999933";
     add(c);
   }
   {
@@ -137,6 +140,7 @@ std::vector<ControllerEntry> make_entries() {
     c.uses_design_basis = c.in_benchmark = true;
     c.effort_knob = kLqrKnob;
     c.make = [](const CarParameters& p, const ControllerSetup& s) { return lqg("lqg", false, p, s); };
+    c.colour = "#56B4E9";
     add(c);
   }
   {
@@ -145,6 +149,7 @@ std::vector<ControllerEntry> make_entries() {
     c.tuned = &ga_lqr_weights_part();
     c.effort_knob = kLqrKnob;
     c.make = [](const CarParameters& p, const ControllerSetup& s) { return lqg("ga-lqr", false, p, s); };
+    c.colour = "#0072B2";
     add(c);
   }
   {
@@ -158,6 +163,7 @@ std::vector<ControllerEntry> make_entries() {
       o.weights = scaled_weights(o.weights, s);
       return std::make_unique<HinfController>(basis_design_model(p, s), p, s.noise, o);
     };
+    c.colour = "#009E73";
     add(c);
   }
   {
@@ -166,6 +172,7 @@ std::vector<ControllerEntry> make_entries() {
         c.in_compare = true;
     c.effort_knob = kSmcKnob;
     c.make = [](const CarParameters& p, const ControllerSetup& s) { return im_smc("im-smc", false, s, p); };
+    c.colour = "#D55E00";
     add(c);
   }
   {
@@ -181,6 +188,7 @@ std::vector<ControllerEntry> make_entries() {
       tuned.smc = *s.tuned_smc;
       return im_smc("ga-smc", false, tuned, p);
     };
+    c.colour = "#CC79A7";
     add(c);
   }
   {
@@ -194,6 +202,7 @@ std::vector<ControllerEntry> make_entries() {
       return std::make_unique<ImSmcAdaptiveController>(*s.identified, s.identified_outputs, p, s.control_period_s,
                                                        s.actuator_lag_s, s.noise, o);
     };
+    c.colour = "#882255";
     add(c);
   }
   {
@@ -204,6 +213,7 @@ std::vector<ControllerEntry> make_entries() {
     c.make = [](const CarParameters& p, const ControllerSetup& s) {
       return im_smc("im-smc-no-switching", false, s, p, SmcPart::NoSwitching);
     };
+    c.colour = "#44AA99";
     add(c);
   }
   {
@@ -214,6 +224,7 @@ std::vector<ControllerEntry> make_entries() {
     c.make = [](const CarParameters& p, const ControllerSetup& s) {
       return im_smc("im-smc-no-reaching", false, s, p, SmcPart::NoReaching);
     };
+    c.colour = "#332288";
     add(c);
   }
   {
@@ -224,6 +235,7 @@ std::vector<ControllerEntry> make_entries() {
     c.needs_identified_model = c.supports_adaptation = c.uses_smc_parameters = c.uses_rail_map = true;
     c.effort_knob = kSmcKnob;
     c.make = [](const CarParameters& p, const ControllerSetup& s) { return im_smc("im-smc-map", true, s, p); };
+    c.colour = "#AA4499";
     add(c);
   }
   {
@@ -232,6 +244,7 @@ std::vector<ControllerEntry> make_entries() {
     c.reference_only = c.in_benchmark = true;
     c.effort_knob = kLqrKnob;
     c.make = [](const CarParameters& p, const ControllerSetup& s) { return lqg("lqr-oracle", true, p, s); };
+    c.colour = "#999999";
     add(c);
   }
   for (const auto kind : {ExcitationController::Kind::Prbs, ExcitationController::Kind::Multisine}) {
@@ -321,6 +334,11 @@ std::string controller_help() {
     h += "\n  " + name + e.help;
   }
   return h;
+}
+
+std::string row_colour(const std::string& row) {
+  const std::string name = row.substr(0, row.find('@'));
+  return is_controller(name) ? controller_entry(name).colour : std::string();
 }
 
 std::unique_ptr<Controller> make_controller(const std::string& name, const CarParameters& p, const ControllerSetup& s) {

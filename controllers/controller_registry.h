@@ -69,6 +69,9 @@ struct ControllerEntry {
   // what ControllerSetup::effort_scale k scales ("the control weight r / k^2");
   // empty: the law has no effort knob (passive, the excitations)
   std::string effort_knob;
+  // its colour in every figure ("#rrggbb"): one per law, told apart with the
+  // common colour-vision deficiencies (Okabe and Ito's palette, then Tol's)
+  std::string colour = "#000000";
   // throws std::invalid_argument for a setup it cannot use
   std::function<std::unique_ptr<Controller>(const CarParameters&, const ControllerSetup&)> make;
 };
@@ -96,6 +99,9 @@ std::string controller_list_where(bool ControllerEntry::*property);
 const ControllerEntry& the_controller_where(bool ControllerEntry::*property);
 // the entries' help lines, aligned
 std::string controller_help();
+// the colour of a figure's row: its controller's, for a row named after one
+// (NAME, NAME@nominal, NAME@effort=K); empty otherwise (the figure's palette)
+std::string row_colour(const std::string& row);
 // controller_entry(name).make(p, setup)
 std::unique_ptr<Controller> make_controller(const std::string& name, const CarParameters& p,
                                             const ControllerSetup& setup = {});

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace elevsim {
@@ -21,6 +22,7 @@ struct CarRenderer::Impl {
   std::array<int, 4> mount_site{};
   RgbImage frame;
   std::vector<unsigned char> pixels;
+  std::unique_ptr<mjvFigure> strip = std::make_unique<mjvFigure>();  // large (its line buffers): on the heap
 
   ~Impl() {
     mjr_freeContext(&context);
@@ -74,6 +76,33 @@ CarRenderer::CarRenderer(const EngineModel& engine, int width, int height, bool 
 }
 
 CarRenderer::~CarRenderer() = default;
+
+void CarRenderer::draw_strip(const CarView& cv, const mjrRect& rect) {
+  Impl& r = *impl_;
+  mjvFigure& f = *r.strip;
+  mjv_defaultFigure(&f);
+  std::snprintf(f.title, sizeof f.title, "%s", cv.strip_title.c_str());
+  std::snprintf(f.xlabel, sizeof f.xlabel, "%s", "t - now (s)");
+  std::snprintf(f.xformat, sizeof f.xformat, "%s", "%.0f");
+  std::snprintf(f.yformat, sizeof f.yformat, "%s", "%.3f");
+  f.flg_legend = 0;
+  f.flg_extend = 0;
+  f.gridsize[0] = 6, f.gridsize[1] = 5;
+  const int n = static_cast<int>(std::min<size_t>(std::min(cv.strip_t_s.size(), cv.strip_y.size()), mjMAXLINEPNT));
+  f.range[0][0] = n ? static_cast<float>(cv.strip_t_s.front()) : -1;  // the oldest sample first
+  f.range[0][1] = 0;
+  if (cv.strip_range > 0) {
+    f.range[1][0] = static_cast<float>(-cv.strip_range);
+    f.range[1][1] = static_cast<float>(cv.strip_range);
+  }
+  f.linepnt[0] = n;
+  for (int i = 0; i < n; ++i) {
+    f.linedata[0][2 * i] = static_cast<float>(cv.strip_t_s[i]);
+    f.linedata[0][2 * i + 1] = static_cast<float>(cv.strip_y[i]);
+  }
+  f.linergb[0][0] = 0.84f, f.linergb[0][1] = 0.37f, f.linergb[0][2] = 0.0f;  // the vermillion of the figures
+  mjr_figure(rect, &f, &r.context);
+}
 
 RgbImage CarRenderer::render(const std::vector<CarView>& views, double k, double force_scale) {
   Impl& r = *impl_;
@@ -138,6 +167,8 @@ RgbImage CarRenderer::render(const std::vector<CarView>& views, double k, double
     mjr_render(vp, &r.scene, &r.context);
     mjr_overlay(mjFONT_BIG, mjGRID_TOPLEFT, vp, cv.title.c_str(), nullptr, &r.context);
     mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, vp, cv.lines_left.c_str(), cv.lines_right.c_str(), &r.context);
+    if (!cv.strip_t_s.empty())
+      draw_strip(cv, {vp.left + vp.width * 55 / 100, vp.height * 4 / 100, vp.width * 43 / 100, vp.height * 32 / 100});
   }
   mjr_readPixels(r.pixels.data(), nullptr, {0, 0, width_, height_}, &r.context);
   for (int y = 0; y < height_; ++y)  // OpenGL rows are bottom to top

@@ -9,6 +9,7 @@
 // proportional to the force; the rail under each roller is drawn as a trace of
 // its recent displacement, scaled as the motion (on a trip, the shaft's rail
 // below the roller, scrolling past as the car travels, with its joints marked).
+// A strip chart of a signal's last seconds can stand beside the car.
 
 #include <array>
 #include <memory>
@@ -30,6 +31,11 @@ struct CarView {
   // a trip: the rail joints in view on the left (rollers 1, 2) and right rail,
   // as heights above the car's centre (m), drawn as marks across the rail
   std::array<std::vector<double>, 2> joints_m;
+  // a strip chart beside the car: a signal over the last seconds, the oldest
+  // first, times relative to now (s, <= 0), drawn with MuJoCo's own 2D figure; none: empty
+  std::vector<double> strip_t_s, strip_y;
+  std::string strip_title;              // e.g. "car acceleration (m/s^2)"
+  double strip_range = 0;               // the y-axis spans +-strip_range (the signal's unit); 0: automatic
   std::string title;                    // top-left overlay, e.g. controller and load
   std::string lines_left, lines_right;  // bottom-left overlay: labels and values (newline separated)
 };
@@ -49,6 +55,8 @@ class CarRenderer {
   int height() const { return height_; }
 
  private:
+  void draw_strip(const CarView& view, const mjrRect& rect);  // view's strip chart into rect of the frame
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
   int width_, height_;

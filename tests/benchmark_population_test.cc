@@ -241,7 +241,9 @@ TEST(BenchmarkPopulationCli, ADriftComesAfterTheCommissioningWhichDoesNotSeeIt) 
   EXPECT_GT(std::abs(identified - f_after[0].frequency_hz), 0.1 * f_after[0].frequency_hz);
   // every perturbed case simulates the drifted car
   for (const auto& c : j["cases"])
-    if (c["draw"].get<int>() == 1) EXPECT_NEAR(c["plant"]["mass_kg"].get<double>(), 1.5 * m, 1e-9 * m);
+    if (c["draw"].get<int>() == 1) {
+      EXPECT_NEAR(c["plant"]["mass_kg"].get<double>(), 1.5 * m, 1e-9 * m);
+    }
 }
 
 }  // namespace

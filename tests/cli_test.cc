@@ -258,6 +258,23 @@ TEST(CliIdentify, IdentifiedModelRunsFreeAndMatchesTable1) {
   EXPECT_EQ(model["hankel_toeplitz"]["Xi"].size(), 3u * 4u);
 }
 
+// the paper's Fig. 4: every axis names its quantity and its unit, as the
+// gnuplot script that draws it says
+TEST(CliIdentify, Fig4AxesCarryTheirUnits) {
+  const fs::path out = scratch("identify_fig4");
+  ::setenv("ELEVSIM_PLOT_SCRIPTS", "1", 1);
+  const Result r = run("identify --duration 20 --validation-duration 12 --warmup 2 --p 3 --out " + out.string());
+  ::unsetenv("ELEVSIM_PLOT_SCRIPTS");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(out / "fig4_acceleration.png.gp");
+  ASSERT_TRUE(in) << "no script beside fig4_acceleration.png";
+  const std::string gp((std::istreambuf_iterator<char>(in)), {});
+  for (const char* label : {"set xlabel \"t (s)\"", "set ylabel \"a_com (m/s^2)\"", "set xlabel \"f (Hz)\"",
+                            "set ylabel \"PSD of a_com ((m/s^2)^2/Hz)\""})
+    EXPECT_NE(gp.find(label), std::string::npos) << label << " not in\n" << gp;
+  EXPECT_NE(gp.find("light car's validation run"), std::string::npos) << gp;  // the title names the car
+}
+
 TEST(CliIdentify, GapOutputsGiveAModelTheAdaptiveLawTakes) {
   const fs::path out = scratch("identify_gaps");
   const Result r =
@@ -523,7 +540,8 @@ TEST(CliIdentify, BadRecordsExitWithStatus2) {
 TEST(CliRender, OneSecondClipAndSnapshot) {
   const fs::path dir = scratch("render");
   fs::create_directories(dir);
-  const Result r = run("render --duration 1 --fps 30 --size 320x240 --snapshot 0.5 --out " + (dir / "c.mp4").string());
+  const Result r =
+      run("render --duration 1 --start 0 --fps 30 --size 320x240 --snapshot 0.5 --out " + (dir / "c.mp4").string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("exaggerated x"), std::string::npos);
   const elevsim::VideoInfo v = elevsim::probe_video(dir / "c.mp4", {10, 11});
@@ -543,8 +561,9 @@ TEST(CliRender, AStartLaterInTheRunShowsTheSameCarFromThere) {
   // it is the frame of the whole video at the same time of the run
   const fs::path dir = scratch("render_start");
   fs::create_directories(dir);
-  const std::string common = " --duration 2 --fps 30 --size 320x240 --exaggerate 200 --snapshot 1.5";
-  const Result whole = run("render" + common + " --out " + (dir / "whole.mp4").string());
+  const std::string common =
+      " --duration 2 --fps 30 --size 320x240 --exaggerate 200 --snapshot 1.5";  // --start 0 in "whole"
+  const Result whole = run("render" + common + " --start 0 --out " + (dir / "whole.mp4").string());
   ASSERT_EQ(whole.status, 0) << whole.output;
   const Result later = run("render" + common + " --start 1 --out " + (dir / "later.mp4").string());
   ASSERT_EQ(later.status, 0) << later.output;
@@ -568,7 +587,7 @@ TEST(CliRender, BadFlagsExitWithStatus2AndWriteNothing) {
   expect_usage_error("render --size big" + o, "--size", dir / "c.mp4");
   expect_usage_error("render --compare passive" + o, "--compare", dir / "c.mp4");
   expect_usage_error("render --compare passive,nosuch" + o, "nosuch", dir / "c.mp4");
-  expect_usage_error("render --duration 1 --snapshot 3" + o, "--snapshot", dir / "c.mp4");
+  expect_usage_error("render --duration 12 --snapshot 13" + o, "--snapshot", dir / "c.mp4");
   expect_usage_error("render --exaggerate -2" + o, "--exaggerate", dir / "c.mp4");
   expect_usage_error("render --out " + (dir / "c.avi").string(), ".mp4", dir / "c.avi");
   EXPECT_FALSE(fs::exists(dir / "c_frames"));

@@ -25,8 +25,9 @@ TEST(ImSmcParameters, EachKeySetsItsOwnMemberAndNoOther) {
     p.set(o, v);
     EXPECT_DOUBLE_EQ(p.get(o), v) << p.key;
     for (const auto& other : im_smc_parameters())
-      if (other.key != p.key)
+      if (other.key != p.key) {
         EXPECT_DOUBLE_EQ(other.get(o), other.get(ImSmcOptions{})) << p.key << " moved " << other.key;
+      }
   }
 }
 

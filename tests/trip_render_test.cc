@@ -38,9 +38,10 @@ TEST(TripView, TheRailsScrollByTheCarsTravelAndTheJointsInViewAreItsOwn) {
       EXPECT_TRUE(seen) << j;
     }
     for (size_t k = 0; k < b.joints_m[r].size(); ++k)
-      if (b.joints_m[r][k] >= -4.0)  // still in view of a
+      if (b.joints_m[r][k] >= -4.0) {  // still in view of a
         EXPECT_TRUE(std::any_of(a.joints_m[r].begin(), a.joints_m[r].end(),
                                 [&](double j) { return std::abs(j - 0.5 - b.joints_m[r][k]) < 1e-9; }));
+      }
   }
 }
 

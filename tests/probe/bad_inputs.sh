@@ -190,6 +190,9 @@ probe "--out" run --out "/nonexistent/dir/out"
 probe "unknown subcommand 'fly'" fly
 probe "unknown subcommand 'runn'" runn
 probe "--frobnicate" run --frobnicate
+probe "unknown flag '--sedds' (the closest is '--seed')" run --sedds 1
+probe "unknown flag '--seeds' (the closest is '--seed')" run --seeds=1-2
+probe "unknown flag '--contollers' (the closest is '--controllers')" benchmark --seeds 1-2 --contollers lqg
 
 echo "bad inputs: $cases cases, $failures failed"
 [[ $failures -eq 0 ]]
