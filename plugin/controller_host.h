@@ -19,9 +19,13 @@
 // Acceleration sensors (and the actuator force sensors) are computed by MuJoCo
 // after the control callback, and RK4's inner stages skip the sensors, so
 // d->sensordata holds the previous step's values of those at a tick. A tick
-// therefore computes the sensors it reads on d itself, at the tick's state, rail
-// and acting force (plugin/tick_sensors.h): what the car's sensors read at that
-// instant, whatever the timestep.
+// therefore reads the sensors at the tick's state, rail and acting force: what
+// the car's sensors read at that instant, whatever the timestep. With RK4 and
+// an actuator lag (the default) the force acting at a step's start does not
+// depend on the new command, so MuJoCo's own stages after the step's first
+// call compute exactly that sample, and the controller runs at the step's
+// second call (defer_tick in the .cc); otherwise the tick computes the
+// sensors it reads on d itself (plugin/tick_sensors.h).
 //
 // What a real car adds, all per mjData (no shared state):
 //  - sensor noise: white Gaussian, given as a one-sided density; the standard
