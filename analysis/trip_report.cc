@@ -123,7 +123,7 @@ bool plot_trip_figures(const Table& ts, const TripTimes& times, const std::vecto
   std::vector<double> zm, am;
   for (size_t k = 0; k < t.size(); ++k)
     if (t[k] >= times.motion_start_s && t[k] <= times.motion_end_s) zm.push_back(z[k]), am.push_back(a[k]);
-  const char* colours[2] = {"#d62728", "#2ca02c"};
+  const char* colours[2] = {"#D55E00", "#009E73"};  // the figures' palette (Okabe and Ito): vermillion, bluish green
   const char* names[2] = {"joints, left rail", "joints, right rail"};
   std::vector<Panel> height = {
       {"lateral floor acceleration against the car's height - " + title,
@@ -138,7 +138,7 @@ bool plot_trip_figures(const Table& ts, const TripTimes& times, const std::vecto
     for (size_t r = 0; r < joints.size() && r < 2; ++r)
       append(p.series,
              marks(joints[r], -1.05 * amax * (r ? 0.9 : 1), 1.05 * amax * (r ? 0.9 : 1), names[r], colours[r]));
-  for (auto& p : height) p.series.insert(p.series.begin(), Series{opt.column, zm, am, "lines lc rgb '#1f77b4'"});
+  for (auto& p : height) p.series.insert(p.series.begin(), Series{opt.column, zm, am, "lines lc rgb '#0072B2'"});
   const double zmid = 0.5 * (ts.column("z")[std::min(t.size() - 1, static_cast<size_t>(times.cruise_start_s * fs))] +
                              ts.column("z")[std::min(t.size() - 1, static_cast<size_t>(times.cruise_end_s * fs))]);
   height[1].xrange = std::make_pair(zmid - 10, zmid + 10);
@@ -172,6 +172,7 @@ bool plot_trip_figures(const Table& ts, const TripTimes& times, const std::vecto
       std::snprintf(label, sizeof label, "k V / L, k = 1..%d (L = %g m)", opt.harmonics, opt.joint_length_m);
       p.series.push_back({label, fk, std::vector<double>(fk.size(), 3 * top), "impulses lc rgb '#888888' dt 2"});
     }
+    if (top > 0) p.yrange = std::make_pair(top * 1e-6, top * 4);  // 6 decades below the peak, the marks' 3x in view
     plot_png({p}, staged("constant_speed_spectrum.png"), 1100, 380);
   }
 

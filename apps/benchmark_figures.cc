@@ -58,6 +58,14 @@ std::string conditions(const BenchmarkResults& r) {
          rail + (r.settings.contains("trip") ? " (a trip)" : "");
 }
 
+// a row's tic label: the bound and the ablations marked as such
+std::string marked(const std::string& row) {
+  const std::string name = registry_name(row);
+  if (!is_controller(name)) return row;
+  const ControllerEntry& e = controller_entry(name);
+  return e.reference_only ? row + " (bound)" : e.ablation ? row + " (ablation)" : row;
+}
+
 Panel reduction_panel(const BenchmarkResults& r, const std::string& load, const char* stat) {
   Panel p{std::string("acceleration ") + stat + " reduction against " + r.baseline + ", " + load + " car, " +
               std::to_string(r.seeds.size()) + " seeds\n" + conditions(r),
@@ -86,9 +94,10 @@ Panel reduction_panel(const BenchmarkResults& r, const std::string& load, const 
     }
     const long below = std::count_if(values.begin(), values.end(), [](double v) { return v < kReductionFloor; });
     clipped = clipped || below > 0;
-    p.xtics.emplace_back(x, below > 0 ? name + " (" + std::to_string(below) + (below == 1 ? " seed" : " seeds") +
-                                            " below " + std::to_string(static_cast<int>(kReductionFloor)) + " %)"
-                                      : name);
+    p.xtics.emplace_back(x, below > 0
+                                ? marked(name) + " (" + std::to_string(below) + (below == 1 ? " seed" : " seeds") +
+                                      " below " + std::to_string(static_cast<int>(kReductionFloor)) + " %)"
+                                : marked(name));
     p.series.push_back(box);
     if (values.size() < 2) continue;
     const SampleSummary s = summarize(values);
@@ -109,14 +118,6 @@ bool bound_or_ablation(const std::string& name) {
   if (!is_controller(name)) return false;
   const ControllerEntry& e = controller_entry(name);
   return e.reference_only || e.ablation;
-}
-
-// a row's tic label: the bound and the ablations marked as such
-std::string marked(const std::string& row) {
-  const std::string name = registry_name(row);
-  if (!is_controller(name)) return row;
-  const ControllerEntry& e = controller_entry(name);
-  return e.reference_only ? row + " (bound)" : e.ablation ? row + " (ablation)" : row;
 }
 
 // each other controller minus the reference, paired by seed: the mean as a
