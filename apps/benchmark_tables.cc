@@ -369,15 +369,25 @@ void print_benchmark_table(const nlohmann::json& j) {
       for (size_t at; (at = lead.find(mark)) != std::string::npos;) lead.erase(at, std::string(mark).size());
     if (!lead.empty()) std::printf("  %s\n", lead.c_str());
     const std::string ref = j["paired_reference"].get<std::string>();
-    std::printf("  %s car\n  %-16s %16s %16s %22s %22s\n", load.c_str(), "controller", "Max (%)", "RMS (%)",
+    // the laws, the bound marked; then the ablations under a heading of their own
+    int width = 16;
+    for (const auto& c : j["controllers"]) width = std::max(width, static_cast<int>(c.get<std::string>().size()) + 9);
+    std::printf("  %s car\n  %-*s %16s %16s %22s %22s\n", load.c_str(), width, "controller", "Max (%)", "RMS (%)",
                 ("it - " + ref + ", Max (pp)").c_str(), ("it - " + ref + ", RMS (pp)").c_str());
-    for (const auto& c : j["controllers"]) {
-      const std::string name = c.get<std::string>();
-      if (name == j["baseline"]) continue;
-      std::printf("  %-16s %16s %16s %22s %22s\n", name.c_str(), cell(j["summary"], load, name, "max", 1).c_str(),
-                  cell(j["summary"], load, name, "rms", 1).c_str(),
-                  cell(j["paired_vs_reference"], load, name, "max", 1, true).c_str(),
-                  cell(j["paired_vs_reference"], load, name, "rms", 1, true).c_str());
+    for (const bool ablations : {false, true}) {
+      bool first = true;
+      for (const auto& c : j["controllers"]) {
+        const std::string name = c.get<std::string>();
+        const bool known = is_controller(name);
+        if (name == j["baseline"] || (known && controller_entry(name).ablation) != ablations) continue;
+        if (ablations && first) std::printf("  ablations (a term of the paper's law off: what it adds)\n");
+        first = false;
+        const std::string label = known && controller_entry(name).reference_only ? name + " (bound)" : name;
+        std::printf("  %-*s %16s %16s %22s %22s\n", width, label.c_str(),
+                    cell(j["summary"], load, name, "max", 1).c_str(), cell(j["summary"], load, name, "rms", 1).c_str(),
+                    cell(j["paired_vs_reference"], load, name, "max", 1, true).c_str(),
+                    cell(j["paired_vs_reference"], load, name, "rms", 1, true).c_str());
+      }
     }
   }
   print_effort_table(j);
