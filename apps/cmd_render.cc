@@ -68,6 +68,79 @@ struct Record {
   Table ts;
 };
 
+// --exaggerate: a factor > 0, or 0 for auto
+double fixed_exaggeration(const std::string& text) {
+  if (text == "auto") return 0;
+  double k = 0;
+  try {
+    size_t used = 0;
+    k = std::stod(text, &used);
+    if (used != text.size()) throw std::invalid_argument("");
+  } catch (...) {
+    throw InputError("--exaggerate: a factor > 0 or auto");
+  }
+  if (!(k > 0)) throw InputError("--exaggerate: a factor > 0 or auto");
+  return k;
+}
+
+// auto: the largest motion the video shows (from `first` on) as 0.1 m, or the largest tilt as 0.04 rad
+double auto_exaggeration(const std::vector<Record>& recs, size_t first) {
+  double xm = 1e-12, tm = 1e-12;
+  for (const auto& r : recs) {
+    const std::vector<double>&x = r.ts.column("x_c"), &th = r.ts.column("theta");
+    for (size_t i = std::min(first, x.size() - 1); i < x.size(); ++i) xm = std::max(xm, std::abs(x[i]));
+    for (size_t i = std::min(first, th.size() - 1); i < th.size(); ++i) tm = std::max(tm, std::abs(th[i]));
+  }
+  return std::max(1.0, nice_floor(std::min(0.1 / xm, 0.04 / tm)));
+}
+
+// what a frame shows of one record at the run's time t: the car, its rollers
+// and forces, the rail's recent trace, the acceleration's strip chart (on the
+// video's axis strip_range), the shaft's joints on a trip, and the overlays
+CarView frame_view(const Record& r, double t, double rate, const CaseDescription& d, const HeightDrivenRail* shaft,
+                   double k, double strip_range) {
+  const double trace_dt = 0.01;
+  const int trace_n = 60;
+  const double strip_s = 5, strip_dt = 0.01;  // the strip chart: the last 5 s, every 10 ms
+  const long row = std::min<long>(static_cast<long>(r.ts.rows()) - 1, std::lround(t * rate));
+  CarView v;
+  v.x_c = r.ts.column("x_c")[row];
+  v.theta = r.ts.column("theta")[row];
+  for (int i = 0; i < 4; ++i) {
+    const std::string n = std::to_string(i + 1);
+    v.x_shoe[i] = r.ts.column("x" + n)[row];
+    v.force[i] = r.ts.column("u" + n)[row];
+    for (int j = 0; j < trace_n; ++j) {
+      const long rj = row - std::lround(j * trace_dt * rate);
+      if (rj < 0) break;
+      v.rail[i].push_back(r.ts.column("xr" + n)[rj]);
+    }
+  }
+  v.trace_step_m = d.rail.speed_mps * trace_dt;
+  for (long j = std::lround(strip_s / strip_dt); j >= 0; --j) {
+    const long rj = row - std::lround(j * strip_dt * rate);
+    if (rj < 0) continue;
+    v.strip_t_s.push_back(-j * strip_dt);
+    v.strip_y.push_back(r.ts.column("a_com")[rj]);
+  }
+  v.strip_title = "a_com (m/s^2)";
+  v.strip_range = strip_range;
+  if (shaft) show_shaft(shaft->rails(), r.ts.column("z")[row], ShaftWindow{}, v);
+  v.title = r.controller + ", " + d.car.load.load + " car";
+  char values[200];
+  std::snprintf(values, sizeof values, "%.2f s\n%+.2f mg\n%+.4f mrad\nx%g (picture only)", t,
+                1e3 * r.ts.column("a_com")[row] / 9.81, 1e3 * v.theta, k);
+  v.lines_left = "time\ncar acceleration\ntilt\nexaggeration";
+  v.lines_right = values;
+  if (shaft) {
+    char trip[96];
+    std::snprintf(trip, sizeof trip, "\n%.2f m\n%+.2f m/s", r.ts.column("z")[row], r.ts.column("v_z")[row]);
+    v.lines_left += "\nheight in the shaft\nspeed";
+    v.lines_right += trip;
+  }
+  return v;
+}
+
 int run(const RenderArgs& a) {
   CaseDescription d = a.description;
   const auto [W, H] = parse_size(a.size);
@@ -90,17 +163,7 @@ int run(const RenderArgs& a) {
     if (!is_controller(n)) throw InputError("--compare: unknown controller '" + n + "'");
   check_controller_flags(names, d.control, a.compare.empty() ? "--controller" : "--compare");
   check_preparation_files(names, d.control, d.preparation, a.compare.empty() ? "--controller" : "--compare");
-  double k_fixed = 0;
-  if (a.exaggerate != "auto") {
-    try {
-      size_t used = 0;
-      k_fixed = std::stod(a.exaggerate, &used);
-      if (used != a.exaggerate.size()) throw std::invalid_argument("");
-    } catch (...) {
-      throw InputError("--exaggerate: a factor > 0 or auto");
-    }
-    if (!(k_fixed > 0)) throw InputError("--exaggerate: a factor > 0 or auto");
-  }
+  const double k_fixed = fixed_exaggeration(a.exaggerate);
   const std::filesystem::path out(a.out);
   if (out.extension() != ".mp4") throw InputError("--out " + a.out + ": the video file must end in .mp4");
   if (std::lround(std::floor((d.duration_s - a.start_s) * a.fps + 1e-9)) < 2)
@@ -128,17 +191,7 @@ int run(const RenderArgs& a) {
   }
   print_notes(notes);
   const double rate = d.sample_rate_hz;  // the record's sample rate (Hz)
-  double k = k_fixed;
-  if (k == 0) {  // auto: the largest motion the video shows as 0.1 m, or the largest tilt as 0.04 rad
-    double xm = 1e-12, tm = 1e-12;
-    const size_t first = static_cast<size_t>(std::lround(a.start_s * rate));
-    for (const auto& r : recs) {
-      const std::vector<double>&x = r.ts.column("x_c"), &th = r.ts.column("theta");
-      for (size_t i = std::min(first, x.size() - 1); i < x.size(); ++i) xm = std::max(xm, std::abs(x[i]));
-      for (size_t i = std::min(first, th.size() - 1); i < th.size(); ++i) tm = std::max(tm, std::abs(th[i]));
-    }
-    k = std::max(1.0, nice_floor(std::min(0.1 / xm, 0.04 / tm)));
-  }
+  const double k = k_fixed > 0 ? k_fixed : auto_exaggeration(recs, static_cast<size_t>(std::lround(a.start_s * rate)));
   std::printf("elevsim render: %s, %s car, %dx%d at %d fps, motion and tilt exaggerated x%g (picture only)\n",
               a.compare.empty() ? a.controller.c_str() : a.compare.c_str(), d.car.load.load.c_str(), W, H, a.fps, k);
 
@@ -148,15 +201,12 @@ int run(const RenderArgs& a) {
   std::unique_ptr<OutputFolder> frames;
   if (a.png_every > 0 || !a.snapshots.empty()) frames = std::make_unique<OutputFolder>(frames_dir, a.overwrite);
   const long n_frames = std::lround(std::floor((d.duration_s - a.start_s) * a.fps + 1e-9));
-  const double trace_dt = 0.01;
-  const int trace_n = 60;
-  // the strip chart: the car's acceleration over the last 5 s, every 10 ms, on
-  // one axis for the whole video (the largest value it shows, with a margin)
-  const double strip_s = 5, strip_dt = 0.01;
+  // the strip chart's axis for the whole video: the largest acceleration it
+  // shows (from 5 s before the first frame), with a margin
   double strip_range = 1e-6;
   for (const auto& r : recs) {
     const std::vector<double>& acc = r.ts.column("a_com");
-    for (size_t i = static_cast<size_t>(std::max(0.0, (a.start_s - strip_s) * rate)); i < acc.size(); ++i)
+    for (size_t i = static_cast<size_t>(std::max(0.0, (a.start_s - 5) * rate)); i < acc.size(); ++i)
       strip_range = std::max(strip_range, 1.1 * std::abs(acc[i]));
   }
   std::vector<long> snapshot_frames;
@@ -165,45 +215,7 @@ int run(const RenderArgs& a) {
   for (long f = 0; f < n_frames; ++f) {
     const double t = a.start_s + static_cast<double>(f) / a.fps;  // the run's time
     std::vector<CarView> views;
-    for (const auto& r : recs) {
-      const long row = std::min<long>(static_cast<long>(r.ts.rows()) - 1, std::lround(t * rate));
-      CarView v;
-      v.x_c = r.ts.column("x_c")[row];
-      v.theta = r.ts.column("theta")[row];
-      for (int i = 0; i < 4; ++i) {
-        const std::string n = std::to_string(i + 1);
-        v.x_shoe[i] = r.ts.column("x" + n)[row];
-        v.force[i] = r.ts.column("u" + n)[row];
-        for (int j = 0; j < trace_n; ++j) {
-          const long rj = row - std::lround(j * trace_dt * rate);
-          if (rj < 0) break;
-          v.rail[i].push_back(r.ts.column("xr" + n)[rj]);
-        }
-      }
-      v.trace_step_m = d.rail.speed_mps * trace_dt;
-      for (long j = std::lround(strip_s / strip_dt); j >= 0; --j) {
-        const long rj = row - std::lround(j * strip_dt * rate);
-        if (rj < 0) continue;
-        v.strip_t_s.push_back(-j * strip_dt);
-        v.strip_y.push_back(r.ts.column("a_com")[rj]);
-      }
-      v.strip_title = "a_com (m/s^2)";
-      v.strip_range = strip_range;
-      if (shaft) show_shaft(shaft->rails(), r.ts.column("z")[row], ShaftWindow{}, v);
-      v.title = r.controller + ", " + d.car.load.load + " car";
-      char values[200];
-      std::snprintf(values, sizeof values, "%.2f s\n%+.2f mg\n%+.4f mrad\nx%g (picture only)", t,
-                    1e3 * r.ts.column("a_com")[row] / 9.81, 1e3 * v.theta, k);
-      v.lines_left = "time\ncar acceleration\ntilt\nexaggeration";
-      v.lines_right = values;
-      if (shaft) {
-        char trip[96];
-        std::snprintf(trip, sizeof trip, "\n%.2f m\n%+.2f m/s", r.ts.column("z")[row], r.ts.column("v_z")[row]);
-        v.lines_left += "\nheight in the shaft\nspeed";
-        v.lines_right += trip;
-      }
-      views.push_back(std::move(v));
-    }
+    for (const auto& r : recs) views.push_back(frame_view(r, t, rate, d, shaft.get(), k, strip_range));
     const RgbImage& img = renderer.render(views, k);
     video.add(img);
     if (frames && a.png_every > 0 && f % a.png_every == 0) {
