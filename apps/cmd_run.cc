@@ -153,6 +153,62 @@ void plot_run(const Table& ts, const MetricsOptions& mo, OutputFolder& out, cons
     plot_png(freq_panels, out.staged("spectrum.png"), 1100, 260);
 }
 
+// --online-id: its settings checked, the sample time as whole control periods
+OnlineIdentifierOptions online_identifier_options(const RunArgs& a, const CaseDescription& c) {
+  OnlineIdentifierOptions o = a.online;
+  if (a.online_id != "on" && a.online_flags_given)
+    throw InputError("--online-id-p, --online-id-dt and --online-id-memory need --online-id on");
+  if (a.online_id != "on") return o;
+  const double period = 1.0 / c.control.control_rate_hz;
+  const double ratio = a.online_dt_s / period;
+  if (!(ratio >= 1 && ratio <= 1e4 && std::abs(ratio - std::round(ratio)) < 1e-9))
+    throw InputError("--online-id-dt must be a whole number of control periods (" + std::to_string(period) +
+                     " s), at most 10 000 of them");
+  o.decimation = static_cast<int>(std::lround(ratio));
+  if (!((o.p + 2) * a.online_dt_s <= c.duration_s))
+    throw InputError("--online-id-dt: the run must hold p + 2 samples (--duration)");
+  if (!(o.memory_s > a.online_dt_s)) throw InputError("--online-id-memory must exceed --online-id-dt (s)");
+  return o;
+}
+
+// --load-change: the other load case's car body from then on; none without the flag
+LoadChange load_change_of(const RunArgs& a, const CaseDescription& c) {
+  LoadChange change;
+  if (a.load_change_s < 0) return change;
+  if (!(a.load_change_s < c.duration_s)) throw InputError("--load-change must be inside [0, --duration) (s)");
+  if (c.car.load.mass_kg != 0 || c.car.load.inertia_kgm2 != 0)
+    throw InputError(
+        "--load-change switches between --load light and heavy: it does not combine with --mass or --inertia");
+  LoadCase other = c.car.load;
+  other.load = c.car.load.load == "light" ? "heavy" : "light";
+  const EngineModel to = EngineModel::load(c.car.mjcf, other);
+  return {a.load_change_s, to.parameters().m_c, to.parameters().I_c};
+}
+
+// metrics.json's online_identification: the identifier's settings, and over
+// the indicator window its one-step prediction errors against the engine's outputs
+nlohmann::json online_identification_json(const OnlineIdentifier& online, const Table& ts, double from) {
+  return {{"p", online.options().p},
+          {"sample_time_s", online.sample_time_s()},
+          {"memory_s", online.options().memory_s},
+          {"forgetting_factor", online.forgetting_factor()},
+          {"regressors", online.regressors()},
+          {"updates", online.updates()},
+          {"inputs", {"u1", "u2", "u3", "u4", "xr1 (rail map)", "xr2 (rail map)", "xr3 (rail map)", "xr4 (rail map)"}},
+          {"outputs", {"theta", "x_c_ddot", "theta_ddot"}},
+          // over the indicator window: the one-step prediction error and the output it predicts
+          {"prediction_error_rms",
+           {{"theta_rad", rms_from(ts, "rls_error_theta", from)},
+            {"x_c_ddot_m_s2", rms_from(ts, "rls_error_xddot_c", from)},
+            {"theta_ddot_rad_s2", rms_from(ts, "rls_error_theta_ddot", from)}}},
+          // of the engine's true outputs; the errors are against the sensors' block means, noise included
+          {"engine_output_rms",
+           {{"theta_rad", rms_from(ts, "theta", from)},
+            {"x_c_ddot_m_s2", rms_from(ts, "a_com", from)},
+            {"theta_ddot_rad_s2", rms_from(ts, "theta_ddot", from)}}},
+          {"covariance_trace", online.covariance_trace()}};
+}
+
 int run(const RunArgs& a) {
   CaseDescription c = a.description;
   OutputFolder out(a.out, a.overwrite);
@@ -162,36 +218,9 @@ int run(const RunArgs& a) {
   if (!(c.sample_rate_hz > 250)) throw InputError("--sample-rate must be above 250 Hz for the ISO 2631-1 weighting");
   check_controller_flags({c.controller}, c.control, "--controller");
   check_preparation_files({c.controller}, c.control, c.preparation, "--controller");
-  // --online-id: its settings checked before any preparation
-  OnlineIdentifierOptions online_options = a.online;
-  if (a.online_id != "on" && a.online_flags_given)
-    throw InputError("--online-id-p, --online-id-dt and --online-id-memory need --online-id on");
-  if (a.online_id == "on") {
-    const double period = 1.0 / c.control.control_rate_hz;
-    const double ratio = a.online_dt_s / period;
-    if (!(ratio >= 1 && ratio <= 1e4 && std::abs(ratio - std::round(ratio)) < 1e-9))
-      throw InputError("--online-id-dt must be a whole number of control periods (" + std::to_string(period) +
-                       " s), at most 10 000 of them");
-    online_options.decimation = static_cast<int>(std::lround(ratio));
-    if (!((online_options.p + 2) * a.online_dt_s <= c.duration_s))
-      throw InputError("--online-id-dt: the run must hold p + 2 samples (--duration)");
-    if (!(online_options.memory_s > a.online_dt_s))
-      throw InputError("--online-id-memory must exceed --online-id-dt (s)");
-  }
-  // --load-change: the other load case from then on
-  LoadChange change;
-  std::string change_note;
-  if (a.load_change_s >= 0) {
-    if (!(a.load_change_s < c.duration_s)) throw InputError("--load-change must be inside [0, --duration) (s)");
-    if (c.car.load.mass_kg != 0 || c.car.load.inertia_kgm2 != 0)
-      throw InputError(
-          "--load-change switches between --load light and heavy: it does not combine with --mass or --inertia");
-    LoadCase other = c.car.load;
-    other.load = c.car.load.load == "light" ? "heavy" : "light";
-    const EngineModel to = EngineModel::load(c.car.mjcf, other);
-    change = {a.load_change_s, to.parameters().m_c, to.parameters().I_c};
-    change_note = other.load;
-  }
+  const OnlineIdentifierOptions online_options = online_identifier_options(a, c);  // before any preparation
+  const LoadChange change = load_change_of(a, c);
+  const std::string change_note = change.time_s >= 0 ? (c.car.load.load == "light" ? "heavy" : "light") : "";
   c.load_change = change;
   CaseHooks hooks = progress_bar_hooks("simulating " + std::to_string(static_cast<int>(c.duration_s)) + " s");
   const OnlineIdentifier* online = nullptr;
@@ -235,26 +264,7 @@ int run(const RunArgs& a) {
   }
   if (online) {
     const double from = c.warmup_s;
-    metrics["online_identification"] = {
-        {"p", online->options().p},
-        {"sample_time_s", online->sample_time_s()},
-        {"memory_s", online->options().memory_s},
-        {"forgetting_factor", online->forgetting_factor()},
-        {"regressors", online->regressors()},
-        {"updates", online->updates()},
-        {"inputs", {"u1", "u2", "u3", "u4", "xr1 (rail map)", "xr2 (rail map)", "xr3 (rail map)", "xr4 (rail map)"}},
-        {"outputs", {"theta", "x_c_ddot", "theta_ddot"}},
-        // over the indicator window: the one-step prediction error and the output it predicts
-        {"prediction_error_rms",
-         {{"theta_rad", rms_from(ts, "rls_error_theta", from)},
-          {"x_c_ddot_m_s2", rms_from(ts, "rls_error_xddot_c", from)},
-          {"theta_ddot_rad_s2", rms_from(ts, "rls_error_theta_ddot", from)}}},
-        // of the engine's true outputs; the errors are against the sensors' block means, noise included
-        {"engine_output_rms",
-         {{"theta_rad", rms_from(ts, "theta", from)},
-          {"x_c_ddot_m_s2", rms_from(ts, "a_com", from)},
-          {"theta_ddot_rad_s2", rms_from(ts, "theta_ddot", from)}}},
-        {"covariance_trace", online->covariance_trace()}};
+    metrics["online_identification"] = online_identification_json(*online, ts, from);
     std::printf(
         "online identification: p %d, %.0f ms samples, memory %.2f s; one-step error rms x_c'' %.3g of %.3g "
         "m/s^2, theta'' %.3g of %.3g rad/s^2\n",
