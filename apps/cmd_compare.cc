@@ -19,6 +19,7 @@
 #include "apps/flag_checks.h"
 #include "apps/progress_bar.h"
 #include "cases/case_pipeline.h"
+#include "common/comma_list.h"
 #include "common/input_error.h"
 #include "common/run_each.h"
 #include "controllers/controller_registry.h"
@@ -36,14 +37,6 @@ struct CompareArgs {
   bool overwrite = false;  // --overwrite: replace a results folder (file) that --out names
   std::string trip;        // --trip: every case a whole trip through the shaft
 };
-
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> v;
-  std::stringstream ss(s);
-  std::string x;
-  while (std::getline(ss, x, ',')) v.push_back(x);
-  return v;
-}
 
 // one controller's run, as the tables and figures read it
 struct ComparedCase {
@@ -170,7 +163,7 @@ int run(const CompareArgs& a) {
     loads = {"light", "heavy"};
   else
     loads = {a.loads};
-  std::vector<std::string> names = split(a.controllers);
+  std::vector<std::string> names = comma_list(a.controllers);
   if (names.empty()) throw InputError("--controllers: name at least one controller");
   for (const auto& n : names)
     if (!is_controller(n))

@@ -11,6 +11,7 @@
 #include "apps/flag_checks.h"
 #include "apps/progress_bar.h"
 #include "cases/case_pipeline.h"
+#include "common/comma_list.h"
 #include "common/input_error.h"
 #include "render/car_renderer.h"
 #include "render/trip_view.h"
@@ -155,8 +156,7 @@ int run(const RenderArgs& a) {
   if (a.compare.empty()) {
     names = {a.controller};
   } else {
-    std::stringstream ss(a.compare);
-    for (std::string n; std::getline(ss, n, ',');) names.push_back(n);
+    names = comma_list(a.compare);
     if (names.size() != 2) throw InputError("--compare: name two controllers, e.g. passive,im-smc");
   }
   for (const auto& n : names)

@@ -11,6 +11,7 @@
 #include "cases/benchmark_population.h"
 #include "cases/benchmark_rows.h"
 #include "cases/case_pipeline.h"
+#include "common/comma_list.h"
 #include "common/input_error.h"
 #include "common/number_text.h"
 #include "plugin/plant_perturbation.h"
@@ -18,14 +19,6 @@
 namespace elevsim {
 
 namespace {
-
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> v;
-  std::stringstream ss(s);
-  std::string x;
-  while (std::getline(ss, x, ',')) v.push_back(x);
-  return v;
-}
 
 // --seeds A-B: A < B, both non-negative integers
 std::vector<uint64_t> parse_seeds(const std::string& s) {
@@ -49,7 +42,7 @@ std::vector<uint64_t> parse_seeds(const std::string& s) {
 // the reductions are against it
 std::vector<std::string> controller_list(const BenchmarkRequest& a) {
   std::vector<std::string> names;
-  for (const auto& n : split(a.controllers)) {
+  for (const auto& n : comma_list(a.controllers)) {
     if (!is_controller(n))
       throw InputError("--controllers: unknown controller '" + n + "' (see elevsim benchmark --help)");
     if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
@@ -159,7 +152,6 @@ std::string population_controllers() {
     if (e.in_benchmark && !e.ablation) list += (list.empty() ? "" : ",") + e.name;
   return list;
 }
-
 
 BenchmarkPlan plan_benchmark(const BenchmarkRequest& a) {
   const std::vector<uint64_t> seeds = parse_seeds(a.seeds);
@@ -308,10 +300,9 @@ void run_benchmark(const BenchmarkRequest& a, BenchmarkPlan& plan, const Benchma
       (population ? " cars" : " perturbed plants") + " x " + std::to_string(mismatch_seeds.size()) + " seeds)), " +
       std::to_string(settings.jobs) + " jobs");
   if (!r.effort_rows.empty())
-    say("of them " + std::to_string(r.loads.size() * r.effort_rows.size() * seeds.size()) +
-        " of the effort sweep (" + std::to_string(r.effort_rows.size()) + " rows: " +
-        std::to_string(effort_laws(names).size()) + " laws x " + std::to_string(r.effort_scales.size()) +
-        " scales of " + list_of(effort_laws(names), 0) + ")");
+    say("of them " + std::to_string(r.loads.size() * r.effort_rows.size() * seeds.size()) + " of the effort sweep (" +
+        std::to_string(r.effort_rows.size()) + " rows: " + std::to_string(effort_laws(names).size()) + " laws x " +
+        std::to_string(r.effort_scales.size()) + " scales of " + list_of(effort_laws(names), 0) + ")");
   run_cases(r.cases, loads, settings, open_cases_progress(hooks, "benchmark cases"));
   std::sort(r.cases.begin(), r.cases.end(), [](const auto& x, const auto& y) { return x.id < y.id; });
   compute_reductions(r);
