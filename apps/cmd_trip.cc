@@ -103,8 +103,24 @@ nlohmann::json next_trip_on_learned_map(const EngineModel& engine, const CaseDes
           {"simulation_wall_s", r.simulation_wall_s}};
 }
 
-int run(const TripArgs& a) {
-  OutputFolder out(a.out, a.overwrite);
+// --learn-map: the learned map's error per rail and band, and the trip back on it
+void print_learned_map(const nlohmann::json& learned) {
+  for (const char* side : {"left", "right"})
+    for (const auto& b : learned[side])
+      std::printf("  learned map, %s rail, wavelengths %g-%g m: error %.3g m RMS of a %.3g m RMS rail (%.1f%%)\n", side,
+                  b["wavelength_m"][0].get<double>(), b["wavelength_m"][1].get<double>(),
+                  b["error_rms_m"].get<double>(), b["rail_rms_m"].get<double>(),
+                  100 * b["relative_error"].get<double>());
+  const nlohmann::json& next = learned["next_trip"];
+  std::printf(
+      "  the trip %s with %s on the learned map: acceleration RMS %.4g m/s^2, max pk-pk %.4g m/s^2 over "
+      "the motion\n",
+      next["direction"].get<std::string>().c_str(), next["controller"].get<std::string>().c_str(),
+      next["acceleration"]["rms"].get<double>(), next["ride"]["whole_motion"]["max_pk_pk"].get<double>());
+}
+
+// the trip's description as a case: the car, the controller, the shaft's rails along the trip
+CaseDescription trip_case(const TripArgs& a) {
   CaseDescription c;
   c.car = a.car;
   c.controller = a.controller;
@@ -113,9 +129,15 @@ int run(const TripArgs& a) {
   c.rail.spec = a.rail;
   c.rail.seed = a.seed;
   set_trip(c, parse_trip_flag(a.trip));
-  const TripSpec& spec = *c.rail.trip;
-  c.rail.speed_mps = spec.speed_mps;  // the preparation's rail sweeps the shaft at the rated speed
+  c.rail.speed_mps = c.rail.trip->speed_mps;  // the preparation's rail sweeps the shaft at the rated speed
   c.sample_rate_hz = a.sample_rate_hz;
+  return c;
+}
+
+int run(const TripArgs& a) {
+  OutputFolder out(a.out, a.overwrite);
+  const CaseDescription c = trip_case(a);
+  const TripSpec& spec = *c.rail.trip;
   const EngineModel engine = load_engine(a.car);
   if (!(a.sample_rate_hz > 250)) throw InputError("--sample-rate must be above 250 Hz for the ISO 2631-1 weighting");
   if (a.lowpass_hz > 0 && !(a.lowpass_hz < a.sample_rate_hz / 2))
@@ -200,20 +222,7 @@ int run(const TripArgs& a) {
   if (!figures) std::cerr << "elevsim: gnuplot not found: PNG figures skipped\n";
   out.commit();
   print_report(report["ride"]);
-  if (a.learn_map) {
-    for (const char* side : {"left", "right"})
-      for (const auto& b : report["learned_map"][side])
-        std::printf("  learned map, %s rail, wavelengths %g-%g m: error %.3g m RMS of a %.3g m RMS rail (%.1f%%)\n",
-                    side, b["wavelength_m"][0].get<double>(), b["wavelength_m"][1].get<double>(),
-                    b["error_rms_m"].get<double>(), b["rail_rms_m"].get<double>(),
-                    100 * b["relative_error"].get<double>());
-    const nlohmann::json& next = report["learned_map"]["next_trip"];
-    std::printf(
-        "  the trip %s with %s on the learned map: acceleration RMS %.4g m/s^2, max pk-pk %.4g m/s^2 over "
-        "the motion\n",
-        next["direction"].get<std::string>().c_str(), next["controller"].get<std::string>().c_str(),
-        next["acceleration"]["rms"].get<double>(), next["ride"]["whole_motion"]["max_pk_pk"].get<double>());
-  }
+  if (a.learn_map) print_learned_map(report["learned_map"]);
   std::printf("simulated %.2f s of trip in %.2f s wall (%.2f s CPU)\n", trip.duration_s(), r.simulation_wall_s,
               r.simulation_cpu_s);
   std::printf("wrote %s/{%s, trip.json, metrics.json%s}\n", a.out.c_str(), table.c_str(),
