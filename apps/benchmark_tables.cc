@@ -241,6 +241,78 @@ std::string population_section(const nlohmann::json& j, const std::string& load,
   return md;
 }
 
+// a load's table of the centre-of-mass acceleration's reductions: the laws
+// (the bound marked), then the ablations in a table of their own
+std::string acceleration_table(const nlohmann::json& j, const std::string& load) {
+  const std::string ref = j["paired_reference"].get<std::string>();
+  std::string md;
+  md += "\n## " + load + " car: reduction of the centre-of-mass acceleration against passive\n\n";
+  const std::string header = "| controller | Max (%) | RMS (%) | controller − " + ref +
+                             ", Max (points) | controller − " + ref + ", RMS (points) |\n|---|---|---|---|---|\n";
+  md += header;
+  const std::string baseline = j["baseline"].get<std::string>();
+  const auto& v = j["summary_values"][load][baseline]["acceleration"];
+  md += "| " + baseline + " (value, m/s²) | " + pm(v["max"], 3, true) + " | " + pm(v["rms"], 3, true) + " | | |\n";
+  const auto ablation = [](const std::string& name) { return is_controller(name) && controller_entry(name).ablation; };
+  const auto row = [&](const std::string& name, const std::string& label) {
+    return "| " + label + " | " + cell(j["summary"], load, name, "max", 1) + " | " +
+           cell(j["summary"], load, name, "rms", 1) + " | " +
+           cell(j["paired_vs_reference"], load, name, "max", 1, true) + " | " +
+           cell(j["paired_vs_reference"], load, name, "rms", 1, true) + " |\n";
+  };
+  std::string ablations;  // their own table, after the laws
+  for (const auto& c : j["controllers"]) {
+    const std::string name = c.get<std::string>();
+    if (name == j["baseline"]) continue;
+    if (ablation(name)) {
+      ablations += row(name, name);
+      continue;
+    }
+    const bool bound = is_controller(name) && controller_entry(name).reference_only;
+    md += row(name, bound ? name + " (a bound: reads the true state)" : name);
+  }
+  if (!ablations.empty())
+    md += "\n### " + load +
+          " car: ablations\n\nThe paper's law with one of its terms switched off: what that term adds, not a "
+          "law to run.\n\n" +
+          header + ablations;
+  return md;
+}
+
+// a load's plant-mismatch table (median, 5th percentile, worst, unstable and
+// saturated shares over the perturbed runs) and its figures
+std::string mismatch_section(const nlohmann::json& j, const std::string& load,
+                             const std::vector<std::string>& figures) {
+  std::string md;
+  const auto& mm = j["mismatch"];
+  md += "\n### " + load +
+        " car, plant mismatch: acceleration RMS reduction against passive on each perturbed "
+        "plant\n\n";
+  md += std::to_string(mm["draws"].get<int>()) + " perturbed plants (`--mismatch " + mm["spec"].get<std::string>() +
+        "`) on seed " + list_text(mm["seeds"]) +
+        "; every controller designed on the nominal plant. Median, 5th percentile and worst over the runs. "
+        "Unstable: the engine stopped the run (it ranks below every other, and a statistic that falls on it reads "
+        "*unstable*), or it settled into a sustained oscillation (over the last third of the window more "
+        "acceleration than the passive car, or the force limit on more than half the ticks; it keeps its "
+        "reduction in the ranking). "
+        "Saturated: more than 1 % of the control ticks with a command within 0.1 % of the force limit.\n\n";
+  md +=
+      "| controller | median (%) | 5th percentile (%) | worst (%) | unstable (% of runs) | saturated (% of runs) "
+      "| runs |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& c : j["controllers"]) {
+    const std::string name = c.get<std::string>();
+    if (!j["mismatch_summary"][load].contains(name)) continue;
+    const auto& s = j["mismatch_summary"][load][name];
+    md += "| " + name + " | " + stat_text(s["median"]) + " | " + stat_text(s["p5"]) + " | " + stat_text(s["worst"]) +
+          " | " + share_text(s["unstable_share"].get<double>()) + " | " +
+          share_text(s["saturated_share"].get<double>()) + " | " + std::to_string(s["n"].get<int>()) + " |\n";
+  }
+  for (const auto& f : figures)
+    if (f.rfind(load + "_", 0) == 0 && is_mismatch_figure(f))
+      md += "\n![" + load + " car: acceleration RMS reduction against each perturbed parameter](" + f + ")\n";
+  return md;
+}
+
 }  // namespace
 
 std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::string>& figures,
@@ -279,38 +351,7 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
         "docs/glossary.md.\n";
   for (const auto& load_j : j["loads"]) {
     const std::string load = load_j.get<std::string>();
-    md += "\n## " + load + " car: reduction of the centre-of-mass acceleration against passive\n\n";
-    const std::string header = "| controller | Max (%) | RMS (%) | controller − " + ref +
-                               ", Max (points) | controller − " + ref + ", RMS (points) |\n|---|---|---|---|---|\n";
-    md += header;
-    const std::string baseline = j["baseline"].get<std::string>();
-    const auto& v = j["summary_values"][load][baseline]["acceleration"];
-    md += "| " + baseline + " (value, m/s²) | " + pm(v["max"], 3, true) + " | " + pm(v["rms"], 3, true) + " | | |\n";
-    const auto ablation = [](const std::string& name) {
-      return is_controller(name) && controller_entry(name).ablation;
-    };
-    const auto row = [&](const std::string& name, const std::string& label) {
-      return "| " + label + " | " + cell(j["summary"], load, name, "max", 1) + " | " +
-             cell(j["summary"], load, name, "rms", 1) + " | " +
-             cell(j["paired_vs_reference"], load, name, "max", 1, true) + " | " +
-             cell(j["paired_vs_reference"], load, name, "rms", 1, true) + " |\n";
-    };
-    std::string ablations;  // their own table, after the laws
-    for (const auto& c : j["controllers"]) {
-      const std::string name = c.get<std::string>();
-      if (name == j["baseline"]) continue;
-      if (ablation(name)) {
-        ablations += row(name, name);
-        continue;
-      }
-      const bool bound = is_controller(name) && controller_entry(name).reference_only;
-      md += row(name, bound ? name + " (a bound: reads the true state)" : name);
-    }
-    if (!ablations.empty())
-      md += "\n### " + load +
-            " car: ablations\n\nThe paper's law with one of its terms switched off: what that term adds, not a "
-            "law to run.\n\n" +
-            header + ablations;
+    md += acceleration_table(j, load);
     md += floor_table(j, load);
     md += effort_section(j, load, figures);
     md += load_change_section(j, load, figures);
@@ -323,33 +364,7 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
                                                         : std::string(" car: acceleration reduction over the seeds")) +
             "](" + f + ")\n";
     if (j.contains("population_summary")) md += population_section(j, load, figures);
-    if (!j.contains("mismatch_summary")) continue;
-    const auto& mm = j["mismatch"];
-    md += "\n### " + load +
-          " car, plant mismatch: acceleration RMS reduction against passive on each perturbed "
-          "plant\n\n";
-    md += std::to_string(mm["draws"].get<int>()) + " perturbed plants (`--mismatch " + mm["spec"].get<std::string>() +
-          "`) on seed " + list_text(mm["seeds"]) +
-          "; every controller designed on the nominal plant. Median, 5th percentile and worst over the runs. "
-          "Unstable: the engine stopped the run (it ranks below every other, and a statistic that falls on it reads "
-          "*unstable*), or it settled into a sustained oscillation (over the last third of the window more "
-          "acceleration than the passive car, or the force limit on more than half the ticks; it keeps its "
-          "reduction in the ranking). "
-          "Saturated: more than 1 % of the control ticks with a command within 0.1 % of the force limit.\n\n";
-    md +=
-        "| controller | median (%) | 5th percentile (%) | worst (%) | unstable (% of runs) | saturated (% of runs) "
-        "| runs |\n|---|---|---|---|---|---|---|\n";
-    for (const auto& c : j["controllers"]) {
-      const std::string name = c.get<std::string>();
-      if (!j["mismatch_summary"][load].contains(name)) continue;
-      const auto& s = j["mismatch_summary"][load][name];
-      md += "| " + name + " | " + stat_text(s["median"]) + " | " + stat_text(s["p5"]) + " | " + stat_text(s["worst"]) +
-            " | " + share_text(s["unstable_share"].get<double>()) + " | " +
-            share_text(s["saturated_share"].get<double>()) + " | " + std::to_string(s["n"].get<int>()) + " |\n";
-    }
-    for (const auto& f : figures)
-      if (f.rfind(load + "_", 0) == 0 && is_mismatch_figure(f))
-        md += "\n![" + load + " car: acceleration RMS reduction against each perturbed parameter](" + f + ")\n";
+    if (j.contains("mismatch_summary")) md += mismatch_section(j, load, figures);
   }
   md += "\nEvery case: `" + table +
         "` and `benchmark.json` (`cases`); the other indicators' statistics: "
