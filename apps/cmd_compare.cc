@@ -156,6 +156,45 @@ void run_loads(const CompareArgs& a, const std::vector<std::string>& names, std:
   run_each(cars.size(), threads > 1, [&](size_t k) { run_load(a, names, threads, cars[k]); });
 }
 
+// --controllers: known, each once, checked against the flags and files given;
+// the baseline first (the reductions are against it), the references last
+std::vector<std::string> compared_controllers(const CompareArgs& a) {
+  const CaseDescription& base = a.description;
+  std::vector<std::string> names;
+  for (const auto& n : comma_list(a.controllers)) {
+    if (!is_controller(n))
+      throw InputError("--controllers: unknown controller '" + n + "' (see elevsim compare --help)");
+    if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+  }
+  if (names.empty()) throw InputError("--controllers: name at least one controller");
+  check_controller_flags(names, base.control, "--controllers");
+  check_preparation_files(names, base.control, base.preparation, "--controllers");
+  const std::vector<std::string> baseline = controllers_where(&ControllerEntry::baseline);
+  std::erase_if(names, [](const std::string& n) { return controller_entry(n).baseline; });
+  names.insert(names.begin(), baseline.begin(), baseline.end());
+  for (const auto& r : controllers_where(&ControllerEntry::reference_only))
+    if (std::find(names.begin(), names.end(), r) == names.end()) names.push_back(r);
+  return names;
+}
+
+// Table 5: the reductions side by side, every load
+void print_table5(const std::vector<std::string>& names, const std::vector<std::string>& loads,
+                  const nlohmann::json& reduction) {
+  std::printf("\nTable 5: reduction of the centre-of-mass acceleration against passive (%%, Max / RMS)\n");
+  std::printf("  %-14s", "controller");
+  for (const auto& load : loads) std::printf(" %22s", (load + " car").c_str());
+  std::printf("\n");
+  for (const auto& name : names) {
+    if (controller_entry(name).baseline) continue;
+    std::printf("  %-14s", name.c_str());
+    for (const auto& load : loads) {
+      const auto& r = reduction[load][name]["acceleration"];
+      std::printf(" %10.1f / %9.1f", r["max"].get<double>(), r["rms"].get<double>());
+    }
+    std::printf("\n");
+  }
+}
+
 int run(const CompareArgs& a) {
   const CaseDescription& base = a.description;  // what every case shares
   std::vector<std::string> loads;
@@ -163,23 +202,7 @@ int run(const CompareArgs& a) {
     loads = {"light", "heavy"};
   else
     loads = {a.loads};
-  std::vector<std::string> names = comma_list(a.controllers);
-  if (names.empty()) throw InputError("--controllers: name at least one controller");
-  for (const auto& n : names)
-    if (!is_controller(n))
-      throw InputError("--controllers: unknown controller '" + n + "' (see elevsim compare --help)");
-  std::vector<std::string> unique;
-  for (const auto& n : names)
-    if (std::find(unique.begin(), unique.end(), n) == unique.end()) unique.push_back(n);
-  names = unique;
-  check_controller_flags(names, base.control, "--controllers");
-  check_preparation_files(names, base.control, base.preparation, "--controllers");
-  // the baseline first (the reductions are against it), the references last
-  const std::vector<std::string> baseline = controllers_where(&ControllerEntry::baseline);
-  std::erase_if(names, [](const std::string& n) { return controller_entry(n).baseline; });
-  names.insert(names.begin(), baseline.begin(), baseline.end());
-  for (const auto& r : controllers_where(&ControllerEntry::reference_only))
-    if (std::find(names.begin(), names.end(), r) == names.end()) names.push_back(r);
+  const std::vector<std::string> names = compared_controllers(a);
   check_steady_window(base.duration_s, base.warmup_s);
   if (loads.size() > 1 && !base.preparation.identified_file.empty())
     throw InputError("--identified holds one car's model: give it with --load light or --load heavy");
@@ -222,20 +245,7 @@ int run(const CompareArgs& a) {
     plot_indicators(load, cases, mo, conditions, out, warned);
   }
 
-  // Table 5: the reductions side by side, every load
-  std::printf("\nTable 5: reduction of the centre-of-mass acceleration against passive (%%, Max / RMS)\n");
-  std::printf("  %-14s", "controller");
-  for (const auto& load : loads) std::printf(" %22s", (load + " car").c_str());
-  std::printf("\n");
-  for (const auto& name : names) {
-    if (controller_entry(name).baseline) continue;
-    std::printf("  %-14s", name.c_str());
-    for (const auto& load : loads) {
-      const auto& r = reduction[load][name]["acceleration"];
-      std::printf(" %10.1f / %9.1f", r["max"].get<double>(), r["rms"].get<double>());
-    }
-    std::printf("\n");
-  }
+  print_table5(names, loads, reduction);
 
   nlohmann::json j;
   j["rows"] = rows;
