@@ -72,6 +72,58 @@ int run(const BenchmarkArgs& a) {
   return 0;
 }
 
+// the studies beside the nominal car's: perturbed plants, a commissioned
+// population and its drift, an effort sweep, a load change
+void add_study_options(CLI::App& sub, BenchmarkRequest& r) {
+  sub.add_option("--mismatch", r.mismatch,
+                 "plant mismatch: KEY=W,... relative half-widths W in [0, 1) of uniform factors on the car mass, "
+                 "tilt inertia, shoe spring k1 (N/m) and damping c1 (N s/m), rail contact k2 (N/m) and c2 "
+                 "(N s/m), actuator lag (s): keys mass, inertia, k1, k2, c1, c2, lag, e.g. "
+                 "mass=0.3,inertia=0.3,k1=0.2,k2=0.3,c1=0.5,c2=0.5,lag=0.5; the designs keep the nominal plant; "
+                 "needs --draws");
+  sub.add_option("--draws", r.settings.draws,
+                 "number of perturbed plants per load (the same for every controller, drawn from a fixed rule of "
+                 "the draw and the load); default: none")
+      ->check(whole_within(1, 10000));
+  sub.add_option("--mismatch-seeds", r.mismatch_seeds,
+                 "evaluation seeds of each perturbed plant, A or A-B within --seeds (default: the first of "
+                 "--seeds)");
+  sub.add_option("--population", r.population,
+                 "a population of cars, each commissioned: KEY=W,... relative half-widths W in [0, 1) of the cars' "
+                 "tolerances, keys as --mismatch, e.g. mass=0.15,inertia=0.15,k1=0.15,k2=0.2,c1=0.3,c2=0.3,lag=0.2; "
+                 "each car identified through the sensors on its own seed, its drawing's masses, springs and "
+                 "dampers fitted to that identification, and every identified-basis law designed on it, beside each "
+                 "such law designed once on the nominal car (NAME@nominal); every law on every "
+                 "car over --seeds; needs --cars; default --controllers: the benchmark's without the ablations");
+  sub.add_option("--cars", r.cars, "number of cars of --population per load")->check(whole_within(1, kMaxCars));
+  sub.add_option("--drift", r.drift,
+                 "in-service drift of every car of --population after its commissioning, without a new "
+                 "identification: KEY=F,... factors F > 0 on the keys of --mismatch, e.g. mass=1.5,inertia=1.5 "
+                 "(the light car loaded to the heavy car's 3000 kg), k2=0.7,c2=0.7 (worn rollers), lag=1.2 (an "
+                 "aged actuator)");
+  sub.add_option("--effort-sweep", r.effort_sweep,
+                 "equal effort: each law with an effort knob also runs with it scaled by N factors k from " +
+                     number_text(kEffortScaleMin) + " to " + number_text(kEffortScaleMax) +
+                     ", geometric (rows NAME@effort=K; LQR-based laws: the control weight r / k^2; im-smc, ga-smc: "
+                     "the force weight mu / k^4, below k = 1 from at least 1e-3; skyhook: its gains x k), on the "
+                     "nominal car and every seed; per law "
+                     "the curve of the acceleration RMS reduction against the RMS force per shoe and the mean "
+                     "actuator power, and its reduction at --matched-force; default: none")
+      ->check(whole_within(2, kMaxEffortScales));
+  sub.add_option("--matched-force", r.matched_force_n,
+                 "the RMS force per shoe (N) at which --effort-sweep compares the laws, interpolated on each "
+                 "seed's curve")
+      ->check(positive("N"))
+      ->capture_default_str();
+  sub.add_option("--load-change", r.load_change_s,
+                 "time (s) at which every run's car takes on the rated load (--load light: the heavy car's mass and "
+                 "inertia) or loses it (heavy), every law keeping its design; per law the acceleration RMS "
+                 "reduction after the change, over its first 2 s and in the steady state after it, and the time "
+                 "(s) to come within 10 % of the same law run on the changed car from the start (every case runs "
+                 "twice); in [--warmup, --duration - 3 s]")
+      ->check(non_negative("s"));
+}
+
 }  // namespace
 
 Command add_benchmark_command(CLI::App& app) {
@@ -119,54 +171,7 @@ Command add_benchmark_command(CLI::App& app) {
   sub->add_option("--warmup", a->request.settings.warmup_s, "start of each record left out of the indicators (s)")
       ->check(non_negative("s"))
       ->capture_default_str();
-  sub->add_option("--mismatch", a->request.mismatch,
-                  "plant mismatch: KEY=W,... relative half-widths W in [0, 1) of uniform factors on the car mass, "
-                  "tilt inertia, shoe spring k1 (N/m) and damping c1 (N s/m), rail contact k2 (N/m) and c2 "
-                  "(N s/m), actuator lag (s): keys mass, inertia, k1, k2, c1, c2, lag, e.g. "
-                  "mass=0.3,inertia=0.3,k1=0.2,k2=0.3,c1=0.5,c2=0.5,lag=0.5; the designs keep the nominal plant; "
-                  "needs --draws");
-  sub->add_option("--draws", a->request.settings.draws,
-                  "number of perturbed plants per load (the same for every controller, drawn from a fixed rule of "
-                  "the draw and the load); default: none")
-      ->check(whole_within(1, 10000));
-  sub->add_option("--mismatch-seeds", a->request.mismatch_seeds,
-                  "evaluation seeds of each perturbed plant, A or A-B within --seeds (default: the first of "
-                  "--seeds)");
-  sub->add_option("--population", a->request.population,
-                  "a population of cars, each commissioned: KEY=W,... relative half-widths W in [0, 1) of the cars' "
-                  "tolerances, keys as --mismatch, e.g. mass=0.15,inertia=0.15,k1=0.15,k2=0.2,c1=0.3,c2=0.3,lag=0.2; "
-                  "each car identified through the sensors on its own seed, its drawing's masses, springs and "
-                  "dampers fitted to that identification, and every identified-basis law designed on it, beside each "
-                  "such law designed once on the nominal car (NAME@nominal); every law on every "
-                  "car over --seeds; needs --cars; default --controllers: the benchmark's without the ablations");
-  sub->add_option("--cars", a->request.cars, "number of cars of --population per load")
-      ->check(whole_within(1, kMaxCars));
-  sub->add_option("--drift", a->request.drift,
-                  "in-service drift of every car of --population after its commissioning, without a new "
-                  "identification: KEY=F,... factors F > 0 on the keys of --mismatch, e.g. mass=1.5,inertia=1.5 "
-                  "(the light car loaded to the heavy car's 3000 kg), k2=0.7,c2=0.7 (worn rollers), lag=1.2 (an "
-                  "aged actuator)");
-  sub->add_option("--effort-sweep", a->request.effort_sweep,
-                  "equal effort: each law with an effort knob also runs with it scaled by N factors k from " +
-                      number_text(kEffortScaleMin) + " to " + number_text(kEffortScaleMax) +
-                      ", geometric (rows NAME@effort=K; LQR-based laws: the control weight r / k^2; im-smc, ga-smc: "
-                      "the force weight mu / k^4, below k = 1 from at least 1e-3; skyhook: its gains x k), on the "
-                      "nominal car and every seed; per law "
-                      "the curve of the acceleration RMS reduction against the RMS force per shoe and the mean "
-                      "actuator power, and its reduction at --matched-force; default: none")
-      ->check(whole_within(2, kMaxEffortScales));
-  sub->add_option("--matched-force", a->request.matched_force_n,
-                  "the RMS force per shoe (N) at which --effort-sweep compares the laws, interpolated on each "
-                  "seed's curve")
-      ->check(positive("N"))
-      ->capture_default_str();
-  sub->add_option("--load-change", a->request.load_change_s,
-                  "time (s) at which every run's car takes on the rated load (--load light: the heavy car's mass and "
-                  "inertia) or loses it (heavy), every law keeping its design; per law the acceleration RMS "
-                  "reduction after the change, over its first 2 s and in the steady state after it, and the time "
-                  "(s) to come within 10 % of the same law run on the changed car from the start (every case runs "
-                  "twice); in [--warmup, --duration - 3 s]")
-      ->check(non_negative("s"));
+  add_study_options(*sub, a->request);
   add_format_option(*sub, a->format, "the table of every case (benchmark.csv or benchmark.mat)");
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   sub->add_flag("--overwrite", a->overwrite, "replace the output if it exists (only a results folder of elevsim)");
