@@ -356,6 +356,59 @@ int run(IdentifyArgs a) {
   return 0;
 }
 
+// the engine's experiment: which, through which sensors, and its excitation
+void add_experiment_options(CLI::App& sub, const std::shared_ptr<IdentifyArgs>& a) {
+  sub.add_option(
+         "--experiment", a->experiment,
+         "the experiment: " + experiment_names() +
+             ". exact: inputs u and "
+             "the exact rail xr, outputs with x_c; parked: the car at a landing, inputs u, outputs theta, a_com, "
+             "theta_ddot (what a car measures); moving: the same while the car travels, the rail unmeasured; "
+             "installation: the parked car read only through --sensors, zeroed at rest (inputs the force sensors, "
+             "outputs the accelerometers, the rate gyro, the gaps; theta and a_com derived from the model)")
+      ->capture_default_str();
+  sub.add_option("--sensors", a->sensors,
+                 "installation: the sensor set it reads through: " + sensor_set_names() +
+                     " (their noise times --noise-scale; docs/control.md \"Sensor sets\")")
+      ->check(CLI::IsMember({"ideal", "typical", "low-cost"}))
+      ->each([a](const std::string&) { a->sensors_given = true; })
+      ->capture_default_str();
+  sub.add_option("--sensor-bias", a->sensor_bias,
+                 "installation: on adds the set's sensor offsets (drawn from the seed), which the experiment zeroes "
+                 "at rest; off: none")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->each([a](const std::string&) { a->sensors_given = true; })
+      ->capture_default_str();
+  sub.add_option("--excite", a->exp.excite,
+                 "actuator excitation: prbs (+-amplitude, 20 ms holds) or multisine "
+                 "(0.2-40 Hz)")
+      ->check(CLI::IsMember({"prbs", "multisine"}))
+      ->capture_default_str();
+  sub.add_option("--amplitude", a->exp.amplitude_n, "excitation amplitude per actuator (N), inside the force limit")
+      ->capture_default_str();
+}
+
+// --data: a recorded CSV instead of the engine, its columns and its validation part
+void add_record_options(CLI::App& sub, IdentifyArgs& a) {
+  sub.add_option("--data", a.data,
+                 "identify from a recorded CSV instead of the engine (header row of column "
+                 "names; time in the first column unless --time names it; --sample-time for a record "
+                 "without one)");
+  sub.add_option("--outputs", a.data_outputs, "with --data: the output columns, comma-separated");
+  char uniform[160];
+  std::snprintf(uniform, sizeof uniform,
+                "with --data: the time column (s), strictly increasing, every step within "
+                "%g%% of the first",
+                100 * kUniformStepTolerance);
+  sub.add_option("--time", a.time_column, uniform);
+  sub.add_option("--sample-time", a.sample_time_s,
+                 "with --data: the sample time (s) of a record without a time "
+                 "column (every column is then data)")
+      ->check(positive("s"));
+  sub.add_option("--holdout", a.holdout, "with --data: the last fraction of the record kept for validation")
+      ->capture_default_str();
+}
+
 }  // namespace
 
 Command add_identify_command(CLI::App& app) {
@@ -366,34 +419,7 @@ Command add_identify_command(CLI::App& app) {
                          "model (guide-shoe actuators + rail), validated by a free run on a fresh experiment");
   add_car_options(*sub, a->car);
   add_rail_options(*sub, a->rail);
-  sub->add_option(
-         "--experiment", a->experiment,
-         "the experiment: " + experiment_names() +
-             ". exact: inputs u and "
-             "the exact rail xr, outputs with x_c; parked: the car at a landing, inputs u, outputs theta, a_com, "
-             "theta_ddot (what a car measures); moving: the same while the car travels, the rail unmeasured; "
-             "installation: the parked car read only through --sensors, zeroed at rest (inputs the force sensors, "
-             "outputs the accelerometers, the rate gyro, the gaps; theta and a_com derived from the model)")
-      ->capture_default_str();
-  sub->add_option("--sensors", a->sensors,
-                  "installation: the sensor set it reads through: " + sensor_set_names() +
-                      " (their noise times --noise-scale; docs/control.md \"Sensor sets\")")
-      ->check(CLI::IsMember({"ideal", "typical", "low-cost"}))
-      ->each([a](const std::string&) { a->sensors_given = true; })
-      ->capture_default_str();
-  sub->add_option("--sensor-bias", a->sensor_bias,
-                  "installation: on adds the set's sensor offsets (drawn from the seed), which the experiment zeroes "
-                  "at rest; off: none")
-      ->check(CLI::IsMember({"on", "off"}))
-      ->each([a](const std::string&) { a->sensors_given = true; })
-      ->capture_default_str();
-  sub->add_option("--excite", a->exp.excite,
-                  "actuator excitation: prbs (+-amplitude, 20 ms holds) or multisine "
-                  "(0.2-40 Hz)")
-      ->check(CLI::IsMember({"prbs", "multisine"}))
-      ->capture_default_str();
-  sub->add_option("--amplitude", a->exp.amplitude_n, "excitation amplitude per actuator (N), inside the force limit")
-      ->capture_default_str();
+  add_experiment_options(*sub, a);
   sub->add_option("--duration", a->exp.duration_s, "identification experiment length (s)")
       ->check(positive("s"))
       ->capture_default_str();
@@ -419,23 +445,7 @@ Command add_identify_command(CLI::App& app) {
                   "with --data: the input columns, comma-separated")
       ->each([a](const std::string&) { a->inputs_given = true; })
       ->capture_default_str();
-  sub->add_option("--data", a->data,
-                  "identify from a recorded CSV instead of the engine (header row of column "
-                  "names; time in the first column unless --time names it; --sample-time for a record "
-                  "without one)");
-  sub->add_option("--outputs", a->data_outputs, "with --data: the output columns, comma-separated");
-  char uniform[160];
-  std::snprintf(uniform, sizeof uniform,
-                "with --data: the time column (s), strictly increasing, every step within "
-                "%g%% of the first",
-                100 * kUniformStepTolerance);
-  sub->add_option("--time", a->time_column, uniform);
-  sub->add_option("--sample-time", a->sample_time_s,
-                  "with --data: the sample time (s) of a record without a time "
-                  "column (every column is then data)")
-      ->check(positive("s"));
-  sub->add_option("--holdout", a->holdout, "with --data: the last fraction of the record kept for validation")
-      ->capture_default_str();
+  add_record_options(*sub, *a);
   sub->add_option("--noise-scale", a->exp.noise_scale,
                   "sensor noise, times the documented RMS (x_c 1e-6 m, "
                   "theta 1e-6 rad, a_com 3e-3 m/s^2, theta_ddot 3e-3 rad/s^2); installation: times the "
