@@ -372,6 +372,59 @@ std::string benchmark_markdown(const nlohmann::json& j, const std::vector<std::s
   return md;
 }
 
+namespace {
+
+// the population's table: per row the median and 5th percentile with their
+// bootstrap intervals over cars, the worst and the unstable share
+void print_population_table(const nlohmann::json& j) {
+  const auto& pop = j["population"];
+  std::printf(
+      "\npopulation: acceleration RMS reduction against passive over %d cars x %zu seeds, each car "
+      "commissioned%s; [95 %% bootstrap interval over cars]\n",
+      pop["cars"].get<int>(), pop["seeds"].size(),
+      pop.contains("drift") ? (", then drifted (" + pop["drift"]["spec"].get<std::string>() + ")").c_str() : "");
+  for (const auto& load_j : j["loads"]) {
+    const std::string load = load_j.get<std::string>();
+    std::string lead = population_lead(j, load);
+    for (const char* mark : {"**", "`", "\n"})
+      for (size_t at; (at = lead.find(mark)) != std::string::npos;) lead.erase(at, std::string(mark).size());
+    if (!lead.empty()) std::printf("  %s\n", lead.c_str());
+    std::printf("  %s car\n  %-16s %26s %26s %10s %13s\n", load.c_str(), "row", "median (%)", "p5 (%)", "worst (%)",
+                "unstable (%)");
+    for (const auto& c : j["controllers"]) {
+      const std::string name = c.get<std::string>();
+      if (!j["population_summary"][load].contains(name)) continue;
+      const auto& s = j["population_summary"][load][name];
+      std::printf("  %-16s %26s %26s %10s %13s\n", name.c_str(), with_interval(s["median"], s["median_ci95"]).c_str(),
+                  with_interval(s["p5"], s["p5_ci95"]).c_str(), stat_text(s["worst"]).c_str(),
+                  share_text(s["unstable_share"].get<double>()).c_str());
+    }
+  }
+}
+
+// the plant mismatch's table over the perturbed runs
+void print_mismatch_table(const nlohmann::json& j) {
+  const auto& mm = j["mismatch"];
+  std::printf("\nplant mismatch: acceleration RMS reduction against passive on %d perturbed plants (seed %s)\n",
+              mm["draws"].get<int>(), list_text(mm["seeds"]).c_str());
+  for (const auto& load_j : j["loads"]) {
+    const std::string load = load_j.get<std::string>();
+    std::printf("  %s car\n  %-16s %10s %10s %10s %14s %15s %6s\n", load.c_str(), "controller", "median (%)", "p5 (%)",
+                "worst (%)", "unstable (%)", "saturated (%)", "runs");
+    for (const auto& c : j["controllers"]) {
+      const std::string name = c.get<std::string>();
+      if (!j["mismatch_summary"][load].contains(name)) continue;
+      const auto& s = j["mismatch_summary"][load][name];
+      std::printf("  %-16s %10s %10s %10s %14s %15s %6d\n", name.c_str(), stat_text(s["median"]).c_str(),
+                  stat_text(s["p5"]).c_str(), stat_text(s["worst"]).c_str(),
+                  share_text(s["unstable_share"].get<double>()).c_str(),
+                  share_text(s["saturated_share"].get<double>()).c_str(), s["n"].get<int>());
+    }
+  }
+}
+
+}  // namespace
+
 void print_benchmark_table(const nlohmann::json& j) {
   std::printf(
       "\nreduction of the centre-of-mass acceleration against passive over %zu seeds (%s): mean ± 95 %% CI "
@@ -407,49 +460,8 @@ void print_benchmark_table(const nlohmann::json& j) {
   }
   print_effort_table(j);
   print_load_change_table(j);
-  if (j.contains("population_summary")) {
-    const auto& pop = j["population"];
-    std::printf(
-        "\npopulation: acceleration RMS reduction against passive over %d cars x %zu seeds, each car "
-        "commissioned%s; [95 %% bootstrap interval over cars]\n",
-        pop["cars"].get<int>(), pop["seeds"].size(),
-        pop.contains("drift") ? (", then drifted (" + pop["drift"]["spec"].get<std::string>() + ")").c_str() : "");
-    for (const auto& load_j : j["loads"]) {
-      const std::string load = load_j.get<std::string>();
-      std::string lead = population_lead(j, load);
-      for (const char* mark : {"**", "`", "\n"})
-        for (size_t at; (at = lead.find(mark)) != std::string::npos;) lead.erase(at, std::string(mark).size());
-      if (!lead.empty()) std::printf("  %s\n", lead.c_str());
-      std::printf("  %s car\n  %-16s %26s %26s %10s %13s\n", load.c_str(), "row", "median (%)", "p5 (%)", "worst (%)",
-                  "unstable (%)");
-      for (const auto& c : j["controllers"]) {
-        const std::string name = c.get<std::string>();
-        if (!j["population_summary"][load].contains(name)) continue;
-        const auto& s = j["population_summary"][load][name];
-        std::printf("  %-16s %26s %26s %10s %13s\n", name.c_str(), with_interval(s["median"], s["median_ci95"]).c_str(),
-                    with_interval(s["p5"], s["p5_ci95"]).c_str(), stat_text(s["worst"]).c_str(),
-                    share_text(s["unstable_share"].get<double>()).c_str());
-      }
-    }
-  }
-  if (!j.contains("mismatch_summary")) return;
-  const auto& mm = j["mismatch"];
-  std::printf("\nplant mismatch: acceleration RMS reduction against passive on %d perturbed plants (seed %s)\n",
-              mm["draws"].get<int>(), list_text(mm["seeds"]).c_str());
-  for (const auto& load_j : j["loads"]) {
-    const std::string load = load_j.get<std::string>();
-    std::printf("  %s car\n  %-16s %10s %10s %10s %14s %15s %6s\n", load.c_str(), "controller", "median (%)", "p5 (%)",
-                "worst (%)", "unstable (%)", "saturated (%)", "runs");
-    for (const auto& c : j["controllers"]) {
-      const std::string name = c.get<std::string>();
-      if (!j["mismatch_summary"][load].contains(name)) continue;
-      const auto& s = j["mismatch_summary"][load][name];
-      std::printf("  %-16s %10s %10s %10s %14s %15s %6d\n", name.c_str(), stat_text(s["median"]).c_str(),
-                  stat_text(s["p5"]).c_str(), stat_text(s["worst"]).c_str(),
-                  share_text(s["unstable_share"].get<double>()).c_str(),
-                  share_text(s["saturated_share"].get<double>()).c_str(), s["n"].get<int>());
-    }
-  }
+  if (j.contains("population_summary")) print_population_table(j);
+  if (j.contains("mismatch_summary")) print_mismatch_table(j);
 }
 
 }  // namespace elevsim
