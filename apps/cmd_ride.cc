@@ -1,4 +1,5 @@
 // elevsim ride: ride-quality report of a recorded acceleration (CSV).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -40,6 +41,67 @@ void print_block(const char* title, const RideQuality& r, const nlohmann::json& 
   std::printf("    MTVV (1 s)        %10.4g m/s^2\n", r.mtvv);
 }
 
+// the limits the run is assessed against: GB/T 10058's for the weighting, or --limits custom
+RideLimits chosen_limits(const RideArgs& a, Weighting w) {
+  RideLimits limits = w == Weighting::Wd ? gb10058_horizontal() : gb10058_vertical();
+  if (a.limits == "custom") limits = {"custom (--limit-max-pk-pk, --limit-a95)", 0, 0};
+  if (a.limit_max > 0) limits.max_pk_pk = a.limit_max;
+  if (a.limit_a95 > 0) limits.a95_pk_pk = a.limit_a95;
+  if (a.limits == "custom" && !(limits.max_pk_pk > 0 && limits.a95_pk_pk > 0))
+    throw InputError("--limits custom needs --limit-max-pk-pk and --limit-a95 (m/s^2)");
+  return limits;
+}
+
+// ride.json: the whole run's and the window's indicators and assessments, the settings, the units
+nlohmann::json ride_json(const RideArgs& a, Weighting w, double fs, const RideQuality& r,
+                         const std::optional<RideQuality>& window, const RideLimits& limits) {
+  nlohmann::json j;
+  j["whole_run"] = to_json(r, w);
+  j["whole_run"]["assessment"] = assess(r, limits);
+  if (window) {
+    j["window"] = to_json(*window, w);
+    j["window"]["assessment"] = assess(*window, limits);
+    j["window_s"] = {a.from_s, a.to_s};
+  }
+  j["lowpass_hz"] = a.lowpass_hz;
+  j["data"] = a.data;
+  j["column"] = a.column;
+  j["sample_rate_hz"] = fs;
+  j["settle_s"] = a.settle_s;
+  j["pk_pk_count"] = r.pk.count;
+  j["units"] = {
+      {"max_pk_pk", "m/s^2"}, {"a95_pk_pk", "m/s^2"}, {"rms", "m/s^2"}, {"vdv", "m/s^1.75"}, {"mtvv", "m/s^2"}};
+  return j;
+}
+
+// ride.png: the weighted acceleration with lines at +-max pk-pk / 2, and its
+// spectrum after the settling time (`skip` samples); false without gnuplot
+bool plot_ride(const RideArgs& a, Weighting w, double fs, double dt, size_t skip, const std::vector<double>& aw,
+               const RideQuality& r, const std::filesystem::path& png) {
+  std::vector<double> time(aw.size()), hi(aw.size(), r.pk.max / 2), lo(aw.size(), -r.pk.max / 2);
+  for (size_t i = 0; i < time.size(); ++i) time[i] = i * dt;
+  const Spectrum s = welch_psd(std::vector<double>(aw.begin() + skip, aw.end()), fs);
+  const std::string of = " - " + a.data + ", column " + a.column;  // the record the figure is of
+  double peak = 0;  // the largest value up to 80 Hz: the axis spans 6 decades below it
+  for (size_t i = 0; i < s.f_hz.size() && s.f_hz[i] <= 80.0; ++i) peak = std::max(peak, s.psd[i]);
+  std::vector<Panel> panels = {{weighting_name(w) + "-weighted acceleration; lines at +-max peak-to-peak / 2" + of,
+                                "t (s)",
+                                "weighted acceleration (m/s^2)",
+                                false,
+                                false,
+                                std::nullopt,
+                                {{"weighted", time, aw}, {"+max pk-pk/2", time, hi}, {"-max pk-pk/2", time, lo}}},
+                               {"spectrum of the weighted acceleration (Welch)" + of,
+                                "f (Hz)",
+                                "PSD ((m/s^2)^2/Hz)",
+                                false,
+                                true,
+                                std::make_pair(0.0, 80.0),
+                                {{"PSD", s.f_hz, s.psd}}}};
+  if (peak > 0) panels[1].yrange = std::make_pair(peak * 1e-6, peak * 2);
+  return plot_png(panels, png);
+}
+
 int run(const RideArgs& a) {
   std::unique_ptr<OutputFolder> out;
   if (!a.out.empty()) out = std::make_unique<OutputFolder>(a.out, a.overwrite);
@@ -61,12 +123,7 @@ int run(const RideArgs& a) {
   const Weighting w = a.weighting == "wk" ? Weighting::Wk : Weighting::Wd;
   const size_t skip = static_cast<size_t>(std::lround(a.settle_s * fs));
   if (skip + static_cast<size_t>(fs) >= x.size()) throw InputError("--settle leaves less than 1 s of record");
-  RideLimits limits = w == Weighting::Wd ? gb10058_horizontal() : gb10058_vertical();
-  if (a.limits == "custom") limits = {"custom (--limit-max-pk-pk, --limit-a95)", 0, 0};
-  if (a.limit_max > 0) limits.max_pk_pk = a.limit_max;
-  if (a.limit_a95 > 0) limits.a95_pk_pk = a.limit_a95;
-  if (a.limits == "custom" && !(limits.max_pk_pk > 0 && limits.a95_pk_pk > 0))
-    throw InputError("--limits custom needs --limit-max-pk-pk and --limit-a95 (m/s^2)");
+  const RideLimits limits = chosen_limits(a, w);
 
   // weight the whole record once (the filter sees the run from its start), then measure
   std::vector<double> aw = WeightingFilter(w, fs).apply(x);
@@ -93,41 +150,8 @@ int run(const RideArgs& a) {
   print_block("whole run (after the settling time)", r, assess(r, limits));
   if (window) print_block("window (constant speed)", *window, assess(*window, limits));
   if (out) {
-    nlohmann::json j;
-    j["whole_run"] = to_json(r, w);
-    j["whole_run"]["assessment"] = assess(r, limits);
-    if (window) {
-      j["window"] = to_json(*window, w);
-      j["window"]["assessment"] = assess(*window, limits);
-      j["window_s"] = {a.from_s, a.to_s};
-    }
-    j["lowpass_hz"] = a.lowpass_hz;
-    j["data"] = a.data;
-    j["column"] = a.column;
-    j["sample_rate_hz"] = fs;
-    j["settle_s"] = a.settle_s;
-    j["pk_pk_count"] = r.pk.count;
-    j["units"] = {
-        {"max_pk_pk", "m/s^2"}, {"a95_pk_pk", "m/s^2"}, {"rms", "m/s^2"}, {"vdv", "m/s^1.75"}, {"mtvv", "m/s^2"}};
-    write_file_atomically(out->staged("ride.json"), j.dump(2) + "\n");
-    std::vector<double> time(aw.size()), hi(aw.size(), r.pk.max / 2), lo(aw.size(), -r.pk.max / 2);
-    for (size_t i = 0; i < time.size(); ++i) time[i] = i * dt;
-    const Spectrum s = welch_psd(std::vector<double>(aw.begin() + skip, aw.end()), fs);
-    if (!plot_png({{weighting_name(w) + "-weighted acceleration; lines at +-max peak-to-peak / 2",
-                    "t (s)",
-                    "m/s^2",
-                    false,
-                    false,
-                    std::nullopt,
-                    {{"weighted", time, aw}, {"+max pk-pk/2", time, hi}, {"-max pk-pk/2", time, lo}}},
-                   {"spectrum of the weighted acceleration (Welch)",
-                    "f (Hz)",
-                    "(m/s^2)^2/Hz",
-                    false,
-                    true,
-                    std::make_pair(0.0, 80.0),
-                    {{"PSD", s.f_hz, s.psd}}}},
-                  out->staged("ride.png")))
+    write_file_atomically(out->staged("ride.json"), ride_json(a, w, fs, r, window, limits).dump(2) + "\n");
+    if (!plot_ride(a, w, fs, dt, skip, aw, r, out->staged("ride.png")))
       std::cerr << "elevsim: gnuplot not found: PNG figure skipped\n";
     out->commit();
     std::printf("wrote %s/{ride.json, ride.png}\n", a.out.c_str());
