@@ -161,6 +161,30 @@ std::pair<long, long> this_shard(const SweepArgs& a, std::pair<long, long> shard
   return {world.rank, world.size};
 }
 
+// the sweep's folder, its working folder (the journal grows in it): a
+// resumed sweep's checked against the spec, and its rows done so far read;
+// else made afresh by rank 0 with the resolved cases. Before anything is computed.
+std::map<long, std::string> open_sweep_folder(const SweepArgs& a, const SweepSpec& spec, const MpiWorld& world,
+                                              const std::filesystem::path& dir, const std::filesystem::path& journal) {
+  if (a.resume && a.overwrite) throw InputError("--resume and --overwrite: finish the sweep, or replace it; not both");
+  if (std::filesystem::exists(journal) && !a.resume && !a.overwrite)
+    throw InputError("--out " + a.out +
+                     " holds a sweep already (journal.tsv): --resume to finish it, or another --out");
+  if (a.resume && !std::filesystem::exists(journal))
+    throw InputError("--resume: --out " + a.out + " holds no sweep (no journal.tsv)");
+  std::map<long, std::string> done = a.resume ? read_journal(journal) : std::map<long, std::string>{};
+  if (a.resume) {
+    check_resume(dir, spec, done);
+  } else if (world.rank == 0) {
+    check_output_folder_free(dir, a.overwrite, "out");
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    mark_results_folder(dir);
+    write_file_atomically(dir / kResolvedCasesFile, resolved_cases_text(spec));
+  }
+  return done;
+}
+
 int run(const SweepArgs& a) {
   const SweepSpec spec = read_sweep(a.file);
   if (a.dry_run) {
@@ -176,22 +200,7 @@ int run(const SweepArgs& a) {
   } finish{world};
   const auto [shard_i, shard_n] = this_shard(a, shard, world);
   const std::filesystem::path dir = checked_output_path(a.out, "out"), journal = dir / "journal.tsv";
-  if (a.resume && a.overwrite) throw InputError("--resume and --overwrite: finish the sweep, or replace it; not both");
-  if (std::filesystem::exists(journal) && !a.resume && !a.overwrite)
-    throw InputError("--out " + a.out +
-                     " holds a sweep already (journal.tsv): --resume to finish it, or another --out");
-  if (a.resume && !std::filesystem::exists(journal))
-    throw InputError("--resume: --out " + a.out + " holds no sweep (no journal.tsv)");
-  std::map<long, std::string> done = a.resume ? read_journal(journal) : std::map<long, std::string>{};
-  if (a.resume) {
-    check_resume(dir, spec, done);  // before anything is computed or written
-  } else if (world.rank == 0) {     // the sweep's folder is its working folder: the journal grows in it
-    check_output_folder_free(dir, a.overwrite, "out");
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    mark_results_folder(dir);
-    write_file_atomically(dir / kResolvedCasesFile, resolved_cases_text(spec));
-  }
+  std::map<long, std::string> done = open_sweep_folder(a, spec, world, dir, journal);
 
   const SweepModels models = load_sweep_models(spec);
   std::vector<const SweepCase*> todo;
