@@ -131,7 +131,10 @@ void add_preparation_file_options(CLI::App& app, PreparationOptions& prep, const
         ->check(CLI::ExistingFile);
 }
 
-void add_control_options(CLI::App& app, ControlOptions& o) {
+namespace {
+
+// the control tick's rate and the sensors it reads: set, noise, offsets, delay
+void add_sensor_options(CLI::App& app, ControlOptions& o) {
   app.add_option("--control-rate", o.control_rate_hz, "controller tick rate (Hz), zero-order hold")
       ->check(positive("Hz"))
       ->capture_default_str();
@@ -159,6 +162,11 @@ void add_control_options(CLI::App& app, ControlOptions& o) {
   app.add_option("--delay", o.delay_s, "measurement delay (s), a whole number of control periods")
       ->check(non_negative("s"))
       ->capture_default_str();
+}
+
+// what the laws are designed on and take: the sliding-mode parameters, the
+// adaptation, the identification and its commissioning, the design basis, the rail map
+void add_design_options(CLI::App& app, ControlOptions& o) {
   app.add_option("--smc", o.smc,
                  "IM-SMC law parameters KEY=VALUE,...: " + im_smc_parameter_help() + "; see docs/control.md");
   app.add_option("--adapt", o.adapt,
@@ -206,6 +214,13 @@ void add_control_options(CLI::App& app, ControlOptions& o) {
                  "control sample, at most 0.01)")
       ->check(within(0, 0.01, "m"))
       ->capture_default_str();
+}
+
+}  // namespace
+
+void add_control_options(CLI::App& app, ControlOptions& o) {
+  add_sensor_options(app, o);
+  add_design_options(app, o);
   app.add_option("--actuator-lag", o.actuator_lag_s, "first-order time constant of the guide-shoe actuators (s)")
       ->check(non_negative("s"))
       ->capture_default_str();
