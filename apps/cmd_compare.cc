@@ -19,7 +19,6 @@
 #include "apps/flag_checks.h"
 #include "apps/progress_bar.h"
 #include "cases/case_pipeline.h"
-#include "common/comma_list.h"
 #include "common/input_error.h"
 #include "common/run_each.h"
 #include "controllers/controller_registry.h"
@@ -160,18 +159,10 @@ void run_loads(const CompareArgs& a, const std::vector<std::string>& names, std:
 // the baseline first (the reductions are against it), the references last
 std::vector<std::string> compared_controllers(const CompareArgs& a) {
   const CaseDescription& base = a.description;
-  std::vector<std::string> names;
-  for (const auto& n : comma_list(a.controllers)) {
-    if (!is_controller(n))
-      throw InputError("--controllers: unknown controller '" + n + "' (see elevsim compare --help)");
-    if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
-  }
-  if (names.empty()) throw InputError("--controllers: name at least one controller");
+  std::vector<std::string> names = known_controllers(a.controllers, "--controllers", "compare");
   check_controller_flags(names, base.control, "--controllers");
   check_preparation_files(names, base.control, base.preparation, "--controllers");
-  const std::vector<std::string> baseline = controllers_where(&ControllerEntry::baseline);
-  std::erase_if(names, [](const std::string& n) { return controller_entry(n).baseline; });
-  names.insert(names.begin(), baseline.begin(), baseline.end());
+  names = with_baseline_first(std::move(names));
   for (const auto& r : controllers_where(&ControllerEntry::reference_only))
     if (std::find(names.begin(), names.end(), r) == names.end()) names.push_back(r);
   return names;

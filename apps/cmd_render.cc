@@ -95,6 +95,9 @@ double auto_exaggeration(const std::vector<Record>& recs, size_t first) {
   return std::max(1.0, nice_floor(std::min(0.1 / xm, 0.04 / tm)));
 }
 
+// the strip chart's span: the last 5 s before the frame
+constexpr double kStripSeconds = 5;
+
 // what a frame shows of one record at the run's time t: the car, its rollers
 // and forces, the rail's recent trace, the acceleration's strip chart (on the
 // video's axis strip_range), the shaft's joints on a trip, and the overlays
@@ -102,7 +105,7 @@ CarView frame_view(const Record& r, double t, double rate, const CaseDescription
                    double k, double strip_range) {
   const double trace_dt = 0.01;
   const int trace_n = 60;
-  const double strip_s = 5, strip_dt = 0.01;  // the strip chart: the last 5 s, every 10 ms
+  const double strip_dt = 0.01;  // the strip chart's samples: every 10 ms
   const long row = std::min<long>(static_cast<long>(r.ts.rows()) - 1, std::lround(t * rate));
   CarView v;
   v.x_c = r.ts.column("x_c")[row];
@@ -118,7 +121,7 @@ CarView frame_view(const Record& r, double t, double rate, const CaseDescription
     }
   }
   v.trace_step_m = d.rail.speed_mps * trace_dt;
-  for (long j = std::lround(strip_s / strip_dt); j >= 0; --j) {
+  for (long j = std::lround(kStripSeconds / strip_dt); j >= 0; --j) {
     const long rj = row - std::lround(j * strip_dt * rate);
     if (rj < 0) continue;
     v.strip_t_s.push_back(-j * strip_dt);
@@ -202,11 +205,11 @@ int run(const RenderArgs& a) {
   if (a.png_every > 0 || !a.snapshots.empty()) frames = std::make_unique<OutputFolder>(frames_dir, a.overwrite);
   const long n_frames = std::lround(std::floor((d.duration_s - a.start_s) * a.fps + 1e-9));
   // the strip chart's axis for the whole video: the largest acceleration it
-  // shows (from 5 s before the first frame), with a margin
+  // shows (from kStripSeconds before the first frame), with a margin
   double strip_range = 1e-6;
   for (const auto& r : recs) {
     const std::vector<double>& acc = r.ts.column("a_com");
-    for (size_t i = static_cast<size_t>(std::max(0.0, (a.start_s - 5) * rate)); i < acc.size(); ++i)
+    for (size_t i = static_cast<size_t>(std::max(0.0, (a.start_s - kStripSeconds) * rate)); i < acc.size(); ++i)
       strip_range = std::max(strip_range, 1.1 * std::abs(acc[i]));
   }
   std::vector<long> snapshot_frames;

@@ -101,20 +101,15 @@ int main(int argc, char** argv) {
     if (const char* example = example_of(c.sub->get_name())) c.sub->footer(std::string("\nExample:\n  ") + example);
   if (argc > 1 && argv[1][0] != '-') {
     const std::string word = argv[1];
-    bool known = false;
-    for (const auto& c : commands) known = known || c.sub->get_name() == word;
-    if (!known) {
-      std::cerr << unknown_subcommand_message(app, word);
+    const auto chosen =
+        std::find_if(commands.begin(), commands.end(), [&](const auto& c) { return c.sub->get_name() == word; });
+    const std::string message =
+        chosen == commands.end() ? unknown_subcommand_message(app, word)
+                                 : unknown_flag_message(*chosen->sub, std::vector<std::string>(argv + 2, argv + argc));
+    if (!message.empty()) {
+      std::cerr << message;
       return 2;
     }
-    for (const auto& c : commands)
-      if (c.sub->get_name() == word) {
-        const std::string message = unknown_flag_message(*c.sub, std::vector<std::string>(argv + 2, argv + argc));
-        if (!message.empty()) {
-          std::cerr << message;
-          return 2;
-        }
-      }
   }
   try {
     app.parse(argc, argv);

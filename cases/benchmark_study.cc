@@ -11,7 +11,6 @@
 #include "cases/benchmark_population.h"
 #include "cases/benchmark_rows.h"
 #include "cases/case_pipeline.h"
-#include "common/comma_list.h"
 #include "common/input_error.h"
 #include "common/number_text.h"
 #include "plugin/plant_perturbation.h"
@@ -41,18 +40,9 @@ std::vector<uint64_t> parse_seeds(const std::string& s) {
 // the controllers of --controllers, once each, the baseline (passive) first:
 // the reductions are against it
 std::vector<std::string> controller_list(const BenchmarkRequest& a) {
-  std::vector<std::string> names;
-  for (const auto& n : comma_list(a.controllers)) {
-    if (!is_controller(n))
-      throw InputError("--controllers: unknown controller '" + n + "' (see elevsim benchmark --help)");
-    if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
-  }
-  if (names.empty()) throw InputError("--controllers: name at least one controller");
+  const std::vector<std::string> names = known_controllers(a.controllers, "--controllers", "benchmark");
   check_controller_flags(names, a.settings.control, "--controllers");
-  const std::vector<std::string> baseline = controllers_where(&ControllerEntry::baseline);
-  std::erase_if(names, [](const std::string& n) { return controller_entry(n).baseline; });
-  names.insert(names.begin(), baseline.begin(), baseline.end());
-  return names;
+  return with_baseline_first(names);
 }
 
 // names[from..] as "a, b, c"

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "common/comma_list.h"
 #include "common/input_error.h"
 #include "controllers/laws/im_smc_parameters.h"
 
@@ -56,6 +57,25 @@ std::string one_of(const std::vector<std::string>& names) {
   return s;
 }
 }  // namespace
+
+std::vector<std::string> known_controllers(const std::string& list, const std::string& flag,
+                                           const std::string& command) {
+  std::vector<std::string> names;
+  for (const auto& n : comma_list(list)) {
+    if (!is_controller(n))
+      throw InputError(flag + ": unknown controller '" + n + "' (see elevsim " + command + " --help)");
+    if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+  }
+  if (names.empty()) throw InputError(flag + ": name at least one controller");
+  return names;
+}
+
+std::vector<std::string> with_baseline_first(std::vector<std::string> names) {
+  const std::vector<std::string> baseline = controllers_where(&ControllerEntry::baseline);
+  std::erase_if(names, [](const std::string& n) { return controller_entry(n).baseline; });
+  names.insert(names.begin(), baseline.begin(), baseline.end());
+  return names;
+}
 
 void check_controller_flags(const std::vector<std::string>& names, const ControlOptions& o, const std::string& flag) {
   auto any = [&](bool ControllerEntry::*property) {

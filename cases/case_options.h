@@ -94,6 +94,12 @@ HostOptions host_options(const ControlOptions& o, uint64_t seed);
 // map_feedforward, ...) refused when none of `names` takes them; `flag` is the
 // caller's flag that names them
 void check_controller_flags(const std::vector<std::string>& names, const ControlOptions& o, const std::string& flag);
+// the controllers of a --controllers list, each once, in the list's order; an
+// InputError naming `flag` (and `command`'s help) for an unknown one or none
+std::vector<std::string> known_controllers(const std::string& list, const std::string& flag,
+                                           const std::string& command);
+// names with the baseline (passive) first: the reductions are against it
+std::vector<std::string> with_baseline_first(std::vector<std::string> names);
 ControllerSetup controller_setup(const ControlOptions& o);
 // the identification experiment the options name: installation for
 // {commissioning} installation, else {experiment}

@@ -309,14 +309,17 @@ void ControllerHost::on_control(const mjModel* m, mjData* d) {
     step_start_time_ = tau;
     while (t0_ + static_cast<double>(step_k_) * h <= tau + slack) ++step_k_;
   }
-  const CarParameters& p = engine_.parameters();
+  const auto hold_command = [&] {  // the step's command: the controller's, within the force limit
+    const CarParameters& p = engine_.parameters();
+    for (int i = 0; i < 4; ++i) command_[i] = std::clamp(held_[i], -p.u_max[i], p.u_max[i]);
+  };
   if (tick_deferred_) {
     // the tick at the step's start, computed now on the sensors MuJoCo computed
     // there (see defer_tick); its command is the step's from this stage on
     tick_deferred_ = false;
     controller_->compute(measure(d->sensordata), held_);
     ++ticks_;
-    for (int i = 0; i < 4; ++i) command_[i] = std::clamp(held_[i], -p.u_max[i], p.u_max[i]);
+    hold_command();
   }
   bool at_tick_force = false;  // this call's force is the lag's at the step start, whatever the command
   if (controller_ && step_start && tau >= t0_ + static_cast<double>(tick_k_) * period_ - slack) {
@@ -330,8 +333,7 @@ void ControllerHost::on_control(const mjModel* m, mjData* d) {
     }
     while (t0_ + static_cast<double>(tick_k_) * period_ <= tau + slack) ++tick_k_;
   }
-  if (new_step)
-    for (int i = 0; i < 4; ++i) command_[i] = std::clamp(held_[i], -p.u_max[i], p.u_max[i]);
+  if (new_step) hold_command();
   // the factor exp(-(tau - t_s) / T), kept for the repeated stage time; with the
   // lag settled on its command (f_s = u at every shoe, as on a passive car) the
   // force is u + (+-0) whatever the (positive) factor, so none is computed
