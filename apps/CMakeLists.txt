@@ -1,4 +1,4 @@
-# the parsers of user input the commands share (flags, sweep files), a library
+# the parsers of user input the commands share (flags), a library
 # so that tests/fuzz links them too
 add_library(elevsim_app_parsers STATIC
   common_options.cc
@@ -6,9 +6,8 @@ add_library(elevsim_app_parsers STATIC
   flag_names.cc
   progress_bar.cc
   table_output.cc
-  sweep_spec.cc
 )
-target_link_libraries(elevsim_app_parsers PUBLIC elevsim_cases CLI11::CLI11 PkgConfig::TOMLPP)
+target_link_libraries(elevsim_app_parsers PUBLIC elevsim_cases CLI11::CLI11)
 
 # the elevsim command: one small file per subcommand
 add_executable(elevsim
@@ -18,9 +17,9 @@ add_executable(elevsim
   cmd_ride.cc
   cmd_identify.cc
   cmd_compare.cc
-  cmd_benchmark.cc benchmark_tables.cc benchmark_figures.cc benchmark_effort_output.cc benchmark_load_change_output.cc
+  cmd_benchmark.cc
   cmd_render.cc
-  cmd_sweep.cc sweep_results.cc sweep_runner.cc
+  cmd_sweep.cc
   sweep_mpi.cc
   cmd_trip.cc
 )

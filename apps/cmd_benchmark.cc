@@ -3,20 +3,20 @@
 // the seeds. The controllers are prepared (GA-LQR tuning, IM-SMC
 // identification) once per load, on a preparation seed that is never an
 // evaluation seed. With --mismatch and --draws, the same controllers also run
-// on perturbed plants (cases/benchmark_mismatch.h). The study itself is
-// cases/benchmark_study.h; this file holds its flags and writes its results.
+// on perturbed plants (cases/benchmark/benchmark_mismatch.h). The study itself is
+// cases/benchmark/benchmark_study.h; this file holds its flags and writes its results.
 #include <cstdio>
 #include <memory>
 
 #include "analysis/atomic_output.h"
-#include "apps/benchmark_output.h"
 #include "apps/commands.h"
 #include "apps/common_options.h"
 #include "apps/flag_checks.h"
 #include "apps/progress_bar.h"
 #include "apps/table_output.h"
-#include "cases/benchmark_population.h"
-#include "cases/benchmark_study.h"
+#include "cases/benchmark/benchmark_output.h"
+#include "cases/benchmark/benchmark_population.h"
+#include "cases/benchmark/benchmark_study.h"
 #include "common/input_error.h"
 #include "common/number_text.h"
 
@@ -25,7 +25,7 @@ namespace elevsim {
 namespace {
 
 struct BenchmarkArgs {
-  BenchmarkRequest request;  // what the flags below ask for (cases/benchmark_study.h)
+  BenchmarkRequest request;  // what the flags below ask for (cases/benchmark/benchmark_study.h)
   std::string trip;          // --trip: every case a whole trip through the shaft
   std::string out = "elevsim-benchmark";
   bool overwrite = false;      // --overwrite: replace a results folder (file) that --out names
@@ -126,6 +126,73 @@ void add_study_options(CLI::App& sub, BenchmarkRequest& r) {
 
 }  // namespace
 
+namespace {
+
+// the car, the rail and the controllers: what every case of the study shares
+void add_case_options(CLI::App& sub, BenchmarkArgs& a) {
+  sub.add_option("--load", a.request.loads, "light, heavy or both")
+      ->check(CLI::IsMember({"light", "heavy", "both"}))
+      ->capture_default_str();
+  sub.add_option("--mjcf", a.request.car.mjcf, "MJCF file of a car with the structure of models/car.xml");
+  sub.add_option("--force-limit", a.request.car.load.force_limit_n, "force limit of each guide-shoe actuator (N)")
+      ->check(positive("N"));
+  sub.add_option("--rail", a.request.settings.rail.spec, kRailHelp)->capture_default_str();
+  sub.add_option("--speed", a.request.settings.rail.speed_mps, "car speed along the rails (m/s, at most 30)")
+      ->check(within(1e-3, kMaxCarSpeed_mps, "m/s"))
+      ->capture_default_str();
+  add_trip_option(sub, a.trip);
+  add_control_options(sub, a.request.settings.control);
+  sub.add_option("--controllers", a.request.controllers,
+                 "comma-separated controllers (passive is always in); " + controller_help())
+      ->capture_default_str();
+}
+
+// the seeds, the reference, the preparation and how the cases run
+void add_run_options(CLI::App& sub, BenchmarkArgs& a) {
+  sub.add_option("--seeds", a.request.seeds, "evaluation seeds A-B (rail and sensor noise), A < B")
+      ->capture_default_str();
+  sub.add_option("--reference", a.request.reference,
+                 "the controller the paired differences are against: each controller's reduction minus its, "
+                 "seed by seed (percentage points, > 0: the controller reduces more); one of --controllers "
+                 "(default: " +
+                     the_controller_where(&ControllerEntry::paper_method).name + ", the paper's law, when it runs)");
+  sub.add_option("--preparation-seed", a.request.preparation_seed,
+                 "seed of the preparation, once per load: GA-LQR trains on seed + 1000 and IM-SMC identifies on "
+                 "seed + 2000; none of the three may be an evaluation seed")
+      ->check(seed_value())
+      ->capture_default_str();
+  add_preparation_file_options(sub, a.request.settings.preparation, ", one load's model with --load light or heavy",
+                               ", for every load");
+  sub.add_option("--jobs", a.request.settings.jobs, "parallel cases (default: the number of hardware threads)")
+      ->check(whole_within(1, 4096))
+      ->capture_default_str();
+  sub.add_option("--duration", a.request.settings.duration_s, "simulated time per case (s)")
+      ->check(positive("s"))
+      ->capture_default_str();
+  sub.add_option("--warmup", a.request.settings.warmup_s, "start of each record left out of the indicators (s)")
+      ->check(non_negative("s"))
+      ->capture_default_str();
+}
+
+// what the flags imply once parsed: a population's laws, --matched-force's
+// sweep, and --trip's rail, duration and warm-up as every command reads them
+void complete_request(CLI::App& sub, BenchmarkArgs& a) {
+  if (!a.request.population.empty() && sub.count("--controllers") == 0)
+    a.request.controllers = population_controllers();
+  if (sub.count("--matched-force") > 0 && a.request.effort_sweep == 0)
+    throw InputError("--matched-force needs --effort-sweep N (the curves it interpolates on)");
+  CaseDescription d;
+  d.rail = a.request.settings.rail;
+  d.duration_s = a.request.settings.duration_s;
+  d.warmup_s = a.request.settings.warmup_s;
+  apply_trip_option(sub, a.trip, d);
+  a.request.settings.rail = d.rail;
+  a.request.settings.duration_s = d.duration_s;
+  a.request.settings.warmup_s = d.warmup_s;
+}
+
+}  // namespace
+
 Command add_benchmark_command(CLI::App& app) {
   auto a = std::make_shared<BenchmarkArgs>();
   CLI::App* sub = app.add_subcommand(
@@ -133,61 +200,14 @@ Command add_benchmark_command(CLI::App& app) {
       "every controller on the same evaluation seeds, light and heavy car; mean, std and 95 % CI over "
       "the seeds of each reduction against passive, and paired differences against a reference (--reference); writes "
       "DIR/benchmark.json, benchmark.csv, report.md and PNG figures");
-  sub->add_option("--load", a->request.loads, "light, heavy or both")
-      ->check(CLI::IsMember({"light", "heavy", "both"}))
-      ->capture_default_str();
-  sub->add_option("--mjcf", a->request.car.mjcf, "MJCF file of a car with the structure of models/car.xml");
-  sub->add_option("--force-limit", a->request.car.load.force_limit_n, "force limit of each guide-shoe actuator (N)")
-      ->check(positive("N"));
-  sub->add_option("--rail", a->request.settings.rail.spec, kRailHelp)->capture_default_str();
-  sub->add_option("--speed", a->request.settings.rail.speed_mps, "car speed along the rails (m/s, at most 30)")
-      ->check(within(1e-3, kMaxCarSpeed_mps, "m/s"))
-      ->capture_default_str();
-  add_trip_option(*sub, a->trip);
-  add_control_options(*sub, a->request.settings.control);
-  sub->add_option("--controllers", a->request.controllers,
-                  "comma-separated controllers (passive is always in); " + controller_help())
-      ->capture_default_str();
-  sub->add_option("--seeds", a->request.seeds, "evaluation seeds A-B (rail and sensor noise), A < B")
-      ->capture_default_str();
-  sub->add_option("--reference", a->request.reference,
-                  "the controller the paired differences are against: each controller's reduction minus its, "
-                  "seed by seed (percentage points, > 0: the controller reduces more); one of --controllers "
-                  "(default: " +
-                      the_controller_where(&ControllerEntry::paper_method).name + ", the paper's law, when it runs)");
-  sub->add_option("--preparation-seed", a->request.preparation_seed,
-                  "seed of the preparation, once per load: GA-LQR trains on seed + 1000 and IM-SMC identifies on "
-                  "seed + 2000; none of the three may be an evaluation seed")
-      ->check(seed_value())
-      ->capture_default_str();
-  add_preparation_file_options(*sub, a->request.settings.preparation, ", one load's model with --load light or heavy",
-                               ", for every load");
-  sub->add_option("--jobs", a->request.settings.jobs, "parallel cases (default: the number of hardware threads)")
-      ->check(whole_within(1, 4096))
-      ->capture_default_str();
-  sub->add_option("--duration", a->request.settings.duration_s, "simulated time per case (s)")
-      ->check(positive("s"))
-      ->capture_default_str();
-  sub->add_option("--warmup", a->request.settings.warmup_s, "start of each record left out of the indicators (s)")
-      ->check(non_negative("s"))
-      ->capture_default_str();
+  add_case_options(*sub, *a);
+  add_run_options(*sub, *a);
   add_study_options(*sub, a->request);
   add_format_option(*sub, a->format, "the table of every case (benchmark.csv or benchmark.mat)");
   sub->add_option("--out", a->out, "output folder")->capture_default_str();
   sub->add_flag("--overwrite", a->overwrite, "replace the output if it exists (only a results folder of elevsim)");
   return {sub, [a, sub] {
-            if (!a->request.population.empty() && sub->count("--controllers") == 0)
-              a->request.controllers = population_controllers();
-            if (sub->count("--matched-force") > 0 && a->request.effort_sweep == 0)
-              throw InputError("--matched-force needs --effort-sweep N (the curves it interpolates on)");
-            CaseDescription d;  // the trip's rail, duration and warm-up, as every command reads --trip
-            d.rail = a->request.settings.rail;
-            d.duration_s = a->request.settings.duration_s;
-            d.warmup_s = a->request.settings.warmup_s;
-            apply_trip_option(*sub, a->trip, d);
-            a->request.settings.rail = d.rail;
-            a->request.settings.duration_s = d.duration_s;
-            a->request.settings.warmup_s = d.warmup_s;
+            complete_request(*sub, *a);
             return run(*a);
           }};
 }

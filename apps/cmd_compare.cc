@@ -186,6 +186,69 @@ void print_table5(const std::vector<std::string>& names, const std::vector<std::
   }
 }
 
+// each load's car, loaded one at a time (MuJoCo's XML compiler has one global
+// model), with its opening line; `control_settings`: the rating, the same at every load
+std::vector<LoadCars> load_cars(const CompareArgs& a, const std::vector<std::string>& loads,
+                                nlohmann::json& control_settings) {
+  std::vector<LoadCars> cars;
+  for (const auto& load : loads) {
+    CaseDescription d = a.description;
+    d.car.load.load = load;
+    cars.push_back({load, std::make_unique<EngineModel>(load_engine(d.car)), {}, nlohmann::json(), {}});
+    control_settings = control_settings_json(d.control, *cars.back().engine);
+    std::printf("elevsim compare: %s car (m_c %.0f kg), rail %s, seed %lu\n", load.c_str(),
+                cars.back().engine->parameters().m_c, describe_case_rail(*cars.back().engine, d).c_str(),
+                (unsigned long)a.description.rail.seed);
+  }
+  std::fflush(stdout);
+  return cars;
+}
+
+// each controlled case's reduction against the passive car (the load's first
+// case), per centre-of-mass indicator and statistic (%)
+nlohmann::json reductions(const std::vector<ComparedCase>& cases) {
+  nlohmann::json reduction;
+  const nlohmann::json& passive = cases.front().row;
+  for (const auto& c : cases) {
+    if (controller_entry(c.controller).baseline) continue;
+    for (const MetricSource* ind : centre_of_mass_metrics())
+      for (const char* stat : {"max", "rms", "fp"}) {
+        const char* k = ind->key;
+        const double p = passive[k][stat].get<double>(), v = c.row[k][stat].get<double>();
+        reduction[c.controller][k][stat] = p > 0 ? 100.0 * (1 - v / p) : 0.0;
+      }
+  }
+  return reduction;
+}
+
+// comparison.json: every case's row, the reductions, the preparations and
+// notes, the rail, the window, the control settings and the units
+nlohmann::json comparison_json(const CaseDescription& base, const std::vector<LoadCars>& cars,
+                               const nlohmann::json& reduction, const nlohmann::json& control_settings) {
+  nlohmann::json rows = nlohmann::json::array(), preparation;
+  std::vector<std::string> notes;  // every load's, in load order
+  for (const LoadCars& car : cars) {
+    for (const auto& c : car.cases) rows.push_back(c.row);
+    if (!car.preparation.is_null()) preparation[car.load] = car.preparation;
+    notes.insert(notes.end(), car.notes.begin(), car.notes.end());
+  }
+  nlohmann::json j;
+  j["rows"] = rows;
+  j["reduction_percent"] = reduction;
+  j["preparation"] = preparation;
+  if (!notes.empty()) j["notes"] = notes;
+  j["rail"] = base.rail.spec;
+  j["seed"] = base.rail.seed;
+  j["duration_s"] = base.duration_s;
+  if (base.rail.trip) j["trip"] = trip_settings_json(*base.rail.trip);
+  j["window_s"] = {base.warmup_s, base.duration_s};
+  j["control"] = control_settings;
+  j["units"] = indicator_units_json();
+  j["units"].update(
+      {{"fp", "unit^2/Hz (PSD peak)"}, {"force", "N"}, {"power_w", "W, mean of sum |u_i v_i| over the window"}});
+  return j;
+}
+
 int run(const CompareArgs& a) {
   const CaseDescription& base = a.description;  // what every case shares
   std::vector<std::string> loads;
@@ -201,60 +264,18 @@ int run(const CompareArgs& a) {
   MetricsOptions mo;
   mo.warmup_s = base.warmup_s;
 
-  nlohmann::json rows = nlohmann::json::array(), reduction, preparation, control_settings;
-  std::vector<LoadCars> cars;
-  for (const auto& load : loads) {  // the models one at a time (MuJoCo's XML compiler has one global model)
-    CaseDescription d = a.description;
-    d.car.load.load = load;
-    cars.push_back({load, std::make_unique<EngineModel>(load_engine(d.car)), {}, nlohmann::json(), {}});
-    control_settings = control_settings_json(d.control, *cars.back().engine);  // the same rating at every load
-    std::printf("elevsim compare: %s car (m_c %.0f kg), rail %s, seed %lu\n", load.c_str(),
-                cars.back().engine->parameters().m_c, describe_case_rail(*cars.back().engine, d).c_str(),
-                (unsigned long)base.rail.seed);
-  }
-  std::fflush(stdout);
+  nlohmann::json control_settings, reduction;
+  std::vector<LoadCars> cars = load_cars(a, loads, control_settings);
   run_loads(a, names, cars);
   bool warned = false;
   for (LoadCars& car : cars) {
-    const std::string& load = car.load;
-    std::vector<ComparedCase>& cases = car.cases;
-    for (const auto& c : cases) rows.push_back(c.row);
-    if (!car.preparation.is_null()) preparation[load] = car.preparation;
-    const nlohmann::json& passive = cases.front().row;
-    for (const auto& c : cases) {
-      if (controller_entry(c.controller).baseline) continue;
-      for (const MetricSource* ind : centre_of_mass_metrics())
-        for (const char* stat : {"max", "rms", "fp"}) {
-          const char* k = ind->key;
-          const double p = passive[k][stat].get<double>(), v = c.row[k][stat].get<double>();
-          reduction[load][c.controller][k][stat] = p > 0 ? 100.0 * (1 - v / p) : 0.0;
-        }
-    }
-    print_table(load, cases, reduction[load], load == "light" ? 3 : 4);
-    const ControlOptions& ctl = a.description.control;
-    const std::string conditions = conditions_text(ctl, a.description.rail);
-    plot_indicators(load, cases, mo, conditions, out, warned);
+    reduction[car.load] = reductions(car.cases);
+    print_table(car.load, car.cases, reduction[car.load], car.load == "light" ? 3 : 4);
+    plot_indicators(car.load, car.cases, mo, conditions_text(base.control, base.rail), out, warned);
   }
-
   print_table5(names, loads, reduction);
-
-  nlohmann::json j;
-  j["rows"] = rows;
-  j["reduction_percent"] = reduction;
-  j["preparation"] = preparation;
-  std::vector<std::string> notes;  // every load's, in load order
-  for (const LoadCars& car : cars) notes.insert(notes.end(), car.notes.begin(), car.notes.end());
-  if (!notes.empty()) j["notes"] = notes;
-  j["rail"] = base.rail.spec;
-  j["seed"] = base.rail.seed;
-  j["duration_s"] = base.duration_s;
-  if (base.rail.trip) j["trip"] = trip_settings_json(*base.rail.trip);
-  j["window_s"] = {base.warmup_s, base.duration_s};
-  j["control"] = control_settings;
-  j["units"] = indicator_units_json();
-  j["units"].update(
-      {{"fp", "unit^2/Hz (PSD peak)"}, {"force", "N"}, {"power_w", "W, mean of sum |u_i v_i| over the window"}});
-  write_file_atomically(out.staged("comparison.json"), j.dump(2) + "\n");
+  write_file_atomically(out.staged("comparison.json"),
+                        comparison_json(base, cars, reduction, control_settings).dump(2) + "\n");
   out.commit();
   std::printf("wrote %s/{comparison.json, <load>_<indicator>.png}\n", a.out.c_str());
   return 0;

@@ -145,9 +145,15 @@ CarView frame_view(const Record& r, double t, double rate, const CaseDescription
   return v;
 }
 
-int run(const RenderArgs& a) {
-  CaseDescription d = a.description;
-  const auto [W, H] = parse_size(a.size);
+// the folder of the video's PNG frames and snapshots: beside it, NAME_frames
+std::filesystem::path frames_folder(const std::filesystem::path& video) {
+  return video.parent_path() / (video.stem().string() + "_frames");
+}
+
+// the controllers the video shows (--controller, or --compare's two), and every
+// flag checked before any work; an existing video or frames folder refused
+// without --overwrite
+std::vector<std::string> checked_render(const RenderArgs& a, const CaseDescription& d) {
   if (a.fps < 1 || a.fps > 240) throw InputError("--fps must be in 1..240");
   if (a.png_every < 0) throw InputError("--png-every must be a non-negative frame count");
   if (!(a.start_s >= 0 && a.start_s < d.duration_s))
@@ -166,7 +172,6 @@ int run(const RenderArgs& a) {
     if (!is_controller(n)) throw InputError("--compare: unknown controller '" + n + "'");
   check_controller_flags(names, d.control, a.compare.empty() ? "--controller" : "--compare");
   check_preparation_files(names, d.control, d.preparation, a.compare.empty() ? "--controller" : "--compare");
-  const double k_fixed = fixed_exaggeration(a.exaggerate);
   const std::filesystem::path out(a.out);
   if (out.extension() != ".mp4") throw InputError("--out " + a.out + ": the video file must end in .mp4");
   if (std::lround(std::floor((d.duration_s - a.start_s) * a.fps + 1e-9)) < 2)
@@ -175,16 +180,14 @@ int run(const RenderArgs& a) {
                                    " at --fps " + std::to_string(a.fps) + " gives fewer than two frames");
   // before the work: a folder there, or a video (or its frames) without --overwrite; the parent is created
   check_output_file(out, a.overwrite, "out", false);
-  const std::filesystem::path frames_dir = out.parent_path() / (out.stem().string() + "_frames");
-  if (a.png_every > 0 || !a.snapshots.empty()) check_output_folder_free(frames_dir, a.overwrite, "out");
+  if (a.png_every > 0 || !a.snapshots.empty()) check_output_folder_free(frames_folder(out), a.overwrite, "out");
+  return names;
+}
 
-  const EngineModel engine = load_engine(d.car);
-  // a trip: the shaft's rails scroll past the rollers, its joints marked
-  const std::shared_ptr<const HeightDrivenRail> shaft =
-      d.rail.trip ? make_trip_rail(d.rail.spec, *d.rail.trip, engine.parameters().h, d.rail.seed) : nullptr;
-  // simulate each controller first (same rail), then draw
+// each controller simulated on the same rail, im-smc and im-smc-map sharing one identification
+std::vector<Record> simulate_all(const EngineModel& engine, CaseDescription d, const std::vector<std::string>& names) {
   std::vector<Record> recs;
-  SharedPreparation preparation;  // im-smc and im-smc-map share one identification
+  SharedPreparation preparation;
   std::vector<std::string> notes;
   for (const auto& name : names) {
     d.controller = name;
@@ -193,7 +196,34 @@ int run(const RenderArgs& a) {
     recs.push_back({name, std::move(r.timeseries)});
   }
   print_notes(notes);
-  const double rate = d.sample_rate_hz;  // the record's sample rate (Hz)
+  return recs;
+}
+
+// the strip chart's axis for the whole video: the largest acceleration it
+// shows (from kStripSeconds before the first frame), with a margin
+double strip_range_of(const std::vector<Record>& recs, double start_s, double rate) {
+  double strip_range = 1e-6;
+  for (const auto& r : recs) {
+    const std::vector<double>& acc = r.ts.column("a_com");
+    for (size_t i = static_cast<size_t>(std::max(0.0, (start_s - kStripSeconds) * rate)); i < acc.size(); ++i)
+      strip_range = std::max(strip_range, 1.1 * std::abs(acc[i]));
+  }
+  return strip_range;
+}
+
+int run(const RenderArgs& a) {
+  const CaseDescription& d = a.description;
+  const auto [W, H] = parse_size(a.size);
+  const std::vector<std::string> names = checked_render(a, d);
+  const double k_fixed = fixed_exaggeration(a.exaggerate);
+  const std::filesystem::path out(a.out);
+
+  const EngineModel engine = load_engine(d.car);
+  // a trip: the shaft's rails scroll past the rollers, its joints marked
+  const std::shared_ptr<const HeightDrivenRail> shaft =
+      d.rail.trip ? make_trip_rail(d.rail.spec, *d.rail.trip, engine.parameters().h, d.rail.seed) : nullptr;
+  const std::vector<Record> recs = simulate_all(engine, d, names);  // first, then draw
+  const double rate = d.sample_rate_hz;                             // the record's sample rate (Hz)
   const double k = k_fixed > 0 ? k_fixed : auto_exaggeration(recs, static_cast<size_t>(std::lround(a.start_s * rate)));
   std::printf("elevsim render: %s, %s car, %dx%d at %d fps, motion and tilt exaggerated x%g (picture only)\n",
               a.compare.empty() ? a.controller.c_str() : a.compare.c_str(), d.car.load.load.c_str(), W, H, a.fps, k);
@@ -202,16 +232,9 @@ int run(const RenderArgs& a) {
   if (!out.parent_path().empty()) std::filesystem::create_directories(out.parent_path());
   VideoWriter video(out, W, H, a.fps);
   std::unique_ptr<OutputFolder> frames;
-  if (a.png_every > 0 || !a.snapshots.empty()) frames = std::make_unique<OutputFolder>(frames_dir, a.overwrite);
+  if (a.png_every > 0 || !a.snapshots.empty()) frames = std::make_unique<OutputFolder>(frames_folder(out), a.overwrite);
   const long n_frames = std::lround(std::floor((d.duration_s - a.start_s) * a.fps + 1e-9));
-  // the strip chart's axis for the whole video: the largest acceleration it
-  // shows (from kStripSeconds before the first frame), with a margin
-  double strip_range = 1e-6;
-  for (const auto& r : recs) {
-    const std::vector<double>& acc = r.ts.column("a_com");
-    for (size_t i = static_cast<size_t>(std::max(0.0, (a.start_s - kStripSeconds) * rate)); i < acc.size(); ++i)
-      strip_range = std::max(strip_range, 1.1 * std::abs(acc[i]));
-  }
+  const double strip_range = strip_range_of(recs, a.start_s, rate);
   std::vector<long> snapshot_frames;
   for (double t : a.snapshots) snapshot_frames.push_back(std::min(n_frames - 1, std::lround((t - a.start_s) * a.fps)));
   ProgressBar bar("rendering " + std::to_string(n_frames) + " frames");

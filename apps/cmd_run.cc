@@ -209,39 +209,63 @@ nlohmann::json online_identification_json(const OnlineIdentifier& online, const 
           {"covariance_trace", online.covariance_trace()}};
 }
 
-int run(const RunArgs& a) {
-  CaseDescription c = a.description;
-  OutputFolder out(a.out, a.overwrite);
-  const EngineModel engine = load_engine(c.car);
+// the run's checks before any preparation or simulation; the indicators check again
+void check_run(const CaseDescription& c) {
   check_steady_window(c.duration_s, c.warmup_s);
-  // checked again by the indicators; here before any preparation or simulation
   if (!(c.sample_rate_hz > 250)) throw InputError("--sample-rate must be above 250 Hz for the ISO 2631-1 weighting");
   check_controller_flags({c.controller}, c.control, "--controller");
   check_preparation_files({c.controller}, c.control, c.preparation, "--controller");
-  const OnlineIdentifierOptions online_options = online_identifier_options(a, c);  // before any preparation
-  const LoadChange change = load_change_of(a, c);
-  const std::string change_note = change.time_s >= 0 ? (c.car.load.load == "light" ? "heavy" : "light") : "";
-  c.load_change = change;
+}
+
+// the progress bar, the online identifier wrapped around the law (--online-id
+// on: `online` points at it) and the run's opening lines
+CaseHooks run_hooks(const RunArgs& a, const CaseDescription& c, const EngineModel& engine,
+                    const OnlineIdentifierOptions& online_options, const OnlineIdentifier*& online) {
   CaseHooks hooks = progress_bar_hooks("simulating " + std::to_string(static_cast<int>(c.duration_s)) + " s");
-  const OnlineIdentifier* online = nullptr;
   if (a.online_id == "on")
-    hooks.watch = [&](std::unique_ptr<Controller> law) {
-      auto watcher = std::make_unique<OnlineIdentifier>(std::move(law), 1.0 / c.control.control_rate_hz,
-                                                        engine.parameters().floor_height, online_options);
+    hooks.watch = [&engine, &online, online_options,
+                   rate = c.control.control_rate_hz](std::unique_ptr<Controller> law) {
+      auto watcher = std::make_unique<OnlineIdentifier>(std::move(law), 1.0 / rate, engine.parameters().floor_height,
+                                                        online_options);
       online = watcher.get();
       return std::unique_ptr<Controller>(std::move(watcher));
     };
-  hooks.before_simulation = [&](const Controller& controller, const RailExcitation& rail) {
-    std::printf("elevsim run: %s car (m_c %.0f kg, I_c %.0f kg m^2), controller %s\n  rail: %s\n",
-                c.car.load.load.c_str(), engine.parameters().m_c, engine.parameters().I_c, controller.name().c_str(),
-                rail.describe().c_str());
-    if (!change_note.empty())
+  hooks.before_simulation = [&engine, load = c.car.load.load, change = c.load_change](const Controller& controller,
+                                                                                      const RailExcitation& rail) {
+    std::printf("elevsim run: %s car (m_c %.0f kg, I_c %.0f kg m^2), controller %s\n  rail: %s\n", load.c_str(),
+                engine.parameters().m_c, engine.parameters().I_c, controller.name().c_str(), rail.describe().c_str());
+    if (change.time_s >= 0)
       std::printf("  at t = %.2f s the car becomes %s (m_c %.0f kg, I_c %.0f kg m^2)\n", change.time_s,
-                  change_note.c_str(), change.mass_kg, change.inertia_kgm2);
+                  load == "light" ? "heavy" : "light", change.mass_kg, change.inertia_kgm2);
   };
-  const CaseResult r = run_case(engine, c, hooks);
-  const Table& ts = r.timeseries;
+  return hooks;
+}
 
+// the adaptation's and the online identification's closing lines
+void print_estimates(const CaseResult& r, const OnlineIdentifier* online, double from) {
+  const Table& ts = r.timeseries;
+  if (r.diagnostics.contains("adaptation")) {
+    const nlohmann::json& d = r.diagnostics["adaptation"];
+    std::printf(
+        "adaptation: m_c estimate %.0f kg, I_c estimate %.0f kg m^2 at the end (model car %.0f kg, %.0f kg m^2)\n",
+        d["final_mass_estimate_kg"].get<double>(), d["final_inertia_estimate_kgm2"].get<double>(),
+        d["model_car_mass_kg"].get<double>(), d["model_car_inertia_kgm2"].get<double>());
+  }
+  if (online)
+    std::printf(
+        "online identification: p %d, %.0f ms samples, memory %.2f s; one-step error rms x_c'' %.3g of %.3g "
+        "m/s^2, theta'' %.3g of %.3g rad/s^2\n",
+        online->options().p, 1e3 * online->sample_time_s(), online->options().memory_s,
+        rms_from(ts, "rls_error_xddot_c", from), rms_from(ts, "a_com", from),
+        rms_from(ts, "rls_error_theta_ddot", from), rms_from(ts, "theta_ddot", from));
+}
+
+// metrics.json: the indicators, the controller and its preparation, the car,
+// the rail and the control settings; the engine's warnings also on stderr
+nlohmann::json run_metrics(const CaseResult& r, const CaseDescription& c, const EngineModel& engine,
+                           const OnlineIdentifier* online) {
+  const Table& ts = r.timeseries;
+  const LoadChange& change = c.load_change;
   nlohmann::json metrics = r.indicators;
   metrics["controller"] = r.controller;
   metrics["controller_sensors"] = r.sensors_used;
@@ -254,24 +278,7 @@ int run(const RunArgs& a) {
     metrics["load_change"] = {
         {"time_s", change.time_s}, {"car_mass_kg", change.mass_kg}, {"car_inertia_kgm2", change.inertia_kgm2}};
   metrics.update(r.diagnostics);
-  const bool adapted = ts.has("m_c_estimate");  // the adaptation's estimates, recorded with the run
-  if (r.diagnostics.contains("adaptation")) {
-    const nlohmann::json& d = r.diagnostics["adaptation"];
-    std::printf(
-        "adaptation: m_c estimate %.0f kg, I_c estimate %.0f kg m^2 at the end (model car %.0f kg, %.0f kg m^2)\n",
-        d["final_mass_estimate_kg"].get<double>(), d["final_inertia_estimate_kgm2"].get<double>(),
-        d["model_car_mass_kg"].get<double>(), d["model_car_inertia_kgm2"].get<double>());
-  }
-  if (online) {
-    const double from = c.warmup_s;
-    metrics["online_identification"] = online_identification_json(*online, ts, from);
-    std::printf(
-        "online identification: p %d, %.0f ms samples, memory %.2f s; one-step error rms x_c'' %.3g of %.3g "
-        "m/s^2, theta'' %.3g of %.3g rad/s^2\n",
-        online->options().p, 1e3 * online->sample_time_s(), online->options().memory_s,
-        rms_from(ts, "rls_error_xddot_c", from), rms_from(ts, "a_com", from),
-        rms_from(ts, "rls_error_theta_ddot", from), rms_from(ts, "theta_ddot", from));
-  }
+  if (online) metrics["online_identification"] = online_identification_json(*online, ts, c.warmup_s);
   metrics["engine_warnings"] = r.engine_warnings;
   for (const auto& w : r.engine_warnings) std::fprintf(stderr, "elevsim: MuJoCo warning in the run: %s\n", w.c_str());
   metrics["rail"] = r.rail;
@@ -285,6 +292,22 @@ int run(const RunArgs& a) {
   nlohmann::json cols;
   for (const auto& name : ts.names) cols[name] = timeseries_unit(name);
   metrics["timeseries_units"] = cols;
+  return metrics;
+}
+
+int run(const RunArgs& a) {
+  CaseDescription c = a.description;
+  OutputFolder out(a.out, a.overwrite);
+  const EngineModel engine = load_engine(c.car);
+  check_run(c);
+  const OnlineIdentifierOptions online_options = online_identifier_options(a, c);  // before any preparation
+  c.load_change = load_change_of(a, c);
+  const OnlineIdentifier* online = nullptr;
+  const CaseResult r = run_case(engine, c, run_hooks(a, c, engine, online_options, online));
+  const Table& ts = r.timeseries;
+  const bool adapted = ts.has("m_c_estimate");  // the adaptation's estimates, recorded with the run
+  print_estimates(r, online, c.warmup_s);
+  const nlohmann::json metrics = run_metrics(r, c, engine, online);
 
   const std::string table = write_table(a.format, out, "timeseries", ts, timeseries_unit);
   write_file_atomically(out.staged("metrics.json"), metrics.dump(2) + "\n");
@@ -296,8 +319,8 @@ int run(const RunArgs& a) {
   const std::string title =
       c.car.load.load + " load, " + r.controller + "\n" + conditions_text(c.control, c.rail, controlled);
   plot_run(ts, mo, out, title);
-  if (adapted && gnuplot_available()) plot_adaptation(ts, engine, change, title, out);
-  if (online && gnuplot_available()) plot_online_identification(ts, change, title, out);
+  if (adapted && gnuplot_available()) plot_adaptation(ts, engine, c.load_change, title, out);
+  if (online && gnuplot_available()) plot_online_identification(ts, c.load_change, title, out);
   out.commit();
   print_metrics(metrics);
   std::printf("wrote %s/{%s, metrics.json, timeseries.png, spectrum.png%s%s}\n", a.out.c_str(), table.c_str(),

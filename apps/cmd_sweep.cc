@@ -12,11 +12,12 @@
 #include "analysis/gnuplot.h"
 #include "apps/commands.h"
 #include "apps/flag_checks.h"
+#include "apps/progress_bar.h"
 #include "apps/sweep_mpi.h"
-#include "apps/sweep_results.h"
-#include "apps/sweep_runner.h"
-#include "apps/sweep_spec.h"
 #include "apps/table_output.h"
+#include "cases/sweep/sweep_results.h"
+#include "cases/sweep/sweep_runner.h"
+#include "cases/sweep/sweep_spec.h"
 #include "common/input_error.h"
 #include "controllers/controller_registry.h"
 
@@ -90,7 +91,7 @@ void print_cases(const SweepSpec& spec) {
   for (const auto& n : sweep_parameter_columns()) std::printf("%s ", n.c_str());
   std::printf("\n");
   for (const auto& c : spec.cases) {
-    for (const auto& v : sweep_parameter_values(c)) std::printf("%s ", v.c_str());
+    for (const auto& v : c.parameters) std::printf("%s ", v.c_str());
     std::printf("\n");
   }
 }
@@ -185,6 +186,18 @@ std::map<long, std::string> open_sweep_folder(const SweepArgs& a, const SweepSpe
   return done;
 }
 
+// the preparations' bars (the simulations unreported), and `bar` counting the cases and the failed ones
+SweepHooks sweep_hooks(ProgressBar& bar) {
+  SweepHooks hooks;
+  hooks.each_case = progress_bar_hooks();
+  hooks.case_done = [&bar](size_t finished, size_t failed, size_t total) {
+    bar.set_label("cases " + std::to_string(finished) + "/" + std::to_string(total) + ", " + std::to_string(failed) +
+                  " failed");
+    bar.update(static_cast<double>(finished) / total);
+  };
+  return hooks;
+}
+
 int run(const SweepArgs& a) {
   const SweepSpec spec = read_sweep(a.file);
   if (a.dry_run) {
@@ -220,8 +233,11 @@ int run(const SweepArgs& a) {
     drop_cut_line(journal);
     log.open(journal, std::ios::app);
   }
-  run_sweep_cases(todo, spec, models, jobs, a.keep_timeseries ? dir / "cases" : std::filesystem::path(),
-                  world.rank == 0 ? &log : nullptr, done);
+  {
+    ProgressBar bar("cases");
+    run_sweep_cases(todo, models, jobs, a.keep_timeseries ? dir / "cases" : std::filesystem::path(),
+                    world.rank == 0 ? &log : nullptr, done, sweep_hooks(bar));
+  }
   // MPI: rank 0 takes every rank's rows into its journal and the table
   if (world.size > 1) {
     const std::map<long, std::string> all = mpi_gather_rows(world, done);

@@ -134,11 +134,8 @@ CaseDescription trip_case(const TripArgs& a) {
   return c;
 }
 
-int run(const TripArgs& a) {
-  OutputFolder out(a.out, a.overwrite);
-  const CaseDescription c = trip_case(a);
-  const TripSpec& spec = *c.rail.trip;
-  const EngineModel engine = load_engine(a.car);
+// the trip's checks before any preparation or simulation
+void check_trip(const TripArgs& a) {
   if (!(a.sample_rate_hz > 250)) throw InputError("--sample-rate must be above 250 Hz for the ISO 2631-1 weighting");
   if (a.lowpass_hz > 0 && !(a.lowpass_hz < a.sample_rate_hz / 2))
     throw InputError("--lowpass must be below half of --sample-rate (Hz)");
@@ -146,14 +143,16 @@ int run(const TripArgs& a) {
       a.learn_map ? std::vector<std::string>{a.controller, the_controller_where(&ControllerEntry::uses_rail_map).name}
                   : std::vector<std::string>{a.controller},
       a.control, "--controller");
-  const auto rail = make_trip_rail(a.rail, spec, engine.parameters().h, a.seed);  // the rails the case plays back
-  const TripProfile& trip = rail->trip();
+}
 
+// the progress bar and the trip's opening lines: the car, the rail, the profile's times
+CaseHooks trip_hooks(const TripArgs& a, const EngineModel& engine, const HeightDrivenRail& rail) {
   CaseHooks hooks = progress_bar_hooks("simulating the trip");
-  hooks.before_simulation = [&](const Controller& controller, const RailExcitation&) {
+  hooks.before_simulation = [&a, &engine, &rail](const Controller& controller, const RailExcitation&) {
+    const TripProfile& trip = rail.trip();
     std::printf("elevsim trip: %s car (m_c %.0f kg, I_c %.0f kg m^2), controller %s\n  rail: %s\n",
                 a.car.load.load.c_str(), engine.parameters().m_c, engine.parameters().I_c, controller.name().c_str(),
-                rail->describe().c_str());
+                rail.describe().c_str());
     std::printf(
         "  motion %.2f-%.2f s (T = %.3f s), peak speed %.3g m/s%s, peak acceleration %.3g m/s^2, constant "
         "speed %.2f-%.2f s\n",
@@ -161,45 +160,65 @@ int run(const TripArgs& a) {
         trip.reaches_rated_speed() ? " (rated)" : " (below the rated speed: a short trip)",
         trip.peak_acceleration_mps2(), trip.cruise_start_s(), trip.cruise_end_s());
   };
-  SharedPreparation shared;  // with --learn-map, the trip back's im-smc-map shares an im-smc identification
-  const CaseResult r = run_case(engine, c, hooks, &shared);
-  const Table& ts = r.timeseries;
-  const std::vector<std::string>& engine_warnings = r.engine_warnings;
-  const nlohmann::json& prepared = r.prepared.report;
+  return hooks;
+}
 
-  const TripTimes times = trip_times(trip);
-  TripReportOptions ro;
-  ro.lowpass_hz = a.lowpass_hz;
-  ro.joint_length_m = joint_length(rail->rails());
+// trip.json: the trip, its ride report, the car, the rail and its joints, the
+// controller and its preparation; the engine's warnings also on stderr
+nlohmann::json trip_json(const TripArgs& a, const TripSpec& spec, const CaseResult& r, const EngineModel& engine,
+                         const HeightDrivenRail& rail, const TripReportOptions& ro) {
   nlohmann::json report;
   report["format"] = "elevsim-trip-report-1";
   report["trip"] = trip_settings_json(spec);
-  report["ride"] = trip_ride_report(ts, times, ro);
+  report["ride"] = trip_ride_report(r.timeseries, trip_times(rail.trip()), ro);
   report["controller"] = r.controller;
   report["load"] = a.car.load.load;
   report["car_mass_kg"] = engine.parameters().m_c;
   report["car_inertia_kgm2"] = engine.parameters().I_c;
-  report["rail"] = rail->describe();
+  report["rail"] = rail.describe();
   report["rail_spec"] = a.rail;
   report["seed"] = a.seed;
-  report["rail_joints_m"] = {{"left", rail->rails().joints(0)}, {"right", rail->rails().joints(1)}};
+  report["rail_joints_m"] = {{"left", rail.rails().joints(0)}, {"right", rail.rails().joints(1)}};
   report["simulation_wall_s"] = r.simulation_wall_s;
   report["simulation_cpu_s"] = r.simulation_cpu_s;
-  report["engine_warnings"] = engine_warnings;
-  if (!prepared.empty()) report["controller_preparation"] = prepared;
+  report["engine_warnings"] = r.engine_warnings;
+  if (!r.prepared.report.empty()) report["controller_preparation"] = r.prepared.report;
   if (!r.prepared.notes.empty()) report["notes"] = print_notes(r.prepared.notes);
   report["control"] = control_settings_json(a.control, engine);
-  for (const auto& w : engine_warnings) std::fprintf(stderr, "elevsim: MuJoCo warning in the trip: %s\n", w.c_str());
+  for (const auto& w : r.engine_warnings) std::fprintf(stderr, "elevsim: MuJoCo warning in the trip: %s\n", w.c_str());
+  return report;
+}
 
+// metrics.json: the indicators of the whole record, with its conditions and the columns' units
+nlohmann::json trip_metrics(const TripArgs& a, const CaseResult& r, const HeightDrivenRail& rail) {
   nlohmann::json metrics = r.indicators;
   metrics["controller"] = r.controller;
   metrics["load"] = a.car.load.load;
-  metrics["rail"] = rail->describe();
+  metrics["rail"] = rail.describe();
   metrics["seed"] = a.seed;
   nlohmann::json cols;
-  for (const auto& name : ts.names) cols[name] = timeseries_unit(name);
+  for (const auto& name : r.timeseries.names) cols[name] = timeseries_unit(name);
   metrics["timeseries_units"] = cols;
+  return metrics;
+}
 
+int run(const TripArgs& a) {
+  OutputFolder out(a.out, a.overwrite);
+  const CaseDescription c = trip_case(a);
+  const TripSpec& spec = *c.rail.trip;
+  const EngineModel engine = load_engine(a.car);
+  check_trip(a);
+  const auto rail = make_trip_rail(a.rail, spec, engine.parameters().h, a.seed);  // the rails the case plays back
+  const TripProfile& trip = rail->trip();
+  SharedPreparation shared;  // with --learn-map, the trip back's im-smc-map shares an im-smc identification
+  const CaseResult r = run_case(engine, c, trip_hooks(a, engine, *rail), &shared);
+  const Table& ts = r.timeseries;
+
+  TripReportOptions ro;
+  ro.lowpass_hz = a.lowpass_hz;
+  ro.joint_length_m = joint_length(rail->rails());
+  nlohmann::json report = trip_json(a, spec, r, engine, *rail, ro);
+  const nlohmann::json metrics = trip_metrics(a, r, *rail);
   if (a.learn_map) {  // the map the car learns from its own measurements, against the shaft's truth
     const RailMapEstimate learned = learn_rail_map(ts, engine.parameters());
     report["learned_map"] = rail_map_error(learned, rail->rails());
@@ -217,8 +236,8 @@ int run(const TripArgs& a) {
   shown.seed = a.seed;
   const std::string title = a.car.load.load + " load, " + r.controller + "\n" +
                             conditions_text(a.control, shown, !controller_entry(a.controller).baseline);
-  const bool figures = plot_trip_figures(ts, times, {rail->rails().joints(0), rail->rails().joints(1)}, ro, title,
-                                         [&](const std::string& name) { return out.staged(name); });
+  const bool figures = plot_trip_figures(ts, trip_times(trip), {rail->rails().joints(0), rail->rails().joints(1)}, ro,
+                                         title, [&](const std::string& name) { return out.staged(name); });
   if (!figures) std::cerr << "elevsim: gnuplot not found: PNG figures skipped\n";
   out.commit();
   print_report(report["ride"]);

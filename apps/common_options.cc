@@ -5,7 +5,6 @@
 #include "apps/flag_checks.h"
 #include "apps/flag_names.h"
 #include "common/input_error.h"
-#include "controllers/laws/im_smc_parameters.h"
 #include "plugin/identification_experiment.h"
 
 namespace elevsim {
@@ -167,13 +166,11 @@ void add_sensor_options(CLI::App& app, ControlOptions& o) {
 // what the laws are designed on and take: the sliding-mode parameters, the
 // adaptation, the identification and its commissioning, the design basis, the rail map
 void add_design_options(CLI::App& app, ControlOptions& o) {
-  app.add_option("--smc", o.smc,
-                 "IM-SMC law parameters KEY=VALUE,...: " + im_smc_parameter_help() + "; see docs/control.md");
-  app.add_option("--adapt", o.adapt,
-                 "im-smc: on estimates the car's mass (kg) and tilt inertia (kg m^2) online (RLS "
-                 "in the control tick) and moves the law to the identified model corrected for them")
-      ->check(CLI::IsMember({"on", "off"}))
-      ->capture_default_str();
+  for (const LawOption* opt : law_options()) {  // each kind's own (controllers/kinds/)
+    std::string& value = o.law_options.emplace(opt->key, opt->fallback).first->second;
+    CLI::Option* flag = app.add_option(opt->flag, value, opt->help);
+    if (!opt->choices.empty()) flag->check(CLI::IsMember(opt->choices))->capture_default_str();
+  }
   app.add_option(
          "--experiment", o.experiment,
          "im-smc: the identification experiment of its model: " + experiment_names() + " (docs/identification.md)")

@@ -32,6 +32,15 @@ std::string flag_of_field(const std::string& field) {
       {"amplitude_n", "--amplitude"},
       {"dt", "--dt"},
       {"time_column", "--time"},
+      // identify's request (cases/identify_records.h)
+      {"inputs", "--inputs"},
+      {"data", "--data"},
+      {"data_outputs", "--outputs"},
+      {"sample_time_s", "--sample-time"},
+      {"holdout", "--holdout"},
+      {"validation_seed", "--validation-seed"},
+      {"validation_duration_s", "--validation-duration"},
+      {"seed", "--seed"},
       // the output folder of every command
       {"out", "--out"},
       {"json", "--json"},
@@ -44,8 +53,6 @@ std::string flag_of_field(const std::string& field) {
       {"control_rate_hz", "--control-rate"},
       {"delay_s", "--delay"},
       {"actuator_lag_s", "--actuator-lag"},
-      {"smc", "--smc"},
-      {"adapt", "--adapt"},
       {"experiment", "--experiment"},
       {"commissioning", "--commissioning"},
       {"smc_model", "--smc-model"},
@@ -56,6 +63,8 @@ std::string flag_of_field(const std::string& field) {
   };
   for (const TunedPart* part : tuned_parts())  // the tuned parts' files: their own flags
     if (part->file_field() == field) return part->flag;
+  for (const LawOption* opt : law_options())  // the kinds' own options (controllers/kinds/)
+    if (opt->key == field) return opt->flag;
   const auto it = flags.find(field);
   return it == flags.end() ? "" : it->second;
 }

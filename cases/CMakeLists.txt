@@ -2,23 +2,40 @@
 # rail, the host, the preparation), the preparation itself (the tuned parts'
 # GA tunings, IM-SMC's identification), the identified model's file, and
 # prepare -> build -> rail -> simulate -> metrics as one call; identify's study
-# (identify_study) and the benchmark's results and perturbed plants
-# (benchmark_report, benchmark_rows, benchmark_mismatch, benchmark_population, benchmark_effort) and the
-# benchmark as a plan and a run (benchmark_study). No flags, no printing.
+# (identify_study) and its records (identify_records). No flags.
+#
+# benchmark/: the benchmark study as a plan and a run (benchmark_study), its
+# runner (the preparations, the perturbed plants, the pool of case threads),
+# its results and statistics (benchmark_report, benchmark_rows,
+# benchmark_mismatch, benchmark_population, benchmark_effort,
+# benchmark_load_change), and what it shows of them: report.md, the terminal's
+# table and the figures (benchmark_output.h)
+#
+# sweep/: a sweep file's grid as cases (sweep_spec), the cases on a pool of
+# threads (sweep_runner) and the table of their rows, its journal and resume
+# (sweep_results)
 add_library(elevsim_cases STATIC
   case_options.cc
   controller_files.cc
   controller_preparation.cc
   identify_study.cc
-  benchmark_effort.cc
-  benchmark_load_change.cc
-  benchmark_mismatch.cc
-  benchmark_population.cc
-  benchmark_rows.cc
-  benchmark_report.cc
-  benchmark_runner.cc
-  benchmark_study.cc
+  identify_records.cc
   case_pipeline.cc
+  benchmark/benchmark_effort.cc
+  benchmark/benchmark_load_change.cc
+  benchmark/benchmark_mismatch.cc
+  benchmark/benchmark_population.cc
+  benchmark/benchmark_rows.cc
+  benchmark/benchmark_report.cc
+  benchmark/benchmark_runner.cc
+  benchmark/benchmark_study.cc
+  benchmark/benchmark_tables.cc
+  benchmark/benchmark_figures.cc
+  benchmark/benchmark_effort_output.cc
+  benchmark/benchmark_load_change_output.cc
+  sweep/sweep_spec.cc
+  sweep/sweep_runner.cc
+  sweep/sweep_results.cc
 )
 target_include_directories(elevsim_cases PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(elevsim_cases PUBLIC elevsim_plugin)
+target_link_libraries(elevsim_cases PUBLIC elevsim_plugin PkgConfig::TOMLPP)

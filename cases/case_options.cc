@@ -6,7 +6,6 @@
 
 #include "common/comma_list.h"
 #include "common/input_error.h"
-#include "controllers/laws/im_smc_parameters.h"
 
 namespace elevsim {
 
@@ -17,37 +16,6 @@ const SensorSet& chosen_sensor_set(const ControlOptions& o) {
   } catch (const std::invalid_argument& e) {
     throw InputError::about_fields(std::string("{sensors}: ") + e.what());
   }
-}
-
-// --smc KEY=VALUE,...: each key and its range from the law's parameter table
-ImSmcOptions parse_smc(const std::string& spec) {
-  ImSmcOptions o;
-  std::stringstream ss(spec);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    if (item.empty()) continue;
-    const auto eq = item.find('=');
-    const std::string key = item.substr(0, eq);
-    double v = 0;
-    try {
-      size_t used = 0;
-      if (eq == std::string::npos) throw std::invalid_argument("no value");
-      v = std::stod(item.substr(eq + 1), &used);
-      if (used != item.size() - eq - 1) throw std::invalid_argument("trailing text");
-    } catch (const std::exception&) {
-      throw InputError::about_fields("{smc}: '" + item + "' is not KEY=NUMBER");
-    }
-    const ImSmcParameter* p = nullptr;
-    try {
-      p = &im_smc_parameter(key);
-    } catch (const std::invalid_argument& e) {
-      throw InputError::about_fields(std::string("{smc}: ") + e.what());
-    }
-    if (const std::string e = p->check(v); !e.empty())
-      throw InputError::about_fields("{smc} " + key + "=" + item.substr(eq + 1) + ": " + e);
-    p->set(o, v);
-  }
-  return o;
 }
 
 // "a, b or c"
@@ -78,13 +46,25 @@ std::vector<std::string> with_baseline_first(std::vector<std::string> names) {
 }
 
 void check_controller_flags(const std::vector<std::string>& names, const ControlOptions& o, const std::string& flag) {
-  auto any = [&](bool ControllerEntry::*property) {
-    return std::any_of(names.begin(), names.end(), [&](const std::string& n) { return controller_entry(n).*property; });
+  const auto chosen = [&](const std::vector<std::string>& takers) {
+    return std::any_of(names.begin(), names.end(), [&](const std::string& n) {
+      return std::find(takers.begin(), takers.end(), n) != takers.end();
+    });
   };
-  if (o.adapt == "on" && !any(&ControllerEntry::supports_adaptation))
-    throw InputError::about_fields("{adapt} on is for " +
-                                   one_of(controllers_where(&ControllerEntry::supports_adaptation)) +
-                                   ": name one with " + flag);
+  // each kind's own options (--smc, --adapt): for the controllers that declare them
+  for (const LawOption* opt : law_options()) {
+    const std::string v = law_option_value(o, opt->key);
+    if (v == opt->fallback) continue;
+    const std::string field = "{" + opt->key + "}" + (opt->choices.empty() ? "" : " " + InputError::literal(v));
+    if (!chosen(controllers_taking(opt->key)))
+      throw InputError::about_fields(field + " is for " + one_of(controllers_taking(opt->key)) + ": name one with " +
+                                     flag);
+    if (!opt->narrowed) continue;
+    const auto [words, takers] = opt->narrowed(v);
+    if (!words.empty() && !chosen(takers))
+      throw InputError::about_fields("{" + opt->key + "} " + words + " is for " + one_of(takers) + ": name one with " +
+                                     flag);
+  }
   // the identification's flags: for the controllers that identify the car on this design basis
   const DesignBasis basis = design_basis(o);
   const auto identifies = [&](const std::string& n) { return needs_identified_model(controller_entry(n), basis); };
@@ -98,13 +78,13 @@ void check_controller_flags(const std::vector<std::string>& names, const Control
     throw InputError::about_fields("{experiment} is for " + one_of(identifying) + ": name one with " + flag);
   if (o.commissioning != ControlOptions{}.commissioning && !any_identifies)
     throw InputError::about_fields("{commissioning} is for " + one_of(identifying) + ": name one with " + flag);
-  if (!o.smc.empty() && !any(&ControllerEntry::uses_smc_parameters))
-    throw InputError::about_fields("{smc} is for " + one_of(controllers_where(&ControllerEntry::uses_smc_parameters)) +
-                                   ": name one with " + flag);
-  if (o.smc.find("map_feedforward") != std::string::npos && !any(&ControllerEntry::uses_rail_map))
-    throw InputError::about_fields("{smc} map_feedforward is for " +
-                                   one_of(controllers_where(&ControllerEntry::uses_rail_map)) + ": name one with " +
-                                   flag);
+}
+
+std::string law_option_value(const ControlOptions& o, const std::string& key) {
+  if (const auto it = o.law_options.find(key); it != o.law_options.end()) return it->second;
+  for (const LawOption* opt : law_options())
+    if (opt->key == key) return opt->fallback;
+  throw std::logic_error("no controller kind declares the option " + key);
 }
 
 void ControlOptions::validate() const {
@@ -124,7 +104,12 @@ void ControlOptions::validate() const {
   if (!(delay_s >= 0 && delay_s <= kMaxDelay_s)) fail("{delay_s} " + number(delay_s) + ": must be within 0..1 (s)");
   if (!(actuator_lag_s >= 0 && actuator_lag_s <= kMaxActuatorLag_s))
     fail("{actuator_lag_s} " + number(actuator_lag_s) + ": must be within 0..1 (s)");
-  if (adapt != "on" && adapt != "off") fail("{adapt} " + adapt + ": use on or off");
+  for (const LawOption* opt : elevsim::law_options()) {
+    if (opt->choices.empty()) continue;
+    const std::string v = law_option_value(*this, opt->key);
+    if (std::find(opt->choices.begin(), opt->choices.end(), v) == opt->choices.end())
+      fail("{" + opt->key + "} " + InputError::literal(v) + ": use " + one_of(opt->choices));
+  }
   if (smc_model != "subspace" && smc_model != "eq15") fail("{smc_model} " + smc_model + ": use subspace or eq15");
   if (commissioning != "paper" && commissioning != "installation")
     fail("{commissioning} " + commissioning + ": use paper or installation");
@@ -196,21 +181,23 @@ std::string conditions_text(const ControlOptions& o, const RailOptions& rail, bo
 }
 
 nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel& engine) {
-  return {{"rate_hz", o.control_rate_hz},
-          {"sensor_noise", o.noise},
-          {"sensor_noise_scale", o.noise_scale},
-          {"sensors", sensors_json(o)},
-          {"sensor_bias", o.sensor_bias},
-          {"delay_s", o.delay_s},
-          {"actuator_lag_s", o.actuator_lag_s},
-          {"adapt", o.adapt},
-          {"commissioning", o.commissioning},
-          {"identification_experiment", identification_experiment(o)},
-          {"smc_model", o.smc_model},
-          {"design_model", o.design_model},
-          {"rail_map_shift_s", o.rail_map_shift_s},
-          {"rail_map_error_m", o.rail_map_error_m},
-          {"force_limit_n", engine.parameters().u_max[0]}};
+  nlohmann::json j = {{"rate_hz", o.control_rate_hz},
+                      {"sensor_noise", o.noise},
+                      {"sensor_noise_scale", o.noise_scale},
+                      {"sensors", sensors_json(o)},
+                      {"sensor_bias", o.sensor_bias},
+                      {"delay_s", o.delay_s},
+                      {"actuator_lag_s", o.actuator_lag_s},
+                      {"commissioning", o.commissioning},
+                      {"identification_experiment", identification_experiment(o)},
+                      {"smc_model", o.smc_model},
+                      {"design_model", o.design_model},
+                      {"rail_map_shift_s", o.rail_map_shift_s},
+                      {"rail_map_error_m", o.rail_map_error_m},
+                      {"force_limit_n", engine.parameters().u_max[0]}};
+  for (const LawOption* opt : law_options())
+    if (opt->recorded) j[opt->key] = law_option_value(o, opt->key);
+  return j;
 }
 
 std::string identification_experiment(const ControlOptions& o) {
@@ -234,8 +221,7 @@ ControllerSetup controller_setup(const ControlOptions& o) {
   s.design_basis = design_basis(o);
   s.control_period_s = 1.0 / o.control_rate_hz;
   s.actuator_lag_s = o.actuator_lag_s;
-  s.smc = parse_smc(o.smc);
-  s.smc.adapt = o.adapt == "on";
+  for (const LawOption* opt : law_options()) opt->apply(law_option_value(o, opt->key), s.hand);
   // the filters assume the noise the host adds: the sensor set's densities (one
   // source of the densities, one set for every controller)
   const HostOptions host = host_options(o, 0);

@@ -3,6 +3,7 @@
 // rail, and how the controller meets the car (host and design assumptions).
 // The command layer fills these from its flags (apps/common_options).
 
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -60,8 +61,9 @@ struct ControlOptions {
   std::string sensor_bias = "on";
   double delay_s = 0;
   double actuator_lag_s = kDefaultActuatorLag_s;
-  std::string smc;            // --smc KEY=VALUE,...: the IM-SMC law's parameters
-  std::string adapt = "off";  // --adapt: IM-SMC estimates the car's mass and inertia online
+  // each kind's own options by their key (--smc, --adapt: controllers/law_option.h,
+  // declared in controllers/kinds/); a missing key takes the option's fallback
+  std::map<std::string, std::string> law_options;
   std::string experiment =
       "exact";  // --experiment: IM-SMC's identification experiment (plugin/identification_experiment.h)
   // --commissioning: how the car is identified for the laws designed on it:
@@ -101,6 +103,9 @@ std::vector<std::string> known_controllers(const std::string& list, const std::s
 // names with the baseline (passive) first: the reductions are against it
 std::vector<std::string> with_baseline_first(std::vector<std::string> names);
 ControllerSetup controller_setup(const ControlOptions& o);
+// the value of the kind's option `key` in `o`, or the option's fallback when
+// it is not given; throws std::logic_error for a key no kind declares
+std::string law_option_value(const ControlOptions& o, const std::string& key);
 // the identification experiment the options name: installation for
 // {commissioning} installation, else {experiment}
 std::string identification_experiment(const ControlOptions& o);

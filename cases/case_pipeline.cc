@@ -15,20 +15,6 @@ namespace {
 
 double rail_duration_s(const CaseDescription& c) { return record_duration_s(c) + c.rail_margin_s; }
 
-// a trip's record: the car's height z (m), speed v_z (m/s) and acceleration a_z (m/s^2) along the shaft
-void add_trip_columns(Table& ts, const TripProfile& trip) {
-  std::vector<double> z, vz, az;
-  for (double t : ts.column("t")) {
-    const TripState s = trip.at(t);
-    z.push_back(s.z);
-    vz.push_back(s.v);
-    az.push_back(s.a);
-  }
-  ts.add("z", z);
-  ts.add("v_z", vz);
-  ts.add("a_z", az);
-}
-
 // build -> simulate -> metrics on a rail built already
 CaseResult simulate_prepared(const EngineModel& plant, const EngineModel& design, const CaseDescription& c,
                              PreparedController prepared, const RailExcitation& rail, const CaseHooks& hooks) {
@@ -75,6 +61,19 @@ CaseResult simulate_prepared(const EngineModel& plant, const EngineModel& design
 }
 
 }  // namespace
+
+void add_trip_columns(Table& ts, const TripProfile& trip) {
+  std::vector<double> z, vz, az;
+  for (double t : ts.column("t")) {
+    const TripState s = trip.at(t);
+    z.push_back(s.z);
+    vz.push_back(s.v);
+    az.push_back(s.a);
+  }
+  ts.add("z", z);
+  ts.add("v_z", vz);
+  ts.add("a_z", az);
+}
 
 void set_trip(CaseDescription& c, const TripSpec& trip) {
   const TripProfile profile(trip);

@@ -76,6 +76,10 @@ struct CaseHooks {
   std::function<void(const Controller&, const RailExcitation&)> before_simulation;
 };
 
+// a trip's record gets the car's height z (m), speed v_z (m/s) and
+// acceleration a_z (m/s^2) along the shaft, at each of its times t
+void add_trip_columns(Table& ts, const TripProfile& trip);
+
 // a whole trip for c: c.rail.trip, and the duration and warm-up of its record
 // (the trip's duration_s, the motion's start)
 void set_trip(CaseDescription& c, const TripSpec& trip);

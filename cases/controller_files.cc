@@ -5,6 +5,7 @@
 
 #include "common/input_error.h"
 #include "controllers/json_file.h"
+#include "controllers/laws/im_smc_controller.h"
 
 namespace elevsim {
 
@@ -75,14 +76,16 @@ ControllerSetup& load_identified_model_json(const nlohmann::json& j, const std::
   const std::string sampling = j.value("output_sampling", "block_mean");
   if (sampling != "block_mean" && sampling != "point")
     throw InputError(file + ": output_sampling must be \"block_mean\" or \"point\"");
-  setup.smc.block_mean_outputs = sampling == "block_mean";
-  setup.smc.block_mean_subsample_s = j.value("block_mean_subsample_s", 0.001);
-  if (!(setup.smc.block_mean_subsample_s > 0 && setup.smc.block_mean_subsample_s <= ss.dt * (1 + 1e-9)))
+  setup.identified_reading.block_mean_outputs = sampling == "block_mean";
+  setup.identified_reading.block_mean_subsample_s = j.value("block_mean_subsample_s", 0.001);
+  if (!(setup.identified_reading.block_mean_subsample_s > 0 &&
+        setup.identified_reading.block_mean_subsample_s <= ss.dt * (1 + 1e-9)))
     throw InputError(file + ": block_mean_subsample_s must be positive and at most dt_s (s)");
   // the car the model describes, for --adapt (a model from --data may not know it)
-  setup.smc.model_mass_kg = j.value("car_mass_kg", 0.0);
-  setup.smc.model_inertia_kgm2 = j.value("car_inertia_kgm2", 0.0);
-  if (setup.smc.adapt && !(setup.smc.model_mass_kg > 0 && setup.smc.model_inertia_kgm2 > 0))
+  setup.identified_reading.car_mass_kg = j.value("car_mass_kg", 0.0);
+  setup.identified_reading.car_inertia_kgm2 = j.value("car_inertia_kgm2", 0.0);
+  if (setup.hand.get<ImSmcOptions>().adapt &&
+      !(setup.identified_reading.car_mass_kg > 0 && setup.identified_reading.car_inertia_kgm2 > 0))
     throw InputError::about_fields(
         InputError::literal(file) +
         ": {adapt} on needs the model car's \"car_mass_kg\" and \"car_inertia_kgm2\" (positive)");
@@ -95,11 +98,11 @@ nlohmann::json identified_model_json(const ControllerSetup& s, const std::string
           {"dt_s", ss.dt},
           {"inputs", {"u1", "u2", "u3", "u4", "xr1", "xr2", "xr3", "xr4"}},
           {"outputs", s.identified_outputs},
-          {"output_sampling", s.smc.block_mean_outputs ? "block_mean" : "point"},
-          {"block_mean_subsample_s", s.smc.block_mean_subsample_s},
+          {"output_sampling", s.identified_reading.block_mean_outputs ? "block_mean" : "point"},
+          {"block_mean_subsample_s", s.identified_reading.block_mean_subsample_s},
           {"load", load},
-          {"car_mass_kg", s.smc.model_mass_kg},
-          {"car_inertia_kgm2", s.smc.model_inertia_kgm2},
+          {"car_mass_kg", s.identified_reading.car_mass_kg},
+          {"car_inertia_kgm2", s.identified_reading.car_inertia_kgm2},
           {"state_space",
            {{"A", matrix_json(ss.A)}, {"B", matrix_json(ss.B)}, {"C", matrix_json(ss.C)}, {"D", matrix_json(ss.D)}}}};
 }

@@ -14,6 +14,7 @@
 #include "controllers/identification/lifted_identification.h"
 #include "controllers/identification/lifted_realisation.h"
 #include "controllers/identification/sensor_outputs.h"
+#include "controllers/laws/im_smc_controller.h"
 #include "controllers/model/control_design_model.h"
 #include "controllers/model/design_basis.h"
 #include "plugin/simulation_error.h"
@@ -179,8 +180,9 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
   Realisation real;
   try {
     RealisationOptions ro;
-    if (s.smc.adapt) ro.order = 12;  // the load correction needs the physical coordinates (docs/control.md)
-    if (!e.rail) ro.order = 12;      // with the gaps every mode is seen; an unmeasured rail blurs the drop
+    if (s.hand.get<ImSmcOptions>().adapt)
+      ro.order = 12;             // the load correction needs the physical coordinates (docs/control.md)
+    if (!e.rail) ro.order = 12;  // with the gaps every mode is seen; an unmeasured rail blurs the drop
     real = identify_realisation(d.F, d.Y, d.dt, d.input_names, ro);
     if (control.smc_model == "eq15") {  // the paper's Eq. (15) at p = 2 (p ny >= 12), realised (Ho-Kalman)
       const HankelToeplitzModel ls = identify_lifted_ls(d.F, d.Y, d.input_names, {2, 0.0});
@@ -221,7 +223,8 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
   CarParameters car = engine.parameters();  // the drawing, or its fit to the identified model
   if (!e.rail) {  // x_c and the rail's columns added (controllers/identification/actuator_model_completion.h)
     ModelCompletionOptions co;
-    if (s.smc.block_mean_outputs) co.block_mean_subsample_s = s.smc.block_mean_subsample_s;
+    if (s.identified_reading.block_mean_outputs)
+      co.block_mean_subsample_s = s.identified_reading.block_mean_subsample_s;
     if (prep.fit_datasheet) {  // the drawing fitted to what the car's sensors measured
       DatasheetFitOptions fo;
       fo.completion = co;
@@ -245,8 +248,8 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
     s.identified_outputs = c.outputs;
     completion = {{"rail_map_residual", c.rail_map_residual}, {"x_c_direct_residual", c.x_c_direct_residual}};
   }
-  s.smc.model_mass_kg = car.m_c;
-  s.smc.model_inertia_kgm2 = car.I_c;
+  s.identified_reading.car_mass_kg = car.m_c;
+  s.identified_reading.car_inertia_kgm2 = car.I_c;
   report["identified"] = {{"commissioning", control.commissioning},
                           {"experiment", ex.name},
                           {"model", control.smc_model},
@@ -361,8 +364,7 @@ PreparedController CarCommissioning::commission(const std::string& name, const P
   PreparedController p = factory;  // the tuned parts as the factory tuned them
   p.setup.identified = identified_->setup.identified;
   p.setup.identified_outputs = identified_->setup.identified_outputs;
-  p.setup.smc.model_mass_kg = identified_->setup.smc.model_mass_kg;  // the drawing's, or its fit's
-  p.setup.smc.model_inertia_kgm2 = identified_->setup.smc.model_inertia_kgm2;
+  p.setup.identified_reading = identified_->setup.identified_reading;  // the car: the drawing's, or its fit's
   p.report.erase("identified_from");
   p.report.erase("identified_resampled");
   for (const auto& [key, value] : identified_->report.items()) p.report[key] = value;

@@ -5,6 +5,14 @@ add_library(elevsim_controllers STATIC
   # the entrance: the registry of controllers, and the JSON files they read
   controller_registry.cc
   json_file.cc
+  # kinds/: each controller kind describing itself (name, help, properties,
+  # tuned part, effort knob, colour, factory), one function a kind
+  kinds/passive_kind.cc
+  kinds/skyhook_kinds.cc
+  kinds/lqr_kinds.cc
+  kinds/hinf_kind.cc
+  kinds/im_smc_kinds.cc
+  kinds/excitation_kinds.cc
   # model/: the analytic car, its state space, discretisation, modes, and the
   # models the laws are designed on
   model/car_parameters.cc

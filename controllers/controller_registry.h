@@ -5,8 +5,9 @@
 // to build it. Commands read these properties; they never compare names.
 // A part the GA tunes (weights, parameters, gains) is a TunedPart the entry
 // points at (controllers/tuning/tuned_part.h): its file, flag and report keys with it.
-// Adding a controller is its own file plus one entry in controller_registry.cc
-// (the model: MJPC's planner and task lists); docs/architecture.md has the recipe.
+// Each kind describes itself in its family's file (controllers/kinds/); the
+// registry is their list, one line a kind (the model: MJPC's planner and task
+// lists); docs/architecture.md has the recipe.
 
 #include <functional>
 #include <memory>
@@ -17,30 +18,42 @@
 #include "controllers/controller.h"
 #include "controllers/identification/hankel_toeplitz_model.h"
 #include "controllers/instrumentation.h"
-#include "controllers/laws/im_smc_controller.h"
-#include "controllers/laws/lqg_controller.h"
-#include "controllers/laws/skyhook_controller.h"
+#include "controllers/law_option.h"
+#include "controllers/law_parameters.h"
+#include "controllers/laws/lqg_controller.h"  // NoiseModel
 #include "controllers/model/control_design_model.h"
 #include "controllers/tuning/tuned_part.h"
 
 namespace elevsim {
 
+// how the identified model was recorded, and the car it describes: what every
+// law that reads the model (IM-SMC; lqg, ga-lqr on the identified basis) needs
+// with it. Filled where the model is made or read (cases/controller_preparation,
+// cases/controller_files)
+struct IdentifiedReading {
+  bool block_mean_outputs = true;         // the model's outputs are block means (elevsim identify)
+  double block_mean_subsample_s = 0.001;  // the period of the samples each block mean averages (s)
+  double car_mass_kg = 0;                 // m0: the car the model describes (kg); 0: not known
+  double car_inertia_kgm2 = 0;            // I0 (kg m^2)
+};
+
 // what a controller is built from; the preparation (tuning, identification)
-// that fills it is done before, by the caller
+// that fills it is done before, by the caller. It holds what every kind shares;
+// a kind's own values are in `hand` and `tuned`, by their type
 struct ControllerSetup {
   double control_period_s = 1e-3;
   double actuator_lag_s = kDefaultActuatorLag_s;  // the actuator lag the design models assume (s)
   NoiseModel noise;
-  LqrWeights lqr;                                // LQR designs; tuned ones when the entry needs them
   std::optional<DiscreteStateSpace> identified;  // the identified model (inputs u1..4, xr1..4)
   std::vector<std::string> identified_outputs;
+  IdentifiedReading identified_reading;
   uint64_t seed = 1;  // excitations: their seed
-  ImSmcOptions smc;   // the sliding-mode law's parameters (hand-set, or --smc)
-  // ga-smc: the law's parameters tuned by the GA (controllers/tuning/ga_smc_tuning) or loaded
-  std::optional<ImSmcOptions> tuned_smc;
-  SkyhookOptions skyhook;  // skyhook's hand gains
-  // ga-skyhook: skyhook's gains tuned by the GA (controllers/tuning/ga_skyhook_tuning) or loaded
-  std::optional<SkyhookOptions> tuned_skyhook;
+  // each kind's hand values, one per type: LqrWeights (lqg, hinf's start, the
+  // oracle), ImSmcOptions (the sliding-mode laws; --smc, --adapt), SkyhookOptions
+  LawParameters hand;
+  // each tuned part's values (controllers/tuning/tuned_part.h): what the GA
+  // found, or its file gives; the kind that needs them refuses a setup without
+  LawParameters tuned;
   // what lqg and ga-lqr are designed on, and what the GA's training loop
   // simulates (--design-model): Identified takes `identified` (the model
   // IM-SMC is designed on); a setup without one is on the analytic model
@@ -61,11 +74,11 @@ struct ControllerEntry {
   const TunedPart* tuned = nullptr;     // a part the GA tunes first (or its file gives); null: none
   bool uses_design_basis = false;       // designed (lqg, ga-lqr) or GA-tuned (ga-smc) on ControllerSetup::design_basis
   bool uses_rail_map = false;           // takes the rail at the rollers from a rail map
-  bool supports_adaptation = false;     // can estimate the car's mass and inertia online (--adapt)
-  bool uses_smc_parameters = false;     // takes the sliding-mode law's parameters (--smc; ga-smc: its GA's start)
-  bool paper_method = false;            // the paper's own law: the benchmark's paired differences are against it
-  bool in_benchmark = false;            // in benchmark's default --controllers
-  bool in_compare = false;              // in compare's default --controllers
+  // the options it takes from the command line (--smc, --adapt), declared by its kind
+  std::vector<const LawOption*> options;
+  bool paper_method = false;  // the paper's own law: the benchmark's paired differences are against it
+  bool in_benchmark = false;  // in benchmark's default --controllers
+  bool in_compare = false;    // in compare's default --controllers
   // what ControllerSetup::effort_scale k scales ("the control weight r / k^2");
   // empty: the law has no effort knob (passive, the excitations)
   std::string effort_knob;
@@ -93,6 +106,12 @@ bool needs_identified_model(const ControllerEntry& e, DesignBasis basis);
 bool needs_preparation(const ControllerEntry& e, DesignBasis basis);
 // every entry's tuned part, once each, in the entries' order
 std::vector<const TunedPart*> tuned_parts();
+// every entry's options, once each, in the entries' order
+std::vector<const LawOption*> law_options();
+// the entry takes the option `key` ("adapt")
+bool takes_option(const ControllerEntry& e, const std::string& key);
+// the names of the entries that take the option `key`
+std::vector<std::string> controllers_taking(const std::string& key);
 // the names whose entry has the property, comma-separated (a default list of a command)
 std::string controller_list_where(bool ControllerEntry::*property);
 // the one entry with the property (paper_method, baseline); throws std::logic_error unless exactly one has it

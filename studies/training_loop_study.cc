@@ -25,6 +25,7 @@
 #include "cases/case_pipeline.h"
 #include "controllers/identification/model_resampling.h"
 #include "controllers/identification/realisation_coordinates.h"
+#include "controllers/kinds/kind_parts.h"
 #include "controllers/laws/im_smc_controller.h"
 #include "controllers/model/design_basis.h"
 #include "controllers/model/transmission_zeros.h"
@@ -67,12 +68,13 @@ void print_in_car_coordinates(const elevsim::ContinuousModel& cm, const std::vec
 void print_sliding_zeros(const elevsim::ControllerSetup& s, const elevsim::CarParameters& p) {
   using namespace elevsim;
   const double dt = s.control_period_s;
-  const ImSmcController law(*s.identified, s.identified_outputs, p, dt, s.actuator_lag_s, s.noise, s.smc);
+  const ImSmcController law(*s.identified, s.identified_outputs, p, dt, s.actuator_lag_s, s.noise,
+                            with_identified_reading(s.hand.get<ImSmcOptions>(), s.identified_reading));
   const DesignModel car = analytic_design_model(p, dt, s.actuator_lag_s);
   // s = [x_c' + lambda_x x_c; rho (theta' + lambda_theta theta)] on the car's performance rows
   Eigen::MatrixXd sigma(2, car.states());
-  sigma.row(0) = car.Cp.row(1) + s.smc.lambda_x * car.Cp.row(2);
-  sigma.row(1) = s.smc.rho_m * (car.Cp.row(4) + s.smc.lambda_theta * car.Cp.row(5));
+  sigma.row(0) = car.Cp.row(1) + law.options().lambda_x * car.Cp.row(2);
+  sigma.row(1) = law.options().rho_m * (car.Cp.row(4) + law.options().lambda_theta * car.Cp.row(5));
   const auto print = [](const char* what, const std::vector<ContinuousZero>& zeros) {
     std::printf("  zeros from v to s, %s (Hz/damping, 1-40 Hz):", what);
     for (const ContinuousZero& z : zeros)
@@ -125,7 +127,8 @@ int main(int argc, char** argv) {
       const DesignModel car = analytic_design_model(p, s.control_period_s, s.actuator_lag_s);
       const Eigen::MatrixXd R = training_rail(train, engine, duration_s, s.control_period_s);
       ContinuousModel cm = to_continuous(*s.identified);
-      if (s.smc.block_mean_outputs) cm = with_point_sampled_outputs(cm, s.identified->dt, s.smc.block_mean_subsample_s);
+      if (s.identified_reading.block_mean_outputs)
+        cm = with_point_sampled_outputs(cm, s.identified->dt, s.identified_reading.block_mean_subsample_s);
       print_in_car_coordinates(cm, s.identified_outputs, p);
       print_sliding_zeros(s, p);
       for (const std::string name : {"passive", "lqg", "im-smc"}) {

@@ -50,6 +50,15 @@ const std::vector<Output> kWithXc = {Output::CarDisplacement, Output::Tilt, Outp
                                      Output::TiltAcceleration};
 const std::vector<std::string> kMeasured = {"theta", "a_com", "theta_ddot"};
 
+// every output of the completed model has the analytic car's Markov
+// parameters, from the forces and from the rail, to 1e-6
+void expect_markov_parameters_of(const Analytic& a, const CompletedModel& c) {
+  for (int o = 0; o < 4; ++o) {
+    EXPECT_LT(markov_error(c.model, a.full, o, o, 0, 4), 1e-6) << "u -> " << c.outputs[o];
+    EXPECT_LT(markov_error(c.model, a.full, o, o, 4, 4), 1e-6) << "x_r -> " << c.outputs[o];
+  }
+}
+
 TEST(ActuatorModelCompletion, AnalyticActuatorPathInOtherCoordinatesGivesTheAnalyticXcAndRailPath) {
   // the car's measured outputs (theta, a_com, theta_ddot) from u alone, all 12
   // states, in coordinates of their own: the completed model's x_c and its rail
@@ -69,10 +78,7 @@ TEST(ActuatorModelCompletion, AnalyticActuatorPathInOtherCoordinatesGivesTheAnal
     ASSERT_EQ(c.model.B.cols(), 8);
     EXPECT_LT(c.rail_map_residual, 1e-9);
     EXPECT_LT(c.x_c_direct_residual, 1e-6);
-    for (int o = 0; o < 4; ++o) {
-      EXPECT_LT(markov_error(c.model, a.full, o, o, 0, 4), 1e-6) << "u -> " << c.outputs[o];
-      EXPECT_LT(markov_error(c.model, a.full, o, o, 4, 4), 1e-6) << "x_r -> " << c.outputs[o];
-    }
+    expect_markov_parameters_of(a, c);
   }
 }
 
@@ -122,10 +128,7 @@ TEST(ActuatorModelCompletion, ObservablePartOfOrderEightGivesTheAnalyticRailPath
   ASSERT_EQ(id.A.rows(), 8);
   const CompletedModel c = complete_for_im_smc(id, kMeasured, test::table2());
   EXPECT_LT(c.rail_map_residual, 1e-9);
-  for (int o = 0; o < 4; ++o) {
-    EXPECT_LT(markov_error(c.model, a.full, o, o, 0, 4), 1e-6) << "u -> " << c.outputs[o];
-    EXPECT_LT(markov_error(c.model, a.full, o, o, 4, 4), 1e-6) << "x_r -> " << c.outputs[o];
-  }
+  expect_markov_parameters_of(a, c);
 }
 
 TEST(ActuatorModelCompletion, AnotherCarsStructureLeavesAResidual) {

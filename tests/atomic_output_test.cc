@@ -48,6 +48,14 @@ std::vector<std::string> listing(const fs::path& dir) {
   return names;
 }
 
+// a results folder committed with one file, old.json ("old\n")
+fs::path committed_folder(const fs::path& out) {
+  OutputFolder f(out);
+  write_file_atomically(f.staged("old.json"), "old\n");
+  f.commit();
+  return out;
+}
+
 TEST(OutputFolder, AppearsWholeAtTheCommitAndNotBefore) {
   Scratch s;
   const fs::path out = s.dir / "results";
@@ -75,12 +83,7 @@ TEST(OutputFolder, AFailedCommandLeavesNothing) {
 
 TEST(OutputFolder, AFolderWithFilesIsRefusedUnlessReplacedOnPurpose) {
   Scratch s;
-  const fs::path out = s.dir / "results";
-  {
-    OutputFolder f(out);
-    write_file_atomically(f.staged("old.json"), "old\n");
-    f.commit();
-  }
+  const fs::path out = committed_folder(s.dir / "results");
   try {
     OutputFolder again(out);
     FAIL() << "a folder holding results was taken";
@@ -112,12 +115,7 @@ TEST(OutputFolder, OverwriteReplacesOnlyAResultsFolder) {
 
 TEST(OutputFolder, ACommitThatFailsHalfWayLeavesTheOldFolderAndNoNewOne) {
   Scratch s;
-  const fs::path out = s.dir / "results";
-  {
-    OutputFolder f(out);
-    write_file_atomically(f.staged("old.json"), "old\n");
-    f.commit();
-  }
+  const fs::path out = committed_folder(s.dir / "results");
   {
     OutputFolder f(out, true);
     write_file_atomically(f.staged("new.json"), "new\n");

@@ -1,11 +1,11 @@
-// Equal effort (cases/benchmark_effort.h): the sweep's scales and row names,
+// Equal effort (cases/benchmark/benchmark_effort.h): the sweep's scales and row names,
 // each law's effort knob as the registry applies it (the same law as one
 // designed with the scaled weight by hand; skyhook's force exactly k times),
 // the interpolation at the matched force against closed-form curves, the
 // summary on synthetic cases whose curves are known, and elevsim benchmark
 // --effort-sweep on the engine (the curves' force rises with the knob, the
 // law's own row is its curve's k = 1 point) with its bad flags refused.
-#include "cases/benchmark_effort.h"
+#include "cases/benchmark/benchmark_effort.h"
 
 #include <gtest/gtest.h>
 
@@ -14,9 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "cases/benchmark_population.h"
+#include "cases/benchmark/benchmark_population.h"
 #include "controllers/controller_registry.h"
 #include "controllers/laws/hinf_controller.h"
+#include "controllers/laws/im_smc_controller.h"
 #include "controllers/model/design_basis.h"
 #include "tests/analytic_identified.h"
 #include "tests/cli_process.h"
@@ -77,7 +78,7 @@ TEST(EffortSweep, EachKnobIsTheLawDesignedWithItsScaledWeightOrGains) {
   ControllerSetup scaled;
   scaled.effort_scale = 2;
   ControllerSetup by_hand;
-  by_hand.lqr.r = scaled.lqr.r / 4;  // r / k^2
+  by_hand.hand.at<LqrWeights>().r = scaled.hand.get<LqrWeights>().r / 4;  // r / k^2
   auto lqg = make_controller("lqg", p, scaled), lqg_by_hand = make_controller("lqg", p, by_hand);
   EXPECT_EQ(forces(*lqg), forces(*lqg_by_hand));
   // hinf designs on its own options' weights (LQG's hand weights): the registry scales those
@@ -102,15 +103,15 @@ TEST(EffortSweep, EachKnobIsTheLawDesignedWithItsScaledWeightOrGains) {
   smc.identified = smc_by_hand.identified = test::analytic_as_identified(p, 0.005);
   smc.identified_outputs = smc_by_hand.identified_outputs = test::kOutputs;
   smc.actuator_lag_s = smc_by_hand.actuator_lag_s = 0.005;
-  smc.smc.block_mean_outputs = smc_by_hand.smc.block_mean_outputs = false;
-  smc_by_hand.smc.mu = smc.smc.mu / 16;
+  smc.identified_reading.block_mean_outputs = smc_by_hand.identified_reading.block_mean_outputs = false;
+  smc_by_hand.hand.at<ImSmcOptions>().mu = smc.hand.get<ImSmcOptions>().mu / 16;
   auto s1 = make_controller("im-smc", p, smc), s2 = make_controller("im-smc", p, smc_by_hand);
   EXPECT_EQ(forces(*s1), forces(*s2));
   // softer than designed: from the hand value 1e-3 at least (a GA's mu of a few 1e-6 would stay an inversion)
   ControllerSetup soft = smc, soft_by_hand = smc_by_hand;
   soft.effort_scale = 0.5;
-  soft.smc.mu = 4e-6;
-  soft_by_hand.smc.mu = 1e-3 * 16;
+  soft.hand.at<ImSmcOptions>().mu = 4e-6;
+  soft_by_hand.hand.at<ImSmcOptions>().mu = 1e-3 * 16;
   auto s3 = make_controller("im-smc", p, soft), s4 = make_controller("im-smc", p, soft_by_hand);
   EXPECT_EQ(forces(*s3), forces(*s4));
   ControllerSetup bad;

@@ -1,10 +1,10 @@
-// A load change during every benchmark run (cases/benchmark_load_change.h):
+// A load change during every benchmark run (cases/benchmark/benchmark_load_change.h):
 // the record after the change and the recovery time against closed-form
 // signals; elevsim benchmark --load-change on the engine (the passive car's
 // RMS after the change as elevsim run --load-change computes it, the
 // model-based law undisturbed against its reference run, the summary over the
 // seeds recomputed) and its bad flags refused.
-#include "cases/benchmark_load_change.h"
+#include "cases/benchmark/benchmark_load_change.h"
 
 #include <gtest/gtest.h>
 

@@ -171,12 +171,15 @@ TEST(BenchmarkMismatchCli, BadSpecsExitWithStatusTwoNamingTheFlagAndWriteNothing
   }
 }
 
+// passive and lqg on two seeds and two plants drawn by kSpec, on `jobs` jobs
+Result two_draws(int jobs, const fs::path& out) {
+  return benchmark("--load light --seeds 1-2 --duration 4 --warmup 1 --controllers passive,lqg --jobs " +
+                   std::to_string(jobs) + " --mismatch " + kSpec + " --draws 2 --out " + out.string());
+}
+
 TEST(BenchmarkMismatchCli, TwoDrawsGiveTheSummaryAndThePlantsOfTheDrawsOnOneJobAsOnTwo) {
   const fs::path out = scratch("run");
-  const Result r = benchmark(
-      "--load light --seeds 1-2 --duration 4 --warmup 1 --controllers passive,lqg --jobs 2 "
-      "--mismatch " +
-      kSpec + " --draws 2 --out " + out.string());
+  const Result r = two_draws(2, out);
   ASSERT_EQ(r.status, 0) << r.output;
   const auto j = nlohmann::json::parse(read(out / "benchmark.json"));
   EXPECT_EQ(j["mismatch"]["spec"], kSpec);
@@ -236,10 +239,7 @@ TEST(BenchmarkMismatchCli, TwoDrawsGiveTheSummaryAndThePlantsOfTheDrawsOnOneJobA
   EXPECT_NE(read(out / "benchmark.csv").find("mass_factor"), std::string::npos);
   // the draws are the same on one job as on two: the same bytes
   const fs::path one = scratch("run_one_job");
-  const Result r1 = benchmark(
-      "--load light --seeds 1-2 --duration 4 --warmup 1 --controllers passive,lqg --jobs 1 "
-      "--mismatch " +
-      kSpec + " --draws 2 --out " + one.string());
+  const Result r1 = two_draws(1, one);
   ASSERT_EQ(r1.status, 0) << r1.output;
   EXPECT_EQ(read(one / "benchmark.json"), read(out / "benchmark.json"));
   EXPECT_EQ(read(one / "benchmark.csv"), read(out / "benchmark.csv"));

@@ -1,10 +1,10 @@
-// A population of cars, commissioned (cases/benchmark_population.h): a car's
+// A population of cars, commissioned (cases/benchmark/benchmark_population.h): a car's
 // commissioning identifies that car (its model's modes follow the drawn car,
 // not the nominal one) while its designs read the nominal datasheet; elevsim
 // benchmark --population --cars designs the commissioned laws per car, keeps
 // the NAME@nominal twins on the nominal car, and summarises over cars x seeds
 // with statistics recomputed here; bad flags are refused naming the flag.
-#include "cases/benchmark_population.h"
+#include "cases/benchmark/benchmark_population.h"
 
 #include <gtest/gtest.h>
 
@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "analysis/bootstrap.h"
-#include "cases/benchmark_mismatch.h"
+#include "cases/benchmark/benchmark_mismatch.h"
 #include "cases/controller_preparation.h"
 #include "controllers/model/car_state_space.h"
 #include "controllers/model/modal_analysis.h"
@@ -63,7 +63,8 @@ ENGINE_TEST(Population, ACommissionedCarIsIdentifiedOnThatCarAndDesignedOnTheDat
     const PreparedController p = commissioning.commission("lqg", factory, nominal, car, control, car_rail, prep);
     ASSERT_TRUE(p.setup.identified);
     EXPECT_EQ(p.report["identified"]["experiment_seed"].get<uint64_t>(), car_rail.seed + kIdentificationSeedOffset);
-    EXPECT_DOUBLE_EQ(p.setup.smc.model_mass_kg, nominal.parameters().m_c);  // the datasheet, not the drawn mass
+    EXPECT_DOUBLE_EQ(p.setup.identified_reading.car_mass_kg,
+                     nominal.parameters().m_c);  // the datasheet, not the drawn mass
     const auto id = body_modes(discrete_modes(p.setup.identified->A, p.setup.identified->dt));
     const auto tr = body_modes(continuous_modes(make_state_space(car.parameters()).A));
     ASSERT_EQ(id.size(), 2u) << f;
@@ -81,7 +82,7 @@ ENGINE_TEST(Population, ACommissionedCarIsIdentifiedOnThatCarAndDesignedOnTheDat
     CarCommissioning fitted;
     const PreparedController r = fitted.commission("im-smc", factory, nominal, car, control, car_rail, fitting);
     const double m = car.parameters().m_c, m0 = nominal.parameters().m_c;
-    EXPECT_LT(std::abs(r.setup.smc.model_mass_kg - m), 0.35 * std::abs(m0 - m)) << f;
+    EXPECT_LT(std::abs(r.setup.identified_reading.car_mass_kg - m), 0.35 * std::abs(m0 - m)) << f;
     ASSERT_TRUE(r.report["identified"].contains("datasheet_fit"));
     EXPECT_LT(r.report["identified"]["datasheet_fit"]["residual_fitted"].get<double>(),
               r.report["identified"]["datasheet_fit"]["residual_datasheet"].get<double>());

@@ -129,7 +129,7 @@ TEST(ControlOptionsValidate, NamesTheFieldTheValueAndTheUnit) {
   o.rail_map_shift_s = 0.2;
   EXPECT_EQ(message(o), "{rail_map_shift_s} 0.2: must be within -0.1..0.1 (s)");
   o = {};
-  o.adapt = "maybe";
+  o.law_options["adapt"] = "maybe";
   EXPECT_EQ(message(o), "{adapt} maybe: use on or off");
   // the host's options are checked the same way
   o = {};

@@ -17,6 +17,7 @@
 #include "controllers/model/discretization.h"
 #include "controllers/tuning/ga_lqr_tuning.h"
 #include "tests/analytic_identified.h"
+#include "tests/linear_closed_loop.h"
 #include "tests/test_parameters.h"
 
 extern std::atomic<long> g_allocations;  // tests/rls_test.cc
@@ -119,45 +120,10 @@ TEST(ImSmc, NominalClosedLoopIsStableAndReachesTheBoundaryLayer) {
 // a controller on a plant whose parameters differ from the design, fed by the
 // plant's sensors; returns the RMS of x_c'' over the last 5 s of 10 s of rail
 double closed_loop_rms(Controller& c, const CarParameters& plant, double lag_s, uint64_t seed) {
-  const DesignModel pm = analytic_design_model(plant, 1e-3, lag_s);
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> n(0, 1);
-  Eigen::VectorXd z = Eigen::VectorXd::Zero(pm.states()), u = Eigen::VectorXd::Zero(4), r(8);
-  Measurement y;
-  Forces f{};
-  double ss = 0;
-  long count = 0;
-  Eigen::VectorXd xr_prev = Eigen::VectorXd::Zero(4);
-  for (long s = 0; s < 10000; ++s) {
-    const Eigen::VectorXd ym = pm.C * z + pm.Du * u;
-    y.a_com = ym(0), y.a_floor = ym(1), y.theta = ym(2), y.theta_dot = ym(3);
-    for (int i = 0; i < 4; ++i) y.gap[i] = ym(4 + i);
-    c.compute(y, f);
-    for (int i = 0; i < 4; ++i) u(i) = f[i];
-    // a rough rail: white displacement, its rate by differences
-    for (int i = 0; i < 4; ++i) {
-      r(i) = 1e-4 * n(rng);
-      r(4 + i) = (r(i) - xr_prev(i)) / 1e-3 * 0.05;
-      xr_prev(i) = r(i);
-    }
-    if (s >= 5000) {
-      const double a = pm.Cp.row(0).dot(z) + pm.Dp.row(0).dot(u);
-      ss += a * a;
-      ++count;
-    }
-    z = pm.A * z + pm.Bu * u + pm.Br * r;
-    if (!std::isfinite(z(0)) || std::abs(z(0)) > 1) return INFINITY;
-  }
-  return std::sqrt(ss / count);
+  return test::linear_closed_loop(c, analytic_design_model(plant, 1e-3, lag_s), seed, 10000).rms;
 }
 
-class Zero final : public Controller {
- public:
-  std::string name() const override { return "zero"; }
-  std::string sensors_used() const override { return "none"; }
-  void reset() override {}
-  void compute(const Measurement&, Forces& u) override { u.fill(0); }
-};
+using Zero = test::ZeroController;
 
 TEST(ImSmc, StaysStableWithThirtyPercentErrorInMassAndContactStiffness) {
   const CarParameters design = test::table2();

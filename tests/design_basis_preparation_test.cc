@@ -9,6 +9,7 @@
 
 #include "cases/controller_preparation.h"
 #include "common/input_error.h"
+#include "controllers/laws/im_smc_controller.h"
 #include "controllers/model/design_basis.h"
 #include "controllers/tuning/ga_lqr_tuning.h"
 #include "controllers/tuning/ga_smc_tuning.h"
@@ -32,6 +33,12 @@ Eigen::MatrixXd training_record(const EngineModel& engine, RailOptions rail, dou
   return training_rail(rail, engine, duration_s, dt);
 }
 
+RailOptions rail_of_seed(uint64_t seed) {
+  RailOptions r;
+  r.seed = seed;
+  return r;
+}
+
 ControllerSetup on_basis(ControllerSetup s, DesignBasis b) {
   s.design_basis = b;
   return s;
@@ -40,8 +47,7 @@ ControllerSetup on_basis(ControllerSetup s, DesignBasis b) {
 ENGINE_TEST(DesignBasisPreparation, GaLqrAndGaSmcAreTunedOnTheIdentifiedModelTheyAreDesignedOn) {
   const EngineModel engine = EngineModel::load("");
   const CarParameters& p = engine.parameters();
-  RailOptions rail;
-  rail.seed = 5;
+  const RailOptions rail = rail_of_seed(5);
   const PreparationOptions prep = small_budget();
   const ControlOptions control;  // --design-model identified, the default
   ASSERT_EQ(design_basis(control), DesignBasis::Identified);
@@ -72,8 +78,10 @@ ENGINE_TEST(DesignBasisPreparation, GaLqrAndGaSmcAreTunedOnTheIdentifiedModelThe
   ASSERT_NE(id.states(), 0);
 
   // GA-LQR: the reported cost of its tuned weights is their LQG's cost on the identified model
-  const double lqr_id = lqg_training_cost(id, p.u_max, lqr.setup.lqr, lqr.setup.noise, R, noise_seed, prep.ga.warmup_s);
-  const double lqr_an = lqg_training_cost(an, p.u_max, lqr.setup.lqr, lqr.setup.noise, R, noise_seed, prep.ga.warmup_s);
+  const double lqr_id = lqg_training_cost(id, p.u_max, lqr.setup.tuned.get<LqrWeights>(), lqr.setup.noise, R,
+                                          noise_seed, prep.ga.warmup_s);
+  const double lqr_an = lqg_training_cost(an, p.u_max, lqr.setup.tuned.get<LqrWeights>(), lqr.setup.noise, R,
+                                          noise_seed, prep.ga.warmup_s);
   ASSERT_TRUE(std::isfinite(lqr_id));
   EXPECT_NEAR(lqr.report["training"]["cost_m_s2"].get<double>(), lqr_id, 1e-12 * lqr_id);
   // the other basis's loop would have given another cost: since the identified
@@ -84,15 +92,15 @@ ENGINE_TEST(DesignBasisPreparation, GaLqrAndGaSmcAreTunedOnTheIdentifiedModelThe
   // GA-SMC: the tuned law in closed loop with the identified model
   const SmcFactory make = [&](const ImSmcOptions& o) {
     ControllerSetup t = smc.setup;
-    t.smc = o;
-    t.smc.adapt = false;
+    t.hand.set(o);
+    t.hand.at<ImSmcOptions>().adapt = false;
     return make_controller("im-smc", p, t);
   };
-  ASSERT_TRUE(smc.setup.tuned_smc);
-  const double smc_id =
-      smc_training_cost(make, *smc.setup.tuned_smc, id, p.u_max, smc.setup.noise, R, noise_seed, prep.ga.warmup_s);
-  const double smc_an =
-      smc_training_cost(make, *smc.setup.tuned_smc, an, p.u_max, smc.setup.noise, R, noise_seed, prep.ga.warmup_s);
+  ASSERT_TRUE(smc.setup.tuned.find<ImSmcOptions>());
+  const double smc_id = smc_training_cost(make, smc.setup.tuned.get<ImSmcOptions>(), id, p.u_max, smc.setup.noise, R,
+                                          noise_seed, prep.ga.warmup_s);
+  const double smc_an = smc_training_cost(make, smc.setup.tuned.get<ImSmcOptions>(), an, p.u_max, smc.setup.noise, R,
+                                          noise_seed, prep.ga.warmup_s);
   ASSERT_TRUE(std::isfinite(smc_id));
   EXPECT_NEAR(smc.report["smc_training"]["cost_m_s2"].get<double>(), smc_id, 1e-12 * smc_id);
   EXPECT_GT(std::abs(smc_an - smc_id), 1e-6 * smc_id);  // measured 2.3e-4
@@ -101,8 +109,7 @@ ENGINE_TEST(DesignBasisPreparation, GaLqrAndGaSmcAreTunedOnTheIdentifiedModelThe
 ENGINE_TEST(DesignBasisPreparation, OnTheAnalyticBasisGaLqrIsTunedOnTheAnalyticCarWithoutAnIdentification) {
   const EngineModel engine = EngineModel::load("");
   const CarParameters& p = engine.parameters();
-  RailOptions rail;
-  rail.seed = 5;
+  const RailOptions rail = rail_of_seed(5);
   const PreparationOptions prep = small_budget();
   ControlOptions control;
   control.design_model = "analytic";
@@ -115,7 +122,8 @@ ENGINE_TEST(DesignBasisPreparation, OnTheAnalyticBasisGaLqrIsTunedOnTheAnalyticC
   EXPECT_EQ(lqr.report["training"]["design_model"], "analytic");
   const Eigen::MatrixXd R = training_record(engine, rail, prep.training_duration_s, lqr.setup.control_period_s);
   const DesignModel an = analytic_design_model(p, lqr.setup.control_period_s, lqr.setup.actuator_lag_s);
-  const double c = lqg_training_cost(an, p.u_max, lqr.setup.lqr, lqr.setup.noise, R, rail.seed + 101, prep.ga.warmup_s);
+  const double c = lqg_training_cost(an, p.u_max, lqr.setup.tuned.get<LqrWeights>(), lqr.setup.noise, R,
+                                     rail.seed + 101, prep.ga.warmup_s);
   EXPECT_NEAR(lqr.report["training"]["cost_m_s2"].get<double>(), c, 1e-12 * c);
 }
 

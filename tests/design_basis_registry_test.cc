@@ -27,8 +27,9 @@ ControllerSetup setup_on(DesignBasis basis, const CarParameters& described) {
   s.design_basis = basis;
   s.identified = test::analytic_as_identified(described, 0.002);
   s.identified_outputs = test::kOutputs;
-  s.smc.block_mean_outputs = false;
+  s.identified_reading.block_mean_outputs = false;
   s.noise.rail_rate_rms_mps = 0;
+  s.tuned.set(LqrWeights{});  // ga-lqr's weights as if its GA had kept the hand weights
   return s;
 }
 
@@ -48,9 +49,10 @@ TEST(DesignBasisRegistry, LqgAndGaLqrOnAnIdentifiedHeavierCarAreTheHeavierCarsAn
   const CarParameters p = test::table2(), h = heavier(p);
   const ControllerSetup id = setup_on(DesignBasis::Identified, h), an = setup_on(DesignBasis::Analytic, h);
   // the independent computation: the analytic design of the car the model describes
-  const LqgGains want = design_lqg(analytic_design_model(h, an.control_period_s, an.actuator_lag_s), an.lqr, an.noise);
+  const LqgGains want =
+      design_lqg(analytic_design_model(h, an.control_period_s, an.actuator_lag_s), an.hand.get<LqrWeights>(), an.noise);
   const LqgGains nominal =
-      design_lqg(analytic_design_model(p, an.control_period_s, an.actuator_lag_s), an.lqr, an.noise);
+      design_lqg(analytic_design_model(p, an.control_period_s, an.actuator_lag_s), an.hand.get<LqrWeights>(), an.noise);
   ASSERT_GT(relative(want.K, nominal.K), 1e-2);  // the two cars' gains differ, so the test can tell them apart
   for (const char* name : {"lqg", "ga-lqr"}) {
     const auto on_id = make_controller(name, p, id), on_an = make_controller(name, p, an);
@@ -96,6 +98,19 @@ TEST(DesignBasisRegistry, OnTheIdentifiedModelOfTheCarItselfBothBasesGiveTheSame
   }
 }
 
+TEST(DesignBasisRegistry, GaLqrWithoutTunedWeightsIsRefusedAndReadsThemWhenGiven) {
+  const CarParameters p = test::table2();
+  ControllerSetup s = setup_on(DesignBasis::Analytic, p);
+  s.tuned = LawParameters{};
+  EXPECT_THROW(make_controller("ga-lqr", p, s), std::invalid_argument);  // no tuned weights, no controller
+  LqrWeights tuned;
+  tuned.r *= 100;
+  s.tuned.set(tuned);
+  const LqgGains want = design_lqg(analytic_design_model(p, s.control_period_s, s.actuator_lag_s), tuned, s.noise);
+  EXPECT_EQ(gains_of(*make_controller("ga-lqr", p, s)).K, want.K);
+  EXPECT_NE(gains_of(*make_controller("lqg", p, s)).K, want.K);  // lqg keeps the hand weights
+}
+
 TEST(DesignBasisRegistry, TheOracleStaysOnTheAnalyticModel) {
   const CarParameters p = test::table2();
   const auto on_id = make_controller("lqr-oracle", p, setup_on(DesignBasis::Identified, heavier(p)));
@@ -113,8 +128,8 @@ TEST(DesignBasisRegistry, TheIdentifiedBasisWithoutAModelIsRefused) {
 TEST(DesignBasisRegistry, BlockMeanOutputsAreCorrectedAsImSmcCorrectsThem) {
   const CarParameters p = test::table2();
   ControllerSetup s = setup_on(DesignBasis::Identified, p);
-  s.smc.block_mean_outputs = true;
-  s.smc.block_mean_subsample_s = 1e-3;
+  s.identified_reading.block_mean_outputs = true;
+  s.identified_reading.block_mean_subsample_s = 1e-3;
   const ContinuousModel cm = to_continuous(*s.identified);
   const DesignModel want = identified_design_model(with_point_sampled_outputs(cm, 0.002, 1e-3), test::kOutputs, p,
                                                    s.control_period_s, s.actuator_lag_s);

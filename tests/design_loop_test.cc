@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "cases/benchmark_mismatch.h"
-#include "cases/benchmark_report.h"
+#include "cases/benchmark/benchmark_mismatch.h"
+#include "cases/benchmark/benchmark_report.h"
 #include "cases/controller_preparation.h"
 #include "plugin/simulation_error.h"
 

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "controllers/laws/passive_controller.h"
+#include "controllers/laws/skyhook_controller.h"
 #include "controllers/laws/skyhook_gains.h"
 #include "controllers/tuning/ga_skyhook_tuning.h"
 #include "controllers/tuning/training_loop.h"

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "common/input_error.h"
+#include "controllers/laws/im_smc_controller.h"
 #include "controllers/laws/im_smc_parameters.h"
 #include "controllers/laws/passive_controller.h"
 #include "controllers/tuning/ga_lqr_tuning.h"

@@ -14,6 +14,7 @@
 #include "controllers/laws/hinf_synthesis.h"
 #include "controllers/laws/lqg_controller.h"
 #include "controllers/model/control_design_model.h"
+#include "tests/linear_closed_loop.h"
 #include "tests/test_parameters.h"
 
 namespace elevsim {
@@ -102,50 +103,11 @@ TEST(Hinf, OnTheCarItMeetsItsGammaOnItsDesignModel) {
 // (no noise, no low-pass), with an offset on both accelerometers: over the
 // last half of 20 s, the RMS of x_c'' (m/s^2) and the largest |mean force| of
 // a shoe (N)
-struct LinearRun {
-  double rms = 0, mean_force = 0;
-};
-LinearRun closed_loop(Controller& c, const DesignModel& pm, uint64_t seed, double offset_mps2 = 0) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> n(0, 1);
-  Eigen::VectorXd z = Eigen::VectorXd::Zero(pm.states()), u = Eigen::VectorXd::Zero(4), r(8), xr_prev(4);
-  xr_prev.setZero();
-  Measurement y;
-  Forces f{};
-  double ss = 0;
-  long count = 0;
-  Eigen::Vector4d force_sum = Eigen::Vector4d::Zero();
-  c.reset();
-  for (long k = 0; k < 20000; ++k) {
-    const Eigen::VectorXd ym = pm.C * z + pm.Du * u;
-    y.a_com = ym(0) + offset_mps2, y.a_floor = ym(1) + offset_mps2, y.theta = ym(2), y.theta_dot = ym(3);
-    for (int i = 0; i < 4; ++i) y.gap[i] = ym(4 + i);
-    c.compute(y, f);
-    for (int i = 0; i < 4; ++i) u(i) = f[i];
-    for (int i = 0; i < 4; ++i) {
-      r(i) = 1e-4 * n(rng);
-      r(4 + i) = (r(i) - xr_prev(i)) / 1e-3 * 0.05;
-      xr_prev(i) = r(i);
-    }
-    if (k >= 10000) {
-      const double a = pm.Cp.row(0).dot(z) + pm.Dp.row(0).dot(u);
-      ss += a * a;
-      force_sum += u;
-      ++count;
-    }
-    z = pm.A * z + pm.Bu * u + pm.Br * r;
-    if (!std::isfinite(z(0)) || std::abs(z(0)) > 1) return {INFINITY, INFINITY};
-  }
-  return {std::sqrt(ss / count), force_sum.cwiseAbs().maxCoeff() / count};
+test::LinearRun closed_loop(Controller& c, const DesignModel& pm, uint64_t seed, double offset_mps2 = 0) {
+  return test::linear_closed_loop(c, pm, seed, 20000, offset_mps2);
 }
 
-class Zero final : public Controller {
- public:
-  std::string name() const override { return "zero"; }
-  std::string sensors_used() const override { return "none"; }
-  void reset() override {}
-  void compute(const Measurement&, Forces& u) override { u.fill(0); }
-};
+using Zero = test::ZeroController;
 
 TEST(Hinf, ReducesTheCarsAcceleration) {
   const DesignModel dm = car_model();
@@ -241,7 +203,7 @@ TEST(Hinf, TheWashoutKeepsAnOffsetOutOfTheForce) {
   NoiseModel noise;  // the typical offsets, the ideal response (the test's sensors have no low-pass)
   noise.bias = sensor_set("typical").bias;
   HinfController hinf(dm, p, noise, HinfOptions{});
-  const LinearRun without = closed_loop(hinf, dm, 5), with = closed_loop(hinf, dm, 5, 9.81e-3);
+  const test::LinearRun without = closed_loop(hinf, dm, 5), with = closed_loop(hinf, dm, 5, 9.81e-3);
   EXPECT_LT(std::abs(with.mean_force - without.mean_force), 0.5);  // N
   EXPECT_NEAR(with.rms, without.rms, 0.01 * without.rms);
   // without a washout in the design (no offsets in the noise model) the same offset pushes

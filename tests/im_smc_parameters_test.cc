@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "controllers/controller_registry.h"
+#include "controllers/laws/im_smc_controller.h"
 #include "tests/analytic_identified.h"
 #include "tests/test_parameters.h"
 
@@ -70,9 +71,9 @@ TEST(ImSmcAblation, EachEntrySwitchesOffOneTermOfTheLawAndKeepsTheRest) {
   const CarParameters p = test::table2();
   s.identified = test::analytic_as_identified(p, 0.002);
   s.identified_outputs = test::kOutputs;
-  s.smc.block_mean_outputs = false;  // point samples
-  s.smc.eta = 3e-3;
-  s.smc.q = 15;
+  s.identified_reading.block_mean_outputs = false;  // point samples
+  s.hand.at<ImSmcOptions>().eta = 3e-3;
+  s.hand.at<ImSmcOptions>().q = 15;
   auto whole = make_controller("im-smc", p, s);
   auto no_switching = make_controller("im-smc-no-switching", p, s);
   auto no_reaching = make_controller("im-smc-no-reaching", p, s);

@@ -171,7 +171,7 @@ TEST(Skyhook, GaSkyhookIsAnEntryThatNeedsTunedGainsAndIsBuiltFromThem) {
   SkyhookOptions tuned;
   tuned.c_x = 3e4;
   tuned.tau_s = 2;
-  s.tuned_skyhook = tuned;
+  s.tuned.set(tuned);
   auto c = make_controller("ga-skyhook", test::table2(), s);
   EXPECT_EQ(c->name(), "ga-skyhook");
   const auto& sky = dynamic_cast<const SkyhookController&>(*c);

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/trip_report.h"
+#include "cases/case_pipeline.h"
 #include "controllers/laws/passive_controller.h"
 #include "plugin/engine_simulation.h"
 #include "plugin/learned_rail_map.h"
@@ -57,16 +58,7 @@ ENGINE_TEST(Trip, TwentyMetreTripRunsEndToEndWithTheRailReadAtEachRollersHeight)
   EXPECT_GT(seen, 1e-5);
   // a 20 m trip at V = 10 m/s never cruises: the constant-speed region is empty and not measured
   Table with = ts;
-  std::vector<double> z, v, a;
-  for (double tt : t) {
-    const TripState s = rail->trip().at(tt);
-    z.push_back(s.z);
-    v.push_back(s.v);
-    a.push_back(s.a);
-  }
-  with.add("z", z);
-  with.add("v_z", v);
-  with.add("a_z", a);
+  add_trip_columns(with, rail->trip());
   const TripProfile& p = rail->trip();
   const auto r = trip_ride_report(
       with, {p.motion_start_s(), p.motion_end_s(), p.cruise_start_s(), p.cruise_end_s(), p.peak_speed_mps()}, {});

@@ -30,13 +30,16 @@ ContinuousModel to_continuous(const DiscreteStateSpace& ss) {
 
 DiscreteStateSpace resample(const DiscreteStateSpace& ss, double dt) {
   if (std::abs(dt - ss.dt) <= 1e-12 * ss.dt) return ss;
-  const ContinuousModel c = to_continuous(ss);
+  return zoh_sampled(to_continuous(ss), dt);
+}
+
+DiscreteStateSpace zoh_sampled(const ContinuousModel& c, double dt) {
   const ZohSystem z = discretize_zoh(c.Ac, c.Bc, dt);
   DiscreteStateSpace out;
   out.A = z.Ad;
   out.B = z.Bd;
-  out.C = ss.C;
-  out.D = ss.D;
+  out.C = c.C;
+  out.D = c.D;
   out.dt = dt;
   return out;
 }

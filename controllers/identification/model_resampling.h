@@ -17,6 +17,8 @@ struct ContinuousModel {
 // or at 0 (no real principal logarithm: the sample time is too long for the model)
 ContinuousModel to_continuous(const DiscreteStateSpace& ss);
 DiscreteStateSpace resample(const DiscreteStateSpace& ss, double dt);
+// c sampled at dt with its input held (zero-order hold): A, B exact; C, D as they are
+DiscreteStateSpace zoh_sampled(const ContinuousModel& c, double dt);
 
 // An identification whose inputs and outputs are both block means of the same
 // r samples, delta apart, over each sample time T = r delta (elevsim identify).

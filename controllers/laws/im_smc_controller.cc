@@ -90,13 +90,7 @@ ImSmcLaw ImSmcController::design(const ContinuousModel& cm, const std::vector<st
   const int n = static_cast<int>(cm.Ac.rows());
   const int ix = name_index(output_names, "x_c"), it = name_index(output_names, "theta");
   // the lag-free model at the control period, from the continuous form above
-  const ZohSystem zs = discretize_zoh(cm.Ac, cm.Bc, dt);
-  DiscreteStateSpace ss;
-  ss.A = zs.Ad;
-  ss.B = zs.Bd;
-  ss.C = cm.C;
-  ss.D = cm.D;
-  ss.dt = dt;
+  const DiscreteStateSpace ss = zoh_sampled(cm, dt);
   const LagModel lm =
       discretize_with_lag(cm.Ac, cm.Bc.leftCols(4), cm.Bc.rightCols(4), cm.C, cm.D.leftCols(4), dt, lag_s);
   const Eigen::MatrixXd &A = lm.A, &Bu = lm.Bu, &Br = lm.Br, &C = lm.C, &Du = lm.Du;

@@ -159,26 +159,25 @@ DesignModel identified_design_model(const ContinuousModel& cm, const std::vector
     Dyr.row(4 + i) = rail(Dx.row(ig));
   }
   Eigen::MatrixXd Cp(kPerformance, n), Dp(kPerformance, kForceInputs), Dpr(kPerformance, kRailInputs);
-  Cp.row(0) = cm.C.row(ia);
-  Dp.row(0) = Du.row(ia);
-  Dpr.row(0) = rail(Dx.row(ia));
-  rate(ix, c, d, dr);
-  Cp.row(1) = c;
-  Dp.row(1) = d;
-  Dpr.row(1) = dr;
-  Cp.row(2) = cm.C.row(ix);
-  Dp.row(2).setZero();
-  Dpr.row(2) = rail(Dx.row(ix));
-  Cp.row(3) = cm.C.row(itt);
-  Dp.row(3) = Du.row(itt);
-  Dpr.row(3) = rail(Dx.row(itt));
-  rate(it, c, d, dr);
-  Cp.row(4) = c;
-  Dp.row(4) = d;
-  Dpr.row(4) = dr;
-  Cp.row(5) = cm.C.row(it);
-  Dp.row(5).setZero();
-  Dpr.row(5) = rail(Dx.row(it));
+  // performance row k: the identified output r itself (its force feedthrough
+  // with `force`), or its rate
+  const auto output = [&](int k, int r, bool force) {
+    Cp.row(k) = cm.C.row(r);
+    Dp.row(k) = force ? Eigen::RowVectorXd(Du.row(r)) : Eigen::RowVectorXd::Zero(kForceInputs);
+    Dpr.row(k) = rail(Dx.row(r));
+  };
+  const auto output_rate = [&](int k, int r) {
+    rate(r, c, d, dr);
+    Cp.row(k) = c;
+    Dp.row(k) = d;
+    Dpr.row(k) = dr;
+  };
+  output(0, ia, true);   // x_c''
+  output_rate(1, ix);    // x_c'
+  output(2, ix, false);  // x_c
+  output(3, itt, true);  // theta''
+  output_rate(4, it);    // theta'
+  output(5, it, false);  // theta
 
   DesignModel dm;
   dm.dt = dt;

@@ -153,11 +153,11 @@ const TunedPart& ga_lqr_weights_part() {
     t.hand_cost_key = "hand_weights_cost_m_s2";
     t.tune = [](const TuningInputs& in, ControllerSetup& s) {
       const GaResult g = tune_lqr_weights(in.model, in.car.u_max, s.noise, in.rail, in.ga);
-      s.lqr = g.tuned;
+      s.tuned.set(g.tuned);
       return TuningOutcome{g.evaluations, g.cost, g.initial_cost};
     };
-    t.json = [](const ControllerSetup& s) { return lqr_weights_json(s.lqr); };
-    t.load = [](const std::string& file, ControllerSetup& s) { s.lqr = load_lqr_weights(file); };
+    t.json = [](const ControllerSetup& s) { return lqr_weights_json(s.tuned.get<LqrWeights>()); };
+    t.load = [](const std::string& file, ControllerSetup& s) { s.tuned.set(load_lqr_weights(file)); };
     return t;
   }();
   return part;

@@ -101,12 +101,15 @@ const TunedPart& ga_skyhook_gains_part() {
     t.hand_cost_key = "hand_gains_cost_m_s2";
     t.on_design_basis = false;  // the analytic car: skyhook has no model to be designed on
     t.tune = [](const TuningInputs& in, ControllerSetup& s) {
-      const SkyhookTuningResult g = tune_skyhook_gains(s.skyhook, in.car, in.model, s.noise, in.rail, in.ga);
-      s.tuned_skyhook = g.tuned;
+      const SkyhookTuningResult g =
+          tune_skyhook_gains(s.hand.get<SkyhookOptions>(), in.car, in.model, s.noise, in.rail, in.ga);
+      s.tuned.set(g.tuned);
       return TuningOutcome{g.evaluations, g.cost, g.initial_cost};
     };
-    t.json = [](const ControllerSetup& s) { return skyhook_gains_json(*s.tuned_skyhook); };
-    t.load = [](const std::string& file, ControllerSetup& s) { s.tuned_skyhook = load_skyhook_gains(file, s.skyhook); };
+    t.json = [](const ControllerSetup& s) { return skyhook_gains_json(s.tuned.get<SkyhookOptions>()); };
+    t.load = [](const std::string& file, ControllerSetup& s) {
+      s.tuned.set(load_skyhook_gains(file, s.hand.get<SkyhookOptions>()));
+    };
     return t;
   }();
   return part;

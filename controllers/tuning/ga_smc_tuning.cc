@@ -120,16 +120,20 @@ const TunedPart& ga_smc_parameters_part() {
     t.tune = [](const TuningInputs& in, ControllerSetup& s) {
       const SmcFactory make = [&](const ImSmcOptions& o) {
         ControllerSetup trial = s;
-        trial.smc = o;
-        trial.smc.adapt = false;  // the law tuned for the car it is identified on; --adapt moves it later
+        ImSmcOptions& law = trial.hand.at<ImSmcOptions>();
+        law = o;
+        law.adapt = false;  // the law tuned for the car it is identified on; --adapt moves it later
         return make_controller("im-smc", in.car, trial);
       };
-      const SmcTuningResult g = tune_smc_parameters(make, s.smc, in.model, in.car.u_max, s.noise, in.rail, in.ga);
-      s.tuned_smc = g.tuned;
+      const SmcTuningResult g =
+          tune_smc_parameters(make, s.hand.get<ImSmcOptions>(), in.model, in.car.u_max, s.noise, in.rail, in.ga);
+      s.tuned.set(g.tuned);
       return TuningOutcome{g.evaluations, g.cost, g.initial_cost};
     };
-    t.json = [](const ControllerSetup& s) { return smc_parameters_json(*s.tuned_smc); };
-    t.load = [](const std::string& file, ControllerSetup& s) { s.tuned_smc = load_smc_parameters(file, s.smc); };
+    t.json = [](const ControllerSetup& s) { return smc_parameters_json(s.tuned.get<ImSmcOptions>()); };
+    t.load = [](const std::string& file, ControllerSetup& s) {
+      s.tuned.set(load_smc_parameters(file, s.hand.get<ImSmcOptions>()));
+    };
     return t;
   }();
   return part;

@@ -35,12 +35,12 @@ std::unique_ptr<elevsim::Controller> make(const std::string& name, const EngineM
   elevsim::ControllerSetup s;
   s.identified = analytic_model(e.parameters());
   s.identified_outputs = {"x_c", "theta", "a_com", "theta_ddot", "gap1", "gap2", "gap3", "gap4"};
-  s.smc.block_mean_outputs = false;
+  s.identified_reading.block_mean_outputs = false;
   if (name == "im-smc-adaptive") {  // --adapt on: the load estimator and the interpolated law
-    s.smc.adapt = true;
-    s.smc.model_mass_kg = e.parameters().m_c;
-    s.smc.model_inertia_kgm2 = e.parameters().I_c;
-    s.smc.adapt_warmup_s = 0;
+    s.hand.at<elevsim::ImSmcOptions>().adapt = true;
+    s.identified_reading.car_mass_kg = e.parameters().m_c;
+    s.identified_reading.car_inertia_kgm2 = e.parameters().I_c;
+    s.hand.at<elevsim::ImSmcOptions>().adapt_warmup_s = 0;
     return elevsim::make_controller("im-smc", e.parameters(), s);
   }
   return elevsim::make_controller(name, e.parameters(), s);

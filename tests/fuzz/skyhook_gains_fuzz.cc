@@ -1,5 +1,6 @@
 // Skyhook's tuned gains (--skyhook-gains FILE): any file gives gains, or an InputError.
 #include "common/input_error.h"
+#include "controllers/laws/skyhook_controller.h"
 #include "controllers/tuning/ga_skyhook_tuning.h"
 #include "tests/fuzz/fuzz_input.h"
 

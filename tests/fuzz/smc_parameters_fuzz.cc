@@ -1,5 +1,6 @@
 // IM-SMC's tuned parameters (--smc-parameters FILE): any file gives parameters, or an InputError.
 #include "common/input_error.h"
+#include "controllers/laws/im_smc_controller.h"
 #include "controllers/tuning/ga_smc_tuning.h"
 #include "tests/fuzz/fuzz_input.h"
 

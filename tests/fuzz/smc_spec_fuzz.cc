@@ -5,7 +5,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   elevsim::ControlOptions o;
-  o.smc = elevsim::fuzz::text(data, size);
+  o.law_options["smc"] = elevsim::fuzz::text(data, size);
   try {
     elevsim::controller_setup(o);
   } catch (const elevsim::InputError&) {
