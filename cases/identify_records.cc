@@ -12,9 +12,7 @@ namespace elevsim {
 
 namespace {
 
-uint64_t validation_seed(const IdentifyRequest& a) {
-  return a.validation_seed ? a.validation_seed : a.rail.seed + 1;
-}
+uint64_t validation_seed(const IdentifyRequest& a) { return a.validation_seed ? a.validation_seed : a.rail.seed + 1; }
 
 }  // namespace
 
@@ -114,11 +112,13 @@ TimeBase time_base(const IdentifyRequest& a, const Table& t) {
   if (a.exp.dt < b.ts * (1 - kWholeMultipleTolerance)) {
     std::snprintf(msg, sizeof msg, " %g s is shorter than the sample time of %s, %.9g s (%s): ", a.exp.dt,
                   InputError::literal(a.data).c_str(), b.ts, InputError::literal(b.source).c_str());
-    throw InputError::about_fields("{dt}" + std::string(msg) + "{dt} decimates, it does not set the sample time" +
-                                   (a.sample_time_s > 0 ? "" : " (a record without a time column takes {sample_time_s})"));
+    throw InputError::about_fields(
+        "{dt}" + std::string(msg) + "{dt} decimates, it does not set the sample time" +
+        (a.sample_time_s > 0 ? "" : " (a record without a time column takes {sample_time_s})"));
   }
   if (b.m == 0) {
-    std::snprintf(msg, sizeof msg, " %g s is not a whole multiple of the sample time of %s, %.9g s (%s; nearest: %.9g or %.9g s)",
+    std::snprintf(msg, sizeof msg,
+                  " %g s is not a whole multiple of the sample time of %s, %.9g s (%s; nearest: %.9g or %.9g s)",
                   a.exp.dt, InputError::literal(a.data).c_str(), b.ts, InputError::literal(b.source).c_str(),
                   std::floor(a.exp.dt / b.ts) * b.ts, std::ceil(a.exp.dt / b.ts) * b.ts);
     throw InputError::about_fields("{dt}" + std::string(msg));
@@ -133,12 +133,12 @@ void check_record_columns(const ExperimentData& d, const std::string& file) {
     for (long j = 0; j < M.cols(); ++j) {
       const auto c = M.col(j);
       if (!c.allFinite() || c.cwiseAbs().maxCoeff() > 1e12)
-        throw InputError::about_fields("{" + std::string(field) + "}: " +
-                                       InputError::literal("column '" + names[j] + "' of " + file) +
+        throw InputError::about_fields("{" + std::string(field) +
+                                       "}: " + InputError::literal("column '" + names[j] + "' of " + file) +
                                        " holds values beyond 1e12 (in its own units): not a measurement");
       if (outputs && c.maxCoeff() == c.minCoeff())
-        throw InputError::about_fields("{" + std::string(field) + "}: " +
-                                       InputError::literal("column '" + names[j] + "' of " + file) +
+        throw InputError::about_fields("{" + std::string(field) +
+                                       "}: " + InputError::literal("column '" + names[j] + "' of " + file) +
                                        " is constant: an output with nothing to fit");
     }
   };
@@ -154,8 +154,8 @@ ExperimentData recorded_columns(const IdentifyRequest& a, const Table& t, const 
     M.resize(t.rows(), cols.size());
     for (size_t j = 0; j < cols.size(); ++j) {
       if (!t.has(cols[j]))
-        throw InputError::about_fields("{" + std::string(field) + "}: " +
-                                       InputError::literal(a.data + " has no column '" + cols[j] + "'"));
+        throw InputError::about_fields("{" + std::string(field) +
+                                       "}: " + InputError::literal(a.data + " has no column '" + cols[j] + "'"));
       const auto& c = t.column(cols[j]);
       for (size_t k = 0; k < c.size(); ++k) M(k, j) = c[k];
       names.push_back(cols[j]);
@@ -163,7 +163,8 @@ ExperimentData recorded_columns(const IdentifyRequest& a, const Table& t, const 
   };
   ExperimentData all;
   all.dt = tb.m * tb.ts;
-  const std::vector<std::string> ins = names_list(a.inputs, "inputs"), outs = names_list(a.data_outputs, "data_outputs");
+  const std::vector<std::string> ins = names_list(a.inputs, "inputs"),
+                                 outs = names_list(a.data_outputs, "data_outputs");
   for (const auto& o : outs)
     if (std::find(ins.begin(), ins.end(), o) != ins.end())
       throw InputError::about_fields("{data_outputs}: " + InputError::literal("column '" + o + "' of " + a.data) +
@@ -214,8 +215,7 @@ IdentifyRecords data_records(const IdentifyRequest& a) {
         "{experiment} is for the engine experiment; a record's inputs and outputs are its columns "
         "({inputs}, {data_outputs})");
   if (!a.inputs_given || a.data_outputs.empty())
-    throw InputError::about_fields(
-        "{data} needs {inputs} COLS and {data_outputs} COLS (comma-separated column names)");
+    throw InputError::about_fields("{data} needs {inputs} COLS and {data_outputs} COLS (comma-separated column names)");
   if (!(a.holdout > 0 && a.holdout < 1)) throw InputError::about_fields("{holdout} must be in (0, 1)");
   bool header = false;
   const Table t = read_csv(a.data, &header);

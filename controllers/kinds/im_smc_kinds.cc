@@ -1,13 +1,13 @@
 #include <algorithm>
 #include <sstream>
 
+#include "common/input_error.h"
 #include "controllers/kinds/kind_parts.h"
 #include "controllers/kinds/kinds.h"
 #include "controllers/laws/im_smc_adaptive.h"
 #include "controllers/laws/im_smc_controller.h"
 #include "controllers/laws/im_smc_parameters.h"
 #include "controllers/tuning/ga_smc_tuning.h"
-#include "common/input_error.h"
 
 namespace elevsim {
 
@@ -97,8 +97,8 @@ const LawOption& smc_parameters_option() {
     };
     t.narrowed = [](const std::string& v) {
       return v.find("map_feedforward") != std::string::npos
-                 ? std::pair<std::string, std::vector<std::string>>("map_feedforward", controllers_where(
-                                                                                           &ControllerEntry::uses_rail_map))
+                 ? std::pair<std::string, std::vector<std::string>>("map_feedforward",
+                                                                    controllers_where(&ControllerEntry::uses_rail_map))
                  : std::pair<std::string, std::vector<std::string>>();
     };
     return t;
@@ -191,8 +191,8 @@ ControllerEntry im_smc_adaptive_kind() {
 
 ControllerEntry im_smc_no_switching_kind() {
   return ablation_kind("im-smc-no-switching",
-                       "im-smc with its switching term off (eta = 0): what the sliding mode's switching adds", "#44AA99",
-                       SmcPart::NoSwitching);
+                       "im-smc with its switching term off (eta = 0): what the sliding mode's switching adds",
+                       "#44AA99", SmcPart::NoSwitching);
 }
 
 ControllerEntry im_smc_no_reaching_kind() {

@@ -11,8 +11,8 @@ namespace {
 
 // lqg, ga-lqr: on the setup's design basis; the oracle reads the engine's true
 // state, so it stays on the analytic model, whose coordinates that state is in
-std::unique_ptr<Controller> lqg(const std::string& name, bool oracle, const LqrWeights& weights,
-                                const CarParameters& p, const ControllerSetup& s) {
+std::unique_ptr<Controller> lqg(const std::string& name, bool oracle, const LqrWeights& weights, const CarParameters& p,
+                                const ControllerSetup& s) {
   const DesignModel dm =
       oracle ? analytic_design_model(p, s.control_period_s, s.actuator_lag_s) : basis_design_model(p, s);
   return std::make_unique<LqgController>(dm, p, scaled_lqr_weights(weights, s), s.noise, oracle, name);
