@@ -14,6 +14,7 @@ std::vector<ControllerEntry> make_entries() {
   return {
       passive_kind(),
       skyhook_kind(),
+      skyhook_no_tilt_kind(),
       ga_skyhook_kind(),
       lqg_kind(),
       ga_lqr_kind(),

@@ -161,6 +161,34 @@ TEST(Skyhook, IsOneRegistryEntryThatReadsTheAccelerometersTiltAndGyroButNoGaps) 
   EXPECT_THROW(SkyhookController(test::table2(), kDt, bad), std::invalid_argument);
 }
 
+TEST(Skyhook, WithoutTiltDampingATiltAccelerationGivesNoForceAndATranslationSkyhooksForce) {
+  const ControllerEntry& e = controller_entry("skyhook-no-tilt");
+  EXPECT_TRUE(e.ablation);
+  EXPECT_FALSE(e.in_benchmark || e.needs_identified_model || e.tuned);
+  const CarParameters p = test::table2();
+  ControllerSetup s;
+  s.hand.set(integrators_alone());
+  // the accelerometer pair's tilt acceleration alone: skyhook pushes a pure moment, this one nothing
+  auto c = make_controller("skyhook-no-tilt", p, s), sky = make_controller("skyhook", p, s);
+  EXPECT_EQ(c->name(), "skyhook-no-tilt");
+  Measurement tilt;
+  tilt.a_floor = p.floor_height * 2e-3;
+  Forces u{}, us{};
+  for (int k = 0; k < 800; ++k) c->compute(tilt, u), sky->compute(tilt, us);
+  EXPECT_GT(std::abs(moment(us, p)), 1.0);  // the case moves skyhook
+  for (int i = 0; i < kShoes; ++i) EXPECT_EQ(u[i], 0.0) << i;
+  // a held lateral acceleration: c_x times the leaky integral, as skyhook's, no moment
+  c->reset(), sky->reset();
+  Measurement lateral;
+  lateral.a_com = lateral.a_floor = 0.01;
+  for (int k = 0; k < 800; ++k) c->compute(lateral, u), sky->compute(lateral, us);
+  const SkyhookOptions o = integrators_alone();
+  const double v = 0.01 * o.tau_s * (1 - std::exp(-800 * kDt / o.tau_s));
+  EXPECT_NEAR(total_force(u), -o.c_x * v, 1e-6 * o.c_x * v);
+  EXPECT_NEAR(total_force(u), total_force(us), 1e-9);
+  EXPECT_NEAR(moment(u, p), 0, 1e-9);
+}
+
 TEST(Skyhook, GaSkyhookIsAnEntryThatNeedsTunedGainsAndIsBuiltFromThem) {
   const ControllerEntry& e = controller_entry("ga-skyhook");
   EXPECT_EQ(e.tuned, &ga_skyhook_gains_part());

@@ -14,6 +14,7 @@ namespace elevsim {
 ControllerEntry passive_kind();
 // skyhook_kinds.cc: the industry's velocity feedback, hand gains and GA-tuned
 ControllerEntry skyhook_kind();
+ControllerEntry skyhook_no_tilt_kind();
 ControllerEntry ga_skyhook_kind();
 // lqr_kinds.cc: LQR with a Kalman filter, hand and GA-tuned weights, and the
 // full-state reference

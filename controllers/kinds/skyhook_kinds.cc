@@ -32,6 +32,20 @@ ControllerEntry skyhook_kind() {
   return c;
 }
 
+ControllerEntry skyhook_no_tilt_kind() {
+  ControllerEntry c =
+      kind_entry("skyhook-no-tilt", "skyhook with its tilt damping off (c_theta = 0): what damping the tilt adds");
+  c.ablation = true;
+  c.effort_knob = kSkyhookKnob;
+  c.make = [](const CarParameters& p, const ControllerSetup& s) {
+    SkyhookOptions o = s.hand.get<SkyhookOptions>();
+    o.c_theta = 0;
+    return std::make_unique<SkyhookController>(p, s.control_period_s, scaled_gains(o, s), "skyhook-no-tilt");
+  };
+  c.colour = "#117733";
+  return c;
+}
+
 ControllerEntry ga_skyhook_kind() {
   ControllerEntry c =
       kind_entry("ga-skyhook", "skyhook with its gains tuned by the GA, with GA-LQR's budget and training rail");
