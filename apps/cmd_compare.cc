@@ -8,7 +8,6 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
-#include <thread>
 
 #include "analysis/atomic_output.h"
 #include "analysis/gnuplot.h"
@@ -19,8 +18,8 @@
 #include "apps/flag_checks.h"
 #include "apps/progress_bar.h"
 #include "cases/case_pipeline.h"
+#include "cases/compare_study.h"
 #include "common/input_error.h"
-#include "common/run_each.h"
 #include "controllers/controller_registry.h"
 
 namespace elevsim {
@@ -35,13 +34,6 @@ struct CompareArgs {
   std::string out = "elevsim-compare";
   bool overwrite = false;  // --overwrite: replace a results folder (file) that --out names
   std::string trip;        // --trip: every case a whole trip through the shaft
-};
-
-// one controller's run, as the tables and figures read it
-struct ComparedCase {
-  std::string controller;
-  Table ts;
-  nlohmann::json row;
 };
 
 void print_table(const std::string& load, const std::vector<ComparedCase>& cases, const nlohmann::json& red,
@@ -114,47 +106,6 @@ void plot_indicators(const std::string& load, const std::vector<ComparedCase>& c
   }
 }
 
-// one load's car and its cases, run
-struct LoadCars {
-  std::string load;
-  std::unique_ptr<EngineModel> engine;
-  std::vector<ComparedCase> cases;
-  nlohmann::json preparation;      // by controller; null: nothing prepared
-  std::vector<std::string> notes;  // the preparations' (PreparedController::notes)
-};
-
-// every controller on one load's car, in turn (im-smc and im-smc-map share one identification)
-void run_load(const CompareArgs& a, const std::vector<std::string>& names, int ga_threads, LoadCars& car) {
-  CaseDescription d = a.description;
-  d.car.load.load = car.load;
-  d.preparation.ga.threads = ga_threads;  // the tunings' results do not depend on it
-  SharedPreparation shared;
-  for (const auto& name : names) {
-    d.controller = name;
-    const CaseResult r = run_case(*car.engine, d, progress_bar_hooks(car.load + " car, " + name), &shared);
-    ComparedCase c{name, r.timeseries, {}};
-    const nlohmann::json& m = r.indicators;
-    c.row = {
-        {"load", car.load}, {"controller", name}, {"sensors", r.sensors_used}, {"reference_only", r.reference_only}};
-    for (const MetricSource& k : metric_sources()) c.row[k.key] = m[k.key];
-    c.row["ride_quality"] = m["ride_quality"];
-    c.row.update(r.actuator);
-    if (!r.prepared.report.empty()) car.preparation[name] = r.prepared.report;
-    car.notes.insert(car.notes.end(), r.prepared.notes.begin(), r.prepared.notes.end());
-    car.cases.push_back(std::move(c));
-  }
-  car.notes = print_notes(car.notes);
-}
-
-// the loads at once, each GA on the machine's threads; each load's
-// cases are deterministic on their own, and the first load's error is thrown
-// first, as when they ran in turn
-void run_loads(const CompareArgs& a, const std::vector<std::string>& names, std::vector<LoadCars>& cars) {
-  const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  // while one load simulates (one thread), the other's GA takes the idle core too
-  run_each(cars.size(), threads > 1, [&](size_t k) { run_load(a, names, threads, cars[k]); });
-}
-
 // --controllers: known, each once, checked against the flags and files given;
 // the baseline first (the reductions are against it), the references last
 std::vector<std::string> compared_controllers(const CompareArgs& a) {
@@ -204,51 +155,6 @@ std::vector<LoadCars> load_cars(const CompareArgs& a, const std::vector<std::str
   return cars;
 }
 
-// each controlled case's reduction against the passive car (the load's first
-// case), per centre-of-mass indicator and statistic (%)
-nlohmann::json reductions(const std::vector<ComparedCase>& cases) {
-  nlohmann::json reduction;
-  const nlohmann::json& passive = cases.front().row;
-  for (const auto& c : cases) {
-    if (controller_entry(c.controller).baseline) continue;
-    for (const MetricSource* ind : centre_of_mass_metrics())
-      for (const char* stat : {"max", "rms", "fp"}) {
-        const char* k = ind->key;
-        const double p = passive[k][stat].get<double>(), v = c.row[k][stat].get<double>();
-        reduction[c.controller][k][stat] = p > 0 ? 100.0 * (1 - v / p) : 0.0;
-      }
-  }
-  return reduction;
-}
-
-// comparison.json: every case's row, the reductions, the preparations and
-// notes, the rail, the window, the control settings and the units
-nlohmann::json comparison_json(const CaseDescription& base, const std::vector<LoadCars>& cars,
-                               const nlohmann::json& reduction, const nlohmann::json& control_settings) {
-  nlohmann::json rows = nlohmann::json::array(), preparation;
-  std::vector<std::string> notes;  // every load's, in load order
-  for (const LoadCars& car : cars) {
-    for (const auto& c : car.cases) rows.push_back(c.row);
-    if (!car.preparation.is_null()) preparation[car.load] = car.preparation;
-    notes.insert(notes.end(), car.notes.begin(), car.notes.end());
-  }
-  nlohmann::json j;
-  j["rows"] = rows;
-  j["reduction_percent"] = reduction;
-  j["preparation"] = preparation;
-  if (!notes.empty()) j["notes"] = notes;
-  j["rail"] = base.rail.spec;
-  j["seed"] = base.rail.seed;
-  j["duration_s"] = base.duration_s;
-  if (base.rail.trip) j["trip"] = trip_settings_json(*base.rail.trip);
-  j["window_s"] = {base.warmup_s, base.duration_s};
-  j["control"] = control_settings;
-  j["units"] = indicator_units_json();
-  j["units"].update(
-      {{"fp", "unit^2/Hz (PSD peak)"}, {"force", "N"}, {"power_w", "W, mean of sum |u_i v_i| over the window"}});
-  return j;
-}
-
 int run(const CompareArgs& a) {
   const CaseDescription& base = a.description;  // what every case shares
   std::vector<std::string> loads;
@@ -266,7 +172,10 @@ int run(const CompareArgs& a) {
 
   nlohmann::json control_settings, reduction;
   std::vector<LoadCars> cars = load_cars(a, loads, control_settings);
-  run_loads(a, names, cars);
+  CompareHooks hooks;
+  hooks.each_case = [](const std::string& label) { return progress_bar_hooks(label); };
+  hooks.notes = [](const std::vector<std::string>& notes) { print_notes(notes); };
+  run_loads(a.description, names, cars, hooks);
   bool warned = false;
   for (LoadCars& car : cars) {
     reduction[car.load] = reductions(car.cases);

@@ -15,6 +15,7 @@
 #include "cases/case_pipeline.h"
 #include "cases/controller_files.h"
 #include "cases/controller_preparation.h"
+#include "cases/trip_study.h"
 #include "common/input_error.h"
 #include "controllers/controller_registry.h"
 #include "plugin/engine_simulation.h"
@@ -41,12 +42,6 @@ struct TripArgs {
   bool overwrite = false;      // --overwrite: replace a results folder (file) that --out names
 };
 
-// sections of the joints terms (m): their spacing on the left rail; 0 without joints
-double joint_length(const ShaftRails& s) {
-  const auto& j = s.joints(0);
-  return j.size() >= 2 ? (j.back() - j.front()) / (j.size() - 1) : 0.0;
-}
-
 void print_report(const nlohmann::json& r) {
   const double lowpass = r["lowpass_hz"].get<double>();
   const std::string band = lowpass > 0 ? ", low-pass " + std::to_string(lowpass) + " Hz" : "";
@@ -72,35 +67,6 @@ void print_report(const nlohmann::json& r) {
     std::printf("  joint line %d v/L = %.3f Hz: PSD peak at %.3f Hz, %.1f x the neighbouring median\n",
                 l["harmonic"].get<int>(), l["expected_hz"].get<double>(), l["peak_hz"].get<double>(),
                 l["peak_over_background"].get<double>());
-}
-
-// the report's trip times of a profile
-TripTimes trip_times(const TripProfile& trip) {
-  return {trip.motion_start_s(), trip.motion_end_s(), trip.cruise_start_s(), trip.cruise_end_s(),
-          trip.peak_speed_mps()};
-}
-
-// --learn-map: the trip back the other way with im-smc-map on the map learned
-// on this one (registered by height, no error added), and its ride report
-nlohmann::json next_trip_on_learned_map(const EngineModel& engine, const CaseDescription& up,
-                                        const HeightDrivenRail& rail, const RailMapEstimate& learned,
-                                        const TripReportOptions& ro, SharedPreparation& shared) {
-  CaseDescription down = up;
-  down.controller = the_controller_where(&ControllerEntry::uses_rail_map).name;
-  TripSpec spec = *up.rail.trip;
-  spec.direction = spec.direction == TripDirection::up ? TripDirection::down : TripDirection::up;
-  set_trip(down, spec);
-  down.rail.map = learned_shaft_rails(learned, rail.rails());
-  const CaseResult r =
-      run_case(engine, down, progress_bar_hooks("the trip back with im-smc-map on the learned map"), &shared);
-  const nlohmann::json ride = trip_ride_report(r.timeseries, trip_times(TripProfile(spec)), ro);
-  return {{"controller", r.controller},
-          {"direction", spec.direction == TripDirection::up ? "up" : "down"},
-          {"rail_map", down.rail.map->describe() + ", registered by height, no error added"},
-          {"ride", {{"whole_motion", ride["whole_motion"]}, {"constant_speed", ride["constant_speed"]}}},
-          {"acceleration", r.indicators["acceleration"]},
-          {"force", r.actuator["force"]},
-          {"simulation_wall_s", r.simulation_wall_s}};
 }
 
 // --learn-map: the learned map's error per rail and band, and the trip back on it
@@ -163,45 +129,6 @@ CaseHooks trip_hooks(const TripArgs& a, const EngineModel& engine, const HeightD
   return hooks;
 }
 
-// trip.json: the trip, its ride report, the car, the rail and its joints, the
-// controller and its preparation; the engine's warnings also on stderr
-nlohmann::json trip_json(const TripArgs& a, const TripSpec& spec, const CaseResult& r, const EngineModel& engine,
-                         const HeightDrivenRail& rail, const TripReportOptions& ro) {
-  nlohmann::json report;
-  report["format"] = "elevsim-trip-report-1";
-  report["trip"] = trip_settings_json(spec);
-  report["ride"] = trip_ride_report(r.timeseries, trip_times(rail.trip()), ro);
-  report["controller"] = r.controller;
-  report["load"] = a.car.load.load;
-  report["car_mass_kg"] = engine.parameters().m_c;
-  report["car_inertia_kgm2"] = engine.parameters().I_c;
-  report["rail"] = rail.describe();
-  report["rail_spec"] = a.rail;
-  report["seed"] = a.seed;
-  report["rail_joints_m"] = {{"left", rail.rails().joints(0)}, {"right", rail.rails().joints(1)}};
-  report["simulation_wall_s"] = r.simulation_wall_s;
-  report["simulation_cpu_s"] = r.simulation_cpu_s;
-  report["engine_warnings"] = r.engine_warnings;
-  if (!r.prepared.report.empty()) report["controller_preparation"] = r.prepared.report;
-  if (!r.prepared.notes.empty()) report["notes"] = print_notes(r.prepared.notes);
-  report["control"] = control_settings_json(a.control, engine);
-  for (const auto& w : r.engine_warnings) std::fprintf(stderr, "elevsim: MuJoCo warning in the trip: %s\n", w.c_str());
-  return report;
-}
-
-// metrics.json: the indicators of the whole record, with its conditions and the columns' units
-nlohmann::json trip_metrics(const TripArgs& a, const CaseResult& r, const HeightDrivenRail& rail) {
-  nlohmann::json metrics = r.indicators;
-  metrics["controller"] = r.controller;
-  metrics["load"] = a.car.load.load;
-  metrics["rail"] = rail.describe();
-  metrics["seed"] = a.seed;
-  nlohmann::json cols;
-  for (const auto& name : r.timeseries.names) cols[name] = timeseries_unit(name);
-  metrics["timeseries_units"] = cols;
-  return metrics;
-}
-
 int run(const TripArgs& a) {
   OutputFolder out(a.out, a.overwrite);
   const CaseDescription c = trip_case(a);
@@ -217,13 +144,17 @@ int run(const TripArgs& a) {
   TripReportOptions ro;
   ro.lowpass_hz = a.lowpass_hz;
   ro.joint_length_m = joint_length(rail->rails());
-  nlohmann::json report = trip_json(a, spec, r, engine, *rail, ro);
-  const nlohmann::json metrics = trip_metrics(a, r, *rail);
+  const std::vector<std::string> notes =
+      r.prepared.notes.empty() ? std::vector<std::string>{} : print_notes(r.prepared.notes);
+  nlohmann::json report = trip_json(c, r, engine, *rail, ro, notes);
+  for (const auto& w : r.engine_warnings) std::fprintf(stderr, "elevsim: MuJoCo warning in the trip: %s\n", w.c_str());
+  const nlohmann::json metrics = trip_metrics(c, r, *rail);
   if (a.learn_map) {  // the map the car learns from its own measurements, against the shaft's truth
     const RailMapEstimate learned = learn_rail_map(ts, engine.parameters());
     report["learned_map"] = rail_map_error(learned, rail->rails());
     report["learned_map"]["from"] = "gaps, tilt, centre accelerometer, actuator forces (noise-free record)";
-    report["learned_map"]["next_trip"] = next_trip_on_learned_map(engine, c, *rail, learned, ro, shared);
+    report["learned_map"]["next_trip"] = next_trip_on_learned_map(
+        engine, c, *rail, learned, ro, shared, progress_bar_hooks("the trip back with im-smc-map on the learned map"));
     write_file_atomically(out.staged("rail_map_learned.csv"), to_csv(rail_map_table(learned)));
   }
   const std::string table = write_table(a.format, out, "timeseries", ts, timeseries_unit);

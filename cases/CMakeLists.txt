@@ -2,7 +2,9 @@
 # rail, the host, the preparation), the preparation itself (the tuned parts'
 # GA tunings, IM-SMC's identification), the identified model's file, and
 # prepare -> build -> rail -> simulate -> metrics as one call; identify's study
-# (identify_study) and its records (identify_records). No flags.
+# (identify_study) and its records (identify_records); compare's
+# (compare_study), trip's (trip_study) and run's
+# results (run_study). No flags.
 #
 # benchmark/: the benchmark study as a plan and a run (benchmark_study), its
 # runner (the preparations, the perturbed plants, the pool of case threads),
@@ -20,6 +22,9 @@ add_library(elevsim_cases STATIC
   controller_preparation.cc
   identify_study.cc
   identify_records.cc
+  compare_study.cc
+  trip_study.cc
+  run_study.cc
   case_pipeline.cc
   benchmark/benchmark_effort.cc
   benchmark/benchmark_load_change.cc

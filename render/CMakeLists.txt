@@ -4,6 +4,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 add_library(elevsim_render STATIC
   car_renderer.cc
+  record_view.cc
   trip_view.cc
   video_writer.cc
 )

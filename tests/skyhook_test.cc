@@ -12,7 +12,9 @@
 #include "controllers/instrumentation.h"
 #include "controllers/laws/skyhook_controller.h"
 #include "controllers/laws/skyhook_gains.h"
+#include "controllers/model/control_design_model.h"
 #include "controllers/tuning/ga_skyhook_tuning.h"
+#include "tests/linear_closed_loop.h"
 #include "tests/test_parameters.h"
 
 namespace elevsim {
@@ -187,6 +189,22 @@ TEST(Skyhook, WithoutTiltDampingATiltAccelerationGivesNoForceAndATranslationSkyh
   EXPECT_NEAR(total_force(u), -o.c_x * v, 1e-6 * o.c_x * v);
   EXPECT_NEAR(total_force(u), total_force(us), 1e-9);
   EXPECT_NEAR(moment(u, p), 0, 1e-9);
+}
+
+TEST(Skyhook, OnTheLinearCarTheTiltDampingReducesTheAccelerationFurther) {
+  // an independent computation of what the benchmark measures on the engine
+  // (docs/control.md 5b): the analytic car in closed loop, ideal sensors
+  const CarParameters p = test::table2();
+  const DesignModel dm = analytic_design_model(p, kDt, kDefaultActuatorLag_s);
+  auto sky = make_controller("skyhook", p), no_tilt = make_controller("skyhook-no-tilt", p);
+  test::ZeroController passive;
+  const double a0 = test::linear_closed_loop(passive, dm, 7, 20000).rms;
+  const double a = test::linear_closed_loop(*sky, dm, 7, 20000).rms;
+  const double b = test::linear_closed_loop(*no_tilt, dm, 7, 20000).rms;
+  EXPECT_LT(a, b);   // the moment helps
+  EXPECT_LT(b, a0);  // and the translation alone still damps
+  RecordProperty("reduction_percent_skyhook", std::to_string(100 * (1 - a / a0)));
+  RecordProperty("reduction_percent_no_tilt", std::to_string(100 * (1 - b / a0)));
 }
 
 TEST(Skyhook, GaSkyhookIsAnEntryThatNeedsTunedGainsAndIsBuiltFromThem) {

@@ -273,8 +273,8 @@ std::string acceleration_table(const nlohmann::json& j, const std::string& load)
   }
   if (!ablations.empty())
     md += "\n### " + load +
-          " car: ablations\n\nThe paper's law with one of its terms switched off: what that term adds, not a "
-          "law to run.\n\n" +
+          " car: ablations\n\nA law with one of its parts switched off: what that part adds, not a law "
+          "to run.\n\n" +
           header + ablations;
   return md;
 }
@@ -448,7 +448,7 @@ void print_benchmark_table(const nlohmann::json& j) {
         const std::string name = c.get<std::string>();
         const bool known = is_controller(name);
         if (name == j["baseline"] || (known && controller_entry(name).ablation) != ablations) continue;
-        if (ablations && first) std::printf("  ablations (a term of the paper's law off: what it adds)\n");
+        if (ablations && first) std::printf("  ablations (a part of a law off: what it adds)\n");
         first = false;
         const std::string label = known && controller_entry(name).reference_only ? name + " (bound)" : name;
         std::printf("  %-*s %16s %16s %22s %22s\n", width, label.c_str(),

@@ -1,0 +1,28 @@
+#pragma once
+// elevsim run's results, without flags or printing: metrics.json of a run's
+// case, with the online identification's record when one watched the law.
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "analysis/csv_table.h"
+#include "cases/case_pipeline.h"
+#include "controllers/identification/online_identifier.h"
+
+namespace elevsim {
+
+// the RMS of the record's column c from `from` s on (0 for none)
+double rms_from(const Table& ts, const std::string& c, double from);
+
+// metrics.json's online_identification: the identifier's settings, and over
+// the indicator window its one-step prediction errors against the engine's outputs
+nlohmann::json online_identification_json(const OnlineIdentifier& online, const Table& ts, double from);
+
+// metrics.json: the indicators, the controller and its preparation (its
+// notes once each, `notes`), the car,
+// the rail and the control settings
+nlohmann::json run_metrics(const CaseResult& r, const CaseDescription& c, const EngineModel& engine,
+                           const OnlineIdentifier* online, const std::vector<std::string>& notes);
+
+}  // namespace elevsim
