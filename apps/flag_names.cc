@@ -6,67 +6,72 @@
 
 namespace elevsim {
 
+namespace {
+
+// {options field, its flag} (cases/case_options.h, cases/controller_preparation.h,
+// plugin/: LoadCase, SimulationOptions, ExperimentOptions; the commands' own)
+const std::map<std::string, std::string> kFieldFlags = {
+    {"controller", "--controller"},
+    // the car: CarOptions, LoadCase
+    {"mjcf", "--mjcf"},
+    {"load", "--load"},
+    {"mass_kg", "--mass"},
+    {"inertia_kgm2", "--inertia"},
+    {"force_limit_n", "--force-limit"},
+    // the rail: RailOptions
+    {"spec", "--rail"},
+    {"speed_mps", "--speed"},
+    {"trip", "--trip"},
+    // the run: CaseDescription, SimulationOptions
+    {"duration_s", "--duration"},
+    {"warmup_s", "--warmup"},
+    {"sample_rate_hz", "--sample-rate"},
+    {"load_change", "--load-change"},
+    {"design_model", "--design-model"},
+    // identify's experiment (ExperimentOptions) and data files
+    {"excite", "--excite"},
+    {"amplitude_n", "--amplitude"},
+    {"dt", "--dt"},
+    {"time_column", "--time"},
+    // identify's request (cases/identify_records.h)
+    {"inputs", "--inputs"},
+    {"data", "--data"},
+    {"data_outputs", "--outputs"},
+    {"sample_time_s", "--sample-time"},
+    {"holdout", "--holdout"},
+    {"validation_seed", "--validation-seed"},
+    {"validation_duration_s", "--validation-duration"},
+    {"seed", "--seed"},
+    // the output folder of every command
+    {"out", "--out"},
+    {"json", "--json"},
+    {"overwrite", "--overwrite"},
+    // ControlOptions
+    {"noise", "--noise"},
+    {"noise_scale", "--noise-scale"},
+    {"sensor_bias", "--sensor-bias"},
+    {"sensors", "--sensors"},
+    {"control_rate_hz", "--control-rate"},
+    {"delay_s", "--delay"},
+    {"actuator_lag_s", "--actuator-lag"},
+    {"experiment", "--experiment"},
+    {"commissioning", "--commissioning"},
+    {"smc_model", "--smc-model"},
+    {"rail_map_shift_s", "--rail-map-shift"},
+    {"rail_map_error_m", "--rail-map-error"},
+    // PreparationOptions
+    {"identified_file", "--identified"},
+};
+
+}  // namespace
+
 std::string flag_of_field(const std::string& field) {
-  // {options field, its flag} (cases/case_options.h, cases/controller_preparation.h,
-  // plugin/: LoadCase, SimulationOptions, ExperimentOptions; the commands' own)
-  static const std::map<std::string, std::string> flags = {
-      {"controller", "--controller"},
-      // the car: CarOptions, LoadCase
-      {"mjcf", "--mjcf"},
-      {"load", "--load"},
-      {"mass_kg", "--mass"},
-      {"inertia_kgm2", "--inertia"},
-      {"force_limit_n", "--force-limit"},
-      // the rail: RailOptions
-      {"spec", "--rail"},
-      {"speed_mps", "--speed"},
-      {"trip", "--trip"},
-      // the run: CaseDescription, SimulationOptions
-      {"duration_s", "--duration"},
-      {"warmup_s", "--warmup"},
-      {"sample_rate_hz", "--sample-rate"},
-      {"load_change", "--load-change"},
-      {"design_model", "--design-model"},
-      // identify's experiment (ExperimentOptions) and data files
-      {"excite", "--excite"},
-      {"amplitude_n", "--amplitude"},
-      {"dt", "--dt"},
-      {"time_column", "--time"},
-      // identify's request (cases/identify_records.h)
-      {"inputs", "--inputs"},
-      {"data", "--data"},
-      {"data_outputs", "--outputs"},
-      {"sample_time_s", "--sample-time"},
-      {"holdout", "--holdout"},
-      {"validation_seed", "--validation-seed"},
-      {"validation_duration_s", "--validation-duration"},
-      {"seed", "--seed"},
-      // the output folder of every command
-      {"out", "--out"},
-      {"json", "--json"},
-      {"overwrite", "--overwrite"},
-      // ControlOptions
-      {"noise", "--noise"},
-      {"noise_scale", "--noise-scale"},
-      {"sensor_bias", "--sensor-bias"},
-      {"sensors", "--sensors"},
-      {"control_rate_hz", "--control-rate"},
-      {"delay_s", "--delay"},
-      {"actuator_lag_s", "--actuator-lag"},
-      {"experiment", "--experiment"},
-      {"commissioning", "--commissioning"},
-      {"smc_model", "--smc-model"},
-      {"rail_map_shift_s", "--rail-map-shift"},
-      {"rail_map_error_m", "--rail-map-error"},
-      // PreparationOptions
-      {"identified_file", "--identified"},
-  };
   for (const TunedPart* part : tuned_parts())  // the tuned parts' files: their own flags
     if (part->file_field() == field) return part->flag;
   for (const LawOption* opt : law_options())  // the kinds' own options (controllers/kinds/)
     if (opt->key == field) return opt->flag;
-  const auto it = flags.find(field);
-  return it == flags.end() ? "" : it->second;
+  const auto it = kFieldFlags.find(field);
+  return it == kFieldFlags.end() ? "" : it->second;
 }
 
 std::string user_message(const InputError& e) {
