@@ -124,10 +124,6 @@ void add_study_options(CLI::App& sub, BenchmarkRequest& r) {
       ->check(non_negative("s"));
 }
 
-}  // namespace
-
-namespace {
-
 // the car, the rail and the controllers: what every case of the study shares
 void add_case_options(CLI::App& sub, BenchmarkArgs& a) {
   sub.add_option("--load", a.request.loads, "light, heavy or both")

@@ -169,10 +169,7 @@ LoadChange load_change_of(const RunArgs& a, const CaseDescription& c) {
   if (c.car.load.mass_kg != 0 || c.car.load.inertia_kgm2 != 0)
     throw InputError(
         "--load-change switches between --load light and heavy: it does not combine with --mass or --inertia");
-  LoadCase other = c.car.load;
-  other.load = c.car.load.load == "light" ? "heavy" : "light";
-  const EngineModel to = EngineModel::load(c.car.mjcf, other);
-  return {a.load_change_s, to.parameters().m_c, to.parameters().I_c};
+  return load_change_to_other_load(c.car, a.load_change_s);
 }
 
 // the run's checks before any preparation or simulation; the indicators check again
@@ -202,7 +199,7 @@ CaseHooks run_hooks(const RunArgs& a, const CaseDescription& c, const EngineMode
                 engine.parameters().m_c, engine.parameters().I_c, controller.name().c_str(), rail.describe().c_str());
     if (change.time_s >= 0)
       std::printf("  at t = %.2f s the car becomes %s (m_c %.0f kg, I_c %.0f kg m^2)\n", change.time_s,
-                  load == "light" ? "heavy" : "light", change.mass_kg, change.inertia_kgm2);
+                  other_load(load).c_str(), change.mass_kg, change.inertia_kgm2);
   };
   return hooks;
 }

@@ -7,6 +7,8 @@
 #include <memory>
 #include <mutex>
 
+#include "common/each_once.h"
+
 namespace elevsim {
 
 namespace {
@@ -17,9 +19,7 @@ std::mutex& terminal() {  // bars of preparations that run at once take turns on
 }  // namespace
 
 std::vector<std::string> print_notes(const std::vector<std::string>& notes) {
-  std::vector<std::string> once;
-  for (const auto& n : notes)
-    if (std::find(once.begin(), once.end(), n) == once.end()) once.push_back(n);
+  const std::vector<std::string> once = each_once(notes);
   std::lock_guard lock(terminal());
   for (const auto& n : once) std::fprintf(stderr, "elevsim: note: %s\n", n.c_str());
   return once;

@@ -53,7 +53,7 @@ void check_controller_flags(const std::vector<std::string>& names, const Control
   };
   // each kind's own options (--smc, --adapt): for the controllers that declare them
   for (const LawOption* opt : law_options()) {
-    const std::string v = law_option_value(o, opt->key);
+    const std::string v = law_option_value(o, *opt);
     if (v == opt->fallback) continue;
     const std::string field = "{" + opt->key + "}" + (opt->choices.empty() ? "" : " " + InputError::literal(v));
     if (!chosen(controllers_taking(opt->key)))
@@ -80,11 +80,9 @@ void check_controller_flags(const std::vector<std::string>& names, const Control
     throw InputError::about_fields("{commissioning} is for " + one_of(identifying) + ": name one with " + flag);
 }
 
-std::string law_option_value(const ControlOptions& o, const std::string& key) {
-  if (const auto it = o.law_options.find(key); it != o.law_options.end()) return it->second;
-  for (const LawOption* opt : law_options())
-    if (opt->key == key) return opt->fallback;
-  throw std::logic_error("no controller kind declares the option " + key);
+std::string law_option_value(const ControlOptions& o, const LawOption& opt) {
+  const auto it = o.law_options.find(opt.key);
+  return it == o.law_options.end() ? opt.fallback : it->second;
 }
 
 void ControlOptions::validate() const {
@@ -106,7 +104,7 @@ void ControlOptions::validate() const {
     fail("{actuator_lag_s} " + number(actuator_lag_s) + ": must be within 0..1 (s)");
   for (const LawOption* opt : elevsim::law_options()) {
     if (opt->choices.empty()) continue;
-    const std::string v = law_option_value(*this, opt->key);
+    const std::string v = law_option_value(*this, *opt);
     if (std::find(opt->choices.begin(), opt->choices.end(), v) == opt->choices.end())
       fail("{" + opt->key + "} " + InputError::literal(v) + ": use " + one_of(opt->choices));
   }
@@ -196,7 +194,7 @@ nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel&
                       {"rail_map_error_m", o.rail_map_error_m},
                       {"force_limit_n", engine.parameters().u_max[0]}};
   for (const LawOption* opt : law_options())
-    if (opt->recorded) j[opt->key] = law_option_value(o, opt->key);
+    if (opt->recorded) j[opt->key] = law_option_value(o, *opt);
   return j;
 }
 
@@ -221,7 +219,7 @@ ControllerSetup controller_setup(const ControlOptions& o) {
   s.design_basis = design_basis(o);
   s.control_period_s = 1.0 / o.control_rate_hz;
   s.actuator_lag_s = o.actuator_lag_s;
-  for (const LawOption* opt : law_options()) opt->apply(law_option_value(o, opt->key), s.hand);
+  for (const LawOption* opt : law_options()) opt->apply(law_option_value(o, *opt), s.hand);
   // the filters assume the noise the host adds: the sensor set's densities (one
   // source of the densities, one set for every controller)
   const HostOptions host = host_options(o, 0);
@@ -236,6 +234,15 @@ ControllerSetup controller_setup(const ControlOptions& o) {
 }
 
 EngineModel load_engine(const CarOptions& o) { return EngineModel::load(o.mjcf, o.load); }
+
+std::string other_load(const std::string& load) { return load == "light" ? "heavy" : "light"; }
+
+LoadChange load_change_to_other_load(const CarOptions& car, double time_s) {
+  CarOptions other = car;
+  other.load.load = other_load(car.load.load);
+  const EngineModel to = load_engine(other);
+  return {time_s, to.parameters().m_c, to.parameters().I_c};
+}
 
 void RailOptions::validate() const {
   // a trip sets its own speed (preparation_rail)

@@ -13,6 +13,7 @@
 #include "controllers/controller_registry.h"
 #include "plugin/controller_host.h"
 #include "plugin/engine_model.h"
+#include "plugin/engine_simulation.h"
 #include "plugin/identification_experiment.h"
 #include "plugin/rail_profile.h"
 #include "plugin/shaft_rails.h"
@@ -103,9 +104,8 @@ std::vector<std::string> known_controllers(const std::string& list, const std::s
 // names with the baseline (passive) first: the reductions are against it
 std::vector<std::string> with_baseline_first(std::vector<std::string> names);
 ControllerSetup controller_setup(const ControlOptions& o);
-// the value of the kind's option `key` in `o`, or the option's fallback when
-// it is not given; throws std::logic_error for a key no kind declares
-std::string law_option_value(const ControlOptions& o, const std::string& key);
+// the value of the kind's option `opt` in `o`, or its fallback when it is not given
+std::string law_option_value(const ControlOptions& o, const LawOption& opt);
 // the identification experiment the options name: installation for
 // {commissioning} installation, else {experiment}
 std::string identification_experiment(const ControlOptions& o);
@@ -123,6 +123,11 @@ nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel&
 std::string conditions_text(const ControlOptions& o, const RailOptions& rail, bool controlled = true);
 
 EngineModel load_engine(const CarOptions& o);
+// the other rated load case: light for heavy, heavy for light
+std::string other_load(const std::string& load);
+// the car's body becoming the other load case's (its mass and inertia from the
+// car's model) at time_s
+LoadChange load_change_to_other_load(const CarOptions& car, double time_s);
 // the rail a case runs on: with o.trip the shaft's rails along the trip
 // (duration_s is then the trip's own), else the rail at o.speed_mps
 std::unique_ptr<RailExcitation> build_rail(const RailOptions& o, const EngineModel& engine, double duration_s);

@@ -4,6 +4,7 @@
 #include <thread>
 
 #include "analysis/vibration_metrics.h"
+#include "common/each_once.h"
 #include "common/run_each.h"
 #include "controllers/controller_registry.h"
 
@@ -33,10 +34,7 @@ void run_load(const CaseDescription& base, const std::vector<std::string>& names
     car.notes.insert(car.notes.end(), r.prepared.notes.begin(), r.prepared.notes.end());
     car.cases.push_back(std::move(c));
   }
-  std::vector<std::string> once;
-  for (const auto& n : car.notes)
-    if (std::find(once.begin(), once.end(), n) == once.end()) once.push_back(n);
-  car.notes = once;
+  car.notes = each_once(car.notes);
   if (hooks.notes) hooks.notes(car.notes);
 }
 

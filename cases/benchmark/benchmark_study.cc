@@ -11,6 +11,7 @@
 #include "cases/benchmark/benchmark_population.h"
 #include "cases/benchmark/benchmark_rows.h"
 #include "cases/case_pipeline.h"
+#include "common/each_once.h"
 #include "common/input_error.h"
 #include "common/number_text.h"
 #include "plugin/plant_perturbation.h"
@@ -117,14 +118,11 @@ void check_effort_sweep(const BenchmarkRequest& a) {
 }
 
 // the notes, each once in order, each told to `note`
-std::vector<std::string> each_once(const std::vector<std::string>& notes,
+std::vector<std::string> told_once(const std::vector<std::string>& notes,
                                    const std::function<void(const std::string&)>& note) {
-  std::vector<std::string> once;
-  for (const auto& n : notes)
-    if (std::find(once.begin(), once.end(), n) == once.end()) {
-      once.push_back(n);
-      if (note) note(n);
-    }
+  const std::vector<std::string> once = each_once(notes);
+  if (note)
+    for (const auto& n : once) note(n);
   return once;
 }
 
@@ -232,14 +230,12 @@ void run_benchmark(const BenchmarkRequest& a, BenchmarkPlan& plan, const Benchma
     car.load.load = load;
     loads[load].engine = std::make_unique<EngineModel>(load_engine(car));
     if (a.load_change_s >= 0) {  // from then on the other load's car body
-      CarOptions other = car;
-      other.load.load = load == "light" ? "heavy" : "light";
-      const EngineModel to = load_engine(other);
-      loads[load].load_change = {a.load_change_s, to.parameters().m_c, to.parameters().I_c};
-      r.load_change[load] = {{"time_s", a.load_change_s},
-                             {"car_mass_kg", to.parameters().m_c},
-                             {"car_inertia_kgm2", to.parameters().I_c},
-                             {"to", other.load.load}};
+      const LoadChange change = load_change_to_other_load(car, a.load_change_s);
+      loads[load].load_change = change;
+      r.load_change[load] = {{"time_s", change.time_s},
+                             {"car_mass_kg", change.mass_kg},
+                             {"car_inertia_kgm2", change.inertia_kgm2},
+                             {"to", other_load(load)}};
     }
     check_control_rate(settings.control, loads[load].engine->timestep());  // before any preparation
     build_rail(settings.rail, *loads[load].engine, settings.duration_s);   // a bad rail refused before it too
@@ -253,7 +249,7 @@ void run_benchmark(const BenchmarkRequest& a, BenchmarkPlan& plan, const Benchma
   for (const auto& load : r.loads)
     for (const auto& name : names)
       for (const auto& n : loads.at(load).prepared.at(name).notes) notes.push_back(n);
-  if (!notes.empty()) r.preparation["notes"] = each_once(notes, hooks.note);
+  if (!notes.empty()) r.preparation["notes"] = told_once(notes, hooks.note);
   for (const auto& load : r.loads) {
     PreparedLoad& p = loads.at(load);
     r.settings["control"] = control_settings_json(settings.control, *p.engine);

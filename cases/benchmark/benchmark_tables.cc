@@ -63,10 +63,6 @@ std::string seed_range(const nlohmann::json& j) {
   return std::to_string(s.front().get<uint64_t>()) + "–" + std::to_string(s.back().get<uint64_t>());
 }
 
-}  // namespace
-
-namespace {
-
 // the RMS reduction of the centre-of-mass acceleration of one controller, per
 // seed, on the nominal plant (%)
 SeedValues rms_reductions(const nlohmann::json& j, const std::string& load, const std::string& controller) {

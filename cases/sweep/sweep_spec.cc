@@ -304,7 +304,7 @@ SweepCase grid_case(long id, const GridLists& l, const std::array<size_t, kAxes>
   d.controller = l.controllers[i[kController]];
   d.rail.spec = l.rails[i[kRail]];
   d.rail.seed = l.seeds[i[kSeed]];
-  d.rail.speed_mps = trip ? trip->speed_mps : l.speeds[i[kSpeed]];
+  d.rail.speed_mps = l.speeds[i[kSpeed]];
   d.control.noise = l.noises[i[kNoise]];
   d.control.noise_scale = l.noise_scales[i[kNoiseScale]];
   d.control.actuator_lag_s = l.lags[i[kLag]];
@@ -316,13 +316,13 @@ SweepCase grid_case(long id, const GridLists& l, const std::array<size_t, kAxes>
     d.control.experiment = experiment;
   }
   d.control.design_model = l.design_models[i[kDesignModel]];
-  d.duration_s = trip ? TripProfile(*trip).duration_s() : l.durations[i[kDuration]];
+  d.duration_s = l.durations[i[kDuration]];
   d.warmup_s = spec.warmup_s;
-  if (trip) set_trip(d, *trip);
+  if (trip) set_trip(d, *trip);  // its speed, and its record's length and indicators' start
   c.parameters = {std::to_string(id),
                   d.car.load.load,
                   number_text(d.car.load.mass_kg, 12),
-                  number_text(trip ? trip->speed_mps : l.speeds[i[kSpeed]], 12),
+                  number_text(d.rail.speed_mps, 12),
                   d.rail.spec,
                   std::to_string(d.rail.seed),
                   d.controller,
@@ -330,7 +330,7 @@ SweepCase grid_case(long id, const GridLists& l, const std::array<size_t, kAxes>
                   number_text(d.control.actuator_lag_s, 12),
                   d.control.noise,
                   number_text(d.control.noise_scale, 12),
-                  number_text(trip ? TripProfile(*trip).duration_s() : l.durations[i[kDuration]], 12),
+                  number_text(d.duration_s, 12),
                   adapt,
                   experiment,
                   trip ? number_text(trip->height_m, 12) : "",
