@@ -200,8 +200,7 @@ Command add_benchmark_command(CLI::App& app) {
   add_run_options(*sub, *a);
   add_study_options(*sub, a->request);
   add_format_option(*sub, a->format, "the table of every case (benchmark.csv or benchmark.mat)");
-  sub->add_option("--out", a->out, "output folder")->capture_default_str();
-  sub->add_flag("--overwrite", a->overwrite, "replace the output if it exists (only a results folder of elevsim)");
+  add_output_options(*sub, a->out, a->overwrite);
   return {sub, [a, sub] {
             complete_request(*sub, *a);
             return run(*a);

@@ -2,22 +2,18 @@
 // heavy car; the paper's Tables 3-5 and Figs. 7-15. The full-state LQR on the
 // true model (lqr-oracle, a reference) is always in the table.
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
-#include <exception>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "analysis/atomic_output.h"
-#include "analysis/gnuplot.h"
 #include "analysis/vibration_metrics.h"
-#include "analysis/welch_psd.h"
 #include "apps/commands.h"
 #include "apps/common_options.h"
 #include "apps/flag_checks.h"
 #include "apps/progress_bar.h"
 #include "cases/case_pipeline.h"
+#include "cases/compare_figures.h"
 #include "cases/compare_study.h"
 #include "common/input_error.h"
 #include "controllers/controller_registry.h"
@@ -61,49 +57,6 @@ void print_table(const std::string& load, const std::vector<ComparedCase>& cases
   std::printf("\n  %-32s %-5s", "power (W)", "mean");
   for (const auto& c : cases) std::printf(" %20.2f", c.row["power_w"].get<double>());
   std::printf("\n");
-}
-
-// each indicator's time trace over the steady window and its PSD, one PNG per
-// indicator; `conditions` closes the title (sensors, commissioning, basis, rail, seed)
-void plot_indicators(const std::string& load, const std::vector<ComparedCase>& cases, const MetricsOptions& mo,
-                     const std::string& conditions, OutputFolder& out, bool& warned) {
-  for (const auto& src : metric_sources()) {
-    if (std::string(src.key) == "floor_acceleration") continue;
-    Panel time{std::string(src.key) + ", " + load + " car; " + conditions,
-               "t (s)",
-               std::string(src.column) + " (" + src.unit + ")",
-               false,
-               false,
-               std::nullopt,
-               {}};
-    time.key = "outside right top";
-    Panel freq{std::string(src.key) + " PSD (Welch, steady window)",
-               "f (Hz)",
-               "PSD ((" + std::string(src.unit) + ")^2/Hz)",
-               false,
-               true,
-               std::make_pair(0.0, 40.0),
-               {}};
-    freq.key = "outside right top";
-    double peak = 0;  // the PSDs' largest value up to 40 Hz: the axis spans 6 decades below it
-    for (const auto& c : cases) {
-      const auto& t = c.ts.column("t");
-      const auto& y = c.ts.column(src.column);
-      time.series.push_back({c.controller, t, y, "lines", row_colour(c.controller)});
-      size_t first = 0;
-      while (first < t.size() && t[first] < mo.warmup_s) ++first;
-      const Spectrum s = welch_psd(std::vector<double>(y.begin() + first, y.end()), 1.0 / (t[1] - t[0]), mo.welch);
-      for (size_t i = 0; i < s.f_hz.size() && s.f_hz[i] <= 40.0; ++i) peak = std::max(peak, s.psd[i]);
-      freq.series.push_back({c.controller, s.f_hz, s.psd, "lines", row_colour(c.controller)});
-    }
-    if (peak > 0) freq.yrange = std::make_pair(peak * 1e-6, peak * 2);
-    // the whole steady window, from the warm-up to the end
-    time.xrange = std::make_pair(mo.warmup_s, cases.empty() ? mo.warmup_s + 1 : cases.front().ts.column("t").back());
-    if (!plot_png({time, freq}, out.staged(load + "_" + src.key + ".png"), 1100, 380) && !warned) {
-      std::cerr << "elevsim: gnuplot not found: PNG figures skipped\n";
-      warned = true;
-    }
-  }
 }
 
 // --controllers: known, each once, checked against the flags and files given;
@@ -176,12 +129,13 @@ int run(const CompareArgs& a) {
   hooks.each_case = [](const std::string& label) { return progress_bar_hooks(label); };
   hooks.notes = [](const std::vector<std::string>& notes) { print_notes(notes); };
   run_loads(a.description, names, cars, hooks);
-  bool warned = false;
+  bool drawn = true;  // false: gnuplot not found
   for (LoadCars& car : cars) {
     reduction[car.load] = reductions(car.cases);
     print_table(car.load, car.cases, reduction[car.load], car.load == "light" ? 3 : 4);
-    plot_indicators(car.load, car.cases, mo, conditions_text(base.control, base.rail), out, warned);
+    drawn = drawn && plot_indicators(car.load, car.cases, mo, conditions_text(base.control, base.rail), out);
   }
+  if (!drawn) std::cerr << "elevsim: gnuplot not found: PNG figures skipped\n";
   print_table5(names, loads, reduction);
   write_file_atomically(out.staged("comparison.json"),
                         comparison_json(base, cars, reduction, control_settings).dump(2) + "\n");
@@ -216,8 +170,7 @@ Command add_compare_command(CLI::App& app) {
   sub->add_option("--warmup", a->description.warmup_s, "start of each record left out of the indicators (s)")
       ->capture_default_str();
   add_preparation_file_options(*sub, a->description.preparation, ", one load's model with --load light or heavy");
-  sub->add_option("--out", a->out, "output folder")->capture_default_str();
-  sub->add_flag("--overwrite", a->overwrite, "replace the output if it exists (only a results folder of elevsim)");
+  add_output_options(*sub, a->out, a->overwrite);
   return {sub, [a, sub] {
             apply_trip_option(*sub, a->trip, a->description);
             return run(*a);

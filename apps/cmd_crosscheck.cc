@@ -4,11 +4,11 @@
 #include <iostream>
 
 #include "analysis/atomic_output.h"
-#include "analysis/gnuplot.h"
 #include "apps/commands.h"
 #include "apps/common_options.h"
 #include "apps/flag_checks.h"
 #include "apps/progress_bar.h"
+#include "cases/crosscheck_figures.h"
 #include "common/input_error.h"
 #include "plugin/crosscheck.h"
 
@@ -24,49 +24,6 @@ struct CrosscheckArgs {
   std::string out;
   bool overwrite = false;  // --overwrite: replace a results folder (file) that --out names
 };
-
-// conditions: the load, the rail and its seed, for the titles
-void plot(const CrosscheckResult& r, const std::string& conditions, OutputFolder& out) {
-  const auto& t = r.response.column("t");
-  std::vector<double> diff(t.size());
-  for (size_t k = 0; k < t.size(); ++k) diff[k] = r.response.columns[1][k] - r.response.columns[2][k];
-  const bool drawn = plot_png(
-      {{"car acceleration at the COM: engine (MuJoCo) and analytic model, same rail\n" + conditions,
-        "t (s)",
-        "a_com (m/s^2)",
-        false,
-        false,
-        std::nullopt,
-        {{"engine", t, r.response.column("a_engine")}, {"analytic", t, r.response.column("a_analytic")}}},
-       {"difference engine - analytic", "t (s)", "m/s^2", false, false, std::nullopt, {{"difference", t, diff}}}},
-      out.staged("crosscheck_response.png"));
-  if (!drawn) {
-    std::cerr << "elevsim: gnuplot not found: PNG figures skipped\n";
-    return;
-  }
-  std::vector<double> th, e;
-  for (const auto& p : r.sweep) {
-    th.push_back(p.theta_max_rad);
-    e.push_back(p.acceleration_nrmse);
-  }
-  const auto& tl = r.large.column("t");
-  plot_png(
-      {{"where the linear model departs from the engine (small-angle and spring-geometry nonlinearity)\n" + conditions,
-        "max |theta| (rad)",
-        "acceleration NRMSE",
-        true,
-        true,
-        std::nullopt,
-        {{"NRMSE", th, e, "linespoints"}}},
-       {"largest amplitude: car acceleration, first 3 s\n" + conditions,
-        "t (s)",
-        "a_com (m/s^2)",
-        false,
-        false,
-        std::make_pair(0.0, 3.0),
-        {{"engine", tl, r.large.column("a_engine")}, {"analytic", tl, r.large.column("a_analytic")}}}},
-      out.staged("crosscheck_amplitude.png"));
-}
 
 int run(const CrosscheckArgs& a) {
   std::unique_ptr<OutputFolder> out;
@@ -102,7 +59,8 @@ int run(const CrosscheckArgs& a) {
   if (out) {
     write_file_atomically(out->staged("crosscheck.json"), j.dump(2) + "\n");
     write_file_atomically(out->staged("crosscheck_response.csv"), to_csv(r.response));
-    plot(r, a.car.load.load + " car, passive, " + conditions_text({}, a.rail, false), *out);
+    if (!plot_crosscheck(r, a.car.load.load + " car, passive, " + conditions_text({}, a.rail, false), *out))
+      std::cerr << "elevsim: gnuplot not found: PNG figures skipped\n";
     out->commit();
     std::printf(
         "wrote %s/{crosscheck.json, crosscheck_response.csv, crosscheck_response.png, "

@@ -1,25 +1,19 @@
 // elevsim identify: the Hankel-Toeplitz model of the car from an excitation
 // experiment on the engine model, validated on a fresh run.
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <optional>
 
 #include "analysis/atomic_output.h"
 #include "analysis/csv_table.h"
 #include "analysis/decimation.h"
-#include "analysis/gnuplot.h"
-#include "analysis/indicators.h"
 #include "apps/commands.h"
 #include "apps/common_options.h"
 #include "apps/flag_checks.h"
 #include "apps/progress_bar.h"
+#include "cases/identify_figures.h"
 #include "cases/identify_records.h"
 #include "cases/identify_study.h"
 #include "common/input_error.h"
-#include "controllers/identification/actuator_model_completion.h"
-#include "controllers/identification/lifted_identification.h"
 #include "controllers/model/modal_analysis.h"
 #include "plugin/identification_experiment.h"
 
@@ -62,43 +56,6 @@ IdentifyRecords data_run(const IdentifyRequest& r) {
   return rec;
 }
 
-// fig4_acceleration.png: the car acceleration of the validation record and the
-// identified model's free run, in time and frequency (the paper's Fig. 4)
-void plot_fig4(const IdentifyStudy& st, const IdentifyRecords& rec, OutputFolder& out) {
-  const ExperimentData& valid = rec.valid;
-  const int ia = st.table1_column;
-  const long first = rec.table1_from;
-  const std::string& name = rec.train.output_names[ia];
-  // the output's unit on both axes: "m/s^2", and its PSD's (m/s^2)^2/Hz; a
-  // record's columns carry none ("as recorded")
-  const std::string unit = ia < static_cast<int>(rec.train.output_units.size()) ? rec.train.output_units[ia] : "";
-  const bool known = !unit.empty() && unit != "as recorded";
-  const std::string y_label = known ? name + " (" + unit + ")" : name + " (as recorded)";
-  const std::string psd_label =
-      known ? "PSD of " + name + " ((" + unit + ")^2/Hz)" : "PSD of " + name + " (its unit^2/Hz, as recorded)";
-  std::vector<double> t(valid.F.rows());
-  for (size_t k = 0; k < t.size(); ++k) t[k] = k * valid.dt;
-  const Spectrum sm = welch_psd(column_values(valid.Y, ia, first), 1 / valid.dt, st.welch);
-  const Spectrum si = welch_psd(column_values(st.y_sub, ia, first), 1 / valid.dt, st.welch);
-  const bool drawn = plot_png(
-      {{name + " on " + rec.describe + ": measured and identified model, free run",
-        "t (s)",
-        y_label,
-        false,
-        false,
-        std::make_pair(first * valid.dt, first * valid.dt + 5.0),
-        {{"measured", t, column_values(valid.Y, ia)}, {"identified", t, column_values(st.y_sub, ia), "lines dt 2"}}},
-       {"frequency domain (Welch PSD)",
-        "f (Hz)",
-        psd_label,
-        false,
-        true,
-        std::make_pair(0.0, 40.0),
-        {{"measured", sm.f_hz, sm.psd}, {"identified", si.f_hz, si.psd, "lines dt 2"}}}},
-      out.staged("fig4_acceleration.png"));
-  if (!drawn) std::cerr << "elevsim: gnuplot not found: PNG figure skipped\n";
-}
-
 void print_study(const IdentifyStudy& st, const IdentifyRecords& rec) {
   const int n = static_cast<int>(st.real.model.A.rows());
   const Eigen::VectorXd& sv = st.real.singular_values;
@@ -131,7 +88,6 @@ void print_study(const IdentifyStudy& st, const IdentifyRecords& rec) {
 int run(IdentifyArgs a) {
   OutputFolder out(a.out, a.overwrite);
   ProgressBar bar("identification");
-  if (a.request.data.empty() && a.request.sample_time_s > 0) throw InputError("--sample-time is for a record (--data)");
   const IdentifyRecords rec = a.request.data.empty() ? engine_run(a.request, bar) : data_run(a.request);
   bar.update(0.7);
   IdentifySettings s;
@@ -144,7 +100,7 @@ int run(IdentifyArgs a) {
   const IdentifyStudy st = identify_records(rec, s, [&](double f) { bar.update(f); });
   write_file_atomically(out.staged("identification.json"), identification_json(st, rec, s).dump(2) + "\n");
   write_file_atomically(out.staged("identified_model.json"), identified_model_file_json(st, rec, s).dump() + "\n");
-  plot_fig4(st, rec, out);
+  if (!plot_fig4(st, rec, out)) std::cerr << "elevsim: gnuplot not found: PNG figure skipped\n";
   out.commit();
   print_study(st, rec);
   std::printf("wrote %s/{identification.json, identified_model.json, fig4_acceleration.png}\n", a.out.c_str());
@@ -173,7 +129,8 @@ void add_experiment_options(CLI::App& sub, const std::shared_ptr<IdentifyArgs>& 
                  "at rest; off: none")
       ->check(CLI::IsMember({"on", "off"}))
       ->each([a](const std::string&) { a->request.sensors_given = true; })
-      ->capture_default_str();
+      ->type_name("TEXT")
+      ->default_str("on");
   sub.add_option("--excite", a->request.exp.excite,
                  "actuator excitation: prbs (+-amplitude, 20 ms holds) or multisine "
                  "(0.2-40 Hz)")
@@ -253,8 +210,7 @@ Command add_identify_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--warmup", a->request.warmup_s, "start of the validation run left out of Table 1 (s)")
       ->capture_default_str();
-  sub->add_option("--out", a->out, "output folder")->capture_default_str();
-  sub->add_flag("--overwrite", a->overwrite, "replace the output if it exists (only a results folder of elevsim)");
+  add_output_options(*sub, a->out, a->overwrite);
   return {sub, [a] { return run(*a); }};
 }
 

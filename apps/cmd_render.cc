@@ -1,6 +1,5 @@
 // elevsim render: a video of the car's motion and tilt (H.264 MP4), off-screen
 // with OSMesa; one controller, or two side by side on the same rail.
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -13,8 +12,7 @@
 #include "cases/case_pipeline.h"
 #include "common/comma_list.h"
 #include "common/input_error.h"
-#include "render/car_renderer.h"
-#include "render/record_view.h"
+#include "render/record_video.h"
 #include "render/trip_view.h"
 
 namespace elevsim {
@@ -101,7 +99,7 @@ std::vector<std::string> checked_render(const RenderArgs& a, const CaseDescripti
   check_preparation_files(names, d.control, d.preparation, a.compare.empty() ? "--controller" : "--compare");
   const std::filesystem::path out(a.out);
   if (out.extension() != ".mp4") throw InputError("--out " + a.out + ": the video file must end in .mp4");
-  if (std::lround(std::floor((d.duration_s - a.start_s) * a.fps + 1e-9)) < 2)
+  if (video_frames(a.start_s, d.duration_s, a.fps) < 2)
     throw InputError::about_fields("{duration_s} " + std::to_string(d.duration_s) + " s" +
                                    (a.start_s > 0 ? " from --start " + std::to_string(a.start_s) + " s" : "") +
                                    " at --fps " + std::to_string(a.fps) + " gives fewer than two frames");
@@ -143,40 +141,28 @@ int run(const RenderArgs& a) {
   std::printf("elevsim render: %s, %s car, %dx%d at %d fps, motion and tilt exaggerated x%g (picture only)\n",
               a.compare.empty() ? a.controller.c_str() : a.compare.c_str(), d.car.load.load.c_str(), W, H, a.fps, k);
 
-  CarRenderer renderer(engine, W, H, a.quality == "full");
+  VideoPlan plan;
+  plan.width = W;
+  plan.height = H;
+  plan.fps = a.fps;
+  plan.full_quality = a.quality == "full";
+  plan.start_s = a.start_s;
+  plan.end_s = d.duration_s;
+  plan.rate_hz = rate;
+  plan.exaggeration = k;
+  plan.scene = {d.rail.speed_mps, d.car.load.load};
+  plan.shaft = shaft.get();
+  plan.png_every = a.png_every;
+  plan.snapshots = a.snapshots;
   if (!out.parent_path().empty()) std::filesystem::create_directories(out.parent_path());
-  VideoWriter video(out, W, H, a.fps);
   std::unique_ptr<OutputFolder> frames;
   if (a.png_every > 0 || !a.snapshots.empty()) frames = std::make_unique<OutputFolder>(frames_folder(out), a.overwrite);
-  const long n_frames = std::lround(std::floor((d.duration_s - a.start_s) * a.fps + 1e-9));
-  const double strip_range = strip_range_of(recs, a.start_s, rate);
-  std::vector<long> snapshot_frames;
-  for (double t : a.snapshots) snapshot_frames.push_back(std::min(n_frames - 1, std::lround((t - a.start_s) * a.fps)));
-  ProgressBar bar("rendering " + std::to_string(n_frames) + " frames");
-  for (long f = 0; f < n_frames; ++f) {
-    const double t = a.start_s + static_cast<double>(f) / a.fps;  // the run's time
-    std::vector<CarView> views;
-    for (const auto& r : recs)
-      views.push_back(frame_view(r, t, rate, {d.rail.speed_mps, d.car.load.load}, shaft.get(), k, strip_range));
-    const RgbImage& img = renderer.render(views, k);
-    video.add(img);
-    if (frames && a.png_every > 0 && f % a.png_every == 0) {
-      char name[64];
-      std::snprintf(name, sizeof name, "frame_%05ld.png", f);
-      write_png(frames->staged(name), img);
-    }
-    for (size_t s = 0; s < snapshot_frames.size(); ++s)
-      if (snapshot_frames[s] == f) {
-        char name[64];
-        std::snprintf(name, sizeof name, "snapshot_%.3fs.png", a.snapshots[s]);
-        write_png(frames->staged(name), img);
-      }
-    if (f % 10 == 0) bar.update(static_cast<double>(f) / n_frames);
-  }
-  bar.update(1.0);
-  video.finish();
+  ProgressBar bar("rendering " + std::to_string(video_frames(plan.start_s, plan.end_s, plan.fps)) + " frames");
+  const long written = render_video(
+      engine, recs, plan, out, [&](const std::string& name) { return frames->staged(name); },
+      [&bar](double f) { bar.update(f); });
   if (frames) frames->commit();
-  std::printf("wrote %s (%ld frames, %.2f s)%s\n", a.out.c_str(), video.frames(), video.frames() / double(a.fps),
+  std::printf("wrote %s (%ld frames, %.2f s)%s\n", a.out.c_str(), written, written / double(a.fps),
               frames ? (" and " + frames->dir().string() + "/").c_str() : "");
   return 0;
 }

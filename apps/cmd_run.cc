@@ -1,8 +1,5 @@
 // elevsim run: headless simulation of the car under rail excitation.
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 
 #include "analysis/atomic_output.h"
@@ -15,6 +12,7 @@
 #include "apps/table_output.h"
 #include "cases/case_pipeline.h"
 #include "cases/controller_files.h"
+#include "cases/run_figures.h"
 #include "cases/run_study.h"
 #include "common/input_error.h"
 #include "controllers/controller_registry.h"
@@ -60,116 +58,11 @@ void print_metrics(const nlohmann::json& m) {
   }
 }
 
-// --online-id on: the one-step prediction errors of the online identification
-void plot_online_identification(const Table& ts, const LoadChange& change, const std::string& title,
-                                OutputFolder& out) {
-  const auto& t = ts.column("t");
-  char note[64] = "";
-  if (change.time_s >= 0) std::snprintf(note, sizeof note, " (load change at %.2f s)", change.time_s);
-  const std::vector<Panel> panels = {
-      {std::string("online identification: one-step prediction error of x_c''") + note + "\n" + title,
-       "t (s)",
-       "error (m/s^2)",
-       false,
-       false,
-       std::nullopt,
-       {{"rls_error_xddot_c", t, ts.column("rls_error_xddot_c")}}},
-      {"online identification: one-step prediction error of theta''",
-       "t (s)",
-       "error (rad/s^2)",
-       false,
-       false,
-       std::nullopt,
-       {{"rls_error_theta_ddot", t, ts.column("rls_error_theta_ddot")}}}};
-  plot_png(panels, out.staged("online_identification.png"), 1100, 300);
-}
-
-// --adapt on: the estimates against the car's true mass and inertia
-void plot_adaptation(const Table& ts, const EngineModel& engine, const LoadChange& change, const std::string& title,
-                     OutputFolder& out) {
-  const auto& t = ts.column("t");
-  std::vector<double> m(t.size()), I(t.size());
-  for (size_t k = 0; k < t.size(); ++k) {
-    const bool after = change.time_s >= 0 && t[k] >= change.time_s;
-    m[k] = after ? change.mass_kg : engine.parameters().m_c;
-    I[k] = after ? change.inertia_kgm2 : engine.parameters().I_c;
-  }
-  const std::vector<Panel> panels = {{"car mass: online estimate (adaptation) and the engine car's\n" + title,
-                                      "t (s)",
-                                      "m_c (kg)",
-                                      false,
-                                      false,
-                                      std::nullopt,
-                                      {{"estimate", t, ts.column("m_c_estimate")}, {"engine car", t, m}}},
-                                     {"car tilt inertia: online estimate and the engine car's",
-                                      "t (s)",
-                                      "I_c (kg m^2)",
-                                      false,
-                                      false,
-                                      std::nullopt,
-                                      {{"estimate", t, ts.column("I_c_estimate")}, {"engine car", t, I}}}};
-  plot_png(panels, out.staged("adaptation.png"), 1100, 300);
-}
-
-void plot_run(const Table& ts, const MetricsOptions& mo, OutputFolder& out, const std::string& title) {
-  const auto& t = ts.column("t");
-  std::vector<Panel> time_panels, freq_panels;
-  for (const auto& src : metric_sources()) {
-    time_panels.push_back({std::string(src.key) + " - " + title,
-                           "t (s)",
-                           std::string(src.column) + " (" + src.unit + ")",
-                           false,
-                           false,
-                           std::nullopt,
-                           {{src.column, t, ts.column(src.column)}}});
-    const auto& c = ts.column(src.column);
-    size_t first = 0;
-    while (first < t.size() && t[first] < mo.warmup_s) ++first;
-    const Spectrum s = welch_psd(std::vector<double>(c.begin() + first, c.end()), 1.0 / (t[1] - t[0]), mo.welch);
-    freq_panels.push_back({std::string(src.key) + " PSD (Welch, steady window) - " + title,
-                           "f (Hz)",
-                           "PSD ((" + std::string(src.unit) + ")^2/Hz)",
-                           false,
-                           true,
-                           std::make_pair(0.0, 40.0),
-                           {{src.column, s.f_hz, s.psd}}});
-    double peak = 0;  // the largest value up to 40 Hz: the axis spans 6 decades below it, as compare's
-    for (size_t i = 0; i < s.f_hz.size() && s.f_hz[i] <= 40.0; ++i) peak = std::max(peak, s.psd[i]);
-    if (peak > 0) freq_panels.back().yrange = std::make_pair(peak * 1e-6, peak * 2);
-  }
-  if (!plot_png(time_panels, out.staged("timeseries.png"), 1100, 260))
-    std::cerr << "elevsim: gnuplot not found: PNG figures skipped\n";
-  else
-    plot_png(freq_panels, out.staged("spectrum.png"), 1100, 260);
-}
-
 // --online-id: its settings checked, the sample time as whole control periods
 OnlineIdentifierOptions online_identifier_options(const RunArgs& a, const CaseDescription& c) {
-  OnlineIdentifierOptions o = a.online;
   if (a.online_id != "on" && a.online_flags_given)
     throw InputError("--online-id-p, --online-id-dt and --online-id-memory need --online-id on");
-  if (a.online_id != "on") return o;
-  const double period = 1.0 / c.control.control_rate_hz;
-  const double ratio = a.online_dt_s / period;
-  if (!(ratio >= 1 && ratio <= 1e4 && std::abs(ratio - std::round(ratio)) < 1e-9))
-    throw InputError("--online-id-dt must be a whole number of control periods (" + std::to_string(period) +
-                     " s), at most 10 000 of them");
-  o.decimation = static_cast<int>(std::lround(ratio));
-  if (!((o.p + 2) * a.online_dt_s <= c.duration_s))
-    throw InputError("--online-id-dt: the run must hold p + 2 samples (--duration)");
-  if (!(o.memory_s > a.online_dt_s)) throw InputError("--online-id-memory must exceed --online-id-dt (s)");
-  return o;
-}
-
-// --load-change: the other load case's car body from then on; none without the flag
-LoadChange load_change_of(const RunArgs& a, const CaseDescription& c) {
-  LoadChange change;
-  if (a.load_change_s < 0) return change;
-  if (!(a.load_change_s < c.duration_s)) throw InputError("--load-change must be inside [0, --duration) (s)");
-  if (c.car.load.mass_kg != 0 || c.car.load.inertia_kgm2 != 0)
-    throw InputError(
-        "--load-change switches between --load light and heavy: it does not combine with --mass or --inertia");
-  return load_change_to_other_load(c.car, a.load_change_s);
+  return a.online_id == "on" ? online_identifier_at(a.online, a.online_dt_s, c) : a.online;
 }
 
 // the run's checks before any preparation or simulation; the indicators check again
@@ -229,27 +122,25 @@ int run(const RunArgs& a) {
   const EngineModel engine = load_engine(c.car);
   check_run(c);
   const OnlineIdentifierOptions online_options = online_identifier_options(a, c);  // before any preparation
-  c.load_change = load_change_of(a, c);
+  c.load_change = load_change_at(a.load_change_s, c);
   const OnlineIdentifier* online = nullptr;
   const CaseResult r = run_case(engine, c, run_hooks(a, c, engine, online_options, online));
   const Table& ts = r.timeseries;
   const bool adapted = ts.has("m_c_estimate");  // the adaptation's estimates, recorded with the run
   print_estimates(r, online, c.warmup_s);
-  const std::vector<std::string> notes =
-      r.prepared.notes.empty() ? std::vector<std::string>{} : print_notes(r.prepared.notes);
+  const std::vector<std::string> notes = print_notes(r.prepared.notes);
   const nlohmann::json metrics = run_metrics(r, c, engine, online, notes);
   for (const auto& w : r.engine_warnings) std::fprintf(stderr, "elevsim: MuJoCo warning in the run: %s\n", w.c_str());
 
   const std::string table = write_table(a.format, out, "timeseries", ts, timeseries_unit);
   write_file_atomically(out.staged("metrics.json"), metrics.dump(2) + "\n");
-  for (const auto& [name, text] : prepared_files(c.controller, c.control, c.preparation, r.prepared, c.car.load.load))
-    write_file_atomically(out.staged(name), text);  // for reuse
+  write_prepared_files(out, c.controller, c.control, c.preparation, r.prepared, c.car.load.load);  // for reuse
   MetricsOptions mo;
   mo.warmup_s = c.warmup_s;
   const bool controlled = !controller_entry(c.controller).baseline;
   const std::string title =
       c.car.load.load + " load, " + r.controller + "\n" + conditions_text(c.control, c.rail, controlled);
-  plot_run(ts, mo, out, title);
+  if (!plot_run(ts, mo, out, title)) std::cerr << "elevsim: gnuplot not found: PNG figures skipped\n";
   if (adapted && gnuplot_available()) plot_adaptation(ts, engine, c.load_change, title, out);
   if (online && gnuplot_available()) plot_online_identification(ts, c.load_change, title, out);
   out.commit();
@@ -303,8 +194,7 @@ Command add_run_command(CLI::App& app) {
       ->check(positive("s"))
       ->capture_default_str();
   add_format_option(*sub, a->format, "the time series (timeseries.csv or timeseries.mat)");
-  sub->add_option("--out", a->out, "output folder")->capture_default_str();
-  sub->add_flag("--overwrite", a->overwrite, "replace the output if it exists (only a results folder of elevsim)");
+  add_output_options(*sub, a->out, a->overwrite);
   return {sub, [a, sub] {
             apply_trip_option(*sub, a->trip, a->description);
             a->online_flags_given =

@@ -9,12 +9,12 @@
 #include <thread>
 
 #include "analysis/atomic_output.h"
-#include "analysis/gnuplot.h"
 #include "apps/commands.h"
 #include "apps/flag_checks.h"
 #include "apps/progress_bar.h"
 #include "apps/sweep_mpi.h"
 #include "apps/table_output.h"
+#include "cases/sweep/sweep_figure.h"
 #include "cases/sweep/sweep_results.h"
 #include "cases/sweep/sweep_runner.h"
 #include "cases/sweep/sweep_spec.h"
@@ -47,24 +47,7 @@ struct MergeArgs {
 // sweep-merge: the shards' journals joined into the table an unsharded run writes
 int merge(const MergeArgs& a) {
   const SweepSpec spec = read_sweep(a.file);
-  std::map<long, std::string> done;
-  for (const auto& d : a.dirs) {
-    const std::filesystem::path j = std::filesystem::path(d) / "journal.tsv";
-    if (!std::filesystem::exists(j)) throw InputError(d + ": no journal.tsv (not a sweep folder)");
-    for (const auto& [id, row] : read_journal(j)) {
-      const auto it = done.find(id);
-      if (it != done.end() && it->second != row)
-        throw InputError(d + ": case " + std::to_string(id) + " differs from another shard's");
-      done[id] = row;
-    }
-  }
-  std::vector<long> missing;
-  for (const auto& c : spec.cases)
-    if (!done.count(c.id)) missing.push_back(c.id);
-  if (!missing.empty())
-    throw InputError(std::to_string(missing.size()) + " of " + std::to_string(spec.cases.size()) +
-                     " cases are in no shard (first: case " + std::to_string(missing.front()) + ")");
-  if (done.size() != spec.cases.size()) throw InputError("the shards hold cases that " + a.file + " does not name");
+  const std::map<long, std::string> done = merged_journals(spec, a.file, a.dirs);
   OutputFolder out(a.out, a.overwrite);
   std::string written;
   const long failed = write_results(out.staged("results.csv").parent_path(), done, a.format, &written);
@@ -96,94 +79,12 @@ void print_cases(const SweepSpec& spec) {
   }
 }
 
-// --plot INDICATOR:PARAMETER, both columns of results.csv; empty: no plot
-struct PlotRequest {
-  std::string y, x;
-};
-PlotRequest parse_plot(const std::string& plot) {
-  if (plot.empty()) return {};
-  const auto colon = plot.find(':');
-  if (colon == std::string::npos) throw InputError("--plot: INDICATOR:PARAMETER, e.g. acceleration_rms_m_s2:speed_mps");
-  const PlotRequest p{plot.substr(0, colon), plot.substr(colon + 1)};
-  const auto& ic = indicator_columns();
-  const auto& pc = sweep_parameter_columns();
-  if (std::find(ic.begin(), ic.end(), p.y) == ic.end())
-    throw InputError("--plot: '" + p.y + "' is not an indicator column of results.csv");
-  if (std::find(pc.begin(), pc.end(), p.x) == pc.end())
-    throw InputError("--plot: '" + p.x + "' is not a parameter column of results.csv");
-  return p;
-}
-
-// the figure of --plot in DIR/figures: one series per controller, the indicator against the parameter
-void plot_results(const PlotRequest& plot, const std::map<long, std::string>& done, const std::filesystem::path& dir) {
-  const auto& ic = indicator_columns();
-  const auto& pc = sweep_parameter_columns();
-  const size_t xi = std::find(pc.begin(), pc.end(), plot.x) - pc.begin();
-  const size_t yi = pc.size() + (std::find(ic.begin(), ic.end(), plot.y) - ic.begin());
-  const size_t ci = std::find(pc.begin(), pc.end(), "controller") - pc.begin();
-  std::map<std::string, Series> by_controller;
-  for (const auto& [id, row] : done) {
-    const std::vector<std::string> f = split_row(row);
-    if (f.size() <= yi || f[yi].empty()) continue;
-    Series& s = by_controller[f[ci]];
-    s.title = f[ci];
-    s.style = "points";
-    s.colour = row_colour(f[ci]);
-    try {
-      s.x.push_back(std::stod(f[xi]));
-    } catch (...) {
-      s.x.push_back(static_cast<double>(id));  // a text parameter: by case
-    }
-    s.y.push_back(std::stod(f[yi]));
-  }
-  // each axis: the column and its unit (a text parameter is laid out by case)
-  const auto axis = [](const std::string& column) {
-    const std::string unit = sweep_csv_unit(column);
-    return column + (unit == "text" ? " (by case)" : unit == "1" ? "" : " (" + unit + ")");
-  };
-  Panel p{plot.y + " against " + plot.x + ", one point per case",
-          axis(plot.x),
-          axis(plot.y),
-          false,
-          false,
-          std::nullopt,
-          {}};
-  p.key = "outside right top";  // the legend beside the data, not over it
-  for (auto& [k, s] : by_controller) p.series.push_back(s);
-  OutputFolder figs(dir / "figures", true);  // a resumed sweep's figures replace the earlier ones
-  if (plot_png({p}, figs.staged(plot.y + "_vs_" + plot.x + ".png"))) figs.commit();
-}
-
 // the shard this process runs: --shard, or under mpirun its rank of the world
 std::pair<long, long> this_shard(const SweepArgs& a, std::pair<long, long> shard, const MpiWorld& world) {
   if (world.size == 1) return shard;
   if (!a.shard.empty()) throw InputError("--shard: under mpirun the ranks are the shards");
   if (a.resume) throw InputError("--resume: not under mpirun (resume with one process)");
   return {world.rank, world.size};
-}
-
-// the sweep's folder, its working folder (the journal grows in it): a
-// resumed sweep's checked against the spec, and its rows done so far read;
-// else made afresh by rank 0 with the resolved cases. Before anything is computed.
-std::map<long, std::string> open_sweep_folder(const SweepArgs& a, const SweepSpec& spec, const MpiWorld& world,
-                                              const std::filesystem::path& dir, const std::filesystem::path& journal) {
-  if (a.resume && a.overwrite) throw InputError("--resume and --overwrite: finish the sweep, or replace it; not both");
-  if (std::filesystem::exists(journal) && !a.resume && !a.overwrite)
-    throw InputError("--out " + a.out +
-                     " holds a sweep already (journal.tsv): --resume to finish it, or another --out");
-  if (a.resume && !std::filesystem::exists(journal))
-    throw InputError("--resume: --out " + a.out + " holds no sweep (no journal.tsv)");
-  std::map<long, std::string> done = a.resume ? read_journal(journal) : std::map<long, std::string>{};
-  if (a.resume) {
-    check_resume(dir, spec, done);
-  } else if (world.rank == 0) {
-    check_output_folder_free(dir, a.overwrite, "out");
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    mark_results_folder(dir);
-    write_file_atomically(dir / kResolvedCasesFile, resolved_cases_text(spec));
-  }
-  return done;
 }
 
 // the preparations' bars (the simulations unreported), and `bar` counting the cases and the failed ones
@@ -204,7 +105,7 @@ int run(const SweepArgs& a) {
     print_cases(spec);
     return 0;
   }
-  const PlotRequest plot = parse_plot(a.plot);
+  const SweepPlot plot = parse_sweep_plot(a.plot);
   const std::pair<long, long> shard = parse_shard(a.shard);  // refused before MPI starts
   const MpiWorld world = mpi_start();
   struct Finish {  // MPI_Finalize on every way out
@@ -213,7 +114,7 @@ int run(const SweepArgs& a) {
   } finish{world};
   const auto [shard_i, shard_n] = this_shard(a, shard, world);
   const std::filesystem::path dir = checked_output_path(a.out, "out"), journal = dir / "journal.tsv";
-  std::map<long, std::string> done = open_sweep_folder(a, spec, world, dir, journal);
+  std::map<long, std::string> done = open_sweep_folder({a.out, a.resume, a.overwrite, world.rank == 0}, spec, dir);
 
   const SweepModels models = load_sweep_models(spec);
   std::vector<const SweepCase*> todo;

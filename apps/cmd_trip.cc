@@ -4,7 +4,6 @@
 #include <iostream>
 
 #include "analysis/atomic_output.h"
-#include "analysis/gnuplot.h"
 #include "analysis/trip_report.h"
 #include "analysis/vibration_metrics.h"
 #include "apps/commands.h"
@@ -144,25 +143,21 @@ int run(const TripArgs& a) {
   TripReportOptions ro;
   ro.lowpass_hz = a.lowpass_hz;
   ro.joint_length_m = joint_length(rail->rails());
-  const std::vector<std::string> notes =
-      r.prepared.notes.empty() ? std::vector<std::string>{} : print_notes(r.prepared.notes);
+  const std::vector<std::string> notes = print_notes(r.prepared.notes);
   nlohmann::json report = trip_json(c, r, engine, *rail, ro, notes);
   for (const auto& w : r.engine_warnings) std::fprintf(stderr, "elevsim: MuJoCo warning in the trip: %s\n", w.c_str());
   const nlohmann::json metrics = trip_metrics(c, r, *rail);
   if (a.learn_map) {  // the map the car learns from its own measurements, against the shaft's truth
     const RailMapEstimate learned = learn_rail_map(ts, engine.parameters());
-    report["learned_map"] = rail_map_error(learned, rail->rails());
-    report["learned_map"]["from"] = "gaps, tilt, centre accelerometer, actuator forces (noise-free record)";
-    report["learned_map"]["next_trip"] = next_trip_on_learned_map(
-        engine, c, *rail, learned, ro, shared, progress_bar_hooks("the trip back with im-smc-map on the learned map"));
+    report["learned_map"] = learned_map_report(engine, c, *rail, learned, ro, shared,
+                                               progress_bar_hooks("the trip back with im-smc-map on the learned map"));
     write_file_atomically(out.staged("rail_map_learned.csv"), to_csv(rail_map_table(learned)));
   }
   const std::string table = write_table(a.format, out, "timeseries", ts, timeseries_unit);
   write_file_atomically(out.staged("trip.json"), report.dump(2) + "\n");
   write_file_atomically(out.staged("metrics.json"), metrics.dump(2) + "\n");
-  for (const auto& [name, text] : prepared_files(a.controller, a.control, a.prep, r.prepared, a.car.load.load))
-    write_file_atomically(out.staged(name), text);  // for reuse
-  RailOptions shown;                                // the shaft's rails, by the seed of this trip
+  write_prepared_files(out, a.controller, a.control, a.prep, r.prepared, a.car.load.load);  // for reuse
+  RailOptions shown;  // the shaft's rails, by the seed of this trip
   shown.spec = a.rail;
   shown.seed = a.seed;
   const std::string title = a.car.load.load + " load, " + r.controller + "\n" +
@@ -219,8 +214,7 @@ Command add_trip_command(CLI::App& app) {
                 "per wavelength band in trip.json's learned_map; then the trip back the other way with im-smc-map "
                 "reading that map (registered by height, no error added), its ride report in learned_map.next_trip");
   add_format_option(*sub, a->format, "the time series (timeseries.csv or timeseries.mat)");
-  sub->add_option("--out", a->out, "output folder")->capture_default_str();
-  sub->add_flag("--overwrite", a->overwrite, "replace the output if it exists (only a results folder of elevsim)");
+  add_output_options(*sub, a->out, a->overwrite);
   return {sub, [a] { return run(*a); }};
 }
 

@@ -1,9 +1,8 @@
 #include "apps/common_options.h"
 
-#include <cstdio>
-
 #include "apps/flag_checks.h"
 #include "apps/flag_names.h"
+#include "cases/control_option_rows.h"
 #include "common/input_error.h"
 #include "plugin/identification_experiment.h"
 
@@ -72,50 +71,10 @@ void apply_trip_option(const CLI::App& app, const std::string& text, CaseDescrip
   if (app.count("--rail") == 0) c.rail.spec = kDefaultShaftRail;
 }
 
-namespace {
-// each set's densities and bandwidths, from the table
-std::string sensors_help() {
-  std::string h =
-      "sensor set: noise densities and first-order bandwidths of datasheet classes (docs/control.md "
-      "\"Sensor sets\"; no bandwidth given: unlimited):";
-  auto bw = [](double hz) {
-    char b[32];
-    if (hz > 0) std::snprintf(b, sizeof b, " to %g Hz", hz);
-    return std::string(hz > 0 ? b : "");
-  };
-  for (const SensorSet& s : sensor_sets()) {
-    const SensorDensities& d = s.density;
-    const SensorResponse& r = s.response;
-    char line[512];
-    std::snprintf(line, sizeof line,
-                  "\n  %s: accelerometers %g m/s^2/sqrt(Hz)%s, tilt %g rad/sqrt(Hz)%s%s, gyro %g rad/s/sqrt(Hz)%s, "
-                  "gaps %g m/sqrt(Hz)%s, force sensors %g N/sqrt(Hz)%s",
-                  s.name, d.accel, bw(r.accel_hz).c_str(), d.tilt, bw(r.tilt_hz).c_str(),
-                  r.tilt_reads_lateral_acceleration ? " (an inclinometer: reads theta - a_lat/g)" : "", d.rate,
-                  bw(r.rate_hz).c_str(), d.gap, bw(r.gap_hz).c_str(), d.force, bw(r.force_hz).c_str());
-    h += line;
-  }
-  return h;
+void add_output_options(CLI::App& app, std::string& out, bool& overwrite) {
+  app.add_option("--out", out, "output folder")->capture_default_str();
+  app.add_flag("--overwrite", overwrite, "replace the output if it exists (only a results folder of elevsim)");
 }
-
-// --sensor-bias: each set's offsets, from the table
-std::string sensor_bias_help() {
-  std::string h =
-      "sensor offsets: on adds each set's zero offsets, drawn per seed from a normal distribution of these standard "
-      "deviations, and the observers estimate them (docs/control.md \"Sensor offsets\"); off: none:";
-  for (const SensorSet& s : sensor_sets()) {
-    const SensorBias& b = s.bias;
-    char line[256];
-    if (b.any())
-      std::snprintf(line, sizeof line, "\n  %s: accelerometers %g m/s^2, tilt %g rad, gyro %g rad/s", s.name,
-                    b.accel_mps2, b.tilt_rad, b.rate_radps);
-    else
-      std::snprintf(line, sizeof line, "\n  %s: none", s.name);
-    h += line;
-  }
-  return h;
-}
-}  // namespace
 
 void add_preparation_file_options(CLI::App& app, PreparationOptions& prep, const std::string& identified_scope,
                                   const std::string& tuned_scope) {
@@ -132,95 +91,54 @@ void add_preparation_file_options(CLI::App& app, PreparationOptions& prep, const
 
 namespace {
 
-// the control tick's rate and the sensors it reads: set, noise, offsets, delay
-void add_sensor_options(CLI::App& app, ControlOptions& o) {
-  app.add_option("--control-rate", o.control_rate_hz, "controller tick rate (Hz), zero-order hold")
-      ->check(positive("Hz"))
-      ->capture_default_str();
-  app.add_option("--sensors", o.sensors, sensors_help())
-      ->check(CLI::Validator(
-          [](std::string& v) {
-            try {
-              sensor_set(v);
-              return std::string();
-            } catch (const std::invalid_argument& e) {
-              return std::string(e.what());
-            }
-          },
-          "SET", "sensor set"))
-      ->capture_default_str();
-  app.add_option("--noise", o.noise, "sensor noise: on (the densities of --sensors) or off")
-      ->check(CLI::IsMember({"on", "off"}))
-      ->capture_default_str();
-  app.add_option("--noise-scale", o.noise_scale, "the sensor noise densities times this factor")
-      ->check(positive(""))
-      ->capture_default_str();
-  app.add_option("--sensor-bias", o.sensor_bias, sensor_bias_help())
-      ->check(CLI::IsMember({"on", "off"}))
-      ->capture_default_str();
-  app.add_option("--delay", o.delay_s, "measurement delay (s), a whole number of control periods")
-      ->check(non_negative("s"))
-      ->capture_default_str();
-}
-
-// what the laws are designed on and take: the sliding-mode parameters, the
-// adaptation, the identification and its commissioning, the design basis, the rail map
-void add_design_options(CLI::App& app, ControlOptions& o) {
-  for (const LawOption* opt : law_options()) {  // each kind's own (controllers/kinds/)
-    std::string& value = o.law_options.emplace(opt->key, opt->fallback).first->second;
-    CLI::Option* flag = app.add_option(opt->flag, value, opt->help);
-    if (!opt->choices.empty()) flag->check(CLI::IsMember(opt->choices))->capture_default_str();
+// a row's flag (cases/control_option_rows.h): a number checked against the
+// row's range, a choice against its names, a name against its own table
+void add_control_flag(CLI::App& app, ControlOptions& o, const ControlOptionRow& row) {
+  if (row.number) {
+    app.add_option(row.flag, o.*row.number, row.help)
+        ->check(allowed_values([&row](double v) { return row.refusal(v).empty(); }, row.range_text()))
+        ->capture_default_str();
+    return;
+  }
+  if (row.text) {
+    app.add_option(row.flag, o.*row.text, row.help)
+        ->check(CLI::Validator(
+            [&row](std::string& v) {
+              try {
+                row.check_text(v);
+                return std::string();
+              } catch (const InputError& e) {
+                return user_message(e);
+              }
+            },
+            row.check_word, row.field))
+        ->capture_default_str();
+    return;
   }
   app.add_option(
-         "--experiment", o.experiment,
-         "im-smc: the identification experiment of its model: " + experiment_names() + " (docs/identification.md)")
-      ->check([](const std::string& v) {
-        try {
-          parse_experiment(v);
-          return std::string();
-        } catch (const InputError& e) {
-          return user_message(e);
-        }
-      })
-      ->capture_default_str();
-  app.add_option("--commissioning", o.commissioning,
-                 "how the car is identified for im-smc (and lqg, ga-lqr on the identified basis): installation (the "
-                 "parked car through the run's --sensors, zeroed at rest; docs/identification.md) or paper (the "
-                 "paper's setting, --experiment, reading states no car measures)")
-      ->check(CLI::IsMember({"paper", "installation"}))
-      ->capture_default_str();
-  app.add_option("--smc-model", o.smc_model,
-                 "im-smc: the identified model its law and observer are designed on: "
-                 "subspace (PO-MOESP) or eq15 (the paper's Eq. 15 least squares, realised "
-                 "by Ho-Kalman; docs/identification.md)")
-      ->check(CLI::IsMember({"subspace", "eq15"}))
-      ->capture_default_str();
-  app.add_option("--design-model", o.design_model,
-                 "what lqg and ga-lqr are designed on, and what the GA tunes ga-lqr and ga-smc against: identified "
-                 "(the model identified on the car for im-smc, same experiment and seed; the paper's setting) or "
-                 "analytic (the analytic car); lqr-oracle stays on the analytic model (docs/control.md 2)")
-      ->check(CLI::IsMember({design_basis_name(DesignBasis::Identified), design_basis_name(DesignBasis::Analytic)}))
-      ->capture_default_str();
-  app.add_option("--rail-map-shift", o.rail_map_shift_s,
-                 "im-smc-map: the rail map's position registration error, as "
-                 "a time (s, within +-0.1; at v m/s it is v times this in m)")
-      ->check(within(-0.1, 0.1, "s"))
-      ->capture_default_str();
-  app.add_option("--rail-map-error", o.rail_map_error_m,
-                 "im-smc-map: the rail map's own error, white (m RMS per "
-                 "control sample, at most 0.01)")
-      ->check(within(0, 0.01, "m"))
-      ->capture_default_str();
+         row.flag,
+         [&o, &row](const CLI::results_t& r) {
+           row.choose(o, r.front());
+           return true;
+         },
+         row.help)
+      ->type_name("TEXT")
+      ->check(CLI::IsMember(row.choices))
+      ->default_str(row.chosen(o));
 }
 
 }  // namespace
 
 void add_control_options(CLI::App& app, ControlOptions& o) {
-  add_sensor_options(app, o);
-  add_design_options(app, o);
-  app.add_option("--actuator-lag", o.actuator_lag_s, "first-order time constant of the guide-shoe actuators (s)")
-      ->check(non_negative("s"))
-      ->capture_default_str();
+  for (const ControlOptionRow& row : control_option_rows())  // the host's sensors
+    if (row.group == ControlOptionRow::Group::Sensors) add_control_flag(app, o, row);
+  for (const LawOption* opt : law_options()) {  // each kind's own (controllers/kinds/)
+    std::string& value = o.law_options.emplace(opt->key, opt->fallback).first->second;
+    CLI::Option* flag = app.add_option(opt->flag, value, opt->help);
+    if (!opt->choices.empty()) flag->check(CLI::IsMember(opt->choices))->capture_default_str();
+  }
+  for (const ControlOptionRow& row : control_option_rows())  // what the laws are designed on
+    if (row.group == ControlOptionRow::Group::Design) add_control_flag(app, o, row);
 }
 
 }  // namespace elevsim

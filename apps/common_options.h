@@ -20,11 +20,13 @@ void add_trip_option(CLI::App& app, std::string& text);
 // indicators' start follow the trip), errors naming the key; --duration,
 // --warmup and --speed refused beside it; the shaft's default rail
 // (kDefaultShaftRail) when --rail is not given. Nothing without --trip.
+void apply_trip_option(const CLI::App& app, const std::string& text, CaseDescription& c);
 // --identified and every tuned part's file flag (controllers/tuning/tuned_part.h:
 // --weights, --smc-parameters, --skyhook-gains), into prep; the scopes end
 // the helps (", for every load")
 void add_preparation_file_options(CLI::App& app, PreparationOptions& prep, const std::string& identified_scope = "",
                                   const std::string& tuned_scope = "");
-void apply_trip_option(const CLI::App& app, const std::string& text, CaseDescription& c);
+// --out, a results folder (its default shown), and --overwrite
+void add_output_options(CLI::App& app, std::string& out, bool& overwrite);
 
 }  // namespace elevsim

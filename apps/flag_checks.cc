@@ -1,16 +1,13 @@
 #include "apps/flag_checks.h"
 
 #include <cmath>
-#include <cstdio>
 #include <functional>
 
-#include "common/number_text.h"
+#include "common/range_text.h"
 
 namespace elevsim {
 
 namespace {
-
-std::string in_unit(const std::string& unit) { return unit.empty() ? "" : " (" + unit + ")"; }
 
 // parses the whole text as a number; empty string when it is none
 std::string parse(const std::string& in, double& v) {
@@ -23,8 +20,9 @@ std::string parse(const std::string& in, double& v) {
   return "'" + in + "' is not a number";
 }
 
-// a validator: `allowed` tells whether a finite value passes, `range` says which do
-CLI::Validator numeric(std::function<bool(double)> allowed, const std::string& range) {
+}  // namespace
+
+CLI::Validator allowed_values(std::function<bool(double)> allowed, const std::string& range) {
   return CLI::Validator(
       [allowed, range](std::string& in) -> std::string {
         double v = 0;
@@ -35,24 +33,22 @@ CLI::Validator numeric(std::function<bool(double)> allowed, const std::string& r
       range);
 }
 
-}  // namespace
-
 CLI::Validator positive(const std::string& unit) {
-  return numeric([](double v) { return v > 0; }, "positive" + in_unit(unit));
+  return allowed_values([](double v) { return v > 0; }, range_text(0, INFINITY, true, unit));
 }
 
 CLI::Validator non_negative(const std::string& unit) {
-  return numeric([](double v) { return v >= 0; }, "zero or positive" + in_unit(unit));
+  return allowed_values([](double v) { return v >= 0; }, range_text(0, INFINITY, false, unit));
 }
 
 CLI::Validator within(double lo, double hi, const std::string& unit) {
-  return numeric([lo, hi](double v) { return v >= lo && v <= hi; },
-                 "in [" + number_text(lo) + ", " + number_text(hi) + "]" + in_unit(unit));
+  return allowed_values([lo, hi](double v) { return v >= lo && v <= hi; }, range_text(lo, hi, false, unit));
 }
 
 CLI::Validator whole_within(long lo, long hi, const std::string& unit) {
-  return numeric([lo, hi](double v) { return v == std::floor(v) && v >= lo && v <= hi; },
-                 "a whole number in " + std::to_string(lo) + ".." + std::to_string(hi) + in_unit(unit));
+  return allowed_values(
+      [lo, hi](double v) { return v == std::floor(v) && v >= lo && v <= hi; },
+      "a whole number in " + std::to_string(lo) + ".." + std::to_string(hi) + (unit.empty() ? "" : " (" + unit + ")"));
 }
 
 CLI::Validator seed_value() {

@@ -4,6 +4,7 @@
 // instead of CLI11's bounds written out in full. NaN and infinities are refused.
 
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <string>
 
 namespace elevsim {
@@ -15,6 +16,8 @@ CLI::Validator non_negative(const std::string& unit);
 CLI::Validator within(double lo, double hi, const std::string& unit);
 // a whole number lo..hi
 CLI::Validator whole_within(long lo, long hi, const std::string& unit = "");
+// a finite value that `allowed` passes; `range` says which do ("within 0..1 (s)")
+CLI::Validator allowed_values(std::function<bool(double)> allowed, const std::string& range);
 // a seed: the exact digits of an integer in 0..2^64-1 (never rounded or clamped)
 CLI::Validator seed_value();
 

@@ -2,13 +2,14 @@
 
 #include <map>
 
+#include "cases/control_option_rows.h"
 #include "controllers/controller_registry.h"
 
 namespace elevsim {
 
 namespace {
 
-// {options field, its flag} (cases/case_options.h, cases/controller_preparation.h,
+// {options field, its flag} (cases/case_options.h but ControlOptions, cases/controller_preparation.h,
 // plugin/: LoadCase, SimulationOptions, ExperimentOptions; the commands' own)
 const std::map<std::string, std::string> kFieldFlags = {
     {"controller", "--controller"},
@@ -27,7 +28,9 @@ const std::map<std::string, std::string> kFieldFlags = {
     {"warmup_s", "--warmup"},
     {"sample_rate_hz", "--sample-rate"},
     {"load_change", "--load-change"},
-    {"design_model", "--design-model"},
+    // run's online identification (cases/run_study.h)
+    {"online_id_dt_s", "--online-id-dt"},
+    {"online_id_memory_s", "--online-id-memory"},
     // identify's experiment (ExperimentOptions) and data files
     {"excite", "--excite"},
     {"amplitude_n", "--amplitude"},
@@ -42,23 +45,19 @@ const std::map<std::string, std::string> kFieldFlags = {
     {"validation_seed", "--validation-seed"},
     {"validation_duration_s", "--validation-duration"},
     {"seed", "--seed"},
+    // ride's request (cases/ride_study.h)
+    {"column", "--column"},
+    {"settle_s", "--settle"},
+    {"lowpass_hz", "--lowpass"},
+    {"from_s", "--from"},
+    {"to_s", "--to"},
+    // sweep's figure (cases/sweep/sweep_figure.h)
+    {"plot", "--plot"},
+    {"resume", "--resume"},
     // the output folder of every command
     {"out", "--out"},
     {"json", "--json"},
     {"overwrite", "--overwrite"},
-    // ControlOptions
-    {"noise", "--noise"},
-    {"noise_scale", "--noise-scale"},
-    {"sensor_bias", "--sensor-bias"},
-    {"sensors", "--sensors"},
-    {"control_rate_hz", "--control-rate"},
-    {"delay_s", "--delay"},
-    {"actuator_lag_s", "--actuator-lag"},
-    {"experiment", "--experiment"},
-    {"commissioning", "--commissioning"},
-    {"smc_model", "--smc-model"},
-    {"rail_map_shift_s", "--rail-map-shift"},
-    {"rail_map_error_m", "--rail-map-error"},
     // PreparationOptions
     {"identified_file", "--identified"},
 };
@@ -70,6 +69,8 @@ std::string flag_of_field(const std::string& field) {
     if (part->file_field() == field) return part->flag;
   for (const LawOption* opt : law_options())  // the kinds' own options (controllers/kinds/)
     if (opt->key == field) return opt->flag;
+  for (const ControlOptionRow& row : control_option_rows())  // ControlOptions' (cases/control_option_rows.h)
+    if (row.field == field) return row.flag;
   const auto it = kFieldFlags.find(field);
   return it == kFieldFlags.end() ? "" : it->second;
 }

@@ -8,34 +8,19 @@
 #include "analysis/interrupt_cleanup.h"
 #include "apps/commands.h"
 #include "apps/flag_names.h"
+#include "common/closest_name.h"
 #include "common/input_error.h"
 #include "plugin/simulation_error.h"
 #include "version.h"  // written at build time (apps/version.cmake)
 
 namespace {
 
-// edit distance (insertions, deletions, substitutions) between a and b
-size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
 // the first word when it is not a subcommand: its name and the closest subcommand's
 std::string unknown_subcommand_message(const CLI::App& app, const std::string& word) {
-  std::string closest;
-  size_t best = std::string::npos;
+  std::vector<std::string> names;
   for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
-    if (const size_t d = edit_distance(word, sub->get_name()); d < best) best = d, closest = sub->get_name();
+    names.push_back(sub->get_name());
+  const std::string closest = elevsim::closest_name(word, names);
   return "elevsim: error: unknown subcommand '" + word + "'" +
          (closest.empty() ? "" : " (the closest is '" + closest + "')") + "\n(elevsim --help lists the subcommands)\n";
 }
@@ -48,11 +33,10 @@ std::string unknown_flag_message(const CLI::App& sub, const std::vector<std::str
     if (arg.size() < 3 || arg.compare(0, 2, "--") != 0) continue;
     const std::string flag = arg.substr(0, arg.find('='));
     if (flag == "--help" || flag == "--version" || sub.get_option_no_throw(flag) != nullptr) continue;
-    std::string closest;
-    size_t best = std::string::npos;
+    std::vector<std::string> flags;
     for (const CLI::Option* o : sub.get_options())
-      for (const std::string& name : o->get_lnames())
-        if (const size_t d = edit_distance(flag, "--" + name); d < best) best = d, closest = "--" + name;
+      for (const std::string& name : o->get_lnames()) flags.push_back("--" + name);
+    const std::string closest = elevsim::closest_name(flag, flags);
     return "elevsim: error: " + sub.get_name() + ": unknown flag '" + flag + "'" +
            (closest.empty() ? "" : " (the closest is '" + closest + "')") + "\n(elevsim " + sub.get_name() +
            " --help lists the flags)\n";

@@ -4,7 +4,10 @@
 # prepare -> build -> rail -> simulate -> metrics as one call; identify's study
 # (identify_study) and its records (identify_records); compare's
 # (compare_study), trip's (trip_study) and run's
-# results (run_study). No flags.
+# results (run_study); ride's study of a record (ride_study); the commands'
+# figures (run_figures, identify_figures, crosscheck_figures); the control
+# options' rows, each field's flag, help, range or names (control_option_rows).
+# No flags are parsed here.
 #
 # benchmark/: the benchmark study as a plan and a run (benchmark_study), its
 # runner (the preparations, the perturbed plants, the pool of case threads),
@@ -18,6 +21,7 @@
 # (sweep_results)
 add_library(elevsim_cases STATIC
   case_options.cc
+  control_option_rows.cc
   controller_files.cc
   controller_preparation.cc
   identify_study.cc
@@ -25,6 +29,11 @@ add_library(elevsim_cases STATIC
   compare_study.cc
   trip_study.cc
   run_study.cc
+  run_figures.cc
+  ride_study.cc
+  identify_figures.cc
+  crosscheck_figures.cc
+  compare_figures.cc
   case_pipeline.cc
   benchmark/benchmark_effort.cc
   benchmark/benchmark_load_change.cc
@@ -41,6 +50,7 @@ add_library(elevsim_cases STATIC
   sweep/sweep_spec.cc
   sweep/sweep_runner.cc
   sweep/sweep_results.cc
+  sweep/sweep_figure.cc
 )
 target_include_directories(elevsim_cases PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(elevsim_cases PUBLIC elevsim_plugin PkgConfig::TOMLPP)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "cases/control_option_rows.h"
 #include "common/comma_list.h"
 #include "common/input_error.h"
 
@@ -25,6 +26,10 @@ std::string one_of(const std::vector<std::string>& names) {
   return s;
 }
 }  // namespace
+
+const char* commissioning_name(Commissioning c) { return c == Commissioning::Paper ? "paper" : "installation"; }
+
+const char* smc_model_name(SmcModel m) { return m == SmcModel::Eq15 ? "eq15" : "subspace"; }
 
 std::vector<std::string> known_controllers(const std::string& list, const std::string& flag,
                                            const std::string& command) {
@@ -66,7 +71,7 @@ void check_controller_flags(const std::vector<std::string>& names, const Control
                                      flag);
   }
   // the identification's flags: for the controllers that identify the car on this design basis
-  const DesignBasis basis = design_basis(o);
+  const DesignBasis basis = o.design_model;
   const auto identifies = [&](const std::string& n) { return needs_identified_model(controller_entry(n), basis); };
   std::vector<std::string> identifying;
   for (const auto& n : controller_names())
@@ -87,40 +92,23 @@ std::string law_option_value(const ControlOptions& o, const LawOption& opt) {
 
 void ControlOptions::validate() const {
   auto fail = [](const std::string& text) { throw InputError::about_fields(text); };
-  auto number = [](double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-  };
-  if (!(control_rate_hz > 0) || !std::isfinite(control_rate_hz))
-    fail("{control_rate_hz} " + number(control_rate_hz) + ": must be positive (Hz)");
-  if (noise != "on" && noise != "off") fail("{noise} " + noise + ": use on or off");
-  if (sensor_bias != "on" && sensor_bias != "off") fail("{sensor_bias} " + sensor_bias + ": use on or off");
-  if (!(noise_scale > 0 && noise_scale <= kMaxNoiseScale))
-    fail("{noise_scale} " + number(noise_scale) +
-         ": must be within 0..1000, above 0 (a factor of the sensor densities)");
-  if (!(delay_s >= 0 && delay_s <= kMaxDelay_s)) fail("{delay_s} " + number(delay_s) + ": must be within 0..1 (s)");
-  if (!(actuator_lag_s >= 0 && actuator_lag_s <= kMaxActuatorLag_s))
-    fail("{actuator_lag_s} " + number(actuator_lag_s) + ": must be within 0..1 (s)");
+  for (const ControlOptionRow& row : control_option_rows())  // the numbers' ranges, one source
+    if (row.number)
+      if (const std::string no = row.refusal(this->*row.number); !no.empty())
+        fail("{" + row.field + "} " + row.value_text(*this) + ": " + no);
   for (const LawOption* opt : elevsim::law_options()) {
     if (opt->choices.empty()) continue;
     const std::string v = law_option_value(*this, *opt);
     if (std::find(opt->choices.begin(), opt->choices.end(), v) == opt->choices.end())
       fail("{" + opt->key + "} " + InputError::literal(v) + ": use " + one_of(opt->choices));
   }
-  if (smc_model != "subspace" && smc_model != "eq15") fail("{smc_model} " + smc_model + ": use subspace or eq15");
-  if (commissioning != "paper" && commissioning != "installation")
-    fail("{commissioning} " + commissioning + ": use paper or installation");
-  if (commissioning == "installation" && experiment != ControlOptions{}.experiment && experiment != "installation")
+  if (commissioning == Commissioning::Installation && experiment != ControlOptions{}.experiment &&
+      experiment != "installation")
     fail("{experiment} " + experiment +
          " is one of the paper's settings: name {commissioning} paper with it (installation, the default, "
          "identifies the parked car through its sensors)");
-  if (commissioning == "paper" && experiment == "installation")
+  if (commissioning == Commissioning::Paper && experiment == "installation")
     fail("{experiment} installation is {commissioning} installation: name that");
-  if (!(rail_map_shift_s >= -0.1 && rail_map_shift_s <= 0.1))
-    fail("{rail_map_shift_s} " + number(rail_map_shift_s) + ": must be within -0.1..0.1 (s)");
-  if (!(rail_map_error_m >= 0 && rail_map_error_m <= 0.01))
-    fail("{rail_map_error_m} " + number(rail_map_error_m) + ": must be within 0..0.01 (m)");
 }
 
 void check_control_rate(const ControlOptions& o, double timestep_s) {
@@ -131,12 +119,12 @@ void check_control_rate(const ControlOptions& o, double timestep_s) {
 HostOptions host_options(const ControlOptions& o, uint64_t seed) {
   HostOptions h;
   h.control_rate_hz = o.control_rate_hz;
-  h.noise.on = o.noise == "on";
+  h.noise.on = o.noise;
   o.validate();
   const SensorSet& set = chosen_sensor_set(o);
   static_cast<SensorDensities&>(h.noise) = set.density.scaled(o.noise_scale);
   h.sensors = set.response;
-  h.noise.bias = o.sensor_bias == "on" ? set.bias : SensorBias{};
+  h.noise.bias = o.sensor_bias ? set.bias : SensorBias{};
   h.noise.seed = seed * 7919 + 17;  // not the rail's own stream
   h.delay_s = o.delay_s;
   h.actuator_lag_s = o.actuator_lag_s;
@@ -173,23 +161,24 @@ std::string conditions_text(const ControlOptions& o, const RailOptions& rail, bo
       "rail " + rail.spec + (rail.trip ? " (along the trip)" : "") + ", seed " + std::to_string(rail.seed);
   if (!controlled) return on_rail;
   const std::string experiment = identification_experiment(o);
-  return "sensors " + o.sensors + ", commissioning " + o.commissioning +
-         (experiment == o.commissioning ? "" : " (experiment " + experiment + ")") + ", design basis " +
-         o.design_model + ", " + on_rail;
+  const std::string commissioning = commissioning_name(o.commissioning);
+  return "sensors " + o.sensors + ", commissioning " + commissioning +
+         (experiment == commissioning ? "" : " (experiment " + experiment + ")") + ", design basis " +
+         design_basis_name(o.design_model) + ", " + on_rail;
 }
 
 nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel& engine) {
   nlohmann::json j = {{"rate_hz", o.control_rate_hz},
-                      {"sensor_noise", o.noise},
+                      {"sensor_noise", o.noise ? "on" : "off"},
                       {"sensor_noise_scale", o.noise_scale},
                       {"sensors", sensors_json(o)},
-                      {"sensor_bias", o.sensor_bias},
+                      {"sensor_bias", o.sensor_bias ? "on" : "off"},
                       {"delay_s", o.delay_s},
                       {"actuator_lag_s", o.actuator_lag_s},
-                      {"commissioning", o.commissioning},
+                      {"commissioning", commissioning_name(o.commissioning)},
                       {"identification_experiment", identification_experiment(o)},
-                      {"smc_model", o.smc_model},
-                      {"design_model", o.design_model},
+                      {"smc_model", smc_model_name(o.smc_model)},
+                      {"design_model", design_basis_name(o.design_model)},
                       {"rail_map_shift_s", o.rail_map_shift_s},
                       {"rail_map_error_m", o.rail_map_error_m},
                       {"force_limit_n", engine.parameters().u_max[0]}};
@@ -199,7 +188,7 @@ nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel&
 }
 
 std::string identification_experiment(const ControlOptions& o) {
-  return o.commissioning == "installation" ? std::string("installation") : o.experiment;
+  return o.commissioning == Commissioning::Installation ? std::string("installation") : o.experiment;
 }
 
 ExperimentSensors experiment_sensors(const ControlOptions& o) {
@@ -207,16 +196,9 @@ ExperimentSensors experiment_sensors(const ControlOptions& o) {
   return {chosen_sensor_set(o).name, h.noise, h.sensors};
 }
 
-DesignBasis design_basis(const ControlOptions& o) {
-  for (const DesignBasis b : {DesignBasis::Identified, DesignBasis::Analytic})
-    if (o.design_model == design_basis_name(b)) return b;
-  throw InputError::about_fields("{design_model}: '" + InputError::literal(o.design_model) +
-                                 "' is not identified or analytic");
-}
-
 ControllerSetup controller_setup(const ControlOptions& o) {
   ControllerSetup s;
-  s.design_basis = design_basis(o);
+  s.design_basis = o.design_model;
   s.control_period_s = 1.0 / o.control_rate_hz;
   s.actuator_lag_s = o.actuator_lag_s;
   for (const LawOption* opt : law_options()) opt->apply(law_option_value(o, *opt), s.hand);

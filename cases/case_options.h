@@ -49,17 +49,30 @@ inline constexpr double kMaxNoiseScale = 1000;  // times the sensor set's densit
 inline constexpr double kMaxDelay_s = 1;        // a measurement delay (s)
 inline constexpr double kMaxActuatorLag_s = 1;  // an actuator's time constant (s)
 
-// how the controller meets the car: rate, sensors and their noise, delay, actuator lag
+// --commissioning: how the car is identified for the laws designed on it.
+// installation (the default): the parked car through the run's sensor set, the
+// sensors zeroed at rest (plugin/identification_experiment.h); paper: the
+// paper's idealised setting (ControlOptions::experiment, exact by default,
+// reads states no car measures)
+enum class Commissioning { Installation, Paper };
+const char* commissioning_name(Commissioning c);  // "installation", "paper"
+// --smc-model: IM-SMC on the subspace (PO-MOESP) model or on the paper's Eq. (15) model, realised
+enum class SmcModel { Subspace, Eq15 };
+const char* smc_model_name(SmcModel m);  // "subspace", "eq15"
+
+// how the controller meets the car: rate, sensors and their noise, delay,
+// actuator lag, and what the laws are designed on. Each field's flag, help and
+// range: cases/control_option_rows.h
 struct ControlOptions {
   double control_rate_hz = 1000;
-  std::string noise = "on";
+  bool noise = true;       // --noise on|off
   double noise_scale = 1;  // the densities times this (when on)
   // --sensors: a named sensor set (controllers/instrumentation.h), the same
   // default for every command that simulates a controlled car
   std::string sensors = "typical";
-  // --sensor-bias: on adds the set's sensor offsets, drawn per seed, and the
+  // --sensor-bias on|off: the set's sensor offsets, drawn per seed, and the
   // observers estimate them; off: none (the `ideal` set has none)
-  std::string sensor_bias = "on";
+  bool sensor_bias = true;
   double delay_s = 0;
   double actuator_lag_s = kDefaultActuatorLag_s;
   // each kind's own options by their key (--smc, --adapt: controllers/law_option.h,
@@ -67,21 +80,17 @@ struct ControlOptions {
   std::map<std::string, std::string> law_options;
   std::string experiment =
       "exact";  // --experiment: IM-SMC's identification experiment (plugin/identification_experiment.h)
-  // --commissioning: how the car is identified for the laws designed on it:
-  // installation (the default), the parked car through the run's sensor set, the
-  // sensors zeroed at rest (plugin/identification_experiment.h); paper, the
-  // paper's idealised setting (`experiment`, exact by default, reads states no
-  // car measures)
-  std::string commissioning = "installation";
-  std::string smc_model = "subspace";  // --smc-model: IM-SMC on the subspace model or on the Eq. (15) model realised
+  Commissioning commissioning = Commissioning::Installation;
+  SmcModel smc_model = SmcModel::Subspace;
   // --design-model: lqg and ga-lqr designed, and the GA's training loops run, on the
   // model identified on the car (IM-SMC's, the paper's setting) or on the analytic one
-  std::string design_model = "identified";
+  DesignBasis design_model = DesignBasis::Identified;
   double rail_map_shift_s = RailMapOptions{}.shift_s;  // im-smc-map: the map's registration error, as a time (s)
   double rail_map_error_m = RailMapOptions{}.error_m;  // im-smc-map: the map's own error (m RMS per sample)
 
-  // throws an InputError naming the field, its unit and its allowed range:
-  // {noise_scale} in (0, 1000], {delay_s} and {actuator_lag_s} in [0, 1] s
+  // throws an InputError naming the field, its value and its allowed range
+  // (the rows' ranges: {delay_s} 2: must be within 0..1 (s)), and the
+  // experiment that does not go with the commissioning
   void validate() const;
 };
 
@@ -112,8 +121,6 @@ std::string identification_experiment(const ControlOptions& o);
 // the sensors an installation identification reads through: the run's set,
 // its bandwidths, noise and offsets (the noise seed is the experiment's own)
 ExperimentSensors experiment_sensors(const ControlOptions& o);
-// o.design_model; throws InputError naming {design_model} for another value
-DesignBasis design_basis(const ControlOptions& o);
 // the control settings of a run, for its JSON results (SI units in the keys)
 nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel& engine);
 // a figure's conditions, one line: "sensors typical, commissioning installation,

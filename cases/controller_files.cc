@@ -81,14 +81,13 @@ ControllerSetup& load_identified_model_json(const nlohmann::json& j, const std::
   if (!(setup.identified_reading.block_mean_subsample_s > 0 &&
         setup.identified_reading.block_mean_subsample_s <= ss.dt * (1 + 1e-9)))
     throw InputError(file + ": block_mean_subsample_s must be positive and at most dt_s (s)");
-  // the car the model describes, for --adapt (a model from --data may not know it)
+  // the car the model describes, for a law that needs it (--adapt; a model from --data may not know it)
   setup.identified_reading.car_mass_kg = j.value("car_mass_kg", 0.0);
   setup.identified_reading.car_inertia_kgm2 = j.value("car_inertia_kgm2", 0.0);
-  if (setup.hand.get<ImSmcOptions>().adapt &&
-      !(setup.identified_reading.car_mass_kg > 0 && setup.identified_reading.car_inertia_kgm2 > 0))
-    throw InputError::about_fields(
-        InputError::literal(file) +
-        ": {adapt} on needs the model car's \"car_mass_kg\" and \"car_inertia_kgm2\" (positive)");
+  const IdentifiedNeeds& needs = setup.hand.get<IdentifiedNeeds>();
+  if (needs.car_numbers && !(setup.identified_reading.car_mass_kg > 0 && setup.identified_reading.car_inertia_kgm2 > 0))
+    throw InputError::about_fields(InputError::literal(file) + ": " + needs.asked_by +
+                                   " needs the model car's \"car_mass_kg\" and \"car_inertia_kgm2\" (positive)");
   return setup;
 }
 

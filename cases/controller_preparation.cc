@@ -180,11 +180,10 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
   Realisation real;
   try {
     RealisationOptions ro;
-    if (s.hand.get<ImSmcOptions>().adapt)
-      ro.order = 12;             // the load correction needs the physical coordinates (docs/control.md)
+    ro.order = s.hand.get<IdentifiedNeeds>().order;  // what the law needs (--adapt on: 12), else 0
     if (!e.rail) ro.order = 12;  // with the gaps every mode is seen; an unmeasured rail blurs the drop
     real = identify_realisation(d.F, d.Y, d.dt, d.input_names, ro);
-    if (control.smc_model == "eq15") {  // the paper's Eq. (15) at p = 2 (p ny >= 12), realised (Ho-Kalman)
+    if (control.smc_model == SmcModel::Eq15) {  // the paper's Eq. (15) at p = 2 (p ny >= 12), realised (Ho-Kalman)
       const HankelToeplitzModel ls = identify_lifted_ls(d.F, d.Y, d.input_names, {2, 0.0});
       const Eigen::VectorXd sf = (d.F.colwise().squaredNorm() / d.F.rows()).cwiseSqrt().transpose();
       const Eigen::VectorXd sy = (d.Y.colwise().squaredNorm() / d.Y.rows()).cwiseSqrt().transpose();
@@ -250,9 +249,9 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
   }
   s.identified_reading.car_mass_kg = car.m_c;
   s.identified_reading.car_inertia_kgm2 = car.I_c;
-  report["identified"] = {{"commissioning", control.commissioning},
+  report["identified"] = {{"commissioning", commissioning_name(control.commissioning)},
                           {"experiment", ex.name},
-                          {"model", control.smc_model},
+                          {"model", smc_model_name(control.smc_model)},
                           {"inputs", d.input_names},
                           {"outputs", outputs},
                           {"experiment_seed", e.seed},
@@ -335,7 +334,7 @@ PreparedController SharedPreparation::prepare(const std::string& name, const Eng
                                               const ControlOptions& control, const RailOptions& rail,
                                               const PreparationOptions& prep, const ProgressReports& progress) {
   const ControllerEntry& entry = controller_entry(name);
-  if (!needs_identified_model(entry, design_basis(control)))
+  if (!needs_identified_model(entry, control.design_model))
     return prepare_controller(name, engine, control, rail, prep, progress);
   refuse_bad_files_early(entry, prep, controller_setup(control));  // before the identification
   // every controller that needs the car identified shares im-smc's identification;
@@ -352,7 +351,7 @@ PreparedController CarCommissioning::commission(const std::string& name, const P
                                                 const ControlOptions& control, const RailOptions& rail,
                                                 const PreparationOptions& prep, const ProgressReports& progress) {
   const ControllerEntry& entry = controller_entry(name);
-  if (!needs_identified_model(entry, design_basis(control))) return factory;
+  if (!needs_identified_model(entry, control.design_model)) return factory;
   if (!prep.identified_file.empty())
     throw InputError::about_fields("{identified_file} holds one car's model: a population's cars are each identified");
   if (!identified_) {  // one identification per car, shared by every law that needs it
@@ -375,7 +374,7 @@ PreparedController CarCommissioning::commission(const std::string& name, const P
 
 void check_preparation_files(const std::vector<std::string>& names, const ControlOptions& control,
                              const PreparationOptions& prep, const std::string& flag) {
-  const DesignBasis basis = design_basis(control);
+  const DesignBasis basis = control.design_model;
   auto check = [&](const std::string& file, const std::string& field, auto reads) {
     if (file.empty()) return;
     for (const auto& n : names)
@@ -397,17 +396,14 @@ void check_preparation_files(const std::vector<std::string>& names, const Contro
   }
 }
 
-std::vector<std::pair<std::string, std::string>> prepared_files(const std::string& name, const ControlOptions& control,
-                                                                const PreparationOptions& prep,
-                                                                const PreparedController& prepared,
-                                                                const std::string& load) {
+void write_prepared_files(OutputFolder& out, const std::string& name, const ControlOptions& control,
+                          const PreparationOptions& prep, const PreparedController& prepared, const std::string& load) {
   const ControllerEntry& entry = controller_entry(name);
-  std::vector<std::pair<std::string, std::string>> files;
-  if (needs_identified_model(entry, design_basis(control)) && prep.identified_file.empty())
-    files.emplace_back("identified_model.json", identified_model_json(prepared.setup, load).dump() + "\n");
+  if (needs_identified_model(entry, control.design_model) && prep.identified_file.empty())
+    write_file_atomically(out.staged("identified_model.json"),
+                          identified_model_json(prepared.setup, load).dump() + "\n");
   if (entry.tuned && prep.tuned_file(*entry.tuned).empty())
-    files.emplace_back(entry.tuned->file_name, prepared.report[entry.tuned->key].dump(2) + "\n");
-  return files;
+    write_file_atomically(out.staged(entry.tuned->file_name), prepared.report[entry.tuned->key].dump(2) + "\n");
 }
 
 void refuse_unstable_design_loop(const Controller& c) {

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/atomic_output.h"
 #include "cases/case_options.h"
 #include "cases/progress.h"
 #include "controllers/tuning/ga_lqr_tuning.h"
@@ -136,14 +137,12 @@ Eigen::MatrixXd training_rail(const RailOptions& rail, const EngineModel& engine
 void check_preparation_files(const std::vector<std::string>& names, const ControlOptions& control,
                              const PreparationOptions& prep, const std::string& flag);
 
-// the files a run writes so that the next one can read them instead of
-// preparing again ({file name, text}): the identified model when the controller
+// the files a run writes into `out` so that the next one can read them
+// instead of preparing again: the identified model when the controller
 // identified the car, its tuned part when the GA tuned it; `load` names the car
 // in the identified model
-std::vector<std::pair<std::string, std::string>> prepared_files(const std::string& name, const ControlOptions& control,
-                                                                const PreparationOptions& prep,
-                                                                const PreparedController& prepared,
-                                                                const std::string& load);
+void write_prepared_files(OutputFolder& out, const std::string& name, const ControlOptions& control,
+                          const PreparationOptions& prep, const PreparedController& prepared, const std::string& load);
 
 // a SimulationError (exit 3) for a law whose loop on its own design model is
 // unstable (Controller::design_loop_spectral_radius above 1 + kMarginalRadius),

@@ -17,6 +17,7 @@ uint64_t validation_seed(const IdentifyRequest& a) { return a.validation_seed ? 
 }  // namespace
 
 const ExperimentEntry& chosen_experiment(IdentifyRequest& a) {
+  if (a.sample_time_s > 0) throw InputError::about_fields("{sample_time_s} is for a record ({data})");
   a.exp.experiment = parse_experiment(a.experiment);
   const ExperimentEntry& ex = experiment_entry(a.exp.experiment);
   if (!ex.rail_measured) {
@@ -38,7 +39,7 @@ const ExperimentEntry& chosen_experiment(IdentifyRequest& a) {
     a.exp.sensors.set = set.name;
     static_cast<SensorDensities&>(a.exp.sensors.noise) = set.density.scaled(a.exp.noise_scale);
     a.exp.sensors.noise.on = a.exp.noise_scale > 0;
-    a.exp.sensors.noise.bias = a.sensor_bias == "on" ? set.bias : SensorBias{};
+    a.exp.sensors.noise.bias = a.sensor_bias ? set.bias : SensorBias{};
     a.exp.sensors.response = set.response;
   }
   a.exp.forces = a.inputs.find('u') != std::string::npos;
@@ -56,7 +57,8 @@ namespace {
 nlohmann::json validation_json(const IdentifyRequest& a, const ExperimentEntry& ex, uint64_t vseed) {
   nlohmann::json v = {{"seed", vseed}, {"duration_s", a.validation_duration_s}, {"warmup_s", a.warmup_s}};
   if (ex.through_sensors) {
-    v["sensors"] = {{"set", a.exp.sensors.set}, {"noise_scale", a.exp.noise_scale}, {"offsets", a.sensor_bias}};
+    v["sensors"] = {
+        {"set", a.exp.sensors.set}, {"noise_scale", a.exp.noise_scale}, {"offsets", a.sensor_bias ? "on" : "off"}};
   } else {
     v["sensor_noise_rms"] = {{"x_c_m", kSensorNoiseRms[0] * a.exp.noise_scale},
                              {"theta_rad", kSensorNoiseRms[1] * a.exp.noise_scale},

@@ -33,11 +33,12 @@ struct IdentifyRequest {
   bool inputs_given = false;  // `inputs` given
   double holdout = 0.3;       // the record's last fraction that validates
   // installation: the sensor set it reads through, and their offsets
-  std::string sensors = "typical", sensor_bias = "on";
+  std::string sensors = "typical";
+  bool sensor_bias = true;  // --sensor-bias on|off: the set's offsets
   bool sensors_given = false;
 };
 
-// the experiment `r.experiment` names, its inputs and sensors checked against
+// the experiment `r.experiment` names (a record's {sample_time_s} refused), its inputs and sensors checked against
 // what it measures and set in r.exp, the validation run checked
 const ExperimentEntry& chosen_experiment(IdentifyRequest& r);
 // the engine's training and validation runs of the experiment chosen_experiment

@@ -1,9 +1,11 @@
 #include "cases/run_study.h"
 
 #include <cmath>
+#include <string>
 
 #include "analysis/vibration_metrics.h"
 #include "cases/case_options.h"
+#include "common/input_error.h"
 #include "plugin/engine_simulation.h"
 
 namespace elevsim {
@@ -75,6 +77,29 @@ nlohmann::json run_metrics(const CaseResult& r, const CaseDescription& c, const 
   for (const auto& name : ts.names) cols[name] = timeseries_unit(name);
   metrics["timeseries_units"] = cols;
   return metrics;
+}
+
+OnlineIdentifierOptions online_identifier_at(OnlineIdentifierOptions o, double dt_s, const CaseDescription& c) {
+  const double period = 1.0 / c.control.control_rate_hz;
+  const double ratio = dt_s / period;
+  if (!(ratio >= 1 && ratio <= 1e4 && std::abs(ratio - std::round(ratio)) < 1e-9))
+    throw InputError::about_fields("{online_id_dt_s} must be a whole number of control periods (" +
+                                   std::to_string(period) + " s), at most 10 000 of them");
+  o.decimation = static_cast<int>(std::lround(ratio));
+  if (!((o.p + 2) * dt_s <= c.duration_s))
+    throw InputError::about_fields("{online_id_dt_s}: the run must hold p + 2 samples ({duration_s})");
+  if (!(o.memory_s > dt_s)) throw InputError::about_fields("{online_id_memory_s} must exceed {online_id_dt_s} (s)");
+  return o;
+}
+
+LoadChange load_change_at(double time_s, const CaseDescription& c) {
+  if (time_s < 0) return {};
+  if (!(time_s < c.duration_s)) throw InputError::about_fields("{load_change} must be inside [0, {duration_s}) (s)");
+  if (c.car.load.mass_kg != 0 || c.car.load.inertia_kgm2 != 0)
+    throw InputError::about_fields(
+        "{load_change} switches between {load} light and heavy: it does not combine with {mass_kg} or "
+        "{inertia_kgm2}");
+  return load_change_to_other_load(c.car, time_s);
 }
 
 }  // namespace elevsim

@@ -12,6 +12,15 @@
 
 namespace elevsim {
 
+// --online-id on: the identifier's options with its sample time dt_s as whole
+// control periods of the case; an InputError naming {online_id_dt_s} or
+// {online_id_memory_s} for a sample time or memory the case cannot hold
+OnlineIdentifierOptions online_identifier_at(OnlineIdentifierOptions o, double dt_s, const CaseDescription& c);
+// --load-change at time_s: the other load case's car body from then on; none
+// for a negative time; an InputError naming {load_change} for a time outside
+// the run or a car of its own mass or inertia
+LoadChange load_change_at(double time_s, const CaseDescription& c);
+
 // the RMS of the record's column c from `from` s on (0 for none)
 double rms_from(const Table& ts, const std::string& c, double from);
 

@@ -79,4 +79,13 @@ nlohmann::json trip_metrics(const CaseDescription& c, const CaseResult& r, const
   return metrics;
 }
 
+nlohmann::json learned_map_report(const EngineModel& engine, const CaseDescription& up, const HeightDrivenRail& rail,
+                                  const RailMapEstimate& learned, const TripReportOptions& ro,
+                                  SharedPreparation& shared, const CaseHooks& hooks) {
+  nlohmann::json j = rail_map_error(learned, rail.rails());
+  j["from"] = "gaps, tilt, centre accelerometer, actuator forces (noise-free record)";
+  j["next_trip"] = next_trip_on_learned_map(engine, up, rail, learned, ro, shared, hooks);
+  return j;
+}
+
 }  // namespace elevsim

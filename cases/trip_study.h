@@ -25,6 +25,12 @@ nlohmann::json next_trip_on_learned_map(const EngineModel& engine, const CaseDes
                                         const HeightDrivenRail& rail, const RailMapEstimate& learned,
                                         const TripReportOptions& ro, SharedPreparation& shared, const CaseHooks& hooks);
 
+// trip.json's learned_map (--learn-map): the learned map's error against the
+// shaft's rails per rail and band, what it was learned from, and the trip back on it
+nlohmann::json learned_map_report(const EngineModel& engine, const CaseDescription& up, const HeightDrivenRail& rail,
+                                  const RailMapEstimate& learned, const TripReportOptions& ro,
+                                  SharedPreparation& shared, const CaseHooks& hooks);
+
 // trip.json: the trip, its ride report, the car, the rail and its joints, the
 // controller and its preparation (its notes once each, `notes`)
 nlohmann::json trip_json(const CaseDescription& c, const CaseResult& r, const EngineModel& engine,

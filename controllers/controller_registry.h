@@ -37,6 +37,16 @@ struct IdentifiedReading {
   double car_inertia_kgm2 = 0;            // I0 (kg m^2)
 };
 
+// what a law needs of its identified model, set by the kind's options (--adapt
+// on), held in ControllerSetup::hand: the model's order (0: from the singular
+// values), and the model car's mass and inertia; `asked_by` names the option
+// for the messages ("{adapt} on")
+struct IdentifiedNeeds {
+  int order = 0;
+  bool car_numbers = false;
+  std::string asked_by;
+};
+
 // what a controller is built from; the preparation (tuning, identification)
 // that fills it is done before, by the caller. It holds what every kind shares;
 // a kind's own values are in `hand` and `tuned`, by their type

@@ -5,6 +5,7 @@ pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswsc
 add_library(elevsim_render STATIC
   car_renderer.cc
   record_view.cc
+  record_video.cc
   trip_view.cc
   video_writer.cc
 )

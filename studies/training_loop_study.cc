@@ -114,7 +114,7 @@ int main(int argc, char** argv) {
       c.car.load.load = load;
       c.control.sensors = sensors;
       c.rail.seed = seed;
-      c.control.commissioning = commissioning == "installation" ? "installation" : "paper";
+      c.control.commissioning = commissioning == "installation" ? Commissioning::Installation : Commissioning::Paper;
       if (commissioning == "parked" || commissioning == "moving") c.control.experiment = commissioning;
       const EngineModel engine = load_engine(c.car);
       const CarParameters& p = engine.parameters();

@@ -103,7 +103,7 @@ TEST(PopulationRows, NominalTwinsNameTheirLawAndItsDesign) {
   EXPECT_FALSE(is_nominal_design("@nominal"));
   const auto twins = nominal_design_twins({"passive", "skyhook", "lqg", "im-smc", "lqr-oracle", "im-smc-no-switching"});
   EXPECT_EQ(twins, (std::vector<std::string>{"lqg@nominal", "im-smc@nominal"}));
-  EXPECT_EQ(nominal_design_control("lqg@nominal", ControlOptions{}).design_model, "analytic");
+  EXPECT_EQ(nominal_design_control("lqg@nominal", ControlOptions{}).design_model, DesignBasis::Analytic);
   EXPECT_EQ(nominal_design_control("im-smc@nominal", ControlOptions{}).design_model, ControlOptions{}.design_model);
 }
 

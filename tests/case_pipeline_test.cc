@@ -114,9 +114,9 @@ TEST(ControlOptionsValidate, NamesTheFieldTheValueAndTheUnit) {
   };
   ControlOptions o;
   o.noise_scale = -1;
-  EXPECT_EQ(message(o), "{noise_scale} -1: must be within 0..1000, above 0 (a factor of the sensor densities)");
+  EXPECT_EQ(message(o), "{noise_scale} -1: must be within 0..1000, above 0");
   o.noise_scale = 1e308;  // finite and positive, yet no sensor set: refused, not a silent passive run
-  EXPECT_EQ(message(o), "{noise_scale} 1e+308: must be within 0..1000, above 0 (a factor of the sensor densities)");
+  EXPECT_EQ(message(o), "{noise_scale} 1e+308: must be within 0..1000, above 0");
   o = {};
   o.actuator_lag_s = -0.005;
   EXPECT_EQ(message(o), "{actuator_lag_s} -0.005: must be within 0..1 (s)");

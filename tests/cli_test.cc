@@ -128,8 +128,8 @@ TEST(Cli, RangeErrorsNameTheFlagTheRangeAndTheUnitInOneLine) {
   for (const auto& [args, says] : std::vector<std::pair<std::string, std::string>>{
            {"run --mass -5", "--mass: -5 is not allowed: must be positive (kg)"},
            {"run --inertia 0", "--inertia: 0 is not allowed: must be positive (kg m^2)"},
-           {"run --delay nan", "--delay: nan is not allowed: must be zero or positive (s)"},
-           {"run --rail-map-shift 0.5", "--rail-map-shift: 0.5 is not allowed: must be in [-0.1, 0.1] (s)"},
+           {"run --delay nan", "--delay: nan is not allowed: must be within 0..1 (s)"},
+           {"run --rail-map-shift 0.5", "--rail-map-shift: 0.5 is not allowed: must be within -0.1..0.1 (s)"},
            {"run --online-id-p 2.5", "--online-id-p: 2.5 is not allowed: must be a whole number in 1..20 (samples)"},
            {"ride --data x.csv --column a --lowpass abc", "--lowpass: 'abc' is not a number: must be positive (Hz)"}}) {
     const Result r = run(args + " --out " + out.string());
@@ -538,8 +538,8 @@ TEST(CliIdentify, BadRecordsExitWithStatus2) {
 }
 
 TEST(CliRender, OneSecondClipAndSnapshot) {
-  const fs::path dir = scratch("render");
-  fs::create_directories(dir);
+  // the video's folder does not exist yet: it is made, before its frames' folder beside the video
+  const fs::path dir = scratch("render") / "clips";
   const Result r =
       run("render --duration 1 --start 0 --fps 30 --size 320x240 --snapshot 0.5 --out " + (dir / "c.mp4").string());
   ASSERT_EQ(r.status, 0) << r.output;

@@ -50,7 +50,7 @@ ENGINE_TEST(DesignBasisPreparation, GaLqrAndGaSmcAreTunedOnTheIdentifiedModelThe
   const RailOptions rail = rail_of_seed(5);
   const PreparationOptions prep = small_budget();
   const ControlOptions control;  // --design-model identified, the default
-  ASSERT_EQ(design_basis(control), DesignBasis::Identified);
+  ASSERT_EQ(control.design_model, DesignBasis::Identified);
   int identifications = 0;
   const ProgressReports count = [&](const std::string& label) {
     if (label.rfind("identifying", 0) == 0) ++identifications;
@@ -112,7 +112,7 @@ ENGINE_TEST(DesignBasisPreparation, OnTheAnalyticBasisGaLqrIsTunedOnTheAnalyticC
   const RailOptions rail = rail_of_seed(5);
   const PreparationOptions prep = small_budget();
   ControlOptions control;
-  control.design_model = "analytic";
+  control.design_model = DesignBasis::Analytic;
   const PreparedController lqg = prepare_controller("lqg", engine, control, rail, prep);
   const PreparedController lqr = prepare_controller("ga-lqr", engine, control, rail, prep);
   EXPECT_FALSE(lqg.setup.identified);
@@ -125,18 +125,6 @@ ENGINE_TEST(DesignBasisPreparation, OnTheAnalyticBasisGaLqrIsTunedOnTheAnalyticC
   const double c = lqg_training_cost(an, p.u_max, lqr.setup.tuned.get<LqrWeights>(), lqr.setup.noise, R,
                                      rail.seed + 101, prep.ga.warmup_s);
   EXPECT_NEAR(lqr.report["training"]["cost_m_s2"].get<double>(), c, 1e-12 * c);
-}
-
-ENGINE_TEST(DesignBasisPreparation, ABadDesignModelValueIsRefusedNamingTheField) {
-  ControlOptions control;
-  control.design_model = "exact";
-  try {
-    controller_setup(control);
-    FAIL() << "accepted --design-model exact";
-  } catch (const InputError& e) {
-    // the field, read as --design-model by the command layer (apps/flag_names)
-    EXPECT_EQ(e.field_text(), "{design_model}: 'exact' is not identified or analytic");
-  }
 }
 
 }  // namespace

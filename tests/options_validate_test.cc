@@ -13,8 +13,10 @@
 #include "apps/flag_names.h"
 #include "cases/case_options.h"
 #include "cases/case_pipeline.h"
+#include "cases/control_option_rows.h"
 #include "cases/controller_preparation.h"
 #include "common/input_error.h"
+#include "common/number_text.h"
 #include "controllers/tuning/ga_search.h"
 #include "plugin/engine_model.h"
 #include "plugin/identification_experiment.h"
@@ -168,11 +170,40 @@ TEST(FlagNames, LibraryMessagesReadAsTheFlags) {
             "MTVV's running window)");
   EXPECT_EQ(said([] { parse_experiment("lab"); }).user,
             "--experiment: 'lab' is not an experiment (exact, parked, moving or installation)");
-  ControlOptions o;
-  o.design_model = "exact";
-  s = said([&] { design_basis(o); });
-  EXPECT_EQ(s.fields, "{design_model}: 'exact' is not identified or analytic");
-  EXPECT_EQ(s.user, "--design-model: 'exact' is not identified or analytic");
+}
+
+// each control option's range and names are its row's: validate() refuses a
+// value outside the row's range in the row's words, the field-to-flag table
+// reads the row's flag, and every choice's name round-trips through the field
+TEST(ControlOptionRows, ValidateAndTheFlagsSpeakTheRowsRangesAndNames) {
+  for (const ControlOptionRow& row : control_option_rows()) {
+    EXPECT_EQ(flag_of_field(row.field), row.flag);
+    ControlOptions o;
+    if (row.number) {
+      EXPECT_EQ(row.refusal(o.*row.number), "") << row.field << ": its default is allowed";
+      const double out = std::isinf(row.hi) ? -1 : 2 * row.hi + 1;
+      o.*row.number = out;
+      EXPECT_EQ(said([&] { o.validate(); }).fields,
+                "{" + row.field + "} " + number_text(out) + ": must be " + row.range_text());
+      o.*row.number = row.lo;  // the bound itself: allowed unless the range is above it
+      EXPECT_EQ(row.refusal(row.lo).empty(), !row.above_lo) << row.field;
+    } else if (!row.text) {
+      for (const std::string& name : row.choices) {
+        row.choose(o, name);
+        EXPECT_EQ(row.chosen(o), name);
+      }
+      EXPECT_EQ(row.refusal("maybe"), "use " + row.choice_list());
+    }
+  }
+  EXPECT_EQ(control_option_row("delay_s").range_text(), "within 0..1 (s)");
+  EXPECT_EQ(control_option_row("control_rate_hz").range_text(), "positive (Hz)");
+  EXPECT_EQ(control_option_row("design_model").refusal("exact"), "use identified or analytic");
+  EXPECT_EQ(said([] {
+              ControlOptions o;
+              o.delay_s = 2;
+              o.validate();
+            }).user,
+            "--delay 2: must be within 0..1 (s)");
 }
 
 // text that is not a field (a file name, the user's own spec) keeps its braces

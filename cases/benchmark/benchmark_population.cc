@@ -38,7 +38,7 @@ std::vector<std::string> nominal_design_twins(const std::vector<std::string>& na
 
 ControlOptions nominal_design_control(const std::string& row, const ControlOptions& control) {
   ControlOptions c = control;
-  if (controller_entry(registry_name(row)).uses_design_basis) c.design_model = design_basis_name(DesignBasis::Analytic);
+  if (controller_entry(registry_name(row)).uses_design_basis) c.design_model = DesignBasis::Analytic;
   return c;
 }
 

@@ -194,7 +194,7 @@ void commission_cars(const std::vector<std::string>& order, const BenchmarkSetti
     for (const auto& row : names) {
       if (is_nominal_design(row)) continue;  // the factory's, on every car
       const ControllerEntry& e = controller_entry(row);
-      if (!needs_identified_model(e, design_basis(s.control))) continue;
+      if (!needs_identified_model(e, s.control.design_model)) continue;
       plant.commissioned[row] =
           car.commission(row, p.prepared.at(row), *p.engine, *plant.engine, s.control, rail, prep);
       identified = &plant.commissioned[row];

@@ -75,9 +75,10 @@ void check_population(const BenchmarkRequest& a, const std::vector<uint64_t>& se
     throw InputError(
         "--population: a population's cars are each commissioned; leave out --mismatch, --draws and "
         "--mismatch-seeds (designs kept on the nominal car are the population's NAME@nominal rows)");
-  if (design_basis(a.settings.control) != DesignBasis::Identified)
+  if (a.settings.control.design_model != DesignBasis::Identified)
     throw InputError("--population: each car is designed on its own identification; leave out --design-model " +
-                     a.settings.control.design_model + " (the analytic nominal designs are the NAME@nominal rows)");
+                     std::string(design_basis_name(a.settings.control.design_model)) +
+                     " (the analytic nominal designs are the NAME@nominal rows)");
   if (!a.settings.preparation.identified_file.empty())
     throw InputError("--population: --identified holds one car's model; each car of a population is identified");
   const uint64_t last =
@@ -200,7 +201,7 @@ BenchmarkPlan plan_benchmark(const BenchmarkRequest& a) {
   if (r.loads.size() > 1 && !settings.preparation.identified_file.empty())
     throw InputError("--identified holds one car's model: give it with --load light or --load heavy");
   r.seeds = seeds;
-  r.design_model = design_basis_name(design_basis(settings.control));
+  r.design_model = design_basis_name(settings.control.design_model);
   return {std::move(r), std::move(settings), spec, std::move(names)};
 }
 

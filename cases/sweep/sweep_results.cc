@@ -211,4 +211,51 @@ long write_results(const std::filesystem::path& dir, const std::map<long, std::s
   return failed;
 }
 
+std::map<long, std::string> merged_journals(const SweepSpec& spec, const std::string& file,
+                                            const std::vector<std::string>& dirs) {
+  std::map<long, std::string> done;
+  for (const auto& d : dirs) {
+    const std::filesystem::path j = std::filesystem::path(d) / "journal.tsv";
+    if (!std::filesystem::exists(j)) throw InputError(d + ": no journal.tsv (not a sweep folder)");
+    for (const auto& [id, row] : read_journal(j)) {
+      const auto it = done.find(id);
+      if (it != done.end() && it->second != row)
+        throw InputError(d + ": case " + std::to_string(id) + " differs from another shard's");
+      done[id] = row;
+    }
+  }
+  std::vector<long> missing;
+  for (const auto& c : spec.cases)
+    if (!done.count(c.id)) missing.push_back(c.id);
+  if (!missing.empty())
+    throw InputError(std::to_string(missing.size()) + " of " + std::to_string(spec.cases.size()) +
+                     " cases are in no shard (first: case " + std::to_string(missing.front()) + ")");
+  if (done.size() != spec.cases.size()) throw InputError("the shards hold cases that " + file + " does not name");
+  return done;
+}
+
+std::map<long, std::string> open_sweep_folder(const SweepFolderRequest& a, const SweepSpec& spec,
+                                              const std::filesystem::path& dir) {
+  const std::filesystem::path journal = dir / "journal.tsv";
+  if (a.resume && a.overwrite)
+    throw InputError::about_fields("{resume} and {overwrite}: finish the sweep, or replace it; not both");
+  if (std::filesystem::exists(journal) && !a.resume && !a.overwrite)
+    throw InputError::about_fields("{out} " + InputError::literal(a.out) +
+                                   " holds a sweep already (journal.tsv): {resume} to finish it, or another {out}");
+  if (a.resume && !std::filesystem::exists(journal))
+    throw InputError::about_fields("{resume}: {out} " + InputError::literal(a.out) +
+                                   " holds no sweep (no journal.tsv)");
+  std::map<long, std::string> done = a.resume ? read_journal(journal) : std::map<long, std::string>{};
+  if (a.resume) {
+    check_resume(dir, spec, done);
+  } else if (a.make) {
+    check_output_folder_free(dir, a.overwrite, "out");
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    mark_results_folder(dir);
+    write_file_atomically(dir / kResolvedCasesFile, resolved_cases_text(spec));
+  }
+  return done;
+}
+
 }  // namespace elevsim

@@ -47,6 +47,25 @@ void check_resume(const std::filesystem::path& dir, const SweepSpec& spec, const
 // name in `written`
 long write_results(const std::filesystem::path& dir, const std::map<long, std::string>& done,
                    const std::string& format = "csv", std::string* written = nullptr);
+// sweep-merge: the journals of the shards' folders `dirs` joined by case id;
+// an InputError for a folder without one, a case two shards give differently,
+// a case of the sweep file `file` (spec) in no shard, or one it does not name
+std::map<long, std::string> merged_journals(const SweepSpec& spec, const std::string& file,
+                                            const std::vector<std::string>& dirs);
+// how a sweep's folder is opened: its {out} as given, {resume} a stopped
+// sweep, {overwrite} an earlier one; `make`: this process makes a new folder
+// (MPI's first rank)
+struct SweepFolderRequest {
+  std::string out;
+  bool resume = false, overwrite = false, make = true;
+};
+// the sweep's folder `dir` (the journal grows in it): a resumed sweep's
+// checked against the spec (check_resume) and its rows done so far returned;
+// else made afresh with the resolved cases (kResolvedCasesFile). Before
+// anything is computed; an InputError naming the flag's field for a folder
+// that does not fit the request.
+std::map<long, std::string> open_sweep_folder(const SweepFolderRequest& a, const SweepSpec& spec,
+                                              const std::filesystem::path& dir);
 // the unit of a results.csv column ("text" for a text column, "1" for a count or a factor)
 std::string sweep_csv_unit(const std::string& column);
 

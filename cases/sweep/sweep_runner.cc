@@ -29,7 +29,7 @@ SweepModels load_sweep_models(const SweepSpec& spec) {
 }
 
 bool case_has_preparation(const SweepCase& c) {
-  return needs_preparation(controller_entry(c.description.controller), design_basis(c.description.control));
+  return needs_preparation(controller_entry(c.description.controller), c.description.control.design_model);
 }
 
 std::string sweep_row(const SweepCase& c, const EngineModel& engine, const std::filesystem::path& keep_dir, int jobs,

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cases/case_pipeline.h"
+#include "cases/control_option_rows.h"
 #include "common/input_error.h"
 #include "common/number_text.h"
 #include "controllers/controller_registry.h"
@@ -234,10 +235,12 @@ void check_grid_values(const GridLists& l, const toml::table& g, const std::stri
   for (double f : l.limits)
     check((f >= 1 && f <= 1e6) || (f == 0 && !g.contains("force_limit_n")), "force_limit_n",
           "limits must be within 1..1e6 (N)");
-  for (double t : l.lags) check(t >= 0 && t <= kMaxActuatorLag_s, "actuator_lag_s", "lags must be within 0..1 (s)");
-  for (const auto& n : l.noises) check(n == "on" || n == "off", "noise", "'" + n + "' is not on or off");
-  for (double x : l.noise_scales)
-    check(x > 0 && x <= kMaxNoiseScale, "noise_scale", "scales must be within 0..1000, above 0");
+  // the control options' own ranges and names (cases/control_option_rows.h)
+  const ControlOptionRow &lag = control_option_row("actuator_lag_s"), &noise = control_option_row("noise"),
+                         &scale = control_option_row("noise_scale"), &basis = control_option_row("design_model");
+  for (double t : l.lags) check(lag.refusal(t).empty(), "actuator_lag_s", "lags " + lag.refusal(t));
+  for (const auto& n : l.noises) check(noise.refusal(n).empty(), "noise", "'" + n + "' is not " + noise.choice_list());
+  for (double x : l.noise_scales) check(scale.refusal(x).empty(), "noise_scale", "scales " + scale.refusal(x));
   for (const auto& r : spec.trip ? std::vector<std::string>{} : l.rails) {  // a trip's rails are the shaft's
     try {
       check_rail_spec(r);
@@ -251,7 +254,7 @@ void check_grid_values(const GridLists& l, const toml::table& g, const std::stri
                       [&](const ExperimentEntry& x) { return e == x.name; }),
           "experiment", "'" + e + "' is not " + experiment_names());
   for (const auto& b : l.design_models)
-    check(b == "identified" || b == "analytic", "design_model", "'" + b + "' is not identified or analytic");
+    check(basis.refusal(b).empty(), "design_model", "'" + b + "' is not " + basis.choice_list());
   check_durations(l, g, file, spec);
   for (const auto& c : l.controllers) check(is_controller(c), "controller", "unknown controller '" + c + "'");
 }
@@ -305,17 +308,17 @@ SweepCase grid_case(long id, const GridLists& l, const std::array<size_t, kAxes>
   d.rail.spec = l.rails[i[kRail]];
   d.rail.seed = l.seeds[i[kSeed]];
   d.rail.speed_mps = l.speeds[i[kSpeed]];
-  d.control.noise = l.noises[i[kNoise]];
+  control_option_row("noise").choose(d.control, l.noises[i[kNoise]]);
   d.control.noise_scale = l.noise_scales[i[kNoiseScale]];
   d.control.actuator_lag_s = l.lags[i[kLag]];
   d.control.law_options["adapt"] = adapt;
   // the installation is a commissioning of its own, the default; the other
   // experiments are the paper's (cases/case_options.h)
   if (experiment != "installation") {
-    d.control.commissioning = "paper";
+    d.control.commissioning = Commissioning::Paper;
     d.control.experiment = experiment;
   }
-  d.control.design_model = l.design_models[i[kDesignModel]];
+  control_option_row("design_model").choose(d.control, l.design_models[i[kDesignModel]]);
   d.duration_s = l.durations[i[kDuration]];
   d.warmup_s = spec.warmup_s;
   if (trip) set_trip(d, *trip);  // its speed, and its record's length and indicators' start
@@ -328,7 +331,7 @@ SweepCase grid_case(long id, const GridLists& l, const std::array<size_t, kAxes>
                   d.controller,
                   number_text(d.car.load.force_limit_n, 12),
                   number_text(d.control.actuator_lag_s, 12),
-                  d.control.noise,
+                  l.noises[i[kNoise]],
                   number_text(d.control.noise_scale, 12),
                   number_text(d.duration_s, 12),
                   adapt,
@@ -337,7 +340,7 @@ SweepCase grid_case(long id, const GridLists& l, const std::array<size_t, kAxes>
                   trip ? number_text(trip->speed_mps, 12) : "",
                   trip ? number_text(trip->acceleration_mps2, 12) : "",
                   trip ? number_text(trip->jerk_mps3, 12) : "",
-                  d.control.design_model};
+                  l.design_models[i[kDesignModel]]};
   return c;
 }
 

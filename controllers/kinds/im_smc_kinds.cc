@@ -118,7 +118,11 @@ const LawOption& adaptation_option() {
     t.fallback = "off";
     t.choices = {"on", "off"};
     t.recorded = true;
-    t.apply = [](const std::string& v, LawParameters& hand) { hand.at<ImSmcOptions>().adapt = v == "on"; };
+    t.apply = [](const std::string& v, LawParameters& hand) {
+      hand.at<ImSmcOptions>().adapt = v == "on";
+      // the load correction needs the physical coordinates (order 12, docs/control.md) and the model car
+      if (v == "on") hand.set(IdentifiedNeeds{12, true, "{adapt} on"});
+    };
     return t;
   }();
   return o;
