@@ -24,6 +24,7 @@ add_library(elevsim_cases STATIC
   control_option_rows.cc
   controller_files.cc
   controller_preparation.cc
+  car_identification.cc
   identify_study.cc
   identify_records.cc
   compare_study.cc

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <thread>
 
+#include "cases/car_identification.h"
 #include "cases/controller_files.h"
 #include "common/input_error.h"
 #include "controllers/estimators/load_correction.h"
@@ -177,45 +178,32 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
   const ProgressReport bar = open_progress(progress, "identifying the " + engine.load_name() + " car for " + name);
   const ExperimentData d = run_identification_experiment(physical, *r, e);
   bar(0.6);
-  Realisation real;
+  CarModelOptions mo;
+  mo.realisation.order = s.hand.get<IdentifiedNeeds>().order;  // what the law needs (--adapt on: 12), else 0
+  if (!e.rail) mo.realisation.order = 12;  // with the gaps every mode is seen; an unmeasured rail blurs the drop
+  mo.eq15 = control.smc_model == SmcModel::Eq15;
+  mo.from_sensors = ex.through_sensors;
+  CarModel cm;
   try {
-    RealisationOptions ro;
-    ro.order = s.hand.get<IdentifiedNeeds>().order;  // what the law needs (--adapt on: 12), else 0
-    if (!e.rail) ro.order = 12;  // with the gaps every mode is seen; an unmeasured rail blurs the drop
-    real = identify_realisation(d.F, d.Y, d.dt, d.input_names, ro);
-    if (control.smc_model == SmcModel::Eq15) {  // the paper's Eq. (15) at p = 2 (p ny >= 12), realised (Ho-Kalman)
-      const HankelToeplitzModel ls = identify_lifted_ls(d.F, d.Y, d.input_names, {2, 0.0});
-      const Eigen::VectorXd sf = (d.F.colwise().squaredNorm() / d.F.rows()).cwiseSqrt().transpose();
-      const Eigen::VectorXd sy = (d.Y.colwise().squaredNorm() / d.Y.rows()).cwiseSqrt().transpose();
-      LiftedRealisationOptions lo;
-      lo.order = static_cast<int>(real.model.A.rows());
-      real.model = realise_lifted(ls, d.dt, sf, sy, lo).model;
-    }
-  } catch (const IdentificationError& err) {
+    cm = identify_car_model(d, mo);          // cases/car_identification.h, as elevsim identify
+  } catch (const std::runtime_error& err) {  // IdentificationError, CarOutputsError
     throw InputError("identification for " + name + " failed: " + err.what());
   } catch (const std::invalid_argument& err) {
     throw InputError("identification for " + name + " failed: " + err.what());
   }
+  Realisation& real = cm.real;
   const nlohmann::json acceptance = acceptance_check(real.model, e, physical, rail, notes);
   bar(1.0);
-  std::vector<std::string> outputs = d.output_names;
+  real.model = cm.model;
+  const std::vector<std::string>& outputs = cm.outputs;
   nlohmann::json from_sensors;
-  if (ex.through_sensors) {  // theta and x_c'' as rows of the model (controllers/identification/sensor_outputs.h)
-    CarOutputs co;
-    try {
-      co = car_outputs_from_sensors(real.model, d.output_names, kGravity);
-    } catch (const std::exception& err) {
-      throw InputError("identification for " + name + " failed: " + err.what());
-    }
-    real.model = co.model;
-    outputs = co.outputs;
+  if (ex.through_sensors)
     from_sensors = {{"sensors", e.sensors.set},
                     {"zeroed_at_rest_s", kZeroingMean_s},
                     {"recorded_inputs", d.input_names},
                     {"recorded_outputs", d.output_names},
                     {"derived_outputs", {"theta", "a_com"}},
-                    {"tilt_direct_residual", co.tilt_direct_residual}};
-  }
+                    {"tilt_direct_residual", cm.tilt_direct_residual}};
   s.identified = real.model;
   s.identified_outputs = outputs;
   nlohmann::json completion, fitted;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cases/car_identification.h"
 #include "cases/controller_files.h"
 #include "common/input_error.h"
 #include "controllers/estimators/load_correction.h"
@@ -21,12 +22,20 @@ nlohmann::json fits(const Eigen::VectorXd& f, const std::vector<std::string>& na
 
 Eigen::MatrixXd from_row(const Eigen::MatrixXd& M, long k) { return M.bottomRows(M.rows() - k); }
 
-// the anti-bias estimator: PO-MOESP + output-error refit
-Realisation subspace_model(const ExperimentData& train, const RealisationOptions& o) {
+// the anti-bias estimator: PO-MOESP + output-error refit, and for an
+// installation the car's outputs from the sensors (cases/car_identification.h,
+// as the preparation)
+CarModel subspace_model(const ExperimentData& train, const RealisationOptions& o, const ExperimentEntry& ex) {
+  CarModelOptions mo;
+  mo.realisation = o;
+  mo.from_sensors = ex.through_sensors;
   try {
-    return identify_realisation(train.F, train.Y, train.dt, train.input_names, o);
+    return identify_car_model(train, mo);
   } catch (const IdentificationError& e) {
     throw InputError(e.what());
+  } catch (const CarOutputsError& e) {
+    throw InputError(std::string("--experiment ") + ex.name +
+                     ": the identified model cannot be completed for im-smc: " + e.what());
   }
 }
 
@@ -70,19 +79,13 @@ int lifting_depth(const IdentifyRecords& rec, const std::string& given, int n) {
 
 // parked, moving: the model IM-SMC takes (x_c and the rail's columns added), checked on what the
 // simulation knows and the car does not (the true rail and x_c of the validation run)
-void complete(const IdentifyRecords& rec, const ExperimentEntry& ex, IdentifyStudy& st) {
-  DiscreteStateSpace path = st.real.model;
-  std::vector<std::string> names = rec.train.output_names;
+void complete(const IdentifyRecords& rec, const ExperimentEntry& ex, const CarModel& cm, IdentifyStudy& st) {
+  const std::vector<std::string>& names = cm.outputs;
+  st.tilt_direct_residual = cm.tilt_direct_residual;
   try {
-    if (ex.through_sensors) {  // theta and x_c'' as rows of the model (controllers/identification/sensor_outputs.h)
-      const CarOutputs co = car_outputs_from_sensors(path, names, kGravity);
-      path = co.model;
-      names = co.outputs;
-      st.tilt_direct_residual = co.tilt_direct_residual;
-    }
     ModelCompletionOptions co;
     co.block_mean_subsample_s = rec.record_sample_time_s;  // the engine's experiment: block means of its record
-    st.completed = complete_for_im_smc(path, names, *rec.car, co);
+    st.completed = complete_for_im_smc(cm.model, names, *rec.car, co);
   } catch (const std::exception& e) {
     throw InputError(std::string("--experiment ") + ex.name +
                      ": the identified model cannot be completed for "
@@ -124,7 +127,9 @@ IdentifyStudy identify_records(const IdentifyRecords& rec, const IdentifySetting
   const ExperimentData& train = rec.train;
   const ExperimentData& valid = rec.valid;
   IdentifyStudy st;
-  st.real = subspace_model(train, s.realisation);
+  const ExperimentEntry& ex = entry_of(s);
+  const CarModel cm = subspace_model(train, s.realisation, ex);
+  st.real = cm.real;
   st.modes = discrete_modes(st.real.model.A, train.dt);
   st.p = lifting_depth(rec, s.p, static_cast<int>(st.real.model.A.rows()));
   st.ls = eq15_model(train, st.p);
@@ -134,8 +139,7 @@ IdentifyStudy identify_records(const IdentifyRecords& rec, const IdentifySetting
   st.y_sub = st.lifted.simulate(valid.F);
   st.fit_sub = fit_percent(from_row(valid.Y, rec.eval_from), from_row(st.y_sub, rec.eval_from));
   st.fit_ls = fit_percent(from_row(valid.Y, rec.eval_from), from_row(st.ls.simulate(valid.F), rec.eval_from));
-  const ExperimentEntry& ex = entry_of(s);
-  if (!ex.rail_measured) complete(rec, ex, st);
+  if (!ex.rail_measured) complete(rec, ex, cm, st);
 
   // Table 1 of the paper: indicators of the car acceleration, measured and identified
   for (size_t o = 0; o < train.output_names.size(); ++o)
