@@ -123,4 +123,44 @@ inline ForceFeedthrough force_feedthrough(const ContinuousModel& cm, const std::
   return f;
 }
 
+// the analytic car in an identified model's own coordinates, continuous: the
+// rail's rate folded into the state (z = x - B_v x_r), so that the outputs see
+// x_r directly (D's rail columns C B_v) and x_r enters through B_x + A B_v;
+// outputs kOutputs, the gaps relative to the car
+inline ContinuousModel analytic_in_identified_coordinates(const CarParameters& p) {
+  using O = Output;
+  StateSpace c = make_state_space(p, {O::CarDisplacement, O::Tilt, O::CarAcceleration, O::TiltAcceleration, O::Shoe1,
+                                      O::Shoe2, O::Shoe3, O::Shoe4});
+  for (int i = 0; i < 4; ++i) c.C.row(4 + i) -= c.C.row(0) + p.h[i] * c.C.row(1);
+  const Eigen::MatrixXd Bv = c.B_rail.rightCols(4);
+  ContinuousModel cm;
+  cm.Ac = c.A;
+  cm.Bc.resize(kStates, 8);
+  cm.Bc << c.B_u, c.B_rail.leftCols(4) + c.A * Bv;
+  cm.C = c.C;
+  cm.D.resize(8, 8);
+  cm.D << c.D_u, c.D_rail.leftCols(4) + c.C * Bv;
+  return cm;
+}
+
+// a rail at the four rollers, N samples at dt: white noise of 2e-4 m through
+// two first-order 30 Hz filters, and its rate (columns x_r1..4, v_r1..4)
+inline Eigen::MatrixXd filtered_rail(long N, double dt, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> n(0, 1);
+  const double a = std::exp(-2 * M_PI * 30 * dt);
+  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(N, 8);
+  Eigen::Vector4d w1 = Eigen::Vector4d::Zero(), w2 = Eigen::Vector4d::Zero(), prev = Eigen::Vector4d::Zero();
+  for (long k = 0; k < N; ++k) {
+    for (int i = 0; i < 4; ++i) {
+      w1(i) = a * w1(i) + (1 - a) * 2e-4 * n(rng);
+      w2(i) = a * w2(i) + (1 - a) * w1(i);
+    }
+    R.row(k).head(4) = w2.transpose();
+    R.row(k).tail(4) = ((w2 - prev) / dt).transpose();
+    prev = w2;
+  }
+  return R;
+}
+
 }  // namespace elevsim::test

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "controllers/identification/model_resampling.h"
+#include "controllers/instrumentation.h"
 #include "controllers/laws/lqg_controller.h"
 #include "controllers/model/car_state_space.h"
 #include "controllers/model/control_design_model.h"
@@ -92,41 +93,14 @@ TEST(DesignBasis, LqgOnTheIdentifiedBasisOfTheAnalyticCarCostsWhatTheAnalyticLqg
 // a law what the loop around the analytic car costs; without the feedthrough
 // the loop sees the rail's direct share of the acceleration go missing.
 TEST(DesignBasis, TheRailsFeedthroughInAnIdentifiedModelsCoordinatesKeepsTheLoopsCost) {
-  using O = Output;
   const CarParameters p = test::table2();
-  StateSpace c = make_state_space(p, {O::CarDisplacement, O::Tilt, O::CarAcceleration, O::TiltAcceleration, O::Shoe1,
-                                      O::Shoe2, O::Shoe3, O::Shoe4});
-  for (int i = 0; i < 4; ++i) c.C.row(4 + i) -= c.C.row(0) + p.h[i] * c.C.row(1);
-  const Eigen::MatrixXd Bv = c.B_rail.rightCols(4), Dv = c.D_rail.rightCols(4);
-  ASSERT_GT(Bv.norm(), 0);
-  ASSERT_EQ(Dv.norm(), 0);  // the rail acts on the rollers alone
-  ContinuousModel cm;
-  cm.Ac = c.A;
-  cm.Bc.resize(kStates, 8);
-  cm.Bc << c.B_u, c.B_rail.leftCols(4) + c.A * Bv;
-  cm.C = c.C;
-  cm.D.resize(8, 8);
-  cm.D << c.D_u, c.D_rail.leftCols(4) + c.C * Bv;
+  const ContinuousModel cm = test::analytic_in_identified_coordinates(p);
   ASSERT_GT(cm.D.rightCols(4).norm(), 0);  // a_com and theta'' see x_r directly in these coordinates
   const DesignModel an = analytic_design_model(p, 1e-3, 0.005);
   const DesignModel id = identified_design_model(cm, test::kOutputs, p, 1e-3, 0.005);
   EXPECT_EQ(an.Dr.size(), 0);
   // a rail (white noise through two first-order 30 Hz filters) and its rate
-  std::mt19937_64 rng(7);
-  std::normal_distribution<double> n(0, 1);
-  const long N = 6000;
-  const double dt = 1e-3, a = std::exp(-2 * M_PI * 30 * dt);
-  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(N, 8);
-  Eigen::Vector4d w1 = Eigen::Vector4d::Zero(), w2 = Eigen::Vector4d::Zero(), prev = Eigen::Vector4d::Zero();
-  for (long k = 0; k < N; ++k) {
-    for (int i = 0; i < 4; ++i) {
-      w1(i) = a * w1(i) + (1 - a) * 2e-4 * n(rng);
-      w2(i) = a * w2(i) + (1 - a) * w1(i);
-    }
-    R.row(k).head(4) = w2.transpose();
-    R.row(k).tail(4) = ((w2 - prev) / dt).transpose();
-    prev = w2;
-  }
+  const Eigen::MatrixXd R = test::filtered_rail(6000, 1e-3, 7);
   const NoiseModel quiet;  // the same noise draws in every loop (seed 5)
   LqgController on_an(an, p, LqrWeights{}, quiet, false, "lqg");
   LqgController on_an_again(an, p, LqrWeights{}, quiet, false, "lqg");
@@ -141,6 +115,39 @@ TEST(DesignBasis, TheRailsFeedthroughInAnIdentifiedModelsCoordinatesKeepsTheLoop
   LqgController third(an, p, LqrWeights{}, quiet, false, "lqg");
   const double c_without = controller_training_cost(without, p.u_max, third, quiet, R, 5, 1.0);
   EXPECT_GT(std::abs(c_without - c_an), 5 * std::abs(c_id - c_an));  // measured 9.4 % low
+}
+
+// LQG designed on the car itself in an identified model's coordinates, in the
+// loop around the car (typical densities): the filter that takes the rail the
+// sensors see directly as correlated process and sensor noise
+// (lqg-rail-feedthrough) comes closer to the LQG designed on the analytic car
+// than the filter that takes the rail as process noise alone (lqg). What is
+// left is the coordinates' own cost: the white rail each filter assumes is not
+// the same noise in both (measured 2.8 % and 4.3 % above the analytic LQG)
+TEST(DesignBasis, TheFilterThatTakesTheRailsFeedthroughComesCloserToTheAnalyticLqg) {
+  const CarParameters p = test::table2();
+  const DesignModel an = analytic_design_model(p, 1e-3, 0.005);
+  const DesignModel id =
+      identified_design_model(test::analytic_in_identified_coordinates(p), test::kOutputs, p, 1e-3, 0.005);
+  ASSERT_GT(id.Dr.norm(), 0);
+  const Eigen::MatrixXd R = test::filtered_rail(6000, 1e-3, 7);
+  NoiseModel typical;
+  static_cast<SensorDensities&>(typical) = sensor_set("typical").density;
+  NoiseModel correlated = typical;
+  correlated.rail_feedthrough = true;
+  LqgController an_lqg(an, p, LqrWeights{}, typical, false, "lqg");
+  LqgController id_lqg(id, p, LqrWeights{}, typical, false, "lqg");
+  LqgController id_correlated(id, p, LqrWeights{}, correlated, false, "lqg-rail-feedthrough");
+  const double k_an = controller_training_cost(an, p.u_max, an_lqg, typical, R, 5, 1.0);
+  const double k_id = controller_training_cost(an, p.u_max, id_lqg, typical, R, 5, 1.0);
+  const double k_correlated = controller_training_cost(an, p.u_max, id_correlated, typical, R, 5, 1.0);
+  ASSERT_TRUE(std::isfinite(k_an));
+  EXPECT_LT(k_correlated - k_an, 0.75 * (k_id - k_an));
+  EXPECT_GT(k_correlated, k_an);  // the coordinates' own cost
+  EXPECT_LT(k_correlated, 1.04 * k_an);
+  // on the analytic car, which has no rail feedthrough, the two filters are one
+  LqgController an_correlated(an, p, LqrWeights{}, correlated, false, "lqg-rail-feedthrough");
+  EXPECT_EQ(controller_training_cost(an, p.u_max, an_correlated, typical, R, 5, 1.0), k_an);
 }
 
 }  // namespace

@@ -175,6 +175,27 @@ TEST(RiccatiKalman, SteadyStateGainsSatisfyTheFilterRiccatiEquation) {
   EXPECT_LT(post.trace(), g.P.trace());
 }
 
+// scalar x+ = a x + w, y = c x + v with E[w v] = s: the filter Riccati equation
+//   P = a^2 P + W - (a P c + s)^2 / (c^2 P + V)
+// is the quadratic c^2 P^2 + (V - a^2 V + 2 a c s - c^2 W) P - (W V - s^2) = 0,
+// whose positive root is P; L = P c / (c^2 P + V), M = s / (c^2 P + V), Kp = a L + M
+TEST(RiccatiKalman, CorrelatedNoiseMatchesTheScalarClosedForm) {
+  const double a = 0.95, c = 2.0, W = 0.3, V = 0.5, s = 0.25;
+  const double qa = c * c, qb = V - a * a * V + 2 * a * c * s - c * c * W, qc = -(W * V - s * s);
+  const double P = (-qb + std::sqrt(qb * qb - 4 * qa * qc)) / (2 * qa);
+  const KalmanFilterGains g =
+      steady_state_kalman(mat(1, 1, {a}), mat(1, 1, {c}), mat(1, 1, {W}), mat(1, 1, {V}), mat(1, 1, {s}));
+  const double Re = c * c * P + V;
+  EXPECT_NEAR(g.P(0, 0), P, 1e-12 * P);
+  EXPECT_NEAR(g.L(0, 0), P * c / Re, 1e-12);
+  EXPECT_NEAR(g.M(0, 0), s / Re, 1e-12);
+  EXPECT_NEAR(g.Kp(0, 0), a * P * c / Re + s / Re, 1e-12);
+  // without the cross term the same call is the uncorrelated filter, and M is zero
+  const KalmanFilterGains u = steady_state_kalman(mat(1, 1, {a}), mat(1, 1, {c}), mat(1, 1, {W}), mat(1, 1, {V}));
+  EXPECT_EQ(u.M.norm(), 0.0);
+  EXPECT_GT(std::abs(u.P(0, 0) - P), 1e-3);
+}
+
 TEST(RiccatiErrors, MismatchedDimensionsAreNamed) {
   const Eigen::MatrixXd A = Eigen::MatrixXd::Identity(2, 2) * 0.5, B = mat(2, 1, {0, 1});
   const Eigen::MatrixXd Q = Eigen::MatrixXd::Identity(2, 2), R = mat(1, 1, {1});

@@ -116,6 +116,51 @@ TEST(SensorObserver, EstimatesTheStateThroughSlowSensors) {
   EXPECT_GT(err_wrong, 0.1 * size);  // lags that are not modelled are an error of 10 % and more
 }
 
+// a rail r_k that drives the state and is seen by the sensors at the same tick
+// (an identified model's feedthrough Dr): the filter that takes the cross
+// covariance S = Br Sr Dr' (and Dr Sr Dr' in the sensor noise) has, over a long
+// simulation, the posterior error its Riccati equation says, and less than the
+// filter that ignores the feedthrough or takes it as independent sensor noise
+TEST(SensorObserver, ARailSeenByTheSensorsIsProcessAndSensorNoiseAtOnce) {
+  const Oscillator o;
+  const Eigen::MatrixXd Dr = mat(2, 1, {0.0, 0.004});  // the velocity row sees the rail
+  const SensorObserverModel m = with_sensor_lowpasses(o.A, o.B, o.Br, o.C, o.D, {0.0, 0.0}, o.dt, Dr);
+  ASSERT_EQ(m.Dr.rows(), 2);
+  const double sr = 1.0, sv = 1e-3;  // the rail's and each sensor's standard deviation
+  const Eigen::MatrixXd W = sr * sr * m.Br * m.Br.transpose() + 1e-12 * Eigen::MatrixXd::Identity(2, 2);
+  const Eigen::MatrixXd Vn = sv * sv * Eigen::MatrixXd::Identity(2, 2);
+  const Eigen::MatrixXd V = Vn + sr * sr * m.Dr * m.Dr.transpose(), S = sr * sr * m.Br * m.Dr.transpose();
+  const KalmanFilterGains g = steady_state_kalman(m.A, m.C, W, V, S);
+  SensorObserver joint(m, g.L, g.M);
+  SensorObserver independent(m, steady_state_kalman(m.A, m.C, W, V).L);
+  SensorObserver blind(m, steady_state_kalman(m.A, m.C, W, Vn).L);
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> n(0, 1);
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(2), u = Eigen::VectorXd::Zero(1), y(2), v(2);
+  Eigen::MatrixXd err = Eigen::MatrixXd::Zero(2, 2);
+  double e_joint = 0, e_independent = 0, e_blind = 0;
+  const int n_ticks = 200000, from = 2000;
+  for (int k = 0; k < n_ticks; ++k) {
+    const double r = sr * n(rng);
+    v << sv * n(rng), sv * n(rng);
+    y = o.C * z + Dr * r + v;
+    const Eigen::VectorXd ej = joint.correct(y) - z;
+    const Eigen::VectorXd ei = independent.correct(y) - z, eb = blind.correct(y) - z;
+    if (k >= from) {
+      err += ej * ej.transpose();
+      e_joint += ej.squaredNorm(), e_independent += ei.squaredNorm(), e_blind += eb.squaredNorm();
+    }
+    joint.predict(u), independent.predict(u), blind.predict(u);
+    z = o.A * z + o.B * u + o.Br * r;
+  }
+  err /= n_ticks - from;
+  // the posterior covariance (I - L C) P of the filter with the cross term
+  const Eigen::MatrixXd post = (Eigen::MatrixXd::Identity(2, 2) - g.L * m.C) * g.P;
+  EXPECT_NEAR(err.trace(), post.trace(), 0.05 * post.trace());  // 200 000 ticks: a 1 % sampling spread or so
+  EXPECT_LT(e_joint, 0.9 * e_independent);
+  EXPECT_LT(e_joint, 0.9 * e_blind);
+}
+
 // the analytic car in closed loop with a controller on the linear car whose
 // sensors read through `response` (the GA's training loop, with the host's
 // sensor chain), nearly noise-free: the RMS of x_c'' after the warm-up

@@ -9,10 +9,10 @@ namespace elevsim {
 
 SensorObserverModel with_sensor_lowpasses(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Bu,
                                           const Eigen::MatrixXd& Br, const Eigen::MatrixXd& C, const Eigen::MatrixXd& D,
-                                          const std::vector<double>& corner_hz, double dt) {
+                                          const std::vector<double>& corner_hz, double dt, const Eigen::MatrixXd& Dr) {
   const int nz = static_cast<int>(A.rows()), ny = static_cast<int>(C.rows()), nu = static_cast<int>(Bu.cols());
   if (A.cols() != nz || Bu.rows() != nz || Br.rows() != nz || C.cols() != nz || D.rows() != ny || D.cols() != nu ||
-      static_cast<int>(corner_hz.size()) != ny)
+      static_cast<int>(corner_hz.size()) != ny || (Dr.size() > 0 && (Dr.rows() != ny || Dr.cols() != Br.cols())))
     throw std::invalid_argument("with_sensor_lowpasses: the model's sizes do not agree");
   std::vector<int> rows;
   for (int r = 0; r < ny; ++r)
@@ -31,6 +31,7 @@ SensorObserverModel with_sensor_lowpasses(const Eigen::MatrixXd& A, const Eigen:
   m.C = Eigen::MatrixXd::Zero(ny, na);
   m.C.leftCols(nz) = C;
   m.D = D;
+  if (Dr.size() > 0) m.Dr = Dr;
   for (int j = 0; j < nf; ++j) {
     const int r = rows[j], p = nz + j, q = nz + nf + j;
     const FirstOrderLowPass f(corner_hz[r], dt);
@@ -41,11 +42,16 @@ SensorObserverModel with_sensor_lowpasses(const Eigen::MatrixXd& A, const Eigen:
     m.C(r, p) = a;
     m.C(r, q) = wq;
     m.D.row(r) = wx * D.row(r);
-    // p <- y_k, q <- x_k: both from zeta_k and u_{k-1}
+    // p <- y_k, q <- x_k: both from zeta_k and u_{k-1} (and the tick's rail r_k)
     m.A.row(p) = m.C.row(r);
     m.Eu.row(p) = m.D.row(r);
     m.A.row(q).head(nz) = C.row(r);
     m.Eu.row(q) = D.row(r);
+    if (Dr.size() > 0) {
+      m.Dr.row(r) = wx * Dr.row(r);
+      m.Br.row(p) = m.Dr.row(r);
+      m.Br.row(q) = Dr.row(r);
+    }
   }
   return m;
 }
@@ -69,7 +75,7 @@ SensorObserverModel with_sensor_offsets(SensorObserverModel m, const std::vector
   grow(m.Bu, na, m.Bu.cols());
   grow(m.Eu, na, m.Eu.cols());
   grow(m.Br, na, m.Br.cols());
-  grow(m.C, ny, na);
+  grow(m.C, ny, na);  // Dr: the offsets do not see the rail
   for (int j = 0; j < nb; ++j) {
     m.A(n0 + j, n0 + j) = 1;   // constant over a run
     m.C(rows[j], n0 + j) = 1;  // added to its row
@@ -98,8 +104,10 @@ Eigen::VectorXd observer_state_scale(const SensorObserverModel& m, const Eigen::
   return t;
 }
 
-SensorObserver::SensorObserver(SensorObserverModel m, Eigen::MatrixXd L) : m_(std::move(m)), L_(std::move(L)) {
-  if (L_.rows() != m_.states() || L_.cols() != m_.C.rows())
+SensorObserver::SensorObserver(SensorObserverModel m, Eigen::MatrixXd L, Eigen::MatrixXd M)
+    : m_(std::move(m)), L_(std::move(L)), M_(std::move(M)) {
+  if (L_.rows() != m_.states() || L_.cols() != m_.C.rows() ||
+      (M_.size() > 0 && (M_.rows() != L_.rows() || M_.cols() != L_.cols())))
     throw std::invalid_argument("SensorObserver: the gain's size is not the model's");
   prior_.setZero(m_.states());
   post_.setZero(m_.states());
@@ -110,6 +118,7 @@ SensorObserver::SensorObserver(SensorObserverModel m, Eigen::MatrixXd L) : m_(st
 void SensorObserver::reset() {
   prior_.setZero();
   post_.setZero();
+  e_.setZero();
   u_prev_.setZero();
 }
 
@@ -125,6 +134,7 @@ void SensorObserver::predict(const Eigen::VectorXd& u) {
   prior_.noalias() = m_.A * post_;
   prior_.noalias() += m_.Bu * u;
   if (m_.filtered > 0) prior_.noalias() += m_.Eu * u_prev_;
+  if (M_.size() > 0) prior_.noalias() += M_ * e_;  // the rail's part of the tick's innovation
   u_prev_ = u;
 }
 

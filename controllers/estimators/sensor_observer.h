@@ -14,6 +14,11 @@
 //   zeta(k+1) = Ao zeta_k + Bo u_k + Eo u_{k-1} + Bro r_k,  y_k = Co zeta_k + Do u_{k-1}.
 // Rows without a low-pass are the model's. No low-pass at all: zeta = z, the
 // matrices are the model's and Eo = 0.
+// A model whose outputs see the rail directly (an identified model's own
+// coordinates fold the rail's rate into the state: x_k = C z_k + D u_{k-1} +
+// Dr r_k) delivers y_k = ... + Dro r_k, and its filtered rows carry r_k into
+// p and q through Bro: the same tick's r_k is then process noise and sensor
+// noise at once, which the filter takes as their cross-covariance.
 // A sensor's offset (SensorBias) is one more state per row that has one, b_r,
 // constant in the model (a slow random walk in the filter's process noise) and
 // added to the row: y_r += b_r (with_sensor_offsets). The control laws read
@@ -26,6 +31,7 @@ namespace elevsim {
 
 struct SensorObserverModel {
   Eigen::MatrixXd A, Bu, Eu, Br, C, D;  // Ao, Bo, Eo, Bro, Co, Do above
+  Eigen::MatrixXd Dr;                   // Dro: the rail's feedthrough into y_k (rows of C x r); empty: none
   int model_states = 0;                 // z's size; the state has 2 * filtered more, then the offsets
   int filtered = 0;                     // rows with a low-pass
   std::vector<double> offset_sd;        // the offset states' standard deviations (the last states)
@@ -33,10 +39,12 @@ struct SensorObserverModel {
 };
 
 // the model with each row r's sensor low-pass of corner corner_hz[r] (0: none)
-// at the sample period dt; throws std::invalid_argument for sizes that differ
+// at the sample period dt, Dr the rail's feedthrough into the rows (empty:
+// none); throws std::invalid_argument for sizes that differ
 SensorObserverModel with_sensor_lowpasses(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Bu,
                                           const Eigen::MatrixXd& Br, const Eigen::MatrixXd& C, const Eigen::MatrixXd& D,
-                                          const std::vector<double>& corner_hz, double dt);
+                                          const std::vector<double>& corner_hz, double dt,
+                                          const Eigen::MatrixXd& Dr = {});
 
 // the model with an offset state for each row r with offset_sd[r] > 0 (the row's
 // sensor offset's standard deviation, in its unit), appended after the others
@@ -54,12 +62,14 @@ void add_offset_walk(const SensorObserverModel& m, double dt, Eigen::MatrixXd& s
 
 // The filter at run time, in the predictor-corrector form
 //   zeta_{k|k} = zeta_{k|k-1} + L (y_k - C zeta_{k|k-1} - D u_{k-1}),
-//   zeta_{k+1|k} = A zeta_{k|k} + Bu u_k + Eu u_{k-1}.
+//   zeta_{k+1|k} = A zeta_{k|k} + Bu u_k + Eu u_{k-1} + M e_k,
+// e_k the tick's innovation and M the process noise's estimate from it (a
+// model with a rail feedthrough; empty: none, KalmanFilterGains::M).
 // Allocates nothing after construction.
 class SensorObserver {
  public:
   SensorObserver() = default;
-  SensorObserver(SensorObserverModel m, Eigen::MatrixXd L);
+  SensorObserver(SensorObserverModel m, Eigen::MatrixXd L, Eigen::MatrixXd M = {});
   void reset();
   // the estimate at this tick from its measurements y (rows of C)
   const Eigen::VectorXd& correct(const Eigen::VectorXd& y);
@@ -68,10 +78,11 @@ class SensorObserver {
   const Eigen::VectorXd& estimate() const { return post_; }
   const SensorObserverModel& model() const { return m_; }
   const Eigen::MatrixXd& gain() const { return L_; }
+  const Eigen::MatrixXd& noise_gain() const { return M_; }  // M; empty: none
 
  private:
   SensorObserverModel m_;
-  Eigen::MatrixXd L_;
+  Eigen::MatrixXd L_, M_;
   Eigen::VectorXd prior_, post_, e_, u_prev_;
 };
 

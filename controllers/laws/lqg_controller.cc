@@ -35,21 +35,22 @@ Eigen::MatrixXd design_lqr(const DesignModel& dm, const LqrWeights& w) {
   return kForceScale * solve_dare(As, Bs, Q, R, S).K * Ti;  // u = -K z
 }
 
-SensorObserverModel delivered_sensor_model(const DesignModel& dm, const SensorResponse& r) {
-  Eigen::MatrixXd C = dm.C, D = dm.Du;
+SensorObserverModel delivered_sensor_model(const DesignModel& dm, const SensorResponse& r, bool rail_feedthrough) {
+  Eigen::MatrixXd C = dm.C, D = dm.Du, Dr = rail_feedthrough ? dm.Dr : Eigen::MatrixXd();
   if (r.tilt_reads_lateral_acceleration) {  // rows: a_com, a_floor, theta, theta', gaps
     C.row(2) = -dm.C.row(0) / kGravity;
     D.row(2) = -dm.Du.row(0) / kGravity;
+    if (Dr.size() > 0) Dr.row(2) = -dm.Dr.row(0) / kGravity;
   }
   const std::vector<double> corner = {r.accel_hz, r.accel_hz, r.tilt_hz, r.rate_hz,
                                       r.gap_hz,   r.gap_hz,   r.gap_hz,  r.gap_hz};
-  return with_sensor_lowpasses(dm.A, dm.Bu, dm.Br, C, D, corner, dm.dt);
+  return with_sensor_lowpasses(dm.A, dm.Bu, dm.Br, C, D, corner, dm.dt, Dr);
 }
 
 SensorObserver design_kalman(const DesignModel& dm, const NoiseModel& noise) {
   // the offsets of the accelerometers, the tilt sensor and the gyro as states
   const SensorBias& b = noise.bias;
-  SensorObserverModel m = with_sensor_offsets(delivered_sensor_model(dm, noise.response),
+  SensorObserverModel m = with_sensor_offsets(delivered_sensor_model(dm, noise.response, noise.rail_feedthrough),
                                               {b.accel_mps2, b.accel_mps2, b.tilt_rad, b.rate_radps, 0, 0, 0, 0});
   const int na = m.states();
   const Eigen::VectorXd t = observer_state_scale(m, design_state_scale(dm));
@@ -71,9 +72,19 @@ SensorObserver design_kalman(const DesignModel& dm, const NoiseModel& noise) {
   const Eigen::VectorXd v = sample_noise_sd(noise, dm.dt);
   const Eigen::MatrixXd Syi = v.cwiseInverse().asDiagonal();
   const Eigen::MatrixXd Cs = Syi * m.C * T;
-  const Eigen::MatrixXd V = Eigen::MatrixXd::Identity(kSensors, kSensors);
-  Eigen::MatrixXd L = T * steady_state_kalman(As, Cs, W, V).L * Syi;
-  return SensorObserver(std::move(m), std::move(L));
+  Eigen::MatrixXd V = Eigen::MatrixXd::Identity(kSensors, kSensors);
+  Eigen::MatrixXd S;  // an identified model's outputs see the rail: the same r_k in w_k and v_k
+  if (m.Dr.size() > 0) {
+    const Eigen::MatrixXd Drs = Syi * m.Dr;
+    V += Drs * sr.asDiagonal() * Drs.transpose();
+    V = 0.5 * (V + V.transpose()).eval();
+    S = Ti * m.Br * sr.asDiagonal() * Drs.transpose();
+  }
+  const KalmanFilterGains g = steady_state_kalman(As, Cs, W, V, S);
+  Eigen::MatrixXd L = T * g.L * Syi;
+  if (m.Dr.size() == 0) return SensorObserver(std::move(m), std::move(L));
+  Eigen::MatrixXd M = T * g.M * Syi;
+  return SensorObserver(std::move(m), std::move(L), std::move(M));
 }
 
 LqgGains design_lqg(const DesignModel& dm, const LqrWeights& w, const NoiseModel& noise) {
@@ -104,7 +115,9 @@ double LqgController::design_loop_spectral_radius() const {
   double rho = (dm_.A - dm_.Bu * g_.K).eigenvalues().cwiseAbs().maxCoeff();
   if (!oracle_) {
     const SensorObserverModel& m = observer_.model();
-    rho = std::max(rho, (m.A - m.A * g_.L * m.C).eigenvalues().cwiseAbs().maxCoeff());
+    Eigen::MatrixXd Kp = m.A * g_.L;  // the predictor's gain A L + M
+    if (observer_.noise_gain().size() > 0) Kp += observer_.noise_gain();
+    rho = std::max(rho, (m.A - Kp * m.C).eigenvalues().cwiseAbs().maxCoeff());
   }
   return rho;
 }

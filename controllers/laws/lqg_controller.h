@@ -48,6 +48,10 @@ struct NoiseModel : SensorDensities {
   double rail_rate_rms_mps = 2.1e-2;  // its rate (m/s)
   SensorResponse response;            // {}: the `ideal` set's, no low-pass, no coupling
   SensorBias bias;                    // the offsets' spread; each one > 0 is a state of the filters
+  // the filter takes the rail that an identified model's sensors see directly
+  // (DesignModel::Dr) as process noise and sensor noise at once, their cross
+  // covariance (lqg-rail-feedthrough); false: the rail as process noise alone
+  bool rail_feedthrough = false;
 };
 
 // The gains, for tests and for the GA: K (4 x nz), and the Kalman gain L (of
@@ -60,9 +64,12 @@ Eigen::MatrixXd design_lqr(const DesignModel& dm, const LqrWeights& w);  // K
 // the design model's measured rows (sensor_names()) as the host delivers them:
 // with the coupling, the inclinometer row is -a_com / g (it reads theta - x_c''/g,
 // and the body-fixed a_com row is x_c'' - g theta); each row through its
-// sensor's low-pass (corners from noise.response)
-SensorObserverModel delivered_sensor_model(const DesignModel& dm, const SensorResponse& r);
-// the steady-state Kalman filter on it: the rail as process noise, each sensor's own density
+// sensor's low-pass (corners from noise.response); with rail_feedthrough, the
+// model's rail feedthrough Dr delivered too (SensorObserverModel::Dr)
+SensorObserverModel delivered_sensor_model(const DesignModel& dm, const SensorResponse& r,
+                                           bool rail_feedthrough = false);
+// the steady-state Kalman filter on it: the rail as process noise (and with
+// noise.rail_feedthrough, as the sensors' noise correlated with it), each sensor's own density
 SensorObserver design_kalman(const DesignModel& dm, const NoiseModel& noise);
 
 // The force limit applied to a command vector: all four scaled by the same

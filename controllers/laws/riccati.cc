@@ -49,7 +49,7 @@ constexpr Names kKalmanNames{"steady_state_kalman",
                              "C'",
                              "W",
                              "V",
-                             "-",
+                             "S",
                              "(A,C) not detectable",
                              "(A,W) not stabilisable (noise does not reach a mode)"};
 
@@ -176,7 +176,7 @@ DareSolution solve_dare(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, cons
 }
 
 KalmanFilterGains steady_state_kalman(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C, const Eigen::MatrixXd& W,
-                                      const Eigen::MatrixXd& V) {
+                                      const Eigen::MatrixXd& V, const Eigen::MatrixXd& S) {
   constexpr Names nm{"steady_state_kalman", "A", "C", "W", "V", "-", "", ""};
   const Eigen::Index n = A.rows(), p = C.rows();
   if (n < 1) throw std::invalid_argument("steady_state_kalman: A is empty");
@@ -185,15 +185,23 @@ KalmanFilterGains steady_state_kalman(const Eigen::MatrixXd& A, const Eigen::Mat
   require_shape(nm, "C", C, p, n);
   require_shape(nm, "W", W, n, n);
   require_shape(nm, "V", V, p, p);
+  if (S.size() > 0) require_shape(nm, "S", S, n, p);
 
-  // dual DARE: P = A P A' - A P C'(C P C' + V)^{-1} C P A' + W  (A -> A', B -> C', Q -> W, R -> V)
-  const DareSolution d = solve(A.transpose(), C.transpose(), W, V, {}, kKalmanNames);
+  // dual DARE: P = A P A' + W - (A P C' + S)(C P C' + V)^{-1}(A P C' + S)'  (A -> A', B -> C', Q -> W, R -> V)
+  const DareSolution d = solve(A.transpose(), C.transpose(), W, V, S, kKalmanNames);
   KalmanFilterGains g;
   g.P = d.X;
-  // L = P C'(C P C' + V)^{-1}, Kp = A L  (= d.K')
+  // L = P C'(C P C' + V)^{-1}, M = S (C P C' + V)^{-1}, Kp = A L + M  (= d.K')
   const Eigen::MatrixXd Sy = C * g.P * C.transpose() + 0.5 * (V + V.transpose());
-  g.L = Sy.ldlt().solve(C * g.P).transpose();
+  const auto Sy_ldlt = Sy.ldlt();
+  g.L = Sy_ldlt.solve(C * g.P).transpose();
   g.Kp = A * g.L;
+  if (S.size() > 0) {
+    g.M = Sy_ldlt.solve(S.transpose()).transpose();
+    g.Kp += g.M;
+  } else {
+    g.M = Eigen::MatrixXd::Zero(n, p);
+  }
   return g;
 }
 

@@ -31,17 +31,22 @@ inline constexpr double kDareResidualTolerance = 1e-8;
 DareSolution solve_dare(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
                         const Eigen::MatrixXd& R, const Eigen::MatrixXd& S = {});
 
-// x_{k+1} = A x_k + B u_k + w_k,  y_k = C x_k + v_k,  E[ww'] = W, E[vv'] = V (uncorrelated)
+// x_{k+1} = A x_k + B u_k + w_k,  y_k = C x_k + v_k,  E[ww'] = W, E[vv'] = V,
+// E[wv'] = S (the same tick's noises; S = 0: uncorrelated)
 struct KalmanFilterGains {
   Eigen::MatrixXd P;   // steady-state prior covariance of x_k given y_0..y_{k-1}
-  Eigen::MatrixXd L;   // measurement-update gain: x_{k|k} = x_{k|k-1} + L (y_k - C x_{k|k-1})
-  Eigen::MatrixXd Kp;  // predictor gain A L: x_{k+1|k} = A x_{k|k-1} + B u_k + Kp (y_k - C x_{k|k-1})
+  Eigen::MatrixXd L;   // measurement-update gain: x_{k|k} = x_{k|k-1} + L e_k, e_k = y_k - C x_{k|k-1}
+  Eigen::MatrixXd Kp;  // predictor gain A L + M: x_{k+1|k} = A x_{k|k-1} + B u_k + Kp e_k
+  // the process noise's estimate from the innovation, E[w_k | e_k] = M e_k,
+  // M = S (C P C' + V)^{-1}: x_{k+1|k} = A x_{k|k} + B u_k + M e_k (zero for S = 0)
+  Eigen::MatrixXd M;
 };
 
-// Via the dual DARE (A -> A', B -> C', Q -> W, R -> V):
-//   P = A P A' - A P C'(C P C' + V)^{-1} C P A' + W,  A - Kp C stable.
-// A n x n, C p x n, W n x n symmetric, V p x p symmetric positive definite.
+// Via the dual DARE (A -> A', B -> C', Q -> W, R -> V, S -> S):
+//   P = A P A' + W - (A P C' + S)(C P C' + V)^{-1}(A P C' + S)',  A - Kp C stable.
+// A n x n, C p x n, W n x n symmetric, V p x p symmetric positive definite,
+// S n x p (empty: 0).
 KalmanFilterGains steady_state_kalman(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C, const Eigen::MatrixXd& W,
-                                      const Eigen::MatrixXd& V);
+                                      const Eigen::MatrixXd& V, const Eigen::MatrixXd& S = {});
 
 }  // namespace elevsim
