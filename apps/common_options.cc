@@ -4,6 +4,7 @@
 #include "apps/flag_names.h"
 #include "cases/control_option_rows.h"
 #include "common/input_error.h"
+#include "common/range_text.h"
 #include "plugin/identification_experiment.h"
 
 namespace elevsim {
@@ -35,7 +36,7 @@ void add_car_options(CLI::App& app, CarOptions& o) {
   app.add_option("--force-limit", o.load.force_limit_n,
                  "force limit of each guide-shoe actuator (N; default: the "
                  "model's forcerange, 300 N)")
-      ->check(positive("N"));
+      ->check(within(kMinForceLimit_n, kMaxForceLimit_n, "N"));
   app.add_option("--mjcf", o.mjcf,
                  "MJCF file of a car with the structure of models/car.xml (default: the "
                  "built-in car)");
@@ -47,7 +48,8 @@ void add_rail_options(CLI::App& app, RailOptions& o) {
       ->check(seed_value())
       ->capture_default_str();
   app.add_option("--speed", o.speed_mps, "car speed along the rails (m/s, at most 30)")
-      ->check(within(1e-3, kMaxCarSpeed_mps, "m/s"))
+      ->check(allowed_values([](double v) { return v > 0 && v <= kMaxCarSpeed_mps; },
+                             range_text(0, kMaxCarSpeed_mps, true, "m/s")))  // as make_rail's
       ->capture_default_str();
 }
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "common/input_error.h"
+#include "common/range_text.h"
 #include "plugin/engine_model_checks.h"
 
 namespace elevsim {
@@ -107,8 +108,9 @@ void LoadCase::validate() const {
   // 0: the model's own value
   if (mass_kg != 0 && !(mass_kg > 0)) fail("{mass_kg} must be positive (kg)");
   if (inertia_kgm2 != 0 && !(inertia_kgm2 > 0)) fail("{inertia_kgm2} must be positive (kg m^2)");
-  if (force_limit_n != 0 && !(force_limit_n >= 1 && force_limit_n <= 1e6))
-    fail("{force_limit_n} must be within 1..1e6 (N): a guide-shoe actuator's rating");
+  if (force_limit_n != 0 && !(force_limit_n >= kMinForceLimit_n && force_limit_n <= kMaxForceLimit_n))
+    fail("{force_limit_n} must be " + range_text(kMinForceLimit_n, kMaxForceLimit_n, false, "N") +
+         ": a guide-shoe actuator's rating");
 }
 
 EngineModel EngineModel::load(const std::string& mjcf_file, const LoadCase& load) {

@@ -17,6 +17,10 @@ namespace elevsim {
 
 const char* embedded_car_xml();  // models/car.xml, compiled in
 
+// a guide-shoe actuator's rating that --force-limit may give (N): the one range
+// of the flag's check and of LoadCase::validate
+inline constexpr double kMinForceLimit_n = 1, kMaxForceLimit_n = 1e6;
+
 struct LoadCase {
   std::string load = "light";  // "light" (Table 2) or "heavy" (+ rated load)
   double mass_kg = 0;          // > 0 overrides the car mass m_c

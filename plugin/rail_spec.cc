@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "common/range_text.h"
 #include "plugin/rail_sources.h"
 
 namespace elevsim {
@@ -99,7 +100,7 @@ void check_rail_spec(const std::string& spec) {
 std::unique_ptr<RailExcitation> make_rail(const std::string& spec, const RailContext& ctx) {
   if (!(ctx.duration_s > 0)) throw InputError::about_fields("{duration_s} must be positive");
   if (!(ctx.speed_mps > 0 && ctx.speed_mps <= kMaxCarSpeed_mps))
-    throw InputError::about_fields("{speed_mps} must be within 0..30 (m/s), above 0");
+    throw InputError::about_fields("{speed_mps} must be " + range_text(0, kMaxCarSpeed_mps, true, "m/s"));
   const std::vector<std::string> terms = rail_spec_terms(spec);
   std::vector<std::unique_ptr<RailExcitation>> parts;
   for (size_t k = 0; k < terms.size(); ++k) {

@@ -62,11 +62,11 @@ TEST(OptionsValidate, LoadCaseNamesTheFieldAndTheUserReadsTheFlag) {
   l = {};
   l.force_limit_n = -5;
   s = said([&] { l.validate(); });
-  EXPECT_EQ(s.fields, "{force_limit_n} must be within 1..1e6 (N): a guide-shoe actuator's rating");
-  EXPECT_EQ(s.user, "--force-limit must be within 1..1e6 (N): a guide-shoe actuator's rating");
+  EXPECT_EQ(s.fields, "{force_limit_n} must be within 1..1e+06 (N): a guide-shoe actuator's rating");
+  EXPECT_EQ(s.user, "--force-limit must be within 1..1e+06 (N): a guide-shoe actuator's rating");
   l.force_limit_n = 1e-300;  // positive, yet no actuator: refused here, not in a later stage under another name
   EXPECT_EQ(said([&] { l.validate(); }).user,
-            "--force-limit must be within 1..1e6 (N): a guide-shoe actuator's rating");
+            "--force-limit must be within 1..1e+06 (N): a guide-shoe actuator's rating");
   l = {};
   l.load = "medium";
   s = said([&] { l.validate(); });
@@ -81,7 +81,7 @@ ENGINE_TEST(EngineOptionsValidate, LoadingACarChecksItsLoadCaseFirst) {
   LoadCase l;
   l.force_limit_n = -1;
   EXPECT_EQ(said([&] { EngineModel::load("", l); }).user,
-            "--force-limit must be within 1..1e6 (N): a guide-shoe actuator's rating");
+            "--force-limit must be within 1..1e+06 (N): a guide-shoe actuator's rating");
   l = {};
   l.mass_kg = -2;
   EXPECT_EQ(said([&] { EngineModel::load("", l); }).fields, "{mass_kg} must be positive (kg)");
@@ -159,9 +159,9 @@ TEST(FlagNames, LibraryMessagesReadAsTheFlags) {
   EXPECT_EQ(s.user, "--rail: unknown profile 'pink' (use white, psd, joints, csv:FILE or none)");
   EXPECT_EQ(said([&] { make_rail("white:rms=x", c); }).user, "--rail white:rms=x: rms=x is not a number");
   c.speed_mps = -1;
-  EXPECT_EQ(said([&] { make_rail("white", c); }).user, "--speed must be within 0..30 (m/s), above 0");
+  EXPECT_EQ(said([&] { make_rail("white", c); }).user, "--speed must be within 0..30, above 0 (m/s)");
   c.speed_mps = 1e308;
-  EXPECT_EQ(said([&] { make_rail("white", c); }).user, "--speed must be within 0..30 (m/s), above 0");
+  EXPECT_EQ(said([&] { make_rail("white", c); }).user, "--speed must be within 0..30, above 0 (m/s)");
   c.speed_mps = 4;
   EXPECT_EQ(said([&] { make_rail("white+", c); }).user, "--rail white+: an empty term (a '+' with nothing beside it)");
   EXPECT_EQ(said([] { OutputFolder(""); }).user, "--out: the output name is empty");

@@ -11,6 +11,7 @@
 #include "cases/control_option_rows.h"
 #include "common/input_error.h"
 #include "common/number_text.h"
+#include "common/range_text.h"
 #include "controllers/controller_registry.h"
 #include "plugin/identification_experiment.h"
 #include "plugin/rail_sources.h"
@@ -231,10 +232,11 @@ void check_grid_values(const GridLists& l, const toml::table& g, const std::stri
     check((m > 0 && std::isfinite(m)) || (m == 0 && !g.contains("mass_kg")), "mass_kg",
           "masses must be positive and finite (kg)");
   for (double v : l.speeds)
-    check(v > 0 && v <= kMaxCarSpeed_mps, "speed_mps", "speeds must be within 0..30 (m/s), above 0");
+    check(v > 0 && v <= kMaxCarSpeed_mps, "speed_mps",
+          "speeds must be " + range_text(0, kMaxCarSpeed_mps, true, "m/s"));
   for (double f : l.limits)
-    check((f >= 1 && f <= 1e6) || (f == 0 && !g.contains("force_limit_n")), "force_limit_n",
-          "limits must be within 1..1e6 (N)");
+    check((f >= kMinForceLimit_n && f <= kMaxForceLimit_n) || (f == 0 && !g.contains("force_limit_n")), "force_limit_n",
+          "limits must be " + range_text(kMinForceLimit_n, kMaxForceLimit_n, false, "N"));
   // the control options' own ranges and names (cases/control_option_rows.h)
   const ControlOptionRow &lag = control_option_row("actuator_lag_s"), &noise = control_option_row("noise"),
                          &scale = control_option_row("noise_scale"), &basis = control_option_row("design_model");
