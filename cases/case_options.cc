@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "cases/control_option_rows.h"
 #include "common/comma_list.h"
@@ -17,13 +16,6 @@ const SensorSet& chosen_sensor_set(const ControlOptions& o) {
   } catch (const std::invalid_argument& e) {
     throw InputError::about_fields(std::string("{sensors}: ") + e.what());
   }
-}
-
-// "a, b or c"
-std::string one_of(const std::vector<std::string>& names) {
-  std::string s;
-  for (size_t i = 0; i < names.size(); ++i) s += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
-  return s;
 }
 }  // namespace
 

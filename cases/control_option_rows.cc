@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "common/comma_list.h"
 #include "common/input_error.h"
 #include "common/number_text.h"
 #include "common/range_text.h"
@@ -11,13 +12,6 @@
 namespace elevsim {
 
 namespace {
-
-// "a, b or c"
-std::string one_of(const std::vector<std::string>& names) {
-  std::string s;
-  for (size_t i = 0; i < names.size(); ++i) s += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
-  return s;
-}
 
 ControlOptionRow number_row(std::string field, std::string flag, double ControlOptions::*value, double lo, double hi,
                             bool above_lo, std::string unit, std::string help) {

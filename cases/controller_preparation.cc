@@ -13,8 +13,6 @@
 #include "controllers/identification/actuator_model_completion.h"
 #include "controllers/identification/datasheet_fit.h"
 #include "controllers/identification/lifted_identification.h"
-#include "controllers/identification/lifted_realisation.h"
-#include "controllers/identification/sensor_outputs.h"
 #include "controllers/laws/im_smc_controller.h"
 #include "controllers/model/control_design_model.h"
 #include "controllers/model/design_basis.h"
@@ -191,10 +189,9 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
   } catch (const std::invalid_argument& err) {
     throw InputError("identification for " + name + " failed: " + err.what());
   }
-  Realisation& real = cm.real;
-  const nlohmann::json acceptance = acceptance_check(real.model, e, physical, rail, notes);
+  // the acceptance run checks the model of the record's own outputs; the laws take the car's
+  const nlohmann::json acceptance = acceptance_check(cm.real.model, e, physical, rail, notes);
   bar(1.0);
-  real.model = cm.model;
   const std::vector<std::string>& outputs = cm.outputs;
   nlohmann::json from_sensors;
   if (ex.through_sensors)
@@ -204,7 +201,7 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
                     {"recorded_outputs", d.output_names},
                     {"derived_outputs", {"theta", "a_com"}},
                     {"tilt_direct_residual", cm.tilt_direct_residual}};
-  s.identified = real.model;
+  s.identified = cm.model;
   s.identified_outputs = outputs;
   nlohmann::json completion, fitted;
   CarParameters car = engine.parameters();  // the drawing, or its fit to the identified model
@@ -215,7 +212,7 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
     if (prep.fit_datasheet) {  // the drawing fitted to what the car's sensors measured
       DatasheetFitOptions fo;
       fo.completion = co;
-      const DatasheetFit fit = fit_datasheet(real.model, outputs, engine.parameters(), fo);
+      const DatasheetFit fit = fit_datasheet(cm.model, outputs, engine.parameters(), fo);
       car = fit.fitted;
       nlohmann::json factors;
       for (int j = 0; j < kFittedParameters; ++j) factors[kFittedParameterKeys[j]] = fit.factor[j];
@@ -230,7 +227,7 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
                 {"residual_fitted", fit.residual_fitted},
                 {"evaluations", fit.evaluations}};
     }
-    const CompletedModel c = complete_for_im_smc(real.model, outputs, car, co);
+    const CompletedModel c = complete_for_im_smc(cm.model, outputs, car, co);
     s.identified = c.model;
     s.identified_outputs = c.outputs;
     completion = {{"rail_map_residual", c.rail_map_residual}, {"x_c_direct_residual", c.x_c_direct_residual}};
@@ -246,7 +243,7 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
                           {"amplitude_n", e.amplitude_n},
                           {"duration_s", e.duration_s},
                           {"dt_s", d.dt},
-                          {"order", real.model.A.rows()}};
+                          {"order", cm.model.A.rows()}};
   if (!completion.is_null()) report["identified"]["completed_for_im_smc"] = completion;
   if (!fitted.is_null()) report["identified"]["datasheet_fit"] = fitted;
   if (!from_sensors.is_null()) report["identified"]["through_sensors"] = from_sensors;

@@ -7,7 +7,6 @@
 #include "cases/controller_files.h"
 #include "common/input_error.h"
 #include "controllers/estimators/load_correction.h"
-#include "controllers/identification/sensor_outputs.h"
 #include "controllers/model/control_design_model.h"
 
 namespace elevsim {
@@ -22,6 +21,12 @@ nlohmann::json fits(const Eigen::VectorXd& f, const std::vector<std::string>& na
 
 Eigen::MatrixXd from_row(const Eigen::MatrixXd& M, long k) { return M.bottomRows(M.rows() - k); }
 
+// the experiment's model could not be given the car's outputs or be completed for im-smc
+InputError not_completed(const ExperimentEntry& ex, const char* why) {
+  return InputError(std::string("--experiment ") + ex.name +
+                    ": the identified model cannot be completed for im-smc: " + why);
+}
+
 // the anti-bias estimator: PO-MOESP + output-error refit, and for an
 // installation the car's outputs from the sensors (cases/car_identification.h,
 // as the preparation)
@@ -34,8 +39,7 @@ CarModel subspace_model(const ExperimentData& train, const RealisationOptions& o
   } catch (const IdentificationError& e) {
     throw InputError(e.what());
   } catch (const CarOutputsError& e) {
-    throw InputError(std::string("--experiment ") + ex.name +
-                     ": the identified model cannot be completed for im-smc: " + e.what());
+    throw not_completed(ex, e.what());
   }
 }
 
@@ -87,10 +91,7 @@ void complete(const IdentifyRecords& rec, const ExperimentEntry& ex, const CarMo
     co.block_mean_subsample_s = rec.record_sample_time_s;  // the engine's experiment: block means of its record
     st.completed = complete_for_im_smc(cm.model, names, *rec.car, co);
   } catch (const std::exception& e) {
-    throw InputError(std::string("--experiment ") + ex.name +
-                     ": the identified model cannot be completed for "
-                     "im-smc: " +
-                     e.what());
+    throw not_completed(ex, e.what());
   }
   const auto& valid = rec.valid;
   Eigen::MatrixXd Fc(valid.F.rows(), 8), Yc(valid.Y.rows(), static_cast<Eigen::Index>(names.size()) + 1);

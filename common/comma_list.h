@@ -1,6 +1,7 @@
 #pragma once
 // A comma-separated list, as a flag gives it ("passive,lqg,im-smc"): its items
-// in order, empty ones kept ("a,,b" is three), none for an empty text.
+// in order, empty ones kept ("a,,b" is three), none for an empty text; and
+// names as a message lists them ("a, b or c").
 
 #include <sstream>
 #include <string>
@@ -13,6 +14,13 @@ inline std::vector<std::string> comma_list(const std::string& text) {
   std::stringstream in(text);
   for (std::string item; std::getline(in, item, ',');) items.push_back(item);
   return items;
+}
+
+// "a", "a or b", "a, b or c"
+inline std::string one_of(const std::vector<std::string>& names) {
+  std::string s;
+  for (size_t i = 0; i < names.size(); ++i) s += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  return s;
 }
 
 }  // namespace elevsim

@@ -15,6 +15,9 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+#include "common/comma_list.h"
 
 namespace elevsim {
 
@@ -82,11 +85,9 @@ inline const std::array<SensorSet, 3>& sensor_sets() {
 
 // "ideal, typical or low-cost"
 inline std::string sensor_set_names() {
-  std::string s;
-  const auto& sets = sensor_sets();
-  for (size_t i = 0; i < sets.size(); ++i)
-    s += std::string(i == 0 ? "" : i + 1 == sets.size() ? " or " : ", ") + sets[i].name;
-  return s;
+  std::vector<std::string> names;
+  for (const SensorSet& s : sensor_sets()) names.emplace_back(s.name);
+  return one_of(names);
 }
 
 // the set of that name; throws std::invalid_argument naming the sets

@@ -5,6 +5,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "common/comma_list.h"
 #include "common/input_error.h"
 #include "controllers/identification/excitation_controller.h"
 #include "controllers/sensor_chain.h"
@@ -36,10 +37,9 @@ const ExperimentEntry& experiment_entry(Experiment e) {
 }
 
 std::string experiment_names() {
-  std::string s;
-  const auto& l = experiment_entries();
-  for (size_t i = 0; i < l.size(); ++i) s += (i == 0 ? "" : i + 1 == l.size() ? " or " : ", ") + std::string(l[i].name);
-  return s;
+  std::vector<std::string> names;
+  for (const ExperimentEntry& x : experiment_entries()) names.emplace_back(x.name);
+  return one_of(names);
 }
 
 Experiment parse_experiment(const std::string& name, const std::string& field) {
