@@ -128,6 +128,8 @@ TEST(Cli, RangeErrorsNameTheFlagTheRangeAndTheUnitInOneLine) {
   for (const auto& [args, says] : std::vector<std::pair<std::string, std::string>>{
            {"run --mass -5", "--mass: -5 is not allowed: must be positive (kg)"},
            {"run --inertia 0", "--inertia: 0 is not allowed: must be positive (kg m^2)"},
+           {"run --force-limit 0.5", "--force-limit: 0.5 is not allowed: must be within 1..1e+06 (N)"},
+           {"run --speed 31", "--speed: 31 is not allowed: must be within 0..30, above 0 (m/s)"},
            {"run --delay nan", "--delay: nan is not allowed: must be within 0..1 (s)"},
            {"run --rail-map-shift 0.5", "--rail-map-shift: 0.5 is not allowed: must be within -0.1..0.1 (s)"},
            {"run --online-id-p 2.5", "--online-id-p: 2.5 is not allowed: must be a whole number in 1..20 (samples)"},
