@@ -19,6 +19,8 @@ const SensorSet& chosen_sensor_set(const ControlOptions& o) {
 }
 }  // namespace
 
+const char* observer_rail_name(ObserverRail r) { return r == ObserverRail::White ? "white" : "feedthrough"; }
+
 const char* commissioning_name(Commissioning c) { return c == Commissioning::Paper ? "paper" : "installation"; }
 
 const char* smc_model_name(SmcModel m) { return m == SmcModel::Eq15 ? "eq15" : "subspace"; }
@@ -171,6 +173,7 @@ nlohmann::json control_settings_json(const ControlOptions& o, const EngineModel&
                       {"identification_experiment", identification_experiment(o)},
                       {"smc_model", smc_model_name(o.smc_model)},
                       {"design_model", design_basis_name(o.design_model)},
+                      {"observer_rail", observer_rail_name(o.observer_rail)},
                       {"rail_map_shift_s", o.rail_map_shift_s},
                       {"rail_map_error_m", o.rail_map_error_m},
                       {"force_limit_n", engine.parameters().u_max[0]}};
@@ -204,6 +207,7 @@ ControllerSetup controller_setup(const ControlOptions& o) {
   // and the offsets' spread (the observers' offset states)
   s.noise.response = host.sensors;
   s.noise.bias = host.noise.bias;
+  s.noise.rail_feedthrough = o.observer_rail == ObserverRail::Feedthrough;
   return s;
 }
 

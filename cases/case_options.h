@@ -60,6 +60,13 @@ const char* commissioning_name(Commissioning c);  // "installation", "paper"
 enum class SmcModel { Subspace, Eq15 };
 const char* smc_model_name(SmcModel m);  // "subspace", "eq15"
 
+// how the observers of an identified model take the rail its sensors see
+// directly (NoiseModel::rail_feedthrough): as process and sensor noise at once,
+// their cross covariance (feedthrough), or as process noise alone (white, the
+// filter of the earlier releases). The analytic car has no such feedthrough.
+enum class ObserverRail { Feedthrough, White };
+const char* observer_rail_name(ObserverRail r);  // "feedthrough", "white"
+
 // how the controller meets the car: rate, sensors and their noise, delay,
 // actuator lag, and what the laws are designed on. Each field's flag, help and
 // range: cases/control_option_rows.h
@@ -85,8 +92,9 @@ struct ControlOptions {
   // --design-model: lqg and ga-lqr designed, and the GA's training loops run, on the
   // model identified on the car (IM-SMC's, the paper's setting) or on the analytic one
   DesignBasis design_model = DesignBasis::Identified;
-  double rail_map_shift_s = RailMapOptions{}.shift_s;  // im-smc-map: the map's registration error, as a time (s)
-  double rail_map_error_m = RailMapOptions{}.error_m;  // im-smc-map: the map's own error (m RMS per sample)
+  ObserverRail observer_rail = ObserverRail::Feedthrough;  // --observer-rail
+  double rail_map_shift_s = RailMapOptions{}.shift_s;      // im-smc-map: the map's registration error, as a time (s)
+  double rail_map_error_m = RailMapOptions{}.error_m;      // im-smc-map: the map's own error (m RMS per sample)
 
   // throws an InputError naming the field, its value and its allowed range
   // (the rows' ranges: {delay_s} 2: must be within 0..1 (s)), and the

@@ -134,6 +134,11 @@ const char* const kDesignModelHelp =
     "model identified on the car for im-smc, same experiment and seed; the paper's setting) or analytic (the "
     "analytic car); lqr-oracle stays on the analytic model (docs/control.md 2)";
 
+const char* const kObserverRailHelp =
+    "how the observers of lqg, ga-lqr, im-smc and ga-smc on an identified model take the rail its sensors see "
+    "directly: feedthrough (the same tick's rail as process and sensor noise, their cross covariance) or white "
+    "(process noise alone, the earlier releases' filter); on the analytic car the same (docs/control.md 2a)";
+
 // a row of the design's flags (after the kinds' own in the help)
 ControlOptionRow design(ControlOptionRow r) {
   r.group = ControlOptionRow::Group::Design;
@@ -161,6 +166,9 @@ std::vector<ControlOptionRow> make_rows() {
       design(enum_row<DesignBasis>("design_model", "--design-model", &ControlOptions::design_model,
                                    {DesignBasis::Identified, DesignBasis::Analytic}, design_basis_name,
                                    kDesignModelHelp)),
+      design(enum_row<ObserverRail>("observer_rail", "--observer-rail", &ControlOptions::observer_rail,
+                                    {ObserverRail::Feedthrough, ObserverRail::White}, observer_rail_name,
+                                    kObserverRailHelp)),
       design(number_row("rail_map_shift_s", "--rail-map-shift", &ControlOptions::rail_map_shift_s, -0.1, 0.1, false,
                         "s",
                         "im-smc-map: the rail map's position registration error, as "

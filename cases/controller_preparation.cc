@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 #include <thread>
 
 #include "cases/car_identification.h"
 #include "cases/controller_files.h"
 #include "common/input_error.h"
+#include "common/number_text.h"
 #include "controllers/estimators/load_correction.h"
 #include "controllers/identification/actuator_model_completion.h"
 #include "controllers/identification/datasheet_fit.h"
@@ -138,6 +140,63 @@ nlohmann::json acceptance_check(const DiscreteStateSpace& model, const Experimen
           {"passed", passed}};
 }
 
+// an identification and its acceptance check (acceptance_check); with
+// records > 1 (an installation) a model that fails the check is identified
+// again from a record kCommissioningRecordGrowth times as long, up to
+// `records` records, as a service engineer would (the noisier the sensors, the
+// longer the record a model needs), and the best-fitting record's model is
+// kept, each record's check in acceptance.records
+struct CheckedIdentification {
+  ExperimentData data;
+  CarModel model;
+  nlohmann::json acceptance;
+  double duration_s = 0;           // the kept record's
+  std::vector<std::string> notes;  // the kept model's failed check
+};
+
+CheckedIdentification identify_and_check(const std::string& name, ExperimentOptions e, const CarModelOptions& mo,
+                                         const EngineModel& physical, const RailOptions& rail, int records,
+                                         const ProgressReport& bar) {
+  RailOptions ir = rail;
+  ir.seed = e.seed;
+  CheckedIdentification best;
+  double best_fit = -std::numeric_limits<double>::infinity();
+  nlohmann::json tried = nlohmann::json::array();
+  for (int record = 1; record <= records; ++record, e.duration_s *= kCommissioningRecordGrowth) {
+    const auto r = build_rail(ir, physical, e.duration_s);
+    CheckedIdentification c;
+    c.data = run_identification_experiment(physical, *r, e);
+    bar(0.6 * record / records);
+    try {
+      c.model = identify_car_model(c.data, mo);  // cases/car_identification.h, as elevsim identify
+    } catch (const std::runtime_error& err) {    // IdentificationError, CarOutputsError
+      throw InputError("identification for " + name + " failed: " + err.what());
+    } catch (const std::invalid_argument& err) {
+      throw InputError("identification for " + name + " failed: " + err.what());
+    }
+    // the acceptance run checks the model of the record's own outputs; the laws take the car's
+    c.acceptance = acceptance_check(c.model.real.model, e, physical, rail, c.notes);
+    c.duration_s = e.duration_s;
+    const double fit = c.acceptance["fit_percent"][c.acceptance["output"].get<std::string>()].get<double>();
+    const bool passed = c.acceptance["passed"].get<bool>();
+    tried.push_back({{"duration_s", e.duration_s}, {"fit_percent", fit}, {"passed", passed}});
+    if (fit > best_fit) best_fit = fit, best = std::move(c);
+    if (passed) break;
+  }
+  if (records > 1) best.acceptance["records"] = tried;
+  if (!best.notes.empty() && tried.size() > 1) {
+    std::string lengths;
+    for (size_t i = 0; i < tried.size(); ++i)
+      lengths += (i == 0                  ? ""
+                  : i + 1 == tried.size() ? " and "
+                                          : ", ") +
+                 number_text(tried[i]["duration_s"].get<double>());
+    best.notes.back() += "; the best of " + std::to_string(tried.size()) + " records (" + lengths + " s), the " +
+                         number_text(best.duration_s) + " s one";
+  }
+  return best;
+}
+
 // IM-SMC (and lqg, ga-lqr on the identified basis, `name`): the model from
 // prep.identified_file, or identified on `physical` and checked (notes: a
 // failed acceptance check). The experiments run on `physical`, the car
@@ -170,27 +229,19 @@ void prepare_identified_model(const std::string& name, const EngineModel& engine
     e.amplitude_n = installation_amplitude_n(physical.parameters().u_max[0]);
   }
   e.seed = rail.seed + kIdentificationSeedOffset;
-  RailOptions ir = rail;
-  ir.seed = e.seed;
-  const auto r = build_rail(ir, physical, e.duration_s);
   const ProgressReport bar = open_progress(progress, "identifying the " + engine.load_name() + " car for " + name);
-  const ExperimentData d = run_identification_experiment(physical, *r, e);
-  bar(0.6);
   CarModelOptions mo;
   mo.realisation.order = s.hand.get<IdentifiedNeeds>().order;  // what the law needs (--adapt on: 12), else 0
   if (!e.rail) mo.realisation.order = 12;  // with the gaps every mode is seen; an unmeasured rail blurs the drop
   mo.eq15 = control.smc_model == SmcModel::Eq15;
   mo.from_sensors = ex.through_sensors;
-  CarModel cm;
-  try {
-    cm = identify_car_model(d, mo);          // cases/car_identification.h, as elevsim identify
-  } catch (const std::runtime_error& err) {  // IdentificationError, CarOutputsError
-    throw InputError("identification for " + name + " failed: " + err.what());
-  } catch (const std::invalid_argument& err) {
-    throw InputError("identification for " + name + " failed: " + err.what());
-  }
-  // the acceptance run checks the model of the record's own outputs; the laws take the car's
-  const nlohmann::json acceptance = acceptance_check(cm.real.model, e, physical, rail, notes);
+  const CheckedIdentification checked =
+      identify_and_check(name, e, mo, physical, rail, ex.through_sensors ? kCommissioningAttempts : 1, bar);
+  const ExperimentData& d = checked.data;
+  const CarModel& cm = checked.model;
+  const nlohmann::json& acceptance = checked.acceptance;
+  e.duration_s = checked.duration_s;
+  notes.insert(notes.end(), checked.notes.begin(), checked.notes.end());
   bar(1.0);
   const std::vector<std::string>& outputs = cm.outputs;
   nlohmann::json from_sensors;

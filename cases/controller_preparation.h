@@ -85,6 +85,11 @@ struct PreparedController {
 // kAcceptanceFit_percent fails it. A failed check is a note, not an error.
 inline constexpr double kAcceptanceRun_s = 20;
 inline constexpr double kAcceptanceFit_percent = 80;
+// an installation's model that fails the check is identified again from a
+// record this many times as long, up to this many records in all (60, 240
+// and 960 s: 16 minutes at the landing), and the best-fitting one is kept
+inline constexpr double kCommissioningRecordGrowth = 4;
+inline constexpr int kCommissioningAttempts = 3;
 
 PreparedController prepare_controller(const std::string& name, const EngineModel& engine, const ControlOptions& control,
                                       const RailOptions& rail, const PreparationOptions& prep,

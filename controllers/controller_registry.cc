@@ -17,7 +17,6 @@ std::vector<ControllerEntry> make_entries() {
       skyhook_no_tilt_kind(),
       ga_skyhook_kind(),
       lqg_kind(),
-      lqg_rail_feedthrough_kind(),
       ga_lqr_kind(),
       hinf_kind(),
       im_smc_kind(),

@@ -9,6 +9,7 @@
 
 #include "controllers/identification/model_resampling.h"
 #include "controllers/instrumentation.h"
+#include "controllers/laws/im_smc_controller.h"
 #include "controllers/laws/lqg_controller.h"
 #include "controllers/model/car_state_space.h"
 #include "controllers/model/control_design_model.h"
@@ -120,8 +121,9 @@ TEST(DesignBasis, TheRailsFeedthroughInAnIdentifiedModelsCoordinatesKeepsTheLoop
 // LQG designed on the car itself in an identified model's coordinates, in the
 // loop around the car (typical densities): the filter that takes the rail the
 // sensors see directly as correlated process and sensor noise
-// (lqg-rail-feedthrough) comes closer to the LQG designed on the analytic car
-// than the filter that takes the rail as process noise alone (lqg). What is
+// (--observer-rail feedthrough, the default) comes closer to the LQG designed on
+// the analytic car than the filter that takes the rail as process noise alone
+// (--observer-rail white, the earlier releases'). What is
 // left is the coordinates' own cost: the white rail each filter assumes is not
 // the same noise in both (measured 2.8 % and 4.3 % above the analytic LQG)
 TEST(DesignBasis, TheFilterThatTakesTheRailsFeedthroughComesCloserToTheAnalyticLqg) {
@@ -137,7 +139,7 @@ TEST(DesignBasis, TheFilterThatTakesTheRailsFeedthroughComesCloserToTheAnalyticL
   correlated.rail_feedthrough = true;
   LqgController an_lqg(an, p, LqrWeights{}, typical, false, "lqg");
   LqgController id_lqg(id, p, LqrWeights{}, typical, false, "lqg");
-  LqgController id_correlated(id, p, LqrWeights{}, correlated, false, "lqg-rail-feedthrough");
+  LqgController id_correlated(id, p, LqrWeights{}, correlated, false, "lqg");
   const double k_an = controller_training_cost(an, p.u_max, an_lqg, typical, R, 5, 1.0);
   const double k_id = controller_training_cost(an, p.u_max, id_lqg, typical, R, 5, 1.0);
   const double k_correlated = controller_training_cost(an, p.u_max, id_correlated, typical, R, 5, 1.0);
@@ -146,8 +148,34 @@ TEST(DesignBasis, TheFilterThatTakesTheRailsFeedthroughComesCloserToTheAnalyticL
   EXPECT_GT(k_correlated, k_an);  // the coordinates' own cost
   EXPECT_LT(k_correlated, 1.04 * k_an);
   // on the analytic car, which has no rail feedthrough, the two filters are one
-  LqgController an_correlated(an, p, LqrWeights{}, correlated, false, "lqg-rail-feedthrough");
+  LqgController an_correlated(an, p, LqrWeights{}, correlated, false, "lqg");
   EXPECT_EQ(controller_training_cost(an, p.u_max, an_correlated, typical, R, 5, 1.0), k_an);
+}
+
+// IM-SMC's observer likewise: designed on the car itself in an identified
+// model's coordinates (where its sensors see x_r directly), in the loop around
+// the car with the typical densities, the filter that takes that feedthrough
+// as the cross covariance of the rail's process and sensor noise leaves less
+// acceleration than the filter that takes the rail as process noise alone
+// (9.4 % less)
+TEST(DesignBasis, ImSmcsObserverThatTakesTheRailsFeedthroughLeavesLessAcceleration) {
+  const CarParameters p = test::table2();
+  const DesignModel an = analytic_design_model(p, 1e-3, 0.005);
+  const DiscreteStateSpace id = zoh_sampled(test::analytic_in_identified_coordinates(p), 1e-3);
+  ASSERT_GT(id.D.rightCols(4).norm(), 0);
+  const Eigen::MatrixXd R = test::filtered_rail(6000, 1e-3, 7);
+  NoiseModel white;
+  static_cast<SensorDensities&>(white) = sensor_set("typical").density;
+  NoiseModel correlated = white;
+  correlated.rail_feedthrough = true;
+  ImSmcOptions opt;
+  opt.block_mean_outputs = false;  // point samples
+  ImSmcController c_white(id, test::kOutputs, p, 1e-3, 0.005, white, opt);
+  ImSmcController c_correlated(id, test::kOutputs, p, 1e-3, 0.005, correlated, opt);
+  const double k_white = controller_training_cost(an, p.u_max, c_white, white, R, 5, 1.0);
+  const double k_correlated = controller_training_cost(an, p.u_max, c_correlated, white, R, 5, 1.0);
+  ASSERT_TRUE(std::isfinite(k_white) && k_white > 0);
+  EXPECT_LT(k_correlated, 0.95 * k_white);  // measured 0.906
 }
 
 }  // namespace

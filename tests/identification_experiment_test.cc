@@ -410,8 +410,9 @@ ENGINE_TEST(IdentificationExperiment, CommissioningInstallationIsRecordedAndRead
   fs::remove_all(out);
 
   // the heavy car through low-cost sensors: its model fails the acceptance
-  // check (measured: 59.6 % on the identify command's validation run), the
-  // run says so on the terminal and in metrics.json, and still runs
+  // check (measured: 59.6 % on the identify command's validation run, 60 s),
+  // also from the longest record; the run says so on the terminal and in
+  // metrics.json, and still runs
   const Result low =
       run("run --controller im-smc --load heavy --commissioning installation --sensors low-cost "
           "--duration 3 --warmup 1 --out " +
@@ -426,6 +427,23 @@ ENGINE_TEST(IdentificationExperiment, CommissioningInstallationIsRecordedAndRead
   EXPECT_LT(lj["controller_preparation"]["identified"]["acceptance"]["fit_percent"]["a_com_sensor"].get<double>(),
             kAcceptanceFit_percent);
   ASSERT_EQ(lj["notes"].size(), 1u);
+  // commissioned again from longer records (60, 240, 960 s), each one's fit
+  // recorded, the best-fitting one kept (measured 64.6, 77.5, 72.5 %: the
+  // 240 s one)
+  const auto& acceptance = lj["controller_preparation"]["identified"]["acceptance"];
+  const auto& records = acceptance["records"];
+  ASSERT_EQ(records.size(), static_cast<size_t>(kCommissioningAttempts));
+  double best = -1, best_duration = 0;
+  for (int i = 0; i < kCommissioningAttempts; ++i) {
+    EXPECT_DOUBLE_EQ(records[i]["duration_s"].get<double>(), 60 * std::pow(kCommissioningRecordGrowth, i));
+    EXPECT_FALSE(records[i]["passed"].get<bool>());
+    if (records[i]["fit_percent"].get<double>() > best)
+      best = records[i]["fit_percent"].get<double>(), best_duration = records[i]["duration_s"].get<double>();
+  }
+  EXPECT_GT(best, records[0]["fit_percent"].get<double>() + 5);
+  EXPECT_DOUBLE_EQ(acceptance["fit_percent"]["a_com_sensor"].get<double>(), best);
+  EXPECT_DOUBLE_EQ(lj["controller_preparation"]["identified"]["duration_s"].get<double>(), best_duration);
+  EXPECT_NE(low.output.find("the best of 3 records (60, 240 and 960 s)"), std::string::npos) << low.output;
   fs::remove_all(out);
   // compare keeps the note too, once for the controllers that share the model
   const Result cmp =

@@ -19,7 +19,6 @@ ControllerEntry ga_skyhook_kind();
 // lqr_kinds.cc: LQR with a Kalman filter, hand and GA-tuned weights, and the
 // full-state reference
 ControllerEntry lqg_kind();
-ControllerEntry lqg_rail_feedthrough_kind();
 ControllerEntry ga_lqr_kind();
 ControllerEntry lqr_oracle_kind();
 // hinf_kind.cc

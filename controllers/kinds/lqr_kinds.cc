@@ -37,21 +37,6 @@ ControllerEntry lqg_kind() {
   return c;
 }
 
-ControllerEntry lqg_rail_feedthrough_kind() {
-  ControllerEntry c = kind_entry("lqg-rail-feedthrough",
-                                 "lqg whose filter takes the rail that an identified model's sensors see directly as "
-                                 "process and sensor noise at once (docs/control.md 2a); on the analytic basis, lqg");
-  c.uses_design_basis = true;
-  c.effort_knob = kLqrEffortKnob;
-  c.make = [](const CarParameters& p, const ControllerSetup& s) {
-    ControllerSetup correlated = s;
-    correlated.noise.rail_feedthrough = true;
-    return lqg("lqg-rail-feedthrough", false, s.hand.get<LqrWeights>(), p, correlated);
-  };
-  c.colour = "#88CCEE";
-  return c;
-}
-
 ControllerEntry ga_lqr_kind() {
   ControllerEntry c = kind_entry("ga-lqr", "the same with weights tuned by a genetic algorithm (paper section 7)");
   c.uses_design_basis = c.in_benchmark = c.in_compare = true;

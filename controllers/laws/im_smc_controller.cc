@@ -32,6 +32,7 @@ ImSmcController::ImSmcController(const DiscreteStateSpace& identified, const std
   T_ = G.transpose() * (G * G.transpose()).inverse();
 
   tilt_reads_acceleration_ = noise.response.tilt_reads_lateral_acceleration;
+  rail_feedthrough_ = noise.rail_feedthrough;
   if (tilt_reads_acceleration_ && name_index(output_names, "a_com") < 0)
     throw std::invalid_argument("im-smc: an inclinometer reads x_c'', and the identified model has no output a_com");
   measured_ = im_smc_measured_sensors(output_names, opt, noise, p.floor_height, dt);
@@ -152,8 +153,12 @@ ImSmcLaw ImSmcController::design(const ContinuousModel& cm, const std::vector<st
   // theta - a_com / g (controllers/sensor_chain.h)
   const int nm = static_cast<int>(measured_.size());
   const int ia = name_index(output_names, "a_com");
-  Eigen::MatrixXd Cm(nm, nz), Dm(nm, 4);
-  Eigen::VectorXd v(nm);
+  // the rail's feedthrough into each row (noise.rail_feedthrough): an identified
+  // model's outputs see x_r directly (D_x, its own coordinates fold the rail's
+  // rate into the state), the gyro's row C_theta Br x_r + D_x,theta v_r
+  const Eigen::MatrixXd Dx = cm.D.rightCols(4);
+  Eigen::MatrixXd Cm(nm, nz), Dm(nm, 4), Dr = Eigen::MatrixXd::Zero(nm, 4);
+  Eigen::VectorXd v(nm), rail_rate_var = Eigen::VectorXd::Zero(nm);
   std::vector<double> corner(nm), offset(nm);
   for (int r = 0; r < nm; ++r) {
     const MeasuredSensor& ms = measured_[r];
@@ -161,9 +166,10 @@ ImSmcLaw ImSmcController::design(const ContinuousModel& cm, const std::vector<st
     if (row >= 0) {
       Cm.row(r) = C.row(row);
       Dm.row(r) = Du.row(row);  // zero when the lag is modelled (y sees f, a state)
+      Dr.row(r) = Dx.row(row);
     } else {
-      // the rate gyro: theta' = d/dt (C_theta x) = C_theta (Ac x + Bu f), point samples; the
-      // rail's direct part C_theta Br r is left to the filter's noise
+      // the rate gyro: theta' = d/dt (C_theta x + D_x,theta x_r) = C_theta (Ac x + Bu f + Br x_r) + D_x,theta v_r,
+      // point samples; without noise.rail_feedthrough the rail's direct part is left to the filter's noise
       Cm.row(r).setZero();
       Cm.row(r).head(n) = cm.C.row(it) * cm.Ac;
       const Eigen::RowVectorXd through = cm.C.row(it) * cm.Bc.leftCols(4);
@@ -173,19 +179,25 @@ ImSmcLaw ImSmcController::design(const ContinuousModel& cm, const std::vector<st
       } else {
         Dm.row(r) = through;
       }
+      Dr.row(r) = cm.C.row(it) * cm.Bc.rightCols(4);
+      // v_r, white and apart from x_r in the filter's model (as LQG's): sensor noise of this row
+      rail_rate_var(r) = noise.rail_rate_rms_mps * noise.rail_rate_rms_mps * Dx.row(it).squaredNorm();
     }
     if (ms.sensor == Sensor::AccelCom) {
       Cm.row(r) -= kGravity * C.row(it);
       Dm.row(r) -= kGravity * Du.row(it);
+      Dr.row(r) -= kGravity * Dx.row(it);
     } else if (ms.sensor == Sensor::Tilt && tilt_reads_acceleration_) {
       Cm.row(r) -= C.row(ia) / kGravity;
       Dm.row(r) -= Du.row(ia) / kGravity;
+      Dr.row(r) -= Dx.row(ia) / kGravity;
     }
     v(r) = ms.noise_sd;
     corner[r] = ms.corner_hz;
     offset[r] = ms.offset_sd;
   }
-  const SensorObserverModel om = with_sensor_offsets(with_sensor_lowpasses(A, Bu, Br, Cm, Dm, corner, dt), offset);
+  const SensorObserverModel om = with_sensor_offsets(
+      with_sensor_lowpasses(A, Bu, Br, Cm, Dm, corner, dt, noise.rail_feedthrough ? Dr : Eigen::MatrixXd()), offset);
   law.Ao = om.A;
   law.Buo = om.Bu;
   law.Euo = om.Eu;
@@ -208,9 +220,19 @@ ImSmcLaw ImSmcController::design(const ContinuousModel& cm, const std::vector<st
   add_offset_walk(om, dt, Ws);
   Ws = 0.5 * (Ws + Ws.transpose()).eval();
   const Eigen::MatrixXd Syi = v.cwiseInverse().asDiagonal();
-  const KalmanFilterGains kf =
-      steady_state_kalman(Tzi * om.A * Tz, Syi * law.Cm * Tz, Ws, Eigen::MatrixXd::Identity(nm, nm));
+  Eigen::MatrixXd V = Eigen::MatrixXd::Identity(nm, nm), S;
+  if (noise.rail_feedthrough) {
+    // the same tick's x_r in the process noise and in the rows: V gains D_x Sigma D_x', and S = B_r Sigma D_x'
+    const Eigen::MatrixXd Drs = Syi * om.Dr;
+    V += sx * sx * Drs * Drs.transpose();
+    V.diagonal() += rail_rate_var.cwiseProduct(v.cwiseInverse().cwiseAbs2());
+    V = 0.5 * (V + V.transpose()).eval();
+    S = sx * sx * Tzi * om.Br * Drs.transpose();
+  }
+  const KalmanFilterGains kf = steady_state_kalman(Tzi * om.A * Tz, Syi * law.Cm * Tz, Ws, V, S);
   law.L = Tz * kf.L * Syi;
+  law.M = noise.rail_feedthrough ? Eigen::MatrixXd(Tz * kf.M * Syi) : Eigen::MatrixXd::Zero(na, nm);
+  law.Dro = noise.rail_feedthrough ? om.Dr : Eigen::MatrixXd::Zero(nm, 4);
   return law;
 }
 
@@ -251,6 +273,8 @@ void ImSmcController::interpolate(const LoadOverModel& load) {
   blend(&ImSmcLaw::Dm);
   blend(&ImSmcLaw::Sigma);
   blend(&ImSmcLaw::L);
+  blend(&ImSmcLaw::M);
+  blend(&ImSmcLaw::Dro);
   blend(&ImSmcLaw::Kz);
   blend(&ImSmcLaw::Kr);
   blend(&ImSmcLaw::Gi);
@@ -310,26 +334,28 @@ void ImSmcController::compute(const Measurement& y, Forces& u) {
       case Sensor::Gap: ym_(r) = y.gap[measured_[r].shoe]; break;
     }
   }
-  // zeta_{k|k} = zeta_{k|k-1} + L (y_k - C_m zeta_{k|k-1} - D_m u_{k-1})
+  if (opt_.rail_map)  // the mapped rail, a known input
+    for (int i = 0; i < 4; ++i) r_(i) = y.rail_map[i];
+  // zeta_{k|k} = zeta_{k|k-1} + L (y_k - C_m zeta_{k|k-1} - D_m u_{k-1} (- D_r r_k, the mapped rail's feedthrough))
   e_.noalias() = ym_ - law_.Cm * z_;
   e_.noalias() -= law_.Dm * u_;
+  if (opt_.rail_map && rail_feedthrough_) e_.noalias() -= law_.Dro * r_;
   zpost_ = z_;
   zpost_.noalias() += law_.L * e_;
   const int nz = static_cast<int>(law_.A.rows());
   const auto zk = zpost_.head(nz);  // the design model's state; the sensors' states follow
   s_.noalias() = law_.Sigma * zk;
   v_ = virtual_input(s_, zk);
-  if (opt_.rail_map) {  // the mapped rail, held over the horizon: a part of its predicted effect on s is cancelled
-    for (int i = 0; i < 4; ++i) r_(i) = y.rail_map[i];
-    v_.noalias() -= opt_.map_feedforward * (law_.Kr * r_);
-  }
+  // the mapped rail, held over the horizon: a part of its predicted effect on s is cancelled
+  if (opt_.rail_map) v_.noalias() -= opt_.map_feedforward * (law_.Kr * r_);
   if (reads_previous_command_) u_prev_ = u_;
   u_.noalias() = T_ * v_;
   limit_forces(u_, u_max_);
   for (int i = 0; i < kShoes; ++i) u[i] = u_(i);
-  // zeta_{k+1|k} = Ao zeta_{k|k} + Buo u_k + Euo u_{k-1} (+ Bro r_k)
+  // zeta_{k+1|k} = Ao zeta_{k|k} + Buo u_k + Euo u_{k-1} (+ M e_k: the rail estimated from the innovation) (+ Bro r_k)
   z_.noalias() = law_.Ao * zpost_;
   z_.noalias() += law_.Buo * u_;
+  if (rail_feedthrough_) z_.noalias() += law_.M * e_;
   if (reads_previous_command_) z_.noalias() += law_.Euo * u_prev_;
   if (opt_.rail_map) z_.noalias() += law_.Bro * r_;  // the rail as a known input (ZOH of the map's sample)
   if (estimator_) {

@@ -9,7 +9,10 @@
 // State: a steady-state Kalman filter on that model from the sensors the car
 // carries (tilt sensor, accelerometers at the centre of mass and the floor, the
 // gap sensors when the model has them as outputs; the
-// identified x_c is never measured), the rail taken as process noise. Each
+// identified x_c is never measured), the rail taken as process noise (and, with
+// NoiseModel::rail_feedthrough, the default, as the same tick's sensor noise
+// through the identified model's feedthrough D_x: their cross covariance, and
+// the rail estimated from the innovation into the prediction, as LQG's). Each
 // sensor is modelled as the host delivers it: the body-fixed accelerometer reads
 // x_c'' - g theta, an inclinometer theta - x_c''/g (NoiseModel::response), each
 // through its low-pass (controllers/estimators/sensor_observer.h), each with
@@ -95,6 +98,10 @@ struct ImSmcLaw {
   Eigen::MatrixXd Cm, Dm;  // the measured outputs y_m = C_m zeta + D_m u_{k-1}, one row per MeasuredSensor
   Eigen::MatrixXd Sigma;   // the sliding function s = Sigma z (Eqs. 17-18), 2 x nz
   Eigen::MatrixXd L;       // the steady-state Kalman gain (rows of zeta x rows of C_m)
+  Eigen::MatrixXd
+      M;  // the rail's estimate from the innovation, into the prediction (NoiseModel::rail_feedthrough; else zero)
+  Eigen::MatrixXd
+      Dro;  // the rail's feedthrough into the rows (NoiseModel::rail_feedthrough; else zero): a mapped rail's is known
   Eigen::MatrixXd Kz, Kr;  // v from z (the equivalent control, Eq. 19) and from the mapped rail r (2 x nz, 2 x 4)
   Eigen::Matrix2d Gi, Ge;  // v from s (the linear reaching part) and from eta s / (|s| + delta)
 };
@@ -168,6 +175,7 @@ class ImSmcController final : public Controller {
   long tick_ = 0;
   bool tilt_reads_acceleration_ = false;  // the tilt sensor is an inclinometer (NoiseModel::response)
   bool reads_previous_command_ = false;   // the observer's model reads u_{k-1} (Euo != 0)
+  bool rail_feedthrough_ = false;         // NoiseModel::rail_feedthrough: the prediction adds M e_k
   // preallocated
   Eigen::VectorXd z_, zpost_, ym_, e_, u_, u_prev_;
   Eigen::Vector2d v_, s_;

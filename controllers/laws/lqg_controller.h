@@ -50,7 +50,8 @@ struct NoiseModel : SensorDensities {
   SensorBias bias;                    // the offsets' spread; each one > 0 is a state of the filters
   // the filter takes the rail that an identified model's sensors see directly
   // (DesignModel::Dr) as process noise and sensor noise at once, their cross
-  // covariance (lqg-rail-feedthrough); false: the rail as process noise alone
+  // covariance (--observer-rail feedthrough, the product's default,
+  // cases/case_options.h); false: the rail as process noise alone
   bool rail_feedthrough = false;
 };
 
