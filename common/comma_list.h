@@ -16,11 +16,18 @@ inline std::vector<std::string> comma_list(const std::string& text) {
   return items;
 }
 
-// "a", "a or b", "a, b or c"
-inline std::string one_of(const std::vector<std::string>& names) {
+// names joined: "a", "a or b", "a, b or c" (`last` the word before the last one)
+inline std::string listed(const std::vector<std::string>& names, const std::string& last) {
   std::string s;
-  for (size_t i = 0; i < names.size(); ++i) s += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  for (size_t i = 0; i < names.size(); ++i)
+    s += (i == 0 ? "" : i + 1 == names.size() ? " " + last + " " : ", ") + names[i];
   return s;
 }
+
+// "a", "a or b", "a, b or c"
+inline std::string one_of(const std::vector<std::string>& names) { return listed(names, "or"); }
+
+// "a", "a and b", "a, b and c"
+inline std::string all_of(const std::vector<std::string>& names) { return listed(names, "and"); }
 
 }  // namespace elevsim

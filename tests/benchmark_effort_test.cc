@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "cases/benchmark/benchmark_output.h"
 #include "cases/benchmark/benchmark_population.h"
 #include "controllers/controller_registry.h"
 #include "controllers/laws/hinf_controller.h"
@@ -191,6 +192,13 @@ TEST(EffortSweep, TheSummaryInterpolatesEachSeedsCurveAndPairsThemByForce) {
   const nlohmann::json far = effort_json(r);
   EXPECT_TRUE(far["matched"]["light"]["im-smc"]["rms_reduction_percent"].is_null());
   EXPECT_NE(far["matched"]["light"]["im-smc"]["reason"].get<std::string>().find("spans 10 to 40"), std::string::npos);
+  // at 30 N lqg's curve (6 to 23 N) does not reach: the lead ranks im-smc
+  // among the laws that do, and names lqg
+  r.matched_force_n = 30;
+  const nlohmann::json led = {{"effort", effort_json(r)}, {"paired_reference", "im-smc"}};
+  const std::string lead = effort_lead(led, "light");
+  EXPECT_NE(lead.find("`im-smc` reduces the acceleration RMS most"), std::string::npos) << lead;
+  EXPECT_NE(lead.find("of the laws whose curve reaches that force; not reached by `lqg`"), std::string::npos) << lead;
   // a scale lqg cannot be designed at: its curve goes without the point, and
   // the matched value comes from the rest (force 5 + s and 10 + s at k = 0.5
   // and 1: at 8 N the reduction 55 + 3 - s: 57, 56, 55)

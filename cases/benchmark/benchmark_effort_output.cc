@@ -12,6 +12,7 @@
 #include "cases/benchmark/benchmark_effort.h"
 #include "cases/benchmark/benchmark_output.h"
 #include "cases/benchmark/summary_text.h"
+#include "common/comma_list.h"
 #include "common/number_text.h"
 #include "controllers/controller_registry.h"
 
@@ -71,6 +72,13 @@ std::string effort_lead(const nlohmann::json& j, const std::string& load) {
     const std::string ref = j["paired_reference"].get<std::string>();
     if (m.contains("paired_vs_reference"))
       md += ", " + mean_pm(m["paired_vs_reference"], 1, true) + " points against `" + ref + "` (paired by seed)";
+    // a law whose curve does not span the force is not in the ranking: say which
+    std::vector<std::string> unreached;
+    for (const auto& other : ranked_at_matched_force(e, load))
+      if (!is_bound(other) && e["matched"][load][other]["rms_reduction_percent"].is_null())
+        unreached.push_back("`" + other + "`");
+    if (!unreached.empty())
+      md += ", of the laws whose curve reaches that force; not reached by " + all_of(unreached) + " (the table below)";
     return md + ".\n\n";
   }
   return "";
