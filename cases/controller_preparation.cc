@@ -9,6 +9,7 @@
 
 #include "cases/car_identification.h"
 #include "cases/controller_files.h"
+#include "common/comma_list.h"
 #include "common/input_error.h"
 #include "common/number_text.h"
 #include "controllers/estimators/load_correction.h"
@@ -185,14 +186,10 @@ CheckedIdentification identify_and_check(const std::string& name, ExperimentOpti
   }
   if (records > 1) best.acceptance["records"] = tried;
   if (!best.notes.empty() && tried.size() > 1) {
-    std::string lengths;
-    for (size_t i = 0; i < tried.size(); ++i)
-      lengths += (i == 0                  ? ""
-                  : i + 1 == tried.size() ? " and "
-                                          : ", ") +
-                 number_text(tried[i]["duration_s"].get<double>());
-    best.notes.back() += "; the best of " + std::to_string(tried.size()) + " records (" + lengths + " s), the " +
-                         number_text(best.duration_s) + " s one";
+    std::vector<std::string> lengths;
+    for (const auto& t : tried) lengths.push_back(number_text(t["duration_s"].get<double>()));
+    best.notes.back() += "; the best of " + std::to_string(tried.size()) + " records (" + all_of(lengths) +
+                         " s), the " + number_text(best.duration_s) + " s one";
   }
   return best;
 }
